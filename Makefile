@@ -1,0 +1,75 @@
+# stratsamp - see README.md. Honours CC, CFLAGS, LDFLAGS and BUILD (default build), e.g.
+#   make BUILD=out-ppc CC=powerpc-linux-gnu-gcc LDFLAGS=-static ssgen
+#   make CC=tcc ssgen
+BUILD   ?= build
+CFLAGS  ?= -O2
+LDFLAGS ?=
+PYTHON  ?= /usr/bin/python3
+STD     := -std=c99
+WARN    := -Wall -Wextra -pedantic -Werror
+CPPFLAGS_ALL := -I. -isystem /usr/include/stb
+LDLIBS  := -lm
+
+HDR := stratsamp.h $(wildcard src/*.h)
+GLHDR := stratsamp_gl.h
+
+# GPU path of ssgen: GL=1 links OSMesa, GL=0 leaves it out (ssgen --gl then exits 2 with a
+# message). auto: on when $(CC) can link -lOSMesa (so cross and tcc builds work unchanged).
+GL ?= auto
+ifeq ($(wildcard stratsamp_gl.h),)
+GL := 0
+endif
+ifeq ($(GL),auto)
+GL := $(shell printf 'int main(void){return 0;}\n' | $(CC) -x c - -o /dev/null -lOSMesa 2>/dev/null && echo 1 || echo 0)
+endif
+ifeq ($(GL),1)
+GL_DEFS := -DSSGEN_WITH_GL
+GL_LIBS := -lOSMesa
+endif
+
+TEST_SRCS := $(wildcard tests/test_*.c)
+TEST_BINS := $(patsubst tests/%.c,$(BUILD)/tests/%,$(TEST_SRCS))
+
+.PHONY: all ssgen pathtrace bench-bin tests test bench demo stress cross-test clean
+all: ssgen pathtrace bench-bin tests
+
+ssgen: $(BUILD)/ssgen
+pathtrace: $(BUILD)/pathtrace
+bench-bin: $(BUILD)/bench
+tests: $(TEST_BINS)
+
+$(BUILD) $(BUILD)/tests:
+	mkdir -p $@
+
+$(BUILD)/ssgen: examples/ssgen.c $(HDR) $(wildcard $(GLHDR)) | $(BUILD)
+	$(CC) $(STD) $(WARN) $(CPPFLAGS_ALL) $(GL_DEFS) $(CFLAGS) -o $@ examples/ssgen.c $(LDFLAGS) $(GL_LIBS) $(LDLIBS)
+
+$(BUILD)/pathtrace: examples/pathtrace.c $(HDR) | $(BUILD)
+	$(CC) $(STD) $(WARN) $(CPPFLAGS_ALL) $(CFLAGS) -o $@ examples/pathtrace.c $(LDFLAGS) $(LDLIBS)
+
+$(BUILD)/bench: examples/bench.c $(HDR) $(wildcard $(GLHDR)) | $(BUILD)
+	$(CC) $(STD) $(WARN) $(CPPFLAGS_ALL) $(GL_DEFS) $(CFLAGS) -o $@ examples/bench.c $(LDFLAGS) $(GL_LIBS) -lgsl -lgslcblas $(LDLIBS)
+
+# Per-test extra libraries: LIBS_test_NAME
+LIBS_test_gl := -lOSMesa
+$(BUILD)/tests/%: tests/%.c tests/check.h $(HDR) $(wildcard $(GLHDR)) | $(BUILD)/tests
+	$(CC) $(STD) $(WARN) $(CPPFLAGS_ALL) $(CFLAGS) -o $@ $< $(LDFLAGS) $(LIBS_$*) $(LDLIBS)
+
+test: all
+	@BUILD=$(BUILD) bash tests/run.sh $(BUILD)
+
+bench: $(BUILD)/bench
+	$(BUILD)/bench $(if $(QUICK),--quick) --out $(BUILD)/bench
+
+demo: $(BUILD)/pathtrace
+	$(BUILD)/pathtrace --compare --size 128 --spp 16
+	@echo "pictures: $(BUILD)/render/"
+
+stress: all
+	@BUILD=$(BUILD) bash tests/stress.sh $(BUILD)
+
+cross-test:
+	@bash tests/cross.sh
+
+clean:
+	rm -rf $(BUILD)

@@ -1,0 +1,162 @@
+/* ssgen - write a stratsamp point set to stdout.
+
+   usage: ssgen SAMPLER N [--seed S] [--gl] [--format txt|bin] [--stats]
+
+   txt (default): one point a line, "x y", each float printed with %.9g.
+   bin: little-endian float32 pairs.
+   --gl: generate on the GPU through stratsamp_gl.h (OSMesa when no other context); the
+         output is bit-identical to the CPU path.
+   --stats: instead of points, name=value lines (see README).
+   Bad input: exit status 2, one line on stderr, nothing on stdout. */
+#define STRATSAMP_IMPLEMENTATION
+#include "stratsamp.h"
+
+#ifdef SSGEN_WITH_GL
+#define STRATSAMP_GL_IMPLEMENTATION
+#define STRATSAMP_GL_OSMESA
+#include "stratsamp_gl.h"
+#endif
+
+#include <errno.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static const char *usage =
+    "usage: ssgen SAMPLER N [--seed S] [--gl] [--format txt|bin] [--stats]\n"
+    "  SAMPLER: random jittered nrooks mj cmj halton hammersley sobol pj pmj pmj02 poisson\n"
+    "           bridson dartstrat\n";
+
+static int fail(const char *fmt, const char *arg)
+{
+    fputs("ssgen: ", stderr);
+    fprintf(stderr, fmt, arg);
+    fputc('\n', stderr);
+    return 2;
+}
+
+/* A decimal (or 0x hexadecimal) 32-bit unsigned number, the whole string. */
+static int parse_u32(const char *s, uint32_t *out)
+{
+    char *end;
+    unsigned long long v;
+    if (!s || !*s || *s == '-' || *s == '+' || *s == ' ') return 0;
+    errno = 0;
+    v = strtoull(s, &end, 0);
+    if (errno || *end || v > 0xffffffffull) return 0;
+    *out = (uint32_t)v;
+    return 1;
+}
+
+static void put_le32(unsigned char *p, uint32_t v)
+{
+    p[0] = (unsigned char)v;
+    p[1] = (unsigned char)(v >> 8);
+    p[2] = (unsigned char)(v >> 16);
+    p[3] = (unsigned char)(v >> 24);
+}
+
+static int write_points(const float *xy, int n, int bin)
+{
+    int i;
+    if (bin) {
+        unsigned char buf[4096];
+        size_t fill = 0;
+        for (i = 0; i < 2 * n; ++i) {
+            uint32_t u;
+            memcpy(&u, xy + i, 4);
+            put_le32(buf + fill, u);
+            fill += 4;
+            if (fill == sizeof buf) {
+                if (fwrite(buf, 1, fill, stdout) != fill) return 1;
+                fill = 0;
+            }
+        }
+        if (fill && fwrite(buf, 1, fill, stdout) != fill) return 1;
+    } else {
+        for (i = 0; i < n; ++i)
+            if (printf("%.9g %.9g\n", (double)xy[2 * i], (double)xy[2 * i + 1]) < 0) return 1;
+    }
+    return fflush(stdout) != 0;
+}
+
+#if !defined(STRATSAMP_NO_ANALYSIS) && defined(SS_HAVE_STATS)
+static int write_stats(const float *xy, int n);
+#endif
+
+int main(int argc, char **argv)
+{
+    ss_kind kind;
+    uint32_t n = 0, seed = 0;
+    int use_gl = 0, bin = 0, stats = 0, have_n = 0, i, r;
+    const char *sampler = NULL;
+    float *xy;
+
+    for (i = 1; i < argc; ++i) {
+        const char *a = argv[i];
+        if (strcmp(a, "--seed") == 0) {
+            if (i + 1 >= argc) return fail("--seed needs a value", "");
+            if (!parse_u32(argv[++i], &seed)) return fail("bad seed '%s' (a 32-bit unsigned number)", argv[i]);
+        } else if (strcmp(a, "--format") == 0) {
+            if (i + 1 >= argc) return fail("--format needs a value (txt or bin)", "");
+            ++i;
+            if (strcmp(argv[i], "txt") == 0) bin = 0;
+            else if (strcmp(argv[i], "bin") == 0) bin = 1;
+            else return fail("bad format '%s' (txt or bin)", argv[i]);
+        } else if (strcmp(a, "--gl") == 0) {
+            use_gl = 1;
+        } else if (strcmp(a, "--stats") == 0) {
+            stats = 1;
+        } else if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
+            fputs(usage, stdout);
+            return 0;
+        } else if (a[0] == '-' && a[1] == '-') {
+            return fail("unknown option '%s'", a);
+        } else if (!sampler) {
+            sampler = a;
+        } else if (!have_n) {
+            if (!parse_u32(a, &n) || n == 0) return fail("bad N '%s' (a positive 32-bit count)", a);
+            have_n = 1;
+        } else {
+            return fail("unexpected argument '%s'", a);
+        }
+    }
+    if (!sampler || !have_n) {
+        fputs(usage, stderr);
+        return 2;
+    }
+    if (ss_kind_from_name(sampler, &kind) != SS_OK) return fail("unknown sampler '%s'", sampler);
+    if (!ss_kind_available(kind)) return fail("sampler '%s' is not compiled into this build", sampler);
+    if (stats && bin) return fail("--stats prints text; it cannot be combined with --format bin", "");
+#if defined(STRATSAMP_NO_ANALYSIS) || !defined(SS_HAVE_STATS)
+    if (stats) return fail("--stats is not available in this build", "");
+#endif
+#ifndef SSGEN_WITH_GL
+    if (use_gl) return fail("--gl: this ssgen was built without GL (rebuild with GL=1 and OSMesa)", "");
+#endif
+    if (n > 0x7fffffffu || (uint64_t)n * (2 * sizeof(float)) > (uint64_t)SIZE_MAX)
+        return fail("N is larger than this build can hold (at most 2^31 - 1)", "");
+
+    xy = (float *)malloc(2 * sizeof(float) * (size_t)n);
+    if (!xy) return fail("out of memory for %s points", argv[2]);
+#ifdef SSGEN_WITH_GL
+    if (use_gl) r = ssgl_generate_osmesa(kind, seed, n, xy);
+    else
+#endif
+        r = ss_generate(kind, seed, n, xy);
+    if (r < 0) {
+        free(xy);
+#ifdef SSGEN_WITH_GL
+        if (use_gl) return fail("%s", ssgl_strerror(r));
+#endif
+        return fail("%s", ss_strerror(r));
+    }
+#if !defined(STRATSAMP_NO_ANALYSIS) && defined(SS_HAVE_STATS)
+    if (stats) r = write_stats(xy, r);
+    else
+#endif
+        r = write_points(xy, r, bin);
+    free(xy);
+    return r ? 1 : 0;
+}

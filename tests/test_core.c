@@ -1,0 +1,93 @@
+/* Core: the hash, conversions, random sampling, ss_generate's error codes and buffers. */
+#define STRATSAMP_IMPLEMENTATION
+#include "stratsamp.h"
+#include "check.h"
+#include <stdlib.h>
+#include <string.h>
+
+int main(void)
+{
+    uint32_t i, n;
+    /* conversions round down and never reach 1 */
+    CHECK(ss_to_float(0xffffffffu) < 1.0f, "float of 2^32-1 is below 1");
+    CHECK(ss_to_double(0xffffffffu) < 1.0, "double of 2^32-1 is below 1");
+    CHECK(ss_to_float(0) == 0.0f && ss_to_double(0) == 0.0, "zero maps to zero");
+    CHECK(ss_to_float(0x80000000u) == 0.5f, "2^31 maps to 0.5");
+    CHECK(ss_to_float(0x000000ffu) == 0.0f, "the low 8 bits are dropped, not rounded up");
+    for (i = 0; i < 100000; ++i) {
+        uint32_t u = ss_hash(i);
+        float f = ss_to_float(u);
+        double d = ss_to_double(u);
+        if (!((double)f <= d && d - (double)f < 1.0 / 16777216.0 && d < 1.0)) {
+            CHECK(0, "float is the round-down of the double at u=%u", u);
+            break;
+        }
+    }
+    CHECK(i == 100000, "float/double agree on 100000 values");
+    /* hash: known values pin the bits on every platform */
+    CHECK(ss_hash(0) == 0u, "lowbias32(0) = 0");
+    CHECK(ss_hash(1) == 0x688990c0u, "lowbias32(1) = 0x688990c0");
+    CHECK(ss_key(0, 0) == 0x64e0dc1cu && ss_rand(ss_key(0, 0), 0) == 0x7f1eeb10u,
+          "stream key and first draw pinned");
+    {
+        uint32_t h = 0;
+        for (i = 0; i < 1000; ++i) h = ss_hash(h + i);
+        CHECK(h == 0xf907f485u, "hash chain pinned (got 0x%08x)", h);
+    }
+    /* keys: different dims and seeds give different keys */
+    CHECK(ss_key(1, 0) != ss_key(1, 1) && ss_key(1, 0) != ss_key(2, 0), "keys differ");
+    /* error codes */
+    {
+        float f[8];
+        double d[8];
+        uint32_t u[8];
+        CHECK(ss_generate(SS_RANDOM, 1, 0, f) == SS_ERR_COUNT, "n = 0 -> SS_ERR_COUNT");
+        CHECK(ss_generate(SS_RANDOM, 1, 4, NULL) == SS_ERR_NULL, "NULL -> SS_ERR_NULL");
+        CHECK(ss_generate((ss_kind)99, 1, 4, f) == SS_ERR_KIND, "bad kind -> SS_ERR_KIND");
+        CHECK(ss_generate((ss_kind)-1, 1, 4, f) == SS_ERR_KIND, "negative kind -> SS_ERR_KIND");
+        CHECK(ss_generate(SS_RANDOM, 1, 0x80000000u, f) == SS_ERR_TOO_LARGE, "2^31 -> TOO_LARGE");
+        CHECK(ss_generate_d(SS_RANDOM, 1, 4, d) == 4 && ss_generate_u32(SS_RANDOM, 1, 4, u) == 4,
+              "double and u32 paths return n");
+        for (i = 0; i < 8; ++i)
+            CHECK(d[i] == ss_to_double(u[i]), "double[%u] is the exact u32", i);
+        CHECK(ss_generate(SS_RANDOM, 1, 4, f) == 4, "float path returns n");
+        for (i = 0; i < 8; ++i)
+            CHECK(f[i] == ss_to_float(u[i]), "float[%u] is the rounded u32", i);
+        for (i = 0; i < 2 * 4; ++i) {
+            uint32_t r[2];
+            ss_random_at(1, i / 2, r);
+            CHECK(r[i % 2] == u[i], "random access equals the batch at %u", i);
+        }
+        CHECK(strcmp(ss_strerror(SS_ERR_NULL), "unknown error code") != 0, "strerror names codes");
+        CHECK(strcmp(ss_strerror(-12345), "unknown error code") == 0, "strerror of a non-code");
+    }
+    /* names */
+    {
+        int k;
+        for (k = 0; k < SS_KIND_COUNT; ++k) {
+            ss_kind back;
+            CHECK(ss_kind_name((ss_kind)k) != NULL, "kind %d has a name", k);
+            CHECK(ss_kind_from_name(ss_kind_name((ss_kind)k), &back) == SS_OK && back == (ss_kind)k,
+                  "name of kind %d round-trips", k);
+        }
+        CHECK(ss_kind_from_name("nosuch", (ss_kind *)&k) == SS_ERR_KIND, "unknown name");
+    }
+    /* random: in [0,1), deterministic, seeds differ, nothing past the buffer */
+    for (n = 1; n <= 4097; n = n * 3 + 1) {
+        float *a = (float *)malloc(sizeof(float) * (2 * n + 2));
+        float *b = (float *)malloc(sizeof(float) * (2 * n));
+        a[2 * n] = a[2 * n + 1] = -7.0f;
+        CHECK(ss_generate(SS_RANDOM, 5, n, a) == (int)n, "random returns n=%u", n);
+        ss_generate(SS_RANDOM, 5, n, b);
+        CHECK(memcmp(a, b, sizeof(float) * 2 * n) == 0, "same seed same bits n=%u", n);
+        ss_generate(SS_RANDOM, 6, n, b);
+        CHECK(n < 2 || memcmp(a, b, sizeof(float) * 2 * n) != 0, "different seed differs n=%u", n);
+        CHECK(a[2 * n] == -7.0f && a[2 * n + 1] == -7.0f, "nothing written past 2n n=%u", n);
+        for (i = 0; i < 2 * n; ++i)
+            if (!(a[i] >= 0.0f && a[i] < 1.0f)) break;
+        CHECK(i == 2 * n, "random in [0,1) n=%u", n);
+        free(a);
+        free(b);
+    }
+    return check_done("core");
+}

@@ -103,7 +103,8 @@ typedef enum ss_result {
     SS_ERR_KIND = -4,      /* not an ss_kind */
     SS_ERR_DISABLED = -5,  /* the kind's family was compiled out with STRATSAMP_NO_* */
     SS_ERR_NOMEM = -6,     /* STRATSAMP_MALLOC returned NULL */
-    SS_ERR_ARG = -7        /* another argument out of its domain (e.g. nx * ny != n) */
+    SS_ERR_ARG = -7,       /* another argument out of its domain (e.g. nx * ny != n) */
+    SS_ERR_NO_ACCESS = -8  /* the sampler has no random access: generate the whole set */
 } ss_result;
 
 /* Writes n points as interleaved x,y floats in [0,1) into xy[0 .. 2n-1] and returns how many
@@ -134,6 +135,32 @@ SSDEF uint32_t ss_rand(uint32_t key, uint32_t i);
 /* Fixed point to float and double by rounding down: never 1.0. */
 SSDEF float ss_to_float(uint32_t u);
 SSDEF double ss_to_double(uint32_t u);
+
+/* Nested uniform (Owen) scrambling of the bits of a 32-bit fraction (Burley 2020, with
+   Vegdahl's improved hash): a bijection in which output bit b depends only on input bits
+   b..31 and the seed, so it maps every aligned dyadic interval onto one of the same size. */
+SSDEF uint32_t ss_owen(uint32_t x, uint32_t seed);
+SSDEF uint32_t ss_reverse_bits(uint32_t x);
+
+/* PADDING: independent 2D dimensions for a renderer (pixel, lens, light, BSDF, ...).
+   A renderer asks for point i of the n-point pattern of dimension pair `dim` of a stream
+   `seed` (say, a hash of the pixel and the frame). Dimension 0 is the pattern ss_generate
+   gives for that seed, in its own order. Each dim > 0 is the same kind of pattern with its own
+   seed, visited in an order that is an Owen-scrambled permutation of [0, n): the n points of
+   every dimension are still the whole pattern (every stratum, net and distance property
+   holds), but which point of dimension a goes with which of dimension b is random, as in
+   pbrt's PaddedSobol and Cycles. For n a power of two, the first 2^k points of every
+   dimension are an aligned block of the pattern, so prefixes of (0,2)-sequences stay nets.
+   ss_sample_u32 needs a sampler with random access (SS_ERR_NO_ACCESS otherwise);
+   ss_pad_u32 writes the whole permuted pattern of one dimension for any sampler. */
+SSDEF int ss_sample_u32(ss_kind kind, uint32_t seed, uint32_t n, uint32_t i, uint32_t dim,
+                        uint32_t out[2]);
+SSDEF int ss_pad_u32(ss_kind kind, uint32_t seed, uint32_t n, uint32_t dim, uint32_t *xy);
+/* The seed of dimension pair dim's pattern, and the permuted index of point i in it. */
+SSDEF uint32_t ss_pad_seed(uint32_t seed, uint32_t dim);
+SSDEF uint32_t ss_pad_index(uint32_t seed, uint32_t n, uint32_t i, uint32_t dim);
+/* 1 when kind has random access (ss_sample_u32 works), else 0. */
+SSDEF int ss_kind_random_access(ss_kind kind);
 
 /* Independent random sampling: point i of the set (seed) alone, and n points in a batch. */
 SSDEF void ss_random_at(uint32_t seed, uint32_t i, uint32_t out[2]);
@@ -268,6 +295,40 @@ SS__INLINE uint32_t ss__cell_of(uint32_t u, uint32_t m)
     return (uint32_t)(((uint64_t)u * m) >> 32);
 }
 
+SS__INLINE uint32_t ss__reverse(uint32_t x)
+{
+    x = ((x >> 1) & 0x55555555u) | ((x & 0x55555555u) << 1);
+    x = ((x >> 2) & 0x33333333u) | ((x & 0x33333333u) << 2);
+    x = ((x >> 4) & 0x0f0f0f0fu) | ((x & 0x0f0f0f0fu) << 4);
+    x = ((x >> 8) & 0x00ff00ffu) | ((x & 0x00ff00ffu) << 8);
+    return (x >> 16) | (x << 16);
+}
+
+/* On bit-reversed input, so that the carries of adds and multiplies (which move only
+   towards higher bits) make each bit depend only on the bits below it: after reversing
+   back, on the bits above it, which is the Owen property. Constants from Vegdahl's
+   "Building a better LK hash" (2021, final version); the seed is hashed first, as the hash
+   works best with random seeds. */
+SS__INLINE uint32_t ss__owen_rev(uint32_t r, uint32_t hseed)
+{
+    r ^= r * 0x3d20adeau;
+    r += hseed;
+    r *= (hseed >> 16) | 1u;
+    r ^= r * 0x05526c56u;
+    r ^= r * 0x53a22864u;
+    return r;
+}
+
+SS__INLINE uint32_t ss__owen_seed(uint32_t seed)
+{
+    return ss__hash(seed ^ 0x79c68e4au);
+}
+
+SS__INLINE uint32_t ss__owen(uint32_t x, uint32_t seed)
+{
+    return ss__reverse(ss__owen_rev(ss__reverse(x), ss__owen_seed(seed)));
+}
+
 /* Output buffers. Internally every generator writes fixed-point words; ss_generate and
    ss_generate_d let it write them into the caller's float or double buffer and convert in
    place. All access to such a buffer goes through memcpy, so no object is ever read through
@@ -308,6 +369,8 @@ SSDEF uint32_t ss_hash(uint32_t x) { return ss__hash(x); }
 SSDEF uint32_t ss_key(uint32_t seed, uint32_t dim) { return ss__key(seed, dim); }
 SSDEF uint32_t ss_rand(uint32_t key, uint32_t i) { return ss__rand(key, i); }
 SSDEF float ss_to_float(uint32_t u) { return ss__to_float(u); }
+SSDEF uint32_t ss_owen(uint32_t x, uint32_t seed) { return ss__owen(x, seed); }
+SSDEF uint32_t ss_reverse_bits(uint32_t x) { return ss__reverse(x); }
 SSDEF double ss_to_double(uint32_t u) { return ss__to_double(u); }
 
 /* Dimensions 0 and 1 of the seed are x and y. */
@@ -315,6 +378,13 @@ SSDEF void ss_random_at(uint32_t seed, uint32_t i, uint32_t out[2])
 {
     out[0] = ss__rand(ss__key(seed, 0), i);
     out[1] = ss__rand(ss__key(seed, 1), i);
+}
+
+static int ss__at_random(uint32_t seed, uint32_t n, uint32_t i, uint32_t out[2])
+{
+    (void)n;
+    ss_random_at(seed, i, out);
+    return SS_OK;
 }
 
 static int ss__gen_random(uint32_t seed, uint32_t n, void *xy)
@@ -411,6 +481,57 @@ static const ss__genfn ss__gen_table[SS_KIND_COUNT] = {
     SS__GEN_BRIDSON,      SS__GEN_DARTSTRAT,
 };
 
+/* Random access: SS__AT_<KIND> is int f(uint32_t seed, uint32_t n, uint32_t i,
+   uint32_t out[2]) giving point i (< n) of the n-point set exactly as the batch writes it;
+   called only with out != NULL and i < n <= SS__MAX_N. */
+typedef int (*ss__atfn)(uint32_t seed, uint32_t n, uint32_t i, uint32_t out[2]);
+#ifndef SS__AT_JITTERED
+#define SS__AT_JITTERED 0
+#endif
+#ifndef SS__AT_NROOKS
+#define SS__AT_NROOKS 0
+#endif
+#ifndef SS__AT_MULTIJITTERED
+#define SS__AT_MULTIJITTERED 0
+#endif
+#ifndef SS__AT_CMJ
+#define SS__AT_CMJ 0
+#endif
+#ifndef SS__AT_HALTON
+#define SS__AT_HALTON 0
+#endif
+#ifndef SS__AT_HAMMERSLEY
+#define SS__AT_HAMMERSLEY 0
+#endif
+#ifndef SS__AT_SOBOL
+#define SS__AT_SOBOL 0
+#endif
+#ifndef SS__AT_PJ
+#define SS__AT_PJ 0
+#endif
+#ifndef SS__AT_PMJ
+#define SS__AT_PMJ 0
+#endif
+#ifndef SS__AT_PMJ02
+#define SS__AT_PMJ02 0
+#endif
+#ifndef SS__AT_POISSON
+#define SS__AT_POISSON 0
+#endif
+#ifndef SS__AT_BRIDSON
+#define SS__AT_BRIDSON 0
+#endif
+#ifndef SS__AT_DARTSTRAT
+#define SS__AT_DARTSTRAT 0
+#endif
+
+static const ss__atfn ss__at_table[SS_KIND_COUNT] = {
+    ss__at_random,  SS__AT_JITTERED, SS__AT_NROOKS,     SS__AT_MULTIJITTERED,
+    SS__AT_CMJ,     SS__AT_HALTON,   SS__AT_HAMMERSLEY, SS__AT_SOBOL,
+    SS__AT_PJ,      SS__AT_PMJ,      SS__AT_PMJ02,      SS__AT_POISSON,
+    SS__AT_BRIDSON, SS__AT_DARTSTRAT,
+};
+
 static const char *const ss__kind_names[SS_KIND_COUNT] = {
     "random", "jittered", "nrooks", "mj",      "cmj",     "halton",  "hammersley",
     "sobol",  "pj",       "pmj",    "pmj02",   "poisson", "bridson", "dartstrat",
@@ -440,6 +561,47 @@ SSDEF int ss_kind_available(ss_kind kind)
     return ss__gen_table[kind] != 0;
 }
 
+SSDEF int ss_kind_random_access(ss_kind kind)
+{
+    if ((int)kind < 0 || (int)kind >= (int)SS_KIND_COUNT) return 0;
+    return ss__at_table[kind] != 0;
+}
+
+/* ---------------------------------------------------------------------------------------------
+   Padding
+   ------------------------------------------------------------------------------------------- */
+
+SSDEF uint32_t ss_pad_seed(uint32_t seed, uint32_t dim)
+{
+    return dim ? ss__key(seed ^ 0x2545f491u, dim) : seed;
+}
+
+/* The Owen scramble of the m = ceil(log2 n) index bits, walked until it lands below n: a
+   bijection of [0, n) that maps aligned 2^k blocks onto aligned 2^k blocks when n = 2^m. */
+SSDEF uint32_t ss_pad_index(uint32_t seed, uint32_t n, uint32_t i, uint32_t dim)
+{
+    uint32_t m = 0, key, j = i;
+    if (dim == 0 || n <= 1 || i >= n) return i;
+    while (m < 32 && (n - 1u) >> m) ++m;
+    key = ss__key(ss_pad_seed(seed, dim), 0x7fffffffu);
+    do {
+        j = ss__owen(j << (32u - m), key) >> (32u - m);
+    } while (j >= n);
+    return j;
+}
+
+SSDEF int ss_sample_u32(ss_kind kind, uint32_t seed, uint32_t n, uint32_t i, uint32_t dim,
+                        uint32_t out[2])
+{
+    if ((int)kind < 0 || (int)kind >= (int)SS_KIND_COUNT) return SS_ERR_KIND;
+    if (!ss__gen_table[kind]) return SS_ERR_DISABLED;
+    if (!ss__at_table[kind]) return SS_ERR_NO_ACCESS;
+    if (!out) return SS_ERR_NULL;
+    if (n == 0) return SS_ERR_COUNT;
+    if (n > SS__MAX_N || i >= n) return SS_ERR_TOO_LARGE;
+    return ss__at_table[kind](ss_pad_seed(seed, dim), n, ss_pad_index(seed, n, i, dim), out);
+}
+
 SSDEF const char *ss_strerror(int code)
 {
     if (code >= 0) return "success";
@@ -451,6 +613,7 @@ SSDEF const char *ss_strerror(int code)
     case SS_ERR_DISABLED: return "this sampler's family was compiled out (STRATSAMP_NO_*)";
     case SS_ERR_NOMEM: return "out of memory";
     case SS_ERR_ARG: return "an argument is out of its domain";
+    case SS_ERR_NO_ACCESS: return "this sampler has no random access; generate the whole set";
     default: break;
     }
 #ifdef SS__STRERROR_EXTRA
@@ -473,6 +636,39 @@ static int ss__dispatch(ss_kind kind, uint32_t seed, uint32_t n, void *xy, size_
 SSDEF int ss_generate_u32(ss_kind kind, uint32_t seed, uint32_t n, uint32_t *xy)
 {
     return ss__dispatch(kind, seed, n, xy, sizeof(uint32_t));
+}
+
+SSDEF int ss_pad_u32(ss_kind kind, uint32_t seed, uint32_t n, uint32_t dim, uint32_t *xy)
+{
+    unsigned char small[512], *seen;
+    uint32_t i;
+    int r = ss__dispatch(kind, ss_pad_seed(seed, dim), n, xy, sizeof(uint32_t));
+    if (r <= 0 || dim == 0) return r;
+    n = (uint32_t)r; /* Poisson and Bridson may give fewer: permute what there is */
+    seen = (n <= 8u * sizeof small) ? small : (unsigned char *)ss__alloc((n + 7u) / 8u);
+    if (!seen) return SS_ERR_NOMEM;
+    memset(seen, 0, (n + 7u) / 8u);
+    /* xy[i] <- xy[pi(i)], one cycle at a time */
+    for (i = 0; i < n; ++i) {
+        uint32_t j = i, tx, ty;
+        if (seen[i >> 3] & (1u << (i & 7))) continue;
+        tx = xy[2u * (size_t)i];
+        ty = xy[2u * (size_t)i + 1u];
+        for (;;) {
+            uint32_t k = ss_pad_index(seed, n, j, dim);
+            seen[j >> 3] |= (unsigned char)(1u << (j & 7));
+            if (k == i) {
+                xy[2u * (size_t)j] = tx;
+                xy[2u * (size_t)j + 1u] = ty;
+                break;
+            }
+            xy[2u * (size_t)j] = xy[2u * (size_t)k];
+            xy[2u * (size_t)j + 1u] = xy[2u * (size_t)k + 1u];
+            j = k;
+        }
+    }
+    if (seen != small) ss__free(seen);
+    return r;
 }
 
 SSDEF int ss_generate(ss_kind kind, uint32_t seed, uint32_t n, float *xy)

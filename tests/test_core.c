@@ -89,5 +89,66 @@ int main(void)
         free(a);
         free(b);
     }
+    /* padding: a bijection of [0,n); aligned blocks for powers of two; dim 0 is the batch */
+    {
+        static const uint32_t ns[] = {1, 2, 3, 7, 16, 100, 256, 1000, 4096};
+        unsigned char seen[4096];
+        size_t t;
+        for (t = 0; t < sizeof ns / sizeof ns[0]; ++t) {
+            uint32_t nn = ns[t], d, bad = 0;
+            for (d = 1; d < 4; ++d) {
+                memset(seen, 0, sizeof seen);
+                for (i = 0; i < nn; ++i) {
+                    uint32_t j = ss_pad_index(9, nn, i, d);
+                    if (j >= nn || seen[j]) ++bad;
+                    else seen[j] = 1;
+                }
+                if ((nn & (nn - 1)) == 0) {
+                    uint32_t b;
+                    for (b = 1; b < nn; b *= 2)
+                        for (i = 0; i < nn; i += b) {
+                            uint32_t j0 = ss_pad_index(9, nn, i, d) / b, k;
+                            for (k = 1; k < b; ++k)
+                                if (ss_pad_index(9, nn, i + k, d) / b != j0) ++bad;
+                        }
+                }
+            }
+            CHECK(bad == 0, "pad index is a bijection keeping aligned blocks, n=%u (%u bad)", nn, bad);
+            CHECK(ss_pad_index(9, nn, 0, 0) == 0 && ss_pad_index(9, nn, nn - 1, 0) == nn - 1,
+                  "dimension 0 is not permuted, n=%u", nn);
+        }
+        {
+            uint32_t a[2 * 100], b[2];
+            int bad = 0;
+            ss_generate_u32(SS_RANDOM, 3, 100, a);
+            for (i = 0; i < 100; ++i) {
+                ss_sample_u32(SS_RANDOM, 3, 100, i, 0, b);
+                if (b[0] != a[2 * i] || b[1] != a[2 * i + 1]) ++bad;
+            }
+            CHECK(bad == 0, "ss_sample_u32 dim 0 equals the batch");
+            ss_pad_u32(SS_RANDOM, 3, 100, 5, a);
+            for (i = 0; i < 100; ++i) {
+                ss_sample_u32(SS_RANDOM, 3, 100, i, 5, b);
+                if (b[0] != a[2 * i] || b[1] != a[2 * i + 1]) ++bad;
+            }
+            CHECK(bad == 0, "ss_pad_u32 equals ss_sample_u32 point by point (dim 5)");
+            CHECK(ss_sample_u32(SS_RANDOM, 3, 100, 100, 0, b) == SS_ERR_TOO_LARGE, "i >= n refused");
+            CHECK(ss_sample_u32(SS_RANDOM, 3, 0, 0, 0, b) == SS_ERR_COUNT, "n = 0 refused");
+            CHECK(ss_sample_u32(SS_RANDOM, 3, 4, 0, 0, NULL) == SS_ERR_NULL, "NULL refused");
+            CHECK(ss_sample_u32((ss_kind)77, 3, 4, 0, 0, b) == SS_ERR_KIND, "bad kind refused");
+        }
+    }
+    /* Owen scramble: bijective on the top bits and keeps aligned dyadic intervals */
+    {
+        uint32_t bad = 0, k;
+        for (k = 1; k <= 12; ++k)
+            for (i = 0; i < (1u << k); ++i) {
+                uint32_t x = i << (32 - k);
+                uint32_t lo = ss_owen(x, 77) >> (32 - k), hi = ss_owen(x | ((1u << (32 - k)) - 1u), 77) >> (32 - k);
+                if (lo != hi) ++bad;
+            }
+        CHECK(bad == 0, "ss_owen maps aligned dyadic intervals onto aligned intervals");
+        CHECK(ss_reverse_bits(1u) == 0x80000000u && ss_reverse_bits(0x12345678u) == 0x1e6a2c48u, "bit reversal");
+    }
     return check_done("core");
 }

@@ -160,3 +160,33 @@ int main(int argc, char **argv)
     free(xy);
     return r ? 1 : 0;
 }
+
+#if !defined(STRATSAMP_NO_ANALYSIS) && defined(SS_HAVE_STATS)
+/* --stats: the discrepancies (as scipy.stats.qmc.discrepancy), the minimum distance in the
+   unit square (not wrapping) and rho = min distance / sqrt(2 / (sqrt(3) n)). */
+static int write_stats(const float *xy, int n)
+{
+    static const char *const names[3] = {"l2star", "centered", "wraparound"};
+    double *d = (double *)malloc(2 * sizeof(double) * (size_t)n), v;
+    int i, r = 0;
+    if (!d) return 1;
+    for (i = 0; i < 2 * n; ++i) d[i] = (double)xy[i];
+    printf("n=%d\n", n);
+    for (i = 0; i < 3 && r == 0; ++i) {
+        r = ss_discrepancy((ss_discrepancy_kind)i, d, (uint32_t)n, &v);
+        if (r == 0) printf("%s=%.17g\n", names[i], v);
+    }
+    if (r == 0) {
+        r = ss_min_distance(d, (uint32_t)n, 0, &v);
+        if (r == SS_ERR_COUNT) { /* one point: no pair */
+            printf("min_distance=inf\nrho=inf\n");
+            r = 0;
+        } else if (r == 0) {
+            printf("min_distance=%.17g\nrho=%.17g\n", v, ss_rho(v, (uint32_t)n));
+        }
+    }
+    free(d);
+    if (r) fprintf(stderr, "ssgen: %s\n", ss_strerror(r));
+    return r != 0 || fflush(stdout) != 0;
+}
+#endif

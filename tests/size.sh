@@ -1,0 +1,51 @@
+#!/usr/bin/env bash
+# tests/size.sh - the code size of each family, for the README table.
+# Measurement: one object file, `CC -std=c99 -Os -c` of a TU that only defines
+# STRATSAMP_IMPLEMENTATION and includes stratsamp.h, on this machine's target (x86-64).
+#   core     = every family opted out (STRATSAMP_NO_STRATIFIED ... STRATSAMP_NO_ANALYSIS):
+#              the hash, conversions, random sampling, padding, ss_generate's dispatch;
+#   FAMILY   = every family but FAMILY opted out; its size is that object minus core;
+#   all      = nothing opted out.
+# text = the sum of the sizes of every section whose name starts with .text (as `size -A`
+# lists them); rodata = likewise for .rodata (tables, strings). Prints a markdown table.
+# Usage: tests/size.sh [CC...]   (default: gcc clang); SIZE_OUT=FILE also writes
+# "cc family text rodata" lines (absolute sizes, bytes) to FILE.
+set -u
+cd "$(dirname "$0")/.." || exit 1
+ccs=${*:-"gcc clang"}
+fams="stratified progressive qmc bluenoise analysis"
+W=$(mktemp -d); trap 'rm -rf "$W"' EXIT
+printf '#define STRATSAMP_IMPLEMENTATION\n#include "stratsamp.h"\n' >"$W/tu.c"
+secsum() { # object section-prefix -> bytes
+  size -A "$1" | awk -v p="$2" 'index($1, p) == 1 { s += $2 } END { print s + 0 }'
+}
+measure() { # cc name flags... -> "text rodata" or "error"
+  local cc=$1 name=$2; shift 2
+  if "$cc" -std=c99 -Os -I. "$@" -c "$W/tu.c" -o "$W/$name.o" 2>"$W/$name.err"; then
+    echo "$(secsum "$W/$name.o" .text) $(secsum "$W/$name.o" .rodata)"
+  else echo "error"; fi
+}
+status=0
+for cc in $ccs; do
+  command -v "$cc" >/dev/null || { echo "no $cc"; continue; }
+  allno=""; for f in $fams; do allno="$allno -DSTRATSAMP_NO_${f^^}"; done
+  set -- $(measure "$cc" core $allno); core_t=$1; core_r=${2:-0}
+  [ "$core_t" = error ] && { echo "$cc: the core does not compile"; cat "$W/core.err"; status=1; continue; }
+  echo "### $cc -Os ($(uname -m)), bytes"
+  echo
+  echo "| build | .text | .rodata | .text over the core | .rodata over the core |"
+  echo "| --- | ---: | ---: | ---: | ---: |"
+  echo "| core (every family opted out) | $core_t | $core_r | 0 | 0 |"
+  [ -n "${SIZE_OUT:-}" ] && echo "$cc core $core_t $core_r" >>"$SIZE_OUT"
+  for f in $fams all; do
+    flags=""
+    for g in $fams; do [ $g = $f ] || [ $f = all ] || flags="$flags -DSTRATSAMP_NO_${g^^}"; done
+    set -- $(measure "$cc" $f $flags)
+    if [ "$1" = error ]; then echo "| $f | does not compile | | | |"; status=1; continue; fi
+    label=$([ $f = all ] && echo "all families" || echo "$f only")
+    echo "| $label | $1 | $2 | $(( $1 - core_t )) | $(( $2 - core_r )) |"
+    [ -n "${SIZE_OUT:-}" ] && echo "$cc $f $1 $2" >>"$SIZE_OUT"
+  done
+  echo
+done
+exit $status

@@ -123,45 +123,74 @@ static int ss__at_pj(uint32_t seed, uint32_t n, uint32_t i, uint32_t out[2])
     return ss_pj_at(seed, i, out);
 }
 
-/* Level by level from the stored words. Point 3N+s takes the subquadrant diagonally opposite
-   to point 2N+s's, which is the b = 3 rule of the specification without drawing c again. */
+/* Level by level from the stored words, in blocks of SS__PG_B parents: the parents are copied
+   to a local array and every block loop runs over local arrays only and a fixed count, which
+   compilers vectorise (a partial block computes a few words that are not copied out). Point
+   3N+s takes the subquadrant diagonally opposite to point 2N+s's: the b = 3 rule. */
+#define SS__PG_B 128u
+
+/* r[j] = ss__rand(key, i0 + j) for j < SS__PG_B */
+SS__INLINE void ss__pg_draws(uint32_t key, uint32_t i0, uint32_t *r)
+{
+    uint32_t j;
+    for (j = 0; j < SS__PG_B; ++j) r[j] = ss__rand(key, i0 + j);
+}
+
+/* o[2j], o[2j+1] = ((p[2j] ^ fx[j]) & top) | rx[j] >> js, ((p[2j+1] ^ fx[j] ^ fy) & top) |
+   ry[j] >> js */
+SS__INLINE void ss__pg_child(const uint32_t *p, const uint32_t *rx, const uint32_t *ry,
+                             const uint32_t *fx, uint32_t fy, uint32_t top, uint32_t js,
+                             uint32_t *o)
+{
+    uint32_t j;
+    for (j = 0; j < SS__PG_B; ++j) {
+        o[2u * j] = ((p[2u * j] ^ fx[j]) & top) | (rx[j] >> js);
+        o[2u * j + 1u] = ((p[2u * j + 1u] ^ fx[j] ^ fy) & top) | (ry[j] >> js);
+    }
+}
+
 static int ss__gen_pj(uint32_t seed, uint32_t n, void *xy)
 {
     uint32_t kx = ss__key(seed, 0), ky = ss__key(seed, 1), kc = ss__key(seed, 2);
-    uint32_t k, N;
+    uint32_t k, par[2u * SS__PG_B], o[2u * SS__PG_B], rx[SS__PG_B], ry[SS__PG_B],
+        fx[SS__PG_B];
+    unsigned char *buf = (unsigned char *)xy;
     ss__st(xy, 0, ss__rand(kx, 0));
     ss__st(xy, 1, ss__rand(ky, 0));
     for (k = 0; k < 16u; ++k) {
-        uint32_t sh = 31u - k, bit = 1u << sh, top = ~0u << sh, s, end;
-        N = 1u << (2u * k);
+        uint32_t N = 1u << (2u * k), sh = 31u - k, bit = 1u << sh, top = ~0u << sh;
+        uint32_t js = k + 1u, s0, smax, j;
         if (N >= n) break;
-        /* b = 1: points N .. 2N-1, diagonally opposite to their parent s */
-        end = (n - N < N) ? n - N : N;
-        for (s = 0; s < end; ++s) {
-            uint32_t i = N + s;
-            uint32_t px = ss__ld(xy, 2u * (size_t)s), py = ss__ld(xy, 2u * (size_t)s + 1u);
-            ss__st(xy, 2u * (size_t)i, ((px ^ bit) & top) | (ss__rand(kx, i) >> (k + 1u)));
-            ss__st(xy, 2u * (size_t)i + 1u, ((py ^ bit) & top) | (ss__rand(ky, i) >> (k + 1u)));
-        }
-        if (2u * N >= n) break;
-        /* b = 2: points 2N .. 3N-1, one coordinate's half flipped, chosen by c */
-        end = (n - 2u * N < N) ? n - 2u * N : N;
-        for (s = 0; s < end; ++s) {
-            uint32_t i = 2u * N + s, c = ss__rand(kc, N + s) >> 31;
-            uint32_t px = ss__ld(xy, 2u * (size_t)s), py = ss__ld(xy, 2u * (size_t)s + 1u);
-            uint32_t fx = c ? bit : 0u;
-            ss__st(xy, 2u * (size_t)i, ((px ^ fx) & top) | (ss__rand(kx, i) >> (k + 1u)));
-            ss__st(xy, 2u * (size_t)i + 1u,
-                   ((py ^ fx ^ bit) & top) | (ss__rand(ky, i) >> (k + 1u)));
-        }
-        if (3u * N >= n) break;
-        /* b = 3: points 3N .. 4N-1, opposite to point 2N+s inside the same cell */
-        end = (n - 3u * N < N) ? n - 3u * N : N;
-        for (s = 0; s < end; ++s) {
-            uint32_t i = 3u * N + s, q = 2u * N + s;
-            uint32_t qx = ss__ld(xy, 2u * (size_t)q), qy = ss__ld(xy, 2u * (size_t)q + 1u);
-            ss__st(xy, 2u * (size_t)i, ((qx ^ bit) & top) | (ss__rand(kx, i) >> (k + 1u)));
-            ss__st(xy, 2u * (size_t)i + 1u, ((qy ^ bit) & top) | (ss__rand(ky, i) >> (k + 1u)));
+        smax = (n - N < N) ? n - N : N;
+        for (s0 = 0; s0 < smax; s0 += SS__PG_B) {
+            uint32_t m = (smax - s0 < SS__PG_B) ? smax - s0 : SS__PG_B, m2 = 0, m3 = 0;
+            if (n > 2u * N && n - 2u * N > s0) m2 = n - 2u * N - s0;
+            if (m2 > m) m2 = m;
+            if (n > 3u * N && n - 3u * N > s0) m3 = n - 3u * N - s0;
+            if (m3 > m) m3 = m;
+            if (m < SS__PG_B) memset(par, 0, sizeof par);
+            memcpy(par, buf + 8u * (size_t)s0, 8u * (size_t)m);
+            /* b = 1: point N+s, diagonally opposite to s */
+            for (j = 0; j < SS__PG_B; ++j) fx[j] = bit;
+            ss__pg_draws(kx, N + s0, rx);
+            ss__pg_draws(ky, N + s0, ry);
+            ss__pg_child(par, rx, ry, fx, 0u, top, js, o);
+            memcpy(buf + 8u * ((size_t)N + s0), o, 8u * (size_t)m);
+            if (!m2) continue;
+            /* b = 2: point 2N+s flips x (c = 1) or y (c = 0); fx holds the flip of x */
+            ss__pg_draws(kc, N + s0, fx);
+            for (j = 0; j < SS__PG_B; ++j) fx[j] = (0u - (fx[j] >> 31)) & bit;
+            ss__pg_draws(kx, 2u * N + s0, rx);
+            ss__pg_draws(ky, 2u * N + s0, ry);
+            ss__pg_child(par, rx, ry, fx, bit, top, js, o);
+            memcpy(buf + 8u * ((size_t)2u * N + s0), o, 8u * (size_t)m2);
+            if (!m3) continue;
+            /* b = 3: point 3N+s, the last free subquadrant (opposite to point 2N+s's) */
+            for (j = 0; j < SS__PG_B; ++j) fx[j] ^= bit;
+            ss__pg_draws(kx, 3u * N + s0, rx);
+            ss__pg_draws(ky, 3u * N + s0, ry);
+            ss__pg_child(par, rx, ry, fx, bit, top, js, o);
+            memcpy(buf + 8u * ((size_t)3u * N + s0), o, 8u * (size_t)m3);
         }
     }
     return (int)n;
@@ -369,21 +398,48 @@ static int ss__at_pmj02(uint32_t seed, uint32_t n, uint32_t i, uint32_t out[2])
     return ss_pmj02_at(seed, i, out);
 }
 
+/* Level by level. From level 2^k >= SS__PG_B on, in blocks: block [i0, i0 + B) reads the
+   aligned block that contains i0 ^ t (t's low bits permute inside it), gathered into local
+   arrays, so that the draws and the bit operations run vectorised over local arrays. */
 static int ss__gen_pmj02(uint32_t seed, uint32_t n, void *xy)
 {
     uint32_t kx = ss__key(seed, 0), ky = ss__key(seed, 1), k;
+    uint32_t px[2u * SS__PG_B], py[2u * SS__PG_B], rx[SS__PG_B], ry[SS__PG_B],
+        o[2u * SS__PG_B];
+    unsigned char *buf = (unsigned char *)xy;
     ss__st(xy, 0, ss__rand(kx, 0));
     ss__st(xy, 1, ss__rand(ky, 0));
     for (k = 0; k < 31u && (1u << k) < n; ++k) {
-        uint32_t P = 1u << k, sh = 31u - k, bit = 1u << sh, top = ~0u << sh;
-        uint32_t tx = ss__pmj02_xor[0][k], ty = ss__pmj02_xor[1][k], i;
+        uint32_t P = 1u << k, sh = 31u - k, bit = 1u << sh, top = ~0u << sh, js = k + 1u;
+        uint32_t tx = ss__pmj02_xor[0][k], ty = ss__pmj02_xor[1][k], i, j;
         uint32_t end = (n - P < P) ? n - P : P;
-        for (i = 0; i < end; ++i) {
-            uint32_t j = P + i;
-            uint32_t px = ss__ld(xy, 2u * (size_t)(i ^ tx));
-            uint32_t py = ss__ld(xy, 2u * (size_t)(i ^ ty) + 1u);
-            ss__st(xy, 2u * (size_t)j, ((px ^ bit) & top) | (ss__rand(kx, j) >> (k + 1u)));
-            ss__st(xy, 2u * (size_t)j + 1u, ((py ^ bit) & top) | (ss__rand(ky, j) >> (k + 1u)));
+        if (P < SS__PG_B) {
+            for (i = 0; i < end; ++i) {
+                uint32_t q = P + i;
+                uint32_t x = ss__ld(xy, 2u * (size_t)(i ^ tx));
+                uint32_t y = ss__ld(xy, 2u * (size_t)(i ^ ty) + 1u);
+                ss__st(xy, 2u * (size_t)q, ((x ^ bit) & top) | (ss__rand(kx, q) >> js));
+                ss__st(xy, 2u * (size_t)q + 1u, ((y ^ bit) & top) | (ss__rand(ky, q) >> js));
+            }
+            continue;
+        }
+        for (i = 0; i < end; i += SS__PG_B) {
+            uint32_t m = (end - i < SS__PG_B) ? end - i : SS__PG_B;
+            uint32_t bx = (i ^ tx) & ~(SS__PG_B - 1u), lx = tx & (SS__PG_B - 1u);
+            uint32_t by = (i ^ ty) & ~(SS__PG_B - 1u), ly = ty & (SS__PG_B - 1u);
+            memcpy(px, buf + 8u * (size_t)bx, 8u * SS__PG_B);
+            memcpy(py, buf + 8u * (size_t)by, 8u * SS__PG_B);
+            for (j = 0; j < SS__PG_B; ++j) {
+                o[2u * j] = px[2u * (j ^ lx)];
+                o[2u * j + 1u] = py[2u * (j ^ ly) + 1u];
+            }
+            ss__pg_draws(kx, P + i, rx);
+            ss__pg_draws(ky, P + i, ry);
+            for (j = 0; j < SS__PG_B; ++j) {
+                o[2u * j] = ((o[2u * j] ^ bit) & top) | (rx[j] >> js);
+                o[2u * j + 1u] = ((o[2u * j + 1u] ^ bit) & top) | (ry[j] >> js);
+            }
+            memcpy(buf + 8u * ((size_t)P + i), o, 8u * (size_t)m);
         }
     }
     return (int)n;

@@ -1,0 +1,1348 @@
+/* stratsamp_gl.h - v0.1 - the GPU progressive generator of stratsamp - public domain or MIT
+   (see the end of stratsamp.h)
+
+   The GPU computes the same 32-bit fixed-point points as the CPU, bit for bit: PJ
+   (progressive jittered), Owen-scrambled Sobol and PMJ02. It uses the integer hash of stratsamp.h,
+   ported to GLSL step by step, so there is no table of random numbers to upload and no float
+   arithmetic anywhere on the way to an output bit.
+
+   Do this:
+      #define STRATSAMP_IMPLEMENTATION        (in one file, for stratsamp.h)
+      #define STRATSAMP_GL_IMPLEMENTATION     (in one file, for this header)
+      #include "stratsamp_gl.h"               (includes stratsamp.h itself)
+
+   IN A MINUTE
+
+      // 1. You have a current GL context (GL 3.3 core / GLES 3.0 for the fragment path,
+      //    GL 4.3 / GLES 3.1 for the compute path) and its proc-address loader:
+      ssgl_context gl;
+      int r = ssgl_init(&gl, (ssgl_loadfn)SDL_GL_GetProcAddress);   // or glfw, eglGetProcAddress
+      if (r < 0) { fprintf(stderr, "%s\n", ssgl_strerror(r)); ... }
+
+      // 2. Read points back, exactly what ss_generate_u32 / ss_generate give:
+      r = ssgl_generate(&gl, SS_PJ, seed, n, xy_float, 0);          // or ssgl_generate_u32
+      if (r < 0) fprintf(stderr, "%s\n%s", ssgl_strerror(r), ssgl_info_log(&gl));
+
+      // 3. ... or keep them on the GPU for your renderer:
+      ssgl_output out;
+      r = ssgl_run(&gl, SS_SOBOL, seed, 0, n, SSGL_COMPUTE);   // any index range [first, +count)
+      r = ssgl_take(&gl, &out);        // out.buffer: SSBO of uvec2 (point first + j at j)
+                                       // (SSGL_FRAGMENT: out.texture, RG32UI, point i at texel
+                                       //  (i % out.width, i / out.width))
+      ... glDeleteBuffers(1, &out.buffer) or ssgl_output_delete(&gl, &out) when done
+      ssgl_release(&gl);               // deletes the header's GL objects (context current)
+
+      // Headless (tests, servers, ssgen --gl): #define STRATSAMP_GL_OSMESA before the
+      // implementation include and link -lOSMesa; then ssgl_init_osmesa(&gl) makes its own
+      // context (core 4.5, else core 3.3, drawing into a tiny buffer), or in one call:
+      r = ssgl_generate_osmesa(SS_PJ, seed, n, xy_float);
+
+   THE TWO PATHS (flags: SSGL_FRAGMENT, SSGL_COMPUTE, or 0 = compute when the context has it)
+      fragment  The thesis's generator (Chapter 3: parallel progressive jittered sampling on the
+                GPU), level by level: two RG32UI textures of a fixed width W (4096, or
+                GL_MAX_TEXTURE_SIZE if smaller) attached to framebuffers, ping-ponged. Pass k
+                draws one triangle, viewported and scissored to the texels [0, min(4^(k+1), n));
+                each fragment is one point: the points of the new level 4^k <= i < 4^(k+1) read
+                their parent i mod 4^k from the previous level's texture, the older ones are
+                copied. log4(n) + 2 passes, about 4n/3 fragments. GL 3.3 core or GLES 3.0.
+                PMJ02 the same way with levels of 2^k (point 2^k + j reads the points
+                j ^ t_x[k] and j ^ t_y[k] of the previous level); Sobol is one pass (it has
+                random access). n <= W * max texture height (2^26 on most GPUs).
+      compute   Random access, one invocation per point: PJ's point i is rebuilt from the root
+                through its parent chain (drop the top base-4 digit of i, repeatedly), O(log i)
+                per point (PMJ02 likewise through its xor chain, Sobol in O(1)), so any
+                range [first, first + count) is one dispatch into a shader
+                storage buffer (split into several only where the range is larger than
+                GL_MAX_SHADER_STORAGE_BLOCK_SIZE allows). GL 4.3 or GLES 3.1.
+
+   BIT IDENTITY
+      u32 output is exactly ss_generate_u32(kind, seed, n) (tests/test_gl.c checks n = 1, 16,
+      1000, 65536, 2^20 for several seeds on both paths). Float output is made on the host by
+      the CPU's rounding, (u >> 8) * 2^-24, so it equals ss_generate too. The GLSL below uses
+      only 32-bit unsigned integer arithmetic, which GLSL defines modulo 2^32 like C.
+
+   ERRORS
+      Negative codes, distinct from the core's: SSGL_ERR_* below, plus the core's SS_ERR_NULL,
+      SS_ERR_COUNT, SS_ERR_TOO_LARGE, SS_ERR_KIND, SS_ERR_ARG for bad arguments. ssgl_strerror
+      names both. A shader compile or link failure keeps the GL info log in the context
+      (ssgl_info_log). With SSGL_CPU_FALLBACK in flags, ssgl_generate and ssgl_generate_u32
+      compute on the CPU instead when the GPU cannot (no context, old GL, unsupported kind, a
+      GL failure) and set ctx->used_cpu; never otherwise.
+
+   GL STATE
+      Calls leave framebuffer 0, program 0, vertex array 0, texture 0 on unit 0 (GL_TEXTURE0
+      active), buffer 0 on GL_SHADER_STORAGE_BUFFER and GL_PIXEL_PACK_BUFFER bound, and
+      GL_SCISSOR_TEST, GL_DEPTH_TEST, GL_STENCIL_TEST, GL_CULL_FACE, GL_BLEND and
+      GL_RASTERIZER_DISCARD disabled; they change the viewport. Save what you need around them.
+      The context struct holds the GL function pointers: no global state; one ssgl_context per
+      GL context, used from the thread where that context is current. Do not copy or move an
+      ssgl_context made by ssgl_init_osmesa (OSMesa draws into a buffer inside it).
+
+   OPTIONS
+      STRATSAMP_GL_OSMESA   ssgl_init_osmesa and ssgl_generate_osmesa (include <GL/osmesa.h>)
+      STRATSAMP_GL_STATIC   every function static
+      SSGLDEF               linkage of the public functions
+*/
+
+#ifndef STRATSAMP_GL_H
+#define STRATSAMP_GL_H
+
+#include "stratsamp.h"
+#include <stddef.h>
+#include <stdint.h>
+
+#ifndef SSGLDEF
+#ifdef STRATSAMP_GL_STATIC
+#define SSGLDEF static
+#else
+#define SSGLDEF extern
+#endif
+#endif
+
+#ifdef _WIN32
+#define SSGL__APIENTRY __stdcall
+#else
+#define SSGL__APIENTRY
+#endif
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Flags. */
+enum {
+    SSGL_AUTO = 0,        /* compute when the context has GL 4.3 / GLES 3.1, else fragment */
+    SSGL_FRAGMENT = 1,    /* the level-by-level fragment path (GL 3.3 / GLES 3.0) */
+    SSGL_COMPUTE = 2,     /* the random-access compute path (GL 4.3 / GLES 3.1) */
+    SSGL_CPU_FALLBACK = 4 /* ssgl_generate*: compute on the CPU when the GPU cannot */
+};
+
+/* Error codes (the core's SS_ERR_* are -1 .. -8; these start at -101). */
+typedef enum ssgl_result {
+    SSGL_ERR_NO_CONTEXT = -101,  /* no current GL context (or OSMesa could not make one) */
+    SSGL_ERR_VERSION = -102,     /* GL too old: fragment needs 3.3 / ES 3.0, compute 4.3 / ES 3.1 */
+    SSGL_ERR_LOAD = -103,        /* the loader gave no address for a GL function needed */
+    SSGL_ERR_COMPILE = -104,     /* a shader did not compile: ssgl_info_log has the log */
+    SSGL_ERR_LINK = -105,        /* a program did not link: ssgl_info_log has the log */
+    SSGL_ERR_GL_NOMEM = -106,    /* GL_OUT_OF_MEMORY */
+    SSGL_ERR_KIND = -107,        /* this kind has no GPU generator (pj, sobol, pmj02 have) */
+    SSGL_ERR_FRAMEBUFFER = -108, /* the RG32UI framebuffer is not complete on this GPU */
+    SSGL_ERR_GL = -109,          /* another GL error (ssgl_info_log names it) */
+    SSGL_ERR_NO_RESULT = -110    /* ssgl_read / ssgl_take with no ssgl_run result to give */
+} ssgl_result;
+
+typedef void *(*ssgl_loadfn)(const char *name);
+
+/* The GL entry points the header uses, as one list: X(return type, name without gl, args). */
+#define SSGL__GL_FUNCS(X)                                                                    \
+    X(const unsigned char *, GetString, (unsigned int name))                                 \
+    X(unsigned int, GetError, (void))                                                        \
+    X(void, GetIntegerv, (unsigned int pname, int *data))                                    \
+    X(void, Enable, (unsigned int cap))                                                      \
+    X(void, Disable, (unsigned int cap))                                                     \
+    X(void, Viewport, (int x, int y, int w, int h))                                          \
+    X(void, Scissor, (int x, int y, int w, int h))                                           \
+    X(void, Finish, (void))                                                                  \
+    X(void, PixelStorei, (unsigned int pname, int param))                                    \
+    X(void, ReadPixels, (int x, int y, int w, int h, unsigned int f, unsigned int t, void *p)) \
+    X(void, ReadBuffer, (unsigned int src))                                                  \
+    X(void, DrawArrays, (unsigned int mode, int first, int count))                           \
+    X(void, GenTextures, (int n, unsigned int *t))                                           \
+    X(void, DeleteTextures, (int n, const unsigned int *t))                                  \
+    X(void, BindTexture, (unsigned int target, unsigned int t))                              \
+    X(void, ActiveTexture, (unsigned int unit))                                              \
+    X(void, TexImage2D, (unsigned int target, int level, int ifmt, int w, int h, int border, \
+                         unsigned int fmt, unsigned int type, const void *data))             \
+    X(void, TexParameteri, (unsigned int target, unsigned int pname, int param))             \
+    X(void, GenFramebuffers, (int n, unsigned int *f))                                       \
+    X(void, DeleteFramebuffers, (int n, const unsigned int *f))                              \
+    X(void, BindFramebuffer, (unsigned int target, unsigned int f))                          \
+    X(void, FramebufferTexture2D, (unsigned int target, unsigned int att, unsigned int tt,   \
+                                   unsigned int t, int level))                               \
+    X(unsigned int, CheckFramebufferStatus, (unsigned int target))                           \
+    X(void, GenVertexArrays, (int n, unsigned int *a))                                       \
+    X(void, DeleteVertexArrays, (int n, const unsigned int *a))                              \
+    X(void, BindVertexArray, (unsigned int a))                                               \
+    X(unsigned int, CreateShader, (unsigned int type))                                       \
+    X(void, ShaderSource, (unsigned int s, int n, const char *const *src, const int *len))   \
+    X(void, CompileShader, (unsigned int s))                                                 \
+    X(void, GetShaderiv, (unsigned int s, unsigned int pname, int *v))                       \
+    X(void, GetShaderInfoLog, (unsigned int s, int size, int *len, char *log))               \
+    X(void, DeleteShader, (unsigned int s))                                                  \
+    X(unsigned int, CreateProgram, (void))                                                   \
+    X(void, AttachShader, (unsigned int p, unsigned int s))                                  \
+    X(void, LinkProgram, (unsigned int p))                                                   \
+    X(void, GetProgramiv, (unsigned int p, unsigned int pname, int *v))                      \
+    X(void, GetProgramInfoLog, (unsigned int p, int size, int *len, char *log))              \
+    X(void, DeleteProgram, (unsigned int p))                                                 \
+    X(void, UseProgram, (unsigned int p))                                                    \
+    X(int, GetUniformLocation, (unsigned int p, const char *name))                           \
+    X(void, Uniform1i, (int loc, int v))                                                     \
+    X(void, Uniform1ui, (int loc, unsigned int v))                                           \
+    X(void, GenBuffers, (int n, unsigned int *b))                                            \
+    X(void, DeleteBuffers, (int n, const unsigned int *b))                                   \
+    X(void, BindBuffer, (unsigned int target, unsigned int b))                               \
+    X(void, BufferData, (unsigned int target, ptrdiff_t size, const void *d, unsigned int u)) \
+    X(void *, MapBufferRange, (unsigned int target, ptrdiff_t off, ptrdiff_t len,            \
+                               unsigned int access))                                         \
+    X(unsigned char, UnmapBuffer, (unsigned int target))                                     \
+    X(void, BindBufferRange, (unsigned int target, unsigned int index, unsigned int b,      \
+                              ptrdiff_t off, ptrdiff_t size))                                \
+    X(void, GetIntegeri_v, (unsigned int pname, unsigned int index, int *data))
+
+/* Only the compute path needs these (GL 4.3 / GLES 3.1). */
+#define SSGL__GL_FUNCS_COMPUTE(X)                                                            \
+    X(void, DispatchCompute, (unsigned int gx, unsigned int gy, unsigned int gz))            \
+    X(void, MemoryBarrier, (unsigned int bits))
+
+#define SSGL__MEMBER(ret, name, args) ret(SSGL__APIENTRY *name) args;
+typedef struct ssgl__glfuncs {
+    SSGL__GL_FUNCS(SSGL__MEMBER)
+    SSGL__GL_FUNCS_COMPUTE(SSGL__MEMBER)
+} ssgl__glfuncs;
+#undef SSGL__MEMBER
+
+#define SSGL__NPROG 6 /* {fragment, compute} x {pj, sobol, pmj02} */
+
+/* Caller-owned; fill with ssgl_init or ssgl_init_osmesa. Fields are readable; the ones
+   ending in a double underscore name are private. */
+typedef struct ssgl_context {
+    ssgl__glfuncs gl;        /* the GL functions, loaded through the caller's loader */
+    int major, minor, es;    /* context version; es = 1 for OpenGL ES */
+    int has_fragment;        /* GL 3.3 / GLES 3.0 */
+    int has_compute;         /* GL 4.3 / GLES 3.1 and its functions loaded */
+    int max_texture;         /* GL_MAX_TEXTURE_SIZE */
+    int max_ssbo;            /* GL_MAX_SHADER_STORAGE_BLOCK_SIZE (0 without compute) */
+    int ssbo_align;          /* GL_SHADER_STORAGE_BUFFER_OFFSET_ALIGNMENT */
+    uint32_t width;          /* texture width W of the fragment path */
+    int used_cpu;            /* 1 when the last ssgl_generate* fell back to the CPU */
+    char log[2048];          /* the last error's explanation or GL info log */
+    /* private */
+    unsigned int prog__[SSGL__NPROG];
+    unsigned int vao__;
+    unsigned int tex__[2], fbo__[2];
+    uint32_t tex_rows__;
+    unsigned int ssbo__;
+    size_t ssbo_bytes__;
+    int last_path__;         /* 0 none, SSGL_FRAGMENT, SSGL_COMPUTE */
+    int last_tex__;          /* which texture holds the fragment result */
+    uint32_t last_first__, last_count__;
+    int break_shader__;      /* test hook: 1 makes the next shader compiled invalid */
+    void *osmesa__;          /* the OSMesa context this struct owns, if any */
+    unsigned char pbuf__[16];
+} ssgl_context;
+
+/* A result left on the GPU; the caller owns the object (delete it with ssgl_output_delete
+   or glDeleteTextures / glDeleteBuffers). */
+typedef struct ssgl_output {
+    unsigned int texture;    /* fragment path: GL_RG32UI texture, width x height texels;
+                                point i (0 <= i < first + count) at texel (i % width, i / width) */
+    unsigned int buffer;     /* compute path: GL_SHADER_STORAGE_BUFFER of count uvec2,
+                                point first + j at element j */
+    uint32_t width, height;  /* texture size (0 for a buffer) */
+    uint32_t first, count;   /* the index range asked for */
+} ssgl_output;
+
+/* Loads the GL functions through load (GL context current) and checks the version. Returns
+   SS_OK, SSGL_ERR_NO_CONTEXT, SSGL_ERR_VERSION or SSGL_ERR_LOAD. */
+SSGLDEF int ssgl_init(ssgl_context *ctx, ssgl_loadfn load);
+/* Deletes the GL objects the context made (its GL context current), and the OSMesa context
+   if ssgl_init_osmesa made one. The struct may then be initialised again. */
+SSGLDEF void ssgl_release(ssgl_context *ctx);
+
+/* 1 when ssgl_run can make kind on path (SSGL_FRAGMENT or SSGL_COMPUTE; SSGL_AUTO: either). */
+SSGLDEF int ssgl_supports(const ssgl_context *ctx, ss_kind kind, int path);
+
+/* Computes points [first, first + count) of kind / seed on the GPU and keeps them there (the
+   sequences have no n: point i is the same for every set size). flags: path (SSGL_FRAGMENT,
+   SSGL_COMPUTE or 0). Returns count or a negative code. */
+SSGLDEF int ssgl_run(ssgl_context *ctx, ss_kind kind, uint32_t seed, uint32_t first,
+                     uint32_t count, int flags);
+/* Reads the last run's 2 * count words (x0, y0, x1, ...) back: u32, or floats rounded as
+   ss_generate does. Returns count or a negative code. */
+SSGLDEF int ssgl_read_u32(ssgl_context *ctx, uint32_t *xy);
+SSGLDEF int ssgl_read(ssgl_context *ctx, float *xy);
+/* Hands the last run's texture or buffer to the caller (the context makes a new one next
+   time). Returns SS_OK or SSGL_ERR_NO_RESULT. */
+SSGLDEF int ssgl_take(ssgl_context *ctx, ssgl_output *out);
+SSGLDEF void ssgl_output_delete(ssgl_context *ctx, ssgl_output *out);
+/* glFinish, for timing. */
+SSGLDEF void ssgl_finish(ssgl_context *ctx);
+
+/* ssgl_run (0, n) then ssgl_read: exactly ss_generate_u32 / ss_generate (kind, seed, n).
+   ctx may be NULL only with SSGL_CPU_FALLBACK. */
+SSGLDEF int ssgl_generate_u32(ssgl_context *ctx, ss_kind kind, uint32_t seed, uint32_t n,
+                              uint32_t *xy, int flags);
+SSGLDEF int ssgl_generate(ssgl_context *ctx, ss_kind kind, uint32_t seed, uint32_t n,
+                          float *xy, int flags);
+
+SSGLDEF const char *ssgl_strerror(int code);
+/* The last error's details: the GL info log of a failed compile or link, and so on. */
+SSGLDEF const char *ssgl_info_log(const ssgl_context *ctx);
+
+#ifdef STRATSAMP_GL_OSMESA
+/* Makes an OSMesa context (core 4.5, else core 3.3) current and initialises ctx on it. */
+SSGLDEF int ssgl_init_osmesa(ssgl_context *ctx);
+/* One call: OSMesa context, ssgl_generate with SSGL_AUTO, release. */
+SSGLDEF int ssgl_generate_osmesa(ss_kind kind, uint32_t seed, uint32_t n, float *xy);
+#endif
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* STRATSAMP_GL_H */
+
+/* =============================================================================================
+   Implementation
+   =========================================================================================== */
+
+#ifdef STRATSAMP_GL_IMPLEMENTATION
+#ifndef STRATSAMP_GL_IMPLEMENTATION_DONE
+#define STRATSAMP_GL_IMPLEMENTATION_DONE
+
+#include <string.h>
+#include <stdio.h>
+#ifdef STRATSAMP_GL_OSMESA
+#include <GL/osmesa.h>
+#endif
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* GL enum values (our own names, so that no GL header is needed and none conflicts). */
+#define SSGL__VERSION 0x1F02u
+#define SSGL__NO_ERROR 0u
+#define SSGL__OUT_OF_MEMORY 0x0505u
+#define SSGL__TEXTURE_2D 0x0DE1u
+#define SSGL__TEXTURE0 0x84C0u
+#define SSGL__RG32UI 0x823C
+#define SSGL__RG_INTEGER 0x8228u
+#define SSGL__RGBA_INTEGER 0x8D99u
+#define SSGL__UNSIGNED_INT 0x1405u
+#define SSGL__TEXTURE_MIN_FILTER 0x2801u
+#define SSGL__TEXTURE_MAG_FILTER 0x2800u
+#define SSGL__TEXTURE_MAX_LEVEL 0x813Du
+#define SSGL__NEAREST 0x2600
+#define SSGL__FRAMEBUFFER 0x8D40u
+#define SSGL__READ_FRAMEBUFFER 0x8CA8u
+#define SSGL__COLOR_ATTACHMENT0 0x8CE0u
+#define SSGL__FRAMEBUFFER_COMPLETE 0x8CD5u
+#define SSGL__VERTEX_SHADER 0x8B31u
+#define SSGL__FRAGMENT_SHADER 0x8B30u
+#define SSGL__COMPUTE_SHADER 0x91B9u
+#define SSGL__COMPILE_STATUS 0x8B81u
+#define SSGL__LINK_STATUS 0x8B82u
+#define SSGL__TRIANGLES 0x0004u
+#define SSGL__MAX_TEXTURE_SIZE 0x0D33u
+#define SSGL__SHADER_STORAGE_BUFFER 0x90D2u
+#define SSGL__MAX_SHADER_STORAGE_BLOCK_SIZE 0x90DEu
+#define SSGL__SHADER_STORAGE_BUFFER_OFFSET_ALIGNMENT 0x90DFu
+#define SSGL__MAX_COMPUTE_WORK_GROUP_COUNT 0x91BEu
+#define SSGL__PIXEL_PACK_BUFFER 0x88EBu
+#define SSGL__DYNAMIC_COPY 0x88EAu
+#define SSGL__MAP_READ_BIT 0x0001u
+#define SSGL__BUFFER_UPDATE_BARRIER_BIT 0x00000200u
+#define SSGL__PACK_ALIGNMENT 0x0D05u
+#define SSGL__PACK_ROW_LENGTH 0x0D02u
+#define SSGL__PACK_SKIP_ROWS 0x0D03u
+#define SSGL__PACK_SKIP_PIXELS 0x0D04u
+#define SSGL__SCISSOR_TEST 0x0C11u
+#define SSGL__DEPTH_TEST 0x0B71u
+#define SSGL__STENCIL_TEST 0x0B90u
+#define SSGL__CULL_FACE 0x0B44u
+#define SSGL__BLEND 0x0BE2u
+#define SSGL__RASTERIZER_DISCARD 0x8C89u
+
+/* program index: 3 * (compute ? 1 : 0) + kind index (pj 0, sobol 1, pmj02 2) */
+static int ssgl__kind_index(ss_kind kind)
+{
+    return kind == SS_PJ ? 0 : kind == SS_SOBOL ? 1 : kind == SS_PMJ02 ? 2 : -1;
+}
+#define SSGL__LOCAL_SIZE 64u
+#define SSGL__MAX_WIDTH 4096u
+
+/* A void * from the loader becomes a function pointer through memcpy (ISO C has no cast
+   between the two; every platform with GL has them the same size, checked here). */
+typedef char ssgl__fnptr_size_check[sizeof(void *) == sizeof(void (*)(void)) ? 1 : -1];
+
+/* ---------------------------------------------------------------------------------------------
+   GLSL. Each function mirrors the C function named beside it, step by step, with the same
+   constants: uint arithmetic in GLSL wraps modulo 2^32 exactly as uint32_t does in C.
+   (Split into strings under 4095 characters, the longest ISO C99 promises.)
+   ------------------------------------------------------------------------------------------- */
+
+static const char ssgl__glsl_common[] =
+    /* stratsamp.h ss__hash: lowbias32 */
+    "uint ss_hash(uint x)\n"
+    "{\n"
+    "    x ^= x >> 16;\n"
+    "    x *= 0x7feb352du;\n"
+    "    x ^= x >> 15;\n"
+    "    x *= 0x846ca68bu;\n"
+    "    x ^= x >> 16;\n"
+    "    return x;\n"
+    "}\n"
+    /* ss__rand(key, i) = ss__hash((i ^ key) * ((key >> 1) | 1u)) */
+    "uint ss_rand(uint key, uint i) { return ss_hash((i ^ key) * ((key >> 1) | 1u)); }\n"
+    /* ss__reverse (GLSL ES 3.0 and GLSL 3.30 have no bitfieldReverse) */
+    "uint ss_reverse(uint x)\n"
+    "{\n"
+    "    x = ((x >> 1) & 0x55555555u) | ((x & 0x55555555u) << 1);\n"
+    "    x = ((x >> 2) & 0x33333333u) | ((x & 0x33333333u) << 2);\n"
+    "    x = ((x >> 4) & 0x0f0f0f0fu) | ((x & 0x0f0f0f0fu) << 4);\n"
+    "    x = ((x >> 8) & 0x00ff00ffu) | ((x & 0x00ff00ffu) << 8);\n"
+    "    return (x >> 16) | (x << 16);\n"
+    "}\n"
+    /* ss__owen_rev, ss__owen_seed, ss__owen (Burley 2020 with Vegdahl's constants) */
+    "uint ss_owen_rev(uint r, uint hseed)\n"
+    "{\n"
+    "    r ^= r * 0x3d20adeau;\n"
+    "    r += hseed;\n"
+    "    r *= (hseed >> 16) | 1u;\n"
+    "    r ^= r * 0x05526c56u;\n"
+    "    r ^= r * 0x53a22864u;\n"
+    "    return r;\n"
+    "}\n"
+    "uint ss_owen_seed(uint seed) { return ss_hash(seed ^ 0x79c68e4au); }\n"
+    "uint ss_owen(uint x, uint seed)\n"
+    "{\n"
+    "    return ss_reverse(ss_owen_rev(ss_reverse(x), ss_owen_seed(seed)));\n"
+    "}\n"
+    /* The stream keys ss__key(seed, 0 / 1 / 2), made on the host: x, y, PJ choice bits. */
+    "uniform uint u_kx;\n"
+    "uniform uint u_ky;\n"
+    "uniform uint u_kc;\n";
+
+static const char ssgl__glsl_pj[] =
+    /* PJ (Christensen, Kensler, Kilpatrick 2018) as src/progressive_impl.h makes it.
+       Point 0: (rand(kx, 0), rand(ky, 0)). */
+    "uvec2 pj_root() { return uvec2(ss_rand(u_kx, 0u), ss_rand(u_ky, 0u)); }\n"
+    /* Point i = b * N + s (N = 4^k, b in 1..3, s < N) from its parent p = point s: in the
+       parent's cell of the 2^k x 2^k grid, the subquadrant (hx, hy) is bit 31 - k of the
+       parent; b = 1 takes the diagonal opposite one, b = 2 flips x or y by the choice bit
+       c = rand(kc, N + s) >> 31, b = 3 the last free one. The new point keeps the top k
+       bits, sets bit 31 - k to the subquadrant and fills the rest with rand(kx / ky, i). */
+    "uvec2 pj_child(uvec2 p, uint k, uint b, uint s, uint i)\n"
+    "{\n"
+    "    uint sh = 31u - k;\n"
+    "    uint hx = (p.x >> sh) & 1u, hy = (p.y >> sh) & 1u, nx, ny;\n"
+    "    if (b == 1u) {\n"
+    "        nx = 1u - hx; ny = 1u - hy;\n"
+    "    } else {\n"
+    "        uint c = ss_rand(u_kc, (1u << (2u * k)) + s) >> 31;\n"
+    "        if ((b == 2u) == (c != 0u)) { nx = 1u - hx; ny = hy; }\n"
+    "        else { nx = hx; ny = 1u - hy; }\n"
+    "    }\n"
+    "    uint m = (k == 0u) ? 0u : (0xffffffffu << (32u - k));\n"
+    "    return uvec2((p.x & m) | (nx << sh) | (ss_rand(u_kx, i) >> (k + 1u)),\n"
+    "                 (p.y & m) | (ny << sh) | (ss_rand(u_ky, i) >> (k + 1u)));\n"
+    "}\n"
+    /* Random access: the parent chain of i drops its top nonzero base-4 digit each time, so
+       from the root up it adds the digits of i from the lowest: at digit k (value b != 0)
+       the point is b * 4^k + (i mod 4^k), whose parent is i mod 4^k. */
+    "uvec2 pj_at(uint i)\n"
+    "{\n"
+    "    uvec2 p = pj_root();\n"
+    "    for (uint k = 0u; k < 16u && (i >> (2u * k)) != 0u; ++k) {\n"
+    "        uint b = (i >> (2u * k)) & 3u;\n"
+    "        if (b != 0u) {\n"
+    "            uint s = i & ((1u << (2u * k)) - 1u);\n"
+    "            p = pj_child(p, k, b, s, (b << (2u * k)) + s);\n"
+    "        }\n"
+    "    }\n"
+    "    return p;\n"
+    "}\n";
+
+static const char ssgl__glsl_sobol[] =
+    /* Sobol (0,2) with Owen scrambling, as src/qmc_impl.h: d0(i) = reverse(i); d1(i) = xor
+       of V[j] over the set bits j of i, V[0] = 2^31, V[j] = V[j-1] ^ (V[j-1] >> 1); then
+       x = owen(d0, key(S, 0)), y = owen(d1, key(S, 1)). */
+    "uvec2 sobol_at(uint i)\n"
+    "{\n"
+    "    uint d1 = 0u, v = 0x80000000u;\n"
+    "    for (uint j = 0u; j < 32u; ++j) {\n"
+    "        if (((i >> j) & 1u) != 0u) d1 ^= v;\n"
+    "        v ^= v >> 1;\n"
+    "    }\n"
+    "    return uvec2(ss_owen(ss_reverse(i), u_kx), ss_owen(d1, u_ky));\n"
+    "}\n";
+
+static const char ssgl__glsl_pmj02[] =
+    /* PMJ02 as src/progressive_impl.h (Helmer, Christensen, Kensler 2021): t_x[k] then
+       t_y[k], the same 64 words as ss__pmj02_xor. */
+    "const uint pmj02_t[64] = uint[64](\n"
+    "    0x0u, 0x0u, 0x2u, 0x6u, 0x6u, 0xeu,\n"
+    "    0x36u, 0x4eu, 0x16u, 0x2eu, 0x276u, 0x6ceu,\n"
+    "    0x716u, 0xc2eu, 0x3076u, 0x40ceu, 0x116u, 0x22eu,\n"
+    "    0x20676u, 0x60eceu, 0x61716u, 0xe2c2eu, 0x367076u, 0x4ec0ceu,\n"
+    "    0x170116u, 0x2c022eu, 0x2700676u, 0x6c00eceu, 0x7001716u, 0xc002c2eu,\n"
+    "    0x30007076u, 0x4000c0ceu, 0x0u, 0x1u, 0x3u, 0x3u,\n"
+    "    0x7u, 0x1bu, 0x27u, 0xbu, 0x17u, 0x13bu,\n"
+    "    0x367u, 0x38bu, 0x617u, 0x183bu, 0x2067u, 0x8bu,\n"
+    "    0x117u, 0x1033bu, 0x30767u, 0x30b8bu, 0x71617u, 0x1b383bu,\n"
+    "    0x276067u, 0xb808bu, 0x160117u, 0x138033bu, 0x3600767u, 0x3800b8bu,\n"
+    "    0x6001617u, 0x1800383bu, 0x20006067u, 0x808bu\n"
+    ");\n"
+    /* ss__pg_log2: floor(log2 x), x >= 1 (GLSL 3.30 / ES 3.00 have no findMSB) */
+    "uint pmj02_log2(uint x)\n"
+    "{\n"
+    "    uint r = 0u;\n"
+    "    if ((x >> 16) != 0u) { x >>= 16; r += 16u; }\n"
+    "    if ((x >> 8) != 0u) { x >>= 8; r += 8u; }\n"
+    "    if ((x >> 4) != 0u) { x >>= 4; r += 4u; }\n"
+    "    if ((x >> 2) != 0u) { x >>= 2; r += 2u; }\n"
+    "    if ((x >> 1) != 0u) r += 1u;\n"
+    "    return r;\n"
+    "}\n"
+    /* ss__pmj02_coord without its stack: the chain i -> (i - 2^k) ^ t_a[k] -> ... -> 0 has
+       strictly falling levels k. Walking down from the root, the step at j (level k) flips
+       bit 31 - k and draws the bits below it anew, so each final bit is the random bit of
+       the first chain element from i whose drawn range covers it, xor the flips, which no
+       later step erases (they sit above every later drawn range). */
+    "uint pmj02_coord(uint key, uint a, uint i)\n"
+    "{\n"
+    "    uint v = 0u, known = 0u, flips = 0u;\n"
+    "    while (i != 0u) {\n"
+    "        uint k = pmj02_log2(i), sh = 31u - k;\n"
+    "        uint m = ((1u << sh) - 1u) & ~known;\n"
+    "        if (k < 31u) v |= (ss_rand(key, i) >> (k + 1u)) & m;\n"
+    "        known |= m;\n"
+    "        flips |= 1u << sh;\n"
+    "        i = (i - (1u << k)) ^ pmj02_t[32u * a + k];\n"
+    "    }\n"
+    "    return (v | (ss_rand(key, 0u) & ~known)) ^ flips;\n"
+    "}\n"
+    "uvec2 pmj02_at(uint i) { return uvec2(pmj02_coord(u_kx, 0u, i), pmj02_coord(u_ky, 1u, i)); }\n";
+
+/* A triangle that covers the viewport; no vertex buffer. */
+static const char ssgl__glsl_vs[] =
+    "void main()\n"
+    "{\n"
+    "    vec2 p = vec2(float((gl_VertexID & 1) << 2) - 1.0, float((gl_VertexID & 2) << 1) - 1.0);\n"
+    "    gl_Position = vec4(p, 0.0, 1.0);\n"
+    "}\n";
+
+/* Fragment path, one fragment per point i = y * W + x. PJ pass k (N = 4^k): i < N copies
+   point i of the previous texture, N <= i < 4N makes the child of point i mod N; the first
+   pass (u_n = 0) writes point 0 alone. */
+static const char ssgl__glsl_fs_pj[] =
+    "uniform highp usampler2D u_prev;\n"
+    "uniform uint u_w;\n"
+    "uniform uint u_k;\n"
+    "uniform uint u_n;\n"
+    "layout(location = 0) out uvec2 o_p;\n"
+    "uvec2 fetch(uint j) { return texelFetch(u_prev, ivec2(int(j % u_w), int(j / u_w)), 0).xy; }\n"
+    "void main()\n"
+    "{\n"
+    "    uint i = uint(gl_FragCoord.y) * u_w + uint(gl_FragCoord.x);\n"
+    "    if (i == 0u) o_p = pj_root();\n"
+    "    else if (i < u_n) o_p = fetch(i);\n"
+    "    else o_p = pj_child(fetch(i & (u_n - 1u)), u_k, i >> (2u * u_k), i & (u_n - 1u), i);\n"
+    "}\n";
+
+static const char ssgl__glsl_fs_sobol[] =
+    "uniform uint u_w;\n"
+    "layout(location = 0) out uvec2 o_p;\n"
+    "void main()\n"
+    "{\n"
+    "    o_p = sobol_at(uint(gl_FragCoord.y) * u_w + uint(gl_FragCoord.x));\n"
+    "}\n";
+
+/* PMJ02 pass k (P = 2^k): i < P copies, P <= i < 2P takes x from point (i - P) ^ t_x[k] and
+   y from point (i - P) ^ t_y[k] (both < P), flips bit 31 - k, keeps the bits above and draws
+   the bits below: the batch loop of ss__gen_pmj02. The first pass (u_n = 0) writes point 0. */
+static const char ssgl__glsl_fs_pmj02[] =
+    "uniform highp usampler2D u_prev;\n"
+    "uniform uint u_w;\n"
+    "uniform uint u_k;\n"
+    "uniform uint u_n;\n"
+    "layout(location = 0) out uvec2 o_p;\n"
+    "uvec2 fetch(uint j) { return texelFetch(u_prev, ivec2(int(j % u_w), int(j / u_w)), 0).xy; }\n"
+    "void main()\n"
+    "{\n"
+    "    uint i = uint(gl_FragCoord.y) * u_w + uint(gl_FragCoord.x);\n"
+    "    if (i == 0u) {\n"
+    "        o_p = uvec2(ss_rand(u_kx, 0u), ss_rand(u_ky, 0u));\n"
+    "    } else if (i < u_n) {\n"
+    "        o_p = fetch(i);\n"
+    "    } else {\n"
+    "        uint j = i - u_n, sh = 31u - u_k, bit = 1u << sh, top = 0xffffffffu << sh;\n"
+    "        uint px = fetch(j ^ pmj02_t[u_k]).x, py = fetch(j ^ pmj02_t[32u + u_k]).y;\n"
+    "        o_p = uvec2(((px ^ bit) & top) | (ss_rand(u_kx, i) >> (u_k + 1u)),\n"
+    "                    ((py ^ bit) & top) | (ss_rand(u_ky, i) >> (u_k + 1u)));\n"
+    "    }\n"
+    "}\n";
+
+/* Compute path: invocation j makes point u_first + j into element j of the bound range. */
+static const char ssgl__glsl_cs[] =
+    "layout(local_size_x = 64) in;\n"
+    "layout(std430, binding = 0) buffer ssgl_points { uvec2 pts[]; };\n"
+    "uniform uint u_first;\n"
+    "uniform uint u_count;\n"
+    "uniform uint u_stride;\n"
+    "void main()\n"
+    "{\n"
+    "    uint j = gl_GlobalInvocationID.y * u_stride + gl_GlobalInvocationID.x;\n"
+    "    if (j < u_count) pts[j] = SSGL_POINT(u_first + j);\n"
+    "}\n";
+
+/* ---------------------------------------------------------------------------------------------
+   Plumbing
+   ------------------------------------------------------------------------------------------- */
+
+static void ssgl__say(ssgl_context *ctx, const char *msg)
+{
+    size_t l = strlen(msg);
+    if (l >= sizeof ctx->log) l = sizeof ctx->log - 1u;
+    memcpy(ctx->log, msg, l);
+    ctx->log[l] = 0;
+}
+
+/* Drains GL errors; returns the code for the worst one (0 when none). */
+static int ssgl__gl_error(ssgl_context *ctx, const char *where)
+{
+    int r = 0, guard;
+    for (guard = 0; guard < 32; ++guard) {
+        unsigned int e = ctx->gl.GetError();
+        if (e == SSGL__NO_ERROR) break;
+        if (e == SSGL__OUT_OF_MEMORY) r = SSGL_ERR_GL_NOMEM;
+        else if (r == 0) {
+            r = SSGL_ERR_GL;
+            sprintf(ctx->log, "GL error 0x%04x in %.200s", e, where);
+        }
+    }
+    if (r == SSGL_ERR_GL_NOMEM) sprintf(ctx->log, "GL_OUT_OF_MEMORY in %.200s", where);
+    return r;
+}
+
+static int ssgl__load(ssgl_context *ctx, ssgl_loadfn load, int compute)
+{
+    void *p;
+#define SSGL__LOAD(ret, name, args)                                                          \
+    p = load("gl" #name);                                                                    \
+    if (!p) {                                                                                \
+        sprintf(ctx->log, "the loader has no gl%s", #name);                                 \
+        return SSGL_ERR_LOAD;                                                                \
+    }                                                                                        \
+    memcpy(&ctx->gl.name, &p, sizeof p);
+    if (!compute) {
+        SSGL__GL_FUNCS(SSGL__LOAD)
+    } else {
+        SSGL__GL_FUNCS_COMPUTE(SSGL__LOAD)
+    }
+#undef SSGL__LOAD
+    return SS_OK;
+}
+
+/* "4.5 (Core Profile) Mesa ..." or "OpenGL ES 3.2 ...". */
+static void ssgl__parse_version(ssgl_context *ctx, const char *v)
+{
+    int major = 0, minor = 0;
+    if (strncmp(v, "OpenGL ES", 9) == 0) {
+        ctx->es = 1;
+        v += 9;
+        while (*v && (*v < '0' || *v > '9')) ++v;
+    }
+    while (*v >= '0' && *v <= '9') major = major * 10 + (*v++ - '0');
+    if (*v == '.') ++v;
+    while (*v >= '0' && *v <= '9') minor = minor * 10 + (*v++ - '0');
+    ctx->major = major;
+    ctx->minor = minor;
+}
+
+static int ssgl__at_least(const ssgl_context *ctx, int major, int minor, int es_major,
+                          int es_minor)
+{
+    int M = ctx->es ? es_major : major, m = ctx->es ? es_minor : minor;
+    return ctx->major > M || (ctx->major == M && ctx->minor >= m);
+}
+
+/* ssgl_init without clearing the struct (ssgl_init_osmesa has filled the OSMesa fields). */
+static int ssgl__init(ssgl_context *ctx, ssgl_loadfn load)
+{
+    void *p;
+    const unsigned char *(SSGL__APIENTRY * getstring)(unsigned int);
+    const char *version;
+    int r;
+    if (!load) return SS_ERR_NULL;
+    p = load("glGetString");
+    if (!p) {
+        ssgl__say(ctx, "the loader has no glGetString: is a GL context current?");
+        return SSGL_ERR_NO_CONTEXT;
+    }
+    memcpy(&getstring, &p, sizeof p);
+    version = (const char *)getstring(SSGL__VERSION);
+    if (!version) {
+        ssgl__say(ctx, "glGetString(GL_VERSION) is NULL: no GL context is current");
+        return SSGL_ERR_NO_CONTEXT;
+    }
+    ssgl__parse_version(ctx, version);
+    ctx->has_fragment = ssgl__at_least(ctx, 3, 3, 3, 0);
+    if (!ctx->has_fragment) {
+        sprintf(ctx->log, "GL_VERSION is \"%.100s\": stratsamp_gl needs GL 3.3 core or GLES 3.0",
+                version);
+        return SSGL_ERR_VERSION;
+    }
+    r = ssgl__load(ctx, load, 0);
+    if (r < 0) return r;
+    ctx->has_compute = ssgl__at_least(ctx, 4, 3, 3, 1) && ssgl__load(ctx, load, 1) == SS_OK;
+    ctx->log[0] = 0;
+    ssgl__gl_error(ctx, "ssgl_init (errors left by the caller)");
+    ctx->max_texture = 0;
+    ctx->gl.GetIntegerv(SSGL__MAX_TEXTURE_SIZE, &ctx->max_texture);
+    if (ctx->max_texture <= 0) ctx->max_texture = 2048; /* GLES 3.0's minimum */
+    ctx->width = (uint32_t)ctx->max_texture < SSGL__MAX_WIDTH ? (uint32_t)ctx->max_texture
+                                                              : SSGL__MAX_WIDTH;
+    if (ctx->has_compute) {
+        ctx->gl.GetIntegerv(SSGL__MAX_SHADER_STORAGE_BLOCK_SIZE, &ctx->max_ssbo);
+        ctx->gl.GetIntegerv(SSGL__SHADER_STORAGE_BUFFER_OFFSET_ALIGNMENT, &ctx->ssbo_align);
+        if (ctx->max_ssbo < (1 << 16)) ctx->has_compute = 0;
+        if (ctx->ssbo_align <= 0) ctx->ssbo_align = 256;
+    }
+    ctx->gl.GenVertexArrays(1, &ctx->vao__);
+    r = ssgl__gl_error(ctx, "ssgl_init");
+    if (r < 0) return r;
+    ctx->log[0] = 0;
+    return SS_OK;
+}
+
+SSGLDEF int ssgl_init(ssgl_context *ctx, ssgl_loadfn load)
+{
+    if (!ctx) return SS_ERR_NULL;
+    memset(ctx, 0, sizeof *ctx);
+    return ssgl__init(ctx, load);
+}
+
+static void ssgl__drop_textures(ssgl_context *ctx)
+{
+    int j;
+    for (j = 0; j < 2; ++j) {
+        if (ctx->fbo__[j]) ctx->gl.DeleteFramebuffers(1, &ctx->fbo__[j]);
+        if (ctx->tex__[j]) ctx->gl.DeleteTextures(1, &ctx->tex__[j]);
+        ctx->fbo__[j] = ctx->tex__[j] = 0;
+    }
+    ctx->tex_rows__ = 0;
+}
+
+static void ssgl__drop_buffer(ssgl_context *ctx)
+{
+    if (ctx->ssbo__) ctx->gl.DeleteBuffers(1, &ctx->ssbo__);
+    ctx->ssbo__ = 0;
+    ctx->ssbo_bytes__ = 0;
+}
+
+SSGLDEF void ssgl_release(ssgl_context *ctx)
+{
+    int j;
+    if (!ctx) return;
+    if (ctx->gl.DeleteProgram) {
+        for (j = 0; j < SSGL__NPROG; ++j)
+            if (ctx->prog__[j]) ctx->gl.DeleteProgram(ctx->prog__[j]);
+        ssgl__drop_textures(ctx);
+        ssgl__drop_buffer(ctx);
+        if (ctx->vao__) ctx->gl.DeleteVertexArrays(1, &ctx->vao__);
+        ctx->gl.GetError();
+    }
+#ifdef STRATSAMP_GL_OSMESA
+    if (ctx->osmesa__) OSMesaDestroyContext((OSMesaContext)ctx->osmesa__);
+#endif
+    memset(ctx, 0, sizeof *ctx);
+}
+
+/* Compiles one shader from: version line, #define, common, kind, main. */
+static int ssgl__shader(ssgl_context *ctx, unsigned int type, const char *const *src, int nsrc,
+                        unsigned int *out)
+{
+    const char *parts[8];
+    int ok = 0, j;
+    unsigned int s;
+    for (j = 0; j < nsrc && j < 7; ++j) parts[j] = src[j];
+    if (ctx->break_shader__) {
+        parts[j++] = "\nthis is not GLSL (ssgl test hook) +\n";
+        ctx->break_shader__ = 0;
+    }
+    s = ctx->gl.CreateShader(type);
+    if (!s) {
+        int r = ssgl__gl_error(ctx, "glCreateShader");
+        return r < 0 ? r : SSGL_ERR_GL;
+    }
+    ctx->gl.ShaderSource(s, j, parts, NULL);
+    ctx->gl.CompileShader(s);
+    ctx->gl.GetShaderiv(s, SSGL__COMPILE_STATUS, &ok);
+    if (!ok) {
+        int len = 0;
+        ctx->gl.GetShaderInfoLog(s, (int)sizeof ctx->log, &len, ctx->log);
+        if (len <= 0 || len >= (int)sizeof ctx->log) len = 0;
+        ctx->log[len] = 0;
+        if (!len) ssgl__say(ctx, "shader compile failed (the driver gave no log)");
+        ctx->gl.DeleteShader(s);
+        return SSGL_ERR_COMPILE;
+    }
+    *out = s;
+    return SS_OK;
+}
+
+static int ssgl__link(ssgl_context *ctx, const unsigned int *sh, int nsh, unsigned int *out)
+{
+    int ok = 0, j;
+    unsigned int p = ctx->gl.CreateProgram();
+    if (!p) return SSGL_ERR_GL;
+    for (j = 0; j < nsh; ++j) ctx->gl.AttachShader(p, sh[j]);
+    ctx->gl.LinkProgram(p);
+    for (j = 0; j < nsh; ++j) ctx->gl.DeleteShader(sh[j]); /* freed with the program */
+    ctx->gl.GetProgramiv(p, SSGL__LINK_STATUS, &ok);
+    if (!ok) {
+        int len = 0;
+        ctx->gl.GetProgramInfoLog(p, (int)sizeof ctx->log, &len, ctx->log);
+        if (len <= 0 || len >= (int)sizeof ctx->log) len = 0;
+        ctx->log[len] = 0;
+        if (!len) ssgl__say(ctx, "program link failed (the driver gave no log)");
+        ctx->gl.DeleteProgram(p);
+        return SSGL_ERR_LINK;
+    }
+    *out = p;
+    return SS_OK;
+}
+
+/* The program for (kind, path), compiled on first use. */
+static int ssgl__program(ssgl_context *ctx, int which, unsigned int *out)
+{
+    static const char *const defs[3] = {"#define SSGL_POINT pj_at\n",
+                                        "#define SSGL_POINT sobol_at\n",
+                                        "#define SSGL_POINT pmj02_at\n"};
+    static const char *const fs[3] = {ssgl__glsl_fs_pj, ssgl__glsl_fs_sobol,
+                                      ssgl__glsl_fs_pmj02};
+    const char *src[6], *kindsrc;
+    unsigned int sh[2];
+    int r, k = which % 3;
+    if (ctx->prog__[which]) {
+        *out = ctx->prog__[which];
+        return SS_OK;
+    }
+    kindsrc = k == 0 ? ssgl__glsl_pj : k == 1 ? ssgl__glsl_sobol : ssgl__glsl_pmj02;
+    if (which >= 3) {
+        src[0] = ctx->es ? "#version 310 es\nprecision highp int;\n" : "#version 430 core\n";
+        src[1] = defs[k];
+        src[2] = ssgl__glsl_common;
+        src[3] = kindsrc;
+        src[4] = ssgl__glsl_cs;
+        r = ssgl__shader(ctx, SSGL__COMPUTE_SHADER, src, 5, &sh[0]);
+        if (r < 0) return r;
+        r = ssgl__link(ctx, sh, 1, &ctx->prog__[which]);
+    } else {
+        src[0] = ctx->es ? "#version 300 es\n" : "#version 330 core\n";
+        src[1] = ssgl__glsl_vs;
+        r = ssgl__shader(ctx, SSGL__VERTEX_SHADER, src, 2, &sh[0]);
+        if (r < 0) return r;
+        src[0] = ctx->es ? "#version 300 es\nprecision highp float;\nprecision highp int;\n"
+                         : "#version 330 core\n";
+        src[1] = ssgl__glsl_common;
+        src[2] = kindsrc;
+        src[3] = fs[k];
+        r = ssgl__shader(ctx, SSGL__FRAGMENT_SHADER, src, 4, &sh[1]);
+        if (r < 0) {
+            ctx->gl.DeleteShader(sh[0]);
+            return r;
+        }
+        r = ssgl__link(ctx, sh, 2, &ctx->prog__[which]);
+    }
+    if (r < 0) return r;
+    *out = ctx->prog__[which];
+    return SS_OK;
+}
+
+SSGLDEF int ssgl_supports(const ssgl_context *ctx, ss_kind kind, int path)
+{
+    if (!ctx || !ctx->has_fragment) return 0;
+    if (ssgl__kind_index(kind) < 0) return 0;
+    path &= SSGL_FRAGMENT | SSGL_COMPUTE;
+    if (path == SSGL_COMPUTE) return ctx->has_compute;
+    return 1;
+}
+
+static void ssgl__state(ssgl_context *ctx)
+{
+    ctx->gl.Disable(SSGL__DEPTH_TEST);
+    ctx->gl.Disable(SSGL__STENCIL_TEST);
+    ctx->gl.Disable(SSGL__CULL_FACE);
+    ctx->gl.Disable(SSGL__BLEND);
+    ctx->gl.Disable(SSGL__RASTERIZER_DISCARD);
+}
+
+/* The two W x rows RG32UI textures and their framebuffers (grow only). */
+static int ssgl__textures(ssgl_context *ctx, uint32_t rows)
+{
+    int j, r;
+    if (ctx->tex__[0] && ctx->tex__[1] && ctx->tex_rows__ >= rows) return SS_OK;
+    ssgl__drop_textures(ctx);
+    for (j = 0; j < 2; ++j) {
+        unsigned int st;
+        ctx->gl.GenTextures(1, &ctx->tex__[j]);
+        ctx->gl.BindTexture(SSGL__TEXTURE_2D, ctx->tex__[j]);
+        ctx->gl.TexImage2D(SSGL__TEXTURE_2D, 0, SSGL__RG32UI, (int)ctx->width, (int)rows, 0,
+                           SSGL__RG_INTEGER, SSGL__UNSIGNED_INT, NULL);
+        ctx->gl.TexParameteri(SSGL__TEXTURE_2D, SSGL__TEXTURE_MIN_FILTER, SSGL__NEAREST);
+        ctx->gl.TexParameteri(SSGL__TEXTURE_2D, SSGL__TEXTURE_MAG_FILTER, SSGL__NEAREST);
+        ctx->gl.TexParameteri(SSGL__TEXTURE_2D, SSGL__TEXTURE_MAX_LEVEL, 0);
+        ctx->gl.BindTexture(SSGL__TEXTURE_2D, 0);
+        r = ssgl__gl_error(ctx, "glTexImage2D (RG32UI)");
+        if (r < 0) {
+            ssgl__drop_textures(ctx);
+            return r;
+        }
+        ctx->gl.GenFramebuffers(1, &ctx->fbo__[j]);
+        ctx->gl.BindFramebuffer(SSGL__FRAMEBUFFER, ctx->fbo__[j]);
+        ctx->gl.FramebufferTexture2D(SSGL__FRAMEBUFFER, SSGL__COLOR_ATTACHMENT0,
+                                     SSGL__TEXTURE_2D, ctx->tex__[j], 0);
+        st = ctx->gl.CheckFramebufferStatus(SSGL__FRAMEBUFFER);
+        ctx->gl.BindFramebuffer(SSGL__FRAMEBUFFER, 0);
+        r = ssgl__gl_error(ctx, "the RG32UI framebuffer");
+        if (r == 0 && st != SSGL__FRAMEBUFFER_COMPLETE) {
+            sprintf(ctx->log, "RG32UI framebuffer status 0x%04x", st);
+            r = SSGL_ERR_FRAMEBUFFER;
+        }
+        if (r < 0) {
+            ssgl__drop_textures(ctx);
+            return r;
+        }
+    }
+    ctx->tex_rows__ = rows;
+    return SS_OK;
+}
+
+/* Draws texels [0, hi) of the texture dst (one triangle over the rows they span). */
+static void ssgl__draw(ssgl_context *ctx, int dst, uint32_t hi)
+{
+    uint32_t w = hi < ctx->width ? hi : ctx->width, rows = (hi + ctx->width - 1u) / ctx->width;
+    ctx->gl.BindFramebuffer(SSGL__FRAMEBUFFER, ctx->fbo__[dst]);
+    ctx->gl.Viewport(0, 0, (int)w, (int)rows);
+    ctx->gl.Scissor(0, 0, (int)w, (int)rows);
+    ctx->gl.DrawArrays(SSGL__TRIANGLES, 0, 3);
+}
+
+static int ssgl__run_fragment(ssgl_context *ctx, ss_kind kind, uint32_t seed, uint32_t total)
+{
+    unsigned int prog;
+    uint32_t rows = (total + ctx->width - 1u) / ctx->width;
+    int r, src = 0, which = ssgl__kind_index(kind);
+    if (rows > (uint32_t)ctx->max_texture) {
+        sprintf(ctx->log, "%lu points need %lu texture rows; this GPU allows %d",
+                (unsigned long)total, (unsigned long)rows, ctx->max_texture);
+        return SS_ERR_TOO_LARGE;
+    }
+    r = ssgl__program(ctx, which, &prog);
+    if (r < 0) return r;
+    r = ssgl__textures(ctx, rows);
+    if (r < 0) return r;
+    ssgl__state(ctx);
+    ctx->gl.Enable(SSGL__SCISSOR_TEST);
+    ctx->gl.UseProgram(prog);
+    ctx->gl.BindVertexArray(ctx->vao__);
+    ctx->gl.Uniform1ui(ctx->gl.GetUniformLocation(prog, "u_kx"), ss_key(seed, 0));
+    ctx->gl.Uniform1ui(ctx->gl.GetUniformLocation(prog, "u_ky"), ss_key(seed, 1));
+    ctx->gl.Uniform1ui(ctx->gl.GetUniformLocation(prog, "u_kc"), ss_key(seed, 2));
+    ctx->gl.Uniform1ui(ctx->gl.GetUniformLocation(prog, "u_w"), ctx->width);
+    if (kind == SS_SOBOL) {
+        ssgl__draw(ctx, 0, total);
+    } else if (kind == SS_PJ) {
+        int lk = ctx->gl.GetUniformLocation(prog, "u_k");
+        int ln = ctx->gl.GetUniformLocation(prog, "u_n");
+        uint32_t k, n4;
+        ctx->gl.Uniform1i(ctx->gl.GetUniformLocation(prog, "u_prev"), 0);
+        ctx->gl.ActiveTexture(SSGL__TEXTURE0);
+        /* pass 0: point 0 alone into texture 0 */
+        ctx->gl.Uniform1ui(lk, 0u);
+        ctx->gl.Uniform1ui(ln, 0u);
+        ssgl__draw(ctx, 0, 1u);
+        /* pass k: reads the points [0, 4^k) of texture src, writes [0, min(4^(k+1), total)) */
+        for (k = 0, n4 = 1u; n4 < total; ++k, n4 <<= 2) {
+            uint32_t hi = (total / 4u < n4) ? total : 4u * n4;
+            ctx->gl.BindTexture(SSGL__TEXTURE_2D, ctx->tex__[src]);
+            ctx->gl.Uniform1ui(lk, k);
+            ctx->gl.Uniform1ui(ln, n4);
+            ssgl__draw(ctx, 1 - src, hi);
+            src = 1 - src;
+            if (n4 > 0x3fffffffu) break;
+        }
+        ctx->gl.BindTexture(SSGL__TEXTURE_2D, 0);
+    } else { /* PMJ02: pass k reads [0, 2^k), writes [0, min(2^(k+1), total)) */
+        int lk = ctx->gl.GetUniformLocation(prog, "u_k");
+        int ln = ctx->gl.GetUniformLocation(prog, "u_n");
+        uint32_t k, p2;
+        ctx->gl.Uniform1i(ctx->gl.GetUniformLocation(prog, "u_prev"), 0);
+        ctx->gl.ActiveTexture(SSGL__TEXTURE0);
+        ctx->gl.Uniform1ui(lk, 0u);
+        ctx->gl.Uniform1ui(ln, 0u);
+        ssgl__draw(ctx, 0, 1u);
+        for (k = 0, p2 = 1u; k < 31u && p2 < total; ++k, p2 <<= 1) {
+            uint32_t hi = (total / 2u < p2) ? total : 2u * p2;
+            ctx->gl.BindTexture(SSGL__TEXTURE_2D, ctx->tex__[src]);
+            ctx->gl.Uniform1ui(lk, k);
+            ctx->gl.Uniform1ui(ln, p2);
+            ssgl__draw(ctx, 1 - src, hi);
+            src = 1 - src;
+        }
+        ctx->gl.BindTexture(SSGL__TEXTURE_2D, 0);
+    }
+    ctx->gl.Disable(SSGL__SCISSOR_TEST);
+    ctx->gl.BindFramebuffer(SSGL__FRAMEBUFFER, 0);
+    ctx->gl.BindVertexArray(0);
+    ctx->gl.UseProgram(0);
+    r = ssgl__gl_error(ctx, "the fragment passes");
+    if (r < 0) return r;
+    ctx->last_tex__ = src;
+    return SS_OK;
+}
+
+static int ssgl__run_compute(ssgl_context *ctx, ss_kind kind, uint32_t seed, uint32_t first,
+                             uint32_t count)
+{
+    unsigned int prog;
+    int r, lf, lc, ls, which = 3 + ssgl__kind_index(kind);
+    size_t bytes = 8u * (size_t)count;
+    uint32_t chunk, done;
+    if ((uint64_t)count * 8u > (uint64_t)((size_t)-1 >> 1)) return SS_ERR_TOO_LARGE;
+    r = ssgl__program(ctx, which, &prog);
+    if (r < 0) return r;
+    if (!ctx->ssbo__ || ctx->ssbo_bytes__ < bytes) {
+        ssgl__drop_buffer(ctx);
+        ctx->gl.GenBuffers(1, &ctx->ssbo__);
+        ctx->gl.BindBuffer(SSGL__SHADER_STORAGE_BUFFER, ctx->ssbo__);
+        ctx->gl.BufferData(SSGL__SHADER_STORAGE_BUFFER, (ptrdiff_t)bytes, NULL,
+                           SSGL__DYNAMIC_COPY);
+        ctx->gl.BindBuffer(SSGL__SHADER_STORAGE_BUFFER, 0);
+        r = ssgl__gl_error(ctx, "glBufferData (shader storage)");
+        if (r < 0) {
+            ssgl__drop_buffer(ctx);
+            return r;
+        }
+        ctx->ssbo_bytes__ = bytes;
+    }
+    /* the largest range one binding may cover, a multiple of 1024 points (8 KiB, a multiple
+       of every offset alignment GL allows) */
+    chunk = ((uint32_t)ctx->max_ssbo / 8u) & ~1023u;
+    if (chunk == 0) chunk = 1024u;
+    ctx->gl.UseProgram(prog);
+    lf = ctx->gl.GetUniformLocation(prog, "u_first");
+    lc = ctx->gl.GetUniformLocation(prog, "u_count");
+    ls = ctx->gl.GetUniformLocation(prog, "u_stride");
+    ctx->gl.Uniform1ui(ctx->gl.GetUniformLocation(prog, "u_kx"), ss_key(seed, 0));
+    ctx->gl.Uniform1ui(ctx->gl.GetUniformLocation(prog, "u_ky"), ss_key(seed, 1));
+    ctx->gl.Uniform1ui(ctx->gl.GetUniformLocation(prog, "u_kc"), ss_key(seed, 2));
+    for (done = 0; done < count;) {
+        uint32_t len = count - done < chunk ? count - done : chunk;
+        uint32_t groups = (len + SSGL__LOCAL_SIZE - 1u) / SSGL__LOCAL_SIZE;
+        uint32_t gx = groups < 32768u ? groups : 32768u, gy = (groups + gx - 1u) / gx;
+        ctx->gl.BindBufferRange(SSGL__SHADER_STORAGE_BUFFER, 0, ctx->ssbo__,
+                                (ptrdiff_t)(8u * (size_t)done), (ptrdiff_t)(8u * (size_t)len));
+        ctx->gl.Uniform1ui(lf, first + done);
+        ctx->gl.Uniform1ui(lc, len);
+        ctx->gl.Uniform1ui(ls, gx * SSGL__LOCAL_SIZE);
+        ctx->gl.DispatchCompute(gx, gy, 1u);
+        done += len;
+    }
+    ctx->gl.BindBuffer(SSGL__SHADER_STORAGE_BUFFER, 0);
+    ctx->gl.UseProgram(0);
+    return ssgl__gl_error(ctx, "the compute dispatch");
+}
+
+SSGLDEF int ssgl_run(ssgl_context *ctx, ss_kind kind, uint32_t seed, uint32_t first,
+                     uint32_t count, int flags)
+{
+    int path = flags & (SSGL_FRAGMENT | SSGL_COMPUTE), r;
+    if (!ctx) return SS_ERR_NULL;
+    if ((int)kind < 0 || (int)kind >= (int)SS_KIND_COUNT) return SS_ERR_KIND;
+    if (!ctx->has_fragment) {
+        ssgl__say(ctx, "the context was not initialised (ssgl_init)");
+        return SSGL_ERR_NO_CONTEXT;
+    }
+    if (ssgl__kind_index(kind) < 0) {
+        sprintf(ctx->log, "no GPU generator for '%.40s' (pj, sobol and pmj02 have one)",
+                ss_kind_name(kind));
+        return SSGL_ERR_KIND;
+    }
+    if (count == 0) return SS_ERR_COUNT;
+    if (first > 0x7fffffffu || count > 0x7fffffffu - first) return SS_ERR_TOO_LARGE;
+    if (path == (SSGL_FRAGMENT | SSGL_COMPUTE)) return SS_ERR_ARG;
+    if (path == 0) path = ctx->has_compute ? SSGL_COMPUTE : SSGL_FRAGMENT;
+    if (path == SSGL_COMPUTE && !ctx->has_compute) {
+        sprintf(ctx->log, "GL %d.%d%s has no compute shaders (GL 4.3 / GLES 3.1)", ctx->major,
+                ctx->minor, ctx->es ? " ES" : "");
+        return SSGL_ERR_VERSION;
+    }
+    ctx->last_path__ = 0;
+    ssgl__gl_error(ctx, "ssgl_run (errors left by the caller)");
+    ctx->log[0] = 0;
+    if (path == SSGL_COMPUTE) r = ssgl__run_compute(ctx, kind, seed, first, count);
+    else r = ssgl__run_fragment(ctx, kind, seed, first + count);
+    if (r < 0) return r;
+    ctx->last_path__ = path;
+    ctx->last_first__ = first;
+    ctx->last_count__ = count;
+    return (int)count;
+}
+
+/* Reads texels [first, first + count) of the result texture into 2 * count words at dst. */
+static int ssgl__read_texture(ssgl_context *ctx, unsigned char *dst)
+{
+    uint32_t w = ctx->width, i = ctx->last_first__, end = i + ctx->last_count__;
+    ctx->gl.BindBuffer(SSGL__PIXEL_PACK_BUFFER, 0);
+    ctx->gl.BindFramebuffer(SSGL__READ_FRAMEBUFFER, ctx->fbo__[ctx->last_tex__]);
+    ctx->gl.ReadBuffer(SSGL__COLOR_ATTACHMENT0);
+    ctx->gl.PixelStorei(SSGL__PACK_ALIGNMENT, 4);
+    ctx->gl.PixelStorei(SSGL__PACK_ROW_LENGTH, 0);
+    ctx->gl.PixelStorei(SSGL__PACK_SKIP_ROWS, 0);
+    ctx->gl.PixelStorei(SSGL__PACK_SKIP_PIXELS, 0);
+    while (i < end) {
+        uint32_t x = i % w, y = i / w, len, rows;
+        if (x != 0 || end - i < w) { /* a partial row */
+            len = (w - x < end - i) ? w - x : end - i;
+            rows = 1;
+        } else {                     /* whole rows */
+            rows = (end - i) / w;
+            len = w;
+        }
+        if (!ctx->es) {
+            ctx->gl.ReadPixels((int)x, (int)y, (int)len, (int)rows, SSGL__RG_INTEGER,
+                               SSGL__UNSIGNED_INT, dst);
+        } else {
+            /* GLES 3.0 promises only RGBA_INTEGER reads of integer buffers: row by row
+               through a small scratch buffer */
+            uint32_t row, c, t[4 * 64];
+            for (row = 0; row < rows; ++row)
+                for (c = 0; c < len; c += 64u) {
+                    uint32_t m = len - c < 64u ? len - c : 64u, q;
+                    ctx->gl.ReadPixels((int)(x + c), (int)(y + row), (int)m, 1,
+                                       SSGL__RGBA_INTEGER, SSGL__UNSIGNED_INT, t);
+                    for (q = 0; q < m; ++q)
+                        memcpy(dst + 8u * ((size_t)row * len + c + q), t + 4u * q, 8u);
+                }
+        }
+        dst += 8u * (size_t)len * rows;
+        i += len * rows;
+    }
+    ctx->gl.BindFramebuffer(SSGL__READ_FRAMEBUFFER, 0);
+    return ssgl__gl_error(ctx, "glReadPixels");
+}
+
+static int ssgl__read_buffer(ssgl_context *ctx, unsigned char *dst)
+{
+    size_t bytes = 8u * (size_t)ctx->last_count__;
+    void *p;
+    ctx->gl.MemoryBarrier(SSGL__BUFFER_UPDATE_BARRIER_BIT);
+    ctx->gl.BindBuffer(SSGL__SHADER_STORAGE_BUFFER, ctx->ssbo__);
+    p = ctx->gl.MapBufferRange(SSGL__SHADER_STORAGE_BUFFER, 0, (ptrdiff_t)bytes,
+                               SSGL__MAP_READ_BIT);
+    if (p) {
+        memcpy(dst, p, bytes);
+        ctx->gl.UnmapBuffer(SSGL__SHADER_STORAGE_BUFFER);
+    }
+    ctx->gl.BindBuffer(SSGL__SHADER_STORAGE_BUFFER, 0);
+    if (!p) {
+        int r = ssgl__gl_error(ctx, "glMapBufferRange");
+        return r < 0 ? r : SSGL_ERR_GL;
+    }
+    return ssgl__gl_error(ctx, "glMapBufferRange");
+}
+
+static int ssgl__read(ssgl_context *ctx, void *xy)
+{
+    int r;
+    if (!ctx) return SS_ERR_NULL;
+    if (!xy) return SS_ERR_NULL;
+    if (!ctx->last_path__) return SSGL_ERR_NO_RESULT;
+    if (ctx->last_path__ == SSGL_FRAGMENT) r = ssgl__read_texture(ctx, (unsigned char *)xy);
+    else r = ssgl__read_buffer(ctx, (unsigned char *)xy);
+    return r < 0 ? r : (int)ctx->last_count__;
+}
+
+SSGLDEF int ssgl_read_u32(ssgl_context *ctx, uint32_t *xy) { return ssgl__read(ctx, xy); }
+
+/* In place, word by word through memcpy (no access through a pointer of the wrong type). */
+static void ssgl__to_float(float *xy, uint32_t n)
+{
+    size_t i, m = 2u * (size_t)n;
+    for (i = 0; i < m; ++i) {
+        uint32_t u;
+        float f;
+        memcpy(&u, xy + i, 4);
+        f = ss_to_float(u);
+        memcpy(xy + i, &f, 4);
+    }
+}
+
+SSGLDEF int ssgl_read(ssgl_context *ctx, float *xy)
+{
+    int r = ssgl__read(ctx, xy);
+    if (r > 0) ssgl__to_float(xy, (uint32_t)r);
+    return r;
+}
+
+SSGLDEF int ssgl_take(ssgl_context *ctx, ssgl_output *out)
+{
+    if (!ctx || !out) return SS_ERR_NULL;
+    memset(out, 0, sizeof *out);
+    if (!ctx->last_path__) return SSGL_ERR_NO_RESULT;
+    out->first = ctx->last_first__;
+    out->count = ctx->last_count__;
+    if (ctx->last_path__ == SSGL_FRAGMENT) {
+        int j = ctx->last_tex__;
+        out->texture = ctx->tex__[j];
+        out->width = ctx->width;
+        out->height = ctx->tex_rows__;
+        ctx->tex__[j] = 0; /* the other texture and both framebuffers go too */
+        ssgl__drop_textures(ctx);
+    } else {
+        out->buffer = ctx->ssbo__;
+        ctx->ssbo__ = 0;
+        ctx->ssbo_bytes__ = 0;
+    }
+    ctx->last_path__ = 0;
+    return SS_OK;
+}
+
+SSGLDEF void ssgl_output_delete(ssgl_context *ctx, ssgl_output *out)
+{
+    if (!ctx || !out || !ctx->gl.DeleteTextures) return;
+    if (out->texture) ctx->gl.DeleteTextures(1, &out->texture);
+    if (out->buffer) ctx->gl.DeleteBuffers(1, &out->buffer);
+    memset(out, 0, sizeof *out);
+}
+
+SSGLDEF void ssgl_finish(ssgl_context *ctx)
+{
+    if (ctx && ctx->gl.Finish) ctx->gl.Finish();
+}
+
+static int ssgl__generate(ssgl_context *ctx, ss_kind kind, uint32_t seed, uint32_t n, void *xy,
+                          int flags)
+{
+    int r;
+    if (!xy) return SS_ERR_NULL;
+    if ((int)kind < 0 || (int)kind >= (int)SS_KIND_COUNT) return SS_ERR_KIND;
+    if (n == 0) return SS_ERR_COUNT;
+    if (n > 0x7fffffffu) return SS_ERR_TOO_LARGE;
+    if (ctx) ctx->used_cpu = 0;
+    if (!ctx) r = SSGL_ERR_NO_CONTEXT;
+    else {
+        r = ssgl_run(ctx, kind, seed, 0, n, flags);
+        if (r > 0) r = ssgl__read(ctx, xy);
+    }
+    if (r <= -100 && (flags & SSGL_CPU_FALLBACK)) {
+        if (ctx) ctx->used_cpu = 1;
+        return ss_generate_u32(kind, seed, n, (uint32_t *)xy);
+    }
+    return r;
+}
+
+SSGLDEF int ssgl_generate_u32(ssgl_context *ctx, ss_kind kind, uint32_t seed, uint32_t n,
+                              uint32_t *xy, int flags)
+{
+    return ssgl__generate(ctx, kind, seed, n, xy, flags);
+}
+
+SSGLDEF int ssgl_generate(ssgl_context *ctx, ss_kind kind, uint32_t seed, uint32_t n,
+                          float *xy, int flags)
+{
+    int r = ssgl__generate(ctx, kind, seed, n, xy, flags);
+    if (r > 0) ssgl__to_float(xy, (uint32_t)r);
+    return r;
+}
+
+SSGLDEF const char *ssgl_strerror(int code)
+{
+    switch (code) {
+    case SSGL_ERR_NO_CONTEXT: return "no GL context (none current, or OSMesa could not make one)";
+    case SSGL_ERR_VERSION: return "the GL version is too low (fragment path: GL 3.3 or GLES 3.0; compute path: GL 4.3 or GLES 3.1)";
+    case SSGL_ERR_LOAD: return "the GL loader lacks a function stratsamp_gl needs";
+    case SSGL_ERR_COMPILE: return "a GLSL shader failed to compile (see ssgl_info_log)";
+    case SSGL_ERR_LINK: return "a GLSL program failed to link (see ssgl_info_log)";
+    case SSGL_ERR_GL_NOMEM: return "GL is out of memory (GL_OUT_OF_MEMORY)";
+    case SSGL_ERR_KIND: return "this sampler has no GPU generator (pj, sobol and pmj02 have)";
+    case SSGL_ERR_FRAMEBUFFER: return "this GPU cannot render to an RG32UI framebuffer";
+    case SSGL_ERR_GL: return "a GL call failed (see ssgl_info_log)";
+    case SSGL_ERR_NO_RESULT: return "no ssgl_run result to read or take";
+    default: return ss_strerror(code);
+    }
+}
+
+SSGLDEF const char *ssgl_info_log(const ssgl_context *ctx)
+{
+    return ctx ? ctx->log : "";
+}
+
+#ifdef STRATSAMP_GL_OSMESA
+static void *ssgl__osmesa_load(const char *name)
+{
+    OSMESAproc f = OSMesaGetProcAddress(name);
+    void *p;
+    memcpy(&p, &f, sizeof p);
+    return p;
+}
+
+SSGLDEF int ssgl_init_osmesa(ssgl_context *ctx)
+{
+    static const int versions[2][2] = {{4, 5}, {3, 3}};
+    int v, r;
+    OSMesaContext om = NULL;
+    if (!ctx) return SS_ERR_NULL;
+    memset(ctx, 0, sizeof *ctx);
+    for (v = 0; v < 2 && !om; ++v) {
+        int attr[12];
+        attr[0] = OSMESA_FORMAT;
+        attr[1] = OSMESA_RGBA;
+        attr[2] = OSMESA_DEPTH_BITS;
+        attr[3] = 0;
+        attr[4] = OSMESA_PROFILE;
+        attr[5] = OSMESA_CORE_PROFILE;
+        attr[6] = OSMESA_CONTEXT_MAJOR_VERSION;
+        attr[7] = versions[v][0];
+        attr[8] = OSMESA_CONTEXT_MINOR_VERSION;
+        attr[9] = versions[v][1];
+        attr[10] = 0;
+        om = OSMesaCreateContextAttribs(attr, NULL);
+    }
+    if (!om) {
+        ssgl__say(ctx, "OSMesaCreateContextAttribs gave no core 4.5 or 3.3 context");
+        return SSGL_ERR_NO_CONTEXT;
+    }
+    ctx->osmesa__ = (void *)om;
+    if (!OSMesaMakeCurrent(om, ctx->pbuf__, 0x1401 /* GL_UNSIGNED_BYTE */, 1, 1)) {
+        ssgl_release(ctx);
+        ssgl__say(ctx, "OSMesaMakeCurrent failed");
+        return SSGL_ERR_NO_CONTEXT;
+    }
+    r = ssgl__init(ctx, ssgl__osmesa_load);
+    if (r < 0) {
+        char keep[sizeof ctx->log];
+        memcpy(keep, ctx->log, sizeof keep);
+        ssgl_release(ctx);
+        memcpy(ctx->log, keep, sizeof keep);
+    }
+    return r;
+}
+
+SSGLDEF int ssgl_generate_osmesa(ss_kind kind, uint32_t seed, uint32_t n, float *xy)
+{
+    ssgl_context ctx;
+    int r;
+    if (!xy) return SS_ERR_NULL;
+    if ((int)kind < 0 || (int)kind >= (int)SS_KIND_COUNT) return SS_ERR_KIND;
+    if (ssgl__kind_index(kind) < 0) return SSGL_ERR_KIND;
+    if (n == 0) return SS_ERR_COUNT;
+    if (n > 0x7fffffffu) return SS_ERR_TOO_LARGE;
+    r = ssgl_init_osmesa(&ctx);
+    if (r == SS_OK) r = ssgl_generate(&ctx, kind, seed, n, xy, SSGL_AUTO);
+    ssgl_release(&ctx);
+    return r;
+}
+#endif /* STRATSAMP_GL_OSMESA */
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* STRATSAMP_GL_IMPLEMENTATION_DONE */
+#endif /* STRATSAMP_GL_IMPLEMENTATION */

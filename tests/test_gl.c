@@ -1,0 +1,323 @@
+/* tests/test_gl.c - stratsamp_gl.h on OSMesa: the GPU points against ss_generate_u32, bit for
+   bit, on both paths, and the error paths. Skips (0 failures, "skipped: no OSMesa") only when
+   OSMesa cannot make a context. SSGL_TEST_MAXN (environment) lowers the largest n, for
+   valgrind runs. */
+#define STRATSAMP_IMPLEMENTATION
+#define STRATSAMP_GL_IMPLEMENTATION
+#define STRATSAMP_GL_OSMESA
+#include "stratsamp_gl.h"
+#include "check.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+static uint32_t *gpu_buf, *cpu_buf;
+
+/* GPU (path) against CPU for kind / seed / n; one CHECK naming the first difference. */
+static void compare(ssgl_context *gl, ss_kind kind, uint32_t seed, uint32_t n, int path)
+{
+    int rg, rc;
+    size_t i, bad = (size_t)-1, m = 2u * (size_t)n;
+    memset(gpu_buf, 0xa5, m * 4u);
+    rg = ssgl_generate_u32(gl, kind, seed, n, gpu_buf, path);
+    rc = ss_generate_u32(kind, seed, n, cpu_buf);
+    CHECK(rg == (int)n && rc == (int)n, "%s seed %u n %u path %d: returns gpu %d (%s: %s) cpu %d",
+          ss_kind_name(kind), seed, n, path, rg, ssgl_strerror(rg), ssgl_info_log(gl), rc);
+    if (rg != (int)n || rc != (int)n) return;
+    for (i = 0; i < m && bad == (size_t)-1; ++i)
+        if (gpu_buf[i] != cpu_buf[i]) bad = i;
+    CHECK(bad == (size_t)-1,
+          "%s seed %u n %u path %d: word %lu differs: gpu 0x%08x cpu 0x%08x",
+          ss_kind_name(kind), seed, n, path, (unsigned long)bad,
+          bad == (size_t)-1 ? 0u : gpu_buf[bad], bad == (size_t)-1 ? 0u : cpu_buf[bad]);
+}
+
+/* An index range [first, first + count) against ss_sample_u32-free CPU access. */
+static void compare_range(ssgl_context *gl, ss_kind kind, uint32_t seed, uint32_t first,
+                          uint32_t count, int path)
+{
+    uint32_t i, bad = 0xffffffffu;
+    int r = ssgl_run(gl, kind, seed, first, count, path);
+    CHECK(r == (int)count, "range %s [%u, +%u) path %d: %d %s", ss_kind_name(kind), first,
+          count, path, r, ssgl_info_log(gl));
+    if (r != (int)count) return;
+    r = ssgl_read_u32(gl, gpu_buf);
+    CHECK(r == (int)count, "range read: %d", r);
+    ss_generate_u32(kind, seed, first + count, cpu_buf);
+    for (i = 0; i < 2u * count && bad == 0xffffffffu; ++i)
+        if (gpu_buf[i] != cpu_buf[2u * first + i]) bad = i;
+    CHECK(bad == 0xffffffffu, "range %s [%u, +%u) path %d: word %u differs",
+          ss_kind_name(kind), first, count, path, bad);
+}
+
+/* Fake loaders for the error paths. */
+static const unsigned char *SSGL__APIENTRY fake_version_21(unsigned int name)
+{
+    (void)name;
+    return (const unsigned char *)"2.1 Mesa (fake)";
+}
+static const unsigned char *SSGL__APIENTRY fake_version_33(unsigned int name)
+{
+    (void)name;
+    return (const unsigned char *)"3.3 (Core Profile) (fake)";
+}
+static const unsigned char *SSGL__APIENTRY fake_version_null(unsigned int name)
+{
+    (void)name;
+    return NULL;
+}
+static void *as_ptr(const unsigned char *(SSGL__APIENTRY *f)(unsigned int))
+{
+    void *p;
+    memcpy(&p, &f, sizeof p);
+    return p;
+}
+static void *load_nothing(const char *name) { (void)name; return NULL; }
+static void *load_old(const char *name)
+{
+    return strcmp(name, "glGetString") == 0 ? as_ptr(fake_version_21) : NULL;
+}
+static void *load_33_only_getstring(const char *name)
+{
+    return strcmp(name, "glGetString") == 0 ? as_ptr(fake_version_33) : NULL;
+}
+static void *load_null_version(const char *name)
+{
+    return strcmp(name, "glGetString") == 0 ? as_ptr(fake_version_null) : NULL;
+}
+
+static void test_errors(ssgl_context *gl)
+{
+    ssgl_context bad;
+    ssgl_output out;
+    uint32_t one[2];
+    float f[2];
+    int r, codes[] = {SSGL_ERR_NO_CONTEXT, SSGL_ERR_VERSION, SSGL_ERR_LOAD, SSGL_ERR_COMPILE,
+                      SSGL_ERR_LINK, SSGL_ERR_GL_NOMEM, SSGL_ERR_KIND, SSGL_ERR_FRAMEBUFFER,
+                      SSGL_ERR_GL, SSGL_ERR_NO_RESULT};
+    size_t a, b;
+
+    /* names: one per code, distinct, distinct from the core's */
+    for (a = 0; a < sizeof codes / sizeof codes[0]; ++a) {
+        CHECK(codes[a] < -100, "code %d is outside the core's range", codes[a]);
+        CHECK(strcmp(ssgl_strerror(codes[a]), ss_strerror(codes[a])) != 0,
+              "code %d has its own name", codes[a]);
+        for (b = 0; b < a; ++b)
+            CHECK(strcmp(ssgl_strerror(codes[a]), ssgl_strerror(codes[b])) != 0,
+                  "codes %d and %d have different names", codes[a], codes[b]);
+    }
+    CHECK(strcmp(ssgl_strerror(SS_ERR_COUNT), ss_strerror(SS_ERR_COUNT)) == 0,
+          "core codes keep the core's names");
+
+    /* bad arguments */
+    CHECK(ssgl_generate_u32(gl, SS_HALTON, 1, 4, one, 0) == SSGL_ERR_KIND,
+          "halton has no GPU generator");
+    CHECK(ssgl_generate_u32(gl, SS_POISSON, 1, 4, one, SSGL_FRAGMENT) == SSGL_ERR_KIND,
+          "poisson has no GPU generator");
+    CHECK(ssgl_generate_u32(gl, (ss_kind)99, 1, 4, one, 0) == SS_ERR_KIND, "not a kind");
+    CHECK(ssgl_generate_u32(gl, (ss_kind)-1, 1, 4, one, 0) == SS_ERR_KIND, "not a kind (-1)");
+    CHECK(ssgl_generate_u32(gl, SS_PJ, 1, 0, one, 0) == SS_ERR_COUNT, "n = 0");
+    CHECK(ssgl_generate_u32(gl, SS_PJ, 1, 4, NULL, 0) == SS_ERR_NULL, "xy NULL");
+    CHECK(ssgl_generate_u32(gl, SS_PJ, 1, 0x80000000u, one, 0) == SS_ERR_TOO_LARGE,
+          "n = 2^31 is too large");
+    CHECK(ssgl_run(gl, SS_PJ, 1, 0x7fffffffu, 2, SSGL_COMPUTE) == SS_ERR_TOO_LARGE,
+          "first + count beyond 2^31 - 1");
+    r = ssgl_run(gl, SS_PJ, 1, 0, gl->width * (uint32_t)gl->max_texture + 1u, SSGL_FRAGMENT);
+    CHECK(r == SS_ERR_TOO_LARGE, "fragment path: one point more than W x max rows: %d", r);
+    CHECK(ssgl_run(gl, SS_PJ, 1, 0, 4, SSGL_FRAGMENT | SSGL_COMPUTE) == SS_ERR_ARG,
+          "both paths at once");
+    CHECK(ssgl_read_u32(gl, one) == SSGL_ERR_NO_RESULT, "read after a failed run");
+    CHECK(ssgl_take(gl, &out) == SSGL_ERR_NO_RESULT, "take after a failed run");
+
+    /* the CPU fallback, only when asked */
+    r = ssgl_generate_u32(gl, SS_HALTON, 5, 300, gpu_buf, SSGL_CPU_FALLBACK);
+    ss_generate_u32(SS_HALTON, 5, 300, cpu_buf);
+    CHECK(r == 300 && gl->used_cpu == 1 && memcmp(gpu_buf, cpu_buf, 2400) == 0,
+          "halton with SSGL_CPU_FALLBACK is the CPU's: %d used_cpu %d", r, gl->used_cpu);
+    r = ssgl_generate_u32(gl, SS_PJ, 5, 300, gpu_buf, SSGL_CPU_FALLBACK);
+    CHECK(r == 300 && gl->used_cpu == 0, "pj with SSGL_CPU_FALLBACK stays on the GPU");
+    CHECK(ssgl_generate_u32(NULL, SS_PJ, 5, 4, one, 0) == SSGL_ERR_NO_CONTEXT,
+          "no context, no fallback");
+    CHECK(ssgl_generate(NULL, SS_PJ, 5, 1, f, SSGL_CPU_FALLBACK) == 1, "no context, fallback");
+    ss_generate(SS_PJ, 5, 1, (float *)cpu_buf);
+    CHECK(memcmp(f, cpu_buf, 8) == 0, "fallback floats are the CPU's");
+
+    /* contexts that cannot work */
+    CHECK(ssgl_init(&bad, load_nothing) == SSGL_ERR_NO_CONTEXT, "loader without glGetString");
+    ssgl_release(&bad);
+    CHECK(ssgl_init(&bad, load_null_version) == SSGL_ERR_NO_CONTEXT, "GL_VERSION NULL");
+    ssgl_release(&bad);
+    r = ssgl_init(&bad, load_old);
+    CHECK(r == SSGL_ERR_VERSION && strstr(ssgl_info_log(&bad), "2.1") != NULL,
+          "GL 2.1 is too old: %d '%s'", r, ssgl_info_log(&bad));
+    ssgl_release(&bad);
+    CHECK(ssgl_init(&bad, load_33_only_getstring) == SSGL_ERR_LOAD, "missing GL functions");
+    ssgl_release(&bad);
+    CHECK(ssgl_init(&bad, NULL) == SS_ERR_NULL, "NULL loader");
+    CHECK(ssgl_init(NULL, load_old) == SS_ERR_NULL, "NULL context");
+    memset(&bad, 0, sizeof bad);
+    CHECK(ssgl_run(&bad, SS_PJ, 1, 0, 4, 0) == SSGL_ERR_NO_CONTEXT, "uninitialised context");
+
+    /* a shader that does not compile (test hook): the code, the driver's log, and the next
+       call compiles the real source */
+    {
+        ssgl_context fresh;
+        r = ssgl_init_osmesa(&fresh);
+        CHECK(r == SS_OK, "second OSMesa context: %d", r);
+        if (r == SS_OK) {
+            fresh.break_shader__ = 1;
+            r = ssgl_generate_u32(&fresh, SS_SOBOL, 1, 16, gpu_buf, SSGL_COMPUTE);
+            CHECK(r == SSGL_ERR_COMPILE && ssgl_info_log(&fresh)[0] != 0,
+                  "broken shader: %d, log '%s'", r, ssgl_info_log(&fresh));
+            fresh.break_shader__ = 1;
+            r = ssgl_generate_u32(&fresh, SS_PJ, 1, 16, gpu_buf, SSGL_FRAGMENT);
+            CHECK(r == SSGL_ERR_COMPILE && ssgl_info_log(&fresh)[0] != 0,
+                  "broken fragment shader: %d", r);
+            r = ssgl_generate_u32(&fresh, SS_SOBOL, 1, 16, gpu_buf, SSGL_COMPUTE);
+            ss_generate_u32(SS_SOBOL, 1, 16, cpu_buf);
+            CHECK(r == 16 && memcmp(gpu_buf, cpu_buf, 128) == 0, "then it works: %d", r);
+            CHECK(ssgl_generate_u32(&fresh, SS_PJ, 1, 16, gpu_buf, SSGL_FRAGMENT) == 16,
+                  "then the fragment path works");
+            /* the GLES shader versions (300 es, 310 es) and the RGBA_INTEGER readback of the
+               ES path, on a desktop context that accepts ES shaders (ARB_ES3_1_compatibility) */
+            fresh.es = 1;
+            ssgl_release(&fresh);
+        }
+        r = ssgl_init_osmesa(&fresh);
+        if (r == SS_OK) {
+            uint32_t n = 5000;
+            fresh.es = 1;
+            fresh.minor = 1, fresh.major = 3;
+            r = ssgl_generate_u32(&fresh, SS_PJ, 9, n, gpu_buf, SSGL_FRAGMENT);
+            ss_generate_u32(SS_PJ, 9, n, cpu_buf);
+            CHECK(r == (int)n && memcmp(gpu_buf, cpu_buf, 8u * n) == 0,
+                  "GLES shaders, fragment + RGBA readback: %d %s", r, ssgl_info_log(&fresh));
+            r = ssgl_generate_u32(&fresh, SS_PMJ02, 9, n, gpu_buf, SSGL_COMPUTE);
+            ss_generate_u32(SS_PMJ02, 9, n, cpu_buf);
+            CHECK(r == (int)n && memcmp(gpu_buf, cpu_buf, 8u * n) == 0,
+                  "GLES compute shader: %d %s", r, ssgl_info_log(&fresh));
+            ssgl_release(&fresh);
+        }
+    }
+}
+
+static void test_outputs(ssgl_context *gl)
+{
+    ssgl_output out;
+    float fg[2000], fc[2000];
+    int r;
+    /* floats are the CPU's floats */
+    r = ssgl_generate(gl, SS_PJ, 77, 1000, fg, SSGL_FRAGMENT);
+    ss_generate(SS_PJ, 77, 1000, fc);
+    CHECK(r == 1000 && memcmp(fg, fc, sizeof fg) == 0, "pj floats, fragment: %d", r);
+    r = ssgl_generate(gl, SS_SOBOL, 77, 1000, fg, SSGL_COMPUTE);
+    ss_generate(SS_SOBOL, 77, 1000, fc);
+    CHECK(r == 1000 && memcmp(fg, fc, sizeof fg) == 0, "sobol floats, compute: %d", r);
+    /* results left on the GPU */
+    r = ssgl_run(gl, SS_PJ, 3, 0, 5000, SSGL_FRAGMENT);
+    CHECK(r == 5000 && ssgl_take(gl, &out) == SS_OK && out.texture != 0 && out.buffer == 0 &&
+              out.width == gl->width && out.height * out.width >= 5000u && out.count == 5000u,
+          "fragment result as a texture: %d tex %u %ux%u", r, out.texture, out.width,
+          out.height);
+    CHECK(ssgl_read_u32(gl, gpu_buf) == SSGL_ERR_NO_RESULT, "taken: nothing left to read");
+    ssgl_output_delete(gl, &out);
+    CHECK(out.texture == 0, "output deleted");
+    r = ssgl_run(gl, SS_SOBOL, 3, 10, 5000, SSGL_COMPUTE);
+    CHECK(r == 5000 && ssgl_take(gl, &out) == SS_OK && out.buffer != 0 && out.texture == 0 &&
+              out.first == 10u && out.count == 5000u,
+          "compute result as a buffer: %d buf %u", r, out.buffer);
+    ssgl_output_delete(gl, &out);
+    /* the context works on after a take */
+    compare(gl, SS_PJ, 3, 4097, SSGL_FRAGMENT);
+    compare(gl, SS_SOBOL, 3, 4097, SSGL_COMPUTE);
+}
+
+int main(void)
+{
+    static const uint32_t sizes[] = {1, 16, 1000, 65536, 1u << 20};
+    static const uint32_t seeds[] = {0u, 1u, 0xdeadbeefu};
+    static const ss_kind kinds[] = {SS_PJ, SS_SOBOL, SS_PMJ02};
+    static const int paths[] = {SSGL_FRAGMENT, SSGL_COMPUTE};
+    ssgl_context gl;
+    uint32_t maxn = 1u << 20;
+    const char *env = getenv("SSGL_TEST_MAXN");
+    size_t a, b, c, d;
+    int r;
+
+    if (env) maxn = (uint32_t)strtoul(env, NULL, 0);
+    r = ssgl_init_osmesa(&gl);
+    if (r == SSGL_ERR_NO_CONTEXT) {
+        printf("skipped: no OSMesa (%s)\n", ssgl_info_log(&gl));
+        printf("#result 0 0\n");
+        return 0;
+    }
+    CHECK(r == SS_OK, "ssgl_init_osmesa: %s %s", ssgl_strerror(r), ssgl_info_log(&gl));
+    if (r != SS_OK) return check_done("gl");
+    printf("GL %d.%d%s, width %u, max texture %d, compute %d, max SSBO %d\n", gl.major,
+           gl.minor, gl.es ? " ES" : "", gl.width, gl.max_texture, gl.has_compute, gl.max_ssbo);
+    CHECK(gl.has_compute, "OSMesa gives a 4.3+ context with compute shaders");
+    gpu_buf = (uint32_t *)malloc(8u * (size_t)(1u << 20) + 64u);
+    cpu_buf = (uint32_t *)malloc(8u * (size_t)(1u << 20) + 64u);
+    if (!gpu_buf || !cpu_buf) {
+        CHECK(0, "out of memory");
+        return check_done("gl");
+    }
+
+    for (a = 0; a < sizeof kinds / sizeof kinds[0]; ++a)
+        for (b = 0; b < sizeof paths / sizeof paths[0]; ++b) {
+            CHECK(ssgl_supports(&gl, kinds[a], paths[b]), "supports %s path %d",
+                  ss_kind_name(kinds[a]), paths[b]);
+            for (c = 0; c < sizeof sizes / sizeof sizes[0]; ++c)
+                for (d = 0; d < sizeof seeds / sizeof seeds[0]; ++d) {
+                    if (sizes[c] > maxn) continue;
+                    /* 2^20: every seed on the compute path, one on the fragment path */
+                    if (sizes[c] == (1u << 20) && paths[b] == SSGL_FRAGMENT && d > 0) continue;
+                    compare(&gl, kinds[a], seeds[d], sizes[c], paths[b]);
+                }
+        }
+    /* sizes around the texture width and the level boundaries */
+    compare(&gl, SS_PJ, 42, 4095, SSGL_FRAGMENT);
+    compare(&gl, SS_PJ, 42, 4096, SSGL_FRAGMENT);
+    compare(&gl, SS_PJ, 42, 4097, SSGL_FRAGMENT);
+    compare(&gl, SS_PMJ02, 42, 8193, SSGL_FRAGMENT);
+    compare(&gl, SS_PJ, 42, 16385, SSGL_COMPUTE);
+    compare(&gl, SS_PJ, 42, 5, SSGL_AUTO);
+    /* index ranges */
+    compare_range(&gl, SS_PJ, 11, 12345, 1000, SSGL_COMPUTE);
+    compare_range(&gl, SS_PJ, 11, 12345, 1000, SSGL_FRAGMENT);
+    compare_range(&gl, SS_PMJ02, 11, 4096, 4096, SSGL_COMPUTE);
+    compare_range(&gl, SS_SOBOL, 11, 5000, 3001, SSGL_FRAGMENT);
+    compare_range(&gl, SS_SOBOL, 11, 1u << 16, 999, SSGL_COMPUTE);
+    /* high indices, random access alone: ss_pj_at etc. against the compute path */
+    {
+        uint32_t first = 0x7fff0000u, i, bad = 0;
+        r = ssgl_run(&gl, SS_PJ, 6, first, 4096, SSGL_COMPUTE);
+        CHECK(r == 4096, "pj at 2^31 - 2^16: %d", r);
+        if (r == 4096 && ssgl_read_u32(&gl, gpu_buf) == 4096)
+            for (i = 0; i < 4096; ++i) {
+                uint32_t p[2], q[2];
+                ss_pj_at(6, first + i, p);
+                ss_pmj02_at(6, first + i, q);
+                (void)q;
+                if (p[0] != gpu_buf[2 * i] || p[1] != gpu_buf[2 * i + 1]) ++bad;
+            }
+        CHECK(bad == 0, "pj compute = ss_pj_at near 2^31: %u differ", bad);
+        bad = 0;
+        r = ssgl_run(&gl, SS_PMJ02, 6, first, 4096, SSGL_COMPUTE);
+        if (r == 4096 && ssgl_read_u32(&gl, gpu_buf) == 4096)
+            for (i = 0; i < 4096; ++i) {
+                uint32_t q[2];
+                ss_pmj02_at(6, first + i, q);
+                if (q[0] != gpu_buf[2 * i] || q[1] != gpu_buf[2 * i + 1]) ++bad;
+            }
+        CHECK(r == 4096 && bad == 0, "pmj02 compute = ss_pmj02_at near 2^31: %d, %u differ", r,
+              bad);
+    }
+    test_outputs(&gl);
+    test_errors(&gl);
+
+    ssgl_release(&gl);
+    free(gpu_buf);
+    free(cpu_buf);
+    return check_done("gl");
+}

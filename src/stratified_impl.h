@@ -1,4 +1,516 @@
 /* ---------------------------------------------------------------------------------------------
    stratified family: implementation
+
+   Four samplers that split the square into strata and put one point in each. All arithmetic
+   on the way to the output bits is integer (64-bit products, an integer square root), so the
+   bits are the same on every platform, compiler and -O level. A point of cell c of m equal
+   cells (m not a power of two, or any m) is placed uniformly among the u32 values that lie in
+   the exact cell [c/m, (c+1)/m) and, for m <= 2^24, whose float rounding does too (the lower
+   bound is the core's ss__cell_lo, on the 2^-24 grid; see ss__ecell_point below). So every
+   stratum below holds exactly for the u32 output (floor(u * m / 2^32) == c), for the double
+   output (u / 2^32 exactly), and for the float output whenever the strata are at most 2^24
+   across (a float has 24 bits: for n > 2^24 the float output keeps only the strata that are
+   at most 2^24 across, e.g. CMJ's 1/m columns are not among them, its 1/n rows neither).
+   ss__cell_of(u, m) of the core gives c too. Every coordinate is in [0,1) in every type.
+
+   JITTERED (stratified) sampling. Cook, R. L., Porter, T., Carpenter, L., "Distributed ray
+   tracing", Computer Graphics (SIGGRAPH '84) 18(3), 137-145, 1984; Cook, R. L., "Stochastic
+   sampling in computer graphics", ACM Transactions on Graphics 5(1), 51-72, 1986.
+     Guarantee: for the nx x ny grid (nx columns of width 1/nx across x, ny rows of height
+     1/ny across y) exactly one point in each cell, uniform within it. Point i is in cell
+     (i % nx, i / nx) (row-major, x fastest). ss_generate(SS_JITTERED, seed, n) uses
+     ss_jittered_grid(n): the most square nx * ny = n with nx >= ny; a prime n gives n x 1
+     (then it is only 1D-stratified in x: n columns, one row). Random access: ss_jittered_at,
+     O(1) (through ss_generate's table, O(sqrt n) for the factorisation). Cost: O(n), two
+     hash draws and two 64-bit products per point, no memory.
+
+   N-ROOKS / Latin hypercube. McKay, M. D., Beckman, R. J., Conover, W. J., "A comparison of
+   three methods for selecting values of input variables in the analysis of output from a
+   computer code", Technometrics 21(2), 239-245, 1979; Shirley, P., "Discrepancy as a quality
+   measure for sample distributions", Proc. Eurographics '91, 183-194, 1991.
+     Guarantee: exactly one point in each of the n columns of width 1/n and in each of the n
+     rows of height 1/n, any n. Point i sits in column px(i) and row py(i), px and py two
+     independent pseudo-random permutations of [0, n) (Kensler's hash permutation with
+     cycle walking, below), so the order of the points carries no structure. Random access:
+     ss_nrooks_at, O(1) expected. Cost: O(n), two permutations and two draws per point.
+
+   MULTI-JITTERED. Chiu, K., Shirley, P., Wang, C., "Multi-jittered sampling", in Graphics
+   Gems IV (P. S. Heckbert, ed.), Academic Press, 370-374, 1994.
+     Guarantee, for the nx x ny grid (N = nx * ny points): jittered (exactly one point per
+     cell, cell order row-major as above) and N-rooks (exactly one point per 1/N column and
+     per 1/N row) at once. Construction as in the paper: the canonical arrangement (cell
+     (cx, cy) gets sub-column cx * ny + cy and sub-row cy * nx + cx) followed by uniform
+     random shuffles (Fisher-Yates, inside-out, on hash draws) of the sub-columns within each
+     column and of the sub-rows within each row, then a uniform jitter inside the sub-cell.
+     ss_generate(SS_MULTIJITTERED, seed, n) uses ss_jittered_grid(n). Batch only, no random
+     access. Cost: O(N) time, three passes over the output (one row-wise, one column-wise
+     strided, one sequential), all shuffles done in place in the output, no scratch memory.
+
+   CORRELATED MULTI-JITTERED (CMJ). Kensler, A., "Correlated Multi-Jittered Sampling", Pixar
+   Technical Memo 13-01, Pixar Animation Studios, March 2013 (Listing 6, any n, aspect 1).
+     m = floor(sqrt(n)) columns, n2 = ceil(n / m) bands, M = m * n2 >= n sub-columns. Point
+     i: s = P0(i), a permutation of [0, n); column c = P1(s % m), sub-column d = P2(s / m)
+     (P1 on [0,m), P2 on [0,n2), the same for every point: the "correlated" shuffle);
+     x uniform in sub-column c * n2 + d of M, y uniform in row s of n.
+     Guarantees, for every n:
+       - exactly one point in each of the n rows of height 1/n;
+       - at most one point in each of the M columns of width 1/M;
+       - band k = rows [k*m, min((k+1)*m, n)) of the n rows (height m/n, the last one
+         shorter) holds m points, one in each 1/m column (the last band: n - m*(n2-1)
+         points in distinct 1/m columns); so every cell of this m x n2 grid holds at most
+         one point, and each 1/m column holds n2 or n2 - 1 points.
+     When n = m * n2 (squares, and e.g. 12 = 3 x 4, 2^(2k+1)), M = n and bands are the 1/n2
+     rows: multi-jittered, i.e. one point per cell of the m x n2 grid (m columns of width
+     1/m, n2 rows of height 1/n2) and one per 1/n column and 1/n row. Random access:
+     ss_cmj_at, O(1) expected; the batch gives exactly the same points. Cost: O(n), three
+     permutations, two draws and two cell placements per point, no memory. Kensler's float
+     formulas are replaced by the integer cells above, his randfloat by
+     ss__rand, his seed products by stream keys.
+
+   Draw streams (ss__key(seed, dim)): every sampler: dim 0 = x jitter, dim 1 = y jitter.
+   N-rooks: dim 2 = x column permutation, dim 3 = y row permutation. Multi-jittered: dim 2 =
+   sub-column shuffles, dim 3 = sub-row shuffles (draw index = cell index). CMJ: dim 2 = the
+   point permutation P0, dim 3 = column permutation P1, dim 4 = sub-column permutation P2
+   (jitter draws indexed by s).
    ------------------------------------------------------------------------------------------- */
 
+#ifndef SS__MAX_N
+#define SS__MAX_N 0x7fffffffu
+#endif
+
+/* floor(sqrt(n)), digit by digit. */
+SS__INLINE uint32_t ss__isqrt(uint32_t n)
+{
+    uint32_t r = 0, b = 1u << 30;
+    while (b > n) b >>= 2;
+    while (b) {
+        if (n >= r + b) {
+            n -= r + b;
+            r = (r >> 1) + b;
+        } else {
+            r >>= 1;
+        }
+        b >>= 2;
+    }
+    return r;
+}
+
+/* The most square n = nx * ny, nx >= ny (n >= 1). */
+SS__INLINE void ss__grid(uint32_t n, uint32_t *nx, uint32_t *ny)
+{
+    uint32_t d = ss__isqrt(n);
+    while (n % d) --d;
+    *ny = d;
+    *nx = n / d;
+}
+
+/* Cells. Cell c of m is the range of u32 values [lo, hi) with
+       hi = ceil((c + 1) * 2^32 / m)                    (2^32 for the last cell),
+       lo = ceil(c * 2^32 / m), rounded up to a multiple of 256 when m <= 2^24,
+   i.e. lo = ss__cell_lo(c, m) (the core's 2^-24-grid bound; ceil(ceil(x) / 256) =
+   ceil(x / 256)) but hi cut down from ss__cell_lo(c + 1, m) to the exact boundary. So the
+   u32 (and the double, u / 2^32 exactly) is in the exact real cell [c/m, (c+1)/m), the float
+   rounding (u >> 8) / 2^24 too when m <= 2^24, and ss__cell_of(u, m) == c: the cell is the
+   intersection of the exact cell and the core's 2^-24-grid cell, never empty (its width is
+   over 2^32/m - 256 >= 0 for m <= 2^24). The core's ss__cell_point would let a u32 reach up
+   to 255 units past the exact boundary, so a double could fall in the next 1/m row.
+   ss__ecell_point is the reference (64-bit divisions); ss__fcell_* give the same bits with
+   one 64-bit product per bound: the quotient floor(c * 2^32 / m) is estimated with
+   rcp = floor((2^64 - 1) / m), at most 1 low (c * rcp >= c * 2^64 / m - c, c < 2^32), and
+   corrected by the remainder; the next bound follows from 2^32 = a * m + b. */
+SS__INLINE uint32_t ss__ecell_point(uint32_t c, uint32_t m, uint32_t r)
+{
+    uint64_t round = m <= (1u << 24) ? 255u : 0u;
+    uint64_t lo = ((((uint64_t)c << 32) + (m - 1u)) / m + round) & ~round;
+    uint64_t hi = (((uint64_t)(c + 1u) << 32) + (m - 1u)) / m;
+    return (uint32_t)lo + (uint32_t)(((uint64_t)r * (hi - lo)) >> 32);
+}
+
+typedef struct ss__fcell {
+    uint64_t rcp, a, round;
+    uint32_t m, b;
+} ss__fcell;
+
+SS__INLINE void ss__fcell_init(ss__fcell *f, uint32_t m)
+{
+    f->m = m;
+    f->rcp = (~(uint64_t)0) / m;
+    f->a = ((uint64_t)1 << 32) / m;
+    f->b = (uint32_t)(((uint64_t)1 << 32) % m);
+    f->round = m <= (1u << 24) ? 255u : 0u;
+}
+
+/* q = floor(c * 2^32 / m), *rem = the remainder; c < m. */
+SS__INLINE uint64_t ss__fcell_div(const ss__fcell *f, uint32_t c, uint64_t *rem)
+{
+    uint64_t q = ((uint64_t)c * f->rcp) >> 32;
+    uint64_t r = ((uint64_t)c << 32) - q * f->m;
+    uint64_t g = (uint64_t)(r >= f->m);
+    *rem = r - (f->m & (0u - g));
+    return q + g;
+}
+
+/* From (q, r) of cell c to (q, r) of cell c + 1. */
+SS__INLINE void ss__fcell_step(const ss__fcell *f, uint64_t *q, uint64_t *r)
+{
+    uint64_t r2 = *r + f->b, g = (uint64_t)(r2 >= f->m);
+    *q += f->a + g;
+    *r = r2 - (f->m & (0u - g));
+}
+
+/* The bounds from (q, r) = floor and remainder of c * 2^32 / m. */
+SS__INLINE uint64_t ss__fcell_lo(const ss__fcell *f, uint64_t q, uint64_t r)
+{
+    return (q + (r != 0) + f->round) & ~f->round;
+}
+
+SS__INLINE uint64_t ss__fcell_hi(uint64_t q, uint64_t r)
+{
+    return q + (r != 0);
+}
+
+/* ss__ecell_point(c, m, rnd), c < m. */
+SS__INLINE uint32_t ss__fcell_point(const ss__fcell *f, uint32_t c, uint32_t rnd)
+{
+    uint64_t r, q = ss__fcell_div(f, c, &r), lo = ss__fcell_lo(f, q, r), hi;
+    ss__fcell_step(f, &q, &r);
+    hi = ss__fcell_hi(q, r);
+    return (uint32_t)lo + (uint32_t)(((uint64_t)rnd * (hi - lo)) >> 32);
+}
+
+/* Kensler's permutation of [0, l) (Correlated Multi-Jittered Sampling, 2013, section 3):
+   a hash made of steps that are each invertible on the w-bit integers (xor with a constant,
+   multiply by an odd constant, xor with a right shift of the masked value), so a bijection
+   of [0, 2^bits(l-1)); cycle walking (repeat while the value is >= l) restricts it to a
+   bijection of [0, l); a final rotation by p mod l. Expected walks < 2. */
+typedef struct ss__perm {
+    uint32_t l, w, p, add;
+} ss__perm;
+
+SS__INLINE void ss__perm_init(ss__perm *q, uint32_t l, uint32_t p)
+{
+    uint32_t w = l - 1u;
+    w |= w >> 1;
+    w |= w >> 2;
+    w |= w >> 4;
+    w |= w >> 8;
+    w |= w >> 16;
+    q->l = l;
+    q->w = w;
+    q->p = p;
+    q->add = p % l;
+}
+
+SS__INLINE uint32_t ss__permute(const ss__perm *q, uint32_t i)
+{
+    uint32_t w = q->w, p = q->p;
+    do {
+        i ^= p;
+        i *= 0xe170893du;
+        i ^= p >> 16;
+        i ^= (i & w) >> 4;
+        i ^= p >> 8;
+        i *= 0x0929eb3fu;
+        i ^= p >> 23;
+        i ^= (i & w) >> 1;
+        i *= 1u | p >> 27;
+        i *= 0x6935fa69u;
+        i ^= (i & w) >> 11;
+        i *= 0x74dcb303u;
+        i ^= (i & w) >> 2;
+        i *= 0x9e501cc3u;
+        i ^= (i & w) >> 2;
+        i *= 0xc860a3dfu;
+        i &= w;
+        i ^= i >> 5;
+    } while (i >= q->l);
+    i += q->add;
+    return i >= q->l ? i - q->l : i;
+}
+
+/* Arguments of a grid sampler: SS_OK or the error. */
+SS__INLINE int ss__grid_check(uint32_t nx, uint32_t ny)
+{
+    if (nx == 0 || ny == 0) return SS_ERR_COUNT;
+    if ((uint64_t)nx * ny > SS__MAX_N || !ss__fits(nx * ny, 4)) return SS_ERR_TOO_LARGE;
+    return SS_OK;
+}
+
+SSDEF int ss_jittered_grid(uint32_t n, uint32_t *nx, uint32_t *ny)
+{
+    if (!nx || !ny) return SS_ERR_NULL;
+    if (n == 0) return SS_ERR_COUNT;
+    if (n > SS__MAX_N) return SS_ERR_TOO_LARGE;
+    ss__grid(n, nx, ny);
+    return SS_OK;
+}
+
+/* ----- jittered ----- */
+
+static int ss__jit_fill(uint32_t seed, uint32_t nx, uint32_t ny, void *xy)
+{
+    uint32_t kx = ss__key(seed, 0), ky = ss__key(seed, 1), cx, cy, p = 0;
+    ss__fcell fx, fy;
+    uint64_t yq = 0, yr = 0;
+    ss__fcell_init(&fx, nx);
+    ss__fcell_init(&fy, ny);
+    for (cy = 0; cy < ny; ++cy) {
+        /* row bounds: cell cy of ny, stepped once per row; x bounds stepped per point */
+        uint64_t ylo = ss__fcell_lo(&fy, yq, yr), yw, xq = 0, xr = 0;
+        uint32_t y0 = (uint32_t)ylo;
+        ss__fcell_step(&fy, &yq, &yr);
+        yw = ss__fcell_hi(yq, yr) - ylo;
+        for (cx = 0; cx < nx; ++cx, ++p) {
+            uint64_t xlo = ss__fcell_lo(&fx, xq, xr), xw;
+            uint32_t rx = ss__rand(kx, p), ry = ss__rand(ky, p);
+            ss__fcell_step(&fx, &xq, &xr);
+            xw = ss__fcell_hi(xq, xr) - xlo;
+            ss__st(xy, 2u * (size_t)p, (uint32_t)xlo + (uint32_t)(((uint64_t)rx * xw) >> 32));
+            ss__st(xy, 2u * (size_t)p + 1u, y0 + (uint32_t)(((uint64_t)ry * yw) >> 32));
+        }
+    }
+    return (int)(nx * ny);
+}
+
+SS__INLINE void ss__jit_point(uint32_t seed, uint32_t nx, uint32_t ny, uint32_t i,
+                              uint32_t out[2])
+{
+    uint32_t cy = i / nx, cx = i - cy * nx;
+    out[0] = ss__ecell_point(cx, nx, ss__rand(ss__key(seed, 0), i));
+    out[1] = ss__ecell_point(cy, ny, ss__rand(ss__key(seed, 1), i));
+}
+
+static int ss__gen_jittered(uint32_t seed, uint32_t n, void *xy)
+{
+    uint32_t nx, ny;
+    ss__grid(n, &nx, &ny);
+    return ss__jit_fill(seed, nx, ny, xy);
+}
+
+static int ss__at_jittered(uint32_t seed, uint32_t n, uint32_t i, uint32_t out[2])
+{
+    uint32_t nx, ny;
+    ss__grid(n, &nx, &ny);
+    ss__jit_point(seed, nx, ny, i, out);
+    return SS_OK;
+}
+
+SSDEF int ss_jittered_u32(uint32_t seed, uint32_t nx, uint32_t ny, uint32_t *xy)
+{
+    int e;
+    if (!xy) return SS_ERR_NULL;
+    if ((e = ss__grid_check(nx, ny)) != SS_OK) return e;
+    return ss__jit_fill(seed, nx, ny, xy);
+}
+
+SSDEF int ss_jittered_at(uint32_t seed, uint32_t nx, uint32_t ny, uint32_t i, uint32_t out[2])
+{
+    int e;
+    if (!out) return SS_ERR_NULL;
+    if ((e = ss__grid_check(nx, ny)) != SS_OK) return e;
+    if (i >= nx * ny) return SS_ERR_TOO_LARGE;
+    ss__jit_point(seed, nx, ny, i, out);
+    return SS_OK;
+}
+
+#define SS__GEN_JITTERED ss__gen_jittered
+#define SS__AT_JITTERED ss__at_jittered
+
+/* ----- N-rooks ----- */
+
+typedef struct ss__nrooks {
+    ss__perm px, py;
+    ss__fcell f;
+    uint32_t kx, ky;
+} ss__nrooks;
+
+SS__INLINE void ss__nrooks_init(ss__nrooks *g, uint32_t seed, uint32_t n)
+{
+    ss__perm_init(&g->px, n, ss__key(seed, 2));
+    ss__perm_init(&g->py, n, ss__key(seed, 3));
+    ss__fcell_init(&g->f, n);
+    g->kx = ss__key(seed, 0);
+    g->ky = ss__key(seed, 1);
+}
+
+SS__INLINE void ss__nrooks_point(const ss__nrooks *g, uint32_t i, uint32_t out[2])
+{
+    out[0] = ss__fcell_point(&g->f, ss__permute(&g->px, i), ss__rand(g->kx, i));
+    out[1] = ss__fcell_point(&g->f, ss__permute(&g->py, i), ss__rand(g->ky, i));
+}
+
+static int ss__gen_nrooks(uint32_t seed, uint32_t n, void *xy)
+{
+    ss__nrooks g;
+    uint32_t i, pt[2];
+    ss__nrooks_init(&g, seed, n);
+    for (i = 0; i < n; ++i) {
+        ss__nrooks_point(&g, i, pt);
+        ss__st(xy, 2u * (size_t)i, pt[0]);
+        ss__st(xy, 2u * (size_t)i + 1u, pt[1]);
+    }
+    return (int)n;
+}
+
+static int ss__at_nrooks(uint32_t seed, uint32_t n, uint32_t i, uint32_t out[2])
+{
+    ss__nrooks g;
+    ss__nrooks_init(&g, seed, n);
+    ss__nrooks_point(&g, i, out);
+    return SS_OK;
+}
+
+SSDEF int ss_nrooks_u32(uint32_t seed, uint32_t n, uint32_t *xy)
+{
+    if (!xy) return SS_ERR_NULL;
+    if (n == 0) return SS_ERR_COUNT;
+    if (n > SS__MAX_N || !ss__fits(n, 4)) return SS_ERR_TOO_LARGE;
+    return ss__gen_nrooks(seed, n, xy);
+}
+
+SSDEF int ss_nrooks_at(uint32_t seed, uint32_t n, uint32_t i, uint32_t out[2])
+{
+    if (!out) return SS_ERR_NULL;
+    if (n == 0) return SS_ERR_COUNT;
+    if (n > SS__MAX_N || i >= n) return SS_ERR_TOO_LARGE;
+    return ss__at_nrooks(seed, n, i, out);
+}
+
+#define SS__GEN_NROOKS ss__gen_nrooks
+#define SS__AT_NROOKS ss__at_nrooks
+
+/* ----- multi-jittered ----- */
+
+static int ss__mj_fill(uint32_t seed, uint32_t nx, uint32_t ny, void *xy)
+{
+    uint32_t n = nx * ny, kx = ss__key(seed, 0), ky = ss__key(seed, 1);
+    uint32_t ks = ss__key(seed, 2), kr = ss__key(seed, 3), cx, cy, p, k;
+    ss__fcell f;
+    ss__fcell_init(&f, n);
+    /* Rows: sub-rows cy * nx + cx, shuffled within the row (inside-out Fisher-Yates: the
+       word at j gets its canonical value, then swaps with a uniform earlier slot k <= j),
+       then placed in their 1/n rows. */
+    for (cy = 0, p = 0; cy < ny; ++cy, p += nx) {
+        for (cx = 0; cx < nx; ++cx) {
+            k = ss__scale(ss__rand(kr, p + cx), cx + 1u);
+            if (k != cx)
+                ss__st(xy, 2u * (size_t)(p + cx) + 1u, ss__ld(xy, 2u * (size_t)(p + k) + 1u));
+            ss__st(xy, 2u * (size_t)(p + k) + 1u, p + cx);
+        }
+        for (cx = 0; cx < nx; ++cx) {
+            size_t w = 2u * (size_t)(p + cx) + 1u;
+            ss__st(xy, w, ss__fcell_point(&f, ss__ld(xy, w), ss__rand(ky, p + cx)));
+        }
+    }
+    /* Columns: sub-columns cx * ny + cy, shuffled within the column the same way (stride
+       nx points: the ny cache lines of one column are reused by the next). */
+    for (cx = 0; cx < nx; ++cx) {
+        uint32_t base = cx * ny;
+        for (cy = 0, p = cx; cy < ny; ++cy, p += nx) {
+            k = ss__scale(ss__rand(ks, p), cy + 1u);
+            if (k != cy) ss__st(xy, 2u * (size_t)p, ss__ld(xy, 2u * ((size_t)k * nx + cx)));
+            ss__st(xy, 2u * ((size_t)k * nx + cx), base + cy);
+        }
+    }
+    for (p = 0; p < n; ++p) {
+        size_t w = 2u * (size_t)p;
+        ss__st(xy, w, ss__fcell_point(&f, ss__ld(xy, w), ss__rand(kx, p)));
+    }
+    return (int)n;
+}
+
+static int ss__gen_mj(uint32_t seed, uint32_t n, void *xy)
+{
+    uint32_t nx, ny;
+    ss__grid(n, &nx, &ny);
+    return ss__mj_fill(seed, nx, ny, xy);
+}
+
+SSDEF int ss_mj_u32(uint32_t seed, uint32_t nx, uint32_t ny, uint32_t *xy)
+{
+    int e;
+    if (!xy) return SS_ERR_NULL;
+    if ((e = ss__grid_check(nx, ny)) != SS_OK) return e;
+    return ss__mj_fill(seed, nx, ny, xy);
+}
+
+#define SS__GEN_MULTIJITTERED ss__gen_mj
+
+/* ----- correlated multi-jittered ----- */
+
+typedef struct ss__cmj {
+    ss__perm ps, pc, pd;
+    ss__fcell fx, fy;
+    uint64_t inv; /* s / m == (s * inv) >> ish for every s < 2^31 */
+    uint32_t m, n2, kx, ky;
+    unsigned ish;
+} ss__cmj;
+
+SS__INLINE void ss__cmj_init(ss__cmj *g, uint32_t seed, uint32_t n)
+{
+    uint32_t m = ss__isqrt(n), n2 = (n + m - 1u) / m;
+    unsigned l = 0;
+    while (((uint64_t)1 << l) < m) ++l;
+    /* inv = ceil(2^(31+l) / m) with 2^l >= m: the error inv * m - 2^(31+l) < m <= 2^l
+       keeps floor(s * inv / 2^(31+l)) == floor(s / m) for s < 2^31 (Granlund-Montgomery) */
+    g->ish = 31u + l;
+    g->inv = ((((uint64_t)1) << g->ish) + m - 1u) / m;
+    g->m = m;
+    g->n2 = n2;
+    ss__perm_init(&g->ps, n, ss__key(seed, 2));
+    ss__perm_init(&g->pc, m, ss__key(seed, 3));
+    ss__perm_init(&g->pd, n2, ss__key(seed, 4));
+    ss__fcell_init(&g->fx, m * n2);
+    ss__fcell_init(&g->fy, n);
+    g->kx = ss__key(seed, 0);
+    g->ky = ss__key(seed, 1);
+}
+
+SS__INLINE void ss__cmj_point(const ss__cmj *g, uint32_t i, uint32_t out[2])
+{
+    uint32_t s = ss__permute(&g->ps, i);
+    uint32_t b = (uint32_t)(((uint64_t)s * g->inv) >> g->ish), a = s - b * g->m;
+    uint32_t c = ss__permute(&g->pc, a), d = ss__permute(&g->pd, b);
+    out[0] = ss__fcell_point(&g->fx, c * g->n2 + d, ss__rand(g->kx, s));
+    out[1] = ss__fcell_point(&g->fy, s, ss__rand(g->ky, s));
+}
+
+static int ss__gen_cmj(uint32_t seed, uint32_t n, void *xy)
+{
+    ss__cmj g;
+    uint32_t i, pt[2];
+    ss__cmj_init(&g, seed, n);
+    for (i = 0; i < n; ++i) {
+        ss__cmj_point(&g, i, pt);
+        ss__st(xy, 2u * (size_t)i, pt[0]);
+        ss__st(xy, 2u * (size_t)i + 1u, pt[1]);
+    }
+    return (int)n;
+}
+
+static int ss__at_cmj(uint32_t seed, uint32_t n, uint32_t i, uint32_t out[2])
+{
+    ss__cmj g;
+    ss__cmj_init(&g, seed, n);
+    ss__cmj_point(&g, i, out);
+    return SS_OK;
+}
+
+SSDEF int ss_cmj_u32(uint32_t seed, uint32_t n, uint32_t *xy)
+{
+    if (!xy) return SS_ERR_NULL;
+    if (n == 0) return SS_ERR_COUNT;
+    if (n > SS__MAX_N || !ss__fits(n, 4)) return SS_ERR_TOO_LARGE;
+    return ss__gen_cmj(seed, n, xy);
+}
+
+SSDEF int ss_cmj_at(uint32_t seed, uint32_t n, uint32_t i, uint32_t out[2])
+{
+    if (!out) return SS_ERR_NULL;
+    if (n == 0) return SS_ERR_COUNT;
+    if (n > SS__MAX_N || i >= n) return SS_ERR_TOO_LARGE;
+    return ss__at_cmj(seed, n, i, out);
+}
+
+#define SS__GEN_CMJ ss__gen_cmj
+#define SS__AT_CMJ ss__at_cmj

@@ -49,7 +49,8 @@ SSDEF int ss_discrepancy_fast(ss_discrepancy_kind kind, const double *xy, uint32
    expected for spread-out sets (O(n^2) only when nearly all points share one cell). */
 SSDEF int ss_min_distance(const double *xy, uint32_t n, int torus, double *out);
 /* Lagae and Dutre's relative radius rho = d_min / d_max, d_max = sqrt(2 / (sqrt(3) n)) the
-   distance of n points in hexagonal packing on the unit torus (0 for n = 0). */
+   distance of n points in hexagonal packing on the unit torus (0 for n = 0). Declared here
+   and in the blue-noise section (same prototype); defined by whichever is compiled in. */
 SSDEF double ss_rho(double min_distance, uint32_t n);
 
 /* SPECTRUM. The periodogram on the integer frequency grid f = (fx, fy), -r <= fx, fy <= r:

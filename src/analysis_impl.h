@@ -415,11 +415,13 @@ SSDEF int ss_discrepancy(ss_discrepancy_kind kind, const double *xy, uint32_t n,
 
 /* ----- minimum distance ----- */
 
+/* ss_rho is shared with the blue-noise family, which defines it when it is compiled in. */
+#ifdef STRATSAMP_NO_BLUENOISE
 SSDEF double ss_rho(double min_distance, uint32_t n)
 {
-    if (n == 0) return 0.0;
-    return min_distance / sqrt(2.0 / (sqrt(3.0) * (double)n));
+    return min_distance * sqrt(0.5 * sqrt(3.0) * (double)n);
 }
+#endif
 
 SSDEF int ss_min_distance(const double *xy, uint32_t n, int torus, double *out)
 {

@@ -1,0 +1,405 @@
+/* tests/test_analysis.c - the analysis family: discrepancies (expected values of random sets,
+   fast path = exact path), periodogram (brute force, white noise averages 1, a grid's peaks),
+   spectral statistics, minimum distance, integrands, error codes.
+
+   Statistical checks use a tolerance of 4 standard errors, the standard error measured from
+   the same samples (so the bound follows the real variance), and each also checks that this
+   tolerance is below a stated fraction of the value, so that the test would fail on a wrong
+   formula (a 10% error in a discrepancy, for instance). Seeds are fixed: the outcome is
+   deterministic. */
+#define STRATSAMP_IMPLEMENTATION
+#include "stratsamp.h"
+#include "check.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+static double *points(uint32_t seed, uint32_t n)
+{
+    double *xy = (double *)malloc(2 * sizeof(double) * (n ? n : 1));
+    if (xy && n) ss_generate_d(SS_RANDOM, seed, n, xy);
+    return xy;
+}
+
+static int rel_close(double a, double b, double rel, double abs_tol)
+{
+    return fabs(a - b) <= rel * fabs(b) + abs_tol;
+}
+
+/* E[D^2] of n uniform points: L2-star^2 5/(36n), CD 7/(18n), WD 17/(36n). */
+static void test_expected_discrepancy(void)
+{
+    const uint32_t n = 64, sets = 6000;
+    const double expect[3] = {5.0 / 36.0 / 64.0, 7.0 / 18.0 / 64.0, 17.0 / 36.0 / 64.0};
+    static const char *const names[3] = {"L2-star^2", "CD^2", "WD^2"};
+    double sum[3] = {0, 0, 0}, sq[3] = {0, 0, 0};
+    uint32_t s;
+    int k;
+    for (s = 0; s < sets; ++s) {
+        double *xy = points(1000u + s, n);
+        for (k = 0; k < 3; ++k) {
+            double d = 0.0;
+            ss_discrepancy_exact((ss_discrepancy_kind)k, xy, n, &d);
+            if (k == 0) d *= d; /* scipy's L2-star is the square root */
+            sum[k] += d;
+            sq[k] += d * d;
+        }
+        free(xy);
+    }
+    for (k = 0; k < 3; ++k) {
+        double mean = sum[k] / sets;
+        double var = (sq[k] - sets * mean * mean) / (sets - 1.0);
+        double tol = 4.0 * sqrt(var / sets);
+        CHECK(fabs(mean - expect[k]) <= tol, "%s mean over %u sets of %u random points %.6g, "
+              "expected %.6g +- %.3g", names[k], sets, n, mean, expect[k], tol);
+        /* meaningful: a formula 10% off would be outside the tolerance */
+        CHECK(tol < 0.05 * expect[k], "%s tolerance %.3g is not below 5%% of %.3g", names[k], tol,
+              expect[k]);
+        CHECK(fabs(1.1 * mean - expect[k]) > tol, "%s: a 10%% error would pass", names[k]);
+    }
+}
+
+static void compare_paths(const char *what, const double *xy, uint32_t n)
+{
+    int k;
+    for (k = 0; k < 3; ++k) {
+        double a = -1, b = -2, c = -3;
+        int r1 = ss_discrepancy_exact((ss_discrepancy_kind)k, xy, n, &a);
+        int r2 = ss_discrepancy_fast((ss_discrepancy_kind)k, xy, n, &b);
+        int r3 = ss_discrepancy((ss_discrepancy_kind)k, xy, n, &c);
+        CHECK(r1 == SS_OK && r2 == SS_OK && r3 == SS_OK, "%s n=%u kind %d: codes %d %d %d", what,
+              n, k, r1, r2, r3);
+        CHECK(rel_close(b, a, 1e-10, 1e-15), "%s n=%u kind %d: fast %.17g exact %.17g", what, n, k,
+              b, a);
+        CHECK(c == (n <= SS_DISCREPANCY_EXACT_MAX ? a : b), "%s n=%u kind %d: ss_discrepancy "
+              "picked the wrong path", what, n, k);
+    }
+}
+
+static void test_fast_equals_exact(void)
+{
+    static const uint32_t sizes[] = {1, 2, 3, 5, 17, 100, 257, 1000, 2500};
+    size_t t;
+    uint32_t i, n;
+    int kind;
+    for (t = 0; t < sizeof sizes / sizeof *sizes; ++t) {
+        double *xy = points(77u + (uint32_t)t, sizes[t]);
+        compare_paths("random", xy, sizes[t]);
+        /* heavy ties: an 8 x 8 lattice of values, with 0, 1/2 and 1 among them */
+        for (i = 0; i < 2 * sizes[t]; ++i) xy[i] = floor(xy[i] * 9.0) / 8.0;
+        compare_paths("ties", xy, sizes[t]);
+        free(xy);
+    }
+    /* all points equal; all on the line x = 1/2 */
+    n = 300;
+    {
+        double *xy = (double *)malloc(2 * sizeof(double) * n);
+        for (i = 0; i < n; ++i) {
+            xy[2 * i] = 0.5;
+            xy[2 * i + 1] = 0.25;
+        }
+        compare_paths("equal", xy, n);
+        for (i = 0; i < n; ++i) xy[2 * i + 1] = (i + 0.5) / n;
+        compare_paths("x=1/2", xy, n);
+        free(xy);
+    }
+    /* every sampler built in */
+    for (kind = 0; kind < (int)SS_KIND_COUNT; ++kind) {
+        double *xy;
+        int m;
+        if (!ss_kind_available((ss_kind)kind)) continue;
+        xy = (double *)malloc(2 * sizeof(double) * 1024);
+        m = ss_generate_d((ss_kind)kind, 5u, 1024, xy);
+        CHECK(m > 0, "%s: generate %d", ss_kind_name((ss_kind)kind), m);
+        if (m > 0) compare_paths(ss_kind_name((ss_kind)kind), xy, (uint32_t)m);
+        free(xy);
+    }
+}
+
+static void test_periodogram_brute(void)
+{
+    const uint32_t n = 50;
+    const int r = 6, w = 13;
+    double *xy = points(9u, n), p[13 * 13], worst = 0.0;
+    int fx, fy;
+    uint32_t j;
+    CHECK(ss_periodogram(xy, n, r, p) == SS_OK, "periodogram n=50 r=6");
+    for (fy = -r; fy <= r; ++fy)
+        for (fx = -r; fx <= r; ++fx) {
+            double re = 0.0, im = 0.0, ref;
+            for (j = 0; j < n; ++j) {
+                double a = 2.0 * 3.14159265358979323846 * (fx * xy[2 * j] + fy * xy[2 * j + 1]);
+                re += cos(a);
+                im -= sin(a);
+            }
+            ref = (re * re + im * im) / n;
+            if (fabs(p[(fy + r) * w + fx + r] - ref) > worst) worst = fabs(p[(fy + r) * w + fx + r] - ref);
+        }
+    CHECK(worst < 1e-10, "periodogram against the direct sum: worst difference %.3g", worst);
+    CHECK(fabs(p[r * w + r] - n) < 1e-9, "P(0) = %.17g, expected n = %u", p[r * w + r], n);
+    free(xy);
+}
+
+static void test_periodogram_white(void)
+{
+    const uint32_t n = 256, sets = 40;
+    const int r = 16, w = 33;
+    double *p = (double *)calloc((size_t)w * w, sizeof(double));
+    double *one = (double *)malloc((size_t)w * w * sizeof(double));
+    double mean[17], aniso[17], sum = 0.0, sq = 0.0, cnt[17], nu = -1.0, osc = -1.0;
+    uint32_t s;
+    int fx, fy, b, bad = 0;
+    for (s = 0; s < sets; ++s) {
+        double *xy = points(5000u + s, n), m = 0.0;
+        ss_periodogram(xy, n, r, one);
+        for (b = 0; b < w * w; ++b) {
+            p[b] += one[b] / sets;
+            if (b != r * w + r) m += one[b];
+        }
+        m /= (w * w - 1.0);
+        sum += m;
+        sq += m * m;
+        free(xy);
+    }
+    {
+        double mm = sum / sets, var = (sq - sets * mm * mm) / (sets - 1.0), tol = 4.0 * sqrt(var / sets);
+        CHECK(fabs(mm - 1.0) <= tol, "white noise: mean periodogram %.5f, expected 1 +- %.3g", mm, tol);
+        CHECK(tol < 0.05, "white-noise tolerance %.3g is not below 0.05", tol);
+    }
+    CHECK(ss_radial_power(p, r, mean, aniso) == SS_OK, "radial power");
+    for (b = 0; b <= r; ++b) cnt[b] = 0;
+    for (fy = -r; fy <= r; ++fy)
+        for (fx = -r; fx <= r; ++fx) {
+            b = (int)floor(sqrt((double)(fx * fx + fy * fy)) + 0.5);
+            if (b <= r) cnt[b] += 1;
+        }
+    CHECK(fabs(mean[0] - n) < 1e-9, "radial bin 0 is the DC term: %.17g", mean[0]);
+    for (b = 1; b <= r; ++b) {
+        /* P(f) ~ Exp(1) for each f, P(-f) = P(f): cnt/2 independent values per set */
+        double tol = 5.0 / sqrt(cnt[b] / 2.0 * sets);
+        if (fabs(mean[b] - 1.0) > tol) ++bad;
+    }
+    CHECK(bad == 0, "white noise: %d radial bins outside 5 sigma of 1", bad);
+    {
+        double a = 0.0;
+        for (b = 8; b <= r; ++b) a += aniso[b];
+        a /= (r - 7);
+        /* averaged over K = 40 periodograms the anisotropy floor is about 1/K */
+        CHECK(a * sets > 0.7 && a * sets < 1.4, "white-noise anisotropy %.4f, expected ~1/%u", a, sets);
+    }
+    CHECK(ss_spectral_stats(p, r, n, &nu, &osc) == SS_OK, "spectral stats");
+    CHECK(nu == 0.0, "white noise has no effective Nyquist frequency: %.4g", nu);
+    CHECK(osc >= 0.0 && osc < 3.0, "white-noise oscillation %.4g", osc);
+    free(p);
+    free(one);
+}
+
+static void test_periodogram_grid(void)
+{
+    const uint32_t k = 8, n = 64;
+    const int r = 20, w = 41;
+    double xy[2 * 64], p[41 * 41], worst_peak = 0.0, worst_zero = 0.0, nu = 0.0, osc = 0.0;
+    double osc_white = 0.0;
+    uint32_t i, j;
+    int fx, fy;
+    for (j = 0; j < k; ++j)
+        for (i = 0; i < k; ++i) {
+            xy[2 * (j * k + i)] = (i + 0.5) / k;
+            xy[2 * (j * k + i) + 1] = (j + 0.5) / k;
+        }
+    CHECK(ss_periodogram(xy, n, r, p) == SS_OK, "grid periodogram");
+    for (fy = -r; fy <= r; ++fy)
+        for (fx = -r; fx <= r; ++fx) {
+            double v = p[(fy + r) * w + fx + r];
+            if (fx % (int)k == 0 && fy % (int)k == 0) {
+                if (fabs(v - n) > worst_peak) worst_peak = fabs(v - n);
+            } else if (fabs(v) > worst_zero) {
+                worst_zero = fabs(v);
+            }
+        }
+    CHECK(worst_peak < 1e-9, "grid: P = n at multiples of the grid frequency (worst %.3g)", worst_peak);
+    CHECK(worst_zero < 1e-9, "grid: P = 0 elsewhere (worst %.3g)", worst_zero);
+    CHECK(ss_spectral_stats(p, r, n, &nu, &osc) == SS_OK, "grid spectral stats");
+    CHECK(fabs(nu - 1.0) < 1e-12, "grid: effective Nyquist %.17g, expected 1", nu);
+    {
+        double *wx = points(3u, n), pw[41 * 41];
+        ss_periodogram(wx, n, r, pw);
+        ss_spectral_stats(pw, r, n, NULL, &osc_white);
+        free(wx);
+    }
+    CHECK(osc > 3.0 * osc_white, "grid oscillation %.4g should dwarf white noise's %.4g", osc, osc_white);
+}
+
+static double brute_min(const double *xy, uint32_t n, int torus)
+{
+    double best = HUGE_VAL;
+    uint32_t i, j;
+    for (i = 0; i < n; ++i)
+        for (j = i + 1; j < n; ++j) {
+            double dx = fabs(xy[2 * i] - xy[2 * j]), dy = fabs(xy[2 * i + 1] - xy[2 * j + 1]);
+            if (torus) {
+                dx = dx > 0.5 ? 1.0 - dx : dx;
+                dy = dy > 0.5 ? 1.0 - dy : dy;
+            }
+            if (sqrt(dx * dx + dy * dy) < best) best = sqrt(dx * dx + dy * dy);
+        }
+    return best;
+}
+
+static void test_min_distance(void)
+{
+    double xy[2 * 100], d = -1.0, *r;
+    uint32_t i, j, n;
+    int torus;
+    for (j = 0; j < 10; ++j)
+        for (i = 0; i < 10; ++i) {
+            xy[2 * (j * 10 + i)] = (i + 0.5) / 10.0;
+            xy[2 * (j * 10 + i) + 1] = (j + 0.5) / 10.0;
+        }
+    for (torus = 0; torus < 2; ++torus) {
+        CHECK(ss_min_distance(xy, 100, torus, &d) == SS_OK && fabs(d - 0.1) < 1e-15,
+              "10x10 grid (torus %d): %.17g", torus, d);
+    }
+    xy[0] = 0.1; xy[1] = 0.1; xy[2] = 0.95; xy[3] = 0.1;
+    ss_min_distance(xy, 2, 0, &d);
+    CHECK(fabs(d - 0.85) < 1e-15, "two points in the square: %.17g, expected 0.85", d);
+    ss_min_distance(xy, 2, 1, &d);
+    CHECK(fabs(d - 0.15) < 1e-15, "two points on the torus: %.17g, expected 0.15", d);
+    xy[0] = 0.0; xy[1] = 0.0; xy[2] = 1.0; xy[3] = 1.0;
+    ss_min_distance(xy, 2, 1, &d);
+    CHECK(d == 0.0, "(0,0) and (1,1) coincide on the torus: %.17g", d);
+    ss_min_distance(xy, 2, 0, &d);
+    CHECK(fabs(d - sqrt(2.0)) < 1e-15, "(0,0) and (1,1) in the square: %.17g", d);
+    /* random sets, a clustered set, duplicates: against the brute force */
+    for (n = 2; n <= 3000; n = n * 3 + 1) {
+        r = points(600u + n, n);
+        for (torus = 0; torus < 2; ++torus) {
+            ss_min_distance(r, n, torus, &d);
+            CHECK(d == brute_min(r, n, torus), "random n=%u torus %d: %.17g vs %.17g", n, torus, d,
+                  brute_min(r, n, torus));
+        }
+        for (i = 0; i < n; ++i) { /* a cluster near (0.3, 0.3) and near the corner (1, 1) */
+            r[2 * i] = (i & 1) ? 0.3 + 1e-3 * r[2 * i] : 1.0 - 1e-3 * r[2 * i];
+            r[2 * i + 1] = (i & 1) ? 0.3 + 1e-3 * r[2 * i + 1] : 1.0 - 1e-3 * r[2 * i + 1];
+        }
+        for (torus = 0; torus < 2; ++torus) {
+            ss_min_distance(r, n, torus, &d);
+            CHECK(d == brute_min(r, n, torus), "clustered n=%u torus %d: %.17g vs %.17g", n, torus,
+                  d, brute_min(r, n, torus));
+        }
+        if (n > 2) {
+            r[2 * (n - 1)] = r[0];
+            r[2 * (n - 1) + 1] = r[1];
+            ss_min_distance(r, n, 0, &d);
+            CHECK(d == 0.0, "a duplicate point gives 0 (n=%u): %.17g", n, d);
+        }
+        free(r);
+    }
+    CHECK(fabs(ss_rho(sqrt(2.0 / (sqrt(3.0) * 1000.0)), 1000) - 1.0) < 1e-15,
+          "rho of the hexagonal-packing distance is 1");
+    CHECK(ss_rho(0.01, 0) == 0.0, "rho with n = 0");
+}
+
+static void test_integrands(void)
+{
+    static const char *const names[SS_INT_COUNT] = {"disc", "gaussian", "bilinear", "triangle",
+                                                    "step"};
+    const double pi = 3.14159265358979323846;
+    const double refs[SS_INT_COUNT] = {0.5, 0.5577462853510335, 0.25, 0.5, 1.0 / 3.14159265358979323846};
+    /* Var f for one uniform point: E f^2 - (E f)^2 */
+    const double var[SS_INT_COUNT] = {0.25, 0.35777625270483815 - 0.5577462853510335 * 0.5577462853510335,
+                                      1.0 / 9.0 - 1.0 / 16.0, 0.25,
+                                      1.0 / 3.14159265358979323846 * (1.0 - 1.0 / 3.14159265358979323846)};
+    const double quad_tol[SS_INT_COUNT] = {1e-3, 1e-7, 1e-7, 1e-3, 1e-3};
+    const uint32_t g = 1024, n = 64, sets = 6000;
+    int f;
+    (void)pi;
+    for (f = 0; f < (int)SS_INT_COUNT; ++f) {
+        double ref = -1, sum = 0.0, v, mse = 0.0, sq = 0.0;
+        uint32_t i, j, s;
+        CHECK(ss_integrand_name((ss_integrand)f) && strcmp(ss_integrand_name((ss_integrand)f), names[f]) == 0,
+              "integrand %d name", f);
+        CHECK(ss_integrand_reference((ss_integrand)f, &ref) == SS_OK && fabs(ref - refs[f]) < 1e-15,
+              "%s reference %.17g, expected %.17g", names[f], ref, refs[f]);
+        /* midpoint rule on a 1024^2 grid */
+        for (j = 0; j < g; ++j)
+            for (i = 0; i < g; ++i) {
+                ss_integrand_eval((ss_integrand)f, (i + 0.5) / g, (j + 0.5) / g, &v);
+                sum += v;
+            }
+        sum /= (double)g * g;
+        CHECK(fabs(sum - ref) < quad_tol[f], "%s: midpoint rule %.10f, reference %.10f", names[f], sum, ref);
+        /* ss_integrate on random points: n E[(I_n - I)^2] = Var f */
+        for (s = 0; s < sets; ++s) {
+            double *xy = points(90000u + s, n), est, e2;
+            ss_integrate((ss_integrand)f, xy, n, &est);
+            e2 = (est - ref) * (est - ref) * n;
+            mse += e2;
+            sq += e2 * e2;
+            free(xy);
+        }
+        mse /= sets;
+        {
+            double sd = sqrt((sq / sets - mse * mse) / (sets - 1.0)), tol = 4.0 * sd;
+            CHECK(fabs(mse - var[f]) <= tol, "%s: n MSE of random points %.5f, expected Var f = %.5f +- %.3g",
+                  names[f], mse, var[f], tol);
+            CHECK(tol < 0.1 * var[f], "%s: tolerance %.3g too loose", names[f], tol);
+        }
+    }
+    CHECK(ss_integrand_name(SS_INT_COUNT) == NULL, "name of a non-integrand");
+}
+
+static void test_errors(void)
+{
+    double xy[4] = {0.1, 0.2, 0.3, 0.4}, d, p[9], m[2];
+    int k;
+    for (k = 0; k < 3; ++k) {
+        CHECK(ss_discrepancy((ss_discrepancy_kind)k, NULL, 2, &d) == SS_ERR_NULL, "NULL points");
+        CHECK(ss_discrepancy_fast((ss_discrepancy_kind)k, xy, 2, NULL) == SS_ERR_NULL, "NULL out");
+        CHECK(ss_discrepancy_exact((ss_discrepancy_kind)k, xy, 0, &d) == SS_ERR_COUNT, "n = 0");
+    }
+    CHECK(ss_discrepancy((ss_discrepancy_kind)3, xy, 2, &d) == SS_ERR_ARG, "bad discrepancy kind");
+    CHECK(ss_discrepancy((ss_discrepancy_kind)-1, xy, 2, &d) == SS_ERR_ARG, "negative kind");
+    xy[3] = 1.5;
+    CHECK(ss_discrepancy(SS_DISC_L2STAR, xy, 2, &d) == SS_ERR_ARG, "a point above 1");
+    CHECK(ss_min_distance(xy, 2, 0, &d) == SS_ERR_ARG, "min distance: a point above 1");
+    xy[3] = -0.25;
+    CHECK(ss_discrepancy_fast(SS_DISC_WRAPAROUND, xy, 2, &d) == SS_ERR_ARG, "a negative point");
+    xy[3] = sqrt(-1.0);
+    CHECK(ss_discrepancy_fast(SS_DISC_CENTERED, xy, 2, &d) == SS_ERR_ARG, "NaN");
+    CHECK(ss_periodogram(xy, 2, 1, p) == SS_ERR_ARG, "periodogram of NaN");
+    CHECK(ss_integrate(SS_INT_DISC, xy, 2, &d) == SS_ERR_ARG, "integrate NaN");
+    xy[3] = 1.0; /* 1 is allowed (closed cube, as scipy) */
+    CHECK(ss_discrepancy(SS_DISC_L2STAR, xy, 2, &d) == SS_OK, "1.0 is in the closed cube");
+    CHECK(ss_min_distance(xy, 1, 0, &d) == SS_ERR_COUNT, "min distance of one point");
+    CHECK(ss_min_distance(xy, 2, 0, NULL) == SS_ERR_NULL, "min distance NULL out");
+    CHECK(ss_periodogram(xy, 2, 0, p) == SS_ERR_ARG, "periodogram r = 0");
+    CHECK(ss_periodogram(xy, 2, SS_PERIODOGRAM_MAX_R + 1, p) == SS_ERR_TOO_LARGE, "periodogram r too big");
+    CHECK(ss_periodogram(xy, 2, 1, NULL) == SS_ERR_NULL, "periodogram NULL out");
+    CHECK(ss_periodogram(xy, 0, 1, p) == SS_ERR_COUNT, "periodogram n = 0");
+    ss_periodogram(xy, 2, 1, p);
+    CHECK(ss_radial_power(p, 1, NULL, NULL) == SS_ERR_NULL, "radial power NULL mean");
+    CHECK(ss_radial_power(p, 0, m, NULL) == SS_ERR_ARG, "radial power r = 0");
+    CHECK(ss_radial_power(p, 1, m, NULL) == SS_OK, "radial power without anisotropy");
+    CHECK(ss_spectral_stats(p, 1, 0, &d, &d) == SS_ERR_COUNT, "spectral stats n = 0");
+    CHECK(ss_spectral_stats(NULL, 1, 2, &d, &d) == SS_ERR_NULL, "spectral stats NULL");
+    CHECK(ss_integrand_reference(SS_INT_COUNT, &d) == SS_ERR_ARG, "bad integrand");
+    CHECK(ss_integrand_eval((ss_integrand)-1, 0.5, 0.5, &d) == SS_ERR_ARG, "bad integrand eval");
+    CHECK(ss_integrate(SS_INT_DISC, xy, 0, &d) == SS_ERR_COUNT, "integrate n = 0");
+    CHECK(ss_integrate(SS_INT_DISC, NULL, 2, &d) == SS_ERR_NULL, "integrate NULL");
+    CHECK(ss_integrate(SS_INT_DISC, xy, 2, NULL) == SS_ERR_NULL, "integrate NULL out");
+}
+
+int main(void)
+{
+    test_expected_discrepancy();
+    test_fast_equals_exact();
+    test_periodogram_brute();
+    test_periodogram_white();
+    test_periodogram_grid();
+    test_min_distance();
+    test_integrands();
+    test_errors();
+    return check_done("analysis");
+}

@@ -7,7 +7,8 @@
    THE SCENE
       The box is [0,1]^3 (y up, open at z = 1, where the camera looks in from z = 2.4 with a
       40 degree field of view): red left wall, green right wall, white floor, ceiling and back
-      wall (albedo 0.75), a square area light of 0.4 x 0.4 just under the ceiling, a mirror
+      wall (albedo 0.75), a square area light of 0.6 x 0.6 just under the ceiling (large, so
+      that the caustics of the two spheres, which no light sampling can reach, stay tame), a mirror
       sphere at the back left and a glass sphere (index 1.5) at the front right. Spheres and
       axis-aligned rectangles only. --dof gives the camera a thin lens (radius 0.025) focused
       on the glass sphere.
@@ -37,9 +38,11 @@
       past the end read independent random points of a stream of their own.
 
    --compare
-      Renders a converged reference (cached in RENDER_DIR as a float file named by scene,
-      size, reference spp and a version tag, so later runs reuse it), then the scene with every
-      sampler compiled in, at --spp, and prints one line per sampler:
+      Renders a converged reference (--ref-spp samples per pixel, default 1024, with sobol
+      when it is compiled in, else random, and a seed of its own; cached in RENDER_DIR, default
+      build/render, as a float file named by scene, size, sampler, spp and a version tag, so
+      later runs reuse it), then the scene with every sampler compiled in (or only --sampler),
+      at --spp, and prints one line per sampler:
          NAME psnr=XX.XX ssim=0.XXXX rmse=X.XXXXXX time=X.XXs
       psnr: 20 log10(1 / RMSE) over the R, G, B values of the tone-mapped images (clamp to
       [0,1], then gamma 1/2.2, the values written to the PNG before rounding to 8 bits);
@@ -90,7 +93,9 @@
 #endif
 
 #define PT_PI 3.14159265358979323846
+#ifndef MAX_BOUNCES
 #define MAX_BOUNCES 8
+#endif
 #define NDIM (2 + 3 * MAX_BOUNCES)
 #define REF_VERSION 1 /* bump when the scene or the integrator changes */
 
@@ -188,9 +193,9 @@ static void build_scene(scene *sc, int dof)
     sc->q[sc->nq++] = mkquad(v3(0, 0, 0), v3(0, 1, 0), v3(1, 0, 0), MAT_DIFFUSE, white);
     /* the light: facing down (u x v = -y), just under the ceiling */
     sc->light = sc->nq;
-    sc->q[sc->nq++] = mkquad(v3(0.3, 0.999, 0.3), v3(0.4, 0, 0), v3(0, 0, 0.4), MAT_LIGHT, one);
-    sc->le = v3(6, 5.4, 4.5);
-    sc->area = 0.4 * 0.4;
+    sc->q[sc->nq++] = mkquad(v3(0.2, 0.999, 0.2), v3(0.6, 0, 0), v3(0, 0, 0.6), MAT_LIGHT, one);
+    sc->le = v3(2.7, 2.4, 2.0);
+    sc->area = 0.6 * 0.6;
     sc->ns = 0;
     sc->s[sc->ns++] = mksphere(v3(0.28, 0.2, 0.36), 0.2, MAT_MIRROR, v3(0.95, 0.95, 0.95));
     sc->s[sc->ns++] = mksphere(v3(0.72, 0.2, 0.66), 0.2, MAT_GLASS, v3(0.98, 0.98, 0.98));
@@ -627,12 +632,12 @@ static const glyph font[] = {
     {'C', " ### #   ##    #    #    #   # ### "}, {'D', "#### #   ##   ##   ##   ##   ##### "},
     {'E', "######    #    #### #    #    #####"}, {'F', "######    #    #### #    #    #    "},
     {'G', " ### #   ##    # ####   ##   # ####"}, {'H', "#   ##   ##   #######   ##   ##   #"},
-    {'I', " ###   #    #    #    #    #   ### "}, {'J', "  ###   #    #    #    ##   # ### "},
+    {'I', " ###   #    #    #    #    #   ### "}, {'J', "  ###   #    #    #    # #  #  ##  "},
     {'K', "#   ##  # # #  ##   # #  #  # #   #"}, {'L', "#    #    #    #    #    #    #####"},
-    {'M', "#   ### ## # ##   ##   ##   ##   #"}, {'N', "#   ###  ## # ##  ###   ##   ##   #"},
+    {'M', "#   ### ### # ##   ##   ##   ##   #"}, {'N', "#   ###  ## # ##  ###   ##   ##   #"},
     {'O', " ### #   ##   ##   ##   ##   # ### "}, {'P', "#### #   ##   ##### #    #    #    "},
     {'Q', " ### #   ##   ##   ## # ##  #  ## #"}, {'R', "#### #   ##   ##### # #  #  # #   #"},
-    {'S', " ####    #     ###     #    #####  "}, {'T', "#####  #    #    #    #    #    #  "},
+    {'S', " #####    #     ###     #    ##### "}, {'T', "#####  #    #    #    #    #    #  "},
     {'U', "#   ##   ##   ##   ##   ##   # ### "}, {'V', "#   ##   ##   ##   ##   # # #   #  "},
     {'W', "#   ##   ##   ## # ## # ## # # # # "}, {'X', "#   ##   # # #   #   # # #   ##   #"},
     {'Y', "#   ##   # # #   #    #    #    #  "}, {'Z', "#####    #   #   #   #   #    #####"},
@@ -805,7 +810,7 @@ static int run_compare(const scene *sc, const options *op)
         ss_kind kind = (ss_kind)k;
         double t, p;
         float *img;
-        if (!ss_kind_available(kind)) continue;
+        if (!ss_kind_available(kind) || (op->kind_set && kind != op->kind)) continue;
         img = (float *)malloc(sizeof(float) * 3 * (size_t)npx);
         if (!img) die("image", SS_ERR_NOMEM);
         t = render(sc, kind, op->seed, op->spp, w, img, ss_kind_name(kind), op->quiet);

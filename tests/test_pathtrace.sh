@@ -1,0 +1,136 @@
+#!/usr/bin/env bash
+# tests/test_pathtrace.sh - the path tracer example: command line, determinism, convergence
+# against the reference, the samplers' ranking at 16 spp, adaptive against uniform sampling.
+# Prints "#result P F". BUILD names the build directory (default build); the binary is
+# $BUILD/pathtrace (PATHTRACE overrides). Renders into a fresh temporary directory, so no
+# cached reference is reused: about 10 s on one core.
+set -u
+build=${BUILD:-build}
+pt=${PATHTRACE:-$build/pathtrace}
+pass=0; fail=0
+ok() { pass=$((pass + 1)); }
+bad() { fail=$((fail + 1)); echo "FAIL pathtrace: $*"; }
+check() { # condition-status message
+  if [ "$1" -eq 0 ]; then ok; else bad "$2"; fi
+}
+if [ ! -x "$pt" ]; then
+  bad "$pt not built"
+  echo "#result $pass $fail"; exit 1
+fi
+dir=$(mktemp -d)
+trap 'rm -rf "$dir"' EXIT
+
+# --- bad arguments: exit 2, exactly one line on stderr, nothing on stdout -------------------
+bad_args() {
+  local rc lines
+  "$pt" "$@" >"$dir/out" 2>"$dir/err"; rc=$?
+  lines=$(wc -l <"$dir/err")
+  if [ "$rc" -eq 2 ] && [ "$lines" -eq 1 ] && [ ! -s "$dir/out" ]; then ok
+  else bad "'$*': exit $rc, $lines stderr lines (want 2, 1)"; fi
+}
+bad_args --sampler nosuch
+bad_args --sampler
+bad_args --spp 0
+bad_args --spp 12x
+bad_args --spp -3
+bad_args --size 0
+bad_args --size 99999
+bad_args --seed 4294967296
+bad_args --frobnicate
+bad_args --out
+bad_args --compare --compare-adaptive
+bad_args --compare --size 8
+
+# --- a plain render: a PNG of the asked size --------------------------------------------
+"$pt" --size 24 --spp 2 --out "$dir/a.png" --quiet; rc=$?
+check $rc "plain render exit $rc"
+sig=$(od -An -tx1 -N8 "$dir/a.png" 2>/dev/null | tr -d ' \n')
+[ "$sig" = "89504e470d0a1a0a" ]; check $? "a.png is not a PNG ($sig)"
+wh=$(od -An -tu1 -j16 -N8 "$dir/a.png" 2>/dev/null | tr -s ' ' | sed 's/^ //')
+[ "$wh" = "0 0 0 24 0 0 0 24" ]; check $? "a.png is not 24 x 24 ($wh)"
+
+# --- determinism: the same seed gives the same picture, another seed another ----------------
+kinds=""
+for k in random jittered nrooks mj cmj halton hammersley sobol pj pmj pmj02 poisson bridson \
+         dartstrat; do
+  if "$pt" --sampler "$k" --size 16 --spp 4 --seed 7 --out "$dir/d1.png" --quiet 2>/dev/null
+  then
+    kinds="$kinds $k"
+    "$pt" --sampler "$k" --size 16 --spp 4 --seed 7 --out "$dir/d2.png" --quiet
+    cmp -s "$dir/d1.png" "$dir/d2.png"; check $? "$k: two renders with seed 7 differ"
+    "$pt" --sampler "$k" --size 16 --spp 4 --seed 8 --out "$dir/d3.png" --quiet
+    ! cmp -s "$dir/d1.png" "$dir/d3.png"; check $? "$k: seeds 7 and 8 give the same picture"
+  else
+    echo "SKIP pathtrace: sampler $k not compiled in"
+  fi
+done
+echo "pathtrace: samplers available:$kinds"
+
+# --- convergence: PSNR against the reference rises with spp ---------------------------------
+size=64
+prev=""
+for spp in 4 16 64; do
+  line=$("$pt" --compare --sampler random --size $size --spp $spp --render-dir "$dir" --quiet)
+  p=$(printf '%s\n' "$line" | sed -n 's/^random psnr=\([0-9.]*\) .*/\1/p')
+  if [ -z "$p" ]; then bad "no psnr in '$line'"; continue; fi
+  echo "pathtrace: random $spp spp psnr=$p"
+  if [ -n "$prev" ]; then
+    awk -v a="$prev" -v b="$p" 'BEGIN { exit !(b >= a + 3.0) }'
+    check $? "random psnr at $spp spp ($p) not 3 dB above the previous ($prev)"
+  fi
+  prev=$p
+done
+
+# --- every sampler at 16 spp, two seeds: line format, pictures, ranking ----------------------
+for seed in 1 2; do
+  "$pt" --compare --size $size --spp 16 --seed $seed --render-dir "$dir" --quiet \
+    >"$dir/cmp$seed.txt"
+  check $? "--compare seed $seed failed"
+done
+for k in $kinds; do
+  for seed in 1 2; do
+    grep -Eq "^$k psnr=[0-9]+\.[0-9]{2} ssim=0\.[0-9]{4} rmse=[0-9.]+ time=[0-9.]+s$" \
+      "$dir/cmp$seed.txt"
+    check $? "no well-formed line for $k in --compare seed $seed"
+  done
+  [ -s "$dir/$k.png" ]; check $? "$k.png not written"
+done
+[ -s "$dir/compare.png" ] && [ -s "$dir/reference.png" ]
+check $? "compare.png / reference.png not written"
+# mean PSNR of a sampler over the two seeds
+mp() {
+  cat "$dir/cmp1.txt" "$dir/cmp2.txt" |
+    awk -v k="$1" '$1 == k { sub("psnr=", "", $2); s += $2; n++ } END { if (n == 2) printf "%.2f", s / 2 }'
+}
+pr=$(mp random)
+echo "pathtrace: 16 spp mean psnr over seeds 1, 2:"
+for k in $kinds; do echo "  $k $(mp $k)"; done
+ranked() { # kind margin_dB
+  local p
+  p=$(mp "$1")
+  if [ -z "$p" ]; then echo "SKIP pathtrace: $1 not available, its 16 spp check skipped"; return; fi
+  awk -v a="$pr" -v b="$p" -v m="$2" 'BEGIN { exit !(b >= a + m) }'
+  check $? "$1 psnr $p not $2 dB above random's $pr at 16 spp"
+}
+ranked pmj02 1.0
+ranked sobol 1.0
+ranked jittered 0.0001
+
+# --- adaptive: no more samples than uniform, PSNR at least as high ---------------------------
+out=$("$pt" --compare-adaptive --size $size --spp 16 --render-dir "$dir" --quiet)
+echo "$out" | sed 's/^/pathtrace: /'
+us=$(printf '%s\n' "$out" | sed -n 's/^uniform samples=\([0-9]*\) psnr=\([0-9.]*\)$/\1/p')
+up=$(printf '%s\n' "$out" | sed -n 's/^uniform samples=\([0-9]*\) psnr=\([0-9.]*\)$/\2/p')
+as=$(printf '%s\n' "$out" | sed -n 's/^adaptive samples=\([0-9]*\) psnr=\([0-9.]*\)$/\1/p')
+ap=$(printf '%s\n' "$out" | sed -n 's/^adaptive samples=\([0-9]*\) psnr=\([0-9.]*\)$/\2/p')
+if [ -z "$us" ] || [ -z "$as" ]; then
+  bad "--compare-adaptive output malformed: $out"
+else
+  [ "$us" -eq $((size * size * 16)) ]; check $? "uniform took $us samples, not $((size * size * 16))"
+  [ "$as" -le "$us" ]; check $? "adaptive took $as samples, more than uniform's $us"
+  awk -v a="$up" -v b="$ap" 'BEGIN { exit !(b >= a) }'
+  check $? "adaptive psnr $ap below uniform's $up"
+fi
+
+echo "#result $pass $fail"
+[ "$fail" -eq 0 ]

@@ -62,7 +62,7 @@ bench: $(BUILD)/bench
 	$(BUILD)/bench $(if $(QUICK),--quick) --out $(BUILD)/bench
 
 demo: $(BUILD)/pathtrace
-	$(BUILD)/pathtrace --compare --size 128 --spp 16
+	$(BUILD)/pathtrace --compare --size 128 --spp 16 --render-dir $(BUILD)/render
 	@echo "pictures: $(BUILD)/render/"
 
 stress: all

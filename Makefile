@@ -30,12 +30,13 @@ endif
 TEST_SRCS := $(wildcard tests/test_*.c)
 TEST_BINS := $(patsubst tests/%.c,$(BUILD)/tests/%,$(TEST_SRCS))
 
-.PHONY: all ssgen pathtrace bench-bin tests test bench demo stress cross-test clean
-all: ssgen pathtrace bench-bin tests
+.PHONY: all ssgen pathtrace bench-bin tests test bench demo stress cross-test clean glbench
+all: ssgen pathtrace bench-bin tests $(if $(filter 1,$(GL)),glbench)
 
 ssgen: $(BUILD)/ssgen
 pathtrace: $(BUILD)/pathtrace
-bench-bin: $(BUILD)/bench
+bench-bin: $(BUILD)/benchmark
+glbench: $(BUILD)/glbench
 tests: $(TEST_BINS)
 
 $(BUILD) $(BUILD)/tests:
@@ -47,8 +48,12 @@ $(BUILD)/ssgen: examples/ssgen.c $(HDR) $(wildcard $(GLHDR)) | $(BUILD)
 $(BUILD)/pathtrace: examples/pathtrace.c $(HDR) | $(BUILD)
 	$(CC) $(STD) $(WARN) $(CPPFLAGS_ALL) $(CFLAGS) -o $@ examples/pathtrace.c $(LDFLAGS) $(LDLIBS)
 
-$(BUILD)/bench: examples/bench.c $(HDR) $(wildcard $(GLHDR)) | $(BUILD)
+# the bench binary is $(BUILD)/benchmark: $(BUILD)/bench is the directory it writes to
+$(BUILD)/benchmark: examples/bench.c $(HDR) $(wildcard $(GLHDR)) | $(BUILD)
 	$(CC) $(STD) $(WARN) $(CPPFLAGS_ALL) $(GL_DEFS) $(CFLAGS) -o $@ examples/bench.c $(LDFLAGS) $(GL_LIBS) -lgsl -lgslcblas $(LDLIBS)
+
+$(BUILD)/glbench: examples/glbench.c $(HDR) $(GLHDR) | $(BUILD)
+	$(CC) $(STD) $(WARN) $(CPPFLAGS_ALL) $(CFLAGS) -o $@ examples/glbench.c $(LDFLAGS) -lOSMesa $(LDLIBS)
 
 # Per-test extra libraries: LIBS_test_NAME
 LIBS_test_gl := -lOSMesa
@@ -58,8 +63,9 @@ $(BUILD)/tests/%: tests/%.c tests/check.h $(HDR) $(wildcard $(GLHDR)) | $(BUILD)
 test: all
 	@BUILD=$(BUILD) bash tests/run.sh $(BUILD)
 
-bench: $(BUILD)/bench
-	$(BUILD)/bench $(if $(QUICK),--quick) --out $(BUILD)/bench
+bench: $(BUILD)/benchmark $(if $(filter 1,$(GL)),$(BUILD)/glbench)
+	$(BUILD)/benchmark $(if $(QUICK),--quick) --out $(BUILD)/bench
+	$(if $(filter 1,$(GL)),$(BUILD)/glbench $(if $(QUICK),--quick))
 
 demo: $(BUILD)/pathtrace
 	$(BUILD)/pathtrace --compare --size 128 --spp 16 --render-dir $(BUILD)/render

@@ -1,0 +1,241 @@
+/* glbench - the thesis's Table 2 (sampling time, CPU PJ against the GPU generator) for
+   stratsamp_gl.h, on whatever GL context it gets.
+
+   usage: glbench [--quick] [--kind pj|sobol|pmj02] [--egl]
+
+   Columns: n; CPU ms (ss_generate_u32, one thread); GPU fragment ms and GPU compute ms
+   (ssgl_run bracketed by glFinish: the GPU work alone, buffers already allocated, no
+   transfer); the same two with the readback into host memory (ssgl_read_u32) included.
+   Each figure is the best of several runs (fewer at large n). The context: OSMesa (the
+   default build, make glbench), or with --egl a headless EGL context on the real GPU (build
+   with  cc -std=c99 -O2 -I. -DGLBENCH_EGL examples/glbench.c -lEGL -lOSMesa -lm ). Any GL
+   4.3 context works: the table code below takes an initialised ssgl_context. */
+#define _POSIX_C_SOURCE 199309L
+#define STRATSAMP_IMPLEMENTATION
+#define STRATSAMP_GL_IMPLEMENTATION
+#define STRATSAMP_GL_OSMESA
+#include "stratsamp_gl.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#ifdef GLBENCH_EGL
+#include <EGL/egl.h>
+#include <EGL/eglext.h>
+#endif
+
+static double now_ms(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec * 1e3 + (double)t.tv_nsec * 1e-6;
+}
+
+/* Best time of reps runs of one GPU path; with_read includes the readback. Returns < 0 when
+   the path fails (the code). */
+static double time_gpu(ssgl_context *gl, ss_kind kind, uint32_t n, int path, int with_read,
+                       int reps, uint32_t *xy, int *err)
+{
+    double best = 1e30;
+    int k, r;
+    *err = 0;
+    r = ssgl_run(gl, kind, 1, 0, n, path); /* warm-up: compile, allocate */
+    if (r > 0) r = ssgl_read_u32(gl, xy);
+    if (r < 0) {
+        *err = r;
+        return -1.0;
+    }
+    for (k = 0; k < reps; ++k) {
+        double t0, t1;
+        ssgl_finish(gl);
+        t0 = now_ms();
+        r = ssgl_run(gl, kind, (uint32_t)k + 2u, 0, n, path);
+        if (r > 0 && with_read) r = ssgl_read_u32(gl, xy);
+        ssgl_finish(gl);
+        t1 = now_ms();
+        if (r < 0) {
+            *err = r;
+            return -1.0;
+        }
+        if (t1 - t0 < best) best = t1 - t0;
+    }
+    return best;
+}
+
+static double time_cpu(ss_kind kind, uint32_t n, int reps, uint32_t *xy)
+{
+    double best = 1e30;
+    int k;
+    for (k = 0; k < reps; ++k) {
+        double t0 = now_ms(), t1;
+        ss_generate_u32(kind, (uint32_t)k + 2u, n, xy);
+        t1 = now_ms();
+        if (t1 - t0 < best) best = t1 - t0;
+    }
+    return best;
+}
+
+static void cell(double ms, int err)
+{
+    if (err) printf(" %12s", "n/a");
+    else printf(" %12.3f", ms);
+}
+
+/* The table on an initialised context. */
+static int table(ssgl_context *gl, ss_kind kind, int quick)
+{
+    static const uint32_t sizes[] = {16u, 64u, 256u, 1024u, 4096u, 16384u, 65536u, 262144u,
+                                     1048576u, 4194304u};
+    static const char *const names[] = {"16", "64", "256", "1024", "4096", "16K", "65.5K",
+                                        "262K", "1M", "4.19M"};
+    uint32_t *xy = (uint32_t *)malloc(8u * (size_t)4194304u);
+    size_t j;
+    double t_all = now_ms();
+    if (!xy) {
+        fprintf(stderr, "glbench: out of memory\n");
+        return 1;
+    }
+    printf("%s on %s (GL %d.%d%s), times in ms, best of several runs\n", ss_kind_name(kind),
+           (const char *)gl->gl.GetString(0x1F01 /* GL_RENDERER */), gl->major, gl->minor,
+           gl->es ? " ES" : "");
+    printf("%8s %12s %12s %12s %12s %12s\n", "n", "CPU", "GPU frag", "GPU compute",
+           "frag+read", "comp+read");
+    for (j = 0; j < sizeof sizes / sizeof sizes[0]; ++j) {
+        uint32_t n = sizes[j];
+        int reps = n <= 65536u ? (quick ? 5 : 20) : n <= 1048576u ? (quick ? 2 : 5) : (quick ? 1 : 3);
+        int e1, e2, e3, e4;
+        double c = time_cpu(kind, n, reps, xy);
+        double f = time_gpu(gl, kind, n, SSGL_FRAGMENT, 0, reps, xy, &e1);
+        double m = time_gpu(gl, kind, n, SSGL_COMPUTE, 0, reps, xy, &e2);
+        double fr = time_gpu(gl, kind, n, SSGL_FRAGMENT, 1, reps, xy, &e3);
+        double mr = time_gpu(gl, kind, n, SSGL_COMPUTE, 1, reps, xy, &e4);
+        printf("%8s", names[j]);
+        cell(c, 0);
+        cell(f, e1);
+        cell(m, e2);
+        cell(fr, e3);
+        cell(mr, e4);
+        printf("\n");
+        fflush(stdout);
+        if (e1 || e2) {
+            int e = e1 ? e1 : e2;
+            printf("   (%s: %s)\n", ssgl_strerror(e), ssgl_info_log(gl));
+        }
+    }
+    printf("total %.1f s\n", (now_ms() - t_all) * 1e-3);
+    free(xy);
+    return 0;
+}
+
+#ifdef GLBENCH_EGL
+static void *egl_load(const char *name)
+{
+    void (*f)(void) = eglGetProcAddress(name);
+    void *p;
+    memcpy(&p, &f, sizeof p);
+    return p;
+}
+
+/* A headless desktop GL 4.3 core context, no surface (EGL_KHR_surfaceless_context). */
+static int egl_table(ss_kind kind, int quick)
+{
+    static const EGLint cfg_attr[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE,
+                                      EGL_OPENGL_BIT, EGL_NONE};
+    static const EGLint ctx_attr[] = {EGL_CONTEXT_MAJOR_VERSION, 4, EGL_CONTEXT_MINOR_VERSION, 3,
+                                      EGL_CONTEXT_OPENGL_PROFILE_MASK,
+                                      EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
+    EGLDisplay dpy = EGL_NO_DISPLAY;
+    EGLConfig cfg = (EGLConfig)0;
+    EGLint ncfg = 0;
+    EGLContext ec;
+    ssgl_context gl;
+    int r;
+    /* a GPU without a display server: the first EGL device (EGL_EXT_platform_device), else
+       Mesa's surfaceless platform, else the default display */
+    {
+        PFNEGLQUERYDEVICESEXTPROC qd;
+        PFNEGLGETPLATFORMDISPLAYEXTPROC gpd;
+        void (*f)(void);
+        EGLDeviceEXT dev[4];
+        EGLint ndev = 0;
+        f = eglGetProcAddress("eglQueryDevicesEXT");
+        memcpy(&qd, &f, sizeof f);
+        f = eglGetProcAddress("eglGetPlatformDisplayEXT");
+        memcpy(&gpd, &f, sizeof f);
+        if (qd && gpd && qd(4, dev, &ndev) && ndev > 0) {
+            dpy = gpd(EGL_PLATFORM_DEVICE_EXT, dev[0], NULL);
+            if (dpy != EGL_NO_DISPLAY && !eglInitialize(dpy, NULL, NULL)) dpy = EGL_NO_DISPLAY;
+        }
+#ifdef EGL_PLATFORM_SURFACELESS_MESA
+        if (dpy == EGL_NO_DISPLAY && gpd) {
+            dpy = gpd(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, NULL);
+            if (dpy != EGL_NO_DISPLAY && !eglInitialize(dpy, NULL, NULL)) dpy = EGL_NO_DISPLAY;
+        }
+#endif
+        if (dpy == EGL_NO_DISPLAY) {
+            dpy = eglGetDisplay(EGL_DEFAULT_DISPLAY);
+            if (dpy != EGL_NO_DISPLAY && !eglInitialize(dpy, NULL, NULL)) dpy = EGL_NO_DISPLAY;
+        }
+    }
+    if (dpy == EGL_NO_DISPLAY || !eglBindAPI(EGL_OPENGL_API)) {
+        fprintf(stderr, "glbench: no EGL display with desktop GL\n");
+        return 1;
+    }
+    if (!eglChooseConfig(dpy, cfg_attr, &cfg, 1, &ncfg) || ncfg < 1)
+        cfg = (EGLConfig)0; /* EGL_KHR_no_config_context */
+    ec = eglCreateContext(dpy, cfg, EGL_NO_CONTEXT, ctx_attr);
+    if (ec == EGL_NO_CONTEXT || !eglMakeCurrent(dpy, EGL_NO_SURFACE, EGL_NO_SURFACE, ec)) {
+        fprintf(stderr, "glbench: no EGL GL 4.3 core context\n");
+        return 1;
+    }
+    r = ssgl_init(&gl, egl_load);
+    if (r < 0) {
+        fprintf(stderr, "glbench: %s (%s)\n", ssgl_strerror(r), ssgl_info_log(&gl));
+        return 1;
+    }
+    r = table(&gl, kind, quick);
+    ssgl_release(&gl);
+    eglMakeCurrent(dpy, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+    eglDestroyContext(dpy, ec);
+    eglTerminate(dpy);
+    return r;
+}
+#endif
+
+int main(int argc, char **argv)
+{
+    ss_kind kind = SS_PJ;
+    int quick = 0, egl = 0, i, r;
+    ssgl_context gl;
+    for (i = 1; i < argc; ++i) {
+        if (strcmp(argv[i], "--quick") == 0) quick = 1;
+        else if (strcmp(argv[i], "--egl") == 0) egl = 1;
+        else if (strcmp(argv[i], "--kind") == 0 && i + 1 < argc) {
+            if (ss_kind_from_name(argv[++i], &kind) != SS_OK) {
+                fprintf(stderr, "glbench: unknown sampler '%s'\n", argv[i]);
+                return 2;
+            }
+        } else {
+            fprintf(stderr, "usage: glbench [--quick] [--kind pj|sobol|pmj02] [--egl]\n");
+            return 2;
+        }
+    }
+    if (egl) {
+#ifdef GLBENCH_EGL
+        return egl_table(kind, quick);
+#else
+        fprintf(stderr, "glbench: built without EGL (see the top comment)\n");
+        return 2;
+#endif
+    }
+    r = ssgl_init_osmesa(&gl);
+    if (r < 0) {
+        fprintf(stderr, "glbench: %s (%s)\n", ssgl_strerror(r), ssgl_info_log(&gl));
+        return 1;
+    }
+    r = table(&gl, kind, quick);
+    ssgl_release(&gl);
+    return r;
+}

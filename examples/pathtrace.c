@@ -2,7 +2,12 @@
    stratsamp, to compare the samplers where they matter: in a picture.
 
    usage: pathtrace [--sampler NAME] [--spp N] [--size W] [--out FILE.png] [--seed S] [--dof]
-                    [--compare | --compare-adaptive] [--ref-spp N] [--render-dir DIR] [--quiet]
+                    [--bounces B] [--compare | --compare-adaptive] [--ref-spp N]
+                    [--render-dir DIR] [--quiet]
+
+   Defaults: --sampler random, --spp 16, --size 256, --out pathtrace.png, --seed 1,
+   --bounces 8, --ref-spp 1024, --render-dir build/render. A progress bar goes to stderr
+   (--quiet: none).
 
    THE SCENE
       The box is [0,1]^3 (y up, open at z = 1, where the camera looks in from z = 2.4 with a
@@ -17,7 +22,9 @@
       Unidirectional path tracing with next-event estimation: at every diffuse vertex one
       shadow ray to a uniform point of the light; emission found by a path counts only when
       the previous vertex was the camera or a mirror / glass bounce, so no light path is
-      counted twice. At most MAX_BOUNCES vertices; Russian roulette from the 4th vertex on.
+      counted twice. At most --bounces vertices (default and most MAX_BOUNCES = 8; 1 gives
+      direct lighting only, as the thesis's path tracer figures use); Russian roulette from the
+      4th vertex on.
       Pixel filter: box (the sample position is uniform within the pixel).
 
    WHERE THE RANDOM NUMBERS COME FROM
@@ -93,15 +100,14 @@
 #endif
 
 #define PT_PI 3.14159265358979323846
-#ifndef MAX_BOUNCES
 #define MAX_BOUNCES 8
-#endif
 #define NDIM (2 + 3 * MAX_BOUNCES)
 #define REF_VERSION 1 /* bump when the scene or the integrator changes */
 
 static const char *usage =
     "usage: pathtrace [--sampler NAME] [--spp N] [--size W] [--out FILE.png] [--seed S] [--dof]\n"
-    "                 [--compare | --compare-adaptive] [--ref-spp N] [--render-dir DIR] [--quiet]\n";
+    "                 [--bounces B] [--compare | --compare-adaptive] [--ref-spp N]\n"
+    "                 [--render-dir DIR] [--quiet]\n";
 
 /* ---------------------------------------------------------------------------------------------
    Vectors and the scene
@@ -157,6 +163,7 @@ typedef struct scene {
     double area; /* its area */
     vec cam;
     double tanhalf, lens_r, focus;
+    int bounces; /* the most path vertices, 1 .. MAX_BOUNCES */
 } scene;
 
 static quad mkquad(vec p, vec u, vec v, int mat, vec col)
@@ -181,7 +188,7 @@ static sphere mksphere(vec c, double r, int mat, vec col)
     return s;
 }
 
-static void build_scene(scene *sc, int dof)
+static void build_scene(scene *sc, int dof, int bounces)
 {
     vec white = v3(0.75, 0.75, 0.75), red = v3(0.75, 0.25, 0.25), green = v3(0.25, 0.75, 0.25);
     vec one = v3(1, 1, 1);
@@ -203,6 +210,7 @@ static void build_scene(scene *sc, int dof)
     sc->tanhalf = tan(20.0 * PT_PI / 180.0);
     sc->lens_r = dof ? 0.025 : 0.0;
     sc->focus = 2.4 - 0.66; /* the glass sphere's depth */
+    sc->bounces = bounces;
 }
 
 typedef struct hit {
@@ -383,7 +391,7 @@ static vec radiance(const scene *sc, pixsamp *ps, uint32_t i, int px, int py, in
         d = vnorm(vsub(focal, o));
     }
 
-    for (b = 0; b < MAX_BOUNCES; ++b) {
+    for (b = 0; b < sc->bounces; ++b) {
         vec n, p;
         int into;
         if (!intersect(sc, o, d, EPS, 1e30, &h)) break;
@@ -488,7 +496,7 @@ static void progress_start(progress *pg, const char *label, int quiet)
 typedef struct options {
     ss_kind kind;
     int kind_set;
-    uint32_t spp, size, seed, ref_spp;
+    uint32_t spp, size, seed, ref_spp, bounces;
     const char *out, *dir;
     int dof, compare, adaptive, quiet;
 } options;
@@ -758,11 +766,12 @@ static float *get_reference(const scene *sc, const options *op)
     ss_kind rk = reference_kind();
     FILE *f;
     if (!ref) die("reference image", SS_ERR_NOMEM);
-    snprintf(name, sizeof name, "ref_cornell%s_%d_%s%u_v%d.f32", op->dof ? "dof" : "", w,
-             ss_kind_name(rk), (unsigned)op->ref_spp, REF_VERSION);
+    snprintf(name, sizeof name, "ref_cornell%s_b%u_%d_%s%u_v%d.f32", op->dof ? "dof" : "",
+             (unsigned)op->bounces, w, ss_kind_name(rk), (unsigned)op->ref_spp, REF_VERSION);
     join(path, sizeof path, op->dir, name);
-    snprintf(want, sizeof want, "pathtrace reference v%d %d %s %u\n", REF_VERSION, w,
-             ss_kind_name(rk), (unsigned)op->ref_spp);
+    snprintf(want, sizeof want, "pathtrace reference v%d %s b%u %d %s %u\n", REF_VERSION,
+             op->dof ? "dof" : "pinhole", (unsigned)op->bounces, w, ss_kind_name(rk),
+             (unsigned)op->ref_spp);
     f = fopen(path, "rb");
     if (f) {
         size_t hl = strlen(want);
@@ -1024,6 +1033,7 @@ int main(int argc, char **argv)
     op.size = 256;
     op.seed = 1;
     op.ref_spp = 1024;
+    op.bounces = MAX_BOUNCES;
     op.out = "pathtrace.png";
     op.dir = "build/render";
     op.dof = op.compare = op.adaptive = op.quiet = 0;
@@ -1040,6 +1050,7 @@ int main(int argc, char **argv)
         } else if (strcmp(f, "--sampler") == 0 || strcmp(f, "--spp") == 0 ||
                    strcmp(f, "--size") == 0 || strcmp(f, "--out") == 0 ||
                    strcmp(f, "--seed") == 0 || strcmp(f, "--ref-spp") == 0 ||
+                   strcmp(f, "--bounces") == 0 ||
                    strcmp(f, "--render-dir") == 0) {
             if (!v) return bad("%s needs a value", f);
             ++a;
@@ -1055,6 +1066,9 @@ int main(int argc, char **argv)
             } else if (strcmp(f, "--size") == 0) {
                 if (!parse_u32(v, 1, 4096, &op.size))
                     return bad("--size wants a width from 1 to 4096, not '%s'", v);
+            } else if (strcmp(f, "--bounces") == 0) {
+                if (!parse_u32(v, 1, MAX_BOUNCES, &op.bounces))
+                    return bad("--bounces wants a count from 1 to 8, not '%s'", v);
             } else if (strcmp(f, "--ref-spp") == 0) {
                 if (!parse_u32(v, 1, 1u << 20, &op.ref_spp))
                     return bad("--ref-spp wants a count from 1 to 1048576, not '%s'", v);
@@ -1080,7 +1094,7 @@ int main(int argc, char **argv)
         return bad("%s", "--compare-adaptive needs --spp 4 or more");
     if (op.adaptive && op.spp > (1u << 16))
         return bad("%s", "--compare-adaptive allows --spp up to 65536");
-    build_scene(&sc, op.dof);
+    build_scene(&sc, op.dof, (int)op.bounces);
     if (op.compare) return run_compare(&sc, &op);
     if (op.adaptive) return run_adaptive(&sc, &op);
     {

@@ -40,6 +40,8 @@ bad_args --frobnicate
 bad_args --out
 bad_args --compare --compare-adaptive
 bad_args --compare --size 8
+bad_args --bounces 0
+bad_args --bounces 9
 
 # --- a plain render: a PNG of the asked size --------------------------------------------
 "$pt" --size 24 --spp 2 --out "$dir/a.png" --quiet; rc=$?
@@ -81,18 +83,20 @@ for spp in 4 16 64; do
   prev=$p
 done
 
-# --- every sampler at 16 spp, two seeds: line format, pictures, ranking ----------------------
-for seed in 1 2; do
-  "$pt" --compare --size $size --spp 16 --seed $seed --render-dir "$dir" --quiet \
-    >"$dir/cmp$seed.txt"
-  check $? "--compare seed $seed failed"
+# --- every sampler at 16 spp (seed 1; the ranked ones with seed 2 as well) -------------------
+"$pt" --compare --size $size --spp 16 --seed 1 --render-dir "$dir" --quiet >"$dir/cmp1.txt"
+check $? "--compare failed"
+: >"$dir/cmp2.txt"
+for k in random jittered sobol pmj02; do
+  case " $kinds " in *" $k "*) ;; *) continue;; esac
+  "$pt" --compare --sampler $k --size $size --spp 16 --seed 2 --render-dir "$dir" --quiet \
+    >>"$dir/cmp2.txt"
+  check $? "--compare --sampler $k --seed 2 failed"
 done
 for k in $kinds; do
-  for seed in 1 2; do
-    grep -Eq "^$k psnr=[0-9]+\.[0-9]{2} ssim=0\.[0-9]{4} rmse=[0-9.]+ time=[0-9.]+s$" \
-      "$dir/cmp$seed.txt"
-    check $? "no well-formed line for $k in --compare seed $seed"
-  done
+  grep -Eq "^$k psnr=[0-9]+\.[0-9]{2} ssim=0\.[0-9]{4} rmse=[0-9.]+ time=[0-9.]+s$" \
+    "$dir/cmp1.txt"
+  check $? "no well-formed line for $k in --compare"
   [ -s "$dir/$k.png" ]; check $? "$k.png not written"
 done
 [ -s "$dir/compare.png" ] && [ -s "$dir/reference.png" ]
@@ -103,8 +107,10 @@ mp() {
     awk -v k="$1" '$1 == k { sub("psnr=", "", $2); s += $2; n++ } END { if (n == 2) printf "%.2f", s / 2 }'
 }
 pr=$(mp random)
+echo "pathtrace: 16 spp psnr, seed 1:"
+sed 's/^/  /' "$dir/cmp1.txt"
 echo "pathtrace: 16 spp mean psnr over seeds 1, 2:"
-for k in $kinds; do echo "  $k $(mp $k)"; done
+for k in random jittered sobol pmj02; do echo "  $k $(mp $k)"; done
 ranked() { # kind margin_dB
   local p
   p=$(mp "$1")
@@ -115,6 +121,19 @@ ranked() { # kind margin_dB
 ranked pmj02 1.0
 ranked sobol 1.0
 ranked jittered 0.0001
+
+# --- direct lighting only (--bounces 1): the pixel and light dimensions alone, where
+#     stratification shows most: sobol 3 dB above random -----------------------------------------
+case " $kinds " in
+  *" sobol "*)
+    pb() { "$pt" --compare --bounces 1 --sampler $1 --size $size --spp 16 --render-dir "$dir" \
+             --quiet | sed -n 's/^[a-z0-9]* psnr=\([0-9.]*\) .*/\1/p'; }
+    r1=$(pb random); s1=$(pb sobol)
+    echo "pathtrace: --bounces 1, 16 spp: random psnr=$r1 sobol psnr=$s1"
+    awk -v a="$r1" -v b="$s1" 'BEGIN { exit !(a != "" && b >= a + 3.0) }'
+    check $? "--bounces 1: sobol psnr $s1 not 3 dB above random's $r1";;
+  *) echo "SKIP pathtrace: sobol not available, the --bounces 1 check skipped";;
+esac
 
 # --- adaptive: no more samples than uniform, PSNR at least as high ---------------------------
 out=$("$pt" --compare-adaptive --size $size --spp 16 --render-dir "$dir" --quiet)

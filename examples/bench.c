@@ -1,0 +1,962 @@
+/* bench - run time against error for every sampler built into stratsamp.h.
+
+   usage: bench [--quick] [--out DIR]        (make bench, make bench QUICK=1)
+
+   For every available sampler (public API only: ss_kind_available, ss_generate_u32,
+   ss_generate), n from 16 to 2^16 (2^18 for the fast ones; 2^12 with --quick), powers of two
+   and the sizes halfway between them (round(2^(k + 1/2))), 256 seeds each:
+   - the RMSE of the estimate of each test integrand of the analysis section (disc, Gaussian,
+     bilinear, triangle, step), the points taken exactly as doubles (u / 2^32);
+   - the generation time per sample of ss_generate_u32 (best of the timed passes);
+   - fitted convergence slopes (least squares of log RMSE on log n, over the powers of two and
+     over all n), and the time each sampler needs to reach a target RMSE per integrand, from
+     the least-squares line of log RMSE on log time over the powers of two;
+   - speed ratios at n = 2^22, one thread, ss_generate (floats), interleaved rounds, best of
+     each: against the reference loop of peers.md (two lowbias32 hashes per point, top 24 bits
+     to float, the pair stored), memset of the output, GSL's gsl_qrng_sobol and
+     gsl_qrng_halton; PMJ and dartstrat against jittered at 2^20;
+   - a spectrum picture per sampler (a point set, the periodogram averaged over several sets,
+     radial mean and anisotropy: Lagae and Dutre 2008) at n = 1024, with the effective
+     Nyquist frequency and oscillation of Heck et al. 2013.
+   Writes DIR/results.csv (sampler,n,integrand,rmse,ns_per_sample,points,seeds),
+   DIR/speed.csv, DIR/error_vs_n.png, DIR/error_vs_time.png, DIR/spectrum_<sampler>.png.
+   Progress goes to stderr. */
+#define _POSIX_C_SOURCE 200809L
+#define STRATSAMP_IMPLEMENTATION
+#include "stratsamp.h"
+
+#define STB_IMAGE_WRITE_IMPLEMENTATION
+#include <stb_image_write.h>
+
+#include <gsl/gsl_qrng.h>
+
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <time.h>
+
+#define NINT SS_INT_COUNT
+#define MAXN_LIST 64
+#define NSEEDS 256
+
+static double now(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+static double t_start;
+static volatile uint32_t sink;
+
+static void progress(const char *fmt, const char *s, double v)
+{
+    fprintf(stderr, "[bench %6.1fs] ", now() - t_start);
+    fprintf(stderr, fmt, s, v);
+    fputc('\n', stderr);
+}
+
+/* ============================== tiny raster: image, font, plots ============================== */
+
+typedef struct image {
+    int w, h;
+    unsigned char *px; /* RGB */
+} image;
+
+static int img_new(image *im, int w, int h)
+{
+    im->w = w;
+    im->h = h;
+    im->px = (unsigned char *)malloc((size_t)w * h * 3);
+    if (!im->px) return 0;
+    memset(im->px, 255, (size_t)w * h * 3);
+    return 1;
+}
+
+static void img_set(image *im, int x, int y, unsigned rgb)
+{
+    unsigned char *p;
+    if (x < 0 || y < 0 || x >= im->w || y >= im->h) return;
+    p = im->px + 3 * ((size_t)y * im->w + x);
+    p[0] = (unsigned char)(rgb >> 16);
+    p[1] = (unsigned char)(rgb >> 8);
+    p[2] = (unsigned char)rgb;
+}
+
+static void img_rect(image *im, int x0, int y0, int x1, int y1, unsigned rgb)
+{
+    int x, y;
+    for (y = y0; y <= y1; ++y)
+        for (x = x0; x <= x1; ++x) img_set(im, x, y, rgb);
+}
+
+static void img_line(image *im, double x0, double y0, double x1, double y1, unsigned rgb, int thick)
+{
+    double dx = x1 - x0, dy = y1 - y0, len = fabs(dx) > fabs(dy) ? fabs(dx) : fabs(dy);
+    int i, steps = (int)ceil(len) + 1, a, b;
+    for (i = 0; i <= steps; ++i) {
+        double t = (double)i / steps;
+        int x = (int)floor(x0 + t * dx + 0.5), y = (int)floor(y0 + t * dy + 0.5);
+        for (a = 0; a < thick; ++a)
+            for (b = 0; b < thick; ++b) img_set(im, x + a - thick / 2, y + b - thick / 2, rgb);
+    }
+}
+
+/* 5x7 font: each glyph is 7 rows of 5 bits (bit 4 = leftmost). Lower case prints as upper. */
+static const char font_chars[] = "0123456789ABCDEFGHIJKLMNOPQRSTUVWXYZ .,-+^/()=:_%*<>'";
+static const unsigned char font_rows[][7] = {
+    {14, 17, 19, 21, 25, 17, 14}, /* 0 */
+    {4, 12, 4, 4, 4, 4, 14},      /* 1 */
+    {14, 17, 1, 2, 4, 8, 31},     /* 2 */
+    {31, 2, 4, 2, 1, 17, 14},     /* 3 */
+    {2, 6, 10, 18, 31, 2, 2},     /* 4 */
+    {31, 16, 30, 1, 1, 17, 14},   /* 5 */
+    {6, 8, 16, 30, 17, 17, 14},   /* 6 */
+    {31, 1, 2, 4, 8, 8, 8},       /* 7 */
+    {14, 17, 17, 14, 17, 17, 14}, /* 8 */
+    {14, 17, 17, 15, 1, 2, 12},   /* 9 */
+    {14, 17, 17, 31, 17, 17, 17}, /* A */
+    {30, 17, 17, 30, 17, 17, 30}, /* B */
+    {14, 17, 16, 16, 16, 17, 14}, /* C */
+    {28, 18, 17, 17, 17, 18, 28}, /* D */
+    {31, 16, 16, 30, 16, 16, 31}, /* E */
+    {31, 16, 16, 30, 16, 16, 16}, /* F */
+    {14, 17, 16, 23, 17, 17, 15}, /* G */
+    {17, 17, 17, 31, 17, 17, 17}, /* H */
+    {14, 4, 4, 4, 4, 4, 14},      /* I */
+    {7, 2, 2, 2, 2, 18, 12},      /* J */
+    {17, 18, 20, 24, 20, 18, 17}, /* K */
+    {16, 16, 16, 16, 16, 16, 31}, /* L */
+    {17, 27, 21, 21, 17, 17, 17}, /* M */
+    {17, 17, 25, 21, 19, 17, 17}, /* N */
+    {14, 17, 17, 17, 17, 17, 14}, /* O */
+    {30, 17, 17, 30, 16, 16, 16}, /* P */
+    {14, 17, 17, 17, 21, 18, 13}, /* Q */
+    {30, 17, 17, 30, 20, 18, 17}, /* R */
+    {15, 16, 16, 14, 1, 1, 30},   /* S */
+    {31, 4, 4, 4, 4, 4, 4},       /* T */
+    {17, 17, 17, 17, 17, 17, 14}, /* U */
+    {17, 17, 17, 17, 17, 10, 4},  /* V */
+    {17, 17, 17, 21, 21, 21, 10}, /* W */
+    {17, 17, 10, 4, 10, 17, 17},  /* X */
+    {17, 17, 10, 4, 4, 4, 4},     /* Y */
+    {31, 1, 2, 4, 8, 16, 31},     /* Z */
+    {0, 0, 0, 0, 0, 0, 0},        /* space */
+    {0, 0, 0, 0, 0, 12, 12},      /* . */
+    {0, 0, 0, 0, 12, 4, 8},       /* , */
+    {0, 0, 0, 31, 0, 0, 0},       /* - */
+    {0, 4, 4, 31, 4, 4, 0},       /* + */
+    {4, 10, 17, 0, 0, 0, 0},      /* ^ */
+    {1, 1, 2, 4, 8, 16, 16},      /* / */
+    {2, 4, 8, 8, 8, 4, 2},        /* ( */
+    {8, 4, 2, 2, 2, 4, 8},        /* ) */
+    {0, 0, 31, 0, 31, 0, 0},      /* = */
+    {0, 12, 12, 0, 12, 12, 0},    /* : */
+    {0, 0, 0, 0, 0, 0, 31},       /* _ */
+    {24, 25, 2, 4, 8, 19, 3},     /* % */
+    {0, 4, 21, 14, 21, 4, 0},     /* * */
+    {2, 4, 8, 16, 8, 4, 2},       /* < */
+    {8, 4, 2, 1, 2, 4, 8},        /* > */
+    {4, 4, 8, 0, 0, 0, 0},        /* ' */
+};
+
+static int text_width(const char *s, int scale) { return (int)strlen(s) * 6 * scale; }
+
+static void draw_text(image *im, int x, int y, const char *s, unsigned rgb, int scale)
+{
+    for (; *s; ++s, x += 6 * scale) {
+        char c = *s;
+        const char *f;
+        int r, b, a, d;
+        if (c >= 'a' && c <= 'z') c = (char)(c - 'a' + 'A');
+        f = strchr(font_chars, c);
+        if (!f || !c) continue;
+        for (r = 0; r < 7; ++r)
+            for (b = 0; b < 5; ++b)
+                if (font_rows[f - font_chars][r] & (16 >> b))
+                    for (a = 0; a < scale; ++a)
+                        for (d = 0; d < scale; ++d) img_set(im, x + b * scale + a, y + r * scale + d, rgb);
+    }
+}
+
+/* Vertical text, bottom to top (for y-axis labels). */
+static void draw_text_up(image *im, int x, int y, const char *s, unsigned rgb)
+{
+    for (; *s; ++s, y -= 6) {
+        char c = *s;
+        const char *f;
+        int r, b;
+        if (c >= 'a' && c <= 'z') c = (char)(c - 'a' + 'A');
+        f = strchr(font_chars, c);
+        if (!f || !c) continue;
+        for (r = 0; r < 7; ++r)
+            for (b = 0; b < 5; ++b)
+                if (font_rows[f - font_chars][r] & (16 >> b)) img_set(im, x + r, y - b, rgb);
+    }
+}
+
+static const unsigned palette[] = {0x1f77b4, 0xff7f0e, 0x2ca02c, 0xd62728, 0x9467bd, 0x8c564b,
+                                   0xe377c2, 0x7f7f7f, 0xbcbd22, 0x17becf, 0x000000, 0xaec7e8,
+                                   0xffbb78, 0x98df8a, 0xff9896, 0xc5b0d5};
+
+typedef struct series {
+    const char *name;
+    unsigned color;
+    int n;
+    const double *x, *y;
+} series;
+
+typedef struct axes {
+    int x, y, w, h; /* plot area in pixels */
+    double x0, x1, y0, y1;
+    int logx, logy;
+} axes;
+
+static double ax_px(const axes *a, double v)
+{
+    double t = a->logx ? (log10(v) - a->x0) / (a->x1 - a->x0) : (v - a->x0) / (a->x1 - a->x0);
+    return a->x + t * a->w;
+}
+
+static double ax_py(const axes *a, double v)
+{
+    double t = a->logy ? (log10(v) - a->y0) / (a->y1 - a->y0) : (v - a->y0) / (a->y1 - a->y0);
+    return a->y + a->h - t * a->h;
+}
+
+static void tick_label(char *buf, size_t sz, double v, int islog)
+{
+    if (islog) {
+        int k = (int)floor(v + 0.5);
+        if (k >= 0 && k <= 4) snprintf(buf, sz, "%d", (int)floor(pow(10.0, k) + 0.5));
+        else snprintf(buf, sz, "1E%d", k);
+    } else {
+        snprintf(buf, sz, "%g", v);
+    }
+}
+
+/* Frame, ticks, grid and labels; ranges in log10 units for log axes. */
+static void draw_axes(image *im, const axes *a, const char *title, const char *xl, const char *yl)
+{
+    char buf[32];
+    double v, step;
+    int i;
+    img_line(im, a->x, a->y + a->h, a->x + a->w, a->y + a->h, 0x000000, 1);
+    img_line(im, a->x, a->y, a->x, a->y + a->h, 0x000000, 1);
+    img_line(im, a->x + a->w, a->y, a->x + a->w, a->y + a->h, 0x000000, 1);
+    img_line(im, a->x, a->y, a->x + a->w, a->y, 0x000000, 1);
+    for (i = 0; i < 2; ++i) {
+        int islog = i ? a->logy : a->logx;
+        double lo = i ? a->y0 : a->x0, hi = i ? a->y1 : a->x1;
+        if (islog) step = (hi - lo) > 8 ? 2.0 : 1.0;
+        else {
+            double raw = (hi - lo) / 5.0, m = pow(10.0, floor(log10(raw)));
+            step = raw / m < 2 ? m : raw / m < 5 ? 2 * m : 5 * m;
+        }
+        for (v = ceil(lo / step - 1e-9) * step; v <= hi + 1e-9 * step; v += step) {
+            double t = (v - lo) / (hi - lo);
+            tick_label(buf, sizeof buf, v, islog);
+            if (i == 0) {
+                int px = (int)floor(a->x + t * a->w + 0.5);
+                img_line(im, px, a->y + 1, px, a->y + a->h - 1, 0xe0e0e0, 1);
+                img_line(im, px, a->y + a->h, px, a->y + a->h + 4, 0x000000, 1);
+                draw_text(im, px - text_width(buf, 1) / 2, a->y + a->h + 7, buf, 0x000000, 1);
+            } else {
+                int py = (int)floor(a->y + a->h - t * a->h + 0.5);
+                img_line(im, a->x + 1, py, a->x + a->w - 1, py, 0xe0e0e0, 1);
+                img_line(im, a->x - 4, py, a->x, py, 0x000000, 1);
+                draw_text(im, a->x - 6 - text_width(buf, 1), py - 3, buf, 0x000000, 1);
+            }
+        }
+    }
+    draw_text(im, a->x + a->w / 2 - text_width(title, 2) / 2, a->y - 20, title, 0x000000, 2);
+    draw_text(im, a->x + a->w / 2 - text_width(xl, 1) / 2, a->y + a->h + 20, xl, 0x000000, 1);
+    draw_text_up(im, a->x - 44, a->y + a->h / 2 + text_width(yl, 1) / 2, yl, 0x000000);
+}
+
+static void draw_series(image *im, const axes *a, const series *s)
+{
+    int i;
+    for (i = 0; i + 1 < s->n; ++i) {
+        if (!(s->y[i] > 0 && s->y[i + 1] > 0) && a->logy) continue;
+        img_line(im, ax_px(a, s->x[i]), ax_py(a, s->y[i]), ax_px(a, s->x[i + 1]), ax_py(a, s->y[i + 1]),
+                 s->color, 2);
+    }
+}
+
+/* Decade-padded log ranges covering all series. */
+static void fit_log_axes(axes *a, const series *s, int ns)
+{
+    double xmin = HUGE_VAL, xmax = -HUGE_VAL, ymin = HUGE_VAL, ymax = -HUGE_VAL;
+    int i, j;
+    for (i = 0; i < ns; ++i)
+        for (j = 0; j < s[i].n; ++j) {
+            if (s[i].x[j] > 0) {
+                if (s[i].x[j] < xmin) xmin = s[i].x[j];
+                if (s[i].x[j] > xmax) xmax = s[i].x[j];
+            }
+            if (s[i].y[j] > 0) {
+                if (s[i].y[j] < ymin) ymin = s[i].y[j];
+                if (s[i].y[j] > ymax) ymax = s[i].y[j];
+            }
+        }
+    if (xmin > xmax) xmin = 1, xmax = 10;
+    if (ymin > ymax) ymin = 1, ymax = 10;
+    a->logx = a->logy = 1;
+    a->x0 = floor(log10(xmin));
+    a->x1 = ceil(log10(xmax));
+    a->y0 = floor(log10(ymin));
+    a->y1 = ceil(log10(ymax));
+    if (a->x1 <= a->x0) a->x1 = a->x0 + 1;
+    if (a->y1 <= a->y0) a->y1 = a->y0 + 1;
+}
+
+static int write_png(const char *path, const image *im)
+{
+    if (!stbi_write_png(path, im->w, im->h, 3, im->px, im->w * 3)) {
+        fprintf(stderr, "bench: cannot write %s\n", path);
+        return 0;
+    }
+    return 1;
+}
+
+/* ============================== measurements ============================== */
+
+typedef struct result {
+    int kind;
+    int nn;                   /* sizes measured */
+    uint32_t n[MAXN_LIST];
+    double rmse[MAXN_LIST][NINT];
+    double ns[MAXN_LIST];     /* ns per sample, ss_generate_u32, best pass */
+    double points[MAXN_LIST]; /* mean count returned */
+    double slope_p2[NINT], slope_all[NINT];
+    double tte_a[NINT], tte_b[NINT]; /* log rmse = a + b log(time in ns), powers of two */
+    double nu_eff, osc, spec_n;
+} result;
+
+static int is_pow2(uint32_t n) { return n && !(n & (n - 1u)); }
+
+/* Least squares y = a + b x; returns b, sets *a. */
+static double lsq(const double *x, const double *y, int m, double *a)
+{
+    double sx = 0, sy = 0, sxx = 0, sxy = 0, d;
+    int i;
+    for (i = 0; i < m; ++i) {
+        sx += x[i];
+        sy += y[i];
+        sxx += x[i] * x[i];
+        sxy += x[i] * y[i];
+    }
+    d = m * sxx - sx * sx;
+    if (m < 2 || d == 0) {
+        if (a) *a = m ? sy / m : 0;
+        return 0;
+    }
+    if (a) *a = (sy - (m * sxy - sx * sy) / d * sx) / m;
+    return (m * sxy - sx * sy) / d;
+}
+
+static void fit(result *r)
+{
+    double lx[MAXN_LIST], ly[MAXN_LIST], lt[MAXN_LIST];
+    int f, i, m, mp;
+    for (f = 0; f < NINT; ++f) {
+        double lxp[MAXN_LIST], lyp[MAXN_LIST], ltp[MAXN_LIST];
+        for (i = m = mp = 0; i < r->nn; ++i) {
+            if (!(r->rmse[i][f] > 0)) continue;
+            lx[m] = log(r->n[i]);
+            ly[m] = log(r->rmse[i][f]);
+            lt[m] = log(r->ns[i] * r->points[i]);
+            if (is_pow2(r->n[i])) {
+                lxp[mp] = lx[m];
+                lyp[mp] = ly[m];
+                ltp[mp] = lt[m];
+                ++mp;
+            }
+            ++m;
+        }
+        r->slope_all[f] = lsq(lx, ly, m, NULL);
+        r->slope_p2[f] = lsq(lxp, lyp, mp, NULL);
+        r->tte_b[f] = lsq(ltp, lyp, mp, &r->tte_a[f]);
+    }
+}
+
+/* One (sampler, n) cell of the sweep: 256 seeds. Returns 0 on error. */
+static int measure(result *r, int idx, uint32_t n, uint32_t *buf, double *dbl, int seeds)
+{
+    double sq[NINT], ref[NINT], cnt = 0, tgen = 0, t0, best;
+    int s, f, k = r->kind;
+    for (f = 0; f < NINT; ++f) {
+        sq[f] = 0;
+        ss_integrand_reference((ss_integrand)f, &ref[f]);
+    }
+    for (s = 0; s < seeds; ++s) {
+        int m, i;
+        t0 = now();
+        m = ss_generate_u32((ss_kind)k, (uint32_t)s + 1u, n, buf);
+        tgen += now() - t0;
+        if (m <= 0) {
+            fprintf(stderr, "bench: %s n=%u: %s\n", ss_kind_name((ss_kind)k), n, ss_strerror(m));
+            return 0;
+        }
+        for (i = 0; i < 2 * m; ++i) dbl[i] = ss_to_double(buf[i]);
+        cnt += m;
+        for (f = 0; f < NINT; ++f) {
+            double est;
+            ss_integrate((ss_integrand)f, dbl, (uint32_t)m, &est);
+            sq[f] += (est - ref[f]) * (est - ref[f]);
+        }
+    }
+    best = tgen;
+    /* a second, untimed-per-call pass of generation only, when cheap (timer overhead and the
+       machine's two speeds make the best of the two the fairer figure) */
+    if (tgen < 1.0) {
+        t0 = now();
+        for (s = 0; s < seeds; ++s) ss_generate_u32((ss_kind)k, (uint32_t)s + 1u, n, buf);
+        sink += buf[0];
+        t0 = now() - t0;
+        if (t0 < best) best = t0;
+    }
+    r->n[idx] = n;
+    r->points[idx] = cnt / seeds;
+    r->ns[idx] = best * 1e9 / cnt;
+    for (f = 0; f < NINT; ++f) r->rmse[idx][f] = sqrt(sq[f] / seeds);
+    return 1;
+}
+
+/* The reference loop of peers.md. */
+static uint32_t lowbias32(uint32_t x)
+{
+    x ^= x >> 16;
+    x *= 0x7feb352du;
+    x ^= x >> 15;
+    x *= 0x846ca68bu;
+    x ^= x >> 16;
+    return x;
+}
+
+static void reference_loop(uint32_t seed, uint32_t n, float *xy)
+{
+    uint32_t i;
+    for (i = 0; i < n; ++i) {
+        uint32_t a = lowbias32(seed ^ (2u * i)), b = lowbias32(seed ^ (2u * i + 1u));
+        xy[2 * (size_t)i] = (float)(a >> 8) * (1.0f / 16777216.0f);
+        xy[2 * (size_t)i + 1] = (float)(b >> 8) * (1.0f / 16777216.0f);
+    }
+}
+
+enum { C_REF = -1, C_MEMSET = -2, C_GSL_SOBOL = -3, C_GSL_HALTON = -4 };
+
+/* One timed run of a contender at n points into xy; seconds. */
+static double run_once(int who, uint32_t n, float *xy, uint32_t seed)
+{
+    double t0 = now(), t;
+    if (who == C_REF) {
+        reference_loop(seed, n, xy);
+    } else if (who == C_MEMSET) {
+        memset(xy, 0, 2 * sizeof(float) * (size_t)n);
+    } else if (who == C_GSL_SOBOL || who == C_GSL_HALTON) {
+        gsl_qrng *q = gsl_qrng_alloc(who == C_GSL_SOBOL ? gsl_qrng_sobol : gsl_qrng_halton, 2);
+        double v[2];
+        uint32_t i;
+        for (i = 0; i < n; ++i) {
+            gsl_qrng_get(q, v);
+            xy[2 * (size_t)i] = (float)v[0];
+            xy[2 * (size_t)i + 1] = (float)v[1];
+        }
+        gsl_qrng_free(q);
+    } else {
+        ss_generate((ss_kind)who, seed, n, xy);
+    }
+    t = now() - t0;
+    {
+        uint32_t u;
+        memcpy(&u, xy + 2 * ((size_t)n - 1), 4);
+        sink += u;
+    }
+    return t;
+}
+
+static const char *who_name(int who)
+{
+    switch (who) {
+    case C_REF: return "reference";
+    case C_MEMSET: return "memset";
+    case C_GSL_SOBOL: return "gsl_sobol";
+    case C_GSL_HALTON: return "gsl_halton";
+    default: return ss_kind_name((ss_kind)who);
+    }
+}
+
+/* ============================== spectrum pictures ============================== */
+
+static int spectrum(result *r, const char *dir, int quick, double *pts_scratch, uint32_t *ubuf)
+{
+    const uint32_t n = 1024;
+    const int R = quick ? 128 : 224, K = quick ? 4 : 10, W = 2 * R + 1;
+    double *p = (double *)calloc((size_t)W * W, sizeof(double));
+    double *mean = (double *)malloc((R + 1) * sizeof(double));
+    double *an = (double *)malloc((R + 1) * sizeof(double));
+    double *fx = (double *)malloc((R + 1) * sizeof(double));
+    double count = 0;
+    image im;
+    int k, i, j, ok = 1, m = 0;
+    char path[1024], buf[128];
+    const char *name = ss_kind_name((ss_kind)r->kind);
+    if (!p || !mean || !an || !fx || !img_new(&im, 1330, 380)) {
+        free(p);
+        free(mean);
+        free(an);
+        free(fx);
+        return 0;
+    }
+    for (k = 0; k < K; ++k) {
+        m = ss_generate_u32((ss_kind)r->kind, 101u + (uint32_t)k, n, ubuf);
+        if (m <= 0) {
+            ok = 0;
+            break;
+        }
+        for (i = 0; i < 2 * m; ++i) pts_scratch[i] = ss_to_double(ubuf[i]);
+        ss_periodogram_add(pts_scratch, (uint32_t)m, R, p);
+        count += m;
+        if (k == 0) { /* panel 1: this set */
+            for (i = 0; i < m; ++i) {
+                int x = 20 + (int)(pts_scratch[2 * i] * 300), y = 50 + (int)((1 - pts_scratch[2 * i + 1]) * 300);
+                img_rect(&im, x - 1, y - 1, x, y, 0x000000);
+            }
+        }
+    }
+    if (!ok) {
+        free(p);
+        free(mean);
+        free(an);
+        free(fx);
+        free(im.px);
+        return 0;
+    }
+    for (i = 0; i < W * W; ++i) p[i] /= K;
+    count /= K;
+    r->spec_n = count;
+    ss_radial_power(p, R, mean, an);
+    ss_spectral_stats(p, R, (uint32_t)floor(count + 0.5), &r->nu_eff, &r->osc);
+    /* frame of panel 1 */
+    img_line(&im, 19, 49, 320, 49, 0x000000, 1);
+    img_line(&im, 19, 350, 320, 350, 0x000000, 1);
+    img_line(&im, 19, 49, 19, 350, 0x000000, 1);
+    img_line(&im, 320, 49, 320, 350, 0x000000, 1);
+    snprintf(buf, sizeof buf, "%s, %d POINTS", name, m);
+    draw_text(&im, 20, 30, buf, 0x000000, 1);
+    /* panel 2: the periodogram, DC removed, 0..2 mapped to black..white (3 x 1.0 = grey) */
+    for (j = 0; j < 300; ++j)
+        for (i = 0; i < 300; ++i) {
+            int gx = i * W / 300, gy = (299 - j) * W / 300;
+            double v = (gx == R && gy == R) ? 0.0 : p[(size_t)gy * W + gx] / 2.0;
+            int g = (int)(255.0 * (v < 0 ? 0 : v > 1 ? 1 : v));
+            img_set(&im, 340 + i, 50 + j, (unsigned)(g << 16 | g << 8 | g));
+        }
+    snprintf(buf, sizeof buf, "PERIODOGRAM, %d SETS, |F| <= %d", K, R);
+    draw_text(&im, 340, 30, buf, 0x000000, 1);
+    /* panel 3: radial mean; panel 4: anisotropy in dB */
+    for (i = 0; i <= R; ++i) {
+        fx[i] = i / sqrt(count);
+        an[i] = an[i] > 0 ? 10.0 * log10(an[i]) : -30.0;
+    }
+    {
+        axes a;
+        series s;
+        double one[2] = {1.0, 1.0}, xs[2];
+        a.x = 710;
+        a.y = 50;
+        a.w = 280;
+        a.h = 260;
+        a.logx = a.logy = 0;
+        a.x0 = 0;
+        a.x1 = R / sqrt(count);
+        a.y0 = 0;
+        a.y1 = 3;
+        snprintf(buf, sizeof buf, "NU_EFF %.3f  OSC %.2f", r->nu_eff, r->osc);
+        draw_axes(&im, &a, "RADIAL MEAN", "FREQUENCY / SQRT(N)", "POWER");
+        xs[0] = 0;
+        xs[1] = a.x1;
+        s.name = "one";
+        s.color = 0x999999;
+        s.n = 2;
+        s.x = xs;
+        s.y = one;
+        draw_series(&im, &a, &s);
+        for (i = 0; i <= R; ++i)
+            if (mean[i] > 3) mean[i] = 3;
+        s.color = 0x1f77b4;
+        s.n = R;
+        s.x = fx + 1;
+        s.y = mean + 1;
+        draw_series(&im, &a, &s);
+        draw_text(&im, 720, 60, buf, 0x000000, 1);
+        a.x = 1040;
+        a.y0 = -20;
+        a.y1 = 10;
+        draw_axes(&im, &a, "ANISOTROPY", "FREQUENCY / SQRT(N)", "DB");
+        for (i = 0; i <= R; ++i)
+            if (an[i] > 10) an[i] = 10;
+            else if (an[i] < -20) an[i] = -20;
+        s.y = an + 1;
+        s.color = 0xd62728;
+        draw_series(&im, &a, &s);
+    }
+    snprintf(path, sizeof path, "%s/spectrum_%s.png", dir, name);
+    ok = write_png(path, &im);
+    free(p);
+    free(mean);
+    free(an);
+    free(fx);
+    free(im.px);
+    return ok;
+}
+
+/* ============================== plots of the sweep ============================== */
+
+static int sweep_plot(const result *res, int nres, int vs_time, const char *path)
+{
+    image im;
+    static const int pw = 330, ph = 250;
+    int f, i, j, ok;
+    size_t cells = (size_t)MAXN_LIST * (size_t)(nres ? nres : 1);
+    double *xb = (double *)malloc(sizeof(double) * cells), *yb = (double *)malloc(sizeof(double) * cells);
+    series *s = (series *)malloc(sizeof(series) * (nres ? nres : 1));
+    if (!xb || !yb || !s || !img_new(&im, 3 * (pw + 110) + 20, 2 * (ph + 90) + 30)) {
+        free(xb);
+        free(yb);
+        free(s);
+        return 0;
+    }
+    for (f = 0; f < NINT; ++f) {
+        axes a;
+        for (i = 0; i < nres; ++i) {
+            /* the powers of two only, so that the lines are readable */
+            double *xs = xb + (size_t)i * MAXN_LIST, *ys = yb + (size_t)i * MAXN_LIST;
+            int m = 0;
+            for (j = 0; j < res[i].nn; ++j)
+                if (is_pow2(res[i].n[j])) {
+                    xs[m] = vs_time ? res[i].ns[j] * res[i].points[j] * 1e-3 : res[i].n[j];
+                    ys[m] = res[i].rmse[j][f];
+                    ++m;
+                }
+            s[i].name = ss_kind_name((ss_kind)res[i].kind);
+            s[i].color = palette[res[i].kind % 16];
+            s[i].n = m;
+            s[i].x = xs;
+            s[i].y = ys;
+        }
+        fit_log_axes(&a, s, nres);
+        a.x = 70 + (f % 3) * (pw + 110);
+        a.y = 50 + (f / 3) * (ph + 90);
+        a.w = pw;
+        a.h = ph;
+        draw_axes(&im, &a, ss_integrand_name((ss_integrand)f),
+                  vs_time ? "MICROSECONDS PER SET (SS_GENERATE_U32)" : "N (POINTS)", "RMSE");
+        for (i = 0; i < nres; ++i) draw_series(&im, &a, &s[i]);
+    }
+    /* legend in the sixth cell */
+    for (i = 0; i < nres; ++i) {
+        int x = 70 + 2 * (pw + 110) + (i / 8) * 150, y = 70 + (ph + 90) + (i % 8) * 24;
+        img_rect(&im, x, y, x + 24, y + 3, palette[res[i].kind % 16]);
+        draw_text(&im, x + 32, y - 5, ss_kind_name((ss_kind)res[i].kind), 0x000000, 2);
+    }
+    draw_text(&im, 70 + 2 * (pw + 110), 40 + (ph + 90),
+              vs_time ? "RMSE VS TIME, 256 SEEDS, POWERS OF 2" : "RMSE VS N, 256 SEEDS, POWERS OF 2", 0x000000, 1);
+    ok = write_png(path, &im);
+    free(im.px);
+    free(xb);
+    free(yb);
+    free(s);
+    return ok;
+}
+
+/* ============================== main ============================== */
+
+int main(int argc, char **argv)
+{
+    const char *dir = "build/bench";
+    int quick = 0, i, j, f, nres = 0, kinds[SS_KIND_COUNT];
+    result *res;
+    uint32_t *ubuf;
+    double *dbl;
+    float *fbuf;
+    FILE *csv;
+    char path[1024];
+    uint32_t nlist[MAXN_LIST];
+    int nn = 0, k, maxk;
+    static const double target[NINT] = {1e-3, 1e-4, 1e-4, 1e-3, 1e-3};
+
+    for (i = 1; i < argc; ++i) {
+        if (strcmp(argv[i], "--quick") == 0) quick = 1;
+        else if (strcmp(argv[i], "--out") == 0 && i + 1 < argc) dir = argv[++i];
+        else {
+            fprintf(stderr, "usage: bench [--quick] [--out DIR]\n");
+            return 2;
+        }
+    }
+    t_start = now();
+    if (mkdir(dir, 0777) != 0 && errno != EEXIST) {
+        fprintf(stderr, "bench: cannot create %s\n", dir);
+        return 1;
+    }
+    maxk = quick ? 12 : 18;
+    for (k = 4; k <= maxk; ++k) {
+        nlist[nn++] = 1u << k;
+        if (k < maxk) nlist[nn++] = (uint32_t)floor(pow(2.0, k + 0.5) + 0.5);
+    }
+    res = (result *)calloc(SS_KIND_COUNT, sizeof *res);
+    ubuf = (uint32_t *)malloc(sizeof(uint32_t) * 2 * ((size_t)1 << 22));
+    dbl = (double *)malloc(sizeof(double) * 2 * ((size_t)1 << maxk));
+    fbuf = (float *)malloc(sizeof(float) * 2 * ((size_t)1 << 22));
+    if (!res || !ubuf || !dbl || !fbuf) {
+        fprintf(stderr, "bench: out of memory\n");
+        return 1;
+    }
+    memset(fbuf, 0, sizeof(float) * 2 * ((size_t)1 << 22));
+    memset(ubuf, 0, sizeof(uint32_t) * 2 * ((size_t)1 << 22));
+    for (k = 0; k < (int)SS_KIND_COUNT; ++k)
+        if (ss_kind_available((ss_kind)k)) kinds[nres++] = k;
+
+    /* ---- the sweep ---- */
+    {
+        /* per-sampler time budget: the sweep stops before a size whose predicted cost would
+           exceed it (the fast samplers reach the last size; n <= 2^16 unless very slow) */
+        double budget = quick ? 5.0 : 40.0;
+        for (i = 0; i < nres; ++i) {
+            result *r = &res[i];
+            double t0 = now(), last = 0;
+            r->kind = kinds[i];
+            progress("sweep %s", ss_kind_name((ss_kind)r->kind), 0);
+            for (j = 0; j < nn; ++j) {
+                double elapsed = now() - t0, cost_pt;
+                uint32_t n = nlist[j];
+                if (j > 0) {
+                    cost_pt = last / ((double)nlist[j - 1] * NSEEDS);
+                    if (elapsed + cost_pt * (double)n * NSEEDS * 1.3 > budget && n > 1024) {
+                        if (n <= 65536 || !quick)
+                            fprintf(stderr, "[bench] %s: stopping before n = %u (time budget %.0f s)\n",
+                                    ss_kind_name((ss_kind)r->kind), n, budget);
+                        break;
+                    }
+                }
+                if (!measure(r, r->nn, n, ubuf, dbl, NSEEDS)) return 1;
+                r->nn++;
+                last = now() - t0 - elapsed;
+                if (n >= 65536) progress("  %s n=%.0f", ss_kind_name((ss_kind)r->kind), n);
+            }
+            fit(r);
+        }
+    }
+
+    /* ---- results.csv ---- */
+    snprintf(path, sizeof path, "%s/results.csv", dir);
+    csv = fopen(path, "w");
+    if (!csv) {
+        fprintf(stderr, "bench: cannot write %s\n", path);
+        return 1;
+    }
+    fprintf(csv, "sampler,n,integrand,rmse,ns_per_sample,points,seeds\n");
+    for (i = 0; i < nres; ++i)
+        for (j = 0; j < res[i].nn; ++j)
+            for (f = 0; f < NINT; ++f)
+                fprintf(csv, "%s,%u,%s,%.6e,%.4f,%.2f,%d\n", ss_kind_name((ss_kind)res[i].kind), res[i].n[j],
+                        ss_integrand_name((ss_integrand)f), res[i].rmse[j][f], res[i].ns[j], res[i].points[j],
+                        NSEEDS);
+    fclose(csv);
+
+    /* ---- tables ---- */
+    printf("\nRMSE over %d seeds (points as exact doubles); ns/sample of ss_generate_u32\n", NSEEDS);
+    printf("%-11s %8s %10s %10s %10s %10s %10s %9s\n", "sampler", "n", "disc", "gaussian", "bilinear",
+           "triangle", "step", "ns/sample");
+    for (i = 0; i < nres; ++i)
+        for (j = 0; j < res[i].nn; ++j) {
+            uint32_t n = res[i].n[j];
+            if (!(n == 64 || n == 1024 || n == 4096 || n == 65536 || (n == 262144))) continue;
+            printf("%-11s %8u", ss_kind_name((ss_kind)res[i].kind), n);
+            for (f = 0; f < NINT; ++f) printf(" %10.3e", res[i].rmse[j][f]);
+            printf(" %9.2f\n", res[i].ns[j]);
+        }
+    printf("\nconvergence slopes of RMSE: least squares over powers of two 16..max (over all n in brackets)\n");
+    printf("%-11s %8s", "sampler", "max n");
+    for (f = 0; f < NINT; ++f) printf(" %16s", ss_integrand_name((ss_integrand)f));
+    printf("\n");
+    for (i = 0; i < nres; ++i) {
+        printf("%-11s %8u", ss_kind_name((ss_kind)res[i].kind), res[i].nn ? res[i].n[res[i].nn - 1] : 0);
+        for (f = 0; f < NINT; ++f) printf("    %5.2f (%5.2f)", res[i].slope_p2[f], res[i].slope_all[f]);
+        printf("\n");
+    }
+    printf("\ntime to reach a target RMSE (microseconds per set, from the fitted log RMSE vs log time\n"
+           "line over the powers of two; * = extrapolated beyond the largest n measured)\n");
+    printf("%-11s", "sampler");
+    for (f = 0; f < NINT; ++f) {
+        char h[40];
+        snprintf(h, sizeof h, "%s %.0e", ss_integrand_name((ss_integrand)f), target[f]);
+        printf(" %15s", h);
+    }
+    printf("\n");
+    for (i = 0; i < nres; ++i) {
+        printf("%-11s", ss_kind_name((ss_kind)res[i].kind));
+        for (f = 0; f < NINT; ++f) {
+            double b = res[i].tte_b[f], t;
+            if (b >= 0) {
+                printf(" %15s", "never");
+                continue;
+            }
+            t = exp((log(target[f]) - res[i].tte_a[f]) / b) * 1e-3;
+            {
+                double tmax = res[i].nn ? res[i].ns[res[i].nn - 1] * res[i].points[res[i].nn - 1] * 1e-3 : 0;
+                printf(" %14.4g%s", t, t > tmax ? "*" : " ");
+            }
+        }
+        printf("\n");
+    }
+    fflush(stdout);
+
+    /* ---- plots ---- */
+    snprintf(path, sizeof path, "%s/error_vs_n.png", dir);
+    sweep_plot(res, nres, 0, path);
+    snprintf(path, sizeof path, "%s/error_vs_time.png", dir);
+    sweep_plot(res, nres, 1, path);
+
+    /* ---- speed ratios ---- */
+    {
+        /* contenders: reference, memset, GSL peers, every sampler; at 2^22 unless a sampler is
+           too slow for it (then the largest power of two that fits ~1.5 s, said in the csv),
+           plus jittered, PMJ and dartstrat at 2^20 */
+        enum { MAXC = 64 };
+        int who[MAXC], nc = 0, rounds = quick ? 3 : 5, c, rd;
+        uint32_t cn[MAXC];
+        double best[MAXC];
+        double cap = quick ? 0.5 : 1.5;
+        int jit = -1, pmj = -1, dart = -1, sob = -1, hal = -1, gs = -1, gh = -1;
+        FILE *sp;
+        progress("speed ratios%s", "", 0);
+        who[nc] = C_REF; cn[nc++] = 1u << 22;
+        who[nc] = C_MEMSET; cn[nc++] = 1u << 22;
+        who[nc] = C_REF; cn[nc++] = 1u << 20;
+        who[nc] = C_MEMSET; cn[nc++] = 1u << 20;
+        gs = nc; who[nc] = C_GSL_SOBOL; cn[nc++] = 1u << 22;
+        gh = nc; who[nc] = C_GSL_HALTON; cn[nc++] = 1u << 22;
+        for (i = 0; i < nres; ++i) {
+            int kd = res[i].kind;
+            double nsp = res[i].nn ? res[i].ns[res[i].nn - 1] : 1;
+            uint32_t n = 1u << 22;
+            while (n > (1u << 16) && nsp * 1e-9 * n > cap) n >>= 1;
+            who[nc] = kd;
+            cn[nc] = n;
+            if (kd == SS_SOBOL) sob = nc;
+            if (kd == SS_HALTON) hal = nc;
+            ++nc;
+            if (kd == SS_JITTERED || kd == SS_PMJ || kd == SS_DARTSTRAT) {
+                if (n != (1u << 20)) {
+                    who[nc] = kd;
+                    cn[nc] = 1u << 20;
+                    ++nc;
+                }
+                if (kd == SS_JITTERED) jit = nc - 1;
+                if (kd == SS_PMJ) pmj = nc - 1;
+                if (kd == SS_DARTSTRAT) dart = nc - 1;
+            }
+        }
+        for (c = 0, rd = nc; c < rd; ++c) {
+            best[c] = HUGE_VAL;
+            if (cn[c] != (1u << 20) && cn[c] != (1u << 22)) { /* timed alongside a reference */
+                who[nc] = C_REF;
+                cn[nc] = cn[c];
+                best[nc] = HUGE_VAL;
+                ++nc;
+            }
+        }
+        for (rd = 0; rd < rounds; ++rd)
+            for (c = 0; c < nc; ++c) {
+                double t = run_once(who[c], cn[c], fbuf, 12345u + (uint32_t)rd);
+                if (t < best[c]) best[c] = t;
+            }
+        snprintf(path, sizeof path, "%s/speed.csv", dir);
+        sp = fopen(path, "w");
+        if (sp) fprintf(sp, "subject,baseline,n,subject_ns_per_point,baseline_ns_per_point,ratio\n");
+        printf("\nspeed at n = 2^22 unless said, one thread, ss_generate (floats), best of %d interleaved rounds\n",
+               rounds);
+        printf("%-11s %8s %10s %10s %10s\n", "generator", "n", "ns/point", "/reference", "/memset");
+        for (c = 0; c < nc; ++c) {
+            int rf = -1, ms = -1, d;
+            if (who[c] == C_REF) continue;
+            for (d = 0; d < nc; ++d) {
+                if (who[d] == C_REF && cn[d] == cn[c] && rf < 0) rf = d;
+                if (who[d] == C_MEMSET && cn[d] == cn[c] && ms < 0) ms = d;
+            }
+            if (who[c] == C_MEMSET) {
+                printf("%-11s %8u %10.3f %10.3f %10s\n", "memset", cn[c], best[c] * 1e9 / cn[c],
+                       best[c] / best[rf], "1");
+                if (sp) fprintf(sp, "memset,reference,%u,%.4f,%.4f,%.4f\n", cn[c], best[c] * 1e9 / cn[c],
+                                best[rf] * 1e9 / cn[c], best[c] / best[rf]);
+                continue;
+            }
+            printf("%-11s %8u %10.3f %10.3f", who_name(who[c]), cn[c], best[c] * 1e9 / cn[c], best[c] / best[rf]);
+            if (ms >= 0) printf(" %10.2f", best[c] / best[ms]);
+            printf("\n");
+            if (sp) {
+                fprintf(sp, "%s,reference,%u,%.4f,%.4f,%.4f\n", who_name(who[c]), cn[c], best[c] * 1e9 / cn[c],
+                        best[rf] * 1e9 / cn[c], best[c] / best[rf]);
+                if (ms >= 0)
+                    fprintf(sp, "%s,memset,%u,%.4f,%.4f,%.4f\n", who_name(who[c]), cn[c], best[c] * 1e9 / cn[c],
+                            best[ms] * 1e9 / cn[c], best[c] / best[ms]);
+            }
+        }
+        {
+            int pairs[4][2];
+            const char *pn[4] = {"sobol / gsl_sobol", "halton / gsl_halton", "pmj / jittered", "dartstrat / jittered"};
+            pairs[0][0] = sob; pairs[0][1] = gs;
+            pairs[1][0] = hal; pairs[1][1] = gh;
+            pairs[2][0] = pmj; pairs[2][1] = jit;
+            pairs[3][0] = dart; pairs[3][1] = jit;
+            printf("\n");
+            for (c = 0; c < 4; ++c) {
+                int a = pairs[c][0], b = pairs[c][1];
+                if (a < 0 || b < 0) {
+                    printf("%-22s (not available)\n", pn[c]);
+                    continue;
+                }
+                printf("%-22s n=%-8u %8.3f\n", pn[c], cn[a], (best[a] / cn[a]) / (best[b] / cn[b]));
+                if (sp)
+                    fprintf(sp, "%s,%s,%u,%.4f,%.4f,%.4f\n", who_name(who[a]), who_name(who[b]), cn[a],
+                            best[a] * 1e9 / cn[a], best[b] * 1e9 / cn[b], (best[a] / cn[a]) / (best[b] / cn[b]));
+            }
+        }
+        if (sp) fclose(sp);
+        fflush(stdout);
+    }
+
+    /* ---- spectra ---- */
+    printf("\nspectral statistics at n = 1024 (Heck et al. 2013), min distance and discrepancies of one set\n");
+    printf("%-11s %8s %8s %8s %10s %10s %10s\n", "sampler", "points", "nu_eff", "oscill.", "rho", "l2star",
+           "wrap^2");
+    for (i = 0; i < nres; ++i) {
+        double d = 0, l2 = 0, wd = 0;
+        int m;
+        progress("spectrum %s", ss_kind_name((ss_kind)res[i].kind), 0);
+        if (!spectrum(&res[i], dir, quick, dbl, ubuf)) {
+            fprintf(stderr, "bench: spectrum of %s failed\n", ss_kind_name((ss_kind)res[i].kind));
+            continue;
+        }
+        m = ss_generate_u32((ss_kind)res[i].kind, 101u, 1024, ubuf);
+        for (j = 0; j < 2 * m; ++j) dbl[j] = ss_to_double(ubuf[j]);
+        ss_min_distance(dbl, (uint32_t)m, 0, &d);
+        ss_discrepancy(SS_DISC_L2STAR, dbl, (uint32_t)m, &l2);
+        ss_discrepancy(SS_DISC_WRAPAROUND, dbl, (uint32_t)m, &wd);
+        printf("%-11s %8.1f %8.3f %8.2f %10.3f %10.3e %10.3e\n", ss_kind_name((ss_kind)res[i].kind), res[i].spec_n,
+               res[i].nu_eff, res[i].osc, ss_rho(d, (uint32_t)m), l2, wd);
+    }
+    printf("\nwrote %s/results.csv, speed.csv, error_vs_n.png, error_vs_time.png, spectrum_*.png (%.1f s)\n", dir,
+           now() - t_start);
+    free(res);
+    free(ubuf);
+    free(dbl);
+    free(fbuf);
+    return 0;
+}

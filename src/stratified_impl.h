@@ -78,6 +78,10 @@
 #define SS__MAX_N 0x7fffffffu
 #endif
 
+/* Block loops: the hot loops run over local arrays of SS__ST_B entries and a fixed count, which
+   compilers vectorise at -O2; a partial block computes a few values that are not copied out. */
+#define SS__ST_B 64u
+
 /* floor(sqrt(n)), digit by digit. */
 SS__INLINE uint32_t ss__isqrt(uint32_t n)
 {
@@ -129,10 +133,16 @@ SS__INLINE uint32_t ss__ecell_point(uint32_t c, uint32_t m, uint32_t r)
 typedef struct ss__fcell {
     uint64_t rcp, a, round;
     uint32_t m, b;
+    unsigned k; /* m = 2^k, or 99 when m is not a power of two */
 } ss__fcell;
 
 SS__INLINE void ss__fcell_init(ss__fcell *f, uint32_t m)
 {
+    f->k = 99u;
+    if ((m & (m - 1u)) == 0) {
+        f->k = 0;
+        while ((1u << f->k) < m) ++f->k;
+    }
     f->m = m;
     f->rcp = (~(uint64_t)0) / m;
     f->a = ((uint64_t)1 << 32) / m;
@@ -178,6 +188,21 @@ SS__INLINE uint32_t ss__fcell_point(const ss__fcell *f, uint32_t c, uint32_t rnd
     return (uint32_t)lo + (uint32_t)(((uint64_t)rnd * (hi - lo)) >> 32);
 }
 
+/* o[2j + odd] = ss__fcell_point(f, c[j], r[j]) for j < cnt; for m = 2^k the same bits are
+   the cell's top k bits and the draw's top 32 - k. */
+SS__INLINE void ss__fcell_block(const ss__fcell *f, const uint32_t *c, const uint32_t *r,
+                                uint32_t cnt, uint32_t *o, unsigned odd)
+{
+    uint32_t j;
+    if (f->k <= 32u) {
+        unsigned k = f->k, up = 32u - f->k;
+        for (j = 0; j < SS__ST_B; ++j)
+            o[2u * j + odd] = (uint32_t)((uint64_t)c[j] << up) | (uint32_t)((uint64_t)r[j] >> k);
+    } else {
+        for (j = 0; j < cnt; ++j) o[2u * j + odd] = ss__fcell_point(f, c[j], r[j]);
+    }
+}
+
 /* Kensler's permutation of [0, l) (Correlated Multi-Jittered Sampling, 2013, section 3):
    a hash made of steps that are each invertible on the w-bit integers (xor with a constant,
    multiply by an odd constant, xor with a right shift of the masked value), so a bijection
@@ -201,31 +226,57 @@ SS__INLINE void ss__perm_init(ss__perm *q, uint32_t l, uint32_t p)
     q->add = p % l;
 }
 
+/* One round of the hash, a bijection of [0, w]. */
+SS__INLINE uint32_t ss__perm_round(uint32_t i, uint32_t w, uint32_t p)
+{
+    i ^= p;
+    i *= 0xe170893du;
+    i ^= p >> 16;
+    i ^= (i & w) >> 4;
+    i ^= p >> 8;
+    i *= 0x0929eb3fu;
+    i ^= p >> 23;
+    i ^= (i & w) >> 1;
+    i *= 1u | p >> 27;
+    i *= 0x6935fa69u;
+    i ^= (i & w) >> 11;
+    i *= 0x74dcb303u;
+    i ^= (i & w) >> 2;
+    i *= 0x9e501cc3u;
+    i ^= (i & w) >> 2;
+    i *= 0xc860a3dfu;
+    i &= w;
+    i ^= i >> 5;
+    return i;
+}
+
 SS__INLINE uint32_t ss__permute(const ss__perm *q, uint32_t i)
 {
-    uint32_t w = q->w, p = q->p;
-    do {
-        i ^= p;
-        i *= 0xe170893du;
-        i ^= p >> 16;
-        i ^= (i & w) >> 4;
-        i ^= p >> 8;
-        i *= 0x0929eb3fu;
-        i ^= p >> 23;
-        i ^= (i & w) >> 1;
-        i *= 1u | p >> 27;
-        i *= 0x6935fa69u;
-        i ^= (i & w) >> 11;
-        i *= 0x74dcb303u;
-        i ^= (i & w) >> 2;
-        i *= 0x9e501cc3u;
-        i ^= (i & w) >> 2;
-        i *= 0xc860a3dfu;
-        i &= w;
-        i ^= i >> 5;
-    } while (i >= q->l);
+    do i = ss__perm_round(i, q->w, q->p);
+    while (i >= q->l);
     i += q->add;
     return i >= q->l ? i - q->l : i;
+}
+
+/* v[j] = ss__permute(q, i0 + j) for j < SS__ST_B: the first round for the whole block in a
+   fixed-count loop, then the walks of the few that need one. Indices at or past l (a partial
+   block) are replaced by 0 (an index outside [0, l) could walk a cycle that never enters
+   [0, l)); their values are not used. */
+SS__INLINE void ss__permute_block(const ss__perm *q, uint32_t i0, uint32_t *v)
+{
+    uint32_t j, walk = 0, l = q->l;
+    for (j = 0; j < SS__ST_B; ++j) {
+        uint32_t i = i0 + j < l ? i0 + j : 0u;
+        v[j] = ss__perm_round(i, q->w, q->p);
+        walk |= (uint32_t)(v[j] >= l);
+    }
+    if (walk)
+        for (j = 0; j < SS__ST_B; ++j)
+            while (v[j] >= l) v[j] = ss__perm_round(v[j], q->w, q->p);
+    for (j = 0; j < SS__ST_B; ++j) {
+        uint32_t t = v[j] + q->add;
+        v[j] = t >= l ? t - l : t;
+    }
 }
 
 /* Arguments of a grid sampler: SS_OK or the error. */
@@ -247,26 +298,49 @@ SSDEF int ss_jittered_grid(uint32_t n, uint32_t *nx, uint32_t *ny)
 
 /* ----- jittered ----- */
 
+/* (r * w) >> 32 for a width w <= 2^32 given as its low 32 bits and full = ~0 when w == 2^32
+   (one cell: the point is r itself). */
+SS__INLINE uint32_t ss__mulw(uint32_t r, uint32_t w, uint32_t full)
+{
+    return (uint32_t)(((uint64_t)r * w) >> 32) + (r & full);
+}
+
+/* Column-chunk major: the bounds of SS__ST_B columns are stepped once (as ss__fcell_step, so
+   the bits are ss__ecell_point's) and serve every row; each row of the chunk is one block. */
 static int ss__jit_fill(uint32_t seed, uint32_t nx, uint32_t ny, void *xy)
 {
-    uint32_t kx = ss__key(seed, 0), ky = ss__key(seed, 1), cx, cy, p = 0;
+    uint32_t kx = ss__key(seed, 0), ky = ss__key(seed, 1), c0, cy, j;
+    uint32_t fullx = nx == 1u ? ~0u : 0u, fully = ny == 1u ? ~0u : 0u;
+    uint32_t lo[SS__ST_B], w[SS__ST_B], rx[SS__ST_B], ry[SS__ST_B], o[2u * SS__ST_B];
+    unsigned char *buf = (unsigned char *)xy;
     ss__fcell fx, fy;
-    uint64_t yq = 0, yr = 0;
     ss__fcell_init(&fx, nx);
     ss__fcell_init(&fy, ny);
-    for (cy = 0; cy < ny; ++cy) {
-        /* row bounds: cell cy of ny, stepped once per row; x bounds stepped per point */
-        uint64_t ylo = ss__fcell_lo(&fy, yq, yr), yw, xq = 0, xr = 0;
-        uint32_t y0 = (uint32_t)ylo;
-        ss__fcell_step(&fy, &yq, &yr);
-        yw = ss__fcell_hi(yq, yr) - ylo;
-        for (cx = 0; cx < nx; ++cx, ++p) {
-            uint64_t xlo = ss__fcell_lo(&fx, xq, xr), xw;
-            uint32_t rx = ss__rand(kx, p), ry = ss__rand(ky, p);
-            ss__fcell_step(&fx, &xq, &xr);
-            xw = ss__fcell_hi(xq, xr) - xlo;
-            ss__st(xy, 2u * (size_t)p, (uint32_t)xlo + (uint32_t)(((uint64_t)rx * xw) >> 32));
-            ss__st(xy, 2u * (size_t)p + 1u, y0 + (uint32_t)(((uint64_t)ry * yw) >> 32));
+    for (c0 = 0; c0 < nx; c0 += SS__ST_B) {
+        uint32_t cnt = nx - c0 < SS__ST_B ? nx - c0 : SS__ST_B;
+        uint64_t q, r, yq = 0, yr = 0;
+        q = ss__fcell_div(&fx, c0, &r);
+        for (j = 0; j < cnt; ++j) {
+            uint64_t l = ss__fcell_lo(&fx, q, r);
+            ss__fcell_step(&fx, &q, &r);
+            lo[j] = (uint32_t)l;
+            w[j] = (uint32_t)(ss__fcell_hi(q, r) - l);
+        }
+        for (; j < SS__ST_B; ++j) lo[j] = w[j] = 0;
+        for (cy = 0; cy < ny; ++cy) {
+            uint64_t yl = ss__fcell_lo(&fy, yq, yr);
+            uint32_t ylo = (uint32_t)yl, yw, p0 = cy * nx + c0;
+            ss__fcell_step(&fy, &yq, &yr);
+            yw = (uint32_t)(ss__fcell_hi(yq, yr) - yl);
+            for (j = 0; j < SS__ST_B; ++j) {
+                rx[j] = ss__rand(kx, p0 + j);
+                ry[j] = ss__rand(ky, p0 + j);
+            }
+            for (j = 0; j < SS__ST_B; ++j) {
+                o[2u * j] = lo[j] + ss__mulw(rx[j], w[j], fullx);
+                o[2u * j + 1u] = ylo + ss__mulw(ry[j], yw, fully);
+            }
+            memcpy(buf + 8u * (size_t)p0, o, 8u * (size_t)cnt);
         }
     }
     return (int)(nx * ny);
@@ -475,16 +549,44 @@ SS__INLINE void ss__cmj_point(const ss__cmj *g, uint32_t i, uint32_t out[2])
     out[1] = ss__fcell_point(&g->fy, s, ss__rand(g->ky, s));
 }
 
+/* Batch, in blocks: P0 per point; P1 and P2 from tables of m and n2 entries (scratch of
+   4 (m + n2) bytes, about 8 sqrt(n); without it they are computed per point, same bits);
+   the draws in fixed-count loops that compilers vectorise. */
 static int ss__gen_cmj(uint32_t seed, uint32_t n, void *xy)
 {
     ss__cmj g;
-    uint32_t i, pt[2];
+    uint32_t i0, j, *tab, s[SS__ST_B], c[SS__ST_B], rx[SS__ST_B], ry[SS__ST_B], o[2u * SS__ST_B];
+    unsigned char *buf = (unsigned char *)xy;
     ss__cmj_init(&g, seed, n);
-    for (i = 0; i < n; ++i) {
-        ss__cmj_point(&g, i, pt);
-        ss__st(xy, 2u * (size_t)i, pt[0]);
-        ss__st(xy, 2u * (size_t)i + 1u, pt[1]);
+    tab = (uint32_t *)ss__alloc(sizeof(uint32_t) * ((size_t)g.m + g.n2));
+    if (tab) {
+        for (j = 0; j < g.m; ++j) tab[j] = ss__permute(&g.pc, j) * g.n2;
+        for (j = 0; j < g.n2; ++j) tab[g.m + j] = ss__permute(&g.pd, j);
     }
+    for (i0 = 0; i0 < n; i0 += SS__ST_B) {
+        uint32_t cnt = n - i0 < SS__ST_B ? n - i0 : SS__ST_B;
+        ss__permute_block(&g.ps, i0, s);
+        if (tab) {
+            const uint32_t *td = tab + g.m;
+            for (j = 0; j < SS__ST_B; ++j) {
+                uint32_t b = (uint32_t)(((uint64_t)s[j] * g.inv) >> g.ish);
+                c[j] = tab[s[j] - b * g.m] + td[b];
+            }
+        } else {
+            for (j = 0; j < SS__ST_B; ++j) {
+                uint32_t b = (uint32_t)(((uint64_t)s[j] * g.inv) >> g.ish);
+                c[j] = ss__permute(&g.pc, s[j] - b * g.m) * g.n2 + ss__permute(&g.pd, b);
+            }
+        }
+        for (j = 0; j < SS__ST_B; ++j) {
+            rx[j] = ss__rand(g.kx, s[j]);
+            ry[j] = ss__rand(g.ky, s[j]);
+        }
+        ss__fcell_block(&g.fx, c, rx, cnt, o, 0);
+        ss__fcell_block(&g.fy, s, ry, cnt, o, 1);
+        memcpy(buf + 8u * (size_t)i0, o, 8u * (size_t)cnt);
+    }
+    ss__free(tab);
     return (int)n;
 }
 

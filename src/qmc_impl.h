@@ -68,6 +68,23 @@
 
 /* ---- Sobol ---------------------------------------------------------------------------- */
 
+/* ss__reverse written as a rotation and four delta swaps: the same linear map of the bits
+   (so the same result for every input), in a form compilers vectorize. */
+SS__INLINE uint32_t ss__qmc_rev(uint32_t x)
+{
+    uint32_t t;
+    x = (x >> 16) | (x << 16);
+    t = (x ^ (x >> 8)) & 0x00ff00ffu;
+    x ^= t ^ (t << 8);
+    t = (x ^ (x >> 4)) & 0x0f0f0f0fu;
+    x ^= t ^ (t << 4);
+    t = (x ^ (x >> 2)) & 0x33333333u;
+    x ^= t ^ (t << 2);
+    t = (x ^ (x >> 1)) & 0x55555555u;
+    x ^= t ^ (t << 1);
+    return x;
+}
+
 /* reverse(d1(i)): bit k of the result is the XOR of the bits j of i with k subset of j. */
 SS__INLINE uint32_t ss__sobol_d1r(uint32_t i)
 {
@@ -79,18 +96,11 @@ SS__INLINE uint32_t ss__sobol_d1r(uint32_t i)
     return i;
 }
 
-/* Point of unscrambled index i, with the pre-hashed scramble seeds h0, h1. */
-SS__INLINE void ss__sobol_pt(uint32_t i, uint32_t h0, uint32_t h1, uint32_t *x, uint32_t *y)
-{
-    *x = ss__reverse(ss__owen_rev(i, h0));
-    *y = ss__reverse(ss__owen_rev(ss__sobol_d1r(i), h1));
-}
-
 SSDEF int ss_sobol_at(uint32_t seed, uint32_t i, uint32_t out[2])
 {
     if (!out) return SS_ERR_NULL;
-    ss__sobol_pt(i, ss__owen_seed(ss__key(seed, 0)), ss__owen_seed(ss__key(seed, 1)), &out[0],
-                 &out[1]);
+    out[0] = ss__qmc_rev(ss__owen_rev(i, ss__owen_seed(ss__key(seed, 0))));
+    out[1] = ss__qmc_rev(ss__owen_rev(ss__sobol_d1r(i), ss__owen_seed(ss__key(seed, 1))));
     return SS_OK;
 }
 
@@ -100,29 +110,144 @@ SSDEF int ss_sobol_shuffled_at(uint32_t seed, uint32_t i, uint32_t out[2])
     return ss_sobol_at(seed, ss__owen(i, ss__key(seed, 2)), out);
 }
 
+/* The batches work in blocks of SS__QMC_BLOCK points written to a local array by a loop the
+   compiler vectorizes, then copied out. On x86 with GCC or Clang the block loops are also
+   compiled for AVX2 (8 lanes with a native 32-bit multiply) and picked at run time when the
+   processor has it; integer operations only, so both give the same bits (define
+   STRATSAMP_NO_SIMD to keep only the portable loop). */
+#define SS__QMC_BLOCK 64u
+
+#if !defined(STRATSAMP_NO_SIMD) && !defined(__TINYC__) && \
+    (defined(__x86_64__) || defined(__i386__)) && \
+    (defined(__clang__) || (defined(__GNUC__) && (__GNUC__ > 4 || (__GNUC__ == 4 && __GNUC_MINOR__ >= 9))))
+#define SS__QMC_AVX2 1
+#else
+#define SS__QMC_AVX2 0
+#endif
+
+/* 1 when the AVX2 block loops may run here. */
+SS__INLINE int ss__qmc_avx2(void)
+{
+#if SS__QMC_AVX2
+    return __builtin_cpu_supports("avx2") ? 1 : 0;
+#else
+    return 0;
+#endif
+}
+
+/* Block of Sobol points i0 .. i0 + SS__QMC_BLOCK - 1 (h0, h1, h2 the pre-hashed scramble seeds
+   of x, y and the index shuffle) into b[0 .. 2 SS__QMC_BLOCK - 1]. */
+static void ss__sobol_block(uint32_t i0, uint32_t h0, uint32_t h1, uint32_t h2, int shuffled,
+                            uint32_t *b)
+{
+    uint32_t j;
+    for (j = 0; j < SS__QMC_BLOCK; ++j) {
+        uint32_t i = i0 + j;
+        if (shuffled) i = ss__qmc_rev(ss__owen_rev(ss__qmc_rev(i), h2));
+        b[2u * j] = ss__qmc_rev(ss__owen_rev(i, h0));
+        b[2u * j + 1u] = ss__qmc_rev(ss__owen_rev(ss__sobol_d1r(i), h1));
+    }
+}
+
+#if SS__QMC_AVX2
+#include <immintrin.h>
+#define SS__AVX2 __attribute__((target("avx2")))
+
+/* The same steps, 8 lanes at a time. Bit reversal: each byte through two nibble tables,
+   then the bytes of each 32-bit lane in reverse order. */
+SS__INLINE SS__AVX2 __m256i ss__v_rev(__m256i v)
+{
+    const __m256i m4 = _mm256_set1_epi8(15);
+    const __m256i lo_t = _mm256_setr_epi8(0, 8, 4, 12, 2, 10, 6, 14, 1, 9, 5, 13, 3, 11, 7, 15, 0,
+                                          8, 4, 12, 2, 10, 6, 14, 1, 9, 5, 13, 3, 11, 7, 15);
+    const __m256i hi_t = _mm256_setr_epi8(0, -128, 64, -64, 32, -96, 96, -32, 16, -112, 80, -48,
+                                          48, -80, 112, -16, 0, -128, 64, -64, 32, -96, 96, -32,
+                                          16, -112, 80, -48, 48, -80, 112, -16);
+    const __m256i bs = _mm256_setr_epi8(3, 2, 1, 0, 7, 6, 5, 4, 11, 10, 9, 8, 15, 14, 13, 12, 3, 2,
+                                        1, 0, 7, 6, 5, 4, 11, 10, 9, 8, 15, 14, 13, 12);
+    __m256i l = _mm256_and_si256(v, m4), h = _mm256_and_si256(_mm256_srli_epi16(v, 4), m4);
+    v = _mm256_or_si256(_mm256_shuffle_epi8(hi_t, l), _mm256_shuffle_epi8(lo_t, h));
+    return _mm256_shuffle_epi8(v, bs);
+}
+
+/* ss__owen_rev with hv = the hashed seed and mv = (hseed >> 16) | 1 in every lane. */
+SS__INLINE SS__AVX2 __m256i ss__v_owen_rev(__m256i r, __m256i hv, __m256i mv)
+{
+    r = _mm256_xor_si256(r, _mm256_mullo_epi32(r, _mm256_set1_epi32(0x3d20adea)));
+    r = _mm256_add_epi32(r, hv);
+    r = _mm256_mullo_epi32(r, mv);
+    r = _mm256_xor_si256(r, _mm256_mullo_epi32(r, _mm256_set1_epi32(0x05526c56)));
+    r = _mm256_xor_si256(r, _mm256_mullo_epi32(r, _mm256_set1_epi32(0x53a22864)));
+    return r;
+}
+
+SS__INLINE SS__AVX2 __m256i ss__v_sobol_d1r(__m256i v)
+{
+    v = _mm256_xor_si256(v, _mm256_and_si256(_mm256_srli_epi32(v, 1), _mm256_set1_epi32(0x55555555)));
+    v = _mm256_xor_si256(v, _mm256_and_si256(_mm256_srli_epi32(v, 2), _mm256_set1_epi32(0x33333333)));
+    v = _mm256_xor_si256(v, _mm256_and_si256(_mm256_srli_epi32(v, 4), _mm256_set1_epi32(0x0f0f0f0f)));
+    v = _mm256_xor_si256(v, _mm256_and_si256(_mm256_srli_epi32(v, 8), _mm256_set1_epi32(0x00ff00ff)));
+    return _mm256_xor_si256(v, _mm256_srli_epi32(v, 16));
+}
+
+/* Stores the lanes of x and y interleaved, x0 y0 x1 y1 ... x7 y7, at b. */
+SS__INLINE SS__AVX2 void ss__v_store_xy(uint32_t *b, __m256i x, __m256i y)
+{
+    __m256i lo = _mm256_unpacklo_epi32(x, y), hi = _mm256_unpackhi_epi32(x, y);
+    _mm256_storeu_si256((__m256i *)(void *)b, _mm256_permute2x128_si256(lo, hi, 0x20));
+    _mm256_storeu_si256((__m256i *)(void *)(b + 8), _mm256_permute2x128_si256(lo, hi, 0x31));
+}
+
+SS__INLINE SS__AVX2 __m256i ss__v_index(uint32_t i0)
+{
+    return _mm256_add_epi32(_mm256_set1_epi32((int)i0), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7));
+}
+
+SS__AVX2 static void ss__sobol_block_avx2(uint32_t i0, uint32_t h0, uint32_t h1, uint32_t h2,
+                                          int shuffled, uint32_t *b)
+{
+    const __m256i H0 = _mm256_set1_epi32((int)h0), M0 = _mm256_set1_epi32((int)((h0 >> 16) | 1u));
+    const __m256i H1 = _mm256_set1_epi32((int)h1), M1 = _mm256_set1_epi32((int)((h1 >> 16) | 1u));
+    const __m256i H2 = _mm256_set1_epi32((int)h2), M2 = _mm256_set1_epi32((int)((h2 >> 16) | 1u));
+    __m256i iv = ss__v_index(i0);
+    uint32_t j;
+    for (j = 0; j < SS__QMC_BLOCK; j += 8u) {
+        __m256i i = iv;
+        if (shuffled) i = ss__v_rev(ss__v_owen_rev(ss__v_rev(i), H2, M2));
+        ss__v_store_xy(b + 2u * j, ss__v_rev(ss__v_owen_rev(i, H0, M0)),
+                       ss__v_rev(ss__v_owen_rev(ss__v_sobol_d1r(i), H1, M1)));
+        iv = _mm256_add_epi32(iv, _mm256_set1_epi32(8));
+    }
+}
+#endif
+
+static int ss__gen_sobol_any(uint32_t seed, uint32_t n, void *xy, int shuffled)
+{
+    uint32_t h0 = ss__owen_seed(ss__key(seed, 0)), h1 = ss__owen_seed(ss__key(seed, 1));
+    uint32_t h2 = ss__owen_seed(ss__key(seed, 2)), i0, b[2u * SS__QMC_BLOCK];
+    int avx2 = ss__qmc_avx2();
+    for (i0 = 0; i0 < n; i0 += SS__QMC_BLOCK) {
+        uint32_t m = n - i0 < SS__QMC_BLOCK ? n - i0 : SS__QMC_BLOCK;
+#if SS__QMC_AVX2
+        if (avx2)
+            ss__sobol_block_avx2(i0, h0, h1, h2, shuffled, b);
+        else
+#endif
+            ss__sobol_block(i0, h0, h1, h2, shuffled, b);
+        memcpy((unsigned char *)xy + 8u * (size_t)i0, b, 8u * (size_t)m);
+    }
+    (void)avx2;
+    return (int)n;
+}
+
 static int ss__gen_sobol(uint32_t seed, uint32_t n, void *xy)
 {
-    uint32_t h0 = ss__owen_seed(ss__key(seed, 0)), h1 = ss__owen_seed(ss__key(seed, 1)), i;
-    for (i = 0; i < n; ++i) {
-        uint32_t x, y;
-        ss__sobol_pt(i, h0, h1, &x, &y);
-        ss__st(xy, 2u * (size_t)i, x);
-        ss__st(xy, 2u * (size_t)i + 1u, y);
-    }
-    return (int)n;
+    return ss__gen_sobol_any(seed, n, xy, 0);
 }
 
 static int ss__gen_sobol_shuffled(uint32_t seed, uint32_t n, void *xy)
 {
-    uint32_t h0 = ss__owen_seed(ss__key(seed, 0)), h1 = ss__owen_seed(ss__key(seed, 1));
-    uint32_t h2 = ss__owen_seed(ss__key(seed, 2)), i;
-    for (i = 0; i < n; ++i) {
-        uint32_t x, y, j = ss__reverse(ss__owen_rev(ss__reverse(i), h2));
-        ss__sobol_pt(j, h0, h1, &x, &y);
-        ss__st(xy, 2u * (size_t)i, x);
-        ss__st(xy, 2u * (size_t)i + 1u, y);
-    }
-    return (int)n;
+    return ss__gen_sobol_any(seed, n, xy, 1);
 }
 
 static int ss__at_sobol(uint32_t seed, uint32_t n, uint32_t i, uint32_t out[2])
@@ -301,7 +426,7 @@ SSDEF int ss_hammersley_at(uint32_t seed, uint32_t n, uint32_t i, uint32_t out[2
     if (n == 0) return SS_ERR_COUNT;
     if (i >= n) return SS_ERR_TOO_LARGE;
     out[0] = ss__cell_point(i, n, ss__rand(ss__key(seed, 7), i));
-    out[1] = ss__reverse(ss__owen_rev(i, ss__owen_seed(ss__key(seed, 8))));
+    out[1] = ss__qmc_rev(ss__owen_rev(i, ss__owen_seed(ss__key(seed, 8))));
     return SS_OK;
 }
 
@@ -310,27 +435,112 @@ static int ss__at_hammersley(uint32_t seed, uint32_t n, uint32_t i, uint32_t out
     return ss_hammersley_at(seed, n, i, out);
 }
 
-/* Batch: the column bounds ceil(i G / n) (G = 2^24 scaled by 256, or G = 2^32 for n > 2^24)
-   stepped as quotient and remainder, giving exactly ss__cell_lo's values. */
+/* Block of the hash draws of x (in the x slots) and the y coordinates of points i0 .. i0 + 63. */
+static void ss__hamm_block(uint32_t i0, uint32_t kx, uint32_t hy, uint32_t *b)
+{
+    uint32_t j;
+    for (j = 0; j < SS__QMC_BLOCK; ++j) {
+        b[2u * j] = ss__rand(kx, i0 + j);
+        b[2u * j + 1u] = ss__qmc_rev(ss__owen_rev(i0 + j, hy));
+    }
+}
+
+#if SS__QMC_AVX2
+/* The column bounds in 8 lanes: lane k holds point i of the block, i = 8t + k over the run,
+   as L = ceil(i G / n) and R with i G + n - 1 = L n + R, 0 <= R < n (st[0..7] = L,
+   st[8..15] = R, carried from block to block); c = {n, A8, B8, A1, B1, sh} with
+   8G = A8 n + B8 and G = A1 n + B1. Point i's column is [L << sh, (L + A1 + [R + B1 >= n])
+   << sh); needs n >= 2 (a width below 2^32). */
+SS__AVX2 static void ss__hamm_block_avx2(uint32_t i0, uint32_t kx, uint32_t hy, uint32_t *st,
+                                         const uint32_t *c, uint32_t *b)
+{
+    const __m256i K = _mm256_set1_epi32((int)kx), KM = _mm256_set1_epi32((int)((kx >> 1) | 1u));
+    const __m256i H = _mm256_set1_epi32((int)hy), HM = _mm256_set1_epi32((int)((hy >> 16) | 1u));
+    const __m256i C1 = _mm256_set1_epi32((int)0x7feb352du), C2 = _mm256_set1_epi32((int)0x846ca68bu);
+    const __m256i N = _mm256_set1_epi32((int)c[0]), A8 = _mm256_set1_epi32((int)c[1]);
+    const __m256i B8 = _mm256_set1_epi32((int)c[2]), A1 = _mm256_set1_epi32((int)c[3]);
+    const __m256i B1 = _mm256_set1_epi32((int)c[4]), HIMASK = _mm256_set1_epi64x(-4294967296LL);
+    const __m128i SH = _mm_cvtsi32_si128((int)c[5]);
+    __m256i L = _mm256_loadu_si256((const __m256i *)(const void *)st);
+    __m256i R = _mm256_loadu_si256((const __m256i *)(const void *)(st + 8));
+    __m256i iv = ss__v_index(i0);
+    uint32_t j;
+    for (j = 0; j < SS__QMC_BLOCK; j += 8u) {
+        __m256i r, x, w, ge, t, pe, po;
+        r = _mm256_mullo_epi32(_mm256_xor_si256(iv, K), KM); /* ss__rand = lowbias32 of */
+        r = _mm256_xor_si256(r, _mm256_srli_epi32(r, 16));
+        r = _mm256_mullo_epi32(r, C1);
+        r = _mm256_xor_si256(r, _mm256_srli_epi32(r, 15));
+        r = _mm256_mullo_epi32(r, C2);
+        r = _mm256_xor_si256(r, _mm256_srli_epi32(r, 16));
+        /* width: (A1 + [R + B1 >= n]) << sh; R + B1 < 2n < 2^32, unsigned compare via max */
+        t = _mm256_add_epi32(R, B1);
+        ge = _mm256_cmpeq_epi32(_mm256_max_epu32(t, N), t);
+        w = _mm256_sll_epi32(_mm256_sub_epi32(A1, ge), SH);
+        /* x = (L << sh) + ((r * w) >> 32), the high words of the even and odd lane products */
+        pe = _mm256_srli_epi64(_mm256_mul_epu32(r, w), 32);
+        po = _mm256_and_si256(_mm256_mul_epu32(_mm256_srli_epi64(r, 32), _mm256_srli_epi64(w, 32)),
+                              HIMASK);
+        x = _mm256_add_epi32(_mm256_sll_epi32(L, SH), _mm256_or_si256(pe, po));
+        ss__v_store_xy(b + 2u * j, x, ss__v_rev(ss__v_owen_rev(iv, H, HM)));
+        /* step every lane by 8 points */
+        R = _mm256_add_epi32(R, B8);
+        ge = _mm256_cmpeq_epi32(_mm256_max_epu32(R, N), R);
+        R = _mm256_sub_epi32(R, _mm256_and_si256(ge, N));
+        L = _mm256_sub_epi32(_mm256_add_epi32(L, A8), ge);
+        iv = _mm256_add_epi32(iv, _mm256_set1_epi32(8));
+    }
+    _mm256_storeu_si256((__m256i *)(void *)st, L);
+    _mm256_storeu_si256((__m256i *)(void *)(st + 8), R);
+}
+#endif
+
+/* Batch: the column bounds ceil(i G / n) (G = 2^24 then times 256, or G = 2^32 for n > 2^24)
+   stepped as quotient and remainder without branches, giving exactly ss__cell_lo's values. */
 static int ss__gen_hammersley(uint32_t seed, uint32_t n, void *xy)
 {
-    uint32_t kx = ss__key(seed, 7), hy = ss__owen_seed(ss__key(seed, 8)), i;
+    uint32_t kx = ss__key(seed, 7), hy = ss__owen_seed(ss__key(seed, 8)), i0, j;
+    uint32_t b[2u * SS__QMC_BLOCK];
     unsigned sh = n <= (1u << 24) ? 8u : 0u;
-    uint64_t G = (uint64_t)1 << (32u - sh);
-    uint64_t A = G / n, B = G % n, q = 0, rem = 0, lo = 0;
-    for (i = 0; i < n; ++i) {
-        uint64_t hi;
-        q += A;
-        rem += B;
-        if (rem >= n) {
-            rem -= n;
-            ++q;
+    uint64_t G = (uint64_t)1 << (32u - sh), q = 0, lo = 0;
+    uint32_t A = (uint32_t)(G / n), B = (uint32_t)(G % n), rem = 0;
+#if SS__QMC_AVX2
+    if (n >= SS__QMC_BLOCK && ss__qmc_avx2()) {
+        uint32_t st[16], c[6];
+        for (j = 0; j < 8u; ++j) {
+            uint64_t X = j * G + (n - 1u);
+            st[j] = (uint32_t)(X / n);
+            st[8u + j] = (uint32_t)(X % n);
         }
-        hi = (q + (rem != 0)) << sh;
-        ss__st(xy, 2u * (size_t)i,
-               (uint32_t)lo + (uint32_t)(((uint64_t)ss__rand(kx, i) * (hi - lo)) >> 32));
-        ss__st(xy, 2u * (size_t)i + 1u, ss__reverse(ss__owen_rev(i, hy)));
-        lo = hi;
+        c[0] = n;
+        c[1] = (uint32_t)((8u * G) / n);
+        c[2] = (uint32_t)((8u * G) % n);
+        c[3] = A;
+        c[4] = B;
+        c[5] = sh;
+        for (i0 = 0; i0 < n; i0 += SS__QMC_BLOCK) {
+            uint32_t m = n - i0 < SS__QMC_BLOCK ? n - i0 : SS__QMC_BLOCK;
+            ss__hamm_block_avx2(i0, kx, hy, st, c, b);
+            memcpy((unsigned char *)xy + 8u * (size_t)i0, b, 8u * (size_t)m);
+        }
+        return (int)n;
+    }
+#endif
+    for (i0 = 0; i0 < n; i0 += SS__QMC_BLOCK) {
+        uint32_t m = n - i0 < SS__QMC_BLOCK ? n - i0 : SS__QMC_BLOCK;
+        ss__hamm_block(i0, kx, hy, b);
+        for (j = 0; j < m; ++j) {
+            uint64_t hi;
+            uint32_t cy;
+            rem += B; /* rem, B < n < 2^31: no overflow */
+            cy = rem >= n;
+            rem -= n & (0u - cy);
+            q += A + cy;
+            hi = (q + (rem != 0)) << sh;
+            b[2u * j] = (uint32_t)lo + (uint32_t)(((uint64_t)b[2u * j] * (hi - lo)) >> 32);
+            lo = hi;
+        }
+        memcpy((unsigned char *)xy + 8u * (size_t)i0, b, 8u * (size_t)m);
     }
     return (int)n;
 }

@@ -61,7 +61,8 @@
    --compare-adaptive
       The same budget (--spp samples per pixel on average) spent uniformly and adaptively with
       a progressive sequence (pmj02, else sobol, else random; or --sampler): a first pass of
-      spp/4 samples per pixel, then rounds that double the sample count of the pixels with the
+      spp/2 samples per pixel (rounded up to a power of two; fewer make the variance estimates
+      too noisy to steer by), then rounds that double the sample count of the pixels with the
       largest estimated squared error per added sample (the variance of the mean of the
       pixel's samples, carried through the tone curve), each pixel continuing its own sequence
       so its sample count is a power of two and its samples a stratified prefix; a pixel whose
@@ -901,7 +902,7 @@ static int run_adaptive(const scene *sc, const options *op)
     pixsamp ps;
     double *order, thr2 = (0.5 / 255.0) * (0.5 / 255.0) * 3.0, p_uni, p_ada;
     uint64_t budget = (uint64_t)op->spp * npx, used = 0;
-    uint32_t s0 = op->spp / 4, cap = 1, maxn = 0;
+    uint32_t s0 = op->spp / 2, cap = 1, maxn = 0;
     char path[1200];
     progress pg;
 
@@ -911,7 +912,7 @@ static int run_adaptive(const scene *sc, const options *op)
     }
     if (s0 < 1) s0 = 1;
     while (cap < s0) cap <<= 1;
-    s0 = cap;          /* the first pass: a power of two, about spp / 4 */
+    s0 = cap; /* the first pass: a power of two, at least spp / 2 */
     while (cap < 8u * op->spp) cap <<= 1; /* the most one pixel may get */
     ref = get_reference(sc, op);
     uni = (float *)malloc(sizeof(float) * 3 * (size_t)npx);

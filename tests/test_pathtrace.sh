@@ -68,6 +68,21 @@ for k in random jittered nrooks mj cmj halton hammersley sobol pj pmj pmj02 pois
 done
 echo "pathtrace: samplers available:$kinds"
 
+# --- the picture does not depend on the optimisation level: -O0 and -O2 builds agree --------
+cc=${CC:-cc}
+if command -v "$cc" >/dev/null 2>&1 && [ -f examples/pathtrace.c ]; then
+  k=random
+  case " $kinds " in *" sobol "*) k=sobol;; esac
+  for o in O0 O2; do
+    "$cc" -std=c99 -I. -isystem /usr/include/stb -$o -o "$dir/pt$o" examples/pathtrace.c -lm
+    check $? "cannot build pathtrace at -$o with $cc"
+    "$dir/pt$o" --sampler $k --size 20 --spp 4 --out "$dir/o$o.png" --quiet
+  done
+  cmp -s "$dir/oO0.png" "$dir/oO2.png"; check $? "-O0 and -O2 renders differ"
+else
+  echo "SKIP pathtrace: no compiler ($cc) or no source: the -O0 / -O2 check skipped"
+fi
+
 # --- convergence: PSNR against the reference rises with spp ---------------------------------
 size=64
 prev=""

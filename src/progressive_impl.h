@@ -129,6 +129,23 @@ static int ss__at_pj(uint32_t seed, uint32_t n, uint32_t i, uint32_t out[2])
    3N+s takes the subquadrant diagonally opposite to point 2N+s's: the b = 3 rule. */
 #define SS__PG_B 128u
 
+/* Copies between the output buffer and local arrays: word loops (which compile to vector
+   moves) rather than memcpy, which some compilers turn into a slow string instruction. */
+SS__INLINE void ss__pg_get(const void *xy, size_t w0, uint32_t *d)
+{
+    uint32_t j;
+    for (j = 0; j < 2u * SS__PG_B; ++j) d[j] = ss__ld(xy, w0 + j);
+}
+
+SS__INLINE void ss__pg_put(void *xy, size_t w0, const uint32_t *o, uint32_t m)
+{
+    uint32_t j;
+    if (m == SS__PG_B)
+        for (j = 0; j < 2u * SS__PG_B; ++j) ss__st(xy, w0 + j, o[j]);
+    else
+        for (j = 0; j < 2u * m; ++j) ss__st(xy, w0 + j, o[j]);
+}
+
 /* r[j] = ss__rand(key, i0 + j) for j < SS__PG_B */
 SS__INLINE void ss__pg_draws(uint32_t key, uint32_t i0, uint32_t *r)
 {
@@ -168,14 +185,18 @@ static int ss__gen_pj(uint32_t seed, uint32_t n, void *xy)
             if (m2 > m) m2 = m;
             if (n > 3u * N && n - 3u * N > s0) m3 = n - 3u * N - s0;
             if (m3 > m) m3 = m;
-            if (m < SS__PG_B) memset(par, 0, sizeof par);
-            memcpy(par, buf + 8u * (size_t)s0, 8u * (size_t)m);
+            if (m < SS__PG_B) {
+                memset(par, 0, sizeof par);
+                memcpy(par, buf + 8u * (size_t)s0, 8u * (size_t)m);
+            } else {
+                ss__pg_get(xy, 2u * (size_t)s0, par);
+            }
             /* b = 1: point N+s, diagonally opposite to s */
             for (j = 0; j < SS__PG_B; ++j) fx[j] = bit;
             ss__pg_draws(kx, N + s0, rx);
             ss__pg_draws(ky, N + s0, ry);
             ss__pg_child(par, rx, ry, fx, 0u, top, js, o);
-            memcpy(buf + 8u * ((size_t)N + s0), o, 8u * (size_t)m);
+            ss__pg_put(xy, 2u * ((size_t)N + s0), o, m);
             if (!m2) continue;
             /* b = 2: point 2N+s flips x (c = 1) or y (c = 0); fx holds the flip of x */
             ss__pg_draws(kc, N + s0, fx);
@@ -183,14 +204,14 @@ static int ss__gen_pj(uint32_t seed, uint32_t n, void *xy)
             ss__pg_draws(kx, 2u * N + s0, rx);
             ss__pg_draws(ky, 2u * N + s0, ry);
             ss__pg_child(par, rx, ry, fx, bit, top, js, o);
-            memcpy(buf + 8u * ((size_t)2u * N + s0), o, 8u * (size_t)m2);
+            ss__pg_put(xy, 2u * ((size_t)2u * N + s0), o, m2);
             if (!m3) continue;
             /* b = 3: point 3N+s, the last free subquadrant (opposite to point 2N+s's) */
             for (j = 0; j < SS__PG_B; ++j) fx[j] ^= bit;
             ss__pg_draws(kx, 3u * N + s0, rx);
             ss__pg_draws(ky, 3u * N + s0, ry);
             ss__pg_child(par, rx, ry, fx, bit, top, js, o);
-            memcpy(buf + 8u * ((size_t)3u * N + s0), o, 8u * (size_t)m3);
+            ss__pg_put(xy, 2u * ((size_t)3u * N + s0), o, m3);
         }
     }
     return (int)n;
@@ -240,7 +261,7 @@ static void ss__pmj_axis(uint32_t seed, uint32_t k, uint32_t r, uint32_t lo, uin
     uint32_t N = 1u << (2u * k), sh = 31u - k, bit = 1u << sh, top = ~0u << sh;
     uint32_t C = 2u << k, lgL = r - k - 1u, L = 1u << lgL, rsh = 32u - r;
     uint32_t kj = ss__key(seed, a), kc = ss__key(seed, 2), ks = ss__key(seed, 3u + a);
-    uint32_t p, c, pos, i;
+    uint32_t p, c, pos, i0, rs[SS__PG_B], rj[SS__PG_B], rc[SS__PG_B];
     memset(bm, 0, 4u * ((((size_t)1 << r) + 31u) / 32u));
     for (p = 0; p < lo; ++p) {
         uint32_t st = ss__ld(xy, 2u * (size_t)p + a) >> rsh;
@@ -267,26 +288,35 @@ static void ss__pmj_axis(uint32_t seed, uint32_t k, uint32_t r, uint32_t lo, uin
         }
         cnt[c] = pos - start[c];
     }
-    for (i = lo; i < hi; ++i) {
-        uint32_t b = i >> (2u * k), s = i & (N - 1u), v, m, e, col;
-        uint32_t pv = ss__ld(xy, 2u * (size_t)s + a);
-        if (b == 1u) {
-            v = pv ^ bit;
-        } else if (b == 2u) {
-            uint32_t cbit = ss__rand(kc, N + s) >> 31;
-            /* c = 1 flips x, c = 0 flips y */
-            v = (cbit ^ a) ? pv ^ bit : pv;
-        } else {
-            v = ss__ld(xy, 2u * ((size_t)2u * N + s) + a) ^ bit;
+    /* the draws of a block first (vectorised loops over local arrays), then the choices */
+    for (i0 = lo; i0 < hi; i0 += SS__PG_B) {
+        uint32_t mb = (hi - i0 < SS__PG_B) ? hi - i0 : SS__PG_B, j;
+        ss__pg_draws(ks, i0, rs);
+        ss__pg_draws(kj, i0, rj);
+        if (a == 0u && i0 < 3u * N && i0 + mb > 2u * N) ss__pg_draws(kc, i0 - N, rc);
+        for (j = 0; j < mb; ++j) {
+            uint32_t i = i0 + j, b = i >> (2u * k), s = i & (N - 1u), v, m, e, col;
+            uint32_t pv = ss__ld(xy, 2u * (size_t)s + a);
+            if (b == 1u) {
+                v = pv ^ bit;
+            } else if (b == 2u) {
+                /* c = ss__rand(kc, N + s) >> 31: 1 flips x, 0 flips y; the y pass reads the
+                   choice back from the x just placed */
+                uint32_t fx = a ? (ss__ld(xy, 2u * (size_t)i) ^ ss__ld(xy, 2u * (size_t)s)) & bit
+                                : (0u - (rc[j] >> 31)) & bit;
+                v = pv ^ (a ? fx ^ bit : fx);
+            } else {
+                v = ss__ld(xy, 2u * ((size_t)2u * N + s) + a) ^ bit;
+            }
+            col = (v & top) >> sh;
+            m = cnt[col];
+            STRATSAMP_ASSERT(m > 0u);
+            e = start[col] + ss__scale(rs[j], m);
+            v = (v & top) | ((uint32_t)list[e] << rsh) | (rj[j] >> r);
+            list[e] = list[start[col] + m - 1u];
+            cnt[col] = m - 1u;
+            ss__st(xy, 2u * (size_t)i + a, v);
         }
-        col = (v & top) >> sh;
-        m = cnt[col];
-        STRATSAMP_ASSERT(m > 0u);
-        e = start[col] + ss__scale(ss__rand(ks, i), m);
-        v = (v & top) | ((uint32_t)list[e] << rsh) | (ss__rand(kj, i) >> r);
-        list[e] = list[start[col] + m - 1u];
-        cnt[col] = m - 1u;
-        ss__st(xy, 2u * (size_t)i + a, v);
     }
 }
 
@@ -406,7 +436,6 @@ static int ss__gen_pmj02(uint32_t seed, uint32_t n, void *xy)
     uint32_t kx = ss__key(seed, 0), ky = ss__key(seed, 1), k;
     uint32_t px[2u * SS__PG_B], py[2u * SS__PG_B], rx[SS__PG_B], ry[SS__PG_B],
         o[2u * SS__PG_B];
-    unsigned char *buf = (unsigned char *)xy;
     ss__st(xy, 0, ss__rand(kx, 0));
     ss__st(xy, 1, ss__rand(ky, 0));
     for (k = 0; k < 31u && (1u << k) < n; ++k) {
@@ -427,19 +456,15 @@ static int ss__gen_pmj02(uint32_t seed, uint32_t n, void *xy)
             uint32_t m = (end - i < SS__PG_B) ? end - i : SS__PG_B;
             uint32_t bx = (i ^ tx) & ~(SS__PG_B - 1u), lx = tx & (SS__PG_B - 1u);
             uint32_t by = (i ^ ty) & ~(SS__PG_B - 1u), ly = ty & (SS__PG_B - 1u);
-            memcpy(px, buf + 8u * (size_t)bx, 8u * SS__PG_B);
-            memcpy(py, buf + 8u * (size_t)by, 8u * SS__PG_B);
-            for (j = 0; j < SS__PG_B; ++j) {
-                o[2u * j] = px[2u * (j ^ lx)];
-                o[2u * j + 1u] = py[2u * (j ^ ly) + 1u];
-            }
+            ss__pg_get(xy, 2u * (size_t)bx, px);
+            ss__pg_get(xy, 2u * (size_t)by, py);
             ss__pg_draws(kx, P + i, rx);
             ss__pg_draws(ky, P + i, ry);
             for (j = 0; j < SS__PG_B; ++j) {
-                o[2u * j] = ((o[2u * j] ^ bit) & top) | (rx[j] >> js);
-                o[2u * j + 1u] = ((o[2u * j + 1u] ^ bit) & top) | (ry[j] >> js);
+                o[2u * j] = ((px[2u * (j ^ lx)] ^ bit) & top) | (rx[j] >> js);
+                o[2u * j + 1u] = ((py[2u * (j ^ ly) + 1u] ^ bit) & top) | (ry[j] >> js);
             }
-            memcpy(buf + 8u * ((size_t)P + i), o, 8u * (size_t)m);
+            ss__pg_put(xy, 2u * ((size_t)P + i), o, m);
         }
     }
     return (int)n;

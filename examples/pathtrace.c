@@ -893,6 +893,24 @@ static int cmp_desc(const void *a, const void *b)
     return ((const double *)a)[1] < ((const double *)b)[1] ? -1 : 1; /* by pixel: stable */
 }
 
+/* 1 when the first m points of the kind's n-point sets are its m-point sets (a progressive
+   sequence), tried on a few seeds: then a pixel's first m samples are a whole pattern. */
+static int is_progressive(ss_kind kind, uint32_t m, uint32_t n)
+{
+    uint32_t *a = (uint32_t *)malloc(sizeof(uint32_t) * 2 * (size_t)m);
+    uint32_t *b = (uint32_t *)malloc(sizeof(uint32_t) * 2 * (size_t)n);
+    uint32_t seed;
+    int same = 1;
+    if (!a || !b) die("prefix check", SS_ERR_NOMEM);
+    for (seed = 1; seed <= 3 && same; ++seed) {
+        int ra = ss_generate_u32(kind, seed, m, a), rb = ss_generate_u32(kind, seed, n, b);
+        same = ra == (int)m && rb == (int)n && memcmp(a, b, sizeof(uint32_t) * 2 * m) == 0;
+    }
+    free(a);
+    free(b);
+    return same;
+}
+
 static int run_adaptive(const scene *sc, const options *op)
 {
     int w = (int)op->size, npx = w * w, k, ok = 1;
@@ -914,6 +932,12 @@ static int run_adaptive(const scene *sc, const options *op)
     while (cap < s0) cap <<= 1;
     s0 = cap; /* the first pass: a power of two, at least spp / 2 */
     while (cap < 8u * op->spp) cap <<= 1; /* the most one pixel may get */
+    if (!is_progressive(kind, s0, cap)) {
+        fprintf(stderr, "pathtrace: --compare-adaptive needs a progressive sequence (one whose "
+                        "first points do not depend on n, such as sobol), not %s\n",
+                ss_kind_name(kind));
+        return 2;
+    }
     ref = get_reference(sc, op);
     uni = (float *)malloc(sizeof(float) * 3 * (size_t)npx);
     ada = (float *)malloc(sizeof(float) * 3 * (size_t)npx);

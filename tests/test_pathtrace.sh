@@ -67,6 +67,9 @@ for k in random jittered nrooks mj cmj halton hammersley sobol pj pmj pmj02 pois
   fi
 done
 echo "pathtrace: samplers available:$kinds"
+case " $kinds " in
+  *" jittered "*) bad_args --compare-adaptive --size 16 --sampler jittered;; # not progressive
+esac
 
 # --- the picture does not depend on the optimisation level: -O0 and -O2 builds agree --------
 cc=${CC:-cc}

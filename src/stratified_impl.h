@@ -413,15 +413,25 @@ SS__INLINE void ss__nrooks_point(const ss__nrooks *g, uint32_t i, uint32_t out[2
     out[1] = ss__fcell_point(&g->f, ss__permute(&g->py, i), ss__rand(g->ky, i));
 }
 
+/* Batch in blocks: both permutations through ss__permute_block, the draws and the cells in
+   fixed-count loops (the same bits as ss__nrooks_point). */
 static int ss__gen_nrooks(uint32_t seed, uint32_t n, void *xy)
 {
     ss__nrooks g;
-    uint32_t i, pt[2];
+    uint32_t i0, j, cx[SS__ST_B], cy[SS__ST_B], rx[SS__ST_B], ry[SS__ST_B], o[2u * SS__ST_B];
+    unsigned char *buf = (unsigned char *)xy;
     ss__nrooks_init(&g, seed, n);
-    for (i = 0; i < n; ++i) {
-        ss__nrooks_point(&g, i, pt);
-        ss__st(xy, 2u * (size_t)i, pt[0]);
-        ss__st(xy, 2u * (size_t)i + 1u, pt[1]);
+    for (i0 = 0; i0 < n; i0 += SS__ST_B) {
+        uint32_t cnt = n - i0 < SS__ST_B ? n - i0 : SS__ST_B;
+        ss__permute_block(&g.px, i0, cx);
+        ss__permute_block(&g.py, i0, cy);
+        for (j = 0; j < SS__ST_B; ++j) {
+            rx[j] = ss__rand(g.kx, i0 + j);
+            ry[j] = ss__rand(g.ky, i0 + j);
+        }
+        ss__fcell_block(&g.f, cx, rx, cnt, o, 0);
+        ss__fcell_block(&g.f, cy, ry, cnt, o, 1);
+        memcpy(buf + 8u * (size_t)i0, o, 8u * (size_t)cnt);
     }
     return (int)n;
 }
@@ -515,7 +525,7 @@ SSDEF int ss_mj_u32(uint32_t seed, uint32_t nx, uint32_t ny, uint32_t *xy)
 typedef struct ss__cmj {
     ss__perm ps, pc, pd;
     ss__fcell fx, fy;
-    uint64_t inv; /* s / m == (s * inv) >> ish for every s < 2^31 */
+    uint32_t inv; /* s / m == (s * inv) >> ish for every s < 2^31 */
     uint32_t m, n2, kx, ky;
     unsigned ish;
 } ss__cmj;
@@ -526,9 +536,10 @@ SS__INLINE void ss__cmj_init(ss__cmj *g, uint32_t seed, uint32_t n)
     unsigned l = 0;
     while (((uint64_t)1 << l) < m) ++l;
     /* inv = ceil(2^(31+l) / m) with 2^l >= m: the error inv * m - 2^(31+l) < m <= 2^l
-       keeps floor(s * inv / 2^(31+l)) == floor(s / m) for s < 2^31 (Granlund-Montgomery) */
+       keeps floor(s * inv / 2^(31+l)) == floor(s / m) for s < 2^31 (Granlund-Montgomery);
+       inv < 2^(31+l) / 2^(l-1) = 2^32 (m > 2^(l-1)), or 2^31 for m = 2^l: a 32-bit factor */
     g->ish = 31u + l;
-    g->inv = ((((uint64_t)1) << g->ish) + m - 1u) / m;
+    g->inv = (uint32_t)(((((uint64_t)1) << g->ish) + m - 1u) / m);
     g->m = m;
     g->n2 = n2;
     ss__perm_init(&g->ps, n, ss__key(seed, 2));

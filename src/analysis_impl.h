@@ -113,86 +113,120 @@ static double ss__disc_exact(ss_discrepancy_kind kind, const double *xy, uint32_
 
 /* ----- the fast path ----- */
 
-/* Stable bottom-up merge sort of idx[0..m-1] by key[idx] ascending; tmp holds m entries. */
-static void ss__sort_idx(const double *key, uint32_t *idx, uint32_t *tmp, uint32_t m)
+/* A record: a merge key k and a payload a. All sorts are stable bottom-up merge sorts over
+   contiguous records (sequential memory access, which matters more than the operation count
+   once n is past the caches). */
+typedef struct ss__rec {
+    double k, a;
+} ss__rec;
+
+/* Merges sorted runs src[lo..mid) and src[mid..hi) by k into dst[lo..hi), and returns
+   sum over right-run elements i of the pair terms with every left-run element j (j earlier in
+   the original order):
+     mode 0: a_i * min(k_i, k_j)                (the min(u) min(v) kernel, a = u descending)
+     mode 1: (a_i - a_j) * |k_i - k_j|          (the |dx| |dy| kernel, a = x ascending)
+   From each left element only running sums are needed, so the merge does it in passing. */
+static double ss__merge_pairs(const ss__rec *src, ss__rec *dst, uint32_t lo, uint32_t mid,
+                              uint32_t hi, int mode)
 {
-    uint32_t w, i, *a = idx, *b = tmp, *t;
+    uint32_t p = lo, q = mid, o = lo, t;
+    double c = 0.0, sk = 0.0, sa = 0.0, ska = 0.0, lc = (double)(mid - lo);
+    double tk = 0.0, ta = 0.0, tka = 0.0;
+    ss__ksum tot;
+    ss__kinit(&tot);
+    if (mode == 1)
+        for (t = lo; t < mid; ++t) {
+            tk += src[t].k;
+            ta += src[t].a;
+            tka += src[t].k * src[t].a;
+        }
+    while (q < hi) {
+        if (p < mid && src[p].k <= src[q].k) { /* left element, below every later right one */
+            c += 1.0;
+            sk += src[p].k;
+            sa += src[p].a;
+            ska += src[p].k * src[p].a;
+            dst[o++] = src[p++];
+        } else {
+            double ki = src[q].k, ai = src[q].a;
+            if (mode == 0) {
+                ss__kadd(&tot, ai * (sk + ki * (lc - c)));
+            } else {
+                /* below: (ai - aj)(ki - kj); above: (ai - aj)(kj - ki) */
+                double lo_t = ai * ki * c - ai * sk - ki * sa + ska;
+                double hc = lc - c, hk = tk - sk, ha = ta - sa, hka = tka - ska;
+                double hi_t = -(ai * ki * hc - ai * hk - ki * ha + hka);
+                ss__kadd(&tot, lo_t + hi_t);
+            }
+            dst[o++] = src[q++];
+        }
+    }
+    while (p < mid) dst[o++] = src[p++];
+    return ss__kval(&tot);
+}
+
+/* Sorts r[0..m) by k (stable), tmp holds m records. With mode >= 0 it also returns the sum of
+   that mode's pair term over all pairs (j before i in the incoming order), each pair once. */
+static double ss__sort_pairs(ss__rec *r, ss__rec *tmp, uint32_t m, int mode)
+{
+    uint32_t w, i;
+    ss__rec *a = r, *b = tmp, *t;
+    ss__ksum tot;
+    ss__kinit(&tot);
     for (w = 1; w < m; w = (w > m / 2u) ? m : 2u * w) {
         for (i = 0; i < m; i += 2u * w) {
-            uint32_t mid = (m - i > w) ? i + w : m;
-            uint32_t hi = (m - mid > w) ? mid + w : m, p = i, q = mid, o = i;
-            while (p < mid && q < hi) b[o++] = (key[a[q]] < key[a[p]]) ? a[q++] : a[p++];
-            while (p < mid) b[o++] = a[p++];
-            while (q < hi) b[o++] = a[q++];
+            uint32_t mid = (m - i > w) ? i + w : m, hi = (m - mid > w) ? mid + w : m;
+            if (mode >= 0) {
+                ss__kadd(&tot, ss__merge_pairs(a, b, i, mid, hi, mode));
+            } else {
+                uint32_t p = i, q = mid, o = i;
+                while (p < mid && q < hi) b[o++] = (a[q].k < a[p].k) ? a[q++] : a[p++];
+                while (p < mid) b[o++] = a[p++];
+                while (q < hi) b[o++] = a[q++];
+            }
         }
         t = a;
         a = b;
         b = t;
     }
-    if (a != idx) memcpy(idx, a, (size_t)m * sizeof *idx);
+    if (a != r) memcpy(r, a, (size_t)m * sizeof *r);
+    return ss__kval(&tot);
 }
 
-/* Fenwick tree over ranks 1..m: add and prefix sum of ranks < r. */
-SS__INLINE void ss__fen_add(double *f, uint32_t m, uint32_t r, double v)
+/* sum_{i,j} min(u_i,u_j) min(v_i,v_j), ordered pairs with i = j, for the records r (k = u,
+   a = v on entry; clobbered). */
+static double ss__pair_minmin(ss__rec *r, ss__rec *tmp, uint32_t m)
 {
-    for (; r <= m; r += r & (0u - r)) f[r] += v;
-}
-
-SS__INLINE double ss__fen_below(const double *f, uint32_t r)
-{
-    double s = 0.0;
-    for (--r; r > 0; r -= r & (0u - r)) s += f[r];
-    return s;
-}
-
-typedef struct ss__dwork {
-    uint32_t *ord, *tmp, *rank, *sub; /* n each; rank is indexed by point number */
-    double *u, *v, *f1, *f2, *f3, *f4;  /* n, n, then four Fenwick arrays of n + 1 */
-} ss__dwork;
-
-/* The m points sub[0..m-1] sorted by key ascending into ord. */
-static void ss__order(const ss__dwork *w, const double *key, uint32_t m)
-{
-    memcpy(w->ord, w->sub, (size_t)m * sizeof *w->ord);
-    ss__sort_idx(key, w->ord, w->tmp, m);
-}
-
-/* sum_{i,j} min(u_i,u_j) min(v_i,v_j) over the points w->sub[0..m-1] (ordered pairs,
-   i = j included). */
-static double ss__pair_minmin(const ss__dwork *w, uint32_t m)
-{
-    uint32_t k;
-    ss__ksum tot;
-    ss__kinit(&tot);
-    if (m == 0) return 0.0;
-    ss__order(w, w->v, m);
-    for (k = 0; k < m; ++k) w->rank[w->ord[k]] = k + 1u;
-    ss__order(w, w->u, m);
-    for (k = 0; k <= m; ++k) w->f1[k] = w->f2[k] = 0.0;
-    for (k = m; k-- > 0;) { /* u descending */
-        uint32_t i = w->ord[k], r = w->rank[i];
-        double ui = w->u[i], vi = w->v[i];
-        double inserted = (double)(m - 1u - k);
-        double cnt_lo = ss__fen_below(w->f1, r), sum_lo = ss__fen_below(w->f2, r);
-        ss__kadd(&tot, ui * vi + 2.0 * ui * (sum_lo + vi * (inserted - cnt_lo)));
-        ss__fen_add(w->f1, m, r, 1.0);
-        ss__fen_add(w->f2, m, r, vi);
+    uint32_t i;
+    ss__ksum diag;
+    double off;
+    ss__kinit(&diag);
+    for (i = 0; i < m; ++i) {
+        ss__kadd(&diag, r[i].k * r[i].a);
+        r[i].k = -r[i].k; /* sort by u descending */
     }
-    return ss__kval(&tot);
+    ss__sort_pairs(r, tmp, m, -1);
+    for (i = 0; i < m; ++i) { /* now merge by v, payload u */
+        double u = -r[i].k;
+        r[i].k = r[i].a;
+        r[i].a = u;
+    }
+    off = ss__sort_pairs(r, tmp, m, 0);
+    return ss__kval(&diag) + 2.0 * off;
 }
 
-/* sum_{i,j} min(u_i, u_j) over the points sub[0..m-1] (ordered pairs). */
-static double ss__pair_min1(const ss__dwork *w, const double *u, uint32_t m)
+/* sum_{i,j} min(u_i, u_j) for the keys r[].k (ordered pairs with i = j; clobbers order). */
+static double ss__pair_min1(ss__rec *r, ss__rec *tmp, uint32_t m)
 {
-    uint32_t k;
+    uint32_t i;
     ss__ksum tot;
     ss__kinit(&tot);
-    ss__order(w, u, m);
-    for (k = 0; k < m; ++k) ss__kadd(&tot, u[w->ord[k]] * (double)(2u * (m - k) - 1u));
+    ss__sort_pairs(r, tmp, m, -1);
+    for (i = 0; i < m; ++i) ss__kadd(&tot, r[i].k * (double)(2u * (m - i) - 1u));
     return ss__kval(&tot);
 }
 
-static double ss__disc_l2star_fast(const double *xy, uint32_t n, const ss__dwork *w)
+static double ss__disc_l2star_fast(const double *xy, uint32_t n, ss__rec *r, ss__rec *tmp)
 {
     uint32_t i;
     ss__ksum s1;
@@ -201,151 +235,124 @@ static double ss__disc_l2star_fast(const double *xy, uint32_t n, const ss__dwork
     for (i = 0; i < n; ++i) {
         double x = xy[2u * (size_t)i], y = xy[2u * (size_t)i + 1u];
         ss__kadd(&s1, (1.0 - x * x) * (1.0 - y * y));
-        w->u[i] = 1.0 - x;
-        w->v[i] = 1.0 - y;
-        w->sub[i] = i;
+        r[i].k = 1.0 - x;
+        r[i].a = 1.0 - y;
     }
-    d2 = 1.0 / 9.0 - ss__kval(&s1) / (2.0 * dn) + ss__pair_minmin(w, n) / (dn * dn);
+    d2 = 1.0 / 9.0 - ss__kval(&s1) / (2.0 * dn) + ss__pair_minmin(r, tmp, n) / (dn * dn);
     return sqrt(d2 > 0.0 ? d2 : 0.0);
 }
 
-static double ss__disc_centered_fast(const double *xy, uint32_t n, const ss__dwork *w)
+static double ss__disc_centered_fast(const double *xy, uint32_t n, ss__rec *r, ss__rec *tmp)
 {
-    uint32_t i, m, side, q;
+    uint32_t i, m, side, q, ax;
     ss__ksum s1, pair;
     double dn = (double)n;
     ss__kinit(&s1);
     ss__kinit(&pair);
     for (i = 0; i < n; ++i) {
-        double ax = fabs(xy[2u * (size_t)i] - 0.5), ay = fabs(xy[2u * (size_t)i + 1u] - 0.5);
-        ss__kadd(&s1, (1.0 + 0.5 * ax - 0.5 * ax * ax) * (1.0 + 0.5 * ay - 0.5 * ay * ay));
-        w->u[i] = ax;
-        w->v[i] = ay;
+        double a = fabs(xy[2u * (size_t)i] - 0.5), b = fabs(xy[2u * (size_t)i + 1u] - 0.5);
+        ss__kadd(&s1, (1.0 + 0.5 * a - 0.5 * a * a) * (1.0 + 0.5 * b - 0.5 * b * b));
     }
     ss__kadd(&pair, dn * dn);
     /* 1D terms: per axis and side of 1/2 (a point at exactly 1/2 has a = 0: either side) */
-    for (side = 0; side < 2; ++side) {
-        for (m = 0, i = 0; i < n; ++i)
-            if ((xy[2u * (size_t)i] > 0.5) == (side == 1u)) w->sub[m++] = i;
-        ss__kadd(&pair, ss__pair_min1(w, w->u, m));
-        for (m = 0, i = 0; i < n; ++i)
-            if ((xy[2u * (size_t)i + 1u] > 0.5) == (side == 1u)) w->sub[m++] = i;
-        ss__kadd(&pair, ss__pair_min1(w, w->v, m));
-    }
+    for (ax = 0; ax < 2; ++ax)
+        for (side = 0; side < 2; ++side) {
+            for (m = 0, i = 0; i < n; ++i) {
+                double v = xy[2u * (size_t)i + ax];
+                if ((v > 0.5) == (side == 1u)) r[m++].k = fabs(v - 0.5);
+            }
+            ss__kadd(&pair, ss__pair_min1(r, tmp, m));
+        }
     for (q = 0; q < 4; ++q) {
-        for (m = 0, i = 0; i < n; ++i)
-            if ((xy[2u * (size_t)i] > 0.5) == ((q & 1u) == 1u) &&
-                (xy[2u * (size_t)i + 1u] > 0.5) == ((q & 2u) == 2u))
-                w->sub[m++] = i;
-        ss__kadd(&pair, ss__pair_minmin(w, m));
+        for (m = 0, i = 0; i < n; ++i) {
+            double x = xy[2u * (size_t)i], y = xy[2u * (size_t)i + 1u];
+            if ((x > 0.5) == ((q & 1u) == 1u) && (y > 0.5) == ((q & 2u) == 2u)) {
+                r[m].k = fabs(x - 0.5);
+                r[m].a = fabs(y - 0.5);
+                ++m;
+            }
+        }
+        ss__kadd(&pair, ss__pair_minmin(r, tmp, m));
     }
     return (13.0 / 12.0) * (13.0 / 12.0) - 2.0 * ss__kval(&s1) / dn + ss__kval(&pair) / (dn * dn);
 }
 
-/* sum_{i,j} |a_i - a_j| (b_i - b_j)^2 over all points, a and b centred. */
-static double ss__pair_abs_sq(const ss__dwork *w, const double *a, const double *b, uint32_t n)
+/* For records sorted by k (payload a): sum_{i,j} |k_i - k_j| over ordered pairs, and
+   sum_{i,j} |k_i - k_j| (a_i - a_j)^2. */
+static void ss__sorted_abs_terms(const ss__rec *r, uint32_t n, double *abs1, double *abs_sq)
 {
-    uint32_t k;
-    ss__ksum tot;
-    double c = 0.0, sa = 0.0, sb = 0.0, sbb = 0.0, sab = 0.0, sabb = 0.0;
-    ss__kinit(&tot);
-    ss__order(w, a, n);
-    for (k = 0; k < n; ++k) {
-        uint32_t i = w->ord[k];
-        double ai = a[i], bi = b[i];
-        /* sum over earlier j of (a_i - a_j)(b_i^2 - 2 b_i b_j + b_j^2) */
-        double t = ai * (bi * bi * c - 2.0 * bi * sb + sbb) - (bi * bi * sa - 2.0 * bi * sab + sabb);
-        ss__kadd(&tot, 2.0 * t);
+    uint32_t i;
+    ss__ksum t1, t2;
+    double c = 0.0, sk = 0.0, sa = 0.0, saa = 0.0, ska = 0.0, skaa = 0.0, dn = (double)n;
+    ss__kinit(&t1);
+    ss__kinit(&t2);
+    for (i = 0; i < n; ++i) {
+        double ki = r[i].k, ai = r[i].a;
+        ss__kadd(&t1, 2.0 * ki * (2.0 * i - dn + 1.0));
+        /* earlier j: (k_i - k_j)(a_i^2 - 2 a_i a_j + a_j^2) */
+        ss__kadd(&t2, 2.0 * (ki * (ai * ai * c - 2.0 * ai * sa + saa) -
+                             (ai * ai * sk - 2.0 * ai * ska + skaa)));
         c += 1.0;
+        sk += ki;
         sa += ai;
-        sb += bi;
-        sbb += bi * bi;
-        sab += ai * bi;
-        sabb += ai * bi * bi;
+        saa += ai * ai;
+        ska += ki * ai;
+        skaa += ki * ai * ai;
     }
-    return ss__kval(&tot);
+    *abs1 = ss__kval(&t1);
+    *abs_sq = ss__kval(&t2);
 }
 
-static double ss__disc_wrap_fast(const double *xy, uint32_t n, const ss__dwork *w)
+static double ss__disc_wrap_fast(const double *xy, uint32_t n, ss__rec *r, ss__rec *tmp)
 {
-    uint32_t i, k;
+    uint32_t i;
     ss__ksum mx, my, t;
-    double dn = (double)n, ax, ay, qx, qy, e, sxx = 0.0, syy = 0.0, sxy = 0.0, sxxyy = 0.0;
-    double b, cxy, cyx, tx = 0.0, ty = 0.0;
-    double *x = w->u, *y = w->v;
+    double dn = (double)n, mxv, myv, ax, ay, cxy, cyx, b, qx, qy, e;
+    double tx = 0.0, ty = 0.0, sxx = 0.0, syy = 0.0, sxy = 0.0, sxxyy = 0.0, sxxy = 0.0, sxyy = 0.0;
     ss__kinit(&mx);
     ss__kinit(&my);
     for (i = 0; i < n; ++i) {
         ss__kadd(&mx, xy[2u * (size_t)i]);
         ss__kadd(&my, xy[2u * (size_t)i + 1u]);
     }
-    for (i = 0; i < n; ++i) {
-        x[i] = xy[2u * (size_t)i] - ss__kval(&mx) / dn;
-        y[i] = xy[2u * (size_t)i + 1u] - ss__kval(&my) / dn;
-        w->sub[i] = i;
-        sxx += x[i] * x[i];
-        syy += y[i] * y[i];
-        sxy += x[i] * y[i];
-        sxxyy += x[i] * x[i] * y[i] * y[i];
+    mxv = ss__kval(&mx) / dn;
+    myv = ss__kval(&my) / dn;
+    for (i = 0; i < n; ++i) { /* centred coordinates: differences are unchanged */
+        double x = xy[2u * (size_t)i] - mxv, y = xy[2u * (size_t)i + 1u] - myv;
+        tx += x;
+        ty += y;
+        sxx += x * x;
+        syy += y * y;
+        sxy += x * y;
+        sxxyy += x * x * y * y;
+        sxxy += x * x * y;
+        sxyy += x * y * y;
+        r[i].k = y;
+        r[i].a = x;
     }
-    /* the centred sums of x and y are not exactly 0 after rounding: keep them */
-    for (i = 0; i < n; ++i) {
-        tx += x[i];
-        ty += y[i];
-    }
-    /* dx^2: 2n sum x^2 - 2 (sum x)^2 */
+    /* dx^2: 2n S(x^2) - 2 S(x)^2; dx^2 dy^2: 2n S(x^2y^2) + 2 S(x^2) S(y^2) + 4 S(xy)^2
+       - 4 S(x^2 y) S(y) - 4 S(x y^2) S(x) (the centred S(x), S(y) are ~0, kept anyway) */
     qx = 2.0 * dn * sxx - 2.0 * tx * tx;
     qy = 2.0 * dn * syy - 2.0 * ty * ty;
-    /* dx^2 dy^2 with exact sums of x and y ~ 0: 2n S(x^2y^2) + 2 S(x^2) S(y^2) + 4 S(xy)^2 -
-       4 S(x^2 y) S(y) - 4 S(x y^2) S(x) */
-    {
-        double sxxy = 0.0, sxyy = 0.0;
-        for (i = 0; i < n; ++i) {
-            sxxy += x[i] * x[i] * y[i];
-            sxyy += x[i] * y[i] * y[i];
-        }
-        e = 2.0 * dn * sxxyy + 2.0 * sxx * syy + 4.0 * sxy * sxy - 4.0 * sxxy * ty - 4.0 * sxyy * tx;
+    e = 2.0 * dn * sxxyy + 2.0 * sxx * syy + 4.0 * sxy * sxy - 4.0 * sxxy * ty - 4.0 * sxyy * tx;
+    /* by y: |dy| and |dy| dx^2 */
+    ss__sort_pairs(r, tmp, n, -1);
+    ss__sorted_abs_terms(r, n, &ay, &cyx);
+    /* by x: |dx| and |dx| dy^2 */
+    for (i = 0; i < n; ++i) {
+        double k = r[i].k;
+        r[i].k = r[i].a;
+        r[i].a = k;
     }
-    /* |dx|: 2 sum_k x_(k) (2k - n + 1) */
-    ss__order(w, x, n);
-    ss__kinit(&t);
-    for (k = 0; k < n; ++k) ss__kadd(&t, 2.0 * x[w->ord[k]] * (2.0 * k - dn + 1.0));
-    ax = ss__kval(&t);
-    ss__order(w, y, n);
-    for (k = 0; k < n; ++k) w->rank[w->ord[k]] = k + 1u;
-    ss__kinit(&t);
-    for (k = 0; k < n; ++k) ss__kadd(&t, 2.0 * y[w->ord[k]] * (2.0 * k - dn + 1.0));
-    ay = ss__kval(&t);
-    /* |dx| dy^2 and dx^2 |dy| */
-    cxy = ss__pair_abs_sq(w, x, y, n);
-    cyx = ss__pair_abs_sq(w, y, x, n);
-    /* |dx||dy|: sweep in x ascending, Fenwick over the rank of y of count, x, y, xy */
-    ss__order(w, x, n);
-    for (k = 0; k <= n; ++k) w->f1[k] = w->f2[k] = w->f3[k] = w->f4[k] = 0.0;
-    {
-        double c = 0.0, sx = 0.0, sy = 0.0, sxyt = 0.0;
-        ss__kinit(&t);
-        for (k = 0; k < n; ++k) {
-            uint32_t p = w->ord[k], r = w->rank[p];
-            double xi = x[p], yi = y[p];
-            double lc = ss__fen_below(w->f1, r), lx = ss__fen_below(w->f2, r);
-            double ly = ss__fen_below(w->f3, r), lxy = ss__fen_below(w->f4, r);
-            /* earlier j with y_j below: (xi - xj)(yi - yj); the others: (xi - xj)(yj - yi) */
-            double lo = xi * yi * lc - xi * ly - yi * lx + lxy;
-            double hc = c - lc, hx = sx - lx, hy = sy - ly, hxy = sxyt - lxy;
-            double hi = -(xi * yi * hc - xi * hy - yi * hx + hxy);
-            ss__kadd(&t, 2.0 * (lo + hi));
-            ss__fen_add(w->f1, n, r, 1.0);
-            ss__fen_add(w->f2, n, r, xi);
-            ss__fen_add(w->f3, n, r, yi);
-            ss__fen_add(w->f4, n, r, xi * yi);
-            c += 1.0;
-            sx += xi;
-            sy += yi;
-            sxyt += xi * yi;
-        }
-        b = ss__kval(&t);
+    ss__sort_pairs(r, tmp, n, -1);
+    ss__sorted_abs_terms(r, n, &ax, &cxy);
+    /* |dx| |dy|: in x order, merge by y */
+    for (i = 0; i < n; ++i) {
+        double k = r[i].k;
+        r[i].k = r[i].a;
+        r[i].a = k;
     }
+    b = 2.0 * ss__sort_pairs(r, tmp, n, 1);
     ss__kinit(&t);
     ss__kadd(&t, 2.25 * dn * dn);
     ss__kadd(&t, -1.5 * (ax + ay));
@@ -373,37 +380,18 @@ SSDEF int ss_discrepancy_fast(ss_discrepancy_kind kind, const double *xy, uint32
                               double *out)
 {
     int r;
-    ss__dwork w;
-    uint32_t *ib;
-    double *db;
+    ss__rec *rec;
     if ((int)kind < 0 || (int)kind > (int)SS_DISC_WRAPAROUND) return SS_ERR_ARG;
     if (!out) return SS_ERR_NULL;
     r = ss__check_points(xy, n);
     if (r != SS_OK) return r;
-    if ((size_t)n + 1u > ((size_t)-1) / (6u * sizeof(double))) return SS_ERR_TOO_LARGE;
-    ib = (uint32_t *)ss__alloc(4u * (size_t)n * sizeof *ib);
-    db = (double *)ss__alloc((6u * (size_t)n + 4u) * sizeof *db);
-    if (!ib || !db) {
-        ss__free(ib);
-        ss__free(db);
-        return SS_ERR_NOMEM;
-    }
-    memset(db, 0, (6u * (size_t)n + 4u) * sizeof *db); /* (also quiets gcc's flow analysis) */
-    w.ord = ib;
-    w.tmp = ib + n;
-    w.rank = ib + 2u * (size_t)n;
-    w.sub = ib + 3u * (size_t)n;
-    w.u = db;
-    w.v = db + n;
-    w.f1 = db + 2u * (size_t)n;
-    w.f2 = w.f1 + n + 1u;
-    w.f3 = w.f2 + n + 1u;
-    w.f4 = w.f3 + n + 1u;
-    if (kind == SS_DISC_L2STAR) *out = ss__disc_l2star_fast(xy, n, &w);
-    else if (kind == SS_DISC_CENTERED) *out = ss__disc_centered_fast(xy, n, &w);
-    else *out = ss__disc_wrap_fast(xy, n, &w);
-    ss__free(ib);
-    ss__free(db);
+    if ((double)n * (double)(2u * sizeof(ss__rec)) > (double)((size_t)-1)) return SS_ERR_TOO_LARGE;
+    rec = (ss__rec *)ss__alloc(2u * (size_t)n * sizeof *rec);
+    if (!rec) return SS_ERR_NOMEM;
+    if (kind == SS_DISC_L2STAR) *out = ss__disc_l2star_fast(xy, n, rec, rec + n);
+    else if (kind == SS_DISC_CENTERED) *out = ss__disc_centered_fast(xy, n, rec, rec + n);
+    else *out = ss__disc_wrap_fast(xy, n, rec, rec + n);
+    ss__free(rec);
     return SS_OK;
 }
 
@@ -425,8 +413,8 @@ SSDEF double ss_rho(double min_distance, uint32_t n)
 
 SSDEF int ss_min_distance(const double *xy, uint32_t n, int torus, double *out)
 {
-    uint32_t g, cells, i, *start, *pts;
-    double best = HUGE_VAL, h;
+    uint32_t g, cells, i, *start, *cell;
+    double best = HUGE_VAL, h, *pt;
     int r;
     if (!out) return SS_ERR_NULL;
     r = ss__check_points(xy, n);
@@ -438,63 +426,79 @@ SSDEF int ss_min_distance(const double *xy, uint32_t n, int torus, double *out)
     cells = g * g;
     h = 1.0 / (double)g;
     start = (uint32_t *)ss__alloc(((size_t)cells + 1u) * sizeof *start);
-    pts = (uint32_t *)ss__alloc((size_t)n * sizeof *pts);
-    if (!start || !pts) {
+    cell = (uint32_t *)ss__alloc((size_t)n * sizeof *cell);
+    pt = (double *)ss__alloc(2u * (size_t)n * sizeof *pt);
+    if (!start || !cell || !pt) {
         ss__free(start);
-        ss__free(pts);
+        ss__free(cell);
+        ss__free(pt);
         return SS_ERR_NOMEM;
     }
-#define SS__CELL1(v) ((uint32_t)((v) * (double)g) < g ? (uint32_t)((v) * (double)g) : g - 1u)
+    /* counting sort of the points into cells; pt holds the coordinates in cell order, so the
+       search reads neighbouring cells from contiguous memory */
     memset(start, 0, ((size_t)cells + 1u) * sizeof *start);
-    for (i = 0; i < n; ++i)
-        ++start[SS__CELL1(xy[2u * (size_t)i + 1u]) * g + SS__CELL1(xy[2u * (size_t)i]) + 1u];
-    for (i = 0; i < cells; ++i) start[i + 1u] += start[i];
-    for (i = 0; i < n; ++i) { /* counting sort; start[c] ends as the end of cell c - 1 ... */
-        uint32_t c = SS__CELL1(xy[2u * (size_t)i + 1u]) * g + SS__CELL1(xy[2u * (size_t)i]);
-        pts[start[c]++] = i;
+    for (i = 0; i < n; ++i) {
+        uint32_t cx = (uint32_t)(xy[2u * (size_t)i] * (double)g);
+        uint32_t cy = (uint32_t)(xy[2u * (size_t)i + 1u] * (double)g);
+        cell[i] = (cy < g ? cy : g - 1u) * g + (cx < g ? cx : g - 1u);
+        ++start[cell[i] + 1u];
     }
-    for (i = cells; i > 0; --i) start[i] = start[i - 1u]; /* ... so shift back */
+    for (i = 0; i < cells; ++i) start[i + 1u] += start[i];
+    for (i = 0; i < n; ++i) {
+        uint32_t k = start[cell[i]]++;
+        pt[2u * (size_t)k] = xy[2u * (size_t)i];
+        pt[2u * (size_t)k + 1u] = xy[2u * (size_t)i + 1u];
+    }
+    for (i = cells; i > 0; --i) start[i] = start[i - 1u]; /* start[c] was the end of c */
     start[0] = 0;
-    for (i = 0; i < n && best > 0.0; ++i) {
-        double xi = xy[2u * (size_t)i], yi = xy[2u * (size_t)i + 1u];
-        int cx = (int)SS__CELL1(xi), cy = (int)SS__CELL1(yi), ring, gi = (int)g;
-        for (ring = 0;; ++ring) {
-            int a, b;
-            if (ring >= 1 && (double)(ring - 1) * h >= best) break;
-            if (torus ? (2 * ring - 1 > gi) : (ring > gi)) break;
-            for (b = -ring; b <= ring; ++b) {
-                int step = (b == -ring || b == ring) ? 1 : 2 * ring;
-                for (a = -ring; a <= ring; a += (step ? step : 1)) {
-                    int qx = cx + a, qy = cy + b;
-                    uint32_t c, k;
-                    if (torus) {
-                        qx = ((qx % gi) + gi) % gi;
-                        qy = ((qy % gi) + gi) % gi;
-                    } else if (qx < 0 || qy < 0 || qx >= gi || qy >= gi) {
-                        continue;
-                    }
-                    c = (uint32_t)qy * g + (uint32_t)qx;
-                    for (k = start[c]; k < start[c + 1u]; ++k) {
-                        uint32_t j = pts[k];
-                        double dx, dy, d2;
-                        if (j <= i) continue;
-                        dx = fabs(xi - xy[2u * (size_t)j]);
-                        dy = fabs(yi - xy[2u * (size_t)j + 1u]);
-                        if (torus) {
-                            if (dx > 0.5) dx = 1.0 - dx;
-                            if (dy > 0.5) dy = 1.0 - dy;
+    /* each pair is measured from its first point in cell order; the rings around a point stop
+       once they cannot hold anything closer than the best so far: (ring - 1) h >= best */
+    {
+        uint32_t c;
+        int gi = (int)g;
+        for (c = 0; c < cells && best > 0.0; ++c) {
+            int cx = (int)(c % g), cy = (int)(c / g);
+            uint32_t k;
+            for (k = start[c]; k < start[c + 1u]; ++k) {
+                double xi = pt[2u * (size_t)k], yi = pt[2u * (size_t)k + 1u];
+                int ring;
+                for (ring = 0;; ++ring) {
+                    int a, b;
+                    if (ring >= 1 && (double)(ring - 1) * h >= best) break;
+                    if (torus ? (2 * ring - 1 > gi) : (ring > gi)) break;
+                    for (b = -ring; b <= ring; ++b) {
+                        int step = (b == -ring || b == ring || ring == 0) ? 1 : 2 * ring;
+                        for (a = -ring; a <= ring; a += step) {
+                            int qx = cx + a, qy = cy + b;
+                            uint32_t qc, j;
+                            if (torus) {
+                                qx = ((qx % gi) + gi) % gi;
+                                qy = ((qy % gi) + gi) % gi;
+                            } else if (qx < 0 || qy < 0 || qx >= gi || qy >= gi) {
+                                continue;
+                            }
+                            qc = (uint32_t)qy * g + (uint32_t)qx;
+                            for (j = start[qc]; j < start[qc + 1u]; ++j) {
+                                double dx, dy, d2;
+                                if (j <= k) continue;
+                                dx = fabs(xi - pt[2u * (size_t)j]);
+                                dy = fabs(yi - pt[2u * (size_t)j + 1u]);
+                                if (torus) {
+                                    if (dx > 0.5) dx = 1.0 - dx;
+                                    if (dy > 0.5) dy = 1.0 - dy;
+                                }
+                                d2 = dx * dx + dy * dy;
+                                if (d2 < best * best) best = sqrt(d2);
+                            }
                         }
-                        d2 = dx * dx + dy * dy;
-                        if (d2 < best * best) best = sqrt(d2);
                     }
-                    if (ring == 0) break;
                 }
             }
         }
     }
-#undef SS__CELL1
     ss__free(start);
-    ss__free(pts);
+    ss__free(cell);
+    ss__free(pt);
     *out = best;
     return SS_OK;
 }

@@ -221,11 +221,12 @@ SS__AVX2 static void ss__sobol_block_avx2(uint32_t i0, uint32_t h0, uint32_t h1,
 }
 #endif
 
-static int ss__gen_sobol_any(uint32_t seed, uint32_t n, void *xy, int shuffled)
+/* simd = 0 forces the portable loop (the tests compare the two). */
+static int ss__gen_sobol_any(uint32_t seed, uint32_t n, void *xy, int shuffled, int simd)
 {
     uint32_t h0 = ss__owen_seed(ss__key(seed, 0)), h1 = ss__owen_seed(ss__key(seed, 1));
     uint32_t h2 = ss__owen_seed(ss__key(seed, 2)), i0, b[2u * SS__QMC_BLOCK];
-    int avx2 = ss__qmc_avx2();
+    int avx2 = simd && ss__qmc_avx2();
     for (i0 = 0; i0 < n; i0 += SS__QMC_BLOCK) {
         uint32_t m = n - i0 < SS__QMC_BLOCK ? n - i0 : SS__QMC_BLOCK;
 #if SS__QMC_AVX2
@@ -242,12 +243,12 @@ static int ss__gen_sobol_any(uint32_t seed, uint32_t n, void *xy, int shuffled)
 
 static int ss__gen_sobol(uint32_t seed, uint32_t n, void *xy)
 {
-    return ss__gen_sobol_any(seed, n, xy, 0);
+    return ss__gen_sobol_any(seed, n, xy, 0, 1);
 }
 
 static int ss__gen_sobol_shuffled(uint32_t seed, uint32_t n, void *xy)
 {
-    return ss__gen_sobol_any(seed, n, xy, 1);
+    return ss__gen_sobol_any(seed, n, xy, 1, 1);
 }
 
 static int ss__at_sobol(uint32_t seed, uint32_t n, uint32_t i, uint32_t out[2])
@@ -420,12 +421,23 @@ SSDEF int ss_halton_u32(uint32_t seed, uint32_t n, uint32_t *xy)
 
 /* ---- Hammersley ------------------------------------------------------------------------ */
 
+/* Column i of n as the fixed-point range [lo, hi): lo = ss__cell_lo(i, n) (on the 2^-24 grid
+   for n <= 2^24, so floats keep the column), hi = ceil((i + 1) 2^32 / n), the exact upper
+   bound, so that the u32 and the double are in the exact column [i/n, (i+1)/n) too. The
+   range is never empty: 2^32/n - 255 > 0 for n < 2^24, and the grids agree for n >= 2^24. */
+SS__INLINE uint32_t ss__hamm_x(uint32_t i, uint32_t n, uint32_t r)
+{
+    uint32_t lo = ss__cell_lo(i, n);
+    uint64_t hi = (((uint64_t)(i + 1u) << 32) + (n - 1u)) / n;
+    return lo + (uint32_t)(((uint64_t)r * (hi - lo)) >> 32);
+}
+
 SSDEF int ss_hammersley_at(uint32_t seed, uint32_t n, uint32_t i, uint32_t out[2])
 {
     if (!out) return SS_ERR_NULL;
     if (n == 0) return SS_ERR_COUNT;
     if (i >= n) return SS_ERR_TOO_LARGE;
-    out[0] = ss__cell_point(i, n, ss__rand(ss__key(seed, 7), i));
+    out[0] = ss__hamm_x(i, n, ss__rand(ss__key(seed, 7), i));
     out[1] = ss__qmc_rev(ss__owen_rev(i, ss__owen_seed(ss__key(seed, 8))));
     return SS_OK;
 }
@@ -445,12 +457,19 @@ static void ss__hamm_block(uint32_t i0, uint32_t kx, uint32_t hy, uint32_t *b)
     }
 }
 
+/* The column bounds are stepped as quotient and remainder: for a grid G (2^24 or 2^32),
+   i G + n - 1 = L n + R with 0 <= R < n gives L = ceil(i G / n); adding d points adds
+   d G = A n + B, so L += A + [R + B >= n] and R = (R + B) mod n. All R, B < n < 2^31. */
 #if SS__QMC_AVX2
-/* The column bounds in 8 lanes: lane k holds point i of the block, i = 8t + k over the run,
-   as L = ceil(i G / n) and R with i G + n - 1 = L n + R, 0 <= R < n (st[0..7] = L,
-   st[8..15] = R, carried from block to block); c = {n, A8, B8, A1, B1, sh} with
-   8G = A8 n + B8 and G = A1 n + B1. Point i's column is [L << sh, (L + A1 + [R + B1 >= n])
-   << sh); needs n >= 2 (a width below 2^32). */
+/* 8 lanes, lane k at point i = i0 + 8t + k. st: L, R of the lo grid (G = 2^(32-sh)), then
+   H, R' of the 2^32 grid (H = ceil(i 2^32 / n)), 8 words each, carried from block to block.
+   c = {n, A8, B8, A8', B8', A1', B1', sh}: 8 G = A8 n + B8, 2^35 = A8' n + B8',
+   2^32 = A1' n + B1'. Needs n >= 2 (a width below 2^32). */
+SS__AVX2 SS__INLINE __m256i ss__v_ge(__m256i a, __m256i b) /* a >= b, unsigned */
+{
+    return _mm256_cmpeq_epi32(_mm256_max_epu32(a, b), a);
+}
+
 SS__AVX2 static void ss__hamm_block_avx2(uint32_t i0, uint32_t kx, uint32_t hy, uint32_t *st,
                                          const uint32_t *c, uint32_t *b)
 {
@@ -458,66 +477,80 @@ SS__AVX2 static void ss__hamm_block_avx2(uint32_t i0, uint32_t kx, uint32_t hy, 
     const __m256i H = _mm256_set1_epi32((int)hy), HM = _mm256_set1_epi32((int)((hy >> 16) | 1u));
     const __m256i C1 = _mm256_set1_epi32((int)0x7feb352du), C2 = _mm256_set1_epi32((int)0x846ca68bu);
     const __m256i N = _mm256_set1_epi32((int)c[0]), A8 = _mm256_set1_epi32((int)c[1]);
-    const __m256i B8 = _mm256_set1_epi32((int)c[2]), A1 = _mm256_set1_epi32((int)c[3]);
-    const __m256i B1 = _mm256_set1_epi32((int)c[4]), HIMASK = _mm256_set1_epi64x(-4294967296LL);
-    const __m128i SH = _mm_cvtsi32_si128((int)c[5]);
+    const __m256i B8 = _mm256_set1_epi32((int)c[2]), A8x = _mm256_set1_epi32((int)c[3]);
+    const __m256i B8x = _mm256_set1_epi32((int)c[4]), A1x = _mm256_set1_epi32((int)c[5]);
+    const __m256i B1x = _mm256_set1_epi32((int)c[6]), HIMASK = _mm256_set1_epi64x(-4294967296LL);
+    const __m128i SH = _mm_cvtsi32_si128((int)c[7]);
     __m256i L = _mm256_loadu_si256((const __m256i *)(const void *)st);
     __m256i R = _mm256_loadu_si256((const __m256i *)(const void *)(st + 8));
+    __m256i Hx = _mm256_loadu_si256((const __m256i *)(const void *)(st + 16));
+    __m256i Rx = _mm256_loadu_si256((const __m256i *)(const void *)(st + 24));
     __m256i iv = ss__v_index(i0);
     uint32_t j;
     for (j = 0; j < SS__QMC_BLOCK; j += 8u) {
-        __m256i r, x, w, ge, t, pe, po;
+        __m256i r, x, lo, w, ge, pe, po;
         r = _mm256_mullo_epi32(_mm256_xor_si256(iv, K), KM); /* ss__rand = lowbias32 of */
         r = _mm256_xor_si256(r, _mm256_srli_epi32(r, 16));
         r = _mm256_mullo_epi32(r, C1);
         r = _mm256_xor_si256(r, _mm256_srli_epi32(r, 15));
         r = _mm256_mullo_epi32(r, C2);
         r = _mm256_xor_si256(r, _mm256_srli_epi32(r, 16));
-        /* width: (A1 + [R + B1 >= n]) << sh; R + B1 < 2n < 2^32, unsigned compare via max */
-        t = _mm256_add_epi32(R, B1);
-        ge = _mm256_cmpeq_epi32(_mm256_max_epu32(t, N), t);
-        w = _mm256_sll_epi32(_mm256_sub_epi32(A1, ge), SH);
-        /* x = (L << sh) + ((r * w) >> 32), the high words of the even and odd lane products */
+        /* hi = H(i+1) = H + A1' + [R' + B1' >= n] (mod 2^32), lo = L << sh, w = hi - lo */
+        ge = ss__v_ge(_mm256_add_epi32(Rx, B1x), N);
+        lo = _mm256_sll_epi32(L, SH);
+        w = _mm256_sub_epi32(_mm256_sub_epi32(_mm256_add_epi32(Hx, A1x), ge), lo);
+        /* x = lo + ((r * w) >> 32): the high words of the even and odd lane products */
         pe = _mm256_srli_epi64(_mm256_mul_epu32(r, w), 32);
         po = _mm256_and_si256(_mm256_mul_epu32(_mm256_srli_epi64(r, 32), _mm256_srli_epi64(w, 32)),
                               HIMASK);
-        x = _mm256_add_epi32(_mm256_sll_epi32(L, SH), _mm256_or_si256(pe, po));
+        x = _mm256_add_epi32(lo, _mm256_or_si256(pe, po));
         ss__v_store_xy(b + 2u * j, x, ss__v_rev(ss__v_owen_rev(iv, H, HM)));
-        /* step every lane by 8 points */
+        /* every lane 8 points on */
         R = _mm256_add_epi32(R, B8);
-        ge = _mm256_cmpeq_epi32(_mm256_max_epu32(R, N), R);
+        ge = ss__v_ge(R, N);
         R = _mm256_sub_epi32(R, _mm256_and_si256(ge, N));
         L = _mm256_sub_epi32(_mm256_add_epi32(L, A8), ge);
+        Rx = _mm256_add_epi32(Rx, B8x);
+        ge = ss__v_ge(Rx, N);
+        Rx = _mm256_sub_epi32(Rx, _mm256_and_si256(ge, N));
+        Hx = _mm256_sub_epi32(_mm256_add_epi32(Hx, A8x), ge);
         iv = _mm256_add_epi32(iv, _mm256_set1_epi32(8));
     }
     _mm256_storeu_si256((__m256i *)(void *)st, L);
     _mm256_storeu_si256((__m256i *)(void *)(st + 8), R);
+    _mm256_storeu_si256((__m256i *)(void *)(st + 16), Hx);
+    _mm256_storeu_si256((__m256i *)(void *)(st + 24), Rx);
 }
 #endif
 
-/* Batch: the column bounds ceil(i G / n) (G = 2^24 then times 256, or G = 2^32 for n > 2^24)
-   stepped as quotient and remainder without branches, giving exactly ss__cell_lo's values. */
-static int ss__gen_hammersley(uint32_t seed, uint32_t n, void *xy)
+/* Batch: the same bits as ss__hamm_x, the bounds stepped (simd = 0: portable loop only). */
+static int ss__gen_hammersley_any(uint32_t seed, uint32_t n, void *xy, int simd)
 {
     uint32_t kx = ss__key(seed, 7), hy = ss__owen_seed(ss__key(seed, 8)), i0, j;
     uint32_t b[2u * SS__QMC_BLOCK];
     unsigned sh = n <= (1u << 24) ? 8u : 0u;
-    uint64_t G = (uint64_t)1 << (32u - sh), q = 0, lo = 0;
-    uint32_t A = (uint32_t)(G / n), B = (uint32_t)(G % n), rem = 0;
+    uint64_t G = (uint64_t)1 << (32u - sh), E = (uint64_t)1 << 32, lo = 0, h = 0, ln;
+    uint32_t A = (uint32_t)(G / n), B = (uint32_t)(G % n), rem = n - 1u;
+    uint64_t Ax = E / n; /* 2^32 when n = 1 */
+    uint32_t Bx = (uint32_t)(E % n), remx = n - 1u;
 #if SS__QMC_AVX2
-    if (n >= SS__QMC_BLOCK && ss__qmc_avx2()) {
-        uint32_t st[16], c[6];
+    if (simd && n >= SS__QMC_BLOCK && ss__qmc_avx2()) {
+        uint32_t st[32], c[8];
         for (j = 0; j < 8u; ++j) {
-            uint64_t X = j * G + (n - 1u);
+            uint64_t X = j * G + (n - 1u), Y = j * E + (n - 1u);
             st[j] = (uint32_t)(X / n);
             st[8u + j] = (uint32_t)(X % n);
+            st[16u + j] = (uint32_t)(Y / n);
+            st[24u + j] = (uint32_t)(Y % n);
         }
         c[0] = n;
         c[1] = (uint32_t)((8u * G) / n);
         c[2] = (uint32_t)((8u * G) % n);
-        c[3] = A;
-        c[4] = B;
-        c[5] = sh;
+        c[3] = (uint32_t)((8u * E) / n);
+        c[4] = (uint32_t)((8u * E) % n);
+        c[5] = (uint32_t)Ax;
+        c[6] = Bx;
+        c[7] = sh;
         for (i0 = 0; i0 < n; i0 += SS__QMC_BLOCK) {
             uint32_t m = n - i0 < SS__QMC_BLOCK ? n - i0 : SS__QMC_BLOCK;
             ss__hamm_block_avx2(i0, kx, hy, st, c, b);
@@ -526,23 +559,32 @@ static int ss__gen_hammersley(uint32_t seed, uint32_t n, void *xy)
         return (int)n;
     }
 #endif
+    /* lo = L(i) << sh with L(0) = 0, R(0) = n - 1; h = H(i) with the same start */
     for (i0 = 0; i0 < n; i0 += SS__QMC_BLOCK) {
         uint32_t m = n - i0 < SS__QMC_BLOCK ? n - i0 : SS__QMC_BLOCK;
         ss__hamm_block(i0, kx, hy, b);
         for (j = 0; j < m; ++j) {
-            uint64_t hi;
             uint32_t cy;
-            rem += B; /* rem, B < n < 2^31: no overflow */
+            rem += B;
             cy = rem >= n;
             rem -= n & (0u - cy);
-            q += A + cy;
-            hi = (q + (rem != 0)) << sh;
-            b[2u * j] = (uint32_t)lo + (uint32_t)(((uint64_t)b[2u * j] * (hi - lo)) >> 32);
-            lo = hi;
+            ln = (lo >> sh) + A + cy; /* L(i+1) */
+            remx += Bx;
+            cy = remx >= n;
+            remx -= n & (0u - cy);
+            h += Ax + cy; /* H(i+1), the exact upper bound of column i */
+            b[2u * j] = (uint32_t)lo + (uint32_t)(((uint64_t)b[2u * j] * (h - lo)) >> 32);
+            lo = ln << sh;
         }
         memcpy((unsigned char *)xy + 8u * (size_t)i0, b, 8u * (size_t)m);
     }
+    (void)simd;
     return (int)n;
+}
+
+static int ss__gen_hammersley(uint32_t seed, uint32_t n, void *xy)
+{
+    return ss__gen_hammersley_any(seed, n, xy, 1);
 }
 
 SSDEF int ss_hammersley_u32(uint32_t seed, uint32_t n, uint32_t *xy)

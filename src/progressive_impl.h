@@ -129,6 +129,13 @@ static int ss__at_pj(uint32_t seed, uint32_t n, uint32_t i, uint32_t out[2])
    3N+s takes the subquadrant diagonally opposite to point 2N+s's: the b = 3 rule. */
 #define SS__PG_B 128u
 
+/* A cache hint only (no effect on any bit); compilers without the builtin skip it. */
+#if defined(__GNUC__) || defined(__clang__)
+#define SS__PG_PREFETCH(p) __builtin_prefetch(p)
+#else
+#define SS__PG_PREFETCH(p) ((void)(p))
+#endif
+
 /* Copies between the output buffer and local arrays: word loops (which compile to vector
    moves) rather than memcpy, which some compilers turn into a slow string instruction. */
 SS__INLINE void ss__pg_get(const void *xy, size_t w0, uint32_t *d)
@@ -456,6 +463,15 @@ static int ss__gen_pmj02(uint32_t seed, uint32_t n, void *xy)
             uint32_t m = (end - i < SS__PG_B) ? end - i : SS__PG_B;
             uint32_t bx = (i ^ tx) & ~(SS__PG_B - 1u), lx = tx & (SS__PG_B - 1u);
             uint32_t by = (i ^ ty) & ~(SS__PG_B - 1u), ly = ty & (SS__PG_B - 1u);
+            if (i + 2u * SS__PG_B < end) {
+                /* the source blocks two blocks ahead: they are far behind in memory */
+                uint32_t fx = ((i + 2u * SS__PG_B) ^ tx) & ~(SS__PG_B - 1u);
+                uint32_t fy = ((i + 2u * SS__PG_B) ^ ty) & ~(SS__PG_B - 1u), c;
+                for (c = 0; c < 8u * SS__PG_B; c += 64u) {
+                    SS__PG_PREFETCH((const unsigned char *)xy + 8u * (size_t)fx + c);
+                    SS__PG_PREFETCH((const unsigned char *)xy + 8u * (size_t)fy + c);
+                }
+            }
             ss__pg_get(xy, 2u * (size_t)bx, px);
             ss__pg_get(xy, 2u * (size_t)by, py);
             ss__pg_draws(kx, P + i, rx);

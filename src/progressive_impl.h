@@ -29,8 +29,9 @@
      (hx, hy) = bit 31-k of the parent's (x, y); the child's subquadrant (hx', hy') is
        b = 1: (1-hx, 1-hy);  b = 2: c ? (1-hx, hy) : (hx, 1-hy);  b = 3: c ? (hx, 1-hy) : (1-hx, hy);
      child x = (parent x & top k bits) | hx' << (31-k) | ss__rand(kx, i) >> (k+1), y likewise.
-   Cost: batch O(n), 2.3 draws a point, no memory; ss_pj_at O(log i) (walks the parent chain
-   i -> s -> ... -> 0 and back), for every i < 2^32.
+   Cost: batch O(n) (one level from the previous one, in blocks), 7/3 draws a point, no
+   memory; random access: ss_pj_at in O(log i) (walks the parent chain i -> s -> ... -> 0 and
+   back down, at most 16 steps), for every i < 2^32.
 
    PMJ (progressive multi-jittered). The same subquadrants as PJ (dim 2 gives its choice bits
    exactly as above), and each new coordinate is also placed in a free 1D stratum: the points
@@ -41,10 +42,14 @@
    drawn, per column, uniformly among those still free (no rejection): a list of the free
    strata of every column is built once per half level from an occupancy bitmap, a draw picks
    an entry and the last entry takes its place. Dims: 0, 1 = x, y jitter inside the stratum,
-   2 = the choice bit c, 3, 4 = the choice of the x, y stratum. The x coordinates of a half
-   level are placed first, then the y coordinates (which read the chosen subquadrants back),
-   so the scratch serves one axis at a time: about 1.125 R + 8 sqrt(2R) bytes, R the power of
-   two >= n. Cost: O(n), batch only (no random access).
+   2 = the choice bit c, 3, 4 = the choice of the x, y stratum (draw i of point i; c is draw
+   4^k + s as in PJ). The x coordinates of a half level are placed first, then the y
+   coordinates (which read the chosen subquadrants back), so the scratch serves one axis at a
+   time: 1.125 R + 8 sqrt(2R) + 20 bytes at most, R = n rounded up to a power of two (below
+   2.25 n + 16 sqrt(n) + 20), from STRATSAMP_MALLOC or the caller (ss_pmj_u32_scratch).
+   The balancing of the choice bits between powers of two that the paper mentions as optional
+   (pmj-cpp's "ox-plowing") is not done: the choice bits are PJ's. Cost: O(n) time, about
+   4.3 draws a point plus two list updates; batch only (no random access).
 
    PMJ02 (progressive multi-jittered (0,2)). Every prefix of 2^m points is a (0,m,2)-net in
    base 2: exactly one point in every elementary interval [a/2^p, (a+1)/2^p) x [b/2^q,
@@ -61,9 +66,14 @@
    [n k] = [n-1 k-1] + (n-1)[n-1 k] mod 2, inverts them over GF(2) by back-substitution and
    prints each column without its diagonal; tests/test_progressive.c does the same and compares,
    checks that the matrix pair generates a (0,2)-sequence (every a + b = m <= 32 row choice has
-   full rank), and checks the nets exhaustively. Dims: 0, 1 = x, y jitter (draw i of point i).
-   Cost: batch O(n), 2 draws a point, no memory; ss_pmj02_at O(log i), for every i < 2^32
-   (Helmer et al. 2021, section 5.3: walk i -> (i - 2^k) ^ t_d[k] per axis and back).
+   full rank), and checks the nets exhaustively. The matrices also give PJ's subquadrant rule
+   with c = 0 (point 4^k + s diagonally opposite to point s in s's 2^k cell, point 2*4^k + s
+   in s's cell with y's half flipped, point 3*4^k + s in the last one), checked from the
+   matrices for every k < 16 by the test. As any (0,2)-sequence, every aligned block of 2^m
+   indices (not only the prefixes) is a (0,m,2)-net too. Dims: 0, 1 = x, y jitter (draw i of
+   point i). Cost: batch O(n), 2 draws a point, no memory; random access: ss_pmj02_at in
+   O(log i), for every i < 2^32 (Helmer et al. 2021, section 5.3: per axis, walk
+   i -> (i - 2^k) ^ t_d[k] -> ... -> 0, at most 32 steps, and back).
    ------------------------------------------------------------------------------------------- */
 
 #define SS__PG_MAX_N 0x7fffffffu /* = SS__MAX_N, which is defined after the families */

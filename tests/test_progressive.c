@@ -410,8 +410,23 @@ static void test_pmj02(void)
         CHECK(bad == 0, "PMJ02 seed %u: every prefix 2^m (m <= %u) has one point per elementary "
                         "interval of every shape (%u duplicates)", s, top, bad);
         if (seed < 3u) {
-            for (bad = 0, i = 1; i < (1u << 16); ++i) bad += !t_pj_rule(w, i);
-            CHECK(bad == 0, "PMJ02 seed %u: PJ's parent/subquadrant rule holds", s);
+            for (bad = 0, i = 1; i < (1u << 16); ++i) {
+                uint32_t k = 0, s2;
+                while (((uint64_t)1 << (2u * (k + 1u))) <= i) ++k;
+                s2 = i & ((1u << (2u * k)) - 1u);
+                bad += !t_pj_rule(w, i);
+                /* c = 0: point 2*4^k + s keeps the parent's x half and flips y's */
+                if ((i >> (2u * k)) == 2u && ((w[2u * i] ^ w[2u * s2]) >> (31u - k)) != 0u) ++bad;
+            }
+            CHECK(bad == 0, "PMJ02 seed %u: PJ's parent/subquadrant rule holds, with c = 0", s);
+            for (bad = 0, m = 1; m <= 12u; ++m) {
+                uint32_t blk;
+                for (blk = 1; blk < (1u << (16u - m)); ++blk)
+                    for (a = 0; a <= m; ++a)
+                        bad += t_grid_dups(w + 2u * ((size_t)blk << m), 1u << m, a, m - a);
+            }
+            CHECK(bad == 0, "PMJ02 seed %u: every aligned block of 2^m points (m <= 12) of the "
+                            "first 2^16 is a (0,m,2)-net", s);
             for (bad = 0, i = 0; i < (1u << 16); ++i) {
                 ss_pmj02_at(s, i, o);
                 if (o[0] != w[2u * i] || o[1] != w[2u * i + 1u]) ++bad;

@@ -26,7 +26,8 @@
    reverse(d1(i)) are the superset-XOR (Moebius) transform of the bits of i, since bit k of
    V[j] from the top is binomial(j,k) mod 2 = [k subset of j]; five shift-mask-xor steps give
    it, and ss__owen(d, key) = reverse(owen_rev(reverse(d), h)), so a point costs two hashes,
-   two bit reversals and the transform, in the batch and in random access alike.
+   two bit reversals and the transform, in the batch and in random access alike (no
+   count-trailing-zeros stepping is needed, and points are independent, so they vectorize).
 
    HALTON, BASES 2 AND 3, SCRAMBLED
      J. H. Halton, "On the efficiency of certain quasi-random sequences of points in evaluating
@@ -50,20 +51,27 @@
    the float output (more generally every aligned index block of that length).
    Cost: O(1) per point in the batch (a table of 3^7 cells' digit contributions, updated each
    3^7 points; 17.5 KB of scratch through STRATSAMP_MALLOC for n > 256), random access about
-   ten hashes.
+   twenty hashes (the ones the batch tabulates).
 
    HAMMERSLEY
      J. M. Hammersley, "Monte Carlo methods for solving multivariable problems", Annals of the
      New York Academy of Sciences 86(3):844-874, 1960.
-   The set of n points: x_i = ss__cell_point(i, n, ss__rand(ss__key(S, 7), i)) (jittered inside
-   the i-th of n columns, column bounds on the 2^-24 grid for n <= 2^24, else on the 2^-32
-   grid), y_i = ss__owen(ss__reverse(i), ss__key(S, 8)).
-   Guarantee: one point per 1/n column (u32 always, float for n <= 2^24); for n = 2^k a
-   (0,k,2)-net (u32 for any k, float for k <= 24): x's top k bits are i and y's top bits are an
-   Owen-scrambled bit reversal of i, which is the scrambled classic net. It is a set: the
-   points depend on n, there is no prefix property across n.
-   Cost: O(1) per point (two hashes, one bit reversal, an incremental column bound), random
-   access in O(1).
+   The set of n points: x_i jittered by r = ss__rand(ss__key(S, 7), i) inside column i,
+   x_i = lo + floor(r (hi - lo) / 2^32) with lo = ss__cell_lo(i, n) (on the 2^-24 grid for
+   n <= 2^24) and hi = ceil((i+1) 2^32 / n), the exact column end; y_i = ss__owen(
+   ss__reverse(i), ss__key(S, 8)), the Owen-scrambled base-2 radical inverse.
+   Guarantee: point i lies in the exact column [i/n, (i+1)/n) in the u32 and double output,
+   and in the float output for n <= 2^24 (then also ss__cell_of(x, n) = i); for n = 2^k the set
+   is a (0,k,2)-net (u32 for any k, float for k <= 24): x's top k bits are i and y's top bits
+   an Owen-scrambled bit reversal of i, which is the Owen-scrambled classic net. It is a SET:
+   the points depend on n, and the first m points of the n-point set are not the m-point set.
+   Cost: O(1) per point (two hashes, one bit reversal, column bounds stepped as quotient and
+   remainder), random access in O(1) (one 64-bit division).
+
+   SPEED. The batches work in blocks of 64 points in local arrays; on x86 with GCC or Clang
+   the Sobol and Hammersley blocks also exist as AVX2 code, used when the processor has AVX2
+   (__builtin_cpu_supports). Integer operations only: both give the same bits, and the tests
+   compare them. Define STRATSAMP_NO_SIMD to compile the portable loops alone.
    ------------------------------------------------------------------------------------------- */
 
 /* ---- Sobol ---------------------------------------------------------------------------- */

@@ -103,7 +103,7 @@
 #define PT_PI 3.14159265358979323846
 #define MAX_BOUNCES 8
 #define NDIM (2 + 3 * MAX_BOUNCES)
-#define REF_VERSION 1 /* bump when the scene or the integrator changes */
+#define REF_VERSION 2 /* bump when the scene or the integrator changes */
 
 static const char *usage =
     "usage: pathtrace [--sampler NAME] [--spp N] [--size W] [--out FILE.png] [--seed S] [--dof]\n"
@@ -143,6 +143,7 @@ enum { MAT_DIFFUSE, MAT_MIRROR, MAT_GLASS, MAT_LIGHT };
 /* A rectangle p + s u + t v, s, t in [0,1), u orthogonal to v; normal n = u x v / |u x v|. */
 typedef struct quad {
     vec p, u, v, n;
+    vec iu, iv; /* u / |u|^2 and v / |v|^2: the coordinates (s, t) of a point are dots */
     int mat;
     vec col;
 } quad;
@@ -174,6 +175,8 @@ static quad mkquad(vec p, vec u, vec v, int mat, vec col)
     q.u = u;
     q.v = v;
     q.n = vnorm(vcross(u, v));
+    q.iu = vscale(u, 1.0 / vdot(u, u));
+    q.iv = vscale(v, 1.0 / vdot(v, v));
     q.mat = mat;
     q.col = col;
     return q;
@@ -235,8 +238,8 @@ static int intersect(const scene *sc, vec o, vec d, double tmin, double tmax, hi
         t = vdot(vsub(q->p, o), q->n) / dn;
         if (!(t > tmin && t < best)) continue;
         w = vsub(vadd(o, vscale(d, t)), q->p);
-        a = vdot(w, q->u) / vdot(q->u, q->u);
-        b = vdot(w, q->v) / vdot(q->v, q->v);
+        a = vdot(w, q->iu);
+        b = vdot(w, q->iv);
         if (a < 0.0 || a >= 1.0 || b < 0.0 || b >= 1.0) continue;
         best = t;
         found = 1;

@@ -34,7 +34,9 @@ SSDEF int ss_nrooks_at(uint32_t seed, uint32_t n, uint32_t i, uint32_t out[2]);
 SSDEF int ss_mj_u32(uint32_t seed, uint32_t nx, uint32_t ny, uint32_t *xy);
 
 /* Correlated multi-jittered (Kensler 2013), any n, random access: ss_cmj_at gives point i
-   of the n-point set that ss_cmj_u32 writes whole. */
+   of the n-point set that ss_cmj_u32 writes whole. m = floor(sqrt(n)) columns and
+   ceil(n/m) bands; one point per 1/n row always; multi-jittered when m divides n. The batch
+   borrows about 8 sqrt(n) bytes of scratch (and works without it). */
 SSDEF int ss_cmj_u32(uint32_t seed, uint32_t n, uint32_t *xy);
 SSDEF int ss_cmj_at(uint32_t seed, uint32_t n, uint32_t i, uint32_t out[2]);
 

@@ -7,11 +7,14 @@
    cells (m not a power of two, or any m) is placed uniformly among the u32 values that lie in
    the exact cell [c/m, (c+1)/m) and, for m <= 2^24, whose float rounding does too (the lower
    bound is the core's ss__cell_lo, on the 2^-24 grid; see ss__ecell_point below). So every
-   stratum below holds exactly for the u32 output (floor(u * m / 2^32) == c), for the double
-   output (u / 2^32 exactly), and for the float output whenever the strata are at most 2^24
-   across (a float has 24 bits: for n > 2^24 the float output keeps only the strata that are
-   at most 2^24 across, e.g. CMJ's 1/m columns are not among them, its 1/n rows neither).
-   ss__cell_of(u, m) of the core gives c too. Every coordinate is in [0,1) in every type.
+   stratum below holds exactly for the u32 output (floor(u * m / 2^32) == c) and for the
+   double output (u / 2^32 exactly); ss__cell_of(u, m) of the core gives c too. The float
+   output (24 bits) holds a stratification when the point was placed in cells of count
+   <= 2^24: jittered and N-rooks on every axis of at most 2^24 cells; multi-jittered and CMJ
+   for n <= 2^24 (for larger n they place points in 2^-32-grid sub-cells, so a float rounding
+   may leave even a coarse cell). Every coordinate is in [0,1) in every output type.
+   Speed: the batch loops work in blocks of SS__ST_B points with fixed-count inner loops that
+   compilers vectorise; power-of-two cell counts take the top bits directly (same bits).
 
    JITTERED (stratified) sampling. Cook, R. L., Porter, T., Carpenter, L., "Distributed ray
    tracing", Computer Graphics (SIGGRAPH '84) 18(3), 137-145, 1984; Cook, R. L., "Stochastic
@@ -22,7 +25,8 @@
      ss_jittered_grid(n): the most square nx * ny = n with nx >= ny; a prime n gives n x 1
      (then it is only 1D-stratified in x: n columns, one row). Random access: ss_jittered_at,
      O(1) (through ss_generate's table, O(sqrt n) for the factorisation). Cost: O(n), two
-     hash draws and two 64-bit products per point, no memory.
+     hash draws and two products per point; the cell bounds of a chunk of SS__ST_B columns
+     are stepped once (no division per point) and serve every row; no memory.
 
    N-ROOKS / Latin hypercube. McKay, M. D., Beckman, R. J., Conover, W. J., "A comparison of
    three methods for selecting values of input variables in the analysis of output from a
@@ -32,7 +36,9 @@
      rows of height 1/n, any n. Point i sits in column px(i) and row py(i), px and py two
      independent pseudo-random permutations of [0, n) (Kensler's hash permutation with
      cycle walking, below), so the order of the points carries no structure. Random access:
-     ss_nrooks_at, O(1) expected. Cost: O(n), two permutations and two draws per point.
+     ss_nrooks_at, O(1) expected. Cost: O(n), two permutations (each fewer than 2 hash
+     rounds on average: cycle walking on the next power of two) and two draws per point,
+     no memory.
 
    MULTI-JITTERED. Chiu, K., Shirley, P., Wang, C., "Multi-jittered sampling", in Graphics
    Gems IV (P. S. Heckbert, ed.), Academic Press, 370-374, 1994.
@@ -59,13 +65,16 @@
          shorter) holds m points, one in each 1/m column (the last band: n - m*(n2-1)
          points in distinct 1/m columns); so every cell of this m x n2 grid holds at most
          one point, and each 1/m column holds n2 or n2 - 1 points.
-     When n = m * n2 (squares, and e.g. 12 = 3 x 4, 2^(2k+1)), M = n and bands are the 1/n2
-     rows: multi-jittered, i.e. one point per cell of the m x n2 grid (m columns of width
-     1/m, n2 rows of height 1/n2) and one per 1/n column and 1/n row. Random access:
-     ss_cmj_at, O(1) expected; the batch gives exactly the same points. Cost: O(n), three
-     permutations, two draws and two cell placements per point, no memory. Kensler's float
-     formulas are replaced by the integer cells above, his randfloat by
-     ss__rand, his seed products by stream keys.
+     When m divides n (n = m * n2: squares m*m, and m(m+1), m(m+2), e.g. 8 = 2 x 4,
+     12 = 3 x 4), M = n and the bands are the 1/n2 rows: multi-jittered, i.e. one point per
+     cell of the m x n2 grid (m columns of width 1/m, n2 rows of height 1/n2) and one per 1/n
+     column and 1/n row. Other n (primes, 1000 = 31 x 33 - 23, ...) get only the list above.
+     Random access: ss_cmj_at, O(1) expected; the batch gives exactly the same points.
+     Cost: O(n); per point one permutation on [0, n) (P0), two draws, two cell placements;
+     the batch takes P1 and P2 from tables in scratch memory of 4 (m + n2) bytes (about
+     8 sqrt(n)) from STRATSAMP_MALLOC, and computes them per point (same bits, slower) if
+     that fails, so it never returns SS_ERR_NOMEM. Kensler's float formulas are replaced by
+     the integer cells above, his randfloat by ss__rand, his seed products by stream keys.
 
    Draw streams (ss__key(seed, dim)): every sampler: dim 0 = x jitter, dim 1 = y jitter.
    N-rooks: dim 2 = x column permutation, dim 3 = y row permutation. Multi-jittered: dim 2 =

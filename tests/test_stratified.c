@@ -2,11 +2,17 @@
    exactly: on the u32 in integer arithmetic (cell = floor(u * m / 2^32)), on the float with
    exact double arithmetic floor(f * m) (24-bit f times m <= 2^24), on the double likewise
    where the product is exact (m <= 2^21). */
+#include <stdlib.h>
+#include <string.h>
+/* an allocator that can be told to fail: CMJ's batch must give the same bits without its
+   scratch tables */
+static int fail_alloc;
+static void *test_malloc(size_t sz) { return fail_alloc ? NULL : malloc(sz); }
+#define STRATSAMP_MALLOC(sz) test_malloc(sz)
+#define STRATSAMP_FREE(p) free(p)
 #define STRATSAMP_IMPLEMENTATION
 #include "stratsamp.h"
 #include "check.h"
-#include <stdlib.h>
-#include <string.h>
 
 #define GUARD 4u
 #define GUARD_WORD 0xa5c3e1f7u
@@ -516,6 +522,8 @@ static void check_cmj_huge(void)
 
 /* Bits pinned: a checksum of every sampler's output, the same on every platform, compiler
    and -O level (the generators use integer arithmetic only). */
+#define PIN_A 0x280841dbu, 0xf3d0998du, 0x3584aa58u, 0x54cc4c3bu
+#define PIN_B 0x9083279eu, 0x105471c0u, 0xfd6fc28au, 0xa1cbaa3fu
 static uint32_t digest(ss_kind kind, uint32_t seed, uint32_t n)
 {
     uint32_t *u = (uint32_t *)malloc(sizeof(uint32_t) * 2u * n), h = 2166136261u, i;
@@ -552,10 +560,26 @@ int main(void)
         }
     }
     check_cmj_huge();
+    /* CMJ and the others without scratch memory: the same bits */
     {
-        uint32_t h[4];
-        for (k = 0; k < 4; ++k) h[k] = digest(kinds[k], 12345u, 1000u);
-        printf("digests 0x%08xu 0x%08xu 0x%08xu 0x%08xu\n", h[0], h[1], h[2], h[3]);
+        static const uint32_t nn[] = {1u, 12u, 1000u, 4096u, 30011u};
+        for (t = 0; t < sizeof nn / sizeof nn[0]; ++t)
+            for (k = 0; k < 4; ++k) {
+                uint32_t a = digest(kinds[k], 99u, nn[t]), b;
+                fail_alloc = 1;
+                b = digest(kinds[k], 99u, nn[t]);
+                fail_alloc = 0;
+                CHECK(a == b, "%s n=%u: same bits when STRATSAMP_MALLOC fails", ss_kind_name(kinds[k]), nn[t]);
+            }
+    }
+    /* pinned bits: a different compiler, -O level, -ffast-math or platform must agree */
+    {
+        static const uint32_t pin[2][4] = {{PIN_A}, {PIN_B}};
+        for (k = 0; k < 4; ++k) {
+            uint32_t a = digest(kinds[k], 12345u, 1000u), b = digest(kinds[k], 7u, 65537u);
+            CHECK(a == pin[0][k], "%s n=1000 seed 12345 digest 0x%08x pinned", ss_kind_name(kinds[k]), a);
+            CHECK(b == pin[1][k], "%s n=65537 seed 7 digest 0x%08x pinned", ss_kind_name(kinds[k]), b);
+        }
     }
     return check_done("stratified");
 }

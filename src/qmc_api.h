@@ -3,7 +3,8 @@
 
    Every function writes or returns 32-bit fixed-point coordinates (u / 2^32, in [0,1)); the
    float form is ss_generate's (top 24 bits). The batch forms return n or a negative ss_result
-   (SS_ERR_NULL, SS_ERR_COUNT for n = 0, SS_ERR_TOO_LARGE for n > 2^31 - 1); the _at forms
+   (SS_ERR_NULL, SS_ERR_COUNT for n = 0, SS_ERR_TOO_LARGE for n > 2^31 - 1, SS_ERR_NOMEM when
+   Halton's 17.5 KB of scratch cannot be had, for n > 256); the _at forms
    return SS_OK or SS_ERR_NULL (and SS_ERR_COUNT / SS_ERR_TOO_LARGE for Hammersley's n, i).
    The sequences (Sobol, Halton) are functions of (seed, i) alone: the first n points of a
    longer run are the same points. Hammersley is a point SET that depends on n.

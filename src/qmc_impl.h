@@ -133,10 +133,12 @@ SSDEF int ss_sobol_shuffled_at(uint32_t seed, uint32_t i, uint32_t out[2])
 #define SS__QMC_AVX2 0
 #endif
 
-/* 1 when the AVX2 block loops may run here. */
+/* 1 when the AVX2 block loops may run here. (__builtin_cpu_init is idempotent; it makes the
+   check valid even when called from a constructor that runs before the runtime's own.) */
 SS__INLINE int ss__qmc_avx2(void)
 {
 #if SS__QMC_AVX2
+    __builtin_cpu_init();
     return __builtin_cpu_supports("avx2") ? 1 : 0;
 #else
     return 0;

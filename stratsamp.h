@@ -34,6 +34,8 @@
       STRATSAMP_NO_QMC          remove Halton, Hammersley, Sobol
       STRATSAMP_NO_BLUENOISE    remove Poisson disk, Bridson, dart-throw stratified
       STRATSAMP_NO_ANALYSIS     remove the discrepancy, spectrum and distance functions
+      STRATSAMP_NO_SIMD         no AVX2 code paths (x86 GCC/Clang pick them at run time; the
+                                portable loops give the same bits)
       Independent random sampling and the core (hash, conversions, ss_generate) always stay.
       A removed kind makes ss_generate return SS_ERR_DISABLED.
 

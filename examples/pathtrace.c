@@ -12,11 +12,13 @@
    THE SCENE
       The box is [0,1]^3 (y up, open at z = 1, where the camera looks in from z = 2.4 with a
       40 degree field of view): red left wall, green right wall, white floor, ceiling and back
-      wall (albedo 0.75), a square area light of 0.6 x 0.6 just under the ceiling (large, so
-      that the caustics of the two spheres, which no light sampling can reach, stay tame), a mirror
+      wall (albedo 0.75), a square area light of 0.6 x 0.6 just under the ceiling, a mirror
       sphere at the back left and a glass sphere (index 1.5) at the front right. Spheres and
-      axis-aligned rectangles only. --dof gives the camera a thin lens (radius 0.025) focused
-      on the glass sphere.
+      axis-aligned rectangles only. The light is large so that the caustics of the spheres
+      (light reached through a mirror or glass bounce after a diffuse one, which no light
+      sampling can find) stay tame: with a light of 0.24 x 0.24 their fireflies dominated the
+      error at 16 spp and hid most of the samplers' differences. --dof gives the camera a
+      thin lens (radius 0.05) focused on the glass sphere.
 
    THE INTEGRATOR
       Unidirectional path tracing with next-event estimation: at every diffuse vertex one
@@ -37,8 +39,10 @@
          dim 2 + 3b     light sample (u, v on the light) at vertex b = 0, 1, ...
          dim 3 + 3b     BSDF sample (cosine-weighted hemisphere) at vertex b
          dim 4 + 3b     x: Russian roulette, y: glass reflect / refract choice at vertex b
-      A dimension a path does not reach is never read, and a reached one is read at the same
-      index i, so every dimension's points are the sampler's whole pattern. Kinds with random
+      Sample i reads only point i of a dimension, and the dimensions a path does not reach
+      are skipped, never shifted: which point a decision gets does not depend on what the
+      other samples of the pixel did, and a dimension all samples reach sees the whole
+      pattern. Kinds with random
       access are read point by point (ss_sample_u32); batch-only kinds write each dimension's
       whole n-point pattern (ss_pad_u32) into a small per-pixel buffer the first time the
       pixel needs that dimension. Poisson and Bridson may make fewer than n points; samples
@@ -212,7 +216,7 @@ static void build_scene(scene *sc, int dof, int bounces)
     sc->s[sc->ns++] = mksphere(v3(0.72, 0.2, 0.66), 0.2, MAT_GLASS, v3(0.98, 0.98, 0.98));
     sc->cam = v3(0.5, 0.5, 2.4);
     sc->tanhalf = tan(20.0 * PT_PI / 180.0);
-    sc->lens_r = dof ? 0.025 : 0.0;
+    sc->lens_r = dof ? 0.05 : 0.0;
     sc->focus = 2.4 - 0.66; /* the glass sphere's depth */
     sc->bounces = bounces;
 }
@@ -614,7 +618,8 @@ static double ssim(const float *a, const float *ref, int w)
             for (j = 0; j < 11; ++j)
                 for (i = 0; i < 11; ++i) {
                     double wt = g[i] * g[j];
-                    double pa = la[(y + j - 5) * w + x + i - 5], pb = lb[(y + j - 5) * w + x + i - 5];
+                    int at = (y + j - 5) * w + x + i - 5;
+                    double pa = la[at], pb = lb[at];
                     ma += wt * pa;
                     mb += wt * pb;
                     saa += wt * pa * pa;

@@ -122,7 +122,8 @@ check $? "compare.png / reference.png not written"
 # mean PSNR of a sampler over the two seeds
 mp() {
   cat "$dir/cmp1.txt" "$dir/cmp2.txt" |
-    awk -v k="$1" '$1 == k { sub("psnr=", "", $2); s += $2; n++ } END { if (n == 2) printf "%.2f", s / 2 }'
+    awk -v k="$1" '$1 == k { sub("psnr=", "", $2); s += $2; n++ }
+                   END { if (n == 2) printf "%.2f", s / 2 }'
 }
 pr=$(mp random)
 echo "pathtrace: 16 spp psnr, seed 1:"
@@ -163,7 +164,8 @@ ap=$(printf '%s\n' "$out" | sed -n 's/^adaptive samples=\([0-9]*\) psnr=\([0-9.]
 if [ -z "$us" ] || [ -z "$as" ]; then
   bad "--compare-adaptive output malformed: $out"
 else
-  [ "$us" -eq $((size * size * 16)) ]; check $? "uniform took $us samples, not $((size * size * 16))"
+  want=$((size * size * 16))
+  [ "$us" -eq "$want" ]; check $? "uniform took $us samples, not $want"
   [ "$as" -le "$us" ]; check $? "adaptive took $as samples, more than uniform's $us"
   awk -v a="$up" -v b="$ap" 'BEGIN { exit !(b >= a) }'
   check $? "adaptive psnr $ap below uniform's $up"

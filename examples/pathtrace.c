@@ -844,6 +844,9 @@ static int run_compare(const scene *sc, const options *op)
     }
     join(path, sizeof path, op->dir, "compare.png");
     ok &= write_compare(path, imgs, labels, count, w);
+    if (ok && !op->quiet)
+        fprintf(stderr, "wrote %s (reference first, then each sampler at %u spp) and %s/NAME.png\n",
+                path, (unsigned)op->spp, op->dir);
     for (k = 0; k < count; ++k) free(imgs[k]);
     return ok ? 0 : 1;
 }

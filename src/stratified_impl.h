@@ -89,7 +89,7 @@
 
 /* Block loops: the hot loops run over local arrays of SS__ST_B entries and a fixed count, which
    compilers vectorise at -O2; a partial block computes a few values that are not copied out. */
-#define SS__ST_B 64u
+#define SS__ST_B 256u
 
 /* floor(sqrt(n)), digit by digit. */
 SS__INLINE uint32_t ss__isqrt(uint32_t n)
@@ -203,12 +203,13 @@ SS__INLINE void ss__fcell_block(const ss__fcell *f, const uint32_t *c, const uin
                                 uint32_t cnt, uint32_t *o, unsigned odd)
 {
     uint32_t j;
-    if (f->k <= 32u) {
+    if (f->k < 32u) {
         unsigned k = f->k, up = 32u - f->k;
         for (j = 0; j < SS__ST_B; ++j)
-            o[2u * j + odd] = (uint32_t)((uint64_t)c[j] << up) | (uint32_t)((uint64_t)r[j] >> k);
+            o[2u * j + odd] = (uint32_t)((uint64_t)c[j] << up) + (r[j] >> k);
     } else {
-        for (j = 0; j < cnt; ++j) o[2u * j + odd] = ss__fcell_point(f, c[j], r[j]);
+        ss__fcell g = *f; /* a local copy: o may alias *f as far as the compiler knows */
+        for (j = 0; j < cnt; ++j) o[2u * j + odd] = ss__fcell_point(&g, c[j], r[j]);
     }
 }
 
@@ -273,17 +274,18 @@ SS__INLINE uint32_t ss__permute(const ss__perm *q, uint32_t i)
    [0, l)); their values are not used. */
 SS__INLINE void ss__permute_block(const ss__perm *q, uint32_t i0, uint32_t *v)
 {
-    uint32_t j, walk = 0, l = q->l;
+    /* the fields in locals: v may alias *q as far as the compiler knows */
+    uint32_t j, walk = 0, l = q->l, w = q->w, p = q->p, add = q->add;
     for (j = 0; j < SS__ST_B; ++j) {
         uint32_t i = i0 + j < l ? i0 + j : 0u;
-        v[j] = ss__perm_round(i, q->w, q->p);
+        v[j] = ss__perm_round(i, w, p);
         walk |= (uint32_t)(v[j] >= l);
     }
     if (walk)
         for (j = 0; j < SS__ST_B; ++j)
-            while (v[j] >= l) v[j] = ss__perm_round(v[j], q->w, q->p);
+            while (v[j] >= l) v[j] = ss__perm_round(v[j], w, p);
     for (j = 0; j < SS__ST_B; ++j) {
-        uint32_t t = v[j] + q->add;
+        uint32_t t = v[j] + add;
         v[j] = t >= l ? t - l : t;
     }
 }
@@ -345,10 +347,15 @@ static int ss__jit_fill(uint32_t seed, uint32_t nx, uint32_t ny, void *xy)
                 rx[j] = ss__rand(kx, p0 + j);
                 ry[j] = ss__rand(ky, p0 + j);
             }
-            for (j = 0; j < SS__ST_B; ++j) {
-                o[2u * j] = lo[j] + ss__mulw(rx[j], w[j], fullx);
-                o[2u * j + 1u] = ylo + ss__mulw(ry[j], yw, fully);
-            }
+            /* a power-of-two count 2^k: the width is 2^(32-k), the product a shift */
+            if (fx.k < 32u)
+                for (j = 0; j < SS__ST_B; ++j) o[2u * j] = lo[j] + (rx[j] >> fx.k);
+            else
+                for (j = 0; j < SS__ST_B; ++j) o[2u * j] = lo[j] + ss__mulw(rx[j], w[j], fullx);
+            if (fy.k < 32u)
+                for (j = 0; j < SS__ST_B; ++j) o[2u * j + 1u] = ylo + (ry[j] >> fy.k);
+            else
+                for (j = 0; j < SS__ST_B; ++j) o[2u * j + 1u] = ylo + ss__mulw(ry[j], yw, fully);
             memcpy(buf + 8u * (size_t)p0, o, 8u * (size_t)cnt);
         }
     }

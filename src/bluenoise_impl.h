@@ -1,4 +1,1026 @@
 /* ---------------------------------------------------------------------------------------------
    bluenoise family: implementation
+   @@SECTION_COMMENT@@
    ------------------------------------------------------------------------------------------- */
+#include <math.h> /* sqrt, HUGE_VAL: only in the analysis helpers at the end, never in generation */
 
+/* ---- integer helpers ---------------------------------------------------------------------- */
+
+/* floor(sqrt(v)), bit by bit (exact on every platform). */
+SS__INLINE uint64_t ss__bn_isqrt(uint64_t v)
+{
+    uint64_t r = 0, b = (uint64_t)1 << 62;
+    while (b > v) b >>= 2;
+    while (b) {
+        if (v >= r + b) {
+            v -= r + b;
+            r = (r >> 1) + b;
+        } else {
+            r >>= 1;
+        }
+        b >>= 2;
+    }
+    return r;
+}
+
+/* One random stream (seed, dim) read in order; after 2^32 draws it moves to another dim. */
+typedef struct ss__bn_rng {
+    uint32_t seed, dim, key, i;
+} ss__bn_rng;
+
+SS__INLINE void ss__bn_rng_init(ss__bn_rng *g, uint32_t seed, uint32_t dim)
+{
+    g->seed = seed;
+    g->dim = dim;
+    g->key = ss__key(seed, dim);
+    g->i = 0;
+}
+
+SS__INLINE uint32_t ss__bn_next(ss__bn_rng *g)
+{
+    uint32_t r = ss__rand(g->key, g->i);
+    if (++g->i == 0) {
+        g->dim += 0x100u;
+        g->key = ss__key(g->seed, g->dim);
+    }
+    return r;
+}
+
+SS__INLINE uint32_t ss__bn_absdiff(uint32_t a, uint32_t b)
+{
+    return a > b ? a - b : b - a;
+}
+
+/* 1 when the offset with absolute components (ax, ay) is strictly shorter than sqrt(d2):
+   exact, and no sum can overflow. */
+SS__INLINE int ss__bn_near(uint32_t ax, uint32_t ay, uint64_t d2)
+{
+    uint64_t x2 = (uint64_t)ax * ax;
+    if (x2 >= d2) return 0;
+    return (uint64_t)ay * ay < d2 - x2;
+}
+
+/* ---- the background grid of Poisson disk and Bridson -------------------------------------- */
+
+/* g x g cells over [0, 2^32)^2; cell c of an axis is [lo[c], lo[c+1]) with
+   lo[c] = ceil(c 2^32 / g), so the cell of u is floor(u g / 2^32). g is the least for which
+   two points of one cell are always closer than the radius d (2 (wmax - 1)^2 < d^2): a cell
+   holds at most one point and a point covers its whole cell. Each cell stores its point's
+   x, y; an empty cell of column c stores x = (c ? 0 : 2^32 - 1), a value outside column c
+   (g >= 3 since d < 2^31). */
+typedef struct ss__bn_grid {
+    uint32_t g, d, count, cap;
+    uint64_t d2;
+    uint64_t *lo;
+    uint32_t *cell; /* 2 g^2 words */
+    void *xy;
+} ss__bn_grid;
+
+#define SS__BN_DMAX 0x7fffffffu   /* radius < 1/2 */
+#define SS__BN_DMIN 0x40000u      /* radius >= 2^-14 */
+#define SS__BN_GMAX 32768u
+#define SS__BN_EMPTY(c) ((c) ? 0u : 0xffffffffu)
+
+SS__INLINE uint32_t ss__bn_cell_of(uint32_t u, uint32_t g)
+{
+    return (uint32_t)(((uint64_t)u * g) >> 32);
+}
+
+static void ss__bn_grid_free(ss__bn_grid *gr)
+{
+    ss__free(gr->lo);
+    ss__free(gr->cell);
+    gr->lo = NULL;
+    gr->cell = NULL;
+}
+
+static int ss__bn_grid_init(ss__bn_grid *gr, uint32_t d, uint32_t cap, void *xy)
+{
+    uint64_t d2 = (uint64_t)d * d, v = ss__bn_isqrt((d2 - 1u) / 2u), g64, c;
+    uint32_t g, i, j;
+    gr->lo = NULL;
+    gr->cell = NULL;
+    g64 = (((uint64_t)1 << 32) + v) / (v + 1u); /* ceil(2^32 / (v + 1)): wmax - 1 <= v */
+    if (g64 < 3u) g64 = 3u;
+    if (g64 > SS__BN_GMAX) return SS_ERR_TOO_LARGE;
+    g = (uint32_t)g64;
+    if ((size_t)g * g > ((size_t)-1) / (2u * sizeof(uint32_t))) return SS_ERR_TOO_LARGE;
+    gr->g = g;
+    gr->d = d;
+    gr->d2 = d2;
+    gr->count = 0;
+    gr->cap = cap;
+    gr->xy = xy;
+    gr->lo = (uint64_t *)ss__alloc(sizeof(uint64_t) * ((size_t)g + 1u));
+    gr->cell = (uint32_t *)ss__alloc(2u * sizeof(uint32_t) * (size_t)g * g);
+    if (!gr->lo || !gr->cell) {
+        ss__bn_grid_free(gr);
+        return SS_ERR_NOMEM;
+    }
+    for (c = 0; c <= g; ++c) gr->lo[c] = ((c << 32) + g - 1u) / g;
+    for (j = 0; j < g; ++j) {
+        uint32_t *row = gr->cell + 2u * (size_t)j * g;
+        for (i = 0; i < g; ++i) {
+            row[2u * i] = SS__BN_EMPTY(i);
+            row[2u * i + 1u] = 0;
+        }
+    }
+    return SS_OK;
+}
+
+/* The 5 x 5 cell offsets nearest first (a conflict is usually found in the first few). */
+static const signed char ss__bn_ring[24][2] = {
+    {1, 0},   {-1, 0},  {0, 1},   {0, -1}, {1, 1},  {-1, 1},  {1, -1}, {-1, -1},
+    {2, 0},   {-2, 0},  {0, 2},   {0, -2}, {2, 1},  {2, -1},  {-2, 1}, {-2, -1},
+    {1, 2},   {-1, 2},  {1, -2},  {-1, -2}, {2, 2}, {-2, 2},  {2, -2}, {-2, -2}};
+
+/* 1 when a point of the set is closer than d to (x, y) (it is then stored in *hx, *hy).
+   Only the cells that meet [x - d, x + d] x [y - d, y + d] are looked at, nearest first.
+   The test per cell is branch-free: both offsets clamped to d (so the squares stay below
+   2^62), near when the sum of squares is below d^2. */
+static int ss__bn_hit(const ss__bn_grid *gr, uint32_t x, uint32_t y, uint32_t *hx,
+                      uint32_t *hy)
+{
+    uint32_t g = gr->g, d = gr->d, cx = ss__bn_cell_of(x, g), cy = ss__bn_cell_of(y, g);
+    uint32_t x0 = ss__bn_cell_of(x >= d ? x - d + 1u : 0, g);
+    uint32_t x1 = ss__bn_cell_of(x <= 0xffffffffu - d ? x + d - 1u : 0xffffffffu, g);
+    uint32_t y0 = ss__bn_cell_of(y >= d ? y - d + 1u : 0, g);
+    uint32_t y1 = ss__bn_cell_of(y <= 0xffffffffu - d ? y + d - 1u : 0xffffffffu, g), i, j, k;
+    uint64_t d2 = gr->d2;
+    const uint32_t *c = gr->cell + 2u * ((size_t)cy * g + cx);
+    if (c[0] != SS__BN_EMPTY(cx)) {
+        *hx = c[0];
+        *hy = c[1];
+        return 1;
+    }
+    if (x0 + 2u >= cx && x1 <= cx + 2u && y0 + 2u >= cy && y1 <= cy + 2u) {
+        for (k = 0; k < 24u; ++k) {
+            uint32_t px, py;
+            uint64_t ax, ay;
+            i = cx + (uint32_t)(int)ss__bn_ring[k][0];
+            j = cy + (uint32_t)(int)ss__bn_ring[k][1];
+            if (i - x0 > x1 - x0 || j - y0 > y1 - y0) continue; /* outside the block */
+            c = gr->cell + 2u * ((size_t)j * g + i);
+            px = c[0];
+            py = c[1];
+            ax = ss__bn_absdiff(x, px);
+            ay = ss__bn_absdiff(y, py);
+            ax = ax < d ? ax : d;
+            ay = ay < d ? ay : d;
+            if ((ax * ax + ay * ay < d2) & (px != SS__BN_EMPTY(i))) {
+                *hx = px;
+                *hy = py;
+                return 1;
+            }
+        }
+        return 0;
+    }
+    for (j = y0; j <= y1; ++j) {
+        const uint32_t *row = gr->cell + 2u * (size_t)j * g;
+        for (i = x0; i <= x1; ++i) {
+            uint32_t px = row[2u * i], py = row[2u * i + 1u];
+            uint64_t ax = ss__bn_absdiff(x, px), ay = ss__bn_absdiff(y, py);
+            ax = ax < d ? ax : d;
+            ay = ay < d ? ay : d;
+            if ((ax * ax + ay * ay < d2) & (px != SS__BN_EMPTY(i))) {
+                *hx = px;
+                *hy = py;
+                return 1;
+            }
+        }
+    }
+    return 0;
+}
+
+/* A hint to the cache (no effect on any result): the rows of cells that the candidates
+   around (x, y) will look at, requested together so that their misses overlap. */
+#if (defined(__GNUC__) || defined(__clang__)) && !defined(__TINYC__)
+#define SS__BN_PREFETCH(p) __builtin_prefetch(p)
+#else
+#define SS__BN_PREFETCH(p) ((void)(p))
+#endif
+SS__INLINE void ss__bn_prefetch_block(const ss__bn_grid *gr, uint32_t x, uint32_t y)
+{
+    uint32_t g = gr->g, cx = ss__bn_cell_of(x, g), cy = ss__bn_cell_of(y, g), j;
+    uint32_t i0 = cx > 3u ? cx - 3u : 0, i1 = cx + 3u < g ? cx + 3u : g - 1u;
+    uint32_t j0 = cy > 3u ? cy - 3u : 0, j1 = cy + 3u < g ? cy + 3u : g - 1u;
+    for (j = j0; j <= j1; ++j) {
+        const uint32_t *row = gr->cell + 2u * (size_t)j * g;
+        SS__BN_PREFETCH(row + 2u * i0);
+        SS__BN_PREFETCH(row + 2u * i1);
+    }
+}
+
+/* Adds a point known to be free. Returns 0, or 1 when the buffer is full. */
+static int ss__bn_add(ss__bn_grid *gr, uint32_t x, uint32_t y)
+{
+    uint32_t g = gr->g, *c;
+    if (gr->count == gr->cap) return 1;
+    ss__st(gr->xy, 2u * (size_t)gr->count, x);
+    ss__st(gr->xy, 2u * (size_t)gr->count + 1u, y);
+    gr->count++;
+    c = gr->cell + 2u * ((size_t)ss__bn_cell_of(y, g) * g + ss__bn_cell_of(x, g));
+    c[0] = x;
+    c[1] = y;
+    return 0;
+}
+
+/* 1 when (px, py) is closer than d to all four corners of [x0,x1] x [y0,y1]: then (a disk
+   being convex) to every point of the rectangle. */
+static int ss__bn_covers(const ss__bn_grid *gr, uint32_t px, uint32_t py, uint32_t x0,
+                         uint32_t y0, uint32_t x1, uint32_t y1)
+{
+    uint32_t ax = ss__bn_absdiff(x0, px), bx = ss__bn_absdiff(x1, px);
+    uint32_t ay = ss__bn_absdiff(y0, py), by = ss__bn_absdiff(y1, py);
+    uint64_t d2 = gr->d2;
+    return ss__bn_near(ax, ay, d2) && ss__bn_near(bx, ay, d2) && ss__bn_near(ax, by, d2) &&
+           ss__bn_near(bx, by, d2);
+}
+
+/* 1 when one point covers the whole rectangle (which lies inside one grid cell). */
+static int ss__bn_covered(const ss__bn_grid *gr, uint32_t x0, uint32_t y0, uint32_t x1,
+                          uint32_t y1)
+{
+    uint32_t g = gr->g, d = gr->d, cx = ss__bn_cell_of(x0, g), cy = ss__bn_cell_of(y0, g);
+    uint32_t i0 = ss__bn_cell_of(x0 >= d ? x0 - d + 1u : 0, g);
+    uint32_t i1 = ss__bn_cell_of(x1 <= 0xffffffffu - d ? x1 + d - 1u : 0xffffffffu, g);
+    uint32_t j0 = ss__bn_cell_of(y0 >= d ? y0 - d + 1u : 0, g);
+    uint32_t j1 = ss__bn_cell_of(y1 <= 0xffffffffu - d ? y1 + d - 1u : 0xffffffffu, g), i, j;
+    if (gr->cell[2u * ((size_t)cy * g + cx)] != SS__BN_EMPTY(cx)) return 1;
+    for (j = j0; j <= j1; ++j)
+        for (i = i0; i <= i1; ++i) {
+            const uint32_t *c = gr->cell + 2u * ((size_t)j * g + i);
+            if (c[0] != SS__BN_EMPTY(i) && ss__bn_covers(gr, c[0], c[1], x0, y0, x1, y1))
+                return 1;
+        }
+    return 0;
+}
+
+/* Fixed-point radius of a double radius: ceil(radius 2^32) (exact), or 0 when out of range. */
+static uint32_t ss__bn_radius_fixed(double radius)
+{
+    double s;
+    if (!(radius > 0.0 && radius < 0.5)) return 0; /* also NaN */
+    s = radius * 4294967296.0;                     /* exact: a power of two */
+    if (s < (double)SS__BN_DMIN) return 0;
+    if ((double)(uint32_t)s < s) return (uint32_t)s + 1u;
+    return (uint32_t)s;
+}
+
+/* ---- Poisson disk by dart throwing --------------------------------------------------------- */
+
+/* Rectangles [x0,x1] x [y0,y1] (inclusive) still possibly uncovered, in phase 2. */
+typedef struct ss__bn_rect {
+    uint32_t x0, y0, x1, y1;
+} ss__bn_rect;
+
+#define SS__BN_PHASE1_DARTS 1u /* darts per grid cell in phase 1 */
+#define SS__BN_PHASE2_DARTS 1u /* darts per remaining rectangle at each later level */
+
+/* Random stream: dim 0 of the seed, read in order (cell choice, x, y for every dart). */
+static int ss__bn_poisson(uint32_t seed, uint32_t d, uint32_t cap, int truncate, void *xy)
+{
+    ss__bn_grid gr;
+    ss__bn_rng rng;
+    uint32_t *fl = NULL, nfree, g, j;
+    ss__bn_rect *rl = NULL, *nl = NULL;
+    size_t nr = 0, nn, t, darts;
+    int res = ss__bn_grid_init(&gr, d, cap, xy);
+    if (res < 0) return res;
+    g = gr.g;
+    ss__bn_rng_init(&rng, seed, 0);
+    fl = (uint32_t *)ss__alloc(sizeof(uint32_t) * (size_t)g * g);
+    if (!fl) {
+        res = SS_ERR_NOMEM;
+        goto done;
+    }
+    /* Phase 1: darts at uniformly chosen free cells (swap-remove when a point lands or one
+       point covers the cell). Cells are packed as cy << 16 | cx (g <= 2^15). */
+    nfree = 0;
+    for (j = 0; j < g; ++j) {
+        uint32_t i;
+        for (i = 0; i < g; ++i) fl[nfree++] = (j << 16) | i;
+    }
+    darts = (size_t)nfree * SS__BN_PHASE1_DARTS;
+    while (nfree && darts--) {
+        uint32_t jj = ss__scale(ss__bn_next(&rng), nfree), c = fl[jj];
+        uint32_t cx = c & 0xffffu, cy = c >> 16;
+        uint64_t xl = gr.lo[cx], yl = gr.lo[cy];
+        uint32_t x = (uint32_t)(xl + (((uint64_t)ss__bn_next(&rng) * (gr.lo[cx + 1u] - xl)) >> 32));
+        uint32_t y = (uint32_t)(yl + (((uint64_t)ss__bn_next(&rng) * (gr.lo[cy + 1u] - yl)) >> 32));
+        uint32_t hx, hy;
+        if (!ss__bn_hit(&gr, x, y, &hx, &hy)) {
+            if (ss__bn_add(&gr, x, y)) goto full;
+            fl[jj] = fl[--nfree];
+        } else if (ss__bn_covers(&gr, hx, hy, (uint32_t)xl, (uint32_t)yl,
+                                 (uint32_t)(gr.lo[cx + 1u] - 1u), (uint32_t)(gr.lo[cy + 1u] - 1u))) {
+            fl[jj] = fl[--nfree];
+        }
+    }
+    /* The cells left become rectangles. */
+    rl = (ss__bn_rect *)ss__alloc(sizeof(ss__bn_rect) * (nfree ? nfree : 1u));
+    if (!rl) {
+        res = SS_ERR_NOMEM;
+        goto done;
+    }
+    for (j = 0; j < nfree; ++j) {
+        uint32_t cx = fl[j] & 0xffffu, cy = fl[j] >> 16;
+        rl[nr].x0 = (uint32_t)gr.lo[cx];
+        rl[nr].y0 = (uint32_t)gr.lo[cy];
+        rl[nr].x1 = (uint32_t)(gr.lo[cx + 1u] - 1u);
+        rl[nr].y1 = (uint32_t)(gr.lo[cy + 1u] - 1u);
+        ++nr;
+    }
+    ss__free(fl);
+    fl = NULL;
+    /* Phase 2 (Ebeida et al. 2011 style): split every rectangle in four, keep the children no
+       single point covers, throw darts at uniformly chosen children; repeat until none is
+       left. A 1 x 1 rectangle is one lattice point: either covered or a dart there lands,
+       so the loop ends with every lattice point of [0, 2^32)^2 within d of the set. */
+    while (nr) {
+        nl = (ss__bn_rect *)ss__alloc(sizeof(ss__bn_rect) * 4u * nr);
+        if (!nl) {
+            res = SS_ERR_NOMEM;
+            goto done;
+        }
+        nn = 0;
+        for (t = 0; t < nr; ++t) {
+            ss__bn_rect r = rl[t];
+            uint32_t xm = r.x0 + (r.x1 - r.x0) / 2u, ym = r.y0 + (r.y1 - r.y0) / 2u;
+            uint32_t a, b, na = r.x1 > r.x0 ? 2u : 1u, nb = r.y1 > r.y0 ? 2u : 1u;
+            for (b = 0; b < nb; ++b)
+                for (a = 0; a < na; ++a) {
+                    ss__bn_rect q;
+                    q.x0 = na == 1u ? r.x0 : (a ? xm + 1u : r.x0);
+                    q.x1 = na == 1u ? r.x1 : (a ? r.x1 : xm);
+                    q.y0 = nb == 1u ? r.y0 : (b ? ym + 1u : r.y0);
+                    q.y1 = nb == 1u ? r.y1 : (b ? r.y1 : ym);
+                    if (!ss__bn_covered(&gr, q.x0, q.y0, q.x1, q.y1)) nl[nn++] = q;
+                }
+        }
+        ss__free(rl);
+        rl = nl;
+        nl = NULL;
+        nr = nn;
+        darts = nr * SS__BN_PHASE2_DARTS;
+        while (nr && darts--) {
+            size_t jj = (size_t)ss__scale(ss__bn_next(&rng), (uint32_t)nr);
+            ss__bn_rect r = rl[jj];
+            uint32_t x = r.x0 + (uint32_t)(((uint64_t)ss__bn_next(&rng) * ((uint64_t)r.x1 - r.x0 + 1u)) >> 32);
+            uint32_t y = r.y0 + (uint32_t)(((uint64_t)ss__bn_next(&rng) * ((uint64_t)r.y1 - r.y0 + 1u)) >> 32);
+            uint32_t hx, hy;
+            if (!ss__bn_hit(&gr, x, y, &hx, &hy)) {
+                if (ss__bn_add(&gr, x, y)) goto full;
+                rl[jj] = rl[--nr];
+            } else if (ss__bn_covers(&gr, hx, hy, r.x0, r.y0, r.x1, r.y1)) {
+                rl[jj] = rl[--nr];
+            }
+        }
+    }
+    res = (int)gr.count;
+    goto done;
+full:
+    res = truncate ? (int)gr.count : SS_ERR_TOO_LARGE;
+done:
+    ss__free(fl);
+    ss__free(rl);
+    ss__free(nl);
+    ss__bn_grid_free(&gr);
+    return res;
+}
+
+/* ---- Bridson ------------------------------------------------------------------------------- */
+
+/* Random stream: dim 1 of the seed, read in order (first point x, y; then for every round the
+   active-list choice and the candidates' dx, dy draws). */
+static int ss__bn_bridson(uint32_t seed, uint32_t d, uint32_t kc, uint32_t cap, int truncate,
+                          void *xy)
+{
+    ss__bn_grid gr;
+    ss__bn_rng rng;
+    uint32_t *act = NULL, nact = 0, x, y, amax, hx, hy;
+    uint64_t twod = 2u * (uint64_t)d, d2, d24;
+    int res = ss__bn_grid_init(&gr, d, cap, xy);
+    if (res < 0) return res;
+    d2 = gr.d2;
+    d24 = 4u * d2; /* < 2^64: d < 2^31 */
+    amax = cap;
+    if ((uint64_t)amax > (uint64_t)gr.g * gr.g) amax = gr.g * gr.g;
+    act = (uint32_t *)ss__alloc(2u * sizeof(uint32_t) * (size_t)amax); /* x, y pairs */
+    if (!act) {
+        res = SS_ERR_NOMEM;
+        goto done;
+    }
+    ss__bn_rng_init(&rng, seed, 1);
+    x = ss__bn_next(&rng);
+    y = ss__bn_next(&rng);
+    hx = x;
+    hy = y;
+    if (ss__bn_add(&gr, x, y)) goto full;
+    act[0] = x;
+    act[1] = y;
+    nact = 1;
+    while (nact) {
+        uint32_t ja = ss__scale(ss__bn_next(&rng), nact), t;
+        uint32_t px = act[2u * (size_t)ja], py = act[2u * (size_t)ja + 1u];
+        ss__bn_prefetch_block(&gr, px, py);
+        for (t = 0; t < kc; ++t) {
+            /* uniform in the annulus d <= |(dx, dy)| < 2d, by rejection from [-2d, 2d)^2 on
+               the lattice of step 4d / 2^16: one 32-bit draw gives dx (low half) and dy */
+            int64_t dx, dy, cx, cy;
+            for (;;) {
+                uint64_t ax2, ay2;
+                uint32_t r = ss__bn_next(&rng);
+                dx = (int64_t)(((uint64_t)(r & 0xffffu) * twod) >> 15) - (int64_t)twod;
+                dy = (int64_t)(((uint64_t)(r >> 16) * twod) >> 15) - (int64_t)twod;
+                ax2 = (uint64_t)(dx < 0 ? -dx : dx);
+                ay2 = (uint64_t)(dy < 0 ? -dy : dy);
+                ax2 *= ax2;
+                ay2 *= ay2;
+                if (ax2 >= d24 || ay2 >= d24 - ax2) continue;
+                if (ax2 < d2 && ay2 < d2 - ax2) continue;
+                break;
+            }
+            cx = (int64_t)px + dx;
+            cy = (int64_t)py + dy;
+            if (cx < 0 || cy < 0 || cx > 0xffffffffll || cy > 0xffffffffll) continue;
+            /* the point that stopped the last candidate often stops this one too */
+            if (ss__bn_near(ss__bn_absdiff((uint32_t)cx, hx), ss__bn_absdiff((uint32_t)cy, hy), d2))
+                continue;
+            if (ss__bn_hit(&gr, (uint32_t)cx, (uint32_t)cy, &hx, &hy)) continue;
+            if (ss__bn_add(&gr, (uint32_t)cx, (uint32_t)cy)) goto full;
+            act[2u * (size_t)nact] = (uint32_t)cx; /* nact < count <= amax */
+            act[2u * (size_t)nact + 1u] = (uint32_t)cy;
+            ++nact;
+            break;
+        }
+        if (t == kc) {
+            --nact;
+            act[2u * (size_t)ja] = act[2u * (size_t)nact];
+            act[2u * (size_t)ja + 1u] = act[2u * (size_t)nact + 1u];
+        }
+    }
+    res = (int)gr.count;
+    goto done;
+full:
+    res = truncate ? (int)gr.count : SS_ERR_TOO_LARGE;
+done:
+    ss__free(act);
+    ss__bn_grid_free(&gr);
+    return res;
+}
+
+/* ---- the radius from a target count --------------------------------------------------------- */
+
+/* A maximal set of radius d in [0,1)^2 has on average about a / d^2 + b / d points (a from the
+   torus density, b the boundary excess), fitted by measurement; the spread of the count is
+   about s sqrt(n). Constants times 2^12. ss_generate aims at n - 4 s sqrt(n) - 4, and if the
+   set still comes out larger than n, grows the radius by 1/64 and tries again. */
+#define SS__BN_POI_A 2852u /* a = 0.6962 (the torus density 0.6965 of maximal sets) */
+#define SS__BN_POI_B 3892u /* b = 0.950 */
+#define SS__BN_POI_S 1229u /* s = 0.30 */
+#define SS__BN_BRI_A 2521u /* a = 0.6155 (k = 30) */
+#define SS__BN_BRI_B 2361u /* b = 0.576 */
+#define SS__BN_BRI_S 1331u /* s = 0.325 */
+#define SS__BN_NMAX (1u << 27)
+
+static uint32_t ss__bn_target_radius(uint32_t n, uint64_t a, uint64_t b, uint64_t s)
+{
+    uint64_t margin = ((4u * s * ss__bn_isqrt((uint64_t)n << 8)) >> 16) + 4u, m, sq, den, dd;
+    if (n == 0 || n > SS__BN_NMAX) return 0;
+    if ((uint64_t)n <= margin) return SS__BN_DMAX;
+    m = n - margin;
+    /* 1/d = (sqrt(b^2 + 4 a m) - b) / (2 a), all times 2^12: d 2^32 = 2^33 A / (S - B) */
+    sq = ss__bn_isqrt(b * b + 4u * a * (m << 12));
+    if (sq <= b) return SS__BN_DMAX;
+    den = sq - b;
+    dd = (((uint64_t)a << 33) + den - 1u) / den;
+    if (dd > SS__BN_DMAX) return SS__BN_DMAX;
+    if (dd < SS__BN_DMIN) dd = SS__BN_DMIN;
+    return (uint32_t)dd;
+}
+
+/* method 0: dart throwing, 1: Bridson with k = 30. At most n points: tries radii from the
+   target upward; if even the largest radius (just below 1/2) gives more than n points (tiny
+   n), the first n points of that set are kept. */
+static int ss__bn_gen_target(int method, uint32_t seed, uint32_t n, void *xy)
+{
+    uint32_t d = method ? ss__bn_target_radius(n, SS__BN_BRI_A, SS__BN_BRI_B, SS__BN_BRI_S)
+                        : ss__bn_target_radius(n, SS__BN_POI_A, SS__BN_POI_B, SS__BN_POI_S);
+    if (!d) return SS_ERR_TOO_LARGE;
+    for (;;) {
+        int last = d == SS__BN_DMAX;
+        int r = method ? ss__bn_bridson(seed, d, 30u, n, last, xy)
+                       : ss__bn_poisson(seed, d, n, last, xy);
+        if (r != SS_ERR_TOO_LARGE) return r;
+        d = (uint64_t)d + d / 64u + 1u > SS__BN_DMAX ? SS__BN_DMAX : d + d / 64u + 1u;
+    }
+}
+
+static int ss__gen_poisson(uint32_t seed, uint32_t n, void *xy)
+{
+    return ss__bn_gen_target(0, seed, n, xy);
+}
+
+static int ss__gen_bridson(uint32_t seed, uint32_t n, void *xy)
+{
+    return ss__bn_gen_target(1, seed, n, xy);
+}
+
+#define SS__GEN_POISSON ss__gen_poisson
+#define SS__GEN_BRIDSON ss__gen_bridson
+
+SSDEF double ss_poisson_radius(uint32_t n)
+{
+    return (double)ss__bn_target_radius(n, SS__BN_POI_A, SS__BN_POI_B, SS__BN_POI_S) *
+           (1.0 / 4294967296.0);
+}
+
+SSDEF double ss_bridson_radius(uint32_t n)
+{
+    return (double)ss__bn_target_radius(n, SS__BN_BRI_A, SS__BN_BRI_B, SS__BN_BRI_S) *
+           (1.0 / 4294967296.0);
+}
+
+SSDEF uint32_t ss_poisson_capacity(double radius)
+{
+    double b;
+    if (!ss__bn_radius_fixed(radius)) return 0;
+    b = 4.0 * (1.0 + radius) * (1.0 + radius) / (3.14159265358979 * radius * radius) + 2.0;
+    return b >= 4294967295.0 ? 0xffffffffu : (uint32_t)b;
+}
+
+SSDEF int ss_poisson_u32(uint32_t seed, double radius, uint32_t capacity, uint32_t *xy)
+{
+    uint32_t d;
+    if (!xy) return SS_ERR_NULL;
+    if (capacity == 0) return SS_ERR_COUNT;
+    d = ss__bn_radius_fixed(radius);
+    if (!d) return (radius > 0.0 && radius < 0.5) ? SS_ERR_TOO_LARGE : SS_ERR_ARG;
+    if (capacity > SS__MAX_N || !ss__fits(capacity, 4)) return SS_ERR_TOO_LARGE;
+    return ss__bn_poisson(seed, d, capacity, 0, xy);
+}
+
+SSDEF int ss_bridson_u32(uint32_t seed, double radius, uint32_t k, uint32_t capacity,
+                         uint32_t *xy)
+{
+    uint32_t d;
+    if (!xy) return SS_ERR_NULL;
+    if (capacity == 0) return SS_ERR_COUNT;
+    if (k < 1u || k > 1024u) return SS_ERR_ARG;
+    d = ss__bn_radius_fixed(radius);
+    if (!d) return (radius > 0.0 && radius < 0.5) ? SS_ERR_TOO_LARGE : SS_ERR_ARG;
+    if (capacity > SS__MAX_N || !ss__fits(capacity, 4)) return SS_ERR_TOO_LARGE;
+    return ss__bn_bridson(seed, d, k, capacity, 0, xy);
+}
+
+/* ---- dart-throw stratified ------------------------------------------------------------------ */
+
+/* Measured size of a maximal set of areas on an L x L lattice: about c2 L^2 + c1 L areas
+   (6 seeds each at L = 200 and 800), for exclusion2 = 1..64, times 2^16 (c2) and 2^8 (c1).
+   The spread is below 0.31 sqrt(count). */
+static const uint32_t ss__ds_c2[64] = {
+    65536, 23866, 12259, 12259, 9167, 5686, 5686, 5686, 4956, 4334, 3446, 3446, 3446, 2829,
+    2829, 2829, 2664, 2305, 2141, 2141, 1875, 1875, 1875, 1875, 1875, 1645, 1490, 1490, 1490,
+    1361, 1361, 1361, 1313, 1313, 1217, 1217, 1191, 1106, 1106, 1106, 1042, 978, 978, 978, 978,
+    923, 923, 923, 923, 912, 847, 847, 804, 765, 765, 765, 765, 765, 732, 732, 732, 702, 702,
+    702};
+static const uint32_t ss__ds_c1[64] = {
+    0, 30, 41, 41, 35, 60, 60, 60, 49, 39, 26, 26, 26, 44, 44, 44, 49, 53, 43, 43, 47, 47, 47,
+    47, 47, 38, 42, 42, 42, 41, 41, 41, 44, 44, 40, 40, 34, 31, 31, 31, 28, 29, 29, 29, 29, 26,
+    26, 26, 26, 22, 17, 17, 20, 22, 22, 22, 22, 22, 18, 18, 18, 25, 25, 25};
+
+#define SS__DS_PAD 8u    /* border of rejected sites: > max offset 7 */
+#define SS__DS_LMAX (65535u - 2u * SS__DS_PAD)
+#define SS__DS_NMAX (1u << 26)
+
+SSDEF void ss_dartstrat_defaults(ss_dartstrat_params *p)
+{
+    if (!p) return;
+    p->exclusion2 = 4;
+    p->jitter = 128;
+}
+
+static int ss__ds_check(const ss_dartstrat_params *p)
+{
+    return p->exclusion2 >= 1u && p->exclusion2 <= 64u && p->jitter >= 1u && p->jitter <= 256u;
+}
+
+/* The exact squared bound (units 2^-64) of the minimum distance on an L x L lattice: two
+   areas whose lattice offset is v have samples at least g(|vx|), g(|vy|) apart per axis, with
+   g(0) = 0 and g(m) = (m - 1) wmin + 2 amin + 1 (wmin the narrowest area, amin its margin);
+   the bound is the least g(vx)^2 + g(vy)^2 over vx^2 + vy^2 >= exclusion2. */
+static uint64_t ss__ds_bound2(uint32_t e2, uint32_t jit, uint32_t L)
+{
+    uint64_t wmin = ((uint64_t)1 << 32) / L, amin = (wmin * (256u - jit)) >> 9, best = ~(uint64_t)0;
+    uint32_t vx, vy;
+    for (vx = 0; vx <= 8u; ++vx)
+        for (vy = 0; vy <= 8u; ++vy) {
+            uint64_t gx = vx ? (vx - 1u) * wmin + 2u * amin + 1u : 0;
+            uint64_t gy = vy ? (vy - 1u) * wmin + 2u * amin + 1u : 0, s;
+            if (vx * vx + vy * vy < e2) continue;
+            if (gx >= 0xffffffffu || gy >= 0xffffffffu) continue;
+            s = gx * gx + gy * gy;
+            if (s < gx * gx) s = ~(uint64_t)0;
+            if (s < best) best = s;
+        }
+    return best;
+}
+
+SSDEF double ss_dartstrat_bound(const ss_dartstrat_params *p, uint32_t lattice)
+{
+    ss_dartstrat_params q;
+    if (!p) {
+        ss_dartstrat_defaults(&q);
+        p = &q;
+    }
+    if (!ss__ds_check(p) || lattice == 0) return -1.0;
+    return (double)ss__bn_isqrt(ss__ds_bound2(p->exclusion2, p->jitter, lattice)) *
+           (1.0 / 4294967296.0);
+}
+
+/* The first lattice tried for n: the least L with c2 L^2 + c1 L >= n + 2 sqrt(n) + 2 (over
+   6 standard deviations above n). */
+static uint32_t ss__ds_lattice(uint32_t n, uint32_t e2)
+{
+    uint64_t c2 = ss__ds_c2[e2 - 1u], c1 = ss__ds_c1[e2 - 1u];
+    uint64_t want = (uint64_t)n + 2u * ss__bn_isqrt(n) + 2u, L;
+    L = ss__bn_isqrt((want << 16) / c2);
+    if (L > 8u) L -= 8u;
+    if (L < 1u) L = 1u;
+    while (((c2 * L * L) >> 16) + ((c1 * L) >> 8) < want) ++L;
+    return L > 0xffffffffu ? 0xffffffffu : (uint32_t)L;
+}
+
+/* The sites live in a (L + 16) x (L + 16) array with a border of 8 sites marked rejected
+   (so that neighbour lookups need no bounds checks); a site is named by its index u in that
+   array, (j + 8)(L + 16) + i + 8. Random streams (dims of the seed), each indexed by u:
+   0 = the site priority (the order of the darts), 1 = x jitter, 2 = y jitter. */
+#define SS__DS_PRIO(u) ss__rand(kp, (uint32_t)(u))
+
+static uint32_t ss__ds_heapsort(uint32_t *a, uint32_t na, uint32_t k)
+{
+    /* the k-th smallest (1-based) of a[0 .. na-1], by heap sort (O(na log na)) */
+    uint32_t hn = na, i, c, v;
+    for (i = na / 2u; i-- > 0;) {
+        v = a[i];
+        c = i;
+        while (2u * c + 1u < hn) {
+            uint32_t ch = 2u * c + 1u;
+            if (ch + 1u < hn && a[ch + 1u] > a[ch]) ++ch;
+            if (a[ch] <= v) break;
+            a[c] = a[ch];
+            c = ch;
+        }
+        a[c] = v;
+    }
+    while (hn > 1u) {
+        v = a[--hn];
+        a[hn] = a[0];
+        c = 0;
+        while (2u * c + 1u < hn) {
+            uint32_t ch = 2u * c + 1u;
+            if (ch + 1u < hn && a[ch + 1u] > a[ch]) ++ch;
+            if (a[ch] <= v) break;
+            a[c] = a[ch];
+            c = ch;
+        }
+        a[c] = v;
+    }
+    return a[k - 1u];
+}
+
+static int ss__ds_run(uint32_t seed, uint32_t n, uint32_t e2, uint32_t jit, uint32_t L,
+                      void *xy, uint32_t *chosen)
+{
+    uint32_t W = L + 2u * SS__DS_PAD, *hist = NULL, *stack = NULL, *tie = NULL;
+    unsigned char *state = NULL;
+    uint64_t *lo = NULL;
+    ptrdiff_t off[256];
+    uint32_t noff = 0, i, j, M = 0, sp = 0, scap = 1024, kp = ss__key(seed, 0);
+    uint32_t kx = ss__key(seed, 1), ky = ss__key(seed, 2), thr, need, cum, b, nt;
+    size_t WW = (size_t)W * W, out;
+    int res = SS_OK, di, dj, norm;
+    /* the exclusion offsets, nearest first */
+    for (norm = 1; norm < (int)e2; ++norm)
+        for (dj = -7; dj <= 7; ++dj)
+            for (di = -7; di <= 7; ++di)
+                if (di * di + dj * dj == norm) off[noff++] = (ptrdiff_t)dj * (ptrdiff_t)W + di;
+    state = (unsigned char *)ss__alloc(WW);
+    hist = (uint32_t *)ss__alloc(sizeof(uint32_t) * 65536u);
+    stack = (uint32_t *)ss__alloc(sizeof(uint32_t) * scap);
+    lo = (uint64_t *)ss__alloc(sizeof(uint64_t) * ((size_t)L + 1u));
+    if (!state || !hist || !stack || !lo) {
+        res = SS_ERR_NOMEM;
+        goto done;
+    }
+    memset(state, 2, WW); /* the border stays "rejected" */
+    for (j = 0; j < L; ++j) memset(state + (size_t)(j + SS__DS_PAD) * W + SS__DS_PAD, 0, L);
+    memset(hist, 0, sizeof(uint32_t) * 65536u);
+    /* Dart throwing in priority order: a site is chosen when no neighbour of lower priority
+       is chosen. This is exactly the uniformly random order of darts over the free sites (a
+       dart never lands on a flagged site), resolved locally: raster order, and a site's
+       unresolved lower-priority neighbours first, on an explicit stack (the chain of
+       decreasing priorities is short). A chosen site flags all its neighbours. */
+    for (j = 0; j < L; ++j) {
+        size_t row = (size_t)(j + SS__DS_PAD) * W + SS__DS_PAD;
+        for (i = 0; i < L; ++i) {
+            if (state[row + i]) continue;
+            stack[0] = (uint32_t)(row + i);
+            sp = 1;
+            while (sp) {
+                uint32_t t = stack[sp - 1u], pt, k, pend = 0, acc = 0;
+                if (state[t]) {
+                    --sp;
+                    continue;
+                }
+                pt = SS__DS_PRIO(t);
+                /* branch-free: any chosen lower neighbour? else any unresolved one? */
+                for (k = 0; k < noff; ++k) {
+                    uint32_t u = (uint32_t)((ptrdiff_t)t + off[k]);
+                    uint32_t su = state[u], lower = SS__DS_PRIO(u) < pt;
+                    acc |= lower & (su == 1u);
+                    pend = (lower & (su == 0u)) ? u : pend;
+                }
+                if (acc) {
+                    state[t] = 2;
+                    --sp;
+                } else if (pend) {
+                    if (sp == scap) {
+                        uint32_t *ns = (uint32_t *)ss__alloc(sizeof(uint32_t) * 2u * scap);
+                        if (!ns) {
+                            res = SS_ERR_NOMEM;
+                            goto done;
+                        }
+                        memcpy(ns, stack, sizeof(uint32_t) * scap);
+                        ss__free(stack);
+                        stack = ns;
+                        scap *= 2u;
+                    }
+                    stack[sp++] = pend;
+                } else {
+                    state[t] = 1;
+                    ++M;
+                    hist[pt >> 16]++;
+                    /* no neighbour is chosen (a chosen one would have flagged t) */
+                    for (k = 0; k < noff; ++k) state[(size_t)((ptrdiff_t)t + off[k])] = 2;
+                    --sp;
+                }
+            }
+        }
+    }
+    *chosen = M;
+    if (M < n) {
+        res = -100; /* shortfall: the caller retries on a finer lattice */
+        goto done;
+    }
+    /* keep the n chosen first: priorities up to the n-th smallest chosen one */
+    cum = 0;
+    for (b = 0; cum + hist[b] < n; ++b) cum += hist[b];
+    need = n - cum;
+    nt = hist[b];
+    tie = (uint32_t *)ss__alloc(sizeof(uint32_t) * nt);
+    if (!tie) {
+        res = SS_ERR_NOMEM;
+        goto done;
+    }
+    nt = 0;
+    for (j = 0; j < L; ++j) {
+        size_t row = (size_t)(j + SS__DS_PAD) * W + SS__DS_PAD;
+        for (i = 0; i < L; ++i)
+            if (state[row + i] == 1) {
+                uint32_t pu = SS__DS_PRIO(row + i);
+                if ((pu >> 16) == b) tie[nt++] = pu;
+            }
+    }
+    thr = ss__ds_heapsort(tie, nt, need);
+    /* the samples: uniform in the central jit/256 of each kept area, per axis */
+    for (i = 0; i <= L; ++i) lo[i] = (((uint64_t)i << 32) + L - 1u) / L;
+    out = 0;
+    for (j = 0; j < L; ++j) {
+        size_t row = (size_t)(j + SS__DS_PAD) * W + SS__DS_PAD;
+        uint64_t wy = lo[j + 1u] - lo[j], ay = (wy * (256u - jit)) >> 9;
+        uint64_t by = lo[j] + ay, sy = wy - 2u * ay;
+        for (i = 0; i < L; ++i) {
+            uint64_t wx, ax;
+            uint32_t u = (uint32_t)(row + i);
+            if (state[u] != 1 || SS__DS_PRIO(u) > thr) continue;
+            wx = lo[i + 1u] - lo[i];
+            ax = (wx * (256u - jit)) >> 9;
+            ss__st(xy, out++, (uint32_t)(lo[i] + ax + (((uint64_t)ss__rand(kx, u) * (wx - 2u * ax)) >> 32)));
+            ss__st(xy, out++, (uint32_t)(by + (((uint64_t)ss__rand(ky, u) * sy) >> 32)));
+        }
+    }
+    res = (int)n;
+done:
+    ss__free(state);
+    ss__free(hist);
+    ss__free(stack);
+    ss__free(lo);
+    ss__free(tie);
+    return res;
+}
+
+static int ss__ds_generate(uint32_t seed, uint32_t n, const ss_dartstrat_params *p, void *xy,
+                           uint32_t *lattice)
+{
+    uint32_t L, M = 0;
+    if (n > SS__DS_NMAX) return SS_ERR_TOO_LARGE;
+    L = ss__ds_lattice(n, p->exclusion2);
+    for (;;) {
+        int r;
+        if (L > SS__DS_LMAX) return SS_ERR_TOO_LARGE;
+        r = ss__ds_run(seed, n, p->exclusion2, p->jitter, L, xy, &M);
+        if (r > -100) {
+            if (r > 0 && lattice) *lattice = L;
+            return r;
+        }
+        L += 1u + L / 128u; /* too few areas (rare): a finer lattice */
+    }
+}
+
+SSDEF int ss_dartstrat_u32(uint32_t seed, uint32_t n, const ss_dartstrat_params *p,
+                           uint32_t *xy, uint32_t *lattice)
+{
+    ss_dartstrat_params q;
+    if (!p) {
+        ss_dartstrat_defaults(&q);
+        p = &q;
+    }
+    if (!xy) return SS_ERR_NULL;
+    if (n == 0) return SS_ERR_COUNT;
+    if (!ss__ds_check(p)) return SS_ERR_ARG;
+    return ss__ds_generate(seed, n, p, xy, lattice);
+}
+
+static int ss__gen_dartstrat(uint32_t seed, uint32_t n, void *xy)
+{
+    ss_dartstrat_params p;
+    ss_dartstrat_defaults(&p);
+    return ss__ds_generate(seed, n, &p, xy, NULL);
+}
+
+#define SS__GEN_DARTSTRAT ss__gen_dartstrat
+
+/* ---- minimum distance ------------------------------------------------------------------------ */
+
+/* Points are bucketed into a g x g grid with g^2 <= n/2, so some cell holds two points and the
+   minimum distance is below a cell diagonal: the closest pair is within 2 cells. */
+static const signed char ss__md_fwd[12][2] = {{1, 0},  {2, 0},  {-2, 1}, {-1, 1},
+                                              {0, 1},  {1, 1},  {2, 1},  {-2, 2},
+                                              {-1, 2}, {0, 2},  {1, 2},  {2, 2}};
+
+SSDEF int ss_min_distance_u32(const uint32_t *xy, uint32_t n, uint64_t *d2)
+{
+    uint32_t g, *start = NULL, *ord = NULL, i, c, a, b, k;
+    uint64_t best = ~(uint64_t)0;
+    if (!xy || !d2) return SS_ERR_NULL;
+    if (n == 0) return SS_ERR_COUNT;
+    if (n == 1) {
+        *d2 = best;
+        return SS_OK;
+    }
+    g = (uint32_t)ss__bn_isqrt(n / 2u);
+    if (g < 1u) g = 1u;
+    start = (uint32_t *)ss__alloc(sizeof(uint32_t) * ((size_t)g * g + 1u));
+    ord = (uint32_t *)ss__alloc(sizeof(uint32_t) * (size_t)n);
+    if (!start || !ord) {
+        ss__free(start);
+        ss__free(ord);
+        return SS_ERR_NOMEM;
+    }
+    memset(start, 0, sizeof(uint32_t) * ((size_t)g * g + 1u));
+    for (i = 0; i < n; ++i)
+        start[ss__bn_cell_of(xy[2u * (size_t)i + 1u], g) * g + ss__bn_cell_of(xy[2u * (size_t)i], g) + 1u]++;
+    for (c = 0; c < g * g; ++c) start[c + 1u] += start[c];
+    for (i = 0; i < n; ++i) {
+        c = ss__bn_cell_of(xy[2u * (size_t)i + 1u], g) * g + ss__bn_cell_of(xy[2u * (size_t)i], g);
+        ord[start[c]++] = i;
+    }
+    /* start[c] is now the end of cell c; the beginning is start[c - 1] (0 for c = 0) */
+    for (c = 0; c < g * g && best; ++c) {
+        uint32_t cx = c % g, cy = c / g, e0 = c ? start[c - 1u] : 0, e1 = start[c];
+        for (a = e0; a < e1; ++a) {
+            uint32_t p = ord[a], px = xy[2u * (size_t)p], py = xy[2u * (size_t)p + 1u];
+            for (k = 0; k <= 12u; ++k) {
+                uint32_t f0, f1;
+                if (k == 12u) {
+                    f0 = a + 1u;
+                    f1 = e1;
+                } else {
+                    int nx = (int)cx + ss__md_fwd[k][0], ny = (int)cy + ss__md_fwd[k][1];
+                    uint32_t nc;
+                    if (nx < 0 || nx >= (int)g || ny >= (int)g) continue;
+                    nc = (uint32_t)ny * g + (uint32_t)nx;
+                    f0 = nc ? start[nc - 1u] : 0;
+                    f1 = start[nc];
+                }
+                for (b = f0; b < f1; ++b) {
+                    uint32_t q = ord[b];
+                    uint64_t ax = ss__bn_absdiff(px, xy[2u * (size_t)q]);
+                    uint64_t ay = ss__bn_absdiff(py, xy[2u * (size_t)q + 1u]), s;
+                    ax *= ax;
+                    ay *= ay;
+                    s = ax + ay;
+                    if (s < ax) s = ~(uint64_t)0;
+                    if (s < best) best = s;
+                }
+            }
+        }
+    }
+    ss__free(start);
+    ss__free(ord);
+    *d2 = best;
+    return SS_OK;
+}
+
+SSDEF int ss_min_distance_d(const double *xy, uint32_t n, double *d)
+{
+    uint32_t g, *start = NULL, *ord = NULL, i, c, a, b, k;
+    double x0, x1, y0, y1, sx, sy, best = 0.0;
+    int have = 0;
+    if (!xy || !d) return SS_ERR_NULL;
+    if (n == 0) return SS_ERR_COUNT;
+    x0 = x1 = xy[0];
+    y0 = y1 = xy[1];
+    for (i = 0; i < 2u * n; ++i) {
+        double v = xy[i];
+        if (!(v - v == 0.0)) return SS_ERR_ARG; /* NaN or infinite */
+    }
+    if (n == 1) {
+        *d = HUGE_VAL;
+        return SS_OK;
+    }
+    for (i = 1; i < n; ++i) {
+        double x = xy[2u * (size_t)i], y = xy[2u * (size_t)i + 1u];
+        if (x < x0) x0 = x;
+        if (x > x1) x1 = x;
+        if (y < y0) y0 = y;
+        if (y > y1) y1 = y;
+    }
+    g = (uint32_t)ss__bn_isqrt(n / 2u);
+    if (g < 1u) g = 1u;
+    /* square cells of width max(range) / g: the closest pair is within 2 cells */
+    sx = (x1 - x0 > y1 - y0) ? x1 - x0 : y1 - y0;
+    sx = sx > 0.0 ? (double)g / sx : 0.0;
+    sy = sx;
+    start = (uint32_t *)ss__alloc(sizeof(uint32_t) * ((size_t)g * g + 1u));
+    ord = (uint32_t *)ss__alloc(sizeof(uint32_t) * (size_t)n);
+    if (!start || !ord) {
+        ss__free(start);
+        ss__free(ord);
+        return SS_ERR_NOMEM;
+    }
+    memset(start, 0, sizeof(uint32_t) * ((size_t)g * g + 1u));
+#define SS__MD_CELL(p)                                                                          \
+    (((uint32_t)((xy[2u * (size_t)(p) + 1u] - y0) * sy) >= g ? g - 1u                          \
+                                                            : (uint32_t)((xy[2u * (size_t)(p) + 1u] - y0) * sy)) * g + \
+     ((uint32_t)((xy[2u * (size_t)(p)] - x0) * sx) >= g ? g - 1u                               \
+                                                       : (uint32_t)((xy[2u * (size_t)(p)] - x0) * sx)))
+    for (i = 0; i < n; ++i) start[SS__MD_CELL(i) + 1u]++;
+    for (c = 0; c < g * g; ++c) start[c + 1u] += start[c];
+    for (i = 0; i < n; ++i) {
+        c = SS__MD_CELL(i);
+        ord[start[c]++] = i;
+    }
+#undef SS__MD_CELL
+    for (c = 0; c < g * g; ++c) {
+        uint32_t cx = c % g, cy = c / g, e0 = c ? start[c - 1u] : 0, e1 = start[c];
+        for (a = e0; a < e1; ++a) {
+            uint32_t p = ord[a];
+            double px = xy[2u * (size_t)p], py = xy[2u * (size_t)p + 1u];
+            for (k = 0; k <= 12u; ++k) {
+                uint32_t f0, f1;
+                if (k == 12u) {
+                    f0 = a + 1u;
+                    f1 = e1;
+                } else {
+                    int nx = (int)cx + ss__md_fwd[k][0], ny = (int)cy + ss__md_fwd[k][1];
+                    uint32_t nc;
+                    if (nx < 0 || nx >= (int)g || ny >= (int)g) continue;
+                    nc = (uint32_t)ny * g + (uint32_t)nx;
+                    f0 = nc ? start[nc - 1u] : 0;
+                    f1 = start[nc];
+                }
+                for (b = f0; b < f1; ++b) {
+                    uint32_t q = ord[b];
+                    double ex = px - xy[2u * (size_t)q], ey = py - xy[2u * (size_t)q + 1u];
+                    double s = ex * ex + ey * ey;
+                    if (!have || s < best) {
+                        best = s;
+                        have = 1;
+                    }
+                }
+            }
+        }
+    }
+    ss__free(start);
+    ss__free(ord);
+    *d = sqrt(best);
+    return SS_OK;
+}
+
+SSDEF double ss_rho(double min_distance, uint32_t n)
+{
+    return min_distance * sqrt(0.8660254037844386 * (double)n);
+}

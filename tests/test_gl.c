@@ -270,8 +270,6 @@ int main(void)
             for (c = 0; c < sizeof sizes / sizeof sizes[0]; ++c)
                 for (d = 0; d < sizeof seeds / sizeof seeds[0]; ++d) {
                     if (sizes[c] > maxn) continue;
-                    /* 2^20: every seed on the compute path, one on the fragment path */
-                    if (sizes[c] == (1u << 20) && paths[b] == SSGL_FRAGMENT && d > 0) continue;
                     compare(&gl, kinds[a], seeds[d], sizes[c], paths[b]);
                 }
         }

@@ -176,11 +176,11 @@ static int t_rank(uint32_t *v, int count)
 
 static void test_pins(void)
 {
-    uint32_t o[2], b[8], h;
+    uint32_t o[2], b[24], h;
     static const uint32_t pj1[8] = {0xe22a1c96u, 0x88b2f587u, 0x247a3745u, 0x3b44df45u,
                                     0x4a9905bdu, 0x92b278ffu, 0xfa2cf1a7u, 0x39b5a89du};
-    static const uint32_t pmj1[8] = {0xe22a1c96u, 0x88b2f587u, 0x247a3745u, 0x3b44df45u,
-                                     0x654c82deu, 0xc9593c7fu, 0xbd1678d3u, 0x5cdad44eu};
+    static const uint32_t pmj1[8] = {0xb764d74fu, 0xa2701b11u, 0x6f51c079u, 0x04df814au,
+                                     0xfee2b51fu, 0x580136e9u, 0x34011a87u, 0xc69f99c8u};
     static const uint32_t pmj021[8] = {0xe22a1c96u, 0x88b2f587u, 0x247a3745u, 0x3b44df45u,
                                        0xa54c82deu, 0x49593c7fu, 0x7d1678d3u, 0xdcdad44eu};
     uint32_t i, *w = t_words(10000);
@@ -192,7 +192,9 @@ static void test_pins(void)
         CHECK(o[0] == pmj021[2u * i] && o[1] == pmj021[2u * i + 1u],
               "PMJ02 seed 1 point %u pinned (got 0x%08x 0x%08x)", i, o[0], o[1]);
     }
-    CHECK(ss_pmj_u32(1, 4, b) == 4 && memcmp(b, pmj1, sizeof b) == 0, "PMJ seed 1 points 0..3 pinned");
+    CHECK(ss_pmj_u32(1, 12, b) == 12 && memcmp(b + 16, pmj1, sizeof pmj1) == 0 &&
+              memcmp(b, pmj021, sizeof pmj021) == 0,
+          "PMJ seed 1 points 8..11 pinned (points 0..3 happen to be PMJ02's)");
     ss_pj_at(1, 0xffffffffu, o);
     CHECK(o[0] == 0x8d4b43bbu && o[1] == 0x1d1d2fedu, "PJ seed 1 point 2^32-1 pinned");
     ss_pmj02_at(1, 0xffffffffu, o);
@@ -203,7 +205,7 @@ static void test_pins(void)
     CHECK(h == 0xde55c0d8u, "PJ seed 7 n 10000 checksum (got 0x%08x)", h);
     ss_pmj_u32(7, 10000, w);
     h = t_fnv(w, 20000);
-    CHECK(h == 0xc68490a5u, "PMJ seed 7 n 10000 checksum (got 0x%08x)", h);
+    CHECK(h == 0x439490a5u, "PMJ seed 7 n 10000 checksum (got 0x%08x)", h);
     ss_pmj02_u32(7, 10000, w);
     h = t_fnv(w, 20000);
     CHECK(h == 0x5c3c90a5u, "PMJ02 seed 7 n 10000 checksum (got 0x%08x)", h);
@@ -287,20 +289,33 @@ static void test_pmj(void)
         for (bad = 0, i = 1; i < m; ++i) bad += !t_pj_rule(w, i);
         CHECK(bad == 0, "PMJ seed %u: PJ's parent/subquadrant rule holds (%u bad)", s, bad);
     }
-    /* the subquadrant choices are PJ's (dim 2): same top k+1 bits as PJ's points */
+    /* one choice bit per level: all points 2*4^k + s flip the same axis, c_k = draw k of dim 2 */
     ss_pmj_u32(11, 1u << 16, w);
-    ss_pj_u32(11, 1u << 16, w2);
-    for (bad = 0, i = 1; i < (1u << 16); ++i) {
-        uint32_t s2, bit, f1, f2;
+    for (bad = 0, i = 2; i < (1u << 16); ++i) {
+        uint32_t s2, bit, fx, ck;
         k = 0;
         while (((uint64_t)1 << (2u * (k + 1u))) <= i) ++k;
+        if ((i >> (2u * k)) != 2u) continue;
         s2 = i & ((1u << (2u * k)) - 1u);
         bit = 1u << (31u - k);
-        f1 = ((w[2u * i] ^ w[2u * s2]) & bit) | (((w[2u * i + 1u] ^ w[2u * s2 + 1u]) & bit) >> 1);
-        f2 = ((w2[2u * i] ^ w2[2u * s2]) & bit) | (((w2[2u * i + 1u] ^ w2[2u * s2 + 1u]) & bit) >> 1);
-        if (f1 != f2) ++bad;
+        fx = (w[2u * i] ^ w[2u * s2]) & bit;
+        ck = ss_rand(ss_key(11, 2), k) >> 31;
+        if ((fx != 0) != (ck != 0)) ++bad;
     }
-    CHECK(bad == 0, "PMJ takes the same subquadrant moves as PJ of the same seed");
+    CHECK(bad == 0, "PMJ: the points 2*4^k + s of a level all flip the axis chosen by c_k");
+    /* which balances the prefixes of 3*4^k points: 3*2^(k-1) per column and row of 2^-(k+1) */
+    for (seed = 0; seed < 4u; ++seed) {
+        uint32_t cnt[1024], ax;
+        ss_pmj_u32(seed + 40u, 3u << 16, w);
+        for (bad = 0, k = 1; k <= 8u; ++k)
+            for (ax = 0; ax < 2u; ++ax) {
+                memset(cnt, 0, sizeof cnt);
+                for (i = 0; i < (3u << (2u * k)); ++i) ++cnt[w[2u * i + ax] >> (31u - k)];
+                for (i = 0; i < (2u << k); ++i) bad += (cnt[i] != (3u << (k - 1u)));
+            }
+        CHECK(bad == 0, "PMJ seed %u: prefixes of 3*4^k points have 3*2^(k-1) points in each "
+                        "column and row of width 2^-(k+1)", seed + 40u);
+    }
     /* odd sizes, tiny sizes: the strata of every complete power-of-two prefix */
     {
         static const uint32_t sizes[] = {1, 2, 3, 5, 6, 7, 9, 17, 31, 33, 100, 127, 129, 1000,
@@ -419,6 +434,16 @@ static void test_pmj02(void)
                 if ((i >> (2u * k)) == 2u && ((w[2u * i] ^ w[2u * s2]) >> (31u - k)) != 0u) ++bad;
             }
             CHECK(bad == 0, "PMJ02 seed %u: PJ's parent/subquadrant rule holds, with c = 0", s);
+            {
+                uint32_t cnt[256], ax, k;
+                for (bad = 0, k = 1; k <= 7u; ++k)
+                    for (ax = 0; ax < 2u; ++ax) {
+                        memset(cnt, 0, sizeof cnt);
+                        for (i = 0; i < (3u << (2u * k)); ++i) ++cnt[w[2u * i + ax] >> (31u - k)];
+                        for (i = 0; i < (2u << k); ++i) bad += (cnt[i] != (3u << (k - 1u)));
+                    }
+                CHECK(bad == 0, "PMJ02 seed %u: prefixes of 3*4^k points are balanced as PMJ's", s);
+            }
             for (bad = 0, m = 1; m <= 12u; ++m) {
                 uint32_t blk;
                 for (blk = 1; blk < (1u << (16u - m)); ++blk)

@@ -2,11 +2,16 @@
    (ss_sample_u32 / ss_pad_u32) applied to them. Exact properties only: the literal definition
    of the Sobol bits, nets of every shape, Halton grid cells with exact bounds, columns,
    random access = batch, SIMD = portable loop, prefixes, bounds, pinned values, errors. */
+#include <stdlib.h>
+#include <string.h>
+/* an allocator that can be made to fail */
+static int fail_alloc;
+static void *test_malloc(size_t sz) { return fail_alloc ? NULL : malloc(sz); }
+#define STRATSAMP_MALLOC(sz) test_malloc(sz)
+#define STRATSAMP_FREE(p) free(p)
 #define STRATSAMP_IMPLEMENTATION
 #include "stratsamp.h"
 #include "check.h"
-#include <stdlib.h>
-#include <string.h>
 
 /* Pinned outputs (the same on every platform, compiler and -O level). Sobol seed 1, points
    0..3 as x0, y0, x1, y1, ...: for the GPU port to compare against. */
@@ -607,6 +612,19 @@ static void test_errors(void)
     CHECK(ss_sample_u32(SS_HAMMERSLEY, 1, 8, 8, 0, o) == SS_ERR_TOO_LARGE, "sample i = n");
     CHECK(ss_halton_at(1, 0xffffffffu, o) == SS_OK && ss_sobol_at(1, 0xffffffffu, o) == SS_OK,
           "random access to the last 32-bit index");
+    {
+        uint32_t *big = (uint32_t *)malloc(8u * 1000), i, untouched = 1;
+        for (i = 0; i < 2000; ++i) big[i] = 0xabcdef01u;
+        fail_alloc = 1;
+        CHECK(ss_halton_u32(1, 1000, big) == SS_ERR_NOMEM, "halton: allocator failure -> NOMEM");
+        for (i = 0; i < 2000; ++i) untouched &= big[i] == 0xabcdef01u;
+        CHECK(untouched, "halton: nothing written on NOMEM");
+        CHECK(ss_halton_u32(1, 256, big) == 256 && ss_sobol_u32(1, 1000, big) == 1000 &&
+                  ss_hammersley_u32(1, 1000, big) == 1000,
+              "no scratch needed by sobol, hammersley, or halton for n <= 256");
+        fail_alloc = 0;
+        free(big);
+    }
 }
 
 int main(void)

@@ -316,8 +316,62 @@ SS__INLINE uint32_t ss__mulw(uint32_t r, uint32_t w, uint32_t full)
     return (uint32_t)(((uint64_t)r * w) >> 32) + (r & full);
 }
 
+/* Grids narrower than a block (nx < SS__ST_B): blocks of SS__ST_B consecutive points; the
+   bounds of all nx columns in a table, each lane's row bounds stepped as the rows go by. */
+static int ss__jit_fill_narrow(uint32_t seed, uint32_t nx, uint32_t ny, void *xy)
+{
+    uint32_t kx = ss__key(seed, 0), ky = ss__key(seed, 1), n = nx * ny, i0, j, cx = 0;
+    uint32_t fullx = nx == 1u ? ~0u : 0u, fully = ny == 1u ? ~0u : 0u;
+    uint32_t tlo[SS__ST_B], tw[SS__ST_B], xlo[SS__ST_B], xw[SS__ST_B], ylo[SS__ST_B];
+    uint32_t yw[SS__ST_B], rx[SS__ST_B], ry[SS__ST_B], o[2u * SS__ST_B], y0, w0;
+    unsigned char *buf = (unsigned char *)xy;
+    uint64_t q = 0, r = 0, l;
+    ss__fcell fx, fy;
+    ss__fcell_init(&fx, nx);
+    ss__fcell_init(&fy, ny);
+    for (j = 0; j < nx; ++j) {
+        l = ss__fcell_lo(&fx, q, r);
+        ss__fcell_step(&fx, &q, &r);
+        tlo[j] = (uint32_t)l;
+        tw[j] = (uint32_t)(ss__fcell_hi(q, r) - l);
+    }
+    q = r = 0;
+    l = ss__fcell_lo(&fy, q, r);
+    ss__fcell_step(&fy, &q, &r);
+    y0 = (uint32_t)l;
+    w0 = (uint32_t)(ss__fcell_hi(q, r) - l);
+    for (i0 = 0; i0 < n; i0 += SS__ST_B) {
+        uint32_t cnt = n - i0 < SS__ST_B ? n - i0 : SS__ST_B;
+        for (j = 0; j < cnt; ++j) {
+            xlo[j] = tlo[cx];
+            xw[j] = tw[cx];
+            ylo[j] = y0;
+            yw[j] = w0;
+            if (++cx == nx && i0 + j + 1u < n) { /* next row */
+                cx = 0;
+                l = ss__fcell_lo(&fy, q, r);
+                ss__fcell_step(&fy, &q, &r);
+                y0 = (uint32_t)l;
+                w0 = (uint32_t)(ss__fcell_hi(q, r) - l);
+            }
+        }
+        for (; j < SS__ST_B; ++j) xlo[j] = xw[j] = ylo[j] = yw[j] = 0;
+        for (j = 0; j < SS__ST_B; ++j) {
+            rx[j] = ss__rand(kx, i0 + j);
+            ry[j] = ss__rand(ky, i0 + j);
+        }
+        for (j = 0; j < SS__ST_B; ++j) {
+            o[2u * j] = xlo[j] + ss__mulw(rx[j], xw[j], fullx);
+            o[2u * j + 1u] = ylo[j] + ss__mulw(ry[j], yw[j], fully);
+        }
+        memcpy(buf + 8u * (size_t)i0, o, 8u * (size_t)cnt);
+    }
+    return (int)n;
+}
+
 /* Column-chunk major: the bounds of SS__ST_B columns are stepped once (as ss__fcell_step, so
-   the bits are ss__ecell_point's) and serve every row; each row of the chunk is one block. */
+   the bits are ss__ecell_point's) and serve every row; each row of the chunk is one block
+   (a partial chunk wastes less than one block per row: at most as much work again). */
 static int ss__jit_fill(uint32_t seed, uint32_t nx, uint32_t ny, void *xy)
 {
     uint32_t kx = ss__key(seed, 0), ky = ss__key(seed, 1), c0, cy, j;
@@ -325,6 +379,7 @@ static int ss__jit_fill(uint32_t seed, uint32_t nx, uint32_t ny, void *xy)
     uint32_t lo[SS__ST_B], w[SS__ST_B], rx[SS__ST_B], ry[SS__ST_B], o[2u * SS__ST_B];
     unsigned char *buf = (unsigned char *)xy;
     ss__fcell fx, fy;
+    if (nx < SS__ST_B) return ss__jit_fill_narrow(seed, nx, ny, xy);
     ss__fcell_init(&fx, nx);
     ss__fcell_init(&fy, ny);
     for (c0 = 0; c0 < nx; c0 += SS__ST_B) {

@@ -553,7 +553,8 @@ int main(void)
     /* explicit grids, including the degenerate ones */
     {
         static const uint32_t g[][2] = {{1, 1}, {1, 7}, {7, 1}, {3, 5}, {5, 3}, {1000, 3}, {3, 1000},
-                                        {64, 64}, {1, 4096}, {4096, 1}, {33, 31}};
+                                        {64, 64}, {1, 4096}, {4096, 1}, {33, 31},
+                                        {1, 65536}, {255, 257}, {256, 3}, {257, 2}, {513, 9}};
         for (t = 0; t < sizeof g / sizeof g[0]; ++t) {
             check_explicit_grid(0, 3u + (uint32_t)t, g[t][0], g[t][1]);
             check_explicit_grid(1, 3u + (uint32_t)t, g[t][0], g[t][1]);

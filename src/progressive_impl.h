@@ -27,7 +27,9 @@
      dim 2: the choice bit c = ss__rand(kc, 4^k + s) >> 31, shared by b = 2 and b = 3);
      point 0: (ss__rand(kx,0), ss__rand(ky,0));
      (hx, hy) = bit 31-k of the parent's (x, y); the child's subquadrant (hx', hy') is
-       b = 1: (1-hx, 1-hy);  b = 2: c ? (1-hx, hy) : (hx, 1-hy);  b = 3: c ? (hx, 1-hy) : (1-hx, hy);
+       b = 1: (1-hx, 1-hy);
+       b = 2: c ? (1-hx, hy) : (hx, 1-hy);
+       b = 3: c ? (hx, 1-hy) : (1-hx, hy);
      child x = (parent x & top k bits) | hx' << (31-k) | ss__rand(kx, i) >> (k+1), y likewise.
    Cost: batch O(n) (one level from the previous one, in blocks), 7/3 draws a point, no
    memory; random access: ss_pj_at in O(log i) (walks the parent chain i -> s -> ... -> 0 and

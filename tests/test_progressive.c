@@ -131,7 +131,8 @@ static int t_pj_rule(const uint32_t *xy, uint32_t i)
     /* b = 3: the fourth subquadrant: differs from s and from 2N+s and from N+s */
     {
         uint32_t q = 2u * N + s;
-        uint32_t gx = (xy[2u * i] ^ xy[2u * q]) & bit, gy = (xy[2u * i + 1u] ^ xy[2u * q + 1u]) & bit;
+        uint32_t gx = (xy[2u * i] ^ xy[2u * q]) & bit;
+        uint32_t gy = (xy[2u * i + 1u] ^ xy[2u * q + 1u]) & bit;
         return ((fx != 0) != (fy != 0)) && gx && gy;
     }
 }
@@ -259,7 +260,8 @@ static void test_pj(void)
         ss_pj_at(sd, s2, p);
         if (k2 && ((o[0] ^ p[0]) >> (32u - k2) || (o[1] ^ p[1]) >> (32u - k2))) ++bad;
     }
-    CHECK(bad == 0, "ss_pj_at up to 2^32-1 equals the specification, in [0,1), in its parent's cell");
+    CHECK(bad == 0,
+          "ss_pj_at up to 2^32-1 equals the specification, in [0,1), in its parent's cell");
     {
         uint32_t r[2];
         CHECK(ss_pj_at(3, 5, NULL) == SS_ERR_NULL && ss_pj_at(3, 5, r) == SS_OK, "ss_pj_at codes");
@@ -345,10 +347,12 @@ static void test_pmj(void)
         for (i = 0; i < 4u; ++i) {
             memset(w2, 0, 8u * m);
             memset(sc, 0xa5, need + 8u);
-            CHECK(ss_pmj_u32_scratch(9, m, w2, sc + i, need) == (int)m && memcmp(w, w2, 8u * m) == 0,
+            CHECK(ss_pmj_u32_scratch(9, m, w2, sc + i, need) == (int)m &&
+                      memcmp(w, w2, 8u * m) == 0,
                   "PMJ with the caller's scratch at offset %u gives the same points", i);
         }
-        CHECK(ss_pmj_u32_scratch(9, m, w2, sc, need - 1u) == SS_ERR_ARG, "scratch too small -> ARG");
+        CHECK(ss_pmj_u32_scratch(9, m, w2, sc, need - 1u) == SS_ERR_ARG,
+              "scratch too small -> ARG");
         CHECK(ss_pmj_u32_scratch(9, m, w2, NULL, need) == SS_ERR_NULL, "NULL scratch -> NULL");
         CHECK(ss_pmj_u32_scratch(9, m, NULL, sc, need) == SS_ERR_NULL, "NULL xy -> NULL");
         CHECK(ss_pmj_u32_scratch(9, 0, w2, sc, need) == SS_ERR_COUNT, "n = 0 -> COUNT");
@@ -474,7 +478,8 @@ static void test_pmj02(void)
             CHECK(bad == 0, "PMJ02 points 0x%08x + [0, 4096) form a (0,12,2)-net", starts[q]);
         }
     }
-    CHECK(ss_pmj02_at(3, 5, NULL) == SS_ERR_NULL && ss_pmj02_at(3, 5, o) == SS_OK, "ss_pmj02_at codes");
+    CHECK(ss_pmj02_at(3, 5, NULL) == SS_ERR_NULL && ss_pmj02_at(3, 5, o) == SS_OK,
+          "ss_pmj02_at codes");
     free(w);
 }
 
@@ -511,7 +516,8 @@ static void test_common(void)
         CHECK(bad == 0, "%s: float and double are the rounded u32, in [0,1)", nm);
         /* strata at the float output (float keeps 24 bits; these strata are coarser) */
         for (bad = 0, i = 0; (1u << i) <= n; ++i) {
-            if (kd != SS_PJ) bad += t_grid_dups_f(f, 1u << i, i, 0) + t_grid_dups_f(f, 1u << i, 0, i);
+            if (kd != SS_PJ)
+                bad += t_grid_dups_f(f, 1u << i, i, 0) + t_grid_dups_f(f, 1u << i, 0, i);
             if (kd == SS_PMJ02) {
                 uint32_t aa;
                 for (aa = 0; aa <= i; ++aa) bad += t_grid_dups_f(f, 1u << i, aa, i - aa);
@@ -532,7 +538,8 @@ static void test_common(void)
         CHECK(ss_sample_u32(SS_PJ, 9, 100, 37, 0, o) == SS_OK && ss_pj_at(9, 37, r) == SS_OK &&
                   o[0] == r[0] && o[1] == r[1],
               "ss_sample_u32 dim 0 is ss_pj_at");
-        CHECK(ss_sample_u32(SS_PMJ02, 9, 100, 37, 0, o) == SS_OK && ss_pmj02_at(9, 37, r) == SS_OK &&
+        CHECK(ss_sample_u32(SS_PMJ02, 9, 100, 37, 0, o) == SS_OK &&
+                  ss_pmj02_at(9, 37, r) == SS_OK &&
                   o[0] == r[0] && o[1] == r[1],
               "ss_sample_u32 dim 0 is ss_pmj02_at");
     }

@@ -255,7 +255,8 @@ SSGLDEF int ssgl_supports(const ssgl_context *ctx, ss_kind kind, int path);
 
 /* Computes points [first, first + count) of kind / seed on the GPU and keeps them there (the
    sequences have no n: point i is the same for every set size). flags: path (SSGL_FRAGMENT,
-   SSGL_COMPUTE or 0). Returns count or a negative code. */
+   SSGL_COMPUTE or 0). Returns count or a negative code; after a failure there is no result to
+   read or take. */
 SSGLDEF int ssgl_run(ssgl_context *ctx, ss_kind kind, uint32_t seed, uint32_t first,
                      uint32_t count, int flags);
 /* Reads the last run's 2 * count words (x0, y0, x1, ...) back: u32, or floats rounded as
@@ -1053,6 +1054,7 @@ SSGLDEF int ssgl_run(ssgl_context *ctx, ss_kind kind, uint32_t seed, uint32_t fi
 {
     int path = flags & (SSGL_FRAGMENT | SSGL_COMPUTE), r;
     if (!ctx) return SS_ERR_NULL;
+    ctx->last_path__ = 0; /* a failed run leaves no result */
     if ((int)kind < 0 || (int)kind >= (int)SS_KIND_COUNT) return SS_ERR_KIND;
     if (!ctx->has_fragment) {
         ssgl__say(ctx, "the context was not initialised (ssgl_init)");
@@ -1072,7 +1074,6 @@ SSGLDEF int ssgl_run(ssgl_context *ctx, ss_kind kind, uint32_t seed, uint32_t fi
                 ctx->minor, ctx->es ? " ES" : "");
         return SSGL_ERR_VERSION;
     }
-    ctx->last_path__ = 0;
     ssgl__gl_error(ctx, "ssgl_run (errors left by the caller)");
     ctx->log[0] = 0;
     if (path == SSGL_COMPUTE) r = ssgl__run_compute(ctx, kind, seed, first, count);

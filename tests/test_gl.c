@@ -126,6 +126,18 @@ static void test_errors(ssgl_context *gl)
     CHECK(r == SS_ERR_TOO_LARGE, "fragment path: one point more than W x max rows: %d", r);
     CHECK(ssgl_run(gl, SS_PJ, 1, 0, 4, SSGL_FRAGMENT | SSGL_COMPUTE) == SS_ERR_ARG,
           "both paths at once");
+    /* a context without compute shaders (as GL 3.3 would be) */
+    gl->has_compute = 0;
+    CHECK(ssgl_run(gl, SS_PJ, 1, 0, 4, SSGL_COMPUTE) == SSGL_ERR_VERSION,
+          "compute path on a context without compute");
+    CHECK(!ssgl_supports(gl, SS_PJ, SSGL_COMPUTE) && ssgl_supports(gl, SS_PJ, SSGL_FRAGMENT),
+          "supports follows has_compute");
+    r = ssgl_generate_u32(gl, SS_PJ, 1, 16, gpu_buf, SSGL_AUTO);
+    ss_generate_u32(SS_PJ, 1, 16, cpu_buf);
+    CHECK(r == 16 && memcmp(gpu_buf, cpu_buf, 128) == 0, "auto takes the fragment path then");
+    gl->has_compute = 1;
+    CHECK(ssgl_read_u32(gl, gpu_buf) == 16, "read again the last result");
+    CHECK(ssgl_run(gl, SS_PJ, 1, 0, 0, SSGL_COMPUTE) == SS_ERR_COUNT, "count 0");
     CHECK(ssgl_read_u32(gl, one) == SSGL_ERR_NO_RESULT, "read after a failed run");
     CHECK(ssgl_take(gl, &out) == SSGL_ERR_NO_RESULT, "take after a failed run");
 

@@ -1,0 +1,323 @@
+/* bluenoise: Poisson disk (dart throwing), Bridson, dart-throw stratified, min distance. */
+#define STRATSAMP_IMPLEMENTATION
+#include "stratsamp.h"
+#include "check.h"
+#include <stdlib.h>
+#include <string.h>
+#include <math.h>
+
+static uint64_t brute_d2(const uint32_t *xy, uint32_t n)
+{
+    uint64_t best = ~(uint64_t)0;
+    uint32_t i, j;
+    for (i = 0; i < n; ++i)
+        for (j = i + 1u; j < n; ++j) {
+            uint64_t ax = xy[2 * i] > xy[2 * j] ? xy[2 * i] - xy[2 * j] : xy[2 * j] - xy[2 * i];
+            uint64_t ay = xy[2 * i + 1] > xy[2 * j + 1] ? xy[2 * i + 1] - xy[2 * j + 1]
+                                                        : xy[2 * j + 1] - xy[2 * i + 1];
+            uint64_t s;
+            ax *= ax;
+            ay *= ay;
+            s = ax + ay;
+            if (s < ax) s = ~(uint64_t)0;
+            if (s < best) best = s;
+        }
+    return best;
+}
+
+static uint64_t grid_d2(const uint32_t *xy, uint32_t n)
+{
+    uint64_t d2 = 0;
+    int r = ss_min_distance_u32(xy, n, &d2);
+    return r == SS_OK ? d2 : 0;
+}
+
+/* FNV-1a of the words: pins the bits on every platform. */
+static uint32_t fnv(const uint32_t *xy, uint32_t words)
+{
+    uint32_t h = 2166136261u, i;
+    for (i = 0; i < words; ++i) {
+        h ^= xy[i];
+        h *= 16777619u;
+    }
+    return h;
+}
+
+/* Fraction of random probes farther than d from every point (a dart that would land). */
+static double uncovered(const uint32_t *xy, uint32_t n, uint32_t d, uint32_t probes,
+                        uint32_t seed)
+{
+    ss__bn_grid gr;
+    uint32_t i, free_ = 0, hx, hy;
+    uint32_t *copy = (uint32_t *)malloc(8u * (size_t)n);
+    if (!copy || ss__bn_grid_init(&gr, d, n, copy) != SS_OK) {
+        free(copy);
+        return 1.0;
+    }
+    for (i = 0; i < n; ++i) ss__bn_add(&gr, xy[2 * i], xy[2 * i + 1]);
+    for (i = 0; i < probes; ++i)
+        if (!ss__bn_hit(&gr, ss_rand(seed, 2 * i), ss_rand(seed, 2 * i + 1), &hx, &hy)) ++free_;
+    ss__bn_grid_free(&gr);
+    free(copy);
+    return (double)free_ / probes;
+}
+
+static int is_prime(uint32_t n)
+{
+    uint32_t d;
+    if (n < 2) return 0;
+    for (d = 2; d * d <= n; ++d)
+        if (n % d == 0) return 0;
+    return 1;
+}
+
+int main(void)
+{
+    static const ss_kind kinds[3] = {SS_POISSON, SS_BRIDSON, SS_DARTSTRAT};
+    uint32_t nmax = 1u << 16, *a = (uint32_t *)malloc(8u * (1u << 22));
+    uint32_t *b = (uint32_t *)malloc(8u * (1u << 20));
+    float *f = (float *)malloc(8u * nmax);
+    double *dd = (double *)malloc(16u * nmax);
+    uint32_t i, k, n, s;
+    int r;
+    if (!a || !b || !f || !dd) {
+        CHECK(0, "test buffers");
+        return check_done("bluenoise");
+    }
+
+    /* ---- the minimum distance checker against brute force ---- */
+    for (s = 0; s < 40; ++s) {
+        uint32_t m = 2 + s * 13, ok = 1;
+        for (i = 0; i < m; ++i) {
+            a[2 * i] = ss_rand(s, 2 * i);
+            a[2 * i + 1] = ss_rand(s, 2 * i + 1);
+            if (s % 4 == 1) a[2 * i] >>= 20;             /* a thin strip */
+            if (s % 4 == 2) a[2 * i + 1] = a[2 * i] >> 8; /* points on a line */
+        }
+        if (s % 4 == 3) a[2 * (m - 1)] = a[0], a[2 * (m - 1) + 1] = a[1]; /* a duplicate */
+        ok = grid_d2(a, m) == brute_d2(a, m);
+        CHECK(ok, "grid min distance = brute force (set %u, %u points)", s, m);
+        for (i = 0; i < 2 * m; ++i) dd[i] = ss_to_double(a[i]);
+        {
+            double dm = -1;
+            CHECK(ss_min_distance_d(dd, m, &dm) == SS_OK &&
+                      fabs(dm - sqrt((double)brute_d2(a, m)) / 4294967296.0) <= 1e-12,
+                  "double min distance matches (set %u)", s);
+        }
+    }
+    {
+        uint64_t d2 = 0;
+        double dm = 0;
+        a[0] = 0;
+        a[1] = 0;
+        a[2] = 0xffffffffu;
+        a[3] = 0xffffffffu;
+        CHECK(ss_min_distance_u32(a, 2, &d2) == SS_OK && d2 == ~(uint64_t)0,
+              "a far pair saturates at UINT64_MAX");
+        CHECK(ss_min_distance_u32(a, 1, &d2) == SS_OK && d2 == ~(uint64_t)0, "one point");
+        CHECK(ss_min_distance_u32(a, 0, &d2) == SS_ERR_COUNT, "n = 0");
+        CHECK(ss_min_distance_u32(NULL, 3, &d2) == SS_ERR_NULL, "NULL points");
+        CHECK(ss_min_distance_u32(a, 3, NULL) == SS_ERR_NULL, "NULL result");
+        dd[0] = 0.5;
+        dd[1] = 0.0 / 1.0;
+        dd[2] = 0.25;
+        dd[3] = sqrt(-1.0);
+        CHECK(ss_min_distance_d(dd, 2, &dm) == SS_ERR_ARG, "NaN coordinate");
+        CHECK(fabs(ss_rho(sqrt(2.0 / (sqrt(3.0) * 1000.0)), 1000) - 1.0) < 1e-12,
+              "rho of the hexagonal spacing is 1");
+    }
+
+    /* ---- every kind: in [0,1) as float and double, same bits, seeds matter ---- */
+    for (k = 0; k < 3; ++k) {
+        static const uint32_t ns[6] = {1, 2, 3, 17, 1000, 4096};
+        for (i = 0; i < 6; ++i) {
+            uint32_t j, ok = 1, m;
+            n = ns[i];
+            r = ss_generate_u32(kinds[k], 5, n, a);
+            CHECK(r >= 1 && (uint32_t)r <= n, "%s n=%u: 1 <= count <= n (%d)",
+                  ss_kind_name(kinds[k]), n, r);
+            if (r < 1) continue;
+            m = (uint32_t)r;
+            CHECK(ss_generate(kinds[k], 5, n, f) == r && ss_generate_d(kinds[k], 5, n, dd) == r,
+                  "%s n=%u: float and double give the same count", ss_kind_name(kinds[k]), n);
+            for (j = 0; j < 2 * m; ++j) {
+                if (!(f[j] >= 0.0f && f[j] < 1.0f && dd[j] >= 0.0 && dd[j] < 1.0)) ok = 0;
+                if (dd[j] != ss_to_double(a[j]) || f[j] != ss_to_float(a[j])) ok = 0;
+            }
+            CHECK(ok, "%s n=%u: float and double in [0,1), the rounding of the u32",
+                  ss_kind_name(kinds[k]), n);
+            r = ss_generate_u32(kinds[k], 5, n, b);
+            CHECK(r == (int)m && memcmp(a, b, 8u * m) == 0, "%s n=%u: deterministic",
+                  ss_kind_name(kinds[k]), n);
+            if (n >= 17) {
+                r = ss_generate_u32(kinds[k], 6, n, b);
+                CHECK(r > 0 && memcmp(a, b, 8u * (m < (uint32_t)r ? m : (uint32_t)r)) != 0,
+                      "%s n=%u: another seed, another set", ss_kind_name(kinds[k]), n);
+            }
+        }
+    }
+    /* bits pinned (the same on every platform, compiler and -O level) */
+    r = ss_generate_u32(SS_POISSON, 1, 1000, a);
+    CHECK(r == 964 && fnv(a, 2u * (uint32_t)r) == 0xa7b6cfb4u, "poisson pinned bits (%d, %08x)", r,
+          fnv(a, 2u * (uint32_t)(r > 0 ? r : 0)));
+    r = ss_generate_u32(SS_BRIDSON, 1, 1000, a);
+    CHECK(r == 944 && fnv(a, 2u * (uint32_t)r) == 0xab192204u, "bridson pinned bits (%d, %08x)", r,
+          fnv(a, 2u * (uint32_t)(r > 0 ? r : 0)));
+    r = ss_generate_u32(SS_DARTSTRAT, 1, 1000, a);
+    CHECK(r == 1000 && fnv(a, 2000u) == 0x4d7237e4u, "dartstrat pinned bits (%08x)", fnv(a, 2000u));
+
+    /* ---- Poisson and Bridson: never closer than the radius, at most n, maximal ---- */
+    for (k = 0; k < 2; ++k) {
+        static const uint32_t ns[7] = {1, 2, 5, 64, 1000, 10007, 65536};
+        for (i = 0; i < 7; ++i) {
+            double rad = k ? ss_bridson_radius(ns[i]) : ss_poisson_radius(ns[i]);
+            uint32_t d = (uint32_t)(rad * 4294967296.0);
+            n = ns[i];
+            r = ss_generate_u32(kinds[k], 11 + i, n, a);
+            CHECK(r >= 1 && (uint32_t)r <= n, "%s n=%u: count %d <= n", ss_kind_name(kinds[k]),
+                  n, r);
+            if (r < 1) continue;
+            CHECK(d > 0 && (double)d == rad * 4294967296.0, "%s n=%u: radius on the 2^-32 grid",
+                  ss_kind_name(kinds[k]), n);
+            CHECK(grid_d2(a, (uint32_t)r) >= (uint64_t)d * d,
+                  "%s n=%u: no pair closer than the radius", ss_kind_name(kinds[k]), n);
+            if (r <= 1000)
+                CHECK(brute_d2(a, (uint32_t)r) >= (uint64_t)d * d,
+                      "%s n=%u: brute force agrees", ss_kind_name(kinds[k]), n);
+            if (n >= 1000)
+                CHECK((uint32_t)r >= n - n / 10u, "%s n=%u: count %d close to n",
+                      ss_kind_name(kinds[k]), n, r);
+        }
+    }
+    /* explicit radius */
+    {
+        static const double rads[4] = {0.3, 0.05, 0.011, 0.003};
+        for (i = 0; i < 4; ++i) {
+            uint32_t d = ss__bn_radius_fixed(rads[i]), cap = ss_poisson_capacity(rads[i]);
+            double u;
+            CHECK(cap > 0 && cap <= 8u * nmax, "capacity bound for r=%g (%u)", rads[i], cap);
+            r = ss_poisson_u32(3 + i, rads[i], cap, a);
+            CHECK(r > 0 && grid_d2(a, (uint32_t)r) >= (uint64_t)d * d,
+                  "poisson r=%g: %d points, none closer than r", rads[i], r);
+            if (r > 0 && r <= 2000)
+                CHECK(brute_d2(a, (uint32_t)r) >= (uint64_t)d * d, "poisson r=%g: brute force",
+                      rads[i]);
+            u = r > 0 ? uncovered(a, (uint32_t)r, d, 200000, 99 + i) : 1.0;
+            CHECK(u == 0.0, "poisson r=%g: maximal (uncovered fraction %g)", rads[i], u);
+            if (r > 1) CHECK(ss_poisson_u32(3 + i, rads[i], (uint32_t)r - 1u, b) == SS_ERR_TOO_LARGE,
+                             "poisson r=%g: capacity one short", rads[i]);
+            r = ss_bridson_u32(3 + i, rads[i], 30, cap, a);
+            CHECK(r > 0 && grid_d2(a, (uint32_t)r) >= (uint64_t)d * d,
+                  "bridson r=%g: %d points, none closer than r", rads[i], r);
+            if (r > 0 && r <= 2000)
+                CHECK(brute_d2(a, (uint32_t)r) >= (uint64_t)d * d, "bridson r=%g: brute force",
+                      rads[i]);
+            u = r > 0 ? uncovered(a, (uint32_t)r, d, 200000, 77 + i) : 1.0;
+            CHECK(u <= 0.003, "bridson k=30 r=%g: uncovered fraction %g <= 0.3%%", rads[i], u);
+        }
+        r = ss_bridson_u32(1, 0.01, 5, 20000, a);
+        CHECK(r > 0 && grid_d2(a, (uint32_t)r) >= (uint64_t)ss__bn_radius_fixed(0.01) * ss__bn_radius_fixed(0.01),
+              "bridson k=5 keeps the radius");
+    }
+
+    /* ---- dartstrat: exactly n, never below the bound ---- */
+    {
+        ss_dartstrat_params p;
+        uint32_t L = 0, bad = 0, badd = 0;
+        ss_dartstrat_defaults(&p);
+        CHECK(p.exclusion2 == 4 && p.jitter == 128, "defaults");
+        for (n = 1; n <= 50; ++n) {
+            r = ss_dartstrat_u32(n, n, &p, a, &L);
+            if (r != (int)n) ++bad;
+            else if (grid_d2(a, n) < ss__ds_bound2(p.exclusion2, p.jitter, L)) ++badd;
+        }
+        CHECK(bad == 0, "dartstrat n = 1..50: exactly n points (%u wrong)", bad);
+        CHECK(badd == 0, "dartstrat n = 1..50: no pair below the bound (%u wrong)", badd);
+        bad = badd = 0;
+        for (n = 51; n < 600; ++n) {
+            if (!is_prime(n)) continue;
+            r = ss_dartstrat_u32(9, n, &p, a, &L);
+            if (r != (int)n) ++bad;
+            else if (grid_d2(a, n) < ss__ds_bound2(4, 128, L)) ++badd;
+        }
+        CHECK(bad == 0 && badd == 0, "dartstrat primes 53..599: exact (%u wrong), above the bound (%u)",
+              bad, badd);
+        {
+            static const uint32_t ns[6] = {997, 1000, 7919, 65521, 65536, 1u << 22};
+            for (i = 0; i < 6; ++i) {
+                uint64_t bound;
+                n = ns[i];
+                r = ss_dartstrat_u32(21, n, NULL, a, &L);
+                bound = ss__ds_bound2(4, 128, L);
+                CHECK(r == (int)n, "dartstrat n=%u: exactly n (%d)", n, r);
+                CHECK(r == (int)n && grid_d2(a, n) >= bound,
+                      "dartstrat n=%u: min distance >= bound %.3g", n,
+                      sqrt((double)bound) / 4294967296.0);
+                CHECK(ss_rho(ss_dartstrat_bound(NULL, L), n) >= 0.5,
+                      "dartstrat n=%u: the bound's rho %.3f >= 0.5", n,
+                      ss_rho(ss_dartstrat_bound(NULL, L), n));
+                if (n <= nmax) {
+                    CHECK(ss_generate_u32(SS_DARTSTRAT, 21, n, b) == (int)n &&
+                              memcmp(a, b, 8u * n) == 0,
+                          "ss_generate(SS_DARTSTRAT) is ss_dartstrat_u32 with the defaults");
+                }
+            }
+        }
+        /* other parameters keep their own bound */
+        {
+            static const uint32_t e2s[5] = {1, 2, 5, 13, 64}, js[5] = {256, 64, 1, 200, 128};
+            for (i = 0; i < 5; ++i) {
+                p.exclusion2 = e2s[i];
+                p.jitter = js[i];
+                r = ss_dartstrat_u32(4, 3000, &p, a, &L);
+                CHECK(r == 3000 && grid_d2(a, 3000) >= ss__ds_bound2(e2s[i], js[i], L),
+                      "dartstrat E2=%u J=%u: exact, above its bound", e2s[i], js[i]);
+            }
+            CHECK(ss_dartstrat_bound(&p, 0) < 0, "bound: lattice 0");
+        }
+        p.exclusion2 = 0;
+        CHECK(ss_dartstrat_u32(1, 10, &p, a, NULL) == SS_ERR_ARG, "exclusion2 = 0");
+        p.exclusion2 = 65;
+        CHECK(ss_dartstrat_u32(1, 10, &p, a, NULL) == SS_ERR_ARG, "exclusion2 = 65");
+        p.exclusion2 = 4;
+        p.jitter = 0;
+        CHECK(ss_dartstrat_u32(1, 10, &p, a, NULL) == SS_ERR_ARG, "jitter = 0");
+        p.jitter = 257;
+        CHECK(ss_dartstrat_u32(1, 10, &p, a, NULL) == SS_ERR_ARG, "jitter = 257");
+        CHECK(ss_dartstrat_u32(1, 0, NULL, a, NULL) == SS_ERR_COUNT, "dartstrat n = 0");
+        CHECK(ss_dartstrat_u32(1, 10, NULL, NULL, NULL) == SS_ERR_NULL, "dartstrat NULL");
+        CHECK(ss_dartstrat_u32(1, (1u << 26) + 1u, NULL, a, NULL) == SS_ERR_TOO_LARGE,
+              "dartstrat n > 2^26");
+    }
+
+    /* ---- error codes ---- */
+    CHECK(ss_poisson_u32(1, 0.0, 10, a) == SS_ERR_ARG, "radius 0");
+    CHECK(ss_poisson_u32(1, -0.1, 10, a) == SS_ERR_ARG, "radius < 0");
+    CHECK(ss_poisson_u32(1, sqrt(-1.0), 10, a) == SS_ERR_ARG, "radius NaN");
+    CHECK(ss_poisson_u32(1, 0.5, 10, a) == SS_ERR_ARG, "radius 0.5");
+    CHECK(ss_poisson_u32(1, 1e-5, 10, a) == SS_ERR_TOO_LARGE, "radius below 2^-14");
+    CHECK(ss_poisson_u32(1, 0.1, 0, a) == SS_ERR_COUNT, "capacity 0");
+    CHECK(ss_poisson_u32(1, 0.1, 10, NULL) == SS_ERR_NULL, "NULL buffer");
+    CHECK(ss_bridson_u32(1, -1.0, 30, 10, a) == SS_ERR_ARG, "bridson radius < 0");
+    CHECK(ss_bridson_u32(1, 0.1, 0, 10, a) == SS_ERR_ARG, "bridson k = 0");
+    CHECK(ss_bridson_u32(1, 0.1, 1025, 10, a) == SS_ERR_ARG, "bridson k = 1025");
+    CHECK(ss_bridson_u32(1, 0.1, 30, 0, a) == SS_ERR_COUNT, "bridson capacity 0");
+    CHECK(ss_bridson_u32(1, 0.1, 30, 10, NULL) == SS_ERR_NULL, "bridson NULL");
+    CHECK(ss_bridson_u32(1, 0.01, 30, 100, a) == SS_ERR_TOO_LARGE, "bridson capacity short");
+    CHECK(ss_poisson_capacity(0.0) == 0 && ss_poisson_radius(0) == 0.0 &&
+              ss_poisson_radius((1u << 27) + 1u) == 0.0 && ss_bridson_radius(0) == 0.0,
+          "radius and capacity helpers reject bad input");
+    for (k = 0; k < 3; ++k) {
+        CHECK(ss_generate(kinds[k], 1, 0, f) == SS_ERR_COUNT, "%s n = 0", ss_kind_name(kinds[k]));
+        CHECK(ss_generate(kinds[k], 1, 10, NULL) == SS_ERR_NULL, "%s NULL",
+              ss_kind_name(kinds[k]));
+    }
+    CHECK(ss_generate_u32(SS_POISSON, 1, (1u << 27) + 1u, a) == SS_ERR_TOO_LARGE,
+          "poisson n > 2^27");
+
+    free(a);
+    free(b);
+    free(f);
+    free(dd);
+    return check_done("bluenoise");
+}

@@ -65,7 +65,11 @@
 
 #ifndef SSDEF
 #ifdef STRATSAMP_STATIC
+#if defined(__GNUC__) || defined(__clang__)
+#define SSDEF static __attribute__((unused)) /* a private copy need not use every function */
+#else
 #define SSDEF static
+#endif
 #else
 #define SSDEF extern
 #endif

@@ -2,9 +2,10 @@
    (see the end of stratsamp.h)
 
    The GPU computes the same 32-bit fixed-point points as the CPU, bit for bit: PJ
-   (progressive jittered), Owen-scrambled Sobol and PMJ02. It uses the integer hash of stratsamp.h,
-   ported to GLSL step by step, so there is no table of random numbers to upload and no float
-   arithmetic anywhere on the way to an output bit.
+   (progressive jittered), Owen-scrambled Sobol and PMJ02. It uses the integer hash of
+   stratsamp.h, ported to GLSL step by step, so there is no table of random numbers to upload
+   (the thesis's own limitation, its section 3.6) and no float arithmetic anywhere on the way
+   to an output bit.
 
    Do this:
       #define STRATSAMP_IMPLEMENTATION        (in one file, for stratsamp.h)
@@ -16,8 +17,10 @@
       // 1. You have a current GL context (GL 3.3 core / GLES 3.0 for the fragment path,
       //    GL 4.3 / GLES 3.1 for the compute path) and its proc-address loader:
       ssgl_context gl;
-      int r = ssgl_init(&gl, (ssgl_loadfn)SDL_GL_GetProcAddress);   // or glfw, eglGetProcAddress
+      int r = ssgl_init(&gl, SDL_GL_GetProcAddress);   // void *(*)(const char *)
       if (r < 0) { fprintf(stderr, "%s\n", ssgl_strerror(r)); ... }
+      //    (glfwGetProcAddress and eglGetProcAddress return a function pointer: wrap them in
+      //     a function that memcpy's it into a void *, as ssgl__osmesa_load below does)
 
       // 2. Read points back, exactly what ss_generate_u32 / ss_generate give:
       r = ssgl_generate(&gl, SS_PJ, seed, n, xy_float, 0);          // or ssgl_generate_u32
@@ -44,7 +47,7 @@
                 draws one triangle, viewported and scissored to the texels [0, min(4^(k+1), n));
                 each fragment is one point: the points of the new level 4^k <= i < 4^(k+1) read
                 their parent i mod 4^k from the previous level's texture, the older ones are
-                copied. log4(n) + 2 passes, about 4n/3 fragments. GL 3.3 core or GLES 3.0.
+                copied. 1 + ceil(log4 n) passes, about 4n/3 fragments. GL 3.3 core or GLES 3.0.
                 PMJ02 the same way with levels of 2^k (point 2^k + j reads the points
                 j ^ t_x[k] and j ^ t_y[k] of the previous level); Sobol is one pass (it has
                 random access). n <= W * max texture height (2^26 on most GPUs).
@@ -70,10 +73,12 @@
       GL failure) and set ctx->used_cpu; never otherwise.
 
    GL STATE
-      Calls leave framebuffer 0, program 0, vertex array 0, texture 0 on unit 0 (GL_TEXTURE0
-      active), buffer 0 on GL_SHADER_STORAGE_BUFFER and GL_PIXEL_PACK_BUFFER bound, and
-      GL_SCISSOR_TEST, GL_DEPTH_TEST, GL_STENCIL_TEST, GL_CULL_FACE, GL_BLEND and
-      GL_RASTERIZER_DISCARD disabled; they change the viewport. Save what you need around them.
+      Calls may change, and then leave: framebuffer 0, program 0, vertex array 0, texture 0 on
+      unit 0 (GL_TEXTURE0 active), buffer 0 on GL_SHADER_STORAGE_BUFFER and
+      GL_PIXEL_PACK_BUFFER, the header's buffer on shader storage binding point 0, the pack
+      alignment 4 and row length 0, GL_SCISSOR_TEST, GL_DEPTH_TEST, GL_STENCIL_TEST,
+      GL_CULL_FACE, GL_BLEND and GL_RASTERIZER_DISCARD disabled, and the viewport. Save what
+      you need around them.
       The context struct holds the GL function pointers: no global state; one ssgl_context per
       GL context, used from the thread where that context is current. Do not copy or move an
       ssgl_context made by ssgl_init_osmesa (OSMesa draws into a buffer inside it).
@@ -515,7 +520,10 @@ static const char ssgl__glsl_pmj02[] =
     "    }\n"
     "    return (v | (ss_rand(key, 0u) & ~known)) ^ flips;\n"
     "}\n"
-    "uvec2 pmj02_at(uint i) { return uvec2(pmj02_coord(u_kx, 0u, i), pmj02_coord(u_ky, 1u, i)); }\n";
+    "uvec2 pmj02_at(uint i)\n"
+    "{\n"
+    "    return uvec2(pmj02_coord(u_kx, 0u, i), pmj02_coord(u_ky, 1u, i));\n"
+    "}\n";
 
 /* A triangle that covers the viewport; no vertex buffer. */
 static const char ssgl__glsl_vs[] =
@@ -1256,7 +1264,9 @@ SSGLDEF const char *ssgl_strerror(int code)
 {
     switch (code) {
     case SSGL_ERR_NO_CONTEXT: return "no GL context (none current, or OSMesa could not make one)";
-    case SSGL_ERR_VERSION: return "the GL version is too low (fragment path: GL 3.3 or GLES 3.0; compute path: GL 4.3 or GLES 3.1)";
+    case SSGL_ERR_VERSION:
+        return "the GL version is too low (fragment path: GL 3.3 or GLES 3.0; compute path: "
+               "GL 4.3 or GLES 3.1)";
     case SSGL_ERR_LOAD: return "the GL loader lacks a function stratsamp_gl needs";
     case SSGL_ERR_COMPILE: return "a GLSL shader failed to compile (see ssgl_info_log)";
     case SSGL_ERR_LINK: return "a GLSL program failed to link (see ssgl_info_log)";

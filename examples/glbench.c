@@ -104,7 +104,8 @@ static int table(ssgl_context *gl, ss_kind kind, int quick)
            "frag+read", "comp+read");
     for (j = 0; j < sizeof sizes / sizeof sizes[0]; ++j) {
         uint32_t n = sizes[j];
-        int reps = n <= 65536u ? (quick ? 5 : 20) : n <= 1048576u ? (quick ? 2 : 5) : (quick ? 1 : 3);
+        int reps = n <= 65536u ? (quick ? 5 : 20) : n <= 1048576u ? (quick ? 2 : 5)
+                                                                 : (quick ? 1 : 3);
         int e1, e2, e3, e4;
         double c = time_cpu(kind, n, reps, xy);
         double f = time_gpu(gl, kind, n, SSGL_FRAGMENT, 0, reps, xy, &e1);

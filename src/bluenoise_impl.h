@@ -697,20 +697,31 @@ static int ss__ds_run(uint32_t seed, uint32_t n, uint32_t e2, uint32_t jit, uint
     unsigned char *state = NULL;
     uint64_t *lo = NULL;
     ptrdiff_t off[256];
-    uint32_t noff = 0, i, j, M = 0, sp = 0, scap = 1024, kp = ss__key(seed, 0);
-    uint32_t kx = ss__key(seed, 1), ky = ss__key(seed, 2), thr, need, cum, b, nt;
+    uint32_t noff = 0, nfut, i, j, M = 0, sp = 0, scap = 1024, kp = ss__key(seed, 0);
+    uint32_t *acc_list = NULL, acap;
+    uint32_t kx = ss__key(seed, 1), ky = ss__key(seed, 2), thr, need, cum, b, nt, k;
     size_t WW = (size_t)W * W, out;
     int res = SS_OK, di, dj, norm;
-    /* the exclusion offsets, nearest first */
+    /* the exclusion offsets, nearest first; the first nfut of them point forward in raster
+       order (a larger index), the rest backward */
     for (norm = 1; norm < (int)e2; ++norm)
         for (dj = -7; dj <= 7; ++dj)
             for (di = -7; di <= 7; ++di)
-                if (di * di + dj * dj == norm) off[noff++] = (ptrdiff_t)dj * (ptrdiff_t)W + di;
+                if (di * di + dj * dj == norm && (dj > 0 || (dj == 0 && di > 0)))
+                    off[noff++] = (ptrdiff_t)dj * (ptrdiff_t)W + di;
+    nfut = noff;
+    for (norm = 1; norm < (int)e2; ++norm)
+        for (dj = -7; dj <= 7; ++dj)
+            for (di = -7; di <= 7; ++di)
+                if (di * di + dj * dj == norm && !(dj > 0 || (dj == 0 && di > 0)))
+                    off[noff++] = (ptrdiff_t)dj * (ptrdiff_t)W + di;
     state = (unsigned char *)ss__alloc(WW);
     hist = (uint32_t *)ss__alloc(sizeof(uint32_t) * 65536u);
     stack = (uint32_t *)ss__alloc(sizeof(uint32_t) * scap);
     lo = (uint64_t *)ss__alloc(sizeof(uint64_t) * ((size_t)L + 1u));
-    if (!state || !hist || !stack || !lo) {
+    acap = n + n / 8u + 64u;
+    acc_list = (uint32_t *)ss__alloc(sizeof(uint32_t) * (size_t)acap);
+    if (!state || !hist || !stack || !lo || !acc_list) {
         res = SS_ERR_NOMEM;
         goto done;
     }
@@ -729,14 +740,18 @@ static int ss__ds_run(uint32_t seed, uint32_t n, uint32_t e2, uint32_t jit, uint
             stack[0] = (uint32_t)(row + i);
             sp = 1;
             while (sp) {
-                uint32_t t = stack[sp - 1u], pt, k, pend = 0, acc = 0;
+                uint32_t t = stack[sp - 1u], pt, k, nk, pend = 0, acc = 0;
                 if (state[t]) {
                     --sp;
                     continue;
                 }
                 pt = SS__DS_PRIO(t);
-                /* branch-free: any chosen lower neighbour? else any unresolved one? */
-                for (k = 0; k < noff; ++k) {
+                /* branch-free: any chosen lower neighbour? else any unresolved one? At the
+                   bottom of the stack t is the raster cursor: every site before it is
+                   resolved and none of its neighbours is chosen (it would be flagged), so only
+                   the forward offsets can matter. */
+                nk = sp == 1u ? nfut : noff;
+                for (k = 0; k < nk; ++k) {
                     uint32_t u = (uint32_t)((ptrdiff_t)t + off[k]);
                     uint32_t su = state[u], lower = SS__DS_PRIO(u) < pt;
                     acc |= lower & (su == 1u);
@@ -760,7 +775,18 @@ static int ss__ds_run(uint32_t seed, uint32_t n, uint32_t e2, uint32_t jit, uint
                     stack[sp++] = pend;
                 } else {
                     state[t] = 1;
-                    ++M;
+                    if (M == acap) {
+                        uint32_t *na = (uint32_t *)ss__alloc(sizeof(uint32_t) * 2u * (size_t)acap);
+                        if (!na) {
+                            res = SS_ERR_NOMEM;
+                            goto done;
+                        }
+                        memcpy(na, acc_list, sizeof(uint32_t) * (size_t)acap);
+                        ss__free(acc_list);
+                        acc_list = na;
+                        acap *= 2u;
+                    }
+                    acc_list[M++] = t;
                     hist[pt >> 16]++;
                     /* no neighbour is chosen (a chosen one would have flagged t) */
                     for (k = 0; k < noff; ++k) state[(size_t)((ptrdiff_t)t + off[k])] = 2;
@@ -785,31 +811,27 @@ static int ss__ds_run(uint32_t seed, uint32_t n, uint32_t e2, uint32_t jit, uint
         goto done;
     }
     nt = 0;
-    for (j = 0; j < L; ++j) {
-        size_t row = (size_t)(j + SS__DS_PAD) * W + SS__DS_PAD;
-        for (i = 0; i < L; ++i)
-            if (state[row + i] == 1) {
-                uint32_t pu = SS__DS_PRIO(row + i);
-                if ((pu >> 16) == b) tie[nt++] = pu;
-            }
+    for (i = 0; i < M; ++i) {
+        uint32_t pu = SS__DS_PRIO(acc_list[i]);
+        if ((pu >> 16) == b) tie[nt++] = pu;
     }
     thr = ss__ds_heapsort(tie, nt, need);
-    /* the samples: uniform in the central jit/256 of each kept area, per axis */
+    /* the samples, in the order the areas were resolved: uniform in the central jit/256 of
+       each kept area, per axis */
     for (i = 0; i <= L; ++i) lo[i] = (((uint64_t)i << 32) + L - 1u) / L;
     out = 0;
-    for (j = 0; j < L; ++j) {
-        size_t row = (size_t)(j + SS__DS_PAD) * W + SS__DS_PAD;
-        uint64_t wy = lo[j + 1u] - lo[j], ay = (wy * (256u - jit)) >> 9;
-        uint64_t by = lo[j] + ay, sy = wy - 2u * ay;
-        for (i = 0; i < L; ++i) {
-            uint64_t wx, ax;
-            uint32_t u = (uint32_t)(row + i);
-            if (state[u] != 1 || SS__DS_PRIO(u) > thr) continue;
-            wx = lo[i + 1u] - lo[i];
-            ax = (wx * (256u - jit)) >> 9;
-            ss__st(xy, out++, (uint32_t)(lo[i] + ax + (((uint64_t)ss__rand(kx, u) * (wx - 2u * ax)) >> 32)));
-            ss__st(xy, out++, (uint32_t)(by + (((uint64_t)ss__rand(ky, u) * sy) >> 32)));
-        }
+    for (k = 0; k < M; ++k) {
+        uint32_t u = acc_list[k], ci, cj;
+        uint64_t wx, ax, wy, ay;
+        if (SS__DS_PRIO(u) > thr) continue;
+        cj = u / W - SS__DS_PAD;
+        ci = u - (cj + SS__DS_PAD) * W - SS__DS_PAD;
+        wx = lo[ci + 1u] - lo[ci];
+        ax = (wx * (256u - jit)) >> 9;
+        wy = lo[cj + 1u] - lo[cj];
+        ay = (wy * (256u - jit)) >> 9;
+        ss__st(xy, out++, (uint32_t)(lo[ci] + ax + (((uint64_t)ss__rand(kx, u) * (wx - 2u * ax)) >> 32)));
+        ss__st(xy, out++, (uint32_t)(lo[cj] + ay + (((uint64_t)ss__rand(ky, u) * (wy - 2u * ay)) >> 32)));
     }
     res = (int)n;
 done:
@@ -818,6 +840,7 @@ done:
     ss__free(stack);
     ss__free(lo);
     ss__free(tie);
+    ss__free(acc_list);
     return res;
 }
 

@@ -12,6 +12,7 @@
 #include <string.h>
 
 static uint32_t *gpu_buf, *cpu_buf;
+#define BIG ((1u << 21) + 12345u) /* more than 32768 work groups of 64: a 2D dispatch */
 
 /* GPU (path) against CPU for kind / seed / n; one CHECK naming the first difference. */
 static void compare(ssgl_context *gl, ss_kind kind, uint32_t seed, uint32_t n, int path)
@@ -268,8 +269,8 @@ int main(void)
     printf("GL %d.%d%s, width %u, max texture %d, compute %d, max SSBO %d\n", gl.major,
            gl.minor, gl.es ? " ES" : "", gl.width, gl.max_texture, gl.has_compute, gl.max_ssbo);
     CHECK(gl.has_compute, "OSMesa gives a 4.3+ context with compute shaders");
-    gpu_buf = (uint32_t *)malloc(8u * (size_t)(1u << 20) + 64u);
-    cpu_buf = (uint32_t *)malloc(8u * (size_t)(1u << 20) + 64u);
+    gpu_buf = (uint32_t *)malloc(8u * (size_t)BIG + 64u);
+    cpu_buf = (uint32_t *)malloc(8u * (size_t)BIG + 64u);
     if (!gpu_buf || !cpu_buf) {
         CHECK(0, "out of memory");
         return check_done("gl");
@@ -292,6 +293,15 @@ int main(void)
     compare(&gl, SS_PMJ02, 42, 8193, SSGL_FRAGMENT);
     compare(&gl, SS_PJ, 42, 16385, SSGL_COMPUTE);
     compare(&gl, SS_PJ, 42, 5, SSGL_AUTO);
+    if (maxn >= BIG) compare(&gl, SS_PJ, 42, BIG, SSGL_COMPUTE);
+    /* a range larger than one shader storage binding allows: several dispatches */
+    {
+        int keep = gl.max_ssbo;
+        gl.max_ssbo = 1 << 16; /* 8192 points a binding */
+        compare(&gl, SS_PMJ02, 8, 100000, SSGL_COMPUTE);
+        compare_range(&gl, SS_PJ, 8, 777, 20000, SSGL_COMPUTE);
+        gl.max_ssbo = keep;
+    }
     /* index ranges */
     compare_range(&gl, SS_PJ, 11, 12345, 1000, SSGL_COMPUTE);
     compare_range(&gl, SS_PJ, 11, 12345, 1000, SSGL_FRAGMENT);

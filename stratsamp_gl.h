@@ -59,8 +59,9 @@
                 GL_MAX_SHADER_STORAGE_BLOCK_SIZE allows). GL 4.3 or GLES 3.1.
 
    BIT IDENTITY
-      u32 output is exactly ss_generate_u32(kind, seed, n) (tests/test_gl.c checks n = 1, 16,
-      1000, 65536, 2^20 for several seeds on both paths). Float output is made on the host by
+      u32 output is exactly ss_generate_u32(kind, seed, n) (tests/test_gl.c checks pj, sobol
+      and pmj02 at n = 1, 16, 1000, 65536, 2^20 for three seeds on both paths, index ranges,
+      and indices near 2^31 against ss_pj_at / ss_pmj02_at). Float output is made on the host by
       the CPU's rounding, (u >> 8) * 2^-24, so it equals ss_generate too. The GLSL below uses
       only 32-bit unsigned integer arithmetic, which GLSL defines modulo 2^32 like C.
 

@@ -19,7 +19,7 @@
      radial mean and anisotropy: Lagae and Dutre 2008) at n = 1024, with the effective
      Nyquist frequency and oscillation of Heck et al. 2013.
    Writes DIR/results.csv (sampler,n,integrand,rmse,ns_per_sample,points,seeds),
-   DIR/speed.csv, DIR/error_vs_n.png, DIR/error_vs_time.png, DIR/spectrum_<sampler>.png.
+   DIR/slopes.csv, DIR/speed.csv, DIR/error_vs_n.png, DIR/error_vs_time.png, DIR/spectrum_<sampler>.png.
    Progress goes to stderr. */
 #define _POSIX_C_SOURCE 200809L
 #define STRATSAMP_IMPLEMENTATION
@@ -29,6 +29,7 @@
 #include <stb_image_write.h>
 
 #include <gsl/gsl_qrng.h>
+#include <pthread.h>
 
 #include <errno.h>
 #include <math.h>
@@ -46,6 +47,13 @@ static double now(void)
 {
     struct timespec t;
     clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+static double cpu_now(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
     return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
 }
 
@@ -106,7 +114,7 @@ static void img_line(image *im, double x0, double y0, double x1, double y1, unsi
 }
 
 /* 5x7 font: each glyph is 7 rows of 5 bits (bit 4 = leftmost). Lower case prints as upper. */
-static const char font_chars[] = "0123456789ABCDEFGHIJKLMNOPQRSTUVWXYZ .,-+^/()=:_%*<>'";
+static const char font_chars[] = "0123456789ABCDEFGHIJKLMNOPQRSTUVWXYZ .,-+^/()=:_%*<>'|";
 static const unsigned char font_rows[][7] = {
     {14, 17, 19, 21, 25, 17, 14}, /* 0 */
     {4, 12, 4, 4, 4, 4, 14},      /* 1 */
@@ -161,6 +169,7 @@ static const unsigned char font_rows[][7] = {
     {2, 4, 8, 16, 8, 4, 2},       /* < */
     {8, 4, 2, 1, 2, 4, 8},        /* > */
     {4, 4, 8, 0, 0, 0, 0},        /* ' */
+    {4, 4, 4, 4, 4, 4, 4},        /* | */
 };
 
 static int text_width(const char *s, int scale) { return (int)strlen(s) * 6 * scale; }
@@ -234,7 +243,7 @@ static void tick_label(char *buf, size_t sz, double v, int islog)
         if (k >= 0 && k <= 4) snprintf(buf, sz, "%d", (int)floor(pow(10.0, k) + 0.5));
         else snprintf(buf, sz, "1E%d", k);
     } else {
-        snprintf(buf, sz, "%g", v);
+        snprintf(buf, sz, "%g", fabs(v) < 1e-12 ? 0.0 : v);
     }
 }
 
@@ -384,45 +393,97 @@ static void fit(result *r)
     }
 }
 
-/* One (sampler, n) cell of the sweep: 256 seeds. Returns 0 on error. */
-static int measure(result *r, int idx, uint32_t n, uint32_t *buf, double *dbl, int seeds)
+/* The error pass runs on two threads, each over half of the seeds with its own buffers. */
+#define NTHREADS 2
+typedef struct job {
+    int kind, s0, s1, err;
+    uint32_t n;
+    uint32_t *buf;
+    double *dbl;
+    double sq[NINT], cnt;
+} job;
+
+static void *error_pass(void *arg)
 {
-    double sq[NINT], ref[NINT], cnt = 0, tgen = 0, t0, best;
-    int s, f, k = r->kind;
+    job *jb = (job *)arg;
+    double ref[NINT];
+    int s, f;
     for (f = 0; f < NINT; ++f) {
-        sq[f] = 0;
+        jb->sq[f] = 0;
         ss_integrand_reference((ss_integrand)f, &ref[f]);
     }
-    for (s = 0; s < seeds; ++s) {
-        int m, i;
-        t0 = now();
-        m = ss_generate_u32((ss_kind)k, (uint32_t)s + 1u, n, buf);
-        tgen += now() - t0;
+    jb->cnt = 0;
+    jb->err = 0;
+    for (s = jb->s0; s < jb->s1; ++s) {
+        int m = ss_generate_u32((ss_kind)jb->kind, (uint32_t)s + 1u, jb->n, jb->buf), i;
         if (m <= 0) {
-            fprintf(stderr, "bench: %s n=%u: %s\n", ss_kind_name((ss_kind)k), n, ss_strerror(m));
-            return 0;
+            jb->err = m;
+            return NULL;
         }
-        for (i = 0; i < 2 * m; ++i) dbl[i] = ss_to_double(buf[i]);
-        cnt += m;
+        for (i = 0; i < 2 * m; ++i) jb->dbl[i] = ss_to_double(jb->buf[i]);
+        jb->cnt += m;
         for (f = 0; f < NINT; ++f) {
             double est;
-            ss_integrate((ss_integrand)f, dbl, (uint32_t)m, &est);
-            sq[f] += (est - ref[f]) * (est - ref[f]);
+            ss_integrate((ss_integrand)f, jb->dbl, (uint32_t)m, &est);
+            jb->sq[f] += (est - ref[f]) * (est - ref[f]);
         }
     }
-    best = tgen;
-    /* a second, untimed-per-call pass of generation only, when cheap (timer overhead and the
-       machine's two speeds make the best of the two the fairer figure) */
-    if (tgen < 1.0) {
+    return NULL;
+}
+
+/* One (sampler, n) cell of the sweep: the RMSE over `seeds` seeds (two threads), and the
+   generation time per sample, measured alone on one thread: calls back to back, as many as
+   fit in about 0.2 s (at least one, at most all seeds), twice when cheap, best pass (the
+   machine has two speeds). Returns 0 on error. */
+static int measure(result *r, int idx, uint32_t n, uint32_t **bufs, double **dbls, int seeds)
+{
+    double t0, t1, best, sq[NINT], cnt = 0;
+    int s, f, k = r->kind, pass, reps, m, t, started[NTHREADS];
+    job jobs[NTHREADS];
+    pthread_t th[NTHREADS];
+    t0 = now();
+    m = ss_generate_u32((ss_kind)k, 1u, n, bufs[0]);
+    t1 = now() - t0;
+    if (m <= 0) {
+        fprintf(stderr, "bench: %s n=%u: %s\n", ss_kind_name((ss_kind)k), n, ss_strerror(m));
+        return 0;
+    }
+    best = t1 / m;
+    reps = t1 > 0 ? (int)(0.2 / t1) : seeds;
+    if (reps > seeds) reps = seeds;
+    for (pass = 0; reps >= 1 && pass < 2; ++pass) {
+        double pts = 0;
         t0 = now();
-        for (s = 0; s < seeds; ++s) ss_generate_u32((ss_kind)k, (uint32_t)s + 1u, n, buf);
-        sink += buf[0];
+        for (s = 0; s < reps; ++s) pts += ss_generate_u32((ss_kind)k, (uint32_t)s + 1u, n, bufs[0]);
         t0 = now() - t0;
-        if (t0 < best) best = t0;
+        sink += bufs[0][0];
+        if (t0 / pts < best) best = t0 / pts;
+    }
+    for (t = 0; t < NTHREADS; ++t) {
+        jobs[t].kind = k;
+        jobs[t].n = n;
+        jobs[t].s0 = seeds * t / NTHREADS;
+        jobs[t].s1 = seeds * (t + 1) / NTHREADS;
+        jobs[t].buf = bufs[t];
+        jobs[t].dbl = dbls[t];
+        started[t] = t > 0 && pthread_create(&th[t], NULL, error_pass, &jobs[t]) == 0;
+        if (t > 0 && !started[t]) error_pass(&jobs[t]); /* no thread: do it here */
+    }
+    error_pass(&jobs[0]);
+    for (t = 1; t < NTHREADS; ++t)
+        if (started[t]) pthread_join(th[t], NULL);
+    for (f = 0; f < NINT; ++f) sq[f] = 0;
+    for (t = 0; t < NTHREADS; ++t) {
+        if (jobs[t].err < 0) {
+            fprintf(stderr, "bench: %s n=%u: %s\n", ss_kind_name((ss_kind)k), n, ss_strerror(jobs[t].err));
+            return 0;
+        }
+        cnt += jobs[t].cnt;
+        for (f = 0; f < NINT; ++f) sq[f] += jobs[t].sq[f];
     }
     r->n[idx] = n;
     r->points[idx] = cnt / seeds;
-    r->ns[idx] = best * 1e9 / cnt;
+    r->ns[idx] = best * 1e9;
     for (f = 0; f < NINT; ++f) r->rmse[idx][f] = sqrt(sq[f] / seeds);
     return 1;
 }
@@ -496,7 +557,7 @@ static const char *who_name(int who)
 static int spectrum(result *r, const char *dir, int quick, double *pts_scratch, uint32_t *ubuf)
 {
     const uint32_t n = 1024;
-    const int R = quick ? 128 : 224, K = quick ? 4 : 10, W = 2 * R + 1;
+    const int R = quick ? 128 : 224, K = quick ? 4 : 8, W = 2 * R + 1;
     double *p = (double *)calloc((size_t)W * W, sizeof(double));
     double *mean = (double *)malloc((R + 1) * sizeof(double));
     double *an = (double *)malloc((R + 1) * sizeof(double));
@@ -682,8 +743,8 @@ int main(int argc, char **argv)
     const char *dir = "build/bench";
     int quick = 0, i, j, f, nres = 0, kinds[SS_KIND_COUNT];
     result *res;
-    uint32_t *ubuf;
-    double *dbl;
+    uint32_t *ubuf, *ubufs[NTHREADS];
+    double *dbl, *dbls[NTHREADS];
     float *fbuf;
     FILE *csv;
     char path[1024];
@@ -712,6 +773,16 @@ int main(int argc, char **argv)
     res = (result *)calloc(SS_KIND_COUNT, sizeof *res);
     ubuf = (uint32_t *)malloc(sizeof(uint32_t) * 2 * ((size_t)1 << 22));
     dbl = (double *)malloc(sizeof(double) * 2 * ((size_t)1 << maxk));
+    ubufs[0] = ubuf;
+    dbls[0] = dbl;
+    for (i = 1; i < NTHREADS; ++i) {
+        ubufs[i] = (uint32_t *)malloc(sizeof(uint32_t) * 2 * ((size_t)1 << maxk));
+        dbls[i] = (double *)malloc(sizeof(double) * 2 * ((size_t)1 << maxk));
+        if (!ubufs[i] || !dbls[i]) {
+            fprintf(stderr, "bench: out of memory\n");
+            return 1;
+        }
+    }
     fbuf = (float *)malloc(sizeof(float) * 2 * ((size_t)1 << 22));
     if (!res || !ubuf || !dbl || !fbuf) {
         fprintf(stderr, "bench: out of memory\n");
@@ -724,30 +795,40 @@ int main(int argc, char **argv)
 
     /* ---- the sweep ---- */
     {
-        /* per-sampler time budget: the sweep stops before a size whose predicted cost would
-           exceed it (the fast samplers reach the last size; n <= 2^16 unless very slow) */
-        double budget = quick ? 5.0 : 40.0;
+        /* Per-sampler budget in CPU seconds (both threads), so the scope does not depend on
+           what else the machine runs: the sweep stops before a size whose predicted cost would
+           exceed it. Above n = 4096 a sampler slower than 300 ns/sample measures only the
+           powers of two. Each sampler also gets its share of a wall-clock budget for the sweep,
+           which keeps the whole run bounded on a busy machine. */
+        double budget = quick ? 8.0 : 150.0, wall_cap = quick ? 50.0 : 420.0;
         for (i = 0; i < nres; ++i) {
             result *r = &res[i];
-            double t0 = now(), last = 0;
+            double c0 = cpu_now(), last = 0, last_n = 0;
+            /* this sampler's share of the wall-clock time left (the fast ones use little of
+               it, which leaves more to the slow ones that come later) */
+            double w0 = now(), wall_share = (wall_cap - (w0 - t_start)) / (nres - i);
             r->kind = kinds[i];
             progress("sweep %s", ss_kind_name((ss_kind)r->kind), 0);
             for (j = 0; j < nn; ++j) {
-                double elapsed = now() - t0, cost_pt;
+                double used = cpu_now() - c0;
                 uint32_t n = nlist[j];
-                if (j > 0) {
-                    cost_pt = last / ((double)nlist[j - 1] * NSEEDS);
-                    if (elapsed + cost_pt * (double)n * NSEEDS * 1.3 > budget && n > 1024) {
-                        if (n <= 65536 || !quick)
-                            fprintf(stderr, "[bench] %s: stopping before n = %u (time budget %.0f s)\n",
-                                    ss_kind_name((ss_kind)r->kind), n, budget);
+                if (r->nn > 0) {
+                    double cost_pt = last / (last_n * NSEEDS), ns_now = r->ns[r->nn - 1];
+                    if (!is_pow2(n) && n > 4096 && ns_now > 300) continue;
+                    double wall_used = now() - w0, wall_pred = wall_used / (used > 0 ? used : 1e-9) *
+                                                                  cost_pt * (double)n * NSEEDS * 1.3;
+                    int over_cpu = used + cost_pt * (double)n * NSEEDS * 1.3 > budget;
+                    if (n > 1024 && (over_cpu || wall_used + wall_pred > wall_share)) {
+                        fprintf(stderr, "[bench] %s: stopping before n = %u (%s)\n", ss_kind_name((ss_kind)r->kind),
+                                n, over_cpu ? "CPU budget" : "share of the wall-clock budget");
                         break;
                     }
                 }
-                if (!measure(r, r->nn, n, ubuf, dbl, NSEEDS)) return 1;
+                if (!measure(r, r->nn, n, ubufs, dbls, NSEEDS)) break; /* said on stderr */
                 r->nn++;
-                last = now() - t0 - elapsed;
-                if (n >= 65536) progress("  %s n=%.0f", ss_kind_name((ss_kind)r->kind), n);
+                last = cpu_now() - c0 - used;
+                last_n = n;
+                if (n >= 16384) progress("  %s n=%.0f", ss_kind_name((ss_kind)r->kind), n);
             }
             fit(r);
         }
@@ -816,6 +897,20 @@ int main(int argc, char **argv)
         printf("\n");
     }
     fflush(stdout);
+    snprintf(path, sizeof path, "%s/slopes.csv", dir);
+    csv = fopen(path, "w");
+    if (csv) {
+        fprintf(csv, "sampler,integrand,slope_pow2,slope_all,max_n,target_rmse,time_to_target_us\n");
+        for (i = 0; i < nres; ++i)
+            for (f = 0; f < NINT; ++f) {
+                double b = res[i].tte_b[f];
+                fprintf(csv, "%s,%s,%.4f,%.4f,%u,%.0e,%.6g\n", ss_kind_name((ss_kind)res[i].kind),
+                        ss_integrand_name((ss_integrand)f), res[i].slope_p2[f], res[i].slope_all[f],
+                        res[i].nn ? res[i].n[res[i].nn - 1] : 0, target[f],
+                        b < 0 ? exp((log(target[f]) - res[i].tte_a[f]) / b) * 1e-3 : HUGE_VAL);
+            }
+        fclose(csv);
+    }
 
     /* ---- plots ---- */
     snprintf(path, sizeof path, "%s/error_vs_n.png", dir);
@@ -844,9 +939,14 @@ int main(int argc, char **argv)
         gh = nc; who[nc] = C_GSL_HALTON; cn[nc++] = 1u << 22;
         for (i = 0; i < nres; ++i) {
             int kd = res[i].kind;
-            double nsp = res[i].nn ? res[i].ns[res[i].nn - 1] : 1;
-            uint32_t n = 1u << 22;
-            while (n > (1u << 16) && nsp * 1e-9 * n > cap) n >>= 1;
+            /* the largest n <= 2^22 whose run fits the cap, found by doubling from 2^16 with
+               real runs (the cost per point of some samplers grows with n) */
+            uint32_t n = 1u << 16;
+            double t = run_once(kd, n, fbuf, 777u);
+            while (n < (1u << 22) && t * 2.2 <= cap) {
+                n <<= 1;
+                t = run_once(kd, n, fbuf, 777u);
+            }
             who[nc] = kd;
             cn[nc] = n;
             if (kd == SS_SOBOL) sob = nc;
@@ -872,10 +972,16 @@ int main(int argc, char **argv)
                 ++nc;
             }
         }
+        /* rounds interleave the contenders; within a round a run under 50 ms is repeated
+           three times back to back (the cheap ones are the most exposed to the machine's
+           speed changes and to other load) */
         for (rd = 0; rd < rounds; ++rd)
             for (c = 0; c < nc; ++c) {
-                double t = run_once(who[c], cn[c], fbuf, 12345u + (uint32_t)rd);
-                if (t < best[c]) best[c] = t;
+                int rep, nrep = (rd > 0 && best[c] < 0.05) ? 3 : 1;
+                for (rep = 0; rep < nrep; ++rep) {
+                    double t = run_once(who[c], cn[c], fbuf, 12345u + (uint32_t)rd);
+                    if (t < best[c]) best[c] = t;
+                }
             }
         snprintf(path, sizeof path, "%s/speed.csv", dir);
         sp = fopen(path, "w");
@@ -958,5 +1064,9 @@ int main(int argc, char **argv)
     free(ubuf);
     free(dbl);
     free(fbuf);
+    for (i = 1; i < NTHREADS; ++i) {
+        free(ubufs[i]);
+        free(dbls[i]);
+    }
     return 0;
 }

@@ -76,16 +76,25 @@
      that fails, so it never returns SS_ERR_NOMEM. Kensler's float formulas are replaced by
      the integer cells above, his randfloat by ss__rand, his seed products by stream keys.
 
-   Draw streams (ss__key(seed, dim)): every sampler: dim 0 = x jitter, dim 1 = y jitter.
-   N-rooks: dim 2 = x column permutation, dim 3 = y row permutation. Multi-jittered: dim 2 =
-   sub-column shuffles, dim 3 = sub-row shuffles (draw index = cell index). CMJ: dim 2 = the
-   point permutation P0, dim 3 = column permutation P1, dim 4 = sub-column permutation P2
-   (jitter draws indexed by s).
+   Draw streams ss__key(seed, base + d), base = 0x10 jittered, 0x20 N-rooks, 0x30
+   multi-jittered, 0x40 CMJ (so samplers never share draws): every sampler: d = 0 x jitter,
+   d = 1 y jitter. N-rooks: d = 2 x column permutation, d = 3 y row permutation.
+   Multi-jittered: d = 2 sub-column shuffles, d = 3 sub-row shuffles (draw index = cell
+   index). CMJ: d = 2 the point permutation P0, d = 3 column permutation P1, d = 4
+   sub-column permutation P2 (jitter draws indexed by s).
    ------------------------------------------------------------------------------------------- */
 
 #ifndef SS__MAX_N
 #define SS__MAX_N 0x7fffffffu
 #endif
+
+/* The draw streams of each sampler start at its own dimension number, so that two samplers
+   given the same seed (or independent random sampling, which uses dims 0 and 1) do not share
+   jitter draws: a jittered x would otherwise be a scaled copy of the random x. */
+#define SS__DIM_JIT 0x10u
+#define SS__DIM_NROOKS 0x20u
+#define SS__DIM_MJ 0x30u
+#define SS__DIM_CMJ 0x40u
 
 /* Block loops: the hot loops run over local arrays of SS__ST_B entries and a fixed count, which
    compilers vectorise at -O2; a partial block computes a few values that are not copied out. */
@@ -320,7 +329,8 @@ SS__INLINE uint32_t ss__mulw(uint32_t r, uint32_t w, uint32_t full)
    bounds of all nx columns in a table, each lane's row bounds stepped as the rows go by. */
 static int ss__jit_fill_narrow(uint32_t seed, uint32_t nx, uint32_t ny, void *xy)
 {
-    uint32_t kx = ss__key(seed, 0), ky = ss__key(seed, 1), n = nx * ny, i0, j, cx = 0;
+    uint32_t kx = ss__key(seed, SS__DIM_JIT + 0u), ky = ss__key(seed, SS__DIM_JIT + 1u);
+    uint32_t n = nx * ny, i0, j, cx = 0;
     uint32_t fullx = nx == 1u ? ~0u : 0u, fully = ny == 1u ? ~0u : 0u;
     uint32_t tlo[SS__ST_B], tw[SS__ST_B], xlo[SS__ST_B], xw[SS__ST_B], ylo[SS__ST_B];
     uint32_t yw[SS__ST_B], rx[SS__ST_B], ry[SS__ST_B], o[2u * SS__ST_B], y0, w0;
@@ -374,7 +384,8 @@ static int ss__jit_fill_narrow(uint32_t seed, uint32_t nx, uint32_t ny, void *xy
    (a partial chunk wastes less than one block per row: at most as much work again). */
 static int ss__jit_fill(uint32_t seed, uint32_t nx, uint32_t ny, void *xy)
 {
-    uint32_t kx = ss__key(seed, 0), ky = ss__key(seed, 1), c0, cy, j;
+    uint32_t kx = ss__key(seed, SS__DIM_JIT + 0u), ky = ss__key(seed, SS__DIM_JIT + 1u);
+    uint32_t c0, cy, j;
     uint32_t fullx = nx == 1u ? ~0u : 0u, fully = ny == 1u ? ~0u : 0u;
     uint32_t lo[SS__ST_B], w[SS__ST_B], rx[SS__ST_B], ry[SS__ST_B], o[2u * SS__ST_B];
     unsigned char *buf = (unsigned char *)xy;
@@ -421,8 +432,8 @@ SS__INLINE void ss__jit_point(uint32_t seed, uint32_t nx, uint32_t ny, uint32_t 
                               uint32_t out[2])
 {
     uint32_t cy = i / nx, cx = i - cy * nx;
-    out[0] = ss__ecell_point(cx, nx, ss__rand(ss__key(seed, 0), i));
-    out[1] = ss__ecell_point(cy, ny, ss__rand(ss__key(seed, 1), i));
+    out[0] = ss__ecell_point(cx, nx, ss__rand(ss__key(seed, SS__DIM_JIT + 0u), i));
+    out[1] = ss__ecell_point(cy, ny, ss__rand(ss__key(seed, SS__DIM_JIT + 1u), i));
 }
 
 static int ss__gen_jittered(uint32_t seed, uint32_t n, void *xy)
@@ -471,11 +482,11 @@ typedef struct ss__nrooks {
 
 SS__INLINE void ss__nrooks_init(ss__nrooks *g, uint32_t seed, uint32_t n)
 {
-    ss__perm_init(&g->px, n, ss__key(seed, 2));
-    ss__perm_init(&g->py, n, ss__key(seed, 3));
+    ss__perm_init(&g->px, n, ss__key(seed, SS__DIM_NROOKS + 2u));
+    ss__perm_init(&g->py, n, ss__key(seed, SS__DIM_NROOKS + 3u));
     ss__fcell_init(&g->f, n);
-    g->kx = ss__key(seed, 0);
-    g->ky = ss__key(seed, 1);
+    g->kx = ss__key(seed, SS__DIM_NROOKS + 0u);
+    g->ky = ss__key(seed, SS__DIM_NROOKS + 1u);
 }
 
 SS__INLINE void ss__nrooks_point(const ss__nrooks *g, uint32_t i, uint32_t out[2])
@@ -538,8 +549,9 @@ SSDEF int ss_nrooks_at(uint32_t seed, uint32_t n, uint32_t i, uint32_t out[2])
 
 static int ss__mj_fill(uint32_t seed, uint32_t nx, uint32_t ny, void *xy)
 {
-    uint32_t n = nx * ny, kx = ss__key(seed, 0), ky = ss__key(seed, 1);
-    uint32_t ks = ss__key(seed, 2), kr = ss__key(seed, 3), cx, cy, p, k;
+    uint32_t n = nx * ny, kx = ss__key(seed, SS__DIM_MJ + 0u), ky = ss__key(seed, SS__DIM_MJ + 1u);
+    uint32_t ks = ss__key(seed, SS__DIM_MJ + 2u), kr = ss__key(seed, SS__DIM_MJ + 3u);
+    uint32_t cx, cy, p, k;
     ss__fcell f;
     ss__fcell_init(&f, n);
     /* Rows: sub-rows cy * nx + cx, shuffled within the row (inside-out Fisher-Yates: the
@@ -613,13 +625,13 @@ SS__INLINE void ss__cmj_init(ss__cmj *g, uint32_t seed, uint32_t n)
     g->inv = (uint32_t)(((((uint64_t)1) << g->ish) + m - 1u) / m);
     g->m = m;
     g->n2 = n2;
-    ss__perm_init(&g->ps, n, ss__key(seed, 2));
-    ss__perm_init(&g->pc, m, ss__key(seed, 3));
-    ss__perm_init(&g->pd, n2, ss__key(seed, 4));
+    ss__perm_init(&g->ps, n, ss__key(seed, SS__DIM_CMJ + 2u));
+    ss__perm_init(&g->pc, m, ss__key(seed, SS__DIM_CMJ + 3u));
+    ss__perm_init(&g->pd, n2, ss__key(seed, SS__DIM_CMJ + 4u));
     ss__fcell_init(&g->fx, m * n2);
     ss__fcell_init(&g->fy, n);
-    g->kx = ss__key(seed, 0);
-    g->ky = ss__key(seed, 1);
+    g->kx = ss__key(seed, SS__DIM_CMJ + 0u);
+    g->ky = ss__key(seed, SS__DIM_CMJ + 1u);
 }
 
 SS__INLINE void ss__cmj_point(const ss__cmj *g, uint32_t i, uint32_t out[2])

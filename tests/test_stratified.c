@@ -522,8 +522,8 @@ static void check_cmj_huge(void)
 
 /* Bits pinned: a checksum of every sampler's output, the same on every platform, compiler
    and -O level (the generators use integer arithmetic only). */
-#define PIN_A 0x280841dbu, 0xf3d0998du, 0x3584aa58u, 0x54cc4c3bu
-#define PIN_B 0x9083279eu, 0x105471c0u, 0xfd6fc28au, 0xa1cbaa3fu
+#define PIN_A 0xc91a9742u, 0x06a6cb09u, 0x543e6b0bu, 0xfd1a10f2u
+#define PIN_B 0x34957f19u, 0x099b0cd0u, 0xa38f78c5u, 0x5c7bb716u
 static uint32_t digest(ss_kind kind, uint32_t seed, uint32_t n)
 {
     uint32_t *u = (uint32_t *)malloc(sizeof(uint32_t) * 2u * n), h = 2166136261u, i;
@@ -572,6 +572,21 @@ int main(void)
                 fail_alloc = 0;
                 CHECK(a == b, "%s n=%u: same bits when STRATSAMP_MALLOC fails", ss_kind_name(kinds[k]), nn[t]);
             }
+    }
+    /* no two samplers (nor independent random) share draws under one seed: their n = 1
+       points, pure jitter, all differ */
+    {
+        uint32_t bad = 0;
+        for (seed = 0; seed < 200u; ++seed) {
+            uint32_t pt[5][2];
+            int a, b;
+            ss_generate_u32(SS_RANDOM, seed, 1, pt[4]);
+            for (k = 0; k < 4; ++k) ss_generate_u32(kinds[k], seed, 1, pt[k]);
+            for (a = 0; a < 5; ++a)
+                for (b = a + 1; b < 5; ++b)
+                    if (pt[a][0] == pt[b][0] || pt[a][1] == pt[b][1]) ++bad;
+        }
+        CHECK(bad == 0, "samplers draw from their own streams (%u shared)", bad);
     }
     /* pinned bits: a different compiler, -O level, -ffast-math or platform must agree */
     {

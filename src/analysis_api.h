@@ -33,7 +33,10 @@ typedef enum ss_discrepancy_kind {
 } ss_discrepancy_kind;
 
 /* ss_discrepancy uses the exact double sum for n <= SS_DISCREPANCY_EXACT_MAX and the
-   O(n log n) decomposition above it; the two agree to about 1e-12 relative (tested). */
+   O(n log n) decomposition above it. The two agree to a few 1e-15 absolute (tested to 1e-10
+   relative + 2e-14 absolute): both end in a cancellation against the constant term (16/9 for
+   WD^2), which bounds the relative accuracy of a tiny discrepancy in double precision (as it
+   does scipy's). */
 #define SS_DISCREPANCY_EXACT_MAX 256u
 SSDEF int ss_discrepancy(ss_discrepancy_kind kind, const double *xy, uint32_t n, double *out);
 /* The direct O(n^2) sum, as scipy computes it. */

@@ -70,7 +70,7 @@ static void compare_paths(const char *what, const double *xy, uint32_t n)
         int r3 = ss_discrepancy((ss_discrepancy_kind)k, xy, n, &c);
         CHECK(r1 == SS_OK && r2 == SS_OK && r3 == SS_OK, "%s n=%u kind %d: codes %d %d %d", what,
               n, k, r1, r2, r3);
-        CHECK(rel_close(b, a, 1e-10, 1e-15), "%s n=%u kind %d: fast %.17g exact %.17g", what, n, k,
+        CHECK(rel_close(b, a, 1e-10, 2e-14), "%s n=%u kind %d: fast %.17g exact %.17g", what, n, k,
               b, a);
         CHECK(c == (n <= SS_DISCREPANCY_EXACT_MAX ? a : b), "%s n=%u kind %d: ss_discrepancy "
               "picked the wrong path", what, n, k);

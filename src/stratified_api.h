@@ -7,7 +7,22 @@
    and then write nothing; the _at functions return SS_OK or a negative ss_result.
    Errors: NULL pointer -> SS_ERR_NULL; a count of 0 -> SS_ERR_COUNT; a count or grid beyond
    SS__MAX_N = 2^31 - 1 points (or nx * ny overflowing 32 bits), or i >= the count ->
-   SS_ERR_TOO_LARGE. The guarantees of each sampler are listed at its implementation.
+   SS_ERR_TOO_LARGE. The full guarantees are listed at the implementation; in short:
+     sampler          guarantee                                     random access  cost
+     jittered         one point per cell of nx x ny (row-major)     yes, O(1)      O(n)
+     N-rooks          one per 1/n column and per 1/n row            yes, O(1)      O(n)
+     multi-jittered   jittered on nx x ny and N-rooks at once       no             O(n)
+     CMJ              one per 1/n row, at most one per 1/(m n2)     yes, O(1)      O(n)
+                      column, m x n2 bands; multi-jittered when
+                      m = floor(sqrt n) divides n
+   Exact in u32 and double; in float for strata at most 2^24 across. No memory beyond the
+   output, except CMJ's batch (about 8 sqrt(n) bytes, optional).
+   Papers: Cook, Porter, Carpenter, "Distributed ray tracing", SIGGRAPH '84 (Computer
+   Graphics 18(3)), 1984, and Cook, "Stochastic sampling in computer graphics", ACM TOG 5(1),
+   1986 (jittered); McKay, Beckman, Conover, Technometrics 21(2), 1979, and Shirley,
+   "Discrepancy as a quality measure for sample distributions", Eurographics '91 (N-rooks);
+   Chiu, Shirley, Wang, "Multi-jittered sampling", Graphics Gems IV, 1994, 370-374;
+   Kensler, "Correlated Multi-Jittered Sampling", Pixar Technical Memo 13-01, 2013.
    ------------------------------------------------------------------------------------------- */
 #ifndef STRATSAMP_NO_STRATIFIED
 

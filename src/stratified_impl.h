@@ -13,8 +13,9 @@
    <= 2^24: jittered and N-rooks on every axis of at most 2^24 cells; multi-jittered and CMJ
    for n <= 2^24 (for larger n they place points in 2^-32-grid sub-cells, so a float rounding
    may leave even a coarse cell). Every coordinate is in [0,1) in every output type.
-   Speed: the batch loops work in blocks of SS__ST_B points with fixed-count inner loops that
-   compilers vectorise; power-of-two cell counts take the top bits directly (same bits).
+   Speed: the batch loops work in blocks of SS__ST_B = 256 points with fixed-count inner
+   loops that compilers vectorise (up to 10 KiB of stack); power-of-two cell counts take the
+   top bits directly (same bits).
 
    JITTERED (stratified) sampling. Cook, R. L., Porter, T., Carpenter, L., "Distributed ray
    tracing", Computer Graphics (SIGGRAPH '84) 18(3), 137-145, 1984; Cook, R. L., "Stochastic

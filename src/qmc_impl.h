@@ -127,7 +127,8 @@ SSDEF int ss_sobol_shuffled_at(uint32_t seed, uint32_t i, uint32_t out[2])
 
 #if !defined(STRATSAMP_NO_SIMD) && !defined(__TINYC__) && \
     (defined(__x86_64__) || defined(__i386__)) && \
-    (defined(__clang__) || (defined(__GNUC__) && (__GNUC__ > 4 || (__GNUC__ == 4 && __GNUC_MINOR__ >= 9))))
+    (defined(__clang__) ||                                                                   \
+     (defined(__GNUC__) && (__GNUC__ > 4 || (__GNUC__ == 4 && __GNUC_MINOR__ >= 9))))
 #define SS__QMC_AVX2 1
 #else
 #define SS__QMC_AVX2 0
@@ -193,10 +194,12 @@ SS__INLINE SS__AVX2 __m256i ss__v_owen_rev(__m256i r, __m256i hv, __m256i mv)
 
 SS__INLINE SS__AVX2 __m256i ss__v_sobol_d1r(__m256i v)
 {
-    v = _mm256_xor_si256(v, _mm256_and_si256(_mm256_srli_epi32(v, 1), _mm256_set1_epi32(0x55555555)));
-    v = _mm256_xor_si256(v, _mm256_and_si256(_mm256_srli_epi32(v, 2), _mm256_set1_epi32(0x33333333)));
-    v = _mm256_xor_si256(v, _mm256_and_si256(_mm256_srli_epi32(v, 4), _mm256_set1_epi32(0x0f0f0f0f)));
-    v = _mm256_xor_si256(v, _mm256_and_si256(_mm256_srli_epi32(v, 8), _mm256_set1_epi32(0x00ff00ff)));
+    const __m256i m1 = _mm256_set1_epi32(0x55555555), m2 = _mm256_set1_epi32(0x33333333);
+    const __m256i m4 = _mm256_set1_epi32(0x0f0f0f0f), m8 = _mm256_set1_epi32(0x00ff00ff);
+    v = _mm256_xor_si256(v, _mm256_and_si256(_mm256_srli_epi32(v, 1), m1));
+    v = _mm256_xor_si256(v, _mm256_and_si256(_mm256_srli_epi32(v, 2), m2));
+    v = _mm256_xor_si256(v, _mm256_and_si256(_mm256_srli_epi32(v, 4), m4));
+    v = _mm256_xor_si256(v, _mm256_and_si256(_mm256_srli_epi32(v, 8), m8));
     return _mm256_xor_si256(v, _mm256_srli_epi32(v, 16));
 }
 
@@ -485,7 +488,8 @@ SS__AVX2 static void ss__hamm_block_avx2(uint32_t i0, uint32_t kx, uint32_t hy, 
 {
     const __m256i K = _mm256_set1_epi32((int)kx), KM = _mm256_set1_epi32((int)((kx >> 1) | 1u));
     const __m256i H = _mm256_set1_epi32((int)hy), HM = _mm256_set1_epi32((int)((hy >> 16) | 1u));
-    const __m256i C1 = _mm256_set1_epi32((int)0x7feb352du), C2 = _mm256_set1_epi32((int)0x846ca68bu);
+    const __m256i C1 = _mm256_set1_epi32((int)0x7feb352du);
+    const __m256i C2 = _mm256_set1_epi32((int)0x846ca68bu);
     const __m256i N = _mm256_set1_epi32((int)c[0]), A8 = _mm256_set1_epi32((int)c[1]);
     const __m256i B8 = _mm256_set1_epi32((int)c[2]), A8x = _mm256_set1_epi32((int)c[3]);
     const __m256i B8x = _mm256_set1_epi32((int)c[4]), A1x = _mm256_set1_epi32((int)c[5]);

@@ -15,8 +15,12 @@ static void *test_malloc(size_t sz) { return fail_alloc ? NULL : malloc(sz); }
 
 /* Pinned outputs (the same on every platform, compiler and -O level). Sobol seed 1, points
    0..3 as x0, y0, x1, y1, ...: for the GPU port to compare against. */
-#define PIN_SOBOL 0x9df85f54u, 0xeee47f15u, 0x397838d7u, 0x717cae01u, 0xd802fa46u, 0x10d472f5u, 0x630996e8u, 0x81a8c62fu
-#define PIN_SOBOL_SHUF 0xfd72f484u, 0x75788c16u, 0x4edb834eu, 0xead352a4u, 0x192beeceu, 0x163874d3u, 0xbd4f7db1u, 0x87f3bd26u
+#define PIN_SOBOL                                                                          \
+    0x9df85f54u, 0xeee47f15u, 0x397838d7u, 0x717cae01u, 0xd802fa46u, 0x10d472f5u, 0x630996e8u, \
+        0x81a8c62fu
+#define PIN_SOBOL_SHUF                                                                     \
+    0xfd72f484u, 0x75788c16u, 0x4edb834eu, 0xead352a4u, 0x192beeceu, 0x163874d3u, 0xbd4f7db1u, \
+        0x87f3bd26u
 #define PIN_SOBOL_SUM 0xabfe2ba9u
 #define PIN_HALTON_SUM 0xc7fc0caau
 #define PIN_HAMMERSLEY_SUM 0xa40c8aedu
@@ -153,7 +157,8 @@ static void test_sobol(void)
             for (i = 0; i < 2u * K16; ++i) w[i] = (uint32_t)(ss_to_float(v[i]) * 16777216.0f) << 8;
             ok_sf += prefixes_are_nets(w, 16);
         }
-        CHECK(ok_u == seeds, "sobol u32: all prefixes 2^0..2^16 are nets (%u/%u seeds)", ok_u, seeds);
+        CHECK(ok_u == seeds, "sobol u32: all prefixes 2^0..2^16 are nets (%u/%u seeds)", ok_u,
+              seeds);
         CHECK(ok_f == seeds, "sobol float: all prefixes are nets, in [0,1) (%u/%u)", ok_f, seeds);
         CHECK(ok_su == seeds, "shuffled u32: all prefixes are nets (%u/%u)", ok_su, seeds);
         CHECK(ok_sf == seeds, "shuffled float: all prefixes are nets (%u/%u)", ok_sf, seeds);
@@ -316,22 +321,27 @@ static void test_halton(void)
         memset(bitmap, 0, (n + 7u) / 8u);
         for (i = 0; i < n; ++i) du += bit_set((uint32_t)(((uint64_t)big[2 * i + 1] * n) >> 32));
         memset(bitmap, 0, (n + 7u) / 8u);
-        for (i = 0; i < n; ++i)
-            df += bit_set((uint32_t)(((uint64_t)(ss_to_float(big[2 * i + 1]) * 16777216.0f) * n) >> 24));
-        CHECK(du == 0 && df == 0, "halton 3^13 prefix: one per row, u32 (%u) and float (%u)", du, df);
+        for (i = 0; i < n; ++i) {
+            uint64_t fy = (uint64_t)(ss_to_float(big[2 * i + 1]) * 16777216.0f);
+            df += bit_set((uint32_t)((fy * n) >> 24));
+        }
+        CHECK(du == 0 && df == 0, "halton 3^13 prefix: one per row, u32 (%u) and float (%u)", du,
+              df);
         free(big);
     }
     /* each point in its exact cell of 3^15, float too, at low and high indices, against the
        independent reference of the digit scramble */
     for (bad = 0, s = 0; s < 6; ++s)
         for (i = 0; i < 60000; ++i) {
-            uint32_t idx = i < 30000 ? i : ss_hash(i + s), o[2], D = halton_D_ref(s, idx);
-            uint32_t fy = (uint32_t)(ss_to_float(ss_halton_at(s, idx, o) == SS_OK ? o[1] : 0) * 16777216.0f);
+            uint32_t idx = i < 30000 ? i : ss_hash(i + s), o[2], D = halton_D_ref(s, idx), fy;
+            bad += ss_halton_at(s, idx, o) != SS_OK;
+            fy = (uint32_t)(ss_to_float(o[1]) * 16777216.0f);
             bad += (uint32_t)(((uint64_t)o[1] * 14348907u) >> 32) != D;
             bad += (uint32_t)(((uint64_t)fy * 14348907u) >> 24) != D;
             bad += o[0] != ss_owen(ss_reverse_bits(idx), ss_key(s, 3));
         }
-    CHECK(bad == 0, "halton: u32 and float in the exact 1/3^15 cell of the reference digits (%u)", bad);
+    CHECK(bad == 0, "halton: u32 and float in the exact 1/3^15 cell of the reference digits (%u)",
+          bad);
     /* the rounding hazard is real: some exact cells start less than 2^-24 before a float step */
     {
         uint32_t hazard = 0, D;
@@ -419,7 +429,8 @@ static void test_hammersley(void)
                 bad += o[1] != ss_owen(ss_reverse_bits(i), ss_key(kk, 8));
             }
         }
-        CHECK(bad == 0, "hammersley: columns exact in u32 and float, at = batch = portable (%u)", bad);
+        CHECK(bad == 0, "hammersley: exact columns in u32 and float, at = batch = portable (%u)",
+              bad);
         /* n above 2^24: columns on the 2^-32 grid, by random access */
         for (bad = 0, kk = 0; kk < 3; ++kk) {
             uint32_t n = kk == 0 ? (1u << 24) + 3u : kk == 1 ? 300000007u : 0x7fffffffu;
@@ -566,7 +577,7 @@ static void test_padding(void)
                     if (dlt < 0) dlt = -dlt;
                     if (dlt > 0.08 * rnd[c][sh] + 1.0) {
                         ++bad;
-                        printf("  dims %u,%u coords %u grid 2^%u: empty %.1f, random pairing %.1f\n",
+                        printf("  dims %u,%u coords %u grid 2^%u: empty %.1f, random %.1f\n",
                                dpair[p][0], dpair[p][1], c, sh, pad[p][c][sh], rnd[c][sh]);
                     }
                 }
@@ -574,7 +585,7 @@ static void test_padding(void)
               bad);
         {
             double dlt = same[0][4] - rnd[0][4];
-            CHECK(dlt > 100.0, "the statistic flags the same-index pairing x-x (%.1f vs %.1f empty)",
+            CHECK(dlt > 100.0, "the statistic flags the same-index pairing (%.1f vs %.1f empty)",
                   same[0][4], rnd[0][4]);
         }
     }

@@ -554,6 +554,32 @@ static const char *who_name(int who)
 
 /* ============================== spectrum pictures ============================== */
 
+typedef struct spec_job {
+    int kind, k0, k1, r, err;
+    uint32_t n;
+    double *p, count;
+    uint32_t *buf;
+    double *dbl;
+} spec_job;
+
+/* Adds the periodograms of sets k0..k1-1 (seeds 101 + k) into p. */
+static void *spec_pass(void *arg)
+{
+    spec_job *jb = (spec_job *)arg;
+    int k, i;
+    for (k = jb->k0; k < jb->k1; ++k) {
+        int m = ss_generate_u32((ss_kind)jb->kind, 101u + (uint32_t)k, jb->n, jb->buf);
+        if (m <= 0) {
+            jb->err = m;
+            return NULL;
+        }
+        for (i = 0; i < 2 * m; ++i) jb->dbl[i] = ss_to_double(jb->buf[i]);
+        ss_periodogram_add(jb->dbl, (uint32_t)m, jb->r, jb->p);
+        jb->count += m;
+    }
+    return NULL;
+}
+
 static int spectrum(result *r, const char *dir, int quick, double *pts_scratch, uint32_t *ubuf)
 {
     const uint32_t n = 1024;
@@ -574,21 +600,44 @@ static int spectrum(result *r, const char *dir, int quick, double *pts_scratch, 
         free(fx);
         return 0;
     }
-    for (k = 0; k < K; ++k) {
-        m = ss_generate_u32((ss_kind)r->kind, 101u + (uint32_t)k, n, ubuf);
-        if (m <= 0) {
-            ok = 0;
-            break;
+    /* the K periodograms, half of them on a second thread */
+    {
+        spec_job jb[2];
+        pthread_t th;
+        int started;
+        double *p2 = (double *)calloc((size_t)W * W, sizeof(double));
+        for (k = 0; k < 2; ++k) {
+            jb[k].kind = r->kind;
+            jb[k].k0 = k ? K / 2 : 0;
+            jb[k].k1 = k ? K : K / 2;
+            jb[k].r = R;
+            jb[k].n = n;
+            jb[k].p = k ? p2 : p;
+            jb[k].buf = (uint32_t *)malloc(2 * sizeof(uint32_t) * n);
+            jb[k].dbl = (double *)malloc(2 * sizeof(double) * n);
+            jb[k].err = (!jb[k].buf || !jb[k].dbl || !p2) ? SS_ERR_NOMEM : 0;
+            jb[k].count = 0;
         }
-        for (i = 0; i < 2 * m; ++i) pts_scratch[i] = ss_to_double(ubuf[i]);
-        ss_periodogram_add(pts_scratch, (uint32_t)m, R, p);
-        count += m;
-        if (k == 0) { /* panel 1: this set */
-            for (i = 0; i < m; ++i) {
-                int x = 20 + (int)(pts_scratch[2 * i] * 300), y = 50 + (int)((1 - pts_scratch[2 * i + 1]) * 300);
-                img_rect(&im, x - 1, y - 1, x, y, 0x000000);
-            }
+        started = jb[1].err == 0 && pthread_create(&th, NULL, spec_pass, &jb[1]) == 0;
+        if (jb[1].err == 0 && !started) spec_pass(&jb[1]);
+        if (jb[0].err == 0) spec_pass(&jb[0]);
+        if (started) pthread_join(th, NULL);
+        ok = jb[0].err == 0 && jb[1].err == 0;
+        if (ok)
+            for (i = 0; i < W * W; ++i) p[i] += p2[i];
+        count = jb[0].count + jb[1].count;
+        for (k = 0; k < 2; ++k) {
+            free(jb[k].buf);
+            free(jb[k].dbl);
         }
+        free(p2);
+    }
+    /* panel 1: the first set */
+    m = ok ? ss_generate_u32((ss_kind)r->kind, 101u, n, ubuf) : 0;
+    for (i = 0; i < 2 * m; ++i) pts_scratch[i] = ss_to_double(ubuf[i]);
+    for (i = 0; i < m; ++i) {
+        int x = 20 + (int)(pts_scratch[2 * i] * 300), y = 50 + (int)((1 - pts_scratch[2 * i + 1]) * 300);
+        img_rect(&im, x - 1, y - 1, x, y, 0x000000);
     }
     if (!ok) {
         free(p);

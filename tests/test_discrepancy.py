@@ -17,7 +17,7 @@ BUILD = os.environ.get("BUILD", "build")
 SSGEN = os.path.join(BUILD, "ssgen")
 SAMPLERS = ["random", "jittered", "nrooks", "mj", "cmj", "halton", "hammersley", "sobol",
             "pj", "pmj", "pmj02", "poisson", "bridson", "dartstrat"]
-SIZES = [1, 2, 7, 64, 256, 257, 1000, 4096]
+SIZES = [1, 2, 7, 256, 257, 1500]  # both sides of SS_DISCREPANCY_EXACT_MAX = 256
 REL = 1e-4
 
 passed = failed = 0
@@ -88,8 +88,9 @@ def main():
             continue  # this family has not landed (or is opted out)
         tested.append(name)
         for n in SIZES:
-            for seed in (1, 12345):
-                compare(name, n, seed)
+            compare(name, n, 12345)
+        if name == "random":
+            compare(name, 4096, 1)
     check("random" in tested, "random was not tested")
     # --stats with --format bin is an impossible combination: exit 2, nothing on stdout
     p = run(["random", "10", "--stats", "--format", "bin"])

@@ -85,6 +85,7 @@
    sub-column permutation P2 (jitter draws indexed by s).
    ------------------------------------------------------------------------------------------- */
 
+/* (the core defines SS__MAX_N before the families; this keeps the fragment self-contained) */
 #ifndef SS__MAX_N
 #define SS__MAX_N 0x7fffffffu
 #endif

@@ -1,6 +1,99 @@
 /* ---------------------------------------------------------------------------------------------
-   bluenoise family: implementation
-   @@SECTION_COMMENT@@
+   bluenoise family: Poisson disk by dart throwing, Bridson, dart-throw stratified (dartstrat)
+
+   PAPERS
+   - R. L. Cook, "Stochastic sampling in computer graphics", ACM Transactions on Graphics 5(1),
+     51-72, 1986 (dart throwing, the Poisson disk baseline).
+   - M. S. Ebeida, A. A. Davidson, A. Patney, P. M. Knupp, S. A. Mitchell, J. D. Owens,
+     "Efficient maximal Poisson-disk sampling", ACM TOG 30(4), 2011 (throwing darts only at
+     uncovered grid cells, then at their quarters: the phases used below).
+   - R. Bridson, "Fast Poisson Disk Sampling in Arbitrary Dimensions", ACM SIGGRAPH 2007
+     sketches (background grid of cell r/sqrt(2), active list, k candidates in the annulus
+     [r, 2r] around a random active point).
+   - A. Lagae, P. Dutre, "A Comparison of Methods for Generating Poisson Disk Distributions",
+     Computer Graphics Forum 27(1), 114-129, 2008 (the relative radius rho).
+   - The dart-throw stratified sampler is chapter 4 of the Sungkyunkwan University thesis
+     "Efficient and Effective Stratification-Based Technique for Stochastic Sampling" (Ko):
+     a lattice of sampling areas chosen by dart throwing under an exclusion distance, one
+     sample jittered in the central part of each area (its equation 1, p = c + U(-h, h)^2).
+
+   GEOMETRY. Everything is 32-bit fixed point: a radius r becomes the integer D = ceil(r 2^32),
+   squared distances are exact 64-bit integers, a pair is "too close" when dx^2 + dy^2 < D^2.
+   No float or double is used on the way to any output bit. Distances are plain Euclidean in
+   [0,1)^2 (no wrap-around). The u32 and double outputs keep every bound below exactly; a float
+   output rounds each coordinate down to 24 bits, so a float pair can be closer by < 2^-23.5.
+
+   POISSON DISK BY DART THROWING (ss_poisson_u32, SS_POISSON). Darts land uniformly in the part
+   of the domain that is not yet covered (within D of a point), never at a covered cell: a
+   background grid of cells no wider than D/sqrt(2) (so one point covers its cell), a list of
+   free cells chosen uniformly with swap-remove (a cell leaves the list when a point lands or
+   one point covers its four corners), then Ebeida-style phases that split the cells left into
+   quarters, drop the covered ones and throw again, down to single lattice points.
+   Guarantees: no pair closer than D; MAXIMAL: every point of the 2^-32 lattice of [0,1)^2 is
+   closer than D to the set (tested with random probes: none lands). Expected O(N) time; memory
+   12 bytes per grid cell, about 2.9 cells per point at the target radius.
+
+   BRIDSON (ss_bridson_u32, SS_BRIDSON with k = 30). The same grid; candidates uniform in the
+   annulus D <= |v| < 2D by rejection in [-2D, 2D)^2 on a lattice of step 4D/2^16 (one 32-bit
+   draw per try, 59% accepted). Guarantees: no pair closer than D; near-maximal: the fraction
+   of the domain still uncovered (random probes that would land) measured at n = 20000, 6 seeds:
+   k = 5: 1.6%, k = 10: 0.58%, k = 30: 0.12% (worst 0.134%; the test allows 0.3%), k = 100:
+   0.022%. O(N) time; 8 bytes per grid cell and 8 per point.
+
+   TARGET COUNT (ss_generate, at most n points). A maximal set of radius d has on average
+   a/d^2 + b/d points in [0,1)^2 and a spread of about s sqrt(count), measured at
+   d = 0.08 .. 0.0025 (40 or 8 seeds each): dart throwing a = 0.6962 (the torus density of
+   maximal sets, 0.6965), b = 0.950, s = 0.30; Bridson k = 30 a = 0.6155, b = 0.576, s = 0.325.
+   The start radius solves a/d^2 + b/d = m with m = n - 2 s sqrt(n) - 1, in integers:
+   D = ceil(2^33 A / (isqrt(B^2 + 4 A m 2^12) - B)) with A = a 2^12, B = b 2^12
+   (ss_poisson_radius, ss_bridson_radius give it). If the set still has more than n points the
+   radius grows by D/512 + 1 and the set is made again (2 standard deviations: about 1 call in
+   40 makes the set twice; the count then drops by about 0.4% a step); at the
+   largest radius, just below 1/2 (only n <= 4 gets there), the first n points are kept.
+   Typical counts (seed 1): n = 1024: 1010 (dart throwing), 1023 (Bridson); n = 100000: 99774,
+   99663; least over 8 seeds at n = 1000: 973 and 971.
+   Limits: radius in [2^-14, 0.5), n <= 2^27.
+
+   DARTSTRAT (ss_dartstrat_u32, SS_DARTSTRAT). Parameters: exclusion2 = E (squared exclusion,
+   in lattice steps) and jitter = J (the sample's extent, J/256 of the area's width per axis;
+   the thesis's h = (J/256) step/2). An L x L lattice of areas (cells of width 1/L, step 1/L);
+   areas are chosen by dart throwing in a uniformly random order over the areas still free
+   (never at a flagged one), a chosen area flagging every area closer than sqrt(E) steps. The
+   dart order is a random priority per site, and the throw is resolved locally (a site is
+   chosen when no lower-priority neighbour is), which is the same random sequential process in
+   expected O(1) work per site. Exactly n points for every n in 1..2^26: L is the least lattice
+   whose maximal set has on average at least n + 2 sqrt(n) + 2 areas (measured sizes for every
+   E in 1..64, spread below 0.31 sqrt(count)); if a set still falls short (never seen), L grows
+   by 1 + L/128 and the set is made again; of the chosen areas the first n darts are kept (a
+   random sequential subset). One sample per kept area, uniform in its central J/256 per axis.
+   GUARANTEED MINIMUM DISTANCE (exact; ss_dartstrat_bound): with wmin = floor(2^32/L) and
+   amin = floor(wmin (256 - J)/512), two areas at lattice offset v have samples at least g(|vx|)
+   and g(|vy|) apart per axis, g(0) = 0, g(m) = (m - 1) wmin + 2 amin + 1, so
+       d^2 >= min over vx^2 + vy^2 >= E of g(vx)^2 + g(vy)^2   (units 2^-64),
+   about (1/L) min_v sqrt(sum_k max(|v_k| - J/256, 0)^2) in real terms (better than the
+   E step - 2 sqrt(2) h of a disk argument, since the jitter box is square). Defaults E = 4,
+   J = 128 (the thesis's sampling patch of 2 x 2 strata, sample in the central quarter of
+   the area): bound 1.5 / L with L ~ sqrt(n / 0.187), rho >= 0.59. Measured at n = 1024,
+   8 seeds (low = mean periodogram power over integer 0 < |f| < sqrt(n)/2, over jittered's):
+        E  J    low/jittered  min rho  bound rho |  E  J    low/jittered  min rho  bound rho
+        2  64   0.59          0.59     0.57      |  4  64   0.40          0.69     0.69
+        2  128  0.66          0.42     0.38      |  4  128  0.44          0.59     0.59
+        4  192  0.49          0.50     0.49      |  4  256  0.57          0.41     0.39
+        9  128  0.43          0.63     0.63      |  21 128  0.35          0.68     0.66
+   (Poisson disk: 0.32, Bridson: 0.33.) A larger E makes the areas a finer lattice (closer to
+   continuous dart throwing: lower low-frequency power, larger rho) at a cost in time and
+   memory of 1/c2 lattice sites per point (2.7 for E = 2, 5.4 for E = 4, 13 for E = 9, 35 for
+   E = 21); a larger J trades minimum distance for less lattice
+   regularity. E = 4, J = 128 meets low <= 0.6 and rho >= 0.4 with margin at the least cost
+   among the settings that do (E = 2 is faster but at the limit). Cost: O(n) expected, 1 byte
+   per lattice site (5.4 sites per point at the defaults) and 4 bytes per point.
+   Random streams (dims of the seed): Poisson dim 0 (in order: cell, x, y per dart); Bridson
+   dim 1 (in order); dartstrat dim 0 = site priorities, 1 = x jitter, 2 = y jitter, each
+   indexed by the site's position in the padded lattice.
+
+   MINIMUM DISTANCE HELPERS. ss_min_distance_u32 buckets the points into g x g cells with
+   g^2 <= n/2, so some cell holds two points and the closest pair lies within 2 cells; exact,
+   expected O(n) for sets that do not cluster. ss_rho = d / sqrt(2 / (sqrt(3) n)).
    ------------------------------------------------------------------------------------------- */
 #include <math.h> /* sqrt, HUGE_VAL: only in the analysis helpers at the end, never in generation */
 
@@ -474,8 +567,8 @@ done:
 
 /* A maximal set of radius d in [0,1)^2 has on average about a / d^2 + b / d points (a from the
    torus density, b the boundary excess), fitted by measurement; the spread of the count is
-   about s sqrt(n). Constants times 2^12. ss_generate aims at n - 4 s sqrt(n) - 4, and if the
-   set still comes out larger than n, grows the radius by 1/64 and tries again. */
+   about s sqrt(n). Constants times 2^12. ss_generate aims at n - 2 s sqrt(n) - 1, and if the
+   set still comes out larger than n, grows the radius by 1/512 and tries again. */
 #define SS__BN_POI_A 2852u /* a = 0.6962 (the torus density 0.6965 of maximal sets) */
 #define SS__BN_POI_B 3892u /* b = 0.950 */
 #define SS__BN_POI_S 1229u /* s = 0.30 */
@@ -486,7 +579,7 @@ done:
 
 static uint32_t ss__bn_target_radius(uint32_t n, uint64_t a, uint64_t b, uint64_t s)
 {
-    uint64_t margin = ((4u * s * ss__bn_isqrt((uint64_t)n << 8)) >> 16) + 4u, m, sq, den, dd;
+    uint64_t margin = ((2u * s * ss__bn_isqrt((uint64_t)n << 8)) >> 16) + 1u, m, sq, den, dd;
     if (n == 0 || n > SS__BN_NMAX) return 0;
     if ((uint64_t)n <= margin) return SS__BN_DMAX;
     m = n - margin;
@@ -513,7 +606,7 @@ static int ss__bn_gen_target(int method, uint32_t seed, uint32_t n, void *xy)
         int r = method ? ss__bn_bridson(seed, d, 30u, n, last, xy)
                        : ss__bn_poisson(seed, d, n, last, xy);
         if (r != SS_ERR_TOO_LARGE) return r;
-        d = (uint64_t)d + d / 64u + 1u > SS__BN_DMAX ? SS__BN_DMAX : d + d / 64u + 1u;
+        d = (uint64_t)d + d / 512u + 1u > SS__BN_DMAX ? SS__BN_DMAX : d + d / 512u + 1u;
     }
 }
 
@@ -967,8 +1060,10 @@ SSDEF int ss_min_distance_d(const double *xy, uint32_t n, double *d)
     x0 = x1 = xy[0];
     y0 = y1 = xy[1];
     for (i = 0; i < 2u * n; ++i) {
-        double v = xy[i];
-        if (!(v - v == 0.0)) return SS_ERR_ARG; /* NaN or infinite */
+        uint64_t bits;
+        memcpy(&bits, xy + i, sizeof bits); /* NaN or infinite: exponent all ones (an integer
+                                               test, which -ffast-math cannot drop) */
+        if (((bits >> 52) & 0x7ffu) == 0x7ffu) return SS_ERR_ARG;
     }
     if (n == 1) {
         *d = HUGE_VAL;

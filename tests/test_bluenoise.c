@@ -158,10 +158,10 @@ int main(void)
     }
     /* bits pinned (the same on every platform, compiler and -O level) */
     r = ss_generate_u32(SS_POISSON, 1, 1000, a);
-    CHECK(r == 964 && fnv(a, 2u * (uint32_t)r) == 0xa7b6cfb4u, "poisson pinned bits (%d, %08x)", r,
+    CHECK(r == 990 && fnv(a, 2u * (uint32_t)r) == 0xfe015920u, "poisson pinned bits (%d, %08x)", r,
           fnv(a, 2u * (uint32_t)(r > 0 ? r : 0)));
     r = ss_generate_u32(SS_BRIDSON, 1, 1000, a);
-    CHECK(r == 944 && fnv(a, 2u * (uint32_t)r) == 0xab192204u, "bridson pinned bits (%d, %08x)", r,
+    CHECK(r == 994 && fnv(a, 2u * (uint32_t)r) == 0xccef9620u, "bridson pinned bits (%d, %08x)", r,
           fnv(a, 2u * (uint32_t)(r > 0 ? r : 0)));
     r = ss_generate_u32(SS_DARTSTRAT, 1, 1000, a);
     CHECK(r == 1000 && fnv(a, 2000u) == 0xde3c0448u, "dartstrat pinned bits (%08x)", fnv(a, 2000u));

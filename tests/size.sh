@@ -5,7 +5,7 @@
 #   core     = every family opted out (STRATSAMP_NO_STRATIFIED ... STRATSAMP_NO_ANALYSIS):
 #              the hash, conversions, random sampling, padding, ss_generate's dispatch;
 #   FAMILY   = every family but FAMILY opted out; its size is that object minus core;
-#   all      = nothing opted out.
+#   all      = nothing opted out; qmc-nosimd = qmc only with STRATSAMP_NO_SIMD (no AVX2 paths).
 # text = the sum of the sizes of every section whose name starts with .text (as `size -A`
 # lists them); rodata = likewise for .rodata (tables, strings). Prints a markdown table.
 # Usage: tests/size.sh [CC...]   (default: gcc clang); SIZE_OUT=FILE also writes
@@ -37,12 +37,13 @@ for cc in $ccs; do
   echo "| --- | ---: | ---: | ---: | ---: |"
   echo "| core (every family opted out) | $core_t | $core_r | 0 | 0 |"
   [ -n "${SIZE_OUT:-}" ] && echo "$cc core $core_t $core_r" >>"$SIZE_OUT"
-  for f in $fams all; do
+  for f in $fams all qmc-nosimd; do
     flags=""
-    for g in $fams; do [ $g = $f ] || [ $f = all ] || flags="$flags -DSTRATSAMP_NO_${g^^}"; done
+    [ $f = qmc-nosimd ] && flags="-DSTRATSAMP_NO_SIMD"
+    for g in $fams; do [ $g = ${f%-nosimd} ] || [ $f = all ] || flags="$flags -DSTRATSAMP_NO_${g^^}"; done
     set -- $(measure "$cc" $f $flags)
     if [ "$1" = error ]; then echo "| $f | does not compile | | | |"; status=1; continue; fi
-    label=$([ $f = all ] && echo "all families" || echo "$f only")
+    case $f in all) label="all families";; qmc-nosimd) label="qmc only, STRATSAMP_NO_SIMD";; *) label="$f only";; esac
     echo "| $label | $1 | $2 | $(( $1 - core_t )) | $(( $2 - core_r )) |"
     [ -n "${SIZE_OUT:-}" ] && echo "$cc $f $1 $2" >>"$SIZE_OUT"
   done

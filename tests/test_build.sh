@@ -7,14 +7,16 @@
 #      a note when c++98 cannot work), c++11 and c++17;
 #   3. two translation units link: C impl + C user, C impl + C++ user, C++ + C++;
 #      STRATSAMP_STATIC in two TUs (each its own copy), clean under -Werror too;
-#   4. each STRATSAMP_NO_* alone and all together: compiles, the removed kinds give
-#      SS_ERR_DISABLED from every entry point (tests/build_probe.c checks), and the kinds left
-#      give the same bits as the full build;
+#   4. each STRATSAMP_NO_* alone (the five families and SIMD), all together, and each family
+#      alone (every other one opted out): compiles, the removed kinds give SS_ERR_DISABLED
+#      from every entry point (tests/build_probe.c checks), and the kinds left give the same
+#      bits as the full build;
 #   5. STRATSAMP_MALLOC/FREE override (counting allocator: used, balanced); defining only one
 #      of the two must stop the compile with the header's #error;
 #   6. `make CC=tcc ssgen` builds;
 #   7. ssgen at -O0, -O2, -O3, -O2 -ffast-math, -O3 -ffast-math -march=native (FMA), clang -O2
-#      and tcc: identical `ssgen X N --seed S --format bin` bytes for every available sampler.
+#      -ffast-math, -DSTRATSAMP_NO_SIMD (portable loops instead of AVX2) and tcc: identical
+#      `ssgen X N --seed S --format bin` bytes for every available sampler.
 # Prints one line per check and "#result P F". BUILD names the build dir (default build);
 # everything goes under $BUILD/test_build. Needs gcc, g++, clang, tcc, make, md5sum.
 set -u
@@ -25,6 +27,13 @@ rm -rf "$B" && mkdir -p "$B" || exit 1
 # Called from `make test CFLAGS=... CC=...`: those travel in the environment and MAKEFLAGS;
 # every build here names its compiler and flags itself.
 unset MAKEFLAGS MFLAGS MAKELEVEL CFLAGS LDFLAGS CPPFLAGS CC CXX GL
+# Every build of this run compiles one copy of the sources, so that all of them see the same
+# text even while the working tree is being edited.
+mkdir -p "$B/tree/tests" "$B/tree/examples" &&
+cp -R stratsamp*.h src Makefile "$B/tree/" && cp examples/ssgen.c "$B/tree/examples/" &&
+cp tests/build_probe.c "$B/tree/tests/" || exit 1
+B=$(cd "$B" && pwd)
+cd "$B/tree" || exit 1
 C99="-std=c99 -Wall -Wextra -pedantic -Werror"
 CXXW="-Wall -Wextra -pedantic -Werror"
 P=tests/build_probe.c
@@ -69,7 +78,7 @@ static_tu() { # OUT flags... : both TUs STRATSAMP_STATIC with their own implemen
 }
 twice() { # the header included plainly, then again with the implementation, in one TU
   printf '#include "stratsamp.h"\n#include "stratsamp.h"\n#define STRATSAMP_IMPLEMENTATION\n#include "stratsamp.h"\n#include "stratsamp.h"\nint main(void) { float f[2]; return ss_generate(SS_RANDOM, 1u, 1u, f) == 1 ? 0 : 1; }\n' >"$B/twice.c"
-  gcc $C99 -O2 -I. -o "$B/twice" "$B/twice.c" && "$B/twice"
+  gcc $C99 -O2 -I. -o "$B/twice" "$B/twice.c" -lm && "$B/twice"
 }
 must_not_compile() { # MACRO : defining only one allocator macro must hit the #error
   if gcc $C99 -I. -D$1 -c $P -o "$B/$1.o"; then echo "compiled although only one macro was defined"; return 1; fi
@@ -94,9 +103,14 @@ job tu_mix    two_tu tu_mix gcc c g++ c++ g++ -Wall -Wextra -pedantic -Werror -O
 job tu_cxx    two_tu tu_cxx clang++ c++ clang++ c++ clang++ -std=c++11 $CXXW -O2
 job static_w  static_tu static_w $C99 -O2
 job static_l  static_tu static_l $C99 -O2 -Wno-unused-function
-optouts="STRATIFIED PROGRESSIVE QMC BLUENOISE ANALYSIS"
+optouts="STRATIFIED PROGRESSIVE QMC BLUENOISE ANALYSIS SIMD"
+fams="STRATIFIED PROGRESSIVE QMC BLUENOISE ANALYSIS"
 for f in $optouts; do job "no_$f" probe "no_$f" gcc $C99 -O2 -DSTRATSAMP_NO_$f; done
 allno=""; for f in $optouts; do allno="$allno -DSTRATSAMP_NO_$f"; done
+for f in $fams; do # each family alone: every other family opted out
+  only=""; for g in $fams; do [ $g = $f ] || only="$only -DSTRATSAMP_NO_$g"; done
+  job "only_$f" probe "only_$f" gcc $C99 -O2 $only
+done
 job no_ALL     probe no_ALL   gcc     $C99 -O2 $allno
 job no_ALL_cxx probe_cxx no_ALL_cxx g++ -std=c++11 $CXXW -O2 $allno
 job alloc      probe alloc    gcc     $C99 -O2 -DPROBE_COUNT
@@ -109,6 +123,7 @@ job ss_o3   mk_ssgen o3   CC=gcc CFLAGS=-O3
 job ss_fm   mk_ssgen fm   CC=gcc "CFLAGS=-O2 -ffast-math"
 job ss_fmn  mk_ssgen fmn  CC=gcc "CFLAGS=-O3 -ffast-math -march=native -ffp-contract=fast"
 job ss_cl   mk_ssgen clang CC=clang "CFLAGS=-O2 -ffast-math"
+job ss_nosimd mk_ssgen nosimd CC=gcc "CFLAGS=-O2 -DSTRATSAMP_NO_SIMD"
 job ss_tcc  make --no-print-directory CC=tcc BUILD="$B/tcc" ssgen
 wait
 
@@ -141,6 +156,14 @@ for f in $optouts ALL; do
     else bad "STRATSAMP_NO_$f changes the bits of a kind it keeps:"; echo "$missing" | sed 's/^/     | /'; fi
   fi
 done
+for f in $fams; do
+  expect_ok "only_$f" "$f alone (every other family opted out): compiles, the others give SS_ERR_DISABLED"
+  if [ "$(rc only_$f)" = 0 ]; then
+    missing=$(grep '^kind ' "$B/only_$f.log" | grep -vxF -f "$B/full.kinds")
+    if [ -z "$missing" ]; then ok "$f alone: its kinds give the full build's bits"
+    else bad "$f alone changes the bits of its kinds:"; echo "$missing" | sed 's/^/     | /'; fi
+  fi
+done
 expect_ok no_ALL_cxx "all STRATSAMP_NO_* together, as C++ (g++ -std=c++11)"
 expect_ok alloc     "STRATSAMP_MALLOC/FREE override: used and balanced (C)"
 expect_ok alloc_cxx "STRATSAMP_MALLOC/FREE override: used and balanced (clang++)"
@@ -170,7 +193,7 @@ else
   digest "$ref" >"$B/ref.md5"
   for b in o0:ss_o0:"gcc -O0" o3:ss_o3:"gcc -O3" fm:ss_fm:"gcc -O2 -ffast-math" \
            fmn:ss_fmn:"gcc -O3 -ffast-math -march=native" clang:ss_cl:"clang -O2 -ffast-math" \
-           tcc:ss_tcc:"tcc"; do
+           nosimd:ss_nosimd:"gcc -O2 -DSTRATSAMP_NO_SIMD" tcc:ss_tcc:"tcc"; do
     dir=${b%%:*}; rest=${b#*:}; j=${rest%%:*}; label=${rest#*:}
     if [ "$(rc $j)" != 0 ]; then bad "ssgen $label did not build"; show "$B/$j.log"; continue; fi
     digest "$B/$dir/ssgen" >"$B/$dir.md5"

@@ -2,7 +2,8 @@
    sampler this build has, through the public API only.
 
    For each available kind, seeds 0, 0xFFFFFFFF and 12345, n from 1 up to 2^20 (2^MAX with
-   --max-log2 MAX or STRESS_MAX_LOG2; tests/stress.sh runs 2^24):
+   --max-log2 MAX or STRESS_MAX_LOG2; tests/stress.sh runs 2^24; by default Poisson and
+   Bridson, whose dart throwing costs microseconds a point, stop at 2^14):
    - ss_generate, ss_generate_d and ss_generate_u32 return the same count (exactly n, at most n
      for Poisson and Bridson), write nothing outside 2n elements (guard words both sides),
      float == ss_to_float(u32), double == ss_to_double(u32), every float and double finite
@@ -473,12 +474,13 @@ static void family_limits(void)
 int main(int argc, char **argv)
 {
     uint32_t max_log2 = 20, k, s, e;
+    int explicit_max = 0;
     const char *only = NULL, *env = getenv("STRESS_MAX_LOG2");
     static const uint32_t seeds[3] = {0u, 0xffffffffu, 12345u};
     int a;
-    if (env && *env) max_log2 = (uint32_t)atoi(env);
+    if (env && *env) { max_log2 = (uint32_t)atoi(env); explicit_max = 1; }
     for (a = 1; a < argc; ++a) {
-        if (strcmp(argv[a], "--max-log2") == 0 && a + 1 < argc) max_log2 = (uint32_t)atoi(argv[++a]);
+        if (strcmp(argv[a], "--max-log2") == 0 && a + 1 < argc) { max_log2 = (uint32_t)atoi(argv[++a]); explicit_max = 1; }
         else if (strcmp(argv[a], "--kind") == 0 && a + 1 < argc) only = argv[++a];
         else if (strcmp(argv[a], "--quiet") == 0) quiet = 1;
         else { fprintf(stderr, "usage: test_stress [--max-log2 K] [--kind NAME] [--quiet]\n"); return 2; }
@@ -501,6 +503,12 @@ int main(int argc, char **argv)
     for (k = 0; k < (uint32_t)SS_KIND_COUNT; ++k) {
         ss_kind kind = (ss_kind)k;
         clock_t t0 = clock();
+        /* Poisson and Bridson cost far more per point (dart throwing: 4 s for 2^20 here), so
+           the default run (make test) takes them to 2^14 with small sets to 2^12; an explicit
+           --max-log2 (make stress) takes them as far as asked. */
+        int slow = (kind == SS_POISSON || kind == SS_BRIDSON);
+        uint32_t lg = (slow && !explicit_max && max_log2 > 14u) ? 14u : max_log2;
+        uint32_t small_max = slow ? 12u : 16u;
         if (!ss_kind_available(kind)) {
             if (!quiet && !only) printf("skip %s: not in this build\n", ss_kind_name(kind));
             continue;
@@ -509,7 +517,7 @@ int main(int argc, char **argv)
         limits(kind);
         for (s = 0; s < 3; ++s) {
             /* the largest set first (the reference for prefix checks), for seed 0 and 2^32-1 */
-            uint32_t big = 1u << max_log2;
+            uint32_t big = 1u << lg;
             free(seq_ref);
             seq_ref = NULL;
             seq_ref_n = 0;
@@ -520,7 +528,7 @@ int main(int argc, char **argv)
                 }
                 one_set(kind, seeds[s], big, 1);
             }
-            for (e = 0; e < max_log2 && e <= 16u; ++e) {
+            for (e = 0; e < lg && e <= small_max; ++e) {
                 uint32_t n = 1u << e;
                 one_set(kind, seeds[s], n, 1);
                 if (n > 2) one_set(kind, seeds[s], n - 1u, 1);
@@ -530,7 +538,7 @@ int main(int argc, char **argv)
             if (s == 0) { one_set(kind, 0, 1000, 1); one_set(kind, 0, 36, 1); one_set(kind, 0, 4096u * 9u, 1); }
         }
         if (!quiet)
-            printf("%-10s checked up to n = 2^%u (%.2f s)\n", ss_kind_name(kind), max_log2,
+            printf("%-10s checked up to n = 2^%u (%.2f s)\n", ss_kind_name(kind), lg,
                    (double)(clock() - t0) / CLOCKS_PER_SEC);
         fflush(stdout);
     }

@@ -349,15 +349,27 @@ static int ss__bn_covered(const ss__bn_grid *gr, uint32_t x0, uint32_t y0, uint3
     return 0;
 }
 
-/* Fixed-point radius of a double radius: ceil(radius 2^32) (exact), or 0 when out of range. */
+/* Fixed-point radius of a double radius: ceil(radius 2^32) (exact). Returns SS_OK, SS_ERR_ARG
+   (not in (0, 0.5), NaN; tested on the bits, so -ffast-math cannot drop the test) or
+   SS_ERR_TOO_LARGE (below 2^-14). */
+static int ss__bn_radius_check(double radius, uint32_t *d)
+{
+    uint64_t bits;
+    double s;
+    memcpy(&bits, &radius, sizeof bits);
+    *d = 0;
+    if ((bits >> 63) || ((bits >> 52) & 0x7ffu) == 0x7ffu || bits == 0) return SS_ERR_ARG;
+    if (!(radius < 0.5)) return SS_ERR_ARG;
+    s = radius * 4294967296.0; /* exact: a power of two */
+    if (s < (double)SS__BN_DMIN) return SS_ERR_TOO_LARGE;
+    *d = (double)(uint32_t)s < s ? (uint32_t)s + 1u : (uint32_t)s;
+    return SS_OK;
+}
+
 static uint32_t ss__bn_radius_fixed(double radius)
 {
-    double s;
-    if (!(radius > 0.0 && radius < 0.5)) return 0; /* also NaN */
-    s = radius * 4294967296.0;                     /* exact: a power of two */
-    if (s < (double)SS__BN_DMIN) return 0;
-    if ((double)(uint32_t)s < s) return (uint32_t)s + 1u;
-    return (uint32_t)s;
+    uint32_t d;
+    return ss__bn_radius_check(radius, &d) == SS_OK ? d : 0;
 }
 
 /* ---- Poisson disk by dart throwing --------------------------------------------------------- */
@@ -646,10 +658,11 @@ SSDEF uint32_t ss_poisson_capacity(double radius)
 SSDEF int ss_poisson_u32(uint32_t seed, double radius, uint32_t capacity, uint32_t *xy)
 {
     uint32_t d;
+    int r;
     if (!xy) return SS_ERR_NULL;
     if (capacity == 0) return SS_ERR_COUNT;
-    d = ss__bn_radius_fixed(radius);
-    if (!d) return (radius > 0.0 && radius < 0.5) ? SS_ERR_TOO_LARGE : SS_ERR_ARG;
+    r = ss__bn_radius_check(radius, &d);
+    if (r != SS_OK) return r;
     if (capacity > SS__MAX_N || !ss__fits(capacity, 4)) return SS_ERR_TOO_LARGE;
     return ss__bn_poisson(seed, d, capacity, 0, xy);
 }
@@ -658,11 +671,12 @@ SSDEF int ss_bridson_u32(uint32_t seed, double radius, uint32_t k, uint32_t capa
                          uint32_t *xy)
 {
     uint32_t d;
+    int r;
     if (!xy) return SS_ERR_NULL;
     if (capacity == 0) return SS_ERR_COUNT;
     if (k < 1u || k > 1024u) return SS_ERR_ARG;
-    d = ss__bn_radius_fixed(radius);
-    if (!d) return (radius > 0.0 && radius < 0.5) ? SS_ERR_TOO_LARGE : SS_ERR_ARG;
+    r = ss__bn_radius_check(radius, &d);
+    if (r != SS_OK) return r;
     if (capacity > SS__MAX_N || !ss__fits(capacity, 4)) return SS_ERR_TOO_LARGE;
     return ss__bn_bridson(seed, d, k, capacity, 0, xy);
 }

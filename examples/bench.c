@@ -867,7 +867,10 @@ int main(int argc, char **argv)
                     double wall_used = now() - w0, wall_pred = wall_used / (used > 0 ? used : 1e-9) *
                                                                   cost_pt * (double)n * NSEEDS * 1.3;
                     int over_cpu = used + cost_pt * (double)n * NSEEDS * 1.3 > budget;
-                    if (n > 1024 && (over_cpu || wall_used + wall_pred > wall_share)) {
+                    /* up to 2^16 only the slow samplers (> 300 ns/sample) are held to the
+                       wall-clock share; the others always get there */
+                    int over_wall = (n > 65536 || ns_now > 300) && wall_used + wall_pred > wall_share;
+                    if (n > 1024 && (over_cpu || over_wall)) {
                         fprintf(stderr, "[bench] %s: stopping before n = %u (%s)\n", ss_kind_name((ss_kind)r->kind),
                                 n, over_cpu ? "CPU budget" : "share of the wall-clock budget");
                         break;

@@ -28,6 +28,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
+#include <math.h>
 
 #define GUARD 16u
 #define GUARD_WORD 0xdeadbeefu
@@ -172,15 +173,51 @@ static void most_square(uint32_t n, uint32_t *nx, uint32_t *ny)
 }
 
 static int is_pow2(uint32_t n) { return n && !(n & (n - 1u)); }
+static uint32_t log2_floor(uint32_t n) { uint32_t k = 0; while (n >> (k + 1u)) ++k; return k; }
 
 static int is_sequence(ss_kind k)
 {
-    return k == SS_RANDOM || k == SS_PJ || k == SS_PMJ || k == SS_PMJ02;
+    return k == SS_RANDOM || k == SS_PJ || k == SS_PMJ || k == SS_PMJ02 || k == SS_SOBOL ||
+           k == SS_HALTON;
+}
+
+/* The exact squared distance of two fixed-point points as a 128-bit number (hi, lo), and
+   whether it is at least d * d (d < 2^32): all integer, so the check is exact. */
+static int far_enough(const uint32_t *a, const uint32_t *b, uint64_t d)
+{
+    uint64_t dx = a[0] > b[0] ? a[0] - b[0] : b[0] - a[0];
+    uint64_t dy = a[1] > b[1] ? a[1] - b[1] : b[1] - a[1];
+    uint64_t x2 = dx * dx, y2 = dy * dy, lo = x2 + y2, hi = lo < x2;
+    uint64_t d2 = d * d; /* d < 2^32 */
+    return hi || lo >= d2;
+}
+
+/* min distance of n points at least d / 2^32 (all pairs; n small) */
+static int min_dist_ok(const uint32_t *xy, uint32_t n, uint64_t d)
+{
+    uint32_t i, j;
+    for (i = 0; i < n; ++i)
+        for (j = i + 1u; j < n; ++j)
+            if (!far_enough(xy + 2u * i, xy + 2u * j, d)) return 0;
+    return 1;
+}
+
+static double min_dist(const uint32_t *xy, uint32_t n)
+{
+    double best = 2.0;
+    uint32_t i, j;
+    for (i = 0; i < n; ++i)
+        for (j = i + 1u; j < n; ++j) {
+            double dx = (double)xy[2u * i] - (double)xy[2u * j], dy = (double)xy[2u * i + 1u] - (double)xy[2u * j + 1u];
+            double d = (dx * dx + dy * dy) * (1.0 / 4294967296.0 / 4294967296.0);
+            if (d < best) best = d;
+        }
+    return best; /* squared, in units of the domain */
 }
 
 /* The promised invariants of kind k on the n points xy (fixed point). Returns 1 when it
    checked something (so that a test of an unknown kind is visible). */
-static int invariants(ss_kind k, uint32_t seed, const uint32_t *xy, uint32_t n, int count)
+static int invariants(ss_kind k, uint32_t seed, const uint32_t *xy, uint32_t n, int count, uint32_t nreq)
 {
     const char *name = ss_kind_name(k);
     uint32_t nx, ny, j;
@@ -228,10 +265,50 @@ static int invariants(ss_kind k, uint32_t seed, const uint32_t *xy, uint32_t n, 
     case SS_HAMMERSLEY:
         if (!is_pow2(n)) return 0;
         CHECK(nrooks_ok(xy, n), "%s n=%u seed=%u: N-rooks", name, n, seed);
+        CHECK(net_ok(xy, log2_floor(n)), "%s n=%u seed=%u: a (0,m,2)-net", name, n, seed);
         return 1;
-    case SS_DARTSTRAT:
+    case SS_HALTON: {
+        /* every prefix of 2^a 3^b points (b <= 15): one point per cell of the 2^a x 3^b grid */
+        uint32_t p3, b, a;
+        for (b = 0, p3 = 1; b <= 15u && p3 <= n; ++b, p3 *= 3u)
+            for (a = 0; a <= 24u && ((uint64_t)p3 << a) <= n; ++a)
+                CHECK(one_per_cell(xy, p3 << a, 1u << a, p3), "%s seed=%u: prefix 2^%u 3^%u one per cell",
+                      name, seed, a, b);
+        return 1;
+    }
+#ifndef STRATSAMP_NO_BLUENOISE
+    case SS_POISSON:
+    case SS_BRIDSON: {
+        double r = k == SS_POISSON ? ss_poisson_radius(nreq) : ss_bridson_radius(nreq);
+        uint64_t d = (uint64_t)(r * 4294967296.0); /* exact: the radius is a multiple of 2^-32 */
+        CHECK(r > 0.0 && r < 0.5 && (double)d == r * 4294967296.0, "%s n=%u: radius %g on the 2^-32 grid", name, n, r);
+        if (count <= 4096)
+            CHECK(min_dist_ok(xy, (uint32_t)count, d), "%s n=%u seed=%u: no pair closer than the radius %g",
+                  name, nreq, seed, r);
+        return 1;
+    }
+    case SS_DARTSTRAT: {
+        uint32_t L = 0, *again = (uint32_t *)malloc(8u * (size_t)n);
+        ss_dartstrat_params prm;
         CHECK(count == (int)n, "%s n=%u seed=%u: exactly n points (%d)", name, n, seed, count);
+        ss_dartstrat_defaults(&prm);
+        if (again) {
+            int r = ss_dartstrat_u32(seed, n, &prm, again, &L);
+            CHECK(r == count && memcmp(again, xy, 8u * (size_t)n) == 0,
+                  "%s n=%u seed=%u: ss_dartstrat_u32 with the defaults is ss_generate's set", name, n, seed);
+            free(again);
+        }
+        if (count <= 4096 && count > 1 && L) {
+            double bound = ss_dartstrat_bound(&prm, L);
+            CHECK(bound > 0.0 && sqrt(min_dist(xy, (uint32_t)count)) >= bound * (1.0 - 1e-9),
+                  "%s n=%u seed=%u: min distance %g >= the bound %g (L = %u)", name, n, seed,
+                  sqrt(min_dist(xy, (uint32_t)count)), bound, L);
+        }
         return 1;
+    }
+#endif
+    case SS_RANDOM:
+        return 0;
     default:
         return 0;
     }
@@ -334,7 +411,7 @@ static void one_set(ss_kind k, uint32_t seed, uint32_t n, int deep)
         uint32_t o[2];
         CHECK(ss_sample_u32(k, seed, n, 0, 0, o) == SS_ERR_NO_ACCESS, "%s: no random access -> SS_ERR_NO_ACCESS", name);
     }
-    if (deep) invariants(k, seed, u, (uint32_t)ru, ru);
+    if (deep) invariants(k, seed, u, (uint32_t)ru, ru, n);
     gb_free(&bu);
 }
 
@@ -464,6 +541,95 @@ static void family_limits(void)
                   "pmj with one byte too little scratch -> SS_ERR_ARG");
             CHECK(ss_pmj_u32_scratch(1, 8, g, NULL, need) == SS_ERR_NULL || ss_pmj_u32_scratch(1, 8, g, NULL, need) == SS_ERR_ARG,
                   "pmj with NULL scratch refused");
+        }
+    }
+#endif
+#ifndef STRATSAMP_NO_QMC
+    {
+        uint32_t blk[2 * 256], seed, s;
+        for (s = 0; s < 2; ++s) {
+            int oks = 1, okh = 1, okx = 1;
+            seed = s ? 0xffffffffu : 0u;
+            for (i = 0; i < 256u; ++i) {
+                oks &= ss_sobol_at(seed, 0xffffff00u + i, blk + 2u * i) == SS_OK;
+                okh &= ss_halton_at(seed, 0xffffffffu - i, o) == SS_OK;
+                okx &= ss_sobol_shuffled_at(seed, 0xffffffffu - i, o) == SS_OK;
+            }
+            CHECK(oks && net_ok(blk, 8), "sobol points 2^32-256 .. 2^32-1 form a (0,8,2)-net (seed %u)", seed);
+            CHECK(okh && okx, "halton_at / sobol_shuffled_at up to 2^32-1 return SS_OK");
+        }
+        CHECK(ss_sobol_at(1, 3, NULL) == SS_ERR_NULL && ss_halton_at(1, 3, NULL) == SS_ERR_NULL &&
+              ss_sobol_shuffled_at(1, 3, NULL) == SS_ERR_NULL, "qmc _at NULL");
+        CHECK(ss_hammersley_at(1, 0, 0, o) == SS_ERR_COUNT, "hammersley_at n = 0");
+        CHECK(ss_hammersley_at(1, 0x80000000u, 0, o) == SS_ERR_TOO_LARGE, "hammersley_at n = 2^31 -> SS_ERR_TOO_LARGE");
+        CHECK(ss_hammersley_at(1, 0xffffffffu, 5, o) == SS_ERR_TOO_LARGE, "hammersley_at n = 2^32-1 -> SS_ERR_TOO_LARGE");
+        CHECK(ss_hammersley_at(1, 0x7fffffffu, 0x7ffffffeu, o) == SS_OK, "hammersley_at n = 2^31-1, last point");
+        CHECK(ss_hammersley_at(1, 0x7fffffffu, 0x7fffffffu, o) == SS_ERR_TOO_LARGE, "hammersley_at i = n");
+        CHECK(ss_hammersley_at(1, 5, 1, NULL) == SS_ERR_NULL, "hammersley_at NULL");
+        CHECK(ss_sobol_u32(1, 0x80000000u, g) == SS_ERR_TOO_LARGE && ss_halton_u32(1, 0x80000000u, g) == SS_ERR_TOO_LARGE &&
+              ss_hammersley_u32(1, 0x80000000u, g) == SS_ERR_TOO_LARGE && ss_sobol_shuffled_u32(1, 0xffffffffu, g) == SS_ERR_TOO_LARGE,
+              "qmc batches refuse n >= 2^31");
+        CHECK(ss_sobol_u32(1, 0, g) == SS_ERR_COUNT && ss_hammersley_u32(1, 0, g) == SS_ERR_COUNT, "qmc batches n = 0");
+    }
+#endif
+#ifndef STRATSAMP_NO_BLUENOISE
+    {
+        double nan = 0.0;
+        ss_dartstrat_params prm;
+        uint32_t L;
+        nan = nan / nan;
+        CHECK(ss_poisson_u32(1, 0.0, 8, g) == SS_ERR_ARG, "poisson radius 0 -> SS_ERR_ARG");
+        CHECK(ss_poisson_u32(1, -0.25, 8, g) == SS_ERR_ARG, "poisson radius < 0 -> SS_ERR_ARG");
+        CHECK(ss_poisson_u32(1, 0.5, 8, g) == SS_ERR_ARG, "poisson radius 0.5 -> SS_ERR_ARG");
+        CHECK(ss_poisson_u32(1, nan, 8, g) == SS_ERR_ARG, "poisson radius NaN -> SS_ERR_ARG");
+        CHECK(ss_poisson_u32(1, 1.0 / 32768.0, 8, g) == SS_ERR_TOO_LARGE, "poisson radius 2^-15 -> SS_ERR_TOO_LARGE");
+        {
+            /* a capacity too small: the content of the capacity's words is unspecified on
+               this error (bluenoise_api.h), but nothing past them may be written */
+            uint32_t c[2 + 2 * GUARD];
+            for (i = 0; i < 2 + 2 * GUARD; ++i) c[i] = GUARD_WORD;
+            CHECK(ss_poisson_u32(1, 0.1, 1, c) == SS_ERR_TOO_LARGE, "poisson capacity 1 for radius 0.1 -> SS_ERR_TOO_LARGE");
+            CHECK(ss_bridson_u32(1, 0.1, 30, 1, c) == SS_ERR_TOO_LARGE, "bridson capacity 1 for radius 0.1 -> SS_ERR_TOO_LARGE");
+            for (i = 2; i < 2 + 2 * GUARD; ++i) CHECK(c[i] == GUARD_WORD, "poisson/bridson wrote past the capacity (word %u)", i);
+        }
+        CHECK(ss_poisson_u32(1, 0.1, 0, g) == SS_ERR_COUNT && ss_poisson_u32(1, 0.1, 8, NULL) == SS_ERR_NULL, "poisson 0 / NULL");
+        CHECK(ss_bridson_u32(1, 0.1, 0, 8, g) == SS_ERR_ARG && ss_bridson_u32(1, 0.1, 1025, 8, g) == SS_ERR_ARG, "bridson k 0 / 1025");
+        CHECK(ss_bridson_u32(1, nan, 30, 8, g) == SS_ERR_ARG, "bridson radius NaN -> SS_ERR_ARG");
+        CHECK(ss_poisson_capacity(0.0) == 0 && ss_poisson_capacity(nan) == 0 && ss_poisson_capacity(0.1) > 0, "poisson capacity");
+        CHECK(ss_poisson_radius(0) == 0.0 && ss_poisson_radius((1u << 27) + 1u) == 0.0 && ss_bridson_radius(0xffffffffu) == 0.0,
+              "radius of n = 0 and n > 2^27 is 0");
+        CHECK(ss_poisson_radius(1u << 27) > 0.0, "radius of n = 2^27");
+        ss_dartstrat_defaults(&prm);
+        prm.exclusion2 = 0;
+        CHECK(ss_dartstrat_u32(1, 4, &prm, g, &L) == SS_ERR_ARG, "dartstrat exclusion2 0 -> SS_ERR_ARG");
+        prm.exclusion2 = 65;
+        CHECK(ss_dartstrat_u32(1, 4, &prm, g, &L) == SS_ERR_ARG, "dartstrat exclusion2 65 -> SS_ERR_ARG");
+        ss_dartstrat_defaults(&prm);
+        prm.jitter = 257;
+        CHECK(ss_dartstrat_u32(1, 4, &prm, g, &L) == SS_ERR_ARG, "dartstrat jitter 257 -> SS_ERR_ARG");
+        prm.jitter = 0;
+        CHECK(ss_dartstrat_u32(1, 4, &prm, g, &L) == SS_ERR_ARG, "dartstrat jitter 0 -> SS_ERR_ARG");
+        CHECK(ss_dartstrat_u32(1, (1u << 26) + 1u, NULL, g, &L) == SS_ERR_TOO_LARGE, "dartstrat n = 2^26+1 -> SS_ERR_TOO_LARGE");
+        CHECK(ss_dartstrat_u32(1, 0, NULL, g, &L) == SS_ERR_COUNT && ss_dartstrat_u32(1, 4, NULL, NULL, &L) == SS_ERR_NULL, "dartstrat 0 / NULL");
+        CHECK(ss_dartstrat_bound(&prm, 8) < 0.0, "dartstrat bound of bad parameters is -1");
+    }
+    {
+        /* ss_generate past the blue-noise limits (n > 2^26 dartstrat, n > 2^27 Poisson and
+           Bridson): refused before writing. The buffers are big enough for the count (so a
+           sampler that ignored its limit would not overflow) but never touched otherwise. */
+        static const int kinds[3] = {SS_DARTSTRAT, SS_POISSON, SS_BRIDSON};
+        static const uint32_t past_n[3] = {(1u << 26) + 1u, (1u << 27) + 1u, (1u << 27) + 1u};
+        uint32_t q;
+        for (q = 0; q < 3; ++q) {
+            uint32_t *big;
+            if (!ss_kind_available((ss_kind)kinds[q]) || !ss__fits(past_n[q], 4)) continue;
+            big = (uint32_t *)malloc(8u * (size_t)past_n[q]);
+            if (!big) continue;
+            for (i = 0; i < 16u; ++i) big[i] = GUARD_WORD;
+            CHECK(ss_generate_u32((ss_kind)kinds[q], 1, past_n[q], big) == SS_ERR_TOO_LARGE,
+                  "%s n = %u (past its limit) -> SS_ERR_TOO_LARGE", ss_kind_name((ss_kind)kinds[q]), past_n[q]);
+            for (i = 0; i < 16u; ++i) CHECK(big[i] == GUARD_WORD, "refused %s wrote nothing", ss_kind_name((ss_kind)kinds[q]));
+            free(big);
         }
     }
 #endif

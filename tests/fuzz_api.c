@@ -375,6 +375,45 @@ static void op_family(uint32_t which, uint32_t seed, uint32_t n, uint32_t m, uin
         if (!nul && n > SS__MAX_N) REQUIRE(r == SS_ERR_TOO_LARGE, "hammersley_at n=%u: %d", n, r);
         break;
 #endif
+#ifndef STRATSAMP_NO_BLUENOISE
+    case 20:
+    case 21: {
+        /* radius from the bytes: anything from 2^-16 to above 0.5, sometimes 0 or NaN */
+        double zero = 0.0, radius = (m & 0xfff00000u) == 0xfff00000u ? zero / zero
+                                    : (double)(m & 0xfffffu) * (1.0 / 1048576.0) * 0.6;
+        uint32_t cap = ss_poisson_capacity(radius), want = (n % 4096u) + 1u, k = (i % 40u);
+        if (radius < 1.0 / 64.0) break; /* keep it fast: at most a few thousand points */
+        if ((flags >> 4) & 1u) want = cap < FUZZ_CAP ? cap : FUZZ_CAP;
+        FAM_BATCH(want, (which % 24u) == 20u ? ss_poisson_u32(seed, radius, want, nul ? NULL : buf)
+                                            : ss_bridson_u32(seed, radius, k, want, nul ? NULL : buf));
+        if (!nul && (radius <= 0.0 || !(radius < 0.5))) REQUIRE(r == SS_ERR_ARG, "radius %g: %d", radius, r);
+        if (!nul && (which % 24u) == 21u && (k < 1u)) REQUIRE(r == SS_ERR_ARG || r == SS_ERR_TOO_LARGE, "bridson k 0: %d", r);
+        if (!nul && cap && want >= cap && radius > 0.0 && radius < 0.5 && ((which % 24u) == 20u || k >= 1u))
+            REQUIRE(r > 0, "a capacity of ss_poisson_capacity(%g) = %u is enough (got %d)", radius, cap, r);
+        if (r > 1) {
+            uint64_t d2;
+            uint64_t dr = (uint64_t)(radius * 4294967296.0);
+            REQUIRE(ss_min_distance_u32(buf, (uint32_t)r, &d2) == SS_OK, "min distance");
+            REQUIRE(dr < 0x100000000ull && d2 + 2u * dr >= dr * dr, "no pair closer than the radius %g (minus 1 ulp of 2^-32)", radius);
+        }
+        break;
+    }
+    case 22: {
+        ss_dartstrat_params prm;
+        uint32_t L = 0;
+        ss_dartstrat_defaults(&prm);
+        prm.exclusion2 = m & 127u;
+        prm.jitter = (m >> 8) & 511u;
+        FAM_BATCH((uint64_t)(n % 3000u) + ((flags >> 5) & 1u ? 0u : 1u),
+                  ss_dartstrat_u32(seed, n % 3000u + ((flags >> 5) & 1u ? 0u : 1u), (flags >> 6) & 1u ? NULL : &prm,
+                                   nul ? NULL : buf, (flags >> 7) & 1u ? NULL : &L));
+        if (!nul && !((flags >> 6) & 1u) && (prm.exclusion2 < 1u || prm.exclusion2 > 64u || prm.jitter < 1u || prm.jitter > 256u) &&
+            n % 3000u + ((flags >> 5) & 1u ? 0u : 1u) > 0u)
+            REQUIRE(r == SS_ERR_ARG, "dartstrat params %u %u: %d", prm.exclusion2, prm.jitter, r);
+        if (r > 0) REQUIRE((uint32_t)r == n % 3000u + ((flags >> 5) & 1u ? 0u : 1u), "dartstrat writes exactly n");
+        break;
+    }
+#endif
     default:
         break;
     }

@@ -91,6 +91,13 @@
    dim 1 (in order); dartstrat dim 0 = site priorities, 1 = x jitter, 2 = y jitter, each
    indexed by the site's position in the padded lattice.
 
+   SPEED (one core, -O2, CPU time, best of 3-5, on a shared 2-core machine under load; the
+   reference loop of two lowbias32 hashes per point ran at 1.5 ns): dartstrat 83 ns per point
+   at n = 2^22 (36x the library's jittered, 2.3 ns), 80-100 at 2^20; Bridson k = 30 about
+   1.9 us per point at 2^16 and 2^20 (2.1x faster than the npm package
+   fast-2d-poisson-disk-sampling at the same radius, 4.3 us per point); dart throwing about
+   5 us per point.
+
    MINIMUM DISTANCE HELPERS. ss_min_distance_u32 buckets the points into g x g cells with
    g^2 <= n/2, so some cell holds two points and the closest pair lies within 2 cells; exact,
    expected O(n) for sets that do not cluster. ss_rho = d / sqrt(2 / (sqrt(3) n)).

@@ -264,18 +264,16 @@ SS__INLINE uint32_t ss__scale(uint32_t r, uint32_t w)
     return (uint32_t)(((uint64_t)r * w) >> 32);
 }
 
-/* Cell c of m equal cells of [0,1), as the fixed-point range [lo, lo + width). For m <= 2^24
-   the bounds lie on the 2^-24 grid (multiples of 256), so both the fixed-point value and its
-   float rounding are in cell c; for larger m they lie on the 2^-32 grid, which the u32 and
-   double outputs honour exactly (a float cannot tell such cells apart). */
-typedef struct ss__cellmap {
-    uint32_t m;
-    int fine; /* 1 when m > 2^24 */
-} ss__cellmap;
-
+/* Cell c of m equal cells of [0,1), as the fixed-point range [lo, hi):
+       lo = ceil(c * 2^32 / m), rounded up to a multiple of 256 (the 2^-24 grid) when m <= 2^24,
+       hi = ceil((c + 1) * 2^32 / m), the exact bound (2^32 for the last cell).
+   So the u32 (and the double, u / 2^32 exactly) lies in the exact cell [c/m, (c+1)/m), and
+   its float rounding (u >> 8) / 2^24 does too when m <= 2^24 (a float cannot tell finer cells
+   apart). The range is never empty: its width is at least 2^32/m - 255 > 0 for m < 2^24, and
+   the grids agree from m = 2^24 on. */
 SS__INLINE uint32_t ss__cell_lo(uint32_t c, uint32_t m)
 {
-    /* ceil(c * 2^24 / m) * 256, or ceil(c * 2^32 / m); c <= m */
+    /* ceil(c * 2^24 / m) * 256 = ceil(ceil(c * 2^32 / m) / 256) * 256, or ceil(c * 2^32 / m) */
     if (m <= (1u << 24)) {
         uint64_t num = ((uint64_t)c << 24) + (m - 1u);
         return (uint32_t)((num / m) << 8);
@@ -285,15 +283,17 @@ SS__INLINE uint32_t ss__cell_lo(uint32_t c, uint32_t m)
     }
 }
 
-/* A uniform point of cell c of m, from the draw r. (c + 1 == m gives hi == 2^32.) */
+/* A uniform point of cell c (< m) of m, from the 32-bit draw r. Setup-speed (two 64-bit
+   divisions); hot loops step the same bounds incrementally. */
 SS__INLINE uint32_t ss__cell_point(uint32_t c, uint32_t m, uint32_t r)
 {
     uint32_t lo = ss__cell_lo(c, m);
-    uint64_t hi = (c + 1u == m) ? ((uint64_t)1 << 32) : (uint64_t)ss__cell_lo(c + 1u, m);
+    uint64_t hi = (((uint64_t)(c + 1u) << 32) + (m - 1u)) / m;
     return lo + (uint32_t)(((uint64_t)r * (hi - lo)) >> 32);
 }
 
-/* Which of m cells the fixed-point coordinate u is in, on the same grid as ss__cell_lo. */
+/* Which of m cells the fixed-point coordinate u is in, on the grid of ss__cell_lo (for every
+   point ss__cell_point makes, the exact cell and this one agree). */
 SS__INLINE uint32_t ss__cell_of(uint32_t u, uint32_t m)
 {
     if (m <= (1u << 24))
@@ -411,6 +411,10 @@ SSDEF int ss_random_u32(uint32_t seed, uint32_t n, uint32_t *xy)
     return ss__gen_random(seed, n, xy);
 }
 
+/* The largest count ss_generate accepts (it returns int); defined before the families, which
+   use it for their own functions' limits. */
+#define SS__MAX_N 0x7fffffffu
+
 /* Family implementations, in the order of the declarations. */
 #ifndef STRATSAMP_NO_STRATIFIED
 #include "src/stratified_impl.h"
@@ -438,7 +442,6 @@ typedef int (*ss__genfn)(uint32_t seed, uint32_t n, void *xy);
    int f(uint32_t seed, uint32_t n, void *xy) that writes 2n fixed-point words through ss__st,
    may read them back through ss__ld, and returns the count or a negative ss_result. It is
    called only with xy != NULL and 1 <= n <= SS__MAX_N. */
-#define SS__MAX_N 0x7fffffffu
 
 #ifndef SS__GEN_JITTERED
 #define SS__GEN_JITTERED 0

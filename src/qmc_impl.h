@@ -434,23 +434,12 @@ SSDEF int ss_halton_u32(uint32_t seed, uint32_t n, uint32_t *xy)
 
 /* ---- Hammersley ------------------------------------------------------------------------ */
 
-/* Column i of n as the fixed-point range [lo, hi): lo = ss__cell_lo(i, n) (on the 2^-24 grid
-   for n <= 2^24, so floats keep the column), hi = ceil((i + 1) 2^32 / n), the exact upper
-   bound, so that the u32 and the double are in the exact column [i/n, (i+1)/n) too. The
-   range is never empty: 2^32/n - 255 > 0 for n < 2^24, and the grids agree for n >= 2^24. */
-SS__INLINE uint32_t ss__hamm_x(uint32_t i, uint32_t n, uint32_t r)
-{
-    uint32_t lo = ss__cell_lo(i, n);
-    uint64_t hi = (((uint64_t)(i + 1u) << 32) + (n - 1u)) / n;
-    return lo + (uint32_t)(((uint64_t)r * (hi - lo)) >> 32);
-}
-
 SSDEF int ss_hammersley_at(uint32_t seed, uint32_t n, uint32_t i, uint32_t out[2])
 {
     if (!out) return SS_ERR_NULL;
     if (n == 0) return SS_ERR_COUNT;
     if (i >= n) return SS_ERR_TOO_LARGE;
-    out[0] = ss__hamm_x(i, n, ss__rand(ss__key(seed, 7), i));
+    out[0] = ss__cell_point(i, n, ss__rand(ss__key(seed, 7), i));
     out[1] = ss__qmc_rev(ss__owen_rev(i, ss__owen_seed(ss__key(seed, 8))));
     return SS_OK;
 }
@@ -537,7 +526,7 @@ SS__AVX2 static void ss__hamm_block_avx2(uint32_t i0, uint32_t kx, uint32_t hy, 
 }
 #endif
 
-/* Batch: the same bits as ss__hamm_x, the bounds stepped (simd = 0: portable loop only). */
+/* Batch: the same bits as ss__cell_point, the bounds stepped (simd = 0: portable loop only). */
 static int ss__gen_hammersley_any(uint32_t seed, uint32_t n, void *xy, int simd)
 {
     uint32_t kx = ss__key(seed, 7), hy = ss__owen_seed(ss__key(seed, 8)), i0, j;

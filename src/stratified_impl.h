@@ -6,7 +6,7 @@
    bits are the same on every platform, compiler and -O level. A point of cell c of m equal
    cells (m not a power of two, or any m) is placed uniformly among the u32 values that lie in
    the exact cell [c/m, (c+1)/m) and, for m <= 2^24, whose float rounding does too (the lower
-   bound is the core's ss__cell_lo, on the 2^-24 grid; see ss__ecell_point below). So every
+   bound is the core's ss__cell_lo, on the 2^-24 grid; see the core's ss__cell_point). So every
    stratum below holds exactly for the u32 output (floor(u * m / 2^32) == c) and for the
    double output (u / 2^32 exactly); ss__cell_of(u, m) of the core gives c too. The float
    output (24 bits) holds a stratification when the point was placed in cells of count
@@ -128,28 +128,11 @@ SS__INLINE void ss__grid(uint32_t n, uint32_t *nx, uint32_t *ny)
     *nx = n / d;
 }
 
-/* Cells. Cell c of m is the range of u32 values [lo, hi) with
-       hi = ceil((c + 1) * 2^32 / m)                    (2^32 for the last cell),
-       lo = ceil(c * 2^32 / m), rounded up to a multiple of 256 when m <= 2^24,
-   i.e. lo = ss__cell_lo(c, m) (the core's 2^-24-grid bound; ceil(ceil(x) / 256) =
-   ceil(x / 256)) but hi cut down from ss__cell_lo(c + 1, m) to the exact boundary. So the
-   u32 (and the double, u / 2^32 exactly) is in the exact real cell [c/m, (c+1)/m), the float
-   rounding (u >> 8) / 2^24 too when m <= 2^24, and ss__cell_of(u, m) == c: the cell is the
-   intersection of the exact cell and the core's 2^-24-grid cell, never empty (its width is
-   over 2^32/m - 256 >= 0 for m <= 2^24). The core's ss__cell_point would let a u32 reach up
-   to 255 units past the exact boundary, so a double could fall in the next 1/m row.
-   ss__ecell_point is the reference (64-bit divisions); ss__fcell_* give the same bits with
-   one 64-bit product per bound: the quotient floor(c * 2^32 / m) is estimated with
+/* Cells: the core's ss__cell_point (lower bound on the 2^-24 grid, exact upper bound; see
+   there) is the reference, with two 64-bit divisions. ss__fcell_* give the same bits with one
+   64-bit product per bound: the quotient floor(c * 2^32 / m) is estimated with
    rcp = floor((2^64 - 1) / m), at most 1 low (c * rcp >= c * 2^64 / m - c, c < 2^32), and
    corrected by the remainder; the next bound follows from 2^32 = a * m + b. */
-SS__INLINE uint32_t ss__ecell_point(uint32_t c, uint32_t m, uint32_t r)
-{
-    uint64_t round = m <= (1u << 24) ? 255u : 0u;
-    uint64_t lo = ((((uint64_t)c << 32) + (m - 1u)) / m + round) & ~round;
-    uint64_t hi = (((uint64_t)(c + 1u) << 32) + (m - 1u)) / m;
-    return (uint32_t)lo + (uint32_t)(((uint64_t)r * (hi - lo)) >> 32);
-}
-
 typedef struct ss__fcell {
     uint64_t rcp, a, round;
     uint32_t m, b;
@@ -199,7 +182,7 @@ SS__INLINE uint64_t ss__fcell_hi(uint64_t q, uint64_t r)
     return q + (r != 0);
 }
 
-/* ss__ecell_point(c, m, rnd), c < m. */
+/* ss__cell_point(c, m, rnd), c < m. */
 SS__INLINE uint32_t ss__fcell_point(const ss__fcell *f, uint32_t c, uint32_t rnd)
 {
     uint64_t r, q = ss__fcell_div(f, c, &r), lo = ss__fcell_lo(f, q, r), hi;
@@ -382,7 +365,7 @@ static int ss__jit_fill_narrow(uint32_t seed, uint32_t nx, uint32_t ny, void *xy
 }
 
 /* Column-chunk major: the bounds of SS__ST_B columns are stepped once (as ss__fcell_step, so
-   the bits are ss__ecell_point's) and serve every row; each row of the chunk is one block
+   the bits are ss__cell_point's) and serve every row; each row of the chunk is one block
    (a partial chunk wastes less than one block per row: at most as much work again). */
 static int ss__jit_fill(uint32_t seed, uint32_t nx, uint32_t ny, void *xy)
 {
@@ -434,8 +417,8 @@ SS__INLINE void ss__jit_point(uint32_t seed, uint32_t nx, uint32_t ny, uint32_t 
                               uint32_t out[2])
 {
     uint32_t cy = i / nx, cx = i - cy * nx;
-    out[0] = ss__ecell_point(cx, nx, ss__rand(ss__key(seed, SS__DIM_JIT + 0u), i));
-    out[1] = ss__ecell_point(cy, ny, ss__rand(ss__key(seed, SS__DIM_JIT + 1u), i));
+    out[0] = ss__cell_point(cx, nx, ss__rand(ss__key(seed, SS__DIM_JIT + 0u), i));
+    out[1] = ss__cell_point(cy, ny, ss__rand(ss__key(seed, SS__DIM_JIT + 1u), i));
 }
 
 static int ss__gen_jittered(uint32_t seed, uint32_t n, void *xy)

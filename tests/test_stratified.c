@@ -294,7 +294,7 @@ static void check_explicit_grid(int mj, uint32_t seed, uint32_t nx, uint32_t ny)
     free(o.d);
 }
 
-/* The fast cells must give the reference ss__ecell_point's bits; the reference cells lie in
+/* The fast cells must give the reference ss__cell_point's bits; the reference cells lie in
    the exact cell and in the core's 2^-24-grid cell, and start at ss__cell_lo. */
 static void check_fcell(void)
 {
@@ -316,10 +316,10 @@ static void check_fcell(void)
             else if (j < 16u) c = m - 1u - (j - 8u < m ? j - 8u : 0u);
             else c = (uint32_t)(((uint64_t)ss_hash(j ^ m) * m) >> 32);
             for (k = 0; k < sizeof rs / sizeof rs[0]; ++k)
-                if (ss__fcell_point(&f, c, rs[k]) != ss__ecell_point(c, m, rs[k])) ++bad;
-            if (ss__fcell_point(&f, c, r) != ss__ecell_point(c, m, r)) ++bad;
-            lo = ss__ecell_point(c, m, 0);
-            top = ss__ecell_point(c, m, 0xffffffffu);
+                if (ss__fcell_point(&f, c, rs[k]) != ss__cell_point(c, m, rs[k])) ++bad;
+            if (ss__fcell_point(&f, c, r) != ss__cell_point(c, m, r)) ++bad;
+            lo = ss__cell_point(c, m, 0);
+            top = ss__cell_point(c, m, 0xffffffffu);
             if (lo > top || (uint32_t)(((uint64_t)lo * m) >> 32) != c ||
                 (uint32_t)(((uint64_t)top * m) >> 32) != c)
                 ++badcell;
@@ -335,13 +335,13 @@ static void check_fcell(void)
                 uint64_t lo = ss__fcell_lo(&f, q, rem), hi;
                 ss__fcell_step(&f, &q, &rem);
                 hi = ss__fcell_hi(q, rem);
-                if (lo != ss__ecell_point(j, m, 0)) ++badstep;
-                if (lo + ((0xffffffffu * (hi - lo)) >> 32) != ss__ecell_point(j, m, 0xffffffffu)) ++badstep;
+                if (lo != ss__cell_point(j, m, 0)) ++badstep;
+                if (lo + ((0xffffffffu * (hi - lo)) >> 32) != ss__cell_point(j, m, 0xffffffffu)) ++badstep;
             }
             if (ss__fcell_hi(q, rem) != ((uint64_t)1 << 32)) ++badstep;
         }
     }
-    CHECK(bad == 0, "fast cells give ss__ecell_point's bits (%u bad)", bad);
+    CHECK(bad == 0, "fast cells give ss__cell_point's bits (%u bad)", bad);
     CHECK(badstep == 0, "stepped cell bounds equal the reference's, the last ending at 2^32 (%u bad)",
           badstep);
     CHECK(badcell == 0, "cells inside the exact cell and the core's 2^-24 cell (%u bad)", badcell);

@@ -169,10 +169,10 @@ SS__INLINE int ss__bn_near(uint32_t ax, uint32_t ay, uint64_t d2)
    x, y; an empty cell of column c stores x = (c ? 0 : 2^32 - 1), a value outside column c
    (g >= 3 since d < 2^31). */
 typedef struct ss__bn_grid {
-    uint32_t g, d, count, cap;
+    uint32_t g, stride, d, count, cap;
     uint64_t d2;
     uint64_t *lo;
-    uint32_t *cell; /* 2 g^2 words */
+    uint32_t *cell; /* 2 (g + 4)^2 words: the grid and a border of 2 empty cells */
     void *xy;
 } ss__bn_grid;
 
@@ -180,6 +180,9 @@ typedef struct ss__bn_grid {
 #define SS__BN_DMIN 0x40000u      /* radius >= 2^-14 */
 #define SS__BN_GMAX 32768u
 #define SS__BN_EMPTY(c) ((c) ? 0u : 0xffffffffu)
+/* the two words of cell (i, j), i and j from -2 to g + 1 (as uint32_t) */
+#define SS__BN_CELL(gr, i, j) \
+    ((gr)->cell + 2u * ((size_t)((j) + 2u) * (gr)->stride + (size_t)((i) + 2u)))
 
 SS__INLINE uint32_t ss__bn_cell_of(uint32_t u, uint32_t g)
 {
@@ -204,24 +207,25 @@ static int ss__bn_grid_init(ss__bn_grid *gr, uint32_t d, uint32_t cap, void *xy)
     if (g64 < 3u) g64 = 3u;
     if (g64 > SS__BN_GMAX) return SS_ERR_TOO_LARGE;
     g = (uint32_t)g64;
-    if ((size_t)g * g > ((size_t)-1) / (2u * sizeof(uint32_t))) return SS_ERR_TOO_LARGE;
+    if ((size_t)(g + 4u) * (g + 4u) > ((size_t)-1) / (2u * sizeof(uint32_t))) return SS_ERR_TOO_LARGE;
     gr->g = g;
+    gr->stride = g + 4u;
     gr->d = d;
     gr->d2 = d2;
     gr->count = 0;
     gr->cap = cap;
     gr->xy = xy;
     gr->lo = (uint64_t *)ss__alloc(sizeof(uint64_t) * ((size_t)g + 1u));
-    gr->cell = (uint32_t *)ss__alloc(2u * sizeof(uint32_t) * (size_t)g * g);
+    gr->cell = (uint32_t *)ss__alloc(2u * sizeof(uint32_t) * (size_t)(g + 4u) * (g + 4u));
     if (!gr->lo || !gr->cell) {
         ss__bn_grid_free(gr);
         return SS_ERR_NOMEM;
     }
     for (c = 0; c <= g; ++c) gr->lo[c] = ((c << 32) + g - 1u) / g;
-    for (j = 0; j < g; ++j) {
-        uint32_t *row = gr->cell + 2u * (size_t)j * g;
-        for (i = 0; i < g; ++i) {
-            row[2u * i] = SS__BN_EMPTY(i);
+    for (j = 0; j < g + 4u; ++j) {
+        uint32_t *row = gr->cell + 2u * (size_t)j * (g + 4u);
+        for (i = 0; i < g + 4u; ++i) {
+            row[2u * i] = SS__BN_EMPTY(i - 2u);
             row[2u * i + 1u] = 0;
         }
     }
@@ -247,20 +251,20 @@ static int ss__bn_hit(const ss__bn_grid *gr, uint32_t x, uint32_t y, uint32_t *h
     uint32_t y0 = ss__bn_cell_of(y >= d ? y - d + 1u : 0, g);
     uint32_t y1 = ss__bn_cell_of(y <= 0xffffffffu - d ? y + d - 1u : 0xffffffffu, g), i, j, k;
     uint64_t d2 = gr->d2;
-    const uint32_t *c = gr->cell + 2u * ((size_t)cy * g + cx);
+    const uint32_t *c = SS__BN_CELL(gr, cx, cy);
     if (c[0] != SS__BN_EMPTY(cx)) {
         *hx = c[0];
         *hy = c[1];
         return 1;
     }
     if (x0 + 2u >= cx && x1 <= cx + 2u && y0 + 2u >= cy && y1 <= cy + 2u) {
+        /* all 24 cells of the 5 x 5 block (the border makes them all exist): a cell beyond
+           [x0, x1] x [y0, y1] holds no point closer than d, so it cannot answer yes */
         for (k = 0; k < 24u; ++k) {
             uint32_t px, py;
             uint64_t ax, ay;
             i = cx + (uint32_t)(int)ss__bn_ring[k][0];
-            j = cy + (uint32_t)(int)ss__bn_ring[k][1];
-            if (i - x0 > x1 - x0 || j - y0 > y1 - y0) continue; /* outside the block */
-            c = gr->cell + 2u * ((size_t)j * g + i);
+            c = SS__BN_CELL(gr, i, cy + (uint32_t)(int)ss__bn_ring[k][1]);
             px = c[0];
             py = c[1];
             ax = ss__bn_absdiff(x, px);
@@ -276,7 +280,7 @@ static int ss__bn_hit(const ss__bn_grid *gr, uint32_t x, uint32_t y, uint32_t *h
         return 0;
     }
     for (j = y0; j <= y1; ++j) {
-        const uint32_t *row = gr->cell + 2u * (size_t)j * g;
+        const uint32_t *row = SS__BN_CELL(gr, 0u, j);
         for (i = x0; i <= x1; ++i) {
             uint32_t px = row[2u * i], py = row[2u * i + 1u];
             uint64_t ax = ss__bn_absdiff(x, px), ay = ss__bn_absdiff(y, py);
@@ -305,9 +309,8 @@ SS__INLINE void ss__bn_prefetch_block(const ss__bn_grid *gr, uint32_t x, uint32_
     uint32_t i0 = cx > 3u ? cx - 3u : 0, i1 = cx + 3u < g ? cx + 3u : g - 1u;
     uint32_t j0 = cy > 3u ? cy - 3u : 0, j1 = cy + 3u < g ? cy + 3u : g - 1u;
     for (j = j0; j <= j1; ++j) {
-        const uint32_t *row = gr->cell + 2u * (size_t)j * g;
-        SS__BN_PREFETCH(row + 2u * i0);
-        SS__BN_PREFETCH(row + 2u * i1);
+        SS__BN_PREFETCH(SS__BN_CELL(gr, i0, j));
+        SS__BN_PREFETCH(SS__BN_CELL(gr, i1, j));
     }
 }
 
@@ -319,7 +322,7 @@ static int ss__bn_add(ss__bn_grid *gr, uint32_t x, uint32_t y)
     ss__st(gr->xy, 2u * (size_t)gr->count, x);
     ss__st(gr->xy, 2u * (size_t)gr->count + 1u, y);
     gr->count++;
-    c = gr->cell + 2u * ((size_t)ss__bn_cell_of(y, g) * g + ss__bn_cell_of(x, g));
+    c = SS__BN_CELL(gr, ss__bn_cell_of(x, g), ss__bn_cell_of(y, g));
     c[0] = x;
     c[1] = y;
     return 0;
@@ -346,10 +349,10 @@ static int ss__bn_covered(const ss__bn_grid *gr, uint32_t x0, uint32_t y0, uint3
     uint32_t i1 = ss__bn_cell_of(x1 <= 0xffffffffu - d ? x1 + d - 1u : 0xffffffffu, g);
     uint32_t j0 = ss__bn_cell_of(y0 >= d ? y0 - d + 1u : 0, g);
     uint32_t j1 = ss__bn_cell_of(y1 <= 0xffffffffu - d ? y1 + d - 1u : 0xffffffffu, g), i, j;
-    if (gr->cell[2u * ((size_t)cy * g + cx)] != SS__BN_EMPTY(cx)) return 1;
+    if (SS__BN_CELL(gr, cx, cy)[0] != SS__BN_EMPTY(cx)) return 1;
     for (j = j0; j <= j1; ++j)
         for (i = i0; i <= i1; ++i) {
-            const uint32_t *c = gr->cell + 2u * ((size_t)j * g + i);
+            const uint32_t *c = SS__BN_CELL(gr, i, j);
             if (c[0] != SS__BN_EMPTY(i) && ss__bn_covers(gr, c[0], c[1], x0, y0, x1, y1))
                 return 1;
         }

@@ -32,12 +32,12 @@ for kind in pj sobol pmj02; do
   for n in 1 16 1000 65536 1048576; do
     for seed in 1 3735928559; do
       [ "$n" = 1048576 ] && [ "$seed" != 1 ] && continue # (~0.25 s a run: context, compile)
-      if ! "$ssgen" "$kind" "$n" --seed "$seed" --format bin >"$tmp/cpu" 2>"$tmp/err"; then
-        bad "cpu $kind $n $seed: $(cat "$tmp/err")"; continue
-      fi
-      if ! "$ssgen" "$kind" "$n" --seed "$seed" --gl --format bin >"$tmp/gpu" 2>"$tmp/err"; then
-        bad "gpu $kind $n $seed: $(cat "$tmp/err")"; continue
-      fi
+      # the CPU run beside the GPU one (most of a --gl run is context creation and compiles)
+      "$ssgen" "$kind" "$n" --seed "$seed" --format bin >"$tmp/cpu" 2>"$tmp/cerr" & cpid=$!
+      "$ssgen" "$kind" "$n" --seed "$seed" --gl --format bin >"$tmp/gpu" 2>"$tmp/gerr"; grc=$?
+      wait $cpid; crc=$?
+      if [ $crc -ne 0 ]; then bad "cpu $kind $n $seed: $(cat "$tmp/cerr")"; continue; fi
+      if [ $grc -ne 0 ]; then bad "gpu $kind $n $seed: $(cat "$tmp/gerr")"; continue; fi
       size=$(wc -c <"$tmp/gpu")
       if [ "$size" -ne $((8 * n)) ]; then bad "$kind $n seed $seed: $size bytes, not $((8 * n))"
       elif cmp -s "$tmp/cpu" "$tmp/gpu"; then ok

@@ -73,6 +73,18 @@ static void *as_ptr(const unsigned char *(SSGL__APIENTRY *f)(unsigned int))
     memcpy(&p, &f, sizeof p);
     return p;
 }
+/* glGetError that reports fake_code at its fake_at-th call (the GL errors a driver would give
+   when it runs out of memory, say), else the real one's. */
+static unsigned int(SSGL__APIENTRY *real_get_error)(void);
+static int fake_calls, fake_at;
+static unsigned int fake_code;
+static unsigned int SSGL__APIENTRY fake_get_error(void)
+{
+    unsigned int e = real_get_error();
+    if (++fake_calls == fake_at) return fake_code;
+    return e;
+}
+
 static void *load_nothing(const char *name) { (void)name; return NULL; }
 static void *load_old(const char *name)
 {
@@ -154,6 +166,27 @@ static void test_errors(ssgl_context *gl)
     CHECK(ssgl_generate(NULL, SS_PJ, 5, 1, f, SSGL_CPU_FALLBACK) == 1, "no context, fallback");
     ss_generate(SS_PJ, 5, 1, (float *)cpu_buf);
     CHECK(memcmp(f, cpu_buf, 8) == 0, "fallback floats are the CPU's");
+
+    /* GL errors during a run: GL_OUT_OF_MEMORY and another one (a fake glGetError; the first
+       call of a run drains what the caller left) */
+    real_get_error = gl->gl.GetError;
+    gl->gl.GetError = fake_get_error;
+    fake_calls = 0, fake_at = 2, fake_code = 0x0505u;
+    r = ssgl_generate_u32(gl, SS_PJ, 2, 64, gpu_buf, SSGL_COMPUTE);
+    CHECK(r == SSGL_ERR_GL_NOMEM && strstr(ssgl_info_log(gl), "OUT_OF_MEMORY") != NULL,
+          "GL_OUT_OF_MEMORY: %d '%s'", r, ssgl_info_log(gl));
+    CHECK(ssgl_read_u32(gl, gpu_buf) == SSGL_ERR_NO_RESULT, "no result after GL_OUT_OF_MEMORY");
+    fake_calls = 0, fake_at = 2, fake_code = 0x0502u;
+    r = ssgl_generate_u32(gl, SS_PJ, 2, 64, gpu_buf, SSGL_FRAGMENT);
+    CHECK(r == SSGL_ERR_GL && strstr(ssgl_info_log(gl), "0x0502") != NULL,
+          "another GL error: %d '%s'", r, ssgl_info_log(gl));
+    fake_calls = 0, fake_at = 2, fake_code = 0x0505u;
+    r = ssgl_generate_u32(gl, SS_PJ, 2, 64, gpu_buf, SSGL_COMPUTE | SSGL_CPU_FALLBACK);
+    ss_generate_u32(SS_PJ, 2, 64, cpu_buf);
+    CHECK(r == 64 && gl->used_cpu == 1 && memcmp(gpu_buf, cpu_buf, 512) == 0,
+          "GL_OUT_OF_MEMORY with SSGL_CPU_FALLBACK: the CPU's points (%d)", r);
+    gl->gl.GetError = real_get_error;
+    compare(gl, SS_PJ, 2, 64, SSGL_COMPUTE);
 
     /* contexts that cannot work */
     CHECK(ssgl_init(&bad, load_nothing) == SSGL_ERR_NO_CONTEXT, "loader without glGetString");

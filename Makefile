@@ -77,5 +77,17 @@ stress: all
 cross-test:
 	@bash tests/cross.sh
 
+# libFuzzer targets (tests/fuzz_*.c), run for a minute each by `make stress`
+.PHONY: fuzz size
+FUZZ_CC ?= clang
+fuzz: $(BUILD)/fuzz/fuzz_api $(BUILD)/fuzz/fuzz_ssgen
+$(BUILD)/fuzz/%: tests/%.c examples/ssgen.c $(HDR)
+	mkdir -p $(BUILD)/fuzz
+	$(FUZZ_CC) $(STD) -Wall -Wextra -Werror -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all $(CPPFLAGS_ALL) -o $@ $< $(LDLIBS)
+
+# code size of each family at -Os (the README table)
+size:
+	@bash tests/size.sh
+
 clean:
 	rm -rf $(BUILD)

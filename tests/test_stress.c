@@ -663,6 +663,9 @@ int main(int argc, char **argv)
         CHECK(ss_pad_u32((ss_kind)-7, 1, 1, 0, o) == SS_ERR_KIND, "-7 is not a kind");
         CHECK(!ss_kind_available((ss_kind)SS_KIND_COUNT) && !ss_kind_random_access((ss_kind)-1), "availability of non-kinds");
         CHECK(ss_kind_name((ss_kind)SS_KIND_COUNT) == NULL, "no name for a non-kind");
+        CHECK(ss_random_u32(1, 0x80000000u, o) == SS_ERR_TOO_LARGE && ss_random_u32(1, 0xffffffffu, o) == SS_ERR_TOO_LARGE,
+              "ss_random_u32 refuses n >= 2^31");
+        CHECK(ss_random_u32(1, 0, o) == SS_ERR_COUNT && ss_random_u32(1, 1, NULL) == SS_ERR_NULL, "ss_random_u32 0 / NULL");
     }
     if (!only) family_limits();
 

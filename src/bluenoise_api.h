@@ -20,9 +20,11 @@
    points; returns the count, or SS_ERR_TOO_LARGE when the set would need more (size the
    buffer with ss_poisson_capacity). Expected O(N) time. */
 SSDEF int ss_poisson_u32(uint32_t seed, double radius, uint32_t capacity, uint32_t *xy);
-/* Bridson 2007 with k candidates per active point (k in 1..1024; ss_generate uses 30):
+/* Bridson 2007 with Roberts' 2019 candidates: k candidates per active point, on the circle
+   just beyond the radius at k equally spaced angles (k in 1..1024; ss_generate uses 12):
    never closer than radius, near-maximal (see the implementation for the measured
-   uncovered fraction). Same radius range, capacity rule and return as ss_poisson_u32. */
+   uncovered fraction: about 0.01% at k = 12). Same radius range, capacity rule and return
+   as ss_poisson_u32. */
 SSDEF int ss_bridson_u32(uint32_t seed, double radius, uint32_t k, uint32_t capacity,
                          uint32_t *xy);
 /* An upper bound on the number of points any set with minimum distance radius can have in

@@ -33,25 +33,43 @@
    closer than D to the set (tested with random probes: none lands). Expected O(N) time; memory
    12 bytes per grid cell, about 2.9 cells per point at the target radius.
 
-   BRIDSON (ss_bridson_u32, SS_BRIDSON with k = 30). The same grid; candidates uniform in the
-   annulus D <= |v| < 2D by rejection in [-2D, 2D)^2 on a lattice of step 4D/2^16 (one 32-bit
-   draw per try, 59% accepted). Guarantees: no pair closer than D; near-maximal: the fraction
-   of the domain still uncovered (random probes that would land) measured at n = 20000, 6 seeds:
-   k = 5: 1.6%, k = 10: 0.58%, k = 30: 0.12% (worst 0.134%; the test allows 0.3%), k = 100:
-   0.022%. O(N) time; 8 bytes per grid cell and 8 per point.
+   BRIDSON (ss_bridson_u32, SS_BRIDSON with k = 12). Bridson's method (active list, candidates
+   around an active point, the same grid with at most one point a cell, O(N)) with the
+   candidates of M. Roberts, "An improved version of Bridson's algorithm (N) for Poisson disc
+   sampling", Extreme Learning blog, 2019: an active point drawn uniformly from the list is
+   processed once, its k candidates at distance d (1 + 2^-10) + 1 (just beyond the radius) at
+   k equally spaced angles (floor(j 1024 / k) / 1024 turn) from a random start, in order; each
+   candidate no point is closer than d to is added and made active, then the point leaves the
+   list (swap-remove). The angles come from a table of sin(2 pi i / 1024) 2^30 (integers),
+   so the offsets are exact integers on every platform; exactness of the radius does not
+   depend on them (every candidate is tested against the set in squared integers).
+   Guarantees: no pair closer than D; near-maximal: the fraction of the domain still
+   uncovered (random probes that would land) measured at n = 20000, 6 seeds (1e6 probes):
+   k = 4: 0.28% (worst 0.30%), k = 5: 0.091% (0.11%), k = 8: 0.033% (0.041%), k = 10: 0.011%
+   (0.013%), k = 12: 0.0075% (0.010%), k = 16: 0.0027% (0.0037%), k = 30: 0.0004% (0.0007%),
+   k = 100: under 0.0001% (Bridson's annulus before, k = 30: 0.12%); least rho 0.80 (k = 4),
+   0.85 (k = 12), 0.88 (k = 30).
+   At n = 2^20 (radius 0.000767, one seed, 4e5 probes): k = 8: 0.026%, k = 12: 0.0055%,
+   k = 16: 0.001%, k = 30: 0.001%; the test allows 0.05% at k = 12 and k = 30. Candidates on the
+   circle pack far denser than Bridson's annulus: rho 0.85 (k = 12) against 0.73 before, and
+   a = 0.836 below against 0.6155; k = 12 (30 degree steps, the 60 degree hexagonal angles
+   among them) is denser than its neighbours k = 10 and 14. Cost: exactly k candidate tests
+   per point; 8 bytes per grid cell (about 2.4 cells per point) and 8 per point.
 
    TARGET COUNT (ss_generate, at most n points). A maximal set of radius d has on average
    a/d^2 + b/d points in [0,1)^2 and a spread of about s sqrt(count), measured at
    d = 0.08 .. 0.0025 (40 or 8 seeds each): dart throwing a = 0.6962 (the torus density of
-   maximal sets, 0.6965), b = 0.950, s = 0.30; Bridson k = 30 a = 0.6155, b = 0.576, s = 0.325.
+   maximal sets, 0.6965), b = 0.950, s = 0.30; Bridson k = 12 a = 0.8363, b = 0.844, s = 0.22
+   (measured spread 0.14 .. 0.20; d = 0.08 .. 0.0025, 40, 12 or 6 seeds).
    The start radius solves a/d^2 + b/d = m with m = n - 2 s sqrt(n) - 1, in integers:
    D = ceil(2^33 A / (isqrt(B^2 + 4 A m 2^12) - B)) with A = a 2^12, B = b 2^12
    (ss_poisson_radius, ss_bridson_radius give it). If the set still has more than n points the
    radius grows by D/512 + 1 and the set is made again (2 standard deviations: about 1 call in
    40 makes the set twice; the count then drops by about 0.4% a step); at the
    largest radius, just below 1/2 (only n <= 4 gets there), the first n points are kept.
-   Typical counts (seed 1): n = 1024: 1010 (dart throwing), 1023 (Bridson); n = 100000: 99774,
-   99663; least over 8 seeds at n = 1000: 973 and 971.
+   Typical counts (seed 1): n = 1024: 1010 (dart throwing), 1008 (Bridson); n = 100000: 99774,
+   99796; n = 2^20: Bridson 1048426; least over 8 seeds at n = 1000: 973 and 981 (Bridson's
+   first radius overshot n = 5000 in none of 200 seeds).
    Limits: radius in [2^-14, 0.5), n <= 2^27.
 
    DARTSTRAT (ss_dartstrat_u32, SS_DARTSTRAT). Parameters: exclusion2 = E (squared exclusion,
@@ -506,19 +524,78 @@ done:
 
 /* ---- Bridson ------------------------------------------------------------------------------- */
 
-/* Random stream: dim 1 of the seed, read in order (first point x, y; then for every round the
-   active-list choice and the candidates' dx, dy draws). */
+/* sin(2 pi i / 1024) 2^30, rounded, i = 0 .. 256 (a quarter turn; the rest by symmetry). */
+static const uint32_t ss__bn_sin[257] = {
+    0u, 6588356u, 13176464u, 19764076u, 26350943u, 32936819u, 39521455u, 46104602u, 52686014u,
+    59265442u, 65842639u, 72417357u, 78989349u, 85558366u, 92124163u, 98686491u, 105245103u,
+    111799753u, 118350194u, 124896179u, 131437462u, 137973796u, 144504935u, 151030634u,
+    157550647u, 164064728u, 170572633u, 177074115u, 183568930u, 190056834u, 196537583u,
+    203010932u, 209476638u, 215934457u, 222384147u, 228825464u, 235258165u, 241682010u,
+    248096755u, 254502159u, 260897982u, 267283981u, 273659918u, 280025552u, 286380643u,
+    292724951u, 299058239u, 305380268u, 311690799u, 317989595u, 324276419u, 330551034u,
+    336813204u, 343062693u, 349299266u, 355522689u, 361732726u, 367929144u, 374111709u,
+    380280190u, 386434353u, 392573967u, 398698801u, 404808624u, 410903207u, 416982319u,
+    423045732u, 429093217u, 435124548u, 441139496u, 447137835u, 453119340u, 459083786u,
+    465030947u, 470960600u, 476872522u, 482766489u, 488642281u, 494499676u, 500338453u,
+    506158392u, 511959275u, 517740883u, 523502998u, 529245404u, 534967884u, 540670223u,
+    546352205u, 552013618u, 557654248u, 563273883u, 568872310u, 574449320u, 580004702u,
+    585538248u, 591049748u, 596538995u, 602005783u, 607449906u, 612871159u, 618269338u,
+    623644239u, 628995660u, 634323400u, 639627258u, 644907034u, 650162530u, 655393548u,
+    660599890u, 665781362u, 670937767u, 676068911u, 681174602u, 686254647u, 691308855u,
+    696337036u, 701339000u, 706314559u, 711263525u, 716185713u, 721080937u, 725949013u,
+    730789757u, 735602987u, 740388522u, 745146182u, 749875788u, 754577161u, 759250125u,
+    763894504u, 768510122u, 773096806u, 777654384u, 782182683u, 786681534u, 791150767u,
+    795590213u, 799999706u, 804379079u, 808728167u, 813046808u, 817334838u, 821592095u,
+    825818421u, 830013654u, 834177638u, 838310216u, 842411232u, 846480531u, 850517961u,
+    854523370u, 858496606u, 862437520u, 866345964u, 870221790u, 874064853u, 877875009u,
+    881652112u, 885396022u, 889106597u, 892783698u, 896427186u, 900036924u, 903612776u,
+    907154608u, 910662286u, 914135678u, 917574653u, 920979082u, 924348837u, 927683790u,
+    930983817u, 934248793u, 937478595u, 940673101u, 943832191u, 946955747u, 950043650u,
+    953095785u, 956112036u, 959092290u, 962036435u, 964944360u, 967815955u, 970651112u,
+    973449725u, 976211688u, 978936898u, 981625251u, 984276646u, 986890984u, 989468165u,
+    992008094u, 994510675u, 996975812u, 999403415u, 1001793390u, 1004145648u, 1006460100u,
+    1008736660u, 1010975242u, 1013175761u, 1015338134u, 1017462281u, 1019548121u, 1021595575u,
+    1023604567u, 1025575020u, 1027506862u, 1029400018u, 1031254418u, 1033069992u, 1034846671u,
+    1036584389u, 1038283080u, 1039942680u, 1041563127u, 1043144360u, 1044686319u, 1046188946u,
+    1047652185u, 1049075980u, 1050460278u, 1051805027u, 1053110176u, 1054375676u, 1055601479u,
+    1056787540u, 1057933813u, 1059040255u, 1060106826u, 1061133483u, 1062120190u, 1063066909u,
+    1063973603u, 1064840240u, 1065666786u, 1066453210u, 1067199483u, 1067905576u, 1068571464u,
+    1069197120u, 1069782521u, 1070327646u, 1070832474u, 1071296985u, 1071721163u, 1072104991u,
+    1072448455u, 1072751542u, 1073014240u, 1073236540u, 1073418433u, 1073559913u, 1073660973u,
+    1073721611u, 1073741824u};
+
+
+/* The candidate offset at angle a (units of 2 pi / 1024) and length rr: round(rr cos),
+   round(rr sin), from the table (exact integers: the same on every platform). */
+SS__INLINE int64_t ss__bn_polar(uint32_t a, uint32_t rr)
+{
+    uint32_t q = (a >> 8) & 3u, i = a & 255u;
+    uint64_t t = q & 1u ? ss__bn_sin[256u - i] : ss__bn_sin[i];
+    int64_t m = (int64_t)(((uint64_t)rr * t + ((uint64_t)1 << 29)) >> 30);
+    return q & 2u ? -m : m;
+}
+
+#define SS__BN_EPS_SHIFT 10u /* candidates at distance d (1 + 2^-10) + 1 */
+
+/* Bridson's method with Roberts' candidates: an active point chosen uniformly at random from
+   the active list is processed once: its k candidates lie on the circle of radius
+   d (1 + 2^-10) + 1 around it, at the k equally spaced angles floor(j 1024 / k) / 1024 turns
+   from a random start (1/1024 turn steps), tried in order; every candidate no point is
+   closer than d to is added (and becomes active); then the point leaves the list.
+   Random stream: dim 1 of the seed, read in order (first point x, y; then for every active
+   point: the list choice, the start angle). */
 static int ss__bn_bridson(uint32_t seed, uint32_t d, uint32_t kc, uint32_t cap, int truncate,
                           void *xy)
 {
     ss__bn_grid gr;
     ss__bn_rng rng;
-    uint32_t *act = NULL, nact = 0, x, y, amax, hx, hy;
-    uint64_t twod = 2u * (uint64_t)d, d2, d24;
+    uint32_t *act = NULL, nact = 0, x, y, amax, hx, hy, rr, step[1024], t;
+    uint64_t d2;
     int res = ss__bn_grid_init(&gr, d, cap, xy);
     if (res < 0) return res;
     d2 = gr.d2;
-    d24 = 4u * d2; /* < 2^64: d < 2^31 */
+    rr = d + (d >> SS__BN_EPS_SHIFT) + 1u; /* < 2^32: d < 2^31 */
+    for (t = 0; t < kc; ++t) step[t] = (uint32_t)(((uint64_t)t << 10) / kc);
     amax = cap;
     if ((uint64_t)amax > (uint64_t)gr.g * gr.g) amax = gr.g * gr.g;
     act = (uint32_t *)ss__alloc(2u * sizeof(uint32_t) * (size_t)amax); /* x, y pairs */
@@ -536,28 +613,16 @@ static int ss__bn_bridson(uint32_t seed, uint32_t d, uint32_t kc, uint32_t cap, 
     act[1] = y;
     nact = 1;
     while (nact) {
-        uint32_t ja = ss__scale(ss__bn_next(&rng), nact), t;
+        uint32_t ja = ss__scale(ss__bn_next(&rng), nact), a0 = ss__bn_next(&rng) >> 22;
         uint32_t px = act[2u * (size_t)ja], py = act[2u * (size_t)ja + 1u];
+        --nact;
+        act[2u * (size_t)ja] = act[2u * (size_t)nact];
+        act[2u * (size_t)ja + 1u] = act[2u * (size_t)nact + 1u];
         ss__bn_prefetch_block(&gr, px, py);
         for (t = 0; t < kc; ++t) {
-            /* uniform in the annulus d <= |(dx, dy)| < 2d, by rejection from [-2d, 2d)^2 on
-               the lattice of step 4d / 2^16: one 32-bit draw gives dx (low half) and dy */
-            int64_t dx, dy, cx, cy;
-            for (;;) {
-                uint64_t ax2, ay2;
-                uint32_t r = ss__bn_next(&rng);
-                dx = (int64_t)(((uint64_t)(r & 0xffffu) * twod) >> 15) - (int64_t)twod;
-                dy = (int64_t)(((uint64_t)(r >> 16) * twod) >> 15) - (int64_t)twod;
-                ax2 = (uint64_t)(dx < 0 ? -dx : dx);
-                ay2 = (uint64_t)(dy < 0 ? -dy : dy);
-                ax2 *= ax2;
-                ay2 *= ay2;
-                if (ax2 >= d24 || ay2 >= d24 - ax2) continue;
-                if (ax2 < d2 && ay2 < d2 - ax2) continue;
-                break;
-            }
-            cx = (int64_t)px + dx;
-            cy = (int64_t)py + dy;
+            uint32_t a = a0 + step[t];
+            int64_t cx = (int64_t)px + ss__bn_polar(a + 256u, rr);
+            int64_t cy = (int64_t)py + ss__bn_polar(a, rr);
             if (cx < 0 || cy < 0 || cx > 0xffffffffll || cy > 0xffffffffll) continue;
             /* the point that stopped the last candidate often stops this one too */
             if (ss__bn_near(ss__bn_absdiff((uint32_t)cx, hx), ss__bn_absdiff((uint32_t)cy, hy), d2))
@@ -567,12 +632,8 @@ static int ss__bn_bridson(uint32_t seed, uint32_t d, uint32_t kc, uint32_t cap, 
             act[2u * (size_t)nact] = (uint32_t)cx; /* nact < count <= amax */
             act[2u * (size_t)nact + 1u] = (uint32_t)cy;
             ++nact;
-            break;
-        }
-        if (t == kc) {
-            --nact;
-            act[2u * (size_t)ja] = act[2u * (size_t)nact];
-            act[2u * (size_t)ja + 1u] = act[2u * (size_t)nact + 1u];
+            hx = (uint32_t)cx; /* the next candidate's nearest rival */
+            hy = (uint32_t)cy;
         }
     }
     res = (int)gr.count;
@@ -594,9 +655,10 @@ done:
 #define SS__BN_POI_A 2852u /* a = 0.6962 (the torus density 0.6965 of maximal sets) */
 #define SS__BN_POI_B 3892u /* b = 0.950 */
 #define SS__BN_POI_S 1229u /* s = 0.30 */
-#define SS__BN_BRI_A 2521u /* a = 0.6155 (k = 30) */
-#define SS__BN_BRI_B 2361u /* b = 0.576 */
-#define SS__BN_BRI_S 1331u /* s = 0.325 */
+#define SS__BN_BRI_A 3425u /* a = 0.8363 (k = 12) */
+#define SS__BN_BRI_B 3457u /* b = 0.844 */
+#define SS__BN_BRI_S 901u  /* s = 0.22 (measured 0.14 .. 0.20) */
+#define SS__BN_BRI_K 12u   /* ss_generate's candidates per active point */
 #define SS__BN_NMAX (1u << 27)
 
 static uint32_t ss__bn_target_radius(uint32_t n, uint64_t a, uint64_t b, uint64_t s)
@@ -615,7 +677,7 @@ static uint32_t ss__bn_target_radius(uint32_t n, uint64_t a, uint64_t b, uint64_
     return (uint32_t)dd;
 }
 
-/* method 0: dart throwing, 1: Bridson with k = 30. At most n points: tries radii from the
+/* method 0: dart throwing, 1: Bridson with k = 12. At most n points: tries radii from the
    target upward; if even the largest radius (just below 1/2) gives more than n points (tiny
    n), the first n points of that set are kept. */
 static int ss__bn_gen_target(int method, uint32_t seed, uint32_t n, void *xy)
@@ -625,7 +687,7 @@ static int ss__bn_gen_target(int method, uint32_t seed, uint32_t n, void *xy)
     if (!d) return SS_ERR_TOO_LARGE;
     for (;;) {
         int last = d == SS__BN_DMAX;
-        int r = method ? ss__bn_bridson(seed, d, 30u, n, last, xy)
+        int r = method ? ss__bn_bridson(seed, d, SS__BN_BRI_K, n, last, xy)
                        : ss__bn_poisson(seed, d, n, last, xy);
         if (r != SS_ERR_TOO_LARGE) return r;
         d = (uint64_t)d + d / 512u + 1u > SS__BN_DMAX ? SS__BN_DMAX : d + d / 512u + 1u;
@@ -774,6 +836,7 @@ static uint32_t ss__ds_lattice(uint32_t n, uint32_t e2)
    array, (j + 8)(L + 16) + i + 8. Random streams (dims of the seed), each indexed by u:
    0 = the site priority (the order of the darts), 1 = x jitter, 2 = y jitter. */
 #define SS__DS_PRIO(u) ss__rand(kp, (uint32_t)(u))
+#define SS__DS_PRI(u) ((size_t)(u) < pend_fill ? pr[(size_t)(u) & pmask] : SS__DS_PRIO(u))
 
 static uint32_t ss__ds_heapsort(uint32_t *a, uint32_t na, uint32_t k)
 {
@@ -807,14 +870,149 @@ static uint32_t ss__ds_heapsort(uint32_t *a, uint32_t na, uint32_t k)
     return a[k - 1u];
 }
 
+/* The resolution of the whole lattice (below); always inlined, so that the call with the
+   default's offset counts (4 forward, 8 in all) runs fixed-length, unrolled loops. */
+typedef struct ss__ds_ctx {
+    unsigned char *state;
+    uint32_t *pr, *stack, *acc_list, *hist;
+    const ptrdiff_t *off;
+    size_t pbuf, pmask, pend_fill, WW;
+    uint32_t scap, acap, M, W, L, kp;
+} ss__ds_ctx;
+
+#if (defined(__GNUC__) || defined(__clang__)) && !defined(__TINYC__)
+#define SS__DS_HOT static inline __attribute__((always_inline))
+#else
+#define SS__DS_HOT static
+#endif
+
+SS__DS_HOT int ss__ds_resolve(ss__ds_ctx *cx, uint32_t nfut, uint32_t noff)
+{
+    unsigned char *state = cx->state;
+    uint32_t *pr = cx->pr, *stack = cx->stack, *acc_list = cx->acc_list, *hist = cx->hist;
+    const ptrdiff_t *off = cx->off;
+    size_t pbuf = cx->pbuf, pmask = cx->pmask, pend_fill = cx->pend_fill, WW = cx->WW;
+    uint32_t scap = cx->scap, acap = cx->acap, M = cx->M, W = cx->W, L = cx->L, kp = cx->kp;
+    uint32_t i, j, sp;
+    int res = SS_OK;
+    for (j = 0; j < L; ++j) {
+        size_t row = (size_t)(j + SS__DS_PAD) * W + SS__DS_PAD;
+        size_t fill_to = (size_t)(j + SS__DS_PAD + 17u) * W;
+        if (fill_to > WW) fill_to = WW;
+        while (pend_fill < fill_to) {
+            size_t s0 = pend_fill & pmask, cnt = fill_to - pend_fill, q;
+            if (cnt > pbuf - s0) cnt = pbuf - s0;
+            for (q = 0; q < cnt; ++q) pr[s0 + q] = SS__DS_PRIO(pend_fill + q);
+            pend_fill += cnt;
+        }
+        for (i = 0; i < L; ++i) {
+            uint32_t t0 = (uint32_t)(row + i), p0, k0, pend0 = 0, acc0 = 0, ch;
+            if (state[t0]) continue;
+            /* the cursor, branch-free while no forward neighbour is pending (see below) */
+            p0 = pr[t0 & pmask];
+            for (k0 = 0; k0 < nfut; ++k0) {
+                uint32_t u = (uint32_t)((ptrdiff_t)t0 + off[k0]);
+                uint32_t su = state[u], lower = pr[u & pmask] < p0;
+                acc0 |= lower & (su == 1u);
+                pend0 = (lower & (su == 0u)) ? u : pend0;
+            }
+            if (!pend0 && M < acap) {
+                ch = acc0 ^ 1u; /* chosen: no forward neighbour is chosen (none is) */
+                state[t0] = (unsigned char)(2u - ch);
+                /* the backward neighbours are resolved and not chosen: only the forward
+                   ones need the flag (they are 0 or 2) */
+                for (k0 = 0; k0 < nfut; ++k0)
+                    state[(size_t)((ptrdiff_t)t0 + off[k0])] |= (unsigned char)(ch << 1);
+                acc_list[M] = t0;
+                M += ch;
+                hist[p0 >> 16] += ch;
+                continue;
+            }
+            stack[0] = t0;
+            sp = 1;
+            while (sp) {
+                uint32_t t = stack[sp - 1u], pt, k, pend = 0, acc = 0;
+                if (state[t]) {
+                    --sp;
+                    continue;
+                }
+                pt = SS__DS_PRI(t);
+                /* branch-free: any chosen lower neighbour? else any unresolved one? At the
+                   bottom of the stack t is the raster cursor: every site before it is
+                   resolved and none of its neighbours is chosen (it would be flagged), so only
+                   the forward offsets can matter. */
+                if (sp == 1u) {
+                    /* the cursor's forward neighbours lie within a row: always in the ring */
+                    for (k = 0; k < nfut; ++k) {
+                        uint32_t u = (uint32_t)((ptrdiff_t)t + off[k]);
+                        uint32_t su = state[u], lower = pr[u & pmask] < pt;
+                        acc |= lower & (su == 1u);
+                        pend = (lower & (su == 0u)) ? u : pend;
+                    }
+                } else {
+                    for (k = 0; k < noff; ++k) {
+                        uint32_t u = (uint32_t)((ptrdiff_t)t + off[k]);
+                        uint32_t su = state[u], lower = SS__DS_PRI(u) < pt;
+                        acc |= lower & (su == 1u);
+                        pend = (lower & (su == 0u)) ? u : pend;
+                    }
+                }
+                if (acc) {
+                    state[t] = 2;
+                    --sp;
+                } else if (pend) {
+                    if (sp == scap) {
+                        uint32_t *ns = (uint32_t *)ss__alloc(sizeof(uint32_t) * 2u * scap);
+                        if (!ns) {
+                            res = SS_ERR_NOMEM;
+                            goto out;
+                        }
+                        memcpy(ns, stack, sizeof(uint32_t) * scap);
+                        ss__free(stack);
+                        stack = ns;
+                        scap *= 2u;
+                    }
+                    stack[sp++] = pend;
+                } else {
+                    state[t] = 1;
+                    if (M == acap) {
+                        uint32_t *na = (uint32_t *)ss__alloc(sizeof(uint32_t) * 2u * (size_t)acap);
+                        if (!na) {
+                            res = SS_ERR_NOMEM;
+                            goto out;
+                        }
+                        memcpy(na, acc_list, sizeof(uint32_t) * (size_t)acap);
+                        ss__free(acc_list);
+                        acc_list = na;
+                        acap *= 2u;
+                    }
+                    acc_list[M++] = t;
+                    hist[pt >> 16]++;
+                    /* no neighbour is chosen (a chosen one would have flagged t) */
+                    for (k = 0; k < noff; ++k) state[(size_t)((ptrdiff_t)t + off[k])] = 2;
+                    --sp;
+                }
+            }
+        }
+    }
+out:
+    cx->stack = stack;
+    cx->acc_list = acc_list;
+    cx->scap = scap;
+    cx->acap = acap;
+    cx->M = M;
+    return res;
+}
+
 static int ss__ds_run(uint32_t seed, uint32_t n, uint32_t e2, uint32_t jit, uint32_t L,
                       void *xy, uint32_t *chosen)
 {
-    uint32_t W = L + 2u * SS__DS_PAD, *hist = NULL, *stack = NULL, *tie = NULL;
-    unsigned char *state = NULL;
+    uint32_t W = L + 2u * SS__DS_PAD, *hist = NULL, *stack = NULL, *tie = NULL, *pr = NULL;
+    unsigned char *state = NULL, *state_mem = NULL;
+    size_t pbuf, pmask, pend_fill;
     uint64_t *lo = NULL;
     ptrdiff_t off[256];
-    uint32_t noff = 0, nfut, i, j, M = 0, sp = 0, scap = 1024, kp = ss__key(seed, 0);
+    uint32_t noff = 0, nfut, i, j, M = 0, scap = 1024, kp = ss__key(seed, 0);
     uint32_t *acc_list = NULL, acap;
     uint32_t kx = ss__key(seed, 1), ky = ss__key(seed, 2), thr, need, cum, b, nt, k;
     size_t WW = (size_t)W * W, out;
@@ -832,13 +1030,28 @@ static int ss__ds_run(uint32_t seed, uint32_t n, uint32_t e2, uint32_t jit, uint
             for (di = -7; di <= 7; ++di)
                 if (di * di + dj * dj == norm && !(dj > 0 || (dj == 0 && di > 0)))
                     off[noff++] = (ptrdiff_t)dj * (ptrdiff_t)W + di;
-    state = (unsigned char *)ss__alloc(WW);
+    /* the site states live in the output buffer while it is big enough (its 8n bytes are
+       only written after the states are no longer needed), else in scratch memory */
+    if (WW <= 8u * (size_t)n) {
+        state = (unsigned char *)xy;
+    } else {
+        state_mem = (unsigned char *)ss__alloc(WW);
+        state = state_mem;
+    }
+    /* a ring of the priorities of the rows ahead of the raster cursor (each hashed once):
+       pbuf >= 32 rows, a power of two; sites below pend_fill (and within pbuf of it) are in
+       pr[u & pmask], any other site's priority is hashed where it is needed */
+    pbuf = 4096u;
+    while (pbuf < 32u * (size_t)W) pbuf *= 2u;
+    pmask = pbuf - 1u;
+    pend_fill = (size_t)(SS__DS_PAD - 1u) * W;
+    pr = (uint32_t *)ss__alloc(sizeof(uint32_t) * pbuf);
     hist = (uint32_t *)ss__alloc(sizeof(uint32_t) * 65536u);
     stack = (uint32_t *)ss__alloc(sizeof(uint32_t) * scap);
     lo = (uint64_t *)ss__alloc(sizeof(uint64_t) * ((size_t)L + 1u));
     acap = n + n / 8u + 64u;
     acc_list = (uint32_t *)ss__alloc(sizeof(uint32_t) * (size_t)acap);
-    if (!state || !hist || !stack || !lo || !acc_list) {
+    if (!state || !pr || !hist || !stack || !lo || !acc_list) {
         res = SS_ERR_NOMEM;
         goto done;
     }
@@ -850,67 +1063,30 @@ static int ss__ds_run(uint32_t seed, uint32_t n, uint32_t e2, uint32_t jit, uint
        dart never lands on a flagged site), resolved locally: raster order, and a site's
        unresolved lower-priority neighbours first, on an explicit stack (the chain of
        decreasing priorities is short). A chosen site flags all its neighbours. */
-    for (j = 0; j < L; ++j) {
-        size_t row = (size_t)(j + SS__DS_PAD) * W + SS__DS_PAD;
-        for (i = 0; i < L; ++i) {
-            if (state[row + i]) continue;
-            stack[0] = (uint32_t)(row + i);
-            sp = 1;
-            while (sp) {
-                uint32_t t = stack[sp - 1u], pt, k, nk, pend = 0, acc = 0;
-                if (state[t]) {
-                    --sp;
-                    continue;
-                }
-                pt = SS__DS_PRIO(t);
-                /* branch-free: any chosen lower neighbour? else any unresolved one? At the
-                   bottom of the stack t is the raster cursor: every site before it is
-                   resolved and none of its neighbours is chosen (it would be flagged), so only
-                   the forward offsets can matter. */
-                nk = sp == 1u ? nfut : noff;
-                for (k = 0; k < nk; ++k) {
-                    uint32_t u = (uint32_t)((ptrdiff_t)t + off[k]);
-                    uint32_t su = state[u], lower = SS__DS_PRIO(u) < pt;
-                    acc |= lower & (su == 1u);
-                    pend = (lower & (su == 0u)) ? u : pend;
-                }
-                if (acc) {
-                    state[t] = 2;
-                    --sp;
-                } else if (pend) {
-                    if (sp == scap) {
-                        uint32_t *ns = (uint32_t *)ss__alloc(sizeof(uint32_t) * 2u * scap);
-                        if (!ns) {
-                            res = SS_ERR_NOMEM;
-                            goto done;
-                        }
-                        memcpy(ns, stack, sizeof(uint32_t) * scap);
-                        ss__free(stack);
-                        stack = ns;
-                        scap *= 2u;
-                    }
-                    stack[sp++] = pend;
-                } else {
-                    state[t] = 1;
-                    if (M == acap) {
-                        uint32_t *na = (uint32_t *)ss__alloc(sizeof(uint32_t) * 2u * (size_t)acap);
-                        if (!na) {
-                            res = SS_ERR_NOMEM;
-                            goto done;
-                        }
-                        memcpy(na, acc_list, sizeof(uint32_t) * (size_t)acap);
-                        ss__free(acc_list);
-                        acc_list = na;
-                        acap *= 2u;
-                    }
-                    acc_list[M++] = t;
-                    hist[pt >> 16]++;
-                    /* no neighbour is chosen (a chosen one would have flagged t) */
-                    for (k = 0; k < noff; ++k) state[(size_t)((ptrdiff_t)t + off[k])] = 2;
-                    --sp;
-                }
-            }
-        }
+    {
+        ss__ds_ctx cx;
+        cx.state = state;
+        cx.pr = pr;
+        cx.stack = stack;
+        cx.acc_list = acc_list;
+        cx.hist = hist;
+        cx.off = off;
+        cx.pbuf = pbuf;
+        cx.pmask = pmask;
+        cx.pend_fill = pend_fill;
+        cx.WW = WW;
+        cx.scap = scap;
+        cx.acap = acap;
+        cx.M = 0;
+        cx.W = W;
+        cx.L = L;
+        cx.kp = kp;
+        res = nfut == 4u && noff == 8u ? ss__ds_resolve(&cx, 4u, 8u)
+                                       : ss__ds_resolve(&cx, nfut, noff);
+        stack = cx.stack;
+        acc_list = cx.acc_list;
+        M = cx.M;
+        if (res < 0) goto done;
     }
     *chosen = M;
     if (M < n) {
@@ -952,7 +1128,8 @@ static int ss__ds_run(uint32_t seed, uint32_t n, uint32_t e2, uint32_t jit, uint
     }
     res = (int)n;
 done:
-    ss__free(state);
+    ss__free(state_mem);
+    ss__free(pr);
     ss__free(hist);
     ss__free(stack);
     ss__free(lo);

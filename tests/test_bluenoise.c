@@ -161,7 +161,7 @@ int main(void)
     CHECK(r == 990 && fnv(a, 2u * (uint32_t)r) == 0xfe015920u, "poisson pinned bits (%d, %08x)", r,
           fnv(a, 2u * (uint32_t)(r > 0 ? r : 0)));
     r = ss_generate_u32(SS_BRIDSON, 1, 1000, a);
-    CHECK(r == 994 && fnv(a, 2u * (uint32_t)r) == 0xccef9620u, "bridson pinned bits (%d, %08x)", r,
+    CHECK(r == 990 && fnv(a, 2u * (uint32_t)r) == 0xb65df6e1u, "bridson pinned bits (%d, %08x)", r,
           fnv(a, 2u * (uint32_t)(r > 0 ? r : 0)));
     r = ss_generate_u32(SS_DARTSTRAT, 1, 1000, a);
     CHECK(r == 1000 && fnv(a, 2000u) == 0xde3c0448u, "dartstrat pinned bits (%08x)", fnv(a, 2000u));
@@ -213,7 +213,15 @@ int main(void)
                 CHECK(brute_d2(a, (uint32_t)r) >= (uint64_t)d * d, "bridson r=%g: brute force",
                       rads[i]);
             u = r > 0 ? uncovered(a, (uint32_t)r, d, 200000, 77 + i) : 1.0;
-            CHECK(u <= 0.003, "bridson k=30 r=%g: uncovered fraction %g <= 0.3%%", rads[i], u);
+            CHECK(u <= 0.0005, "bridson k=30 r=%g: uncovered fraction %g <= 0.05%%", rads[i], u);
+            r = ss_bridson_u32(3 + i, rads[i], 12, cap, a);
+            CHECK(r > 0 && grid_d2(a, (uint32_t)r) >= (uint64_t)d * d,
+                  "bridson k=12 r=%g: %d points, none closer than r", rads[i], r);
+            u = r > 0 ? uncovered(a, (uint32_t)r, d, 200000, 55 + i) : 1.0;
+            CHECK(u <= 0.0005, "bridson k=12 r=%g: uncovered fraction %g <= 0.05%%", rads[i], u);
+            if (r > 0 && rads[i] < 0.02)
+                CHECK(ss_rho(sqrt((double)grid_d2(a, (uint32_t)r)) / 4294967296.0, (uint32_t)r) >= 0.80,
+                      "bridson k=12 r=%g: rho >= 0.80", rads[i]);
         }
         r = ss_bridson_u32(1, 0.01, 5, 20000, a);
         CHECK(r > 0 && grid_d2(a, (uint32_t)r) >= (uint64_t)ss__bn_radius_fixed(0.01) * ss__bn_radius_fixed(0.01),

@@ -590,6 +590,7 @@ static int ss__bn_bridson(uint32_t seed, uint32_t d, uint32_t kc, uint32_t cap, 
     ss__bn_grid gr;
     ss__bn_rng rng;
     uint32_t *act = NULL, nact = 0, x, y, amax, hx, hy, rr, step[1024], t;
+    int64_t *ofs = NULL; /* 1024 (dx, dy): the offsets at every angle, made once */
     uint64_t d2;
     int res = ss__bn_grid_init(&gr, d, cap, xy);
     if (res < 0) return res;
@@ -599,9 +600,14 @@ static int ss__bn_bridson(uint32_t seed, uint32_t d, uint32_t kc, uint32_t cap, 
     amax = cap;
     if ((uint64_t)amax > (uint64_t)gr.g * gr.g) amax = gr.g * gr.g;
     act = (uint32_t *)ss__alloc(2u * sizeof(uint32_t) * (size_t)amax); /* x, y pairs */
-    if (!act) {
+    ofs = (int64_t *)ss__alloc(2048u * sizeof(int64_t));
+    if (!act || !ofs) {
         res = SS_ERR_NOMEM;
         goto done;
+    }
+    for (t = 0; t < 1024u; ++t) {
+        ofs[2u * t] = ss__bn_polar(t + 256u, rr);
+        ofs[2u * t + 1u] = ss__bn_polar(t, rr);
     }
     ss__bn_rng_init(&rng, seed, 1);
     x = ss__bn_next(&rng);
@@ -620,9 +626,8 @@ static int ss__bn_bridson(uint32_t seed, uint32_t d, uint32_t kc, uint32_t cap, 
         act[2u * (size_t)ja + 1u] = act[2u * (size_t)nact + 1u];
         ss__bn_prefetch_block(&gr, px, py);
         for (t = 0; t < kc; ++t) {
-            uint32_t a = a0 + step[t];
-            int64_t cx = (int64_t)px + ss__bn_polar(a + 256u, rr);
-            int64_t cy = (int64_t)py + ss__bn_polar(a, rr);
+            uint32_t a = (a0 + step[t]) & 1023u;
+            int64_t cx = (int64_t)px + ofs[2u * a], cy = (int64_t)py + ofs[2u * a + 1u];
             if (cx < 0 || cy < 0 || cx > 0xffffffffll || cy > 0xffffffffll) continue;
             /* the point that stopped the last candidate often stops this one too */
             if (ss__bn_near(ss__bn_absdiff((uint32_t)cx, hx), ss__bn_absdiff((uint32_t)cy, hy), d2))
@@ -642,6 +647,7 @@ full:
     res = truncate ? (int)gr.count : SS_ERR_TOO_LARGE;
 done:
     ss__free(act);
+    ss__free(ofs);
     ss__bn_grid_free(&gr);
     return res;
 }

@@ -876,8 +876,9 @@ static uint32_t ss__ds_heapsort(uint32_t *a, uint32_t na, uint32_t k)
     return a[k - 1u];
 }
 
-/* The resolution of the whole lattice (below); always inlined, so that the call with the
-   default's offset counts (4 forward, 8 in all) runs fixed-length, unrolled loops. */
+/* The resolution of the whole lattice (below); always inlined, so that the calls with the
+   offset counts of exclusion2 = 2 .. 4 (2 forward, 4 in all; 4 and 8) run fixed-length,
+   unrolled loops. */
 typedef struct ss__ds_ctx {
     unsigned char *state;
     uint32_t *pr, *stack, *acc_list, *hist;
@@ -1087,8 +1088,12 @@ static int ss__ds_run(uint32_t seed, uint32_t n, uint32_t e2, uint32_t jit, uint
         cx.W = W;
         cx.L = L;
         cx.kp = kp;
-        res = nfut == 4u && noff == 8u ? ss__ds_resolve(&cx, 4u, 8u)
-                                       : ss__ds_resolve(&cx, nfut, noff);
+        if (nfut == 4u && noff == 8u)
+            res = ss__ds_resolve(&cx, 4u, 8u);
+        else if (nfut == 2u && noff == 4u)
+            res = ss__ds_resolve(&cx, 2u, 4u);
+        else
+            res = ss__ds_resolve(&cx, nfut, noff);
         stack = cx.stack;
         acc_list = cx.acc_list;
         M = cx.M;

@@ -256,11 +256,17 @@ static const signed char ss__bn_ring[24][2] = {
     {2, 0},   {-2, 0},  {0, 2},   {0, -2}, {2, 1},  {2, -1},  {-2, 1}, {-2, -1},
     {1, 2},   {-1, 2},  {1, -2},  {-1, -2}, {2, 2}, {-2, 2},  {2, -2}, {-2, -2}};
 
+#if (defined(__GNUC__) || defined(__clang__)) && !defined(__TINYC__)
+#define SS__BN_HOT static inline __attribute__((always_inline))
+#else
+#define SS__BN_HOT static
+#endif
+
 /* 1 when a point of the set is closer than d to (x, y) (it is then stored in *hx, *hy).
    Only the cells that meet [x - d, x + d] x [y - d, y + d] are looked at, nearest first.
    The test per cell is branch-free: both offsets clamped to d (so the squares stay below
    2^62), near when the sum of squares is below d^2. */
-static int ss__bn_hit(const ss__bn_grid *gr, uint32_t x, uint32_t y, uint32_t *hx,
+SS__BN_HOT int ss__bn_hit(const ss__bn_grid *gr, uint32_t x, uint32_t y, uint32_t *hx,
                       uint32_t *hy)
 {
     uint32_t g = gr->g, d = gr->d, cx = ss__bn_cell_of(x, g), cy = ss__bn_cell_of(y, g);

@@ -98,23 +98,41 @@
         2  128  0.66          0.42     0.38      |  4  128  0.44          0.59     0.59
         4  192  0.49          0.50     0.49      |  4  256  0.57          0.41     0.39
         9  128  0.43          0.63     0.63      |  21 128  0.35          0.68     0.66
-   (Poisson disk: 0.32, Bridson: 0.33.) A larger E makes the areas a finer lattice (closer to
-   continuous dart throwing: lower low-frequency power, larger rho) at a cost in time and
+   (Poisson disk: 0.32, Bridson k = 30 before: 0.33; Bridson now, k = 12: 0.31.) A larger E
+   makes the areas a finer lattice (closer to continuous dart throwing: lower low-frequency power, larger rho) at a cost in time and
    memory of 1/c2 lattice sites per point (2.7 for E = 2, 5.4 for E = 4, 13 for E = 9, 35 for
    E = 21); a larger J trades minimum distance for less lattice
    regularity. E = 4, J = 128 meets low <= 0.6 and rho >= 0.4 with margin at the least cost
-   among the settings that do (E = 2 is faster but at the limit). Cost: O(n) expected, 1 byte
-   per lattice site (5.4 sites per point at the defaults) and 4 bytes per point.
+   among the settings that do (E = 2 is faster but at the limit: measured again at n = 1024,
+   8 seeds, E = 2 gives low/jittered 0.569 (J = 16), 0.573 (32), 0.590 (64), 0.655 (128)
+   against 0.393 .. 0.435 for E = 4, J = 16 .. 128; E = 2 runs at about 17x jittered at
+   n = 2^20, E = 4 at about 33x). Cost: O(n) expected; 1 byte per lattice site (5.4 sites
+   per point at the defaults), held in the output buffer itself when its 8n bytes suffice
+   (the defaults from n of about 1000: it is written only after the sites are resolved),
+   4 bytes per point, and a ring of the priorities of the 32 or more lattice rows ahead of
+   the raster cursor (4 bytes a site; each priority is hashed once in the ring, a site
+   beyond it is hashed where needed, with the same value).
    Random streams (dims of the seed): Poisson dim 0 (in order: cell, x, y per dart); Bridson
    dim 1 (in order); dartstrat dim 0 = site priorities, 1 = x jitter, 2 = y jitter, each
    indexed by the site's position in the padded lattice.
 
-   SPEED (one core, -O2, CPU time, best of 3-5, on a shared 2-core machine under load; the
-   reference loop of two lowbias32 hashes per point ran at 1.5 ns): dartstrat 83 ns per point
-   at n = 2^22 (36x the library's jittered, 2.3 ns), 80-100 at 2^20; Bridson k = 30 about
-   1.9 us per point at 2^16 and 2^20 (2.1x faster than the npm package
-   fast-2d-poisson-disk-sampling at the same radius, 4.3 us per point); dart throwing about
-   5 us per point.
+   SPEED (one core, -O2, thread CPU time, best of 3, on a shared 2-core machine under load
+   whose speed flips by up to 1.45x): dartstrat 73-84 ns per point at n = 2^20 (32-35x the
+   library's jittered, 2.2-2.4 ns; 80-109 ns, 35-37x before the priority ring); Bridson k = 12
+   (ss_generate at n = 2^20, radius 0.000894, 1048345 points) 270-350 ns per point, 2.0-2.4
+   us before (k = 30 annulus); the npm package fast-2d-poisson-disk-sampling (tries = 30) at
+   the same radius 3.2-5.1 us per point: 11-16x (at the old radius 0.000767: Bridson k = 12
+   290-330 ns, npm 3.2-3.4 us); dart throwing about 5 us per point.
+
+   UNIFORMITY. Dart throwing picks a grid cell uniformly and then a point uniformly in it; the
+   cells' widths are floor or ceil of 2^32 / g, so the density of darts differs between cells
+   by up to one part in 2^32 / g (g <= 2^15: at most 2^-17, about 2^-21 near n = 2^20).
+   Likewise each dartstrat sample is uniform in its own area, the areas' widths floor or ceil
+   of 2^32 / L (one part in about 2^20 at n = 2^20). Bridson's candidates are offsets from
+   their active point (the first point is uniform over the 2^32 lattice). So the distribution
+   over the area is uniform to about 2^-20 relative, not exactly; the float output can bring
+   a pair closer than the radius (or the dartstrat bound) by less than 2^-23.5 (it rounds each
+   coordinate down to 24 bits); the u32 and double outputs keep every bound exactly.
 
    MINIMUM DISTANCE HELPERS. ss_min_distance_u32 buckets the points into g x g cells with
    g^2 <= n/2, so some cell holds two points and the closest pair lies within 2 cells; exact,

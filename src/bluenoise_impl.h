@@ -99,10 +99,10 @@
         4  192  0.49          0.50     0.49      |  4  256  0.57          0.41     0.39
         9  128  0.43          0.63     0.63      |  21 128  0.35          0.68     0.66
    (Poisson disk: 0.32, Bridson k = 30 before: 0.33; Bridson now, k = 12: 0.31.) A larger E
-   makes the areas a finer lattice (closer to continuous dart throwing: lower low-frequency power, larger rho) at a cost in time and
-   memory of 1/c2 lattice sites per point (2.7 for E = 2, 5.4 for E = 4, 13 for E = 9, 35 for
-   E = 21); a larger J trades minimum distance for less lattice
-   regularity. E = 4, J = 128 meets low <= 0.6 and rho >= 0.4 with margin at the least cost
+   makes the areas a finer lattice (closer to continuous dart throwing: lower low-frequency
+   power, larger rho) at a cost in time and memory of 1/c2 lattice sites per point (2.7 for
+   E = 2, 5.4 for E = 4, 13 for E = 9, 35 for E = 21); a larger J trades minimum distance for
+   less lattice regularity. E = 4, J = 128 meets low <= 0.6 and rho >= 0.4 with margin at the least cost
    among the settings that do (E = 2 is faster but at the limit: measured again at n = 1024,
    8 seeds, E = 2 gives low/jittered 0.569 (J = 16), 0.573 (32), 0.590 (64), 0.655 (128)
    against 0.393 .. 0.435 for E = 4, J = 16 .. 128; E = 2 runs at about 17x jittered at

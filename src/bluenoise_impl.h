@@ -102,11 +102,11 @@
    makes the areas a finer lattice (closer to continuous dart throwing: lower low-frequency
    power, larger rho) at a cost in time and memory of 1/c2 lattice sites per point (2.7 for
    E = 2, 5.4 for E = 4, 13 for E = 9, 35 for E = 21); a larger J trades minimum distance for
-   less lattice regularity. E = 4, J = 128 meets low <= 0.6 and rho >= 0.4 with margin at the least cost
-   among the settings that do (E = 2 is faster but at the limit: measured again at n = 1024,
-   8 seeds, E = 2 gives low/jittered 0.569 (J = 16), 0.573 (32), 0.590 (64), 0.655 (128)
-   against 0.393 .. 0.435 for E = 4, J = 16 .. 128; E = 2 runs at about 17x jittered at
-   n = 2^20, E = 4 at about 33x). Cost: O(n) expected; 1 byte per lattice site (5.4 sites
+   less lattice regularity. E = 4, J = 128 meets low <= 0.6 and rho >= 0.4 with margin at the
+   least cost among the settings that do (E = 2 is faster but at the limit: measured again
+   at n = 1024, 8 seeds, E = 2 gives low/jittered 0.569 (J = 16), 0.573 (32), 0.590 (64),
+   0.655 (128) against 0.393 .. 0.435 for E = 4, J = 16 .. 128; E = 2 runs at about 17x
+   jittered at n = 2^20, E = 4 at about 33x). Cost: O(n) expected; 1 byte per lattice site (5.4 sites
    per point at the defaults), held in the output buffer itself when its 8n bytes suffice
    (the defaults from n of about 1000: it is written only after the sites are resolved),
    4 bytes per point, and a ring of the priorities of the 32 or more lattice rows ahead of

@@ -106,8 +106,8 @@
    least cost among the settings that do (E = 2 is faster but at the limit: measured again
    at n = 1024, 8 seeds, E = 2 gives low/jittered 0.569 (J = 16), 0.573 (32), 0.590 (64),
    0.655 (128) against 0.393 .. 0.435 for E = 4, J = 16 .. 128; E = 2 runs at about 17x
-   jittered at n = 2^20, E = 4 at about 33x). Cost: O(n) expected; 1 byte per lattice site (5.4 sites
-   per point at the defaults), held in the output buffer itself when its 8n bytes suffice
+   jittered at n = 2^20, E = 4 at about 33x). Cost: O(n) expected; 1 byte per lattice site
+   (5.4 sites per point at the defaults), held in the output buffer itself when its 8n bytes suffice
    (the defaults from n of about 1000: it is written only after the sites are resolved),
    4 bytes per point, and a ring of the priorities of the 32 or more lattice rows ahead of
    the raster cursor (4 bytes a site; each priority is hashed once in the ring, a site

@@ -119,10 +119,15 @@ if [ "${CROSS_TESTS:-1}" != 0 ]; then
       if ! $cc -std=c99 -Wall -Wextra -pedantic -Werror -I. -O2 -static -o build-$t/tests/$name "$src" -lm >"$W/$t.$name.build" 2>&1; then
         echo "$t $name: does not cross-build"; sed 's/^/  | /' "$W/$t.$name.build" | head -10; status=1; continue
       fi
-      if timeout "${CROSS_TEST_TIMEOUT:-600}" ${RUN[$t]} build-$t/tests/$name >"$W/$t.$name.log" 2>&1; then
+      timeout "${CROSS_TEST_TIMEOUT:-600}" ${RUN[$t]} build-$t/tests/$name >"$W/$t.$name.log" 2>&1; rc=$?
+      if [ $rc = 0 ]; then
         echo "$t $name: $(grep '^#result' "$W/$t.$name.log" | tail -1)"
+      elif [ $t = ppc ] && [ $rc = 132 ]; then
+        # Debian's static powerpc libm (sincos) executes mffscrni (ISA 3.0), which qemu-ppc's
+        # 32-bit CPUs do not have: an emulator limit, not a stratsamp result.
+        echo "$t $name: SKIPPED: SIGILL under qemu-ppc (glibc libm's mffscrni); $(grep '^#result' "$W/$t.$name.log" | tail -1)"
       else
-        echo "$t $name: FAILED (exit $?): $(grep '^#result' "$W/$t.$name.log" | tail -1)"
+        echo "$t $name: FAILED (exit $rc): $(grep '^#result' "$W/$t.$name.log" | tail -1)"
         grep -m 10 'FAIL' "$W/$t.$name.log" | sed 's/^/  | /'; status=1
       fi
     done

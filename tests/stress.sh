@@ -2,7 +2,7 @@
 # tests/stress.sh (make stress) - the long checks of issue #8. Usage: tests/stress.sh [BUILD]
 #   1. big sets: tests/test_stress.c for every available sampler at n up to 2^24 (STRESS_LOG2),
 #      one process per sampler with a time limit (STRESS_TIMEOUT s, default 900); Poisson dart
-#      throwing is capped at 2^STRESS_POISSON_LOG2 (default 22: dart throwing's last darts are
+#      throwing is capped at 2^STRESS_POISSON_LOG2 (default 20: about 15 us a point here, its last darts are
 #      the slow ones);
 #   2. -ffast-math: `make test` built with CFLAGS='-O2 -ffast-math' into $BUILD-fastmath;
 #   3. AddressSanitizer + UndefinedBehaviorSanitizer: `make test` with
@@ -21,7 +21,7 @@ cd "$(dirname "$0")/.." || exit 1
 B=${1:-${BUILD:-build}}
 unset MAKEFLAGS MFLAGS MAKELEVEL CFLAGS LDFLAGS CC GL
 LOG2=${STRESS_LOG2:-24}
-PLOG2=${STRESS_POISSON_LOG2:-22}
+PLOG2=${STRESS_POISSON_LOG2:-20}
 TMO=${STRESS_TIMEOUT:-900}
 FT=${FUZZ_TIME:-60}
 SKIP=" ${STRESS_SKIP:-} "

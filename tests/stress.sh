@@ -2,8 +2,8 @@
 # tests/stress.sh (make stress) - the long checks of issue #8. Usage: tests/stress.sh [BUILD]
 #   1. big sets: tests/test_stress.c for every available sampler at n up to 2^24 (STRESS_LOG2),
 #      one process per sampler with a time limit (STRESS_TIMEOUT s, default 900); Poisson dart
-#      throwing is capped at 2^STRESS_POISSON_LOG2 (default 20: about 15 us a point here, its last darts are
-#      the slow ones);
+#      throwing is capped at 2^STRESS_POISSON_LOG2 (default 20: about 15 us a point here;
+#      its last darts are the slow ones);
 #   2. -ffast-math: `make test` built with CFLAGS='-O2 -ffast-math' into $BUILD-fastmath;
 #   3. AddressSanitizer + UndefinedBehaviorSanitizer: `make test` with
 #      CFLAGS='-O1 -g -fsanitize=address,undefined -fno-sanitize-recover=all'

@@ -20,7 +20,9 @@ ifeq ($(wildcard stratsamp_gl.h),)
 GL := 0
 endif
 ifeq ($(GL),auto)
-GL := $(shell printf 'int main(void){return 0;}\n' | $(CC) -x c - -o /dev/null -lOSMesa 2>/dev/null && echo 1 || echo 0)
+# (the probe links to a temporary file: some linkers, tcc's among them, replace an existing
+# output file, and as root that would replace /dev/null)
+GL := $(shell t=$$(mktemp); printf 'int main(void){return 0;}\n' | $(CC) -x c - -o $$t -lOSMesa 2>/dev/null && echo 1 || echo 0; rm -f $$t)
 endif
 ifeq ($(GL),1)
 GL_DEFS := -DSSGEN_WITH_GL

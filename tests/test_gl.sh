@@ -20,7 +20,7 @@ if [ $rc -ne 0 ]; then
     echo "skipped: no OSMesa ($(cat "$tmp/probe.err"))"; echo "#result 0 0"; exit 0
   fi
   if grep -q "built without GL" "$tmp/probe.err" &&
-     ! printf 'int main(void){return 0;}\n' | ${CC:-cc} -x c - -o /dev/null -lOSMesa 2>/dev/null; then
+     ! printf 'int main(void){return 0;}\n' | ${CC:-cc} -x c - -o "$tmp/probe.bin" -lOSMesa 2>/dev/null; then
     echo "skipped: no OSMesa (libOSMesa does not link)"; echo "#result 0 0"; exit 0
   fi
   bad "ssgen pj 1 --gl: exit $rc: $(cat "$tmp/probe.err")"

@@ -438,7 +438,7 @@ SSDEF int ss_hammersley_at(uint32_t seed, uint32_t n, uint32_t i, uint32_t out[2
 {
     if (!out) return SS_ERR_NULL;
     if (n == 0) return SS_ERR_COUNT;
-    if (i >= n) return SS_ERR_TOO_LARGE;
+    if (n > SS__MAX_N || i >= n) return SS_ERR_TOO_LARGE;
     out[0] = ss__cell_point(i, n, ss__rand(ss__key(seed, 7), i));
     out[1] = ss__qmc_rev(ss__owen_rev(i, ss__owen_seed(ss__key(seed, 8))));
     return SS_OK;

@@ -60,11 +60,9 @@ SSDEF double ss_dartstrat_bound(const ss_dartstrat_params *p, uint32_t lattice);
    ss_min_distance_u32: the exact squared minimum distance of n fixed-point points, in units
    of 2^-64 (saturating at UINT64_MAX; UINT64_MAX when n == 1). Expected O(n) for sets that do
    not cluster (grid of about n/2 cells), O(n^2) at worst. SS_ERR_NULL, SS_ERR_COUNT (n == 0),
-   SS_ERR_NOMEM. ss_min_distance_d: the same for doubles (any finite values), the result in
-   double arithmetic; +infinity for n == 1, SS_ERR_ARG for a non-finite coordinate.
+   SS_ERR_NOMEM. (For doubles, the analysis section's ss_min_distance, plain or toroidal.)
    ss_rho: the relative radius of Lagae & Dutre 2008, min_distance / sqrt(2 / (sqrt(3) n)). */
 SSDEF int ss_min_distance_u32(const uint32_t *xy, uint32_t n, uint64_t *d2);
-SSDEF int ss_min_distance_d(const double *xy, uint32_t n, double *d);
 SSDEF double ss_rho(double min_distance, uint32_t n);
 
 #endif /* STRATSAMP_NO_BLUENOISE */

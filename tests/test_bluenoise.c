@@ -100,8 +100,8 @@ int main(void)
         for (i = 0; i < 2 * m; ++i) dd[i] = ss_to_double(a[i]);
         {
             double dm = -1;
-            CHECK(ss_min_distance_d(dd, m, &dm) == SS_OK &&
-                      fabs(dm - sqrt((double)brute_d2(a, m)) / 4294967296.0) <= 1e-12,
+            CHECK(m < 2 || (ss_min_distance(dd, m, 0, &dm) == SS_OK &&
+                            fabs(dm - sqrt((double)brute_d2(a, m)) / 4294967296.0) <= 1e-12),
                   "double min distance matches (set %u)", s);
         }
     }
@@ -122,7 +122,7 @@ int main(void)
         dd[1] = 0.0 / 1.0;
         dd[2] = 0.25;
         dd[3] = sqrt(-1.0);
-        CHECK(ss_min_distance_d(dd, 2, &dm) == SS_ERR_ARG, "NaN coordinate");
+        CHECK(ss_min_distance(dd, 2, 0, &dm) == SS_ERR_ARG, "NaN coordinate");
         CHECK(fabs(ss_rho(sqrt(2.0 / (sqrt(3.0) * 1000.0)), 1000) - 1.0) < 1e-12,
               "rho of the hexagonal spacing is 1");
     }

@@ -63,8 +63,13 @@ static int ss__check_points(const double *xy, uint32_t n)
     size_t i;
     if (!xy) return SS_ERR_NULL;
     if (n == 0) return SS_ERR_COUNT;
-    for (i = 0; i < 2u * (size_t)n; ++i)
-        if (!(xy[i] >= 0.0 && xy[i] <= 1.0)) return SS_ERR_ARG;
+    /* on the bits, so that -ffast-math (which may assume no NaN) cannot drop the test:
+       [0,1] is +0 .. 0x3ff0000000000000 (1.0), and -0 */
+    for (i = 0; i < 2u * (size_t)n; ++i) {
+        uint64_t u;
+        memcpy(&u, xy + i, sizeof u);
+        if (u > ((uint64_t)0x3ff00000u << 32) && u != ((uint64_t)0x80000000u << 32)) return SS_ERR_ARG;
+    }
     return SS_OK;
 }
 

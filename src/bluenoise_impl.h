@@ -652,7 +652,7 @@ static int ss__bn_bridson(uint32_t seed, uint32_t d, uint32_t kc, uint32_t cap, 
         for (t = 0; t < kc; ++t) {
             uint32_t a = (a0 + step[t]) & 1023u;
             int64_t cx = (int64_t)px + ofs[2u * a], cy = (int64_t)py + ofs[2u * a + 1u];
-            if (cx < 0 || cy < 0 || cx > 0xffffffffll || cy > 0xffffffffll) continue;
+            if (cx < 0 || cy < 0 || cx > (int64_t)0xffffffffu || cy > (int64_t)0xffffffffu) continue;
             /* the point that stopped the last candidate often stops this one too */
             if (ss__bn_near(ss__bn_absdiff((uint32_t)cx, hx), ss__bn_absdiff((uint32_t)cy, hy), d2))
                 continue;

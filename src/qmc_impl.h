@@ -482,7 +482,7 @@ SS__AVX2 static void ss__hamm_block_avx2(uint32_t i0, uint32_t kx, uint32_t hy, 
     const __m256i N = _mm256_set1_epi32((int)c[0]), A8 = _mm256_set1_epi32((int)c[1]);
     const __m256i B8 = _mm256_set1_epi32((int)c[2]), A8x = _mm256_set1_epi32((int)c[3]);
     const __m256i B8x = _mm256_set1_epi32((int)c[4]), A1x = _mm256_set1_epi32((int)c[5]);
-    const __m256i B1x = _mm256_set1_epi32((int)c[6]), HIMASK = _mm256_set1_epi64x(-4294967296LL);
+    const __m256i B1x = _mm256_set1_epi32((int)c[6]), HIMASK = _mm256_set1_epi64x(-((int64_t)1 << 32));
     const __m128i SH = _mm_cvtsi32_si128((int)c[7]);
     __m256i L = _mm256_loadu_si256((const __m256i *)(const void *)st);
     __m256i R = _mm256_loadu_si256((const __m256i *)(const void *)(st + 8));

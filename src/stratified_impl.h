@@ -284,12 +284,20 @@ SS__INLINE void ss__permute_block(const ss__perm *q, uint32_t i0, uint32_t *v)
     }
 }
 
-/* Arguments of a grid sampler: SS_OK or the error. */
-SS__INLINE int ss__grid_check(uint32_t nx, uint32_t ny)
+/* Arguments of a grid sampler: SS_OK or the error. The batch also needs 2 nx ny words to be
+   addressable (on a 32-bit machine, less than SS__MAX_N points); random access does not. */
+SS__INLINE int ss__grid_args(uint32_t nx, uint32_t ny)
 {
     if (nx == 0 || ny == 0) return SS_ERR_COUNT;
-    if ((uint64_t)nx * ny > SS__MAX_N || !ss__fits(nx * ny, 4)) return SS_ERR_TOO_LARGE;
+    if ((uint64_t)nx * ny > SS__MAX_N) return SS_ERR_TOO_LARGE;
     return SS_OK;
+}
+
+SS__INLINE int ss__grid_check(uint32_t nx, uint32_t ny)
+{
+    int e = ss__grid_args(nx, ny);
+    if (e == SS_OK && !ss__fits(nx * ny, 4)) e = SS_ERR_TOO_LARGE;
+    return e;
 }
 
 SSDEF int ss_jittered_grid(uint32_t n, uint32_t *nx, uint32_t *ny)
@@ -448,7 +456,7 @@ SSDEF int ss_jittered_at(uint32_t seed, uint32_t nx, uint32_t ny, uint32_t i, ui
 {
     int e;
     if (!out) return SS_ERR_NULL;
-    if ((e = ss__grid_check(nx, ny)) != SS_OK) return e;
+    if ((e = ss__grid_args(nx, ny)) != SS_OK) return e;
     if (i >= nx * ny) return SS_ERR_TOO_LARGE;
     ss__jit_point(seed, nx, ny, i, out);
     return SS_OK;

@@ -10,7 +10,7 @@ WARN    := -Wall -Wextra -pedantic -Werror
 CPPFLAGS_ALL := -I. -isystem /usr/include/stb
 LDLIBS  := -lm
 
-HDR := stratsamp.h $(wildcard src/*.h)
+HDR := stratsamp.h
 GLHDR := stratsamp_gl.h
 
 # GPU path of ssgen: GL=1 links OSMesa, GL=0 leaves it out (ssgen --gl then exits 2 with a

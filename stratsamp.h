@@ -12,16 +12,24 @@
 
    Every other file just includes "stratsamp.h".
 
-   QUICK START
+   QUICK START (a complete program; link with -lm)
 
-      float xy[2 * 256];
-      int n = ss_generate(SS_PMJ02, 7u, 256, xy);    // seed 7, 256 points
-      if (n < 0) { fprintf(stderr, "%s\n", ss_strerror(n)); return 1; }
-      for (int i = 0; i < n; ++i)
-          shade(xy[2 * i], xy[2 * i + 1]);           // each coordinate in [0,1)
+      #define STRATSAMP_IMPLEMENTATION
+      #include "stratsamp.h"
+      #include <stdio.h>
+      int main(void) {
+          float xy[2 * 256];
+          int n = ss_generate(SS_PMJ02, 7u, 256, xy);      // seed 7, 256 points
+          if (n < 0) { fprintf(stderr, "%s\n", ss_strerror(n)); return 1; }
+          for (int i = 0; i < n; ++i)
+              printf("%g %g\n", xy[2 * i], xy[2 * i + 1]);  // each coordinate in [0,1)
+          return 0;
+      }
 
-   MANUAL (section numbers are referred to elsewhere in this file)
-      (see the sections below; the manual is completed as the families land)
+   MANUAL
+      1. Options            4. Samplers           7. Limits
+      2. The one idea       5. Padding (renderers) 8. GPU
+      3. Errors             6. Analysis           9. References
 
    1. OPTIONS (define before the implementation include)
       STRATSAMP_STATIC          every function static (private copy per translation unit)
@@ -36,20 +44,84 @@
       STRATSAMP_NO_ANALYSIS     remove the discrepancy, spectrum and distance functions
       STRATSAMP_NO_SIMD         no AVX2 code paths (x86 GCC/Clang pick them at run time; the
                                 portable loops give the same bits)
-      Independent random sampling and the core (hash, conversions, ss_generate) always stay.
-      A removed kind makes ss_generate return SS_ERR_DISABLED.
+      Independent random sampling and the core (hash, conversions, ss_generate, padding)
+      always stay. A removed kind makes ss_generate return SS_ERR_DISABLED. Sizes at -Os
+      (gcc, x86-64, .text added to the 1.6 KB core): stratified 5.4 KB, progressive 4.4 KB,
+      QMC 4.0 KB (2.5 KB with STRATSAMP_NO_SIMD), blue noise 11 KB, analysis 8.5 KB.
 
    2. THE ONE IDEA
       Every sampler works in 32-bit fixed point: a coordinate is a uint32_t u meaning u / 2^32.
       Randomness is a counter-based hash of (seed, dimension, index), never a stream that must
-      be advanced, so the same bits come out on every platform, compiler and optimisation level,
-      and many samplers give random access to point i. Floats and doubles are made only at the
-      edge, by rounding down (float: top 24 bits times 2^-24; double: u times 2^-32, exact), so
-      no output is ever 1.0. Strata with non-power-of-two counts are laid on the 2^-24 grid, so
-      a float rounded from a point stays in the point's stratum.
+      be advanced, so the same bits come out on every platform, compiler and optimisation level
+      (no float or double is used on the way to an output bit: -ffast-math, x87, FMA and
+      big-endian machines cannot change one), and many samplers give random access to point i.
+      Floats and doubles are made only at the edge, by rounding down (float: top 24 bits times
+      2^-24; double: u times 2^-32, exact), so no output is ever 1.0. Cells of non-power-of-two
+      strata have their lower bound on the 2^-24 grid and their exact upper bound, so a point
+      is in its exact cell as u32 and double, and its float rounding stays there too (for at
+      most 2^24 strata per axis; a float cannot tell finer strata apart).
+      No global mutable state: every function is reentrant and thread-safe.
 
    3. ERRORS
-      Functions that can fail return a negative ss_result; ss_strerror names each one.
+      Functions that can fail return a negative ss_result (SS_ERR_NULL, SS_ERR_COUNT,
+      SS_ERR_TOO_LARGE, SS_ERR_KIND, SS_ERR_DISABLED, SS_ERR_NOMEM, SS_ERR_ARG,
+      SS_ERR_NO_ACCESS); ss_strerror names each one. On an error nothing is written past the
+      caller's buffer (batch functions write nothing, except Poisson/Bridson whose buffer
+      content is then unspecified).
+
+   4. SAMPLERS (ss_generate kind / ssgen name: guarantee; random access; paper)
+      SS_RANDOM / random          independent uniform; ss_random_at
+      SS_JITTERED / jittered      one point per cell of the most square nx x ny = n grid
+                                  (a prime n gives n x 1); ss_jittered_at; Cook 1986
+      SS_NROOKS / nrooks          one per 1/n column and 1/n row; ss_nrooks_at; Shirley 1991
+      SS_MULTIJITTERED / mj       jittered and N-rooks at once, any n; batch; Chiu et al. 1994
+      SS_CMJ / cmj                one per 1/n row, one per cell of the m x ceil(n/m) bands,
+                                  multi-jittered when m = floor(sqrt n) divides n; ss_cmj_at;
+                                  Kensler 2013
+      SS_HALTON / halton          bases 2, 3, seeded Owen-style scramble; prefixes of 2^a 3^b
+                                  points one per cell of 2^a x 3^b (b <= 15); ss_halton_at
+      SS_HAMMERSLEY / hammersley  an n-point set: one per 1/n column, 2^k points a (0,k,2)-net;
+                                  ss_hammersley_at
+      SS_SOBOL / sobol            Owen-scrambled (0,2)-sequence: every power-of-two prefix and
+                                  aligned block a (0,k,2)-net; ss_sobol_at, shuffled variant
+      SS_PJ / pj                  progressive jittered: every 4^k prefix one per cell of
+                                  2^k x 2^k; ss_pj_at in O(log i) (what the GPU builds on)
+      SS_PMJ / pmj                PJ plus 1/2^j columns and rows for every 2^j prefix; batch
+      SS_PMJ02 / pmj02            every 2^m prefix a (0,m,2)-net; ss_pmj02_at in O(log i)
+      SS_POISSON / poisson        dart throwing, exact minimum distance, maximal; at most n
+      SS_BRIDSON / bridson        Bridson's O(N) method, exact minimum distance, near-maximal;
+                                  at most n
+      SS_DARTSTRAT / dartstrat    the thesis's dart-throw stratified sampler: exactly n points,
+                                  minimum distance at least ss_dartstrat_bound
+      The sequences (random, Halton, Sobol, PJ, PMJ, PMJ02) are prefix-consistent: the first n
+      points of a longer run are the same points. Each family's section below states its
+      exact guarantees, cost, random streams and paper.
+
+   5. PADDING (independent 2D dimensions for a renderer): see the declarations of
+      ss_sample_u32 / ss_pad_u32 below. Dimension 0 of a stream seed is ss_generate's pattern;
+      every other dimension is the same kind of pattern with its own seed, its points visited
+      in an Owen-scrambled order of [0, n), as pbrt's PaddedSobol and Cycles do.
+
+   6. ANALYSIS: discrepancies equal to scipy.stats.qmc.discrepancy (L2-star, CD, WD; exact
+      O(n^2) and O(n log n)), minimum distance and rho, periodogram, radial power and
+      anisotropy, effective Nyquist frequency and oscillation, test integrands.
+
+   7. LIMITS
+      n: 1 .. 2^31 - 1 points for ss_generate (it returns an int), less where the buffer would
+      not be addressable (32-bit machines); Poisson and Bridson up to 2^27, dartstrat 2^26.
+      Random access: any index below 2^32 for the sequences (ss_sobol_at, ss_halton_at,
+      ss_pj_at, ss_pmj02_at, ss_random_at), i < n for the sets. Padded dimensions: any 32-bit
+      number. Past a limit: SS_ERR_TOO_LARGE. Float output keeps strata up to 2^24 per axis.
+
+   8. GPU: stratsamp_gl.h generates PJ, Sobol and PMJ02 through GLSL (GL 3.3 fragment
+      ping-pong or GL 4.3 compute), bit for bit the CPU output.
+
+   9. REFERENCES (full citations in each family's section)
+      Cook 1986; Chiu, Shirley, Wang 1994; Kensler 2013; Halton 1960; Hammersley 1960;
+      Sobol 1967; Owen 1995; Burley 2020; Christensen, Kensler, Kilpatrick 2018; Helmer,
+      Christensen, Kensler 2021; Bridson 2007; Roberts 2019; Ebeida et al. 2011; Lagae and
+      Dutre 2008; Heck, Schlomer, Deussen 2013; Ko, "Efficient and Effective
+      Stratification-Based Technique for Stochastic Sampling" (thesis, Sungkyunkwan Univ.).
 */
 
 #ifndef STRATSAMP_H
@@ -173,11 +245,317 @@ SSDEF void ss_random_at(uint32_t seed, uint32_t i, uint32_t out[2]);
 SSDEF int ss_random_u32(uint32_t seed, uint32_t n, uint32_t *xy);
 
 /* Family declarations follow, one block per family. */
-#include "src/stratified_api.h"
-#include "src/progressive_api.h"
-#include "src/qmc_api.h"
-#include "src/bluenoise_api.h"
-#include "src/analysis_api.h"
+/* ---------------------------------------------------------------------------------------------
+   stratified family: declarations (jittered, N-rooks, multi-jittered, correlated multi-jittered)
+
+   Every function writes or returns 32-bit fixed point (u / 2^32); ss_generate, ss_generate_d
+   and ss_generate_u32 give the same points of dimension 0 as floats, doubles and u32.
+   Batch functions return the number of points written (nx * ny or n) or a negative ss_result
+   and then write nothing; the _at functions return SS_OK or a negative ss_result.
+   Errors: NULL pointer -> SS_ERR_NULL; a count of 0 -> SS_ERR_COUNT; a count or grid beyond
+   SS__MAX_N = 2^31 - 1 points (or nx * ny overflowing 32 bits), or i >= the count ->
+   SS_ERR_TOO_LARGE. The full guarantees are listed at the implementation; in short:
+     sampler          guarantee                                     random access  cost
+     jittered         one point per cell of nx x ny (row-major)     yes, O(1)      O(n)
+     N-rooks          one per 1/n column and per 1/n row            yes, O(1)      O(n)
+     multi-jittered   jittered on nx x ny and N-rooks at once       no             O(n)
+     CMJ              one per 1/n row, at most one per 1/(m n2)     yes, O(1)      O(n)
+                      column, m x n2 bands; multi-jittered when
+                      m = floor(sqrt n) divides n
+   Exact in u32 and double; in float for strata at most 2^24 across. No memory beyond the
+   output, except CMJ's batch (about 8 sqrt(n) bytes, optional).
+   Papers: Cook, Porter, Carpenter, "Distributed ray tracing", SIGGRAPH '84 (Computer
+   Graphics 18(3)), 1984, and Cook, "Stochastic sampling in computer graphics", ACM TOG 5(1),
+   1986 (jittered); McKay, Beckman, Conover, Technometrics 21(2), 1979, and Shirley,
+   "Discrepancy as a quality measure for sample distributions", Eurographics '91 (N-rooks);
+   Chiu, Shirley, Wang, "Multi-jittered sampling", Graphics Gems IV, 1994, 370-374;
+   Kensler, "Correlated Multi-Jittered Sampling", Pixar Technical Memo 13-01, 2013.
+   ------------------------------------------------------------------------------------------- */
+#ifndef STRATSAMP_NO_STRATIFIED
+
+/* The grid ss_generate uses for SS_JITTERED and SS_MULTIJITTERED: the most square
+   factorisation n = nx * ny with nx >= ny and nx - ny minimal (ny is the largest divisor of n
+   not above sqrt(n)); a prime n gives n x 1. Returns SS_OK, or SS_ERR_NULL / SS_ERR_COUNT /
+   SS_ERR_TOO_LARGE (n > 2^31 - 1). Costs O(sqrt(n)) divisions at worst (primes). */
+SSDEF int ss_jittered_grid(uint32_t n, uint32_t *nx, uint32_t *ny);
+
+/* Jittered: one uniform point in each cell of an nx x ny grid (nx columns across x, ny rows
+   across y). Point i is in cell (i % nx, i / nx): row-major, x fastest. Writes 2 * nx * ny
+   words. ss_jittered_at gives point i of the same set (random access, O(1)). */
+SSDEF int ss_jittered_u32(uint32_t seed, uint32_t nx, uint32_t ny, uint32_t *xy);
+SSDEF int ss_jittered_at(uint32_t seed, uint32_t nx, uint32_t ny, uint32_t i, uint32_t out[2]);
+
+/* N-rooks (Latin hypercube): exactly one point in each 1/n column and each 1/n row, in a
+   random order. ss_nrooks_at gives point i of the same set (random access, O(1) expected). */
+SSDEF int ss_nrooks_u32(uint32_t seed, uint32_t n, uint32_t *xy);
+SSDEF int ss_nrooks_at(uint32_t seed, uint32_t n, uint32_t i, uint32_t out[2]);
+
+/* Multi-jittered (Chiu, Shirley, Wang 1994) on an nx x ny grid: one point per cell of the
+   grid and one point per 1/(nx*ny) column and row. Cell order row-major as ss_jittered_u32.
+   Batch only (SS_ERR_NO_ACCESS from ss_sample_u32), O(n) time, no memory beyond the output. */
+SSDEF int ss_mj_u32(uint32_t seed, uint32_t nx, uint32_t ny, uint32_t *xy);
+
+/* Correlated multi-jittered (Kensler 2013), any n, random access: ss_cmj_at gives point i
+   of the n-point set that ss_cmj_u32 writes whole. m = floor(sqrt(n)) columns and
+   ceil(n/m) bands; one point per 1/n row always; multi-jittered when m divides n. The batch
+   borrows about 8 sqrt(n) bytes of scratch (and works without it). */
+SSDEF int ss_cmj_u32(uint32_t seed, uint32_t n, uint32_t *xy);
+SSDEF int ss_cmj_at(uint32_t seed, uint32_t n, uint32_t i, uint32_t out[2]);
+
+#endif /* STRATSAMP_NO_STRATIFIED */
+/* ---------------------------------------------------------------------------------------------
+   progressive family: declarations
+
+   Progressive sequences: the first n points of a longer run are the same n points, for every
+   n, so a renderer can stop at any count. All three write 32-bit fixed point (u / 2^32);
+   ss_generate / ss_generate_d give the same points as float / double. See the section
+   comment of the implementation for the guarantees, the papers, the cost and the dims.
+   ------------------------------------------------------------------------------------------- */
+#ifndef STRATSAMP_NO_PROGRESSIVE
+
+/* PJ, progressive jittered (Christensen, Kensler, Kilpatrick 2018). Every prefix of 4^k points
+   has one point in each cell of the 2^k x 2^k grid, and every prefix of 2 * 4^k points one in
+   each cell of the 2^(k+1) x 2^k and of the 2^k x 2^(k+1) grids.
+   ss_pj_u32 writes points 0 .. n-1 (1 <= n <= 2^31-1) as x,y pairs; ss_pj_at gives point i
+   alone (any i < 2^32) in O(log i) time, the same bits as the batch. */
+SSDEF int ss_pj_u32(uint32_t seed, uint32_t n, uint32_t *xy);
+SSDEF int ss_pj_at(uint32_t seed, uint32_t i, uint32_t out[2]);
+
+/* PMJ, progressive multi-jittered (same paper): PJ's 2D strata, and in addition every prefix
+   of 2^j points has one point in each of the 2^j columns and in each of the 2^j rows.
+   Batch only; it needs scratch memory. ss_pmj_u32 allocates it (STRATSAMP_MALLOC; returns
+   SS_ERR_NOMEM when that fails); ss_pmj_u32_scratch uses the caller's buffer of at least
+   ss_pmj_scratch_size(n) bytes (any alignment; SS_ERR_ARG when it is too small), below
+   2.25 * n + 16 * sqrt(n) + 20 bytes; ss_pmj_scratch_size returns 0 for n = 0 or n > 2^31-1. */
+SSDEF int ss_pmj_u32(uint32_t seed, uint32_t n, uint32_t *xy);
+SSDEF size_t ss_pmj_scratch_size(uint32_t n);
+SSDEF int ss_pmj_u32_scratch(uint32_t seed, uint32_t n, uint32_t *xy, void *scratch,
+                             size_t scratch_bytes);
+
+/* PMJ02, progressive multi-jittered (0,2) (same paper; generated by the method of Helmer,
+   Christensen, Kensler 2021): every prefix of 2^m points is a (0,m,2)-net in base 2, one point
+   in each elementary interval of every shape 2^a x 2^b with a + b = m (which contains PMJ's
+   columns and rows and PJ's grids); it also follows PJ's subquadrant rule, with c = 0.
+   ss_pmj02_u32 writes points 0 .. n-1 in O(n); ss_pmj02_at gives point i alone (any
+   i < 2^32) in O(log i), the same bits as the batch. */
+SSDEF int ss_pmj02_u32(uint32_t seed, uint32_t n, uint32_t *xy);
+SSDEF int ss_pmj02_at(uint32_t seed, uint32_t i, uint32_t out[2]);
+
+#endif /* STRATSAMP_NO_PROGRESSIVE */
+/* ---------------------------------------------------------------------------------------------
+   qmc family: declarations (Sobol, Halton, Hammersley)
+
+   Every function writes or returns 32-bit fixed-point coordinates (u / 2^32, in [0,1)); the
+   float form is ss_generate's (top 24 bits). The batch forms return n or a negative ss_result
+   (SS_ERR_NULL, SS_ERR_COUNT for n = 0, SS_ERR_TOO_LARGE for n > 2^31 - 1, SS_ERR_NOMEM when
+   Halton's 17.5 KB of scratch cannot be had, for n > 256); the _at forms
+   return SS_OK or SS_ERR_NULL (and SS_ERR_COUNT / SS_ERR_TOO_LARGE for Hammersley's n, i).
+   The sequences (Sobol, Halton) are functions of (seed, i) alone: the first n points of a
+   longer run are the same points. Hammersley is a point SET that depends on n.
+   ------------------------------------------------------------------------------------------- */
+#ifndef STRATSAMP_NO_QMC
+
+/* Owen-scrambled Sobol (0,2)-sequence: point i of the sequence of `seed`, any i < 2^32.
+   Every aligned block of 2^k points (so every power-of-two prefix) is a (0,k,2)-net. */
+SSDEF int ss_sobol_at(uint32_t seed, uint32_t i, uint32_t out[2]);
+/* The first n points (what ss_generate(SS_SOBOL, seed, n, ...) gives). */
+SSDEF int ss_sobol_u32(uint32_t seed, uint32_t n, uint32_t *xy);
+/* The same with the index Owen-shuffled first (Burley 2020): a differently ordered sequence
+   whose power-of-two prefixes are still (0,k,2)-nets. */
+SSDEF int ss_sobol_shuffled_at(uint32_t seed, uint32_t i, uint32_t out[2]);
+SSDEF int ss_sobol_shuffled_u32(uint32_t seed, uint32_t n, uint32_t *xy);
+
+/* Scrambled Halton sequence, bases 2 and 3: point i of the sequence of `seed`, any i. Every
+   prefix of 2^a * 3^b points (b <= 15) has exactly one point in each cell of the 2^a x 3^b
+   grid, in the fixed-point and in the float output. */
+SSDEF int ss_halton_at(uint32_t seed, uint32_t i, uint32_t out[2]);
+SSDEF int ss_halton_u32(uint32_t seed, uint32_t n, uint32_t *xy);
+
+/* Scrambled Hammersley set of n points: point i has x in the i-th of n equal columns (on the
+   2^-24 grid for n <= 2^24, so floats keep it) and y the Owen-scrambled base-2 radical
+   inverse of i. For n = 2^k it is a (0,k,2)-net. Needs i < n. */
+SSDEF int ss_hammersley_at(uint32_t seed, uint32_t n, uint32_t i, uint32_t out[2]);
+SSDEF int ss_hammersley_u32(uint32_t seed, uint32_t n, uint32_t *xy);
+
+#endif /* STRATSAMP_NO_QMC */
+/* ---------------------------------------------------------------------------------------------
+   bluenoise family: declarations (Poisson disk by dart throwing, Bridson, dart-throw stratified)
+
+   All generation is in 32-bit fixed point with integer geometry: coordinates are uint32_t
+   (u / 2^32), distances are compared as exact 64-bit squared integers, so every minimum
+   distance below holds exactly on the u32 and double outputs, on every platform. (A float
+   output is the u32 rounded down to 24 bits, which can move a pair closer by < 2^-23.5.)
+   The domain is [0,1)^2 without wrap-around: distances are plain Euclidean, not toroidal.
+   Batch functions return the number of points written or a negative ss_result (and then the
+   buffer content is unspecified). Errors: NULL -> SS_ERR_NULL; n or capacity 0 ->
+   SS_ERR_COUNT; radius not in (0, 0.5) or NaN, a bad parameter -> SS_ERR_ARG; a radius
+   or n beyond the documented limits, or a capacity too small for the set -> SS_ERR_TOO_LARGE;
+   scratch allocation failure -> SS_ERR_NOMEM. Details at the implementation.
+   ------------------------------------------------------------------------------------------- */
+#ifndef STRATSAMP_NO_BLUENOISE
+
+/* Maximal Poisson disk set by dart throwing (Cook 1986) with minimum distance `radius`
+   (a pair is never closer than radius; no point of [0,1)^2 on the 2^-32 lattice is farther
+   than radius from the set: maximal). radius in [2^-14, 0.5). Writes at most `capacity`
+   points; returns the count, or SS_ERR_TOO_LARGE when the set would need more (size the
+   buffer with ss_poisson_capacity). Expected O(N) time. */
+SSDEF int ss_poisson_u32(uint32_t seed, double radius, uint32_t capacity, uint32_t *xy);
+/* Bridson 2007 with Roberts' 2019 candidates: k candidates per active point, on the circle
+   just beyond the radius at k equally spaced angles (k in 1..1024; ss_generate uses 12):
+   never closer than radius, near-maximal (see the implementation for the measured
+   uncovered fraction: about 0.01% at k = 12). Same radius range, capacity rule and return
+   as ss_poisson_u32. */
+SSDEF int ss_bridson_u32(uint32_t seed, double radius, uint32_t k, uint32_t capacity,
+                         uint32_t *xy);
+/* An upper bound on the number of points any set with minimum distance radius can have in
+   [0,1)^2 (disjoint disks of radius/2 in the square grown by radius/2); 0 on a bad radius. */
+SSDEF uint32_t ss_poisson_capacity(double radius);
+/* The radius ss_generate(SS_POISSON / SS_BRIDSON, seed, n) starts from (it is exactly a
+   multiple of 2^-32): chosen so that the expected maximal count is a little below n.
+   0.0 when n is 0 or beyond the limit (2^27). */
+SSDEF double ss_poisson_radius(uint32_t n);
+SSDEF double ss_bridson_radius(uint32_t n);
+
+/* Dart-throw stratified sampling (the thesis's chapter 4), exactly n points.
+   A square lattice of L x L candidate sampling areas (cells of width 1/L) is thinned by dart
+   throwing: areas are chosen in a uniformly random order among those still free, and each
+   chosen area flags all areas whose lattice distance is below sqrt(exclusion2) steps; the
+   first n chosen areas each get one sample, uniform in the central jitter/256 of the area
+   (per axis). L is chosen from n so that the maximal set has at least n areas. */
+typedef struct ss_dartstrat_params {
+    uint32_t exclusion2; /* squared exclusion distance in lattice steps, 1..64 (default 4) */
+    uint32_t jitter;     /* extent of the sample inside its area, in 1/256 of the area's
+                            width per axis, 1..256 (default 128: the central half) */
+} ss_dartstrat_params;
+SSDEF void ss_dartstrat_defaults(ss_dartstrat_params *p);
+/* Writes exactly n points (n in 1..2^26); p NULL means the defaults. If lattice is not NULL
+   it receives L, the lattice resolution used (for ss_dartstrat_bound). */
+SSDEF int ss_dartstrat_u32(uint32_t seed, uint32_t n, const ss_dartstrat_params *p,
+                           uint32_t *xy, uint32_t *lattice);
+/* The guaranteed minimum distance of a set made on an L x L lattice with parameters p, in
+   units of the domain (exact: the sqrt of an integer bound, over 2^32); -1 on bad input. */
+SSDEF double ss_dartstrat_bound(const ss_dartstrat_params *p, uint32_t lattice);
+
+/* Minimum distance helpers (shared with the analysis functions).
+   ss_min_distance_u32: the exact squared minimum distance of n fixed-point points, in units
+   of 2^-64 (saturating at UINT64_MAX; UINT64_MAX when n == 1). Expected O(n) for sets that do
+   not cluster (grid of about n/2 cells), O(n^2) at worst. SS_ERR_NULL, SS_ERR_COUNT (n == 0),
+   SS_ERR_NOMEM. (For doubles, the analysis section's ss_min_distance, plain or toroidal.)
+   ss_rho: the relative radius of Lagae & Dutre 2008, min_distance / sqrt(2 / (sqrt(3) n)). */
+SSDEF int ss_min_distance_u32(const uint32_t *xy, uint32_t n, uint64_t *d2);
+SSDEF double ss_rho(double min_distance, uint32_t n);
+
+#endif /* STRATSAMP_NO_BLUENOISE */
+/* ---------------------------------------------------------------------------------------------
+   analysis family: declarations
+
+   Measures of a 2D point set, in double precision (analysis is not on the generation path, so
+   doubles are fine here; every function takes the points as interleaved doubles x0,y0,x1,...,
+   which ss_generate_d gives exactly). All of them validate their input and return an
+   ss_result; they never write through a NULL pointer. Links with -lm.
+   ------------------------------------------------------------------------------------------- */
+#ifndef STRATSAMP_NO_ANALYSIS
+
+/* ssgen --stats is available (examples/ssgen.c tests this macro). */
+#define SS_HAVE_STATS 1
+
+/* DISCREPANCY, with exactly the conventions of scipy.stats.qmc.discrepancy (d = 2):
+     SS_DISC_L2STAR      sqrt of Warnock's L2-star discrepancy (scipy 'L2-star' returns the
+                         square root):
+                         D*^2 = 1/9 - (1/(2n)) sum_i (1-x_i^2)(1-y_i^2)
+                                + (1/n^2) sum_i sum_j (1-max(x_i,x_j))(1-max(y_i,y_j))
+     SS_DISC_CENTERED    the SQUARED centered discrepancy of Hickernell 1998 (scipy 'CD'):
+                         CD^2 = (13/12)^2 - (2/n) sum_i prod_k (1 + a_ik/2 - a_ik^2/2)
+                                + (1/n^2) sum_i sum_j prod_k (1 + a_ik/2 + a_jk/2 - |x_ik-x_jk|/2)
+                         with a = |x - 1/2|
+     SS_DISC_WRAPAROUND  the SQUARED wrap-around discrepancy (scipy 'WD'):
+                         WD^2 = -(4/3)^2 + (1/n^2) sum_i sum_j prod_k (3/2 - d + d^2),
+                         d = |x_ik - x_jk|
+   Every coordinate must lie in [0,1] (closed, as scipy requires; NaN is refused): otherwise
+   SS_ERR_ARG. For n i.i.d. uniform points E[D*^2] = 5/(36n), E[CD^2] = 7/(18n),
+   E[WD^2] = 17/(36n). */
+typedef enum ss_discrepancy_kind {
+    SS_DISC_L2STAR = 0,
+    SS_DISC_CENTERED,
+    SS_DISC_WRAPAROUND
+} ss_discrepancy_kind;
+
+/* ss_discrepancy uses the exact double sum for n <= SS_DISCREPANCY_EXACT_MAX and the
+   O(n log n) decomposition above it. The two agree to a few 1e-15 absolute (tested to 1e-10
+   relative + 2e-14 absolute): both end in a cancellation against the constant term (16/9 for
+   WD^2), which bounds the relative accuracy of a tiny discrepancy in double precision (as it
+   does scipy's). */
+#define SS_DISCREPANCY_EXACT_MAX 256u
+SSDEF int ss_discrepancy(ss_discrepancy_kind kind, const double *xy, uint32_t n, double *out);
+/* The direct O(n^2) sum, as scipy computes it. */
+SSDEF int ss_discrepancy_exact(ss_discrepancy_kind kind, const double *xy, uint32_t n,
+                               double *out);
+/* O(n log n) time, O(n) scratch (SS_ERR_NOMEM when STRATSAMP_MALLOC fails). */
+SSDEF int ss_discrepancy_fast(ss_discrepancy_kind kind, const double *xy, uint32_t n,
+                              double *out);
+
+/* DISTANCE. The smallest distance between two of the n >= 2 points (SS_ERR_COUNT for n < 2):
+   Euclidean in the unit square (torus = 0) or on the unit torus (torus != 0, each coordinate
+   difference d taken as min(d, 1 - d)). A bucket grid of about sqrt(n) x sqrt(n) cells: O(n)
+   expected for spread-out sets (O(n^2) only when nearly all points share one cell). */
+SSDEF int ss_min_distance(const double *xy, uint32_t n, int torus, double *out);
+/* Lagae and Dutre's relative radius rho = d_min / d_max, d_max = sqrt(2 / (sqrt(3) n)) the
+   distance of n points in hexagonal packing on the unit torus (0 for n = 0). Declared here
+   and in the blue-noise section (same prototype); defined by whichever is compiled in. */
+SSDEF double ss_rho(double min_distance, uint32_t n);
+
+/* SPECTRUM. The periodogram on the integer frequency grid f = (fx, fy), -r <= fx, fy <= r:
+     P(f) = |sum_j exp(-2 pi i f . x_j)|^2 / n,
+   written to p[(fy + r) * (2r + 1) + (fx + r)], (2r+1)^2 doubles; P(0) = n. For uniform
+   random points E[P(f)] = 1 at every f != 0. 1 <= r <= SS_PERIODOGRAM_MAX_R. Cost
+   n (r+1)(2r+1) complex multiply-adds (trig recurrences along each frequency axis; the
+   half-plane fy < 0 is the mirror image). ss_periodogram_add adds P to p instead, so that
+   K sets averaged (Bartlett) is K calls and a division by K. */
+#define SS_PERIODOGRAM_MAX_R 2048
+SSDEF int ss_periodogram(const double *xy, uint32_t n, int r, double *p);
+SSDEF int ss_periodogram_add(const double *xy, uint32_t n, int r, double *p);
+/* Radially averaged power and anisotropy (Lagae and Dutre 2008) of a periodogram p of
+   half-width r: bin b = 0..r holds the frequencies with b - 1/2 <= |f| < b + 1/2 (bin 0 is the
+   DC term alone). mean[b] is the mean of P over the annulus; anisotropy[b] (may be NULL) is
+   its unbiased variance over the annulus divided by mean[b]^2 (0 where undefined): linear,
+   10 log10 of it is the dB figure; white noise averaged over K periodograms gives about 1/K.
+   Each array holds r + 1 doubles. */
+SSDEF int ss_radial_power(const double *p, int r, double *mean, double *anisotropy);
+/* Heck, Schlomer and Deussen 2013 ("Blue noise sampling with controlled aliasing", ACM TOG
+   32(3)) for a periodogram of n-point sets: with C(v) the mean of P over 0 < |f| <= v, scan
+   from v = sqrt(n)/2 up to the first v with C(v) > 0.5, then down to the last radius where
+   C < 0.1; v0 is the next radius above it (where the low-power disc ends) and
+   *nu_eff = (v0 / 2) * (2 / sqrt(n)), so a sqrt(n) x sqrt(n) regular grid gives 1 and white
+   noise 0. *oscillation = 10 sqrt(sum_b (mean_b - 1)^2 b / sum_b b) over radial bins b from
+   x0, the first bin with mean >= 0.98, to x1 = x0 + 5 sqrt(n) (clamped to r): the discrete
+   form of their 10 sqrt(integral (P - 1)^2 v dv / area). Either output pointer may be NULL.
+   Scratch of r^2 + 1 doubles. */
+SSDEF int ss_spectral_stats(const double *p, int r, uint32_t n, double *nu_eff,
+                            double *oscillation);
+
+/* INTEGRATION on test integrands of [0,1)^2 (pmj-cpp's analyze_error.cc, after the PMJ
+   slides; see the manual):
+     SS_INT_DISC      1 if x^2 + y^2 <= 2/pi (a quarter disc of area 1/2)   ref 1/2
+     SS_INT_GAUSSIAN  exp(-(x^2 + y^2))                                     ref (sqrt(pi)/2 erf 1)^2
+     SS_INT_BILINEAR  x y                                                   ref 1/4
+     SS_INT_TRIANGLE  1 if y < x                                            ref 1/2
+     SS_INT_STEP      1 if x < 1/pi                                         ref 1/pi */
+typedef enum ss_integrand {
+    SS_INT_DISC = 0,
+    SS_INT_GAUSSIAN,
+    SS_INT_BILINEAR,
+    SS_INT_TRIANGLE,
+    SS_INT_STEP,
+    SS_INT_COUNT
+} ss_integrand;
+/* "disc", "gaussian", "bilinear", "triangle", "step"; NULL for a value that is not one. */
+SSDEF const char *ss_integrand_name(ss_integrand f);
+SSDEF int ss_integrand_reference(ss_integrand f, double *ref);
+SSDEF int ss_integrand_eval(ss_integrand f, double x, double y, double *value);
+/* The Monte Carlo estimate (1/n) sum_i f(x_i, y_i). */
+SSDEF int ss_integrate(ss_integrand f, const double *xy, uint32_t n, double *estimate);
+
+#endif /* STRATSAMP_NO_ANALYSIS */
 
 #ifdef __cplusplus
 }
@@ -417,19 +795,3908 @@ SSDEF int ss_random_u32(uint32_t seed, uint32_t n, uint32_t *xy)
 
 /* Family implementations, in the order of the declarations. */
 #ifndef STRATSAMP_NO_STRATIFIED
-#include "src/stratified_impl.h"
+/* ---------------------------------------------------------------------------------------------
+   stratified family: implementation
+
+   Four samplers that split the square into strata and put one point in each. All arithmetic
+   on the way to the output bits is integer (64-bit products, an integer square root), so the
+   bits are the same on every platform, compiler and -O level. A point of cell c of m equal
+   cells (m not a power of two, or any m) is placed uniformly among the u32 values that lie in
+   the exact cell [c/m, (c+1)/m) and, for m <= 2^24, whose float rounding does too (the lower
+   bound is the core's ss__cell_lo, on the 2^-24 grid; see the core's ss__cell_point). So every
+   stratum below holds exactly for the u32 output (floor(u * m / 2^32) == c) and for the
+   double output (u / 2^32 exactly); ss__cell_of(u, m) of the core gives c too. The float
+   output (24 bits) holds a stratification when the point was placed in cells of count
+   <= 2^24: jittered and N-rooks on every axis of at most 2^24 cells; multi-jittered and CMJ
+   for n <= 2^24 (for larger n they place points in 2^-32-grid sub-cells, so a float rounding
+   may leave even a coarse cell). Every coordinate is in [0,1) in every output type.
+   Speed: the batch loops work in blocks of SS__ST_B = 256 points with fixed-count inner
+   loops that compilers vectorise (up to 10 KiB of stack); power-of-two cell counts take the
+   top bits directly (same bits).
+
+   JITTERED (stratified) sampling. Cook, R. L., Porter, T., Carpenter, L., "Distributed ray
+   tracing", Computer Graphics (SIGGRAPH '84) 18(3), 137-145, 1984; Cook, R. L., "Stochastic
+   sampling in computer graphics", ACM Transactions on Graphics 5(1), 51-72, 1986.
+     Guarantee: for the nx x ny grid (nx columns of width 1/nx across x, ny rows of height
+     1/ny across y) exactly one point in each cell, uniform within it. Point i is in cell
+     (i % nx, i / nx) (row-major, x fastest). ss_generate(SS_JITTERED, seed, n) uses
+     ss_jittered_grid(n): the most square nx * ny = n with nx >= ny; a prime n gives n x 1
+     (then it is only 1D-stratified in x: n columns, one row). Random access: ss_jittered_at,
+     O(1) (through ss_generate's table, O(sqrt n) for the factorisation). Cost: O(n), two
+     hash draws and two products per point; the cell bounds of a chunk of SS__ST_B columns
+     are stepped once (no division per point) and serve every row; no memory.
+
+   N-ROOKS / Latin hypercube. McKay, M. D., Beckman, R. J., Conover, W. J., "A comparison of
+   three methods for selecting values of input variables in the analysis of output from a
+   computer code", Technometrics 21(2), 239-245, 1979; Shirley, P., "Discrepancy as a quality
+   measure for sample distributions", Proc. Eurographics '91, 183-194, 1991.
+     Guarantee: exactly one point in each of the n columns of width 1/n and in each of the n
+     rows of height 1/n, any n. Point i sits in column px(i) and row py(i), px and py two
+     independent pseudo-random permutations of [0, n) (Kensler's hash permutation with
+     cycle walking, below), so the order of the points carries no structure. Random access:
+     ss_nrooks_at, O(1) expected. Cost: O(n), two permutations (each fewer than 2 hash
+     rounds on average: cycle walking on the next power of two) and two draws per point,
+     no memory.
+
+   MULTI-JITTERED. Chiu, K., Shirley, P., Wang, C., "Multi-jittered sampling", in Graphics
+   Gems IV (P. S. Heckbert, ed.), Academic Press, 370-374, 1994.
+     Guarantee, for the nx x ny grid (N = nx * ny points): jittered (exactly one point per
+     cell, cell order row-major as above) and N-rooks (exactly one point per 1/N column and
+     per 1/N row) at once. Construction as in the paper: the canonical arrangement (cell
+     (cx, cy) gets sub-column cx * ny + cy and sub-row cy * nx + cx) followed by uniform
+     random shuffles (Fisher-Yates, inside-out, on hash draws) of the sub-columns within each
+     column and of the sub-rows within each row, then a uniform jitter inside the sub-cell.
+     ss_generate(SS_MULTIJITTERED, seed, n) uses ss_jittered_grid(n). Batch only, no random
+     access. Cost: O(N) time, three passes over the output (one row-wise, one column-wise
+     strided, one sequential), all shuffles done in place in the output, no scratch memory.
+
+   CORRELATED MULTI-JITTERED (CMJ). Kensler, A., "Correlated Multi-Jittered Sampling", Pixar
+   Technical Memo 13-01, Pixar Animation Studios, March 2013 (Listing 6, any n, aspect 1).
+     m = floor(sqrt(n)) columns, n2 = ceil(n / m) bands, M = m * n2 >= n sub-columns. Point
+     i: s = P0(i), a permutation of [0, n); column c = P1(s % m), sub-column d = P2(s / m)
+     (P1 on [0,m), P2 on [0,n2), the same for every point: the "correlated" shuffle);
+     x uniform in sub-column c * n2 + d of M, y uniform in row s of n.
+     Guarantees, for every n:
+       - exactly one point in each of the n rows of height 1/n;
+       - at most one point in each of the M columns of width 1/M;
+       - band k = rows [k*m, min((k+1)*m, n)) of the n rows (height m/n, the last one
+         shorter) holds m points, one in each 1/m column (the last band: n - m*(n2-1)
+         points in distinct 1/m columns); so every cell of this m x n2 grid holds at most
+         one point, and each 1/m column holds n2 or n2 - 1 points.
+     When m divides n (n = m * n2: squares m*m, and m(m+1), m(m+2), e.g. 8 = 2 x 4,
+     12 = 3 x 4), M = n and the bands are the 1/n2 rows: multi-jittered, i.e. one point per
+     cell of the m x n2 grid (m columns of width 1/m, n2 rows of height 1/n2) and one per 1/n
+     column and 1/n row. Other n (primes, 1000 = 31 x 33 - 23, ...) get only the list above.
+     Random access: ss_cmj_at, O(1) expected; the batch gives exactly the same points.
+     Cost: O(n); per point one permutation on [0, n) (P0), two draws, two cell placements;
+     the batch takes P1 and P2 from tables in scratch memory of 4 (m + n2) bytes (about
+     8 sqrt(n)) from STRATSAMP_MALLOC, and computes them per point (same bits, slower) if
+     that fails, so it never returns SS_ERR_NOMEM. Kensler's float formulas are replaced by
+     the integer cells above, his randfloat by ss__rand, his seed products by stream keys.
+
+   Draw streams ss__key(seed, base + d), base = 0x10 jittered, 0x20 N-rooks, 0x30
+   multi-jittered, 0x40 CMJ (so samplers never share draws): every sampler: d = 0 x jitter,
+   d = 1 y jitter. N-rooks: d = 2 x column permutation, d = 3 y row permutation.
+   Multi-jittered: d = 2 sub-column shuffles, d = 3 sub-row shuffles (draw index = cell
+   index). CMJ: d = 2 the point permutation P0, d = 3 column permutation P1, d = 4
+   sub-column permutation P2 (jitter draws indexed by s).
+   ------------------------------------------------------------------------------------------- */
+
+/* (the core defines SS__MAX_N before the families; this keeps the fragment self-contained) */
+#ifndef SS__MAX_N
+#define SS__MAX_N 0x7fffffffu
+#endif
+
+/* The draw streams of each sampler start at its own dimension number, so that two samplers
+   given the same seed (or independent random sampling, which uses dims 0 and 1) do not share
+   jitter draws: a jittered x would otherwise be a scaled copy of the random x. */
+#define SS__DIM_JIT 0x10u
+#define SS__DIM_NROOKS 0x20u
+#define SS__DIM_MJ 0x30u
+#define SS__DIM_CMJ 0x40u
+
+/* Block loops: the hot loops run over local arrays of SS__ST_B entries and a fixed count, which
+   compilers vectorise at -O2; a partial block computes a few values that are not copied out. */
+#define SS__ST_B 256u
+
+/* floor(sqrt(n)), digit by digit. */
+SS__INLINE uint32_t ss__isqrt(uint32_t n)
+{
+    uint32_t r = 0, b = 1u << 30;
+    while (b > n) b >>= 2;
+    while (b) {
+        if (n >= r + b) {
+            n -= r + b;
+            r = (r >> 1) + b;
+        } else {
+            r >>= 1;
+        }
+        b >>= 2;
+    }
+    return r;
+}
+
+/* The most square n = nx * ny, nx >= ny (n >= 1). */
+SS__INLINE void ss__grid(uint32_t n, uint32_t *nx, uint32_t *ny)
+{
+    uint32_t d = ss__isqrt(n);
+    while (n % d) --d;
+    *ny = d;
+    *nx = n / d;
+}
+
+/* Cells: the core's ss__cell_point (lower bound on the 2^-24 grid, exact upper bound; see
+   there) is the reference, with two 64-bit divisions. ss__fcell_* give the same bits with one
+   64-bit product per bound: the quotient floor(c * 2^32 / m) is estimated with
+   rcp = floor((2^64 - 1) / m), at most 1 low (c * rcp >= c * 2^64 / m - c, c < 2^32), and
+   corrected by the remainder; the next bound follows from 2^32 = a * m + b. */
+typedef struct ss__fcell {
+    uint64_t rcp, a, round;
+    uint32_t m, b;
+    unsigned k; /* m = 2^k, or 99 when m is not a power of two */
+} ss__fcell;
+
+SS__INLINE void ss__fcell_init(ss__fcell *f, uint32_t m)
+{
+    f->k = 99u;
+    if ((m & (m - 1u)) == 0) {
+        f->k = 0;
+        while ((1u << f->k) < m) ++f->k;
+    }
+    f->m = m;
+    f->rcp = (~(uint64_t)0) / m;
+    f->a = ((uint64_t)1 << 32) / m;
+    f->b = (uint32_t)(((uint64_t)1 << 32) % m);
+    f->round = m <= (1u << 24) ? 255u : 0u;
+}
+
+/* q = floor(c * 2^32 / m), *rem = the remainder; c < m. */
+SS__INLINE uint64_t ss__fcell_div(const ss__fcell *f, uint32_t c, uint64_t *rem)
+{
+    uint64_t q = ((uint64_t)c * f->rcp) >> 32;
+    uint64_t r = ((uint64_t)c << 32) - q * f->m;
+    uint64_t g = (uint64_t)(r >= f->m);
+    *rem = r - (f->m & (0u - g));
+    return q + g;
+}
+
+/* From (q, r) of cell c to (q, r) of cell c + 1. */
+SS__INLINE void ss__fcell_step(const ss__fcell *f, uint64_t *q, uint64_t *r)
+{
+    uint64_t r2 = *r + f->b, g = (uint64_t)(r2 >= f->m);
+    *q += f->a + g;
+    *r = r2 - (f->m & (0u - g));
+}
+
+/* The bounds from (q, r) = floor and remainder of c * 2^32 / m. */
+SS__INLINE uint64_t ss__fcell_lo(const ss__fcell *f, uint64_t q, uint64_t r)
+{
+    return (q + (r != 0) + f->round) & ~f->round;
+}
+
+SS__INLINE uint64_t ss__fcell_hi(uint64_t q, uint64_t r)
+{
+    return q + (r != 0);
+}
+
+/* ss__cell_point(c, m, rnd), c < m. */
+SS__INLINE uint32_t ss__fcell_point(const ss__fcell *f, uint32_t c, uint32_t rnd)
+{
+    uint64_t r, q = ss__fcell_div(f, c, &r), lo = ss__fcell_lo(f, q, r), hi;
+    ss__fcell_step(f, &q, &r);
+    hi = ss__fcell_hi(q, r);
+    return (uint32_t)lo + (uint32_t)(((uint64_t)rnd * (hi - lo)) >> 32);
+}
+
+/* o[2j + odd] = ss__fcell_point(f, c[j], r[j]) for j < cnt; for m = 2^k the same bits are
+   the cell's top k bits and the draw's top 32 - k. */
+SS__INLINE void ss__fcell_block(const ss__fcell *f, const uint32_t *c, const uint32_t *r,
+                                uint32_t cnt, uint32_t *o, unsigned odd)
+{
+    uint32_t j;
+    if (f->k < 32u) {
+        unsigned k = f->k, up = 32u - f->k;
+        for (j = 0; j < SS__ST_B; ++j)
+            o[2u * j + odd] = (uint32_t)((uint64_t)c[j] << up) + (r[j] >> k);
+    } else {
+        ss__fcell g = *f; /* a local copy: o may alias *f as far as the compiler knows */
+        for (j = 0; j < cnt; ++j) o[2u * j + odd] = ss__fcell_point(&g, c[j], r[j]);
+    }
+}
+
+/* Kensler's permutation of [0, l) (Correlated Multi-Jittered Sampling, 2013, section 3):
+   a hash made of steps that are each invertible on the w-bit integers (xor with a constant,
+   multiply by an odd constant, xor with a right shift of the masked value), so a bijection
+   of [0, 2^bits(l-1)); cycle walking (repeat while the value is >= l) restricts it to a
+   bijection of [0, l); a final rotation by p mod l. Expected walks < 2. */
+typedef struct ss__perm {
+    uint32_t l, w, p, add;
+} ss__perm;
+
+SS__INLINE void ss__perm_init(ss__perm *q, uint32_t l, uint32_t p)
+{
+    uint32_t w = l - 1u;
+    w |= w >> 1;
+    w |= w >> 2;
+    w |= w >> 4;
+    w |= w >> 8;
+    w |= w >> 16;
+    q->l = l;
+    q->w = w;
+    q->p = p;
+    q->add = p % l;
+}
+
+/* One round of the hash, a bijection of [0, w]. */
+SS__INLINE uint32_t ss__perm_round(uint32_t i, uint32_t w, uint32_t p)
+{
+    i ^= p;
+    i *= 0xe170893du;
+    i ^= p >> 16;
+    i ^= (i & w) >> 4;
+    i ^= p >> 8;
+    i *= 0x0929eb3fu;
+    i ^= p >> 23;
+    i ^= (i & w) >> 1;
+    i *= 1u | p >> 27;
+    i *= 0x6935fa69u;
+    i ^= (i & w) >> 11;
+    i *= 0x74dcb303u;
+    i ^= (i & w) >> 2;
+    i *= 0x9e501cc3u;
+    i ^= (i & w) >> 2;
+    i *= 0xc860a3dfu;
+    i &= w;
+    i ^= i >> 5;
+    return i;
+}
+
+SS__INLINE uint32_t ss__permute(const ss__perm *q, uint32_t i)
+{
+    do i = ss__perm_round(i, q->w, q->p);
+    while (i >= q->l);
+    i += q->add;
+    return i >= q->l ? i - q->l : i;
+}
+
+/* v[j] = ss__permute(q, i0 + j) for j < SS__ST_B: the first round for the whole block in a
+   fixed-count loop, then the walks of the few that need one. Indices at or past l (a partial
+   block) are replaced by 0 (an index outside [0, l) could walk a cycle that never enters
+   [0, l)); their values are not used. */
+SS__INLINE void ss__permute_block(const ss__perm *q, uint32_t i0, uint32_t *v)
+{
+    /* the fields in locals: v may alias *q as far as the compiler knows */
+    uint32_t j, walk = 0, l = q->l, w = q->w, p = q->p, add = q->add;
+    for (j = 0; j < SS__ST_B; ++j) {
+        uint32_t i = i0 + j < l ? i0 + j : 0u;
+        v[j] = ss__perm_round(i, w, p);
+        walk |= (uint32_t)(v[j] >= l);
+    }
+    if (walk)
+        for (j = 0; j < SS__ST_B; ++j)
+            while (v[j] >= l) v[j] = ss__perm_round(v[j], w, p);
+    for (j = 0; j < SS__ST_B; ++j) {
+        uint32_t t = v[j] + add;
+        v[j] = t >= l ? t - l : t;
+    }
+}
+
+/* Arguments of a grid sampler: SS_OK or the error. The batch also needs 2 nx ny words to be
+   addressable (on a 32-bit machine, less than SS__MAX_N points); random access does not. */
+SS__INLINE int ss__grid_args(uint32_t nx, uint32_t ny)
+{
+    if (nx == 0 || ny == 0) return SS_ERR_COUNT;
+    if ((uint64_t)nx * ny > SS__MAX_N) return SS_ERR_TOO_LARGE;
+    return SS_OK;
+}
+
+SS__INLINE int ss__grid_check(uint32_t nx, uint32_t ny)
+{
+    int e = ss__grid_args(nx, ny);
+    if (e == SS_OK && !ss__fits(nx * ny, 4)) e = SS_ERR_TOO_LARGE;
+    return e;
+}
+
+SSDEF int ss_jittered_grid(uint32_t n, uint32_t *nx, uint32_t *ny)
+{
+    if (!nx || !ny) return SS_ERR_NULL;
+    if (n == 0) return SS_ERR_COUNT;
+    if (n > SS__MAX_N) return SS_ERR_TOO_LARGE;
+    ss__grid(n, nx, ny);
+    return SS_OK;
+}
+
+/* ----- jittered ----- */
+
+/* (r * w) >> 32 for a width w <= 2^32 given as its low 32 bits and full = ~0 when w == 2^32
+   (one cell: the point is r itself). */
+SS__INLINE uint32_t ss__mulw(uint32_t r, uint32_t w, uint32_t full)
+{
+    return (uint32_t)(((uint64_t)r * w) >> 32) + (r & full);
+}
+
+/* Grids narrower than a block (nx < SS__ST_B): blocks of SS__ST_B consecutive points; the
+   bounds of all nx columns in a table, each lane's row bounds stepped as the rows go by. */
+static int ss__jit_fill_narrow(uint32_t seed, uint32_t nx, uint32_t ny, void *xy)
+{
+    uint32_t kx = ss__key(seed, SS__DIM_JIT + 0u), ky = ss__key(seed, SS__DIM_JIT + 1u);
+    uint32_t n = nx * ny, i0, j, cx = 0;
+    uint32_t fullx = nx == 1u ? ~0u : 0u, fully = ny == 1u ? ~0u : 0u;
+    uint32_t tlo[SS__ST_B], tw[SS__ST_B], xlo[SS__ST_B], xw[SS__ST_B], ylo[SS__ST_B];
+    uint32_t yw[SS__ST_B], rx[SS__ST_B], ry[SS__ST_B], o[2u * SS__ST_B], y0, w0;
+    unsigned char *buf = (unsigned char *)xy;
+    uint64_t q = 0, r = 0, l;
+    ss__fcell fx, fy;
+    ss__fcell_init(&fx, nx);
+    ss__fcell_init(&fy, ny);
+    for (j = 0; j < nx; ++j) {
+        l = ss__fcell_lo(&fx, q, r);
+        ss__fcell_step(&fx, &q, &r);
+        tlo[j] = (uint32_t)l;
+        tw[j] = (uint32_t)(ss__fcell_hi(q, r) - l);
+    }
+    q = r = 0;
+    l = ss__fcell_lo(&fy, q, r);
+    ss__fcell_step(&fy, &q, &r);
+    y0 = (uint32_t)l;
+    w0 = (uint32_t)(ss__fcell_hi(q, r) - l);
+    for (i0 = 0; i0 < n; i0 += SS__ST_B) {
+        uint32_t cnt = n - i0 < SS__ST_B ? n - i0 : SS__ST_B;
+        for (j = 0; j < cnt; ++j) {
+            xlo[j] = tlo[cx];
+            xw[j] = tw[cx];
+            ylo[j] = y0;
+            yw[j] = w0;
+            if (++cx == nx && i0 + j + 1u < n) { /* next row */
+                cx = 0;
+                l = ss__fcell_lo(&fy, q, r);
+                ss__fcell_step(&fy, &q, &r);
+                y0 = (uint32_t)l;
+                w0 = (uint32_t)(ss__fcell_hi(q, r) - l);
+            }
+        }
+        for (; j < SS__ST_B; ++j) xlo[j] = xw[j] = ylo[j] = yw[j] = 0;
+        for (j = 0; j < SS__ST_B; ++j) {
+            rx[j] = ss__rand(kx, i0 + j);
+            ry[j] = ss__rand(ky, i0 + j);
+        }
+        for (j = 0; j < SS__ST_B; ++j) {
+            o[2u * j] = xlo[j] + ss__mulw(rx[j], xw[j], fullx);
+            o[2u * j + 1u] = ylo[j] + ss__mulw(ry[j], yw[j], fully);
+        }
+        memcpy(buf + 8u * (size_t)i0, o, 8u * (size_t)cnt);
+    }
+    return (int)n;
+}
+
+/* Column-chunk major: the bounds of SS__ST_B columns are stepped once (as ss__fcell_step, so
+   the bits are ss__cell_point's) and serve every row; each row of the chunk is one block
+   (a partial chunk wastes less than one block per row: at most as much work again). */
+static int ss__jit_fill(uint32_t seed, uint32_t nx, uint32_t ny, void *xy)
+{
+    uint32_t kx = ss__key(seed, SS__DIM_JIT + 0u), ky = ss__key(seed, SS__DIM_JIT + 1u);
+    uint32_t c0, cy, j;
+    uint32_t fullx = nx == 1u ? ~0u : 0u, fully = ny == 1u ? ~0u : 0u;
+    uint32_t lo[SS__ST_B], w[SS__ST_B], rx[SS__ST_B], ry[SS__ST_B], o[2u * SS__ST_B];
+    unsigned char *buf = (unsigned char *)xy;
+    ss__fcell fx, fy;
+    if (nx < SS__ST_B) return ss__jit_fill_narrow(seed, nx, ny, xy);
+    ss__fcell_init(&fx, nx);
+    ss__fcell_init(&fy, ny);
+    for (c0 = 0; c0 < nx; c0 += SS__ST_B) {
+        uint32_t cnt = nx - c0 < SS__ST_B ? nx - c0 : SS__ST_B;
+        uint64_t q, r, yq = 0, yr = 0;
+        q = ss__fcell_div(&fx, c0, &r);
+        for (j = 0; j < cnt; ++j) {
+            uint64_t l = ss__fcell_lo(&fx, q, r);
+            ss__fcell_step(&fx, &q, &r);
+            lo[j] = (uint32_t)l;
+            w[j] = (uint32_t)(ss__fcell_hi(q, r) - l);
+        }
+        for (; j < SS__ST_B; ++j) lo[j] = w[j] = 0;
+        for (cy = 0; cy < ny; ++cy) {
+            uint64_t yl = ss__fcell_lo(&fy, yq, yr);
+            uint32_t ylo = (uint32_t)yl, yw, p0 = cy * nx + c0;
+            ss__fcell_step(&fy, &yq, &yr);
+            yw = (uint32_t)(ss__fcell_hi(yq, yr) - yl);
+            for (j = 0; j < SS__ST_B; ++j) {
+                rx[j] = ss__rand(kx, p0 + j);
+                ry[j] = ss__rand(ky, p0 + j);
+            }
+            /* a power-of-two count 2^k: the width is 2^(32-k), the product a shift */
+            if (fx.k < 32u)
+                for (j = 0; j < SS__ST_B; ++j) o[2u * j] = lo[j] + (rx[j] >> fx.k);
+            else
+                for (j = 0; j < SS__ST_B; ++j) o[2u * j] = lo[j] + ss__mulw(rx[j], w[j], fullx);
+            if (fy.k < 32u)
+                for (j = 0; j < SS__ST_B; ++j) o[2u * j + 1u] = ylo + (ry[j] >> fy.k);
+            else
+                for (j = 0; j < SS__ST_B; ++j) o[2u * j + 1u] = ylo + ss__mulw(ry[j], yw, fully);
+            memcpy(buf + 8u * (size_t)p0, o, 8u * (size_t)cnt);
+        }
+    }
+    return (int)(nx * ny);
+}
+
+SS__INLINE void ss__jit_point(uint32_t seed, uint32_t nx, uint32_t ny, uint32_t i,
+                              uint32_t out[2])
+{
+    uint32_t cy = i / nx, cx = i - cy * nx;
+    out[0] = ss__cell_point(cx, nx, ss__rand(ss__key(seed, SS__DIM_JIT + 0u), i));
+    out[1] = ss__cell_point(cy, ny, ss__rand(ss__key(seed, SS__DIM_JIT + 1u), i));
+}
+
+static int ss__gen_jittered(uint32_t seed, uint32_t n, void *xy)
+{
+    uint32_t nx, ny;
+    ss__grid(n, &nx, &ny);
+    return ss__jit_fill(seed, nx, ny, xy);
+}
+
+static int ss__at_jittered(uint32_t seed, uint32_t n, uint32_t i, uint32_t out[2])
+{
+    uint32_t nx, ny;
+    ss__grid(n, &nx, &ny);
+    ss__jit_point(seed, nx, ny, i, out);
+    return SS_OK;
+}
+
+SSDEF int ss_jittered_u32(uint32_t seed, uint32_t nx, uint32_t ny, uint32_t *xy)
+{
+    int e;
+    if (!xy) return SS_ERR_NULL;
+    if ((e = ss__grid_check(nx, ny)) != SS_OK) return e;
+    return ss__jit_fill(seed, nx, ny, xy);
+}
+
+SSDEF int ss_jittered_at(uint32_t seed, uint32_t nx, uint32_t ny, uint32_t i, uint32_t out[2])
+{
+    int e;
+    if (!out) return SS_ERR_NULL;
+    if ((e = ss__grid_args(nx, ny)) != SS_OK) return e;
+    if (i >= nx * ny) return SS_ERR_TOO_LARGE;
+    ss__jit_point(seed, nx, ny, i, out);
+    return SS_OK;
+}
+
+#define SS__GEN_JITTERED ss__gen_jittered
+#define SS__AT_JITTERED ss__at_jittered
+
+/* ----- N-rooks ----- */
+
+typedef struct ss__nrooks {
+    ss__perm px, py;
+    ss__fcell f;
+    uint32_t kx, ky;
+} ss__nrooks;
+
+SS__INLINE void ss__nrooks_init(ss__nrooks *g, uint32_t seed, uint32_t n)
+{
+    ss__perm_init(&g->px, n, ss__key(seed, SS__DIM_NROOKS + 2u));
+    ss__perm_init(&g->py, n, ss__key(seed, SS__DIM_NROOKS + 3u));
+    ss__fcell_init(&g->f, n);
+    g->kx = ss__key(seed, SS__DIM_NROOKS + 0u);
+    g->ky = ss__key(seed, SS__DIM_NROOKS + 1u);
+}
+
+SS__INLINE void ss__nrooks_point(const ss__nrooks *g, uint32_t i, uint32_t out[2])
+{
+    out[0] = ss__fcell_point(&g->f, ss__permute(&g->px, i), ss__rand(g->kx, i));
+    out[1] = ss__fcell_point(&g->f, ss__permute(&g->py, i), ss__rand(g->ky, i));
+}
+
+/* Batch in blocks: both permutations through ss__permute_block, the draws and the cells in
+   fixed-count loops (the same bits as ss__nrooks_point). */
+static int ss__gen_nrooks(uint32_t seed, uint32_t n, void *xy)
+{
+    ss__nrooks g;
+    uint32_t i0, j, cx[SS__ST_B], cy[SS__ST_B], rx[SS__ST_B], ry[SS__ST_B], o[2u * SS__ST_B];
+    unsigned char *buf = (unsigned char *)xy;
+    ss__nrooks_init(&g, seed, n);
+    for (i0 = 0; i0 < n; i0 += SS__ST_B) {
+        uint32_t cnt = n - i0 < SS__ST_B ? n - i0 : SS__ST_B;
+        ss__permute_block(&g.px, i0, cx);
+        ss__permute_block(&g.py, i0, cy);
+        for (j = 0; j < SS__ST_B; ++j) {
+            rx[j] = ss__rand(g.kx, i0 + j);
+            ry[j] = ss__rand(g.ky, i0 + j);
+        }
+        ss__fcell_block(&g.f, cx, rx, cnt, o, 0);
+        ss__fcell_block(&g.f, cy, ry, cnt, o, 1);
+        memcpy(buf + 8u * (size_t)i0, o, 8u * (size_t)cnt);
+    }
+    return (int)n;
+}
+
+static int ss__at_nrooks(uint32_t seed, uint32_t n, uint32_t i, uint32_t out[2])
+{
+    ss__nrooks g;
+    ss__nrooks_init(&g, seed, n);
+    ss__nrooks_point(&g, i, out);
+    return SS_OK;
+}
+
+SSDEF int ss_nrooks_u32(uint32_t seed, uint32_t n, uint32_t *xy)
+{
+    if (!xy) return SS_ERR_NULL;
+    if (n == 0) return SS_ERR_COUNT;
+    if (n > SS__MAX_N || !ss__fits(n, 4)) return SS_ERR_TOO_LARGE;
+    return ss__gen_nrooks(seed, n, xy);
+}
+
+SSDEF int ss_nrooks_at(uint32_t seed, uint32_t n, uint32_t i, uint32_t out[2])
+{
+    if (!out) return SS_ERR_NULL;
+    if (n == 0) return SS_ERR_COUNT;
+    if (n > SS__MAX_N || i >= n) return SS_ERR_TOO_LARGE;
+    return ss__at_nrooks(seed, n, i, out);
+}
+
+#define SS__GEN_NROOKS ss__gen_nrooks
+#define SS__AT_NROOKS ss__at_nrooks
+
+/* ----- multi-jittered ----- */
+
+static int ss__mj_fill(uint32_t seed, uint32_t nx, uint32_t ny, void *xy)
+{
+    uint32_t n = nx * ny, kx = ss__key(seed, SS__DIM_MJ + 0u), ky = ss__key(seed, SS__DIM_MJ + 1u);
+    uint32_t ks = ss__key(seed, SS__DIM_MJ + 2u), kr = ss__key(seed, SS__DIM_MJ + 3u);
+    uint32_t cx, cy, p, k;
+    ss__fcell f;
+    ss__fcell_init(&f, n);
+    /* Rows: sub-rows cy * nx + cx, shuffled within the row (inside-out Fisher-Yates: the
+       word at j gets its canonical value, then swaps with a uniform earlier slot k <= j),
+       then placed in their 1/n rows. */
+    for (cy = 0, p = 0; cy < ny; ++cy, p += nx) {
+        for (cx = 0; cx < nx; ++cx) {
+            k = ss__scale(ss__rand(kr, p + cx), cx + 1u);
+            if (k != cx)
+                ss__st(xy, 2u * (size_t)(p + cx) + 1u, ss__ld(xy, 2u * (size_t)(p + k) + 1u));
+            ss__st(xy, 2u * (size_t)(p + k) + 1u, p + cx);
+        }
+        for (cx = 0; cx < nx; ++cx) {
+            size_t w = 2u * (size_t)(p + cx) + 1u;
+            ss__st(xy, w, ss__fcell_point(&f, ss__ld(xy, w), ss__rand(ky, p + cx)));
+        }
+    }
+    /* Columns: sub-columns cx * ny + cy, shuffled within the column the same way (stride
+       nx points: the ny cache lines of one column are reused by the next). */
+    for (cx = 0; cx < nx; ++cx) {
+        uint32_t base = cx * ny;
+        for (cy = 0, p = cx; cy < ny; ++cy, p += nx) {
+            k = ss__scale(ss__rand(ks, p), cy + 1u);
+            if (k != cy) ss__st(xy, 2u * (size_t)p, ss__ld(xy, 2u * ((size_t)k * nx + cx)));
+            ss__st(xy, 2u * ((size_t)k * nx + cx), base + cy);
+        }
+    }
+    for (p = 0; p < n; ++p) {
+        size_t w = 2u * (size_t)p;
+        ss__st(xy, w, ss__fcell_point(&f, ss__ld(xy, w), ss__rand(kx, p)));
+    }
+    return (int)n;
+}
+
+static int ss__gen_mj(uint32_t seed, uint32_t n, void *xy)
+{
+    uint32_t nx, ny;
+    ss__grid(n, &nx, &ny);
+    return ss__mj_fill(seed, nx, ny, xy);
+}
+
+SSDEF int ss_mj_u32(uint32_t seed, uint32_t nx, uint32_t ny, uint32_t *xy)
+{
+    int e;
+    if (!xy) return SS_ERR_NULL;
+    if ((e = ss__grid_check(nx, ny)) != SS_OK) return e;
+    return ss__mj_fill(seed, nx, ny, xy);
+}
+
+#define SS__GEN_MULTIJITTERED ss__gen_mj
+
+/* ----- correlated multi-jittered ----- */
+
+typedef struct ss__cmj {
+    ss__perm ps, pc, pd;
+    ss__fcell fx, fy;
+    uint32_t inv; /* s / m == (s * inv) >> ish for every s < 2^31 */
+    uint32_t m, n2, kx, ky;
+    unsigned ish;
+} ss__cmj;
+
+SS__INLINE void ss__cmj_init(ss__cmj *g, uint32_t seed, uint32_t n)
+{
+    uint32_t m = ss__isqrt(n), n2 = (n + m - 1u) / m;
+    unsigned l = 0;
+    while (((uint64_t)1 << l) < m) ++l;
+    /* inv = ceil(2^(31+l) / m) with 2^l >= m: the error inv * m - 2^(31+l) < m <= 2^l
+       keeps floor(s * inv / 2^(31+l)) == floor(s / m) for s < 2^31 (Granlund-Montgomery);
+       inv < 2^(31+l) / 2^(l-1) = 2^32 (m > 2^(l-1)), or 2^31 for m = 2^l: a 32-bit factor */
+    g->ish = 31u + l;
+    g->inv = (uint32_t)(((((uint64_t)1) << g->ish) + m - 1u) / m);
+    g->m = m;
+    g->n2 = n2;
+    ss__perm_init(&g->ps, n, ss__key(seed, SS__DIM_CMJ + 2u));
+    ss__perm_init(&g->pc, m, ss__key(seed, SS__DIM_CMJ + 3u));
+    ss__perm_init(&g->pd, n2, ss__key(seed, SS__DIM_CMJ + 4u));
+    ss__fcell_init(&g->fx, m * n2);
+    ss__fcell_init(&g->fy, n);
+    g->kx = ss__key(seed, SS__DIM_CMJ + 0u);
+    g->ky = ss__key(seed, SS__DIM_CMJ + 1u);
+}
+
+SS__INLINE void ss__cmj_point(const ss__cmj *g, uint32_t i, uint32_t out[2])
+{
+    uint32_t s = ss__permute(&g->ps, i);
+    uint32_t b = (uint32_t)(((uint64_t)s * g->inv) >> g->ish), a = s - b * g->m;
+    uint32_t c = ss__permute(&g->pc, a), d = ss__permute(&g->pd, b);
+    out[0] = ss__fcell_point(&g->fx, c * g->n2 + d, ss__rand(g->kx, s));
+    out[1] = ss__fcell_point(&g->fy, s, ss__rand(g->ky, s));
+}
+
+/* Batch, in blocks: P0 per point; P1 and P2 from tables of m and n2 entries (scratch of
+   4 (m + n2) bytes, about 8 sqrt(n); without it they are computed per point, same bits);
+   the draws in fixed-count loops that compilers vectorise. */
+static int ss__gen_cmj(uint32_t seed, uint32_t n, void *xy)
+{
+    ss__cmj g;
+    uint32_t i0, j, *tab, s[SS__ST_B], c[SS__ST_B], rx[SS__ST_B], ry[SS__ST_B], o[2u * SS__ST_B];
+    unsigned char *buf = (unsigned char *)xy;
+    ss__cmj_init(&g, seed, n);
+    tab = (uint32_t *)ss__alloc(sizeof(uint32_t) * ((size_t)g.m + g.n2));
+    if (tab) {
+        for (j = 0; j < g.m; ++j) tab[j] = ss__permute(&g.pc, j) * g.n2;
+        for (j = 0; j < g.n2; ++j) tab[g.m + j] = ss__permute(&g.pd, j);
+    }
+    for (i0 = 0; i0 < n; i0 += SS__ST_B) {
+        uint32_t cnt = n - i0 < SS__ST_B ? n - i0 : SS__ST_B;
+        ss__permute_block(&g.ps, i0, s);
+        if (tab) {
+            const uint32_t *td = tab + g.m;
+            for (j = 0; j < SS__ST_B; ++j) {
+                uint32_t b = (uint32_t)(((uint64_t)s[j] * g.inv) >> g.ish);
+                c[j] = tab[s[j] - b * g.m] + td[b];
+            }
+        } else {
+            for (j = 0; j < SS__ST_B; ++j) {
+                uint32_t b = (uint32_t)(((uint64_t)s[j] * g.inv) >> g.ish);
+                c[j] = ss__permute(&g.pc, s[j] - b * g.m) * g.n2 + ss__permute(&g.pd, b);
+            }
+        }
+        for (j = 0; j < SS__ST_B; ++j) {
+            rx[j] = ss__rand(g.kx, s[j]);
+            ry[j] = ss__rand(g.ky, s[j]);
+        }
+        ss__fcell_block(&g.fx, c, rx, cnt, o, 0);
+        ss__fcell_block(&g.fy, s, ry, cnt, o, 1);
+        memcpy(buf + 8u * (size_t)i0, o, 8u * (size_t)cnt);
+    }
+    ss__free(tab);
+    return (int)n;
+}
+
+static int ss__at_cmj(uint32_t seed, uint32_t n, uint32_t i, uint32_t out[2])
+{
+    ss__cmj g;
+    ss__cmj_init(&g, seed, n);
+    ss__cmj_point(&g, i, out);
+    return SS_OK;
+}
+
+SSDEF int ss_cmj_u32(uint32_t seed, uint32_t n, uint32_t *xy)
+{
+    if (!xy) return SS_ERR_NULL;
+    if (n == 0) return SS_ERR_COUNT;
+    if (n > SS__MAX_N || !ss__fits(n, 4)) return SS_ERR_TOO_LARGE;
+    return ss__gen_cmj(seed, n, xy);
+}
+
+SSDEF int ss_cmj_at(uint32_t seed, uint32_t n, uint32_t i, uint32_t out[2])
+{
+    if (!out) return SS_ERR_NULL;
+    if (n == 0) return SS_ERR_COUNT;
+    if (n > SS__MAX_N || i >= n) return SS_ERR_TOO_LARGE;
+    return ss__at_cmj(seed, n, i, out);
+}
+
+#define SS__GEN_CMJ ss__gen_cmj
+#define SS__AT_CMJ ss__at_cmj
 #endif
 #ifndef STRATSAMP_NO_PROGRESSIVE
-#include "src/progressive_impl.h"
+/* ---------------------------------------------------------------------------------------------
+   progressive family: implementation
+
+   Three progressive sequences from
+     Per Christensen, Andrew Kensler, Charlie Kilpatrick, "Progressive Multi-Jittered Sample
+     Sequences", Computer Graphics Forum 37(4) (Proc. Eurographics Symposium on Rendering
+     2018), pp. 21-33, doi:10.1111/cgf.13472.
+   PMJ02 is generated by the O(n) method of
+     Andrew Helmer, Per Christensen, Andrew Kensler, "Stochastic Generation of (t, s) Sample
+     Sequences", Eurographics Symposium on Rendering 2021 (DL-only track),
+     doi:10.2312/sr.20211287.
+   All three are sequences: the first n points of a run of any length are the same n points,
+   for every n and every seed. Every decision is an integer operation on 32-bit fixed point and
+   an ss__rand draw, so the bits are the same on every platform; float output keeps the top 24
+   bits, so every stratum property below holds for the float output as long as the strata are
+   at least 2^-24 wide (the u32 and double outputs are exact at every resolution).
+
+   PJ (progressive jittered). Point 0 is uniform. Point i >= 1 is written i = b*4^k + s with
+   b in {1,2,3} and s < 4^k; its parent is point s. The child keeps the parent's cell of the
+   2^k x 2^k grid (its top k bits per axis) and takes another of the cell's four subquadrants
+   (bit 31-k): b = 1 the diagonally opposite one, b = 2 one of the two others, chosen by a
+   random bit c, b = 3 the last free one; the bits below are uniform. So every prefix of 4^k
+   points has exactly one point in each cell of the 2^k x 2^k grid, and every prefix of
+   2 * 4^k points one point in each cell of the 2^(k+1) x 2^k and 2^k x 2^(k+1) grids.
+   Exactly (the GPU generator of stratsamp_gl.h computes the same bits):
+     kx = ss__key(S,0), ky = ss__key(S,1), kc = ss__key(S,2) (dims 0, 1: x and y jitter,
+     dim 2: the choice bit c = ss__rand(kc, 4^k + s) >> 31, shared by b = 2 and b = 3);
+     point 0: (ss__rand(kx,0), ss__rand(ky,0));
+     (hx, hy) = bit 31-k of the parent's (x, y); the child's subquadrant (hx', hy') is
+       b = 1: (1-hx, 1-hy);
+       b = 2: c ? (1-hx, hy) : (hx, 1-hy);
+       b = 3: c ? (hx, 1-hy) : (1-hx, hy);
+     child x = (parent x & top k bits) | hx' << (31-k) | ss__rand(kx, i) >> (k+1), y likewise.
+   Cost: batch O(n) (one level from the previous one, in blocks), 7/3 draws a point, no
+   memory; random access: ss_pj_at in O(log i) (walks the parent chain i -> s -> ... -> 0 and
+   back down, at most 16 steps), for every i < 2^32.
+
+   PMJ (progressive multi-jittered). PJ's subquadrant rule, with one choice bit per level:
+   c_k = ss__rand(kc, k) >> 31, so all points 2*4^k + s of level k flip the half of the same
+   axis (x for c_k = 1), and all points 3*4^k + s the other's. This balances the prefixes
+   between powers of two, the part the paper leaves to optional balanced choices (pmj-cpp's
+   "ox-plowing"): every prefix of 3*4^k points (k >= 1) has exactly 3*2^(k-1) points in each
+   column and each row of width 2^-(k+1), where independent bits give binomial counts; in a
+   measurement (smooth integrands, 400 seeds) the RMS error of prefixes between 2*4^k and
+   4^(k+1) fell by 25-50%, and was unchanged at powers of two. Each new coordinate is also
+   placed in a free 1D stratum: the points 4^k .. 2*4^k - 1 at resolution 2*4^k, the points
+   2*4^k .. 4^(k+1) - 1 at resolution 4^(k+1), so every prefix of 2^j points has one point in
+   each 1/2^j column and each 1/2^j row (and PJ's 2D strata). The new point's column of width
+   2^-(k+1) (cell and subquadrant) holds as many free strata as points still to come into it
+   in this half level, so the strata are drawn, per column, uniformly among those still free
+   (no rejection): a list of the free strata of every column is built once per half level
+   from an occupancy bitmap, a draw picks an entry and the last entry takes its place. Dims:
+   0, 1 = x, y jitter inside the stratum, 2 = the choice bits (draw k for level k), 3, 4 = the
+   choice of the x, y stratum (draw i of point i). The x coordinates of a half level are
+   placed first, then the y coordinates, so the scratch serves one axis at a time:
+   1.125 R + 8 sqrt(2R) + 20 bytes at most, R = n rounded up to a power of two (below
+   2.25 n + 16 sqrt(n) + 20), from STRATSAMP_MALLOC or the caller (ss_pmj_u32_scratch).
+   Cost: O(n) time, 4 draws a point plus two list updates; batch only (no random access).
+
+   PMJ02 (progressive multi-jittered (0,2)). Every prefix of 2^m points is a (0,m,2)-net in
+   base 2: exactly one point in every elementary interval [a/2^p, (a+1)/2^p) x [b/2^q,
+   (b+1)/2^q), p + q = m (so also PMJ's rows and columns and PJ's grids). The points are those
+   of an Owen-scrambled (0,2)-sequence whose generator matrices are the unsigned Stirling
+   numbers of the first kind mod 2, C_x[r][c] = [c r] mod 2 and C_y[r][c] = [c+1 r+1] mod 2
+   (output digit r, index digit c), the choice of the stochastic-generation paper for PMJ02:
+   point 2^k + i is point i ^ t_d[k]'s 1D stratum at resolution 2^(k+1) with its lowest bit
+   flipped, jittered uniformly inside it (top k+1 bits kept, the rest random), where t_d[k] is
+   column k of C_d^-1 without its diagonal bit: the index whose point shares the first k
+   digits of point 2^k + i and differs in digit k+1, so the scramble of each prefix stays
+   consistent and the set is an Owen scramble of the digital net. The tables below were
+   written by a small program that builds the two 32 x 32 matrices by the Stirling recurrence
+   [n k] = [n-1 k-1] + (n-1)[n-1 k] mod 2, inverts them over GF(2) by back-substitution and
+   prints each column without its diagonal; tests/test_progressive.c does the same and compares,
+   checks that the matrix pair generates a (0,2)-sequence (every a + b = m <= 32 row choice has
+   full rank), and checks the nets exhaustively. The matrices also give PJ's subquadrant rule
+   with c = 0 (point 4^k + s diagonally opposite to point s in s's 2^k cell, point 2*4^k + s
+   in s's cell with y's half flipped, point 3*4^k + s in the last one), checked from the
+   matrices for every k < 16 by the test. As any (0,2)-sequence, every aligned block of 2^m
+   indices (not only the prefixes) is a (0,m,2)-net too. Dims: 0, 1 = x, y jitter (draw i of
+   point i). Cost: batch O(n), 2 draws a point, no memory; random access: ss_pmj02_at in
+   O(log i), for every i < 2^32 (Helmer et al. 2021, section 5.3: per axis, walk
+   i -> (i - 2^k) ^ t_d[k] -> ... -> 0, at most 32 steps, and back).
+   ------------------------------------------------------------------------------------------- */
+
+#define SS__PG_MAX_N 0x7fffffffu /* = SS__MAX_N, which is defined after the families */
+
+/* floor(log2 x) for x >= 1 */
+SS__INLINE uint32_t ss__pg_log2(uint32_t x)
+{
+    uint32_t r = 0;
+    if (x >> 16) { x >>= 16; r += 16; }
+    if (x >> 8) { x >>= 8; r += 8; }
+    if (x >> 4) { x >>= 4; r += 4; }
+    if (x >> 2) { x >>= 2; r += 2; }
+    if (x >> 1) r += 1;
+    return r;
+}
+
+/* ---- PJ ---------------------------------------------------------------------------------- */
+
+/* Point i of PJ in O(log i): the parent chain i -> i mod 4^k -> ... -> 0, then down again. */
+SS__INLINE void ss__pj_point(uint32_t kx, uint32_t ky, uint32_t kc, uint32_t i, uint32_t out[2])
+{
+    uint32_t chain[16], x, y;
+    int d = 0;
+    while (i) {
+        uint32_t k = ss__pg_log2(i) >> 1;
+        chain[d++] = i;
+        i &= (1u << (2u * k)) - 1u;
+    }
+    x = ss__rand(kx, 0);
+    y = ss__rand(ky, 0);
+    while (d-- > 0) {
+        uint32_t j = chain[d], k = ss__pg_log2(j) >> 1, N = 1u << (2u * k);
+        uint32_t b = j >> (2u * k), s = j & (N - 1u), sh = 31u - k;
+        uint32_t bit = 1u << sh, top = ~0u << sh, fx = bit, fy = bit;
+        if (b != 1u) {
+            uint32_t c = ss__rand(kc, N + s) >> 31;
+            if ((b == 2u) == (c != 0u)) fy = 0; /* b = 2, c = 1 or b = 3, c = 0: flip x */
+            else fx = 0;                        /* b = 2, c = 0 or b = 3, c = 1: flip y */
+        }
+        x = ((x ^ fx) & top) | (ss__rand(kx, j) >> (k + 1u));
+        y = ((y ^ fy) & top) | (ss__rand(ky, j) >> (k + 1u));
+    }
+    out[0] = x;
+    out[1] = y;
+}
+
+SSDEF int ss_pj_at(uint32_t seed, uint32_t i, uint32_t out[2])
+{
+    if (!out) return SS_ERR_NULL;
+    ss__pj_point(ss__key(seed, 0), ss__key(seed, 1), ss__key(seed, 2), i, out);
+    return SS_OK;
+}
+
+static int ss__at_pj(uint32_t seed, uint32_t n, uint32_t i, uint32_t out[2])
+{
+    (void)n;
+    return ss_pj_at(seed, i, out);
+}
+
+/* Level by level from the stored words, in blocks of SS__PG_B parents: the parents are copied
+   to a local array and every block loop runs over local arrays only and a fixed count, which
+   compilers vectorise (a partial block computes a few words that are not copied out). Point
+   3N+s takes the subquadrant diagonally opposite to point 2N+s's: the b = 3 rule. */
+#define SS__PG_B 128u
+
+/* A cache hint only (no effect on any bit); compilers without the builtin skip it. */
+#if defined(__GNUC__) || defined(__clang__)
+#define SS__PG_PREFETCH(p) __builtin_prefetch(p)
+#else
+#define SS__PG_PREFETCH(p) ((void)(p))
+#endif
+
+/* Copies between the output buffer and local arrays: word loops (which compile to vector
+   moves) rather than memcpy, which some compilers turn into a slow string instruction. */
+SS__INLINE void ss__pg_get(const void *xy, size_t w0, uint32_t *d)
+{
+    uint32_t j;
+    for (j = 0; j < 2u * SS__PG_B; ++j) d[j] = ss__ld(xy, w0 + j);
+}
+
+SS__INLINE void ss__pg_put(void *xy, size_t w0, const uint32_t *o, uint32_t m)
+{
+    uint32_t j;
+    if (m == SS__PG_B)
+        for (j = 0; j < 2u * SS__PG_B; ++j) ss__st(xy, w0 + j, o[j]);
+    else
+        for (j = 0; j < 2u * m; ++j) ss__st(xy, w0 + j, o[j]);
+}
+
+/* r[j] = ss__rand(key, i0 + j) for j < SS__PG_B */
+SS__INLINE void ss__pg_draws(uint32_t key, uint32_t i0, uint32_t *r)
+{
+    uint32_t j;
+    for (j = 0; j < SS__PG_B; ++j) r[j] = ss__rand(key, i0 + j);
+}
+
+/* o[2j], o[2j+1] = ((p[2j] ^ fx[j]) & top) | rx[j] >> js, ((p[2j+1] ^ fx[j] ^ fy) & top) |
+   ry[j] >> js */
+SS__INLINE void ss__pg_child(const uint32_t *p, const uint32_t *rx, const uint32_t *ry,
+                             const uint32_t *fx, uint32_t fy, uint32_t top, uint32_t js,
+                             uint32_t *o)
+{
+    uint32_t j;
+    for (j = 0; j < SS__PG_B; ++j) {
+        o[2u * j] = ((p[2u * j] ^ fx[j]) & top) | (rx[j] >> js);
+        o[2u * j + 1u] = ((p[2u * j + 1u] ^ fx[j] ^ fy) & top) | (ry[j] >> js);
+    }
+}
+
+static int ss__gen_pj(uint32_t seed, uint32_t n, void *xy)
+{
+    uint32_t kx = ss__key(seed, 0), ky = ss__key(seed, 1), kc = ss__key(seed, 2);
+    uint32_t k, par[2u * SS__PG_B], o[2u * SS__PG_B], rx[SS__PG_B], ry[SS__PG_B],
+        fx[SS__PG_B];
+    unsigned char *buf = (unsigned char *)xy;
+    ss__st(xy, 0, ss__rand(kx, 0));
+    ss__st(xy, 1, ss__rand(ky, 0));
+    for (k = 0; k < 16u; ++k) {
+        uint32_t N = 1u << (2u * k), sh = 31u - k, bit = 1u << sh, top = ~0u << sh;
+        uint32_t js = k + 1u, s0, smax, j;
+        if (N >= n) break;
+        smax = (n - N < N) ? n - N : N;
+        for (s0 = 0; s0 < smax; s0 += SS__PG_B) {
+            uint32_t m = (smax - s0 < SS__PG_B) ? smax - s0 : SS__PG_B, m2 = 0, m3 = 0;
+            if (n > 2u * N && n - 2u * N > s0) m2 = n - 2u * N - s0;
+            if (m2 > m) m2 = m;
+            if (n > 3u * N && n - 3u * N > s0) m3 = n - 3u * N - s0;
+            if (m3 > m) m3 = m;
+            if (m < SS__PG_B) {
+                memset(par, 0, sizeof par);
+                memcpy(par, buf + 8u * (size_t)s0, 8u * (size_t)m);
+            } else {
+                ss__pg_get(xy, 2u * (size_t)s0, par);
+            }
+            /* b = 1: point N+s, diagonally opposite to s */
+            for (j = 0; j < SS__PG_B; ++j) fx[j] = bit;
+            ss__pg_draws(kx, N + s0, rx);
+            ss__pg_draws(ky, N + s0, ry);
+            ss__pg_child(par, rx, ry, fx, 0u, top, js, o);
+            ss__pg_put(xy, 2u * ((size_t)N + s0), o, m);
+            if (!m2) continue;
+            /* b = 2: point 2N+s flips x (c = 1) or y (c = 0); fx holds the flip of x */
+            ss__pg_draws(kc, N + s0, fx);
+            for (j = 0; j < SS__PG_B; ++j) fx[j] = (0u - (fx[j] >> 31)) & bit;
+            ss__pg_draws(kx, 2u * N + s0, rx);
+            ss__pg_draws(ky, 2u * N + s0, ry);
+            ss__pg_child(par, rx, ry, fx, bit, top, js, o);
+            ss__pg_put(xy, 2u * ((size_t)2u * N + s0), o, m2);
+            if (!m3) continue;
+            /* b = 3: point 3N+s, the last free subquadrant (opposite to point 2N+s's) */
+            for (j = 0; j < SS__PG_B; ++j) fx[j] ^= bit;
+            ss__pg_draws(kx, 3u * N + s0, rx);
+            ss__pg_draws(ky, 3u * N + s0, ry);
+            ss__pg_child(par, rx, ry, fx, bit, top, js, o);
+            ss__pg_put(xy, 2u * ((size_t)3u * N + s0), o, m3);
+        }
+    }
+    return (int)n;
+}
+
+SSDEF int ss_pj_u32(uint32_t seed, uint32_t n, uint32_t *xy)
+{
+    if (!xy) return SS_ERR_NULL;
+    if (n == 0) return SS_ERR_COUNT;
+    if (n > SS__PG_MAX_N || !ss__fits(n, 4)) return SS_ERR_TOO_LARGE;
+    return ss__gen_pj(seed, n, xy);
+}
+
+#define SS__GEN_PJ ss__gen_pj
+#define SS__AT_PJ ss__at_pj
+
+/* ---- PMJ --------------------------------------------------------------------------------- */
+
+/* The scratch of one axis for resolution R = 2^r: the occupancy bitmap (R bits), the first
+   free-list entry and the number of free strata left of each of the C columns, and the free
+   lists (R/2 entries of 16 bits: strata per column <= 2^15). */
+SS__INLINE uint32_t ss__pmj_res_log2(uint32_t n)
+{
+    /* the largest resolution any half level of an n-point run uses: 2^ceil(log2 n) */
+    uint32_t r = ss__pg_log2(n);
+    return ((1u << r) < n) ? r + 1u : r;
+}
+
+SSDEF size_t ss_pmj_scratch_size(uint32_t n)
+{
+    uint32_t r, cols;
+    size_t R;
+    if (n == 0 || n > SS__PG_MAX_N) return 0;
+    if (n == 1) return 1; /* nothing is needed; 1 so that a size is never 0 */
+    r = ss__pmj_res_log2(n);
+    R = (size_t)1 << r;
+    cols = 1u << ((r + 1u) / 2u); /* 2^(k+1) columns for r = 2k+1 or 2k+2 */
+    return 16u + 4u * ((R + 31u) / 32u) + 8u * (size_t)cols + 2u * (R / 2u);
+}
+
+/* One axis of one half level: places coordinate a (0 = x, 1 = y) of points lo .. hi-1 (hi <= n)
+   of level k, whose strata have resolution 2^r, given that points 0 .. lo-1 are complete. */
+static void ss__pmj_axis(uint32_t seed, uint32_t k, uint32_t r, uint32_t lo, uint32_t hi,
+                         uint32_t a, void *xy, uint32_t *bm, uint32_t *start, uint32_t *cnt,
+                         uint16_t *list)
+{
+    uint32_t N = 1u << (2u * k), sh = 31u - k, bit = 1u << sh, top = ~0u << sh;
+    uint32_t C = 2u << k, lgL = r - k - 1u, L = 1u << lgL, rsh = 32u - r;
+    uint32_t kj = ss__key(seed, a), kc = ss__key(seed, 2), ks = ss__key(seed, 3u + a);
+    uint32_t p, c, pos, i0, cx, f2, rs[SS__PG_B], rj[SS__PG_B];
+    memset(bm, 0, 4u * ((((size_t)1 << r) + 31u) / 32u));
+    for (p = 0; p < lo; ++p) {
+        uint32_t st = ss__ld(xy, 2u * (size_t)p + a) >> rsh;
+        bm[st >> 5] |= 1u << (st & 31u);
+    }
+    pos = 0;
+    for (c = 0; c < C; ++c) {
+        uint32_t st0 = c << lgL, l;
+        start[c] = pos;
+        if (L >= 32u) {
+            for (l = 0; l < L; l += 32u) {
+                uint32_t w = ~bm[(st0 + l) >> 5];
+                while (w) {
+                    uint32_t low = w & (0u - w), b = ss__pg_log2(low);
+                    list[pos++] = (uint16_t)(l + b);
+                    w ^= low;
+                }
+            }
+        } else {
+            for (l = 0; l < L; ++l) {
+                uint32_t st = st0 + l;
+                if (!(bm[st >> 5] & (1u << (st & 31u)))) list[pos++] = (uint16_t)l;
+            }
+        }
+        cnt[c] = pos - start[c];
+    }
+    /* the level's choice: x flipped (c = 1) or y flipped (c = 0) for all its b = 2 points,
+       the other axis for its b = 3 points */
+    cx = (ss__rand(kc, k) >> 31) ? bit : 0u;
+    f2 = a ? cx ^ bit : cx;
+    /* the draws of a block first (vectorised loops over local arrays), then the choices */
+    for (i0 = lo; i0 < hi; i0 += SS__PG_B) {
+        uint32_t mb = (hi - i0 < SS__PG_B) ? hi - i0 : SS__PG_B, j;
+        ss__pg_draws(ks, i0, rs);
+        ss__pg_draws(kj, i0, rj);
+        for (j = 0; j < mb; ++j) {
+            uint32_t i = i0 + j, b = i >> (2u * k), s = i & (N - 1u), v, m, e, col;
+            uint32_t pv = ss__ld(xy, 2u * (size_t)s + a);
+            v = pv ^ (b == 1u ? bit : b == 2u ? f2 : f2 ^ bit);
+            col = (v & top) >> sh;
+            m = cnt[col];
+            STRATSAMP_ASSERT(m > 0u);
+            e = start[col] + ss__scale(rs[j], m);
+            v = (v & top) | ((uint32_t)list[e] << rsh) | (rj[j] >> r);
+            list[e] = list[start[col] + m - 1u];
+            cnt[col] = m - 1u;
+            ss__st(xy, 2u * (size_t)i + a, v);
+        }
+    }
+}
+
+static void ss__pmj_run(uint32_t seed, uint32_t n, void *xy, void *scratch)
+{
+    uint32_t k, r, R, cols;
+    uint32_t *bm, *start, *cnt;
+    uint16_t *list;
+    unsigned char *base = (unsigned char *)scratch;
+    ss__st(xy, 0, ss__rand(ss__key(seed, 0), 0));
+    ss__st(xy, 1, ss__rand(ss__key(seed, 1), 0));
+    if (n == 1) return;
+    /* 4-byte alignment for the arrays inside a caller's buffer of any alignment */
+    base += (4u - (unsigned)((uintptr_t)base & 3u)) & 3u;
+    r = ss__pmj_res_log2(n);
+    R = 1u << r;
+    cols = 1u << ((r + 1u) / 2u);
+    bm = (uint32_t *)(void *)base;
+    start = bm + (R + 31u) / 32u;
+    cnt = start + cols;
+    list = (uint16_t *)(void *)(cnt + cols);
+    for (k = 0; k < 16u; ++k) {
+        uint32_t N = 1u << (2u * k), hi, a;
+        if (N >= n) break;
+        hi = (n - N < N) ? n : 2u * N;
+        for (a = 0; a < 2u; ++a)
+            ss__pmj_axis(seed, k, 2u * k + 1u, N, hi, a, xy, bm, start, cnt, list);
+        if (2u * N >= n) break;
+        hi = (n - 2u * N < 2u * N) ? n : 4u * N;
+        for (a = 0; a < 2u; ++a)
+            ss__pmj_axis(seed, k, 2u * k + 2u, 2u * N, hi, a, xy, bm, start, cnt, list);
+    }
+}
+
+static int ss__gen_pmj(uint32_t seed, uint32_t n, void *xy)
+{
+    size_t bytes = ss_pmj_scratch_size(n);
+    void *scratch = ss__alloc(bytes);
+    if (!scratch) return SS_ERR_NOMEM;
+    ss__pmj_run(seed, n, xy, scratch);
+    ss__free(scratch);
+    return (int)n;
+}
+
+SSDEF int ss_pmj_u32(uint32_t seed, uint32_t n, uint32_t *xy)
+{
+    if (!xy) return SS_ERR_NULL;
+    if (n == 0) return SS_ERR_COUNT;
+    if (n > SS__PG_MAX_N || !ss__fits(n, 4)) return SS_ERR_TOO_LARGE;
+    return ss__gen_pmj(seed, n, xy);
+}
+
+SSDEF int ss_pmj_u32_scratch(uint32_t seed, uint32_t n, uint32_t *xy, void *scratch,
+                             size_t scratch_bytes)
+{
+    if (!xy || !scratch) return SS_ERR_NULL;
+    if (n == 0) return SS_ERR_COUNT;
+    if (n > SS__PG_MAX_N || !ss__fits(n, 4)) return SS_ERR_TOO_LARGE;
+    if (scratch_bytes < ss_pmj_scratch_size(n)) return SS_ERR_ARG;
+    ss__pmj_run(seed, n, xy, scratch);
+    return (int)n;
+}
+
+#define SS__GEN_PMJ ss__gen_pmj
+
+/* ---- PMJ02 ------------------------------------------------------------------------------- */
+
+/* t_d[k]: see the section comment (generated from the Stirling matrices; checked by the test). */
+static const uint32_t ss__pmj02_xor[2][32] = {
+    {0x0u, 0x0u, 0x2u, 0x6u, 0x6u, 0xeu, 0x36u, 0x4eu, 0x16u, 0x2eu, 0x276u, 0x6ceu, 0x716u,
+     0xc2eu, 0x3076u, 0x40ceu, 0x116u, 0x22eu, 0x20676u, 0x60eceu, 0x61716u, 0xe2c2eu,
+     0x367076u, 0x4ec0ceu, 0x170116u, 0x2c022eu, 0x2700676u, 0x6c00eceu, 0x7001716u,
+     0xc002c2eu, 0x30007076u, 0x4000c0ceu},
+    {0x0u, 0x1u, 0x3u, 0x3u, 0x7u, 0x1bu, 0x27u, 0xbu, 0x17u, 0x13bu, 0x367u, 0x38bu, 0x617u,
+     0x183bu, 0x2067u, 0x8bu, 0x117u, 0x1033bu, 0x30767u, 0x30b8bu, 0x71617u, 0x1b383bu,
+     0x276067u, 0xb808bu, 0x160117u, 0x138033bu, 0x3600767u, 0x3800b8bu, 0x6001617u,
+     0x1800383bu, 0x20006067u, 0x808bu}};
+
+/* Coordinate a of point i: the chain i -> (i - 2^k) ^ t_a[k] -> ... -> 0, then back. */
+SS__INLINE uint32_t ss__pmj02_coord(uint32_t key, uint32_t a, uint32_t i)
+{
+    uint32_t chain[32], v;
+    int d = 0;
+    while (i) {
+        uint32_t k = ss__pg_log2(i);
+        chain[d++] = i;
+        i = (i - (1u << k)) ^ ss__pmj02_xor[a][k];
+    }
+    v = ss__rand(key, 0);
+    while (d-- > 0) {
+        uint32_t j = chain[d], k = ss__pg_log2(j), sh = 31u - k;
+        v = ((v ^ (1u << sh)) & (~0u << sh));
+        if (k < 31u) v |= ss__rand(key, j) >> (k + 1u);
+    }
+    return v;
+}
+
+SSDEF int ss_pmj02_at(uint32_t seed, uint32_t i, uint32_t out[2])
+{
+    if (!out) return SS_ERR_NULL;
+    out[0] = ss__pmj02_coord(ss__key(seed, 0), 0, i);
+    out[1] = ss__pmj02_coord(ss__key(seed, 1), 1, i);
+    return SS_OK;
+}
+
+static int ss__at_pmj02(uint32_t seed, uint32_t n, uint32_t i, uint32_t out[2])
+{
+    (void)n;
+    return ss_pmj02_at(seed, i, out);
+}
+
+/* Level by level. From level 2^k >= SS__PG_B on, in blocks: block [i0, i0 + B) reads the
+   aligned block that contains i0 ^ t (t's low bits permute inside it), gathered into local
+   arrays, so that the draws and the bit operations run vectorised over local arrays. */
+static int ss__gen_pmj02(uint32_t seed, uint32_t n, void *xy)
+{
+    uint32_t kx = ss__key(seed, 0), ky = ss__key(seed, 1), k;
+    uint32_t px[2u * SS__PG_B], py[2u * SS__PG_B], rx[SS__PG_B], ry[SS__PG_B],
+        o[2u * SS__PG_B];
+    ss__st(xy, 0, ss__rand(kx, 0));
+    ss__st(xy, 1, ss__rand(ky, 0));
+    for (k = 0; k < 31u && (1u << k) < n; ++k) {
+        uint32_t P = 1u << k, sh = 31u - k, bit = 1u << sh, top = ~0u << sh, js = k + 1u;
+        uint32_t tx = ss__pmj02_xor[0][k], ty = ss__pmj02_xor[1][k], i, j;
+        uint32_t end = (n - P < P) ? n - P : P;
+        if (P < SS__PG_B) {
+            for (i = 0; i < end; ++i) {
+                uint32_t q = P + i;
+                uint32_t x = ss__ld(xy, 2u * (size_t)(i ^ tx));
+                uint32_t y = ss__ld(xy, 2u * (size_t)(i ^ ty) + 1u);
+                ss__st(xy, 2u * (size_t)q, ((x ^ bit) & top) | (ss__rand(kx, q) >> js));
+                ss__st(xy, 2u * (size_t)q + 1u, ((y ^ bit) & top) | (ss__rand(ky, q) >> js));
+            }
+            continue;
+        }
+        for (i = 0; i < end; i += SS__PG_B) {
+            uint32_t m = (end - i < SS__PG_B) ? end - i : SS__PG_B;
+            uint32_t bx = (i ^ tx) & ~(SS__PG_B - 1u), lx = tx & (SS__PG_B - 1u);
+            uint32_t by = (i ^ ty) & ~(SS__PG_B - 1u), ly = ty & (SS__PG_B - 1u);
+            if (i + 2u * SS__PG_B < end) {
+                /* the source blocks two blocks ahead: they are far behind in memory */
+                uint32_t fx = ((i + 2u * SS__PG_B) ^ tx) & ~(SS__PG_B - 1u);
+                uint32_t fy = ((i + 2u * SS__PG_B) ^ ty) & ~(SS__PG_B - 1u), c;
+                for (c = 0; c < 8u * SS__PG_B; c += 64u) {
+                    SS__PG_PREFETCH((const unsigned char *)xy + 8u * (size_t)fx + c);
+                    SS__PG_PREFETCH((const unsigned char *)xy + 8u * (size_t)fy + c);
+                }
+            }
+            ss__pg_get(xy, 2u * (size_t)bx, px);
+            ss__pg_get(xy, 2u * (size_t)by, py);
+            ss__pg_draws(kx, P + i, rx);
+            ss__pg_draws(ky, P + i, ry);
+            for (j = 0; j < SS__PG_B; ++j) {
+                o[2u * j] = ((px[2u * (j ^ lx)] ^ bit) & top) | (rx[j] >> js);
+                o[2u * j + 1u] = ((py[2u * (j ^ ly) + 1u] ^ bit) & top) | (ry[j] >> js);
+            }
+            ss__pg_put(xy, 2u * ((size_t)P + i), o, m);
+        }
+    }
+    return (int)n;
+}
+
+SSDEF int ss_pmj02_u32(uint32_t seed, uint32_t n, uint32_t *xy)
+{
+    if (!xy) return SS_ERR_NULL;
+    if (n == 0) return SS_ERR_COUNT;
+    if (n > SS__PG_MAX_N || !ss__fits(n, 4)) return SS_ERR_TOO_LARGE;
+    return ss__gen_pmj02(seed, n, xy);
+}
+
+#define SS__GEN_PMJ02 ss__gen_pmj02
+#define SS__AT_PMJ02 ss__at_pmj02
 #endif
 #ifndef STRATSAMP_NO_QMC
-#include "src/qmc_impl.h"
+/* ---------------------------------------------------------------------------------------------
+   qmc family: implementation (Sobol, Halton, Hammersley)
+
+   SOBOL (0,2) WITH HASH-BASED OWEN SCRAMBLING
+     I. M. Sobol', "On the distribution of points in a cube and the approximate evaluation of
+     integrals", USSR Computational Mathematics and Mathematical Physics 7(4):86-112, 1967.
+     A. B. Owen, "Randomly permuted (t,m,s)-nets and (t,s)-sequences", in Monte Carlo and
+     Quasi-Monte Carlo Methods in Scientific Computing, H. Niederreiter and P. J.-S. Shiue
+     (eds.), Lecture Notes in Statistics 106, Springer, 1995, pp. 299-317.
+     B. Burley, "Practical Hash-based Owen Scrambling", Journal of Computer Graphics
+     Techniques (JCGT) 9(4):1-20, 2020.
+     N. Vegdahl, "Building a Better LK Hash", psychopath.io, 2021-01-30 (rev. 2021-05-08): the
+     hash inside ss__owen.
+   The exact definition (the GPU port in stratsamp_gl.h computes the same bits):
+     d0(i) = ss__reverse(i)                                  (van der Corput)
+     d1(i) = XOR over the set bits j of i of V[j], V[0] = 0x80000000, V[j] = V[j-1]^(V[j-1]>>1)
+             (the second Sobol dimension: the Pascal matrix mod 2)
+     x = ss__owen(d0(i), ss__key(S, 0)),  y = ss__owen(d1(i), ss__key(S, 1))
+     shuffled variant: i' = ss__owen(i, ss__key(S, 2)), then the same with i'.
+   Stream dims of the seed: 0 = x scramble, 1 = y scramble, 2 = index shuffle.
+   Guarantee: for every k <= 32 every aligned block [c 2^k, (c+1) 2^k) of indices, so every
+   power-of-two prefix, is a (0,k,2)-net: each elementary interval of area 2^-k of any shape
+   holds exactly one point; in the float output too for k <= 24 (floats keep 24 bits). The
+   shuffled variant maps aligned index blocks onto aligned blocks, so the same holds.
+   Cost: O(1) per point, no tables, random access to any i < 2^32. Used here: the bits of
+   reverse(d1(i)) are the superset-XOR (Moebius) transform of the bits of i, since bit k of
+   V[j] from the top is binomial(j,k) mod 2 = [k subset of j]; five shift-mask-xor steps give
+   it, and ss__owen(d, key) = reverse(owen_rev(reverse(d), h)), so a point costs two hashes,
+   two bit reversals and the transform, in the batch and in random access alike (no
+   count-trailing-zeros stepping is needed, and points are independent, so they vectorize).
+
+   HALTON, BASES 2 AND 3, SCRAMBLED
+     J. H. Halton, "On the efficiency of certain quasi-random sequences of points in evaluating
+     multi-dimensional integrals", Numerische Mathematik 2:84-90, 1960.
+     (Owen 1995 and Burley 2020 as above for the scrambling.)
+   x = ss__owen(ss__reverse(i), ss__key(S, 3)): the Owen-scrambled base-2 radical inverse.
+   y: base-3 digits d_0, d_1, ... of i (d_0 least significant) become the output digits
+   e_0, e_1, ... (e_0 most significant), each by one of the 6 permutations of {0,1,2}:
+     k < 7:       chosen by a hash of (seed, k, i mod 3^k): Owen's nested uniform scrambling
+                  of the leading 7 digits (stream dim 4);
+     7 <= k < 15: chosen by a hash of (seed, i mod 3^7) (one hash gives all 8 choices, stream
+                  dim 5): random digit permutations, drawn anew in each of the 3^7 leading
+                  cells.
+   D = e_0 e_1 ... e_14 (base 3) is the point's cell among 3^15 equal cells. Inside that cell
+   the point is placed by a random tail t = ss__rand(ss__key(S, 6), i) in the range
+   [ceil(D 2^24 / 3^15) 2^-24, (D+1) / 3^15): the lower end is on the 2^-24 grid, so the float
+   rounding of the point stays in the cell, and the cells of 3^b, b <= 15, nest exactly in
+   those of 3^15. All integer arithmetic.
+   Guarantee: every prefix of 2^a 3^b points, b <= 15 (a <= 24 for floats), has exactly one
+   point in each cell [c/2^a, (c+1)/2^a) x [d/3^b, (d+1)/3^b), in the u32 (exact bounds) and
+   the float output (more generally every aligned index block of that length).
+   Cost: O(1) per point in the batch (a table of 3^7 cells' digit contributions, updated each
+   3^7 points; 17.5 KB of scratch through STRATSAMP_MALLOC for n > 256), random access about
+   twenty hashes (the ones the batch tabulates).
+
+   HAMMERSLEY
+     J. M. Hammersley, "Monte Carlo methods for solving multivariable problems", Annals of the
+     New York Academy of Sciences 86(3):844-874, 1960.
+   The set of n points: x_i jittered by r = ss__rand(ss__key(S, 7), i) inside column i,
+   x_i = lo + floor(r (hi - lo) / 2^32) with lo = ss__cell_lo(i, n) (on the 2^-24 grid for
+   n <= 2^24) and hi = ceil((i+1) 2^32 / n), the exact column end; y_i = ss__owen(
+   ss__reverse(i), ss__key(S, 8)), the Owen-scrambled base-2 radical inverse.
+   Guarantee: point i lies in the exact column [i/n, (i+1)/n) in the u32 and double output,
+   and in the float output for n <= 2^24 (then also ss__cell_of(x, n) = i); for n = 2^k the set
+   is a (0,k,2)-net (u32 for any k, float for k <= 24): x's top k bits are i and y's top bits
+   an Owen-scrambled bit reversal of i, which is the Owen-scrambled classic net. It is a SET:
+   the points depend on n, and the first m points of the n-point set are not the m-point set.
+   Cost: O(1) per point (two hashes, one bit reversal, column bounds stepped as quotient and
+   remainder), random access in O(1) (one 64-bit division).
+
+   SPEED. The batches work in blocks of 64 points in local arrays; on x86 with GCC or Clang
+   the Sobol and Hammersley blocks also exist as AVX2 code, used when the processor has AVX2
+   (__builtin_cpu_supports). Integer operations only: both give the same bits, and the tests
+   compare them. Define STRATSAMP_NO_SIMD to compile the portable loops alone.
+   ------------------------------------------------------------------------------------------- */
+
+/* ---- Sobol ---------------------------------------------------------------------------- */
+
+/* ss__reverse written as a rotation and four delta swaps: the same linear map of the bits
+   (so the same result for every input), in a form compilers vectorize. */
+SS__INLINE uint32_t ss__qmc_rev(uint32_t x)
+{
+    uint32_t t;
+    x = (x >> 16) | (x << 16);
+    t = (x ^ (x >> 8)) & 0x00ff00ffu;
+    x ^= t ^ (t << 8);
+    t = (x ^ (x >> 4)) & 0x0f0f0f0fu;
+    x ^= t ^ (t << 4);
+    t = (x ^ (x >> 2)) & 0x33333333u;
+    x ^= t ^ (t << 2);
+    t = (x ^ (x >> 1)) & 0x55555555u;
+    x ^= t ^ (t << 1);
+    return x;
+}
+
+/* reverse(d1(i)): bit k of the result is the XOR of the bits j of i with k subset of j. */
+SS__INLINE uint32_t ss__sobol_d1r(uint32_t i)
+{
+    i ^= (i >> 1) & 0x55555555u;
+    i ^= (i >> 2) & 0x33333333u;
+    i ^= (i >> 4) & 0x0f0f0f0fu;
+    i ^= (i >> 8) & 0x00ff00ffu;
+    i ^= i >> 16;
+    return i;
+}
+
+SSDEF int ss_sobol_at(uint32_t seed, uint32_t i, uint32_t out[2])
+{
+    if (!out) return SS_ERR_NULL;
+    out[0] = ss__qmc_rev(ss__owen_rev(i, ss__owen_seed(ss__key(seed, 0))));
+    out[1] = ss__qmc_rev(ss__owen_rev(ss__sobol_d1r(i), ss__owen_seed(ss__key(seed, 1))));
+    return SS_OK;
+}
+
+SSDEF int ss_sobol_shuffled_at(uint32_t seed, uint32_t i, uint32_t out[2])
+{
+    if (!out) return SS_ERR_NULL;
+    return ss_sobol_at(seed, ss__owen(i, ss__key(seed, 2)), out);
+}
+
+/* The batches work in blocks of SS__QMC_BLOCK points written to a local array by a loop the
+   compiler vectorizes, then copied out. On x86 with GCC or Clang the block loops are also
+   compiled for AVX2 (8 lanes with a native 32-bit multiply) and picked at run time when the
+   processor has it; integer operations only, so both give the same bits (define
+   STRATSAMP_NO_SIMD to keep only the portable loop). */
+#define SS__QMC_BLOCK 64u
+
+#if !defined(STRATSAMP_NO_SIMD) && !defined(__TINYC__) && \
+    (defined(__x86_64__) || defined(__i386__)) && \
+    (defined(__clang__) ||                                                                   \
+     (defined(__GNUC__) && (__GNUC__ > 4 || (__GNUC__ == 4 && __GNUC_MINOR__ >= 9))))
+#define SS__QMC_AVX2 1
+#else
+#define SS__QMC_AVX2 0
+#endif
+
+/* 1 when the AVX2 block loops may run here. (__builtin_cpu_init is idempotent; it makes the
+   check valid even when called from a constructor that runs before the runtime's own.) */
+SS__INLINE int ss__qmc_avx2(void)
+{
+#if SS__QMC_AVX2
+    __builtin_cpu_init();
+    return __builtin_cpu_supports("avx2") ? 1 : 0;
+#else
+    return 0;
+#endif
+}
+
+/* Block of Sobol points i0 .. i0 + SS__QMC_BLOCK - 1 (h0, h1, h2 the pre-hashed scramble seeds
+   of x, y and the index shuffle) into b[0 .. 2 SS__QMC_BLOCK - 1]. */
+static void ss__sobol_block(uint32_t i0, uint32_t h0, uint32_t h1, uint32_t h2, int shuffled,
+                            uint32_t *b)
+{
+    uint32_t j;
+    for (j = 0; j < SS__QMC_BLOCK; ++j) {
+        uint32_t i = i0 + j;
+        if (shuffled) i = ss__qmc_rev(ss__owen_rev(ss__qmc_rev(i), h2));
+        b[2u * j] = ss__qmc_rev(ss__owen_rev(i, h0));
+        b[2u * j + 1u] = ss__qmc_rev(ss__owen_rev(ss__sobol_d1r(i), h1));
+    }
+}
+
+#if SS__QMC_AVX2
+#include <immintrin.h>
+#define SS__AVX2 __attribute__((target("avx2")))
+
+/* The same steps, 8 lanes at a time. Bit reversal: each byte through two nibble tables,
+   then the bytes of each 32-bit lane in reverse order. */
+SS__INLINE SS__AVX2 __m256i ss__v_rev(__m256i v)
+{
+    const __m256i m4 = _mm256_set1_epi8(15);
+    const __m256i lo_t = _mm256_setr_epi8(0, 8, 4, 12, 2, 10, 6, 14, 1, 9, 5, 13, 3, 11, 7, 15, 0,
+                                          8, 4, 12, 2, 10, 6, 14, 1, 9, 5, 13, 3, 11, 7, 15);
+    const __m256i hi_t = _mm256_setr_epi8(0, -128, 64, -64, 32, -96, 96, -32, 16, -112, 80, -48,
+                                          48, -80, 112, -16, 0, -128, 64, -64, 32, -96, 96, -32,
+                                          16, -112, 80, -48, 48, -80, 112, -16);
+    const __m256i bs = _mm256_setr_epi8(3, 2, 1, 0, 7, 6, 5, 4, 11, 10, 9, 8, 15, 14, 13, 12, 3, 2,
+                                        1, 0, 7, 6, 5, 4, 11, 10, 9, 8, 15, 14, 13, 12);
+    __m256i l = _mm256_and_si256(v, m4), h = _mm256_and_si256(_mm256_srli_epi16(v, 4), m4);
+    v = _mm256_or_si256(_mm256_shuffle_epi8(hi_t, l), _mm256_shuffle_epi8(lo_t, h));
+    return _mm256_shuffle_epi8(v, bs);
+}
+
+/* ss__owen_rev with hv = the hashed seed and mv = (hseed >> 16) | 1 in every lane. */
+SS__INLINE SS__AVX2 __m256i ss__v_owen_rev(__m256i r, __m256i hv, __m256i mv)
+{
+    r = _mm256_xor_si256(r, _mm256_mullo_epi32(r, _mm256_set1_epi32(0x3d20adea)));
+    r = _mm256_add_epi32(r, hv);
+    r = _mm256_mullo_epi32(r, mv);
+    r = _mm256_xor_si256(r, _mm256_mullo_epi32(r, _mm256_set1_epi32(0x05526c56)));
+    r = _mm256_xor_si256(r, _mm256_mullo_epi32(r, _mm256_set1_epi32(0x53a22864)));
+    return r;
+}
+
+SS__INLINE SS__AVX2 __m256i ss__v_sobol_d1r(__m256i v)
+{
+    const __m256i m1 = _mm256_set1_epi32(0x55555555), m2 = _mm256_set1_epi32(0x33333333);
+    const __m256i m4 = _mm256_set1_epi32(0x0f0f0f0f), m8 = _mm256_set1_epi32(0x00ff00ff);
+    v = _mm256_xor_si256(v, _mm256_and_si256(_mm256_srli_epi32(v, 1), m1));
+    v = _mm256_xor_si256(v, _mm256_and_si256(_mm256_srli_epi32(v, 2), m2));
+    v = _mm256_xor_si256(v, _mm256_and_si256(_mm256_srli_epi32(v, 4), m4));
+    v = _mm256_xor_si256(v, _mm256_and_si256(_mm256_srli_epi32(v, 8), m8));
+    return _mm256_xor_si256(v, _mm256_srli_epi32(v, 16));
+}
+
+/* Stores the lanes of x and y interleaved, x0 y0 x1 y1 ... x7 y7, at b. */
+SS__INLINE SS__AVX2 void ss__v_store_xy(uint32_t *b, __m256i x, __m256i y)
+{
+    __m256i lo = _mm256_unpacklo_epi32(x, y), hi = _mm256_unpackhi_epi32(x, y);
+    _mm256_storeu_si256((__m256i *)(void *)b, _mm256_permute2x128_si256(lo, hi, 0x20));
+    _mm256_storeu_si256((__m256i *)(void *)(b + 8), _mm256_permute2x128_si256(lo, hi, 0x31));
+}
+
+SS__INLINE SS__AVX2 __m256i ss__v_index(uint32_t i0)
+{
+    return _mm256_add_epi32(_mm256_set1_epi32((int)i0), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7));
+}
+
+SS__AVX2 static void ss__sobol_block_avx2(uint32_t i0, uint32_t h0, uint32_t h1, uint32_t h2,
+                                          int shuffled, uint32_t *b)
+{
+    const __m256i H0 = _mm256_set1_epi32((int)h0), M0 = _mm256_set1_epi32((int)((h0 >> 16) | 1u));
+    const __m256i H1 = _mm256_set1_epi32((int)h1), M1 = _mm256_set1_epi32((int)((h1 >> 16) | 1u));
+    const __m256i H2 = _mm256_set1_epi32((int)h2), M2 = _mm256_set1_epi32((int)((h2 >> 16) | 1u));
+    __m256i iv = ss__v_index(i0);
+    uint32_t j;
+    for (j = 0; j < SS__QMC_BLOCK; j += 8u) {
+        __m256i i = iv;
+        if (shuffled) i = ss__v_rev(ss__v_owen_rev(ss__v_rev(i), H2, M2));
+        ss__v_store_xy(b + 2u * j, ss__v_rev(ss__v_owen_rev(i, H0, M0)),
+                       ss__v_rev(ss__v_owen_rev(ss__v_sobol_d1r(i), H1, M1)));
+        iv = _mm256_add_epi32(iv, _mm256_set1_epi32(8));
+    }
+}
+#endif
+
+/* simd = 0 forces the portable loop (the tests compare the two). */
+static int ss__gen_sobol_any(uint32_t seed, uint32_t n, void *xy, int shuffled, int simd)
+{
+    uint32_t h0 = ss__owen_seed(ss__key(seed, 0)), h1 = ss__owen_seed(ss__key(seed, 1));
+    uint32_t h2 = ss__owen_seed(ss__key(seed, 2)), i0, b[2u * SS__QMC_BLOCK];
+    int avx2 = simd && ss__qmc_avx2();
+    for (i0 = 0; i0 < n; i0 += SS__QMC_BLOCK) {
+        uint32_t m = n - i0 < SS__QMC_BLOCK ? n - i0 : SS__QMC_BLOCK;
+#if SS__QMC_AVX2
+        if (avx2)
+            ss__sobol_block_avx2(i0, h0, h1, h2, shuffled, b);
+        else
+#endif
+            ss__sobol_block(i0, h0, h1, h2, shuffled, b);
+        memcpy((unsigned char *)xy + 8u * (size_t)i0, b, 8u * (size_t)m);
+    }
+    (void)avx2;
+    return (int)n;
+}
+
+static int ss__gen_sobol(uint32_t seed, uint32_t n, void *xy)
+{
+    return ss__gen_sobol_any(seed, n, xy, 0, 1);
+}
+
+static int ss__gen_sobol_shuffled(uint32_t seed, uint32_t n, void *xy)
+{
+    return ss__gen_sobol_any(seed, n, xy, 1, 1);
+}
+
+static int ss__at_sobol(uint32_t seed, uint32_t n, uint32_t i, uint32_t out[2])
+{
+    (void)n;
+    return ss_sobol_at(seed, i, out);
+}
+
+SS__INLINE int ss__qmc_check(uint32_t n, const void *xy)
+{
+    if (!xy) return SS_ERR_NULL;
+    if (n == 0) return SS_ERR_COUNT;
+    if (n > 0x7fffffffu || !ss__fits(n, 4)) return SS_ERR_TOO_LARGE;
+    return SS_OK;
+}
+
+SSDEF int ss_sobol_u32(uint32_t seed, uint32_t n, uint32_t *xy)
+{
+    int r = ss__qmc_check(n, xy);
+    return r < 0 ? r : ss__gen_sobol(seed, n, xy);
+}
+
+SSDEF int ss_sobol_shuffled_u32(uint32_t seed, uint32_t n, uint32_t *xy)
+{
+    int r = ss__qmc_check(n, xy);
+    return r < 0 ? r : ss__gen_sobol_shuffled(seed, n, xy);
+}
+
+#define SS__GEN_SOBOL ss__gen_sobol
+#define SS__AT_SOBOL ss__at_sobol
+
+/* ---- Halton ---------------------------------------------------------------------------- */
+
+#define SS__H3_7 2187u      /* 3^7 */
+#define SS__H3_8 6561u      /* 3^8 */
+#define SS__H3_15 14348907u /* 3^15 */
+
+/* The 6 permutations of {0,1,2}, three entries each. */
+static const unsigned char ss__perm3[18] = {0, 1, 2, 0, 2, 1, 1, 0, 2, 1, 2, 0, 2, 0, 1, 2, 1, 0};
+
+/* Permutation choice of the node (digit k < 7, prefix p = i mod 3^k). */
+SS__INLINE uint32_t ss__halton_node(uint32_t key, uint32_t k, uint32_t p)
+{
+    return ss__scale(ss__rand(key, p * 8u + k), 6u);
+}
+
+/* The 8 permutation choices of digits 7..14 in the leading cell p7 = i mod 3^7, packed in
+   3-bit fields (field j for digit 7 + j): base-6 digits of a hash, most significant first. */
+SS__INLINE uint32_t ss__halton_low_sels(uint32_t key, uint32_t p7)
+{
+    uint32_t w = ss__rand(key, p7), s = 0, j;
+    for (j = 0; j < 8u; ++j) {
+        uint64_t t = (uint64_t)w * 6u;
+        s |= (uint32_t)(t >> 32) << (3u * j);
+        w = (uint32_t)t;
+    }
+    return s;
+}
+
+/* The point in cell D of 3^15 from the tail draw r: in [ceil(D 2^24/3^15) 256,
+   ceil((D+1) 2^32/3^15)), both bounds exact integer divisions. */
+SS__INLINE uint32_t ss__halton_place(uint32_t D, uint32_t r)
+{
+    uint32_t lo = (uint32_t)((((uint64_t)D << 24) + (SS__H3_15 - 1u)) / SS__H3_15) << 8;
+    uint64_t hi = (((uint64_t)(D + 1u) << 32) + (SS__H3_15 - 1u)) / SS__H3_15;
+    return lo + (uint32_t)(((uint64_t)r * (hi - lo)) >> 32);
+}
+
+SSDEF int ss_halton_at(uint32_t seed, uint32_t i, uint32_t out[2])
+{
+    uint32_t kn = ss__key(seed, 4), sels, t = i, p = 0, w = 1, D = 0, k;
+    if (!out) return SS_ERR_NULL;
+    sels = ss__halton_low_sels(ss__key(seed, 5), i % SS__H3_7);
+    for (k = 0; k < 15u; ++k) {
+        uint32_t d = t % 3u, s;
+        t /= 3u;
+        s = k < 7u ? ss__halton_node(kn, k, p) : (sels >> (3u * (k - 7u))) & 7u;
+        D = D * 3u + ss__perm3[3u * s + d];
+        p += d * w;
+        w *= 3u;
+    }
+    out[0] = ss__reverse(ss__owen_rev(i, ss__owen_seed(ss__key(seed, 3))));
+    out[1] = ss__halton_place(D, ss__rand(ss__key(seed, 6), i));
+    return SS_OK;
+}
+
+static int ss__at_halton(uint32_t seed, uint32_t n, uint32_t i, uint32_t out[2])
+{
+    (void)n;
+    return ss_halton_at(seed, i, out);
+}
+
+/* Batch: C[p] is D for the index q 3^7 + p of the current block q (digits 7..14 of the index
+   are q's low 8 base-3 digits, the same for the whole block); going to the next block
+   changes the digits that the base-3 increment of q changes, so C is updated in place. */
+static int ss__gen_halton(uint32_t seed, uint32_t n, void *xy)
+{
+    uint32_t *C, *S, hx, kt, i, p, k, dq[8];
+    if (n <= 256u) {
+        for (i = 0; i < n; ++i) {
+            uint32_t o[2];
+            ss_halton_at(seed, i, o);
+            ss__st(xy, 2u * (size_t)i, o[0]);
+            ss__st(xy, 2u * (size_t)i + 1u, o[1]);
+        }
+        return (int)n;
+    }
+    C = (uint32_t *)ss__alloc(2u * SS__H3_7 * sizeof(uint32_t));
+    if (!C) return SS_ERR_NOMEM;
+    S = C + SS__H3_7;
+    {
+        /* leading 7 digits: the node permutations of the 3^0 + ... + 3^6 = 1093 nodes */
+        unsigned char node[1093];
+        uint32_t kn = ss__key(seed, 4), kw = ss__key(seed, 5), base = 0, cnt = 1;
+        for (k = 0; k < 7u; ++k) {
+            for (p = 0; p < cnt; ++p) node[base + p] = (unsigned char)ss__halton_node(kn, k, p);
+            base += cnt;
+            cnt *= 3u;
+        }
+        for (p = 0; p < SS__H3_7; ++p) {
+            uint32_t t = p, q = 0, w = 1, D = 0, j;
+            base = 0;
+            for (k = 0; k < 7u; ++k) {
+                uint32_t d = t % 3u;
+                t /= 3u;
+                D = D * 3u + ss__perm3[3u * node[base + q] + d];
+                q += d * w;
+                base += w;
+                w *= 3u;
+            }
+            S[p] = ss__halton_low_sels(kw, p);
+            for (j = 0; j < 8u; ++j) D = D * 3u + ss__perm3[3u * ((S[p] >> (3u * j)) & 7u)];
+            C[p] = D;
+        }
+    }
+    for (k = 0; k < 8u; ++k) dq[k] = 0;
+    hx = ss__owen_seed(ss__key(seed, 3));
+    kt = ss__key(seed, 6);
+    for (i = 0, p = 0; i < n; ++i) {
+        if (p == SS__H3_7) {
+            uint32_t j = 0, wj = SS__H3_8 / 3u; /* digit 7 + j has weight 3^(7 - j) */
+            p = 0;
+            for (;;) {
+                uint32_t od = dq[j], nd = od == 2u ? 0u : od + 1u, c;
+                dq[j] = nd;
+                for (c = 0; c < SS__H3_7; ++c) {
+                    const unsigned char *pm = ss__perm3 + 3u * ((S[c] >> (3u * j)) & 7u);
+                    C[c] = C[c] + wj * pm[nd] - wj * pm[od];
+                }
+                if (nd != 0u || ++j == 8u) break;
+                wj /= 3u;
+            }
+        }
+        ss__st(xy, 2u * (size_t)i, ss__reverse(ss__owen_rev(i, hx)));
+        ss__st(xy, 2u * (size_t)i + 1u, ss__halton_place(C[p], ss__rand(kt, i)));
+        ++p;
+    }
+    ss__free(C);
+    return (int)n;
+}
+
+SSDEF int ss_halton_u32(uint32_t seed, uint32_t n, uint32_t *xy)
+{
+    int r = ss__qmc_check(n, xy);
+    return r < 0 ? r : ss__gen_halton(seed, n, xy);
+}
+
+#define SS__GEN_HALTON ss__gen_halton
+#define SS__AT_HALTON ss__at_halton
+
+/* ---- Hammersley ------------------------------------------------------------------------ */
+
+SSDEF int ss_hammersley_at(uint32_t seed, uint32_t n, uint32_t i, uint32_t out[2])
+{
+    if (!out) return SS_ERR_NULL;
+    if (n == 0) return SS_ERR_COUNT;
+    if (n > SS__MAX_N || i >= n) return SS_ERR_TOO_LARGE;
+    out[0] = ss__cell_point(i, n, ss__rand(ss__key(seed, 7), i));
+    out[1] = ss__qmc_rev(ss__owen_rev(i, ss__owen_seed(ss__key(seed, 8))));
+    return SS_OK;
+}
+
+static int ss__at_hammersley(uint32_t seed, uint32_t n, uint32_t i, uint32_t out[2])
+{
+    return ss_hammersley_at(seed, n, i, out);
+}
+
+/* Block of the hash draws of x (in the x slots) and the y coordinates of points i0 .. i0 + 63. */
+static void ss__hamm_block(uint32_t i0, uint32_t kx, uint32_t hy, uint32_t *b)
+{
+    uint32_t j;
+    for (j = 0; j < SS__QMC_BLOCK; ++j) {
+        b[2u * j] = ss__rand(kx, i0 + j);
+        b[2u * j + 1u] = ss__qmc_rev(ss__owen_rev(i0 + j, hy));
+    }
+}
+
+/* The column bounds are stepped as quotient and remainder: for a grid G (2^24 or 2^32),
+   i G + n - 1 = L n + R with 0 <= R < n gives L = ceil(i G / n); adding d points adds
+   d G = A n + B, so L += A + [R + B >= n] and R = (R + B) mod n. All R, B < n < 2^31. */
+#if SS__QMC_AVX2
+/* 8 lanes, lane k at point i = i0 + 8t + k. st: L, R of the lo grid (G = 2^(32-sh)), then
+   H, R' of the 2^32 grid (H = ceil(i 2^32 / n)), 8 words each, carried from block to block.
+   c = {n, A8, B8, A8', B8', A1', B1', sh}: 8 G = A8 n + B8, 2^35 = A8' n + B8',
+   2^32 = A1' n + B1'. Needs n >= 2 (a width below 2^32). */
+SS__AVX2 SS__INLINE __m256i ss__v_ge(__m256i a, __m256i b) /* a >= b, unsigned */
+{
+    return _mm256_cmpeq_epi32(_mm256_max_epu32(a, b), a);
+}
+
+SS__AVX2 static void ss__hamm_block_avx2(uint32_t i0, uint32_t kx, uint32_t hy, uint32_t *st,
+                                         const uint32_t *c, uint32_t *b)
+{
+    const __m256i K = _mm256_set1_epi32((int)kx), KM = _mm256_set1_epi32((int)((kx >> 1) | 1u));
+    const __m256i H = _mm256_set1_epi32((int)hy), HM = _mm256_set1_epi32((int)((hy >> 16) | 1u));
+    const __m256i C1 = _mm256_set1_epi32((int)0x7feb352du);
+    const __m256i C2 = _mm256_set1_epi32((int)0x846ca68bu);
+    const __m256i N = _mm256_set1_epi32((int)c[0]), A8 = _mm256_set1_epi32((int)c[1]);
+    const __m256i B8 = _mm256_set1_epi32((int)c[2]), A8x = _mm256_set1_epi32((int)c[3]);
+    const __m256i B8x = _mm256_set1_epi32((int)c[4]), A1x = _mm256_set1_epi32((int)c[5]);
+    const __m256i B1x = _mm256_set1_epi32((int)c[6]), HIMASK = _mm256_set1_epi64x(-((int64_t)1 << 32));
+    const __m128i SH = _mm_cvtsi32_si128((int)c[7]);
+    __m256i L = _mm256_loadu_si256((const __m256i *)(const void *)st);
+    __m256i R = _mm256_loadu_si256((const __m256i *)(const void *)(st + 8));
+    __m256i Hx = _mm256_loadu_si256((const __m256i *)(const void *)(st + 16));
+    __m256i Rx = _mm256_loadu_si256((const __m256i *)(const void *)(st + 24));
+    __m256i iv = ss__v_index(i0);
+    uint32_t j;
+    for (j = 0; j < SS__QMC_BLOCK; j += 8u) {
+        __m256i r, x, lo, w, ge, pe, po;
+        r = _mm256_mullo_epi32(_mm256_xor_si256(iv, K), KM); /* ss__rand = lowbias32 of */
+        r = _mm256_xor_si256(r, _mm256_srli_epi32(r, 16));
+        r = _mm256_mullo_epi32(r, C1);
+        r = _mm256_xor_si256(r, _mm256_srli_epi32(r, 15));
+        r = _mm256_mullo_epi32(r, C2);
+        r = _mm256_xor_si256(r, _mm256_srli_epi32(r, 16));
+        /* hi = H(i+1) = H + A1' + [R' + B1' >= n] (mod 2^32), lo = L << sh, w = hi - lo */
+        ge = ss__v_ge(_mm256_add_epi32(Rx, B1x), N);
+        lo = _mm256_sll_epi32(L, SH);
+        w = _mm256_sub_epi32(_mm256_sub_epi32(_mm256_add_epi32(Hx, A1x), ge), lo);
+        /* x = lo + ((r * w) >> 32): the high words of the even and odd lane products */
+        pe = _mm256_srli_epi64(_mm256_mul_epu32(r, w), 32);
+        po = _mm256_and_si256(_mm256_mul_epu32(_mm256_srli_epi64(r, 32), _mm256_srli_epi64(w, 32)),
+                              HIMASK);
+        x = _mm256_add_epi32(lo, _mm256_or_si256(pe, po));
+        ss__v_store_xy(b + 2u * j, x, ss__v_rev(ss__v_owen_rev(iv, H, HM)));
+        /* every lane 8 points on */
+        R = _mm256_add_epi32(R, B8);
+        ge = ss__v_ge(R, N);
+        R = _mm256_sub_epi32(R, _mm256_and_si256(ge, N));
+        L = _mm256_sub_epi32(_mm256_add_epi32(L, A8), ge);
+        Rx = _mm256_add_epi32(Rx, B8x);
+        ge = ss__v_ge(Rx, N);
+        Rx = _mm256_sub_epi32(Rx, _mm256_and_si256(ge, N));
+        Hx = _mm256_sub_epi32(_mm256_add_epi32(Hx, A8x), ge);
+        iv = _mm256_add_epi32(iv, _mm256_set1_epi32(8));
+    }
+    _mm256_storeu_si256((__m256i *)(void *)st, L);
+    _mm256_storeu_si256((__m256i *)(void *)(st + 8), R);
+    _mm256_storeu_si256((__m256i *)(void *)(st + 16), Hx);
+    _mm256_storeu_si256((__m256i *)(void *)(st + 24), Rx);
+}
+#endif
+
+/* Batch: the same bits as ss__cell_point, the bounds stepped (simd = 0: portable loop only). */
+static int ss__gen_hammersley_any(uint32_t seed, uint32_t n, void *xy, int simd)
+{
+    uint32_t kx = ss__key(seed, 7), hy = ss__owen_seed(ss__key(seed, 8)), i0, j;
+    uint32_t b[2u * SS__QMC_BLOCK];
+    unsigned sh = n <= (1u << 24) ? 8u : 0u;
+    uint64_t G = (uint64_t)1 << (32u - sh), E = (uint64_t)1 << 32, lo = 0, h = 0, ln;
+    uint32_t A = (uint32_t)(G / n), B = (uint32_t)(G % n), rem = n - 1u;
+    uint64_t Ax = E / n; /* 2^32 when n = 1 */
+    uint32_t Bx = (uint32_t)(E % n), remx = n - 1u;
+#if SS__QMC_AVX2
+    if (simd && n >= SS__QMC_BLOCK && ss__qmc_avx2()) {
+        uint32_t st[32], c[8];
+        for (j = 0; j < 8u; ++j) {
+            uint64_t X = j * G + (n - 1u), Y = j * E + (n - 1u);
+            st[j] = (uint32_t)(X / n);
+            st[8u + j] = (uint32_t)(X % n);
+            st[16u + j] = (uint32_t)(Y / n);
+            st[24u + j] = (uint32_t)(Y % n);
+        }
+        c[0] = n;
+        c[1] = (uint32_t)((8u * G) / n);
+        c[2] = (uint32_t)((8u * G) % n);
+        c[3] = (uint32_t)((8u * E) / n);
+        c[4] = (uint32_t)((8u * E) % n);
+        c[5] = (uint32_t)Ax;
+        c[6] = Bx;
+        c[7] = sh;
+        for (i0 = 0; i0 < n; i0 += SS__QMC_BLOCK) {
+            uint32_t m = n - i0 < SS__QMC_BLOCK ? n - i0 : SS__QMC_BLOCK;
+            ss__hamm_block_avx2(i0, kx, hy, st, c, b);
+            memcpy((unsigned char *)xy + 8u * (size_t)i0, b, 8u * (size_t)m);
+        }
+        return (int)n;
+    }
+#endif
+    /* lo = L(i) << sh with L(0) = 0, R(0) = n - 1; h = H(i) with the same start */
+    for (i0 = 0; i0 < n; i0 += SS__QMC_BLOCK) {
+        uint32_t m = n - i0 < SS__QMC_BLOCK ? n - i0 : SS__QMC_BLOCK;
+        ss__hamm_block(i0, kx, hy, b);
+        for (j = 0; j < m; ++j) {
+            uint32_t cy;
+            rem += B;
+            cy = rem >= n;
+            rem -= n & (0u - cy);
+            ln = (lo >> sh) + A + cy; /* L(i+1) */
+            remx += Bx;
+            cy = remx >= n;
+            remx -= n & (0u - cy);
+            h += Ax + cy; /* H(i+1), the exact upper bound of column i */
+            b[2u * j] = (uint32_t)lo + (uint32_t)(((uint64_t)b[2u * j] * (h - lo)) >> 32);
+            lo = ln << sh;
+        }
+        memcpy((unsigned char *)xy + 8u * (size_t)i0, b, 8u * (size_t)m);
+    }
+    (void)simd;
+    return (int)n;
+}
+
+static int ss__gen_hammersley(uint32_t seed, uint32_t n, void *xy)
+{
+    return ss__gen_hammersley_any(seed, n, xy, 1);
+}
+
+SSDEF int ss_hammersley_u32(uint32_t seed, uint32_t n, uint32_t *xy)
+{
+    int r = ss__qmc_check(n, xy);
+    return r < 0 ? r : ss__gen_hammersley(seed, n, xy);
+}
+
+#define SS__GEN_HAMMERSLEY ss__gen_hammersley
+#define SS__AT_HAMMERSLEY ss__at_hammersley
 #endif
 #ifndef STRATSAMP_NO_BLUENOISE
-#include "src/bluenoise_impl.h"
+/* ---------------------------------------------------------------------------------------------
+   bluenoise family: Poisson disk by dart throwing, Bridson, dart-throw stratified (dartstrat)
+
+   PAPERS
+   - R. L. Cook, "Stochastic sampling in computer graphics", ACM Transactions on Graphics 5(1),
+     51-72, 1986 (dart throwing, the Poisson disk baseline).
+   - M. S. Ebeida, A. A. Davidson, A. Patney, P. M. Knupp, S. A. Mitchell, J. D. Owens,
+     "Efficient maximal Poisson-disk sampling", ACM TOG 30(4), 2011 (throwing darts only at
+     uncovered grid cells, then at their quarters: the phases used below).
+   - R. Bridson, "Fast Poisson Disk Sampling in Arbitrary Dimensions", ACM SIGGRAPH 2007
+     sketches (background grid of cell r/sqrt(2), active list, k candidates in the annulus
+     [r, 2r] around a random active point).
+   - A. Lagae, P. Dutre, "A Comparison of Methods for Generating Poisson Disk Distributions",
+     Computer Graphics Forum 27(1), 114-129, 2008 (the relative radius rho).
+   - The dart-throw stratified sampler is chapter 4 of the Sungkyunkwan University thesis
+     "Efficient and Effective Stratification-Based Technique for Stochastic Sampling" (Ko):
+     a lattice of sampling areas chosen by dart throwing under an exclusion distance, one
+     sample jittered in the central part of each area (its equation 1, p = c + U(-h, h)^2).
+
+   GEOMETRY. Everything is 32-bit fixed point: a radius r becomes the integer D = ceil(r 2^32),
+   squared distances are exact 64-bit integers, a pair is "too close" when dx^2 + dy^2 < D^2.
+   No float or double is used on the way to any output bit. Distances are plain Euclidean in
+   [0,1)^2 (no wrap-around). The u32 and double outputs keep every bound below exactly; a float
+   output rounds each coordinate down to 24 bits, so a float pair can be closer by < 2^-23.5.
+
+   POISSON DISK BY DART THROWING (ss_poisson_u32, SS_POISSON). Darts land uniformly in the part
+   of the domain that is not yet covered (within D of a point), never at a covered cell: a
+   background grid of cells no wider than D/sqrt(2) (so one point covers its cell), a list of
+   free cells chosen uniformly with swap-remove (a cell leaves the list when a point lands or
+   one point covers its four corners), then Ebeida-style phases that split the cells left into
+   quarters, drop the covered ones and throw again, down to single lattice points.
+   Guarantees: no pair closer than D; MAXIMAL: every point of the 2^-32 lattice of [0,1)^2 is
+   closer than D to the set (tested with random probes: none lands). Expected O(N) time; memory
+   12 bytes per grid cell, about 2.9 cells per point at the target radius.
+
+   BRIDSON (ss_bridson_u32, SS_BRIDSON with k = 12). Bridson's method (active list, candidates
+   around an active point, the same grid with at most one point a cell, O(N)) with the
+   candidates of M. Roberts, "An improved version of Bridson's algorithm (N) for Poisson disc
+   sampling", Extreme Learning blog, 2019: an active point drawn uniformly from the list is
+   processed once, its k candidates at distance d (1 + 2^-10) + 1 (just beyond the radius) at
+   k equally spaced angles (floor(j 1024 / k) / 1024 turn) from a random start, in order; each
+   candidate no point is closer than d to is added and made active, then the point leaves the
+   list (swap-remove). The angles come from a table of sin(2 pi i / 1024) 2^30 (integers),
+   so the offsets are exact integers on every platform; exactness of the radius does not
+   depend on them (every candidate is tested against the set in squared integers).
+   Guarantees: no pair closer than D; near-maximal: the fraction of the domain still
+   uncovered (random probes that would land) measured at n = 20000, 6 seeds (1e6 probes):
+   k = 4: 0.28% (worst 0.30%), k = 5: 0.091% (0.11%), k = 8: 0.033% (0.041%), k = 10: 0.011%
+   (0.013%), k = 12: 0.0075% (0.010%), k = 16: 0.0027% (0.0037%), k = 30: 0.0004% (0.0007%),
+   k = 100: under 0.0001% (Bridson's annulus before, k = 30: 0.12%); least rho 0.80 (k = 4),
+   0.85 (k = 12), 0.88 (k = 30).
+   At n = 2^20 (radius 0.000767, one seed, 4e5 probes): k = 8: 0.026%, k = 12: 0.0055%,
+   k = 16: 0.001%, k = 30: 0.001%; the test allows 0.05% at k = 12 and k = 30. Candidates on the
+   circle pack far denser than Bridson's annulus: rho 0.85 (k = 12) against 0.73 before, and
+   a = 0.836 below against 0.6155; k = 12 (30 degree steps, the 60 degree hexagonal angles
+   among them) is denser than its neighbours k = 10 and 14. Cost: exactly k candidate tests
+   per point; 8 bytes per grid cell (about 2.4 cells per point) and 8 per point.
+
+   TARGET COUNT (ss_generate, at most n points). A maximal set of radius d has on average
+   a/d^2 + b/d points in [0,1)^2 and a spread of about s sqrt(count), measured at
+   d = 0.08 .. 0.0025 (40 or 8 seeds each): dart throwing a = 0.6962 (the torus density of
+   maximal sets, 0.6965), b = 0.950, s = 0.30; Bridson k = 12 a = 0.8363, b = 0.844, s = 0.22
+   (measured spread 0.14 .. 0.20; d = 0.08 .. 0.0025, 40, 12 or 6 seeds).
+   The start radius solves a/d^2 + b/d = m with m = n - 2 s sqrt(n) - 1, in integers:
+   D = ceil(2^33 A / (isqrt(B^2 + 4 A m 2^12) - B)) with A = a 2^12, B = b 2^12
+   (ss_poisson_radius, ss_bridson_radius give it). If the set still has more than n points the
+   radius grows by D/512 + 1 and the set is made again (2 standard deviations: about 1 call in
+   40 makes the set twice; the count then drops by about 0.4% a step); at the
+   largest radius, just below 1/2 (only n <= 4 gets there), the first n points are kept.
+   Typical counts (seed 1): n = 1024: 1010 (dart throwing), 1008 (Bridson); n = 100000: 99774,
+   99796; n = 2^20: Bridson 1048426; least over 8 seeds at n = 1000: 973 and 981 (Bridson's
+   first radius overshot n = 5000 in none of 200 seeds).
+   Limits: radius in [2^-14, 0.5), n <= 2^27.
+
+   DARTSTRAT (ss_dartstrat_u32, SS_DARTSTRAT). Parameters: exclusion2 = E (squared exclusion,
+   in lattice steps) and jitter = J (the sample's extent, J/256 of the area's width per axis;
+   the thesis's h = (J/256) step/2). An L x L lattice of areas (cells of width 1/L, step 1/L);
+   areas are chosen by dart throwing in a uniformly random order over the areas still free
+   (never at a flagged one), a chosen area flagging every area closer than sqrt(E) steps. The
+   dart order is a random priority per site, and the throw is resolved locally (a site is
+   chosen when no lower-priority neighbour is), which is the same random sequential process in
+   expected O(1) work per site. Exactly n points for every n in 1..2^26: L is the least lattice
+   whose maximal set has on average at least n + 2 sqrt(n) + 2 areas (measured sizes for every
+   E in 1..64, spread below 0.31 sqrt(count)); if a set still falls short (never seen), L grows
+   by 1 + L/128 and the set is made again; of the chosen areas the first n darts are kept (a
+   random sequential subset). One sample per kept area, uniform in its central J/256 per axis.
+   GUARANTEED MINIMUM DISTANCE (exact; ss_dartstrat_bound): with wmin = floor(2^32/L) and
+   amin = floor(wmin (256 - J)/512), two areas at lattice offset v have samples at least g(|vx|)
+   and g(|vy|) apart per axis, g(0) = 0, g(m) = (m - 1) wmin + 2 amin + 1, so
+       d^2 >= min over vx^2 + vy^2 >= E of g(vx)^2 + g(vy)^2   (units 2^-64),
+   about (1/L) min_v sqrt(sum_k max(|v_k| - J/256, 0)^2) in real terms (better than the
+   E step - 2 sqrt(2) h of a disk argument, since the jitter box is square). Defaults E = 4,
+   J = 128 (the thesis's sampling patch of 2 x 2 strata, sample in the central quarter of
+   the area): bound 1.5 / L with L ~ sqrt(n / 0.187), rho >= 0.59. Measured at n = 1024,
+   8 seeds (low = mean periodogram power over integer 0 < |f| < sqrt(n)/2, over jittered's):
+        E  J    low/jittered  min rho  bound rho |  E  J    low/jittered  min rho  bound rho
+        2  64   0.59          0.59     0.57      |  4  64   0.40          0.69     0.69
+        2  128  0.66          0.42     0.38      |  4  128  0.44          0.59     0.59
+        4  192  0.49          0.50     0.49      |  4  256  0.57          0.41     0.39
+        9  128  0.43          0.63     0.63      |  21 128  0.35          0.68     0.66
+   (Poisson disk: 0.32, Bridson k = 30 before: 0.33; Bridson now, k = 12: 0.31.) A larger E
+   makes the areas a finer lattice (closer to continuous dart throwing: lower low-frequency
+   power, larger rho) at a cost in time and memory of 1/c2 lattice sites per point (2.7 for
+   E = 2, 5.4 for E = 4, 13 for E = 9, 35 for E = 21); a larger J trades minimum distance for
+   less lattice regularity. E = 4, J = 128 meets low <= 0.6 and rho >= 0.4 with margin at the
+   least cost among the settings that do (E = 2 is faster but at the limit: measured again
+   at n = 1024, 8 seeds, E = 2 gives low/jittered 0.569 (J = 16), 0.573 (32), 0.590 (64),
+   0.655 (128) against 0.393 .. 0.435 for E = 4, J = 16 .. 128; E = 2 runs at about 17x
+   jittered at n = 2^20, E = 4 at about 33x). Cost: O(n) expected; 1 byte per lattice site
+   (5.4 sites per point at the defaults), held in the output buffer itself when its 8n bytes suffice
+   (the defaults from n of about 1000: it is written only after the sites are resolved),
+   4 bytes per point, and a ring of the priorities of the 32 or more lattice rows ahead of
+   the raster cursor (4 bytes a site; each priority is hashed once in the ring, a site
+   beyond it is hashed where needed, with the same value).
+   Random streams (dims of the seed): Poisson dim 0 (in order: cell, x, y per dart); Bridson
+   dim 1 (in order); dartstrat dim 0 = site priorities, 1 = x jitter, 2 = y jitter, each
+   indexed by the site's position in the padded lattice.
+
+   SPEED (one core, -O2, thread CPU time, best of 3, on a shared 2-core machine under load
+   whose speed flips by up to 1.45x): dartstrat 73-84 ns per point at n = 2^20 (32-35x the
+   library's jittered, 2.2-2.4 ns; 80-109 ns, 35-37x before the priority ring); Bridson k = 12
+   (ss_generate at n = 2^20, radius 0.000894, 1048345 points) 270-350 ns per point, 2.0-2.4
+   us before (k = 30 annulus); the npm package fast-2d-poisson-disk-sampling (tries = 30) at
+   the same radius 3.2-5.1 us per point: 11-16x (at the old radius 0.000767: Bridson k = 12
+   290-330 ns, npm 3.2-3.4 us); dart throwing about 5 us per point.
+
+   UNIFORMITY. Dart throwing picks a grid cell uniformly and then a point uniformly in it; the
+   cells' widths are floor or ceil of 2^32 / g, so the density of darts differs between cells
+   by up to one part in 2^32 / g (g <= 2^15: at most 2^-17, about 2^-21 near n = 2^20).
+   Likewise each dartstrat sample is uniform in its own area, the areas' widths floor or ceil
+   of 2^32 / L (one part in about 2^20 at n = 2^20). Bridson's candidates are offsets from
+   their active point (the first point is uniform over the 2^32 lattice). So the distribution
+   over the area is uniform to about 2^-20 relative, not exactly; the float output can bring
+   a pair closer than the radius (or the dartstrat bound) by less than 2^-23.5 (it rounds each
+   coordinate down to 24 bits); the u32 and double outputs keep every bound exactly.
+
+   MINIMUM DISTANCE HELPERS. ss_min_distance_u32 buckets the points into g x g cells with
+   g^2 <= n/2, so some cell holds two points and the closest pair lies within 2 cells; exact,
+   expected O(n) for sets that do not cluster. ss_rho = d / sqrt(2 / (sqrt(3) n)).
+   ------------------------------------------------------------------------------------------- */
+#include <math.h> /* sqrt, HUGE_VAL: only in the analysis helpers at the end, never in generation */
+
+/* ---- integer helpers ---------------------------------------------------------------------- */
+
+/* floor(sqrt(v)), bit by bit (exact on every platform). */
+SS__INLINE uint64_t ss__bn_isqrt(uint64_t v)
+{
+    uint64_t r = 0, b = (uint64_t)1 << 62;
+    while (b > v) b >>= 2;
+    while (b) {
+        if (v >= r + b) {
+            v -= r + b;
+            r = (r >> 1) + b;
+        } else {
+            r >>= 1;
+        }
+        b >>= 2;
+    }
+    return r;
+}
+
+/* One random stream (seed, dim) read in order; after 2^32 draws it moves to another dim. */
+typedef struct ss__bn_rng {
+    uint32_t seed, dim, key, i;
+} ss__bn_rng;
+
+SS__INLINE void ss__bn_rng_init(ss__bn_rng *g, uint32_t seed, uint32_t dim)
+{
+    g->seed = seed;
+    g->dim = dim;
+    g->key = ss__key(seed, dim);
+    g->i = 0;
+}
+
+SS__INLINE uint32_t ss__bn_next(ss__bn_rng *g)
+{
+    uint32_t r = ss__rand(g->key, g->i);
+    if (++g->i == 0) {
+        g->dim += 0x100u;
+        g->key = ss__key(g->seed, g->dim);
+    }
+    return r;
+}
+
+SS__INLINE uint32_t ss__bn_absdiff(uint32_t a, uint32_t b)
+{
+    return a > b ? a - b : b - a;
+}
+
+/* 1 when the offset with absolute components (ax, ay) is strictly shorter than sqrt(d2):
+   exact, and no sum can overflow. */
+SS__INLINE int ss__bn_near(uint32_t ax, uint32_t ay, uint64_t d2)
+{
+    uint64_t x2 = (uint64_t)ax * ax;
+    if (x2 >= d2) return 0;
+    return (uint64_t)ay * ay < d2 - x2;
+}
+
+/* ---- the background grid of Poisson disk and Bridson -------------------------------------- */
+
+/* g x g cells over [0, 2^32)^2; cell c of an axis is [lo[c], lo[c+1]) with
+   lo[c] = ceil(c 2^32 / g), so the cell of u is floor(u g / 2^32). g is the least for which
+   two points of one cell are always closer than the radius d (2 (wmax - 1)^2 < d^2): a cell
+   holds at most one point and a point covers its whole cell. Each cell stores its point's
+   x, y; an empty cell of column c stores x = (c ? 0 : 2^32 - 1), a value outside column c
+   (g >= 3 since d < 2^31). */
+typedef struct ss__bn_grid {
+    uint32_t g, stride, d, count, cap;
+    uint64_t d2;
+    uint64_t *lo;
+    uint32_t *cell; /* 2 (g + 4)^2 words: the grid and a border of 2 empty cells */
+    void *xy;
+} ss__bn_grid;
+
+#define SS__BN_DMAX 0x7fffffffu   /* radius < 1/2 */
+#define SS__BN_DMIN 0x40000u      /* radius >= 2^-14 */
+#define SS__BN_GMAX 32768u
+#define SS__BN_EMPTY(c) ((c) ? 0u : 0xffffffffu)
+/* the two words of cell (i, j), i and j from -2 to g + 1 (as uint32_t) */
+#define SS__BN_CELL(gr, i, j) \
+    ((gr)->cell + 2u * ((size_t)((j) + 2u) * (gr)->stride + (size_t)((i) + 2u)))
+
+SS__INLINE uint32_t ss__bn_cell_of(uint32_t u, uint32_t g)
+{
+    return (uint32_t)(((uint64_t)u * g) >> 32);
+}
+
+static void ss__bn_grid_free(ss__bn_grid *gr)
+{
+    ss__free(gr->lo);
+    ss__free(gr->cell);
+    gr->lo = NULL;
+    gr->cell = NULL;
+}
+
+static int ss__bn_grid_init(ss__bn_grid *gr, uint32_t d, uint32_t cap, void *xy)
+{
+    uint64_t d2 = (uint64_t)d * d, v = ss__bn_isqrt((d2 - 1u) / 2u), g64, c;
+    uint32_t g, i, j;
+    gr->lo = NULL;
+    gr->cell = NULL;
+    g64 = (((uint64_t)1 << 32) + v) / (v + 1u); /* ceil(2^32 / (v + 1)): wmax - 1 <= v */
+    if (g64 < 3u) g64 = 3u;
+    if (g64 > SS__BN_GMAX) return SS_ERR_TOO_LARGE;
+    g = (uint32_t)g64;
+    if ((size_t)(g + 4u) * (g + 4u) > ((size_t)-1) / (2u * sizeof(uint32_t))) return SS_ERR_TOO_LARGE;
+    gr->g = g;
+    gr->stride = g + 4u;
+    gr->d = d;
+    gr->d2 = d2;
+    gr->count = 0;
+    gr->cap = cap;
+    gr->xy = xy;
+    gr->lo = (uint64_t *)ss__alloc(sizeof(uint64_t) * ((size_t)g + 1u));
+    gr->cell = (uint32_t *)ss__alloc(2u * sizeof(uint32_t) * (size_t)(g + 4u) * (g + 4u));
+    if (!gr->lo || !gr->cell) {
+        ss__bn_grid_free(gr);
+        return SS_ERR_NOMEM;
+    }
+    for (c = 0; c <= g; ++c) gr->lo[c] = ((c << 32) + g - 1u) / g;
+    for (j = 0; j < g + 4u; ++j) {
+        uint32_t *row = gr->cell + 2u * (size_t)j * (g + 4u);
+        for (i = 0; i < g + 4u; ++i) {
+            row[2u * i] = SS__BN_EMPTY(i - 2u);
+            row[2u * i + 1u] = 0;
+        }
+    }
+    return SS_OK;
+}
+
+/* The 5 x 5 cell offsets nearest first (a conflict is usually found in the first few). */
+static const signed char ss__bn_ring[24][2] = {
+    {1, 0},   {-1, 0},  {0, 1},   {0, -1}, {1, 1},  {-1, 1},  {1, -1}, {-1, -1},
+    {2, 0},   {-2, 0},  {0, 2},   {0, -2}, {2, 1},  {2, -1},  {-2, 1}, {-2, -1},
+    {1, 2},   {-1, 2},  {1, -2},  {-1, -2}, {2, 2}, {-2, 2},  {2, -2}, {-2, -2}};
+
+#if (defined(__GNUC__) || defined(__clang__)) && !defined(__TINYC__)
+#define SS__BN_HOT static inline __attribute__((always_inline))
+#else
+#define SS__BN_HOT static
+#endif
+
+/* 1 when a point of the set is closer than d to (x, y) (it is then stored in *hx, *hy).
+   Only the cells that meet [x - d, x + d] x [y - d, y + d] are looked at, nearest first.
+   The test per cell is branch-free: both offsets clamped to d (so the squares stay below
+   2^62), near when the sum of squares is below d^2. */
+SS__BN_HOT int ss__bn_hit(const ss__bn_grid *gr, uint32_t x, uint32_t y, uint32_t *hx,
+                      uint32_t *hy)
+{
+    uint32_t g = gr->g, d = gr->d, cx = ss__bn_cell_of(x, g), cy = ss__bn_cell_of(y, g);
+    uint32_t x0 = ss__bn_cell_of(x >= d ? x - d + 1u : 0, g);
+    uint32_t x1 = ss__bn_cell_of(x <= 0xffffffffu - d ? x + d - 1u : 0xffffffffu, g);
+    uint32_t y0 = ss__bn_cell_of(y >= d ? y - d + 1u : 0, g);
+    uint32_t y1 = ss__bn_cell_of(y <= 0xffffffffu - d ? y + d - 1u : 0xffffffffu, g), i, j, k;
+    uint64_t d2 = gr->d2;
+    const uint32_t *c = SS__BN_CELL(gr, cx, cy);
+    if (c[0] != SS__BN_EMPTY(cx)) {
+        *hx = c[0];
+        *hy = c[1];
+        return 1;
+    }
+    if (x0 + 2u >= cx && x1 <= cx + 2u && y0 + 2u >= cy && y1 <= cy + 2u) {
+        /* all 24 cells of the 5 x 5 block (the border makes them all exist): a cell beyond
+           [x0, x1] x [y0, y1] holds no point closer than d, so it cannot answer yes */
+        for (k = 0; k < 24u; ++k) {
+            uint32_t px, py;
+            uint64_t ax, ay;
+            i = cx + (uint32_t)(int)ss__bn_ring[k][0];
+            c = SS__BN_CELL(gr, i, cy + (uint32_t)(int)ss__bn_ring[k][1]);
+            px = c[0];
+            py = c[1];
+            ax = ss__bn_absdiff(x, px);
+            ay = ss__bn_absdiff(y, py);
+            ax = ax < d ? ax : d;
+            ay = ay < d ? ay : d;
+            if ((ax * ax + ay * ay < d2) & (px != SS__BN_EMPTY(i))) {
+                *hx = px;
+                *hy = py;
+                return 1;
+            }
+        }
+        return 0;
+    }
+    for (j = y0; j <= y1; ++j) {
+        const uint32_t *row = SS__BN_CELL(gr, 0u, j);
+        for (i = x0; i <= x1; ++i) {
+            uint32_t px = row[2u * i], py = row[2u * i + 1u];
+            uint64_t ax = ss__bn_absdiff(x, px), ay = ss__bn_absdiff(y, py);
+            ax = ax < d ? ax : d;
+            ay = ay < d ? ay : d;
+            if ((ax * ax + ay * ay < d2) & (px != SS__BN_EMPTY(i))) {
+                *hx = px;
+                *hy = py;
+                return 1;
+            }
+        }
+    }
+    return 0;
+}
+
+/* A hint to the cache (no effect on any result): the rows of cells that the candidates
+   around (x, y) will look at, requested together so that their misses overlap. */
+#if (defined(__GNUC__) || defined(__clang__)) && !defined(__TINYC__)
+#define SS__BN_PREFETCH(p) __builtin_prefetch(p)
+#else
+#define SS__BN_PREFETCH(p) ((void)(p))
+#endif
+SS__INLINE void ss__bn_prefetch_block(const ss__bn_grid *gr, uint32_t x, uint32_t y)
+{
+    uint32_t g = gr->g, cx = ss__bn_cell_of(x, g), cy = ss__bn_cell_of(y, g), j;
+    uint32_t i0 = cx > 3u ? cx - 3u : 0, i1 = cx + 3u < g ? cx + 3u : g - 1u;
+    uint32_t j0 = cy > 3u ? cy - 3u : 0, j1 = cy + 3u < g ? cy + 3u : g - 1u;
+    for (j = j0; j <= j1; ++j) {
+        SS__BN_PREFETCH(SS__BN_CELL(gr, i0, j));
+        SS__BN_PREFETCH(SS__BN_CELL(gr, i1, j));
+    }
+}
+
+/* Adds a point known to be free. Returns 0, or 1 when the buffer is full. */
+static int ss__bn_add(ss__bn_grid *gr, uint32_t x, uint32_t y)
+{
+    uint32_t g = gr->g, *c;
+    if (gr->count == gr->cap) return 1;
+    ss__st(gr->xy, 2u * (size_t)gr->count, x);
+    ss__st(gr->xy, 2u * (size_t)gr->count + 1u, y);
+    gr->count++;
+    c = SS__BN_CELL(gr, ss__bn_cell_of(x, g), ss__bn_cell_of(y, g));
+    c[0] = x;
+    c[1] = y;
+    return 0;
+}
+
+/* 1 when (px, py) is closer than d to all four corners of [x0,x1] x [y0,y1]: then (a disk
+   being convex) to every point of the rectangle. */
+static int ss__bn_covers(const ss__bn_grid *gr, uint32_t px, uint32_t py, uint32_t x0,
+                         uint32_t y0, uint32_t x1, uint32_t y1)
+{
+    uint32_t ax = ss__bn_absdiff(x0, px), bx = ss__bn_absdiff(x1, px);
+    uint32_t ay = ss__bn_absdiff(y0, py), by = ss__bn_absdiff(y1, py);
+    uint64_t d2 = gr->d2;
+    return ss__bn_near(ax, ay, d2) && ss__bn_near(bx, ay, d2) && ss__bn_near(ax, by, d2) &&
+           ss__bn_near(bx, by, d2);
+}
+
+/* 1 when one point covers the whole rectangle (which lies inside one grid cell). */
+static int ss__bn_covered(const ss__bn_grid *gr, uint32_t x0, uint32_t y0, uint32_t x1,
+                          uint32_t y1)
+{
+    uint32_t g = gr->g, d = gr->d, cx = ss__bn_cell_of(x0, g), cy = ss__bn_cell_of(y0, g);
+    uint32_t i0 = ss__bn_cell_of(x0 >= d ? x0 - d + 1u : 0, g);
+    uint32_t i1 = ss__bn_cell_of(x1 <= 0xffffffffu - d ? x1 + d - 1u : 0xffffffffu, g);
+    uint32_t j0 = ss__bn_cell_of(y0 >= d ? y0 - d + 1u : 0, g);
+    uint32_t j1 = ss__bn_cell_of(y1 <= 0xffffffffu - d ? y1 + d - 1u : 0xffffffffu, g), i, j;
+    if (SS__BN_CELL(gr, cx, cy)[0] != SS__BN_EMPTY(cx)) return 1;
+    for (j = j0; j <= j1; ++j)
+        for (i = i0; i <= i1; ++i) {
+            const uint32_t *c = SS__BN_CELL(gr, i, j);
+            if (c[0] != SS__BN_EMPTY(i) && ss__bn_covers(gr, c[0], c[1], x0, y0, x1, y1))
+                return 1;
+        }
+    return 0;
+}
+
+/* Fixed-point radius of a double radius: ceil(radius 2^32) (exact). Returns SS_OK, SS_ERR_ARG
+   (not in (0, 0.5), NaN; tested on the bits, so -ffast-math cannot drop the test) or
+   SS_ERR_TOO_LARGE (below 2^-14). */
+static int ss__bn_radius_check(double radius, uint32_t *d)
+{
+    uint64_t bits;
+    double s;
+    memcpy(&bits, &radius, sizeof bits);
+    *d = 0;
+    if ((bits >> 63) || ((bits >> 52) & 0x7ffu) == 0x7ffu || bits == 0) return SS_ERR_ARG;
+    if (!(radius < 0.5)) return SS_ERR_ARG;
+    s = radius * 4294967296.0; /* exact: a power of two */
+    if (s < (double)SS__BN_DMIN) return SS_ERR_TOO_LARGE;
+    *d = (double)(uint32_t)s < s ? (uint32_t)s + 1u : (uint32_t)s;
+    return SS_OK;
+}
+
+static uint32_t ss__bn_radius_fixed(double radius)
+{
+    uint32_t d;
+    return ss__bn_radius_check(radius, &d) == SS_OK ? d : 0;
+}
+
+/* ---- Poisson disk by dart throwing --------------------------------------------------------- */
+
+/* Rectangles [x0,x1] x [y0,y1] (inclusive) still possibly uncovered, in phase 2. */
+typedef struct ss__bn_rect {
+    uint32_t x0, y0, x1, y1;
+} ss__bn_rect;
+
+#define SS__BN_PHASE1_DARTS 1u /* darts per grid cell in phase 1 */
+#define SS__BN_PHASE2_DARTS 1u /* darts per remaining rectangle at each later level */
+
+/* Random stream: dim 0 of the seed, read in order (cell choice, x, y for every dart). */
+static int ss__bn_poisson(uint32_t seed, uint32_t d, uint32_t cap, int truncate, void *xy)
+{
+    ss__bn_grid gr;
+    ss__bn_rng rng;
+    uint32_t *fl = NULL, nfree, g, j;
+    ss__bn_rect *rl = NULL, *nl = NULL;
+    size_t nr = 0, nn, t, darts;
+    int res = ss__bn_grid_init(&gr, d, cap, xy);
+    if (res < 0) return res;
+    g = gr.g;
+    ss__bn_rng_init(&rng, seed, 0);
+    fl = (uint32_t *)ss__alloc(sizeof(uint32_t) * (size_t)g * g);
+    if (!fl) {
+        res = SS_ERR_NOMEM;
+        goto done;
+    }
+    /* Phase 1: darts at uniformly chosen free cells (swap-remove when a point lands or one
+       point covers the cell). Cells are packed as cy << 16 | cx (g <= 2^15). */
+    nfree = 0;
+    for (j = 0; j < g; ++j) {
+        uint32_t i;
+        for (i = 0; i < g; ++i) fl[nfree++] = (j << 16) | i;
+    }
+    darts = (size_t)nfree * SS__BN_PHASE1_DARTS;
+    while (nfree && darts--) {
+        uint32_t jj = ss__scale(ss__bn_next(&rng), nfree), c = fl[jj];
+        uint32_t cx = c & 0xffffu, cy = c >> 16;
+        uint64_t xl = gr.lo[cx], yl = gr.lo[cy];
+        uint32_t x = (uint32_t)(xl + (((uint64_t)ss__bn_next(&rng) * (gr.lo[cx + 1u] - xl)) >> 32));
+        uint32_t y = (uint32_t)(yl + (((uint64_t)ss__bn_next(&rng) * (gr.lo[cy + 1u] - yl)) >> 32));
+        uint32_t hx, hy;
+        if (!ss__bn_hit(&gr, x, y, &hx, &hy)) {
+            if (ss__bn_add(&gr, x, y)) goto full;
+            fl[jj] = fl[--nfree];
+        } else if (ss__bn_covers(&gr, hx, hy, (uint32_t)xl, (uint32_t)yl,
+                                 (uint32_t)(gr.lo[cx + 1u] - 1u), (uint32_t)(gr.lo[cy + 1u] - 1u))) {
+            fl[jj] = fl[--nfree];
+        }
+    }
+    /* The cells left become rectangles. */
+    rl = (ss__bn_rect *)ss__alloc(sizeof(ss__bn_rect) * (nfree ? nfree : 1u));
+    if (!rl) {
+        res = SS_ERR_NOMEM;
+        goto done;
+    }
+    for (j = 0; j < nfree; ++j) {
+        uint32_t cx = fl[j] & 0xffffu, cy = fl[j] >> 16;
+        rl[nr].x0 = (uint32_t)gr.lo[cx];
+        rl[nr].y0 = (uint32_t)gr.lo[cy];
+        rl[nr].x1 = (uint32_t)(gr.lo[cx + 1u] - 1u);
+        rl[nr].y1 = (uint32_t)(gr.lo[cy + 1u] - 1u);
+        ++nr;
+    }
+    ss__free(fl);
+    fl = NULL;
+    /* Phase 2 (Ebeida et al. 2011 style): split every rectangle in four, keep the children no
+       single point covers, throw darts at uniformly chosen children; repeat until none is
+       left. A 1 x 1 rectangle is one lattice point: either covered or a dart there lands,
+       so the loop ends with every lattice point of [0, 2^32)^2 within d of the set. */
+    while (nr) {
+        nl = (ss__bn_rect *)ss__alloc(sizeof(ss__bn_rect) * 4u * nr);
+        if (!nl) {
+            res = SS_ERR_NOMEM;
+            goto done;
+        }
+        nn = 0;
+        for (t = 0; t < nr; ++t) {
+            ss__bn_rect r = rl[t];
+            uint32_t xm = r.x0 + (r.x1 - r.x0) / 2u, ym = r.y0 + (r.y1 - r.y0) / 2u;
+            uint32_t a, b, na = r.x1 > r.x0 ? 2u : 1u, nb = r.y1 > r.y0 ? 2u : 1u;
+            for (b = 0; b < nb; ++b)
+                for (a = 0; a < na; ++a) {
+                    ss__bn_rect q;
+                    q.x0 = na == 1u ? r.x0 : (a ? xm + 1u : r.x0);
+                    q.x1 = na == 1u ? r.x1 : (a ? r.x1 : xm);
+                    q.y0 = nb == 1u ? r.y0 : (b ? ym + 1u : r.y0);
+                    q.y1 = nb == 1u ? r.y1 : (b ? r.y1 : ym);
+                    if (!ss__bn_covered(&gr, q.x0, q.y0, q.x1, q.y1)) nl[nn++] = q;
+                }
+        }
+        ss__free(rl);
+        rl = nl;
+        nl = NULL;
+        nr = nn;
+        darts = nr * SS__BN_PHASE2_DARTS;
+        while (nr && darts--) {
+            size_t jj = (size_t)ss__scale(ss__bn_next(&rng), (uint32_t)nr);
+            ss__bn_rect r = rl[jj];
+            uint32_t x = r.x0 + (uint32_t)(((uint64_t)ss__bn_next(&rng) * ((uint64_t)r.x1 - r.x0 + 1u)) >> 32);
+            uint32_t y = r.y0 + (uint32_t)(((uint64_t)ss__bn_next(&rng) * ((uint64_t)r.y1 - r.y0 + 1u)) >> 32);
+            uint32_t hx, hy;
+            if (!ss__bn_hit(&gr, x, y, &hx, &hy)) {
+                if (ss__bn_add(&gr, x, y)) goto full;
+                rl[jj] = rl[--nr];
+            } else if (ss__bn_covers(&gr, hx, hy, r.x0, r.y0, r.x1, r.y1)) {
+                rl[jj] = rl[--nr];
+            }
+        }
+    }
+    res = (int)gr.count;
+    goto done;
+full:
+    res = truncate ? (int)gr.count : SS_ERR_TOO_LARGE;
+done:
+    ss__free(fl);
+    ss__free(rl);
+    ss__free(nl);
+    ss__bn_grid_free(&gr);
+    return res;
+}
+
+/* ---- Bridson ------------------------------------------------------------------------------- */
+
+/* sin(2 pi i / 1024) 2^30, rounded, i = 0 .. 256 (a quarter turn; the rest by symmetry). */
+static const uint32_t ss__bn_sin[257] = {
+    0u, 6588356u, 13176464u, 19764076u, 26350943u, 32936819u, 39521455u, 46104602u, 52686014u,
+    59265442u, 65842639u, 72417357u, 78989349u, 85558366u, 92124163u, 98686491u, 105245103u,
+    111799753u, 118350194u, 124896179u, 131437462u, 137973796u, 144504935u, 151030634u,
+    157550647u, 164064728u, 170572633u, 177074115u, 183568930u, 190056834u, 196537583u,
+    203010932u, 209476638u, 215934457u, 222384147u, 228825464u, 235258165u, 241682010u,
+    248096755u, 254502159u, 260897982u, 267283981u, 273659918u, 280025552u, 286380643u,
+    292724951u, 299058239u, 305380268u, 311690799u, 317989595u, 324276419u, 330551034u,
+    336813204u, 343062693u, 349299266u, 355522689u, 361732726u, 367929144u, 374111709u,
+    380280190u, 386434353u, 392573967u, 398698801u, 404808624u, 410903207u, 416982319u,
+    423045732u, 429093217u, 435124548u, 441139496u, 447137835u, 453119340u, 459083786u,
+    465030947u, 470960600u, 476872522u, 482766489u, 488642281u, 494499676u, 500338453u,
+    506158392u, 511959275u, 517740883u, 523502998u, 529245404u, 534967884u, 540670223u,
+    546352205u, 552013618u, 557654248u, 563273883u, 568872310u, 574449320u, 580004702u,
+    585538248u, 591049748u, 596538995u, 602005783u, 607449906u, 612871159u, 618269338u,
+    623644239u, 628995660u, 634323400u, 639627258u, 644907034u, 650162530u, 655393548u,
+    660599890u, 665781362u, 670937767u, 676068911u, 681174602u, 686254647u, 691308855u,
+    696337036u, 701339000u, 706314559u, 711263525u, 716185713u, 721080937u, 725949013u,
+    730789757u, 735602987u, 740388522u, 745146182u, 749875788u, 754577161u, 759250125u,
+    763894504u, 768510122u, 773096806u, 777654384u, 782182683u, 786681534u, 791150767u,
+    795590213u, 799999706u, 804379079u, 808728167u, 813046808u, 817334838u, 821592095u,
+    825818421u, 830013654u, 834177638u, 838310216u, 842411232u, 846480531u, 850517961u,
+    854523370u, 858496606u, 862437520u, 866345964u, 870221790u, 874064853u, 877875009u,
+    881652112u, 885396022u, 889106597u, 892783698u, 896427186u, 900036924u, 903612776u,
+    907154608u, 910662286u, 914135678u, 917574653u, 920979082u, 924348837u, 927683790u,
+    930983817u, 934248793u, 937478595u, 940673101u, 943832191u, 946955747u, 950043650u,
+    953095785u, 956112036u, 959092290u, 962036435u, 964944360u, 967815955u, 970651112u,
+    973449725u, 976211688u, 978936898u, 981625251u, 984276646u, 986890984u, 989468165u,
+    992008094u, 994510675u, 996975812u, 999403415u, 1001793390u, 1004145648u, 1006460100u,
+    1008736660u, 1010975242u, 1013175761u, 1015338134u, 1017462281u, 1019548121u, 1021595575u,
+    1023604567u, 1025575020u, 1027506862u, 1029400018u, 1031254418u, 1033069992u, 1034846671u,
+    1036584389u, 1038283080u, 1039942680u, 1041563127u, 1043144360u, 1044686319u, 1046188946u,
+    1047652185u, 1049075980u, 1050460278u, 1051805027u, 1053110176u, 1054375676u, 1055601479u,
+    1056787540u, 1057933813u, 1059040255u, 1060106826u, 1061133483u, 1062120190u, 1063066909u,
+    1063973603u, 1064840240u, 1065666786u, 1066453210u, 1067199483u, 1067905576u, 1068571464u,
+    1069197120u, 1069782521u, 1070327646u, 1070832474u, 1071296985u, 1071721163u, 1072104991u,
+    1072448455u, 1072751542u, 1073014240u, 1073236540u, 1073418433u, 1073559913u, 1073660973u,
+    1073721611u, 1073741824u};
+
+
+/* The candidate offset at angle a (units of 2 pi / 1024) and length rr: round(rr cos),
+   round(rr sin), from the table (exact integers: the same on every platform). */
+SS__INLINE int64_t ss__bn_polar(uint32_t a, uint32_t rr)
+{
+    uint32_t q = (a >> 8) & 3u, i = a & 255u;
+    uint64_t t = q & 1u ? ss__bn_sin[256u - i] : ss__bn_sin[i];
+    int64_t m = (int64_t)(((uint64_t)rr * t + ((uint64_t)1 << 29)) >> 30);
+    return q & 2u ? -m : m;
+}
+
+#define SS__BN_EPS_SHIFT 10u /* candidates at distance d (1 + 2^-10) + 1 */
+
+/* Bridson's method with Roberts' candidates: an active point chosen uniformly at random from
+   the active list is processed once: its k candidates lie on the circle of radius
+   d (1 + 2^-10) + 1 around it, at the k equally spaced angles floor(j 1024 / k) / 1024 turns
+   from a random start (1/1024 turn steps), tried in order; every candidate no point is
+   closer than d to is added (and becomes active); then the point leaves the list.
+   Random stream: dim 1 of the seed, read in order (first point x, y; then for every active
+   point: the list choice, the start angle). */
+static int ss__bn_bridson(uint32_t seed, uint32_t d, uint32_t kc, uint32_t cap, int truncate,
+                          void *xy)
+{
+    ss__bn_grid gr;
+    ss__bn_rng rng;
+    uint32_t *act = NULL, nact = 0, x, y, amax, hx, hy, rr, step[1024], t;
+    int64_t *ofs = NULL; /* 1024 (dx, dy): the offsets at every angle, made once */
+    uint64_t d2;
+    int res = ss__bn_grid_init(&gr, d, cap, xy);
+    if (res < 0) return res;
+    d2 = gr.d2;
+    rr = d + (d >> SS__BN_EPS_SHIFT) + 1u; /* < 2^32: d < 2^31 */
+    for (t = 0; t < kc; ++t) step[t] = (uint32_t)(((uint64_t)t << 10) / kc);
+    amax = cap;
+    if ((uint64_t)amax > (uint64_t)gr.g * gr.g) amax = gr.g * gr.g;
+    act = (uint32_t *)ss__alloc(2u * sizeof(uint32_t) * (size_t)amax); /* x, y pairs */
+    ofs = (int64_t *)ss__alloc(2048u * sizeof(int64_t));
+    if (!act || !ofs) {
+        res = SS_ERR_NOMEM;
+        goto done;
+    }
+    for (t = 0; t < 1024u; ++t) {
+        ofs[2u * t] = ss__bn_polar(t + 256u, rr);
+        ofs[2u * t + 1u] = ss__bn_polar(t, rr);
+    }
+    ss__bn_rng_init(&rng, seed, 1);
+    x = ss__bn_next(&rng);
+    y = ss__bn_next(&rng);
+    hx = x;
+    hy = y;
+    if (ss__bn_add(&gr, x, y)) goto full;
+    act[0] = x;
+    act[1] = y;
+    nact = 1;
+    while (nact) {
+        uint32_t ja = ss__scale(ss__bn_next(&rng), nact), a0 = ss__bn_next(&rng) >> 22;
+        uint32_t px = act[2u * (size_t)ja], py = act[2u * (size_t)ja + 1u];
+        --nact;
+        act[2u * (size_t)ja] = act[2u * (size_t)nact];
+        act[2u * (size_t)ja + 1u] = act[2u * (size_t)nact + 1u];
+        ss__bn_prefetch_block(&gr, px, py);
+        for (t = 0; t < kc; ++t) {
+            uint32_t a = (a0 + step[t]) & 1023u;
+            int64_t cx = (int64_t)px + ofs[2u * a], cy = (int64_t)py + ofs[2u * a + 1u];
+            if (cx < 0 || cy < 0 || cx > (int64_t)0xffffffffu || cy > (int64_t)0xffffffffu) continue;
+            /* the point that stopped the last candidate often stops this one too */
+            if (ss__bn_near(ss__bn_absdiff((uint32_t)cx, hx), ss__bn_absdiff((uint32_t)cy, hy), d2))
+                continue;
+            if (ss__bn_hit(&gr, (uint32_t)cx, (uint32_t)cy, &hx, &hy)) continue;
+            if (ss__bn_add(&gr, (uint32_t)cx, (uint32_t)cy)) goto full;
+            act[2u * (size_t)nact] = (uint32_t)cx; /* nact < count <= amax */
+            act[2u * (size_t)nact + 1u] = (uint32_t)cy;
+            ++nact;
+            hx = (uint32_t)cx; /* the next candidate's nearest rival */
+            hy = (uint32_t)cy;
+        }
+    }
+    res = (int)gr.count;
+    goto done;
+full:
+    res = truncate ? (int)gr.count : SS_ERR_TOO_LARGE;
+done:
+    ss__free(act);
+    ss__free(ofs);
+    ss__bn_grid_free(&gr);
+    return res;
+}
+
+/* ---- the radius from a target count --------------------------------------------------------- */
+
+/* A maximal set of radius d in [0,1)^2 has on average about a / d^2 + b / d points (a from the
+   torus density, b the boundary excess), fitted by measurement; the spread of the count is
+   about s sqrt(n). Constants times 2^12. ss_generate aims at n - 2 s sqrt(n) - 1, and if the
+   set still comes out larger than n, grows the radius by 1/512 and tries again. */
+#define SS__BN_POI_A 2852u /* a = 0.6962 (the torus density 0.6965 of maximal sets) */
+#define SS__BN_POI_B 3892u /* b = 0.950 */
+#define SS__BN_POI_S 1229u /* s = 0.30 */
+#define SS__BN_BRI_A 3425u /* a = 0.8363 (k = 12) */
+#define SS__BN_BRI_B 3457u /* b = 0.844 */
+#define SS__BN_BRI_S 901u  /* s = 0.22 (measured 0.14 .. 0.20) */
+#define SS__BN_BRI_K 12u   /* ss_generate's candidates per active point */
+#define SS__BN_NMAX (1u << 27)
+
+static uint32_t ss__bn_target_radius(uint32_t n, uint64_t a, uint64_t b, uint64_t s)
+{
+    uint64_t margin = ((2u * s * ss__bn_isqrt((uint64_t)n << 8)) >> 16) + 1u, m, sq, den, dd;
+    if (n == 0 || n > SS__BN_NMAX) return 0;
+    if ((uint64_t)n <= margin) return SS__BN_DMAX;
+    m = n - margin;
+    /* 1/d = (sqrt(b^2 + 4 a m) - b) / (2 a), all times 2^12: d 2^32 = 2^33 A / (S - B) */
+    sq = ss__bn_isqrt(b * b + 4u * a * (m << 12));
+    if (sq <= b) return SS__BN_DMAX;
+    den = sq - b;
+    dd = (((uint64_t)a << 33) + den - 1u) / den;
+    if (dd > SS__BN_DMAX) return SS__BN_DMAX;
+    if (dd < SS__BN_DMIN) dd = SS__BN_DMIN;
+    return (uint32_t)dd;
+}
+
+/* method 0: dart throwing, 1: Bridson with k = 12. At most n points: tries radii from the
+   target upward; if even the largest radius (just below 1/2) gives more than n points (tiny
+   n), the first n points of that set are kept. */
+static int ss__bn_gen_target(int method, uint32_t seed, uint32_t n, void *xy)
+{
+    uint32_t d = method ? ss__bn_target_radius(n, SS__BN_BRI_A, SS__BN_BRI_B, SS__BN_BRI_S)
+                        : ss__bn_target_radius(n, SS__BN_POI_A, SS__BN_POI_B, SS__BN_POI_S);
+    if (!d) return SS_ERR_TOO_LARGE;
+    for (;;) {
+        int last = d == SS__BN_DMAX;
+        int r = method ? ss__bn_bridson(seed, d, SS__BN_BRI_K, n, last, xy)
+                       : ss__bn_poisson(seed, d, n, last, xy);
+        if (r != SS_ERR_TOO_LARGE) return r;
+        d = (uint64_t)d + d / 512u + 1u > SS__BN_DMAX ? SS__BN_DMAX : d + d / 512u + 1u;
+    }
+}
+
+static int ss__gen_poisson(uint32_t seed, uint32_t n, void *xy)
+{
+    return ss__bn_gen_target(0, seed, n, xy);
+}
+
+static int ss__gen_bridson(uint32_t seed, uint32_t n, void *xy)
+{
+    return ss__bn_gen_target(1, seed, n, xy);
+}
+
+#define SS__GEN_POISSON ss__gen_poisson
+#define SS__GEN_BRIDSON ss__gen_bridson
+
+SSDEF double ss_poisson_radius(uint32_t n)
+{
+    return (double)ss__bn_target_radius(n, SS__BN_POI_A, SS__BN_POI_B, SS__BN_POI_S) *
+           (1.0 / 4294967296.0);
+}
+
+SSDEF double ss_bridson_radius(uint32_t n)
+{
+    return (double)ss__bn_target_radius(n, SS__BN_BRI_A, SS__BN_BRI_B, SS__BN_BRI_S) *
+           (1.0 / 4294967296.0);
+}
+
+SSDEF uint32_t ss_poisson_capacity(double radius)
+{
+    double b;
+    if (!ss__bn_radius_fixed(radius)) return 0;
+    b = 4.0 * (1.0 + radius) * (1.0 + radius) / (3.14159265358979 * radius * radius) + 2.0;
+    return b >= 4294967295.0 ? 0xffffffffu : (uint32_t)b;
+}
+
+SSDEF int ss_poisson_u32(uint32_t seed, double radius, uint32_t capacity, uint32_t *xy)
+{
+    uint32_t d;
+    int r;
+    if (!xy) return SS_ERR_NULL;
+    if (capacity == 0) return SS_ERR_COUNT;
+    r = ss__bn_radius_check(radius, &d);
+    if (r != SS_OK) return r;
+    if (capacity > SS__MAX_N || !ss__fits(capacity, 4)) return SS_ERR_TOO_LARGE;
+    return ss__bn_poisson(seed, d, capacity, 0, xy);
+}
+
+SSDEF int ss_bridson_u32(uint32_t seed, double radius, uint32_t k, uint32_t capacity,
+                         uint32_t *xy)
+{
+    uint32_t d;
+    int r;
+    if (!xy) return SS_ERR_NULL;
+    if (capacity == 0) return SS_ERR_COUNT;
+    if (k < 1u || k > 1024u) return SS_ERR_ARG;
+    r = ss__bn_radius_check(radius, &d);
+    if (r != SS_OK) return r;
+    if (capacity > SS__MAX_N || !ss__fits(capacity, 4)) return SS_ERR_TOO_LARGE;
+    return ss__bn_bridson(seed, d, k, capacity, 0, xy);
+}
+
+/* ---- dart-throw stratified ------------------------------------------------------------------ */
+
+/* Measured size of a maximal set of areas on an L x L lattice: about c2 L^2 + c1 L areas
+   (6 seeds each at L = 200 and 800), for exclusion2 = 1..64, times 2^16 (c2) and 2^8 (c1).
+   The spread is below 0.31 sqrt(count). */
+static const uint32_t ss__ds_c2[64] = {
+    65536, 23866, 12259, 12259, 9167, 5686, 5686, 5686, 4956, 4334, 3446, 3446, 3446, 2829,
+    2829, 2829, 2664, 2305, 2141, 2141, 1875, 1875, 1875, 1875, 1875, 1645, 1490, 1490, 1490,
+    1361, 1361, 1361, 1313, 1313, 1217, 1217, 1191, 1106, 1106, 1106, 1042, 978, 978, 978, 978,
+    923, 923, 923, 923, 912, 847, 847, 804, 765, 765, 765, 765, 765, 732, 732, 732, 702, 702,
+    702};
+static const uint32_t ss__ds_c1[64] = {
+    0, 30, 41, 41, 35, 60, 60, 60, 49, 39, 26, 26, 26, 44, 44, 44, 49, 53, 43, 43, 47, 47, 47,
+    47, 47, 38, 42, 42, 42, 41, 41, 41, 44, 44, 40, 40, 34, 31, 31, 31, 28, 29, 29, 29, 29, 26,
+    26, 26, 26, 22, 17, 17, 20, 22, 22, 22, 22, 22, 18, 18, 18, 25, 25, 25};
+
+#define SS__DS_PAD 8u    /* border of rejected sites: > max offset 7 */
+#define SS__DS_LMAX (65535u - 2u * SS__DS_PAD)
+#define SS__DS_NMAX (1u << 26)
+
+SSDEF void ss_dartstrat_defaults(ss_dartstrat_params *p)
+{
+    if (!p) return;
+    p->exclusion2 = 4;
+    p->jitter = 128;
+}
+
+static int ss__ds_check(const ss_dartstrat_params *p)
+{
+    return p->exclusion2 >= 1u && p->exclusion2 <= 64u && p->jitter >= 1u && p->jitter <= 256u;
+}
+
+/* The exact squared bound (units 2^-64) of the minimum distance on an L x L lattice: two
+   areas whose lattice offset is v have samples at least g(|vx|), g(|vy|) apart per axis, with
+   g(0) = 0 and g(m) = (m - 1) wmin + 2 amin + 1 (wmin the narrowest area, amin its margin);
+   the bound is the least g(vx)^2 + g(vy)^2 over vx^2 + vy^2 >= exclusion2. */
+static uint64_t ss__ds_bound2(uint32_t e2, uint32_t jit, uint32_t L)
+{
+    uint64_t wmin = ((uint64_t)1 << 32) / L, amin = (wmin * (256u - jit)) >> 9, best = ~(uint64_t)0;
+    uint32_t vx, vy;
+    for (vx = 0; vx <= 8u; ++vx)
+        for (vy = 0; vy <= 8u; ++vy) {
+            uint64_t gx = vx ? (vx - 1u) * wmin + 2u * amin + 1u : 0;
+            uint64_t gy = vy ? (vy - 1u) * wmin + 2u * amin + 1u : 0, s;
+            if (vx * vx + vy * vy < e2) continue;
+            if (gx >= 0xffffffffu || gy >= 0xffffffffu) continue;
+            s = gx * gx + gy * gy;
+            if (s < gx * gx) s = ~(uint64_t)0;
+            if (s < best) best = s;
+        }
+    return best;
+}
+
+SSDEF double ss_dartstrat_bound(const ss_dartstrat_params *p, uint32_t lattice)
+{
+    ss_dartstrat_params q;
+    if (!p) {
+        ss_dartstrat_defaults(&q);
+        p = &q;
+    }
+    if (!ss__ds_check(p) || lattice == 0) return -1.0;
+    return (double)ss__bn_isqrt(ss__ds_bound2(p->exclusion2, p->jitter, lattice)) *
+           (1.0 / 4294967296.0);
+}
+
+/* The first lattice tried for n: the least L with c2 L^2 + c1 L >= n + 2 sqrt(n) + 2 (over
+   6 standard deviations above n). */
+static uint32_t ss__ds_lattice(uint32_t n, uint32_t e2)
+{
+    uint64_t c2 = ss__ds_c2[e2 - 1u], c1 = ss__ds_c1[e2 - 1u];
+    uint64_t want = (uint64_t)n + 2u * ss__bn_isqrt(n) + 2u, L;
+    L = ss__bn_isqrt((want << 16) / c2);
+    if (L > 8u) L -= 8u;
+    if (L < 1u) L = 1u;
+    while (((c2 * L * L) >> 16) + ((c1 * L) >> 8) < want) ++L;
+    return L > 0xffffffffu ? 0xffffffffu : (uint32_t)L;
+}
+
+/* The sites live in a (L + 16) x (L + 16) array with a border of 8 sites marked rejected
+   (so that neighbour lookups need no bounds checks); a site is named by its index u in that
+   array, (j + 8)(L + 16) + i + 8. Random streams (dims of the seed), each indexed by u:
+   0 = the site priority (the order of the darts), 1 = x jitter, 2 = y jitter. */
+#define SS__DS_PRIO(u) ss__rand(kp, (uint32_t)(u))
+#define SS__DS_PRI(u) ((size_t)(u) < pend_fill ? pr[(size_t)(u) & pmask] : SS__DS_PRIO(u))
+
+static uint32_t ss__ds_heapsort(uint32_t *a, uint32_t na, uint32_t k)
+{
+    /* the k-th smallest (1-based) of a[0 .. na-1], by heap sort (O(na log na)) */
+    uint32_t hn = na, i, c, v;
+    for (i = na / 2u; i-- > 0;) {
+        v = a[i];
+        c = i;
+        while (2u * c + 1u < hn) {
+            uint32_t ch = 2u * c + 1u;
+            if (ch + 1u < hn && a[ch + 1u] > a[ch]) ++ch;
+            if (a[ch] <= v) break;
+            a[c] = a[ch];
+            c = ch;
+        }
+        a[c] = v;
+    }
+    while (hn > 1u) {
+        v = a[--hn];
+        a[hn] = a[0];
+        c = 0;
+        while (2u * c + 1u < hn) {
+            uint32_t ch = 2u * c + 1u;
+            if (ch + 1u < hn && a[ch + 1u] > a[ch]) ++ch;
+            if (a[ch] <= v) break;
+            a[c] = a[ch];
+            c = ch;
+        }
+        a[c] = v;
+    }
+    return a[k - 1u];
+}
+
+/* The resolution of the whole lattice (below); always inlined, so that the calls with the
+   offset counts of exclusion2 = 2 .. 4 (2 forward, 4 in all; 4 and 8) run fixed-length,
+   unrolled loops. */
+typedef struct ss__ds_ctx {
+    unsigned char *state;
+    uint32_t *pr, *stack, *acc_list, *hist;
+    const ptrdiff_t *off;
+    size_t pbuf, pmask, pend_fill, WW;
+    uint32_t scap, acap, M, W, L, kp;
+} ss__ds_ctx;
+
+#if (defined(__GNUC__) || defined(__clang__)) && !defined(__TINYC__)
+#define SS__DS_HOT static inline __attribute__((always_inline))
+#else
+#define SS__DS_HOT static
+#endif
+
+SS__DS_HOT int ss__ds_resolve(ss__ds_ctx *cx, uint32_t nfut, uint32_t noff)
+{
+    unsigned char *state = cx->state;
+    uint32_t *pr = cx->pr, *stack = cx->stack, *acc_list = cx->acc_list, *hist = cx->hist;
+    const ptrdiff_t *off = cx->off;
+    size_t pbuf = cx->pbuf, pmask = cx->pmask, pend_fill = cx->pend_fill, WW = cx->WW;
+    uint32_t scap = cx->scap, acap = cx->acap, M = cx->M, W = cx->W, L = cx->L, kp = cx->kp;
+    uint32_t i, j, sp;
+    int res = SS_OK;
+    for (j = 0; j < L; ++j) {
+        size_t row = (size_t)(j + SS__DS_PAD) * W + SS__DS_PAD;
+        size_t fill_to = (size_t)(j + SS__DS_PAD + 17u) * W;
+        if (fill_to > WW) fill_to = WW;
+        while (pend_fill < fill_to) {
+            size_t s0 = pend_fill & pmask, cnt = fill_to - pend_fill, q;
+            if (cnt > pbuf - s0) cnt = pbuf - s0;
+            for (q = 0; q < cnt; ++q) pr[s0 + q] = SS__DS_PRIO(pend_fill + q);
+            pend_fill += cnt;
+        }
+        for (i = 0; i < L; ++i) {
+            uint32_t t0 = (uint32_t)(row + i), p0, k0, pend0 = 0, acc0 = 0, ch;
+            if (state[t0]) continue;
+            /* the cursor, branch-free while no forward neighbour is pending (see below) */
+            p0 = pr[t0 & pmask];
+            for (k0 = 0; k0 < nfut; ++k0) {
+                uint32_t u = (uint32_t)((ptrdiff_t)t0 + off[k0]);
+                uint32_t su = state[u], lower = pr[u & pmask] < p0;
+                acc0 |= lower & (su == 1u);
+                pend0 = (lower & (su == 0u)) ? u : pend0;
+            }
+            if (!pend0 && M < acap) {
+                ch = acc0 ^ 1u; /* chosen: no forward neighbour is chosen (none is) */
+                state[t0] = (unsigned char)(2u - ch);
+                /* the backward neighbours are resolved and not chosen: only the forward
+                   ones need the flag (they are 0 or 2) */
+                for (k0 = 0; k0 < nfut; ++k0)
+                    state[(size_t)((ptrdiff_t)t0 + off[k0])] |= (unsigned char)(ch << 1);
+                acc_list[M] = t0;
+                M += ch;
+                hist[p0 >> 16] += ch;
+                continue;
+            }
+            stack[0] = t0;
+            sp = 1;
+            while (sp) {
+                uint32_t t = stack[sp - 1u], pt, k, pend = 0, acc = 0;
+                if (state[t]) {
+                    --sp;
+                    continue;
+                }
+                pt = SS__DS_PRI(t);
+                /* branch-free: any chosen lower neighbour? else any unresolved one? At the
+                   bottom of the stack t is the raster cursor: every site before it is
+                   resolved and none of its neighbours is chosen (it would be flagged), so only
+                   the forward offsets can matter. */
+                if (sp == 1u) {
+                    /* the cursor's forward neighbours lie within a row: always in the ring */
+                    for (k = 0; k < nfut; ++k) {
+                        uint32_t u = (uint32_t)((ptrdiff_t)t + off[k]);
+                        uint32_t su = state[u], lower = pr[u & pmask] < pt;
+                        acc |= lower & (su == 1u);
+                        pend = (lower & (su == 0u)) ? u : pend;
+                    }
+                } else {
+                    for (k = 0; k < noff; ++k) {
+                        uint32_t u = (uint32_t)((ptrdiff_t)t + off[k]);
+                        uint32_t su = state[u], lower = SS__DS_PRI(u) < pt;
+                        acc |= lower & (su == 1u);
+                        pend = (lower & (su == 0u)) ? u : pend;
+                    }
+                }
+                if (acc) {
+                    state[t] = 2;
+                    --sp;
+                } else if (pend) {
+                    if (sp == scap) {
+                        uint32_t *ns = (uint32_t *)ss__alloc(sizeof(uint32_t) * 2u * scap);
+                        if (!ns) {
+                            res = SS_ERR_NOMEM;
+                            goto out;
+                        }
+                        memcpy(ns, stack, sizeof(uint32_t) * scap);
+                        ss__free(stack);
+                        stack = ns;
+                        scap *= 2u;
+                    }
+                    stack[sp++] = pend;
+                } else {
+                    state[t] = 1;
+                    if (M == acap) {
+                        uint32_t *na = (uint32_t *)ss__alloc(sizeof(uint32_t) * 2u * (size_t)acap);
+                        if (!na) {
+                            res = SS_ERR_NOMEM;
+                            goto out;
+                        }
+                        memcpy(na, acc_list, sizeof(uint32_t) * (size_t)acap);
+                        ss__free(acc_list);
+                        acc_list = na;
+                        acap *= 2u;
+                    }
+                    acc_list[M++] = t;
+                    hist[pt >> 16]++;
+                    /* no neighbour is chosen (a chosen one would have flagged t) */
+                    for (k = 0; k < noff; ++k) state[(size_t)((ptrdiff_t)t + off[k])] = 2;
+                    --sp;
+                }
+            }
+        }
+    }
+out:
+    cx->stack = stack;
+    cx->acc_list = acc_list;
+    cx->scap = scap;
+    cx->acap = acap;
+    cx->M = M;
+    return res;
+}
+
+static int ss__ds_run(uint32_t seed, uint32_t n, uint32_t e2, uint32_t jit, uint32_t L,
+                      void *xy, uint32_t *chosen)
+{
+    uint32_t W = L + 2u * SS__DS_PAD, *hist = NULL, *stack = NULL, *tie = NULL, *pr = NULL;
+    unsigned char *state = NULL, *state_mem = NULL;
+    size_t pbuf, pmask, pend_fill;
+    uint64_t *lo = NULL;
+    ptrdiff_t off[256];
+    uint32_t noff = 0, nfut, i, j, M = 0, scap = 1024, kp = ss__key(seed, 0);
+    uint32_t *acc_list = NULL, acap;
+    uint32_t kx = ss__key(seed, 1), ky = ss__key(seed, 2), thr, need, cum, b, nt, k;
+    size_t WW = (size_t)W * W, out;
+    int res = SS_OK, di, dj, norm;
+    /* the exclusion offsets, nearest first; the first nfut of them point forward in raster
+       order (a larger index), the rest backward */
+    for (norm = 1; norm < (int)e2; ++norm)
+        for (dj = -7; dj <= 7; ++dj)
+            for (di = -7; di <= 7; ++di)
+                if (di * di + dj * dj == norm && (dj > 0 || (dj == 0 && di > 0)))
+                    off[noff++] = (ptrdiff_t)dj * (ptrdiff_t)W + di;
+    nfut = noff;
+    for (norm = 1; norm < (int)e2; ++norm)
+        for (dj = -7; dj <= 7; ++dj)
+            for (di = -7; di <= 7; ++di)
+                if (di * di + dj * dj == norm && !(dj > 0 || (dj == 0 && di > 0)))
+                    off[noff++] = (ptrdiff_t)dj * (ptrdiff_t)W + di;
+    /* the site states live in the output buffer while it is big enough (its 8n bytes are
+       only written after the states are no longer needed), else in scratch memory */
+    if (WW <= 8u * (size_t)n) {
+        state = (unsigned char *)xy;
+    } else {
+        state_mem = (unsigned char *)ss__alloc(WW);
+        state = state_mem;
+    }
+    /* a ring of the priorities of the rows ahead of the raster cursor (each hashed once):
+       pbuf >= 32 rows, a power of two; sites below pend_fill (and within pbuf of it) are in
+       pr[u & pmask], any other site's priority is hashed where it is needed */
+    pbuf = 4096u;
+    while (pbuf < 32u * (size_t)W) pbuf *= 2u;
+    pmask = pbuf - 1u;
+    pend_fill = (size_t)(SS__DS_PAD - 1u) * W;
+    pr = (uint32_t *)ss__alloc(sizeof(uint32_t) * pbuf);
+    hist = (uint32_t *)ss__alloc(sizeof(uint32_t) * 65536u);
+    stack = (uint32_t *)ss__alloc(sizeof(uint32_t) * scap);
+    lo = (uint64_t *)ss__alloc(sizeof(uint64_t) * ((size_t)L + 1u));
+    acap = n + n / 8u + 64u;
+    acc_list = (uint32_t *)ss__alloc(sizeof(uint32_t) * (size_t)acap);
+    if (!state || !pr || !hist || !stack || !lo || !acc_list) {
+        res = SS_ERR_NOMEM;
+        goto done;
+    }
+    memset(state, 2, WW); /* the border stays "rejected" */
+    for (j = 0; j < L; ++j) memset(state + (size_t)(j + SS__DS_PAD) * W + SS__DS_PAD, 0, L);
+    memset(hist, 0, sizeof(uint32_t) * 65536u);
+    /* Dart throwing in priority order: a site is chosen when no neighbour of lower priority
+       is chosen. This is exactly the uniformly random order of darts over the free sites (a
+       dart never lands on a flagged site), resolved locally: raster order, and a site's
+       unresolved lower-priority neighbours first, on an explicit stack (the chain of
+       decreasing priorities is short). A chosen site flags all its neighbours. */
+    {
+        ss__ds_ctx cx;
+        cx.state = state;
+        cx.pr = pr;
+        cx.stack = stack;
+        cx.acc_list = acc_list;
+        cx.hist = hist;
+        cx.off = off;
+        cx.pbuf = pbuf;
+        cx.pmask = pmask;
+        cx.pend_fill = pend_fill;
+        cx.WW = WW;
+        cx.scap = scap;
+        cx.acap = acap;
+        cx.M = 0;
+        cx.W = W;
+        cx.L = L;
+        cx.kp = kp;
+        if (nfut == 4u && noff == 8u)
+            res = ss__ds_resolve(&cx, 4u, 8u);
+        else if (nfut == 2u && noff == 4u)
+            res = ss__ds_resolve(&cx, 2u, 4u);
+        else
+            res = ss__ds_resolve(&cx, nfut, noff);
+        stack = cx.stack;
+        acc_list = cx.acc_list;
+        M = cx.M;
+        if (res < 0) goto done;
+    }
+    *chosen = M;
+    if (M < n) {
+        res = -100; /* shortfall: the caller retries on a finer lattice */
+        goto done;
+    }
+    /* keep the n chosen first: priorities up to the n-th smallest chosen one */
+    cum = 0;
+    for (b = 0; cum + hist[b] < n; ++b) cum += hist[b];
+    need = n - cum;
+    nt = hist[b];
+    tie = (uint32_t *)ss__alloc(sizeof(uint32_t) * nt);
+    if (!tie) {
+        res = SS_ERR_NOMEM;
+        goto done;
+    }
+    nt = 0;
+    for (i = 0; i < M; ++i) {
+        uint32_t pu = SS__DS_PRIO(acc_list[i]);
+        if ((pu >> 16) == b) tie[nt++] = pu;
+    }
+    thr = ss__ds_heapsort(tie, nt, need);
+    /* the samples, in the order the areas were resolved: uniform in the central jit/256 of
+       each kept area, per axis */
+    for (i = 0; i <= L; ++i) lo[i] = (((uint64_t)i << 32) + L - 1u) / L;
+    out = 0;
+    for (k = 0; k < M; ++k) {
+        uint32_t u = acc_list[k], ci, cj;
+        uint64_t wx, ax, wy, ay;
+        if (SS__DS_PRIO(u) > thr) continue;
+        cj = u / W - SS__DS_PAD;
+        ci = u - (cj + SS__DS_PAD) * W - SS__DS_PAD;
+        wx = lo[ci + 1u] - lo[ci];
+        ax = (wx * (256u - jit)) >> 9;
+        wy = lo[cj + 1u] - lo[cj];
+        ay = (wy * (256u - jit)) >> 9;
+        ss__st(xy, out++, (uint32_t)(lo[ci] + ax + (((uint64_t)ss__rand(kx, u) * (wx - 2u * ax)) >> 32)));
+        ss__st(xy, out++, (uint32_t)(lo[cj] + ay + (((uint64_t)ss__rand(ky, u) * (wy - 2u * ay)) >> 32)));
+    }
+    res = (int)n;
+done:
+    ss__free(state_mem);
+    ss__free(pr);
+    ss__free(hist);
+    ss__free(stack);
+    ss__free(lo);
+    ss__free(tie);
+    ss__free(acc_list);
+    return res;
+}
+
+static int ss__ds_generate(uint32_t seed, uint32_t n, const ss_dartstrat_params *p, void *xy,
+                           uint32_t *lattice)
+{
+    uint32_t L, M = 0;
+    if (n > SS__DS_NMAX) return SS_ERR_TOO_LARGE;
+    L = ss__ds_lattice(n, p->exclusion2);
+    for (;;) {
+        int r;
+        if (L > SS__DS_LMAX) return SS_ERR_TOO_LARGE;
+        r = ss__ds_run(seed, n, p->exclusion2, p->jitter, L, xy, &M);
+        if (r > -100) {
+            if (r > 0 && lattice) *lattice = L;
+            return r;
+        }
+        L += 1u + L / 128u; /* too few areas (rare): a finer lattice */
+    }
+}
+
+SSDEF int ss_dartstrat_u32(uint32_t seed, uint32_t n, const ss_dartstrat_params *p,
+                           uint32_t *xy, uint32_t *lattice)
+{
+    ss_dartstrat_params q;
+    if (!p) {
+        ss_dartstrat_defaults(&q);
+        p = &q;
+    }
+    if (!xy) return SS_ERR_NULL;
+    if (n == 0) return SS_ERR_COUNT;
+    if (!ss__ds_check(p)) return SS_ERR_ARG;
+    return ss__ds_generate(seed, n, p, xy, lattice);
+}
+
+static int ss__gen_dartstrat(uint32_t seed, uint32_t n, void *xy)
+{
+    ss_dartstrat_params p;
+    ss_dartstrat_defaults(&p);
+    return ss__ds_generate(seed, n, &p, xy, NULL);
+}
+
+#define SS__GEN_DARTSTRAT ss__gen_dartstrat
+
+/* ---- minimum distance ------------------------------------------------------------------------ */
+
+/* Points are bucketed into a g x g grid with g^2 <= n/2, so some cell holds two points and the
+   minimum distance is below a cell diagonal: the closest pair is within 2 cells. */
+static const signed char ss__md_fwd[12][2] = {{1, 0},  {2, 0},  {-2, 1}, {-1, 1},
+                                              {0, 1},  {1, 1},  {2, 1},  {-2, 2},
+                                              {-1, 2}, {0, 2},  {1, 2},  {2, 2}};
+
+SSDEF int ss_min_distance_u32(const uint32_t *xy, uint32_t n, uint64_t *d2)
+{
+    uint32_t g, *start = NULL, *ord = NULL, i, c, a, b, k;
+    uint64_t best = ~(uint64_t)0;
+    if (!xy || !d2) return SS_ERR_NULL;
+    if (n == 0) return SS_ERR_COUNT;
+    if (n == 1) {
+        *d2 = best;
+        return SS_OK;
+    }
+    g = (uint32_t)ss__bn_isqrt(n / 2u);
+    if (g < 1u) g = 1u;
+    start = (uint32_t *)ss__alloc(sizeof(uint32_t) * ((size_t)g * g + 1u));
+    ord = (uint32_t *)ss__alloc(sizeof(uint32_t) * (size_t)n);
+    if (!start || !ord) {
+        ss__free(start);
+        ss__free(ord);
+        return SS_ERR_NOMEM;
+    }
+    memset(start, 0, sizeof(uint32_t) * ((size_t)g * g + 1u));
+    for (i = 0; i < n; ++i)
+        start[ss__bn_cell_of(xy[2u * (size_t)i + 1u], g) * g + ss__bn_cell_of(xy[2u * (size_t)i], g) + 1u]++;
+    for (c = 0; c < g * g; ++c) start[c + 1u] += start[c];
+    for (i = 0; i < n; ++i) {
+        c = ss__bn_cell_of(xy[2u * (size_t)i + 1u], g) * g + ss__bn_cell_of(xy[2u * (size_t)i], g);
+        ord[start[c]++] = i;
+    }
+    /* start[c] is now the end of cell c; the beginning is start[c - 1] (0 for c = 0) */
+    for (c = 0; c < g * g && best; ++c) {
+        uint32_t cx = c % g, cy = c / g, e0 = c ? start[c - 1u] : 0, e1 = start[c];
+        for (a = e0; a < e1; ++a) {
+            uint32_t p = ord[a], px = xy[2u * (size_t)p], py = xy[2u * (size_t)p + 1u];
+            for (k = 0; k <= 12u; ++k) {
+                uint32_t f0, f1;
+                if (k == 12u) {
+                    f0 = a + 1u;
+                    f1 = e1;
+                } else {
+                    int nx = (int)cx + ss__md_fwd[k][0], ny = (int)cy + ss__md_fwd[k][1];
+                    uint32_t nc;
+                    if (nx < 0 || nx >= (int)g || ny >= (int)g) continue;
+                    nc = (uint32_t)ny * g + (uint32_t)nx;
+                    f0 = nc ? start[nc - 1u] : 0;
+                    f1 = start[nc];
+                }
+                for (b = f0; b < f1; ++b) {
+                    uint32_t q = ord[b];
+                    uint64_t ax = ss__bn_absdiff(px, xy[2u * (size_t)q]);
+                    uint64_t ay = ss__bn_absdiff(py, xy[2u * (size_t)q + 1u]), s;
+                    ax *= ax;
+                    ay *= ay;
+                    s = ax + ay;
+                    if (s < ax) s = ~(uint64_t)0;
+                    if (s < best) best = s;
+                }
+            }
+        }
+    }
+    ss__free(start);
+    ss__free(ord);
+    *d2 = best;
+    return SS_OK;
+}
+
+SSDEF double ss_rho(double min_distance, uint32_t n)
+{
+    return min_distance * sqrt(0.8660254037844386 * (double)n);
+}
 #endif
 #ifndef STRATSAMP_NO_ANALYSIS
-#include "src/analysis_impl.h"
+/* ---------------------------------------------------------------------------------------------
+   analysis family: implementation
+
+   Discrepancy (closed forms as in scipy.stats.qmc: Warnock 1972 for L2-star; F. J. Hickernell,
+   "A generalized discrepancy and quadrature error bound", Math. Comp. 67(221), 1998, for the
+   centered and wrap-around forms), minimum distance and the relative radius (A. Lagae and
+   P. Dutre, "A comparison of methods for generating Poisson disk distributions", Computer
+   Graphics Forum 27(1), 2008), the periodogram with radial mean and anisotropy (Lagae and
+   Dutre 2008, with Bartlett's averaging), the effective Nyquist frequency and oscillation
+   (D. Heck, T. Schlomer, O. Deussen, "Blue noise sampling with controlled aliasing", ACM TOG
+   32(3), 2013), and the test integrands of the PMJ slides (P. Christensen, A. Kensler,
+   C. Kilpatrick, "Progressive multi-jittered sample sequences", CGF 37(4), 2018).
+
+   Everything here is double precision and uses <math.h>. Costs: exact discrepancy O(n^2);
+   fast discrepancy O(n log n) time and 10n words of scratch; minimum distance O(n) expected;
+   periodogram O(n r^2).
+
+   The fast discrepancies rest on these identities for the pair sums (ordered pairs i, j):
+   - L2-star: 1 - max(a, b) = min(1 - a, 1 - b), so the pair sum is
+     sum min(u_i,u_j) min(v_i,v_j) with u = 1 - x, v = 1 - y: sorted by u descending, each
+     point meets the earlier ones with min(u) = its own u, and min(v_i, v_j) splits at v_i into
+     "v_j < v_i" (the sum of those v_j) and "v_j >= v_i" (their count times v_i): two Fenwick
+     trees over the rank of v.
+   - Centered: with a = |x - 1/2|, one factor 1 + a_i/2 + a_j/2 - |x_i - x_j|/2 equals
+     1 + min(a_i, a_j) when x_i, x_j lie on the same side of 1/2 and 1 otherwise (exact also at
+     x = 1/2, where a = 0). The product over the two axes expands into n^2, one 1D sum of
+     min(a) per axis and side, and one sum of min(a_x) min(a_y) per quadrant (the L2-star
+     kernel again).
+   - Wrap-around: (3/2 - dx + dx^2)(3/2 - dy + dy^2) expands into sums of |dx|, dx^2, |dx||dy|,
+     |dx| dy^2, dx^2 |dy| and dx^2 dy^2: the squares are moments; |dx| is a sorted 1D sum;
+     |dx| dy^2 is a sweep in x with prefix sums; |dx||dy| a sweep in x with Fenwick trees
+     over the rank of y. Coordinates are first centred on their mean (no difference changes)
+     so that the moment expansions cancel little.
+   ------------------------------------------------------------------------------------------- */
+
+#include <math.h>
+
+#define SS__PI 3.14159265358979323846
+
+/* Compensated (Neumaier) running sum. */
+typedef struct ss__ksum {
+    double s, c;
+} ss__ksum;
+
+SS__INLINE void ss__kinit(ss__ksum *k)
+{
+    k->s = 0.0;
+    k->c = 0.0;
+}
+
+SS__INLINE void ss__kadd(ss__ksum *k, double v)
+{
+    double t = k->s + v;
+    if (fabs(k->s) >= fabs(v)) k->c += (k->s - t) + v;
+    else k->c += (v - t) + k->s;
+    k->s = t;
+}
+
+SS__INLINE double ss__kval(const ss__ksum *k) { return k->s + k->c; }
+
+static int ss__check_points(const double *xy, uint32_t n)
+{
+    size_t i;
+    if (!xy) return SS_ERR_NULL;
+    if (n == 0) return SS_ERR_COUNT;
+    /* on the bits, so that -ffast-math (which may assume no NaN) cannot drop the test:
+       [0,1] is +0 .. 0x3ff0000000000000 (1.0), and -0 */
+    for (i = 0; i < 2u * (size_t)n; ++i) {
+        uint64_t u;
+        memcpy(&u, xy + i, sizeof u);
+        if (u > ((uint64_t)0x3ff00000u << 32) && u != ((uint64_t)0x80000000u << 32)) return SS_ERR_ARG;
+    }
+    return SS_OK;
+}
+
+/* ----- exact sums ----- */
+
+static double ss__disc_exact(ss_discrepancy_kind kind, const double *xy, uint32_t n)
+{
+    ss__ksum s1, s2;
+    uint32_t i, j;
+    double dn = (double)n;
+    ss__kinit(&s1);
+    ss__kinit(&s2);
+    for (i = 0; i < n; ++i) {
+        double xi = xy[2u * (size_t)i], yi = xy[2u * (size_t)i + 1u], row = 0.0;
+        if (kind == SS_DISC_L2STAR) {
+            ss__kadd(&s1, (1.0 - xi * xi) * (1.0 - yi * yi));
+            for (j = 0; j < n; ++j) {
+                double xj = xy[2u * (size_t)j], yj = xy[2u * (size_t)j + 1u];
+                row += (1.0 - (xi > xj ? xi : xj)) * (1.0 - (yi > yj ? yi : yj));
+            }
+        } else if (kind == SS_DISC_CENTERED) {
+            double ax = fabs(xi - 0.5), ay = fabs(yi - 0.5);
+            ss__kadd(&s1, (1.0 + 0.5 * ax - 0.5 * ax * ax) * (1.0 + 0.5 * ay - 0.5 * ay * ay));
+            for (j = 0; j < n; ++j) {
+                double xj = xy[2u * (size_t)j], yj = xy[2u * (size_t)j + 1u];
+                double bx = fabs(xj - 0.5), by = fabs(yj - 0.5);
+                row += (1.0 + 0.5 * ax + 0.5 * bx - 0.5 * fabs(xi - xj)) *
+                       (1.0 + 0.5 * ay + 0.5 * by - 0.5 * fabs(yi - yj));
+            }
+        } else {
+            for (j = 0; j < n; ++j) {
+                double dx = fabs(xi - xy[2u * (size_t)j]), dy = fabs(yi - xy[2u * (size_t)j + 1u]);
+                row += (1.5 - dx + dx * dx) * (1.5 - dy + dy * dy);
+            }
+        }
+        ss__kadd(&s2, row);
+    }
+    if (kind == SS_DISC_L2STAR) {
+        double d2 = 1.0 / 9.0 - ss__kval(&s1) / (2.0 * dn) + ss__kval(&s2) / (dn * dn);
+        return sqrt(d2 > 0.0 ? d2 : 0.0);
+    }
+    if (kind == SS_DISC_CENTERED)
+        return (13.0 / 12.0) * (13.0 / 12.0) - 2.0 * ss__kval(&s1) / dn + ss__kval(&s2) / (dn * dn);
+    return -(16.0 / 9.0) + ss__kval(&s2) / (dn * dn);
+}
+
+/* ----- the fast path ----- */
+
+/* A record: a merge key k and a payload a. All sorts are stable bottom-up merge sorts over
+   contiguous records (sequential memory access, which matters more than the operation count
+   once n is past the caches). */
+typedef struct ss__rec {
+    double k, a;
+} ss__rec;
+
+/* Merges sorted runs src[lo..mid) and src[mid..hi) by k into dst[lo..hi), and returns
+   sum over right-run elements i of the pair terms with every left-run element j (j earlier in
+   the original order):
+     mode 0: a_i * min(k_i, k_j)                (the min(u) min(v) kernel, a = u descending)
+     mode 1: (a_i - a_j) * |k_i - k_j|          (the |dx| |dy| kernel, a = x ascending)
+   From each left element only running sums are needed, so the merge does it in passing. */
+static double ss__merge_pairs(const ss__rec *src, ss__rec *dst, uint32_t lo, uint32_t mid,
+                              uint32_t hi, int mode)
+{
+    uint32_t p = lo, q = mid, o = lo, t;
+    double c = 0.0, sk = 0.0, sa = 0.0, ska = 0.0, lc = (double)(mid - lo);
+    double tk = 0.0, ta = 0.0, tka = 0.0;
+    ss__ksum tot;
+    ss__kinit(&tot);
+    if (mode == 1)
+        for (t = lo; t < mid; ++t) {
+            tk += src[t].k;
+            ta += src[t].a;
+            tka += src[t].k * src[t].a;
+        }
+    while (q < hi) {
+        if (p < mid && src[p].k <= src[q].k) { /* left element, below every later right one */
+            c += 1.0;
+            sk += src[p].k;
+            sa += src[p].a;
+            ska += src[p].k * src[p].a;
+            dst[o++] = src[p++];
+        } else {
+            double ki = src[q].k, ai = src[q].a;
+            if (mode == 0) {
+                ss__kadd(&tot, ai * (sk + ki * (lc - c)));
+            } else {
+                /* below: (ai - aj)(ki - kj); above: (ai - aj)(kj - ki) */
+                double lo_t = ai * ki * c - ai * sk - ki * sa + ska;
+                double hc = lc - c, hk = tk - sk, ha = ta - sa, hka = tka - ska;
+                double hi_t = -(ai * ki * hc - ai * hk - ki * ha + hka);
+                ss__kadd(&tot, lo_t + hi_t);
+            }
+            dst[o++] = src[q++];
+        }
+    }
+    while (p < mid) dst[o++] = src[p++];
+    return ss__kval(&tot);
+}
+
+/* Sorts r[0..m) by k (stable), tmp holds m records. With mode >= 0 it also returns the sum of
+   that mode's pair term over all pairs (j before i in the incoming order), each pair once. */
+static double ss__sort_pairs(ss__rec *r, ss__rec *tmp, uint32_t m, int mode)
+{
+    uint32_t w, i;
+    ss__rec *a = r, *b = tmp, *t;
+    ss__ksum tot;
+    ss__kinit(&tot);
+    for (w = 1; w < m; w = (w > m / 2u) ? m : 2u * w) {
+        for (i = 0; i < m; i += 2u * w) {
+            uint32_t mid = (m - i > w) ? i + w : m, hi = (m - mid > w) ? mid + w : m;
+            if (mode >= 0) {
+                ss__kadd(&tot, ss__merge_pairs(a, b, i, mid, hi, mode));
+            } else {
+                uint32_t p = i, q = mid, o = i;
+                while (p < mid && q < hi) b[o++] = (a[q].k < a[p].k) ? a[q++] : a[p++];
+                while (p < mid) b[o++] = a[p++];
+                while (q < hi) b[o++] = a[q++];
+            }
+        }
+        t = a;
+        a = b;
+        b = t;
+    }
+    if (a != r) memcpy(r, a, (size_t)m * sizeof *r);
+    return ss__kval(&tot);
+}
+
+/* sum_{i,j} min(u_i,u_j) min(v_i,v_j), ordered pairs with i = j, for the records r (k = u,
+   a = v on entry; clobbered). */
+static double ss__pair_minmin(ss__rec *r, ss__rec *tmp, uint32_t m)
+{
+    uint32_t i;
+    ss__ksum diag;
+    double off;
+    ss__kinit(&diag);
+    for (i = 0; i < m; ++i) {
+        ss__kadd(&diag, r[i].k * r[i].a);
+        r[i].k = -r[i].k; /* sort by u descending */
+    }
+    ss__sort_pairs(r, tmp, m, -1);
+    for (i = 0; i < m; ++i) { /* now merge by v, payload u */
+        double u = -r[i].k;
+        r[i].k = r[i].a;
+        r[i].a = u;
+    }
+    off = ss__sort_pairs(r, tmp, m, 0);
+    return ss__kval(&diag) + 2.0 * off;
+}
+
+/* sum_{i,j} min(u_i, u_j) for the keys r[].k (ordered pairs with i = j; clobbers order). */
+static double ss__pair_min1(ss__rec *r, ss__rec *tmp, uint32_t m)
+{
+    uint32_t i;
+    ss__ksum tot;
+    ss__kinit(&tot);
+    ss__sort_pairs(r, tmp, m, -1);
+    for (i = 0; i < m; ++i) ss__kadd(&tot, r[i].k * (double)(2u * (m - i) - 1u));
+    return ss__kval(&tot);
+}
+
+static double ss__disc_l2star_fast(const double *xy, uint32_t n, ss__rec *r, ss__rec *tmp)
+{
+    uint32_t i;
+    ss__ksum s1;
+    double dn = (double)n, d2;
+    ss__kinit(&s1);
+    for (i = 0; i < n; ++i) {
+        double x = xy[2u * (size_t)i], y = xy[2u * (size_t)i + 1u];
+        ss__kadd(&s1, (1.0 - x * x) * (1.0 - y * y));
+        r[i].k = 1.0 - x;
+        r[i].a = 1.0 - y;
+    }
+    d2 = 1.0 / 9.0 - ss__kval(&s1) / (2.0 * dn) + ss__pair_minmin(r, tmp, n) / (dn * dn);
+    return sqrt(d2 > 0.0 ? d2 : 0.0);
+}
+
+static double ss__disc_centered_fast(const double *xy, uint32_t n, ss__rec *r, ss__rec *tmp)
+{
+    uint32_t i, m, side, q, ax;
+    ss__ksum s1, pair;
+    double dn = (double)n;
+    ss__kinit(&s1);
+    ss__kinit(&pair);
+    for (i = 0; i < n; ++i) {
+        double a = fabs(xy[2u * (size_t)i] - 0.5), b = fabs(xy[2u * (size_t)i + 1u] - 0.5);
+        ss__kadd(&s1, (1.0 + 0.5 * a - 0.5 * a * a) * (1.0 + 0.5 * b - 0.5 * b * b));
+    }
+    ss__kadd(&pair, dn * dn);
+    /* 1D terms: per axis and side of 1/2 (a point at exactly 1/2 has a = 0: either side) */
+    for (ax = 0; ax < 2; ++ax)
+        for (side = 0; side < 2; ++side) {
+            for (m = 0, i = 0; i < n; ++i) {
+                double v = xy[2u * (size_t)i + ax];
+                if ((v > 0.5) == (side == 1u)) r[m++].k = fabs(v - 0.5);
+            }
+            ss__kadd(&pair, ss__pair_min1(r, tmp, m));
+        }
+    for (q = 0; q < 4; ++q) {
+        for (m = 0, i = 0; i < n; ++i) {
+            double x = xy[2u * (size_t)i], y = xy[2u * (size_t)i + 1u];
+            if ((x > 0.5) == ((q & 1u) == 1u) && (y > 0.5) == ((q & 2u) == 2u)) {
+                r[m].k = fabs(x - 0.5);
+                r[m].a = fabs(y - 0.5);
+                ++m;
+            }
+        }
+        ss__kadd(&pair, ss__pair_minmin(r, tmp, m));
+    }
+    return (13.0 / 12.0) * (13.0 / 12.0) - 2.0 * ss__kval(&s1) / dn + ss__kval(&pair) / (dn * dn);
+}
+
+/* For records sorted by k (payload a): sum_{i,j} |k_i - k_j| over ordered pairs, and
+   sum_{i,j} |k_i - k_j| (a_i - a_j)^2. */
+static void ss__sorted_abs_terms(const ss__rec *r, uint32_t n, double *abs1, double *abs_sq)
+{
+    uint32_t i;
+    ss__ksum t1, t2;
+    double c = 0.0, sk = 0.0, sa = 0.0, saa = 0.0, ska = 0.0, skaa = 0.0, dn = (double)n;
+    ss__kinit(&t1);
+    ss__kinit(&t2);
+    for (i = 0; i < n; ++i) {
+        double ki = r[i].k, ai = r[i].a;
+        ss__kadd(&t1, 2.0 * ki * (2.0 * i - dn + 1.0));
+        /* earlier j: (k_i - k_j)(a_i^2 - 2 a_i a_j + a_j^2) */
+        ss__kadd(&t2, 2.0 * (ki * (ai * ai * c - 2.0 * ai * sa + saa) -
+                             (ai * ai * sk - 2.0 * ai * ska + skaa)));
+        c += 1.0;
+        sk += ki;
+        sa += ai;
+        saa += ai * ai;
+        ska += ki * ai;
+        skaa += ki * ai * ai;
+    }
+    *abs1 = ss__kval(&t1);
+    *abs_sq = ss__kval(&t2);
+}
+
+static double ss__disc_wrap_fast(const double *xy, uint32_t n, ss__rec *r, ss__rec *tmp)
+{
+    uint32_t i;
+    ss__ksum mx, my, t;
+    double dn = (double)n, mxv, myv, ax, ay, cxy, cyx, b, qx, qy, e;
+    double tx = 0.0, ty = 0.0, sxx = 0.0, syy = 0.0, sxy = 0.0, sxxyy = 0.0, sxxy = 0.0, sxyy = 0.0;
+    ss__kinit(&mx);
+    ss__kinit(&my);
+    for (i = 0; i < n; ++i) {
+        ss__kadd(&mx, xy[2u * (size_t)i]);
+        ss__kadd(&my, xy[2u * (size_t)i + 1u]);
+    }
+    mxv = ss__kval(&mx) / dn;
+    myv = ss__kval(&my) / dn;
+    for (i = 0; i < n; ++i) { /* centred coordinates: differences are unchanged */
+        double x = xy[2u * (size_t)i] - mxv, y = xy[2u * (size_t)i + 1u] - myv;
+        tx += x;
+        ty += y;
+        sxx += x * x;
+        syy += y * y;
+        sxy += x * y;
+        sxxyy += x * x * y * y;
+        sxxy += x * x * y;
+        sxyy += x * y * y;
+        r[i].k = y;
+        r[i].a = x;
+    }
+    /* dx^2: 2n S(x^2) - 2 S(x)^2; dx^2 dy^2: 2n S(x^2y^2) + 2 S(x^2) S(y^2) + 4 S(xy)^2
+       - 4 S(x^2 y) S(y) - 4 S(x y^2) S(x) (the centred S(x), S(y) are ~0, kept anyway) */
+    qx = 2.0 * dn * sxx - 2.0 * tx * tx;
+    qy = 2.0 * dn * syy - 2.0 * ty * ty;
+    e = 2.0 * dn * sxxyy + 2.0 * sxx * syy + 4.0 * sxy * sxy - 4.0 * sxxy * ty - 4.0 * sxyy * tx;
+    /* by y: |dy| and |dy| dx^2 */
+    ss__sort_pairs(r, tmp, n, -1);
+    ss__sorted_abs_terms(r, n, &ay, &cyx);
+    /* by x: |dx| and |dx| dy^2 */
+    for (i = 0; i < n; ++i) {
+        double k = r[i].k;
+        r[i].k = r[i].a;
+        r[i].a = k;
+    }
+    ss__sort_pairs(r, tmp, n, -1);
+    ss__sorted_abs_terms(r, n, &ax, &cxy);
+    /* |dx| |dy|: in x order, merge by y */
+    for (i = 0; i < n; ++i) {
+        double k = r[i].k;
+        r[i].k = r[i].a;
+        r[i].a = k;
+    }
+    b = 2.0 * ss__sort_pairs(r, tmp, n, 1);
+    ss__kinit(&t);
+    ss__kadd(&t, 2.25 * dn * dn);
+    ss__kadd(&t, -1.5 * (ax + ay));
+    ss__kadd(&t, 1.5 * (qx + qy));
+    ss__kadd(&t, b);
+    ss__kadd(&t, -cxy);
+    ss__kadd(&t, -cyx);
+    ss__kadd(&t, e);
+    return -(16.0 / 9.0) + ss__kval(&t) / (dn * dn);
+}
+
+SSDEF int ss_discrepancy_exact(ss_discrepancy_kind kind, const double *xy, uint32_t n,
+                               double *out)
+{
+    int r;
+    if ((int)kind < 0 || (int)kind > (int)SS_DISC_WRAPAROUND) return SS_ERR_ARG;
+    if (!out) return SS_ERR_NULL;
+    r = ss__check_points(xy, n);
+    if (r != SS_OK) return r;
+    *out = ss__disc_exact(kind, xy, n);
+    return SS_OK;
+}
+
+SSDEF int ss_discrepancy_fast(ss_discrepancy_kind kind, const double *xy, uint32_t n,
+                              double *out)
+{
+    int r;
+    ss__rec *rec;
+    if ((int)kind < 0 || (int)kind > (int)SS_DISC_WRAPAROUND) return SS_ERR_ARG;
+    if (!out) return SS_ERR_NULL;
+    r = ss__check_points(xy, n);
+    if (r != SS_OK) return r;
+    if ((double)n * (double)(2u * sizeof(ss__rec)) > (double)((size_t)-1)) return SS_ERR_TOO_LARGE;
+    rec = (ss__rec *)ss__alloc(2u * (size_t)n * sizeof *rec);
+    if (!rec) return SS_ERR_NOMEM;
+    if (kind == SS_DISC_L2STAR) *out = ss__disc_l2star_fast(xy, n, rec, rec + n);
+    else if (kind == SS_DISC_CENTERED) *out = ss__disc_centered_fast(xy, n, rec, rec + n);
+    else *out = ss__disc_wrap_fast(xy, n, rec, rec + n);
+    ss__free(rec);
+    return SS_OK;
+}
+
+SSDEF int ss_discrepancy(ss_discrepancy_kind kind, const double *xy, uint32_t n, double *out)
+{
+    if (n <= SS_DISCREPANCY_EXACT_MAX) return ss_discrepancy_exact(kind, xy, n, out);
+    return ss_discrepancy_fast(kind, xy, n, out);
+}
+
+/* ----- minimum distance ----- */
+
+/* ss_rho is shared with the blue-noise family, which defines it when it is compiled in. */
+#ifdef STRATSAMP_NO_BLUENOISE
+SSDEF double ss_rho(double min_distance, uint32_t n)
+{
+    return min_distance * sqrt(0.5 * sqrt(3.0) * (double)n);
+}
+#endif
+
+SSDEF int ss_min_distance(const double *xy, uint32_t n, int torus, double *out)
+{
+    uint32_t g, cells, i, *start, *cell;
+    double best = HUGE_VAL, h, *pt;
+    int r;
+    if (!out) return SS_ERR_NULL;
+    r = ss__check_points(xy, n);
+    if (r != SS_OK) return r;
+    if (n < 2) return SS_ERR_COUNT;
+    g = (uint32_t)sqrt((double)n);
+    if (g < 1) g = 1;
+    if (g > 4096) g = 4096;
+    cells = g * g;
+    h = 1.0 / (double)g;
+    start = (uint32_t *)ss__alloc(((size_t)cells + 1u) * sizeof *start);
+    cell = (uint32_t *)ss__alloc((size_t)n * sizeof *cell);
+    pt = (double *)ss__alloc(2u * (size_t)n * sizeof *pt);
+    if (!start || !cell || !pt) {
+        ss__free(start);
+        ss__free(cell);
+        ss__free(pt);
+        return SS_ERR_NOMEM;
+    }
+    /* counting sort of the points into cells; pt holds the coordinates in cell order, so the
+       search reads neighbouring cells from contiguous memory */
+    memset(start, 0, ((size_t)cells + 1u) * sizeof *start);
+    for (i = 0; i < n; ++i) {
+        uint32_t cx = (uint32_t)(xy[2u * (size_t)i] * (double)g);
+        uint32_t cy = (uint32_t)(xy[2u * (size_t)i + 1u] * (double)g);
+        cell[i] = (cy < g ? cy : g - 1u) * g + (cx < g ? cx : g - 1u);
+        ++start[cell[i] + 1u];
+    }
+    for (i = 0; i < cells; ++i) start[i + 1u] += start[i];
+    for (i = 0; i < n; ++i) {
+        uint32_t k = start[cell[i]]++;
+        pt[2u * (size_t)k] = xy[2u * (size_t)i];
+        pt[2u * (size_t)k + 1u] = xy[2u * (size_t)i + 1u];
+    }
+    for (i = cells; i > 0; --i) start[i] = start[i - 1u]; /* start[c] was the end of c */
+    start[0] = 0;
+    /* each pair is measured from its first point in cell order; the rings around a point stop
+       once they cannot hold anything closer than the best so far: (ring - 1) h >= best */
+    {
+        uint32_t c;
+        int gi = (int)g;
+        for (c = 0; c < cells && best > 0.0; ++c) {
+            int cx = (int)(c % g), cy = (int)(c / g);
+            uint32_t k;
+            for (k = start[c]; k < start[c + 1u]; ++k) {
+                double xi = pt[2u * (size_t)k], yi = pt[2u * (size_t)k + 1u];
+                int ring;
+                for (ring = 0;; ++ring) {
+                    int a, b;
+                    if (ring >= 1 && (double)(ring - 1) * h >= best) break;
+                    if (torus ? (2 * ring - 1 > gi) : (ring > gi)) break;
+                    for (b = -ring; b <= ring; ++b) {
+                        int step = (b == -ring || b == ring || ring == 0) ? 1 : 2 * ring;
+                        for (a = -ring; a <= ring; a += step) {
+                            int qx = cx + a, qy = cy + b;
+                            uint32_t qc, j;
+                            if (torus) {
+                                qx = ((qx % gi) + gi) % gi;
+                                qy = ((qy % gi) + gi) % gi;
+                            } else if (qx < 0 || qy < 0 || qx >= gi || qy >= gi) {
+                                continue;
+                            }
+                            qc = (uint32_t)qy * g + (uint32_t)qx;
+                            for (j = start[qc]; j < start[qc + 1u]; ++j) {
+                                double dx, dy, d2;
+                                if (j <= k) continue;
+                                dx = fabs(xi - pt[2u * (size_t)j]);
+                                dy = fabs(yi - pt[2u * (size_t)j + 1u]);
+                                if (torus) {
+                                    if (dx > 0.5) dx = 1.0 - dx;
+                                    if (dy > 0.5) dy = 1.0 - dy;
+                                }
+                                d2 = dx * dx + dy * dy;
+                                if (d2 < best * best) best = sqrt(d2);
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    }
+    ss__free(start);
+    ss__free(cell);
+    ss__free(pt);
+    *out = best;
+    return SS_OK;
+}
+
+/* ----- spectrum ----- */
+
+SSDEF int ss_periodogram_add(const double *xy, uint32_t n, int r, double *p)
+{
+    size_t w, i, rows, k;
+    int fx, fy;
+    double *acc, *ex, *ey;
+    int res;
+    if (!p) return SS_ERR_NULL;
+    if (r < 1) return SS_ERR_ARG;
+    if (r > SS_PERIODOGRAM_MAX_R) return SS_ERR_TOO_LARGE;
+    res = ss__check_points(xy, n);
+    if (res != SS_OK) return res;
+    w = 2u * (size_t)r + 1u;
+    rows = (size_t)r + 1u; /* fy = 0..r */
+    acc = (double *)ss__alloc((2u * rows * w + 2u * w + 2u * rows) * sizeof *acc);
+    if (!acc) return SS_ERR_NOMEM;
+    ex = acc + 2u * rows * w; /* re, im interleaved, fx = -r..r */
+    ey = ex + 2u * w;         /* fy = 0..r */
+    for (k = 0; k < 2u * rows * w; ++k) acc[k] = 0.0;
+    for (i = 0; i < n; ++i) {
+        double x = xy[2u * i], y = xy[2u * i + 1u];
+        double c1 = cos(2.0 * SS__PI * x), s1 = -sin(2.0 * SS__PI * x);
+        double c2 = cos(2.0 * SS__PI * y), s2 = -sin(2.0 * SS__PI * y);
+        double cr = 1.0, ci = 0.0;
+        /* exp(-2 pi i k x) for k = 0..r by the recurrence e_k = e_{k-1} e_1; e_{-k} = conj */
+        for (fx = 0; fx <= r; ++fx) {
+            double t;
+            ex[2u * (size_t)(r + fx)] = cr;
+            ex[2u * (size_t)(r + fx) + 1u] = ci;
+            ex[2u * (size_t)(r - fx)] = cr;
+            ex[2u * (size_t)(r - fx) + 1u] = -ci;
+            t = cr * c1 - ci * s1;
+            ci = cr * s1 + ci * c1;
+            cr = t;
+        }
+        cr = 1.0;
+        ci = 0.0;
+        for (fy = 0; fy <= r; ++fy) {
+            double t;
+            ey[2u * (size_t)fy] = cr;
+            ey[2u * (size_t)fy + 1u] = ci;
+            t = cr * c2 - ci * s2;
+            ci = cr * s2 + ci * c2;
+            cr = t;
+        }
+        for (fy = 0; fy <= r; ++fy) {
+            double br = ey[2u * (size_t)fy], bi = ey[2u * (size_t)fy + 1u];
+            double *row = acc + 2u * (size_t)fy * w;
+            for (k = 0; k < w; ++k) {
+                double ar = ex[2u * k], ai = ex[2u * k + 1u];
+                row[2u * k] += ar * br - ai * bi;
+                row[2u * k + 1u] += ar * bi + ai * br;
+            }
+        }
+    }
+    for (fy = 0; fy <= r; ++fy) {
+        const double *row = acc + 2u * (size_t)fy * w;
+        for (k = 0; k < w; ++k) {
+            double v = (row[2u * k] * row[2u * k] + row[2u * k + 1u] * row[2u * k + 1u]) / (double)n;
+            /* P(fx, fy) and its mirror P(-fx, -fy) */
+            p[(size_t)(fy + r) * w + k] += v;
+            if (fy > 0) p[(size_t)(r - fy) * w + (w - 1u - k)] += v;
+        }
+    }
+    ss__free(acc);
+    return SS_OK;
+}
+
+SSDEF int ss_periodogram(const double *xy, uint32_t n, int r, double *p)
+{
+    size_t k, m;
+    int res;
+    if (!p) return SS_ERR_NULL;
+    if (r < 1) return SS_ERR_ARG;
+    if (r > SS_PERIODOGRAM_MAX_R) return SS_ERR_TOO_LARGE;
+    res = ss__check_points(xy, n);
+    if (res != SS_OK) return res;
+    m = (2u * (size_t)r + 1u) * (2u * (size_t)r + 1u);
+    for (k = 0; k < m; ++k) p[k] = 0.0;
+    return ss_periodogram_add(xy, n, r, p);
+}
+
+/* The radial bin of frequency (fx, fy): round(|f|), or -1 beyond r. */
+SS__INLINE int ss__radial_bin(int fx, int fy, int r)
+{
+    int b = (int)floor(sqrt((double)fx * fx + (double)fy * fy) + 0.5);
+    return b <= r ? b : -1;
+}
+
+SSDEF int ss_radial_power(const double *p, int r, double *mean, double *anisotropy)
+{
+    double *cnt;
+    int fx, fy, b, w;
+    if (!p || !mean) return SS_ERR_NULL;
+    if (r < 1) return SS_ERR_ARG;
+    if (r > SS_PERIODOGRAM_MAX_R) return SS_ERR_TOO_LARGE;
+    cnt = (double *)ss__alloc(((size_t)r + 1u) * sizeof *cnt);
+    if (!cnt) return SS_ERR_NOMEM;
+    w = 2 * r + 1;
+    for (b = 0; b <= r; ++b) {
+        cnt[b] = 0.0;
+        mean[b] = 0.0;
+        if (anisotropy) anisotropy[b] = 0.0;
+    }
+    for (fy = -r; fy <= r; ++fy)
+        for (fx = -r; fx <= r; ++fx)
+            if ((b = ss__radial_bin(fx, fy, r)) >= 0) {
+                cnt[b] += 1.0;
+                mean[b] += p[(size_t)(fy + r) * (size_t)w + (size_t)(fx + r)];
+            }
+    for (b = 0; b <= r; ++b) mean[b] = cnt[b] > 0.0 ? mean[b] / cnt[b] : 0.0;
+    if (anisotropy) {
+        for (fy = -r; fy <= r; ++fy)
+            for (fx = -r; fx <= r; ++fx)
+                if ((b = ss__radial_bin(fx, fy, r)) >= 0) {
+                    double d = p[(size_t)(fy + r) * (size_t)w + (size_t)(fx + r)] - mean[b];
+                    anisotropy[b] += d * d;
+                }
+        for (b = 0; b <= r; ++b)
+            anisotropy[b] = (cnt[b] > 1.0 && mean[b] != 0.0)
+                                ? anisotropy[b] / (cnt[b] - 1.0) / (mean[b] * mean[b])
+                                : 0.0;
+    }
+    ss__free(cnt);
+    return SS_OK;
+}
+
+SSDEF int ss_spectral_stats(const double *p, int r, uint32_t n, double *nu_eff,
+                            double *oscillation)
+{
+    double *sum, *cnt, *rad;
+    size_t s, smax, start, hi, lo;
+    int fx, fy, w, res;
+    if (!p) return SS_ERR_NULL;
+    if (n == 0) return SS_ERR_COUNT;
+    if (r < 1) return SS_ERR_ARG;
+    if (r > SS_PERIODOGRAM_MAX_R) return SS_ERR_TOO_LARGE;
+    w = 2 * r + 1;
+    smax = (size_t)r * (size_t)r;
+    sum = (double *)ss__alloc((2u * (smax + 1u) + (size_t)r + 1u) * sizeof *sum);
+    if (!sum) return SS_ERR_NOMEM;
+    cnt = sum + smax + 1u;
+    rad = cnt + smax + 1u;
+    if (nu_eff) {
+        double cs = 0.0, cc = 0.0, c;
+        size_t found;
+        for (s = 0; s <= smax; ++s) sum[s] = cnt[s] = 0.0;
+        for (fy = -r; fy <= r; ++fy)
+            for (fx = -r; fx <= r; ++fx) {
+                size_t q = (size_t)((long)fx * fx + (long)fy * fy);
+                if (q == 0 || q > smax) continue;
+                sum[q] += p[(size_t)(fy + r) * (size_t)w + (size_t)(fx + r)];
+                cnt[q] += 1.0;
+            }
+        /* cumulative mean C over the disc 0 < |f|^2 <= s, stored back into sum[] (populated
+           radii only; cnt[s] = 0 marks an empty radius) */
+        for (s = 1; s <= smax; ++s) {
+            if (cnt[s] == 0.0) continue;
+            cs += sum[s];
+            cc += cnt[s];
+            sum[s] = cs / cc;
+        }
+        start = (size_t)ceil((double)n / 4.0); /* v = sqrt(n)/2 */
+        if (start < 1) start = 1;
+        hi = smax;
+        for (s = start; s <= smax; ++s)
+            if (cnt[s] != 0.0 && sum[s] > 0.5) {
+                hi = s;
+                break;
+            }
+        found = 0;
+        lo = 0;
+        for (s = hi; s-- > 1;)
+            if (cnt[s] != 0.0 && sum[s] < 0.1) {
+                lo = s;
+                found = 1;
+                break;
+            }
+        c = 0.0;
+        if (found) { /* v0 = the next populated radius above lo */
+            for (s = lo + 1u; s <= smax && cnt[s] == 0.0; ++s) {
+            }
+            c = sqrt((double)(s <= smax ? s : smax));
+        }
+        *nu_eff = c / sqrt((double)n);
+    }
+    if (oscillation) {
+        int b, x0 = -1, x1;
+        double num = 0.0, den = 0.0;
+        res = ss_radial_power(p, r, rad, NULL);
+        if (res != SS_OK) {
+            ss__free(sum);
+            return res;
+        }
+        for (b = 1; b <= r; ++b)
+            if (rad[b] >= 0.98) {
+                x0 = b;
+                break;
+            }
+        if (x0 < 0) {
+            *oscillation = 0.0;
+        } else {
+            x1 = x0 + (int)floor(5.0 * sqrt((double)n) + 0.5);
+            if (x1 > r) x1 = r;
+            for (b = x0; b <= x1; ++b) {
+                num += (rad[b] - 1.0) * (rad[b] - 1.0) * b;
+                den += b;
+            }
+            *oscillation = 10.0 * sqrt(num / den);
+        }
+    }
+    ss__free(sum);
+    return SS_OK;
+}
+
+/* ----- integrands ----- */
+
+static const char *const ss__integrand_names[SS_INT_COUNT] = {"disc", "gaussian", "bilinear",
+                                                               "triangle", "step"};
+
+SSDEF const char *ss_integrand_name(ss_integrand f)
+{
+    if ((int)f < 0 || (int)f >= (int)SS_INT_COUNT) return NULL;
+    return ss__integrand_names[f];
+}
+
+SSDEF int ss_integrand_reference(ss_integrand f, double *ref)
+{
+    double g;
+    if ((int)f < 0 || (int)f >= (int)SS_INT_COUNT) return SS_ERR_ARG;
+    if (!ref) return SS_ERR_NULL;
+    switch (f) {
+    case SS_INT_DISC: *ref = 0.5; break;
+    case SS_INT_GAUSSIAN:
+        g = 0.5 * sqrt(SS__PI) * erf(1.0);
+        *ref = g * g;
+        break;
+    case SS_INT_BILINEAR: *ref = 0.25; break;
+    case SS_INT_TRIANGLE: *ref = 0.5; break;
+    default: *ref = 1.0 / SS__PI; break;
+    }
+    return SS_OK;
+}
+
+SS__INLINE double ss__integrand(ss_integrand f, double x, double y)
+{
+    switch (f) {
+    case SS_INT_DISC: return (x * x + y * y <= 2.0 / SS__PI) ? 1.0 : 0.0;
+    case SS_INT_GAUSSIAN: return exp(-(x * x + y * y));
+    case SS_INT_BILINEAR: return x * y;
+    case SS_INT_TRIANGLE: return (y < x) ? 1.0 : 0.0;
+    default: return (x < 1.0 / SS__PI) ? 1.0 : 0.0;
+    }
+}
+
+SSDEF int ss_integrand_eval(ss_integrand f, double x, double y, double *value)
+{
+    if ((int)f < 0 || (int)f >= (int)SS_INT_COUNT) return SS_ERR_ARG;
+    if (!value) return SS_ERR_NULL;
+    *value = ss__integrand(f, x, y);
+    return SS_OK;
+}
+
+SSDEF int ss_integrate(ss_integrand f, const double *xy, uint32_t n, double *estimate)
+{
+    ss__ksum s;
+    uint32_t i;
+    int r;
+    if ((int)f < 0 || (int)f >= (int)SS_INT_COUNT) return SS_ERR_ARG;
+    if (!estimate) return SS_ERR_NULL;
+    r = ss__check_points(xy, n);
+    if (r != SS_OK) return r;
+    ss__kinit(&s);
+    for (i = 0; i < n; ++i) ss__kadd(&s, ss__integrand(f, xy[2u * (size_t)i], xy[2u * (size_t)i + 1u]));
+    *estimate = ss__kval(&s) / (double)n;
+    return SS_OK;
+}
+
+#undef SS__PI
 #endif
 
 /* ---------------------------------------------------------------------------------------------

@@ -735,6 +735,26 @@ SS__INLINE int ss__fits(uint32_t n, size_t elem)
     return (size_t)n <= ((size_t)-1) / (2u * elem);
 }
 
+/* The largest count ss_generate accepts (it returns int), and the argument checks that
+   the families' batch and random-access functions share. */
+#define SS__MAX_N 0x7fffffffu
+
+SS__INLINE int ss__args_batch(const void *xy, uint32_t n)
+{
+    if (!xy) return SS_ERR_NULL;
+    if (n == 0) return SS_ERR_COUNT;
+    if (n > SS__MAX_N || !ss__fits(n, 4)) return SS_ERR_TOO_LARGE;
+    return SS_OK;
+}
+
+SS__INLINE int ss__args_at(const void *out, uint32_t n, uint32_t i)
+{
+    if (!out) return SS_ERR_NULL;
+    if (n == 0) return SS_ERR_COUNT;
+    if (n > SS__MAX_N || i >= n) return SS_ERR_TOO_LARGE;
+    return SS_OK;
+}
+
 SS__INLINE void *ss__alloc(size_t bytes)
 {
     return bytes ? STRATSAMP_MALLOC(bytes) : NULL;
@@ -783,15 +803,11 @@ static int ss__gen_random(uint32_t seed, uint32_t n, void *xy)
 
 SSDEF int ss_random_u32(uint32_t seed, uint32_t n, uint32_t *xy)
 {
-    if (!xy) return SS_ERR_NULL;
-    if (n == 0) return SS_ERR_COUNT;
-    if (n > 0x7fffffffu || !ss__fits(n, 4)) return SS_ERR_TOO_LARGE;
+    int e = ss__args_batch(xy, n);
+    if (e != SS_OK) return e;
     return ss__gen_random(seed, n, xy);
 }
 
-/* The largest count ss_generate accepts (it returns int); defined before the families, which
-   use it for their own functions' limits. */
-#define SS__MAX_N 0x7fffffffu
 
 /* Family implementations, in the order of the declarations. */
 #ifndef STRATSAMP_NO_STRATIFIED
@@ -1318,17 +1334,15 @@ static int ss__at_nrooks(uint32_t seed, uint32_t n, uint32_t i, uint32_t out[2])
 
 SSDEF int ss_nrooks_u32(uint32_t seed, uint32_t n, uint32_t *xy)
 {
-    if (!xy) return SS_ERR_NULL;
-    if (n == 0) return SS_ERR_COUNT;
-    if (n > SS__MAX_N || !ss__fits(n, 4)) return SS_ERR_TOO_LARGE;
+    int e = ss__args_batch(xy, n);
+    if (e != SS_OK) return e;
     return ss__gen_nrooks(seed, n, xy);
 }
 
 SSDEF int ss_nrooks_at(uint32_t seed, uint32_t n, uint32_t i, uint32_t out[2])
 {
-    if (!out) return SS_ERR_NULL;
-    if (n == 0) return SS_ERR_COUNT;
-    if (n > SS__MAX_N || i >= n) return SS_ERR_TOO_LARGE;
+    int e = ss__args_at(out, n, i);
+    if (e != SS_OK) return e;
     return ss__at_nrooks(seed, n, i, out);
 }
 
@@ -1484,17 +1498,15 @@ static int ss__at_cmj(uint32_t seed, uint32_t n, uint32_t i, uint32_t out[2])
 
 SSDEF int ss_cmj_u32(uint32_t seed, uint32_t n, uint32_t *xy)
 {
-    if (!xy) return SS_ERR_NULL;
-    if (n == 0) return SS_ERR_COUNT;
-    if (n > SS__MAX_N || !ss__fits(n, 4)) return SS_ERR_TOO_LARGE;
+    int e = ss__args_batch(xy, n);
+    if (e != SS_OK) return e;
     return ss__gen_cmj(seed, n, xy);
 }
 
 SSDEF int ss_cmj_at(uint32_t seed, uint32_t n, uint32_t i, uint32_t out[2])
 {
-    if (!out) return SS_ERR_NULL;
-    if (n == 0) return SS_ERR_COUNT;
-    if (n > SS__MAX_N || i >= n) return SS_ERR_TOO_LARGE;
+    int e = ss__args_at(out, n, i);
+    if (e != SS_OK) return e;
     return ss__at_cmj(seed, n, i, out);
 }
 
@@ -2449,9 +2461,8 @@ SSDEF int ss_halton_u32(uint32_t seed, uint32_t n, uint32_t *xy)
 
 SSDEF int ss_hammersley_at(uint32_t seed, uint32_t n, uint32_t i, uint32_t out[2])
 {
-    if (!out) return SS_ERR_NULL;
-    if (n == 0) return SS_ERR_COUNT;
-    if (n > SS__MAX_N || i >= n) return SS_ERR_TOO_LARGE;
+    int e = ss__args_at(out, n, i);
+    if (e != SS_OK) return e;
     out[0] = ss__cell_point(i, n, ss__rand(ss__key(seed, 7), i));
     out[1] = ss__qmc_rev(ss__owen_rev(i, ss__owen_seed(ss__key(seed, 8))));
     return SS_OK;
@@ -4869,12 +4880,11 @@ SSDEF uint32_t ss_pad_index(uint32_t seed, uint32_t n, uint32_t i, uint32_t dim)
 SSDEF int ss_sample_u32(ss_kind kind, uint32_t seed, uint32_t n, uint32_t i, uint32_t dim,
                         uint32_t out[2])
 {
+    int e;
     if ((int)kind < 0 || (int)kind >= (int)SS_KIND_COUNT) return SS_ERR_KIND;
     if (!ss__gen_table[kind]) return SS_ERR_DISABLED;
     if (!ss__at_table[kind]) return SS_ERR_NO_ACCESS;
-    if (!out) return SS_ERR_NULL;
-    if (n == 0) return SS_ERR_COUNT;
-    if (n > SS__MAX_N || i >= n) return SS_ERR_TOO_LARGE;
+    if ((e = ss__args_at(out, n, i)) != SS_OK) return e;
     return ss__at_table[kind](ss_pad_seed(seed, dim), n, ss_pad_index(seed, n, i, dim), out);
 }
 

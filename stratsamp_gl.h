@@ -423,7 +423,7 @@ static const char ssgl__glsl_common[] =
     "uniform uint u_kc;\n";
 
 static const char ssgl__glsl_pj[] =
-    /* PJ (Christensen, Kensler, Kilpatrick 2018) as src/progressive_impl.h makes it.
+    /* PJ (Christensen, Kensler, Kilpatrick 2018) as the progressive section of stratsamp.h makes it.
        Point 0: (rand(kx, 0), rand(ky, 0)). */
     "uvec2 pj_root() { return uvec2(ss_rand(u_kx, 0u), ss_rand(u_ky, 0u)); }\n"
     /* Point i = b * N + s (N = 4^k, b in 1..3, s < N) from its parent p = point s: in the
@@ -463,7 +463,7 @@ static const char ssgl__glsl_pj[] =
     "}\n";
 
 static const char ssgl__glsl_sobol[] =
-    /* Sobol (0,2) with Owen scrambling, as src/qmc_impl.h: d0(i) = reverse(i); d1(i) = xor
+    /* Sobol (0,2) with Owen scrambling, as the QMC section of stratsamp.h: d0(i) = reverse(i); d1(i) = xor
        of V[j] over the set bits j of i, V[0] = 2^31, V[j] = V[j-1] ^ (V[j-1] >> 1); then
        x = owen(d0, key(S, 0)), y = owen(d1, key(S, 1)). */
     "uvec2 sobol_at(uint i)\n"
@@ -477,7 +477,7 @@ static const char ssgl__glsl_sobol[] =
     "}\n";
 
 static const char ssgl__glsl_pmj02[] =
-    /* PMJ02 as src/progressive_impl.h (Helmer, Christensen, Kensler 2021): t_x[k] then
+    /* PMJ02 as the progressive section of stratsamp.h (Helmer, Christensen, Kensler 2021): t_x[k] then
        t_y[k], the same 64 words as ss__pmj02_xor. */
     "const uint pmj02_t[64] = uint[64](\n"
     "    0x0u, 0x0u, 0x2u, 0x6u, 0x6u, 0xeu,\n"

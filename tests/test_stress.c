@@ -473,7 +473,7 @@ static void limits(ss_kind k)
     }
 }
 
-/* Family functions with limits of their own (declared in src/<family>_api.h). */
+/* Family functions with limits of their own (declared in their sections of stratsamp.h). */
 static void family_limits(void)
 {
     uint32_t g[2 * GUARD], o[2], o2[2], i, nx, ny;

@@ -72,7 +72,9 @@ fi
 
 # ---- 3. ASan + UBSan ------------------------------------------------------------------------
 if ! skip asan; then
+  # libOSMesa's own leaks (tests/osmesa.lsan names them; stratsamp_gl.h allocates nothing)
   if ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1 \
+     LSAN_OPTIONS=suppressions="$PWD/tests/osmesa.lsan" \
      mk BUILD="$B-asan" CFLAGS='-O1 -g -fsanitize=address,undefined -fno-sanitize-recover=all' \
         LDFLAGS='-fsanitize=address,undefined' test >"$L/asan.log" 2>&1; then
     note "asan: ok   make test under ASan+UBSan: $(tail -n 1 "$L/asan.log")"
@@ -90,7 +92,7 @@ if ! skip valgrind; then
     vg_one() { # binary
       local t=$1 name rc
       name=$(basename "$t")
-      STRESS_MAX_LOG2=16 timeout "$TMO" valgrind -q --error-exitcode=99 --leak-check=full \
+      STRESS_MAX_LOG2=16 timeout "$TMO" valgrind -q --error-exitcode=99 --leak-check=full --suppressions=tests/osmesa.supp \
         --errors-for-leak-kinds=definite,indirect "$t" >"$L/vg-$name.log" 2>&1; rc=$?
       echo "$name $rc $(grep '^#result' "$L/vg-$name.log" | tail -1)" >"$L/vg-$name.res"
     }

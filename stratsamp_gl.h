@@ -762,6 +762,15 @@ SSGLDEF void ssgl_release(ssgl_context *ctx)
 }
 
 /* Compiles one shader from: version line, #define, common, kind, main. */
+/* Terminates the info log the driver wrote (len characters), or says what failed when the
+   driver gave none. */
+static void ssgl__keep_log(ssgl_context *ctx, int len, const char *none)
+{
+    if (len <= 0 || len >= (int)sizeof ctx->log) len = 0;
+    ctx->log[len] = 0;
+    if (!len) ssgl__say(ctx, none);
+}
+
 static int ssgl__shader(ssgl_context *ctx, unsigned int type, const char *const *src, int nsrc,
                         unsigned int *out)
 {
@@ -784,9 +793,7 @@ static int ssgl__shader(ssgl_context *ctx, unsigned int type, const char *const 
     if (!ok) {
         int len = 0;
         ctx->gl.GetShaderInfoLog(s, (int)sizeof ctx->log, &len, ctx->log);
-        if (len <= 0 || len >= (int)sizeof ctx->log) len = 0;
-        ctx->log[len] = 0;
-        if (!len) ssgl__say(ctx, "shader compile failed (the driver gave no log)");
+        ssgl__keep_log(ctx, len, "shader compile failed (the driver gave no log)");
         ctx->gl.DeleteShader(s);
         return SSGL_ERR_COMPILE;
     }
@@ -806,9 +813,7 @@ static int ssgl__link(ssgl_context *ctx, const unsigned int *sh, int nsh, unsign
     if (!ok) {
         int len = 0;
         ctx->gl.GetProgramInfoLog(p, (int)sizeof ctx->log, &len, ctx->log);
-        if (len <= 0 || len >= (int)sizeof ctx->log) len = 0;
-        ctx->log[len] = 0;
-        if (!len) ssgl__say(ctx, "program link failed (the driver gave no log)");
+        ssgl__keep_log(ctx, len, "program link failed (the driver gave no log)");
         ctx->gl.DeleteProgram(p);
         return SSGL_ERR_LINK;
     }

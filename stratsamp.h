@@ -765,6 +765,31 @@ SS__INLINE void ss__free(void *p)
     if (p) STRATSAMP_FREE(p);
 }
 
+/* x86 with GCC or Clang: some loops also exist as AVX2 code (integer operations only, the
+   same bits as the portable loops), picked at run time; STRATSAMP_NO_SIMD removes them. */
+#if !defined(STRATSAMP_NO_SIMD) && !defined(__TINYC__) && \
+    (defined(__x86_64__) || defined(__i386__)) && \
+    (defined(__clang__) ||                                                                   \
+     (defined(__GNUC__) && (__GNUC__ > 4 || (__GNUC__ == 4 && __GNUC_MINOR__ >= 9))))
+#define SS__X86_AVX2 1
+#include <immintrin.h>
+#define SS__AVX2 __attribute__((target("avx2")))
+#else
+#define SS__X86_AVX2 0
+#endif
+
+/* 1 when the AVX2 loops may run here. (__builtin_cpu_init is idempotent; it makes the
+   check valid even when called from a constructor that runs before the runtime's own.) */
+SS__INLINE int ss__avx2(void)
+{
+#if SS__X86_AVX2
+    __builtin_cpu_init();
+    return __builtin_cpu_supports("avx2") ? 1 : 0;
+#else
+    return 0;
+#endif
+}
+
 /* ---------------------------------------------------------------------------------------------
    Independent random
    ------------------------------------------------------------------------------------------- */
@@ -2150,27 +2175,6 @@ SSDEF int ss_sobol_shuffled_at(uint32_t seed, uint32_t i, uint32_t out[2])
    STRATSAMP_NO_SIMD to keep only the portable loop). */
 #define SS__QMC_BLOCK 64u
 
-#if !defined(STRATSAMP_NO_SIMD) && !defined(__TINYC__) && \
-    (defined(__x86_64__) || defined(__i386__)) && \
-    (defined(__clang__) ||                                                                   \
-     (defined(__GNUC__) && (__GNUC__ > 4 || (__GNUC__ == 4 && __GNUC_MINOR__ >= 9))))
-#define SS__QMC_AVX2 1
-#else
-#define SS__QMC_AVX2 0
-#endif
-
-/* 1 when the AVX2 block loops may run here. (__builtin_cpu_init is idempotent; it makes the
-   check valid even when called from a constructor that runs before the runtime's own.) */
-SS__INLINE int ss__qmc_avx2(void)
-{
-#if SS__QMC_AVX2
-    __builtin_cpu_init();
-    return __builtin_cpu_supports("avx2") ? 1 : 0;
-#else
-    return 0;
-#endif
-}
-
 /* Block of Sobol points i0 .. i0 + SS__QMC_BLOCK - 1 (h0, h1, h2 the pre-hashed scramble seeds
    of x, y and the index shuffle) into b[0 .. 2 SS__QMC_BLOCK - 1]. */
 static void ss__sobol_block(uint32_t i0, uint32_t h0, uint32_t h1, uint32_t h2, int shuffled,
@@ -2185,9 +2189,7 @@ static void ss__sobol_block(uint32_t i0, uint32_t h0, uint32_t h1, uint32_t h2, 
     }
 }
 
-#if SS__QMC_AVX2
-#include <immintrin.h>
-#define SS__AVX2 __attribute__((target("avx2")))
+#if SS__X86_AVX2
 
 /* The same steps, 8 lanes at a time. Bit reversal: each byte through two nibble tables,
    then the bytes of each 32-bit lane in reverse order. */
@@ -2264,10 +2266,10 @@ static int ss__gen_sobol_any(uint32_t seed, uint32_t n, void *xy, int shuffled, 
 {
     uint32_t h0 = ss__owen_seed(ss__key(seed, 0)), h1 = ss__owen_seed(ss__key(seed, 1));
     uint32_t h2 = ss__owen_seed(ss__key(seed, 2)), i0, b[2u * SS__QMC_BLOCK];
-    int avx2 = simd && ss__qmc_avx2();
+    int avx2 = simd && ss__avx2();
     for (i0 = 0; i0 < n; i0 += SS__QMC_BLOCK) {
         uint32_t m = n - i0 < SS__QMC_BLOCK ? n - i0 : SS__QMC_BLOCK;
-#if SS__QMC_AVX2
+#if SS__X86_AVX2
         if (avx2)
             ss__sobol_block_avx2(i0, h0, h1, h2, shuffled, b);
         else
@@ -2486,7 +2488,7 @@ static void ss__hamm_block(uint32_t i0, uint32_t kx, uint32_t hy, uint32_t *b)
 /* The column bounds are stepped as quotient and remainder: for a grid G (2^24 or 2^32),
    i G + n - 1 = L n + R with 0 <= R < n gives L = ceil(i G / n); adding d points adds
    d G = A n + B, so L += A + [R + B >= n] and R = (R + B) mod n. All R, B < n < 2^31. */
-#if SS__QMC_AVX2
+#if SS__X86_AVX2
 /* 8 lanes, lane k at point i = i0 + 8t + k. st: L, R of the lo grid (G = 2^(32-sh)), then
    H, R' of the 2^32 grid (H = ceil(i 2^32 / n)), 8 words each, carried from block to block.
    c = {n, A8, B8, A8', B8', A1', B1', sh}: 8 G = A8 n + B8, 2^35 = A8' n + B8',
@@ -2560,8 +2562,8 @@ static int ss__gen_hammersley_any(uint32_t seed, uint32_t n, void *xy, int simd)
     uint32_t A = (uint32_t)(G / n), B = (uint32_t)(G % n), rem = n - 1u;
     uint64_t Ax = E / n; /* 2^32 when n = 1 */
     uint32_t Bx = (uint32_t)(E % n), remx = n - 1u;
-#if SS__QMC_AVX2
-    if (simd && n >= SS__QMC_BLOCK && ss__qmc_avx2()) {
+#if SS__X86_AVX2
+    if (simd && n >= SS__QMC_BLOCK && ss__avx2()) {
         uint32_t st[32], c[8];
         for (j = 0; j < 8u; ++j) {
             uint64_t X = j * G + (n - 1u), Y = j * E + (n - 1u);
@@ -2703,13 +2705,18 @@ SSDEF int ss_hammersley_u32(uint32_t seed, uint32_t n, uint32_t *xy)
    the thesis's h = (J/256) step/2). An L x L lattice of areas (cells of width 1/L, step 1/L);
    areas are chosen by dart throwing in a uniformly random order over the areas still free
    (never at a flagged one), a chosen area flagging every area closer than sqrt(E) steps. The
-   dart order is a random priority per site, and the throw is resolved locally (a site is
-   chosen when no lower-priority neighbour is), which is the same random sequential process in
-   expected O(1) work per site. Exactly n points for every n in 1..2^26: L is the least lattice
+   dart order is a random priority per site (ties broken by the site's index), and the throw
+   is resolved locally: a site is chosen when every earlier neighbour is rejected, rejected
+   when an earlier neighbour is chosen, which is the same random sequential process in
+   expected O(1) work per site. For E <= 4 (the defaults; neighbourhoods of 0, 4 or 8 sites)
+   this runs 64 sites at a time on bit rows swept in bands (AVX2 for the priorities and
+   masks where the processor has it); larger E resolve site by site, following chains of
+   earlier neighbours on a stack. Both give the same set (tested). Exactly n points for every n in 1..2^26: L is the least lattice
    whose maximal set has on average at least n + 2 sqrt(n) + 2 areas (measured sizes for every
    E in 1..64, spread below 0.31 sqrt(count)); if a set still falls short (never seen), L grows
    by 1 + L/128 and the set is made again; of the chosen areas the first n darts are kept (a
-   random sequential subset). One sample per kept area, uniform in its central J/256 per axis.
+   random sequential subset). One sample per kept area, uniform in its central J/256 per axis;
+   the points come in raster order of their areas (row by row, bottom to top).
    GUARANTEED MINIMUM DISTANCE (exact; ss_dartstrat_bound): with wmin = floor(2^32/L) and
    amin = floor(wmin (256 - J)/512), two areas at lattice offset v have samples at least g(|vx|)
    and g(|vy|) apart per axis, g(0) = 0, g(m) = (m - 1) wmin + 2 amin + 1, so
@@ -3609,7 +3616,10 @@ SS__DS_HOT int ss__ds_resolve(ss__ds_ctx *cx, uint32_t nfut, uint32_t noff)
                 } else {
                     for (k = 0; k < noff; ++k) {
                         uint32_t u = (uint32_t)((ptrdiff_t)t + off[k]);
-                        uint32_t su = state[u], lower = SS__DS_PRI(u) < pt;
+                        uint32_t su = state[u], pu = SS__DS_PRI(u);
+                        /* the dart order: priority, then index (backward offsets come
+                           first on a tie), a strict total order */
+                        uint32_t lower = (pu < pt) | ((pu == pt) & (k >= nfut));
                         acc |= lower & (su == 1u);
                         pend = (lower & (su == 0u)) ? u : pend;
                     }
@@ -3671,7 +3681,7 @@ static int ss__ds_run(uint32_t seed, uint32_t n, uint32_t e2, uint32_t jit, uint
     ptrdiff_t off[256];
     uint32_t noff = 0, nfut, i, j, M = 0, scap = 1024, kp = ss__key(seed, 0);
     uint32_t *acc_list = NULL, acap;
-    uint32_t kx = ss__key(seed, 1), ky = ss__key(seed, 2), thr, need, cum, b, nt, k;
+    uint32_t kx = ss__key(seed, 1), ky = ss__key(seed, 2), thr, need, cum, b, nt, k, eq;
     size_t WW = (size_t)W * W, out;
     int res = SS_OK, di, dj, norm;
     /* the exclusion offsets, nearest first; the first nfut of them point forward in raster
@@ -3769,7 +3779,9 @@ static int ss__ds_run(uint32_t seed, uint32_t n, uint32_t e2, uint32_t jit, uint
         uint32_t pu = SS__DS_PRIO(acc_list[i]);
         if ((pu >> 16) == b) tie[nt++] = pu;
     }
-    thr = ss__ds_heapsort(tie, nt, need);
+    thr = ss__ds_heapsort(tie, nt, need); /* sorts tie */
+    for (eq = 0; tie[eq] < thr; ++eq) {}
+    eq = need - eq; /* how many of the priorities equal to thr are kept (never more than n) */
     /* the samples, in the order the areas were resolved: uniform in the central jit/256 of
        each kept area, per axis */
     for (i = 0; i <= L; ++i) lo[i] = (((uint64_t)i << 32) + L - 1u) / L;
@@ -3777,7 +3789,12 @@ static int ss__ds_run(uint32_t seed, uint32_t n, uint32_t e2, uint32_t jit, uint
     for (k = 0; k < M; ++k) {
         uint32_t u = acc_list[k], ci, cj;
         uint64_t wx, ax, wy, ay;
-        if (SS__DS_PRIO(u) > thr) continue;
+        uint32_t pu = SS__DS_PRIO(u);
+        if (pu > thr) continue;
+        if (pu == thr) {
+            if (!eq) continue;
+            --eq;
+        }
         cj = u / W - SS__DS_PAD;
         ci = u - (cj + SS__DS_PAD) * W - SS__DS_PAD;
         wx = lo[ci + 1u] - lo[ci];
@@ -3799,6 +3816,423 @@ done:
     return res;
 }
 
+/* ---- dartstrat on bit rows (exclusion2 <= 4) ------------------------------------------------
+   The same random sequential process as above, for the neighbourhoods of exclusion2 <= 4
+   (none, the 4 or the 8 nearest sites), decided 64 sites at a time. Each lattice row keeps
+   six bit rows: four "lower" masks, bit i set when the neighbour west, north-west, north or
+   north-east of site i exists and comes earlier in the dart order (priority, then index:
+   a strict total order, so ties cannot choose two neighbours), and the chosen (C) and
+   rejected (R) sites. The forward neighbours' masks are the complements of those
+   neighbours' own masks. A site is chosen when each earlier neighbour is rejected, rejected
+   when an earlier neighbour is chosen: both are final, so the rows may be swept in any order
+   and as often as needed (Blelloch, Fineman and Shun 2012: the greedy maximal set in random
+   order is decided in few such rounds). The rows are made and swept in bands of
+   SS__DSB_BAND, down then up, re-sweeping only rows next to a change, and a row leaves the
+   window (a ring) once all its sites are decided; its chosen sites go to a bit map. Sites
+   outside the lattice are rejected; the row below the window counts as earlier and
+   undecided, so nothing is decided that depends on it. The set is the one the site-by-site
+   resolution gives (the tests compare them). */
+SS__INLINE uint32_t ss__ctz64(uint64_t m)
+{
+#if (defined(__GNUC__) || defined(__clang__)) && !defined(__TINYC__)
+    return (uint32_t)__builtin_ctzll(m);
+#else
+    /* de Bruijn: the lowest set bit times the sequence indexes a table */
+    static const unsigned char t[64] = {
+        0,  1,  2,  53, 3,  7,  54, 27, 4,  38, 41, 8,  34, 55, 48, 28, 62, 5,  39, 46, 44, 42,
+        22, 9,  24, 35, 59, 56, 49, 18, 29, 11, 63, 52, 6,  26, 37, 40, 33, 47, 61, 45, 43, 21,
+        23, 58, 17, 10, 51, 25, 36, 32, 60, 20, 57, 16, 50, 31, 19, 15, 30, 14, 13, 12};
+    return t[((m & (0u - m)) * (((uint64_t)0x022fdd63u << 32) | 0xcc95386du)) >> 58];
+#endif
+}
+
+#define SS__DSB_BAND 64u
+
+typedef struct ss__dsb {
+    uint64_t *ring, *bits;
+    uint32_t *P, *Q, *hist, *pr; /* pr: the chosen sites' priorities, raster order */
+    uint32_t pcap;
+    unsigned char *need, *und;
+    size_t rmask;
+    uint32_t S, NW, L, Wd, kp, nb, hs, M;
+    uint32_t band;
+    int avx2;
+} ss__dsb;
+
+/* record r (lattice row r - 1; records 0 and L + 1 are the borders): Mw, Mnw, Mn, Mne, C, R */
+#define SS__DSB_ROW(d, r) ((d)->ring + ((size_t)(r) & (d)->rmask) * 6u * (d)->S)
+
+/* R of a row: the sites beyond the lattice (guard words, the tail of the last word) */
+static void ss__dsb_edge(const ss__dsb *d, uint64_t *R)
+{
+    uint32_t tb = d->L & 63u;
+    memset(R, 0, sizeof(uint64_t) * d->S);
+    R[0] = ~(uint64_t)0;
+    R[d->S - 1u] = ~(uint64_t)0;
+    if (tb) R[d->NW] = ~(uint64_t)0 << tb;
+}
+
+/* a border record (every site rejected), or the unknown row below the window (every site
+   earlier and undecided: masks 0, so the forward masks are all ones) */
+static void ss__dsb_blank(const ss__dsb *d, uint32_t r, int border)
+{
+    uint64_t *p = SS__DSB_ROW(d, r);
+    memset(p, 0, sizeof(uint64_t) * 5u * d->S);
+    if (border)
+        memset(p + 5u * d->S, 0xff, sizeof(uint64_t) * d->S);
+    else
+        ss__dsb_edge(d, p + 5u * d->S);
+}
+
+/* 8 bytes (0 or 1 each) to 8 bits, byte k to bit k: the products land in distinct bits */
+SS__INLINE uint64_t ss__dsb_pack8(const unsigned char *c)
+{
+    uint64_t v = (uint64_t)c[0] | (uint64_t)c[1] << 8 | (uint64_t)c[2] << 16 |
+                 (uint64_t)c[3] << 24 | (uint64_t)c[4] << 32 | (uint64_t)c[5] << 40 |
+                 (uint64_t)c[6] << 48 | (uint64_t)c[7] << 56;
+    return (v * (((uint64_t)0x01020408u << 32) | 0x10204080u)) >> 56;
+}
+
+
+#if SS__X86_AVX2
+/* The masks of ss__dsb_masks_c, 8 sites at a time (the same bits: integer operations). */
+static SS__AVX2 void ss__dsb_masks_avx2(ss__dsb *d, uint64_t *p, uint32_t base)
+{
+    const __m256i bias = _mm256_set1_epi32((int)0x80000000u), lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+    const __m256i key = _mm256_set1_epi32((int)d->kp), mul = _mm256_set1_epi32((int)((d->kp >> 1) | 1u));
+    const __m256i c1 = _mm256_set1_epi32(0x7feb352d), c2 = _mm256_set1_epi32((int)0x846ca68bu);
+    uint32_t *P = d->P, *Q = d->Q, w, g, S = d->S, n8 = 8u * d->NW;
+    for (g = 0; g < n8; ++g) {
+        __m256i x = _mm256_add_epi32(_mm256_set1_epi32((int)(base + 8u * g)), lane);
+        x = _mm256_mullo_epi32(_mm256_xor_si256(x, key), mul);
+        x = _mm256_xor_si256(x, _mm256_srli_epi32(x, 16));
+        x = _mm256_mullo_epi32(x, c1);
+        x = _mm256_xor_si256(x, _mm256_srli_epi32(x, 15));
+        x = _mm256_mullo_epi32(x, c2);
+        x = _mm256_xor_si256(x, _mm256_srli_epi32(x, 16));
+        _mm256_storeu_si256((__m256i *)(void *)(P + 1u + 8u * g), x);
+    }
+    for (w = 0; w < d->NW; ++w) {
+        uint64_t m0 = 0, m1 = 0, m2 = 0, m3 = 0;
+        for (g = 0; g < 8u; ++g) {
+            const uint32_t *pp = P + 1u + 64u * w + 8u * g, *qq = Q + 1u + 64u * w + 8u * g;
+            __m256i x = _mm256_xor_si256(_mm256_loadu_si256((const __m256i *)(const void *)pp), bias);
+#define SS__DSB_LE(src) (uint64_t)(~_mm256_movemask_ps(_mm256_castsi256_ps(_mm256_cmpgt_epi32(      \
+                             _mm256_xor_si256(_mm256_loadu_si256((const __m256i *)(const void *)(src)), bias), x))) & 0xffu)
+            m0 |= SS__DSB_LE(pp - 1) << (8u * g);
+            m1 |= SS__DSB_LE(qq - 1) << (8u * g);
+            m2 |= SS__DSB_LE(qq) << (8u * g);
+            m3 |= SS__DSB_LE(qq + 1) << (8u * g);
+#undef SS__DSB_LE
+        }
+        if (d->nb == 1u) m1 = m3 = 0;
+        p[1u + w] = m0;
+        p[S + 1u + w] = m1;
+        p[2u * S + 1u + w] = m2;
+        p[3u * S + 1u + w] = m3;
+    }
+}
+#endif
+/* priorities of lattice row j into P[1 ..] (the index u of the site-by-site resolution),
+   then the four masks of record j + 1 against the previous row Q */
+static void ss__dsb_masks(ss__dsb *d, uint32_t j)
+{
+    uint32_t *P = d->P, *Q = d->Q, w, b, k, S = d->S, kp = d->kp;
+    uint32_t base = (j + SS__DS_PAD) * d->Wd + SS__DS_PAD;
+    uint64_t *p = SS__DSB_ROW(d, j + 1u);
+    unsigned char c[4][64];
+#if SS__X86_AVX2
+    if (d->avx2 && d->nb) {
+        ss__dsb_masks_avx2(d, p, base);
+        goto edges;
+    }
+#endif
+    for (w = 0; w < d->NW; ++w)
+        for (b = 0; b < 64u; ++b) P[1u + 64u * w + b] = ss__rand(kp, base + 64u * w + b);
+    for (w = 0; w < d->NW; ++w) {
+        const uint32_t *pp = P + 1u + 64u * w, *pw = pp - 1, *qq = Q + 1u + 64u * w, *qw = qq - 1,
+                       *qe = qq + 1;
+        uint64_t m[4] = {0, 0, 0, 0};
+        if (d->nb) {
+            for (b = 0; b < 64u; ++b) {
+                uint32_t x = pp[b];
+                c[0][b] = (unsigned char)(pw[b] <= x);
+                c[1][b] = (unsigned char)(qw[b] <= x);
+                c[2][b] = (unsigned char)(qq[b] <= x);
+                c[3][b] = (unsigned char)(qe[b] <= x);
+            }
+            for (k = 0; k < 8u; ++k) {
+                m[0] |= ss__dsb_pack8(c[0] + 8u * k) << (8u * k);
+                m[1] |= ss__dsb_pack8(c[1] + 8u * k) << (8u * k);
+                m[2] |= ss__dsb_pack8(c[2] + 8u * k) << (8u * k);
+                m[3] |= ss__dsb_pack8(c[3] + 8u * k) << (8u * k);
+            }
+            if (d->nb == 1u) m[1] = m[3] = 0;
+        }
+        p[1u + w] = m[0];
+        p[S + 1u + w] = m[1];
+        p[2u * S + 1u + w] = m[2];
+        p[3u * S + 1u + w] = m[3];
+    }
+#if SS__X86_AVX2
+edges:
+#endif
+    p[0] = p[S - 1u] = p[S] = p[2u * S - 1u] = p[2u * S] = p[3u * S - 1u] = p[3u * S] =
+        p[4u * S - 1u] = 0;
+    memset(p + 4u * S, 0, sizeof(uint64_t) * S);
+    ss__dsb_edge(d, p + 5u * S);
+    d->P = Q;
+    d->Q = P;
+}
+
+SS__INLINE uint64_t ss__dsb_w(const uint64_t *p) { return (p[0] << 1) | (p[-1] >> 63); } /* at i-1 */
+SS__INLINE uint64_t ss__dsb_e(const uint64_t *p) { return (p[0] >> 1) | (p[1] << 63); } /* at i+1 */
+
+/* One sweep of record r: returns bit 0 if anything changed, bit 1 if a change reached bit 0
+   of a word (the word before, already swept, may then move); *und: some site undecided. */
+static int ss__dsb_sweep(ss__dsb *d, uint32_t r, int *und)
+{
+    uint32_t S = d->S, w, nb = d->nb;
+    const uint64_t *a = SS__DSB_ROW(d, r - 1u), *c = SS__DSB_ROW(d, r + 1u);
+    uint64_t *b = SS__DSB_ROW(d, r), anyu = 0;
+    int ch = 0;
+    for (w = 1; w <= d->NW; ++w) {
+        uint64_t *Cb = b + 4u * S + w, *Rb = b + 5u * S + w, U = ~(*Cb | *Rb), ob = 0, oh = 0, mw, me;
+        const uint64_t *Ca = a + 4u * S + w, *Ra = a + 5u * S + w, *Cc = c + 4u * S + w,
+                       *Rc = c + 5u * S + w;
+        if (!U) continue;
+        if (nb) {
+            uint64_t m = b[2u * S + w];
+            ob = m & ~*Ra;
+            oh = m & *Ca;
+            m = ~c[2u * S + w];
+            ob |= m & ~*Rc;
+            oh |= m & *Cc;
+            if (nb == 2u) {
+                m = b[S + w];
+                ob |= m & ~ss__dsb_w(Ra);
+                oh |= m & ss__dsb_w(Ca);
+                m = b[3u * S + w];
+                ob |= m & ~ss__dsb_e(Ra);
+                oh |= m & ss__dsb_e(Ca);
+                m = ~ss__dsb_e(c + S + w);
+                ob |= m & ~ss__dsb_e(Rc);
+                oh |= m & ss__dsb_e(Cc);
+                m = ~ss__dsb_w(c + 3u * S + w);
+                ob |= m & ~ss__dsb_w(Rc);
+                oh |= m & ss__dsb_w(Cc);
+            }
+        }
+        mw = b[w];
+        me = nb ? ~ss__dsb_e(b + w) : 0;
+        for (;;) { /* west and east lie in this word: repeat until it settles */
+            uint64_t blk = ob | (mw & ~ss__dsb_w(Rb)) | (me & ~ss__dsb_e(Rb));
+            uint64_t hit = oh | (mw & ss__dsb_w(Cb)) | (me & ss__dsb_e(Cb));
+            uint64_t nc = U & ~blk, nr = U & hit;
+            if (!(nc | nr)) break;
+            *Cb |= nc;
+            *Rb |= nr;
+            ch |= 1 | (int)((nc | nr) & 1u) << 1;
+            U &= ~(nc | nr);
+            if (!U) break;
+        }
+        anyu |= U;
+    }
+    *und = anyu != 0;
+    return ch;
+}
+
+static int ss__dsb_grow(ss__dsb *d, uint32_t lo, uint32_t hi)
+{
+    size_t cap = (d->rmask + 1u) * 2u, rs = 6u * (size_t)d->S;
+    uint64_t *nr = (uint64_t *)ss__alloc(sizeof(uint64_t) * rs * cap);
+    uint32_t r;
+    if (!nr) return SS_ERR_NOMEM;
+    for (r = lo; r <= hi; ++r)
+        memcpy(nr + (r & (cap - 1u)) * rs, SS__DSB_ROW(d, r), sizeof(uint64_t) * rs);
+    ss__free(d->ring);
+    d->ring = nr;
+    d->rmask = cap - 1u;
+    return SS_OK;
+}
+
+/* a decided row leaves the window: its chosen sites to the bit map, their priorities to the
+   histogram */
+static int ss__dsb_retire(ss__dsb *d, uint32_t r)
+{
+    const uint64_t *C = SS__DSB_ROW(d, r) + 4u * d->S + 1u;
+    uint64_t *out = d->bits + (size_t)(r - 1u) * d->NW;
+    uint32_t w, base = (r - 1u + SS__DS_PAD) * d->Wd + SS__DS_PAD;
+    for (w = 0; w < d->NW; ++w) {
+        uint64_t m = C[w];
+        out[w] = m;
+        if (d->pcap - d->M < 64u) {
+            uint32_t *np = (uint32_t *)ss__alloc(sizeof(uint32_t) * 2u * (size_t)d->pcap);
+            if (!np) return SS_ERR_NOMEM;
+            memcpy(np, d->pr, sizeof(uint32_t) * d->M);
+            ss__free(d->pr);
+            d->pr = np;
+            d->pcap *= 2u;
+        }
+        while (m) {
+            uint32_t b = ss__ctz64(m);
+            m &= m - 1u;
+            uint32_t pu = ss__rand(d->kp, base + 64u * w + b);
+            d->hist[pu >> d->hs]++;
+            d->pr[d->M++] = pu;
+        }
+    }
+    return SS_OK;
+}
+
+/* sweeps record r if it is marked; a change marks the rows above and below (and r again
+   when the word before may move). Returns 1 on a change. */
+static int ss__dsb_visit(ss__dsb *d, uint32_t r)
+{
+    int u, c;
+    if (!d->need[r]) return 0;
+    d->need[r] = 0;
+    c = ss__dsb_sweep(d, r, &u);
+    d->und[r] = (unsigned char)u;
+    if (!c) return 0;
+    d->need[r - 1u] = d->need[r + 1u] = 1;
+    d->need[r] = (unsigned char)(c >> 1);
+    return 1;
+}
+
+static int ss__dsb_resolve(ss__dsb *d)
+{
+    uint32_t L = d->L, K = 0, lo = 1, r;
+    int res;
+    ss__dsb_blank(d, 0, 1);
+    memset(d->Q, 0, sizeof(uint32_t) * (64u * (size_t)d->NW + 2u));
+    memset(d->P, 0, sizeof(uint32_t) * (64u * (size_t)d->NW + 2u));
+    while (lo <= L) {
+        uint32_t Kn = L - K > d->band ? K + d->band : L, K0 = K;
+        if ((size_t)Kn + 2u - (lo - 1u) > d->rmask + 1u) {
+            res = ss__dsb_grow(d, lo - 1u, K + 1u);
+            if (res < 0) return res;
+            continue;
+        }
+        for (; K < Kn; ++K) {
+            ss__dsb_masks(d, K);
+            d->need[K + 1u] = 1;
+        }
+        ss__dsb_blank(d, K + 1u, K == L);
+        if (K0 >= lo) d->need[K0] = 1; /* the row that was above the unknown one */
+        for (;;) {
+            int any = 0;
+            for (r = lo; r <= K; ++r) any |= ss__dsb_visit(d, r);
+            for (r = K; r >= lo; --r) any |= ss__dsb_visit(d, r);
+            if (!any) break;
+        }
+        memset(d->need + lo - 1u, 0, (size_t)K + 3u - lo);
+        while (lo <= K && !d->und[lo]) {
+            res = ss__dsb_retire(d, lo++);
+            if (res < 0) return res;
+        }
+        if (K == L && lo <= L) return SS_ERR_ARG; /* cannot happen: the earliest undecided site is decidable */
+    }
+    return SS_OK;
+}
+
+/* The whole bit-row dartstrat, the contract of ss__ds_run (above); simd 0 keeps the portable
+   loops, band and rows (a power of two) set the window (the tests vary them). */
+static int ss__dsb_run(uint32_t seed, uint32_t n, uint32_t e2, uint32_t jit, uint32_t L,
+                       void *xy, uint32_t *chosen, int simd, uint32_t band, size_t rows)
+{
+    ss__dsb d;
+    uint32_t hb = 4, i, j, k = 0, w, b, want, cum, nt, thr, eqleft, nless, out = 0;
+    uint32_t kx = ss__key(seed, 1), ky = ss__key(seed, 2), *tie = NULL;
+    uint64_t *lo = NULL;
+    int res;
+    memset(&d, 0, sizeof d);
+    d.L = L;
+    d.NW = (L + 63u) / 64u;
+    d.S = d.NW + 2u;
+    d.Wd = L + 2u * SS__DS_PAD;
+    d.kp = ss__key(seed, 0);
+    d.nb = e2 <= 1u ? 0u : e2 == 2u ? 1u : 2u;
+    while (hb < 16u && (1u << hb) < n) ++hb;
+    d.hs = 32u - hb;
+    d.rmask = rows - 1u;
+    d.avx2 = simd && ss__avx2();
+    d.band = band;
+    d.ring = (uint64_t *)ss__alloc(sizeof(uint64_t) * 6u * d.S * rows);
+    d.bits = (uint64_t *)ss__alloc(sizeof(uint64_t) * d.NW * (size_t)L);
+    d.P = (uint32_t *)ss__alloc(sizeof(uint32_t) * (64u * (size_t)d.NW + 2u));
+    d.Q = (uint32_t *)ss__alloc(sizeof(uint32_t) * (64u * (size_t)d.NW + 2u));
+    d.hist = (uint32_t *)ss__alloc(sizeof(uint32_t) << hb);
+    d.pcap = n + n / 8u + 64u;
+    d.pr = (uint32_t *)ss__alloc(sizeof(uint32_t) * (size_t)d.pcap);
+    d.need = (unsigned char *)ss__alloc((size_t)L + 2u);
+    d.und = (unsigned char *)ss__alloc((size_t)L + 2u);
+    lo = (uint64_t *)ss__alloc(sizeof(uint64_t) * ((size_t)L + 1u));
+    if (!d.ring || !d.bits || !d.P || !d.Q || !d.hist || !d.pr || !d.need || !d.und || !lo) {
+        res = SS_ERR_NOMEM;
+        goto done;
+    }
+    memset(d.hist, 0, sizeof(uint32_t) << hb);
+    memset(d.need, 0, (size_t)L + 2u);
+    memset(d.und, 0, (size_t)L + 2u);
+    res = ss__dsb_resolve(&d);
+    if (res < 0) goto done;
+    *chosen = d.M;
+    if (d.M < n) {
+        res = -100;
+        goto done;
+    }
+    /* keep the n darts thrown first: the n smallest priorities (ties by raster order) */
+    cum = 0;
+    for (b = 0; cum + d.hist[b] < n; ++b) cum += d.hist[b];
+    want = n - cum;
+    tie = (uint32_t *)ss__alloc(sizeof(uint32_t) * d.hist[b]);
+    if (!tie) {
+        res = SS_ERR_NOMEM;
+        goto done;
+    }
+    nt = 0;
+    for (i = 0; i < d.M; ++i)
+        if ((d.pr[i] >> d.hs) == b) tie[nt++] = d.pr[i];
+    thr = ss__ds_heapsort(tie, nt, want); /* sorts tie */
+    for (nless = 0; tie[nless] < thr; ++nless) {}
+    eqleft = want - nless;
+    for (i = 0; i <= L; ++i) lo[i] = (((uint64_t)i << 32) + L - 1u) / L;
+    for (j = 0; j < L; ++j) {
+        uint32_t base = (j + SS__DS_PAD) * d.Wd + SS__DS_PAD;
+        uint64_t wy = lo[j + 1u] - lo[j], ay = (wy * (256u - jit)) >> 9;
+        for (w = 0; w < d.NW; ++w) {
+            uint64_t m = d.bits[(size_t)j * d.NW + w];
+            while (m) {
+                uint32_t ci = 64u * w + ss__ctz64(m), u = base + ci, pu = d.pr[k++];
+                uint64_t wx = lo[ci + 1u] - lo[ci], ax = (wx * (256u - jit)) >> 9;
+                m &= m - 1u;
+                if (pu > thr) continue;
+                if (pu == thr) {
+                    if (!eqleft) continue;
+                    --eqleft;
+                }
+                ss__st(xy, 2u * (size_t)out, (uint32_t)(lo[ci] + ax + (((uint64_t)ss__rand(kx, u) * (wx - 2u * ax)) >> 32)));
+                ss__st(xy, 2u * (size_t)out + 1u, (uint32_t)(lo[j] + ay + (((uint64_t)ss__rand(ky, u) * (wy - 2u * ay)) >> 32)));
+                ++out;
+            }
+        }
+    }
+    res = (int)n;
+done:
+    ss__free(d.ring);
+    ss__free(d.bits);
+    ss__free(d.P);
+    ss__free(d.Q);
+    ss__free(d.hist);
+    ss__free(d.pr);
+    ss__free(d.need);
+    ss__free(d.und);
+    ss__free(lo);
+    ss__free(tie);
+    return res;
+}
+
 static int ss__ds_generate(uint32_t seed, uint32_t n, const ss_dartstrat_params *p, void *xy,
                            uint32_t *lattice)
 {
@@ -3808,7 +4242,11 @@ static int ss__ds_generate(uint32_t seed, uint32_t n, const ss_dartstrat_params 
     for (;;) {
         int r;
         if (L > SS__DS_LMAX) return SS_ERR_TOO_LARGE;
-        r = ss__ds_run(seed, n, p->exclusion2, p->jitter, L, xy, &M);
+        if (p->exclusion2 <= 4u)
+            r = ss__dsb_run(seed, n, p->exclusion2, p->jitter, L, xy, &M, 1,
+                            SS__DSB_BAND, 128u);
+        else
+            r = ss__ds_run(seed, n, p->exclusion2, p->jitter, L, xy, &M);
         if (r > -100) {
             if (r > 0 && lattice) *lattice = L;
             return r;

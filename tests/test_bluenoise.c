@@ -62,6 +62,32 @@ static double uncovered(const uint32_t *xy, uint32_t n, uint32_t d, uint32_t pro
     return (double)free_ / probes;
 }
 
+static int cmp_u64(const void *x, const void *y)
+{
+    uint64_t a = *(const uint64_t *)x, b = *(const uint64_t *)y;
+    return a < b ? -1 : a > b;
+}
+
+/* 1 when the two n-point sets hold the same points (in any order) */
+static int same_set(const uint32_t *p, const uint32_t *q, uint32_t n)
+{
+    uint64_t *x = (uint64_t *)malloc(8u * (size_t)n + 8u), *y = (uint64_t *)malloc(8u * (size_t)n + 8u);
+    uint32_t i;
+    int ok = x && y;
+    for (i = 0; ok && i < n; ++i) {
+        x[i] = (uint64_t)p[2u * i + 1u] << 32 | p[2u * i];
+        y[i] = (uint64_t)q[2u * i + 1u] << 32 | q[2u * i];
+    }
+    if (ok) {
+        qsort(x, n, 8, cmp_u64);
+        qsort(y, n, 8, cmp_u64);
+        ok = memcmp(x, y, 8u * (size_t)n) == 0;
+    }
+    free(x);
+    free(y);
+    return ok;
+}
+
 static int is_prime(uint32_t n)
 {
     uint32_t d;
@@ -164,7 +190,7 @@ int main(void)
     CHECK(r == 990 && fnv(a, 2u * (uint32_t)r) == 0xb65df6e1u, "bridson pinned bits (%d, %08x)", r,
           fnv(a, 2u * (uint32_t)(r > 0 ? r : 0)));
     r = ss_generate_u32(SS_DARTSTRAT, 1, 1000, a);
-    CHECK(r == 1000 && fnv(a, 2000u) == 0xde3c0448u, "dartstrat pinned bits (%08x)", fnv(a, 2000u));
+    CHECK(r == 1000 && fnv(a, 2000u) == 0x4d7237e4u, "dartstrat pinned bits (%08x)", fnv(a, 2000u));
 
     /* ---- Poisson and Bridson: never closer than the radius, at most n, maximal ---- */
     for (k = 0; k < 2; ++k) {
@@ -270,6 +296,49 @@ int main(void)
                           "ss_generate(SS_DARTSTRAT) is ss_dartstrat_u32 with the defaults");
                 }
             }
+        }
+        /* exclusion2 <= 4 runs on bit rows: the same set as the site-by-site resolution (the
+           one for larger exclusions), with either loop (portable, AVX2), any band and any
+           starting window (a window of 4 rows and bands of 1 make it grow while it runs);
+           the points come in raster order of their areas */
+        {
+            static const uint32_t ns[9] = {1, 2, 3, 10, 17, 100, 1000, 10007, 65536};
+            uint32_t bad_set = 0, bad_var = 0, bad_order = 0, runs = 0, e2, s, M1, M2;
+            for (i = 0; i < 9; ++i)
+                for (e2 = 1; e2 <= 4; ++e2)
+                    for (s = 1; s <= (ns[i] < 5000u ? 12u : 2u); ++s) {
+                        uint32_t jit = (s * 37u) % 256u + 1u, q, cx, cy, px = 0, py = 0;
+                        int r1, r2;
+                        n = ns[i];
+                        L = ss__ds_lattice(n, e2);
+                        r1 = ss__ds_run(s, n, e2, jit, L, a, &M1);
+                        r2 = ss__dsb_run(s, n, e2, jit, L, b, &M2, 1, SS__DSB_BAND, 128u);
+                        ++runs;
+                        if (r1 != r2 || M1 != M2 || (r1 > 0 && !same_set(a, b, n))) ++bad_set;
+                        if (r2 <= 0) continue;
+                        for (q = 0; q < n; ++q) { /* area (cx, cy) of each point, raster order */
+                            cx = (uint32_t)(((uint64_t)b[2u * q] * L) >> 32);
+                            cy = (uint32_t)(((uint64_t)b[2u * q + 1u] * L) >> 32);
+                            if (q && (cy < py || (cy == py && cx <= px))) ++bad_order;
+                            px = cx;
+                            py = cy;
+                        }
+                        {
+                            static const uint32_t bands[3] = {1, 7, 64}, rows[3] = {4, 16, 256};
+                            uint32_t v;
+                            for (v = 0; v < 3; ++v) {
+                                r1 = ss__dsb_run(s, n, e2, jit, L, a, &M1, (int)(v & 1u), bands[v],
+                                                 rows[v]);
+                                if (r1 != r2 || M1 != M2 || memcmp(a, b, 8u * n) != 0) ++bad_var;
+                            }
+                        }
+                    }
+            CHECK(bad_set == 0, "dartstrat bit rows == site by site, E2 = 1..4 (%u of %u differ)",
+                  bad_set, runs);
+            CHECK(bad_var == 0, "dartstrat bit rows: same bits for every loop, band, window (%u differ)",
+                  bad_var);
+            CHECK(bad_order == 0, "dartstrat: points in raster order of their areas (%u out of order)",
+                  bad_order);
         }
         /* other parameters keep their own bound */
         {

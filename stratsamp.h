@@ -2738,13 +2738,17 @@ SSDEF int ss_hammersley_u32(uint32_t seed, uint32_t n, uint32_t *xy)
    less lattice regularity. E = 4, J = 128 meets low <= 0.6 and rho >= 0.4 with margin at the
    least cost among the settings that do (E = 2 is faster but at the limit: measured again
    at n = 1024, 8 seeds, E = 2 gives low/jittered 0.569 (J = 16), 0.573 (32), 0.590 (64),
-   0.655 (128) against 0.393 .. 0.435 for E = 4, J = 16 .. 128; E = 2 runs at about 17x
-   jittered at n = 2^20, E = 4 at about 33x). Cost: O(n) expected; 1 byte per lattice site
-   (5.4 sites per point at the defaults), held in the output buffer itself when its 8n bytes suffice
-   (the defaults from n of about 1000: it is written only after the sites are resolved),
-   4 bytes per point, and a ring of the priorities of the 32 or more lattice rows ahead of
-   the raster cursor (4 bytes a site; each priority is hashed once in the ring, a site
-   beyond it is hashed where needed, with the same value).
+   0.655 (128) against 0.393 .. 0.435 for E = 4, J = 16 .. 128; E = 2 runs at about 4x
+   jittered at n = 2^20, E = 4 at about 7x, E = 5 at about 50x, E = 9 at 100x: beyond 4
+   the resolution is site by site). Cost: O(n) expected. E <= 4: a window of 128 or more
+   lattice rows of six bit rows each (0.75 bytes a site; 0.24 MB at n = 2^20, grown only when
+   a chain of decisions spans it), a bit map of the chosen areas (1 bit a site, 0.7 bytes a
+   point), the chosen areas' priorities (4 bytes each, held in the output buffer itself while
+   its 2n words suffice, i.e. from n of about 100) and a histogram of at most 2^16 counts.
+   E > 4: 1 byte per lattice site, held in the output buffer when its 8n bytes suffice, 4
+   bytes per point, and a ring of the priorities of the 32 or more lattice rows ahead of the
+   raster cursor (4 bytes a site; each priority is hashed once in the ring, a site beyond it
+   is hashed where needed, with the same value).
    Random streams (dims of the seed): Poisson dim 0 (in order: cell, x, y per dart); Bridson
    dim 1 (in order); dartstrat dim 0 = site priorities, 1 = x jitter, 2 = y jitter, each
    indexed by the site's position in the padded lattice.
@@ -3850,7 +3854,9 @@ SS__INLINE uint32_t ss__ctz64(uint64_t m)
 
 typedef struct ss__dsb {
     uint64_t *ring, *bits;
-    uint32_t *P, *Q, *hist, *pr; /* pr: the chosen sites' priorities, raster order */
+    uint32_t *P, *Q, *hist;
+    uint32_t *pr; /* the chosen sites' priorities in raster order; NULL: in the output buffer */
+    void *xy;
     uint32_t pcap;
     unsigned char *need, *und;
     size_t rmask;
@@ -4057,6 +4063,7 @@ static int ss__dsb_grow(ss__dsb *d, uint32_t lo, uint32_t hi)
 }
 
 /* a decided row leaves the window: its chosen sites to the bit map, their priorities to the
+   list (in the output buffer while its 2n words hold them, then in scratch memory) and the
    histogram */
 static int ss__dsb_retire(ss__dsb *d, uint32_t r)
 {
@@ -4067,22 +4074,32 @@ static int ss__dsb_retire(ss__dsb *d, uint32_t r)
         uint64_t m = C[w];
         out[w] = m;
         if (d->pcap - d->M < 64u) {
-            uint32_t *np = (uint32_t *)ss__alloc(sizeof(uint32_t) * 2u * (size_t)d->pcap);
+            size_t cap = 2u * (size_t)d->pcap + 64u;
+            uint32_t *np;
+            if (cap > 0xffffffffu) return SS_ERR_TOO_LARGE;
+            np = (uint32_t *)ss__alloc(sizeof(uint32_t) * cap);
             if (!np) return SS_ERR_NOMEM;
-            memcpy(np, d->pr, sizeof(uint32_t) * d->M);
+            memcpy(np, d->pr ? (const void *)d->pr : d->xy, sizeof(uint32_t) * d->M);
             ss__free(d->pr);
             d->pr = np;
-            d->pcap *= 2u;
+            d->pcap = (uint32_t)cap;
         }
         while (m) {
-            uint32_t b = ss__ctz64(m);
+            uint32_t pu = ss__rand(d->kp, base + 64u * w + ss__ctz64(m));
             m &= m - 1u;
-            uint32_t pu = ss__rand(d->kp, base + 64u * w + b);
             d->hist[pu >> d->hs]++;
-            d->pr[d->M++] = pu;
+            if (d->pr)
+                d->pr[d->M++] = pu;
+            else
+                ss__st(d->xy, d->M++, pu);
         }
     }
     return SS_OK;
+}
+
+SS__INLINE uint32_t ss__dsb_pr(const ss__dsb *d, uint32_t k)
+{
+    return d->pr ? d->pr[k] : ss__ld(d->xy, k);
 }
 
 /* sweeps record r if it is marked; a change marks the rows above and below (and r again
@@ -4136,15 +4153,94 @@ static int ss__dsb_resolve(ss__dsb *d)
     return SS_OK;
 }
 
-/* The whole bit-row dartstrat, the contract of ss__ds_run (above); simd 0 keeps the portable
-   loops, band and rows (a power of two) set the window (the tests vary them). */
+/* the index of the highest set bit of m (m != 0) */
+SS__INLINE uint32_t ss__top64(uint64_t m)
+{
+#if (defined(__GNUC__) || defined(__clang__)) && !defined(__TINYC__)
+    return 63u - (uint32_t)__builtin_clzll(m);
+#else
+    uint32_t t = 0;
+    if (m >> 32) { m >>= 32; t += 32u; }
+    if (m >> 16) { m >>= 16; t += 16u; }
+    if (m >> 8) { m >>= 8; t += 8u; }
+    if (m >> 4) { m >>= 4; t += 4u; }
+    if (m >> 2) { m >>= 2; t += 2u; }
+    return t + (uint32_t)(m >> 1);
+#endif
+}
+
+/* Writes the n kept areas' points (the list holds the M chosen areas' priorities; kept: below
+   thr, and of the neq equal to thr the first eq). The points are written backwards (last area
+   first), point q in words 2q and 2q + 1, over the list that the same words may hold (entry k
+   for the k-th chosen area): the q-th kept area is at least the q-th chosen one, so the writes
+   stay at or above the entries still to be read, except near the start when many early
+   entries are dropped; those first T entries are copied aside first. */
+static int ss__dsb_emit(ss__dsb *d, uint32_t n, uint32_t jit, uint32_t seed, uint32_t thr,
+                        uint32_t eq, uint32_t neq)
+{
+    uint32_t L = d->L, kx = ss__key(seed, 1), ky = ss__key(seed, 2), T = 0, i, j, k, q, w, eb;
+    uint32_t *tmp = NULL;
+    uint64_t *lo = (uint64_t *)ss__alloc(sizeof(uint64_t) * ((size_t)L + 1u));
+    void *xy = d->xy;
+    if (!lo) return SS_ERR_NOMEM;
+    if (!d->pr) {
+        for (k = 0, q = 0, eb = 0; k < d->M; ++k) {
+            uint32_t pu = ss__ld(xy, k);
+            if (pu > thr || (pu == thr && eb++ >= eq)) continue;
+            if (2u * q + 1u < k) { /* both words below k: entries still to be read */
+                if (2u * q + 2u > T) T = 2u * q + 2u;
+            } else if (2u * q < k && k > T) { /* word 2q only (2q + 1 = k, read already) */
+                T = k;
+            }
+            ++q;
+        }
+        tmp = (uint32_t *)ss__alloc(sizeof(uint32_t) * T);
+        if (T && !tmp) {
+            ss__free(lo);
+            return SS_ERR_NOMEM;
+        }
+        for (k = 0; k < T; ++k) tmp[k] = ss__ld(xy, k);
+    }
+    for (i = 0; i <= L; ++i) lo[i] = (((uint64_t)i << 32) + L - 1u) / L;
+    k = d->M;
+    q = n;
+    eb = 0; /* equal ones seen (from the end) */
+    for (j = L; j-- > 0;) {
+        uint32_t base = (j + SS__DS_PAD) * d->Wd + SS__DS_PAD;
+        uint64_t wy = lo[j + 1u] - lo[j], ay = (wy * (256u - jit)) >> 9;
+        for (w = d->NW; w-- > 0;) {
+            uint64_t m = d->bits[(size_t)j * d->NW + w];
+            while (m && k) {
+                uint32_t t = ss__top64(m), ci = 64u * w + t, u = base + ci, pu;
+                uint64_t wx, ax;
+                m ^= (uint64_t)1 << t;
+                --k;
+                pu = k < T ? tmp[k] : ss__dsb_pr(d, k);
+                if (pu > thr) continue;
+                if (pu == thr && neq - 1u - eb++ >= eq) continue; /* its rank from the start */
+                if (!q) break;
+                wx = lo[ci + 1u] - lo[ci];
+                ax = (wx * (256u - jit)) >> 9;
+                --q;
+                ss__st(xy, 2u * (size_t)q, (uint32_t)(lo[ci] + ax + (((uint64_t)ss__rand(kx, u) * (wx - 2u * ax)) >> 32)));
+                ss__st(xy, 2u * (size_t)q + 1u, (uint32_t)(lo[j] + ay + (((uint64_t)ss__rand(ky, u) * (wy - 2u * ay)) >> 32)));
+            }
+        }
+    }
+    ss__free(lo);
+    ss__free(tmp);
+    return q == 0 && k == 0 ? (int)n : SS_ERR_ARG; /* the counts always meet */
+}
+
+/* The whole bit-row dartstrat, the contract of ss__ds_run (above). flags: 1 = the AVX2 loops
+   where the processor has them, 2 = the priority list in scratch memory from the start (not
+   in the output buffer); band and rows (a power of two) set the window. The tests vary them
+   all: the bits are the same. */
 static int ss__dsb_run(uint32_t seed, uint32_t n, uint32_t e2, uint32_t jit, uint32_t L,
-                       void *xy, uint32_t *chosen, int simd, uint32_t band, size_t rows)
+                       void *xy, uint32_t *chosen, int flags, uint32_t band, size_t rows)
 {
     ss__dsb d;
-    uint32_t hb = 4, i, j, k = 0, w, b, want, cum, nt, thr, eqleft, nless, out = 0;
-    uint32_t kx = ss__key(seed, 1), ky = ss__key(seed, 2), *tie = NULL;
-    uint64_t *lo = NULL;
+    uint32_t hb = 4, k, b, want, cum, nt, thr, eq, neq, *tie = NULL;
     int res;
     memset(&d, 0, sizeof d);
     d.L = L;
@@ -4156,19 +4252,23 @@ static int ss__dsb_run(uint32_t seed, uint32_t n, uint32_t e2, uint32_t jit, uin
     while (hb < 16u && (1u << hb) < n) ++hb;
     d.hs = 32u - hb;
     d.rmask = rows - 1u;
-    d.avx2 = simd && ss__avx2();
+    d.avx2 = (flags & 1) && ss__avx2();
     d.band = band;
+    d.xy = xy;
+    d.pcap = 2u * n; /* the output buffer's words */
     d.ring = (uint64_t *)ss__alloc(sizeof(uint64_t) * 6u * d.S * rows);
     d.bits = (uint64_t *)ss__alloc(sizeof(uint64_t) * d.NW * (size_t)L);
     d.P = (uint32_t *)ss__alloc(sizeof(uint32_t) * (64u * (size_t)d.NW + 2u));
     d.Q = (uint32_t *)ss__alloc(sizeof(uint32_t) * (64u * (size_t)d.NW + 2u));
     d.hist = (uint32_t *)ss__alloc(sizeof(uint32_t) << hb);
-    d.pcap = n + n / 8u + 64u;
-    d.pr = (uint32_t *)ss__alloc(sizeof(uint32_t) * (size_t)d.pcap);
     d.need = (unsigned char *)ss__alloc((size_t)L + 2u);
     d.und = (unsigned char *)ss__alloc((size_t)L + 2u);
-    lo = (uint64_t *)ss__alloc(sizeof(uint64_t) * ((size_t)L + 1u));
-    if (!d.ring || !d.bits || !d.P || !d.Q || !d.hist || !d.pr || !d.need || !d.und || !lo) {
+    if (flags & 2) {
+        d.pcap = n + n / 8u + 64u;
+        d.pr = (uint32_t *)ss__alloc(sizeof(uint32_t) * (size_t)d.pcap);
+    }
+    if (!d.ring || !d.bits || !d.P || !d.Q || !d.hist || !d.need || !d.und ||
+        ((flags & 2) && !d.pr)) {
         res = SS_ERR_NOMEM;
         goto done;
     }
@@ -4182,7 +4282,8 @@ static int ss__dsb_run(uint32_t seed, uint32_t n, uint32_t e2, uint32_t jit, uin
         res = -100;
         goto done;
     }
-    /* keep the n darts thrown first: the n smallest priorities (ties by raster order) */
+    /* keep the n darts thrown first: the n smallest priorities, of those equal to the n-th
+       the first eq in raster order */
     cum = 0;
     for (b = 0; cum + d.hist[b] < n; ++b) cum += d.hist[b];
     want = n - cum;
@@ -4192,33 +4293,16 @@ static int ss__dsb_run(uint32_t seed, uint32_t n, uint32_t e2, uint32_t jit, uin
         goto done;
     }
     nt = 0;
-    for (i = 0; i < d.M; ++i)
-        if ((d.pr[i] >> d.hs) == b) tie[nt++] = d.pr[i];
-    thr = ss__ds_heapsort(tie, nt, want); /* sorts tie */
-    for (nless = 0; tie[nless] < thr; ++nless) {}
-    eqleft = want - nless;
-    for (i = 0; i <= L; ++i) lo[i] = (((uint64_t)i << 32) + L - 1u) / L;
-    for (j = 0; j < L; ++j) {
-        uint32_t base = (j + SS__DS_PAD) * d.Wd + SS__DS_PAD;
-        uint64_t wy = lo[j + 1u] - lo[j], ay = (wy * (256u - jit)) >> 9;
-        for (w = 0; w < d.NW; ++w) {
-            uint64_t m = d.bits[(size_t)j * d.NW + w];
-            while (m) {
-                uint32_t ci = 64u * w + ss__ctz64(m), u = base + ci, pu = d.pr[k++];
-                uint64_t wx = lo[ci + 1u] - lo[ci], ax = (wx * (256u - jit)) >> 9;
-                m &= m - 1u;
-                if (pu > thr) continue;
-                if (pu == thr) {
-                    if (!eqleft) continue;
-                    --eqleft;
-                }
-                ss__st(xy, 2u * (size_t)out, (uint32_t)(lo[ci] + ax + (((uint64_t)ss__rand(kx, u) * (wx - 2u * ax)) >> 32)));
-                ss__st(xy, 2u * (size_t)out + 1u, (uint32_t)(lo[j] + ay + (((uint64_t)ss__rand(ky, u) * (wy - 2u * ay)) >> 32)));
-                ++out;
-            }
-        }
+    for (k = 0; k < d.M; ++k) {
+        uint32_t pu = ss__dsb_pr(&d, k);
+        if ((pu >> d.hs) == b) tie[nt++] = pu;
     }
-    res = (int)n;
+    thr = ss__ds_heapsort(tie, nt, want); /* sorts tie */
+    for (eq = 0; tie[eq] < thr; ++eq) {}
+    for (neq = eq; neq < nt && tie[neq] == thr; ++neq) {}
+    neq -= eq;      /* priorities equal to thr */
+    eq = want - eq; /* of which kept */
+    res = ss__dsb_emit(&d, n, jit, seed, thr, eq, neq);
 done:
     ss__free(d.ring);
     ss__free(d.bits);
@@ -4228,7 +4312,6 @@ done:
     ss__free(d.pr);
     ss__free(d.need);
     ss__free(d.und);
-    ss__free(lo);
     ss__free(tie);
     return res;
 }

@@ -324,21 +324,52 @@ int main(void)
                             py = cy;
                         }
                         {
-                            static const uint32_t bands[3] = {1, 7, 64}, rows[3] = {4, 16, 256};
+                            static const uint32_t bands[4] = {1, 7, 64, 3}, rows[4] = {4, 16, 256, 8};
                             uint32_t v;
-                            for (v = 0; v < 3; ++v) {
-                                r1 = ss__dsb_run(s, n, e2, jit, L, a, &M1, (int)(v & 1u), bands[v],
-                                                 rows[v]);
+                            for (v = 0; v < 4; ++v) { /* flags v: AVX2 or not, list in place or not */
+                                r1 = ss__dsb_run(s, n, e2, jit, L, a, &M1, (int)v, bands[v], rows[v]);
                                 if (r1 != r2 || M1 != M2 || memcmp(a, b, 8u * n) != 0) ++bad_var;
                             }
                         }
                     }
             CHECK(bad_set == 0, "dartstrat bit rows == site by site, E2 = 1..4 (%u of %u differ)",
                   bad_set, runs);
-            CHECK(bad_var == 0, "dartstrat bit rows: same bits for every loop, band, window (%u differ)",
+            CHECK(bad_var == 0, "dartstrat bit rows: same bits for every loop, band, window, list place (%u differ)",
                   bad_var);
             CHECK(bad_order == 0, "dartstrat: points in raster order of their areas (%u out of order)",
                   bad_order);
+        }
+        /* writing the points over the list they are made from, when most early entries are
+           dropped (no real set does that: the words set aside are then needed): an 8 x 8
+           lattice, every area chosen, the first 31 of the 64 dropped */
+        {
+            ss__dsb d, e;
+            uint64_t bits[8];
+            uint32_t list[64], q;
+            int r1, r2;
+            memset(&d, 0, sizeof d);
+            d.L = 8;
+            d.NW = 1;
+            d.S = 3;
+            d.Wd = 8u + 2u * SS__DS_PAD;
+            d.M = 64;
+            d.bits = bits;
+            for (q = 0; q < 8u; ++q) bits[q] = 0xffu;
+            for (q = 0; q < 64u; ++q) list[q] = q < 31u ? 0xf0000000u + q : q;
+            e = d;
+            e.pr = list;
+            e.xy = b;
+            d.xy = a;
+            memcpy(a, list, sizeof list);
+            r1 = ss__dsb_emit(&d, 33, 128, 7, 63, 1, 1);
+            r2 = ss__dsb_emit(&e, 33, 128, 7, 63, 1, 1);
+            CHECK(r1 == 33 && r2 == 33 && memcmp(a, b, 8u * 33u) == 0,
+                  "dartstrat: points written over their own list = from a separate list (%d %d)", r1, r2);
+            /* and the counts that cannot meet give an error, never a write beyond n */
+            memcpy(a, list, sizeof list);
+            a[66] = 0x5eed;
+            CHECK(ss__dsb_emit(&d, 33, 128, 7, 0xffffffffu, 1, 1) == SS_ERR_ARG && a[66] == 0x5eed,
+                  "dartstrat: inconsistent counts -> error, nothing beyond n written");
         }
         /* other parameters keep their own bound */
         {

@@ -15,11 +15,14 @@
      each: against the reference loop of peers.md (two lowbias32 hashes per point, top 24 bits
      to float, the pair stored), memset of the output, GSL's gsl_qrng_sobol and
      gsl_qrng_halton; PMJ and dartstrat against jittered at 2^20;
+   - blue noise: the least relative radius over 8 seeds at n = 256 .. 2^18 for Poisson, Bridson
+     and dartstrat, and their mean low-frequency power at n = 1024 over jittered's, against
+     the targets (DIR/bluenoise.csv);
    - a spectrum picture per sampler (a point set, the periodogram averaged over several sets,
      radial mean and anisotropy: Lagae and Dutre 2008) at n = 1024, with the effective
      Nyquist frequency and oscillation of Heck et al. 2013.
    Writes DIR/results.csv (sampler,n,integrand,rmse,ns_per_sample,points,seeds),
-   DIR/slopes.csv, DIR/speed.csv, DIR/error_vs_n.png, DIR/error_vs_time.png, DIR/spectrum_<sampler>.png.
+   DIR/slopes.csv, DIR/speed.csv, DIR/bluenoise.csv, DIR/error_vs_n.png, DIR/error_vs_time.png, DIR/spectrum_<sampler>.png.
    Progress goes to stderr. */
 #define _POSIX_C_SOURCE 200809L
 #define STRATSAMP_IMPLEMENTATION
@@ -550,6 +553,94 @@ static const char *who_name(int who)
     case C_GSL_HALTON: return "gsl_halton";
     default: return ss_kind_name((ss_kind)who);
     }
+}
+
+/* ============================== blue-noise quality ============================== */
+
+/* Mean periodogram power over the integer frequencies 0 < |f| < sqrt(n)/2 of the sets of
+   seeds 101 .. 100 + K (n points asked; the sets' own counts used), or -1 on failure. */
+static double low_power(int kind, uint32_t n, int K, uint32_t *ubuf, double *dbl)
+{
+    int r = (int)(sqrt((double)n) / 2.0), W = 2 * r + 1, k, fx, fy, cnt = 0;
+    double *p = (double *)calloc((size_t)W * W, sizeof(double)), sum = 0;
+    if (!p) return -1;
+    for (k = 0; k < K; ++k) {
+        int m = ss_generate_u32((ss_kind)kind, 101u + (uint32_t)k, n, ubuf), i;
+        if (m <= 0) {
+            free(p);
+            return -1;
+        }
+        for (i = 0; i < 2 * m; ++i) dbl[i] = ss_to_double(ubuf[i]);
+        ss_periodogram_add(dbl, (uint32_t)m, r, p);
+    }
+    for (fy = -r; fy <= r; ++fy)
+        for (fx = -r; fx <= r; ++fx) {
+            double f2 = (double)fx * fx + (double)fy * fy;
+            if (f2 == 0 || f2 >= (double)r * r) continue;
+            sum += p[(fy + r) * W + (fx + r)];
+            ++cnt;
+        }
+    free(p);
+    return sum / cnt / K;
+}
+
+/* The blue-noise targets: relative radius rho (least over 8 seeds) at every n, and the
+   low-frequency power at n = 1024 (8 seeds) against jittered's. Prints a table, writes
+   DIR/bluenoise.csv; returns the number of targets missed. */
+static int bluenoise_quality(const char *dir, int quick, uint32_t *ubuf, double *dbl)
+{
+    static const int kinds[3] = {SS_POISSON, SS_BRIDSON, SS_DARTSTRAT};
+    static const double rho_min[3] = {0.70, 0.70, 0.40}, low_max[3] = {0.4, 0.4, 0.6};
+    uint32_t ns[6] = {256, 1024, 4096, 16384, 65536, 262144}, nn = quick ? 4u : 6u, a;
+    double jl = low_power(SS_JITTERED, 1024, 8, ubuf, dbl);
+    int i, missed = 0;
+    char path[1024];
+    FILE *csv;
+    snprintf(path, sizeof path, "%s/bluenoise.csv", dir);
+    csv = fopen(path, "w");
+    if (csv) fprintf(csv, "sampler,n,measure,value,target\n");
+    printf("\nblue noise: least relative radius rho over 8 seeds at each n, and mean periodogram power at\n"
+           "0 < |f| < sqrt(n)/2 (n = 1024, 8 seeds) over jittered's (jittered: %.3f)\n", jl);
+    printf("%-10s", "sampler");
+    for (a = 0; a < nn; ++a) {
+        char lab[32];
+        snprintf(lab, sizeof lab, "rho@%u", ns[a]);
+        printf(" %-11s", lab);
+    }
+    printf(" %8s %s\n", "low/jit", "targets");
+    for (i = 0; i < 3; ++i) {
+        double worst = 1e9, low;
+        int miss = 0;
+        if (!ss_kind_available((ss_kind)kinds[i])) continue;
+        progress("blue noise %s", ss_kind_name((ss_kind)kinds[i]), 0);
+        printf("%-10s", ss_kind_name((ss_kind)kinds[i]));
+        for (a = 0; a < nn; ++a) {
+            double least = 1e9;
+            uint32_t sd;
+            for (sd = 0; sd < 8u; ++sd) {
+                uint64_t d2 = 0;
+                int m = ss_generate_u32((ss_kind)kinds[i], 101u + sd, ns[a], ubuf);
+                double rho;
+                if (m <= 1 || ss_min_distance_u32(ubuf, (uint32_t)m, &d2) != SS_OK) {
+                    least = -1;
+                    break;
+                }
+                rho = ss_rho(sqrt((double)d2) / 4294967296.0, (uint32_t)m);
+                if (rho < least) least = rho;
+            }
+            printf(" %-11.3f", least);
+            if (csv) fprintf(csv, "%s,%u,rho_min,%.4f,%.2f\n", ss_kind_name((ss_kind)kinds[i]), ns[a], least, rho_min[i]);
+            if (least < worst) worst = least;
+        }
+        low = low_power(kinds[i], 1024, 8, ubuf, dbl) / jl;
+        if (csv) fprintf(csv, "%s,1024,low_over_jittered,%.4f,%.2f\n", ss_kind_name((ss_kind)kinds[i]), low, low_max[i]);
+        miss = (worst < rho_min[i]) + (!(low <= low_max[i]));
+        missed += miss;
+        printf(" %8.3f rho >= %.2f, low <= %.1f: %s\n", low, rho_min[i], low_max[i], miss ? "MISSED" : "met");
+    }
+    if (csv) fclose(csv);
+    fflush(stdout);
+    return missed;
 }
 
 /* ============================== spectrum pictures ============================== */
@@ -1090,6 +1181,9 @@ int main(int argc, char **argv)
         fflush(stdout);
     }
 
+    /* ---- blue noise ---- */
+    bluenoise_quality(dir, quick, ubuf, dbl);
+
     /* ---- spectra ---- */
     printf("\nspectral statistics at n = 1024 (Heck et al. 2013), min distance and discrepancies of one set\n");
     printf("%-11s %8s %8s %8s %10s %10s %10s\n", "sampler", "points", "nu_eff", "oscill.", "rho", "l2star",
@@ -1110,7 +1204,7 @@ int main(int argc, char **argv)
         printf("%-11s %8.1f %8.3f %8.2f %10.3f %10.3e %10.3e\n", ss_kind_name((ss_kind)res[i].kind), res[i].spec_n,
                res[i].nu_eff, res[i].osc, ss_rho(d, (uint32_t)m), l2, wd);
     }
-    printf("\nwrote %s/results.csv, speed.csv, error_vs_n.png, error_vs_time.png, spectrum_*.png (%.1f s)\n", dir,
+    printf("\nwrote %s/results.csv, speed.csv, bluenoise.csv, error_vs_n.png, error_vs_time.png, spectrum_*.png (%.1f s)\n", dir,
            now() - t_start);
     free(res);
     free(ubuf);

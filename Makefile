@@ -32,7 +32,7 @@ endif
 TEST_SRCS := $(wildcard tests/test_*.c)
 TEST_BINS := $(patsubst tests/%.c,$(BUILD)/tests/%,$(TEST_SRCS))
 
-.PHONY: all ssgen pathtrace bench-bin tests test bench demo stress cross-test clean glbench
+.PHONY: all ssgen pathtrace bench-bin tests test bench demo stress cross-test clean glbench peers
 all: ssgen pathtrace bench-bin tests $(if $(filter 1,$(GL)),glbench)
 
 ssgen: $(BUILD)/ssgen
@@ -66,8 +66,15 @@ test: all
 	@BUILD=$(BUILD) bash tests/run.sh $(BUILD)
 
 bench: $(BUILD)/benchmark $(if $(filter 1,$(GL)),$(BUILD)/glbench)
-	$(BUILD)/benchmark $(if $(QUICK),--quick) --out $(BUILD)/bench
+	$(BUILD)/benchmark $(if $(QUICK),--quick) --out $(BUILD)/bench $(if $(wildcard $(NPM_DIR)/node_modules/fast-2d-poisson-disk-sampling),--npm $(NPM_DIR))
 	$(if $(filter 1,$(GL)),$(BUILD)/glbench $(if $(QUICK),--quick))
+
+# the npm peer of Bridson (needs node, npm and the network once); make bench then times it
+# side by side with ss_bridson_u32
+NPM_DIR ?= $(BUILD)/npm
+peers:
+	mkdir -p $(NPM_DIR)
+	npm install --prefix $(NPM_DIR) --no-audit --no-fund --no-save fast-2d-poisson-disk-sampling@1.0.3
 
 demo: $(BUILD)/pathtrace
 	$(BUILD)/pathtrace --compare --size 128 --spp 16 --render-dir $(BUILD)/render

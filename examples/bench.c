@@ -1,6 +1,6 @@
 /* bench - run time against error for every sampler built into stratsamp.h.
 
-   usage: bench [--quick] [--out DIR]        (make bench, make bench QUICK=1)
+   usage: bench [--quick] [--out DIR] [--npm NPM_DIR]   (make bench, make bench QUICK=1)
 
    For every available sampler (public API only: ss_kind_available, ss_generate_u32,
    ss_generate), n from 16 to 2^16 (2^18 for the fast ones; 2^12 with --quick), powers of two
@@ -17,7 +17,8 @@
      gsl_qrng_halton; PMJ and dartstrat against jittered at 2^20;
    - blue noise: the least relative radius over 8 seeds at n = 256 .. 2^18 for Poisson, Bridson
      and dartstrat, and their mean low-frequency power at n = 1024 over jittered's, against
-     the targets (DIR/bluenoise.csv);
+     the targets (DIR/bluenoise.csv); with --npm, Bridson at the radius of 2^20 points side by
+     side with the npm package fast-2d-poisson-disk-sampling under node (DIR/peer_npm.csv);
    - a spectrum picture per sampler (a point set, the periodogram averaged over several sets,
      radial mean and anisotropy: Lagae and Dutre 2008) at n = 1024, with the effective
      Nyquist frequency and oscillation of Heck et al. 2013.
@@ -555,6 +556,53 @@ static const char *who_name(int who)
     }
 }
 
+/* ============================== npm peer ============================== */
+
+/* Bridson at the radius ss_generate uses for 2^20 points, side by side with the npm package
+   fast-2d-poisson-disk-sampling (tries = 30) at the same radius, run under node with the
+   package from NPM_DIR/node_modules (make peers installs it there). Prints the ratio and
+   writes DIR/peer_npm.csv; returns 0 when the peer is not there. */
+static int npm_peer(const char *npm_dir, const char *dir, uint32_t *ubuf)
+{
+    double radius = ss_bridson_radius(1u << 20), ours = 1e30, theirs = 0;
+    char cmd[2048], line[256], path[1024];
+    unsigned long cnt = 0;
+    int rep, m = 0;
+    FILE *pp, *csv;
+    snprintf(cmd, sizeof cmd,
+             "NODE_PATH='%s/node_modules' node examples/peer_npm.js %.9g 30 2>/dev/null", npm_dir,
+             radius);
+    pp = popen(cmd, "r");
+    if (!pp) return 0;
+    if (!fgets(line, sizeof line, pp) || sscanf(line, "%lu %lf", &cnt, &theirs) != 2 || !cnt) {
+        pclose(pp);
+        printf("\nnpm peer: not run (node or fast-2d-poisson-disk-sampling missing: make peers)\n");
+        return 0;
+    }
+    pclose(pp);
+    for (rep = 0; rep < 3; ++rep) {
+        double c0 = cpu_now(), t;
+        m = ss_bridson_u32(1, radius, 12, 1u << 21, ubuf);
+        t = cpu_now() - c0;
+        if (m <= 0) return 0;
+        if (t < ours) ours = t;
+    }
+    printf("\nBridson against the npm package fast-2d-poisson-disk-sampling (tries = 30), radius %.6g:\n"
+           "  stratsamp %d points, %.1f ns/point; npm %lu points, %.1f ns/point: %.1fx faster per point\n",
+           radius, m, ours * 1e9 / m, cnt, theirs * 1e9 / (double)cnt,
+           (theirs / (double)cnt) / (ours / m));
+    snprintf(path, sizeof path, "%s/peer_npm.csv", dir);
+    csv = fopen(path, "w");
+    if (csv) {
+        fprintf(csv, "radius,ours_points,ours_ns_per_point,npm_points,npm_ns_per_point,ratio\n");
+        fprintf(csv, "%.9g,%d,%.3f,%lu,%.3f,%.3f\n", radius, m, ours * 1e9 / m, cnt,
+                theirs * 1e9 / (double)cnt, (theirs / (double)cnt) / (ours / m));
+        fclose(csv);
+    }
+    fflush(stdout);
+    return 1;
+}
+
 /* ============================== blue-noise quality ============================== */
 
 /* Mean periodogram power over the integer frequencies 0 < |f| < sqrt(n)/2 of the sets of
@@ -880,7 +928,7 @@ static int sweep_plot(const result *res, int nres, int vs_time, const char *path
 
 int main(int argc, char **argv)
 {
-    const char *dir = "build/bench";
+    const char *dir = "build/bench", *npm_dir = NULL;
     int quick = 0, i, j, f, nres = 0, kinds[SS_KIND_COUNT];
     result *res;
     uint32_t *ubuf, *ubufs[NTHREADS];
@@ -895,6 +943,7 @@ int main(int argc, char **argv)
     for (i = 1; i < argc; ++i) {
         if (strcmp(argv[i], "--quick") == 0) quick = 1;
         else if (strcmp(argv[i], "--out") == 0 && i + 1 < argc) dir = argv[++i];
+        else if (strcmp(argv[i], "--npm") == 0 && i + 1 < argc) npm_dir = argv[++i];
         else {
             fprintf(stderr, "usage: bench [--quick] [--out DIR]\n");
             return 2;
@@ -1183,6 +1232,7 @@ int main(int argc, char **argv)
 
     /* ---- blue noise ---- */
     bluenoise_quality(dir, quick, ubuf, dbl);
+    if (npm_dir) npm_peer(npm_dir, dir, ubuf);
 
     /* ---- spectra ---- */
     printf("\nspectral statistics at n = 1024 (Heck et al. 2013), min distance and discrepancies of one set\n");

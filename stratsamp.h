@@ -4184,7 +4184,9 @@ static int ss__dsb_emit(ss__dsb *d, uint32_t n, uint32_t jit, uint32_t seed, uin
     void *xy = d->xy;
     if (!lo) return SS_ERR_NOMEM;
     if (!d->pr) {
-        for (k = 0, q = 0, eb = 0; k < d->M; ++k) {
+        /* kept entry k has q >= k - (M - n): from k = 2 (M - n) on, 2q >= k needs no copy */
+        uint32_t kend = d->M - n < d->M / 2u ? 2u * (d->M - n) : d->M;
+        for (k = 0, q = 0, eb = 0; k < kend; ++k) {
             uint32_t pu = ss__ld(xy, k);
             if (pu > thr || (pu == thr && eb++ >= eq)) continue;
             if (2u * q + 1u < k) { /* both words below k: entries still to be read */

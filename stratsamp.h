@@ -2754,8 +2754,9 @@ SSDEF int ss_hammersley_u32(uint32_t seed, uint32_t n, uint32_t *xy)
    indexed by the site's position in the padded lattice.
 
    SPEED (one core, -O2, thread CPU time, best of 3, on a shared 2-core machine under load
-   whose speed flips by up to 1.45x): dartstrat 73-84 ns per point at n = 2^20 (32-35x the
-   library's jittered, 2.2-2.4 ns; 80-109 ns, 35-37x before the priority ring); Bridson k = 12
+   whose speed flips by up to 1.45x): dartstrat 18-22 ns per point at n = 2^20 on bit rows
+   with AVX2 (7-9x the library's jittered, 2.2-2.4 ns; make bench: 19.7 ns, 8.5x), 0.32 ms
+   for 12,200 points (73-84 ns, 32-35x, resolved site by site); Bridson k = 12
    (ss_generate at n = 2^20, radius 0.000894, 1048345 points) 270-350 ns per point, 2.0-2.4
    us before (k = 30 annulus); the npm package fast-2d-poisson-disk-sampling (tries = 30) at
    the same radius 3.2-5.1 us per point: 11-16x (at the old radius 0.000767: Bridson k = 12

@@ -421,7 +421,9 @@ SSDEF double ss_bridson_radius(uint32_t n);
    throwing: areas are chosen in a uniformly random order among those still free, and each
    chosen area flags all areas whose lattice distance is below sqrt(exclusion2) steps; the
    first n chosen areas each get one sample, uniform in the central jitter/256 of the area
-   (per axis). L is chosen from n so that the maximal set has at least n areas. */
+   (per axis), written in raster order of the areas (row by row). L is chosen from n so that
+   the maximal set has at least n areas. Expected O(n) time; exclusion2 <= 4 (the defaults)
+   is the fast path (about 8x jittered's time), larger values cost 50x to 350x. */
 typedef struct ss_dartstrat_params {
     uint32_t exclusion2; /* squared exclusion distance in lattice steps, 1..64 (default 4) */
     uint32_t jitter;     /* extent of the sample inside its area, in 1/256 of the area's

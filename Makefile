@@ -32,7 +32,7 @@ endif
 TEST_SRCS := $(wildcard tests/test_*.c)
 TEST_BINS := $(patsubst tests/%.c,$(BUILD)/tests/%,$(TEST_SRCS))
 
-.PHONY: all ssgen pathtrace bench-bin tests test bench demo stress cross-test clean glbench peers
+.PHONY: all ssgen pathtrace bench-bin tests test bench demo stress cross-test clean glbench peers glbench-egl
 all: ssgen pathtrace bench-bin tests $(if $(filter 1,$(GL)),glbench)
 
 ssgen: $(BUILD)/ssgen
@@ -68,6 +68,14 @@ test: all
 bench: $(BUILD)/benchmark $(if $(filter 1,$(GL)),$(BUILD)/glbench)
 	$(BUILD)/benchmark $(if $(QUICK),--quick) --out $(BUILD)/bench $(if $(wildcard $(NPM_DIR)/node_modules/fast-2d-poisson-disk-sampling),--npm $(NPM_DIR))
 	$(if $(filter 1,$(GL)),$(BUILD)/glbench $(if $(QUICK),--quick))
+
+# glbench on a headless EGL context (a real GPU; links libEGL alone) and a copy of the EGL
+# loader beside it, for examples/gpu_table.sh on a GPU machine
+glbench-egl: $(BUILD)/glbench-egl
+$(BUILD)/glbench-egl: examples/glbench.c $(HDR) $(GLHDR) | $(BUILD)
+	$(CC) $(STD) $(WARN) -I. -DGLBENCH_EGL -DGLBENCH_NO_OSMESA $(CFLAGS) -o $@ examples/glbench.c $(LDFLAGS) -lEGL $(LDLIBS)
+	mkdir -p $(BUILD)/egl-libs
+	for l in libEGL.so.1 libGLdispatch.so.0; do p=$$(ldconfig -p | awk -v l=$$l '$$1 == l && /x86-64/ {print $$NF; exit}'); [ -n "$$p" ] && cp -L "$$p" $(BUILD)/egl-libs/; done; true
 
 # the npm peer of Bridson (needs node, npm and the network once); make bench then times it
 # side by side with ss_bridson_u32

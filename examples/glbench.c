@@ -8,12 +8,17 @@
    transfer); the same two with the readback into host memory (ssgl_read_u32) included.
    Each figure is the best of several runs (fewer at large n). The context: OSMesa (the
    default build, make glbench), or with --egl a headless EGL context on the real GPU (build
-   with  cc -std=c99 -O2 -I. -DGLBENCH_EGL examples/glbench.c -lEGL -lOSMesa -lm ). Any GL
-   4.3 context works: the table code below takes an initialised ssgl_context. */
+   with  cc -std=c99 -O2 -I. -DGLBENCH_EGL examples/glbench.c -lEGL -lOSMesa -lm , or add
+   -DGLBENCH_NO_OSMESA and leave out -lOSMesa for a machine without it: examples/gpu_table.sh).
+   Any GL 4.3 context works: the table code below takes an initialised ssgl_context. The last
+   column checks that both GPU paths give the CPU's bits at that n (seed 1); the exit status
+   is 1 if any differs. */
 #define _POSIX_C_SOURCE 199309L
 #define STRATSAMP_IMPLEMENTATION
 #define STRATSAMP_GL_IMPLEMENTATION
+#ifndef GLBENCH_NO_OSMESA
 #define STRATSAMP_GL_OSMESA
+#endif
 #include "stratsamp_gl.h"
 
 #include <stdio.h>
@@ -91,17 +96,21 @@ static int table(ssgl_context *gl, ss_kind kind, int quick)
     static const char *const names[] = {"16", "64", "256", "1024", "4096", "16K", "65.5K",
                                         "262K", "1M", "4.19M"};
     uint32_t *xy = (uint32_t *)malloc(8u * (size_t)4194304u);
+    uint32_t *ref = (uint32_t *)malloc(8u * (size_t)4194304u);
     size_t j;
+    int differ = 0;
     double t_all = now_ms();
-    if (!xy) {
+    if (!xy || !ref) {
         fprintf(stderr, "glbench: out of memory\n");
+        free(xy);
+        free(ref);
         return 1;
     }
     printf("%s on %s (GL %d.%d%s), times in ms, best of several runs\n", ss_kind_name(kind),
            (const char *)gl->gl.GetString(0x1F01 /* GL_RENDERER */), gl->major, gl->minor,
            gl->es ? " ES" : "");
-    printf("%8s %12s %12s %12s %12s %12s\n", "n", "CPU", "GPU frag", "GPU compute",
-           "frag+read", "comp+read");
+    printf("%8s %12s %12s %12s %12s %12s  %s\n", "n", "CPU", "GPU frag", "GPU compute",
+           "frag+read", "comp+read", "GPU bits = CPU bits (frag, comp)");
     for (j = 0; j < sizeof sizes / sizeof sizes[0]; ++j) {
         uint32_t n = sizes[j];
         int reps = n <= 65536u ? (quick ? 5 : 20) : n <= 1048576u ? (quick ? 2 : 5)
@@ -118,6 +127,18 @@ static int table(ssgl_context *gl, ss_kind kind, int quick)
         cell(m, e2);
         cell(fr, e3);
         cell(mr, e4);
+        {
+            int p, same[2];
+            ss_generate_u32(kind, 1, n, ref);
+            for (p = 0; p < 2; ++p) {
+                int r = ssgl_run(gl, kind, 1, 0, n, p ? SSGL_COMPUTE : SSGL_FRAGMENT);
+                if (r > 0) r = ssgl_read_u32(gl, xy);
+                same[p] = r < 0 ? -1 : memcmp(xy, ref, 8u * (size_t)n) == 0;
+                if (same[p] == 0) differ = 1;
+            }
+            printf("  %s, %s", same[0] < 0 ? "n/a" : same[0] ? "same" : "DIFFERENT",
+                   same[1] < 0 ? "n/a" : same[1] ? "same" : "DIFFERENT");
+        }
         printf("\n");
         fflush(stdout);
         if (e1 || e2) {
@@ -125,9 +146,11 @@ static int table(ssgl_context *gl, ss_kind kind, int quick)
             printf("   (%s: %s)\n", ssgl_strerror(e), ssgl_info_log(gl));
         }
     }
-    printf("total %.1f s\n", (now_ms() - t_all) * 1e-3);
+    printf("total %.1f s%s\n", (now_ms() - t_all) * 1e-3,
+           differ ? "; GPU output DIFFERS from the CPU's" : "");
     free(xy);
-    return 0;
+    free(ref);
+    return differ;
 }
 
 #ifdef GLBENCH_EGL
@@ -231,6 +254,12 @@ int main(int argc, char **argv)
         return 2;
 #endif
     }
+#ifdef GLBENCH_NO_OSMESA
+    (void)gl;
+    (void)r;
+    fprintf(stderr, "glbench: built without OSMesa: use --egl\n");
+    return 2;
+#else
     r = ssgl_init_osmesa(&gl);
     if (r < 0) {
         fprintf(stderr, "glbench: %s (%s)\n", ssgl_strerror(r), ssgl_info_log(&gl));
@@ -239,4 +268,5 @@ int main(int argc, char **argv)
     r = table(&gl, kind, quick);
     ssgl_release(&gl);
     return r;
+#endif
 }

@@ -220,12 +220,13 @@ static void op_pad(ss_kind kind, uint32_t seed, uint32_t n, uint32_t dim, uint32
 /* The family functions, each against its documented errors and the ss_generate bits. */
 static void op_family(uint32_t which, uint32_t seed, uint32_t n, uint32_t m, uint32_t i, uint32_t flags)
 {
-    uint32_t o[2] = {0, 0}, *buf = NULL;
+    uint32_t o[2] = {0, 0}, *buf = NULL, guard[4] = {0x5eed5eedu, 0x5eed5eedu, 0x5eed5eedu, 0x5eed5eedu};
     int r = 0;
     uint64_t prod = (uint64_t)n * m;
     int nul = (int)(flags & 1u);
     (void)o; (void)prod; (void)nul; (void)i;
-    /* a buffer of exactly 2 * count words when the count is small, else NULL-or-nothing */
+    /* a buffer of exactly 2 * count words when the count is small; for a count that must be
+       refused (0 or beyond SS__MAX_N) a 4-word guard that must stay untouched */
 #define FAM_BATCH(count, call)                                                                \
     do {                                                                                      \
         uint64_t c_ = (count);                                                                \
@@ -234,8 +235,14 @@ static void op_family(uint32_t which, uint32_t seed, uint32_t n, uint32_t m, uin
             if (!buf) return;                                                                 \
         } else if (!nul && c_ >= 1u && c_ <= SS__MAX_N) {                                     \
             return; /* would write more than we hold */                                      \
+        } else if (!nul) {                                                                    \
+            buf = guard;                                                                      \
         }                                                                                     \
         r = (call);                                                                           \
+        if (buf == guard)                                                                     \
+            REQUIRE(r < 0 && guard[0] == 0x5eed5eedu && guard[3] == 0x5eed5eedu,             \
+                    "family %u: count %llu refused, nothing written (%d)", which,            \
+                    (unsigned long long)c_, r);                                               \
         REQUIRE(documented(r), "family %u: undocumented %d", which, r);                       \
         if (nul) REQUIRE(r < 0, "family %u: NULL buffer accepted", which);                    \
         if (r > 0) {                                                                          \
@@ -386,8 +393,8 @@ static void op_family(uint32_t which, uint32_t seed, uint32_t n, uint32_t m, uin
         if ((flags >> 4) & 1u) want = cap < FUZZ_CAP ? cap : FUZZ_CAP;
         FAM_BATCH(want, (which % 24u) == 20u ? ss_poisson_u32(seed, radius, want, nul ? NULL : buf)
                                             : ss_bridson_u32(seed, radius, k, want, nul ? NULL : buf));
-        if (!nul && (radius <= 0.0 || !(radius < 0.5))) REQUIRE(r == SS_ERR_ARG, "radius %g: %d", radius, r);
-        if (!nul && (which % 24u) == 21u && (k < 1u)) REQUIRE(r == SS_ERR_ARG || r == SS_ERR_TOO_LARGE, "bridson k 0: %d", r);
+        if (!nul && want && (radius <= 0.0 || !(radius < 0.5))) REQUIRE(r == SS_ERR_ARG, "radius %g: %d", radius, r);
+        if (!nul && want && (which % 24u) == 21u && (k < 1u)) REQUIRE(r == SS_ERR_ARG || r == SS_ERR_TOO_LARGE, "bridson k 0: %d", r);
         if (!nul && cap && want >= cap && radius > 0.0 && radius < 0.5 && ((which % 24u) == 20u || k >= 1u))
             REQUIRE(r > 0, "a capacity of ss_poisson_capacity(%g) = %u is enough (got %d)", radius, cap, r);
         if (r > 1) {
@@ -418,7 +425,7 @@ static void op_family(uint32_t which, uint32_t seed, uint32_t n, uint32_t m, uin
         break;
     }
 #undef FAM_BATCH
-    free(buf);
+    if (buf != guard) free(buf);
 }
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);

@@ -2714,8 +2714,10 @@ SSDEF int ss_hammersley_u32(uint32_t seed, uint32_t n, uint32_t *xy)
    this runs 64 sites at a time on bit rows swept in bands (AVX2 for the priorities and
    masks where the processor has it); larger E resolve site by site, following chains of
    earlier neighbours on a stack. Both give the same set (tested). Exactly n points for every n in 1..2^26: L is the least lattice
-   whose maximal set has on average at least n + 2 sqrt(n) + 2 areas (measured sizes for every
-   E in 1..64, spread below 0.31 sqrt(count)); if a set still falls short (never seen), L grows
+   whose maximal set has on average at least n + 2 sqrt(n) + n/2048 + 2 areas (measured sizes
+   for every E in 1..64, spread below 0.31 sqrt(count); E = 2..4 measured again up to L = 8000,
+   12 seeds: the n/2048 covers the model's error, about 3e-4 of the count at E = 4 before that,
+   which made a set of 2^26 fall short); if a set still falls short, L grows
    by 1 + L/128 and the set is made again; of the chosen areas the first n darts are kept (a
    random sequential subset). One sample per kept area, uniform in its central J/256 per axis;
    the points come in raster order of their areas (row by row, bottom to top).
@@ -3426,10 +3428,11 @@ SSDEF int ss_bridson_u32(uint32_t seed, double radius, uint32_t k, uint32_t capa
 /* ---- dart-throw stratified ------------------------------------------------------------------ */
 
 /* Measured size of a maximal set of areas on an L x L lattice: about c2 L^2 + c1 L areas
-   (6 seeds each at L = 200 and 800), for exclusion2 = 1..64, times 2^16 (c2) and 2^8 (c1).
-   The spread is below 0.31 sqrt(count). */
+   (6 seeds each at L = 200 and 800; c2 of exclusion2 = 2..4 from 6 to 12 seeds at L = 1000,
+   4000 and 8000), for exclusion2 = 1..64, times 2^16 (c2) and 2^8 (c1). The spread is below
+   0.31 sqrt(count). */
 static const uint32_t ss__ds_c2[64] = {
-    65536, 23866, 12259, 12259, 9167, 5686, 5686, 5686, 4956, 4334, 3446, 3446, 3446, 2829,
+    65536, 23863, 12254, 12254, 9167, 5686, 5686, 5686, 4956, 4334, 3446, 3446, 3446, 2829,
     2829, 2829, 2664, 2305, 2141, 2141, 1875, 1875, 1875, 1875, 1875, 1645, 1490, 1490, 1490,
     1361, 1361, 1361, 1313, 1313, 1217, 1217, 1191, 1106, 1106, 1106, 1042, 978, 978, 978, 978,
     923, 923, 923, 923, 912, 847, 847, 804, 765, 765, 765, 765, 765, 732, 732, 732, 702, 702,
@@ -3488,12 +3491,12 @@ SSDEF double ss_dartstrat_bound(const ss_dartstrat_params *p, uint32_t lattice)
            (1.0 / 4294967296.0);
 }
 
-/* The first lattice tried for n: the least L with c2 L^2 + c1 L >= n + 2 sqrt(n) + 2 (over
-   6 standard deviations above n). */
+/* The first lattice tried for n: the least L with c2 L^2 + c1 L >= n + 2 sqrt(n) + n/2048 + 2
+   (over 6 standard deviations above n, and the model's own error). */
 static uint32_t ss__ds_lattice(uint32_t n, uint32_t e2)
 {
     uint64_t c2 = ss__ds_c2[e2 - 1u], c1 = ss__ds_c1[e2 - 1u];
-    uint64_t want = (uint64_t)n + 2u * ss__bn_isqrt(n) + 2u, L;
+    uint64_t want = (uint64_t)n + 2u * ss__bn_isqrt(n) + n / 2048u + 2u, L;
     L = ss__bn_isqrt((want << 16) / c2);
     if (L > 8u) L -= 8u;
     if (L < 1u) L = 1u;

@@ -190,7 +190,7 @@ int main(void)
     CHECK(r == 990 && fnv(a, 2u * (uint32_t)r) == 0xb65df6e1u, "bridson pinned bits (%d, %08x)", r,
           fnv(a, 2u * (uint32_t)(r > 0 ? r : 0)));
     r = ss_generate_u32(SS_DARTSTRAT, 1, 1000, a);
-    CHECK(r == 1000 && fnv(a, 2000u) == 0x4d7237e4u, "dartstrat pinned bits (%08x)", fnv(a, 2000u));
+    CHECK(r == 1000 && fnv(a, 2000u) == 0xf0abcf49u, "dartstrat pinned bits (%08x)", fnv(a, 2000u));
 
     /* ---- Poisson and Bridson: never closer than the radius, at most n, maximal ---- */
     for (k = 0; k < 2; ++k) {

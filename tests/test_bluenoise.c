@@ -284,6 +284,7 @@ int main(void)
                 r = ss_dartstrat_u32(21, n, NULL, a, &L);
                 bound = ss__ds_bound2(4, 128, L);
                 CHECK(r == (int)n, "dartstrat n=%u: exactly n (%d)", n, r);
+                CHECK(L == ss__ds_lattice(n, 4), "dartstrat n=%u: the first lattice was enough (%u)", n, L);
                 CHECK(r == (int)n && grid_d2(a, n) >= bound,
                       "dartstrat n=%u: min distance >= bound %.3g", n,
                       sqrt((double)bound) / 4294967296.0);

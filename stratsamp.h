@@ -47,7 +47,7 @@
       Independent random sampling and the core (hash, conversions, ss_generate, padding)
       always stay. A removed kind makes ss_generate return SS_ERR_DISABLED. Sizes at -Os
       (gcc, x86-64, .text added to the 1.6 KB core): stratified 5.4 KB, progressive 4.4 KB,
-      QMC 4.0 KB (2.5 KB with STRATSAMP_NO_SIMD), blue noise 11 KB, analysis 8.5 KB.
+      QMC 4.0 KB (2.5 KB with STRATSAMP_NO_SIMD), blue noise 18 KB, analysis 8.5 KB.
 
    2. THE ONE IDEA
       Every sampler works in 32-bit fixed point: a coordinate is a uint32_t u meaning u / 2^32.

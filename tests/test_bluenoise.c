@@ -1,10 +1,30 @@
 /* bluenoise: Poisson disk (dart throwing), Bridson, dart-throw stratified, min distance. */
+#include <stddef.h>
+/* A counting allocator whose k-th call can be made to fail (0: never). */
+static long t_allocs, t_frees, t_calls, t_fail_at;
+static void *t_malloc(size_t n);
+static void t_free(void *p);
+#define STRATSAMP_MALLOC(sz) t_malloc(sz)
+#define STRATSAMP_FREE(p) t_free(p)
 #define STRATSAMP_IMPLEMENTATION
 #include "stratsamp.h"
 #include "check.h"
 #include <stdlib.h>
 #include <string.h>
 #include <math.h>
+
+static void *t_malloc(size_t n)
+{
+    if (t_fail_at && ++t_calls == t_fail_at) return NULL;
+    ++t_allocs;
+    return malloc(n);
+}
+
+static void t_free(void *p)
+{
+    ++t_frees;
+    free(p);
+}
 
 static uint64_t brute_d2(const uint32_t *xy, uint32_t n)
 {
@@ -371,6 +391,44 @@ int main(void)
             a[66] = 0x5eed;
             CHECK(ss__dsb_emit(&d, 33, 128, 7, 0xffffffffu, 1, 1) == SS_ERR_ARG && a[66] == 0x5eed,
                   "dartstrat: inconsistent counts -> error, nothing beyond n written");
+        }
+        /* every allocation that can fail, failing in turn: SS_ERR_NOMEM, nothing leaked, and the
+           run after it the same bits (bit rows with a growing window and the list moving to
+           scratch, the site-by-site resolution, Poisson, Bridson) */
+        {
+            uint32_t v, bad_code = 0, bad_leak = 0, bad_bits = 0, fails = 0;
+            for (v = 0; v < 5u; ++v) {
+                long k;
+                int ref = 0, r;
+                uint32_t M = 0, nn = v == 1u ? 5u : 3000u, Lv = ss__ds_lattice(nn, v == 2u ? 9u : 4u);
+                for (k = 0;; ++k) {
+                    long before = t_allocs - t_frees;
+                    t_calls = 0;
+                    t_fail_at = k;
+                    switch (v) {
+                    case 0: r = ss__dsb_run(5, nn, 4, 128, Lv, b, &M, 1, 1, 4); break;
+                    case 1: r = ss__dsb_run(5, nn, 4, 128, Lv, b, &M, 0, 2, 8); break;
+                    case 2: r = ss__ds_run(5, nn, 9, 128, Lv, b, &M); break;
+                    case 3: r = ss_poisson_u32(5, 0.02, 4000, b); break;
+                    default: r = ss_bridson_u32(5, 0.02, 12, 4000, b); break;
+                    }
+                    t_fail_at = 0;
+                    if (t_allocs - t_frees != before) ++bad_leak;
+                    if (k == 0) {
+                        ref = r;
+                        memcpy(a, b, 8u * 4000u);
+                        continue;
+                    }
+                    if (t_calls < k) break; /* no k-th allocation: every one has failed once */
+                    ++fails;
+                    if (r != SS_ERR_NOMEM) ++bad_code;
+                }
+                if (ref <= 0 || memcmp(a, b, 8u * (size_t)ref) != 0) ++bad_bits;
+            }
+            CHECK(fails >= 20u && bad_code == 0, "blue noise: each failing allocation -> SS_ERR_NOMEM "
+                  "(%u of %u wrong)", bad_code, fails);
+            CHECK(bad_leak == 0, "blue noise: nothing leaked on any path (%u leaks)", bad_leak);
+            CHECK(bad_bits == 0, "blue noise: the same bits once the allocator works again");
         }
         /* other parameters keep their own bound */
         {

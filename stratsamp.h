@@ -4057,8 +4057,10 @@ static int ss__dsb_sweep(ss__dsb *d, uint32_t r, int *und)
 static int ss__dsb_grow(ss__dsb *d, uint32_t lo, uint32_t hi)
 {
     size_t cap = (d->rmask + 1u) * 2u, rs = 6u * (size_t)d->S;
-    uint64_t *nr = (uint64_t *)ss__alloc(sizeof(uint64_t) * rs * cap);
+    uint64_t *nr;
     uint32_t r;
+    if (cap > (size_t)-1 / sizeof(uint64_t) / rs) return SS_ERR_NOMEM; /* 32-bit size_t */
+    nr = (uint64_t *)ss__alloc(sizeof(uint64_t) * rs * cap);
     if (!nr) return SS_ERR_NOMEM;
     for (r = lo; r <= hi; ++r)
         memcpy(nr + (r & (cap - 1u)) * rs, SS__DSB_ROW(d, r), sizeof(uint64_t) * rs);

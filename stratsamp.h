@@ -3543,6 +3543,43 @@ static uint32_t ss__ds_heapsort(uint32_t *a, uint32_t na, uint32_t k)
     return a[k - 1u];
 }
 
+/* The cut shared by both resolutions, which keep the n darts thrown first: the histogram
+   bucket b of the n-th smallest chosen priority (*want of the n fall in it) ... */
+static uint32_t ss__ds_bucket(const uint32_t *hist, uint32_t n, uint32_t *want)
+{
+    uint32_t b, cum = 0;
+    for (b = 0; cum + hist[b] < n; ++b) cum += hist[b];
+    *want = n - cum;
+    return b;
+}
+
+/* ... then, from that bucket's nt priorities, the n-th smallest thr (returned), *neq of them
+   equal to thr and *eq of those kept (never more than n in all) */
+static uint32_t ss__ds_threshold(uint32_t *tie, uint32_t nt, uint32_t want, uint32_t *eq,
+                                 uint32_t *neq)
+{
+    uint32_t thr = ss__ds_heapsort(tie, nt, want), lt, k; /* sorts tie */
+    for (lt = 0; tie[lt] < thr; ++lt) {}
+    for (k = lt; k < nt && tie[k] == thr; ++k) {}
+    *neq = k - lt;
+    *eq = want - lt;
+    return thr;
+}
+
+/* lo[i] = ceil(i 2^32 / L), i = 0..L: area i spans [lo[i], lo[i + 1]) per axis */
+static void ss__ds_edges(uint64_t *lo, uint32_t L)
+{
+    uint32_t i;
+    for (i = 0; i <= L; ++i) lo[i] = (((uint64_t)i << 32) + L - 1u) / L;
+}
+
+/* one coordinate of the sample of area c: uniform (draw h) in its central jit/256 */
+SS__INLINE uint32_t ss__ds_coord(const uint64_t *lo, uint32_t c, uint32_t jit, uint32_t h)
+{
+    uint64_t w = lo[c + 1u] - lo[c], a = (w * (256u - jit)) >> 9;
+    return (uint32_t)(lo[c] + a + (((uint64_t)h * (w - 2u * a)) >> 32));
+}
+
 /* The resolution of the whole lattice (below); always inlined, so that the calls with the
    offset counts of exclusion2 = 2 .. 4 (2 forward, 4 in all; 4 and 8) run fixed-length,
    unrolled loops. */
@@ -3691,7 +3728,7 @@ static int ss__ds_run(uint32_t seed, uint32_t n, uint32_t e2, uint32_t jit, uint
     ptrdiff_t off[256];
     uint32_t noff = 0, nfut, i, j, M = 0, scap = 1024, kp = ss__key(seed, 0);
     uint32_t *acc_list = NULL, acap;
-    uint32_t kx = ss__key(seed, 1), ky = ss__key(seed, 2), thr, need, cum, b, nt, k, eq;
+    uint32_t kx = ss__key(seed, 1), ky = ss__key(seed, 2), thr, need, b, nt, k, eq, neq;
     size_t WW = (size_t)W * W, out;
     int res = SS_OK, di, dj, norm;
     /* the exclusion offsets, nearest first; the first nfut of them point forward in raster
@@ -3775,11 +3812,8 @@ static int ss__ds_run(uint32_t seed, uint32_t n, uint32_t e2, uint32_t jit, uint
         goto done;
     }
     /* keep the n chosen first: priorities up to the n-th smallest chosen one */
-    cum = 0;
-    for (b = 0; cum + hist[b] < n; ++b) cum += hist[b];
-    need = n - cum;
-    nt = hist[b];
-    tie = (uint32_t *)ss__alloc(sizeof(uint32_t) * nt);
+    b = ss__ds_bucket(hist, n, &need);
+    tie = (uint32_t *)ss__alloc(sizeof(uint32_t) * hist[b]);
     if (!tie) {
         res = SS_ERR_NOMEM;
         goto done;
@@ -3789,17 +3823,13 @@ static int ss__ds_run(uint32_t seed, uint32_t n, uint32_t e2, uint32_t jit, uint
         uint32_t pu = SS__DS_PRIO(acc_list[i]);
         if ((pu >> 16) == b) tie[nt++] = pu;
     }
-    thr = ss__ds_heapsort(tie, nt, need); /* sorts tie */
-    for (eq = 0; tie[eq] < thr; ++eq) {}
-    eq = need - eq; /* how many of the priorities equal to thr are kept (never more than n) */
+    thr = ss__ds_threshold(tie, nt, need, &eq, &neq);
     /* the samples, in the order the areas were resolved: uniform in the central jit/256 of
        each kept area, per axis */
-    for (i = 0; i <= L; ++i) lo[i] = (((uint64_t)i << 32) + L - 1u) / L;
+    ss__ds_edges(lo, L);
     out = 0;
     for (k = 0; k < M; ++k) {
-        uint32_t u = acc_list[k], ci, cj;
-        uint64_t wx, ax, wy, ay;
-        uint32_t pu = SS__DS_PRIO(u);
+        uint32_t u = acc_list[k], ci, cj, pu = SS__DS_PRIO(u);
         if (pu > thr) continue;
         if (pu == thr) {
             if (!eq) continue;
@@ -3807,12 +3837,8 @@ static int ss__ds_run(uint32_t seed, uint32_t n, uint32_t e2, uint32_t jit, uint
         }
         cj = u / W - SS__DS_PAD;
         ci = u - (cj + SS__DS_PAD) * W - SS__DS_PAD;
-        wx = lo[ci + 1u] - lo[ci];
-        ax = (wx * (256u - jit)) >> 9;
-        wy = lo[cj + 1u] - lo[cj];
-        ay = (wy * (256u - jit)) >> 9;
-        ss__st(xy, out++, (uint32_t)(lo[ci] + ax + (((uint64_t)ss__rand(kx, u) * (wx - 2u * ax)) >> 32)));
-        ss__st(xy, out++, (uint32_t)(lo[cj] + ay + (((uint64_t)ss__rand(ky, u) * (wy - 2u * ay)) >> 32)));
+        ss__st(xy, out++, ss__ds_coord(lo, ci, jit, ss__rand(kx, u)));
+        ss__st(xy, out++, ss__ds_coord(lo, cj, jit, ss__rand(ky, u)));
     }
     res = (int)n;
 done:
@@ -4186,7 +4212,7 @@ SS__INLINE uint32_t ss__top64(uint64_t m)
 static int ss__dsb_emit(ss__dsb *d, uint32_t n, uint32_t jit, uint32_t seed, uint32_t thr,
                         uint32_t eq, uint32_t neq)
 {
-    uint32_t L = d->L, kx = ss__key(seed, 1), ky = ss__key(seed, 2), T = 0, i, j, k, q, w, eb;
+    uint32_t L = d->L, kx = ss__key(seed, 1), ky = ss__key(seed, 2), T = 0, j, k, q, w, eb;
     uint32_t *tmp = NULL;
     uint64_t *lo = (uint64_t *)ss__alloc(sizeof(uint64_t) * ((size_t)L + 1u));
     void *xy = d->xy;
@@ -4211,29 +4237,25 @@ static int ss__dsb_emit(ss__dsb *d, uint32_t n, uint32_t jit, uint32_t seed, uin
         }
         for (k = 0; k < T; ++k) tmp[k] = ss__ld(xy, k);
     }
-    for (i = 0; i <= L; ++i) lo[i] = (((uint64_t)i << 32) + L - 1u) / L;
+    ss__ds_edges(lo, L);
     k = d->M;
     q = n;
     eb = 0; /* equal ones seen (from the end) */
     for (j = L; j-- > 0;) {
         uint32_t base = (j + SS__DS_PAD) * d->Wd + SS__DS_PAD;
-        uint64_t wy = lo[j + 1u] - lo[j], ay = (wy * (256u - jit)) >> 9;
         for (w = d->NW; w-- > 0;) {
             uint64_t m = d->bits[(size_t)j * d->NW + w];
             while (m && k) {
                 uint32_t t = ss__top64(m), ci = 64u * w + t, u = base + ci, pu;
-                uint64_t wx, ax;
                 m ^= (uint64_t)1 << t;
                 --k;
                 pu = k < T ? tmp[k] : ss__dsb_pr(d, k);
                 if (pu > thr) continue;
                 if (pu == thr && neq - 1u - eb++ >= eq) continue; /* its rank from the start */
                 if (!q) break;
-                wx = lo[ci + 1u] - lo[ci];
-                ax = (wx * (256u - jit)) >> 9;
                 --q;
-                ss__st(xy, 2u * (size_t)q, (uint32_t)(lo[ci] + ax + (((uint64_t)ss__rand(kx, u) * (wx - 2u * ax)) >> 32)));
-                ss__st(xy, 2u * (size_t)q + 1u, (uint32_t)(lo[j] + ay + (((uint64_t)ss__rand(ky, u) * (wy - 2u * ay)) >> 32)));
+                ss__st(xy, 2u * (size_t)q, ss__ds_coord(lo, ci, jit, ss__rand(kx, u)));
+                ss__st(xy, 2u * (size_t)q + 1u, ss__ds_coord(lo, j, jit, ss__rand(ky, u)));
             }
         }
     }
@@ -4250,7 +4272,7 @@ static int ss__dsb_run(uint32_t seed, uint32_t n, uint32_t e2, uint32_t jit, uin
                        void *xy, uint32_t *chosen, int flags, uint32_t band, size_t rows)
 {
     ss__dsb d;
-    uint32_t hb = 4, k, b, want, cum, nt, thr, eq, neq, *tie = NULL;
+    uint32_t hb = 4, k, b, want, nt, thr, eq, neq, *tie = NULL;
     int res;
     memset(&d, 0, sizeof d);
     d.L = L;
@@ -4294,9 +4316,7 @@ static int ss__dsb_run(uint32_t seed, uint32_t n, uint32_t e2, uint32_t jit, uin
     }
     /* keep the n darts thrown first: the n smallest priorities, of those equal to the n-th
        the first eq in raster order */
-    cum = 0;
-    for (b = 0; cum + d.hist[b] < n; ++b) cum += d.hist[b];
-    want = n - cum;
+    b = ss__ds_bucket(d.hist, n, &want);
     tie = (uint32_t *)ss__alloc(sizeof(uint32_t) * d.hist[b]);
     if (!tie) {
         res = SS_ERR_NOMEM;
@@ -4307,11 +4327,7 @@ static int ss__dsb_run(uint32_t seed, uint32_t n, uint32_t e2, uint32_t jit, uin
         uint32_t pu = ss__dsb_pr(&d, k);
         if ((pu >> d.hs) == b) tie[nt++] = pu;
     }
-    thr = ss__ds_heapsort(tie, nt, want); /* sorts tie */
-    for (eq = 0; tie[eq] < thr; ++eq) {}
-    for (neq = eq; neq < nt && tie[neq] == thr; ++neq) {}
-    neq -= eq;      /* priorities equal to thr */
-    eq = want - eq; /* of which kept */
+    thr = ss__ds_threshold(tie, nt, want, &eq, &neq);
     res = ss__dsb_emit(&d, n, jit, seed, thr, eq, neq);
 done:
     ss__free(d.ring);

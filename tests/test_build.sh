@@ -148,21 +148,20 @@ expect_ok static_l "STRATSAMP_STATIC in two TUs, each with its implementation: l
 expect_ok static_w "STRATSAMP_STATIC in two TUs is clean under -Wall -Wextra -Werror (no unused-function)"
 # the kinds a build keeps give the same bits as the full build
 grep '^kind ' "$B/c_gcc.log" >"$B/full.kinds" 2>/dev/null
+same_kinds() { # JOB LABEL: the kind lines of JOB's log all stand in the full build's
+  local missing
+  [ "$(rc $1)" = 0 ] || return
+  missing=$(grep '^kind ' "$B/$1.log" | grep -vxF -f "$B/full.kinds")
+  if [ -z "$missing" ]; then ok "$2: the kinds it keeps give the full build's bits"
+  else bad "$2 changes the bits of a kind it keeps:"; echo "$missing" | sed 's/^/     | /'; fi
+}
 for f in $optouts ALL; do
   expect_ok "no_$f" "STRATSAMP_NO_$f: compiles, removed kinds give SS_ERR_DISABLED"
-  if [ "$(rc no_$f)" = 0 ]; then
-    missing=$(grep '^kind ' "$B/no_$f.log" | grep -vxF -f "$B/full.kinds")
-    if [ -z "$missing" ]; then ok "STRATSAMP_NO_$f: the kinds left give the full build's bits"
-    else bad "STRATSAMP_NO_$f changes the bits of a kind it keeps:"; echo "$missing" | sed 's/^/     | /'; fi
-  fi
+  same_kinds "no_$f" "STRATSAMP_NO_$f"
 done
 for f in $fams; do
   expect_ok "only_$f" "$f alone (every other family opted out): compiles, the others give SS_ERR_DISABLED"
-  if [ "$(rc only_$f)" = 0 ]; then
-    missing=$(grep '^kind ' "$B/only_$f.log" | grep -vxF -f "$B/full.kinds")
-    if [ -z "$missing" ]; then ok "$f alone: its kinds give the full build's bits"
-    else bad "$f alone changes the bits of its kinds:"; echo "$missing" | sed 's/^/     | /'; fi
-  fi
+  same_kinds "only_$f" "$f alone"
 done
 expect_ok no_ALL_cxx "all STRATSAMP_NO_* together, as C++ (g++ -std=c++11)"
 expect_ok alloc     "STRATSAMP_MALLOC/FREE override: used and balanced (C)"

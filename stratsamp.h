@@ -474,6 +474,7 @@ typedef struct ss_sampler {
     int status_;
     uint32_t gbase_;  /* first slot of grp_ */
     uint32_t grp_[16];
+    float grpf_[16];  /* the same as floats */
     uint32_t kc_[32];          /* the kind's constants that depend on spp alone */
     uint32_t pw_, padd_;       /* SET kinds: the mask and rotation base of the permutation */
     uint32_t ncache_, ccap_;   /* batch kinds: pattern entries allocated, and their capacity */
@@ -537,16 +538,33 @@ SS__GETDEF void ss_get2u(ss_sampler *s, uint32_t out[2])
 }
 SS__GETDEF void ss_get2f(ss_sampler *s, float out[2])
 {
-    uint32_t u[2];
-    ss_get2u(s, u);
-    out[0] = (float)(u[0] >> 8) * (1.0f / 16777216.0f); /* the top 24 bits: never 1.0 */
-    out[1] = (float)(u[1] >> 8) * (1.0f / 16777216.0f);
+    uint32_t k;
+    if (!s) {
+        out[0] = out[1] = 0.0f;
+        return;
+    }
+    k = s->slot_ - s->gbase_;
+    if (k >= 8u) {
+        ss__sampler_fill(s);
+        k = s->slot_ - s->gbase_;
+    }
+    out[0] = s->grpf_[2u * k]; /* the top 24 bits of grp_'s words: never 1.0 */
+    out[1] = s->grpf_[2u * k + 1u];
+    ++s->slot_;
 }
 SS__GETDEF float ss_get1f(ss_sampler *s)
 {
-    uint32_t u[2];
-    ss_get2u(s, u);
-    return (float)(u[0] >> 8) * (1.0f / 16777216.0f);
+    uint32_t k;
+    float f;
+    if (!s) return 0.0f;
+    k = s->slot_ - s->gbase_;
+    if (k >= 8u) {
+        ss__sampler_fill(s);
+        k = s->slot_ - s->gbase_;
+    }
+    f = s->grpf_[2u * k];
+    ++s->slot_;
+    return f;
 }
 /* Frees what init allocated; the sampler is then like a failed one (gets give 0). */
 SSDEF void ss_sampler_release(ss_sampler *s);
@@ -1405,6 +1423,18 @@ SS__INLINE SS__AVX2 void ss__v_store_xy(uint32_t *b, __m256i x, __m256i y)
     __m256i lo = _mm256_unpacklo_epi32(x, y), hi = _mm256_unpackhi_epi32(x, y);
     _mm256_storeu_si256((__m256i *)(void *)b, _mm256_permute2x128_si256(lo, hi, 0x20));
     _mm256_storeu_si256((__m256i *)(void *)(b + 8), _mm256_permute2x128_si256(lo, hi, 0x31));
+}
+
+/* ss__v_store_xy, and the same words as floats (the top 24 bits times 2^-24) at f */
+SS__INLINE SS__AVX2 void ss__v_store_xyf(uint32_t *b, float *f, __m256i x, __m256i y)
+{
+    __m256i lo = _mm256_unpacklo_epi32(x, y), hi = _mm256_unpackhi_epi32(x, y);
+    __m256i a = _mm256_permute2x128_si256(lo, hi, 0x20), c = _mm256_permute2x128_si256(lo, hi, 0x31);
+    __m256 sc = _mm256_set1_ps(1.0f / 16777216.0f);
+    _mm256_storeu_si256((__m256i *)(void *)b, a);
+    _mm256_storeu_si256((__m256i *)(void *)(b + 8), c);
+    _mm256_storeu_ps(f, _mm256_mul_ps(_mm256_cvtepi32_ps(_mm256_srli_epi32(a, 8)), sc));
+    _mm256_storeu_ps(f + 8, _mm256_mul_ps(_mm256_cvtepi32_ps(_mm256_srli_epi32(c, 8)), sc));
 }
 
 SS__INLINE SS__AVX2 __m256i ss__v_hash(__m256i x)
@@ -7913,8 +7943,8 @@ SS__INLINE SS__AVX2 __m256i ss__v_u(uint32_t v)
 /* ss__smp_at_group with AVX2 intrinsics for the SEQ index stage at spp = 2^m and the kinds
    random, Sobol, PJ and PMJ02 (the same steps in the same order: the tests compare the two);
    everything else goes to the portable kernel, compiled for AVX2. */
-SS__AVX2 static void ss__smp_at_group_avx2(const ss_sampler *s, const uint32_t *c,
-                                           uint32_t g0, uint32_t *o)
+SS__AVX2 static int ss__smp_at_group_avx2(const ss_sampler *s, const uint32_t *c,
+                                          uint32_t g0, uint32_t *o, float *of)
 {
     uint32_t kind = s->kind_, m = s->m_, levels = s->jbits_;
     __m256i j, x, y, zero = _mm256_setzero_si256(), one = ss__v_u(1u);
@@ -7949,7 +7979,7 @@ SS__AVX2 static void ss__smp_at_group_avx2(const ss_sampler *s, const uint32_t *
         j = _mm256_sub_epi32(j, _mm256_and_si256(lv, _mm256_cmpeq_epi32(_mm256_max_epu32(j, lv), j)));
     } else {
         ss__smp_at_group_plain(s, c, g0, o);
-        return;
+        return 0;
     }
     if (g0 == 0u) j = _mm256_blend_epi32(j, ss__v_u(s->pidx_), 1);
     switch (kind) {
@@ -8035,9 +8065,10 @@ SS__AVX2 static void ss__smp_at_group_avx2(const ss_sampler *s, const uint32_t *
 #endif
     default:
         ss__smp_at_group_plain(s, c, g0, o);
-        return;
+        return 0;
     }
-    ss__v_store_xy(o, x, y);
+    ss__v_store_xyf(o, of, x, y);
+    return 1;
 }
 #endif
 
@@ -8155,9 +8186,12 @@ static void ss__smp_fill(ss_sampler *s)
     uint32_t g0 = s->slot_ & ~(SS__SMP_G - 1u), l, cl[SS__SMP_NC * SS__SMP_G];
     const uint32_t *cs = cl;
     uint32_t *w = cl;
-    int have = 0;
+    int have = 0, fl = 0; /* fl: the kernel wrote grpf_ too */
     if (s->how_ == SS__SMP_OFF) {
-        for (l = 0; l < 2u * SS__SMP_G; ++l) s->grp_[l] = 0u;
+        for (l = 0; l < 2u * SS__SMP_G; ++l) {
+            s->grp_[l] = 0u;
+            s->grpf_[l] = 0.0f;
+        }
         s->gbase_ = g0;
         return;
     }
@@ -8177,7 +8211,7 @@ static void ss__smp_fill(ss_sampler *s)
     }
     if (s->how_ == SS__SMP_AT) {
 #if SS__X86_AVX2
-        if (s->simd_) ss__smp_at_group_avx2(s, cs, g0, s->grp_);
+        if (s->simd_) fl = ss__smp_at_group_avx2(s, cs, g0, s->grp_, s->grpf_);
         else
 #endif
             ss__smp_at_group_plain(s, cs, g0, s->grp_);
@@ -8195,6 +8229,8 @@ static void ss__smp_fill(ss_sampler *s)
             ss__smp_batch_point(s, c1, g0 + l, s->grp_ + 2u * l);
         }
     }
+    if (!fl)
+        for (l = 0; l < 2u * SS__SMP_G; ++l) s->grpf_[l] = ss__to_float(s->grp_[l]);
     s->gbase_ = g0;
 }
 

@@ -143,7 +143,7 @@ static void test_simd_paths(void)
     for (k = 0; k < (uint32_t)SS_KIND_COUNT; ++k) {
         static const uint32_t spps[] = {1, 4, 64, 100, 1024};
         size_t t;
-        uint32_t bad = 0, badc = 0;
+        uint32_t bad = 0, badc = 0, badf = 0;
         if (!ss_kind_random_access((ss_kind)k)) continue;
         for (t = 0; t < sizeof spps / sizeof spps[0]; ++t) {
             ss_sampler s;
@@ -151,6 +151,7 @@ static void test_simd_paths(void)
             ss_sampler_init(&s, (ss_kind)k, spps[t], 3, 0);
             for (i = 0; i < 5000; ++i) {
                 uint32_t idx = i < 4000 ? i : ss_hash(i), c[SS__SMP_NC * SS__SMP_G], a[16], b[16], l;
+                float f[16];
                 ss_start_pixel_sample(&s, i % 7u, i / 7u, idx);
                 for (g = 0; g < 24; g += 8) {
                     uint32_t c2[SS__SMP_NC * SS__SMP_G];
@@ -158,7 +159,9 @@ static void test_simd_paths(void)
                     if (ss__smp_consts_avx2(&s, s.pseed_, g, c2))
                         for (l = 0; l < SS__SMP_NC * SS__SMP_G; ++l) badc += c[l] != c2[l];
                     ss__smp_at_group_plain(&s, c, g, a);
-                    ss__smp_at_group_avx2(&s, c, g, b);
+                    for (l = 0; l < 16; ++l) f[l] = -1.0f;
+                    if (ss__smp_at_group_avx2(&s, c, g, b, f)) /* its floats: b's top 24 bits */
+                        for (l = 0; l < 16; ++l) badf += f[l] != ss_to_float(b[l]);
                     for (l = 0; l < 16; ++l) bad += a[l] != b[l];
                 }
             }
@@ -168,6 +171,8 @@ static void test_simd_paths(void)
               ss_kind_name((ss_kind)k), bad);
         CHECK(badc == 0, "%s: the AVX2 slot constants equal the portable ones (%u words differ)",
               ss_kind_name((ss_kind)k), badc);
+        CHECK(badf == 0, "%s: the AVX2 kernel's floats are its words' top 24 bits (%u differ)",
+              ss_kind_name((ss_kind)k), badf);
     }
     for (k = 0; k < (uint32_t)SS_KIND_COUNT; ++k) { /* the blue-noise kernels */
         static const uint32_t spps[] = {1, 4, 64, 1024};

@@ -433,7 +433,12 @@ SSDEF int ss_kind_progressive(ss_kind kind);
    PADDING). Exactly: for a kind with random access, slot d of sample i is
        ss_sample_u32(kind, ss_sampler_pixel_seed(&s, px, py, r), spp, i', d)
    with r = 0, i' = i for the sequences (ss_kind_progressive) and r = i / spp, i' = i % spp for
-   the sets. Change the seed for every frame of an animation (or every pass that must not
+   the sets; PMJ02 alone takes its digital form instead of ss_pmj02_at's stochastic walk: the
+   index j = ss_pad_index of slot d through PMJ02's generator matrices, each axis then
+   Owen-scrambled as Sobol's (the Owen seeds of ss_key(ss_pad_seed(seed, d), 0 and 1)). That
+   is the same (0,2)-sequence with the same nets (the walk realises an Owen scramble of these
+   matrices: Helmer, Christensen, Kensler 2021) at the cost of Sobol instead of O(log i) draws;
+   the tests check its nets per pixel and slot directly. Change the seed for every frame of an animation (or every pass that must not
    repeat the last one's samples).
    Indices past spp: for a sequence (random, Halton, Sobol, PJ, PMJ02) any index continues
    the pixel's sequence: every power-of-two prefix of at least spp samples (and, for spp a
@@ -454,8 +459,7 @@ SSDEF int ss_kind_progressive(ss_kind kind);
    one larger block), so each pixel's spp samples are a (0, m, 2)-net in every slot and the
    errors of neighbouring pixels cancel, which moves the error to high screen frequencies.
    Pixel coordinates wrap at 2^((32 - m) / 2) (8192 for spp = 64); samples past spp start a
-   new independent block (round). PMJ02 here is the Owen-scrambled digital form of PMJ02 (the
-   same generator matrices; Laine-Karras hashing instead of the stochastic walk). */
+   new independent block (round). PMJ02 is its digital form here too. */
 typedef struct ss_sampler {
     /* Private: set by ss_sampler_init and changed by the functions below; read none of it. */
     uint32_t kind_, spp_, seed_, flags_;
@@ -7495,7 +7499,6 @@ static void ss__smp_consts(const ss_sampler *s, uint32_t ps, uint32_t g0, uint32
         for (k = 3; k < SS__SMP_NC; ++k) c[k * SS__SMP_G + l] = 0u;
         switch (s->kind_) {
         case SS_RANDOM:
-        case SS_PMJ02:
             c3 = ss__key(c0, 0u);
             c4 = ss__key(c0, 1u);
             break;
@@ -7505,6 +7508,7 @@ static void ss__smp_consts(const ss_sampler *s, uint32_t ps, uint32_t g0, uint32
             c5 = ss__key(c0, 2u);
             break;
         case SS_SOBOL:
+        case SS_PMJ02: /* its digital form: the Owen seeds of x and y */
             c3 = ss__owen_seed(ss__key(c0, 0u));
             c4 = ss__owen_seed(ss__key(c0, 1u));
             break;
@@ -7599,8 +7603,8 @@ SS__INLINE uint32_t ss__pmj02_digital(uint32_t g, uint32_t a)
     /* col: column c of C_x; for C_y the column shifted down, stepped as
        colY_{c+1} = (colY_c << 1) ^ (c even ? colY_c : 0), so no bit leaves the word */
     uint32_t col = 1u, acc = 0, c;
-    for (c = 0; c < 32u; ++c) {
-        if ((g >> c) & 1u) acc ^= col;
+    for (c = 0; g != 0u; ++c, g >>= 1) {
+        if (g & 1u) acc ^= col;
         col = (col << 1) ^ (((c & 1u) != a) ? col : 0u);
     }
     return acc;
@@ -7754,42 +7758,12 @@ SS__SMP_BODY void ss__smp_at_group(const ss_sampler *s, const uint32_t *c, uint3
         break;
 #endif
 #ifndef STRATSAMP_NO_PROGRESSIVE
-    case SS_PMJ02: {
-        /* ss__pmj02_coord walked from the top level down, with no stack: the draw of the
-           chain element at level k fills the digits from k + 1 up to the level visited
-           before it (digit k itself comes from the next element, flipped); hm marks the
-           digits already final, f the flips */
-        uint32_t ax[SS__SMP_G], ay[SS__SMP_G], fx[SS__SMP_G], fy[SS__SMP_G];
-        uint32_t hx[SS__SMP_G], hy[SS__SMP_G], kk;
+    case SS_PMJ02: /* the digital form (see ss_sampler): Sobol's steps with PMJ02's matrices */
         for (l = 0; l < SS__SMP_G; ++l) {
-            ax[l] = ay[l] = j[l];
-            ox[l] = oy[l] = fx[l] = fy[l] = hx[l] = hy[l] = 0u;
-        }
-        for (kk = levels; kk-- > 0u;) {
-            uint32_t bit = (uint32_t)1 << kk, sh = kk + 1u, flip = (uint32_t)1 << (31u - kk);
-            uint32_t tx = ss__pmj02_xor[0][kk] ^ bit, ty = ss__pmj02_xor[1][kk] ^ bit;
-            uint32_t keep = kk < 31u ? 0xffffffffu >> sh : 0u;
-            for (l = 0; l < SS__SMP_G; ++l) {
-                uint32_t mx = 0u - ((ax[l] >> kk) & 1u), my = 0u - ((ay[l] >> kk) & 1u);
-                uint32_t dx = ss__rand(c[3u * SS__SMP_G + l], ax[l]) >> (sh & 31u);
-                uint32_t dy = ss__rand(c[4u * SS__SMP_G + l], ay[l]) >> (sh & 31u);
-                if (kk == 31u) dx = dy = 0u;
-                ox[l] |= dx & ~hx[l] & mx;
-                oy[l] |= dy & ~hy[l] & my;
-                fx[l] ^= flip & mx;
-                fy[l] ^= flip & my;
-                hx[l] = (hx[l] & ~mx) | (keep & mx);
-                hy[l] = (hy[l] & ~my) | (keep & my);
-                ax[l] ^= tx & mx;
-                ay[l] ^= ty & my;
-            }
-        }
-        for (l = 0; l < SS__SMP_G; ++l) {
-            ox[l] = (ox[l] | (ss__rand(c[3u * SS__SMP_G + l], 0u) & ~hx[l])) ^ fx[l];
-            oy[l] = (oy[l] | (ss__rand(c[4u * SS__SMP_G + l], 0u) & ~hy[l])) ^ fy[l];
+            ox[l] = ss__reverse(ss__owen_rev(ss__pmj02_digital(j[l], 0u), c[3u * SS__SMP_G + l]));
+            oy[l] = ss__reverse(ss__owen_rev(ss__pmj02_digital(j[l], 1u), c[4u * SS__SMP_G + l]));
         }
         break;
-    }
     case SS_PJ: {
         /* ss__pj_point with the levels in a fixed loop: the element of level k is the index
            cut to its digits 0..k (base 4), present when digit k is not 0 */
@@ -7996,30 +7970,20 @@ SS__AVX2 static int ss__smp_at_group_avx2(const ss_sampler *s, const uint32_t *c
     }
 #endif
 #ifndef STRATSAMP_NO_PROGRESSIVE
-    case SS_PMJ02: {
-        __m256i kx = ss__v_ld(c + 3u * SS__SMP_G), ky = ss__v_ld(c + 4u * SS__SMP_G);
-        __m256i ax = j, ay = j, fx = zero, fy = zero, hx = zero, hy = zero;
-        uint32_t kk;
+    case SS_PMJ02: { /* ss__pmj02_digital over the index's `levels` bits, then Sobol's steps */
+        __m256i hx = ss__v_ld(c + 3u * SS__SMP_G), hy = ss__v_ld(c + 4u * SS__SMP_G), v = j;
+        uint32_t colx = 1u, coly = 1u, b;
         x = y = zero;
-        for (kk = levels; kk-- > 0u;) {
-            uint32_t bit = (uint32_t)1 << kk, sh = kk + 1u;
-            __m256i flip = ss__v_u((uint32_t)1 << (31u - kk));
-            __m256i keep = ss__v_u(kk < 31u ? 0xffffffffu >> sh : 0u);
-            __m256i tx = ss__v_u(ss__pmj02_xor[0][kk] ^ bit), ty = ss__v_u(ss__pmj02_xor[1][kk] ^ bit);
-            __m256i mx = _mm256_sub_epi32(zero, _mm256_and_si256(ss__v_srl(ax, kk), one));
-            __m256i my = _mm256_sub_epi32(zero, _mm256_and_si256(ss__v_srl(ay, kk), one));
-            __m256i dx = ss__v_srl(ss__v_rand(kx, ax), sh), dy = ss__v_srl(ss__v_rand(ky, ay), sh);
-            x = _mm256_or_si256(x, _mm256_and_si256(_mm256_andnot_si256(hx, dx), mx));
-            y = _mm256_or_si256(y, _mm256_and_si256(_mm256_andnot_si256(hy, dy), my));
-            fx = _mm256_xor_si256(fx, _mm256_and_si256(flip, mx));
-            fy = _mm256_xor_si256(fy, _mm256_and_si256(flip, my));
-            hx = _mm256_or_si256(_mm256_andnot_si256(mx, hx), _mm256_and_si256(keep, mx));
-            hy = _mm256_or_si256(_mm256_andnot_si256(my, hy), _mm256_and_si256(keep, my));
-            ax = _mm256_xor_si256(ax, _mm256_and_si256(tx, mx));
-            ay = _mm256_xor_si256(ay, _mm256_and_si256(ty, my));
+        for (b = 0; b < levels; ++b) {
+            __m256i mk = _mm256_srai_epi32(_mm256_slli_epi32(v, 31), 31);
+            x = _mm256_xor_si256(x, _mm256_and_si256(mk, ss__v_u(colx)));
+            y = _mm256_xor_si256(y, _mm256_and_si256(mk, ss__v_u(coly)));
+            v = _mm256_srli_epi32(v, 1);
+            colx = (colx << 1) ^ ((b & 1u) ? colx : 0u);
+            coly = (coly << 1) ^ ((b & 1u) ? 0u : coly);
         }
-        x = _mm256_xor_si256(_mm256_or_si256(x, _mm256_andnot_si256(hx, ss__v_rand(kx, zero))), fx);
-        y = _mm256_xor_si256(_mm256_or_si256(y, _mm256_andnot_si256(hy, ss__v_rand(ky, zero))), fy);
+        x = ss__v_rev(ss__v_owen_rev(x, hx, ss__v_owen_mul(hx)));
+        y = ss__v_rev(ss__v_owen_rev(y, hy, ss__v_owen_mul(hy)));
         break;
     }
     case SS_PJ: {
@@ -8110,7 +8074,6 @@ SS__AVX2 static int ss__smp_consts_avx2(const ss_sampler *s, uint32_t ps, uint32
     c2 = _mm256_andnot_si256(d0, c2);
     switch (kind) {
     case SS_RANDOM:
-    case SS_PMJ02:
         c3 = ss__v_key_h(h0, 0u);
         c4 = ss__v_key_h(h0, 1u);
         break;
@@ -8120,6 +8083,7 @@ SS__AVX2 static int ss__smp_consts_avx2(const ss_sampler *s, uint32_t ps, uint32
         c5 = ss__v_key_h(h0, 2u);
         break;
     case SS_SOBOL:
+    case SS_PMJ02:
         c3 = ss__v_hash(_mm256_xor_si256(ss__v_key_h(h0, 0u), ss__v_u(0x79c68e4au)));
         c4 = ss__v_hash(_mm256_xor_si256(ss__v_key_h(h0, 1u), ss__v_u(0x79c68e4au)));
         break;

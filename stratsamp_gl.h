@@ -400,8 +400,8 @@ SSGLDEF int ssgl_init_headless(ssgl_context *ctx);
            ...
        }
 
-   Loops: the sampler's loops are short (Halton's 15 digits, PJ's and PMJ02's walks of at most
-   32 steps, jittered's grid search: one step for most spp, up to sqrt(spp) for a prime),
+   Loops: the sampler's loops are short (Halton's 15 digits, PJ's walk and PMJ02's matrix
+   product of at most 32 steps, jittered's grid search: one step for most spp, up to sqrt(spp) for a prime),
    except the cycle walk of a sequence's index order at an spp that is not a power of two: 2
    steps on average, but up to 2^m - spp + 1 (m = ceil(log2 spp)), e.g. 65536 at spp = 65537,
    index 65536, in about one slot in ten, as on the CPU. Mesa's llvmpipe (22.x) ends the loops
@@ -411,7 +411,8 @@ SSGLDEF int ssgl_init_headless(ssgl_context *ctx);
 
    Cost per 2D sample: what the CPU sampler does per slot without its caches: the pixel seed
    and the slot's keys (about 10 hashes), the slot's index order, then the kind: random,
-   Sobol, blue noise a few hashes; PJ and PMJ02 a walk of O(log index) draws; jittered,
+   Sobol, PMJ02 (its digital form, as the CPU sampler's) and blue noise a few hashes; PJ a
+   walk of O(log index) draws; jittered,
    N-rooks, CMJ, Hammersley 4 to 16 32-bit divisions for the cell bounds, and jittered's grid
    the search of ss_jittered_grid (the largest divisor of spp not above sqrt(spp): one step
    for squares and most counts, up to sqrt(spp) for primes); Halton about 25 hashes.
@@ -2441,31 +2442,6 @@ static const char ssgl__sampler_src[] =
     "    }\n"
     "    return uvec2(x, y);\n"
     "}\n"
-    /* ss__pmj02_xor: t_x[k], then t_y[k] */
-    "const uint ssi_pmj02_t[64] = uint[64](\n"
-    "    0x0u, 0x0u, 0x2u, 0x6u, 0x6u, 0xeu, 0x36u, 0x4eu, 0x16u, 0x2eu, 0x276u, 0x6ceu, 0x716u,\n"
-    "    0xc2eu, 0x3076u, 0x40ceu, 0x116u, 0x22eu, 0x20676u, 0x60eceu, 0x61716u, 0xe2c2eu,\n"
-    "    0x367076u, 0x4ec0ceu, 0x170116u, 0x2c022eu, 0x2700676u, 0x6c00eceu, 0x7001716u,\n"
-    "    0xc002c2eu, 0x30007076u, 0x4000c0ceu,\n"
-    "    0x0u, 0x1u, 0x3u, 0x3u, 0x7u, 0x1bu, 0x27u, 0xbu, 0x17u, 0x13bu, 0x367u, 0x38bu, 0x617u,\n"
-    "    0x183bu, 0x2067u, 0x8bu, 0x117u, 0x1033bu, 0x30767u, 0x30b8bu, 0x71617u, 0x1b383bu,\n"
-    "    0x276067u, 0xb808bu, 0x160117u, 0x138033bu, 0x3600767u, 0x3800b8bu, 0x6001617u,\n"
-    "    0x1800383bu, 0x20006067u, 0x808bu);\n"
-    /* ss__pmj02_coord without its stack (Helmer, Christensen, Kensler 2021): the chain
-       i -> (i - 2^k) ^ t_a[k] -> ... -> 0 has falling levels k; each bit of the result is the
-       draw of the first chain element from i whose drawn range covers it, xor the flips */
-    "uint ssi_pmj02_coord(uint key, uint a, uint i)\n"
-    "{\n"
-    "    uint v = 0u, known = 0u, flips = 0u;\n"
-    "    while (i != 0u) {\n"
-    "        uint k = uint(findMSB(i)), sh = 31u - k, m = ((1u << sh) - 1u) & ~known;\n"
-    "        if (k < 31u) v |= (ssi_rand(key, i) >> (k + 1u)) & m;\n"
-    "        known |= m;\n"
-    "        flips |= 1u << sh;\n"
-    "        i = (i - (1u << k)) ^ ssi_pmj02_t[32u * a + k];\n"
-    "    }\n"
-    "    return (v | (ssi_rand(key, 0u) & ~known)) ^ flips;\n"
-    "}\n"
     /* ss__pmj02_digital: the index through PMJ02's generator matrix of axis a, reversed */
     "uint ssi_pmj02_digital(uint g, uint a)\n"
     "{\n"
@@ -2544,8 +2520,9 @@ static const char ssgl__sampler_src[] =
     "    case SS_PJ: return ssi_pj(c, j);\n"
     "    default: break;\n"
     "    }\n"
-    "    return uvec2(ssi_pmj02_coord(ssi_key(c, 0u), 0u, j),\n"
-    "                 ssi_pmj02_coord(ssi_key(c, 1u), 1u, j));\n"
+    /* PMJ02: its digital form, as the CPU sampler */
+    "    return uvec2(ssi_owen(ssi_pmj02_digital(j, 0u), ssi_owen_seed(ssi_key(c, 0u))),\n"
+    "                 ssi_owen(ssi_pmj02_digital(j, 1u), ssi_owen_seed(ssi_key(c, 1u))));\n"
     "}\n"
     /* the same as floats: the top 24 bits times 2^-24 (never 1.0), and the slot's x alone */
     "vec2 ss_sample2f(uint kind, uint spp, uint seed, uint flags, uvec2 pixel, uint index,\n"

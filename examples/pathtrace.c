@@ -30,23 +30,21 @@
       Pixel filter: box (the sample position is uniform within the pixel).
 
    WHERE THE RANDOM NUMBERS COME FROM
-      Every decision reads one coordinate of one 2D dimension pair of stratsamp's padding
-      scheme (stratsamp.h, PADDING): the stream seed of pixel p is ss_key(seed, p), a hash of
-      the global seed and the pixel index, and sample i of the pixel uses point i of each
-      dimension pair of that stream:
-         dim 0          pixel position (x, y) within the pixel
-         dim 1          lens position (concentric disk), read only with --dof
-         dim 2 + 3b     light sample (u, v on the light) at vertex b = 0, 1, ...
-         dim 3 + 3b     BSDF sample (cosine-weighted hemisphere) at vertex b
-         dim 4 + 3b     x: Russian roulette, y: glass reflect / refract choice at vertex b
-      Sample i reads only point i of a dimension, and the dimensions a path does not reach
-      are skipped, never shifted: which point a decision gets does not depend on what the
-      other samples of the pixel did, and a dimension all samples reach sees the whole
-      pattern. Kinds with random
-      access are read point by point (ss_sample_u32); batch-only kinds write each dimension's
-      whole n-point pattern (ss_pad_u32) into a small per-pixel buffer the first time the
-      pixel needs that dimension. Poisson and Bridson may make fewer than n points; samples
-      past the end read independent random points of a stream of their own.
+      stratsamp's renderer sampler (ss_sampler, stratsamp.h section 5): one per render,
+      ss_start_pixel_sample(px, py, i) for sample i of a pixel, then one get per 2D slot, in
+      this order:
+         slot 0          pixel position (x, y) within the pixel
+         slot 1          lens position (concentric disk), used only with --dof
+         slot 2 + 3b     light sample (u, v on the light) at vertex b = 0, 1, ...
+         slot 3 + 3b     BSDF sample (cosine-weighted hemisphere) at vertex b
+         slot 4 + 3b     x: Russian roulette, y: glass reflect / refract choice at vertex b
+      A slot is consumed whether or not its values are used, and a path that ends early reads
+      no further slots, so which point a decision gets never depends on what the other
+      samples of the pixel did: every slot's spp points are one pattern of the kind (its
+      strata and nets), and two slots pair as independent ones would. The sampler keeps the
+      patterns of batch-only kinds (mj, pmj, Poisson, Bridson, dartstrat, dartstrat-jittered,
+      pmj02bn) per pixel while the render stays on it. --blue-noise sets
+      SS_SAMPLER_BLUE_NOISE (screen-space blue-noise error, Sobol and PMJ02).
 
    --compare
       Renders a converged reference (--ref-spp samples per pixel, default 1024, with sobol

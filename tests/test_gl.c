@@ -421,9 +421,24 @@ static uint32_t smp_pairs(uint32_t spp, int few, uint32_t *pairs)
     return b;
 }
 
+/* Slot d of sample i of pattern seed ps, as the sampler defines it: ss_sample_u32, except
+   PMJ02's digital form (the index order of ss_pad_index through PMJ02's matrices, each axis
+   Owen-scrambled as Sobol's). */
+static void smp_definition(ss_kind kind, uint32_t ps, uint32_t spp, uint32_t i, uint32_t d,
+                           uint32_t out[2])
+{
+    if (kind == SS_PMJ02) {
+        uint32_t c = ss_pad_seed(ps, d), j = ss_pad_index(kind, ps, spp, i, d);
+        out[0] = ss__reverse(ss__owen_rev(ss__pmj02_digital(j, 0u), ss__owen_seed(ss_key(c, 0u))));
+        out[1] = ss__reverse(ss__owen_rev(ss__pmj02_digital(j, 1u), ss__owen_seed(ss_key(c, 1u))));
+        return;
+    }
+    ss_sample_u32(kind, ps, spp, i, d, out);
+}
+
 /* The GLSL sampler against the CPU sampler for one configuration: every (pixel, index) pair,
    slots 0 .. 40 (the CPU: ss_start_pixel_sample, then 41 gets), and a few slots far away
-   against the definition (ss_sample_u32 of ss_sampler_pixel_seed; without blue noise).
+   against the definition (smp_definition of ss_sampler_pixel_seed; without blue noise).
    Returns the number of words that differ (all of them when the sampler or the GPU fails). */
 static uint32_t smp_compare(ssgl_context *gl, ss_kind kind, uint32_t spp, uint32_t seed,
                             unsigned flags, int few, int quiet)
@@ -448,8 +463,8 @@ static uint32_t smp_compare(ssgl_context *gl, ss_kind kind, uint32_t spp, uint32
             if (!ss_kind_progressive(kind)) rr = i / spp, i -= rr * spp;
             memcpy(smp_q + 4u * n, pairs + 3u * a, 12);
             smp_q[4u * n + 3u] = far[t];
-            ss_sample_u32(kind, ss_sampler_pixel_seed(&s, px, py, rr), spp, i, far[t],
-                          cpu_buf + 2u * n);
+            smp_definition(kind, ss_sampler_pixel_seed(&s, px, py, rr), spp, i, far[t],
+                           cpu_buf + 2u * n);
         }
     }
     ss_sampler_release(&s);

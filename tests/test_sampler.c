@@ -45,6 +45,13 @@ static void expect_at(const ss_sampler *s, ss_kind k, uint32_t spp, uint32_t px,
         r = i / spp;
         ii = i % spp;
     }
+    if (k == SS_PMJ02) { /* its digital form (see ss_sampler) */
+        uint32_t ps = ss_sampler_pixel_seed(s, px, py, r), c = ss_pad_seed(ps, d);
+        uint32_t j = ss_pad_index(k, ps, spp, ii, d);
+        e[0] = ss__reverse(ss__owen_rev(ss__pmj02_digital(j, 0u), ss__owen_seed(ss_key(c, 0u))));
+        e[1] = ss__reverse(ss__owen_rev(ss__pmj02_digital(j, 1u), ss__owen_seed(ss_key(c, 1u))));
+        return;
+    }
     ss_sample_u32(k, ss_sampler_pixel_seed(s, px, py, r), spp, ii, d, e);
 }
 

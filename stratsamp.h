@@ -478,7 +478,7 @@ typedef struct ss_sampler {
     int status_;
     uint32_t gbase_;  /* first slot of grp_ */
     uint32_t grp_[16];
-    float grpf_[16];  /* the same as floats */
+    float grpf_[16];  /* the same as floats: x of the 8 slots, then their y */
     uint32_t kc_[32];          /* the kind's constants that depend on spp alone */
     uint32_t pw_, padd_;       /* SET kinds: the mask and rotation base of the permutation */
     uint32_t ncache_, ccap_;   /* batch kinds: pattern entries allocated, and their capacity */
@@ -552,8 +552,8 @@ SS__GETDEF void ss_get2f(ss_sampler *s, float out[2])
         ss__sampler_fill(s);
         k = s->slot_ - s->gbase_;
     }
-    out[0] = s->grpf_[2u * k]; /* the top 24 bits of grp_'s words: never 1.0 */
-    out[1] = s->grpf_[2u * k + 1u];
+    out[0] = s->grpf_[k]; /* the top 24 bits of grp_'s words: never 1.0 */
+    out[1] = s->grpf_[8u + k];
     ++s->slot_;
 }
 SS__GETDEF float ss_get1f(ss_sampler *s)
@@ -566,7 +566,7 @@ SS__GETDEF float ss_get1f(ss_sampler *s)
         ss__sampler_fill(s);
         k = s->slot_ - s->gbase_;
     }
-    f = s->grpf_[2u * k];
+    f = s->grpf_[k];
     ++s->slot_;
     return f;
 }
@@ -1429,16 +1429,14 @@ SS__INLINE SS__AVX2 void ss__v_store_xy(uint32_t *b, __m256i x, __m256i y)
     _mm256_storeu_si256((__m256i *)(void *)(b + 8), _mm256_permute2x128_si256(lo, hi, 0x31));
 }
 
-/* ss__v_store_xy, and the same words as floats (the top 24 bits times 2^-24) at f */
+/* ss__v_store_xy, and the same words as floats (the top 24 bits times 2^-24): the 8 x at f,
+   the 8 y at f + 8 (straight from the registers, so a get's floats wait on no shuffle) */
 SS__INLINE SS__AVX2 void ss__v_store_xyf(uint32_t *b, float *f, __m256i x, __m256i y)
 {
-    __m256i lo = _mm256_unpacklo_epi32(x, y), hi = _mm256_unpackhi_epi32(x, y);
-    __m256i a = _mm256_permute2x128_si256(lo, hi, 0x20), c = _mm256_permute2x128_si256(lo, hi, 0x31);
     __m256 sc = _mm256_set1_ps(1.0f / 16777216.0f);
-    _mm256_storeu_si256((__m256i *)(void *)b, a);
-    _mm256_storeu_si256((__m256i *)(void *)(b + 8), c);
-    _mm256_storeu_ps(f, _mm256_mul_ps(_mm256_cvtepi32_ps(_mm256_srli_epi32(a, 8)), sc));
-    _mm256_storeu_ps(f + 8, _mm256_mul_ps(_mm256_cvtepi32_ps(_mm256_srli_epi32(c, 8)), sc));
+    _mm256_storeu_ps(f, _mm256_mul_ps(_mm256_cvtepi32_ps(_mm256_srli_epi32(x, 8)), sc));
+    _mm256_storeu_ps(f + 8, _mm256_mul_ps(_mm256_cvtepi32_ps(_mm256_srli_epi32(y, 8)), sc));
+    ss__v_store_xy(b, x, y);
 }
 
 SS__INLINE SS__AVX2 __m256i ss__v_hash(__m256i x)
@@ -3140,6 +3138,19 @@ static void ss__sobol_block(uint32_t i0, uint32_t h0, uint32_t h1, uint32_t h2, 
 }
 
 #if SS__X86_AVX2
+
+/* ss__v_sobol_d1r for v < 2^bits: the steps that move no bit left out */
+SS__INLINE SS__AVX2 __m256i ss__v_sobol_d1r_bits(__m256i v, uint32_t bits)
+{
+    const __m256i m1 = _mm256_set1_epi32(0x55555555), m2 = _mm256_set1_epi32(0x33333333);
+    const __m256i m4 = _mm256_set1_epi32(0x0f0f0f0f), m8 = _mm256_set1_epi32(0x00ff00ff);
+    v = _mm256_xor_si256(v, _mm256_and_si256(_mm256_srli_epi32(v, 1), m1));
+    v = _mm256_xor_si256(v, _mm256_and_si256(_mm256_srli_epi32(v, 2), m2));
+    v = _mm256_xor_si256(v, _mm256_and_si256(_mm256_srli_epi32(v, 4), m4));
+    if (bits > 8u) v = _mm256_xor_si256(v, _mm256_and_si256(_mm256_srli_epi32(v, 8), m8));
+    if (bits > 16u) v = _mm256_xor_si256(v, _mm256_srli_epi32(v, 16));
+    return v;
+}
 
 SS__INLINE SS__AVX2 __m256i ss__v_sobol_d1r(__m256i v)
 {
@@ -7425,7 +7436,7 @@ SSDEF int ss_generate_d(ss_kind kind, uint32_t seed, uint32_t n, double *xy)
    SS__SMP_CSLOTS slots, so a renderer that stays on a pixel pays for them once per pixel. */
 #define SS__SMP_G 8u
 #define SS__SMP_CSLOTS 32u
-#define SS__SMP_NC 10u
+#define SS__SMP_NC 14u
 #define SS__SMP_MAX_SPP 0x1000000u
 #define SS__SMP_EMPTY 0xfffffff8u /* gbase_ of no group: slot - gbase_ >= SS__SMP_G for every
                                      slot below 2^32 - 8 */
@@ -7478,9 +7489,28 @@ SS__INLINE uint32_t ss__smp_pad(const ss_sampler *s, uint32_t h, uint32_t hh, ui
     return i;
 }
 
+#ifndef STRATSAMP_NO_PROGRESSIVE
+/* PJ's first level, made per slot with its constants: point b (b < 4) of the slot's pattern
+   (ss__pj_point: point 0 and its three children), x at t[8 b], y at t[8 (4 + b)] (rows of
+   SS__SMP_G lanes). A point's walk starts from point (index & 3) and goes on from level 1. */
+static void ss__smp_pj_level0(uint32_t kx, uint32_t ky, uint32_t kc, uint32_t *t)
+{
+    uint32_t x0 = ss__rand(kx, 0u), y0 = ss__rand(ky, 0u), cbit = ss__rand(kc, 1u) >> 31, b;
+    t[0] = x0;
+    t[4u * SS__SMP_G] = y0;
+    for (b = 1; b < 4u; ++b) {
+        uint32_t flx = (b == 1u || (b == 2u) == (cbit != 0u)) ? 0x80000000u : 0u;
+        uint32_t fly = (b == 1u || (b == 2u) != (cbit != 0u)) ? 0x80000000u : 0u;
+        t[b * SS__SMP_G] = ((x0 ^ flx) & 0x80000000u) | (ss__rand(kx, b) >> 1);
+        t[(4u + b) * SS__SMP_G] = ((y0 ^ fly) & 0x80000000u) | (ss__rand(ky, b) >> 1);
+    }
+}
+#endif
+
 /* The constants of the group of slots g0 .. g0 + 7 of the pixel seed ps, as SS__SMP_NC rows
    of SS__SMP_G lanes: row 0 the pattern seed, rows 1, 2 the index order (the two Owen keys,
-   or the permutation's key and rotation), rows 3 .. 5 the keys the kind derives from the
+   or the permutation's key and rotation), rows 3 .. 5 (PJ: also 6 .. 13, its first level) the
+   keys the kind derives from the
    pattern seed (the same as its ss__at_<fn> derives, for the kernels below). */
 static void ss__smp_consts(const ss_sampler *s, uint32_t ps, uint32_t g0, uint32_t *c)
 {
@@ -7506,6 +7536,9 @@ static void ss__smp_consts(const ss_sampler *s, uint32_t ps, uint32_t g0, uint32
             c3 = ss__key(c0, 0u);
             c4 = ss__key(c0, 1u);
             c5 = ss__key(c0, 2u);
+#ifndef STRATSAMP_NO_PROGRESSIVE
+            ss__smp_pj_level0(c3, c4, c5, c + 6u * SS__SMP_G + l);
+#endif
             break;
         case SS_SOBOL:
         case SS_PMJ02: /* its digital form: the Owen seeds of x and y */
@@ -7767,12 +7800,13 @@ SS__SMP_BODY void ss__smp_at_group(const ss_sampler *s, const uint32_t *c, uint3
     case SS_PJ: {
         /* ss__pj_point with the levels in a fixed loop: the element of level k is the index
            cut to its digits 0..k (base 4), present when digit k is not 0 */
-        uint32_t x[SS__SMP_G], y[SS__SMP_G], kk;
-        for (l = 0; l < SS__SMP_G; ++l) {
-            x[l] = ss__rand(c[3u * SS__SMP_G + l], 0u);
-            y[l] = ss__rand(c[4u * SS__SMP_G + l], 0u);
+        uint32_t x[SS__SMP_G], y[SS__SMP_G], kk, b0m = levels ? 3u : 0u;
+        for (l = 0; l < SS__SMP_G; ++l) { /* level 0 from the slot's table */
+            uint32_t b0 = j[l] & b0m;
+            x[l] = c[(6u + b0) * SS__SMP_G + l];
+            y[l] = c[(10u + b0) * SS__SMP_G + l];
         }
-        for (kk = 0; 2u * kk < levels; ++kk) {
+        for (kk = 1; 2u * kk < levels; ++kk) {
             uint32_t sh = 31u - kk, bit = (uint32_t)1 << sh, top = 0xffffffffu << sh;
             uint32_t nn = (uint32_t)1 << (2u * kk), lowm = nn - 1u, cutm = kk < 15u ? 4u * nn - 1u : 0xffffffffu;
             for (l = 0; l < SS__SMP_G; ++l) {
@@ -7965,7 +7999,7 @@ SS__AVX2 static int ss__smp_at_group_avx2(const ss_sampler *s, const uint32_t *c
     case SS_SOBOL: {
         __m256i hx = ss__v_ld(c + 3u * SS__SMP_G), hy = ss__v_ld(c + 4u * SS__SMP_G);
         x = ss__v_rev(ss__v_owen_rev(j, hx, ss__v_owen_mul(hx)));
-        y = ss__v_rev(ss__v_owen_rev(ss__v_sobol_d1r(j), hy, ss__v_owen_mul(hy)));
+        y = ss__v_rev(ss__v_owen_rev(ss__v_sobol_d1r_bits(j, levels), hy, ss__v_owen_mul(hy)));
         break;
     }
 #endif
@@ -7989,10 +8023,18 @@ SS__AVX2 static int ss__smp_at_group_avx2(const ss_sampler *s, const uint32_t *c
     case SS_PJ: {
         __m256i kx = ss__v_ld(c + 3u * SS__SMP_G), ky = ss__v_ld(c + 4u * SS__SMP_G);
         __m256i kc = ss__v_ld(c + 5u * SS__SMP_G), two = ss__v_u(2u);
+        __m256i b0 = _mm256_and_si256(j, ss__v_u(levels ? 3u : 0u));
+        __m256i s1 = _mm256_cmpeq_epi32(b0, one), s2 = _mm256_cmpeq_epi32(b0, two);
+        __m256i s3 = _mm256_cmpeq_epi32(b0, ss__v_u(3u));
         uint32_t kk;
-        x = ss__v_rand(kx, zero);
-        y = ss__v_rand(ky, zero);
-        for (kk = 0; 2u * kk < levels; ++kk) {
+        /* level 0 from the slot's table (ss__smp_pj_level0) */
+        x = _mm256_blendv_epi8(ss__v_ld(c + 6u * SS__SMP_G), ss__v_ld(c + 7u * SS__SMP_G), s1);
+        x = _mm256_blendv_epi8(x, ss__v_ld(c + 8u * SS__SMP_G), s2);
+        x = _mm256_blendv_epi8(x, ss__v_ld(c + 9u * SS__SMP_G), s3);
+        y = _mm256_blendv_epi8(ss__v_ld(c + 10u * SS__SMP_G), ss__v_ld(c + 11u * SS__SMP_G), s1);
+        y = _mm256_blendv_epi8(y, ss__v_ld(c + 12u * SS__SMP_G), s2);
+        y = _mm256_blendv_epi8(y, ss__v_ld(c + 13u * SS__SMP_G), s3);
+        for (kk = 1; 2u * kk < levels; ++kk) {
             uint32_t sh = 31u - kk, nn = (uint32_t)1 << (2u * kk);
             uint32_t cutm = kk < 15u ? 4u * nn - 1u : 0xffffffffu;
             __m256i bit = ss__v_u((uint32_t)1 << sh), top = ss__v_u(0xffffffffu << sh);
@@ -8077,11 +8119,30 @@ SS__AVX2 static int ss__smp_consts_avx2(const ss_sampler *s, uint32_t ps, uint32
         c3 = ss__v_key_h(h0, 0u);
         c4 = ss__v_key_h(h0, 1u);
         break;
-    case SS_PJ:
+    case SS_PJ: { /* and ss__smp_pj_level0's table */
+        __m256i x0, y0, cb, top = ss__v_u(0x80000000u);
         c3 = ss__v_key_h(h0, 0u);
         c4 = ss__v_key_h(h0, 1u);
         c5 = ss__v_key_h(h0, 2u);
+        x0 = ss__v_rand(c3, z);
+        y0 = ss__v_rand(c4, z);
+        cb = _mm256_and_si256(ss__v_rand(c5, ss__v_u(1u)), top); /* c: the top bit */
+        _mm256_storeu_si256((__m256i *)(void *)(c + 6u * SS__SMP_G), x0);
+        _mm256_storeu_si256((__m256i *)(void *)(c + 10u * SS__SMP_G), y0);
+        for (k = 1; k < 4u; ++k) {
+            /* b = 1: both halves flip; b = 2: x's when c, else y's; b = 3: the other */
+            __m256i fx = k == 1u ? top : k == 2u ? cb : _mm256_xor_si256(cb, top);
+            __m256i fy = k == 1u ? top : k == 2u ? _mm256_xor_si256(cb, top) : cb;
+            __m256i bk = ss__v_u(k);
+            _mm256_storeu_si256((__m256i *)(void *)(c + (6u + k) * SS__SMP_G),
+                                _mm256_or_si256(_mm256_and_si256(_mm256_xor_si256(x0, fx), top),
+                                                ss__v_srl(ss__v_rand(c3, bk), 1u)));
+            _mm256_storeu_si256((__m256i *)(void *)(c + (10u + k) * SS__SMP_G),
+                                _mm256_or_si256(_mm256_and_si256(_mm256_xor_si256(y0, fy), top),
+                                                ss__v_srl(ss__v_rand(c4, bk), 1u)));
+        }
         break;
+    }
     case SS_SOBOL:
     case SS_PMJ02:
         c3 = ss__v_hash(_mm256_xor_si256(ss__v_key_h(h0, 0u), ss__v_u(0x79c68e4au)));
@@ -8100,7 +8161,8 @@ SS__AVX2 static int ss__smp_consts_avx2(const ss_sampler *s, uint32_t ps, uint32
     _mm256_storeu_si256((__m256i *)(void *)(c + 3u * SS__SMP_G), c3);
     _mm256_storeu_si256((__m256i *)(void *)(c + 4u * SS__SMP_G), c4);
     _mm256_storeu_si256((__m256i *)(void *)(c + 5u * SS__SMP_G), c5);
-    for (k = 6; k < SS__SMP_NC; ++k) _mm256_storeu_si256((__m256i *)(void *)(c + k * SS__SMP_G), z);
+    if (kind != (uint32_t)SS_PJ)
+        for (k = 6; k < SS__SMP_NC; ++k) _mm256_storeu_si256((__m256i *)(void *)(c + k * SS__SMP_G), z);
     return 1;
 }
 #endif
@@ -8186,15 +8248,14 @@ static void ss__smp_fill(ss_sampler *s)
 #endif
             ss__smp_bn_group(s, cs, s->grp_);
     } else {
-        uint32_t c1[SS__SMP_NC * SS__SMP_G];
-        for (l = 0; l < SS__SMP_G; ++l) {
-            uint32_t k;
-            for (k = 0; k < SS__SMP_NC; ++k) c1[k * SS__SMP_G] = cs[k * SS__SMP_G + l];
-            ss__smp_batch_point(s, c1, g0 + l, s->grp_ + 2u * l);
-        }
+        for (l = 0; l < SS__SMP_G; ++l) /* lane l's constants: (cs + l)[k * SS__SMP_G] */
+            ss__smp_batch_point(s, cs + l, g0 + l, s->grp_ + 2u * l);
     }
     if (!fl)
-        for (l = 0; l < 2u * SS__SMP_G; ++l) s->grpf_[l] = ss__to_float(s->grp_[l]);
+        for (l = 0; l < SS__SMP_G; ++l) {
+            s->grpf_[l] = ss__to_float(s->grp_[2u * l]);
+            s->grpf_[SS__SMP_G + l] = ss__to_float(s->grp_[2u * l + 1u]);
+        }
     s->gbase_ = g0;
 }
 

@@ -167,8 +167,8 @@ static void test_simd_paths(void)
                         for (l = 0; l < SS__SMP_NC * SS__SMP_G; ++l) badc += c[l] != c2[l];
                     ss__smp_at_group_plain(&s, c, g, a);
                     for (l = 0; l < 16; ++l) f[l] = -1.0f;
-                    if (ss__smp_at_group_avx2(&s, c, g, b, f)) /* its floats: b's top 24 bits */
-                        for (l = 0; l < 16; ++l) badf += f[l] != ss_to_float(b[l]);
+                    if (ss__smp_at_group_avx2(&s, c, g, b, f)) /* its floats: x then y, b's top 24 bits */
+                        for (l = 0; l < 16; ++l) badf += f[l] != ss_to_float(b[2u * (l % 8u) + l / 8u]);
                     for (l = 0; l < 16; ++l) bad += a[l] != b[l];
                 }
             }

@@ -467,8 +467,9 @@ typedef struct ss_sampler {
     uint32_t simd_;   /* the AVX2 kernels may run */
     uint32_t how_;    /* how a slot is made (internal) */
     uint32_t hseed_;  /* hashed seed */
-    uint32_t idx_, slot_;  /* the current sample index; the next slot */
+    uint32_t slot_;   /* the next slot */
     uint32_t px_, py_, pr_, pok_; /* the pixel and round of pseed_ (pok_: computed) */
+    uint32_t quick_;  /* the inline start may run: 1 with the SEQ index stage, 2 without */
     uint32_t pseed_;  /* seed of the current pixel and round */
     uint32_t pidx_;   /* the index within the pattern (blue noise: the round) */
     uint32_t rev_;    /* the reversed index bits the index scrambles start from */
@@ -507,14 +508,13 @@ SSDEF int ss_sampler_init(ss_sampler *s, ss_kind kind, uint32_t spp, uint32_t se
 SSDEF size_t ss_sampler_buffer_size(ss_kind kind, uint32_t spp, unsigned flags, uint32_t slots);
 SSDEF int ss_sampler_init_buffer(ss_sampler *s, ss_kind kind, uint32_t spp, uint32_t seed,
                                  unsigned flags, void *buf, size_t bytes);
-/* Starts sample `index` of pixel (px, py): the next get is slot 0. Any values; cannot fail. */
-SSDEF void ss_start_pixel_sample(ss_sampler *s, uint32_t px, uint32_t py, uint32_t index);
 /* The next slot as fixed point (u / 2^32), as floats in [0,1) (the top 24 bits of the same
    words, never 1.0), and its x alone as a float. */
 /* (Defined here, inline, so that a renderer's loop pays no call for a get: they read the
    group of 8 slots that ss__sampler_fill, the one call, makes at once. An uninitialised
    sampler's group is zeros that the fill keeps giving.) */
 SSDEF void ss__sampler_fill(ss_sampler *s);
+SSDEF void ss__sampler_start(ss_sampler *s, uint32_t px, uint32_t py, uint32_t index);
 #if defined(__cplusplus) || (defined(__STDC_VERSION__) && __STDC_VERSION__ >= 199901L)
 #define SS__GETDEF static inline
 #elif defined(_MSC_VER)
@@ -524,6 +524,20 @@ SSDEF void ss__sampler_fill(ss_sampler *s);
 #else
 #define SS__GETDEF static
 #endif
+/* Starts sample `index` of pixel (px, py): the next get is slot 0. Any values; cannot fail.
+   (Inline too: the next sample of the same pixel, below spp, of a kind with random access
+   needs a few stores; anything else is ss__sampler_start.) */
+SS__GETDEF void ss_start_pixel_sample(ss_sampler *s, uint32_t px, uint32_t py, uint32_t index)
+{
+    if (s && s->quick_ && px == s->px_ && py == s->py_ && index < s->spp_ && s->pr_ == 0u) {
+        s->slot_ = 0;
+        s->gbase_ = 0xfffffff8u; /* no group */
+        s->pidx_ = index;
+        s->ixhow_ = s->quick_ + 2u; /* 3, 4: the index stage still to make (by the fill) */
+        return;
+    }
+    ss__sampler_start(s, px, py, index);
+}
 SS__GETDEF void ss_get2u(ss_sampler *s, uint32_t out[2])
 {
     uint32_t k;
@@ -8207,12 +8221,28 @@ SS__AVX2 static void ss__smp_bn_group_avx2(const ss_sampler *s, const uint32_t *
 #endif
 
 /* Makes the group of slots that holds slot_. */
+/* The inline start's index stage, as ss__sampler_start makes it for an index below spp
+   (ixhow_ 3: a sequence at spp = 2^m, 4: any other kind with random access). */
+SS__INLINE void ss__smp_ready(ss_sampler *s)
+{
+    if (s->ixhow_ >= 3u) {
+        uint32_t m = s->m_;
+        s->jbits_ = m;
+        if (s->ixhow_ == 3u) {
+            s->rev_ = m ? ss__reverse((s->pidx_ & (((uint32_t)1 << m) - 1u)) << (32u - m)) : 0u;
+            s->ixhow_ = 1u;
+        } else
+            s->ixhow_ = 0u;
+    }
+}
+
 static void ss__smp_fill(ss_sampler *s)
 {
     uint32_t g0 = s->slot_ & ~(SS__SMP_G - 1u), l, cl[SS__SMP_NC * SS__SMP_G];
     const uint32_t *cs = cl;
     uint32_t *w = cl;
     int have = 0, fl = 0; /* fl: the kernel wrote grpf_ too */
+    ss__smp_ready(s);
     if (s->how_ == SS__SMP_OFF) {
         for (l = 0; l < 2u * SS__SMP_G; ++l) {
             s->grp_[l] = 0u;
@@ -8377,9 +8407,15 @@ static void ss__smp_setup(ss_sampler *s, ss_kind kind, uint32_t spp, uint32_t se
     s->ccap_ = 256u;
     s->simd_ = (uint32_t)ss__avx2();
     ss__smp_kind_setup(s);
+    /* what ss__sampler_start does for an index below spp of the same pixel (round 0), done
+       inline: a sequence at spp = 2^m takes the index stage of ixhow_ 1, every other kind with
+       random access none */
+    s->quick_ = 0;
+    if (s->how_ == SS__SMP_AT)
+        s->quick_ = ss__kind_order[kind] == SS__ORDER_SEQ && (spp & (spp - 1u)) == 0u ? 1u : 2u;
     s->pok_ = 0;
     s->cvalid_ = 0;
-    ss_start_pixel_sample(s, 0, 0, 0);
+    ss__sampler_start(s, 0, 0, 0);
 }
 
 /* 4-byte aligned start of a caller's buffer */
@@ -8458,14 +8494,13 @@ SSDEF int ss_sampler_status(const ss_sampler *s)
     return s->status_;
 }
 
-SSDEF void ss_start_pixel_sample(ss_sampler *s, uint32_t px, uint32_t py, uint32_t index)
+SSDEF void ss__sampler_start(ss_sampler *s, uint32_t px, uint32_t py, uint32_t index)
 {
     uint32_t r = 0, i = index;
     if (!s) return;
     s->slot_ = 0;
     s->gbase_ = SS__SMP_EMPTY;
     if (s->how_ == SS__SMP_OFF) return;
-    s->idx_ = index;
     if (s->how_ == SS__SMP_BN) {
         /* the index bits (Morton index above the sample's m bits), reversed for the scramble;
            the slot constants depend on the round only */

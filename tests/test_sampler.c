@@ -160,6 +160,7 @@ static void test_simd_paths(void)
                 uint32_t idx = i < 4000 ? i : ss_hash(i), c[SS__SMP_NC * SS__SMP_G], a[16], b[16], l;
                 float f[16];
                 ss_start_pixel_sample(&s, i % 7u, i / 7u, idx);
+                ss__smp_ready(&s); /* what the fill does first */
                 for (g = 0; g < 24; g += 8) {
                     uint32_t c2[SS__SMP_NC * SS__SMP_G];
                     ss__smp_consts(&s, s.pseed_, g, c);

@@ -470,6 +470,7 @@ typedef struct ss_sampler {
     uint32_t slot_;   /* the next slot */
     uint32_t px_, py_, pr_, pok_; /* the pixel and round of pseed_ (pok_: computed) */
     uint32_t quick_;  /* the inline start may run: 1 with the SEQ index stage, 2 without */
+    uint32_t fastk_;  /* the fill's short way may run (the AVX2 kernel makes the whole group) */
     uint32_t pseed_;  /* seed of the current pixel and round */
     uint32_t pidx_;   /* the index within the pattern (blue noise: the round) */
     uint32_t rev_;    /* the reversed index bits the index scrambles start from */
@@ -7968,14 +7969,19 @@ SS__INLINE SS__AVX2 __m256i ss__v_u(uint32_t v)
 SS__AVX2 static int ss__smp_at_group_avx2(const ss_sampler *s, const uint32_t *c,
                                           uint32_t g0, uint32_t *o, float *of)
 {
-    uint32_t kind = s->kind_, m = s->m_, levels = s->jbits_;
+    uint32_t kind = s->kind_, m = s->m_, ix = s->ixhow_, levels = ix >= 3u ? m : s->jbits_;
     __m256i j, x, y, zero = _mm256_setzero_si256(), one = ss__v_u(1u);
     (void)levels;
-    if (s->ixhow_ == 1u || s->ixhow_ == 2u) {
-        __m256i h = ss__v_ld(c + SS__SMP_G);
-        j = ss__v_rev(ss__v_owen_rev(ss__v_u(s->rev_), h, ss__v_owen_mul(h)));
+    if (ix == 1u || ix == 2u || ix == 3u) {
+        __m256i h = ss__v_ld(c + SS__SMP_G), rl;
+        /* ix 3 (the inline start): ss__smp_ready's reversed index, made here */
+        if (ix == 3u)
+            rl = m ? ss__v_rev(ss__v_u((s->pidx_ & (((uint32_t)1 << m) - 1u)) << (32u - m))) : zero;
+        else
+            rl = ss__v_u(s->rev_);
+        j = ss__v_rev(ss__v_owen_rev(rl, h, ss__v_owen_mul(h)));
         j = m ? ss__v_srl(j, 32u - m) : zero;
-        if (s->ixhow_ == 2u) {
+        if (ix == 2u) {
             uint32_t k = s->qk_;
             __m256i hh = ss__v_ld(c + 2u * SS__SMP_G), q;
             q = ss__v_rev(ss__v_owen_rev(ss__v_u(s->revq_), hh, ss__v_owen_mul(hh)));
@@ -8411,6 +8417,13 @@ static void ss__smp_setup(ss_sampler *s, ss_kind kind, uint32_t spp, uint32_t se
        inline: a sequence at spp = 2^m takes the index stage of ixhow_ 1, every other kind with
        random access none */
     s->quick_ = 0;
+    s->fastk_ = 0;
+#if SS__X86_AVX2
+    if (s->simd_ && s->how_ == SS__SMP_AT && (spp & (spp - 1u)) == 0u &&
+        (kind == SS_RANDOM || kind == SS_SOBOL || kind == SS_PJ || kind == SS_PMJ02 ||
+         (kind == SS_JITTERED && spp > 1u)))
+        s->fastk_ = 1;
+#endif
     if (s->how_ == SS__SMP_AT)
         s->quick_ = ss__kind_order[kind] == SS__ORDER_SEQ && (spp & (spp - 1u)) == 0u ? 1u : 2u;
     s->pok_ = 0;
@@ -8559,6 +8572,17 @@ typedef char ss__smp_group_is_8[(SS__SMP_G == 8u && sizeof(((ss_sampler *)0)->gr
 
 SSDEF void ss__sampler_fill(ss_sampler *s)
 {
+#if SS__X86_AVX2
+    /* the common case first: the AVX2 kernel of a kind it makes whole, the slot's constants
+       kept (ss__smp_fill does the same with every check on the way) */
+    uint32_t g0 = s->slot_ & ~(SS__SMP_G - 1u);
+    if (s->fastk_ && g0 < SS__SMP_CSLOTS && ((s->cvalid_ >> (g0 / SS__SMP_G)) & 1u) &&
+        ss__smp_at_group_avx2(s, s->consts_ + (size_t)(g0 / SS__SMP_G) * SS__SMP_NC * SS__SMP_G,
+                              g0, s->grp_, s->grpf_)) {
+        s->gbase_ = g0;
+        return;
+    }
+#endif
     ss__smp_fill(s);
 }
 

@@ -159,14 +159,22 @@ static void test_simd_paths(void)
             for (i = 0; i < 5000; ++i) {
                 uint32_t idx = i < 4000 ? i : ss_hash(i), c[SS__SMP_NC * SS__SMP_G], a[16], b[16], l;
                 float f[16];
-                ss_start_pixel_sample(&s, i % 7u, i / 7u, idx);
-                ss__smp_ready(&s); /* what the fill does first */
+                ss_sampler u;
+                /* every other sample stays on the pixel below spp: the inline start, whose
+                   index stage the AVX2 kernel makes itself (u: as the fill's ss__smp_ready
+                   leaves it, for the portable kernel) */
+                if (i & 1u) {
+                    ss_start_pixel_sample(&s, 3u, 5u, (i + 1u) % spps[t]);
+                    ss_start_pixel_sample(&s, 3u, 5u, i % spps[t]);
+                } else ss_start_pixel_sample(&s, i % 7u, i / 7u, idx);
+                u = s;
+                ss__smp_ready(&u);
                 for (g = 0; g < 24; g += 8) {
                     uint32_t c2[SS__SMP_NC * SS__SMP_G];
-                    ss__smp_consts(&s, s.pseed_, g, c);
-                    if (ss__smp_consts_avx2(&s, s.pseed_, g, c2))
+                    ss__smp_consts(&u, u.pseed_, g, c);
+                    if (ss__smp_consts_avx2(&u, u.pseed_, g, c2))
                         for (l = 0; l < SS__SMP_NC * SS__SMP_G; ++l) badc += c[l] != c2[l];
-                    ss__smp_at_group_plain(&s, c, g, a);
+                    ss__smp_at_group_plain(&u, c, g, a);
                     for (l = 0; l < 16; ++l) f[l] = -1.0f;
                     if (ss__smp_at_group_avx2(&s, c, g, b, f)) /* its floats: x then y, b's top 24 bits */
                         for (l = 0; l < 16; ++l) badf += f[l] != ss_to_float(b[2u * (l % 8u) + l / 8u]);

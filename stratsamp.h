@@ -1502,6 +1502,22 @@ SS__INLINE SS__AVX2 __m256i ss__v_perm_round(__m256i i, __m256i w, __m256i p)
 #undef SS__V_MUL
 #undef SS__V_XSR
 }
+
+/* ss__permute lane by lane (per-lane keys p and rotations add, one length l < 2^31): every
+   lane at or past l takes another round, as the scalar walk does */
+SS__INLINE SS__AVX2 __m256i ss__v_permute(__m256i i, uint32_t w, __m256i p, __m256i add,
+                                          uint32_t l)
+{
+    __m256i wv = _mm256_set1_epi32((int)w), lv = _mm256_set1_epi32((int)l), out;
+    i = ss__v_perm_round(i, wv, p);
+    out = _mm256_cmpeq_epi32(_mm256_max_epu32(i, lv), i);
+    while (_mm256_movemask_epi8(out)) {
+        i = _mm256_blendv_epi8(i, ss__v_perm_round(i, wv, p), out);
+        out = _mm256_cmpeq_epi32(_mm256_max_epu32(i, lv), i);
+    }
+    i = _mm256_add_epi32(i, add);
+    return _mm256_sub_epi32(i, _mm256_and_si256(lv, _mm256_cmpeq_epi32(_mm256_max_epu32(i, lv), i)));
+}
 #endif
 
 /* ---------------------------------------------------------------------------------------------
@@ -7963,9 +7979,10 @@ SS__INLINE SS__AVX2 __m256i ss__v_u(uint32_t v)
     return _mm256_set1_epi32((int)v);
 }
 
-/* ss__smp_at_group with AVX2 intrinsics for the SEQ index stage at spp = 2^m and the kinds
-   random, Sobol, PJ and PMJ02 (the same steps in the same order: the tests compare the two);
-   everything else goes to the portable kernel, compiled for AVX2. */
+/* ss__smp_at_group with AVX2 intrinsics (the same steps in the same order: the tests compare
+   the two) for random, Sobol, PJ and PMJ02 with the SEQ index stage at spp = 2^m, jittered at
+   spp = 2^m and CMJ on power-of-two cell grids; everything else goes to the portable kernel
+   (returns 0: the caller makes the floats). */
 SS__AVX2 static int ss__smp_at_group_avx2(const ss_sampler *s, const uint32_t *c,
                                           uint32_t g0, uint32_t *o, float *of)
 {
@@ -7990,6 +8007,10 @@ SS__AVX2 static int ss__smp_at_group_avx2(const ss_sampler *s, const uint32_t *c
         }
     } else if (kind == (uint32_t)SS_RANDOM) {
         j = ss__v_u(s->pidx_); /* IID: no permutation */
+    } else if (kind == (uint32_t)SS_CMJ && s->kc_[27] < 32u && s->kc_[28] < 32u) {
+        /* CMJ (SHUF: its own permutation is the order) with both cell grids of power-of-two
+           size (2^kc_[27] and 2^kc_[28] cells) */
+        j = ss__v_u(s->pidx_);
     } else if (kind == (uint32_t)SS_JITTERED && s->spp_ > 1u && (s->spp_ & (s->spp_ - 1u)) == 0u) {
         /* SET with a power-of-two grid: the Kensler permutation lane by lane (ss__perm_round,
            walked while any lane is at or past spp, then the rotation) */
@@ -8079,6 +8100,27 @@ SS__AVX2 static int ss__smp_at_group_avx2(const ss_sampler *s, const uint32_t *c
     }
 #endif
 #ifndef STRATSAMP_NO_STRATIFIED
+    case SS_CMJ: { /* ss__cmj_point: P0, then s / m, s % m through P1 and P2 (kc_ as set up) */
+        uint32_t cm = s->kc_[0], cn2 = s->kc_[1], kfx = s->kc_[27], kfy = s->kc_[28];
+        __m256i inv = ss__v_u(s->kc_[2]), sv, b, a, cc, d, lo, hi;
+        __m128i ish = _mm_cvtsi32_si128((int)s->kc_[3]);
+        sv = ss__v_permute(j, s->kc_[24], ss__v_ld(c + SS__SMP_G), ss__v_ld(c + 2u * SS__SMP_G),
+                           s->spp_);
+        /* b = (s * inv) >> ish per lane: the even lanes' 64-bit products, then the odd ones' */
+        lo = _mm256_srl_epi64(_mm256_mul_epu32(sv, inv), ish);
+        hi = _mm256_srl_epi64(_mm256_mul_epu32(_mm256_srli_epi64(sv, 32), inv), ish);
+        b = _mm256_blend_epi32(lo, _mm256_slli_epi64(hi, 32), 0xaa);
+        a = _mm256_sub_epi32(sv, _mm256_mullo_epi32(b, ss__v_u(cm)));
+        cc = ss__v_permute(a, s->kc_[25], ss__v_ld(c + 3u * SS__SMP_G), ss__v_ld(c + 4u * SS__SMP_G), cm);
+        d = ss__v_permute(b, s->kc_[26], ss__v_ld(c + 5u * SS__SMP_G), ss__v_ld(c + 6u * SS__SMP_G), cn2);
+        cc = _mm256_add_epi32(_mm256_mullo_epi32(cc, ss__v_u(cn2)), d);
+        /* ss__fcell_point on grids of 2^k cells: the cell's top k bits, the draw's top 32 - k */
+        x = _mm256_add_epi32(ss__v_sll(cc, 32u - kfx),
+                             ss__v_srl(ss__v_rand(ss__v_ld(c + 7u * SS__SMP_G), sv), kfx));
+        y = _mm256_add_epi32(ss__v_sll(sv, 32u - kfy),
+                             ss__v_srl(ss__v_rand(ss__v_ld(c + 8u * SS__SMP_G), sv), kfy));
+        break;
+    }
     case SS_JITTERED: { /* power-of-two grid 2^kx x 2^ky: cells are the top bits */
         uint32_t nx = s->kc_[0], kx = ss__log2_floor(nx), ky = ss__log2_floor(s->spp_ / nx);
         __m256i cx = _mm256_and_si256(j, ss__v_u(nx - 1u)), cy = ss__v_srl(j, kx);
@@ -8375,6 +8417,8 @@ static void ss__smp_kind_setup(ss_sampler *s)
         s->kc_[24] = g.ps.w;
         s->kc_[25] = g.pc.w;
         s->kc_[26] = g.pd.w;
+        s->kc_[27] = (uint32_t)g.fx.k; /* 2^k cells (99: not a power of two) */
+        s->kc_[28] = (uint32_t)g.fy.k;
         break;
     }
 #endif

@@ -1463,11 +1463,20 @@ SS__INLINE SS__AVX2 __m256i ss__v_hash(__m256i x)
     return _mm256_xor_si256(x, _mm256_srli_epi32(x, 16));
 }
 
-/* ss__rand(key, i) lane by lane */
+/* ss__rand(key, i) lane by lane; the multiplier (key >> 1) | 1 made once for a loop */
+SS__INLINE SS__AVX2 __m256i ss__v_rand_mul(__m256i key)
+{
+    return _mm256_or_si256(_mm256_srli_epi32(key, 1), _mm256_set1_epi32(1));
+}
+
+SS__INLINE SS__AVX2 __m256i ss__v_rand_odd(__m256i key, __m256i odd, __m256i i)
+{
+    return ss__v_hash(_mm256_mullo_epi32(_mm256_xor_si256(i, key), odd));
+}
+
 SS__INLINE SS__AVX2 __m256i ss__v_rand(__m256i key, __m256i i)
 {
-    __m256i odd = _mm256_or_si256(_mm256_srli_epi32(key, 1), _mm256_set1_epi32(1));
-    return ss__v_hash(_mm256_mullo_epi32(_mm256_xor_si256(i, key), odd));
+    return ss__v_rand_odd(key, ss__v_rand_mul(key), i);
 }
 
 /* (h >> 16) | 1, the multiplier ss__owen_rev takes from its seed */
@@ -8068,6 +8077,7 @@ SS__AVX2 static int ss__smp_at_group_avx2(const ss_sampler *s, const uint32_t *c
         __m256i s1 = _mm256_cmpeq_epi32(b0, one), s2 = _mm256_cmpeq_epi32(b0, two);
         __m256i s3 = _mm256_cmpeq_epi32(b0, ss__v_u(3u));
         uint32_t kk;
+        __m256i ox = ss__v_rand_mul(kx), oy = ss__v_rand_mul(ky), oc = ss__v_rand_mul(kc);
         /* level 0 from the slot's table (ss__smp_pj_level0) */
         x = _mm256_blendv_epi8(ss__v_ld(c + 6u * SS__SMP_G), ss__v_ld(c + 7u * SS__SMP_G), s1);
         x = _mm256_blendv_epi8(x, ss__v_ld(c + 8u * SS__SMP_G), s2);
@@ -8081,20 +8091,21 @@ SS__AVX2 static int ss__smp_at_group_avx2(const ss_sampler *s, const uint32_t *c
             __m256i bit = ss__v_u((uint32_t)1 << sh), top = ss__v_u(0xffffffffu << sh);
             __m256i b = _mm256_and_si256(ss__v_srl(j, 2u * kk), ss__v_u(3u));
             __m256i e = _mm256_and_si256(j, ss__v_u(cutm));
-            __m256i cb = ss__v_srl(ss__v_rand(kc, _mm256_add_epi32(ss__v_u(nn),
-                                                                  _mm256_and_si256(j, ss__v_u(nn - 1u)))),
-                                   31u);
+            /* c as a mask (the draw's top bit spread by an arithmetic shift) */
+            __m256i cs = _mm256_srai_epi32(ss__v_rand_odd(kc, oc, _mm256_or_si256(ss__v_u(nn),
+                                                          _mm256_and_si256(j, ss__v_u(nn - 1u)))),
+                                           31);
             __m256i is1 = _mm256_cmpeq_epi32(b, one), is2 = _mm256_cmpeq_epi32(b, two);
-            __m256i cs = _mm256_cmpeq_epi32(cb, one), d2 = _mm256_xor_si256(is2, cs);
-            __m256i present = _mm256_xor_si256(_mm256_cmpeq_epi32(b, zero), ss__v_u(0xffffffffu));
-            __m256i flx = _mm256_and_si256(bit, _mm256_or_si256(is1, _mm256_xor_si256(d2, ss__v_u(0xffffffffu))));
+            __m256i d2 = _mm256_xor_si256(is2, cs), absent = _mm256_cmpeq_epi32(b, zero);
+            /* x flips for b = 1 or when (b == 2) == c: bit & (is1 | ~d2); y: bit & (is1 | d2) */
+            __m256i flx = _mm256_andnot_si256(_mm256_andnot_si256(is1, d2), bit);
             __m256i fly = _mm256_and_si256(bit, _mm256_or_si256(is1, d2));
             __m256i nx = _mm256_or_si256(_mm256_and_si256(_mm256_xor_si256(x, flx), top),
-                                         ss__v_srl(ss__v_rand(kx, e), kk + 1u));
+                                         ss__v_srl(ss__v_rand_odd(kx, ox, e), kk + 1u));
             __m256i ny = _mm256_or_si256(_mm256_and_si256(_mm256_xor_si256(y, fly), top),
-                                         ss__v_srl(ss__v_rand(ky, e), kk + 1u));
-            x = _mm256_blendv_epi8(x, nx, present);
-            y = _mm256_blendv_epi8(y, ny, present);
+                                         ss__v_srl(ss__v_rand_odd(ky, oy, e), kk + 1u));
+            x = _mm256_blendv_epi8(nx, x, absent);
+            y = _mm256_blendv_epi8(ny, y, absent);
         }
         break;
     }
@@ -8465,7 +8476,8 @@ static void ss__smp_setup(ss_sampler *s, ss_kind kind, uint32_t spp, uint32_t se
 #if SS__X86_AVX2
     if (s->simd_ && s->how_ == SS__SMP_AT && (spp & (spp - 1u)) == 0u &&
         (kind == SS_RANDOM || kind == SS_SOBOL || kind == SS_PJ || kind == SS_PMJ02 ||
-         (kind == SS_JITTERED && spp > 1u)))
+         (kind == SS_JITTERED && spp > 1u) ||
+         (kind == SS_CMJ && s->kc_[27] < 32u && s->kc_[28] < 32u)))
         s->fastk_ = 1;
 #endif
     if (s->how_ == SS__SMP_AT)

@@ -7476,7 +7476,8 @@ SSDEF int ss_generate_d(ss_kind kind, uint32_t seed, uint32_t n, double *xy)
    SS__SMP_CSLOTS slots, so a renderer that stays on a pixel pays for them once per pixel. */
 #define SS__SMP_G 8u
 #define SS__SMP_CSLOTS 32u
-#define SS__SMP_NC 14u
+#define SS__SMP_NC 14u /* rows at most (PJ's; every other kind has SS__SMP_NC_LESS) */
+#define SS__SMP_NC_LESS 10u
 #define SS__SMP_MAX_SPP 0x1000000u
 #define SS__SMP_EMPTY 0xfffffff8u /* gbase_ of no group: slot - gbase_ >= SS__SMP_G for every
                                      slot below 2^32 - 8 */
@@ -7488,6 +7489,13 @@ SSDEF int ss_generate_d(ss_kind kind, uint32_t seed, uint32_t n, double *xy)
 /* The group kernels are compiled twice, as they are and for AVX2 (picked at run time; the
    same integer steps, so the same bits): their bodies are forced inline into both. */
 #define SS__SMP_BODY SS__STEP
+
+/* The rows of a kind's slot constants (the words of a group: rows x SS__SMP_G): PJ keeps its
+   first level there too; a small target's sampler memory stays as small as the rest need. */
+SS__INLINE uint32_t ss__smp_nc(uint32_t kind)
+{
+    return kind == (uint32_t)SS_PJ ? SS__SMP_NC : SS__SMP_NC_LESS;
+}
 
 /* d[0] = m, d[2], d[3]: a multiplier and shift with (j * d[2]) >> d[3] == j / m for every
    j < 2^31 (Granlund-Montgomery, as ss__cmj_init's). */
@@ -7547,11 +7555,11 @@ static void ss__smp_pj_level0(uint32_t kx, uint32_t ky, uint32_t kc, uint32_t *t
 }
 #endif
 
-/* The constants of the group of slots g0 .. g0 + 7 of the pixel seed ps, as SS__SMP_NC rows
+/* The constants of the group of slots g0 .. g0 + 7 of the pixel seed ps, as ss__smp_nc rows
    of SS__SMP_G lanes: row 0 the pattern seed, rows 1, 2 the index order (the two Owen keys,
-   or the permutation's key and rotation), rows 3 .. 5 (PJ: also 6 .. 13, its first level) the
-   keys the kind derives from the
-   pattern seed (the same as its ss__at_<fn> derives, for the kernels below). */
+   or the permutation's key and rotation), rows 3 .. 8 the keys the kind derives from the
+   pattern seed (the same as its ss__at_<fn> derives, for the kernels below); PJ's rows 6 .. 13
+   hold its first level (ss__smp_pj_level0). */
 static void ss__smp_consts(const ss_sampler *s, uint32_t ps, uint32_t g0, uint32_t *c)
 {
     uint32_t order = ss__kind_order[s->kind_], l, k;
@@ -7566,7 +7574,7 @@ static void ss__smp_consts(const ss_sampler *s, uint32_t ps, uint32_t g0, uint32
                 c2 = c1 % s->spp_;
             }
         }
-        for (k = 3; k < SS__SMP_NC; ++k) c[k * SS__SMP_G + l] = 0u;
+        for (k = 3; k < ss__smp_nc(s->kind_); ++k) c[k * SS__SMP_G + l] = 0u;
         switch (s->kind_) {
         case SS_RANDOM:
             c3 = ss__key(c0, 0u);
@@ -8235,7 +8243,7 @@ SS__AVX2 static int ss__smp_consts_avx2(const ss_sampler *s, uint32_t ps, uint32
     _mm256_storeu_si256((__m256i *)(void *)(c + 4u * SS__SMP_G), c4);
     _mm256_storeu_si256((__m256i *)(void *)(c + 5u * SS__SMP_G), c5);
     if (kind != (uint32_t)SS_PJ)
-        for (k = 6; k < SS__SMP_NC; ++k) _mm256_storeu_si256((__m256i *)(void *)(c + k * SS__SMP_G), z);
+        for (k = 6; k < SS__SMP_NC_LESS; ++k) _mm256_storeu_si256((__m256i *)(void *)(c + k * SS__SMP_G), z);
     return 1;
 }
 #endif
@@ -8312,7 +8320,7 @@ static void ss__smp_fill(ss_sampler *s)
     }
     if (g0 < SS__SMP_CSLOTS && s->consts_) {
         uint32_t bit = (uint32_t)1 << (g0 / SS__SMP_G);
-        w = s->consts_ + (size_t)(g0 / SS__SMP_G) * SS__SMP_NC * SS__SMP_G;
+        w = s->consts_ + (size_t)(g0 / SS__SMP_G) * ss__smp_nc(s->kind_) * SS__SMP_G;
         cs = w;
         have = (s->cvalid_ & bit) != 0u;
         s->cvalid_ |= bit;
@@ -8374,7 +8382,7 @@ static int ss__smp_check(ss_kind kind, uint32_t spp, unsigned flags)
 /* Bytes of the constants and of `slots` pattern entries. */
 static size_t ss__smp_bytes(ss_kind kind, uint32_t spp, uint32_t slots)
 {
-    size_t b = (size_t)SS__SMP_CSLOTS * SS__SMP_NC * sizeof(uint32_t);
+    size_t b = (size_t)SS__SMP_CSLOTS * ss__smp_nc((uint32_t)kind) * sizeof(uint32_t);
     if (!ss__at_table[kind]) {
         size_t ew = ss__smp_entry_words(spp) * sizeof(uint32_t);
         if (slots == 0u || (size_t)slots > (((size_t)-1) - b) / ew) return 0;
@@ -8502,7 +8510,7 @@ SSDEF int ss_sampler_init(ss_sampler *s, ss_kind kind, uint32_t spp, uint32_t se
     if (!s) return SS_ERR_NULL;
     ss__smp_clear(s);
     if ((e = ss__smp_check(kind, spp, flags)) != SS_OK) return e;
-    s->mem_ = ss__alloc((size_t)SS__SMP_CSLOTS * SS__SMP_NC * sizeof(uint32_t));
+    s->mem_ = ss__alloc((size_t)SS__SMP_CSLOTS * ss__smp_nc((uint32_t)kind) * sizeof(uint32_t));
     if (!s->mem_) return SS_ERR_NOMEM;
     s->consts_ = (uint32_t *)s->mem_;
     ss__smp_setup(s, kind, spp, seed, flags);
@@ -8530,11 +8538,11 @@ SSDEF int ss_sampler_init_buffer(ss_sampler *s, ss_kind kind, uint32_t spp, uint
     s->consts_ = p;
     ss__smp_setup(s, kind, spp, seed, flags);
     if (s->how_ == SS__SMP_BATCH) {
-        size_t cb = (size_t)SS__SMP_CSLOTS * SS__SMP_NC * sizeof(uint32_t), n, i;
+        size_t cb = (size_t)SS__SMP_CSLOTS * ss__smp_nc((uint32_t)kind) * sizeof(uint32_t), n, i;
         ew = ss__smp_entry_words(spp);
         n = (bytes - cb) / (ew * sizeof(uint32_t));
         if (n > 256u) n = 256u;
-        s->cache_ = p + (size_t)SS__SMP_CSLOTS * SS__SMP_NC;
+        s->cache_ = p + (size_t)SS__SMP_CSLOTS * ss__smp_nc((uint32_t)kind);
         s->ncache_ = s->ccap_ = (uint32_t)n;
         for (i = 0; i < n; ++i) {
             s->cache_[i * ew] = 0u;
@@ -8633,7 +8641,7 @@ SSDEF void ss__sampler_fill(ss_sampler *s)
        kept (ss__smp_fill does the same with every check on the way) */
     uint32_t g0 = s->slot_ & ~(SS__SMP_G - 1u);
     if (s->fastk_ && g0 < SS__SMP_CSLOTS && ((s->cvalid_ >> (g0 / SS__SMP_G)) & 1u) &&
-        ss__smp_at_group_avx2(s, s->consts_ + (size_t)(g0 / SS__SMP_G) * SS__SMP_NC * SS__SMP_G,
+        ss__smp_at_group_avx2(s, s->consts_ + (size_t)(g0 / SS__SMP_G) * ss__smp_nc(s->kind_) * SS__SMP_G,
                               g0, s->grp_, s->grpf_)) {
         s->gbase_ = g0;
         return;

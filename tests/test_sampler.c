@@ -173,7 +173,7 @@ static void test_simd_paths(void)
                     uint32_t c2[SS__SMP_NC * SS__SMP_G];
                     ss__smp_consts(&u, u.pseed_, g, c);
                     if (ss__smp_consts_avx2(&u, u.pseed_, g, c2))
-                        for (l = 0; l < SS__SMP_NC * SS__SMP_G; ++l) badc += c[l] != c2[l];
+                        for (l = 0; l < ss__smp_nc(k) * SS__SMP_G; ++l) badc += c[l] != c2[l];
                     ss__smp_at_group_plain(&u, c, g, a);
                     for (l = 0; l < 16; ++l) f[l] = -1.0f;
                     if (ss__smp_at_group_avx2(&s, c, g, b, f)) /* its floats: x then y, b's top 24 bits */

@@ -8000,10 +8000,10 @@ SS__INLINE SS__AVX2 __m256i ss__v_u(uint32_t v)
    the two) for random, Sobol, PJ and PMJ02 with the SEQ index stage at spp = 2^m, jittered at
    spp = 2^m and CMJ on power-of-two cell grids; everything else goes to the portable kernel
    (returns 0: the caller makes the floats). */
-SS__AVX2 static int ss__smp_at_group_avx2(const ss_sampler *s, const uint32_t *c,
-                                          uint32_t g0, uint32_t *o, float *of)
+SS__SMP_BODY SS__AVX2 int ss__smp_at_group_v(const ss_sampler *s, const uint32_t *c,
+                                             uint32_t g0, uint32_t *o, float *of, uint32_t kind)
 {
-    uint32_t kind = s->kind_, m = s->m_, ix = s->ixhow_, levels = ix >= 3u ? m : s->jbits_;
+    uint32_t m = s->m_, ix = s->ixhow_, levels = ix >= 3u ? m : s->jbits_;
     __m256i j, x, y, zero = _mm256_setzero_si256(), one = ss__v_u(1u);
     (void)levels;
     if (ix == 1u || ix == 2u || ix == 3u) {
@@ -8156,6 +8156,52 @@ SS__AVX2 static int ss__smp_at_group_avx2(const ss_sampler *s, const uint32_t *c
     }
     ss__v_store_xyf(o, of, x, y);
     return 1;
+}
+
+SS__AVX2 static int ss__smp_at_group_avx2(const ss_sampler *s, const uint32_t *c,
+                                          uint32_t g0, uint32_t *o, float *of)
+{
+    return ss__smp_at_group_v(s, c, g0, o, of, s->kind_);
+}
+
+/* The same for one kind each (the kind a constant: each keeps only its own steps, so the
+   fill's short way runs a small function): s->fastk_ names the one for the sampler. */
+#define SS__SMP_KERNEL(name, k)                                                                 \
+    SS__AVX2 static int name(const ss_sampler *s, const uint32_t *c, uint32_t g0, uint32_t *o,    \
+                             float *of)                                                          \
+    {                                                                                            \
+        return ss__smp_at_group_v(s, c, g0, o, of, (uint32_t)(k));                               \
+    }
+SS__SMP_KERNEL(ss__smp_avx2_random, SS_RANDOM)
+#ifndef STRATSAMP_NO_QMC
+SS__SMP_KERNEL(ss__smp_avx2_sobol, SS_SOBOL)
+#endif
+#ifndef STRATSAMP_NO_PROGRESSIVE
+SS__SMP_KERNEL(ss__smp_avx2_pj, SS_PJ)
+SS__SMP_KERNEL(ss__smp_avx2_pmj02, SS_PMJ02)
+#endif
+#ifndef STRATSAMP_NO_STRATIFIED
+SS__SMP_KERNEL(ss__smp_avx2_jittered, SS_JITTERED)
+SS__SMP_KERNEL(ss__smp_avx2_cmj, SS_CMJ)
+#endif
+
+SS__INLINE int ss__smp_fast_kernel(ss_sampler *s, const uint32_t *c, uint32_t g0)
+{
+    switch (s->kind_) {
+    case SS_RANDOM: return ss__smp_avx2_random(s, c, g0, s->grp_, s->grpf_);
+#ifndef STRATSAMP_NO_QMC
+    case SS_SOBOL: return ss__smp_avx2_sobol(s, c, g0, s->grp_, s->grpf_);
+#endif
+#ifndef STRATSAMP_NO_PROGRESSIVE
+    case SS_PJ: return ss__smp_avx2_pj(s, c, g0, s->grp_, s->grpf_);
+    case SS_PMJ02: return ss__smp_avx2_pmj02(s, c, g0, s->grp_, s->grpf_);
+#endif
+#ifndef STRATSAMP_NO_STRATIFIED
+    case SS_JITTERED: return ss__smp_avx2_jittered(s, c, g0, s->grp_, s->grpf_);
+    case SS_CMJ: return ss__smp_avx2_cmj(s, c, g0, s->grp_, s->grpf_);
+#endif
+    default: return 0;
+    }
 }
 #endif
 
@@ -8641,8 +8687,8 @@ SSDEF void ss__sampler_fill(ss_sampler *s)
        kept (ss__smp_fill does the same with every check on the way) */
     uint32_t g0 = s->slot_ & ~(SS__SMP_G - 1u);
     if (s->fastk_ && g0 < SS__SMP_CSLOTS && ((s->cvalid_ >> (g0 / SS__SMP_G)) & 1u) &&
-        ss__smp_at_group_avx2(s, s->consts_ + (size_t)(g0 / SS__SMP_G) * ss__smp_nc(s->kind_) * SS__SMP_G,
-                              g0, s->grp_, s->grpf_)) {
+        ss__smp_fast_kernel(s, s->consts_ + (size_t)(g0 / SS__SMP_G) * ss__smp_nc(s->kind_) * SS__SMP_G,
+                            g0)) {
         s->gbase_ = g0;
         return;
     }

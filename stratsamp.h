@@ -8166,23 +8166,23 @@ SS__AVX2 static int ss__smp_at_group_avx2(const ss_sampler *s, const uint32_t *c
 
 /* The same for one kind each (the kind a constant: each keeps only its own steps, so the
    fill's short way runs a small function): s->fastk_ names the one for the sampler. */
-#define SS__SMP_KERNEL(name, k)                                                                 \
+#define SS__SMP_KERNEL(name, k, s, c, g0, o, of)                                                \
     SS__AVX2 static int name(const ss_sampler *s, const uint32_t *c, uint32_t g0, uint32_t *o,    \
                              float *of)                                                          \
     {                                                                                            \
         return ss__smp_at_group_v(s, c, g0, o, of, (uint32_t)(k));                               \
     }
-SS__SMP_KERNEL(ss__smp_avx2_random, SS_RANDOM)
+SS__SMP_KERNEL(ss__smp_avx2_random, SS_RANDOM, s, c, g0, o, of)
 #ifndef STRATSAMP_NO_QMC
-SS__SMP_KERNEL(ss__smp_avx2_sobol, SS_SOBOL)
+SS__SMP_KERNEL(ss__smp_avx2_sobol, SS_SOBOL, s, c, g0, o, of)
 #endif
 #ifndef STRATSAMP_NO_PROGRESSIVE
-SS__SMP_KERNEL(ss__smp_avx2_pj, SS_PJ)
-SS__SMP_KERNEL(ss__smp_avx2_pmj02, SS_PMJ02)
+SS__SMP_KERNEL(ss__smp_avx2_pj, SS_PJ, s, c, g0, o, of)
+SS__SMP_KERNEL(ss__smp_avx2_pmj02, SS_PMJ02, s, c, g0, o, of)
 #endif
 #ifndef STRATSAMP_NO_STRATIFIED
-SS__SMP_KERNEL(ss__smp_avx2_jittered, SS_JITTERED)
-SS__SMP_KERNEL(ss__smp_avx2_cmj, SS_CMJ)
+SS__SMP_KERNEL(ss__smp_avx2_jittered, SS_JITTERED, s, c, g0, o, of)
+SS__SMP_KERNEL(ss__smp_avx2_cmj, SS_CMJ, s, c, g0, o, of)
 #endif
 
 SS__INLINE int ss__smp_fast_kernel(ss_sampler *s, const uint32_t *c, uint32_t g0)

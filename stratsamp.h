@@ -7679,15 +7679,24 @@ SS__INLINE uint32_t ss__smp_morton(uint32_t x, uint32_t y, uint32_t bits)
    without its lowest bit: the matrices of the progressive section (there as xor tables of
    their inverses; the tests compare the two). The product with an index, with digit r of the
    result in bit r: the reversed coordinate, as ss__owen_rev takes it. */
+/* The columns: col_0 = 1, col_{c+1} = (col_c << 1) ^ (c odd ? col_c : 0) for C_x, and
+   (c even ? col_c : 0) for C_y (C_x's column c + 1 shifted down), so no bit leaves the word
+   (test_progressive checks them against the matrices it builds). */
+static const uint32_t ss__pmj02_col[2][32] = {
+    {0x1u, 0x2u, 0x6u, 0xcu, 0x14u, 0x28u, 0x78u, 0xf0u, 0x110u, 0x220u, 0x660u, 0xcc0u,
+     0x1540u, 0x2a80u, 0x7f80u, 0xff00u, 0x10100u, 0x20200u, 0x60600u, 0xc0c00u, 0x141400u,
+     0x282800u, 0x787800u, 0xf0f000u, 0x1111000u, 0x2222000u, 0x6666000u, 0xcccc000u,
+     0x15554000u, 0x2aaa8000u, 0x7fff8000u, 0xffff0000u},
+    {0x1u, 0x3u, 0x6u, 0xau, 0x14u, 0x3cu, 0x78u, 0x88u, 0x110u, 0x330u, 0x660u, 0xaa0u,
+     0x1540u, 0x3fc0u, 0x7f80u, 0x8080u, 0x10100u, 0x30300u, 0x60600u, 0xa0a00u, 0x141400u,
+     0x3c3c00u, 0x787800u, 0x888800u, 0x1111000u, 0x3333000u, 0x6666000u, 0xaaaa000u,
+     0x15554000u, 0x3fffc000u, 0x7fff8000u, 0x80008000u}};
+
 SS__INLINE uint32_t ss__pmj02_digital(uint32_t g, uint32_t a)
 {
-    /* col: column c of C_x; for C_y the column shifted down, stepped as
-       colY_{c+1} = (colY_c << 1) ^ (c even ? colY_c : 0), so no bit leaves the word */
-    uint32_t col = 1u, acc = 0, c;
-    for (c = 0; g != 0u; ++c, g >>= 1) {
-        if (g & 1u) acc ^= col;
-        col = (col << 1) ^ (((c & 1u) != a) ? col : 0u);
-    }
+    uint32_t acc = 0, c;
+    for (c = 0; g != 0u; ++c, g >>= 1)
+        if (g & 1u) acc ^= ss__pmj02_col[a][c];
     return acc;
 }
 #endif
@@ -8064,15 +8073,13 @@ SS__SMP_BODY SS__AVX2 int ss__smp_at_group_v(const ss_sampler *s, const uint32_t
 #ifndef STRATSAMP_NO_PROGRESSIVE
     case SS_PMJ02: { /* ss__pmj02_digital over the index's `levels` bits, then Sobol's steps */
         __m256i hx = ss__v_ld(c + 3u * SS__SMP_G), hy = ss__v_ld(c + 4u * SS__SMP_G), v = j;
-        uint32_t colx = 1u, coly = 1u, b;
+        uint32_t b;
         x = y = zero;
         for (b = 0; b < levels; ++b) {
             __m256i mk = _mm256_srai_epi32(_mm256_slli_epi32(v, 31), 31);
-            x = _mm256_xor_si256(x, _mm256_and_si256(mk, ss__v_u(colx)));
-            y = _mm256_xor_si256(y, _mm256_and_si256(mk, ss__v_u(coly)));
+            x = _mm256_xor_si256(x, _mm256_and_si256(mk, ss__v_u(ss__pmj02_col[0][b])));
+            y = _mm256_xor_si256(y, _mm256_and_si256(mk, ss__v_u(ss__pmj02_col[1][b])));
             v = _mm256_srli_epi32(v, 1);
-            colx = (colx << 1) ^ ((b & 1u) ? colx : 0u);
-            coly = (coly << 1) ^ ((b & 1u) ? 0u : coly);
         }
         x = ss__v_rev(ss__v_owen_rev(x, hx, ss__v_owen_mul(hx)));
         y = ss__v_rev(ss__v_owen_rev(y, hy, ss__v_owen_mul(hy)));

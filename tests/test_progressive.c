@@ -396,6 +396,15 @@ static void test_pmj02(void)
         }
     }
     CHECK(bad == 0, "PMJ02 xor tables = columns of the inverse generator matrices (%u bad)", bad);
+    for (bad = 0, a = 0; a < 2u; ++a) { /* the digital form's columns: the matrices' own */
+        int c, r;
+        for (c = 0; c < 32; ++c) {
+            uint32_t col = 0;
+            for (r = 0; r < 32; ++r) col |= ((t_row((int)a, r) >> c) & 1u) << r;
+            if (ss__pmj02_digital((uint32_t)1 << c, a) != col) ++bad;
+        }
+    }
+    CHECK(bad == 0, "PMJ02's digital form takes the generator matrices' columns (%u bad)", bad);
     /* (0,2)-sequence: for every m <= 32 and a + b = m, the first a rows of C_x's and the first
        b rows of C_y's m x m blocks are independent */
     for (bad = 0, m = 1; m <= 32u; ++m)

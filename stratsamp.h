@@ -8148,7 +8148,7 @@ SS__SMP_BODY SS__AVX2 int ss__smp_at_group_v(const ss_sampler *s, const uint32_t
         break;
     }
     case SS_JITTERED: { /* power-of-two grid 2^kx x 2^ky: cells are the top bits */
-        uint32_t nx = s->kc_[0], kx = ss__log2_floor(nx), ky = ss__log2_floor(s->spp_ / nx);
+        uint32_t nx = s->kc_[0], kx = s->kc_[29], ky = s->kc_[30]; /* the grid is 2^kx x 2^ky */
         __m256i cx = _mm256_and_si256(j, ss__v_u(nx - 1u)), cy = ss__v_srl(j, kx);
         __m256i rx = ss__v_rand(ss__v_ld(c + 3u * SS__SMP_G), j);
         __m256i ry = ss__v_rand(ss__v_ld(c + 4u * SS__SMP_G), j);
@@ -8465,6 +8465,8 @@ static void ss__smp_kind_setup(ss_sampler *s)
         uint32_t nx, ny;
         ss__grid(n, &nx, &ny);
         ss__smp_divisor(nx, s->kc_);
+        s->kc_[29] = ss__log2_floor(nx); /* for a power-of-two grid (the AVX2 kernel's) */
+        s->kc_[30] = ss__log2_floor(ny);
         ss__fcell_init(&f, nx);
         STRATSAMP_MEMCPY(s->kc_ + 4, &f, sizeof f);
         ss__fcell_init(&f, ny);

@@ -438,8 +438,8 @@ SSDEF int ss_kind_progressive(ss_kind kind);
    Owen-scrambled as Sobol's (the Owen seeds of ss_key(ss_pad_seed(seed, d), 0 and 1)). That
    is the same (0,2)-sequence with the same nets (the walk realises an Owen scramble of these
    matrices: Helmer, Christensen, Kensler 2021) at the cost of Sobol instead of O(log i) draws;
-   the tests check its nets per pixel and slot directly. Change the seed for every frame of an animation (or every pass that must not
-   repeat the last one's samples).
+   the tests check its nets per pixel and slot directly. Change the seed for every frame of
+   an animation (or every pass that must not repeat the last one's samples).
    Indices past spp: for a sequence (random, Halton, Sobol, PJ, PMJ02) any index continues
    the pixel's sequence: every power-of-two prefix of at least spp samples (and, for spp a
    power of two, every power-of-two prefix) keeps its strata / nets in every slot, so a
@@ -539,6 +539,18 @@ SS__GETDEF void ss_start_pixel_sample(ss_sampler *s, uint32_t px, uint32_t py, u
     }
     ss__sampler_start(s, px, py, index);
 }
+/* The next slot's place k in the group (grp_[2k], grp_[2k + 1]; grpf_[k], grpf_[8 + k]),
+   which the fill makes when the slot is past the group; the slot is consumed. */
+SS__GETDEF uint32_t ss__sampler_take(ss_sampler *s)
+{
+    uint32_t k = s->slot_ - s->gbase_;
+    if (k >= 8u) { /* the group is SS__SMP_G = 8 slots */
+        ss__sampler_fill(s);
+        k = s->slot_ - s->gbase_;
+    }
+    ++s->slot_;
+    return k;
+}
 SS__GETDEF void ss_get2u(ss_sampler *s, uint32_t out[2])
 {
     uint32_t k;
@@ -546,14 +558,9 @@ SS__GETDEF void ss_get2u(ss_sampler *s, uint32_t out[2])
         out[0] = out[1] = 0;
         return;
     }
-    k = s->slot_ - s->gbase_;
-    if (k >= 8u) { /* the group is SS__SMP_G = 8 slots (grp_ holds their 16 words) */
-        ss__sampler_fill(s);
-        k = s->slot_ - s->gbase_;
-    }
+    k = ss__sampler_take(s);
     out[0] = s->grp_[2u * k];
     out[1] = s->grp_[2u * k + 1u];
-    ++s->slot_;
 }
 SS__GETDEF void ss_get2f(ss_sampler *s, float out[2])
 {
@@ -562,28 +569,13 @@ SS__GETDEF void ss_get2f(ss_sampler *s, float out[2])
         out[0] = out[1] = 0.0f;
         return;
     }
-    k = s->slot_ - s->gbase_;
-    if (k >= 8u) {
-        ss__sampler_fill(s);
-        k = s->slot_ - s->gbase_;
-    }
+    k = ss__sampler_take(s);
     out[0] = s->grpf_[k]; /* the top 24 bits of grp_'s words: never 1.0 */
     out[1] = s->grpf_[8u + k];
-    ++s->slot_;
 }
 SS__GETDEF float ss_get1f(ss_sampler *s)
 {
-    uint32_t k;
-    float f;
-    if (!s) return 0.0f;
-    k = s->slot_ - s->gbase_;
-    if (k >= 8u) {
-        ss__sampler_fill(s);
-        k = s->slot_ - s->gbase_;
-    }
-    f = s->grpf_[k];
-    ++s->slot_;
-    return f;
+    return s ? s->grpf_[ss__sampler_take(s)] : 0.0f;
 }
 /* Frees what init allocated; the sampler is then like a failed one (gets give 0). */
 SSDEF void ss_sampler_release(ss_sampler *s);
@@ -3194,13 +3186,7 @@ SS__INLINE SS__AVX2 __m256i ss__v_sobol_d1r_bits(__m256i v, uint32_t bits)
 
 SS__INLINE SS__AVX2 __m256i ss__v_sobol_d1r(__m256i v)
 {
-    const __m256i m1 = _mm256_set1_epi32(0x55555555), m2 = _mm256_set1_epi32(0x33333333);
-    const __m256i m4 = _mm256_set1_epi32(0x0f0f0f0f), m8 = _mm256_set1_epi32(0x00ff00ff);
-    v = _mm256_xor_si256(v, _mm256_and_si256(_mm256_srli_epi32(v, 1), m1));
-    v = _mm256_xor_si256(v, _mm256_and_si256(_mm256_srli_epi32(v, 2), m2));
-    v = _mm256_xor_si256(v, _mm256_and_si256(_mm256_srli_epi32(v, 4), m4));
-    v = _mm256_xor_si256(v, _mm256_and_si256(_mm256_srli_epi32(v, 8), m8));
-    return _mm256_xor_si256(v, _mm256_srli_epi32(v, 16));
+    return ss__v_sobol_d1r_bits(v, 32u);
 }
 
 SS__INLINE SS__AVX2 __m256i ss__v_index(uint32_t i0)
@@ -8038,20 +8024,9 @@ SS__SMP_BODY SS__AVX2 int ss__smp_at_group_v(const ss_sampler *s, const uint32_t
            size (2^kc_[27] and 2^kc_[28] cells) */
         j = ss__v_u(s->pidx_);
     } else if (kind == (uint32_t)SS_JITTERED && s->spp_ > 1u && (s->spp_ & (s->spp_ - 1u)) == 0u) {
-        /* SET with a power-of-two grid: the Kensler permutation lane by lane (ss__perm_round,
-           walked while any lane is at or past spp, then the rotation) */
-        uint32_t w = s->pw_, spp = s->spp_, jj[SS__SMP_G], l, walk;
-        __m256i pv = ss__v_ld(c + SS__SMP_G), wv = ss__v_u(w), lv = ss__v_u(spp);
-        j = ss__v_perm_round(ss__v_u(s->pidx_), wv, pv);
-        walk = (uint32_t)_mm256_movemask_epi8(_mm256_cmpeq_epi32(_mm256_max_epu32(j, lv), j));
-        if (walk) {
-            _mm256_storeu_si256((__m256i *)(void *)jj, j);
-            for (l = 0; l < SS__SMP_G; ++l)
-                while (jj[l] >= spp) jj[l] = ss__perm_round(jj[l], w, c[SS__SMP_G + l]);
-            j = ss__v_ld(jj);
-        }
-        j = _mm256_add_epi32(j, ss__v_ld(c + 2u * SS__SMP_G));
-        j = _mm256_sub_epi32(j, _mm256_and_si256(lv, _mm256_cmpeq_epi32(_mm256_max_epu32(j, lv), j)));
+        /* SET with a power-of-two grid: the slot's Kensler permutation lane by lane */
+        j = ss__v_permute(ss__v_u(s->pidx_), s->pw_, ss__v_ld(c + SS__SMP_G),
+                          ss__v_ld(c + 2u * SS__SMP_G), s->spp_);
     } else {
         ss__smp_at_group_plain(s, c, g0, o);
         return 0;

@@ -467,10 +467,11 @@ typedef struct ss_sampler {
     uint32_t simd_;   /* the AVX2 kernels may run */
     uint32_t how_;    /* how a slot is made (internal) */
     uint32_t hseed_;  /* hashed seed */
-    uint32_t slot_;   /* the next slot */
+    uint32_t gk_;     /* the next slot is gbase_ + gk_ (past the group when gk_ >= 8) */
     uint32_t px_, py_, pr_, pok_; /* the pixel and round of pseed_ (pok_: computed) */
     uint32_t quick_;  /* the inline start may run: 1 with the SEQ index stage, 2 without */
     uint32_t fastk_;  /* the fill's short way may run (the AVX2 kernel makes the whole group) */
+    int (*ff_)(struct ss_sampler *); /* that short way (NULL: none) */
     uint32_t pseed_;  /* seed of the current pixel and round */
     uint32_t pidx_;   /* the index within the pattern (blue noise: the round) */
     uint32_t rev_;    /* the reversed index bits the index scrambles start from */
@@ -525,14 +526,21 @@ SSDEF void ss__sampler_start(ss_sampler *s, uint32_t px, uint32_t py, uint32_t i
 #else
 #define SS__GETDEF static
 #endif
+/* The fill is one get in 8: marked rare, so that a compiler keeps the renderer's values in
+   registers through the loop and saves them only around the call. */
+#if defined(__GNUC__) || defined(__clang__)
+#define SS__RARE(c) __builtin_expect(!!(c), 0)
+#else
+#define SS__RARE(c) (c)
+#endif
 /* Starts sample `index` of pixel (px, py): the next get is slot 0. Any values; cannot fail.
    (Inline too: the next sample of the same pixel, below spp, of a kind with random access
    needs a few stores; anything else is ss__sampler_start.) */
 SS__GETDEF void ss_start_pixel_sample(ss_sampler *s, uint32_t px, uint32_t py, uint32_t index)
 {
     if (s && s->quick_ && px == s->px_ && py == s->py_ && index < s->spp_ && s->pr_ == 0u) {
-        s->slot_ = 0;
-        s->gbase_ = 0xfffffff8u; /* no group */
+        s->gk_ = 8u;
+        s->gbase_ = 0xfffffff8u; /* no group: slot 0 is past it */
         s->pidx_ = index;
         s->ixhow_ = s->quick_ + 2u; /* 3, 4: the index stage still to make (by the fill) */
         return;
@@ -543,12 +551,12 @@ SS__GETDEF void ss_start_pixel_sample(ss_sampler *s, uint32_t px, uint32_t py, u
    which the fill makes when the slot is past the group; the slot is consumed. */
 SS__GETDEF uint32_t ss__sampler_take(ss_sampler *s)
 {
-    uint32_t k = s->slot_ - s->gbase_;
-    if (k >= 8u) { /* the group is SS__SMP_G = 8 slots */
+    uint32_t k = s->gk_;
+    if (SS__RARE(k >= 8u)) { /* the group is SS__SMP_G = 8 slots */
         ss__sampler_fill(s);
-        k = s->slot_ - s->gbase_;
+        k = s->gk_;
     }
-    ++s->slot_;
+    s->gk_ = k + 1u;
     return k;
 }
 SS__GETDEF void ss_get2u(ss_sampler *s, uint32_t out[2])
@@ -571,7 +579,7 @@ SS__GETDEF void ss_get2f(ss_sampler *s, float out[2])
     }
     k = ss__sampler_take(s);
     out[0] = s->grpf_[k]; /* the top 24 bits of grp_'s words: never 1.0 */
-    out[1] = s->grpf_[8u + k];
+    out[1] = (s->grpf_ + 8)[k];
 }
 SS__GETDEF float ss_get1f(ss_sampler *s)
 {
@@ -1399,12 +1407,66 @@ SS__INLINE int ss__avx2(void)
 #endif
 
 #if SS__X86_AVX2
+/* The AVX2 steps' constants, 8 lanes each, read through ss__vk: GCC otherwise makes every
+   _mm256_set1_epi32 of a constant with a move from a general register and a broadcast (three
+   instructions where a memory operand costs none, in loops that are short of issue slots). */
+enum {
+    SS__VK_OWEN1 = 0,
+    SS__VK_OWEN2,
+    SS__VK_OWEN3,
+    SS__VK_ONE,
+    SS__VK_NIB,
+    SS__VK_M1,
+    SS__VK_M2,
+    SS__VK_M8,
+    SS__VK_H1,
+    SS__VK_H2,
+    SS__VK_TWO,
+    SS__VK_THREE,
+    SS__VK_P1,
+    SS__VK_P2,
+    SS__VK_P3,
+    SS__VK_P4,
+    SS__VK_P5,
+    SS__VK_P6,
+    SS__VK_COUNT
+};
+static const uint32_t ss__vk_tab[SS__VK_COUNT][8] __attribute__((aligned(32))) = {
+    {0x3d20adeau, 0x3d20adeau, 0x3d20adeau, 0x3d20adeau, 0x3d20adeau, 0x3d20adeau, 0x3d20adeau, 0x3d20adeau},
+    {0x05526c56u, 0x05526c56u, 0x05526c56u, 0x05526c56u, 0x05526c56u, 0x05526c56u, 0x05526c56u, 0x05526c56u},
+    {0x53a22864u, 0x53a22864u, 0x53a22864u, 0x53a22864u, 0x53a22864u, 0x53a22864u, 0x53a22864u, 0x53a22864u},
+    {0x00000001u, 0x00000001u, 0x00000001u, 0x00000001u, 0x00000001u, 0x00000001u, 0x00000001u, 0x00000001u},
+    {0x0f0f0f0fu, 0x0f0f0f0fu, 0x0f0f0f0fu, 0x0f0f0f0fu, 0x0f0f0f0fu, 0x0f0f0f0fu, 0x0f0f0f0fu, 0x0f0f0f0fu},
+    {0x55555555u, 0x55555555u, 0x55555555u, 0x55555555u, 0x55555555u, 0x55555555u, 0x55555555u, 0x55555555u},
+    {0x33333333u, 0x33333333u, 0x33333333u, 0x33333333u, 0x33333333u, 0x33333333u, 0x33333333u, 0x33333333u},
+    {0x00ff00ffu, 0x00ff00ffu, 0x00ff00ffu, 0x00ff00ffu, 0x00ff00ffu, 0x00ff00ffu, 0x00ff00ffu, 0x00ff00ffu},
+    {0x7feb352du, 0x7feb352du, 0x7feb352du, 0x7feb352du, 0x7feb352du, 0x7feb352du, 0x7feb352du, 0x7feb352du},
+    {0x846ca68bu, 0x846ca68bu, 0x846ca68bu, 0x846ca68bu, 0x846ca68bu, 0x846ca68bu, 0x846ca68bu, 0x846ca68bu},
+    {0x00000002u, 0x00000002u, 0x00000002u, 0x00000002u, 0x00000002u, 0x00000002u, 0x00000002u, 0x00000002u},
+    {0x00000003u, 0x00000003u, 0x00000003u, 0x00000003u, 0x00000003u, 0x00000003u, 0x00000003u, 0x00000003u},
+    {0xe170893du, 0xe170893du, 0xe170893du, 0xe170893du, 0xe170893du, 0xe170893du, 0xe170893du, 0xe170893du},
+    {0x0929eb3fu, 0x0929eb3fu, 0x0929eb3fu, 0x0929eb3fu, 0x0929eb3fu, 0x0929eb3fu, 0x0929eb3fu, 0x0929eb3fu},
+    {0x6935fa69u, 0x6935fa69u, 0x6935fa69u, 0x6935fa69u, 0x6935fa69u, 0x6935fa69u, 0x6935fa69u, 0x6935fa69u},
+    {0x74dcb303u, 0x74dcb303u, 0x74dcb303u, 0x74dcb303u, 0x74dcb303u, 0x74dcb303u, 0x74dcb303u, 0x74dcb303u},
+    {0x9e501cc3u, 0x9e501cc3u, 0x9e501cc3u, 0x9e501cc3u, 0x9e501cc3u, 0x9e501cc3u, 0x9e501cc3u, 0x9e501cc3u},
+    {0xc860a3dfu, 0xc860a3dfu, 0xc860a3dfu, 0xc860a3dfu, 0xc860a3dfu, 0xc860a3dfu, 0xc860a3dfu, 0xc860a3dfu},
+};
+
+/* Constant i of ss__vk_tab; the empty asm hides the table's values from the compiler, so that
+   it reads them from memory (a memory operand of the instruction that uses them). */
+SS__INLINE SS__AVX2 __m256i ss__vk(unsigned i)
+{
+    const uint32_t *t = &ss__vk_tab[0][0];
+    __asm__("" : "+r"(t));
+    return _mm256_load_si256((const __m256i *)(const void *)(t + 8u * i));
+}
+
 /* The core's steps 8 lanes at a time (the same bits as the scalar steps), for the AVX2 loops
    of the families and the sampler. Bit reversal: each byte through two nibble tables, then
    the bytes of each 32-bit lane in reverse order. */
 SS__INLINE SS__AVX2 __m256i ss__v_rev(__m256i v)
 {
-    const __m256i m4 = _mm256_set1_epi8(15);
+    const __m256i m4 = ss__vk(SS__VK_NIB);
     const __m256i lo_t = _mm256_setr_epi8(0, 8, 4, 12, 2, 10, 6, 14, 1, 9, 5, 13, 3, 11, 7, 15, 0,
                                           8, 4, 12, 2, 10, 6, 14, 1, 9, 5, 13, 3, 11, 7, 15);
     const __m256i hi_t = _mm256_setr_epi8(0, -128, 64, -64, 32, -96, 96, -32, 16, -112, 80, -48,
@@ -1420,11 +1482,11 @@ SS__INLINE SS__AVX2 __m256i ss__v_rev(__m256i v)
 /* ss__owen_rev with hv = the hashed seed and mv = (hseed >> 16) | 1 in every lane. */
 SS__INLINE SS__AVX2 __m256i ss__v_owen_rev(__m256i r, __m256i hv, __m256i mv)
 {
-    r = _mm256_xor_si256(r, _mm256_mullo_epi32(r, _mm256_set1_epi32(0x3d20adea)));
+    r = _mm256_xor_si256(r, _mm256_mullo_epi32(r, ss__vk(SS__VK_OWEN1)));
     r = _mm256_add_epi32(r, hv);
     r = _mm256_mullo_epi32(r, mv);
-    r = _mm256_xor_si256(r, _mm256_mullo_epi32(r, _mm256_set1_epi32(0x05526c56)));
-    r = _mm256_xor_si256(r, _mm256_mullo_epi32(r, _mm256_set1_epi32(0x53a22864)));
+    r = _mm256_xor_si256(r, _mm256_mullo_epi32(r, ss__vk(SS__VK_OWEN2)));
+    r = _mm256_xor_si256(r, _mm256_mullo_epi32(r, ss__vk(SS__VK_OWEN3)));
     return r;
 }
 
@@ -1449,16 +1511,16 @@ SS__INLINE SS__AVX2 void ss__v_store_xyf(uint32_t *b, float *f, __m256i x, __m25
 SS__INLINE SS__AVX2 __m256i ss__v_hash(__m256i x)
 {
     x = _mm256_xor_si256(x, _mm256_srli_epi32(x, 16));
-    x = _mm256_mullo_epi32(x, _mm256_set1_epi32(0x7feb352d));
+    x = _mm256_mullo_epi32(x, ss__vk(SS__VK_H1));
     x = _mm256_xor_si256(x, _mm256_srli_epi32(x, 15));
-    x = _mm256_mullo_epi32(x, _mm256_set1_epi32((int)0x846ca68bu));
+    x = _mm256_mullo_epi32(x, ss__vk(SS__VK_H2));
     return _mm256_xor_si256(x, _mm256_srli_epi32(x, 16));
 }
 
 /* ss__rand(key, i) lane by lane; the multiplier (key >> 1) | 1 made once for a loop */
 SS__INLINE SS__AVX2 __m256i ss__v_rand_mul(__m256i key)
 {
-    return _mm256_or_si256(_mm256_srli_epi32(key, 1), _mm256_set1_epi32(1));
+    return _mm256_or_si256(_mm256_srli_epi32(key, 1), ss__vk(SS__VK_ONE));
 }
 
 SS__INLINE SS__AVX2 __m256i ss__v_rand_odd(__m256i key, __m256i odd, __m256i i)
@@ -1474,30 +1536,30 @@ SS__INLINE SS__AVX2 __m256i ss__v_rand(__m256i key, __m256i i)
 /* (h >> 16) | 1, the multiplier ss__owen_rev takes from its seed */
 SS__INLINE SS__AVX2 __m256i ss__v_owen_mul(__m256i h)
 {
-    return _mm256_or_si256(_mm256_srli_epi32(h, 16), _mm256_set1_epi32(1));
+    return _mm256_or_si256(_mm256_srli_epi32(h, 16), ss__vk(SS__VK_ONE));
 }
 
 /* ss__perm_round lane by lane: w the mask, p the keys */
 SS__INLINE SS__AVX2 __m256i ss__v_perm_round(__m256i i, __m256i w, __m256i p)
 {
-#define SS__V_MUL(v, k) _mm256_mullo_epi32((v), _mm256_set1_epi32((int)(k)))
+#define SS__V_MUL(v, k) _mm256_mullo_epi32((v), ss__vk(k))
 #define SS__V_XSR(v, k) _mm256_xor_si256((v), _mm256_srli_epi32(_mm256_and_si256((v), w), (k)))
     i = _mm256_xor_si256(i, p);
-    i = SS__V_MUL(i, 0xe170893du);
+    i = SS__V_MUL(i, SS__VK_P1);
     i = _mm256_xor_si256(i, _mm256_srli_epi32(p, 16));
     i = SS__V_XSR(i, 4);
     i = _mm256_xor_si256(i, _mm256_srli_epi32(p, 8));
-    i = SS__V_MUL(i, 0x0929eb3fu);
+    i = SS__V_MUL(i, SS__VK_P2);
     i = _mm256_xor_si256(i, _mm256_srli_epi32(p, 23));
     i = SS__V_XSR(i, 1);
-    i = _mm256_mullo_epi32(i, _mm256_or_si256(_mm256_srli_epi32(p, 27), _mm256_set1_epi32(1)));
-    i = SS__V_MUL(i, 0x6935fa69u);
+    i = _mm256_mullo_epi32(i, _mm256_or_si256(_mm256_srli_epi32(p, 27), ss__vk(SS__VK_ONE)));
+    i = SS__V_MUL(i, SS__VK_P3);
     i = SS__V_XSR(i, 11);
-    i = SS__V_MUL(i, 0x74dcb303u);
+    i = SS__V_MUL(i, SS__VK_P4);
     i = SS__V_XSR(i, 2);
-    i = SS__V_MUL(i, 0x9e501cc3u);
+    i = SS__V_MUL(i, SS__VK_P5);
     i = SS__V_XSR(i, 2);
-    i = SS__V_MUL(i, 0xc860a3dfu);
+    i = SS__V_MUL(i, SS__VK_P6);
     i = _mm256_and_si256(i, w);
     return _mm256_xor_si256(i, _mm256_srli_epi32(i, 5));
 #undef SS__V_MUL
@@ -3174,8 +3236,8 @@ static void ss__sobol_block(uint32_t i0, uint32_t h0, uint32_t h1, uint32_t h2, 
 /* ss__v_sobol_d1r for v < 2^bits: the steps that move no bit left out */
 SS__INLINE SS__AVX2 __m256i ss__v_sobol_d1r_bits(__m256i v, uint32_t bits)
 {
-    const __m256i m1 = _mm256_set1_epi32(0x55555555), m2 = _mm256_set1_epi32(0x33333333);
-    const __m256i m4 = _mm256_set1_epi32(0x0f0f0f0f), m8 = _mm256_set1_epi32(0x00ff00ff);
+    const __m256i m1 = ss__vk(SS__VK_M1), m2 = ss__vk(SS__VK_M2);
+    const __m256i m4 = ss__vk(SS__VK_NIB), m8 = ss__vk(SS__VK_M8);
     v = _mm256_xor_si256(v, _mm256_and_si256(_mm256_srli_epi32(v, 1), m1));
     v = _mm256_xor_si256(v, _mm256_and_si256(_mm256_srli_epi32(v, 2), m2));
     v = _mm256_xor_si256(v, _mm256_and_si256(_mm256_srli_epi32(v, 4), m4));
@@ -8062,10 +8124,15 @@ SS__SMP_BODY SS__AVX2 int ss__smp_at_group_v(const ss_sampler *s, const uint32_t
     }
     case SS_PJ: {
         __m256i kx = ss__v_ld(c + 3u * SS__SMP_G), ky = ss__v_ld(c + 4u * SS__SMP_G);
-        __m256i kc = ss__v_ld(c + 5u * SS__SMP_G), two = ss__v_u(2u);
-        __m256i b0 = _mm256_and_si256(j, ss__v_u(levels ? 3u : 0u));
+        __m256i kc = ss__v_ld(c + 5u * SS__SMP_G), two = ss__vk(SS__VK_TWO), three = ss__vk(SS__VK_THREE);
+        __m256i b0 = levels ? _mm256_and_si256(j, three) : zero;
         __m256i s1 = _mm256_cmpeq_epi32(b0, one), s2 = _mm256_cmpeq_epi32(b0, two);
-        __m256i s3 = _mm256_cmpeq_epi32(b0, ss__v_u(3u));
+        __m256i s3 = _mm256_cmpeq_epi32(b0, three);
+        /* level kk's masks, stepped from kk = 1 by a shift each: bit = 2^(31-kk), nn = 4^kk,
+           jb = j >> 2kk; from them top = -bit (the bits from bit up), nn - 1 and the index bits
+           below the next level, 4 nn - 1 (all of them from kk = 15, where 4 nn wraps to 0) */
+        __m256i bit = _mm256_slli_epi32(one, 30), nnv = _mm256_slli_epi32(one, 2);
+        __m256i jb = _mm256_srli_epi32(j, 2);
         uint32_t kk;
         __m256i ox = ss__v_rand_mul(kx), oy = ss__v_rand_mul(ky), oc = ss__v_rand_mul(kc);
         /* level 0 from the slot's table (ss__smp_pj_level0) */
@@ -8076,14 +8143,11 @@ SS__SMP_BODY SS__AVX2 int ss__smp_at_group_v(const ss_sampler *s, const uint32_t
         y = _mm256_blendv_epi8(y, ss__v_ld(c + 12u * SS__SMP_G), s2);
         y = _mm256_blendv_epi8(y, ss__v_ld(c + 13u * SS__SMP_G), s3);
         for (kk = 1; 2u * kk < levels; ++kk) {
-            uint32_t sh = 31u - kk, nn = (uint32_t)1 << (2u * kk);
-            uint32_t cutm = kk < 15u ? 4u * nn - 1u : 0xffffffffu;
-            __m256i bit = ss__v_u((uint32_t)1 << sh), top = ss__v_u(0xffffffffu << sh);
-            __m256i b = _mm256_and_si256(ss__v_srl(j, 2u * kk), ss__v_u(3u));
-            __m256i e = _mm256_and_si256(j, ss__v_u(cutm));
+            __m256i ones = _mm256_cmpeq_epi32(zero, zero), top = _mm256_sub_epi32(zero, bit);
+            __m256i nm1 = _mm256_add_epi32(nnv, ones), b = _mm256_and_si256(jb, three);
+            __m256i e = _mm256_and_si256(j, _mm256_add_epi32(_mm256_slli_epi32(nnv, 2), ones));
             /* c as a mask (the draw's top bit spread by an arithmetic shift) */
-            __m256i cs = _mm256_srai_epi32(ss__v_rand_odd(kc, oc, _mm256_or_si256(ss__v_u(nn),
-                                                          _mm256_and_si256(j, ss__v_u(nn - 1u)))),
+            __m256i cs = _mm256_srai_epi32(ss__v_rand_odd(kc, oc, _mm256_or_si256(nnv, _mm256_and_si256(j, nm1))),
                                            31);
             __m256i is1 = _mm256_cmpeq_epi32(b, one), is2 = _mm256_cmpeq_epi32(b, two);
             __m256i d2 = _mm256_xor_si256(is2, cs), absent = _mm256_cmpeq_epi32(b, zero);
@@ -8096,6 +8160,9 @@ SS__SMP_BODY SS__AVX2 int ss__smp_at_group_v(const ss_sampler *s, const uint32_t
                                          ss__v_srl(ss__v_rand_odd(ky, oy, e), kk + 1u));
             x = _mm256_blendv_epi8(nx, x, absent);
             y = _mm256_blendv_epi8(ny, y, absent);
+            bit = _mm256_srli_epi32(bit, 1);
+            nnv = _mm256_slli_epi32(nnv, 2);
+            jb = _mm256_srli_epi32(jb, 2);
         }
         break;
     }
@@ -8146,41 +8213,48 @@ SS__AVX2 static int ss__smp_at_group_avx2(const ss_sampler *s, const uint32_t *c
     return ss__smp_at_group_v(s, c, g0, o, of, s->kind_);
 }
 
-/* The same for one kind each (the kind a constant: each keeps only its own steps, so the
-   fill's short way runs a small function): s->fastk_ names the one for the sampler. */
-#define SS__SMP_KERNEL(name, k, s, c, g0, o, of)                                                \
-    SS__AVX2 static int name(const ss_sampler *s, const uint32_t *c, uint32_t g0, uint32_t *o,    \
-                             float *of)                                                          \
+/* The fill's short way for one kind each (the kind a constant: each keeps only its own steps,
+   so the fill runs a small function): the group of the next slot when its constants are kept;
+   0 when they are not (ss__smp_fill then does everything). s->ff_ names the sampler's. */
+#define SS__SMP_FASTFILL(name, k, s, g0)                                                          \
+    SS__AVX2 static int name(ss_sampler *s)                                                      \
     {                                                                                            \
-        return ss__smp_at_group_v(s, c, g0, o, of, (uint32_t)(k));                               \
+        uint32_t g0 = (s->gbase_ + s->gk_) & ~(SS__SMP_G - 1u);                                  \
+        if (g0 >= SS__SMP_CSLOTS || !((s->cvalid_ >> (g0 / SS__SMP_G)) & 1u)) return 0;          \
+        if (!ss__smp_at_group_v(s, s->consts_ + (size_t)(g0 / SS__SMP_G) * ss__smp_nc(k) * SS__SMP_G, \
+                                g0, s->grp_, s->grpf_, (uint32_t)(k)))                           \
+            return 0;                                                                            \
+        s->gk_ = s->gbase_ + s->gk_ - g0;                                                        \
+        s->gbase_ = g0;                                                                          \
+        return 1;                                                                                \
     }
-SS__SMP_KERNEL(ss__smp_avx2_random, SS_RANDOM, s, c, g0, o, of)
+SS__SMP_FASTFILL(ss__smp_ff_random, SS_RANDOM, s, g0)
 #ifndef STRATSAMP_NO_QMC
-SS__SMP_KERNEL(ss__smp_avx2_sobol, SS_SOBOL, s, c, g0, o, of)
+SS__SMP_FASTFILL(ss__smp_ff_sobol, SS_SOBOL, s, g0)
 #endif
 #ifndef STRATSAMP_NO_PROGRESSIVE
-SS__SMP_KERNEL(ss__smp_avx2_pj, SS_PJ, s, c, g0, o, of)
-SS__SMP_KERNEL(ss__smp_avx2_pmj02, SS_PMJ02, s, c, g0, o, of)
+SS__SMP_FASTFILL(ss__smp_ff_pj, SS_PJ, s, g0)
+SS__SMP_FASTFILL(ss__smp_ff_pmj02, SS_PMJ02, s, g0)
 #endif
 #ifndef STRATSAMP_NO_STRATIFIED
-SS__SMP_KERNEL(ss__smp_avx2_jittered, SS_JITTERED, s, c, g0, o, of)
-SS__SMP_KERNEL(ss__smp_avx2_cmj, SS_CMJ, s, c, g0, o, of)
+SS__SMP_FASTFILL(ss__smp_ff_jittered, SS_JITTERED, s, g0)
+SS__SMP_FASTFILL(ss__smp_ff_cmj, SS_CMJ, s, g0)
 #endif
 
-SS__INLINE int ss__smp_fast_kernel(ss_sampler *s, const uint32_t *c, uint32_t g0)
+static int (*ss__smp_fast_fill(uint32_t kind))(ss_sampler *)
 {
-    switch (s->kind_) {
-    case SS_RANDOM: return ss__smp_avx2_random(s, c, g0, s->grp_, s->grpf_);
+    switch (kind) {
+    case SS_RANDOM: return ss__smp_ff_random;
 #ifndef STRATSAMP_NO_QMC
-    case SS_SOBOL: return ss__smp_avx2_sobol(s, c, g0, s->grp_, s->grpf_);
+    case SS_SOBOL: return ss__smp_ff_sobol;
 #endif
 #ifndef STRATSAMP_NO_PROGRESSIVE
-    case SS_PJ: return ss__smp_avx2_pj(s, c, g0, s->grp_, s->grpf_);
-    case SS_PMJ02: return ss__smp_avx2_pmj02(s, c, g0, s->grp_, s->grpf_);
+    case SS_PJ: return ss__smp_ff_pj;
+    case SS_PMJ02: return ss__smp_ff_pmj02;
 #endif
 #ifndef STRATSAMP_NO_STRATIFIED
-    case SS_JITTERED: return ss__smp_avx2_jittered(s, c, g0, s->grp_, s->grpf_);
-    case SS_CMJ: return ss__smp_avx2_cmj(s, c, g0, s->grp_, s->grpf_);
+    case SS_JITTERED: return ss__smp_ff_jittered;
+    case SS_CMJ: return ss__smp_ff_cmj;
 #endif
     default: return 0;
     }
@@ -8315,7 +8389,7 @@ SS__AVX2 static void ss__smp_bn_group_avx2(const ss_sampler *s, const uint32_t *
 #define SS__SMP_BN_AVX2 0
 #endif
 
-/* Makes the group of slots that holds slot_. */
+/* Makes the group of slots that holds the next slot (gbase_ + gk_). */
 /* The inline start's index stage, as ss__sampler_start makes it for an index below spp
    (ixhow_ 3: a sequence at spp = 2^m, 4: any other kind with random access). */
 SS__INLINE void ss__smp_ready(ss_sampler *s)
@@ -8333,7 +8407,7 @@ SS__INLINE void ss__smp_ready(ss_sampler *s)
 
 static void ss__smp_fill(ss_sampler *s)
 {
-    uint32_t g0 = s->slot_ & ~(SS__SMP_G - 1u), l, cl[SS__SMP_NC * SS__SMP_G];
+    uint32_t slot = s->gbase_ + s->gk_, g0 = slot & ~(SS__SMP_G - 1u), l, cl[SS__SMP_NC * SS__SMP_G];
     const uint32_t *cs = cl;
     uint32_t *w = cl;
     int have = 0, fl = 0; /* fl: the kernel wrote grpf_ too */
@@ -8343,6 +8417,7 @@ static void ss__smp_fill(ss_sampler *s)
             s->grp_[l] = 0u;
             s->grpf_[l] = 0.0f;
         }
+        s->gk_ = slot - g0;
         s->gbase_ = g0;
         return;
     }
@@ -8381,13 +8456,16 @@ static void ss__smp_fill(ss_sampler *s)
             s->grpf_[l] = ss__to_float(s->grp_[2u * l]);
             s->grpf_[SS__SMP_G + l] = ss__to_float(s->grp_[2u * l + 1u]);
         }
+    s->gk_ = slot - g0;
     s->gbase_ = g0;
 }
 
 static void ss__smp_clear(ss_sampler *s)
 {
     STRATSAMP_MEMSET(s, 0, sizeof *s);
+    s->ff_ = 0;
     s->how_ = SS__SMP_OFF;
+    s->gk_ = SS__SMP_G;
     s->gbase_ = SS__SMP_EMPTY;
     s->status_ = SS_OK;
 }
@@ -8511,12 +8589,14 @@ static void ss__smp_setup(ss_sampler *s, ss_kind kind, uint32_t spp, uint32_t se
        random access none */
     s->quick_ = 0;
     s->fastk_ = 0;
+    s->ff_ = 0;
 #if SS__X86_AVX2
     if (s->simd_ && s->how_ == SS__SMP_AT && (spp & (spp - 1u)) == 0u &&
         (kind == SS_RANDOM || kind == SS_SOBOL || kind == SS_PJ || kind == SS_PMJ02 ||
          (kind == SS_JITTERED && spp > 1u) ||
          (kind == SS_CMJ && s->kc_[27] < 32u && s->kc_[28] < 32u)))
         s->fastk_ = 1;
+    if (s->fastk_) s->ff_ = ss__smp_fast_fill(kind);
 #endif
     if (s->how_ == SS__SMP_AT)
         s->quick_ = ss__kind_order[kind] == SS__ORDER_SEQ && (spp & (spp - 1u)) == 0u ? 1u : 2u;
@@ -8605,7 +8685,7 @@ SSDEF void ss__sampler_start(ss_sampler *s, uint32_t px, uint32_t py, uint32_t i
 {
     uint32_t r = 0, i = index;
     if (!s) return;
-    s->slot_ = 0;
+    s->gk_ = SS__SMP_G; /* slot 0, past the empty group */
     s->gbase_ = SS__SMP_EMPTY;
     if (s->how_ == SS__SMP_OFF) return;
     if (s->how_ == SS__SMP_BN) {
@@ -8664,18 +8744,14 @@ SSDEF void ss__sampler_start(ss_sampler *s, uint32_t px, uint32_t py, uint32_t i
 typedef char ss__smp_group_is_8[(SS__SMP_G == 8u && sizeof(((ss_sampler *)0)->grp_) ==
                                  2u * SS__SMP_G * sizeof(uint32_t)) ? 1 : -1];
 
-SSDEF void ss__sampler_fill(ss_sampler *s)
+/* never inlined: a renderer's loop then holds one plain call, on its rare path (a compiler
+   that inlined the fill's calls there kept the loop's own values in memory) */
+SS__NOINLINE SSDEF void ss__sampler_fill(ss_sampler *s)
 {
 #if SS__X86_AVX2
     /* the common case first: the AVX2 kernel of a kind it makes whole, the slot's constants
        kept (ss__smp_fill does the same with every check on the way) */
-    uint32_t g0 = s->slot_ & ~(SS__SMP_G - 1u);
-    if (s->fastk_ && g0 < SS__SMP_CSLOTS && ((s->cvalid_ >> (g0 / SS__SMP_G)) & 1u) &&
-        ss__smp_fast_kernel(s, s->consts_ + (size_t)(g0 / SS__SMP_G) * ss__smp_nc(s->kind_) * SS__SMP_G,
-                            g0)) {
-        s->gbase_ = g0;
-        return;
-    }
+    if (s->ff_ && s->ff_(s)) return;
 #endif
     ss__smp_fill(s);
 }

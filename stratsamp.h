@@ -470,8 +470,8 @@ typedef struct ss_sampler {
     uint32_t gk_;     /* the next slot is gbase_ + gk_ (past the group when gk_ >= 8) */
     uint32_t px_, py_, pr_, pok_; /* the pixel and round of pseed_ (pok_: computed) */
     uint32_t quick_;  /* the inline start may run: 1 with the SEQ index stage, 2 without */
-    uint32_t fastk_;  /* the fill's short way may run (the AVX2 kernel makes the whole group) */
-    int (*ff_)(struct ss_sampler *); /* that short way (NULL: none) */
+    int (*ff_)(struct ss_sampler *); /* the fill's short way: the kind's AVX2 kernel makes the
+                                        whole group (NULL: none) */
     uint32_t pseed_;  /* seed of the current pixel and round */
     uint32_t pidx_;   /* the index within the pattern (blue noise: the round) */
     uint32_t rev_;    /* the reversed index bits the index scrambles start from */
@@ -8588,15 +8588,13 @@ static void ss__smp_setup(ss_sampler *s, ss_kind kind, uint32_t spp, uint32_t se
        inline: a sequence at spp = 2^m takes the index stage of ixhow_ 1, every other kind with
        random access none */
     s->quick_ = 0;
-    s->fastk_ = 0;
     s->ff_ = 0;
 #if SS__X86_AVX2
     if (s->simd_ && s->how_ == SS__SMP_AT && (spp & (spp - 1u)) == 0u &&
         (kind == SS_RANDOM || kind == SS_SOBOL || kind == SS_PJ || kind == SS_PMJ02 ||
          (kind == SS_JITTERED && spp > 1u) ||
          (kind == SS_CMJ && s->kc_[27] < 32u && s->kc_[28] < 32u)))
-        s->fastk_ = 1;
-    if (s->fastk_) s->ff_ = ss__smp_fast_fill(kind);
+        s->ff_ = ss__smp_fast_fill(kind);
 #endif
     if (s->how_ == SS__SMP_AT)
         s->quick_ = ss__kind_order[kind] == SS__ORDER_SEQ && (spp & (spp - 1u)) == 0u ? 1u : 2u;

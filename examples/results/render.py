@@ -476,18 +476,24 @@ with open(out_path, "w") as f:
 if top and os.path.exists(top) and speed and slopes:
     S = []
     S.append("<!-- results-summary begin: written by make results (examples/results/update.sh) -->")
-    S.append("| sampler | ns/point (`ss_generate`) | ns per 2D sample (`ss_sampler`) | RMSE slope disc / Gaussian | PSNR at 16 spp (dB) |")
+    S.append("| sampler | ns/point (`ss_generate`) | ns per 2D sample (`ss_sampler`, x the floor loop) | RMSE slope disc / Gaussian | PSNR at 16 spp (dB) |")
     S.append("|---|---:|---:|---|---:|")
     rs = {r["sampler"]: r for r in (ren or []) if r["flags"] == "0"}
     for k in order(set(ref) & set(KINDS)):
         n, r = ref[k]
         S.append("| {} | {}{} | {} | {} / {} | {} |".format(
             k, g(r["subject_ns_per_point"]), "" if n == 1 << 22 else " (n = 2^{})".format(n.bit_length() - 1),
-            g(rs[k]["ns_per_2d_sample"]) if k in rs else "–",
+            "{} ({}x)".format(g(rs[k]["ns_per_2d_sample"]), g(rs[k]["ratio_floor"])) if k in rs else "–",
             "{:.2f}".format(float(sl[(k, "disc")]["slope_pow2"])) if (k, "disc") in sl else "–",
             "{:.2f}".format(float(sl[(k, "gaussian")]["slope_pow2"])) if (k, "gaussian") in sl else "–",
             "{:.2f}".format(psnr[k]) if k in psnr else "–"))
     S.append("")
+    fl = [float(r["ns_per_2d_sample"]) / float(r["ratio_floor"]) for r in rs.values()
+          if float(r["ratio_floor"]) > 0]
+    if fl:
+        S.append("`ss_sampler`: the renderer pattern (64 x 64 pixels, 64 samples each, 8 slots through "
+                 "`ss_get2f`), against the floor loop of two hashes per 2D sample ({:.2f} ns) in the "
+                 "same run.".format(fl[0]))
     S.append("{}, {}{}; n = 2^22 unless said.".format(
         machine.get("cpu", "?"), "{} cores".format(machine.get("cores", "?")),
         " (a quick run: `make results` for the full figures)" if quick else ""))

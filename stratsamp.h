@@ -2427,7 +2427,9 @@ SSDEF int ss_cmj_at(uint32_t seed, uint32_t n, uint32_t i, uint32_t out[2])
    pmj-cpp found of his pmj02bn (much weaker blue noise than pmjbn's); scoring also the
    children a point's bits place at the next levels gives no better sets. Blue-noise
    (0,2) point sets come from choosing the Owen scramble's flips together (A. G. M. Ahmed,
-   P. Wonka, "Optimizing dyadic nets", ACM TOG 40(4), 2021), which is not progressive.
+   P. Wonka, "Optimizing dyadic nets", ACM TOG 40(4), 2021), which is not progressive; the
+   same paper counts the nets and finds the space of (0,2)-sequences much smaller than that
+   of nets of the same size, which limits how far any sequence can be optimised.
    Convergence is PMJ02's (Gaussian slope -1.47 at powers of two, PMJ02 -1.45). Cost: O(n) (O(n log n)
    with the grids rebuilt per level: 2n cells in all), 16 candidates and at most 8
    neighbours per point, 43 to 76 ns a point at n = 2^16 with AVX2 (the same bits as the

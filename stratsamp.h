@@ -8407,29 +8407,12 @@ SS__INLINE void ss__smp_ready(ss_sampler *s)
     }
 }
 
-static void ss__smp_fill(ss_sampler *s)
+/* The group of slot `slot` from its constants at w (have: they are made already). */
+static void ss__smp_fill_from(ss_sampler *s, uint32_t slot, uint32_t *w, int have)
 {
-    uint32_t slot = s->gbase_ + s->gk_, g0 = slot & ~(SS__SMP_G - 1u), l, cl[SS__SMP_NC * SS__SMP_G];
-    const uint32_t *cs = cl;
-    uint32_t *w = cl;
-    int have = 0, fl = 0; /* fl: the kernel wrote grpf_ too */
-    ss__smp_ready(s);
-    if (s->how_ == SS__SMP_OFF) {
-        for (l = 0; l < 2u * SS__SMP_G; ++l) {
-            s->grp_[l] = 0u;
-            s->grpf_[l] = 0.0f;
-        }
-        s->gk_ = slot - g0;
-        s->gbase_ = g0;
-        return;
-    }
-    if (g0 < SS__SMP_CSLOTS && s->consts_) {
-        uint32_t bit = (uint32_t)1 << (g0 / SS__SMP_G);
-        w = s->consts_ + (size_t)(g0 / SS__SMP_G) * ss__smp_nc(s->kind_) * SS__SMP_G;
-        cs = w;
-        have = (s->cvalid_ & bit) != 0u;
-        s->cvalid_ |= bit;
-    }
+    uint32_t g0 = slot & ~(SS__SMP_G - 1u), l;
+    const uint32_t *cs = w;
+    int fl = 0; /* fl: the kernel wrote grpf_ too */
     if (!have) {
         if (s->how_ == SS__SMP_BN) ss__smp_bn_consts(s, s->pidx_, g0, w);
 #if SS__X86_AVX2
@@ -8460,6 +8443,39 @@ static void ss__smp_fill(ss_sampler *s)
         }
     s->gk_ = slot - g0;
     s->gbase_ = g0;
+}
+
+/* A slot past the cached groups: its constants made in a frame of its own, so that the
+   common way's frame (under a batch kind's pattern, the deepest) holds none of them; on an
+   8-bit target that is 448 bytes of its 8 KB */
+SS__NOINLINE static void ss__smp_fill_far(ss_sampler *s, uint32_t slot)
+{
+    uint32_t cl[SS__SMP_NC * SS__SMP_G];
+    ss__smp_fill_from(s, slot, cl, 0);
+}
+
+static void ss__smp_fill(ss_sampler *s)
+{
+    uint32_t slot = s->gbase_ + s->gk_, g0 = slot & ~(SS__SMP_G - 1u), l;
+    ss__smp_ready(s);
+    if (s->how_ == SS__SMP_OFF) {
+        for (l = 0; l < 2u * SS__SMP_G; ++l) {
+            s->grp_[l] = 0u;
+            s->grpf_[l] = 0.0f;
+        }
+        s->gk_ = slot - g0;
+        s->gbase_ = g0;
+        return;
+    }
+    if (g0 < SS__SMP_CSLOTS && s->consts_) {
+        uint32_t bit = (uint32_t)1 << (g0 / SS__SMP_G);
+        int have = (s->cvalid_ & bit) != 0u;
+        s->cvalid_ |= bit;
+        ss__smp_fill_from(s, slot, s->consts_ + (size_t)(g0 / SS__SMP_G) * ss__smp_nc(s->kind_) * SS__SMP_G,
+                          have);
+    } else {
+        ss__smp_fill_far(s, slot);
+    }
 }
 
 static void ss__smp_clear(ss_sampler *s)

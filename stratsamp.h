@@ -1517,6 +1517,16 @@ SS__INLINE SS__AVX2 __m256i ss__v_hash(__m256i x)
     return _mm256_xor_si256(x, _mm256_srli_epi32(x, 16));
 }
 
+/* ss__v_hash without its last step (x ^= x >> 16), which moves no bit of the top 16: for
+   a draw of which only the top bits are read */
+SS__INLINE SS__AVX2 __m256i ss__v_hash_top(__m256i x)
+{
+    x = _mm256_xor_si256(x, _mm256_srli_epi32(x, 16));
+    x = _mm256_mullo_epi32(x, ss__vk(SS__VK_H1));
+    x = _mm256_xor_si256(x, _mm256_srli_epi32(x, 15));
+    return _mm256_mullo_epi32(x, ss__vk(SS__VK_H2));
+}
+
 /* ss__rand(key, i) lane by lane; the multiplier (key >> 1) | 1 made once for a loop */
 SS__INLINE SS__AVX2 __m256i ss__v_rand_mul(__m256i key)
 {
@@ -8149,7 +8159,8 @@ SS__SMP_BODY SS__AVX2 int ss__smp_at_group_v(const ss_sampler *s, const uint32_t
             __m256i nm1 = _mm256_add_epi32(nnv, ones), b = _mm256_and_si256(jb, three);
             __m256i e = _mm256_and_si256(j, _mm256_add_epi32(_mm256_slli_epi32(nnv, 2), ones));
             /* c as a mask (the draw's top bit spread by an arithmetic shift) */
-            __m256i cs = _mm256_srai_epi32(ss__v_rand_odd(kc, oc, _mm256_or_si256(nnv, _mm256_and_si256(j, nm1))),
+            __m256i cs = _mm256_srai_epi32(ss__v_hash_top(_mm256_mullo_epi32(
+                                               _mm256_xor_si256(_mm256_or_si256(nnv, _mm256_and_si256(j, nm1)), kc), oc)),
                                            31);
             __m256i is1 = _mm256_cmpeq_epi32(b, one), is2 = _mm256_cmpeq_epi32(b, two);
             __m256i d2 = _mm256_xor_si256(is2, cs), absent = _mm256_cmpeq_epi32(b, zero);

@@ -453,6 +453,54 @@ static void test_errors(void)
     ss_sampler_release(&s);
 }
 
+/* Slots past the sampler's cached groups (32 slots), whose constants are made in a frame of
+   their own each time: the same words as ss_sample_u32 / ss_pad_u32 there too, interleaved
+   with the cached slots, the samples of a pixel in order (the AVX2 kernels' short way) and out
+   of order. */
+static void test_far_slots(void)
+{
+    static const uint32_t spps[] = {16, 64, 100};
+    uint32_t k, bad = 0, runs = 0;
+    for (k = 0; k < (uint32_t)SS_KIND_COUNT; ++k) {
+        size_t t;
+        if (!ss_kind_available((ss_kind)k)) continue;
+        for (t = 0; t < sizeof spps / sizeof spps[0]; ++t) {
+            uint32_t spp = spps[t], q, d;
+            ss_sampler s;
+            if (ss_sampler_init(&s, (ss_kind)k, spp, 3u + spp, 0) != SS_OK) {
+                ++bad;
+                continue;
+            }
+            if (ss_kind_random_access((ss_kind)k)) {
+                for (q = 0; q < spp + 3u; ++q) {
+                    uint32_t i = q < spp ? q : (q * 7u) % spp; /* in order, then back */
+                    ss_start_pixel_sample(&s, 2, 3, i);
+                    for (d = 0; d < 45; ++d) {
+                        uint32_t o[2], e[2];
+                        ss_get2u(&s, o);
+                        expect_at(&s, (ss_kind)k, spp, 2, 3, i, d, e);
+                        bad += o[0] != e[0] || o[1] != e[1];
+                        ++runs;
+                    }
+                }
+            } else if (spp <= 64u) {
+                uint32_t *pat = (uint32_t *)malloc(8u * spp), *got = (uint32_t *)malloc(8u * spp), i;
+                int m = pat ? ss_pad_u32((ss_kind)k, ss_sampler_pixel_seed(&s, 2, 3, 0), spp, 37u, pat) : 0;
+                if (pat && got && m == (int)spp) {
+                    slot_points(&s, 2, 3, 37u, 0u, spp, got);
+                    for (i = 0; i < spp; ++i) bad += pat[2 * i] != got[2 * i] || pat[2 * i + 1] != got[2 * i + 1];
+                    runs += spp;
+                }
+                free(pat);
+                free(got);
+            }
+            ss_sampler_release(&s);
+        }
+    }
+    CHECK(bad == 0 && runs > 0, "slots past the cached 32: every get is the padding's (%u of %u differ)", bad,
+          runs);
+}
+
 static void test_memory(void)
 {
     /* the pattern entries of a batch kind cannot grow: fewer entries, same samples */
@@ -748,6 +796,7 @@ static void test_independence(void)
 int main(void)
 {
     test_equal_padding();
+    test_far_slots();
     test_simd_paths();
     test_strata();
     test_pairing();

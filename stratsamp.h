@@ -1508,15 +1508,6 @@ SS__INLINE SS__AVX2 void ss__v_store_xyf(uint32_t *b, float *f, __m256i x, __m25
     ss__v_store_xy(b, x, y);
 }
 
-SS__INLINE SS__AVX2 __m256i ss__v_hash(__m256i x)
-{
-    x = _mm256_xor_si256(x, _mm256_srli_epi32(x, 16));
-    x = _mm256_mullo_epi32(x, ss__vk(SS__VK_H1));
-    x = _mm256_xor_si256(x, _mm256_srli_epi32(x, 15));
-    x = _mm256_mullo_epi32(x, ss__vk(SS__VK_H2));
-    return _mm256_xor_si256(x, _mm256_srli_epi32(x, 16));
-}
-
 /* ss__v_hash without its last step (x ^= x >> 16), which moves no bit of the top 16: for
    a draw of which only the top bits are read */
 SS__INLINE SS__AVX2 __m256i ss__v_hash_top(__m256i x)
@@ -1525,6 +1516,12 @@ SS__INLINE SS__AVX2 __m256i ss__v_hash_top(__m256i x)
     x = _mm256_mullo_epi32(x, ss__vk(SS__VK_H1));
     x = _mm256_xor_si256(x, _mm256_srli_epi32(x, 15));
     return _mm256_mullo_epi32(x, ss__vk(SS__VK_H2));
+}
+
+SS__INLINE SS__AVX2 __m256i ss__v_hash(__m256i x)
+{
+    x = ss__v_hash_top(x);
+    return _mm256_xor_si256(x, _mm256_srli_epi32(x, 16));
 }
 
 /* ss__rand(key, i) lane by lane; the multiplier (key >> 1) | 1 made once for a loop */
@@ -7557,6 +7554,12 @@ SS__INLINE uint32_t ss__smp_nc(uint32_t kind)
     return kind == (uint32_t)SS_PJ ? SS__SMP_NC : SS__SMP_NC_LESS;
 }
 
+/* The cached constants of the group of slot g0 (g0 < SS__SMP_CSLOTS) of a sampler of `kind` */
+SS__INLINE uint32_t *ss__smp_cgroup(const ss_sampler *s, uint32_t kind, uint32_t g0)
+{
+    return s->consts_ + (size_t)(g0 / SS__SMP_G) * ss__smp_nc(kind) * SS__SMP_G;
+}
+
 /* d[0] = m, d[2], d[3]: a multiplier and shift with (j * d[2]) >> d[3] == j / m for every
    j < 2^31 (Granlund-Montgomery, as ss__cmj_init's). */
 SS__INLINE void ss__smp_divisor(uint32_t m, uint32_t *d)
@@ -8234,8 +8237,8 @@ SS__AVX2 static int ss__smp_at_group_avx2(const ss_sampler *s, const uint32_t *c
     {                                                                                            \
         uint32_t g0 = (s->gbase_ + s->gk_) & ~(SS__SMP_G - 1u);                                  \
         if (g0 >= SS__SMP_CSLOTS || !((s->cvalid_ >> (g0 / SS__SMP_G)) & 1u)) return 0;          \
-        if (!ss__smp_at_group_v(s, s->consts_ + (size_t)(g0 / SS__SMP_G) * ss__smp_nc(k) * SS__SMP_G, \
-                                g0, s->grp_, s->grpf_, (uint32_t)(k)))                           \
+        if (!ss__smp_at_group_v(s, ss__smp_cgroup(s, (uint32_t)(k), g0), g0, s->grp_, s->grpf_,  \
+                                (uint32_t)(k)))                                                  \
             return 0;                                                                            \
         s->gk_ = s->gbase_ + s->gk_ - g0;                                                        \
         s->gbase_ = g0;                                                                          \
@@ -8482,8 +8485,7 @@ static void ss__smp_fill(ss_sampler *s)
         uint32_t bit = (uint32_t)1 << (g0 / SS__SMP_G);
         int have = (s->cvalid_ & bit) != 0u;
         s->cvalid_ |= bit;
-        ss__smp_fill_from(s, slot, s->consts_ + (size_t)(g0 / SS__SMP_G) * ss__smp_nc(s->kind_) * SS__SMP_G,
-                          have);
+        ss__smp_fill_from(s, slot, ss__smp_cgroup(s, s->kind_, g0), have);
     } else {
         ss__smp_fill_far(s, slot);
     }

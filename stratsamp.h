@@ -7554,6 +7554,13 @@ SS__INLINE uint32_t ss__smp_nc(uint32_t kind)
     return kind == (uint32_t)SS_PJ ? SS__SMP_NC : SS__SMP_NC_LESS;
 }
 
+/* The group just made holds slot `slot` and starts at g0: the gets go on from there. */
+SS__INLINE void ss__smp_took(ss_sampler *s, uint32_t slot, uint32_t g0)
+{
+    s->gk_ = slot - g0;
+    s->gbase_ = g0;
+}
+
 /* The cached constants of the group of slot g0 (g0 < SS__SMP_CSLOTS) of a sampler of `kind` */
 SS__INLINE uint32_t *ss__smp_cgroup(const ss_sampler *s, uint32_t kind, uint32_t g0)
 {
@@ -8240,8 +8247,7 @@ SS__AVX2 static int ss__smp_at_group_avx2(const ss_sampler *s, const uint32_t *c
         if (!ss__smp_at_group_v(s, ss__smp_cgroup(s, (uint32_t)(k), g0), g0, s->grp_, s->grpf_,  \
                                 (uint32_t)(k)))                                                  \
             return 0;                                                                            \
-        s->gk_ = s->gbase_ + s->gk_ - g0;                                                        \
-        s->gbase_ = g0;                                                                          \
+        ss__smp_took(s, s->gbase_ + s->gk_, g0);                                                 \
         return 1;                                                                                \
     }
 SS__SMP_FASTFILL(ss__smp_ff_random, SS_RANDOM, s, g0)
@@ -8257,9 +8263,13 @@ SS__SMP_FASTFILL(ss__smp_ff_jittered, SS_JITTERED, s, g0)
 SS__SMP_FASTFILL(ss__smp_ff_cmj, SS_CMJ, s, g0)
 #endif
 
-static int (*ss__smp_fast_fill(uint32_t kind))(ss_sampler *)
+/* The short way of a sampler whose groups its kind's AVX2 kernel makes whole (the index stage
+   of spp = 2^m; jittered with more than one cell, CMJ on power-of-two cell grids), or NULL */
+static int (*ss__smp_fast_fill(const ss_sampler *s))(ss_sampler *)
 {
-    switch (kind) {
+    uint32_t spp = s->spp_;
+    if (!s->simd_ || s->how_ != SS__SMP_AT || (spp & (spp - 1u)) != 0u) return 0;
+    switch (s->kind_) {
     case SS_RANDOM: return ss__smp_ff_random;
 #ifndef STRATSAMP_NO_QMC
     case SS_SOBOL: return ss__smp_ff_sobol;
@@ -8269,8 +8279,8 @@ static int (*ss__smp_fast_fill(uint32_t kind))(ss_sampler *)
     case SS_PMJ02: return ss__smp_ff_pmj02;
 #endif
 #ifndef STRATSAMP_NO_STRATIFIED
-    case SS_JITTERED: return ss__smp_ff_jittered;
-    case SS_CMJ: return ss__smp_ff_cmj;
+    case SS_JITTERED: return spp > 1u ? ss__smp_ff_jittered : 0;
+    case SS_CMJ: return s->kc_[27] < 32u && s->kc_[28] < 32u ? ss__smp_ff_cmj : 0;
 #endif
     default: return 0;
     }
@@ -8455,8 +8465,7 @@ static void ss__smp_fill_from(ss_sampler *s, uint32_t slot, uint32_t *w, int hav
             s->grpf_[l] = ss__to_float(s->grp_[2u * l]);
             s->grpf_[SS__SMP_G + l] = ss__to_float(s->grp_[2u * l + 1u]);
         }
-    s->gk_ = slot - g0;
-    s->gbase_ = g0;
+    ss__smp_took(s, slot, g0);
 }
 
 /* A slot past the cached groups: its constants made in a frame of its own, so that the
@@ -8477,8 +8486,7 @@ static void ss__smp_fill(ss_sampler *s)
             s->grp_[l] = 0u;
             s->grpf_[l] = 0.0f;
         }
-        s->gk_ = slot - g0;
-        s->gbase_ = g0;
+        ss__smp_took(s, slot, g0);
         return;
     }
     if (g0 < SS__SMP_CSLOTS && s->consts_) {
@@ -8621,11 +8629,7 @@ static void ss__smp_setup(ss_sampler *s, ss_kind kind, uint32_t spp, uint32_t se
     s->quick_ = 0;
     s->ff_ = 0;
 #if SS__X86_AVX2
-    if (s->simd_ && s->how_ == SS__SMP_AT && (spp & (spp - 1u)) == 0u &&
-        (kind == SS_RANDOM || kind == SS_SOBOL || kind == SS_PJ || kind == SS_PMJ02 ||
-         (kind == SS_JITTERED && spp > 1u) ||
-         (kind == SS_CMJ && s->kc_[27] < 32u && s->kc_[28] < 32u)))
-        s->ff_ = ss__smp_fast_fill(kind);
+    s->ff_ = ss__smp_fast_fill(s);
 #endif
     if (s->how_ == SS__SMP_AT)
         s->quick_ = ss__kind_order[kind] == SS__ORDER_SEQ && (spp & (spp - 1u)) == 0u ? 1u : 2u;

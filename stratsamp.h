@@ -478,6 +478,7 @@ typedef struct ss_sampler {
     uint32_t revq_, qk_, ixhow_, jbits_; /* the same for the block number; the index stage */
     uint32_t ctag_;   /* the pixel seed (round) whose slot constants are cached */
     uint32_t cvalid_; /* which groups of them are */
+    uint32_t puse_;   /* PJ: how often each cached group was taken again on the pixel */
     int status_;
     uint32_t gbase_;  /* first slot of grp_ */
     uint32_t grp_[16];
@@ -1559,6 +1560,12 @@ SS__INLINE SS__AVX2 __m256i ss__v_rand_odd(__m256i key, __m256i odd, __m256i i)
 SS__INLINE SS__AVX2 __m256i ss__v_rand(__m256i key, __m256i i)
 {
     return ss__v_rand_odd(key, ss__v_rand_mul(key), i);
+}
+
+/* 8 words as a float vector's bits (for the blends that choose by a lane's sign bit) */
+SS__INLINE SS__AVX2 __m256 ss__v_ldf(const uint32_t *p)
+{
+    return _mm256_castsi256_ps(_mm256_loadu_si256((const __m256i *)(const void *)p));
 }
 
 /* (h >> 16) | 1, the multiplier ss__owen_rev takes from its seed */
@@ -8059,7 +8066,7 @@ SSDEF int ss_generate_d(ss_kind kind, uint32_t seed, uint32_t n, double *xy)
    SS__SMP_CSLOTS slots, so a renderer that stays on a pixel pays for them once per pixel. */
 #define SS__SMP_G 8u
 #define SS__SMP_CSLOTS 32u
-#define SS__SMP_NC 14u /* rows at most (PJ's; every other kind has SS__SMP_NC_LESS) */
+#define SS__SMP_NC 15u /* rows at most (PJ's; every other kind has SS__SMP_NC_LESS) */
 #define SS__SMP_NC_LESS 10u
 #define SS__SMP_MAX_SPP 0x1000000u
 #define SS__SMP_EMPTY 0xfffffff8u /* gbase_ of no group: slot - gbase_ >= SS__SMP_G for every
@@ -8074,7 +8081,8 @@ SSDEF int ss_generate_d(ss_kind kind, uint32_t seed, uint32_t n, double *xy)
 #define SS__SMP_BODY SS__STEP
 
 /* The rows of a kind's slot constants (the words of a group: rows x SS__SMP_G): PJ keeps its
-   first level there too; a small target's sampler memory stays as small as the rest need. */
+   first level and its flips there too; a small target's sampler memory stays as small as the
+   rest need. */
 SS__INLINE uint32_t ss__smp_nc(uint32_t kind)
 {
     return kind == (uint32_t)SS_PJ ? SS__SMP_NC : SS__SMP_NC_LESS;
@@ -8149,13 +8157,40 @@ static void ss__smp_pj_level0(uint32_t kx, uint32_t ky, uint32_t kc, uint32_t *t
         t[(4u + b) * SS__SMP_G] = ((y0 ^ fly) & 0x80000000u) | (ss__rand(ky, b) >> 1);
     }
 }
+
+/* PJ's flips of levels 1 and 2 in row 14 of a cached group (the same for every sample of the
+   pixel): bit s the top bit of draw 4 + s of kc (level 1, parent s < 4), bit 4 + s that of
+   draw 16 + s (level 2, parent s < 16), bit 31 set once made. Made when the renderer has come
+   back to the group on the same pixel three times (ss__smp_pj_due), so that a renderer that
+   comes for one or two samples a visit never pays for them. */
+static void ss__smp_pj_flips(uint32_t *c)
+{
+    uint32_t l, t;
+    for (l = 0; l < SS__SMP_G; ++l) {
+        uint32_t kc = c[5u * SS__SMP_G + l], w = 0x80000000u;
+        for (t = 0; t < 20u; ++t) w |= (ss__rand(kc, t < 4u ? 4u + t : 12u + t) >> 31) << t;
+        c[14u * SS__SMP_G + l] = w;
+    }
+}
+
+/* 1 when the flips of the cached group g0 are to be made now (the third time the renderer
+   takes the group again on the same pixel) */
+SS__INLINE int ss__smp_pj_due(ss_sampler *s, const uint32_t *cs, uint32_t g0)
+{
+    uint32_t sh = 8u * (g0 / SS__SMP_G), n;
+    if (cs[14u * SS__SMP_G] >> 31) return 0;
+    n = ((s->puse_ >> sh) & 0xffu) + 1u;
+    s->puse_ = (s->puse_ & ~((uint32_t)0xffu << sh)) | (n << sh);
+    return n >= 3u;
+}
+
 #endif
 
 /* The constants of the group of slots g0 .. g0 + 7 of the pixel seed ps, as ss__smp_nc rows
    of SS__SMP_G lanes: row 0 the pattern seed, rows 1, 2 the index order (the two Owen keys,
    or the permutation's key and rotation), rows 3 .. 8 the keys the kind derives from the
    pattern seed (the same as its ss__at_<fn> derives, for the kernels below); PJ's rows 6 .. 13
-   hold its first level (ss__smp_pj_level0). */
+   hold its first level (ss__smp_pj_level0), row 14 its flips once made (ss__smp_pj_flips). */
 static void ss__smp_consts(const ss_sampler *s, uint32_t ps, uint32_t g0, uint32_t *c)
 {
     uint32_t order = ss__kind_order[s->kind_], l, k;
@@ -8464,7 +8499,11 @@ SS__SMP_BODY void ss__smp_at_group(const ss_sampler *s, const uint32_t *c, uint3
             uint32_t nn = (uint32_t)1 << (2u * kk), lowm = nn - 1u, cutm = kk < 15u ? 4u * nn - 1u : 0xffffffffu;
             for (l = 0; l < SS__SMP_G; ++l) {
                 uint32_t jl = j[l], b = (jl >> (2u * kk)) & 3u, e = jl & cutm;
-                uint32_t cbit = ss__rand(c[5u * SS__SMP_G + l], nn + (jl & lowm)) >> 31;
+                uint32_t w = c[14u * SS__SMP_G + l], cbit;
+                if ((w >> 31) && kk <= 2u) /* the flips made ahead (ss__smp_pj_flips) */
+                    cbit = (w >> ((kk == 1u ? 0u : 4u) + (jl & lowm))) & 1u;
+                else
+                    cbit = ss__rand(c[5u * SS__SMP_G + l], nn + (jl & lowm)) >> 31;
                 uint32_t flx = (b == 1u || (b == 2u) == (cbit != 0u)) ? bit : 0u;
                 uint32_t fly = (b == 1u || (b == 2u) != (cbit != 0u)) ? bit : 0u;
                 uint32_t nx = ((x[l] ^ flx) & top) | (ss__rand(c[3u * SS__SMP_G + l], e) >> (kk + 1u));
@@ -8673,31 +8712,36 @@ SS__SMP_BODY SS__AVX2 int ss__smp_at_group_v(const ss_sampler *s, const uint32_t
     case SS_PJ: {
         __m256i kx = ss__v_ld(c + 3u * SS__SMP_G), ky = ss__v_ld(c + 4u * SS__SMP_G);
         __m256i kc = ss__v_ld(c + 5u * SS__SMP_G), two = ss__vk(SS__VK_TWO), three = ss__vk(SS__VK_THREE);
-        __m256i b0 = levels ? _mm256_and_si256(j, three) : zero;
-        __m256i s1 = _mm256_cmpeq_epi32(b0, one), s2 = _mm256_cmpeq_epi32(b0, two);
-        __m256i s3 = _mm256_cmpeq_epi32(b0, three);
+        /* the index's digit 0 (none for levels = 0): bit 0 and bit 1 as sign masks */
+        __m256 m0 = _mm256_castsi256_ps(levels ? _mm256_slli_epi32(j, 31) : zero);
+        __m256 m1 = _mm256_castsi256_ps(levels ? _mm256_slli_epi32(j, 30) : zero);
         /* level kk's masks, stepped from kk = 1 by a shift each: bit = 2^(31-kk), nn = 4^kk,
            jb = j >> 2kk; from them top = -bit (the bits from bit up), nn - 1 and the index bits
            below the next level, 4 nn - 1 (all of them from kk = 15, where 4 nn wraps to 0) */
         __m256i bit = _mm256_slli_epi32(one, 30), nnv = _mm256_slli_epi32(one, 2);
-        __m256i jb = _mm256_srli_epi32(j, 2);
-        uint32_t kk;
+        __m256i jb = _mm256_srli_epi32(j, 2), fw = ss__v_ld(c + 14u * SS__SMP_G);
+        uint32_t kk, flips = c[14u * SS__SMP_G] >> 31;
         __m256i ox = ss__v_rand_mul(kx), oy = ss__v_rand_mul(ky), oc = ss__v_rand_mul(kc);
-        /* level 0 from the slot's table (ss__smp_pj_level0) */
-        x = _mm256_blendv_epi8(ss__v_ld(c + 6u * SS__SMP_G), ss__v_ld(c + 7u * SS__SMP_G), s1);
-        x = _mm256_blendv_epi8(x, ss__v_ld(c + 8u * SS__SMP_G), s2);
-        x = _mm256_blendv_epi8(x, ss__v_ld(c + 9u * SS__SMP_G), s3);
-        y = _mm256_blendv_epi8(ss__v_ld(c + 10u * SS__SMP_G), ss__v_ld(c + 11u * SS__SMP_G), s1);
-        y = _mm256_blendv_epi8(y, ss__v_ld(c + 12u * SS__SMP_G), s2);
-        y = _mm256_blendv_epi8(y, ss__v_ld(c + 13u * SS__SMP_G), s3);
+        /* level 0 from the slot's table (ss__smp_pj_level0): a two-step choice by the bits */
+        x = _mm256_castps_si256(_mm256_blendv_ps(
+            _mm256_blendv_ps(ss__v_ldf(c + 6u * SS__SMP_G), ss__v_ldf(c + 7u * SS__SMP_G), m0),
+            _mm256_blendv_ps(ss__v_ldf(c + 8u * SS__SMP_G), ss__v_ldf(c + 9u * SS__SMP_G), m0), m1));
+        y = _mm256_castps_si256(_mm256_blendv_ps(
+            _mm256_blendv_ps(ss__v_ldf(c + 10u * SS__SMP_G), ss__v_ldf(c + 11u * SS__SMP_G), m0),
+            _mm256_blendv_ps(ss__v_ldf(c + 12u * SS__SMP_G), ss__v_ldf(c + 13u * SS__SMP_G), m0), m1));
         for (kk = 1; 2u * kk < levels; ++kk) {
             __m256i ones = _mm256_cmpeq_epi32(zero, zero), top = _mm256_sub_epi32(zero, bit);
             __m256i nm1 = _mm256_add_epi32(nnv, ones), b = _mm256_and_si256(jb, three);
             __m256i e = _mm256_and_si256(j, _mm256_add_epi32(_mm256_slli_epi32(nnv, 2), ones));
-            /* c as a mask (the draw's top bit spread by an arithmetic shift) */
-            __m256i cs = _mm256_srai_epi32(ss__v_hash_top(_mm256_mullo_epi32(
-                                               _mm256_xor_si256(_mm256_or_si256(nnv, _mm256_and_si256(j, nm1)), kc), oc)),
-                                           31);
+            /* c as a mask (the draw's top bit spread by an arithmetic shift; levels 1 and 2 from
+               the flips made ahead, when they are: bit (0 or 4) + (j & (nn - 1)) of row 14) */
+            __m256i cs = kk <= 2u && flips
+                             ? _mm256_srai_epi32(_mm256_sllv_epi32(fw, _mm256_sub_epi32(ss__v_u(kk == 1u ? 31u : 27u),
+                                                                                        _mm256_and_si256(j, nm1))),
+                                                 31)
+                             : _mm256_srai_epi32(ss__v_hash_top(_mm256_mullo_epi32(
+                                                     _mm256_xor_si256(_mm256_or_si256(nnv, _mm256_and_si256(j, nm1)), kc), oc)),
+                                                 31);
             __m256i is1 = _mm256_cmpeq_epi32(b, one), is2 = _mm256_cmpeq_epi32(b, two);
             __m256i d2 = _mm256_xor_si256(is2, cs), absent = _mm256_cmpeq_epi32(b, zero);
             /* x flips for b = 1 or when (b == 2) == c: bit & (is1 | ~d2); y: bit & (is1 | d2) */
@@ -8762,31 +8806,44 @@ SS__AVX2 static int ss__smp_at_group_avx2(const ss_sampler *s, const uint32_t *c
     return ss__smp_at_group_v(s, c, g0, o, of, s->kind_);
 }
 
+#ifndef STRATSAMP_NO_PROGRESSIVE
+/* ss__smp_pj_flips with AVX2 intrinsics, the 8 slots at once (the tests compare the two) */
+SS__AVX2 static void ss__smp_pj_flips_avx2(uint32_t *c)
+{
+    __m256i kc = ss__v_ld(c + 5u * SS__SMP_G), w = ss__v_u(0x80000000u);
+    uint32_t t;
+    for (t = 0; t < 20u; ++t)
+        w = _mm256_or_si256(w, ss__v_sll(ss__v_srl(ss__v_rand(kc, ss__v_u(t < 4u ? 4u + t : 12u + t)), 31u), t));
+    _mm256_storeu_si256((__m256i *)(void *)(c + 14u * SS__SMP_G), w);
+}
+#endif
+
 /* The fill's short way for one kind each (the kind a constant: each keeps only its own steps,
    so the fill runs a small function): the group of the next slot when its constants are kept;
    0 when they are not (ss__smp_fill then does everything). s->ff_ names the sampler's. */
-#define SS__SMP_FASTFILL(name, k, s, g0)                                                          \
+#define SS__SMP_FASTFILL(name, k, s, g0, cs, extra)                                               \
     SS__AVX2 static int name(ss_sampler *s)                                                      \
     {                                                                                            \
-        uint32_t g0 = (s->gbase_ + s->gk_) & ~(SS__SMP_G - 1u);                                  \
+        uint32_t g0 = (s->gbase_ + s->gk_) & ~(SS__SMP_G - 1u), *cs;                             \
         if (g0 >= SS__SMP_CSLOTS || !((s->cvalid_ >> (g0 / SS__SMP_G)) & 1u)) return 0;          \
-        if (!ss__smp_at_group_v(s, ss__smp_cgroup(s, (uint32_t)(k), g0), g0, s->grp_, s->grpf_,  \
-                                (uint32_t)(k)))                                                  \
-            return 0;                                                                            \
+        cs = ss__smp_cgroup(s, (uint32_t)(k), g0);                                               \
+        extra;                                                                                   \
+        if (!ss__smp_at_group_v(s, cs, g0, s->grp_, s->grpf_, (uint32_t)(k))) return 0;          \
         ss__smp_took(s, s->gbase_ + s->gk_, g0);                                                 \
         return 1;                                                                                \
     }
-SS__SMP_FASTFILL(ss__smp_ff_random, SS_RANDOM, s, g0)
+SS__SMP_FASTFILL(ss__smp_ff_random, SS_RANDOM, s, g0, cs, (void)0)
 #ifndef STRATSAMP_NO_QMC
-SS__SMP_FASTFILL(ss__smp_ff_sobol, SS_SOBOL, s, g0)
+SS__SMP_FASTFILL(ss__smp_ff_sobol, SS_SOBOL, s, g0, cs, (void)0)
 #endif
 #ifndef STRATSAMP_NO_PROGRESSIVE
-SS__SMP_FASTFILL(ss__smp_ff_pj, SS_PJ, s, g0)
-SS__SMP_FASTFILL(ss__smp_ff_pmj02, SS_PMJ02, s, g0)
+/* (PJ: its flips made ahead, when they are due) */
+SS__SMP_FASTFILL(ss__smp_ff_pj, SS_PJ, s, g0, cs, if (ss__smp_pj_due(s, cs, g0)) ss__smp_pj_flips_avx2(cs))
+SS__SMP_FASTFILL(ss__smp_ff_pmj02, SS_PMJ02, s, g0, cs, (void)0)
 #endif
 #ifndef STRATSAMP_NO_STRATIFIED
-SS__SMP_FASTFILL(ss__smp_ff_jittered, SS_JITTERED, s, g0)
-SS__SMP_FASTFILL(ss__smp_ff_cmj, SS_CMJ, s, g0)
+SS__SMP_FASTFILL(ss__smp_ff_jittered, SS_JITTERED, s, g0, cs, (void)0)
+SS__SMP_FASTFILL(ss__smp_ff_cmj, SS_CMJ, s, g0, cs, (void)0)
 #endif
 
 /* The short way of a sampler whose groups its kind's AVX2 kernel makes whole (the index stage
@@ -8898,6 +8955,8 @@ SS__AVX2 static int ss__smp_consts_avx2(const ss_sampler *s, uint32_t ps, uint32
     _mm256_storeu_si256((__m256i *)(void *)(c + 5u * SS__SMP_G), c5);
     if (kind != (uint32_t)SS_PJ)
         for (k = 6; k < SS__SMP_NC_LESS; ++k) _mm256_storeu_si256((__m256i *)(void *)(c + k * SS__SMP_G), z);
+    else
+        _mm256_storeu_si256((__m256i *)(void *)(c + 14u * SS__SMP_G), z); /* no flips made ahead */
     return 1;
 }
 #endif
@@ -8996,7 +9055,7 @@ static void ss__smp_fill_from(ss_sampler *s, uint32_t slot, uint32_t *w, int hav
 
 /* A slot past the cached groups: its constants made in a frame of its own, so that the
    common way's frame (under a batch kind's pattern, the deepest) holds none of them; on an
-   8-bit target that is 448 bytes of its 8 KB */
+   8-bit target that is 480 bytes of its 8 KB */
 SS__NOINLINE static void ss__smp_fill_far(ss_sampler *s, uint32_t slot)
 {
     uint32_t cl[SS__SMP_NC * SS__SMP_G];
@@ -9018,8 +9077,18 @@ static void ss__smp_fill(ss_sampler *s)
     if (g0 < SS__SMP_CSLOTS && s->consts_) {
         uint32_t bit = (uint32_t)1 << (g0 / SS__SMP_G);
         int have = (s->cvalid_ & bit) != 0u;
+        uint32_t *cs = ss__smp_cgroup(s, s->kind_, g0);
         s->cvalid_ |= bit;
-        ss__smp_fill_from(s, slot, ss__smp_cgroup(s, s->kind_, g0), have);
+#ifndef STRATSAMP_NO_PROGRESSIVE
+        if (have && s->kind_ == (uint32_t)SS_PJ && s->how_ == SS__SMP_AT && ss__smp_pj_due(s, cs, g0)) {
+#if SS__X86_AVX2
+            if (s->simd_) ss__smp_pj_flips_avx2(cs);
+            else
+#endif
+                ss__smp_pj_flips(cs);
+        }
+#endif
+        ss__smp_fill_from(s, slot, cs, have);
     } else {
         ss__smp_fill_far(s, slot);
     }
@@ -9161,6 +9230,7 @@ static void ss__smp_setup(ss_sampler *s, ss_kind kind, uint32_t spp, uint32_t se
         s->quick_ = ss__kind_order[kind] == SS__ORDER_SEQ && (spp & (spp - 1u)) == 0u ? 1u : 2u;
     s->pok_ = 0;
     s->cvalid_ = 0;
+    s->puse_ = 0;
     ss__sampler_start(s, 0, 0, 0);
 }
 
@@ -9256,6 +9326,7 @@ SSDEF void ss__sampler_start(ss_sampler *s, uint32_t px, uint32_t py, uint32_t i
         s->rev_ = ss__reverse(v << (32u - kbits));
         if (!s->pok_ || r != s->ctag_) {
             s->cvalid_ = 0;
+            s->puse_ = 0;
             s->ctag_ = r;
             s->pok_ = 1;
         }
@@ -9291,6 +9362,7 @@ SSDEF void ss__sampler_start(ss_sampler *s, uint32_t px, uint32_t py, uint32_t i
         s->pseed_ = ps;
         if (ps != s->ctag_) {
             s->cvalid_ = 0;
+            s->puse_ = 0;
             s->ctag_ = ps;
         }
     }

@@ -150,7 +150,7 @@ static void test_simd_paths(void)
     for (k = 0; k < (uint32_t)SS_KIND_COUNT; ++k) {
         static const uint32_t spps[] = {1, 4, 64, 100, 1024};
         size_t t;
-        uint32_t bad = 0, badc = 0, badf = 0;
+        uint32_t bad = 0, badc = 0, badf = 0, flipped = 0;
         if (!ss_kind_random_access((ss_kind)k)) continue;
         for (t = 0; t < sizeof spps / sizeof spps[0]; ++t) {
             ss_sampler s;
@@ -179,12 +179,25 @@ static void test_simd_paths(void)
                     if (ss__smp_at_group_avx2(&s, c, g, b, f)) /* its floats: x then y, b's top 24 bits */
                         for (l = 0; l < 16; ++l) badf += f[l] != ss_to_float(b[2u * (l % 8u) + l / 8u]);
                     for (l = 0; l < 16; ++l) bad += a[l] != b[l];
+                    if (k == SS_PJ) { /* with PJ's flips made ahead: both ways, and both kernels */
+                        uint32_t a2[16], b2[16];
+                        for (l = 0; l < SS__SMP_NC * SS__SMP_G; ++l) c2[l] = c[l];
+                        ss__smp_pj_flips(c);
+                        ss__smp_pj_flips_avx2(c2);
+                        for (l = 0; l < SS__SMP_NC * SS__SMP_G; ++l) badc += c[l] != c2[l];
+                        ss__smp_at_group_plain(&u, c, g, a2);
+                        ss__smp_at_group_avx2(&s, c, g, b2, f);
+                        for (l = 0; l < 16; ++l) bad += a2[l] != a[l] || b2[l] != a[l];
+                        flipped += (c[14u * SS__SMP_G] >> 31) != 0u;
+                    }
                 }
             }
             ss_sampler_release(&s);
         }
         CHECK(bad == 0, "%s: the AVX2 kernel gives the portable kernel's bits (%u words differ)",
               ss_kind_name((ss_kind)k), bad);
+        if (k == SS_PJ)
+            CHECK(flipped > 0, "pj: the flips made ahead were tested (%u groups)", flipped);
         CHECK(badc == 0, "%s: the AVX2 slot constants equal the portable ones (%u words differ)",
               ss_kind_name((ss_kind)k), badc);
         CHECK(badf == 0, "%s: the AVX2 kernel's floats are its words' top 24 bits (%u differ)",

@@ -487,6 +487,7 @@ typedef struct ss_sampler {
     uint32_t pw_, padd_;       /* SET kinds: the mask and rotation base of the permutation */
     uint32_t ncache_, ccap_;   /* batch kinds: pattern entries allocated, and their capacity */
     uint32_t *consts_;         /* slot constants */
+    uint32_t *qtab_;           /* the inline start's index stage, from the index alone */
     uint32_t *cache_;          /* batch kinds: pattern entries */
     void *mem_;                /* what release frees (NULL: the caller's buffer) */
     void *buf_;
@@ -1198,9 +1199,15 @@ SS__STEP uint32_t ss__reverse(uint32_t x)
    back, on the bits above it, which is the Owen property. Constants from Vegdahl's
    "Building a better LK hash" (2021, final version); the seed is hashed first, as the hash
    works best with random seeds. */
+/* (its first step, which depends on r alone) */
+SS__INLINE uint32_t ss__owen_rev_pre(uint32_t r)
+{
+    return r ^ (r * 0x3d20adeau);
+}
+
 SS__STEP uint32_t ss__owen_rev(uint32_t r, uint32_t hseed)
 {
-    r ^= r * 0x3d20adeau;
+    r = ss__owen_rev_pre(r);
     r += hseed;
     r *= (hseed >> 16) | 1u;
     r ^= r * 0x05526c56u;
@@ -1501,15 +1508,21 @@ SS__INLINE SS__AVX2 __m256i ss__v_rev(__m256i v)
     return _mm256_shuffle_epi8(v, bs);
 }
 
-/* ss__owen_rev with hv = the hashed seed and mv = (hseed >> 16) | 1 in every lane. */
-SS__INLINE SS__AVX2 __m256i ss__v_owen_rev(__m256i r, __m256i hv, __m256i mv)
+/* ss__owen_rev from its first step's result p (ss__owen_rev_pre), with hv = the hashed seed
+   and mv = (hseed >> 16) | 1 in every lane */
+SS__INLINE SS__AVX2 __m256i ss__v_owen_rev_post(__m256i r, __m256i hv, __m256i mv)
 {
-    r = _mm256_xor_si256(r, _mm256_mullo_epi32(r, ss__vk(SS__VK_OWEN1)));
     r = _mm256_add_epi32(r, hv);
     r = _mm256_mullo_epi32(r, mv);
     r = _mm256_xor_si256(r, _mm256_mullo_epi32(r, ss__vk(SS__VK_OWEN2)));
     r = _mm256_xor_si256(r, _mm256_mullo_epi32(r, ss__vk(SS__VK_OWEN3)));
     return r;
+}
+
+/* ss__owen_rev lane by lane, hv and mv as above */
+SS__INLINE SS__AVX2 __m256i ss__v_owen_rev(__m256i r, __m256i hv, __m256i mv)
+{
+    return ss__v_owen_rev_post(_mm256_xor_si256(r, _mm256_mullo_epi32(r, ss__vk(SS__VK_OWEN1))), hv, mv);
 }
 
 /* Stores the lanes of x and y interleaved, x0 y0 x1 y1 ... x7 y7, at b. */
@@ -8652,12 +8665,18 @@ SS__SMP_BODY SS__AVX2 int ss__smp_at_group_v(const ss_sampler *s, const uint32_t
     (void)levels;
     if (ix == 1u || ix == 2u || ix == 3u) {
         __m256i h = ss__v_ld(c + SS__SMP_G), rl;
-        /* ix 3 (the inline start): ss__smp_ready's reversed index, made here */
-        if (ix == 3u)
-            rl = m ? ss__v_rev(ss__v_u((s->pidx_ & (((uint32_t)1 << m) - 1u)) << (32u - m))) : zero;
-        else
-            rl = ss__v_u(s->rev_);
-        j = ss__v_rev(ss__v_owen_rev(rl, h, ss__v_owen_mul(h)));
+        /* ix 3 (the inline start): ss__smp_ready's reversed index, made here, or the first
+           step of its scramble from the sampler's table (ss__smp_qtab) */
+        if (ix == 3u && s->qtab_) {
+            j = ss__v_owen_rev_post(ss__v_u(s->qtab_[s->pidx_]), h, ss__v_owen_mul(h));
+        } else {
+            if (ix == 3u)
+                rl = m ? ss__v_rev(ss__v_u((s->pidx_ & (((uint32_t)1 << m) - 1u)) << (32u - m))) : zero;
+            else
+                rl = ss__v_u(s->rev_);
+            j = ss__v_owen_rev(rl, h, ss__v_owen_mul(h));
+        }
+        j = ss__v_rev(j);
         j = m ? ss__v_srl(j, 32u - m) : zero;
         if (ix == 2u) {
             uint32_t k = s->qk_;
@@ -9119,10 +9138,43 @@ static int ss__smp_check(ss_kind kind, uint32_t spp, unsigned flags)
     return SS_OK;
 }
 
-/* Bytes of the constants and of `slots` pattern entries. */
+/* The inline start's table (qtab_): for a sequence with random access at spp = 2^m <=
+   SS__SMP_QMAX, entry i is the first step of the index scramble of sample i, from i alone
+   (ss__owen_rev_pre of the reversed index, as ss__smp_ready makes it): a renderer's sample
+   then starts its index stage from a load, not from a chain of dependent steps. spp words;
+   none where size_t has 16 bits. */
+#if defined(SIZE_MAX) && SIZE_MAX <= 0xffffu
+#define SS__SMP_QMAX 0u
+#else
+#define SS__SMP_QMAX 1024u
+#endif
+SS__INLINE uint32_t ss__smp_qwords(ss_kind kind, uint32_t spp)
+{
+    return ss__at_table[kind] && ss__kind_order[kind] == SS__ORDER_SEQ && (spp & (spp - 1u)) == 0u &&
+                   spp <= SS__SMP_QMAX
+               ? spp
+               : 0u;
+}
+
+/* Words of the constants and of the inline start's table */
+SS__INLINE size_t ss__smp_fixed(ss_kind kind, uint32_t spp)
+{
+    return (size_t)SS__SMP_CSLOTS * ss__smp_nc((uint32_t)kind) + ss__smp_qwords(kind, spp);
+}
+
+/* The table, when the sampler has one (after ss__smp_setup) */
+static void ss__smp_qtab(ss_sampler *s, uint32_t *t)
+{
+    uint32_t i, m = s->m_;
+    if (!ss__smp_qwords((ss_kind)s->kind_, s->spp_) || s->how_ != SS__SMP_AT || s->quick_ != 1u) return;
+    for (i = 0; i < s->spp_; ++i) t[i] = ss__owen_rev_pre(m ? ss__reverse(i << (32u - m)) : 0u);
+    s->qtab_ = t;
+}
+
+/* Bytes of the constants, the table and `slots` pattern entries. */
 static size_t ss__smp_bytes(ss_kind kind, uint32_t spp, uint32_t slots)
 {
-    size_t b = (size_t)SS__SMP_CSLOTS * ss__smp_nc((uint32_t)kind) * sizeof(uint32_t);
+    size_t b = ss__smp_fixed(kind, spp) * sizeof(uint32_t);
     if (!ss__at_table[kind]) {
         size_t ew = ss__smp_entry_words(spp) * sizeof(uint32_t);
         if (slots == 0u || (size_t)slots > (((size_t)-1) - b) / ew) return 0;
@@ -9249,10 +9301,11 @@ SSDEF int ss_sampler_init(ss_sampler *s, ss_kind kind, uint32_t spp, uint32_t se
     if (!s) return SS_ERR_NULL;
     ss__smp_clear(s);
     if ((e = ss__smp_check(kind, spp, flags)) != SS_OK) return e;
-    s->mem_ = ss__alloc((size_t)SS__SMP_CSLOTS * ss__smp_nc((uint32_t)kind) * sizeof(uint32_t));
+    s->mem_ = ss__alloc(ss__smp_fixed(kind, spp) * sizeof(uint32_t));
     if (!s->mem_) return SS_ERR_NOMEM;
     s->consts_ = (uint32_t *)s->mem_;
     ss__smp_setup(s, kind, spp, seed, flags);
+    ss__smp_qtab(s, s->consts_ + (size_t)SS__SMP_CSLOTS * ss__smp_nc((uint32_t)kind));
     if (s->how_ == SS__SMP_BATCH && !ss__smp_grow(s, 0)) {
         ss_sampler_release(s);
         return SS_ERR_NOMEM;
@@ -9276,6 +9329,7 @@ SSDEF int ss_sampler_init_buffer(ss_sampler *s, ss_kind kind, uint32_t spp, uint
     bytes -= (size_t)((unsigned char *)p - (unsigned char *)buf);
     s->consts_ = p;
     ss__smp_setup(s, kind, spp, seed, flags);
+    ss__smp_qtab(s, p + (size_t)SS__SMP_CSLOTS * ss__smp_nc((uint32_t)kind));
     if (s->how_ == SS__SMP_BATCH) {
         size_t cb = (size_t)SS__SMP_CSLOTS * ss__smp_nc((uint32_t)kind) * sizeof(uint32_t), n, i;
         ew = ss__smp_entry_words(spp);

@@ -150,7 +150,7 @@ static void test_simd_paths(void)
     for (k = 0; k < (uint32_t)SS_KIND_COUNT; ++k) {
         static const uint32_t spps[] = {1, 4, 64, 100, 1024};
         size_t t;
-        uint32_t bad = 0, badc = 0, badf = 0, flipped = 0;
+        uint32_t bad = 0, badc = 0, badf = 0, flipped = 0, tabled = 0;
         if (!ss_kind_random_access((ss_kind)k)) continue;
         for (t = 0; t < sizeof spps / sizeof spps[0]; ++t) {
             ss_sampler s;
@@ -168,6 +168,7 @@ static void test_simd_paths(void)
                     ss_start_pixel_sample(&s, 3u, 5u, i % spps[t]);
                 } else ss_start_pixel_sample(&s, i % 7u, i / 7u, idx);
                 u = s;
+                tabled += s.ixhow_ == 3u && s.qtab_ != NULL;
                 ss__smp_ready(&u);
                 for (g = 0; g < 24; g += 8) {
                     uint32_t c2[SS__SMP_NC * SS__SMP_G];
@@ -198,6 +199,9 @@ static void test_simd_paths(void)
               ss_kind_name((ss_kind)k), bad);
         if (k == SS_PJ)
             CHECK(flipped > 0, "pj: the flips made ahead were tested (%u groups)", flipped);
+        if (k == SS_SOBOL || k == SS_PJ || k == SS_PMJ02 || k == SS_HALTON)
+            CHECK(tabled > 0, "%s: the AVX2 kernel's index stage from the inline start's table was tested (%u samples)",
+                  ss_kind_name((ss_kind)k), tabled);
         CHECK(badc == 0, "%s: the AVX2 slot constants equal the portable ones (%u words differ)",
               ss_kind_name((ss_kind)k), badc);
         CHECK(badf == 0, "%s: the AVX2 kernel's floats are its words' top 24 bits (%u differ)",

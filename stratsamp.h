@@ -488,6 +488,7 @@ typedef struct ss_sampler {
     uint32_t ncache_, ccap_;   /* batch kinds: pattern entries allocated, and their capacity */
     uint32_t *consts_;         /* slot constants */
     uint32_t *qtab_;           /* the inline start's index stage, from the index alone */
+    uint32_t *ptab_;           /* jittered: each cached group's index orders, once made */
     uint32_t *cache_;          /* batch kinds: pattern entries */
     void *mem_;                /* what release frees (NULL: the caller's buffer) */
     void *buf_;
@@ -8114,6 +8115,41 @@ SS__INLINE uint32_t *ss__smp_cgroup(const ss_sampler *s, uint32_t kind, uint32_t
     return s->consts_ + (size_t)(g0 / SS__SMP_G) * ss__smp_nc(kind) * SS__SMP_G;
 }
 
+/* Jittered at spp = 2^m <= SS__SMP_PMAX: each cached group keeps a table of its slots' index
+   orders on the pixel (ss__smp_ptab_make), 8 16-bit entries (the slots' permuted index) per
+   index, made once the renderer has come back to the group on the pixel three times, and
+   marked by row 9 of the group's constants (1: made). A sample then starts from a load, not
+   from the permutation's chain of multiplies. 64 spp bytes; none where size_t has 16 bits. */
+#if defined(SIZE_MAX) && SIZE_MAX <= 0xffffu
+#define SS__SMP_PMAX 0u
+#else
+#define SS__SMP_PMAX 256u
+#endif
+SS__INLINE uint32_t ss__smp_pwords(ss_kind kind, uint32_t spp)
+{
+    return kind == SS_JITTERED && spp > 1u && (spp & (spp - 1u)) == 0u && spp <= SS__SMP_PMAX
+               ? (SS__SMP_CSLOTS / SS__SMP_G) * spp * (SS__SMP_G / 2u)
+               : 0u;
+}
+
+/* The entries of index i of the group of slot g0 */
+SS__INLINE const uint16_t *ss__smp_ptab(const ss_sampler *s, uint32_t g0, uint32_t i)
+{
+    return (const uint16_t *)(const void *)s->ptab_ + ((size_t)(g0 / SS__SMP_G) * s->spp_ + i) * SS__SMP_G;
+}
+
+/* 1 when the cached group g0's extra table (PJ's flips, jittered's orders) is to be made now:
+   the third time the renderer takes the group again on the same pixel, so that a renderer
+   that comes for one or two samples a visit never pays for it (made: it is there already) */
+SS__INLINE int ss__smp_due(ss_sampler *s, int made, uint32_t g0)
+{
+    uint32_t sh = 8u * (g0 / SS__SMP_G), n;
+    if (made) return 0;
+    n = ((s->puse_ >> sh) & 0xffu) + 1u;
+    s->puse_ = (s->puse_ & ~((uint32_t)0xffu << sh)) | (n << sh);
+    return n >= 3u;
+}
+
 /* d[0] = m, d[2], d[3]: a multiplier and shift with (j * d[2]) >> d[3] == j / m for every
    j < 2^31 (Granlund-Montgomery, as ss__cmj_init's). */
 SS__INLINE void ss__smp_divisor(uint32_t m, uint32_t *d)
@@ -8174,7 +8210,7 @@ static void ss__smp_pj_level0(uint32_t kx, uint32_t ky, uint32_t kc, uint32_t *t
 /* PJ's flips of levels 1 and 2 in row 14 of a cached group (the same for every sample of the
    pixel): bit s the top bit of draw 4 + s of kc (level 1, parent s < 4), bit 4 + s that of
    draw 16 + s (level 2, parent s < 16), bit 31 set once made. Made when the renderer has come
-   back to the group on the same pixel three times (ss__smp_pj_due), so that a renderer that
+   back to the group on the same pixel three times (ss__smp_due), so that a renderer that
    comes for one or two samples a visit never pays for them. */
 static void ss__smp_pj_flips(uint32_t *c)
 {
@@ -8186,16 +8222,6 @@ static void ss__smp_pj_flips(uint32_t *c)
     }
 }
 
-/* 1 when the flips of the cached group g0 are to be made now (the third time the renderer
-   takes the group again on the same pixel) */
-SS__INLINE int ss__smp_pj_due(ss_sampler *s, const uint32_t *cs, uint32_t g0)
-{
-    uint32_t sh = 8u * (g0 / SS__SMP_G), n;
-    if (cs[14u * SS__SMP_G] >> 31) return 0;
-    n = ((s->puse_ >> sh) & 0xffu) + 1u;
-    s->puse_ = (s->puse_ & ~((uint32_t)0xffu << sh)) | (n << sh);
-    return n >= 3u;
-}
 
 #endif
 
@@ -8666,7 +8692,7 @@ SS__SMP_BODY SS__AVX2 int ss__smp_at_group_v(const ss_sampler *s, const uint32_t
     if (ix == 1u || ix == 2u || ix == 3u) {
         __m256i h = ss__v_ld(c + SS__SMP_G), rl;
         /* ix 3 (the inline start): ss__smp_ready's reversed index, made here, or the first
-           step of its scramble from the sampler's table (ss__smp_qtab) */
+           step of its scramble from the sampler's table (ss__smp_tables) */
         if (ix == 3u && s->qtab_) {
             j = ss__v_owen_rev_post(ss__v_u(s->qtab_[s->pidx_]), h, ss__v_owen_mul(h));
         } else {
@@ -8692,9 +8718,13 @@ SS__SMP_BODY SS__AVX2 int ss__smp_at_group_v(const ss_sampler *s, const uint32_t
            size (2^kc_[27] and 2^kc_[28] cells) */
         j = ss__v_u(s->pidx_);
     } else if (kind == (uint32_t)SS_JITTERED && s->spp_ > 1u && (s->spp_ & (s->spp_ - 1u)) == 0u) {
-        /* SET with a power-of-two grid: the slot's Kensler permutation lane by lane */
-        j = ss__v_permute(ss__v_u(s->pidx_), s->pw_, ss__v_ld(c + SS__SMP_G),
-                          ss__v_ld(c + 2u * SS__SMP_G), s->spp_);
+        /* SET with a power-of-two grid: the slot's Kensler permutation lane by lane, or its
+           entry in the group's table of the pixel's orders once made (ss__smp_ptab_make) */
+        if (c[9u * SS__SMP_G] == 1u)
+            j = _mm256_cvtepu16_epi32(_mm_loadu_si128((const __m128i *)(const void *)ss__smp_ptab(s, g0, s->pidx_)));
+        else
+            j = ss__v_permute(ss__v_u(s->pidx_), s->pw_, ss__v_ld(c + SS__SMP_G),
+                              ss__v_ld(c + 2u * SS__SMP_G), s->spp_);
     } else {
         ss__smp_at_group_plain(s, c, g0, o);
         return 0;
@@ -8837,6 +8867,24 @@ SS__AVX2 static void ss__smp_pj_flips_avx2(uint32_t *c)
 }
 #endif
 
+#ifndef STRATSAMP_NO_STRATIFIED
+/* Jittered's table of the group g0's orders on the pixel (see ss__smp_ptab): entry i of slot
+   l is the slot's Kensler permutation of i, as the kernel makes it */
+SS__AVX2 static void ss__smp_ptab_make(ss_sampler *s, uint32_t *c, uint32_t g0)
+{
+    uint16_t *t = (uint16_t *)(void *)s->ptab_ + (size_t)(g0 / SS__SMP_G) * s->spp_ * SS__SMP_G;
+    __m256i p = ss__v_ld(c + SS__SMP_G), add = ss__v_ld(c + 2u * SS__SMP_G);
+    uint32_t i;
+    for (i = 0; i < s->spp_; ++i) {
+        __m256i v = ss__v_permute(ss__v_u(i), s->pw_, p, add, s->spp_);
+        /* the 8 words as 16-bit entries (each < spp <= 2^16), in order */
+        v = _mm256_permute4x64_epi64(_mm256_packus_epi32(v, v), 0x08);
+        _mm_storeu_si128((__m128i *)(void *)(t + (size_t)i * SS__SMP_G), _mm256_castsi256_si128(v));
+    }
+    c[9u * SS__SMP_G] = 1u;
+}
+#endif
+
 /* The fill's short way for one kind each (the kind a constant: each keeps only its own steps,
    so the fill runs a small function): the group of the next slot when its constants are kept;
    0 when they are not (ss__smp_fill then does everything). s->ff_ names the sampler's. */
@@ -8856,12 +8904,13 @@ SS__SMP_FASTFILL(ss__smp_ff_random, SS_RANDOM, s, g0, cs, (void)0)
 SS__SMP_FASTFILL(ss__smp_ff_sobol, SS_SOBOL, s, g0, cs, (void)0)
 #endif
 #ifndef STRATSAMP_NO_PROGRESSIVE
-/* (PJ: its flips made ahead, when they are due) */
-SS__SMP_FASTFILL(ss__smp_ff_pj, SS_PJ, s, g0, cs, if (ss__smp_pj_due(s, cs, g0)) ss__smp_pj_flips_avx2(cs))
+/* (PJ: its flips made ahead, when they are due; jittered: its orders) */
+SS__SMP_FASTFILL(ss__smp_ff_pj, SS_PJ, s, g0, cs, if (ss__smp_due(s, (cs[14u * SS__SMP_G] >> 31) != 0u, g0)) ss__smp_pj_flips_avx2(cs))
 SS__SMP_FASTFILL(ss__smp_ff_pmj02, SS_PMJ02, s, g0, cs, (void)0)
 #endif
 #ifndef STRATSAMP_NO_STRATIFIED
-SS__SMP_FASTFILL(ss__smp_ff_jittered, SS_JITTERED, s, g0, cs, (void)0)
+SS__SMP_FASTFILL(ss__smp_ff_jittered, SS_JITTERED, s, g0, cs,
+                 if (s->ptab_ && ss__smp_due(s, cs[9u * SS__SMP_G] != 0u, g0)) ss__smp_ptab_make(s, cs, g0))
 SS__SMP_FASTFILL(ss__smp_ff_cmj, SS_CMJ, s, g0, cs, (void)0)
 #endif
 
@@ -9099,7 +9148,7 @@ static void ss__smp_fill(ss_sampler *s)
         uint32_t *cs = ss__smp_cgroup(s, s->kind_, g0);
         s->cvalid_ |= bit;
 #ifndef STRATSAMP_NO_PROGRESSIVE
-        if (have && s->kind_ == (uint32_t)SS_PJ && s->how_ == SS__SMP_AT && ss__smp_pj_due(s, cs, g0)) {
+        if (have && s->kind_ == (uint32_t)SS_PJ && s->how_ == SS__SMP_AT && ss__smp_due(s, (cs[14u * SS__SMP_G] >> 31) != 0u, g0)) {
 #if SS__X86_AVX2
             if (s->simd_) ss__smp_pj_flips_avx2(cs);
             else
@@ -9156,19 +9205,24 @@ SS__INLINE uint32_t ss__smp_qwords(ss_kind kind, uint32_t spp)
                : 0u;
 }
 
-/* Words of the constants and of the inline start's table */
+/* Words of the constants and of the tables (qtab_, ptab_) */
 SS__INLINE size_t ss__smp_fixed(ss_kind kind, uint32_t spp)
 {
-    return (size_t)SS__SMP_CSLOTS * ss__smp_nc((uint32_t)kind) + ss__smp_qwords(kind, spp);
+    return (size_t)SS__SMP_CSLOTS * ss__smp_nc((uint32_t)kind) + ss__smp_qwords(kind, spp) +
+           ss__smp_pwords(kind, spp);
 }
 
-/* The table, when the sampler has one (after ss__smp_setup) */
-static void ss__smp_qtab(ss_sampler *s, uint32_t *t)
+/* The tables the sampler has (after ss__smp_setup), at t: the inline start's, made here, and
+   jittered's room for its orders (with the AVX2 kernels) */
+static void ss__smp_tables(ss_sampler *s, uint32_t *t)
 {
-    uint32_t i, m = s->m_;
-    if (!ss__smp_qwords((ss_kind)s->kind_, s->spp_) || s->how_ != SS__SMP_AT || s->quick_ != 1u) return;
-    for (i = 0; i < s->spp_; ++i) t[i] = ss__owen_rev_pre(m ? ss__reverse(i << (32u - m)) : 0u);
-    s->qtab_ = t;
+    uint32_t i, m = s->m_, q = ss__smp_qwords((ss_kind)s->kind_, s->spp_);
+    if (s->how_ != SS__SMP_AT) return;
+    if (q && s->quick_ == 1u) {
+        for (i = 0; i < s->spp_; ++i) t[i] = ss__owen_rev_pre(m ? ss__reverse(i << (32u - m)) : 0u);
+        s->qtab_ = t;
+    }
+    if (ss__smp_pwords((ss_kind)s->kind_, s->spp_) && s->simd_) s->ptab_ = t + q;
 }
 
 /* Bytes of the constants, the table and `slots` pattern entries. */
@@ -9305,7 +9359,7 @@ SSDEF int ss_sampler_init(ss_sampler *s, ss_kind kind, uint32_t spp, uint32_t se
     if (!s->mem_) return SS_ERR_NOMEM;
     s->consts_ = (uint32_t *)s->mem_;
     ss__smp_setup(s, kind, spp, seed, flags);
-    ss__smp_qtab(s, s->consts_ + (size_t)SS__SMP_CSLOTS * ss__smp_nc((uint32_t)kind));
+    ss__smp_tables(s, s->consts_ + (size_t)SS__SMP_CSLOTS * ss__smp_nc((uint32_t)kind));
     if (s->how_ == SS__SMP_BATCH && !ss__smp_grow(s, 0)) {
         ss_sampler_release(s);
         return SS_ERR_NOMEM;
@@ -9329,7 +9383,7 @@ SSDEF int ss_sampler_init_buffer(ss_sampler *s, ss_kind kind, uint32_t spp, uint
     bytes -= (size_t)((unsigned char *)p - (unsigned char *)buf);
     s->consts_ = p;
     ss__smp_setup(s, kind, spp, seed, flags);
-    ss__smp_qtab(s, p + (size_t)SS__SMP_CSLOTS * ss__smp_nc((uint32_t)kind));
+    ss__smp_tables(s, p + (size_t)SS__SMP_CSLOTS * ss__smp_nc((uint32_t)kind));
     if (s->how_ == SS__SMP_BATCH) {
         size_t cb = (size_t)SS__SMP_CSLOTS * ss__smp_nc((uint32_t)kind) * sizeof(uint32_t), n, i;
         ew = ss__smp_entry_words(spp);

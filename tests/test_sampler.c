@@ -150,7 +150,7 @@ static void test_simd_paths(void)
     for (k = 0; k < (uint32_t)SS_KIND_COUNT; ++k) {
         static const uint32_t spps[] = {1, 4, 64, 100, 1024};
         size_t t;
-        uint32_t bad = 0, badc = 0, badf = 0, flipped = 0, tabled = 0;
+        uint32_t bad = 0, badc = 0, badf = 0, flipped = 0, tabled = 0, ordered = 0;
         if (!ss_kind_random_access((ss_kind)k)) continue;
         for (t = 0; t < sizeof spps / sizeof spps[0]; ++t) {
             ss_sampler s;
@@ -191,6 +191,13 @@ static void test_simd_paths(void)
                         for (l = 0; l < 16; ++l) bad += a2[l] != a[l] || b2[l] != a[l];
                         flipped += (c[14u * SS__SMP_G] >> 31) != 0u;
                     }
+                    if (k == SS_JITTERED && s.ptab_ && (i & 1u)) { /* with the table of orders */
+                        uint32_t b2[16];
+                        ss__smp_ptab_make(&s, c, g);
+                        ss__smp_at_group_avx2(&s, c, g, b2, f);
+                        for (l = 0; l < 16; ++l) bad += b2[l] != a[l];
+                        ordered += c[9u * SS__SMP_G] == 1u;
+                    }
                 }
             }
             ss_sampler_release(&s);
@@ -199,6 +206,8 @@ static void test_simd_paths(void)
               ss_kind_name((ss_kind)k), bad);
         if (k == SS_PJ)
             CHECK(flipped > 0, "pj: the flips made ahead were tested (%u groups)", flipped);
+        if (k == SS_JITTERED)
+            CHECK(ordered > 0, "jittered: the AVX2 kernel with its table of orders was tested (%u groups)", ordered);
         if (k == SS_SOBOL || k == SS_PJ || k == SS_PMJ02 || k == SS_HALTON)
             CHECK(tabled > 0, "%s: the AVX2 kernel's index stage from the inline start's table was tested (%u samples)",
                   ss_kind_name((ss_kind)k), tabled);

@@ -509,7 +509,11 @@ SSDEF int ss_sampler_init(ss_sampler *s, ss_kind kind, uint32_t spp, uint32_t se
    patterns per pixel there (slots past it share entries, each use regenerating its pattern:
    correct, slower). ss_sampler_buffer_size returns 0 on bad arguments; SS_ERR_ARG from init
    when the buffer is too small. (Poisson, Bridson and dartstrat still allocate their own
-   working memory through STRATSAMP_MALLOC while they make a pattern.) */
+   working memory through STRATSAMP_MALLOC while they make a pattern.) What a sampler keeps:
+   the slot constants of the first 32 slots of the current pixel (1280 bytes, PJ 1920), and
+   where size_t has 32 bits or more, tables that shorten a sample's steps (same bits): 4 spp
+   bytes for a sequence at spp = 2^m <= 1024, 64 spp bytes for jittered at spp = 2^m <= 256
+   (its orders on the pixel, made once a renderer takes a few samples of it in a row). */
 SSDEF size_t ss_sampler_buffer_size(ss_kind kind, uint32_t spp, unsigned flags, uint32_t slots);
 SSDEF int ss_sampler_init_buffer(ss_sampler *s, ss_kind kind, uint32_t spp, uint32_t seed,
                                  unsigned flags, void *buf, size_t bytes);

@@ -8142,6 +8142,12 @@ SS__INLINE const uint16_t *ss__smp_ptab(const ss_sampler *s, uint32_t g0, uint32
     return (const uint16_t *)(const void *)s->ptab_ + ((size_t)(g0 / SS__SMP_G) * s->spp_ + i) * SS__SMP_G;
 }
 
+/* 1 when jittered's group constants c have their table of orders (row 9) */
+SS__INLINE int ss__smp_ptab_made(const uint32_t *c)
+{
+    return c[9u * SS__SMP_G] == 1u;
+}
+
 /* 1 when the cached group g0's extra table (PJ's flips, jittered's orders) is to be made now:
    the third time the renderer takes the group again on the same pixel, so that a renderer
    that comes for one or two samples a visit never pays for it (made: it is there already) */
@@ -8216,17 +8222,26 @@ static void ss__smp_pj_level0(uint32_t kx, uint32_t ky, uint32_t kc, uint32_t *t
    draw 16 + s (level 2, parent s < 16), bit 31 set once made. Made when the renderer has come
    back to the group on the same pixel three times (ss__smp_due), so that a renderer that
    comes for one or two samples a visit never pays for them. */
+SS__INLINE uint32_t ss__smp_pj_flip_draw(uint32_t t) /* the draw of kc that bit t takes */
+{
+    return t < 4u ? 4u + t : 12u + t;
+}
+
+/* 1 when the group's flips are made */
+SS__INLINE int ss__smp_pj_made(const uint32_t *c)
+{
+    return (c[14u * SS__SMP_G] >> 31) != 0u;
+}
+
 static void ss__smp_pj_flips(uint32_t *c)
 {
     uint32_t l, t;
     for (l = 0; l < SS__SMP_G; ++l) {
         uint32_t kc = c[5u * SS__SMP_G + l], w = 0x80000000u;
-        for (t = 0; t < 20u; ++t) w |= (ss__rand(kc, t < 4u ? 4u + t : 12u + t) >> 31) << t;
+        for (t = 0; t < 20u; ++t) w |= (ss__rand(kc, ss__smp_pj_flip_draw(t)) >> 31) << t;
         c[14u * SS__SMP_G + l] = w;
     }
 }
-
-
 #endif
 
 /* The constants of the group of slots g0 .. g0 + 7 of the pixel seed ps, as ss__smp_nc rows
@@ -8724,7 +8739,7 @@ SS__SMP_BODY SS__AVX2 int ss__smp_at_group_v(const ss_sampler *s, const uint32_t
     } else if (kind == (uint32_t)SS_JITTERED && s->spp_ > 1u && (s->spp_ & (s->spp_ - 1u)) == 0u) {
         /* SET with a power-of-two grid: the slot's Kensler permutation lane by lane, or its
            entry in the group's table of the pixel's orders once made (ss__smp_ptab_make) */
-        if (c[9u * SS__SMP_G] == 1u)
+        if (ss__smp_ptab_made(c))
             j = _mm256_cvtepu16_epi32(_mm_loadu_si128((const __m128i *)(const void *)ss__smp_ptab(s, g0, s->pidx_)));
         else
             j = ss__v_permute(ss__v_u(s->pidx_), s->pw_, ss__v_ld(c + SS__SMP_G),
@@ -8773,7 +8788,7 @@ SS__SMP_BODY SS__AVX2 int ss__smp_at_group_v(const ss_sampler *s, const uint32_t
            below the next level, 4 nn - 1 (all of them from kk = 15, where 4 nn wraps to 0) */
         __m256i bit = _mm256_slli_epi32(one, 30), nnv = _mm256_slli_epi32(one, 2);
         __m256i jb = _mm256_srli_epi32(j, 2), fw = ss__v_ld(c + 14u * SS__SMP_G);
-        uint32_t kk, flips = c[14u * SS__SMP_G] >> 31;
+        uint32_t kk, flips = (uint32_t)ss__smp_pj_made(c);
         __m256i ox = ss__v_rand_mul(kx), oy = ss__v_rand_mul(ky), oc = ss__v_rand_mul(kc);
         /* level 0 from the slot's table (ss__smp_pj_level0): a two-step choice by the bits */
         x = _mm256_castps_si256(_mm256_blendv_ps(
@@ -8866,7 +8881,7 @@ SS__AVX2 static void ss__smp_pj_flips_avx2(uint32_t *c)
     __m256i kc = ss__v_ld(c + 5u * SS__SMP_G), w = ss__v_u(0x80000000u);
     uint32_t t;
     for (t = 0; t < 20u; ++t)
-        w = _mm256_or_si256(w, ss__v_sll(ss__v_srl(ss__v_rand(kc, ss__v_u(t < 4u ? 4u + t : 12u + t)), 31u), t));
+        w = _mm256_or_si256(w, ss__v_sll(ss__v_srl(ss__v_rand(kc, ss__v_u(ss__smp_pj_flip_draw(t))), 31u), t));
     _mm256_storeu_si256((__m256i *)(void *)(c + 14u * SS__SMP_G), w);
 }
 #endif
@@ -8909,12 +8924,12 @@ SS__SMP_FASTFILL(ss__smp_ff_sobol, SS_SOBOL, s, g0, cs, (void)0)
 #endif
 #ifndef STRATSAMP_NO_PROGRESSIVE
 /* (PJ: its flips made ahead, when they are due; jittered: its orders) */
-SS__SMP_FASTFILL(ss__smp_ff_pj, SS_PJ, s, g0, cs, if (ss__smp_due(s, (cs[14u * SS__SMP_G] >> 31) != 0u, g0)) ss__smp_pj_flips_avx2(cs))
+SS__SMP_FASTFILL(ss__smp_ff_pj, SS_PJ, s, g0, cs, if (ss__smp_due(s, ss__smp_pj_made(cs), g0)) ss__smp_pj_flips_avx2(cs))
 SS__SMP_FASTFILL(ss__smp_ff_pmj02, SS_PMJ02, s, g0, cs, (void)0)
 #endif
 #ifndef STRATSAMP_NO_STRATIFIED
 SS__SMP_FASTFILL(ss__smp_ff_jittered, SS_JITTERED, s, g0, cs,
-                 if (s->ptab_ && ss__smp_due(s, cs[9u * SS__SMP_G] != 0u, g0)) ss__smp_ptab_make(s, cs, g0))
+                 if (s->ptab_ && ss__smp_due(s, ss__smp_ptab_made(cs), g0)) ss__smp_ptab_make(s, cs, g0))
 SS__SMP_FASTFILL(ss__smp_ff_cmj, SS_CMJ, s, g0, cs, (void)0)
 #endif
 
@@ -9152,7 +9167,7 @@ static void ss__smp_fill(ss_sampler *s)
         uint32_t *cs = ss__smp_cgroup(s, s->kind_, g0);
         s->cvalid_ |= bit;
 #ifndef STRATSAMP_NO_PROGRESSIVE
-        if (have && s->kind_ == (uint32_t)SS_PJ && s->how_ == SS__SMP_AT && ss__smp_due(s, (cs[14u * SS__SMP_G] >> 31) != 0u, g0)) {
+        if (have && s->kind_ == (uint32_t)SS_PJ && s->how_ == SS__SMP_AT && ss__smp_due(s, ss__smp_pj_made(cs), g0)) {
 #if SS__X86_AVX2
             if (s->simd_) ss__smp_pj_flips_avx2(cs);
             else

@@ -189,14 +189,14 @@ static void test_simd_paths(void)
                         ss__smp_at_group_plain(&u, c, g, a2);
                         ss__smp_at_group_avx2(&s, c, g, b2, f);
                         for (l = 0; l < 16; ++l) bad += a2[l] != a[l] || b2[l] != a[l];
-                        flipped += (c[14u * SS__SMP_G] >> 31) != 0u;
+                        flipped += ss__smp_pj_made(c);
                     }
                     if (k == SS_JITTERED && s.ptab_ && (i & 1u)) { /* with the table of orders */
                         uint32_t b2[16];
                         ss__smp_ptab_make(&s, c, g);
                         ss__smp_at_group_avx2(&s, c, g, b2, f);
                         for (l = 0; l < 16; ++l) bad += b2[l] != a[l];
-                        ordered += c[9u * SS__SMP_G] == 1u;
+                        ordered += ss__smp_ptab_made(c);
                     }
                 }
             }

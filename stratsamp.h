@@ -133,8 +133,9 @@
                                   under an exact exclusion floor (minimum distance at least
                                   ss_dartstrat_jittered_bound, rho >= 0.46 on square grids);
                                   batch; Mitchell 1991, the thesis's chapter 4
-      SS_PMJ02BN / pmj02bn        PMJ02 with each point's free bits chosen by best candidate:
-                                  every 2^m prefix a (0,m,2)-net; batch; Christensen et al. 2018
+      SS_PMJ02BN / pmj02bn        PMJ02 under a scramble tree chosen for blue noise over the
+                                  first 4096 points: every 2^m prefix a (0,m,2)-net; batch;
+                                  a fixed 4 ms of optimisation a call (renderer: best candidate)
       The sequences (random, Halton, Sobol, PJ, PMJ, PMJ02, PMJ02BN) are prefix-consistent: the first n
       points of a longer run are the same points. Each family's section below states its
       exact guarantees, cost, random streams and paper.
@@ -191,8 +192,8 @@
       Poisson's practical ceiling is about 2^24 points: 63 bytes of scratch a point (1.1 GB
       at 2^24, 8.5 GB at 2^27, taken at the start: too much fails at once) and 2 to 15 us a
       point, growing with n as the darts wait for memory (minutes at 2^24).
-      dartstrat-jittered: any nx x ny up to 2^31 - 1 cells; pmj02bn borrows 4 * 2^ceil(log2 n)
-      bytes of scratch (up to 8 GB at 2^31 - 1 points).
+      dartstrat-jittered: any nx x ny up to 2^31 - 1 cells; pmj02bn borrows 102427 bytes of
+      scratch for any n (none where size_t has 16 bits: SS_ERR_NOMEM there).
       Random access: any index below 2^32 for the sequences (ss_sobol_at, ss_halton_at,
       ss_pj_at, ss_pmj02_at, ss_random_at), i < n for the sets. Padded dimensions: any 32-bit
       number. Past a limit: SS_ERR_TOO_LARGE. Float output keeps strata up to 2^24 per axis.
@@ -438,8 +439,11 @@ SSDEF int ss_kind_progressive(ss_kind kind);
    Owen-scrambled as Sobol's (the Owen seeds of ss_key(ss_pad_seed(seed, d), 0 and 1)). That
    is the same (0,2)-sequence with the same nets (the walk realises an Owen scramble of these
    matrices: Helmer, Christensen, Kensler 2021) at the cost of Sobol instead of O(log i) draws;
-   the tests check its nets per pixel and slot directly. Change the seed for every frame of
-   an animation (or every pass that must not repeat the last one's samples).
+   the tests check its nets per pixel and slot directly. PMJ02BN's patterns are its
+   best-candidate variation (O(spp), the same nets, weaker blue noise at large spp), not
+   ss_pmj02bn_u32's tree, whose fixed 4 ms a pattern no renderer can pay per pixel. Change the
+   seed for every frame of an animation (or every pass that must not repeat the last one's
+   samples).
    Indices past spp: for a sequence (random, Halton, Sobol, PJ, PMJ02) any index continues
    the pixel's sequence: every power-of-two prefix of at least spp samples (and, for spp a
    power of two, every power-of-two prefix) keeps its strata / nets in every slot, so a
@@ -725,14 +729,16 @@ SSDEF int ss_pmj_u32_scratch(uint32_t seed, uint32_t n, uint32_t *xy, void *scra
 SSDEF int ss_pmj02_u32(uint32_t seed, uint32_t n, uint32_t *xy);
 SSDEF int ss_pmj02_at(uint32_t seed, uint32_t i, uint32_t out[2]);
 
-/* PMJ02BN: PMJ02 with blue noise, generated (Christensen, Kensler, Kilpatrick 2018): the
-   structure of PMJ02 above (every prefix of 2^m points a (0,m,2)-net, prefix-consistent), each
-   new point's free bits (those below the elementary interval the (0,2) structure assigns it)
-   chosen by best candidate (Mitchell 1991) among SS__BN02_K draws: the one farthest from the
-   points already placed around it. Batch only (no random access); O(n) time; scratch of
-   4 * 2^ceil(log2 n) + 3 bytes (below 8n + 3), from STRATSAMP_MALLOC or the caller
-   (ss_pmj02bn_u32_scratch, any alignment, SS_ERR_ARG when too small; ss_pmj02bn_scratch_size
-   returns 0 for n = 0 or n > 2^31 - 1). */
+/* PMJ02BN: PMJ02 with blue noise, generated: PMJ02's (0,2)-sequence under a nested (Owen)
+   scramble whose flips on the top 11 digits of each axis are chosen, per seed, for blue noise
+   over the prefixes of 4, 16, ..., 4096 points (greedy energy descent, then a repair of close
+   pairs); so every prefix of 2^m points is a (0,m,2)-net and the sequence is prefix-consistent.
+   Batch only (no random access). Cost: a fixed optimisation of about 4 ms (AVX2; 6 ms portable)
+   whatever n, then O(n); scratch of SS__BN02_BYTES + 3 = 102427 bytes for any n, from
+   STRATSAMP_MALLOC or the caller (ss_pmj02bn_u32_scratch, any alignment, SS_ERR_ARG when too
+   small; ss_pmj02bn_scratch_size returns 0 for n = 0, n > 2^31 - 1, and where size_t has 16
+   bits, where both calls give SS_ERR_NOMEM). ss_sampler's pmj02bn patterns, one per pixel and
+   slot, are the best-candidate variation instead (see the section). */
 SSDEF int ss_pmj02bn_u32(uint32_t seed, uint32_t n, uint32_t *xy);
 SSDEF size_t ss_pmj02bn_scratch_size(uint32_t n);
 SSDEF int ss_pmj02bn_u32_scratch(uint32_t seed, uint32_t n, uint32_t *xy, void *scratch,
@@ -2456,41 +2462,42 @@ SSDEF int ss_cmj_at(uint32_t seed, uint32_t n, uint32_t i, uint32_t out[2])
    point i). Cost: batch O(n), 2 draws a point, no memory; random access: ss_pmj02_at in
    O(log i), for every i < 2^32 (Helmer et al. 2021, section 5.3: per axis, walk
    i -> (i - 2^k) ^ t_d[k] -> ... -> 0, at most 32 steps, and back).
-   PMJ02BN (ss_pmj02bn_u32, SS_PMJ02BN): PMJ02 with blue noise, the variation of Christensen,
-   Kensler, Kilpatrick 2018 (best candidate, Mitchell 1991, among the positions the
-   (0,2) structure allows), generated here rather than read from tables (pbrt-v4 ships 5 sets
-   of 65536). Point 2^k + i takes the top k + 1 bits of each coordinate from its parents as
-   PMJ02 does (so every prefix of 2^m points and every aligned block of 2^m indices is a
-   (0,m,2)-net, PJ's subquadrant rule holds, and the sequence is prefix-consistent: tested),
-   and its free bits below them from the best of SS__BN02_K = 16 candidates: the one whose
-   least distance to the points already in the 8 cells around its own cell of the next
-   net's 2^ceil((k+1)/2) x 2^floor((k+1)/2) grid (one point per cell at most) is largest
-   (16-bit scores, the top 16 free bits per axis from the candidate's draw, the bits below
-   from a second draw). What the structure allows is little, and this is the limit of the
-   method, not of the implementation: given the first 2^(m-1) points, the cells of side 2^-m
-   of the next 2^(m-1) are fixed (measured: at the first point of a level the cells that keep
-   the next power of two a net are exactly the cells the rest of the level takes; inside
-   PJ's subquadrant exactly one stratum per axis remains, at every step of runs to 2^16, as
-   in Pharr's valid strata), so a candidate moves its point only inside a square of side
-   2^-(k+1), while the closest pairs of 2^m points lie about 5 x 2^-m apart: they come from
-   bits of older points, chosen when the prefix was about the square root of 2^m. So the
-   candidates help the small prefixes and hardly the large ones (make bench, least rho over
-   8 seeds: 16 points 0.33 against PMJ02's 0.19, 256 points 0.17 against 0.09, 4096 points
-   0.05 against 0.07; low-frequency power at n = 1024 0.91 of PMJ02's), as the author of
-   pmj-cpp found of his pmj02bn (much weaker blue noise than pmjbn's); scoring also the
-   children a point's bits place at the next levels gives no better sets. Blue-noise
-   (0,2) point sets come from choosing the Owen scramble's flips together (A. G. M. Ahmed,
-   P. Wonka, "Optimizing dyadic nets", ACM TOG 40(4), 2021), which is not progressive; the
-   same paper counts the nets and finds the space of (0,2)-sequences much smaller than that
-   of nets of the same size, which limits how far any sequence can be optimised.
-   Convergence is PMJ02's (Gaussian slope -1.47 at powers of two, PMJ02 -1.45). Cost: O(n) (O(n log n)
-   with the grids rebuilt per level: 2n cells in all), 16 candidates and at most 8
-   neighbours per point, 43 to 76 ns a point at n = 2^16 with AVX2 (the same bits as the
-   portable loops, about 180 ns; the published generator: about 2 us); batch only; scratch
-   4 * 2^ceil(log2 n) bytes (the grid) from STRATSAMP_MALLOC or the caller
-   (ss_pmj02bn_u32_scratch). Streams: dims 0x20 + j (candidate j: x's top 16 free bits in its
-   draw's high half, y's in the low half), 0x30 and 0x31 (the free bits below those 16),
-   indexed by the point; point 0 is draw 0 of dims 0x30, 0x31.
+   PMJ02BN (ss_pmj02bn_u32, SS_PMJ02BN): PMJ02 with blue noise, generated rather than read
+   from tables (pbrt-v4 ships 5 sets of 65536). The published method (Christensen, Kensler,
+   Kilpatrick 2018: best candidate, Mitchell 1991, among the positions the (0,2) structure
+   leaves each new point) is weak for the large prefixes, and this is the method's limit:
+   given the first 2^(m-1) points, the cells of side 2^-m of the next 2^(m-1) are fixed, so a
+   candidate moves its point only inside a square of side 2^-(k+1), while the closest pairs of
+   2^m points come from bits of older points, chosen when the prefix was about the square root
+   of 2^m (measured with 16 candidates: least rho over 8 seeds 0.05 at 4096 points, PMJ02
+   0.07; low-frequency power 0.91 of PMJ02's). Those bits are the flips of an Owen scramble:
+   every flip tree keeps every prefix of 2^m points (and every aligned block) a (0,m,2)-net,
+   and one tree for the whole sequence keeps it prefix-consistent. So here the tree is chosen,
+   as Ahmed and Wonka choose the flips of a single net (A. G. M. Ahmed, P. Wonka, "Optimizing
+   dyadic nets", ACM TOG 40(4), 2021), but for the prefixes of the sequence: PMJ02's digital
+   form (ss__pmj02_digital, the same (0,2)-sequence), the tree's nodes on the top
+   SS__BN02_D = 11 digits of each axis start from the seed's draws and are kept or flipped,
+   coarse to fine, one sweep, when the flip lowers the energy of the node's points (the
+   compact kernel of ss__bn02_e, on the torus, radius sqrt(3) spacings) in the prefixes
+   4^k <= 4096 where it moves them by 1 to 1/32 of their spacing; then every pair of points
+   of a prefix 4^k closer than rho = 0.25 takes the flip, among the nodes of depth k - 2 ..
+   k + 4 on the two points' paths, that most raises the least distance of the points it moves
+   in every prefix. The digits below the tree take ss__owen's scramble. Points within a 2^k x 2^k
+   prefix grid hold one point a cell, so each energy is 8 neighbours (AVX2: one gather).
+   The tree needs the first 4096 points whatever n, the price of prefix consistency: a flip of
+   an early point's path moves later points too. Figures (make bench, 8 seeds, see README):
+   least rho over the prefixes 4^k <= 4096 about 0.25 (PMJ02 0.07), low-frequency power at
+   n = 1024 about 0.6 of PMJ02's; convergence stays PMJ02's. Cost: about 4 ms of optimisation
+   (AVX2; the portable loops, the same bits, about 6 ms) then 15 ns a point: 70 to 90 ns a
+   point at n = 2^16, 4 ms at n = 16. Prefix-consistent O(n) variants that decide each node
+   when its first point appears, looking 1 to 3 prefixes ahead, reach only 0.8 of PMJ02's
+   low-frequency power: the early points' flips must see the 4096-point prefix. Scratch:
+   102427 bytes for any n (u of the first 4096 points, their positions, the grids, the tree).
+   Streams: dims 0x20, 0x21 (draw j: the starting flip of node j of x, y: node 2^(d-1) + v
+   for digit d under the digits v above it), 0x22, 0x23 (the seeds of the scramble below).
+   In ss_sampler, where each pixel and slot is a pattern of its own seed and 4 ms a pattern
+   would be 100 s for a 128 x 128 image, pmj02bn's patterns are the best-candidate ones
+   (ss__bnc_run, O(n): the streams 0x20 + j for candidate j, 0x30, 0x31 for the bits below).
    M. Pharr, "Efficient generation of points that satisfy two-dimensional elementary
    intervals", Journal of Computer Graphics Techniques 8(1), 2019.
    ------------------------------------------------------------------------------------------- */
@@ -2947,15 +2954,47 @@ SSDEF int ss_pmj02_u32(uint32_t seed, uint32_t n, uint32_t *xy)
     return r < 0 ? r : ss__gen_pmj02(seed, n, xy);
 }
 
+/* PMJ02's generator matrices in the digital form: column c of C_x is the polynomial
+   t^ceil(c/2) (1 + t)^floor(c/2) over GF(2) (the unsigned Stirling numbers of the first kind
+   mod 2, [c r] for r = 0..c, digit r in bit r), and column c of C_y is column c + 1 of C_x
+   without its lowest bit: the matrices of the progressive section (there as xor tables of
+   their inverses; the tests compare the two). The product with an index, with digit r of the
+   result in bit r: the reversed coordinate, as ss__owen_rev takes it. */
+/* The columns: col_0 = 1, col_{c+1} = (col_c << 1) ^ (c odd ? col_c : 0) for C_x, and
+   (c even ? col_c : 0) for C_y (C_x's column c + 1 shifted down), so no bit leaves the word
+   (test_progressive checks them against the matrices it builds). */
+static const uint32_t ss__pmj02_col[2][32] = {
+    {0x1u, 0x2u, 0x6u, 0xcu, 0x14u, 0x28u, 0x78u, 0xf0u, 0x110u, 0x220u, 0x660u, 0xcc0u,
+     0x1540u, 0x2a80u, 0x7f80u, 0xff00u, 0x10100u, 0x20200u, 0x60600u, 0xc0c00u, 0x141400u,
+     0x282800u, 0x787800u, 0xf0f000u, 0x1111000u, 0x2222000u, 0x6666000u, 0xcccc000u,
+     0x15554000u, 0x2aaa8000u, 0x7fff8000u, 0xffff0000u},
+    {0x1u, 0x3u, 0x6u, 0xau, 0x14u, 0x3cu, 0x78u, 0x88u, 0x110u, 0x330u, 0x660u, 0xaa0u,
+     0x1540u, 0x3fc0u, 0x7f80u, 0x8080u, 0x10100u, 0x30300u, 0x60600u, 0xa0a00u, 0x141400u,
+     0x3c3c00u, 0x787800u, 0x888800u, 0x1111000u, 0x3333000u, 0x6666000u, 0xaaaa000u,
+     0x15554000u, 0x3fffc000u, 0x7fff8000u, 0x80008000u}};
+
+SS__INLINE uint32_t ss__pmj02_digital(uint32_t g, uint32_t a)
+{
+    uint32_t acc = 0, c;
+    for (c = 0; g != 0u; ++c, g >>= 1)
+        if (g & 1u) acc ^= ss__pmj02_col[a][c];
+    return acc;
+}
+
 /* ---- PMJ02BN ------------------------------------------------------------------------------ */
 
-/* Candidates per point. Streams (dims of the seed, indexed by the point): SS__BN02_DIM + j for
-   candidate j (its draw: the top 16 free bits of x in the high half, of y in the low half),
-   SS__BN02_DIM + 16 and + 17 the free bits of x and y below those 16. */
-#define SS__BN02_K 16u
-#define SS__BN02_DIM 0x20u
+/* PMJ02BN's renderer patterns (ss_sampler, where each pixel and slot is a pattern of its own
+   seed and the tree below would cost its 4096-point optimisation per pattern): PMJ02 with each
+   point's free bits chosen by best candidate among SS__BNC_K draws, Christensen, Kensler and
+   Kilpatrick's method, O(n). */
 
-SSDEF size_t ss_pmj02bn_scratch_size(uint32_t n)
+/* Candidates per point. Streams (dims of the seed, indexed by the point): SS__BNC_DIM + j for
+   candidate j (its draw: the top 16 free bits of x in the high half, of y in the low half),
+   SS__BNC_DIM + 16 and + 17 the free bits of x and y below those 16. */
+#define SS__BNC_K 16u
+#define SS__BNC_DIM 0x20u
+
+static size_t ss__bnc_scratch_size(uint32_t n)
 {
     uint32_t r;
     if (n == 0 || n > SS__MAX_N) return 0;
@@ -2966,7 +3005,7 @@ SSDEF size_t ss_pmj02bn_scratch_size(uint32_t n)
 
 /* The cell of (x, y) in the grid of ax x ay bits: an elementary interval of the 2^(ax+ay)-point
    net, which holds exactly one of its points. */
-SS__INLINE uint32_t ss__bn02_cell(uint32_t x, uint32_t y, uint32_t ax, uint32_t ay)
+SS__INLINE uint32_t ss__bnc_cell(uint32_t x, uint32_t y, uint32_t ax, uint32_t ay)
 {
     uint32_t cx = ax ? x >> (32u - ax) : 0u, cy = ay ? y >> (32u - ay) : 0u;
     return (cy << ax) | cx;
@@ -2979,10 +3018,10 @@ SS__INLINE uint32_t ss__bn02_cell(uint32_t x, uint32_t y, uint32_t ax, uint32_t 
    (3 cells of height 2^(32 - ay) fit 16 bits) relative to the corner of the 3 x 3 block: a
    score, not a bound, so any rounding is fine as long as it is the same everywhere. */
 #if SS__X86_AVX2
-/* The same pick as the portable loops of ss__bn02_run, the 16 candidates in the lanes of one
+/* The same pick as the portable loops of ss__bnc_run, the 16 candidates in the lanes of one
    register: their draws (written to r), their positions rbx + (h >> hs) per axis, the least
    over the neighbours of (dx^2 >> 17) + (dy^2 >> 17), the first largest. */
-static SS__AVX2 uint32_t ss__bn02_pick_avx2(const uint32_t *kc, uint32_t q, uint32_t rbx,
+static SS__AVX2 uint32_t ss__bnc_pick_avx2(const uint32_t *kc, uint32_t q, uint32_t rbx,
                                             uint32_t rby, uint32_t hs, const uint32_t *nx_,
                                             const uint32_t *ny_, uint32_t nn, uint32_t *r)
 {
@@ -2994,7 +3033,7 @@ static SS__AVX2 uint32_t ss__bn02_pick_avx2(const uint32_t *kc, uint32_t q, uint
     __m128i lo, hi;
     uint32_t j, a, b;
     /* ss__rand(kc[c], q) for the 16 keys */
-#define SS__BN02_HASH(kv, out)                                                                   \
+#define SS__BNC_HASH(kv, out)                                                                   \
     do {                                                                                         \
         __m256i x_ = _mm256_mullo_epi32(_mm256_xor_si256(qv, kv),                                 \
                                         _mm256_or_si256(_mm256_srli_epi32(kv, 1), _mm256_set1_epi32(1))); \
@@ -3004,9 +3043,9 @@ static SS__AVX2 uint32_t ss__bn02_pick_avx2(const uint32_t *kc, uint32_t q, uint
         x_ = _mm256_mullo_epi32(x_, _mm256_set1_epi32((int)0x846ca68bu));                        \
         out = _mm256_xor_si256(x_, _mm256_srli_epi32(x_, 16));                                   \
     } while (0)
-    SS__BN02_HASH(k0, r0);
-    SS__BN02_HASH(k1, r1);
-#undef SS__BN02_HASH
+    SS__BNC_HASH(k0, r0);
+    SS__BNC_HASH(k1, r1);
+#undef SS__BNC_HASH
     _mm256_storeu_si256((__m256i *)(void *)r, r0);
     _mm256_storeu_si256((__m256i *)(void *)(r + 8), r1);
     /* the 16 candidates as 16-bit lanes in order (packus works per 128-bit half) */
@@ -3033,16 +3072,16 @@ static SS__AVX2 uint32_t ss__bn02_pick_avx2(const uint32_t *kc, uint32_t q, uint
 }
 #endif
 
-static void ss__bn02_run(uint32_t seed, uint32_t n, void *xy, void *scratch, int simd)
+static void ss__bnc_run(uint32_t seed, uint32_t n, void *xy, void *scratch, int simd)
 {
-    uint32_t kc[SS__BN02_K], kfx = ss__key(seed, SS__BN02_DIM + SS__BN02_K);
-    uint32_t kfy = ss__key(seed, SS__BN02_DIM + SS__BN02_K + 1u), k, j;
+    uint32_t kc[SS__BNC_K], kfx = ss__key(seed, SS__BNC_DIM + SS__BNC_K);
+    uint32_t kfy = ss__key(seed, SS__BNC_DIM + SS__BNC_K + 1u), k, j;
     uint32_t *grid;
     unsigned char *base = (unsigned char *)scratch;
     base += (4u - (unsigned)((uintptr_t)base & 3u)) & 3u;
     grid = (uint32_t *)(void *)base;
     (void)simd;
-    for (j = 0; j < SS__BN02_K; ++j) kc[j] = ss__key(seed, SS__BN02_DIM + j);
+    for (j = 0; j < SS__BNC_K; ++j) kc[j] = ss__key(seed, SS__BNC_DIM + j);
     ss__st(xy, 0, ss__rand(kfx, 0));
     ss__st(xy, 1, ss__rand(kfy, 0));
     for (k = 0; k < 31u && ((uint32_t)1 << k) < n; ++k) {
@@ -3054,11 +3093,11 @@ static void ss__bn02_run(uint32_t seed, uint32_t n, void *xy, void *scratch, int
         /* the grid of the 2^(k+1)-point net, with the points placed so far */
         STRATSAMP_MEMSET(grid, 0, 4u * ((size_t)gx * gy));
         for (p = 0; p < half; ++p)
-            grid[ss__bn02_cell(ss__ld(xy, 2u * (size_t)p), ss__ld(xy, 2u * (size_t)p + 1u), ax, ay)] = p + 1u;
+            grid[ss__bnc_cell(ss__ld(xy, 2u * (size_t)p), ss__ld(xy, 2u * (size_t)p + 1u), ax, ay)] = p + 1u;
         for (i = 0; i < end; ++i) {
-            uint32_t q = half + i, bx, by, cx, cy, nx_[8], ny_[8], nn = 0, best = 0, c, r[SS__BN02_K];
+            uint32_t q = half + i, bx, by, cx, cy, nx_[8], ny_[8], nn = 0, best = 0, c, r[SS__BNC_K];
             uint32_t fx, fy;
-            uint16_t sc[SS__BN02_K], vcx[SS__BN02_K], vcy[SS__BN02_K];
+            uint16_t sc[SS__BNC_K], vcx[SS__BNC_K], vcy[SS__BNC_K];
             uint64_t ox, oy;
             int dx, dy;
             bx = (ss__ld(xy, 2u * (size_t)(i ^ tx)) ^ bit) & top;
@@ -3080,7 +3119,7 @@ static void ss__bn02_run(uint32_t seed, uint32_t n, void *xy, void *scratch, int
                 }
 #if SS__X86_AVX2
             if (simd) {
-                best = ss__bn02_pick_avx2(kc, q, (uint32_t)(((uint64_t)bx + wx - ox) >> s),
+                best = ss__bnc_pick_avx2(kc, q, (uint32_t)(((uint64_t)bx + wx - ox) >> s),
                                           (uint32_t)(((uint64_t)by + wy - oy) >> s), s + k - 15u,
                                           nx_, ny_, nn, r);
             } else
@@ -3093,8 +3132,8 @@ static void ss__bn02_run(uint32_t seed, uint32_t n, void *xy, void *scratch, int
                 /* the 16 bits h sit at bits 15 - k .. 30 - k (k < 15) or are cut to the 31 - k
                    free bits: h 2^(15-k) / 2^s units, a shift right by s + k - 15 (s + k >= 15) */
                 uint32_t hs = s + k - 15u;
-                for (c = 0; c < SS__BN02_K; ++c) r[c] = ss__rand(kc[c], q);
-                for (c = 0; c < SS__BN02_K; ++c) {
+                for (c = 0; c < SS__BNC_K; ++c) r[c] = ss__rand(kc[c], q);
+                for (c = 0; c < SS__BNC_K; ++c) {
                     vcx[c] = (uint16_t)(rbx + ((r[c] >> 16) >> hs));
                     vcy[c] = (uint16_t)(rby + ((r[c] & 0xffffu) >> hs));
                     sc[c] = 0xffffu;
@@ -3103,7 +3142,7 @@ static void ss__bn02_run(uint32_t seed, uint32_t n, void *xy, void *scratch, int
             /* 16-bit arithmetic on local arrays (compilers vectorise it): squares >> 17 */
             for (p = 0; p < nn; ++p) {
                 uint16_t ux = (uint16_t)nx_[p], uy = (uint16_t)ny_[p];
-                for (c = 0; c < SS__BN02_K; ++c) {
+                for (c = 0; c < SS__BNC_K; ++c) {
                     uint16_t a = vcx[c], b = vcy[c];
                     uint16_t ddx = (uint16_t)((a > ux ? (uint16_t)(a - ux) : 0u) | (ux > a ? (uint16_t)(ux - a) : 0u));
                     uint16_t ddy = (uint16_t)((b > uy ? (uint16_t)(b - uy) : 0u) | (uy > b ? (uint16_t)(uy - b) : 0u));
@@ -3112,7 +3151,7 @@ static void ss__bn02_run(uint32_t seed, uint32_t n, void *xy, void *scratch, int
                     sc[c] = sc[c] < d2 ? sc[c] : d2;
                 }
             }
-            for (c = 1; c < SS__BN02_K; ++c)
+            for (c = 1; c < SS__BNC_K; ++c)
                 if (sc[c] > sc[best]) best = c;
             }
             /* the chosen candidate's 16 bits, then the free bits below them */
@@ -3127,15 +3166,345 @@ static void ss__bn02_run(uint32_t seed, uint32_t n, void *xy, void *scratch, int
             }
             ss__st(xy, 2u * (size_t)q, bx);
             ss__st(xy, 2u * (size_t)q + 1u, by);
-            grid[ss__bn02_cell(bx, by, ax, ay)] = q + 1u;
+            grid[ss__bnc_cell(bx, by, ax, ay)] = q + 1u;
         }
     }
+}
+
+/* PMJ02BN proper: */
+
+/* The sequence is PMJ02's digital form (ss__pmj02_digital) under a nested scramble whose flips
+   down to depth SS__BN02_D are a tree chosen for blue noise over the first SS__BN02_M points;
+   the digits below take ss__owen's scramble. Any flips keep every prefix of 2^m points a
+   (0,m,2)-net, so the choice only moves points among the positions the nets allow, and as
+   the tree does not depend on n the sequence is prefix-consistent. Streams: dims
+   SS__BN02_DIM + a (draw j: the flip the tree starts with at node j of axis a, the node of
+   the digits u_1 .. u_(d-1) being 2^(d-1) + their value) and SS__BN02_DIM + 2 + a (the seed of
+   the scramble below the tree). */
+#define SS__BN02_M 4096u   /* points whose prefixes 4^k (k = 1 .. 6) are optimised */
+#define SS__BN02_K 6u      /* log4 of SS__BN02_M */
+#define SS__BN02_D 11u     /* depth of the tree: digits 1 .. 11 of each axis */
+#define SS__BN02_DIM 0x20u
+#define SS__BN02_CELLS 5460u /* cells of the grids of the prefixes 4^1 .. 4^6 */
+/* the least plain distance the repair wants, as rho^2 n 2 / sqrt(3) in units of 2^-32:
+   rho = 0.25 (309962565 = floor(0.25^2 2 / sqrt(3) 2^32)) */
+#define SS__BN02_REPAIR 309962565u
+
+/* The working memory: per axis u of the first 4096 points (lo), the packed position
+   x | y << 16 of each (top 16 bits, pk), the grids of each prefix 4^k (one point a cell: the
+   2^k x 2^k squares are elementary intervals) as packed positions (gp, 8 words of padding for
+   the vector loads) and as point indices (gi), per axis the point of each value of the top 12
+   digits (inv: a node's points are a run of it) and the tree (fl, nodes 1 .. 2^D - 1). */
+typedef struct ss__bn02 {
+    uint32_t *lo[2], *pk, *gp;
+    uint16_t *gi, *inv[2];
+    uint8_t *fl[2];
+} ss__bn02;
+
+#define SS__BN02_BYTES (4u * (2u * SS__BN02_M + SS__BN02_M + SS__BN02_CELLS + 8u) + \
+                        2u * (SS__BN02_CELLS + 2u * SS__BN02_M) + 2u * ((size_t)1 << SS__BN02_D))
+
+SSDEF size_t ss_pmj02bn_scratch_size(uint32_t n)
+{
+    /* 0 also where size_t cannot count the bytes (16-bit targets: no PMJ02BN there) */
+    if (n == 0 || n > SS__MAX_N || (size_t)-1 < (size_t)0xffffffu) return 0;
+    return (size_t)SS__BN02_BYTES + 3u;
+}
+
+/* where the grid of prefix 4^k starts: (4^k - 4) / 3 */
+SS__INLINE uint32_t ss__bn02_goff(uint32_t k)
+{
+    return (((uint32_t)1 << (2u * k)) - 4u) / 3u;
+}
+
+/* the smallest k with p < 4^k (k >= 1): the first prefix that holds point p */
+SS__INLINE uint32_t ss__bn02_stage(uint32_t p)
+{
+    return p < 4u ? 1u : (ss__pg_log2(p) >> 1) + 1u;
+}
+
+/* the cell of packed position v in the grid of prefix 4^k */
+SS__INLINE uint32_t ss__bn02_cell(uint32_t v, uint32_t k)
+{
+    return ((v >> (32u - k)) << k) | ((v & 0xffffu) >> (16u - k));
+}
+
+/* The energy of the point at packed position v in prefix 4^k: over the 8 cells around its
+   own (on the torus), sum of K(r) = (1 - r^2 / R^2)^4 (0 past R = sqrt(3) cells), in
+   integers: r^2 in units of 2^-32, (R^2 - min(r^2, R^2)) >> (18 - 2k) < 49152, squared
+   >> 17, squared again (at most 3.4e8 a neighbour, so 32 bits hold the sum). A compact
+   stand-in for the Gaussian of sigma about half a cell that blue-noise optimisers use (the
+   kernel of Ahmed and Wonka's dyadic-net optimisation, of Gaussian blue noise). */
+static uint32_t ss__bn02_e(const uint32_t *g, uint32_t v, uint32_t k)
+{
+    uint32_t m = ((uint32_t)1 << k) - 1u, cx = (v & 0xffffu) >> (16u - k), cy = v >> (32u - k);
+    uint32_t r2 = (uint32_t)12 << (30u - 2u * k), sh = 18u - 2u * k, e = 0, j;
+    for (j = 0; j < 9u; ++j) {
+        uint32_t q, ax, ay, t;
+        if (j == 4u) continue;
+        q = g[(((cy + j / 3u - 1u) & m) << k) | ((cx + j % 3u - 1u) & m)];
+        ax = (v - q) & 0xffffu;
+        ay = ((v >> 16) - (q >> 16)) & 0xffffu;
+        ax = ax < 0x10000u - ax ? ax : 0x10000u - ax;
+        ay = ay < 0x10000u - ay ? ay : 0x10000u - ay;
+        t = ax * ax + ay * ay;
+        t = (r2 - (t < r2 ? t : r2)) >> sh;
+        t = (t * t) >> 17;
+        e += t * t;
+    }
+    return e;
+}
+
+#if SS__X86_AVX2
+/* ss__bn02_e with the 8 neighbours in the lanes of one register (the same sums) */
+static SS__AVX2 uint32_t ss__bn02_e_avx2(const uint32_t *g, uint32_t v, uint32_t k)
+{
+    const __m256i dx = _mm256_setr_epi32(-1, 0, 1, -1, 1, -1, 0, 1);
+    const __m256i dy = _mm256_setr_epi32(-1, -1, -1, 0, 0, 1, 1, 1);
+    const __m256i lo16 = _mm256_set1_epi32(0xffff), full = _mm256_set1_epi32(0x10000);
+    __m256i m = _mm256_set1_epi32((int)(((uint32_t)1 << k) - 1u));
+    __m128i kv = _mm_cvtsi32_si128((int)k);
+    __m256i r2 = _mm256_set1_epi32((int)((uint32_t)12 << (30u - 2u * k)));
+    __m128i shv = _mm_cvtsi32_si128((int)(18u - 2u * k)), s17 = _mm_cvtsi32_si128(17);
+    __m256i cx = _mm256_set1_epi32((int)((v & 0xffffu) >> (16u - k)));
+    __m256i cy = _mm256_set1_epi32((int)(v >> (32u - k)));
+    __m256i idx = _mm256_or_si256(_mm256_sll_epi32(_mm256_and_si256(_mm256_add_epi32(cy, dy), m), kv),
+                                  _mm256_and_si256(_mm256_add_epi32(cx, dx), m));
+    __m256i q = _mm256_i32gather_epi32((const int *)(const void *)g, idx, 4);
+    __m256i vv = _mm256_set1_epi32((int)v), ax, ay, t;
+    __m128i h;
+    ax = _mm256_and_si256(_mm256_sub_epi32(vv, q), lo16);
+    ay = _mm256_and_si256(_mm256_sub_epi32(_mm256_srli_epi32(vv, 16), _mm256_srli_epi32(q, 16)), lo16);
+    ax = _mm256_min_epu32(ax, _mm256_sub_epi32(full, ax));
+    ay = _mm256_min_epu32(ay, _mm256_sub_epi32(full, ay));
+    t = _mm256_add_epi32(_mm256_mullo_epi32(ax, ax), _mm256_mullo_epi32(ay, ay));
+    t = _mm256_srl_epi32(_mm256_sub_epi32(r2, _mm256_min_epu32(t, r2)), shv);
+    t = _mm256_srl_epi32(_mm256_mullo_epi32(t, t), s17);
+    t = _mm256_mullo_epi32(t, t);
+    h = _mm_add_epi32(_mm256_castsi256_si128(t), _mm256_extracti128_si256(t, 1));
+    h = _mm_add_epi32(h, _mm_shuffle_epi32(h, 0x4e));
+    h = _mm_add_epi32(h, _mm_shuffle_epi32(h, 0xb1));
+    return (uint32_t)_mm_cvtsi128_si32(h);
+}
+#endif
+
+/* The least plain squared distance of the point at packed position v to its 8 neighbours in
+   prefix 4^k, times 4^k (so that prefixes compare: rho^2 2 / sqrt(3) in units of 2^-32), and
+   the index of that neighbour in *q (when q is not NULL). */
+static uint64_t ss__bn02_near(const ss__bn02 *w, uint32_t v, uint32_t k, uint32_t *q)
+{
+    uint32_t m = ((uint32_t)1 << k) - 1u, cx = (v & 0xffffu) >> (16u - k), cy = v >> (32u - k);
+    uint32_t o = ss__bn02_goff(k), j, x = v & 0xffffu, y = v >> 16;
+    uint64_t best = ~(uint64_t)0;
+    for (j = 0; j < 9u; ++j) {
+        uint32_t c, u, ax, ay;
+        uint64_t t;
+        if (j == 4u) continue;
+        c = o + ((((cy + j / 3u - 1u) & m) << k) | ((cx + j % 3u - 1u) & m));
+        u = w->gp[c];
+        ax = x > (u & 0xffffu) ? x - (u & 0xffffu) : (u & 0xffffu) - x;
+        ay = y > (u >> 16) ? y - (u >> 16) : (u >> 16) - y;
+        t = ((uint64_t)ax * ax + (uint64_t)ay * ay) << (2u * k);
+        if (t < best) {
+            best = t;
+            if (q) *q = w->gi[c];
+        }
+    }
+    return best;
+}
+
+/* Flips node (d, pre) of axis a: digit d of that axis of every point whose digits above are
+   pre (a run of inv), and writes their new positions into the grids of the prefixes that
+   hold them (in those of 4^k, k >= d, they change cells: the node's points swap the halves
+   of its interval, so the cells they leave are the cells they take). */
+static void ss__bn02_flip(ss__bn02 *w, uint32_t a, uint32_t d, uint32_t pre)
+{
+    uint32_t t0 = pre << (13u - d), t1 = (pre + 1u) << (13u - d), t;
+    uint32_t bit = (uint32_t)1 << (16u * a + 16u - d);
+    for (t = t0; t < t1; ++t) {
+        uint32_t p = w->inv[a][t], v = w->pk[p] ^ bit, k = ss__bn02_stage(p);
+        w->pk[p] = v;
+        for (; k <= SS__BN02_K; ++k) {
+            uint32_t c = ss__bn02_goff(k) + ss__bn02_cell(v, k);
+            w->gp[c] = v;
+            w->gi[c] = (uint16_t)p;
+        }
+    }
+    w->fl[a][((uint32_t)1 << (d - 1u)) | pre] ^= 1u;
+}
+
+/* The energy of node (d, pre)'s points in the prefixes 4^k, d - 5 <= k <= d: where a flip
+   of digit d moves points by 1 to 1/32 of their spacing (coarser prefixes see it as jitter;
+   in finer ones it swaps two blocks of points, which keep most of their inner distances). */
+static uint64_t ss__bn02_node_e(const ss__bn02 *w, uint32_t a, uint32_t d, uint32_t pre, int simd)
+{
+    uint32_t t0 = pre << (13u - d), t1 = (pre + 1u) << (13u - d), t, k;
+    uint32_t klo = d > 5u ? d - 5u : 1u, khi = d < SS__BN02_K ? d : SS__BN02_K;
+    uint64_t e = 0;
+    (void)simd;
+    for (t = t0; t < t1; ++t) {
+        uint32_t p = w->inv[a][t], v = w->pk[p];
+        k = ss__bn02_stage(p);
+        for (k = k > klo ? k : klo; k <= khi; ++k) {
+#if SS__X86_AVX2
+            if (simd) e += ss__bn02_e_avx2(w->gp + ss__bn02_goff(k), v, k); else
+#endif
+            e += ss__bn02_e(w->gp + ss__bn02_goff(k), v, k);
+        }
+    }
+    return e;
+}
+
+/* The least relative squared distance (as ss__bn02_near) between node (d, pre)'s points and
+   their neighbours in every prefix that holds them; stops once it is at most floor. */
+static uint64_t ss__bn02_node_near(const ss__bn02 *w, uint32_t a, uint32_t d, uint32_t pre,
+                                   uint64_t floor)
+{
+    uint32_t t0 = pre << (13u - d), t1 = (pre + 1u) << (13u - d), t, k;
+    uint64_t m = ~(uint64_t)0;
+    for (t = t0; t < t1; ++t) {
+        uint32_t p = w->inv[a][t], v = w->pk[p];
+        for (k = ss__bn02_stage(p); k <= SS__BN02_K; ++k) {
+            uint64_t s = ss__bn02_near(w, v, k, NULL);
+            if (s < m) m = s;
+            if (m <= floor) return m;
+        }
+    }
+    return m;
+}
+
+/* Coordinate a of u (PMJ02's digital coordinate, digit 1 in bit 31): the tree's flips on
+   digits 1 .. D (mask[u >> (32 - D)]), ss__owen's below (hs: its hashed seed). */
+SS__INLINE uint32_t ss__bn02_coord(const uint16_t *mask, uint32_t hs, uint32_t u)
+{
+    return ((u ^ ((uint32_t)mask[u >> (32u - SS__BN02_D)] << (32u - SS__BN02_D))) &
+            (~(uint32_t)0 << (32u - SS__BN02_D))) |
+           (ss__reverse(ss__owen_rev(ss__reverse(u), hs)) & ((uint32_t)-1 >> SS__BN02_D));
+}
+
+/* The tree's mask of digits 1 .. D for the top D digits t of u */
+static uint32_t ss__bn02_mask(const ss__bn02 *w, uint32_t a, uint32_t t)
+{
+    uint32_t m = 0, d;
+    for (d = 1; d <= SS__BN02_D; ++d)
+        m |= (uint32_t)w->fl[a][((uint32_t)1 << (d - 1u)) | (t >> (SS__BN02_D + 1u - d))]
+             << (SS__BN02_D - d);
+    return m;
+}
+
+static void ss__bn02_run(uint32_t seed, uint32_t n, void *xy, void *scratch, int simd)
+{
+    ss__bn02 w;
+    uint32_t kf[2], hs[2], a, i, d, k, pre;
+    uint16_t *mask;
+    unsigned char *base = (unsigned char *)scratch;
+    base += (4u - (unsigned)((uintptr_t)base & 3u)) & 3u;
+    w.lo[0] = (uint32_t *)(void *)base;
+    w.lo[1] = w.lo[0] + SS__BN02_M;
+    w.pk = w.lo[1] + SS__BN02_M;
+    w.gp = w.pk + SS__BN02_M;
+    w.gi = (uint16_t *)(void *)(w.gp + SS__BN02_CELLS + 8u);
+    w.inv[0] = w.gi + SS__BN02_CELLS;
+    w.inv[1] = w.inv[0] + SS__BN02_M;
+    w.fl[0] = (uint8_t *)(void *)(w.inv[1] + SS__BN02_M);
+    w.fl[1] = w.fl[0] + ((size_t)1 << SS__BN02_D);
+    for (a = 0; a < 2u; ++a) {
+        kf[a] = ss__key(seed, SS__BN02_DIM + a);
+        hs[a] = ss__owen_seed(ss__key(seed, SS__BN02_DIM + 2u + a));
+        for (i = 1; i < ((uint32_t)1 << SS__BN02_D); ++i) w.fl[a][i] = (uint8_t)(ss__rand(kf[a], i) >> 31);
+    }
+    /* the first 4096 points under the tree the seed starts with */
+    for (a = 0; a < 2u; ++a) {
+        for (i = 0; i < SS__BN02_M; ++i) {
+            uint32_t u = ss__reverse(ss__pmj02_digital(i, a));
+            w.lo[a][i] = u;
+            w.inv[a][u >> 20] = (uint16_t)i;
+        }
+    }
+    for (i = 0; i < SS__BN02_M; ++i) {
+        uint32_t v = 0;
+        for (a = 0; a < 2u; ++a) {
+            uint32_t u = w.lo[a][i], t = u >> (32u - SS__BN02_D);
+            uint32_t x = ((u ^ (ss__bn02_mask(&w, a, t) << (32u - SS__BN02_D))) & (~(uint32_t)0 << (32u - SS__BN02_D))) |
+                         (ss__reverse(ss__owen_rev(ss__reverse(u), hs[a])) & ((uint32_t)-1 >> SS__BN02_D));
+            v |= (x >> 16) << (16u * a);
+        }
+        w.pk[i] = v;
+    }
+    for (k = 1; k <= SS__BN02_K; ++k)
+        for (i = 0; i < ((uint32_t)1 << (2u * k)); ++i) {
+            uint32_t c = ss__bn02_goff(k) + ss__bn02_cell(w.pk[i], k);
+            w.gp[c] = w.pk[i];
+            w.gi[c] = (uint16_t)i;
+        }
+    for (i = 0; i < 8u; ++i) w.gp[SS__BN02_CELLS + i] = 0;
+    /* greedy, coarse to fine: keep a node's flip when it lowers the energy of its points */
+    for (d = 1; d <= SS__BN02_D; ++d)
+        for (a = 0; a < 2u; ++a)
+            for (pre = 0; pre < ((uint32_t)1 << (d - 1u)); ++pre) {
+                uint64_t e0 = ss__bn02_node_e(&w, a, d, pre, simd), e1;
+                ss__bn02_flip(&w, a, d, pre);
+                e1 = ss__bn02_node_e(&w, a, d, pre, simd);
+                if (e1 >= e0) ss__bn02_flip(&w, a, d, pre);
+            }
+    /* repair: a pair closer than rho = 0.25 in some prefix takes the flip, among the nodes of
+       depth k - 2 .. k + 4 on either point's paths, that most raises the least distance of
+       the points it moves (in every prefix), when it raises it */
+    for (k = 1; k <= SS__BN02_K; ++k) {
+        uint32_t np = (uint32_t)1 << (2u * k), p;
+        for (p = 0; p < np; ++p) {
+            uint32_t q = 0, c, ca, cd, bc = 2u, ba = 0, bd = 0, dlo = k > 2u ? k - 2u : 1u;
+            uint32_t dhi = k + 4u < SS__BN02_D ? k + 4u : SS__BN02_D;
+            uint64_t best = ss__bn02_near(&w, w.pk[p], k, &q);
+            if (best >= SS__BN02_REPAIR) continue;
+            for (c = 0; c < 2u; ++c)
+                for (ca = 0; ca < 2u; ++ca)
+                    for (cd = dlo; cd <= dhi; ++cd) {
+                        uint32_t pt = c ? q : p, pr = cd == 1u ? 0u : w.lo[ca][pt] >> (33u - cd);
+                        uint64_t s;
+                        ss__bn02_flip(&w, ca, cd, pr);
+                        s = ss__bn02_node_near(&w, ca, cd, pr, best);
+                        ss__bn02_flip(&w, ca, cd, pr);
+                        if (s > best) {
+                            best = s;
+                            bc = c;
+                            ba = ca;
+                            bd = cd;
+                        }
+                    }
+            if (bc < 2u)
+                ss__bn02_flip(&w, ba, bd, bd == 1u ? 0u : w.lo[ba][bc ? q : p] >> (33u - bd));
+        }
+    }
+    /* the points: u of point i from the table of the low 12 bits of i (the digital form is
+       linear), the tree's masks for the top D digits (in inv, free now) */
+    mask = w.inv[0];
+    for (a = 0; a < 2u; ++a)
+        for (i = 0; i < ((uint32_t)1 << SS__BN02_D); ++i) mask[((size_t)a << SS__BN02_D) + i] = (uint16_t)ss__bn02_mask(&w, a, i);
+    for (i = 0; i < n; i += SS__BN02_M) {
+        uint32_t hx = ss__reverse(ss__pmj02_digital(i, 0u)), hy = ss__reverse(ss__pmj02_digital(i, 1u));
+        uint32_t e = n - i < SS__BN02_M ? n - i : SS__BN02_M, j;
+        for (j = 0; j < e; ++j) {
+            ss__st(xy, 2u * ((size_t)i + j), ss__bn02_coord(mask, hs[0], hx ^ w.lo[0][j]));
+            ss__st(xy, 2u * ((size_t)i + j) + 1u, ss__bn02_coord(mask + ((size_t)1 << SS__BN02_D), hs[1], hy ^ w.lo[1][j]));
+        }
+    }
+}
+
+/* a renderer pattern of PMJ02BN (best candidate); SS_ERR_NOMEM without memory */
+static int ss__gen_pmj02bn_bc(uint32_t seed, uint32_t n, void *xy)
+{
+    void *scratch = ss__alloc(ss__bnc_scratch_size(n));
+    if (!scratch) return SS_ERR_NOMEM;
+    ss__bnc_run(seed, n, xy, scratch, ss__avx2());
+    ss__free(scratch);
+    return (int)n;
 }
 
 static int ss__gen_pmj02bn(uint32_t seed, uint32_t n, void *xy)
 {
     size_t bytes = ss_pmj02bn_scratch_size(n);
-    void *scratch = ss__alloc(bytes);
+    void *scratch = bytes ? ss__alloc(bytes) : NULL;
     if (!scratch) return SS_ERR_NOMEM;
     ss__bn02_run(seed, n, xy, scratch, ss__avx2());
     ss__free(scratch);
@@ -3153,6 +3522,7 @@ SSDEF int ss_pmj02bn_u32_scratch(uint32_t seed, uint32_t n, uint32_t *xy, void *
 {
     int r = scratch ? ss__args_batch(xy, n) : SS_ERR_NULL;
     if (r < 0) return r;
+    if (ss_pmj02bn_scratch_size(n) == 0) return SS_ERR_NOMEM; /* 16-bit size_t */
     if (scratch_bytes < ss_pmj02bn_scratch_size(n)) return SS_ERR_ARG;
     ss__bn02_run(seed, n, xy, scratch, ss__avx2());
     return (int)n;
@@ -8361,34 +8731,6 @@ SS__INLINE uint32_t ss__smp_morton(uint32_t x, uint32_t y, uint32_t bits)
     return v;
 }
 
-#ifndef STRATSAMP_NO_PROGRESSIVE
-/* PMJ02's generator matrices in the digital form: column c of C_x is the polynomial
-   t^ceil(c/2) (1 + t)^floor(c/2) over GF(2) (the unsigned Stirling numbers of the first kind
-   mod 2, [c r] for r = 0..c, digit r in bit r), and column c of C_y is column c + 1 of C_x
-   without its lowest bit: the matrices of the progressive section (there as xor tables of
-   their inverses; the tests compare the two). The product with an index, with digit r of the
-   result in bit r: the reversed coordinate, as ss__owen_rev takes it. */
-/* The columns: col_0 = 1, col_{c+1} = (col_c << 1) ^ (c odd ? col_c : 0) for C_x, and
-   (c even ? col_c : 0) for C_y (C_x's column c + 1 shifted down), so no bit leaves the word
-   (test_progressive checks them against the matrices it builds). */
-static const uint32_t ss__pmj02_col[2][32] = {
-    {0x1u, 0x2u, 0x6u, 0xcu, 0x14u, 0x28u, 0x78u, 0xf0u, 0x110u, 0x220u, 0x660u, 0xcc0u,
-     0x1540u, 0x2a80u, 0x7f80u, 0xff00u, 0x10100u, 0x20200u, 0x60600u, 0xc0c00u, 0x141400u,
-     0x282800u, 0x787800u, 0xf0f000u, 0x1111000u, 0x2222000u, 0x6666000u, 0xcccc000u,
-     0x15554000u, 0x2aaa8000u, 0x7fff8000u, 0xffff0000u},
-    {0x1u, 0x3u, 0x6u, 0xau, 0x14u, 0x3cu, 0x78u, 0x88u, 0x110u, 0x330u, 0x660u, 0xaa0u,
-     0x1540u, 0x3fc0u, 0x7f80u, 0x8080u, 0x10100u, 0x30300u, 0x60600u, 0xa0a00u, 0x141400u,
-     0x3c3c00u, 0x787800u, 0x888800u, 0x1111000u, 0x3333000u, 0x6666000u, 0xaaaa000u,
-     0x15554000u, 0x3fffc000u, 0x7fff8000u, 0x80008000u}};
-
-SS__INLINE uint32_t ss__pmj02_digital(uint32_t g, uint32_t a)
-{
-    uint32_t acc = 0, c;
-    for (c = 0; g != 0u; ++c, g >>= 1)
-        if (g & 1u) acc ^= ss__pmj02_col[a][c];
-    return acc;
-}
-#endif
 
 /* The group in blue-noise mode: index g of each slot's sequence from the scramble of the
    pixel's index bits; Sobol through ss_sobol_at's steps (c[2], c[3] are its pre-hashed x, y
@@ -8433,8 +8775,12 @@ static int ss__smp_make(const ss_sampler *s, uint32_t seed, uint32_t *w)
     uint32_t spp = s->spp_, have = 0, round = 0;
     int err = SS_OK;
     while (have < spp) {
-        int r = ss__gen_table[s->kind_](round ? ss__hash(seed + 0x632be5abu * round) : seed,
-                                        spp - have, w + 2u * (size_t)have);
+        uint32_t rs = round ? ss__hash(seed + 0x632be5abu * round) : seed;
+        int r;
+#ifndef STRATSAMP_NO_PROGRESSIVE
+        if (s->kind_ == SS_PMJ02BN) r = ss__gen_pmj02bn_bc(rs, spp - have, w + 2u * (size_t)have); else
+#endif
+        r = ss__gen_table[s->kind_](rs, spp - have, w + 2u * (size_t)have);
         if (r < 0 && err == SS_OK) err = r;
         if (r <= 0 || ++round > 64u) break;
         have += (uint32_t)r;

@@ -130,7 +130,7 @@ fi
 
 # ---- 4. bits on the targets ----------------------------------------------------------------
 CM_DEFS="-DSTRATSAMP_NO_ANALYSIS -DFW_NS={64,1000} -DFW_MEM_NS={64,1024} -DFW_TIME_N=1024 -DFW_SPP=16u"
-AVR_DEFS="-DSTRATSAMP_NO_ANALYSIS -DFW_NS={64} -DFW_MEM_NS={64} -DFW_BUF_N=64 -DFW_SPP=8u"
+AVR_DEFS="-DSTRATSAMP_NO_ANALYSIS -DFW_NS={64} -DFW_MEM_NS={64} -DFW_BUF_N=64 -DFW_SPP=8u -DFW_HEAP_CAP=16384u"
 host_ref() { # NAME defs...
   local name=$1; shift
   gcc -std=c99 -Wall -Wextra -pedantic -Werror -O2 -I. "$@" -o "$B/host-$name" tests/firmware.c -lm >"$B/host-$name.log" 2>&1 &&

@@ -67,10 +67,15 @@ typedef union fw_hdr {
     void *align_p;
 } fw_hdr;
 
+/* FW_HEAP_CAP: the largest block handed out (the AVR's counts and their host twin: a kind
+   that needs more than the AVR's 8 KB then fails with SS_ERR_NOMEM on both, the same line) */
 static void *fw_malloc(size_t size)
 {
     fw_hdr *h;
     if (size > (size_t)-1 - sizeof(fw_hdr)) return NULL;
+#ifdef FW_HEAP_CAP
+    if (size > (size_t)FW_HEAP_CAP) return NULL;
+#endif
     h = (fw_hdr *)malloc(sizeof(fw_hdr) + size);
     if (!h) return NULL;
     h->size = size;

@@ -496,7 +496,7 @@ static void test_pmj02(void)
 /* Shared: prefix consistency, float/double, determinism, seeds, dispatch, errors. */
 
 /* PMJ02BN: PMJ02's structure (the forced bits from the parents), nets, prefixes, the scratch
-   API and the allocator, pinned bits, and that the candidates do move the points. */
+   API and the allocator, pinned bits, and the blue noise the tree brings. */
 static void test_pmj02bn(void)
 {
     const uint32_t big = 1u << 18;
@@ -549,33 +549,29 @@ static void test_pmj02bn(void)
         }
         CHECK(bad == 0, "PMJ02BN: every n is the prefix of n = 70000 (%u sizes differ)", bad);
     }
-    /* the candidates move the points: on these seeds the least relative radius of the first 16
-       and 64 points is larger than PMJ02's, and so is it over the 8 seeds */
+    /* blue noise: over 8 seeds the least relative radius of every prefix of 4^k <= 4096
+       points is at least 0.2 and twice PMJ02's (the tree's repair asks for 0.25) */
     {
-        double bn16 = 9, bn64 = 9, p16 = 9, p64 = 9;
+        double bn = 9, pm = 9;
+        uint32_t pn;
         for (seed = 0; seed < 8u; ++seed) {
             uint64_t d2;
-            double r;
-            ss_pmj02bn_u32(101u + seed, 64, w);
-            ss_min_distance_u32(w, 16, &d2);
-            r = ss_rho(sqrt((double)d2) / 4294967296.0, 16);
-            if (r < bn16) bn16 = r;
-            ss_min_distance_u32(w, 64, &d2);
-            r = ss_rho(sqrt((double)d2) / 4294967296.0, 64);
-            if (r < bn64) bn64 = r;
-            ss_pmj02_u32(101u + seed, 64, w);
-            ss_min_distance_u32(w, 16, &d2);
-            r = ss_rho(sqrt((double)d2) / 4294967296.0, 16);
-            if (r < p16) p16 = r;
-            ss_min_distance_u32(w, 64, &d2);
-            r = ss_rho(sqrt((double)d2) / 4294967296.0, 64);
-            if (r < p64) p64 = r;
+            ss_pmj02bn_u32(101u + seed, 4096, w);
+            ss_pmj02_u32(101u + seed, 4096, w2);
+            for (pn = 4; pn <= 4096u; pn *= 4u) {
+                double r;
+                ss_min_distance_u32(w, pn, &d2);
+                r = ss_rho(sqrt((double)d2) / 4294967296.0, pn);
+                if (r < bn) bn = r;
+                ss_min_distance_u32(w2, pn, &d2);
+                r = ss_rho(sqrt((double)d2) / 4294967296.0, pn);
+                if (r < pm) pm = r;
+            }
         }
-        CHECK(bn16 > 1.5 * p16 && bn64 > p64,
-              "PMJ02BN: least rho of 16 points %.3f (PMJ02 %.3f), of 64 points %.3f (PMJ02 %.3f)",
-              bn16, p16, bn64, p64);
+        CHECK(bn >= 0.2 && bn >= 2.0 * pm,
+              "PMJ02BN: least rho of the prefixes 4^k <= 4096 over 8 seeds %.3f (PMJ02 %.3f)", bn, pm);
     }
-    /* the AVX2 pick gives the portable loops' bits */
+    /* the AVX2 energies give the portable loops' bits */
     if (ss__avx2()) {
         void *scr2 = malloc(ss_pmj02bn_scratch_size(1u << 16));
         for (bad = 0, seed = 0; scr2 && seed < 4u; ++seed) {
@@ -589,14 +585,13 @@ static void test_pmj02bn(void)
     }
     /* pinned bits */
     ss_pmj02bn_u32(1, 4096, w);
-    CHECK(t_fnv(w, 8192) == 0xb95d5c7eu, "PMJ02BN pinned bits (%08x)", t_fnv(w, 8192));
+    CHECK(t_fnv(w, 8192) == 0x1cfbc1c8u, "PMJ02BN pinned bits (%08x)", t_fnv(w, 8192));
     /* the scratch: its size, the caller's buffer at any alignment, too small, no memory */
     need = ss_pmj02bn_scratch_size(5000);
-    CHECK(need == 4u * 8192u + 3u && ss_pmj02bn_scratch_size(1) == 1 &&
+    CHECK(need == SS__BN02_BYTES + 3u && ss_pmj02bn_scratch_size(1) == need &&
               ss_pmj02bn_scratch_size(0) == 0 && ss_pmj02bn_scratch_size(0x80000000u) == 0 &&
-              ss_pmj02bn_scratch_size(4097) == 4u * 8192u + 3u &&
-              ss_pmj02bn_scratch_size(4096) == 4u * 4096u + 3u,
-          "ss_pmj02bn_scratch_size: 4 * 2^ceil(log2 n) + 3 bytes (%u)", (unsigned)need);
+              ss_pmj02bn_scratch_size(0x7fffffffu) == need && need < 110000u,
+          "ss_pmj02bn_scratch_size: the same %u bytes for every n", (unsigned)need);
     scr = (unsigned char *)malloc(need + 8u);
     ss_pmj02bn_u32(5, 5000, w);
     for (bad = 0, a = 0; scr && a < 4u; ++a) {

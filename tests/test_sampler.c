@@ -52,7 +52,38 @@ static void expect_at(const ss_sampler *s, ss_kind k, uint32_t spp, uint32_t px,
         e[1] = ss__reverse(ss__owen_rev(ss__pmj02_digital(j, 1u), ss__owen_seed(ss_key(c, 1u))));
         return;
     }
+    if (k == SS_PMJ02BN) { /* its renderer patterns: best candidate (see ss_sampler) */
+        uint32_t ps = ss_sampler_pixel_seed(s, px, py, r), c = ss_pad_seed(ps, d);
+        uint32_t j = ss_pad_index(k, ps, spp, ii, d), *pat = (uint32_t *)malloc(8u * spp);
+        if (!pat || ss__gen_pmj02bn_bc(c, spp, pat) != (int)spp) {
+            e[0] = e[1] = 0;
+        } else {
+            e[0] = pat[2u * j];
+            e[1] = pat[2u * j + 1u];
+        }
+        free(pat);
+        return;
+    }
     ss_sample_u32(k, ss_sampler_pixel_seed(s, px, py, r), spp, ii, d, e);
+}
+
+/* What the sampler's slot d of a batch kind holds for the pixel seed: ss_pad_u32, except for
+   PMJ02BN, whose renderer patterns are its best-candidate ones (see ss_sampler), permuted the
+   same way. */
+static int pad_pattern(ss_kind k, uint32_t seed, uint32_t spp, uint32_t d, uint32_t *pat)
+{
+    uint32_t *raw, i;
+    int m;
+    if (k != SS_PMJ02BN) return ss_pad_u32(k, seed, spp, d, pat);
+    raw = (uint32_t *)malloc(8u * spp);
+    m = raw ? ss__gen_pmj02bn_bc(ss_pad_seed(seed, d), spp, raw) : SS_ERR_NOMEM;
+    for (i = 0; m == (int)spp && i < spp; ++i) {
+        uint32_t j = d ? ss_pad_index(k, seed, spp, i, d) : i;
+        pat[2 * i] = raw[2 * j];
+        pat[2 * i + 1] = raw[2 * j + 1];
+    }
+    free(raw);
+    return m;
 }
 
 static void test_equal_padding(void)
@@ -108,7 +139,7 @@ static void test_equal_padding(void)
                 for (px = 0; px < 2; ++px)
                     for (rr = 0; rr < 3; rr += 2)
                         for (d = 0; d < 12; d += 5) {
-                            int n = ss_pad_u32((ss_kind)k, ss_sampler_pixel_seed(&s, px, 1, rr), spp, d, pat);
+                            int n = pad_pattern((ss_kind)k, ss_sampler_pixel_seed(&s, px, 1, rr), spp, d, pat);
                             slot_points(&s, px, 1, d, rr * spp, spp, got);
                             /* (a short Poisson / Bridson set is completed to spp first, and
                                only then permuted: compared where it was not permuted) */
@@ -523,7 +554,7 @@ static void test_far_slots(void)
                 }
             } else if (spp <= 64u) {
                 uint32_t *pat = (uint32_t *)malloc(8u * spp), *got = (uint32_t *)malloc(8u * spp), i;
-                int m = pat ? ss_pad_u32((ss_kind)k, ss_sampler_pixel_seed(&s, 2, 3, 0), spp, 37u, pat) : 0;
+                int m = pat ? pad_pattern((ss_kind)k, ss_sampler_pixel_seed(&s, 2, 3, 0), spp, 37u, pat) : 0;
                 if (pat && got && m == (int)spp) {
                     slot_points(&s, 2, 3, 37u, 0u, spp, got);
                     for (i = 0; i < spp; ++i) bad += pat[2 * i] != got[2 * i] || pat[2 * i + 1] != got[2 * i + 1];

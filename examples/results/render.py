@@ -379,7 +379,9 @@ if blue and slopes and speed:
     w("The blue-noise samplers side by side, from the tables above (low: over jittered's; rho: "
       "least over the n measured, for pmj02 and pmj02bn over their prefixes up to 4096; slopes over powers of two; ns/point of `ss_generate` at the n given; PSNR of "
       "`make demo`). Without strata (Poisson, Bridson, dartstrat) the error converges like "
-      "random; dartstrat-jittered and pmj02bn keep their strata.")
+      "random; dartstrat-jittered and pmj02bn keep their strata. pmj02bn's PSNR comes from "
+      "`ss_sampler`, whose pmj02bn patterns are the best-candidate variation (the tree of "
+      "`ss_generate`'s pmj02bn costs a fixed 4 ms a pattern).")
     w("")
     w("| sampler | low | least rho | slope disc / Gaussian | ns/point (n) | PSNR dB |")
     w("|---|---:|---:|---|---|---:|")

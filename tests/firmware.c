@@ -22,7 +22,8 @@
    FW_NS (default "64") and FW_SEEDS (default 1 and 0xffffffff) are brace lists, e.g.
    -DFW_NS='{64,1000}'; FW_MEM_NS the counts whose heap and stack are measured (default FW_NS);
    FW_TIME_N a count timed after the bit runs (Cortex-M, 0 = none); FW_SPP the renderer
-   sampler's samples per pixel (default 16). */
+   sampler's samples per pixel (default 16); FW_HEAP_CAP the largest block STRATSAMP_MALLOC
+   hands out (a kind that needs more says SS_ERR_NOMEM, not a failure). */
 #include <stdint.h>
 #include <stddef.h>
 
@@ -330,6 +331,14 @@ static fw_out *fw_o;
 #define fw_buf (fw_o->u)
 static char fw_line[96];
 
+/* An error is a failure, but under FW_HEAP_CAP a kind may lack the memory (SS_ERR_NOMEM: its
+   line says so on the target and on its host twin alike). */
+#ifdef FW_HEAP_CAP
+#define FW_FAILED(r) ((r) < 0 && (r) != SS_ERR_NOMEM)
+#else
+#define FW_FAILED(r) ((r) < 0)
+#endif
+
 static int fw_bits(ss_kind k, uint32_t n, uint32_t seed)
 {
     int r = ss_generate_u32(k, seed, n, fw_buf), i, ok = 1;
@@ -345,7 +354,7 @@ static int fw_bits(ss_kind k, uint32_t n, uint32_t seed)
     *o++ = '\n';
     *o = 0;
     fw_puts(fw_line);
-    if (r < 0) return 0;
+    if (r < 0) return !FW_FAILED(r);
     for (i = 0; i < 2 * r; ++i) {
         o = fw_line + (i % 8) * 9;
         o = fw_hex(o, fw_buf[i]);
@@ -500,7 +509,7 @@ int main(void)
             fw_paint();
             r = ss_generate_u32((ss_kind)k, 1u, fw_mem_ns[i], fw_buf);
             st = fw_stack_used();
-            if (r < 0 || fw_held != 0) ok = 0;
+            if (FW_FAILED(r) || fw_held != 0) ok = 0;
             fw_report("mem", (ss_kind)k, fw_mem_ns[i], "heap=", (uint32_t)fw_peak, "stack=",
                       st == (size_t)-1 ? 0xffffffffu : (uint32_t)st);
         }

@@ -495,6 +495,53 @@ static void test_pmj02(void)
 
 /* Shared: prefix consistency, float/double, determinism, seeds, dispatch, errors. */
 
+/* PMJ02BN's renderer patterns (ss_sampler's): the best-candidate variation. Nets of every
+   prefix, PMJ02's parents, prefixes, the AVX2 pick against the portable loops, and that the
+   candidates move the points (least rho of 16 points over 8 seeds above PMJ02's). */
+static void test_pmj02bn_patterns(void)
+{
+    const uint32_t top = 14;
+    uint32_t *w = t_words(1u << top), *w2 = t_words(1u << top), seed, m, a, i, bad;
+    void *scr = malloc(ss__bnc_scratch_size(1u << top));
+    double bn = 9, pm = 9;
+    for (bad = 0, seed = 0; seed < 3u; ++seed) {
+        CHECK(ss__gen_pmj02bn_bc(seed * 977u + 5u, 1u << top, w) == (int)(1u << top), "best candidate returns n");
+        for (m = 0; m <= top; ++m)
+            for (a = 0; a <= m; ++a) bad += t_grid_dups(w, 1u << m, a, m - a);
+        for (i = 1; i < (1u << top); ++i) bad += !t_pj_rule(w, i);
+    }
+    CHECK(bad == 0, "PMJ02BN renderer patterns: every prefix 2^m (m <= %u) a (0,m,2)-net, PJ's rule (%u bad)", top, bad);
+    ss__gen_pmj02bn_bc(77u, 5000u, w2);
+    for (bad = 0, m = 1; m < 5000u; m = m * 3u + 1u)
+        if (ss__gen_pmj02bn_bc(77u, m, w) != (int)m || memcmp(w, w2, 8u * m) != 0) ++bad;
+    CHECK(bad == 0, "PMJ02BN renderer patterns: every n is the prefix of n = 5000 (%u differ)", bad);
+    if (ss__avx2() && scr) {
+        for (bad = 0, seed = 0; seed < 4u; ++seed) {
+            uint32_t nn = seed == 0u ? 1u << top : 777u * seed + 5u;
+            ss__bnc_run(seed + 60u, nn, w, scr, 0);
+            ss__bnc_run(seed + 60u, nn, w2, scr, 1);
+            if (memcmp(w, w2, 8u * nn) != 0) ++bad;
+        }
+        CHECK(bad == 0, "PMJ02BN renderer patterns: AVX2 and portable loops give the same bits (%u differ)", bad);
+    }
+    for (seed = 0; seed < 8u; ++seed) {
+        uint64_t d2;
+        double r;
+        ss__gen_pmj02bn_bc(101u + seed, 16, w);
+        ss_min_distance_u32(w, 16, &d2);
+        r = ss_rho(sqrt((double)d2) / 4294967296.0, 16);
+        if (r < bn) bn = r;
+        ss_pmj02_u32(101u + seed, 16, w);
+        ss_min_distance_u32(w, 16, &d2);
+        r = ss_rho(sqrt((double)d2) / 4294967296.0, 16);
+        if (r < pm) pm = r;
+    }
+    CHECK(bn > 1.5 * pm, "PMJ02BN renderer patterns: least rho of 16 points %.3f (PMJ02 %.3f)", bn, pm);
+    free(scr);
+    free(w);
+    free(w2);
+}
+
 /* PMJ02BN: PMJ02's structure (the forced bits from the parents), nets, prefixes, the scratch
    API and the allocator, pinned bits, and the blue noise the tree brings. */
 static void test_pmj02bn(void)
@@ -715,6 +762,7 @@ int main(void)
     test_pmj();
     test_pmj02();
     test_pmj02bn();
+    test_pmj02bn_patterns();
     test_common();
     free(t_hit);
     return check_done("progressive");

@@ -192,7 +192,7 @@
       Poisson's practical ceiling is about 2^24 points: 63 bytes of scratch a point (1.1 GB
       at 2^24, 8.5 GB at 2^27, taken at the start: too much fails at once) and 2 to 15 us a
       point, growing with n as the darts wait for memory (minutes at 2^24).
-      dartstrat-jittered: any nx x ny up to 2^31 - 1 cells; pmj02bn borrows 102427 bytes of
+      dartstrat-jittered: any nx x ny up to 2^31 - 1 cells; pmj02bn borrows 102395 bytes of
       scratch for any n (none where size_t has 16 bits: SS_ERR_NOMEM there).
       Random access: any index below 2^32 for the sequences (ss_sobol_at, ss_halton_at,
       ss_pj_at, ss_pmj02_at, ss_random_at), i < n for the sets. Padded dimensions: any 32-bit
@@ -734,7 +734,7 @@ SSDEF int ss_pmj02_at(uint32_t seed, uint32_t i, uint32_t out[2]);
    over the prefixes of 4, 16, ..., 4096 points (greedy energy descent, then a repair of close
    pairs); so every prefix of 2^m points is a (0,m,2)-net and the sequence is prefix-consistent.
    Batch only (no random access). Cost: a fixed optimisation of about 4 ms (AVX2; 6 ms portable)
-   whatever n, then O(n); scratch of SS__BN02_BYTES + 3 = 102427 bytes for any n, from
+   whatever n, then O(n); scratch of SS__BN02_BYTES + 3 = 102395 bytes for any n, from
    STRATSAMP_MALLOC or the caller (ss_pmj02bn_u32_scratch, any alignment, SS_ERR_ARG when too
    small; ss_pmj02bn_scratch_size returns 0 for n = 0, n > 2^31 - 1, and where size_t has 16
    bits, where both calls give SS_ERR_NOMEM). ss_sampler's pmj02bn patterns, one per pixel and
@@ -2492,11 +2492,11 @@ SSDEF int ss_cmj_at(uint32_t seed, uint32_t n, uint32_t i, uint32_t out[2])
    point at n = 2^16, 4 ms at n = 16. Prefix-consistent O(n) variants that decide each node
    when its first point appears, looking 1 to 3 prefixes ahead, reach only 0.8 of PMJ02's
    low-frequency power: the early points' flips must see the 4096-point prefix. Scratch:
-   102427 bytes for any n (u of the first 4096 points, their positions, the grids, the tree).
+   102395 bytes for any n (u of the first 4096 points, their positions, the grids, the tree).
    Streams: dims 0x20, 0x21 (draw j: the starting flip of node j of x, y: node 2^(d-1) + v
    for digit d under the digits v above it), 0x22, 0x23 (the seeds of the scramble below).
    In ss_sampler, where each pixel and slot is a pattern of its own seed and 4 ms a pattern
-   would be 100 s for a 128 x 128 image, pmj02bn's patterns are the best-candidate ones
+   would be some 2000 s for make demo's 128 x 128 image (about 28 patterns a pixel), pmj02bn's patterns are the best-candidate ones
    (ss__bnc_run, O(n): the streams 0x20 + j for candidate j, 0x30, 0x31 for the bits below).
    M. Pharr, "Efficient generation of points that satisfy two-dimensional elementary
    intervals", Journal of Computer Graphics Techniques 8(1), 2019.
@@ -3033,19 +3033,8 @@ static SS__AVX2 uint32_t ss__bnc_pick_avx2(const uint32_t *kc, uint32_t q, uint3
     __m128i lo, hi;
     uint32_t j, a, b;
     /* ss__rand(kc[c], q) for the 16 keys */
-#define SS__BNC_HASH(kv, out)                                                                   \
-    do {                                                                                         \
-        __m256i x_ = _mm256_mullo_epi32(_mm256_xor_si256(qv, kv),                                 \
-                                        _mm256_or_si256(_mm256_srli_epi32(kv, 1), _mm256_set1_epi32(1))); \
-        x_ = _mm256_xor_si256(x_, _mm256_srli_epi32(x_, 16));                                    \
-        x_ = _mm256_mullo_epi32(x_, _mm256_set1_epi32(0x7feb352d));                              \
-        x_ = _mm256_xor_si256(x_, _mm256_srli_epi32(x_, 15));                                    \
-        x_ = _mm256_mullo_epi32(x_, _mm256_set1_epi32((int)0x846ca68bu));                        \
-        out = _mm256_xor_si256(x_, _mm256_srli_epi32(x_, 16));                                   \
-    } while (0)
-    SS__BNC_HASH(k0, r0);
-    SS__BNC_HASH(k1, r1);
-#undef SS__BNC_HASH
+    r0 = ss__v_rand(k0, qv);
+    r1 = ss__v_rand(k1, qv);
     _mm256_storeu_si256((__m256i *)(void *)r, r0);
     _mm256_storeu_si256((__m256i *)(void *)(r + 8), r1);
     /* the 16 candidates as 16-bit lanes in order (packus works per 128-bit half) */
@@ -3192,8 +3181,8 @@ static void ss__bnc_run(uint32_t seed, uint32_t n, void *xy, void *scratch, int 
 
 /* The working memory: per axis u of the first 4096 points (lo), the packed position
    x | y << 16 of each (top 16 bits, pk), the grids of each prefix 4^k (one point a cell: the
-   2^k x 2^k squares are elementary intervals) as packed positions (gp, 8 words of padding for
-   the vector loads) and as point indices (gi), per axis the point of each value of the top 12
+   2^k x 2^k squares are elementary intervals) as packed positions (gp) and as point indices
+   (gi), per axis the point of each value of the top 12
    digits (inv: a node's points are a run of it) and the tree (fl, nodes 1 .. 2^D - 1). */
 typedef struct ss__bn02 {
     uint32_t *lo[2], *pk, *gp;
@@ -3201,7 +3190,7 @@ typedef struct ss__bn02 {
     uint8_t *fl[2];
 } ss__bn02;
 
-#define SS__BN02_BYTES (4u * (2u * SS__BN02_M + SS__BN02_M + SS__BN02_CELLS + 8u) + \
+#define SS__BN02_BYTES (4u * (2u * SS__BN02_M + SS__BN02_M + SS__BN02_CELLS) + \
                         2u * (SS__BN02_CELLS + 2u * SS__BN02_M) + 2u * ((size_t)1 << SS__BN02_D))
 
 SSDEF size_t ss_pmj02bn_scratch_size(uint32_t n)
@@ -3373,12 +3362,11 @@ static uint64_t ss__bn02_node_near(const ss__bn02 *w, uint32_t a, uint32_t d, ui
     return m;
 }
 
-/* Coordinate a of u (PMJ02's digital coordinate, digit 1 in bit 31): the tree's flips on
-   digits 1 .. D (mask[u >> (32 - D)]), ss__owen's below (hs: its hashed seed). */
-SS__INLINE uint32_t ss__bn02_coord(const uint16_t *mask, uint32_t hs, uint32_t u)
+/* A coordinate from u (PMJ02's digital coordinate, digit 1 in bit 31): the tree's flips m on
+   digits 1 .. D (m's bit D - d for digit d), ss__owen's scramble below (hs: its hashed seed). */
+SS__INLINE uint32_t ss__bn02_coord(uint32_t m, uint32_t hs, uint32_t u)
 {
-    return ((u ^ ((uint32_t)mask[u >> (32u - SS__BN02_D)] << (32u - SS__BN02_D))) &
-            (~(uint32_t)0 << (32u - SS__BN02_D))) |
+    return ((u ^ (m << (32u - SS__BN02_D))) & (~(uint32_t)0 << (32u - SS__BN02_D))) |
            (ss__reverse(ss__owen_rev(ss__reverse(u), hs)) & ((uint32_t)-1 >> SS__BN02_D));
 }
 
@@ -3403,7 +3391,7 @@ static void ss__bn02_run(uint32_t seed, uint32_t n, void *xy, void *scratch, int
     w.lo[1] = w.lo[0] + SS__BN02_M;
     w.pk = w.lo[1] + SS__BN02_M;
     w.gp = w.pk + SS__BN02_M;
-    w.gi = (uint16_t *)(void *)(w.gp + SS__BN02_CELLS + 8u);
+    w.gi = (uint16_t *)(void *)(w.gp + SS__BN02_CELLS);
     w.inv[0] = w.gi + SS__BN02_CELLS;
     w.inv[1] = w.inv[0] + SS__BN02_M;
     w.fl[0] = (uint8_t *)(void *)(w.inv[1] + SS__BN02_M);
@@ -3424,10 +3412,8 @@ static void ss__bn02_run(uint32_t seed, uint32_t n, void *xy, void *scratch, int
     for (i = 0; i < SS__BN02_M; ++i) {
         uint32_t v = 0;
         for (a = 0; a < 2u; ++a) {
-            uint32_t u = w.lo[a][i], t = u >> (32u - SS__BN02_D);
-            uint32_t x = ((u ^ (ss__bn02_mask(&w, a, t) << (32u - SS__BN02_D))) & (~(uint32_t)0 << (32u - SS__BN02_D))) |
-                         (ss__reverse(ss__owen_rev(ss__reverse(u), hs[a])) & ((uint32_t)-1 >> SS__BN02_D));
-            v |= (x >> 16) << (16u * a);
+            uint32_t u = w.lo[a][i];
+            v |= (ss__bn02_coord(ss__bn02_mask(&w, a, u >> (32u - SS__BN02_D)), hs[a], u) >> 16) << (16u * a);
         }
         w.pk[i] = v;
     }
@@ -3437,7 +3423,6 @@ static void ss__bn02_run(uint32_t seed, uint32_t n, void *xy, void *scratch, int
             w.gp[c] = w.pk[i];
             w.gi[c] = (uint16_t)i;
         }
-    for (i = 0; i < 8u; ++i) w.gp[SS__BN02_CELLS + i] = 0;
     /* greedy, coarse to fine: keep a node's flip when it lowers the energy of its points */
     for (d = 1; d <= SS__BN02_D; ++d)
         for (a = 0; a < 2u; ++a)
@@ -3485,8 +3470,10 @@ static void ss__bn02_run(uint32_t seed, uint32_t n, void *xy, void *scratch, int
         uint32_t hx = ss__reverse(ss__pmj02_digital(i, 0u)), hy = ss__reverse(ss__pmj02_digital(i, 1u));
         uint32_t e = n - i < SS__BN02_M ? n - i : SS__BN02_M, j;
         for (j = 0; j < e; ++j) {
-            ss__st(xy, 2u * ((size_t)i + j), ss__bn02_coord(mask, hs[0], hx ^ w.lo[0][j]));
-            ss__st(xy, 2u * ((size_t)i + j) + 1u, ss__bn02_coord(mask + ((size_t)1 << SS__BN02_D), hs[1], hy ^ w.lo[1][j]));
+            uint32_t ux = hx ^ w.lo[0][j], uy = hy ^ w.lo[1][j];
+            ss__st(xy, 2u * ((size_t)i + j), ss__bn02_coord(mask[ux >> (32u - SS__BN02_D)], hs[0], ux));
+            ss__st(xy, 2u * ((size_t)i + j) + 1u,
+                   ss__bn02_coord(mask[((size_t)1 << SS__BN02_D) + (uy >> (32u - SS__BN02_D))], hs[1], uy));
         }
     }
 }

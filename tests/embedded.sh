@@ -18,7 +18,7 @@
 #      8 KB of RAM, 16-bit int, 32-bit double); the lines must be byte for byte the host's
 #      build of the same program: n = 64 and 1000 on Cortex-M, 64 on AVR, seeds 1 and
 #      0xffffffff (the AVR and its host twin hand out blocks of at most 16 KB, FW_HEAP_CAP:
-#      pmj02bn, whose 102427 bytes of scratch no 16-bit target can count, says SS_ERR_NOMEM
+#      pmj02bn, whose 102395 bytes of scratch no 16-bit target can count, says SS_ERR_NOMEM
 #      on both). The kinds come from the library (SS_KIND_COUNT). The Cortex-M firmware is
 #      built without NDEBUG and must not link printf or assert's stdio;
 #   5. figures: heap (peak bytes held from STRATSAMP_MALLOC) and stack (deepest write, from a

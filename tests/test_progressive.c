@@ -637,7 +637,7 @@ static void test_pmj02bn(void)
     need = ss_pmj02bn_scratch_size(5000);
     CHECK(need == SS__BN02_BYTES + 3u && ss_pmj02bn_scratch_size(1) == need &&
               ss_pmj02bn_scratch_size(0) == 0 && ss_pmj02bn_scratch_size(0x80000000u) == 0 &&
-              ss_pmj02bn_scratch_size(0x7fffffffu) == need && need < 110000u,
+              ss_pmj02bn_scratch_size(0x7fffffffu) == need && need == 102395u,
           "ss_pmj02bn_scratch_size: the same %u bytes for every n", (unsigned)need);
     scr = (unsigned char *)malloc(need + 8u);
     ss_pmj02bn_u32(5, 5000, w);

@@ -50,7 +50,7 @@ HAVE_EGL := $(if $(wildcard stratsamp_gl.h),$(call ss_probe,$(PROBE_EGL),-lEGL),
 TEST_SRCS := $(wildcard tests/test_*.c)
 TEST_BINS := $(patsubst tests/%.c,$(BUILD)/tests/%$(EXE),$(TEST_SRCS))
 
-.PHONY: all ssgen pathtrace bench-bin tests test bench demo stress cross-test clean glbench peers glbench-egl
+.PHONY: all ssgen pathtrace bench-bin tests test bench demo stress sanitize cross-test clean glbench peers glbench-egl
 all: ssgen pathtrace bench-bin tests $(if $(filter 1,$(HAVE_OSMESA)),glbench)
 
 ssgen: $(BUILD)/ssgen$(EXE)
@@ -135,6 +135,11 @@ demo: $(BUILD)/pathtrace$(EXE)
 
 stress: all
 	@BUILD=$(BUILD) bash tests/stress.sh $(BUILD)
+
+# the whole make test suite under ASan+UBSan (-fno-sanitize-recover=all) into $(BUILD)-asan,
+# with LSan suppressions for libOSMesa's own leaks only (tests/osmesa.lsan): part 3 of stress
+sanitize:
+	@STRESS_SKIP="big fastmath valgrind fuzz" bash tests/stress.sh $(BUILD)
 
 cross-test:
 	@bash tests/cross.sh; a=$$?; bash tests/cross_windows.sh; b=$$?; [ $$a = 0 ] && [ $$b = 0 ]

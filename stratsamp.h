@@ -237,9 +237,11 @@
          CMJ        4 (m + ceil(n/m)) bytes, m = floor(sqrt n) (optional: works without)
          Halton     0 for n <= 256, else 8 min(n, 3^7) + 1093 bytes
          PMJ        ss_pmj_scratch_size(n) < 2.25 n + 16 sqrt(n) + 20 bytes (or the caller's)
-         Poisson    about 85 n: the grid 8 (g + 4)^2 + 8 (g + 1), g ~ 1.7 sqrt(n), a free-cell
-                    list of 4 g^2, then per refinement level 16 bytes a rectangle kept and
-                    one a parent (84 n at n = 64, 87 n at 1024)
+         Poisson    8 (g + 4)^2 + 8 (g + 1) + 14 g^2 (+ 3 to round to 4 bytes), all taken before
+                    the first dart: the grid and one work block of g x g cells of side at most
+                    r / sqrt(2), g = max(3, ceil(2^32 / (v + 1))), v = floor(sqrt((d^2 - 1) / 2)),
+                    d = r 2^32 for r = ss_poisson_radius(n): about 2.9 cells a point, so 63 n
+                    (75 n at n = 64, 64 n at 1024)
          Bridson    the grid 8 (g + 4)^2 + 8 (g + 1), g ~ 1.55 sqrt(n), and 8 n of active list:
                     about 27 n + 110 sqrt(n) + 140, plus 16 KB from n = 2048 (a table of the
                     candidates' offsets)
@@ -291,7 +293,7 @@ extern "C" {
    ------------------------------------------------------------------------------------------- */
 
 /* THE ONE LIST OF SAMPLERS, in ss_kind order. Each entry X(KIND, name, family, fn, access,
-   order, out) gives the enum value SS_<KIND>, the ssgen name, the family whose opt-out macro
+   order, out, limit) gives the enum value SS_<KIND>, the ssgen name, the family whose opt-out macro
    STRATSAMP_NO_<family> removes it (CORE: always there), the batch generator ss__gen_<fn>,
    AT when ss__at_<fn> gives random access to point i (BATCH otherwise), and the order of its
    points, which decides how the padding pairs its dimensions (see PADDING):
@@ -305,25 +307,25 @@ extern "C" {
    The enum, the names, availability, random access and every dispatch are generated from
    it; see "Adding a sampler" in the manual. */
 #define SS_KIND_LIST(X)                                                            \
-    X(RANDOM,        "random",     CORE,        random,     AT,    IID,  FLOAT) \
-    X(JITTERED,      "jittered",   STRATIFIED,  jittered,   AT,    SET,  FLOAT) \
-    X(NROOKS,        "nrooks",     STRATIFIED,  nrooks,     AT,    SHUF, WORDS) \
-    X(MULTIJITTERED, "mj",         STRATIFIED,  mj,         BATCH, SET,  WORDS) \
-    X(CMJ,           "cmj",        STRATIFIED,  cmj,        AT,    SHUF, WORDS) \
-    X(HALTON,        "halton",     QMC,         halton,     AT,    SEQ,  WORDS) \
-    X(HAMMERSLEY,    "hammersley", QMC,         hammersley, AT,    SET,  WORDS) \
-    X(SOBOL,         "sobol",      QMC,         sobol,      AT,    SEQ,  WORDS) \
-    X(PJ,            "pj",         PROGRESSIVE, pj,         AT,    SEQ,  FLOAT) \
-    X(PMJ,           "pmj",        PROGRESSIVE, pmj,        BATCH, SEQ,  WORDS) \
-    X(PMJ02,         "pmj02",      PROGRESSIVE, pmj02,      AT,    SEQ,  WORDS) \
-    X(POISSON,       "poisson",    BLUENOISE,   poisson,    BATCH, SET,  WORDS) \
-    X(BRIDSON,       "bridson",    BLUENOISE,   bridson,    BATCH, SET,  WORDS) \
-    X(DARTSTRAT,     "dartstrat",  BLUENOISE,   dartstrat,  BATCH, SET,  WORDS) \
-    X(DARTSTRAT_JITTERED, "dartstrat-jittered", BLUENOISE, dartstrat_jittered, BATCH, SET, WORDS) \
-    X(PMJ02BN,       "pmj02bn",    PROGRESSIVE, pmj02bn,    BATCH, SEQ,  WORDS)
+    X(RANDOM,        "random",     CORE,        random,     AT,    IID,  FLOAT, SS__MAX_N) \
+    X(JITTERED,      "jittered",   STRATIFIED,  jittered,   AT,    SET,  FLOAT, SS__MAX_N) \
+    X(NROOKS,        "nrooks",     STRATIFIED,  nrooks,     AT,    SHUF, WORDS, SS__MAX_N) \
+    X(MULTIJITTERED, "mj",         STRATIFIED,  mj,         BATCH, SET,  WORDS, SS__MAX_N) \
+    X(CMJ,           "cmj",        STRATIFIED,  cmj,        AT,    SHUF, WORDS, SS__MAX_N) \
+    X(HALTON,        "halton",     QMC,         halton,     AT,    SEQ,  WORDS, SS__MAX_N) \
+    X(HAMMERSLEY,    "hammersley", QMC,         hammersley, AT,    SET,  WORDS, SS__MAX_N) \
+    X(SOBOL,         "sobol",      QMC,         sobol,      AT,    SEQ,  WORDS, SS__MAX_N) \
+    X(PJ,            "pj",         PROGRESSIVE, pj,         AT,    SEQ,  FLOAT, SS__MAX_N) \
+    X(PMJ,           "pmj",        PROGRESSIVE, pmj,        BATCH, SEQ,  WORDS, SS__MAX_N) \
+    X(PMJ02,         "pmj02",      PROGRESSIVE, pmj02,      AT,    SEQ,  WORDS, SS__MAX_N) \
+    X(POISSON,       "poisson",    BLUENOISE,   poisson,    BATCH, SET,  WORDS, SS__BN_NMAX) \
+    X(BRIDSON,       "bridson",    BLUENOISE,   bridson,    BATCH, SET,  WORDS, SS__BN_NMAX) \
+    X(DARTSTRAT,     "dartstrat",  BLUENOISE,   dartstrat,  BATCH, SET,  WORDS, SS__DS_NMAX) \
+    X(DARTSTRAT_JITTERED, "dartstrat-jittered", BLUENOISE, dartstrat_jittered, BATCH, SET, WORDS, SS__MAX_N) \
+    X(PMJ02BN,       "pmj02bn",    PROGRESSIVE, pmj02bn,    BATCH, SEQ,  WORDS, SS__MAX_N)
 
 typedef enum ss_kind {
-#define SS__KIND_ENUM(kind, name, family, fn, access, order, out) SS_##kind,
+#define SS__KIND_ENUM(kind, name, family, fn, access, order, out, limit) SS_##kind,
     SS_KIND_LIST(SS__KIND_ENUM)
 #undef SS__KIND_ENUM
     SS_KIND_COUNT /* the number of kinds, one past the last */
@@ -413,6 +415,11 @@ SSDEF int ss_kind_random_access(ss_kind kind);
 /* 1 when kind is a sequence (random, Halton, Sobol, PJ, PMJ, PMJ02: the first n points of a
    longer run are the same points; ss_sample_u32 and ss_sampler take any index), else 0. */
 SSDEF int ss_kind_progressive(ss_kind kind);
+/* The largest n that ss_generate takes for kind (2^31 - 1, less for Poisson, Bridson and
+   dartstrat: LIMITS in the manual), 0 for a kind compiled out or not a kind; larger n gives
+   SS_ERR_TOO_LARGE before anything is allocated. (The buffer must be addressable too: on a
+   machine of 32-bit size_t, 2n floats or doubles set a lower bound of their own.) */
+SSDEF uint32_t ss_kind_max_n(ss_kind kind);
 
 #ifndef STRATSAMP_NO_SAMPLER
 /* THE RENDERER SAMPLER: sample i of pixel (x, y), one dimension after another, as floats.
@@ -522,7 +529,8 @@ SSDEF size_t ss_sampler_buffer_size(ss_kind kind, uint32_t spp, unsigned flags, 
 SSDEF int ss_sampler_init_buffer(ss_sampler *s, ss_kind kind, uint32_t spp, uint32_t seed,
                                  unsigned flags, void *buf, size_t bytes);
 /* The next slot as fixed point (u / 2^32), as floats in [0,1) (the top 24 bits of the same
-   words, never 1.0), and its x alone as a float. */
+   words, never 1.0), and its x alone as a float. A NULL out skips the slot (nothing written);
+   a NULL sampler gives zeros. */
 /* (Defined here, inline, so that a renderer's loop pays no call for a get: they read the
    group of 8 slots that ss__sampler_fill, the one call, makes at once. An uninitialised
    sampler's group is zeros that the fill keeps giving.) */
@@ -574,10 +582,11 @@ SS__GETDEF void ss_get2u(ss_sampler *s, uint32_t out[2])
 {
     uint32_t k;
     if (!s) {
-        out[0] = out[1] = 0;
+        if (out) out[0] = out[1] = 0;
         return;
     }
     k = ss__sampler_take(s);
+    if (!out) return; /* the slot is skipped */
     out[0] = s->grp_[2u * k];
     out[1] = s->grp_[2u * k + 1u];
 }
@@ -585,10 +594,11 @@ SS__GETDEF void ss_get2f(ss_sampler *s, float out[2])
 {
     uint32_t k;
     if (!s) {
-        out[0] = out[1] = 0.0f;
+        if (out) out[0] = out[1] = 0.0f;
         return;
     }
     k = ss__sampler_take(s);
+    if (!out) return;
     out[0] = s->grpf_[k]; /* the top 24 bits of grp_'s words: never 1.0 */
     out[1] = (s->grpf_ + 8)[k];
 }
@@ -603,7 +613,8 @@ SSDEF void ss_sampler_release(ss_sampler *s);
    points: never a crash, never a point outside [0,1)); SS_ERR_ARG for a sampler that is not
    initialised. Check it after a frame if the kind is batch-only. */
 SSDEF int ss_sampler_status(const ss_sampler *s);
-/* The seed of pixel (px, py) in round r (see above); without blue noise. */
+/* The seed of pixel (px, py) in round r (see above); without blue noise. (s NULL: the seed
+   that a sampler of hashed seed 0 would give; never a crash.) */
 SSDEF uint32_t ss_sampler_pixel_seed(const ss_sampler *s, uint32_t px, uint32_t py, uint32_t r);
 
 #endif /* STRATSAMP_NO_SAMPLER */
@@ -612,7 +623,8 @@ SSDEF uint32_t ss_sampler_pixel_seed(const ss_sampler *s, uint32_t px, uint32_t 
    areas to equal areas, continuously enough that a stratum stays one piece), with their
    densities. Shirley and Chiu, "A low distortion map between disk and square", JGT 2(3),
    1997 (concentric disk); Malley's method for the cosine hemisphere; Heitz, "A low-distortion
-   map between triangle and square", 2019 (triangle). Float in, float out. */
+   map between triangle and square", 2019 (triangle). Float in, float out; a NULL pointer makes
+   a warp a no-op. */
 /* The unit disk: p inside it, density 1 / pi. */
 SSDEF void ss_disk_concentric(const float u[2], float p[2]);
 /* Directions about +z: cosine-weighted (density cos(theta) / pi, through the concentric disk),
@@ -627,8 +639,9 @@ SSDEF float ss_hemisphere_cosine_pdf(float cos_theta);
 SSDEF float ss_hemisphere_uniform_pdf(void);
 SSDEF float ss_sphere_uniform_pdf(void);
 
-/* Independent random sampling: point i of the set (seed) alone, and n points in a batch. */
-SSDEF void ss_random_at(uint32_t seed, uint32_t i, uint32_t out[2]);
+/* Independent random sampling: point i of the set (seed) alone (any i; SS_OK, or SS_ERR_NULL),
+   and n points in a batch. */
+SSDEF int ss_random_at(uint32_t seed, uint32_t i, uint32_t out[2]);
 SSDEF int ss_random_u32(uint32_t seed, uint32_t n, uint32_t *xy);
 
 /* Family declarations follow, one block per family. */
@@ -1226,6 +1239,13 @@ SS__STEP uint32_t ss__owen_rev(uint32_t r, uint32_t hseed)
     return r;
 }
 
+/* The top k bits of x as a number, k in 0 .. 32 (0 for k = 0): x >> (32 - k) without a shift
+   by 32, which C leaves undefined; branch-free, so that the lane loops still vectorise. */
+SS__INLINE uint32_t ss__top_bits(uint32_t x, uint32_t k)
+{
+    return (x >> ((32u - k) & 31u)) & (0u - (uint32_t)(k != 0u));
+}
+
 SS__STEP uint32_t ss__owen_seed(uint32_t seed)
 {
     return ss__hash(seed ^ 0x79c68e4au);
@@ -1655,10 +1675,12 @@ SSDEF uint32_t ss_reverse_bits(uint32_t x) { return ss__reverse(x); }
 SSDEF double ss_to_double(uint32_t u) { return ss__to_double(u); }
 
 /* Dimensions 0 and 1 of the seed are x and y. */
-SSDEF void ss_random_at(uint32_t seed, uint32_t i, uint32_t out[2])
+SSDEF int ss_random_at(uint32_t seed, uint32_t i, uint32_t out[2])
 {
+    if (!out) return SS_ERR_NULL;
     out[0] = ss__rand(ss__key(seed, 0), i);
     out[1] = ss__rand(ss__key(seed, 1), i);
+    return SS_OK;
 }
 
 static int ss__at_random(uint32_t seed, uint32_t n, uint32_t i, uint32_t out[2])
@@ -6738,7 +6760,7 @@ static SS__AVX2 void ss__dj_row0_avx2(ss__dj *d, uint32_t y, uint32_t loy, uint6
 {
     const __m128i kx = _mm_cvtsi32_si128((int)d->lgx);
     const __m256i step = _mm256_setr_epi32(0, 2, 4, 6, 8, 10, 12, 14);
-    const __m256i wyv = _mm256_set1_epi64x((long long)wy), loyv = _mm256_set1_epi32((int)loy);
+    const __m256i wyv = _mm256_set1_epi64x((int64_t)wy), loyv = _mm256_set1_epi32((int)loy);
     uint32_t x, j, nx = d->nx, c0 = y * d->nx, o[16];
     for (x = 0; x < nx; x += 16u) {
         uint32_t cnt = (nx - x + 1u) / 2u < 8u ? (nx - x + 1u) / 2u : 8u;
@@ -6812,7 +6834,7 @@ SS__DJ_AVX512_HOT __m512i ss__dj_h_avx512(const uint8_t *p)
    the slots' bits as 16-bit words h << 8 | 0x80. */
 SS__DJ_AVX512_HOT __m512i ss__dj_point_avx512(__m256i h8, __m512i r, __m512i lo, __m512i w)
 {
-    __m512i p = _mm512_mask_blend_epi8(0x8888888888888888ull, r, _mm512_slli_epi32(_mm512_cvtepu16_epi32(h8), 16));
+    __m512i p = _mm512_mask_blend_epi8(((uint64_t)0x88888888u << 32) | 0x88888888u, r, _mm512_slli_epi32(_mm512_cvtepu16_epi32(h8), 16));
     return _mm512_add_epi32(lo, ss__dj_mulhi_avx512(p, w));
 }
 
@@ -8126,22 +8148,25 @@ typedef int (*ss__atfn)(uint32_t seed, uint32_t n, uint32_t i, uint32_t out[2]);
 #define SS__ORDER_SET 2u
 #define SS__ORDER_SHUF 0u
 
-#define SS__KIND_GEN(kind, name, family, fn, access, order, out) SS__IF_##family(ss__gen_##fn),
+#define SS__KIND_GEN(kind, name, family, fn, access, order, out, limit) SS__IF_##family(ss__gen_##fn),
 static const ss__genfn ss__gen_table[SS_KIND_COUNT] = {SS_KIND_LIST(SS__KIND_GEN)};
 #undef SS__KIND_GEN
-#define SS__KIND_AT(kind, name, family, fn, access, order, out) \
+#define SS__KIND_AT(kind, name, family, fn, access, order, out, limit) \
     SS__IF_##family(SS__ACCESS_##access(fn)),
 static const ss__atfn ss__at_table[SS_KIND_COUNT] = {SS_KIND_LIST(SS__KIND_AT)};
 #undef SS__KIND_AT
-#define SS__KIND_GENF(kind, name, family, fn, access, order, out) SS__IF_##family(SS__OUT_##out(fn)),
+#define SS__KIND_GENF(kind, name, family, fn, access, order, out, limit) SS__IF_##family(SS__OUT_##out(fn)),
 static const ss__genfn ss__genf_table[SS_KIND_COUNT] = {SS_KIND_LIST(SS__KIND_GENF)};
 #undef SS__KIND_GENF
-#define SS__KIND_NAME(kind, name, family, fn, access, order, out) name,
+#define SS__KIND_NAME(kind, name, family, fn, access, order, out, limit) name,
 static const char *const ss__kind_names[SS_KIND_COUNT] = {SS_KIND_LIST(SS__KIND_NAME)};
 #undef SS__KIND_NAME
-#define SS__KIND_ORDER(kind, name, family, fn, access, order, out) SS__ORDER_##order,
+#define SS__KIND_ORDER(kind, name, family, fn, access, order, out, limit) SS__ORDER_##order,
 static const unsigned char ss__kind_order[SS_KIND_COUNT] = {SS_KIND_LIST(SS__KIND_ORDER)};
 #undef SS__KIND_ORDER
+#define SS__KIND_LIMIT(kind, name, family, fn, access, order, out, limit) SS__IF_##family(limit),
+static const uint32_t ss__kind_limit[SS_KIND_COUNT] = {SS_KIND_LIST(SS__KIND_LIMIT)};
+#undef SS__KIND_LIMIT
 
 /* A kind in range, tested on uint32_t: with -fshort-enums the enum may be unsigned, where
    "kind < 0" is always false. */
@@ -8191,6 +8216,11 @@ SSDEF int ss_kind_progressive(ss_kind kind)
 {
     if (!ss__kind_ok(kind)) return 0;
     return (ss__kind_order[kind] & 1u) != 0u;
+}
+
+SSDEF uint32_t ss_kind_max_n(ss_kind kind)
+{
+    return ss__kind_ok(kind) ? ss__kind_limit[kind] : 0u;
 }
 
 /* ---------------------------------------------------------------------------------------------
@@ -8346,7 +8376,7 @@ static int ss__gen_args(ss_kind kind, uint32_t n, const void *xy, size_t elem)
     if (!ss__gen_table[kind]) return SS_ERR_DISABLED;
     if (!xy) return SS_ERR_NULL;
     if (n == 0) return SS_ERR_COUNT;
-    if (n > SS__MAX_N || !ss__fits(n, elem)) return SS_ERR_TOO_LARGE;
+    if (n > ss__kind_limit[kind] || !ss__fits(n, elem)) return SS_ERR_TOO_LARGE;
     return SS_OK;
 }
 
@@ -8837,15 +8867,13 @@ SS__SMP_BODY void ss__smp_at_group(const ss_sampler *s, const uint32_t *c, uint3
     (void)levels;
     /* index stage */
     if (s->ixhow_ == 1u || s->ixhow_ == 2u) { /* SEQ, spp = 2^m: ss__pad_seq without walks */
-        uint32_t rl = s->rev_, rq = s->revq_, k = s->qk_, sl = 32u - m, sq = 32u - k;
+        uint32_t rl = s->rev_, rq = s->revq_, k = s->qk_;
         uint32_t qb = (uint32_t)1 << k;
-        for (l = 0; l < SS__SMP_G; ++l) {
-            uint32_t lo = ss__reverse(ss__owen_rev(rl, c[SS__SMP_G + l])) >> sl;
-            j[l] = m ? lo : 0u;
-        }
+        for (l = 0; l < SS__SMP_G; ++l)
+            j[l] = ss__top_bits(ss__reverse(ss__owen_rev(rl, c[SS__SMP_G + l])), m);
         if (s->ixhow_ == 2u) {
             for (l = 0; l < SS__SMP_G; ++l) {
-                uint32_t hi = ss__reverse(ss__owen_rev(rq, c[2u * SS__SMP_G + l])) >> sq;
+                uint32_t hi = ss__top_bits(ss__reverse(ss__owen_rev(rq, c[2u * SS__SMP_G + l])), k);
                 j[l] |= (k ? (qb | hi) : 1u) << m;
             }
         }
@@ -9906,7 +9934,10 @@ static void ss__cos_sin_turn(float u, float *c, float *s)
 
 SSDEF void ss_disk_concentric(const float u[2], float p[2])
 {
-    float a = 2.0f * u[0] - 1.0f, b = 2.0f * u[1] - 1.0f, r, t;
+    float a, b, r, t;
+    if (!u || !p) return;
+    a = 2.0f * u[0] - 1.0f;
+    b = 2.0f * u[1] - 1.0f;
     if (a == 0.0f && b == 0.0f) {
         p[0] = p[1] = 0.0f;
         return;
@@ -9927,6 +9958,7 @@ SSDEF void ss_disk_concentric(const float u[2], float p[2])
 SSDEF void ss_hemisphere_cosine(const float u[2], float dir[3])
 {
     float p[2], z2;
+    if (!u || !dir) return;
     ss_disk_concentric(u, p);
     z2 = 1.0f - p[0] * p[0] - p[1] * p[1];
     dir[0] = p[0];
@@ -9937,7 +9969,11 @@ SSDEF void ss_hemisphere_cosine(const float u[2], float dir[3])
 /* z uniform (Archimedes: equal heights, equal areas), phi = 2 pi u1 */
 SSDEF void ss_hemisphere_uniform(const float u[2], float dir[3])
 {
-    float z = u[0], r2 = 1.0f - z * z, r = ss__sqrtf(r2 > 0.0f ? r2 : 0.0f), c, s;
+    float z, r2, r, c, s;
+    if (!u || !dir) return;
+    z = u[0];
+    r2 = 1.0f - z * z;
+    r = ss__sqrtf(r2 > 0.0f ? r2 : 0.0f);
     ss__cos_sin_turn(u[1], &c, &s);
     dir[0] = r * c;
     dir[1] = r * s;
@@ -9946,7 +9982,11 @@ SSDEF void ss_hemisphere_uniform(const float u[2], float dir[3])
 
 SSDEF void ss_sphere_uniform(const float u[2], float dir[3])
 {
-    float z = 1.0f - 2.0f * u[0], r2 = 1.0f - z * z, r = ss__sqrtf(r2 > 0.0f ? r2 : 0.0f), c, s;
+    float z, r2, r, c, s;
+    if (!u || !dir) return;
+    z = 1.0f - 2.0f * u[0];
+    r2 = 1.0f - z * z;
+    r = ss__sqrtf(r2 > 0.0f ? r2 : 0.0f);
     ss__cos_sin_turn(u[1], &c, &s);
     dir[0] = r * c;
     dir[1] = r * s;
@@ -9957,7 +9997,10 @@ SSDEF void ss_sphere_uniform(const float u[2], float dir[3])
    halving x, the other half by halving y; both maps have Jacobian 1/2 (equal areas). */
 SSDEF void ss_triangle_uniform(const float u[2], float bary[2])
 {
-    float b0 = u[0], b1 = u[1];
+    float b0, b1;
+    if (!u || !bary) return;
+    b0 = u[0];
+    b1 = u[1];
     if (b1 > b0) {
         b0 *= 0.5f;
         b1 -= b0;

@@ -1074,7 +1074,7 @@ static int ssgl__program(ssgl_context *ctx, int which, unsigned int *out)
 
 SSGLDEF int ssgl_has_generator(ss_kind kind)
 {
-    return (int)kind >= 0 && (int)kind < (int)SS_KIND_COUNT && ssgl__kind_index(kind) >= 0;
+    return (uint32_t)kind < (uint32_t)SS_KIND_COUNT && ssgl__kind_index(kind) >= 0;
 }
 
 SSGLDEF int ssgl_supports(const ssgl_context *ctx, ss_kind kind, int path)
@@ -1278,7 +1278,7 @@ SSGLDEF int ssgl_run(ssgl_context *ctx, ss_kind kind, uint32_t seed, uint32_t fi
     int path = flags & (SSGL_FRAGMENT | SSGL_COMPUTE), r;
     if (!ctx) return SS_ERR_NULL;
     ctx->last_path__ = 0; /* a failed run leaves no result */
-    if ((int)kind < 0 || (int)kind >= (int)SS_KIND_COUNT) return SS_ERR_KIND;
+    if ((uint32_t)kind >= (uint32_t)SS_KIND_COUNT) return SS_ERR_KIND; /* unsigned: short enums too */
     if (!ctx->has_fragment) {
         ssgl__say(ctx, "the context was not initialised (ssgl_init)");
         return SSGL_ERR_NO_CONTEXT;
@@ -1445,7 +1445,7 @@ static int ssgl__generate(ssgl_context *ctx, ss_kind kind, uint32_t seed, uint32
 {
     int r;
     if (!xy) return SS_ERR_NULL;
-    if ((int)kind < 0 || (int)kind >= (int)SS_KIND_COUNT) return SS_ERR_KIND;
+    if ((uint32_t)kind >= (uint32_t)SS_KIND_COUNT) return SS_ERR_KIND; /* unsigned: short enums too */
     if (n == 0) return SS_ERR_COUNT;
     if (n > 0x7fffffffu) return SS_ERR_TOO_LARGE;
     if (ctx) ctx->used_cpu = 0;
@@ -1545,7 +1545,7 @@ static int ssgl__generate_headless(int (*init)(ssgl_context *), ss_kind kind, ui
     ssgl_context *ctx;
     int r;
     if (!xy) return SS_ERR_NULL;
-    if ((int)kind < 0 || (int)kind >= (int)SS_KIND_COUNT) return SS_ERR_KIND;
+    if ((uint32_t)kind >= (uint32_t)SS_KIND_COUNT) return SS_ERR_KIND; /* unsigned: short enums too */
     if (!ssgl_has_generator(kind)) return SSGL_ERR_KIND;
     if (n == 0) return SS_ERR_COUNT;
     if (n > 0x7fffffffu) return SS_ERR_TOO_LARGE;

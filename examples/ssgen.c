@@ -12,9 +12,9 @@
    --gl: generate on the GPU through stratsamp_gl.h on a headless context: OSMesa, else EGL,
          loaded only then; the output is bit-identical to the CPU path.
    --stats: instead of points, name=value lines (see README).
-   Bad input: exit status 2, one line on stderr, nothing on stdout. A failure after the
-   arguments were accepted (out of memory, a write error): exit status 1, one line on stderr,
-   and no --stats output. A closed pipe (EPIPE) ends it quietly. */
+   Bad input (an option given twice too): exit status 2, one line on stderr, nothing on
+   stdout. A failure after the arguments were accepted (out of memory, a write error): exit
+   status 1, one line on stderr, and no --stats output. A closed pipe (EPIPE) ends it quietly. */
 #ifdef SSGEN_WITH_GL
 #define _POSIX_C_SOURCE 200112L /* setenv (the GL path needs POSIX's dlopen anyway) */
 #endif
@@ -226,11 +226,19 @@ int main(int argc, char **argv)
     ss_kind kind;
     uint32_t n = 0, seed = 0;
     int use_gl = 0, bin = 0, stats = 0, have_n = 0, i, r;
+    unsigned seen = 0; /* the options given, one bit each: a second one is bad input */
     const char *sampler = NULL;
     float *xy;
 
     for (i = 1; i < argc; ++i) {
         const char *a = argv[i];
+        static const char *const once[] = {"--seed", "--format", "--gl", "--stats"};
+        unsigned o;
+        for (o = 0; o < sizeof once / sizeof once[0]; ++o)
+            if (strcmp(a, once[o]) == 0) {
+                if (seen & (1u << o)) return fail("%s is given twice", a);
+                seen |= 1u << o;
+            }
         if (strcmp(a, "--seed") == 0) {
             if (i + 1 >= argc) return fail("--seed needs a value", "");
             if (!parse_u32(argv[++i], &seed)) return fail("bad seed '%s' (a 32-bit unsigned number: decimal, or hexadecimal with 0x)", argv[i]);
@@ -276,9 +284,12 @@ int main(int argc, char **argv)
 #ifndef SSGEN_WITH_GL
     if (use_gl) return fail("--gl: this ssgen was built without GL (rebuild with GL=1; it needs dlopen)", "");
 #endif
-    if (n > max_n()) {
-        fprintf(stderr, "ssgen: N is larger than this build can hold (at most %lu)\n",
-                (unsigned long)max_n());
+    /* the kind's own limit (ss_kind_max_n) and the build's before any allocation, so that the
+       answer does not depend on the memory there is */
+    if (n > ss_kind_max_n(kind) || n > max_n()) {
+        uint32_t lim = ss_kind_max_n(kind) < max_n() ? ss_kind_max_n(kind) : max_n();
+        fprintf(stderr, "ssgen: N is beyond the limit of %s%s (at most %lu)\n", sampler,
+                lim == ss_kind_max_n(kind) ? "" : " in this build", (unsigned long)lim);
         return 2;
     }
 

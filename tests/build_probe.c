@@ -80,37 +80,35 @@ static int fails;
         }                                                                                     \
     } while (0)
 
-/* Which family removes kind k, and whether this build removed it. */
+/* Whether this build removed kind k: its family's column in SS_KIND_LIST, against the opt-out
+   macros this build defines (taken from the list, so that no kind can be left out). */
+#define PROBE_FAM_CORE 0
+#ifdef STRATSAMP_NO_STRATIFIED
+#define PROBE_FAM_STRATIFIED 1
+#else
+#define PROBE_FAM_STRATIFIED 0
+#endif
+#ifdef STRATSAMP_NO_PROGRESSIVE
+#define PROBE_FAM_PROGRESSIVE 1
+#else
+#define PROBE_FAM_PROGRESSIVE 0
+#endif
+#ifdef STRATSAMP_NO_QMC
+#define PROBE_FAM_QMC 1
+#else
+#define PROBE_FAM_QMC 0
+#endif
+#ifdef STRATSAMP_NO_BLUENOISE
+#define PROBE_FAM_BLUENOISE 1
+#else
+#define PROBE_FAM_BLUENOISE 0
+#endif
+#define PROBE_REMOVED(kind, name, family, fn, access, order, out, limit) PROBE_FAM_##family,
+static const unsigned char probe_removed[SS_KIND_COUNT] = {SS_KIND_LIST(PROBE_REMOVED)};
+#undef PROBE_REMOVED
 static int removed(int k)
 {
-    switch (k) {
-    case SS_JITTERED: case SS_NROOKS: case SS_MULTIJITTERED: case SS_CMJ:
-#ifdef STRATSAMP_NO_STRATIFIED
-        return 1;
-#else
-        return 0;
-#endif
-    case SS_PJ: case SS_PMJ: case SS_PMJ02:
-#ifdef STRATSAMP_NO_PROGRESSIVE
-        return 1;
-#else
-        return 0;
-#endif
-    case SS_HALTON: case SS_HAMMERSLEY: case SS_SOBOL:
-#ifdef STRATSAMP_NO_QMC
-        return 1;
-#else
-        return 0;
-#endif
-    case SS_POISSON: case SS_BRIDSON: case SS_DARTSTRAT:
-#ifdef STRATSAMP_NO_BLUENOISE
-        return 1;
-#else
-        return 0;
-#endif
-    default:
-        return 0;
-    }
+    return probe_removed[k];
 }
 
 int main(void)

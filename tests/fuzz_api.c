@@ -7,7 +7,8 @@
    AddressSanitizer sees any write past 2n words. For every call it checks that the return is
    a documented code (and the exact one where the input has a single fault), that every
    output is in [0,1) as float and double, that the float and double forms are the rounded
-   u32 form, that random access equals the batch, and that padding is consistent.
+   u32 form, that random access equals the batch, and that padding is consistent; one
+   operation runs the NULL sweep of tests/api_null.h (every pointer of every public function).
    A failed check calls abort() with a message, which libFuzzer reports as a crash. */
 #define STRATSAMP_IMPLEMENTATION
 #include "stratsamp.h"
@@ -16,6 +17,7 @@
 #include <string.h>
 
 #define FUZZ_CAP 8192u
+#include "api_null.h"
 
 #define REQUIRE(c, ...)                                                                       \
     do {                                                                                      \
@@ -443,12 +445,17 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         ss_kind kind = (ss_kind)((int)(rd8(&r) % 20u) - 3);
         uint32_t seed = rd32(&r), n = rd_count(&r), flags = rd32(&r);
         uint32_t i = rd_index(&r, n), dim = rd32(&r) & ((flags & 2u) ? 0xffffffffu : 7u);
-        switch (op % 6u) {
+        switch (op % 7u) {
         case 0: op_generate(kind, seed, n, flags); break;
         case 1: op_sample(kind, seed, n, i, dim, flags); break;
         case 2: op_pad(kind, seed, n, dim, flags); break;
         case 3: op_family(rd8(&r), seed, n, rd_count(&r), i, flags); break;
         case 4: op_family(rd8(&r), seed, n & 0xffffu, (rd32(&r) & 0xffffu), i, flags); break;
+        case 6: /* every public function with each pointer NULL (tests/api_null.h) */
+#define FUZZ_NULL_CHECK(c, fn, what) REQUIRE(c, "%s with %s", fn, what)
+            API_NULL_SWEEP(FUZZ_NULL_CHECK);
+#undef FUZZ_NULL_CHECK
+            break;
         default: {
             const char *name = ss_kind_name(kind);
             ss_kind back;

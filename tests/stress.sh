@@ -13,7 +13,7 @@
 #   5. libFuzzer: `make fuzz` (clang -fsanitize=fuzzer,address,undefined), then fuzz_api and
 #      fuzz_ssgen for FUZZ_TIME s each (default 60), corpora in $BUILD/fuzz/corpus_*, crash
 #      reproducers in $BUILD/fuzz/ (run `$BUILD/fuzz/fuzz_api FILE` to replay one).
-# STRESS_SKIP="fastmath asan valgrind fuzz big" leaves parts out. Prints a summary; exit
+# STRESS_SKIP="fastmath asan valgrind fuzz big" leaves parts out (make sanitize is part 3 alone). Prints a summary; exit
 # status non-zero when any part fails. Needs (Debian): make gcc g++ clang tcc valgrind
 # libclang-rt-14-dev (or the clang package's compiler-rt: libFuzzer and the sanitizers).
 set -u
@@ -71,8 +71,10 @@ fi
 # ---- 3. ASan + UBSan ------------------------------------------------------------------------
 if ! skip asan; then
   # libOSMesa's own leaks (tests/osmesa.lsan names them; stratsamp_gl.h leaks nothing)
+  # SS_SANITIZE tells the scripts that limit address space or resident size to leave those
+  # limits out (the sanitizers' shadow memory does not fit them)
   if ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1 \
-     LSAN_OPTIONS=suppressions="$PWD/tests/osmesa.lsan" \
+     LSAN_OPTIONS=suppressions="$PWD/tests/osmesa.lsan":print_suppressions=0 SS_SANITIZE=1 \
      mk BUILD="$B-asan" CFLAGS='-O1 -g -fsanitize=address,undefined -fno-sanitize-recover=all' \
         LDFLAGS='-fsanitize=address,undefined' test >"$L/asan.log" 2>&1; then
     note "asan: ok   make test under ASan+UBSan: $(tail -n 1 "$L/asan.log")"

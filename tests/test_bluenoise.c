@@ -160,22 +160,39 @@ static int is_prime(uint32_t n)
     return 1;
 }
 
-/* Poisson's scratch, as the manual states it: about 63 bytes a point (the grid and the work
-   block, 22 bytes a grid cell; a little more for small n), all taken before the first dart, so a budget below it
-   fails at once (nothing written to the buffer) and one at it suffices. */
+/* Poisson's scratch, exactly as the manual's section 10 states it: 8 (g + 4)^2 + 8 (g + 1) +
+   14 g^2 bytes (the grid and the work block; the block's first part rounded up to 4 bytes),
+   g from the radius, all taken before the first dart, so a budget below it fails at once
+   (nothing written to the buffer) and one at it suffices; and the figures the manual gives
+   (63 n, 75 n at n = 64, 64 n at 1024). */
+static uint64_t t_isqrt(uint64_t x)
+{
+    uint64_t r = (uint64_t)sqrt((double)x);
+    while (r * r > x) --r;
+    while ((r + 1u) * (r + 1u) <= x) ++r;
+    return r;
+}
 static void test_poisson_memory(uint32_t *b)
 {
-    static const uint32_t ns[] = {100, 1000, 65536, 300000};
+    static const uint32_t ns[] = {2, 64, 100, 1000, 1024, 65536, 300000};
     uint32_t t;
     for (t = 0; t < sizeof ns / sizeof ns[0]; ++t) {
         uint32_t n = ns[t], i;
+        uint64_t d = (uint64_t)(ss_poisson_radius(n) * 4294967296.0), v, g, need;
         size_t peak;
         int r, r2;
+        v = t_isqrt((d * d - 1u) / 2u);
+        g = (((uint64_t)1 << 32) + v) / (v + 1u);
+        if (g < 3u) g = 3u;
+        need = 8u * (g + 4u) * (g + 4u) + 8u * (g + 1u) + ((5u * g * g + 3u) & ~(uint64_t)3) + 9u * g * g;
         t_peak = t_bytes = 0;
         r = ss_generate_u32(SS_POISSON, 3, n, b);
         peak = t_peak;
-        CHECK(r > 0 && (double)peak <= 64.0 * n + 3000.0,
-              "poisson n=%u: %.1f bytes of scratch a point (at most 64 + 3000 / n)", n, (double)peak / n);
+        CHECK(r > 0 && (uint64_t)peak == need, "poisson n=%u: %lu bytes of scratch (the manual's formula: %lu)",
+              n, (unsigned long)peak, (unsigned long)need);
+        if (n == 64u) CHECK(fabs((double)peak / n - 75.0) < 1.0, "poisson n=64: %.1f bytes a point (the manual: 75)", (double)peak / n);
+        if (n == 1024u) CHECK(fabs((double)peak / n - 64.0) < 1.0, "poisson n=1024: %.1f bytes a point (the manual: 64)", (double)peak / n);
+        if (n >= 65536u) CHECK(fabs((double)peak / n - 63.0) < 1.0, "poisson n=%u: %.1f bytes a point (the manual: 63)", n, (double)peak / n);
         /* a budget just below the need: SS_ERR_NOMEM before the first dart */
         for (i = 0; i < 2u * n; ++i) b[i] = 0xa5a5a5a5u;
         t_bytes = 0;
@@ -191,6 +208,35 @@ static void test_poisson_memory(uint32_t *b)
         r2 = ss_generate_u32(SS_POISSON, 3, n, b);
         t_budget = 0;
         CHECK(r2 == r, "poisson n=%u: the measured need suffices (%d, %d)", n, r2, r);
+    }
+}
+
+/* The rest of section 10's scratch lines for the blue-noise kinds, as measured peaks: Bridson
+   about 27 n + 110 sqrt(n) + 140, plus 16 KB from n = 2048 (within 5 %); dartstrat 3.5 KB at
+   n = 64, 13 KB at 1024, 5.2 n at 10^5 (within 5 %). */
+static void test_scratch_manual(uint32_t *b)
+{
+    static const uint32_t bn[] = {64, 1024, 2048, 65536, 300000};
+    uint32_t t;
+    for (t = 0; t < sizeof bn / sizeof bn[0]; ++t) {
+        uint32_t n = bn[t];
+        double want = 27.0 * n + 110.0 * sqrt((double)n) + 140.0 + (n >= 2048u ? 16384.0 : 0.0);
+        int r;
+        t_peak = t_bytes = 0;
+        r = ss_generate_u32(SS_BRIDSON, 5, n, b);
+        CHECK(r > 0 && fabs((double)t_peak / want - 1.0) < 0.05,
+              "bridson n=%u: %lu bytes of scratch, the manual's formula %.0f", n, (unsigned long)t_peak, want);
+    }
+    {
+        static const uint32_t dn[] = {64, 1024, 100000};
+        static const double dw[] = {3.5 * 1024.0, 13.0 * 1024.0, 5.2 * 100000.0};
+        for (t = 0; t < 3u; ++t) {
+            int r;
+            t_peak = t_bytes = 0;
+            r = ss_generate_u32(SS_DARTSTRAT, 5, dn[t], b);
+            CHECK(r > 0 && fabs((double)t_peak / dw[t] - 1.0) < 0.05,
+                  "dartstrat n=%u: %lu bytes of scratch, the manual says %.0f", dn[t], (unsigned long)t_peak, dw[t]);
+        }
     }
 }
 
@@ -445,6 +491,7 @@ int main(void)
     }
 
     test_poisson_memory(b);
+    test_scratch_manual(b);
 
     /* ---- the minimum distance checker against brute force ---- */
     for (s = 0; s < 40; ++s) {

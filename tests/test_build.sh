@@ -2,9 +2,9 @@
 # tests/test_build.sh - the compile matrix (issue #2): the header must build clean everywhere the
 # manual promises, and the bits must not depend on the compiler or its flags.
 #   1. the header with STRATSAMP_IMPLEMENTATION, gcc and clang, -std=c99 -Wall -Wextra -pedantic
-#      -Werror at -O2 (and -O0 for gcc); included twice in one TU (plain, then implementation);
-#   2. as C++: g++ and clang++ -Wall -Wextra -pedantic -Werror, -std=c++98 (c++11 accepted with
-#      a note when c++98 cannot work), c++11 and c++17;
+#      -Werror at -O2 (and -O0 for gcc), and with -fshort-enums -Wtype-limits; included twice in
+#      one TU (plain, then implementation);
+#   2. as C++: g++ and clang++ -Wall -Wextra -pedantic -Werror, -std=c++98, c++11 and c++17;
 #   3. two translation units link: C impl + C user, C impl + C++ user, C++ + C++;
 #      STRATSAMP_STATIC in two TUs (each its own copy), clean under -Werror too;
 #   4. each STRATSAMP_NO_* alone (the five families and SIMD), all together, and each family
@@ -91,6 +91,8 @@ mk_ssgen() { # DIR make-args... : builds ssgen into $B/DIR
 job c_gcc     probe full_gcc   gcc   $C99 -O2
 job c_gcc_o0  probe full_gcc0  gcc   $C99 -O0
 job c_clang   probe full_clang clang $C99 -O2
+job c_short   probe full_short gcc   $C99 -O2 -fshort-enums -Wtype-limits
+job c_shortc  probe full_shortc clang $C99 -O2 -fshort-enums -Wtype-limits
 job twice     twice
 job cxx98_g   probe_cxx cxx98_g   g++     -std=c++98 $CXXW -O2
 job cxx98_c   probe_cxx cxx98_c   clang++ -std=c++98 $CXXW -O2
@@ -131,13 +133,12 @@ wait
 expect_ok c_gcc    "gcc -std=c99 -Wall -Wextra -pedantic -Werror -O2: header + probe"
 expect_ok c_gcc_o0 "gcc -std=c99 ... -O0: header + probe"
 expect_ok c_clang  "clang -std=c99 -Wall -Wextra -pedantic -Werror -O2: header + probe"
+expect_ok c_short  "gcc ... -O2 -fshort-enums -Wtype-limits (arm-none-eabi's default): header + probe"
+expect_ok c_shortc "clang ... -O2 -fshort-enums -Wtype-limits: header + probe"
 expect_ok twice    "header included twice, then twice with STRATSAMP_IMPLEMENTATION, in one TU"
 for c in g c; do
   name=$([ $c = g ] && echo g++ || echo clang++)
-  if [ "$(rc cxx98_$c)" = 0 ]; then ok "$name -std=c++98 $CXXW"
-  elif [ "$(rc cxx11_$c)" = 0 ]; then
-    ok "$name -std=c++98 does not work, -std=c++11 does (note: c++98 errors below)"; show "$B/cxx98_$c.log" 8
-  else bad "$name -std=c++98 and -std=c++11 both fail"; show "$B/cxx98_$c.log"; fi
+  expect_ok cxx98_$c "$name -std=c++98 $CXXW (the manual promises C++98: no long long)"
   expect_ok cxx11_$c "$name -std=c++11 $CXXW"
   expect_ok cxx17_$c "$name -std=c++17 $CXXW"
 done

@@ -27,11 +27,19 @@ if ldd "$ssgen" 2>/dev/null | grep -Eq 'lib(OSMesa|EGL|GL|GLX|GLdispatch)[.]'; t
   bad "ssgen links a GL library: $(ldd "$ssgen" | grep -E 'OSMesa|EGL|GL' | tr '\n' ' ')"
 else ok; fi
 "$ssgen" sobol 1 --format bin >"$tmp/ref1" || bad "ssgen sobol 1 fails"
-# the 150 MB address-space limit under which a build that linked libOSMesa failed to load
+# the 150 MB address-space limit under which a build that linked libOSMesa failed to load,
+# and the resident size: a plain build's footprint (a sanitizer's shadow memory takes
+# terabytes of address space and tens of MB resident, so make sanitize, which sets
+# SS_SANITIZE, leaves these two out)
+if [ -n "${SS_SANITIZE:-}" ]; then
+  echo "skipped the address-space and RSS limits: a sanitizer build (SS_SANITIZE)"
+else
 ( ulimit -v 150000 && exec "$ssgen" sobol 1 --format bin ) >"$tmp/lim1" 2>"$tmp/lim1.err"; rc=$?
 if [ $rc -eq 0 ] && cmp -s "$tmp/ref1" "$tmp/lim1"; then ok
 else bad "ulimit -v 150000: ssgen sobol 1: exit $rc: $(head -c 300 "$tmp/lim1.err")"; fi
-if [ -x /usr/bin/time ]; then
+fi
+if [ -n "${SS_SANITIZE:-}" ]; then :
+elif [ -x /usr/bin/time ]; then
   /usr/bin/time -f %M -o "$tmp/rss" "$ssgen" sobol 1 >/dev/null 2>&1
   rss=$(tail -n 1 "$tmp/rss")
   if [ "$rss" -lt 16000 ]; then ok; else bad "ssgen sobol 1: max RSS $rss KB (16000 at most)"; fi
@@ -64,8 +72,10 @@ if LD_DEBUG=files "$ssgen" sobol 1 2>&1 >/dev/null | grep -Eq 'file=lib(OSMesa|E
   bad "ssgen sobol 1 (no --gl) loads libOSMesa or libEGL"
 else ok; fi
 # --gl under the address-space limit: the points, or exit 2 with one line naming both paths
-( ulimit -v 150000 && exec "$ssgen" sobol 1 --gl --format bin ) >"$tmp/lim2" 2>"$tmp/lim2.err"; rc=$?
-if [ $rc -eq 0 ] && cmp -s "$tmp/ref1" "$tmp/lim2" && [ ! -s "$tmp/lim2.err" ]; then ok
+if [ -n "${SS_SANITIZE:-}" ]; then rc=0; cp "$tmp/ref1" "$tmp/lim2"; : >"$tmp/lim2.err"
+else ( ulimit -v 150000 && exec "$ssgen" sobol 1 --gl --format bin ) >"$tmp/lim2" 2>"$tmp/lim2.err"; rc=$?; fi
+if [ -n "${SS_SANITIZE:-}" ]; then :
+elif [ $rc -eq 0 ] && cmp -s "$tmp/ref1" "$tmp/lim2" && [ ! -s "$tmp/lim2.err" ]; then ok
 elif [ $rc -eq 2 ] && [ ! -s "$tmp/lim2" ] && [ "$(lines "$tmp/lim2.err")" = 1 ] &&
      grep -q 'OSMesa: .*EGL: ' "$tmp/lim2.err"; then ok
 else bad "ulimit -v 150000: ssgen sobol 1 --gl: exit $rc, $(lines "$tmp/lim2.err") stderr lines: $(head -c 300 "$tmp/lim2.err")"; fi

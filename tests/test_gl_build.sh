@@ -3,7 +3,8 @@
 # stratsamp.h's):
 #   1. its implementation alone (the core's declarations only), every option set: none,
 #      STRATSAMP_GL_OSMESA, STRATSAMP_GL_EGL, both, both with STRATSAMP_GL_DLOPEN, under gcc and
-#      clang -std=c99 -Wall -Wextra -pedantic -Werror (-O0 and -O2), and (none, both, both with
+#      clang -std=c99 -Wall -Wextra -pedantic -Werror (-O0 and -O2, and -fshort-enums
+#      -Wtype-limits), and (none, both, both with
 #      STRATSAMP_GL_DLOPEN) under g++ / clang++ -std=c++98 / c++11 / c++17;
 #   2. STRATSAMP_GL_DLOPEN reads no GL header (the dependency list has no GL/, EGL/ or KHR/) and
 #      needs no GL library to link (only -ldl);
@@ -64,6 +65,9 @@ for m in $modes; do
   job "gcc_$m"     compile gcc $C99 -O2 -Wstack-usage=1024 $f "$B/impl.c"
   job "gcc0_$m"    compile gcc $C99 -O0 $f "$B/impl.c"
   job "clang_$m"   compile clang $C99 -O2 $f "$B/impl.c"
+  # short enums (arm-none-eabi's default): no range check of an ss_kind may be always true
+  job "gccse_$m"   compile gcc $C99 -O2 -fshort-enums -Wtype-limits $f "$B/impl.c"
+  job "clangse_$m" compile clang $C99 -O2 -fshort-enums -Wtype-limits $f "$B/impl.c"
   case $m in osmesa|egl) continue;; esac
   job "gxx98_$m"   compile g++ -std=c++98 $CXXW -O2 $f "$B/impl.cpp"
   job "cxx11_$m"   compile clang++ -std=c++11 $CXXW -O2 $f "$B/impl.cpp"
@@ -108,6 +112,8 @@ for m in $modes; do
   expect_ok "gcc_$m"   "gcc -std=c99 -Werror -O2 -Wstack-usage=1024 (no frame over 1 KB): GL implementation, $f"
   expect_ok "gcc0_$m"  "gcc -std=c99 -Werror -O0: GL implementation, $f"
   expect_ok "clang_$m" "clang -std=c99 -Werror -O2: GL implementation, $f"
+  expect_ok "gccse_$m" "gcc -std=c99 -Werror -fshort-enums -Wtype-limits: GL implementation, $f"
+  expect_ok "clangse_$m" "clang -std=c99 -Werror -fshort-enums -Wtype-limits: GL implementation, $f"
   case $m in osmesa|egl) continue;; esac
   expect_ok "gxx98_$m" "g++ -std=c++98 -Werror: GL implementation, $f"
   expect_ok "cxx11_$m" "clang++ -std=c++11 -Werror: GL implementation, $f"

@@ -90,6 +90,12 @@ refuse sobol 5 6
 refuse sobol 5 --bogus
 refuse random 10 --stats --format bin
 refuse sobol 2147483648
+# an option given twice is bad input, whichever the option
+refuse sobol 5 --seed 1 --seed 2
+refuse sobol 5 --seed 1 --seed 1
+refuse sobol 5 --format bin --format txt
+refuse sobol 5 --stats --stats
+refuse sobol 5 --gl --gl
 # the limit message names this build's cap as a number
 "$ssgen" sobol 2147483648 2>&1 >/dev/null | grep -q 'at most 2147483647'
 check $? "sobol 2147483648: the message does not name the cap 2147483647: $("$ssgen" sobol 2147483648 2>&1)"
@@ -166,6 +172,35 @@ if (ulimit -v 1500000 && "$ssgen" random 1 >/dev/null 2>&1); then
   [ $rc -eq 1 ] && [ ! -s "$T/out" ] && [ "$(wc -l <"$T/err")" -eq 1 ] &&
     grep -q 'out of memory for 2147483647 points' "$T/err"
   check $? "--seed 7 sobol 2147483647 under ulimit -v: exit $rc, stderr '$(cat "$T/err")'"
+else
+  echo "SKIP ssgen: ssgen does not start under ulimit -v 1500000 (a sanitizer build?)"
+fi
+
+# ---- a kind's limit comes before the allocation --------------------------------------------
+# N past a kind's own limit (ss_kind_max_n: Poisson and Bridson 2^27, dartstrat 2^26) is bad
+# input whatever the memory: the same exit 2 and line under 4 GB and 1.5 GB of address space
+# as with none; N within it but too large for the memory is exit 1
+if (ulimit -v 1500000 && "$ssgen" random 1 >/dev/null 2>&1); then
+  limited=0
+  for k in $kinds; do
+    (ulimit -v 4000000; exec "$ssgen" "$k" 2147483647) >"$T/o4" 2>"$T/e4"; r4=$?
+    (ulimit -v 1500000; exec "$ssgen" "$k" 2147483647) >"$T/o1" 2>"$T/e1"; r1=$?
+    if [ $r4 -eq 2 ]; then
+      limited=$((limited + 1))
+      [ $r1 -eq 2 ] && cmp -s "$T/e4" "$T/e1" && [ ! -s "$T/o4" ] && [ ! -s "$T/o1" ] &&
+        grep -q "beyond the limit of $k (at most [0-9]*)" "$T/e4" && [ "$(wc -l <"$T/e4")" -eq 1 ]
+      check $? "$k 2147483647: exit $r4 / $r1 under 4 GB / 1.5 GB, stderr '$(cat "$T/e4")' / '$(cat "$T/e1")'"
+    else
+      [ $r4 -eq 1 ] && [ $r1 -eq 1 ] && grep -q 'out of memory for 2147483647 points' "$T/e4"
+      check $? "$k 2147483647 under 4 GB: exit $r4 / $r1, stderr '$(cat "$T/e4")' (want 1, out of memory)"
+    fi
+  done
+  [ $limited -ge 3 ]; check $? "only $limited kinds refuse 2147483647 by their own limit (Poisson, Bridson, dartstrat)"
+  for a in "poisson 134217729" "bridson 134217729" "dartstrat 67108865"; do
+    (ulimit -v 1500000; exec "$ssgen" $a) >"$T/o1" 2>"$T/e1"; rc=$?
+    [ $rc -eq 2 ] && grep -q "beyond the limit of ${a% *} (at most $(( ${a#* } - 1 )))" "$T/e1"
+    check $? "$a (one past the limit) under 1.5 GB: exit $rc, stderr '$(cat "$T/e1")'"
+  done
 else
   echo "SKIP ssgen: ssgen does not start under ulimit -v 1500000 (a sanitizer build?)"
 fi

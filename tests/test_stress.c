@@ -175,10 +175,10 @@ static void most_square(uint32_t n, uint32_t *nx, uint32_t *ny)
 static int is_pow2(uint32_t n) { return n && !(n & (n - 1u)); }
 static uint32_t log2_floor(uint32_t n) { uint32_t k = 0; while (n >> (k + 1u)) ++k; return k; }
 
+/* the header's word for it, so that no sequence is left out of the prefix check */
 static int is_sequence(ss_kind k)
 {
-    return k == SS_RANDOM || k == SS_PJ || k == SS_PMJ || k == SS_PMJ02 || k == SS_SOBOL ||
-           k == SS_HALTON;
+    return ss_kind_progressive(k);
 }
 
 /* The exact squared distance of two fixed-point points as a 128-bit number (hi, lo), and

@@ -705,6 +705,42 @@ SSDEF int ss_cmj_at(uint32_t seed, uint32_t n, uint32_t i, uint32_t out[2]);
 
 #endif /* STRATSAMP_NO_STRATIFIED */
 /* ---------------------------------------------------------------------------------------------
+   qmc family: declarations (Sobol, Halton, Hammersley)
+
+   Every function writes or returns 32-bit fixed-point coordinates (u / 2^32, in [0,1)); the
+   float form is ss_generate's (top 24 bits). The batch forms return n or a negative ss_result
+   (SS_ERR_NULL, SS_ERR_COUNT for n = 0, SS_ERR_TOO_LARGE for n > 2^31 - 1, SS_ERR_NOMEM when
+   Halton's scratch of 8 min(n, 3^7) + 1093 bytes cannot be had, for n > 256); the _at forms
+   return SS_OK or SS_ERR_NULL (and SS_ERR_COUNT / SS_ERR_TOO_LARGE for Hammersley's n, i).
+   The sequences (Sobol, Halton) are functions of (seed, i) alone: the first n points of a
+   longer run are the same points. Hammersley is a point SET that depends on n.
+   ------------------------------------------------------------------------------------------- */
+#ifndef STRATSAMP_NO_QMC
+
+/* Owen-scrambled Sobol (0,2)-sequence: point i of the sequence of `seed`, any i < 2^32.
+   Every aligned block of 2^k points (so every power-of-two prefix) is a (0,k,2)-net. */
+SSDEF int ss_sobol_at(uint32_t seed, uint32_t i, uint32_t out[2]);
+/* The first n points (what ss_generate(SS_SOBOL, seed, n, ...) gives). */
+SSDEF int ss_sobol_u32(uint32_t seed, uint32_t n, uint32_t *xy);
+/* The same with the index Owen-shuffled first (Burley 2020): a differently ordered sequence
+   whose power-of-two prefixes are still (0,k,2)-nets. */
+SSDEF int ss_sobol_shuffled_at(uint32_t seed, uint32_t i, uint32_t out[2]);
+SSDEF int ss_sobol_shuffled_u32(uint32_t seed, uint32_t n, uint32_t *xy);
+
+/* Scrambled Halton sequence, bases 2 and 3: point i of the sequence of `seed`, any i. Every
+   prefix of 2^a * 3^b points (b <= 15) has exactly one point in each cell of the 2^a x 3^b
+   grid, in the fixed-point and in the float output. */
+SSDEF int ss_halton_at(uint32_t seed, uint32_t i, uint32_t out[2]);
+SSDEF int ss_halton_u32(uint32_t seed, uint32_t n, uint32_t *xy);
+
+/* Scrambled Hammersley set of n points: point i has x in the i-th of n equal columns (on the
+   2^-24 grid for n <= 2^24, so floats keep it) and y the Owen-scrambled base-2 radical
+   inverse of i. For n = 2^k it is a (0,k,2)-net. Needs i < n. */
+SSDEF int ss_hammersley_at(uint32_t seed, uint32_t n, uint32_t i, uint32_t out[2]);
+SSDEF int ss_hammersley_u32(uint32_t seed, uint32_t n, uint32_t *xy);
+
+#endif /* STRATSAMP_NO_QMC */
+/* ---------------------------------------------------------------------------------------------
    progressive family: declarations
 
    Progressive sequences: the first n points of a longer run are the same n points, for every
@@ -758,42 +794,6 @@ SSDEF int ss_pmj02bn_u32_scratch(uint32_t seed, uint32_t n, uint32_t *xy, void *
                                  size_t scratch_bytes);
 
 #endif /* STRATSAMP_NO_PROGRESSIVE */
-/* ---------------------------------------------------------------------------------------------
-   qmc family: declarations (Sobol, Halton, Hammersley)
-
-   Every function writes or returns 32-bit fixed-point coordinates (u / 2^32, in [0,1)); the
-   float form is ss_generate's (top 24 bits). The batch forms return n or a negative ss_result
-   (SS_ERR_NULL, SS_ERR_COUNT for n = 0, SS_ERR_TOO_LARGE for n > 2^31 - 1, SS_ERR_NOMEM when
-   Halton's scratch of 8 min(n, 3^7) + 1093 bytes cannot be had, for n > 256); the _at forms
-   return SS_OK or SS_ERR_NULL (and SS_ERR_COUNT / SS_ERR_TOO_LARGE for Hammersley's n, i).
-   The sequences (Sobol, Halton) are functions of (seed, i) alone: the first n points of a
-   longer run are the same points. Hammersley is a point SET that depends on n.
-   ------------------------------------------------------------------------------------------- */
-#ifndef STRATSAMP_NO_QMC
-
-/* Owen-scrambled Sobol (0,2)-sequence: point i of the sequence of `seed`, any i < 2^32.
-   Every aligned block of 2^k points (so every power-of-two prefix) is a (0,k,2)-net. */
-SSDEF int ss_sobol_at(uint32_t seed, uint32_t i, uint32_t out[2]);
-/* The first n points (what ss_generate(SS_SOBOL, seed, n, ...) gives). */
-SSDEF int ss_sobol_u32(uint32_t seed, uint32_t n, uint32_t *xy);
-/* The same with the index Owen-shuffled first (Burley 2020): a differently ordered sequence
-   whose power-of-two prefixes are still (0,k,2)-nets. */
-SSDEF int ss_sobol_shuffled_at(uint32_t seed, uint32_t i, uint32_t out[2]);
-SSDEF int ss_sobol_shuffled_u32(uint32_t seed, uint32_t n, uint32_t *xy);
-
-/* Scrambled Halton sequence, bases 2 and 3: point i of the sequence of `seed`, any i. Every
-   prefix of 2^a * 3^b points (b <= 15) has exactly one point in each cell of the 2^a x 3^b
-   grid, in the fixed-point and in the float output. */
-SSDEF int ss_halton_at(uint32_t seed, uint32_t i, uint32_t out[2]);
-SSDEF int ss_halton_u32(uint32_t seed, uint32_t n, uint32_t *xy);
-
-/* Scrambled Hammersley set of n points: point i has x in the i-th of n equal columns (on the
-   2^-24 grid for n <= 2^24, so floats keep it) and y the Owen-scrambled base-2 radical
-   inverse of i. For n = 2^k it is a (0,k,2)-net. Needs i < n. */
-SSDEF int ss_hammersley_at(uint32_t seed, uint32_t n, uint32_t i, uint32_t out[2]);
-SSDEF int ss_hammersley_u32(uint32_t seed, uint32_t n, uint32_t *xy);
-
-#endif /* STRATSAMP_NO_QMC */
 /* ---------------------------------------------------------------------------------------------
    bluenoise family: declarations (Poisson disk by dart throwing, Bridson, dart-throw stratified)
 
@@ -1083,6 +1083,11 @@ SSDEF int ss_integrate(ss_integrand f, const double *xy, uint32_t n, double *est
 #define SS__STEP SS__INLINE
 #endif
 
+/* the analysis and the square root of rho need libm (section 6) */
+#ifndef STRATSAMP_NO_ANALYSIS
+#include <math.h>
+#endif
+
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -1336,6 +1341,9 @@ SS__INLINE int ss__fits(uint32_t n, size_t elem)
 /* The largest count ss_generate accepts (it returns int), and the argument checks that
    the families' batch and random-access functions share. */
 #define SS__MAX_N 0x7fffffffu
+/* Poisson and Bridson (ss_poisson_radius, the grid), dartstrat (its lattice): their n */
+#define SS__BN_NMAX ((uint32_t)1 << 27)
+#define SS__DS_NMAX ((uint32_t)1 << 26)
 
 SS__INLINE int ss__args_batch(const void *xy, uint32_t n)
 {
@@ -1379,6 +1387,69 @@ SS__INLINE void *ss__alloc(uint64_t bytes)
 SS__INLINE void ss__free(void *p)
 {
     if (p) STRATSAMP_FREE(p);
+}
+
+/* Cells: the core's ss__cell_point (lower bound on the 2^-24 grid, exact upper bound; see
+   there) is the reference, with two 64-bit divisions. ss__fcell_* give the same bits with one
+   64-bit product per bound: the quotient floor(c * 2^32 / m) is estimated with
+   rcp = floor((2^64 - 1) / m), at most 1 low (c * rcp >= c * 2^64 / m - c, c < 2^32), and
+   corrected by the remainder; the next bound follows from 2^32 = a * m + b. */
+typedef struct ss__fcell {
+    uint64_t rcp, a, round;
+    uint32_t m, b;
+    unsigned k; /* m = 2^k, or 99 when m is not a power of two */
+} ss__fcell;
+
+SS__INLINE void ss__fcell_init(ss__fcell *f, uint32_t m)
+{
+    f->k = 99u;
+    if ((m & (m - 1u)) == 0) {
+        f->k = 0;
+        while (((uint32_t)1 << f->k) < m) ++f->k;
+    }
+    f->m = m;
+    f->rcp = (~(uint64_t)0) / m;
+    f->a = ((uint64_t)1 << 32) / m;
+    f->b = (uint32_t)(((uint64_t)1 << 32) % m);
+    f->round = m <= ((uint32_t)1 << 24) ? 255u : 0u;
+}
+
+/* q = floor(c * 2^32 / m), *rem = the remainder; c < m. */
+SS__INLINE uint64_t ss__fcell_div(const ss__fcell *f, uint32_t c, uint64_t *rem)
+{
+    uint64_t q = ((uint64_t)c * f->rcp) >> 32;
+    uint64_t r = ((uint64_t)c << 32) - q * f->m;
+    uint64_t g = (uint64_t)(r >= f->m);
+    *rem = r - (f->m & (0u - g));
+    return q + g;
+}
+
+/* From (q, r) of cell c to (q, r) of cell c + 1. */
+SS__INLINE void ss__fcell_step(const ss__fcell *f, uint64_t *q, uint64_t *r)
+{
+    uint64_t r2 = *r + f->b, g = (uint64_t)(r2 >= f->m);
+    *q += f->a + g;
+    *r = r2 - (f->m & (0u - g));
+}
+
+/* The bounds from (q, r) = floor and remainder of c * 2^32 / m. */
+SS__INLINE uint64_t ss__fcell_lo(const ss__fcell *f, uint64_t q, uint64_t r)
+{
+    return (q + (r != 0) + f->round) & ~f->round;
+}
+
+SS__INLINE uint64_t ss__fcell_hi(uint64_t q, uint64_t r)
+{
+    return q + (r != 0);
+}
+
+/* ss__cell_point(c, m, rnd), c < m. */
+SS__INLINE uint32_t ss__fcell_point(const ss__fcell *f, uint32_t c, uint32_t rnd)
+{
+    uint64_t r, q = ss__fcell_div(f, c, &r), lo = ss__fcell_lo(f, q, r), hi;
+    ss__fcell_step(f, &q, &r);
+    hi = ss__fcell_hi(q, r);
+    return (uint32_t)lo + (uint32_t)(((uint64_t)rnd * (hi - lo)) >> 32);
 }
 
 /* Points per block of the batch loops that run over local arrays (stratified, progressive,
@@ -1660,7 +1731,1452 @@ SS__INLINE SS__AVX2 __m256i ss__v_permute(__m256i i, uint32_t w, __m256i p, __m2
     i = _mm256_add_epi32(i, add);
     return _mm256_sub_epi32(i, _mm256_and_si256(lv, _mm256_cmpeq_epi32(_mm256_max_epu32(i, lv), i)));
 }
+/* the 8 lanes of the kernels: a load, shifts by a count, a broadcast, lane indices */
+SS__INLINE SS__AVX2 __m256i ss__v_ld(const uint32_t *p)
+{
+    return _mm256_loadu_si256((const __m256i *)(const void *)p);
+}
+
+SS__INLINE SS__AVX2 __m256i ss__v_srl(__m256i v, uint32_t k) /* k >= 32 gives 0 */
+{
+    return _mm256_srl_epi32(v, _mm_cvtsi32_si128((int)k));
+}
+
+SS__INLINE SS__AVX2 __m256i ss__v_sll(__m256i v, uint32_t k)
+{
+    return _mm256_sll_epi32(v, _mm_cvtsi32_si128((int)k));
+}
+
+SS__INLINE SS__AVX2 __m256i ss__v_u(uint32_t v)
+{
+    return _mm256_set1_epi32((int)v);
+}
+
+SS__INLINE SS__AVX2 __m256i ss__v_index(uint32_t i0)
+{
+    return _mm256_add_epi32(_mm256_set1_epi32((int)i0), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7));
+}
+
 #endif
+/* ---------------------------------------------------------------------------------------------
+   ss_generate: the one dispatch table
+   ------------------------------------------------------------------------------------------- */
+
+typedef int (*ss__genfn)(uint32_t seed, uint32_t n, void *xy);
+typedef int (*ss__atfn)(uint32_t seed, uint32_t n, uint32_t i, uint32_t out[2]);
+
+/* Generated from SS_KIND_LIST. A kind's batch generator ss__gen_<fn> is
+   int f(uint32_t seed, uint32_t n, void *xy): it writes 2n fixed-point words through ss__st,
+   may read them back through ss__ld, and returns the count or a negative ss_result; it is
+   called only with xy != NULL and 1 <= n <= SS__MAX_N. Its random access ss__at_<fn>
+   (access AT) is int f(uint32_t seed, uint32_t n, uint32_t i, uint32_t out[2]): point i of
+   the n-point set exactly as the batch writes it, called only with out != NULL and
+   i < n <= SS__MAX_N. A family compiled out leaves 0 in both tables. */
+#define SS__IF_CORE(x) x
+#ifdef STRATSAMP_NO_STRATIFIED
+#define SS__IF_STRATIFIED(x) 0
+#else
+#define SS__IF_STRATIFIED(x) x
+#endif
+#ifdef STRATSAMP_NO_PROGRESSIVE
+#define SS__IF_PROGRESSIVE(x) 0
+#else
+#define SS__IF_PROGRESSIVE(x) x
+#endif
+#ifdef STRATSAMP_NO_QMC
+#define SS__IF_QMC(x) 0
+#else
+#define SS__IF_QMC(x) x
+#endif
+#ifdef STRATSAMP_NO_BLUENOISE
+#define SS__IF_BLUENOISE(x) 0
+#else
+#define SS__IF_BLUENOISE(x) x
+#endif
+/* SS__DECL_<family>(x): x where the family is compiled in, nothing where it is not */
+#define SS__DECL_CORE(x) x
+#ifdef STRATSAMP_NO_STRATIFIED
+#define SS__DECL_STRATIFIED(x)
+#else
+#define SS__DECL_STRATIFIED(x) x
+#endif
+#ifdef STRATSAMP_NO_PROGRESSIVE
+#define SS__DECL_PROGRESSIVE(x)
+#else
+#define SS__DECL_PROGRESSIVE(x) x
+#endif
+#ifdef STRATSAMP_NO_QMC
+#define SS__DECL_QMC(x)
+#else
+#define SS__DECL_QMC(x) x
+#endif
+#ifdef STRATSAMP_NO_BLUENOISE
+#define SS__DECL_BLUENOISE(x)
+#else
+#define SS__DECL_BLUENOISE(x) x
+#endif
+/* Every kind's generators, declared here from the list: their definitions are in the
+   families' parts, after the spine that calls them. */
+#define SS__PROTO_AT_AT(fn) static int ss__at_##fn(uint32_t seed, uint32_t n, uint32_t i, uint32_t out[2]);
+#define SS__PROTO_AT_BATCH(fn)
+#define SS__PROTO_OUT_FLOAT(fn) static int ss__genf_##fn(uint32_t seed, uint32_t n, void *xy);
+#define SS__PROTO_OUT_WORDS(fn)
+#define SS__KIND_PROTO(kind, name, family, fn, access, order, out, limit)                       \
+    SS__DECL_##family(static int ss__gen_##fn(uint32_t seed, uint32_t n, void *xy);             \
+                      SS__PROTO_AT_##access(fn) SS__PROTO_OUT_##out(fn))
+SS_KIND_LIST(SS__KIND_PROTO)
+#undef SS__KIND_PROTO
+#define SS__ACCESS_AT(fn) ss__at_##fn
+#define SS__ACCESS_BATCH(fn) 0
+#define SS__OUT_FLOAT(fn) ss__genf_##fn
+#define SS__OUT_WORDS(fn) 0
+/* bit 0: a sequence (any index); bit 1: the padding permutes the indices */
+#define SS__ORDER_SEQ 3u
+#define SS__ORDER_IID 1u
+#define SS__ORDER_SET 2u
+#define SS__ORDER_SHUF 0u
+
+#define SS__KIND_GEN(kind, name, family, fn, access, order, out, limit) SS__IF_##family(ss__gen_##fn),
+static const ss__genfn ss__gen_table[SS_KIND_COUNT] = {SS_KIND_LIST(SS__KIND_GEN)};
+#undef SS__KIND_GEN
+#define SS__KIND_AT(kind, name, family, fn, access, order, out, limit) \
+    SS__IF_##family(SS__ACCESS_##access(fn)),
+static const ss__atfn ss__at_table[SS_KIND_COUNT] = {SS_KIND_LIST(SS__KIND_AT)};
+#undef SS__KIND_AT
+#define SS__KIND_GENF(kind, name, family, fn, access, order, out, limit) SS__IF_##family(SS__OUT_##out(fn)),
+static const ss__genfn ss__genf_table[SS_KIND_COUNT] = {SS_KIND_LIST(SS__KIND_GENF)};
+#undef SS__KIND_GENF
+#define SS__KIND_NAME(kind, name, family, fn, access, order, out, limit) name,
+static const char *const ss__kind_names[SS_KIND_COUNT] = {SS_KIND_LIST(SS__KIND_NAME)};
+#undef SS__KIND_NAME
+#define SS__KIND_ORDER(kind, name, family, fn, access, order, out, limit) SS__ORDER_##order,
+static const unsigned char ss__kind_order[SS_KIND_COUNT] = {SS_KIND_LIST(SS__KIND_ORDER)};
+#undef SS__KIND_ORDER
+#define SS__KIND_LIMIT(kind, name, family, fn, access, order, out, limit) SS__IF_##family(limit),
+static const uint32_t ss__kind_limit[SS_KIND_COUNT] = {SS_KIND_LIST(SS__KIND_LIMIT)};
+#undef SS__KIND_LIMIT
+
+/* A kind in range, tested on uint32_t: with -fshort-enums the enum may be unsigned, where
+   "kind < 0" is always false. */
+SS__INLINE int ss__kind_ok(ss_kind kind)
+{
+    return (uint32_t)kind < (uint32_t)SS_KIND_COUNT;
+}
+
+/* strcmp(a, b) == 0, without <string.h> */
+SS__INLINE int ss__streq(const char *a, const char *b)
+{
+    while (*a && *a == *b) ++a, ++b;
+    return *a == *b;
+}
+
+SSDEF const char *ss_kind_name(ss_kind kind)
+{
+    if (!ss__kind_ok(kind)) return NULL;
+    return ss__kind_names[kind];
+}
+
+SSDEF int ss_kind_from_name(const char *name, ss_kind *kind)
+{
+    uint32_t k;
+    if (!name || !kind) return SS_ERR_NULL;
+    for (k = 0; k < (uint32_t)SS_KIND_COUNT; ++k)
+        if (ss__streq(name, ss__kind_names[k])) {
+            *kind = (ss_kind)k;
+            return SS_OK;
+        }
+    return SS_ERR_KIND;
+}
+
+SSDEF int ss_kind_available(ss_kind kind)
+{
+    if (!ss__kind_ok(kind)) return 0;
+    return ss__gen_table[kind] != 0;
+}
+
+SSDEF int ss_kind_random_access(ss_kind kind)
+{
+    if (!ss__kind_ok(kind)) return 0;
+    return ss__at_table[kind] != 0;
+}
+
+SSDEF int ss_kind_progressive(ss_kind kind)
+{
+    if (!ss__kind_ok(kind)) return 0;
+    return (ss__kind_order[kind] & 1u) != 0u;
+}
+
+SSDEF uint32_t ss_kind_max_n(ss_kind kind)
+{
+    return ss__kind_ok(kind) ? ss__kind_limit[kind] : 0u;
+}
+
+/* ---------------------------------------------------------------------------------------------
+   Padding
+   ------------------------------------------------------------------------------------------- */
+
+SSDEF uint32_t ss_pad_seed(uint32_t seed, uint32_t dim)
+{
+    return dim ? ss__key(seed ^ 0x2545f491u, dim) : seed;
+}
+
+/* ceil(log2 n) for n >= 1 */
+SS__INLINE uint32_t ss__log2_ceil(uint32_t n)
+{
+    uint32_t m = 0;
+    while (m < 32u && ((n - 1u) >> m) != 0u) ++m;
+    return m;
+}
+
+/* The Owen scramble of the low m bits of j (1 <= m <= 32) with the pre-hashed seed h: bit b
+   of the result depends only on bits b..m-1 of j, so aligned 2^k blocks map onto aligned
+   2^k blocks. */
+SS__INLINE uint32_t ss__owen_low(uint32_t j, uint32_t m, uint32_t h)
+{
+    return ss__reverse(ss__owen_rev(ss__reverse(j << (32u - m)), h)) >> (32u - m);
+}
+
+/* The pre-hashed keys of dimension dim's index order (SEQ kinds): the Owen scramble of the
+   low m bits, and that of the bits above them. */
+SS__INLINE uint32_t ss__pad_owen_key(uint32_t seed, uint32_t dim)
+{
+    return ss__owen_seed(ss__key(ss_pad_seed(seed, dim), 0x7fffffffu));
+}
+
+SS__INLINE uint32_t ss__pad_high_key(uint32_t seed, uint32_t dim)
+{
+    return ss__owen_seed(ss__key(ss_pad_seed(seed, dim), 0x7ffffffdu));
+}
+
+/* floor(log2 x) for x >= 1 */
+SS__INLINE uint32_t ss__log2_floor(uint32_t x)
+{
+    uint32_t r = 0;
+    if (x >> 16) { x >>= 16; r += 16u; }
+    if (x >> 8) { x >>= 8; r += 8u; }
+    if (x >> 4) { x >>= 4; r += 4u; }
+    if (x >> 2) { x >>= 2; r += 2u; }
+    if (x >> 1) r += 1u;
+    return r;
+}
+
+/* SEQ order, m = ceil(log2 n), h and hh the pre-hashed keys. Index i < n goes to the Owen
+   scramble of its m bits, walked until it lands below n (for n = 2^m no walk: aligned blocks
+   go to aligned blocks); n <= i < 2^m stays. From 2^m on, the low m bits go through the same
+   scramble and the block number q = i >> m >= 1 to another block of its octave
+   [2^k, 2^(k+1)), k = floor(log2 q), by the Owen scramble of its k low bits: every
+   power-of-two prefix of at least 2^m indices maps onto itself (the same prefix of the
+   sequence, in another order), while two dimensions visit the blocks in unrelated orders. */
+SS__INLINE uint32_t ss__pad_seq(uint32_t n, uint32_t m, uint32_t h, uint32_t hh, uint32_t i)
+{
+    uint32_t mask = m < 32u ? ((uint32_t)1 << m) - 1u : 0xffffffffu, j;
+    if (i >= n) {
+        uint32_t q, k;
+        if (i <= mask) return i;
+        q = i >> m;
+        k = ss__log2_floor(q);
+        if (k) q = ((uint32_t)1 << k) | ss__owen_low(q ^ ((uint32_t)1 << k), k, hh);
+        return m ? (q << m) | ss__owen_low(i & mask, m, h) : q;
+    }
+    if (m == 0u) return i;
+    j = i;
+    do j = ss__owen_low(j, m, h);
+    while (j >= n);
+    return j;
+}
+
+/* The index order of one dimension: SEQ kinds the scramble above, SET kinds a Kensler
+   permutation of [0, n) (a hashed bijection: every pairing of two dimensions is as likely),
+   the others (and dimension 0) the identity. */
+typedef struct ss__pad {
+    uint32_t how, n, m, h, hh; /* how: 0 identity, 1 SEQ scramble, 2 SET permutation */
+    ss__perm q;
+} ss__pad;
+
+static void ss__pad_init(ss__pad *p, ss_kind kind, uint32_t seed, uint32_t n, uint32_t dim)
+{
+    uint32_t order = ss__kind_ok(kind) ? ss__kind_order[kind] : SS__ORDER_SHUF;
+    p->how = 0;
+    p->n = n;
+    p->m = p->h = p->hh = 0;
+    ss__perm_init(&p->q, 1u, 0u);
+    if (dim == 0 || n == 0u) return;
+    if (order == SS__ORDER_SEQ) {
+        p->how = 1;
+        p->m = ss__log2_ceil(n);
+        p->h = ss__pad_owen_key(seed, dim);
+        p->hh = ss__pad_high_key(seed, dim);
+    } else if (order == SS__ORDER_SET && n > 1u) {
+        p->how = 2;
+        ss__perm_init(&p->q, n, ss__key(ss_pad_seed(seed, dim), 0x7ffffffeu));
+    }
+}
+
+SS__INLINE uint32_t ss__pad_apply(const ss__pad *p, uint32_t i)
+{
+    if (p->how == 1u) return ss__pad_seq(p->n, p->m, p->h, p->hh, i);
+    if (p->how == 2u && i < p->n) return ss__permute(&p->q, i);
+    return i;
+}
+
+SSDEF uint32_t ss_pad_index(ss_kind kind, uint32_t seed, uint32_t n, uint32_t i, uint32_t dim)
+{
+    ss__pad p;
+    ss__pad_init(&p, kind, seed, n, dim);
+    return ss__pad_apply(&p, i);
+}
+
+SSDEF int ss_sample_u32(ss_kind kind, uint32_t seed, uint32_t n, uint32_t i, uint32_t dim,
+                        uint32_t out[2])
+{
+    if (!ss__kind_ok(kind)) return SS_ERR_KIND;
+    if (!ss__gen_table[kind]) return SS_ERR_DISABLED;
+    if (!ss__at_table[kind]) return SS_ERR_NO_ACCESS;
+    if (!out) return SS_ERR_NULL;
+    if (n == 0) return SS_ERR_COUNT;
+    if (n > SS__MAX_N || (i >= n && !(ss__kind_order[kind] & 1u))) return SS_ERR_TOO_LARGE;
+    return ss__at_table[kind](ss_pad_seed(seed, dim), n, ss_pad_index(kind, seed, n, i, dim),
+                              out);
+}
+
+SSDEF const char *ss_strerror(int code)
+{
+    if (code >= 0) return "success";
+    switch (code) {
+    case SS_ERR_NULL: return "a required pointer is NULL";
+    case SS_ERR_COUNT: return "the count must be at least 1";
+    case SS_ERR_TOO_LARGE: return "a count, grid, index or dimension is beyond its limit";
+    case SS_ERR_KIND: return "not a sampler kind";
+    case SS_ERR_DISABLED: return "this sampler's family was compiled out (STRATSAMP_NO_*)";
+    case SS_ERR_NOMEM: return "out of memory";
+    case SS_ERR_ARG: return "an argument is out of its domain";
+    case SS_ERR_NO_ACCESS: return "this sampler has no random access; generate the whole set";
+    case SS_ERR_UNSUPPORTED: return "this option does not apply to this sampler";
+    default: break;
+    }
+    return "unknown error code";
+}
+
+/* ss_generate's checks, in the order the manual gives them: SS_OK or the error. */
+static int ss__gen_args(ss_kind kind, uint32_t n, const void *xy, size_t elem)
+{
+    if (!ss__kind_ok(kind)) return SS_ERR_KIND;
+    if (!ss__gen_table[kind]) return SS_ERR_DISABLED;
+    if (!xy) return SS_ERR_NULL;
+    if (n == 0) return SS_ERR_COUNT;
+    if (n > ss__kind_limit[kind] || !ss__fits(n, elem)) return SS_ERR_TOO_LARGE;
+    return SS_OK;
+}
+
+static int ss__dispatch(ss_kind kind, uint32_t seed, uint32_t n, void *xy, size_t elem)
+{
+    int e = ss__gen_args(kind, n, xy, elem);
+    if (e != SS_OK) return e;
+    return ss__gen_table[kind](seed, n, xy);
+}
+
+SSDEF int ss_generate_u32(ss_kind kind, uint32_t seed, uint32_t n, uint32_t *xy)
+{
+    return ss__dispatch(kind, seed, n, xy, sizeof(uint32_t));
+}
+
+SSDEF int ss_pad_u32(ss_kind kind, uint32_t seed, uint32_t n, uint32_t dim, uint32_t *xy)
+{
+    unsigned char seen_buf[256], *seen;
+    uint32_t i;
+    ss__pad pad;
+    int r = ss__dispatch(kind, ss_pad_seed(seed, dim), n, xy, sizeof(uint32_t));
+    if (r <= 0 || dim == 0) return r;
+    n = (uint32_t)r; /* Poisson and Bridson may give fewer: permute what there is */
+    ss__pad_init(&pad, kind, seed, n, dim);
+    if (pad.how == 0u) return r;
+    seen = (n <= 8u * sizeof seen_buf) ? seen_buf : (unsigned char *)ss__alloc(((uint64_t)n + 7u) / 8u);
+    if (!seen) return SS_ERR_NOMEM;
+    STRATSAMP_MEMSET(seen, 0, (n + 7u) / 8u);
+    /* xy[i] <- xy[pi(i)], one cycle at a time */
+    for (i = 0; i < n; ++i) {
+        uint32_t j = i, tx, ty;
+        if (seen[i >> 3] & ((uint32_t)1 << (i & 7u))) continue;
+        tx = xy[2u * (size_t)i];
+        ty = xy[2u * (size_t)i + 1u];
+        for (;;) {
+            uint32_t k = ss__pad_apply(&pad, j);
+            seen[j >> 3] |= (unsigned char)((uint32_t)1 << (j & 7u));
+            if (k == i) {
+                xy[2u * (size_t)j] = tx;
+                xy[2u * (size_t)j + 1u] = ty;
+                break;
+            }
+            xy[2u * (size_t)j] = xy[2u * (size_t)k];
+            xy[2u * (size_t)j + 1u] = xy[2u * (size_t)k + 1u];
+            j = k;
+        }
+    }
+    if (seen != seen_buf) ss__free(seen);
+    return r;
+}
+
+SSDEF int ss_generate(ss_kind kind, uint32_t seed, uint32_t n, float *xy)
+{
+    int r;
+    size_t i, m;
+    if (ss__kind_ok(kind) && ss__genf_table[kind]) { /* the kind writes floats itself */
+        r = ss__gen_args(kind, n, xy, sizeof(float));
+        if (r != SS_OK) return r;
+        return ss__genf_table[kind](seed, n, xy);
+    }
+    r = ss__dispatch(kind, seed, n, xy, sizeof(float));
+    if (r <= 0) return r;
+    m = 2u * (size_t)r;
+    for (i = 0; i < m; ++i) {
+        float f = ss__to_float(ss__ld(xy, i));
+        SS__COPY(xy + i, &f, sizeof f);
+    }
+    return r;
+}
+
+SSDEF int ss_generate_d(ss_kind kind, uint32_t seed, uint32_t n, double *xy)
+{
+    int r = ss__dispatch(kind, seed, n, xy, sizeof(double));
+    size_t i;
+    if (r <= 0) return r;
+    /* The words fill the first half of the buffer; widen from the end so that no word is
+       overwritten before it is read (double j covers words 2j and 2j+1, both >= j). */
+    for (i = 2u * (size_t)r; i-- > 0;) {
+        double d = ss__to_double(ss__ld(xy, i));
+        SS__COPY(xy + i, &d, sizeof d);
+    }
+    return r;
+}
+
+#ifndef STRATSAMP_NO_SAMPLER
+/* >>sampler ------------------------------------------------------------------------------------
+   The renderer sampler: the spine (init, start, the fill, the batch kinds' patterns, the
+   tables). Each kind's own steps (its slot constants, its group kernels, portable and AVX2)
+   are in its family's part, under ">>family: the sampler's kernels"; the spine reaches them
+   through ss__smp_ops_table, made from SS_KIND_LIST.
+   ------------------------------------------------------------------------------------------- */
+
+/* A get reads the group of SS__SMP_G slots that holds its slot, made all at once: the slot
+   constants (pattern seed, index order, kind keys) of the current pixel are kept for the first
+   SS__SMP_CSLOTS slots, so a renderer that stays on a pixel pays for them once per pixel. */
+#define SS__SMP_G 8u
+#define SS__SMP_CSLOTS 32u
+#define SS__SMP_NC 15u /* rows at most (PJ's; every other kind has SS__SMP_NC_LESS) */
+#define SS__SMP_NC_LESS 10u
+#define SS__SMP_MAX_SPP 0x1000000u
+#define SS__SMP_EMPTY 0xfffffff8u /* gbase_ of no group: slot - gbase_ >= SS__SMP_G for every
+                                     slot below 2^32 - 8 */
+/* how_ */
+#define SS__SMP_OFF 0u   /* not initialised (or released): gets give 0 */
+#define SS__SMP_AT 1u    /* random access */
+#define SS__SMP_BATCH 2u /* patterns made whole and kept */
+#define SS__SMP_BN 3u    /* blue noise */
+/* The group kernels are compiled twice, as they are and for AVX2 (picked at run time; the
+   same integer steps, so the same bits): their bodies are forced inline into both. */
+#define SS__SMP_BODY SS__STEP
+
+/* A kind's part of the sampler (ss__smp_ops_<fn>, in its family's part). Slot constants are
+   rows of SS__SMP_G lanes, one lane a slot: row 0 the pattern seed, rows 1, 2 the index order
+   (the two Owen keys of a sequence, the permutation's key and rotation of a set), rows 3 and
+   on the kind's own keys. Every pointer but make may be NULL: the spine then does without. */
+typedef struct ss__smp_ops {
+    uint32_t rows; /* rows of slot constants: SS__SMP_NC_LESS, or SS__SMP_NC (PJ) */
+    /* s->kc_ from spp alone (grids, cell steppers, divisors), and s->ff_ (the AVX2 fill) */
+    void (*setup)(ss_sampler *s);
+    /* rows 3 .. rows - 1 of one slot, c[k * SS__SMP_G] (rows 0 .. 2 are there; zeros above) */
+    void (*consts)(const ss_sampler *s, uint32_t *c);
+    /* random access: the points of the group's 8 slots at their padded indices j, as x, y pairs
+       (each exactly ss__at_<fn>(pattern seed, spp, j)) */
+    void (*lanes)(const ss_sampler *s, const uint32_t *c, const uint32_t *j, uint32_t *o);
+    /* blue noise (SS_SAMPLER_BLUE_NOISE): the group's points from ss__smp_bn_index */
+    void (*bn)(const ss_sampler *s, const uint32_t *c, uint32_t *o);
+    /* a cached group taken again on the same pixel (portable fill): what the kind makes ahead */
+    void (*revisit)(ss_sampler *s, uint32_t *c, uint32_t g0);
+    /* batch kinds: a slot's pattern (NULL: the kind's ss__gen_<fn>) */
+    int (*make)(uint32_t seed, uint32_t n, void *xy);
+    /* 1: with the AVX2 kernels each cached group keeps its slots' index orders (ss__smp_ptab) */
+    uint32_t orders;
+#if SS__X86_AVX2
+    /* the same constants, 8 slots at once (0: not for this sampler, the portable ones then) */
+    int (*consts_avx2)(const ss_sampler *s, uint32_t ps, uint32_t g0, uint32_t *c);
+    /* the group with its floats (0: the portable kernel made the words; the caller makes the
+       floats) */
+    int (*group_avx2)(const ss_sampler *s, const uint32_t *c, uint32_t g0, uint32_t *o, float *of);
+    void (*bn_avx2)(const ss_sampler *s, const uint32_t *c, uint32_t *o);
+#endif
+} ss__smp_ops;
+#if SS__X86_AVX2
+#define SS__SMP_OPS_AVX2(consts, group, bn) , consts, group, bn
+#else
+#define SS__SMP_OPS_AVX2(consts, group, bn)
+#endif
+/* the ops of a batch kind: its patterns from make (0: its ss__gen_<fn>) */
+#define SS__SMP_BATCH_OPS(fn, make)                                                            \
+    static const ss__smp_ops *ss__smp_ops_##fn(void)                                          \
+    {                                                                                          \
+        static const ss__smp_ops o = {SS__SMP_NC_LESS, 0, 0, 0, 0, 0, make,                    \
+                                      0 SS__SMP_OPS_AVX2(0, 0, 0)};                            \
+        return &o;                                                                             \
+    }
+
+/* every kind's ops, in ss_kind order (a family compiled out leaves 0) */
+#define SS__KIND_SMP_DECL(kind, name, family, fn, access, order, out, limit) \
+    SS__DECL_##family(static const ss__smp_ops *ss__smp_ops_##fn(void);)
+SS_KIND_LIST(SS__KIND_SMP_DECL)
+#undef SS__KIND_SMP_DECL
+typedef const ss__smp_ops *(*ss__smp_opsfn)(void);
+#define SS__KIND_SMP(kind, name, family, fn, access, order, out, limit) SS__IF_##family(ss__smp_ops_##fn),
+static const ss__smp_opsfn ss__smp_ops_table[SS_KIND_COUNT] = {SS_KIND_LIST(SS__KIND_SMP)};
+#undef SS__KIND_SMP
+
+SS__INLINE const ss__smp_ops *ss__smp_ops_of(uint32_t kind)
+{
+    return ss__smp_ops_table[kind]();
+}
+
+/* The rows of a kind's slot constants (the words of a group: rows x SS__SMP_G) */
+SS__INLINE uint32_t ss__smp_nc(uint32_t kind)
+{
+    return ss__smp_ops_of(kind)->rows;
+}
+
+/* The group just made holds slot `slot` and starts at g0: the gets go on from there. */
+SS__INLINE void ss__smp_took(ss_sampler *s, uint32_t slot, uint32_t g0)
+{
+    s->gk_ = slot - g0;
+    s->gbase_ = g0;
+}
+
+/* The cached constants of the group of slot g0 (g0 < SS__SMP_CSLOTS) of a sampler of `kind` */
+SS__INLINE uint32_t *ss__smp_cgroup(const ss_sampler *s, uint32_t kind, uint32_t g0)
+{
+    return s->consts_ + (size_t)(g0 / SS__SMP_G) * ss__smp_nc(kind) * SS__SMP_G;
+}
+
+/* A kind with orders (ss__smp_ops) at spp = 2^m <= SS__SMP_PMAX: each cached group keeps a
+   table of its slots' index orders on the pixel, 8 16-bit entries (the slots' permuted index)
+   per index, made once the renderer has come back to the group on the pixel three times, and
+   marked by row 9 of the group's constants (1: made). A sample then starts from a load, not
+   from the permutation's chain of multiplies. 64 spp bytes; none where size_t has 16 bits. */
+#if defined(SIZE_MAX) && SIZE_MAX <= 0xffffu
+#define SS__SMP_PMAX 0u
+#else
+#define SS__SMP_PMAX 256u
+#endif
+SS__INLINE uint32_t ss__smp_pwords(ss_kind kind, uint32_t spp)
+{
+    return ss__smp_ops_of((uint32_t)kind)->orders && spp > 1u && (spp & (spp - 1u)) == 0u &&
+                   spp <= SS__SMP_PMAX
+               ? (SS__SMP_CSLOTS / SS__SMP_G) * spp * (SS__SMP_G / 2u)
+               : 0u;
+}
+
+/* The entries of index i of the group of slot g0 */
+SS__INLINE const uint16_t *ss__smp_ptab(const ss_sampler *s, uint32_t g0, uint32_t i)
+{
+    return (const uint16_t *)(const void *)s->ptab_ + ((size_t)(g0 / SS__SMP_G) * s->spp_ + i) * SS__SMP_G;
+}
+
+/* 1 when the group constants c have their table of orders (row 9) */
+SS__INLINE int ss__smp_ptab_made(const uint32_t *c)
+{
+    return c[9u * SS__SMP_G] == 1u;
+}
+
+/* 1 when the cached group g0's extra table (PJ's flips, jittered's orders) is to be made now:
+   the third time the renderer takes the group again on the same pixel, so that a renderer
+   that comes for one or two samples a visit never pays for it (made: it is there already) */
+SS__INLINE int ss__smp_due(ss_sampler *s, int made, uint32_t g0)
+{
+    uint32_t sh = 8u * (g0 / SS__SMP_G), n;
+    if (made) return 0;
+    n = ((s->puse_ >> sh) & 0xffu) + 1u;
+    s->puse_ = (s->puse_ & ~((uint32_t)0xffu << sh)) | (n << sh);
+    return n >= 3u;
+}
+
+/* d[0] = m, d[2], d[3]: a multiplier and shift with (j * d[2]) >> d[3] == j / m for every
+   j < 2^31 (Granlund-Montgomery, as ss__cmj_init's). */
+SS__INLINE void ss__smp_divisor(uint32_t m, uint32_t *d)
+{
+    uint32_t l = 0;
+    while (((uint64_t)1 << l) < m) ++l;
+    d[0] = m;
+    d[3] = 31u + l;
+    d[2] = (uint32_t)(((((uint64_t)1) << d[3]) + m - 1u) / m);
+}
+
+SS__INLINE uint32_t ss__smp_round_seed(uint32_t ps, uint32_t r)
+{
+    return r ? ss__hash(ps + 0x9e3779b9u * r) : ps;
+}
+
+SSDEF uint32_t ss_sampler_pixel_seed(const ss_sampler *s, uint32_t px, uint32_t py, uint32_t r)
+{
+    uint32_t h = s ? s->hseed_ : 0u;
+    return ss__smp_round_seed(ss__hash(ss__hash(h ^ px) + ss__hash(py ^ 0x510e527fu)), r);
+}
+
+/* The order of a slot's indices, as ss_pad_index gives it (d = 0: none). */
+SS__INLINE uint32_t ss__smp_pad(const ss_sampler *s, uint32_t h, uint32_t hh, uint32_t d,
+                                uint32_t i)
+{
+    uint32_t order = ss__kind_order[s->kind_];
+    if (d == 0u) return i;
+    if (order == SS__ORDER_SEQ) return ss__pad_seq(s->spp_, s->m_, h, hh, i);
+    if (order == SS__ORDER_SET && s->spp_ > 1u) {
+        ss__perm q;
+        q.l = s->spp_;
+        q.w = s->pw_;
+        q.p = h;
+        q.add = hh;
+        return ss__permute(&q, i);
+    }
+    return i;
+}
+
+/* The constants of the group of slots g0 .. g0 + 7 of the pixel seed ps (see ss__smp_ops):
+   the pattern seeds and index orders here, the kind's rows from its consts. */
+static void ss__smp_consts(const ss_sampler *s, uint32_t ps, uint32_t g0, uint32_t *c)
+{
+    const ss__smp_ops *ops = ss__smp_ops_of(s->kind_);
+    uint32_t order = ss__kind_order[s->kind_], l, k;
+    for (l = 0; l < SS__SMP_G; ++l) {
+        uint32_t d = g0 + l, c0 = ss_pad_seed(ps, d), c1 = 0, c2 = 0;
+        if (d != 0u) {
+            if (order == SS__ORDER_SEQ) {
+                c1 = ss__pad_owen_key(ps, d);
+                c2 = ss__pad_high_key(ps, d);
+            } else if (order == SS__ORDER_SET && s->spp_ > 1u) {
+                c1 = ss__key(c0, 0x7ffffffeu);
+                c2 = c1 % s->spp_;
+            }
+        }
+        c[l] = c0;
+        c[SS__SMP_G + l] = c1;
+        c[2u * SS__SMP_G + l] = c2;
+        for (k = 3; k < ops->rows; ++k) c[k * SS__SMP_G + l] = 0u;
+        if (ops->consts) ops->consts(s, c + l);
+    }
+}
+
+/* Blue noise: the Morton index of the pixel (the low (32 - m) / 2 bits of each coordinate,
+   x in the even bits) above the sample's m bits, Owen-scrambled as a whole by the slot's key
+   (rows: c[0] the pattern seed, c[1] the key, c[2], c[3] the pre-hashed Owen seeds of x and
+   y of the kind's digital form). */
+SS__INLINE uint32_t ss__smp_bn_bits(uint32_t m)
+{
+    return m + ((32u - m) & ~(uint32_t)1);
+}
+
+static void ss__smp_bn_consts(const ss_sampler *s, uint32_t round, uint32_t g0, uint32_t *c)
+{
+    uint32_t base = ss__hash(s->hseed_ ^ 0x9b05688cu ^ (0x9e3779b9u * round)), l;
+    for (l = 0; l < SS__SMP_G; ++l) {
+        uint32_t c0 = ss_pad_seed(base, g0 + l + 1u);
+        c[l] = c0;
+        c[SS__SMP_G + l] = ss__owen_seed(ss__key(c0, 0x7fffffffu));
+        c[2u * SS__SMP_G + l] = ss__owen_seed(ss__key(c0, 0u));
+        c[3u * SS__SMP_G + l] = ss__owen_seed(ss__key(c0, 1u));
+        c[4u * SS__SMP_G + l] = c[5u * SS__SMP_G + l] = 0u;
+    }
+}
+
+SS__INLINE uint32_t ss__smp_morton(uint32_t x, uint32_t y, uint32_t bits)
+{
+    uint32_t v = 0, b;
+    for (b = 0; b < bits; ++b) {
+        v |= ((x >> b) & 1u) << (2u * b);
+        v |= ((y >> b) & 1u) << (2u * b + 1u);
+    }
+    return v;
+}
+
+/* Blue noise: index g of slot l's sequence, from the scramble of the pixel's index bits */
+SS__INLINE uint32_t ss__smp_bn_index(const ss_sampler *s, const uint32_t *c, uint32_t l)
+{
+    return ss__reverse(ss__owen_rev(s->rev_, c[SS__SMP_G + l])) >> (32u - ss__smp_bn_bits(s->m_));
+}
+
+/* The group in blue-noise mode: the kind's (the flag needs one that has bn) */
+static void ss__smp_bn_group(const ss_sampler *s, const uint32_t *c, uint32_t *o)
+{
+    const ss__smp_ops *ops = ss__smp_ops_of(s->kind_);
+    uint32_t l;
+    if (ops->bn) {
+        ops->bn(s, c, o);
+        return;
+    }
+    for (l = 0; l < 2u * SS__SMP_G; ++l) o[l] = 0u;
+}
+
+/* Batch kinds: the pattern entry of slot d (2 tag words, then 2 spp point words). */
+SS__INLINE size_t ss__smp_entry_words(uint32_t spp)
+{
+    return 2u + 2u * (size_t)spp;
+}
+
+/* Makes the slot's pattern: the kind's make (ss_generate's points of the pattern seed, by
+   default); a Poisson or Bridson set short of spp points is completed by further sets of the
+   same kind, each made for the count still missing (a few rounds; independent random points if
+   one ever fails). */
+static int ss__smp_make(const ss_sampler *s, uint32_t seed, uint32_t *w)
+{
+    uint32_t spp = s->spp_, have = 0, round = 0;
+    int (*make)(uint32_t, uint32_t, void *) = ss__smp_ops_of(s->kind_)->make;
+    int err = SS_OK;
+    if (!make) make = ss__gen_table[s->kind_];
+    while (have < spp) {
+        uint32_t rs = round ? ss__hash(seed + 0x632be5abu * round) : seed;
+        int r = make(rs, spp - have, w + 2u * (size_t)have);
+        if (r < 0 && err == SS_OK) err = r;
+        if (r <= 0 || ++round > 64u) break;
+        have += (uint32_t)r;
+    }
+    if (have < spp) {
+        uint32_t kx = ss__key(seed, 0x5eedu), ky = ss__key(seed, 0x5eeeu), i;
+        for (i = have; i < spp; ++i) {
+            w[2u * (size_t)i] = ss__rand(kx, i);
+            w[2u * (size_t)i + 1u] = ss__rand(ky, i);
+        }
+    }
+    return err;
+}
+
+/* Grows the pattern entries to hold slot d (STRATSAMP_MALLOC mode); 0 when it cannot. */
+static int ss__smp_grow(ss_sampler *s, uint32_t d)
+{
+    size_t ew = ss__smp_entry_words(s->spp_);
+    uint32_t want = s->ncache_ ? s->ncache_ : 8u, i;
+    uint32_t *nc;
+    while (want <= d && want < s->ccap_) want *= 2u;
+    if (want > s->ccap_) want = s->ccap_;
+    if (want <= s->ncache_ || (size_t)want > ((size_t)-1) / (ew * sizeof(uint32_t))) return 0;
+    nc = (uint32_t *)ss__alloc((size_t)want * ew * sizeof(uint32_t));
+    if (!nc) return 0;
+    if (s->ncache_) STRATSAMP_MEMCPY(nc, s->cache_, (size_t)s->ncache_ * ew * sizeof(uint32_t));
+    for (i = s->ncache_; i < want; ++i) nc[(size_t)i * ew] = nc[(size_t)i * ew + 1u] = 0u;
+    for (i = s->ncache_; i < want; ++i) nc[(size_t)i * ew + 1u] = 0xffffffffu; /* no slot */
+    ss__free(s->cache_);
+    s->cache_ = nc;
+    s->ncache_ = want;
+    return 1;
+}
+
+static void ss__smp_batch_point(ss_sampler *s, const uint32_t *c, uint32_t d, uint32_t out[2])
+{
+    size_t ew = ss__smp_entry_words(s->spp_);
+    uint32_t *e, j;
+    if (d >= s->ncache_ && s->mem_ && s->ncache_ < s->ccap_) ss__smp_grow(s, d);
+    if (s->ncache_ == 0u) { /* no memory at all: independent random points */
+        out[0] = ss__rand(ss__key(c[0], 0x5eedu), s->pidx_);
+        out[1] = ss__rand(ss__key(c[0], 0x5eeeu), s->pidx_);
+        s->status_ = SS_ERR_NOMEM;
+        return;
+    }
+    e = s->cache_ + (size_t)(d % s->ncache_) * ew;
+    if (e[0] != s->pseed_ || e[1] != d) {
+        int r = ss__smp_make(s, c[0], e + 2);
+        e[0] = s->pseed_;
+        e[1] = d;
+        if (r < 0) s->status_ = r;
+    }
+    j = ss__smp_pad(s, c[SS__SMP_G], c[2u * SS__SMP_G], d, s->pidx_);
+    out[0] = e[2u + 2u * (size_t)j];
+    out[1] = e[3u + 2u * (size_t)j];
+}
+
+/* Random access: the index stage of the group (each slot's padded index, the steps of
+   ss__pad_seq written as fixed-count loops over the lanes with the keys precomputed, which
+   compilers vectorise), then the kind's lanes. */
+SS__SMP_BODY void ss__smp_at_group(const ss_sampler *s, const uint32_t *c, uint32_t g0,
+                                   uint32_t *o)
+{
+    const ss__smp_ops *ops = ss__smp_ops_of(s->kind_);
+    uint32_t j[SS__SMP_G], l, i = s->pidx_, m = s->m_;
+    if (s->ixhow_ == 1u || s->ixhow_ == 2u) { /* SEQ, spp = 2^m: ss__pad_seq without walks */
+        uint32_t rl = s->rev_, rq = s->revq_, k = s->qk_;
+        uint32_t qb = (uint32_t)1 << k;
+        for (l = 0; l < SS__SMP_G; ++l)
+            j[l] = ss__top_bits(ss__reverse(ss__owen_rev(rl, c[SS__SMP_G + l])), m);
+        if (s->ixhow_ == 2u) {
+            for (l = 0; l < SS__SMP_G; ++l) {
+                uint32_t hi = ss__top_bits(ss__reverse(ss__owen_rev(rq, c[2u * SS__SMP_G + l])), k);
+                j[l] |= (k ? (qb | hi) : 1u) << m;
+            }
+        }
+        if (g0 == 0u) j[0] = i;
+    } else {
+        for (l = 0; l < SS__SMP_G; ++l)
+            j[l] = ss__smp_pad(s, c[SS__SMP_G + l], c[2u * SS__SMP_G + l], g0 + l, i);
+    }
+    if (ops->lanes) {
+        ops->lanes(s, c, j, o);
+        return;
+    }
+    for (l = 0; l < SS__SMP_G; ++l) ss__at_table[s->kind_](c[l], s->spp_, j[l], o + 2u * l);
+}
+
+/* kept out of ss__smp_fill (which holds two constant blocks of its own), so that neither
+   frame passes 1 KB on 8-bit targets */
+SS__NOINLINE static void ss__smp_at_group_plain(const ss_sampler *s, const uint32_t *c,
+                                                uint32_t g0, uint32_t *o)
+{
+    ss__smp_at_group(s, c, g0, o);
+}
+
+#if SS__X86_AVX2
+/* The AVX2 side of the spine, for the kinds' AVX2 kernels (ss__smp_ops): the SEQ index stage
+   of spp = 2^m (ixhow_ 1, 2, or 3: the inline start's, from the sampler's table or the index),
+   the `levels` of the index bits it leaves, slot 0's own index, and the fill's short way. */
+SS__SMP_BODY SS__AVX2 int ss__smp_v_seq(const ss_sampler *s, const uint32_t *c, __m256i *jo)
+{
+    uint32_t m = s->m_, ix = s->ixhow_;
+    __m256i h, rl, j, zero = _mm256_setzero_si256();
+    if (ix != 1u && ix != 2u && ix != 3u) return 0;
+    h = ss__v_ld(c + SS__SMP_G);
+    if (ix == 3u && s->qtab_) {
+        j = ss__v_owen_rev_post(ss__v_u(s->qtab_[s->pidx_]), h, ss__v_owen_mul(h));
+    } else {
+        if (ix == 3u)
+            rl = m ? ss__v_rev(ss__v_u((s->pidx_ & (((uint32_t)1 << m) - 1u)) << (32u - m))) : zero;
+        else
+            rl = ss__v_u(s->rev_);
+        j = ss__v_owen_rev(rl, h, ss__v_owen_mul(h));
+    }
+    j = ss__v_rev(j);
+    j = m ? ss__v_srl(j, 32u - m) : zero;
+    if (ix == 2u) {
+        uint32_t k = s->qk_;
+        __m256i hh = ss__v_ld(c + 2u * SS__SMP_G), q;
+        q = ss__v_rev(ss__v_owen_rev(ss__v_u(s->revq_), hh, ss__v_owen_mul(hh)));
+        q = k ? _mm256_or_si256(ss__v_srl(q, 32u - k), ss__v_u((uint32_t)1 << k)) : ss__v_u(1u);
+        j = _mm256_or_si256(j, ss__v_sll(q, m));
+    }
+    *jo = j;
+    return 1;
+}
+
+/* the index bits the SEQ stage's indices have */
+SS__INLINE uint32_t ss__smp_v_levels(const ss_sampler *s)
+{
+    return s->ixhow_ >= 3u ? s->m_ : s->jbits_;
+}
+
+/* slot 0 takes the index itself (dimension 0 keeps the kind's own order) */
+SS__INLINE SS__AVX2 __m256i ss__smp_v_slot0(const ss_sampler *s, __m256i j, uint32_t g0)
+{
+    return g0 == 0u ? _mm256_blend_epi32(j, ss__v_u(s->pidx_), 1) : j;
+}
+
+/* The group of the sampler's kind through its AVX2 kernel, or the portable one (0). */
+SS__AVX2 static int ss__smp_at_group_avx2(const ss_sampler *s, const uint32_t *c,
+                                          uint32_t g0, uint32_t *o, float *of)
+{
+    const ss__smp_ops *ops = ss__smp_ops_of(s->kind_);
+    if (ops->group_avx2) return ops->group_avx2(s, c, g0, o, of);
+    ss__smp_at_group_plain(s, c, g0, o);
+    return 0;
+}
+
+/* The fill's short way for one kind (its AVX2 group kernel a constant, so the fill runs a
+   small function that keeps only the kind's steps): the group of the next slot when its
+   constants are kept, 0 when they are not (ss__smp_fill then does everything). A kind's
+   setup puts it in s->ff_ where ss__smp_fast_ok holds. rows: the kind's; `extra` runs before
+   the kernel, with cs the group's constants (PJ's flips, jittered's orders when due). */
+#define SS__SMP_FASTFILL(name, kernel, rows, s, g0, cs, extra)                                    \
+    SS__AVX2 static int name(ss_sampler *s)                                                      \
+    {                                                                                            \
+        uint32_t g0 = (s->gbase_ + s->gk_) & ~(SS__SMP_G - 1u), *cs;                             \
+        if (g0 >= SS__SMP_CSLOTS || !((s->cvalid_ >> (g0 / SS__SMP_G)) & 1u)) return 0;          \
+        cs = s->consts_ + (size_t)(g0 / SS__SMP_G) * (rows) * SS__SMP_G;                         \
+        extra;                                                                                   \
+        if (!kernel(s, cs, g0, s->grp_, s->grpf_)) return 0;                                     \
+        ss__smp_took(s, s->gbase_ + s->gk_, g0);                                                 \
+        return 1;                                                                                \
+    }
+
+/* ss__key(seed, dim) lane by lane for a vector of dims: ss__hash(ss__hash(seed ^ a) + g (dim + 1)) */
+SS__INLINE SS__AVX2 __m256i ss__v_key_h(__m256i h0, uint32_t dim)
+{
+    return ss__v_hash(_mm256_add_epi32(h0, ss__v_u(0x9e3779b9u * (dim + 1u))));
+}
+
+/* The common rows of ss__smp_consts for 8 slots at once (for the kinds' consts_avx2): c0 the
+   pattern seeds ss_pad_seed(ps, d), h0 their first hash (ss__v_key_h's), d0 the mask of slot 0,
+   and for a sequence (seq) the Owen keys of the index order, stored as rows 0 .. 2. */
+SS__SMP_BODY SS__AVX2 __m256i ss__smp_v_consts_base(uint32_t ps, uint32_t g0, int seq,
+                                                    uint32_t *c, __m256i *d0o)
+{
+    __m256i d = _mm256_add_epi32(ss__v_u(g0), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7));
+    __m256i c0, h0, z = _mm256_setzero_si256(), c1 = z, c2 = z;
+    __m256i d0 = _mm256_cmpeq_epi32(d, z);
+    /* c0 = ss_pad_seed(ps, d): ss__key(ps ^ 0x2545f491, d), ps itself for d = 0 */
+    c0 = ss__v_hash(_mm256_add_epi32(ss__v_u(ss__hash(ps ^ 0x2545f491u ^ 0xa511e9b3u)),
+                                     _mm256_mullo_epi32(ss__v_u(0x9e3779b9u),
+                                                        _mm256_add_epi32(d, ss__v_u(1u)))));
+    c0 = _mm256_blendv_epi8(c0, ss__v_u(ps), d0);
+    h0 = ss__v_hash(_mm256_xor_si256(c0, ss__v_u(0xa511e9b3u)));
+    if (seq) { /* ss__pad_owen_key, ss__pad_high_key: owen seeds of keys 0x7fffffff, 0x7ffffffd */
+        c1 = ss__v_hash(_mm256_xor_si256(ss__v_key_h(h0, 0x7fffffffu), ss__v_u(0x79c68e4au)));
+        c2 = ss__v_hash(_mm256_xor_si256(ss__v_key_h(h0, 0x7ffffffdu), ss__v_u(0x79c68e4au)));
+    }
+    _mm256_storeu_si256((__m256i *)(void *)c, c0);
+    _mm256_storeu_si256((__m256i *)(void *)(c + SS__SMP_G), _mm256_andnot_si256(d0, c1));
+    _mm256_storeu_si256((__m256i *)(void *)(c + 2u * SS__SMP_G), _mm256_andnot_si256(d0, c2));
+    *d0o = d0;
+    return h0;
+}
+
+/* rows 3 .. rows - 1 of the group: r3, r4, r5, then zeros */
+SS__INLINE SS__AVX2 void ss__smp_v_consts_rest(uint32_t *c, uint32_t rows, __m256i r3, __m256i r4,
+                                              __m256i r5)
+{
+    uint32_t k;
+    _mm256_storeu_si256((__m256i *)(void *)(c + 3u * SS__SMP_G), r3);
+    _mm256_storeu_si256((__m256i *)(void *)(c + 4u * SS__SMP_G), r4);
+    _mm256_storeu_si256((__m256i *)(void *)(c + 5u * SS__SMP_G), r5);
+    for (k = 6; k < rows; ++k) _mm256_storeu_si256((__m256i *)(void *)(c + k * SS__SMP_G), _mm256_setzero_si256());
+}
+
+/* ss__smp_consts through the kind's AVX2 form, 0 where it has none for this sampler */
+SS__AVX2 static int ss__smp_consts_avx2(const ss_sampler *s, uint32_t ps, uint32_t g0, uint32_t *c)
+{
+    const ss__smp_ops *ops = ss__smp_ops_of(s->kind_);
+    return ops->consts_avx2 ? ops->consts_avx2(s, ps, g0, c) : 0;
+}
+
+/* Blue noise, AVX2: index g of the 8 slots' sequences (ss__smp_bn_index) */
+SS__INLINE SS__AVX2 __m256i ss__smp_v_bn_index(const ss_sampler *s, const uint32_t *c)
+{
+    __m256i h = ss__v_ld(c + SS__SMP_G);
+    return ss__v_srl(ss__v_rev(ss__v_owen_rev(ss__v_u(s->rev_), h, ss__v_owen_mul(h))),
+                     32u - ss__smp_bn_bits(s->m_));
+}
+
+SS__AVX2 static void ss__smp_bn_group_avx2(const ss_sampler *s, const uint32_t *c, uint32_t *o)
+{
+    const ss__smp_ops *ops = ss__smp_ops_of(s->kind_);
+    if (ops->bn_avx2) ops->bn_avx2(s, c, o);
+    else ss__smp_bn_group(s, c, o);
+}
+#endif
+
+/* 1 when the fill's short way may serve the sampler (a kind's setup then sets s->ff_): the
+   AVX2 kernels, random access, spp = 2^m */
+SS__INLINE int ss__smp_fast_ok(const ss_sampler *s)
+{
+    return s->simd_ && s->how_ == SS__SMP_AT && (s->spp_ & (s->spp_ - 1u)) == 0u;
+}
+
+/* The inline start's index stage, as ss__sampler_start makes it for an index below spp
+   (ixhow_ 3: a sequence at spp = 2^m, 4: any other kind with random access). */
+SS__INLINE void ss__smp_ready(ss_sampler *s)
+{
+    if (s->ixhow_ >= 3u) {
+        uint32_t m = s->m_;
+        s->jbits_ = m;
+        if (s->ixhow_ == 3u) {
+            s->rev_ = m ? ss__reverse((s->pidx_ & (((uint32_t)1 << m) - 1u)) << (32u - m)) : 0u;
+            s->ixhow_ = 1u;
+        } else
+            s->ixhow_ = 0u;
+    }
+}
+
+/* The group of slot `slot` from its constants at w (have: they are made already). */
+static void ss__smp_fill_from(ss_sampler *s, uint32_t slot, uint32_t *w, int have)
+{
+    uint32_t g0 = slot & ~(SS__SMP_G - 1u), l;
+    const uint32_t *cs = w;
+    int fl = 0; /* fl: the kernel wrote grpf_ too */
+    if (!have) {
+        if (s->how_ == SS__SMP_BN) ss__smp_bn_consts(s, s->pidx_, g0, w);
+#if SS__X86_AVX2
+        else if (s->simd_ && ss__smp_consts_avx2(s, s->pseed_, g0, w)) (void)0;
+#endif
+        else ss__smp_consts(s, s->pseed_, g0, w);
+    }
+    if (s->how_ == SS__SMP_AT) {
+#if SS__X86_AVX2
+        if (s->simd_) fl = ss__smp_at_group_avx2(s, cs, g0, s->grp_, s->grpf_);
+        else
+#endif
+            ss__smp_at_group_plain(s, cs, g0, s->grp_);
+    } else if (s->how_ == SS__SMP_BN) {
+#if SS__X86_AVX2
+        if (s->simd_) ss__smp_bn_group_avx2(s, cs, s->grp_);
+        else
+#endif
+            ss__smp_bn_group(s, cs, s->grp_);
+    } else {
+        for (l = 0; l < SS__SMP_G; ++l) /* lane l's constants: (cs + l)[k * SS__SMP_G] */
+            ss__smp_batch_point(s, cs + l, g0 + l, s->grp_ + 2u * l);
+    }
+    if (!fl)
+        for (l = 0; l < SS__SMP_G; ++l) {
+            s->grpf_[l] = ss__to_float(s->grp_[2u * l]);
+            s->grpf_[SS__SMP_G + l] = ss__to_float(s->grp_[2u * l + 1u]);
+        }
+    ss__smp_took(s, slot, g0);
+}
+
+/* A slot past the cached groups: its constants made in a frame of its own, so that the
+   common way's frame (under a batch kind's pattern, the deepest) holds none of them; on an
+   8-bit target that is 480 bytes of its 8 KB */
+SS__NOINLINE static void ss__smp_fill_far(ss_sampler *s, uint32_t slot)
+{
+    uint32_t cl[SS__SMP_NC * SS__SMP_G];
+    ss__smp_fill_from(s, slot, cl, 0);
+}
+
+static void ss__smp_fill(ss_sampler *s)
+{
+    uint32_t slot = s->gbase_ + s->gk_, g0 = slot & ~(SS__SMP_G - 1u), l;
+    ss__smp_ready(s);
+    if (s->how_ == SS__SMP_OFF) {
+        for (l = 0; l < 2u * SS__SMP_G; ++l) {
+            s->grp_[l] = 0u;
+            s->grpf_[l] = 0.0f;
+        }
+        ss__smp_took(s, slot, g0);
+        return;
+    }
+    if (g0 < SS__SMP_CSLOTS && s->consts_) {
+        uint32_t bit = (uint32_t)1 << (g0 / SS__SMP_G);
+        int have = (s->cvalid_ & bit) != 0u;
+        uint32_t *cs = ss__smp_cgroup(s, s->kind_, g0);
+        void (*revisit)(ss_sampler *, uint32_t *, uint32_t) = ss__smp_ops_of(s->kind_)->revisit;
+        s->cvalid_ |= bit;
+        if (have && revisit && s->how_ == SS__SMP_AT) revisit(s, cs, g0);
+        ss__smp_fill_from(s, slot, cs, have);
+    } else {
+        ss__smp_fill_far(s, slot);
+    }
+}
+
+static void ss__smp_clear(ss_sampler *s)
+{
+    STRATSAMP_MEMSET(s, 0, sizeof *s);
+    s->ff_ = 0;
+    s->how_ = SS__SMP_OFF;
+    s->gk_ = SS__SMP_G;
+    s->gbase_ = SS__SMP_EMPTY;
+    s->status_ = SS_OK;
+}
+
+/* The checks of init; SS_OK or the error. */
+static int ss__smp_check(ss_kind kind, uint32_t spp, unsigned flags)
+{
+    if (!ss__kind_ok(kind)) return SS_ERR_KIND;
+    if (!ss__gen_table[kind]) return SS_ERR_DISABLED;
+    if (spp == 0) return SS_ERR_COUNT;
+    if (spp > SS__SMP_MAX_SPP) return SS_ERR_TOO_LARGE;
+    if (flags & ~(unsigned)SS_SAMPLER_BLUE_NOISE) return SS_ERR_ARG;
+    if (flags & SS_SAMPLER_BLUE_NOISE) {
+        if (!ss__smp_ops_of((uint32_t)kind)->bn) return SS_ERR_UNSUPPORTED;
+        if (spp & (spp - 1u)) return SS_ERR_ARG;
+    }
+    return SS_OK;
+}
+
+/* The inline start's table (qtab_): for a sequence with random access at spp = 2^m <=
+   SS__SMP_QMAX, entry i is the first step of the index scramble of sample i, from i alone
+   (ss__owen_rev_pre of the reversed index, as ss__smp_ready makes it): a renderer's sample
+   then starts its index stage from a load, not from a chain of dependent steps. spp words;
+   none where size_t has 16 bits. */
+#if defined(SIZE_MAX) && SIZE_MAX <= 0xffffu
+#define SS__SMP_QMAX 0u
+#else
+#define SS__SMP_QMAX 1024u
+#endif
+SS__INLINE uint32_t ss__smp_qwords(ss_kind kind, uint32_t spp)
+{
+    return ss__at_table[kind] && ss__kind_order[kind] == SS__ORDER_SEQ && (spp & (spp - 1u)) == 0u &&
+                   spp <= SS__SMP_QMAX
+               ? spp
+               : 0u;
+}
+
+/* Words of the constants and of the tables (qtab_, ptab_) */
+SS__INLINE size_t ss__smp_fixed(ss_kind kind, uint32_t spp)
+{
+    return (size_t)SS__SMP_CSLOTS * ss__smp_nc((uint32_t)kind) + ss__smp_qwords(kind, spp) +
+           ss__smp_pwords(kind, spp);
+}
+
+/* The tables the sampler has (after ss__smp_setup), at t: the inline start's, made here, and
+   the room for a kind's orders (with the AVX2 kernels) */
+static void ss__smp_tables(ss_sampler *s, uint32_t *t)
+{
+    uint32_t i, m = s->m_, q = ss__smp_qwords((ss_kind)s->kind_, s->spp_);
+    if (s->how_ != SS__SMP_AT) return;
+    if (q && s->quick_ == 1u) {
+        for (i = 0; i < s->spp_; ++i) t[i] = ss__owen_rev_pre(m ? ss__reverse(i << (32u - m)) : 0u);
+        s->qtab_ = t;
+    }
+    if (ss__smp_pwords((ss_kind)s->kind_, s->spp_) && s->simd_) s->ptab_ = t + q;
+}
+
+/* Bytes of the constants, the table and `slots` pattern entries. */
+static size_t ss__smp_bytes(ss_kind kind, uint32_t spp, uint32_t slots)
+{
+    size_t b = ss__smp_fixed(kind, spp) * sizeof(uint32_t);
+    if (!ss__at_table[kind]) {
+        size_t ew = ss__smp_entry_words(spp) * sizeof(uint32_t);
+        if (slots == 0u || (size_t)slots > (((size_t)-1) - b) / ew) return 0;
+        b += (size_t)slots * ew;
+    }
+    return b;
+}
+
+SSDEF size_t ss_sampler_buffer_size(ss_kind kind, uint32_t spp, unsigned flags, uint32_t slots)
+{
+    size_t b;
+    if (ss__smp_check(kind, spp, flags) != SS_OK) return 0;
+    b = ss__smp_bytes(kind, spp, slots);
+    return b ? b + sizeof(uint32_t) : 0; /* room to align */
+}
+
+/* Fills the fields every mode shares; the memory is placed by the callers. */
+static void ss__smp_setup(ss_sampler *s, ss_kind kind, uint32_t spp, uint32_t seed,
+                          unsigned flags)
+{
+    uint32_t w = spp - 1u;
+    s->kind_ = (uint32_t)kind;
+    s->spp_ = spp;
+    s->seed_ = seed;
+    s->flags_ = (uint32_t)flags;
+    s->m_ = ss__log2_ceil(spp);
+    s->hseed_ = ss__hash(seed ^ 0x6a09e667u);
+    w |= w >> 1;
+    w |= w >> 2;
+    w |= w >> 4;
+    w |= w >> 8;
+    w |= w >> 16;
+    s->pw_ = w;
+    s->how_ = (flags & SS_SAMPLER_BLUE_NOISE) ? SS__SMP_BN
+              : ss__at_table[kind]            ? SS__SMP_AT
+                                              : SS__SMP_BATCH;
+    s->ccap_ = 256u;
+    s->simd_ = (uint32_t)ss__avx2();
+    /* the kind's constants of spp and its fill's short way */
+    STRATSAMP_MEMSET(s->kc_, 0, sizeof s->kc_);
+    s->ff_ = 0;
+    if (ss__smp_ops_of(s->kind_)->setup) ss__smp_ops_of(s->kind_)->setup(s);
+    /* what ss__sampler_start does for an index below spp of the same pixel (round 0), done
+       inline: a sequence at spp = 2^m takes the index stage of ixhow_ 1, every other kind with
+       random access none */
+    s->quick_ = 0;
+    if (s->how_ == SS__SMP_AT)
+        s->quick_ = ss__kind_order[kind] == SS__ORDER_SEQ && (spp & (spp - 1u)) == 0u ? 1u : 2u;
+    s->pok_ = 0;
+    s->cvalid_ = 0;
+    s->puse_ = 0;
+    ss__sampler_start(s, 0, 0, 0);
+}
+
+/* 4-byte aligned start of a caller's buffer */
+SS__INLINE uint32_t *ss__smp_align(void *buf)
+{
+    unsigned char *p = (unsigned char *)buf;
+    while (((size_t)p & (sizeof(uint32_t) - 1u)) != 0u) ++p;
+    return (uint32_t *)(void *)p;
+}
+
+SSDEF int ss_sampler_init(ss_sampler *s, ss_kind kind, uint32_t spp, uint32_t seed,
+                          unsigned flags)
+{
+    int e;
+    if (!s) return SS_ERR_NULL;
+    ss__smp_clear(s);
+    if ((e = ss__smp_check(kind, spp, flags)) != SS_OK) return e;
+    s->mem_ = ss__alloc(ss__smp_fixed(kind, spp) * sizeof(uint32_t));
+    if (!s->mem_) return SS_ERR_NOMEM;
+    s->consts_ = (uint32_t *)s->mem_;
+    ss__smp_setup(s, kind, spp, seed, flags);
+    ss__smp_tables(s, s->consts_ + (size_t)SS__SMP_CSLOTS * ss__smp_nc((uint32_t)kind));
+    if (s->how_ == SS__SMP_BATCH && !ss__smp_grow(s, 0)) {
+        ss_sampler_release(s);
+        return SS_ERR_NOMEM;
+    }
+    return SS_OK;
+}
+
+SSDEF int ss_sampler_init_buffer(ss_sampler *s, ss_kind kind, uint32_t spp, uint32_t seed,
+                                 unsigned flags, void *buf, size_t bytes)
+{
+    size_t fixed, ew;
+    uint32_t *p;
+    int e;
+    if (!s) return SS_ERR_NULL;
+    ss__smp_clear(s);
+    if ((e = ss__smp_check(kind, spp, flags)) != SS_OK) return e;
+    if (!buf) return SS_ERR_NULL;
+    fixed = ss__smp_bytes(kind, spp, 1u) + sizeof(uint32_t);
+    if (bytes < fixed) return SS_ERR_ARG;
+    p = ss__smp_align(buf);
+    bytes -= (size_t)((unsigned char *)p - (unsigned char *)buf);
+    s->consts_ = p;
+    ss__smp_setup(s, kind, spp, seed, flags);
+    ss__smp_tables(s, p + (size_t)SS__SMP_CSLOTS * ss__smp_nc((uint32_t)kind));
+    if (s->how_ == SS__SMP_BATCH) {
+        size_t cb = (size_t)SS__SMP_CSLOTS * ss__smp_nc((uint32_t)kind) * sizeof(uint32_t), n, i;
+        ew = ss__smp_entry_words(spp);
+        n = (bytes - cb) / (ew * sizeof(uint32_t));
+        if (n > 256u) n = 256u;
+        s->cache_ = p + (size_t)SS__SMP_CSLOTS * ss__smp_nc((uint32_t)kind);
+        s->ncache_ = s->ccap_ = (uint32_t)n;
+        for (i = 0; i < n; ++i) {
+            s->cache_[i * ew] = 0u;
+            s->cache_[i * ew + 1u] = 0xffffffffu;
+        }
+    }
+    s->buf_ = buf;
+    s->buf_bytes_ = bytes;
+    return SS_OK;
+}
+
+SSDEF void ss_sampler_release(ss_sampler *s)
+{
+    if (!s) return;
+    if (s->mem_) {
+        ss__free(s->cache_);
+        ss__free(s->mem_);
+    }
+    ss__smp_clear(s);
+}
+
+SSDEF int ss_sampler_status(const ss_sampler *s)
+{
+    if (!s) return SS_ERR_NULL;
+    if (s->how_ == SS__SMP_OFF) return SS_ERR_ARG;
+    return s->status_;
+}
+
+SSDEF void ss__sampler_start(ss_sampler *s, uint32_t px, uint32_t py, uint32_t index)
+{
+    uint32_t r = 0, i = index;
+    if (!s) return;
+    s->gk_ = SS__SMP_G; /* slot 0, past the empty group */
+    s->gbase_ = SS__SMP_EMPTY;
+    if (s->how_ == SS__SMP_OFF) return;
+    if (s->how_ == SS__SMP_BN) {
+        /* the index bits (Morton index above the sample's m bits), reversed for the scramble;
+           the slot constants depend on the round only */
+        uint32_t m = s->m_, kbits = ss__smp_bn_bits(m), mb = (kbits - m) / 2u;
+        uint32_t v = (ss__smp_morton(px, py, mb) << m) | (index & (((uint32_t)1 << m) - 1u));
+        r = index >> m;
+        s->rev_ = ss__reverse(v << (32u - kbits));
+        if (!s->pok_ || r != s->ctag_) {
+            s->cvalid_ = 0;
+            s->puse_ = 0;
+            s->ctag_ = r;
+            s->pok_ = 1;
+        }
+        s->pidx_ = r;
+        return;
+    }
+    if ((ss__kind_order[s->kind_] & 1u) == 0u || s->how_ == SS__SMP_BATCH) {
+        if (i >= s->spp_) { /* sets and batch kinds: round r of the pixel */
+            r = i / s->spp_;
+            i -= r * s->spp_;
+        }
+    }
+    s->ixhow_ = 0;
+    s->jbits_ = s->m_;
+    if (ss__kind_order[s->kind_] == SS__ORDER_SEQ && s->how_ == SS__SMP_AT) {
+        /* the index scramble's reversed inputs, shared by the group's slots */
+        uint32_t m = s->m_, q = m < 32u ? i >> m : 0u, k = q ? ss__log2_floor(q) : 0u;
+        uint32_t mask = ((uint32_t)1 << m) - 1u;
+        if (q) s->jbits_ = m + k + 1u;
+        if (s->spp_ == mask + 1u) {
+            s->ixhow_ = q ? 2u : 1u;
+            s->rev_ = m ? ss__reverse((i & mask) << (32u - m)) : 0u;
+            s->revq_ = k ? ss__reverse((q ^ ((uint32_t)1 << k)) << (32u - k)) : 0u;
+            s->qk_ = k;
+        }
+    }
+    if (!s->pok_ || px != s->px_ || py != s->py_ || r != s->pr_) {
+        uint32_t ps = ss_sampler_pixel_seed(s, px, py, r);
+        s->px_ = px;
+        s->py_ = py;
+        s->pr_ = r;
+        s->pok_ = 1;
+        s->pseed_ = ps;
+        if (ps != s->ctag_) {
+            s->cvalid_ = 0;
+            s->puse_ = 0;
+            s->ctag_ = ps;
+        }
+    }
+    s->pidx_ = i;
+}
+
+/* The gets (ss_get2u, ss_get2f, ss_get1f) are defined inline with the declarations; this is
+   their one call. (A sampler that is not initialised has a group of zeros that ss__smp_fill
+   keeps refilling, so the common path needs no test of its state.) */
+typedef char ss__smp_group_is_8[(SS__SMP_G == 8u && sizeof(((ss_sampler *)0)->grp_) ==
+                                 2u * SS__SMP_G * sizeof(uint32_t)) ? 1 : -1];
+
+/* never inlined: a renderer's loop then holds one plain call, on its rare path (a compiler
+   that inlined the fill's calls there kept the loop's own values in memory) */
+SS__NOINLINE SSDEF void ss__sampler_fill(ss_sampler *s)
+{
+#if SS__X86_AVX2
+    /* the common case first: the AVX2 kernel of a kind it makes whole, the slot's constants
+       kept (ss__smp_fill does the same with every check on the way) */
+    if (s->ff_ && s->ff_(s)) return;
+#endif
+    ss__smp_fill(s);
+}
+
+#endif /* STRATSAMP_NO_SAMPLER */
+
+/* ---------------------------------------------------------------------------------------------
+   Warps
+   ------------------------------------------------------------------------------------------- */
+
+/* Float sine and cosine of t in [-pi/4, pi/4] (Taylor terms to t^9 and t^10: errors below
+   2e-9 and 3e-8, under the float rounding of the result), and a square root by Newton's
+   method: the warps need no libm. */
+SS__INLINE float ss__sin_q(float t)
+{
+    float t2 = t * t;
+    return t + t * t2 * (-1.0f / 6.0f +
+                         t2 * (1.0f / 120.0f + t2 * (-1.0f / 5040.0f + t2 * (1.0f / 362880.0f))));
+}
+
+SS__INLINE float ss__cos_q(float t)
+{
+    float t2 = t * t;
+    return 1.0f + t2 * (-0.5f + t2 * (1.0f / 24.0f +
+                                      t2 * (-1.0f / 720.0f + t2 * (1.0f / 40320.0f))));
+}
+
+/* sqrt(x) for x >= 0: the exponent halved in the bits as a first guess (within 4%), then
+   three Newton steps (quadratic: 6e-4, 2e-7, then the float's rounding). */
+SS__INLINE float ss__sqrtf(float x)
+{
+    uint32_t b;
+    float g;
+    if (!(x > 1e-30f)) return 0.0f; /* also NaN */
+    if (!(x < 1e30f)) return x;
+    SS__COPY(&b, &x, sizeof b);
+    b = 0x1fbd1df5u + (b >> 1);
+    SS__COPY(&g, &b, sizeof g);
+    g = 0.5f * (g + x / g);
+    g = 0.5f * (g + x / g);
+    g = 0.5f * (g + x / g);
+    return g;
+}
+
+/* cos and sin of 2 pi u, u in [0, 1): the octant and a reduced angle in [-pi/4, pi/4]. */
+static void ss__cos_sin_turn(float u, float *c, float *s)
+{
+    float q = u * 4.0f, t;
+    int k = (int)(q + 0.5f); /* nearest quarter turn, 0..4 */
+    float cs, sn;
+    t = (q - (float)k) * 1.5707963267948966f;
+    cs = ss__cos_q(t);
+    sn = ss__sin_q(t);
+    switch (k & 3) {
+    case 0: *c = cs; *s = sn; break;
+    case 1: *c = -sn; *s = cs; break;
+    case 2: *c = -cs; *s = -sn; break;
+    default: *c = sn; *s = -cs; break;
+    }
+}
+
+SSDEF void ss_disk_concentric(const float u[2], float p[2])
+{
+    float a, b, r, t;
+    if (!u || !p) return;
+    a = 2.0f * u[0] - 1.0f;
+    b = 2.0f * u[1] - 1.0f;
+    if (a == 0.0f && b == 0.0f) {
+        p[0] = p[1] = 0.0f;
+        return;
+    }
+    if (a * a > b * b) { /* the wedge |b| < |a|: angle (pi/4) b/a */
+        r = a;
+        t = 0.78539816339744831f * (b / a);
+        p[0] = r * ss__cos_q(t);
+        p[1] = r * ss__sin_q(t);
+    } else { /* angle pi/2 - (pi/4) a/b: cos and sin swap */
+        r = b;
+        t = 0.78539816339744831f * (a / b);
+        p[0] = r * ss__sin_q(t);
+        p[1] = r * ss__cos_q(t);
+    }
+}
+
+SSDEF void ss_hemisphere_cosine(const float u[2], float dir[3])
+{
+    float p[2], z2;
+    if (!u || !dir) return;
+    ss_disk_concentric(u, p);
+    z2 = 1.0f - p[0] * p[0] - p[1] * p[1];
+    dir[0] = p[0];
+    dir[1] = p[1];
+    dir[2] = ss__sqrtf(z2 > 0.0f ? z2 : 0.0f);
+}
+
+/* z uniform (Archimedes: equal heights, equal areas), phi = 2 pi u1 */
+SSDEF void ss_hemisphere_uniform(const float u[2], float dir[3])
+{
+    float z, r2, r, c, s;
+    if (!u || !dir) return;
+    z = u[0];
+    r2 = 1.0f - z * z;
+    r = ss__sqrtf(r2 > 0.0f ? r2 : 0.0f);
+    ss__cos_sin_turn(u[1], &c, &s);
+    dir[0] = r * c;
+    dir[1] = r * s;
+    dir[2] = z;
+}
+
+SSDEF void ss_sphere_uniform(const float u[2], float dir[3])
+{
+    float z, r2, r, c, s;
+    if (!u || !dir) return;
+    z = 1.0f - 2.0f * u[0];
+    r2 = 1.0f - z * z;
+    r = ss__sqrtf(r2 > 0.0f ? r2 : 0.0f);
+    ss__cos_sin_turn(u[1], &c, &s);
+    dir[0] = r * c;
+    dir[1] = r * s;
+    dir[2] = z;
+}
+
+/* Heitz 2019: the half of the square above the diagonal is sheared onto the triangle by
+   halving x, the other half by halving y; both maps have Jacobian 1/2 (equal areas). */
+SSDEF void ss_triangle_uniform(const float u[2], float bary[2])
+{
+    float b0, b1;
+    if (!u || !bary) return;
+    b0 = u[0];
+    b1 = u[1];
+    if (b1 > b0) {
+        b0 *= 0.5f;
+        b1 -= b0;
+    } else {
+        b1 *= 0.5f;
+        b0 -= b1;
+    }
+    bary[0] = b0;
+    bary[1] = b1;
+}
+
+SSDEF float ss_disk_concentric_pdf(void) { return 0.31830988618379067f; }
+SSDEF float ss_hemisphere_cosine_pdf(float cos_theta)
+{
+    return cos_theta > 0.0f ? cos_theta * 0.31830988618379067f : 0.0f;
+}
+SSDEF float ss_hemisphere_uniform_pdf(void) { return 0.15915494309189534f; }
+SSDEF float ss_sphere_uniform_pdf(void) { return 0.079577471545947668f; }
+
 
 /* ---------------------------------------------------------------------------------------------
    Independent random
@@ -1758,8 +3274,71 @@ SSDEF int ss_random_u32(uint32_t seed, uint32_t n, uint32_t *xy)
     return ss__gen_random(seed, n, xy);
 }
 
+#ifndef STRATSAMP_NO_SAMPLER
+/* >>random: the sampler's kernels. Rows 3, 4: the keys of x and y. */
+static void ss__smp_consts_random(const ss_sampler *s, uint32_t *c)
+{
+    (void)s;
+    c[3u * SS__SMP_G] = ss__key(c[0], 0u);
+    c[4u * SS__SMP_G] = ss__key(c[0], 1u);
+}
 
-/* Family implementations, in the order of the declarations. */
+static void ss__smp_lanes_random(const ss_sampler *s, const uint32_t *c, const uint32_t *j, uint32_t *o)
+{
+    uint32_t l;
+    (void)s;
+    for (l = 0; l < SS__SMP_G; ++l) {
+        o[2u * l] = ss__rand(c[3u * SS__SMP_G + l], j[l]);
+        o[2u * l + 1u] = ss__rand(c[4u * SS__SMP_G + l], j[l]);
+    }
+}
+
+#if SS__X86_AVX2
+SS__AVX2 static int ss__smp_consts_avx2_random(const ss_sampler *s, uint32_t ps, uint32_t g0, uint32_t *c)
+{
+    __m256i d0, h0 = ss__smp_v_consts_base(ps, g0, 0, c, &d0);
+    ss__smp_v_consts_rest(c, SS__SMP_NC_LESS, ss__v_key_h(h0, 0u), ss__v_key_h(h0, 1u),
+                          _mm256_setzero_si256());
+    (void)s;
+    return 1;
+}
+
+/* IID: no permutation, every slot at the index itself */
+SS__SMP_BODY SS__AVX2 int ss__smp_gv_random(const ss_sampler *s, const uint32_t *c, uint32_t g0,
+                                            uint32_t *o, float *of)
+{
+    __m256i j = ss__v_u(s->pidx_);
+    (void)g0;
+    ss__v_store_xyf(o, of, ss__v_rand(ss__v_ld(c + 3u * SS__SMP_G), j),
+                    ss__v_rand(ss__v_ld(c + 4u * SS__SMP_G), j));
+    return 1;
+}
+SS__AVX2 static int ss__smp_group_avx2_random(const ss_sampler *s, const uint32_t *c, uint32_t g0,
+                                              uint32_t *o, float *of)
+{
+    return ss__smp_gv_random(s, c, g0, o, of);
+}
+SS__SMP_FASTFILL(ss__smp_ff_random, ss__smp_gv_random, SS__SMP_NC_LESS, s, g0, cs, (void)0)
+#endif
+
+static void ss__smp_setup_random(ss_sampler *s)
+{
+#if SS__X86_AVX2
+    if (ss__smp_fast_ok(s)) s->ff_ = ss__smp_ff_random;
+#else
+    (void)s;
+#endif
+}
+
+static const ss__smp_ops *ss__smp_ops_random(void)
+{
+    static const ss__smp_ops o = {SS__SMP_NC_LESS, ss__smp_setup_random, ss__smp_consts_random,
+                                  ss__smp_lanes_random, 0, 0, 0, 0
+                                  SS__SMP_OPS_AVX2(ss__smp_consts_avx2_random, ss__smp_group_avx2_random, 0)};
+    return &o;
+}
+#endif
+
 #ifndef STRATSAMP_NO_STRATIFIED
 /* ---------------------------------------------------------------------------------------------
    stratified family: implementation
@@ -1860,69 +3439,6 @@ SSDEF int ss_random_u32(uint32_t seed, uint32_t n, uint32_t *xy)
 /* Block loops: the hot loops run over local arrays of SS__ST_B entries and a fixed count, which
    compilers vectorise at -O2; a partial block computes a few values that are not copied out. */
 #define SS__ST_B SS__BLOCK(256u)
-
-/* Cells: the core's ss__cell_point (lower bound on the 2^-24 grid, exact upper bound; see
-   there) is the reference, with two 64-bit divisions. ss__fcell_* give the same bits with one
-   64-bit product per bound: the quotient floor(c * 2^32 / m) is estimated with
-   rcp = floor((2^64 - 1) / m), at most 1 low (c * rcp >= c * 2^64 / m - c, c < 2^32), and
-   corrected by the remainder; the next bound follows from 2^32 = a * m + b. */
-typedef struct ss__fcell {
-    uint64_t rcp, a, round;
-    uint32_t m, b;
-    unsigned k; /* m = 2^k, or 99 when m is not a power of two */
-} ss__fcell;
-
-SS__INLINE void ss__fcell_init(ss__fcell *f, uint32_t m)
-{
-    f->k = 99u;
-    if ((m & (m - 1u)) == 0) {
-        f->k = 0;
-        while (((uint32_t)1 << f->k) < m) ++f->k;
-    }
-    f->m = m;
-    f->rcp = (~(uint64_t)0) / m;
-    f->a = ((uint64_t)1 << 32) / m;
-    f->b = (uint32_t)(((uint64_t)1 << 32) % m);
-    f->round = m <= ((uint32_t)1 << 24) ? 255u : 0u;
-}
-
-/* q = floor(c * 2^32 / m), *rem = the remainder; c < m. */
-SS__INLINE uint64_t ss__fcell_div(const ss__fcell *f, uint32_t c, uint64_t *rem)
-{
-    uint64_t q = ((uint64_t)c * f->rcp) >> 32;
-    uint64_t r = ((uint64_t)c << 32) - q * f->m;
-    uint64_t g = (uint64_t)(r >= f->m);
-    *rem = r - (f->m & (0u - g));
-    return q + g;
-}
-
-/* From (q, r) of cell c to (q, r) of cell c + 1. */
-SS__INLINE void ss__fcell_step(const ss__fcell *f, uint64_t *q, uint64_t *r)
-{
-    uint64_t r2 = *r + f->b, g = (uint64_t)(r2 >= f->m);
-    *q += f->a + g;
-    *r = r2 - (f->m & (0u - g));
-}
-
-/* The bounds from (q, r) = floor and remainder of c * 2^32 / m. */
-SS__INLINE uint64_t ss__fcell_lo(const ss__fcell *f, uint64_t q, uint64_t r)
-{
-    return (q + (r != 0) + f->round) & ~f->round;
-}
-
-SS__INLINE uint64_t ss__fcell_hi(uint64_t q, uint64_t r)
-{
-    return q + (r != 0);
-}
-
-/* ss__cell_point(c, m, rnd), c < m. */
-SS__INLINE uint32_t ss__fcell_point(const ss__fcell *f, uint32_t c, uint32_t rnd)
-{
-    uint64_t r, q = ss__fcell_div(f, c, &r), lo = ss__fcell_lo(f, q, r), hi;
-    ss__fcell_step(f, &q, &r);
-    hi = ss__fcell_hi(q, r);
-    return (uint32_t)lo + (uint32_t)(((uint64_t)rnd * (hi - lo)) >> 32);
-}
 
 /* o[2j + odd] = ss__fcell_point(f, c[j], r[j]) for j < cnt; for m = 2^k the same bits are
    the cell's top k bits and the draw's top 32 - k. */
@@ -2399,6 +3915,977 @@ SSDEF int ss_cmj_at(uint32_t seed, uint32_t n, uint32_t i, uint32_t out[2])
     if (e != SS_OK) return e;
     return ss__at_cmj(seed, n, i, out);
 }
+
+
+#ifndef STRATSAMP_NO_SAMPLER
+/* >>stratified: the sampler's kernels. s->kc_ holds what spp alone decides: the grid, its
+   cell steppers (ss__fcell, kc_[4..13] and kc_[14..23]) and divisor; rows 3 and on the slot's
+   keys (and a permutation's rotations, key % l), as ss__at_<fn> derives them. */
+
+/* Jittered: rows 3, 4 the jitter keys; kc_ the grid nx x ny (kc_[0], its divisor kc_[2..3],
+   kc_[29..30] log2 of a power-of-two grid) and its two cell steppers. */
+static void ss__smp_setup_jittered(ss_sampler *s);
+static void ss__smp_consts_jittered(const ss_sampler *s, uint32_t *c)
+{
+    (void)s;
+    c[3u * SS__SMP_G] = ss__key(c[0], SS__DIM_JIT + 0u);
+    c[4u * SS__SMP_G] = ss__key(c[0], SS__DIM_JIT + 1u);
+}
+
+/* ss__jit_point: cell (j % nx, j / nx), ss__cell_point's bits */
+static void ss__smp_lanes_jittered(const ss_sampler *s, const uint32_t *c, const uint32_t *j, uint32_t *o)
+{
+    ss__fcell fx, fy;
+    uint32_t nx = s->kc_[0], inv = s->kc_[2], ish = s->kc_[3], l;
+    STRATSAMP_MEMCPY(&fx, s->kc_ + 4, sizeof fx);
+    STRATSAMP_MEMCPY(&fy, s->kc_ + 14, sizeof fy);
+    for (l = 0; l < SS__SMP_G; ++l) {
+        uint32_t cy = (uint32_t)(((uint64_t)j[l] * inv) >> ish), cx = j[l] - cy * nx;
+        o[2u * l] = ss__fcell_point(&fx, cx, ss__rand(c[3u * SS__SMP_G + l], j[l]));
+        o[2u * l + 1u] = ss__fcell_point(&fy, cy, ss__rand(c[4u * SS__SMP_G + l], j[l]));
+    }
+}
+
+#if SS__X86_AVX2
+/* (a power-of-two spp, where the rotation p % spp is a mask) */
+SS__AVX2 static int ss__smp_consts_avx2_jittered(const ss_sampler *s, uint32_t ps, uint32_t g0, uint32_t *c)
+{
+    __m256i d0, h0, c1;
+    if (s->spp_ < 2u || (s->spp_ & (s->spp_ - 1u)) != 0u) return 0;
+    h0 = ss__smp_v_consts_base(ps, g0, 0, c, &d0);
+    /* the SET order: the permutation's key and rotation */
+    c1 = ss__v_key_h(h0, 0x7ffffffeu);
+    _mm256_storeu_si256((__m256i *)(void *)(c + SS__SMP_G), _mm256_andnot_si256(d0, c1));
+    _mm256_storeu_si256((__m256i *)(void *)(c + 2u * SS__SMP_G),
+                        _mm256_andnot_si256(d0, _mm256_and_si256(c1, ss__v_u(s->spp_ - 1u))));
+    ss__smp_v_consts_rest(c, SS__SMP_NC_LESS, ss__v_key_h(h0, SS__DIM_JIT + 0u),
+                          ss__v_key_h(h0, SS__DIM_JIT + 1u), _mm256_setzero_si256());
+    return 1;
+}
+
+/* Jittered's orders (ss__smp_ops, ss__smp_ptab): the table of the group g0's orders on the
+   pixel, entry i of slot l the slot's Kensler permutation of i, as the kernel makes it */
+SS__AVX2 static void ss__smp_ptab_make(ss_sampler *s, uint32_t *c, uint32_t g0)
+{
+    uint16_t *t = (uint16_t *)(void *)s->ptab_ + (size_t)(g0 / SS__SMP_G) * s->spp_ * SS__SMP_G;
+    __m256i p = ss__v_ld(c + SS__SMP_G), add = ss__v_ld(c + 2u * SS__SMP_G);
+    uint32_t i;
+    for (i = 0; i < s->spp_; ++i) {
+        __m256i v = ss__v_permute(ss__v_u(i), s->pw_, p, add, s->spp_);
+        /* the 8 words as 16-bit entries (each < spp <= 2^16), in order */
+        v = _mm256_permute4x64_epi64(_mm256_packus_epi32(v, v), 0x08);
+        _mm_storeu_si128((__m128i *)(void *)(t + (size_t)i * SS__SMP_G), _mm256_castsi256_si128(v));
+    }
+    c[9u * SS__SMP_G] = 1u;
+}
+
+/* A power-of-two spp (grid 2^kx x 2^ky: cells are the top bits): the slot's Kensler
+   permutation lane by lane, or its entry in the group's table of orders once made */
+SS__SMP_BODY SS__AVX2 int ss__smp_gv_jittered(const ss_sampler *s, const uint32_t *c, uint32_t g0,
+                                              uint32_t *o, float *of)
+{
+    uint32_t nx = s->kc_[0], kx = s->kc_[29], ky = s->kc_[30];
+    __m256i j, cx, cy, rx, ry;
+    if (s->spp_ < 2u || (s->spp_ & (s->spp_ - 1u)) != 0u) {
+        ss__smp_at_group_plain(s, c, g0, o);
+        return 0;
+    }
+    if (ss__smp_ptab_made(c))
+        j = _mm256_cvtepu16_epi32(_mm_loadu_si128((const __m128i *)(const void *)ss__smp_ptab(s, g0, s->pidx_)));
+    else
+        j = ss__v_permute(ss__v_u(s->pidx_), s->pw_, ss__v_ld(c + SS__SMP_G),
+                          ss__v_ld(c + 2u * SS__SMP_G), s->spp_);
+    j = ss__smp_v_slot0(s, j, g0);
+    cx = _mm256_and_si256(j, ss__v_u(nx - 1u));
+    cy = ss__v_srl(j, kx);
+    rx = ss__v_rand(ss__v_ld(c + 3u * SS__SMP_G), j);
+    ry = ss__v_rand(ss__v_ld(c + 4u * SS__SMP_G), j);
+    ss__v_store_xyf(o, of, _mm256_add_epi32(ss__v_sll(cx, 32u - kx), ss__v_srl(rx, kx)),
+                    _mm256_add_epi32(ss__v_sll(cy, 32u - ky), ss__v_srl(ry, ky)));
+    return 1;
+}
+SS__AVX2 static int ss__smp_group_avx2_jittered(const ss_sampler *s, const uint32_t *c, uint32_t g0,
+                                                uint32_t *o, float *of)
+{
+    return ss__smp_gv_jittered(s, c, g0, o, of);
+}
+/* (its orders made ahead, when they are due) */
+SS__SMP_FASTFILL(ss__smp_ff_jittered, ss__smp_gv_jittered, SS__SMP_NC_LESS, s, g0, cs,
+                 if (s->ptab_ && ss__smp_due(s, ss__smp_ptab_made(cs), g0)) ss__smp_ptab_make(s, cs, g0))
+#endif
+
+static void ss__smp_setup_jittered(ss_sampler *s)
+{
+    ss__fcell f;
+    uint32_t nx, ny;
+    ss__grid(s->spp_, &nx, &ny);
+    ss__smp_divisor(nx, s->kc_);
+    s->kc_[29] = ss__log2_floor(nx); /* for a power-of-two grid (the AVX2 kernel's) */
+    s->kc_[30] = ss__log2_floor(ny);
+    ss__fcell_init(&f, nx);
+    STRATSAMP_MEMCPY(s->kc_ + 4, &f, sizeof f);
+    ss__fcell_init(&f, ny);
+    STRATSAMP_MEMCPY(s->kc_ + 14, &f, sizeof f);
+#if SS__X86_AVX2
+    if (ss__smp_fast_ok(s) && s->spp_ > 1u) s->ff_ = ss__smp_ff_jittered;
+#endif
+}
+
+static const ss__smp_ops *ss__smp_ops_jittered(void)
+{
+    static const ss__smp_ops o = {SS__SMP_NC_LESS, ss__smp_setup_jittered, ss__smp_consts_jittered,
+                                  ss__smp_lanes_jittered, 0, 0, 0, 1
+                                  SS__SMP_OPS_AVX2(ss__smp_consts_avx2_jittered, ss__smp_group_avx2_jittered, 0)};
+    return &o;
+}
+
+/* N-rooks: rows 3, 4 the permutations' keys, 5, 6 their rotations, 7, 8 the jitter keys;
+   kc_[4..13] the 1/spp cell stepper. */
+static void ss__smp_setup_nrooks(ss_sampler *s)
+{
+    ss__fcell f;
+    ss__fcell_init(&f, s->spp_);
+    STRATSAMP_MEMCPY(s->kc_ + 4, &f, sizeof f);
+}
+
+static void ss__smp_consts_nrooks(const ss_sampler *s, uint32_t *c)
+{
+    uint32_t c3 = ss__key(c[0], SS__DIM_NROOKS + 2u), c4 = ss__key(c[0], SS__DIM_NROOKS + 3u);
+    c[3u * SS__SMP_G] = c3;
+    c[4u * SS__SMP_G] = c4;
+    c[5u * SS__SMP_G] = c3 % s->spp_;
+    c[6u * SS__SMP_G] = c4 % s->spp_;
+    c[7u * SS__SMP_G] = ss__key(c[0], SS__DIM_NROOKS + 0u);
+    c[8u * SS__SMP_G] = ss__key(c[0], SS__DIM_NROOKS + 1u);
+}
+
+/* ss__nrooks_point */
+static void ss__smp_lanes_nrooks(const ss_sampler *s, const uint32_t *c, const uint32_t *j, uint32_t *o)
+{
+    ss__fcell f;
+    ss__perm px, py;
+    uint32_t l;
+    STRATSAMP_MEMCPY(&f, s->kc_ + 4, sizeof f);
+    px.l = py.l = s->spp_;
+    px.w = py.w = s->pw_;
+    for (l = 0; l < SS__SMP_G; ++l) {
+        px.p = c[3u * SS__SMP_G + l];
+        py.p = c[4u * SS__SMP_G + l];
+        px.add = c[5u * SS__SMP_G + l];
+        py.add = c[6u * SS__SMP_G + l];
+        o[2u * l] = ss__fcell_point(&f, ss__permute(&px, j[l]), ss__rand(c[7u * SS__SMP_G + l], j[l]));
+        o[2u * l + 1u] = ss__fcell_point(&f, ss__permute(&py, j[l]), ss__rand(c[8u * SS__SMP_G + l], j[l]));
+    }
+}
+
+static const ss__smp_ops *ss__smp_ops_nrooks(void)
+{
+    static const ss__smp_ops o = {SS__SMP_NC_LESS, ss__smp_setup_nrooks, ss__smp_consts_nrooks,
+                                  ss__smp_lanes_nrooks, 0, 0, 0, 0 SS__SMP_OPS_AVX2(0, 0, 0)};
+    return &o;
+}
+
+SS__SMP_BATCH_OPS(mj, 0)
+
+/* CMJ (SHUF: its own point permutation P0 is the order, rows 1, 2): rows 3, 4 P1's key and
+   rotation, 5, 6 P2's, 7, 8 the jitter keys; kc_ the spp-dependent part of ss__cmj_init
+   (m, n2, the divisor, the cell steppers, the permutations' masks; kc_[27..28] log2 of
+   power-of-two cell grids, 99 otherwise). */
+static void ss__smp_consts_cmj(const ss_sampler *s, uint32_t *c)
+{
+    uint32_t c0 = c[0], c1 = ss__key(c0, SS__DIM_CMJ + 2u), c3 = ss__key(c0, SS__DIM_CMJ + 3u);
+    uint32_t c5 = ss__key(c0, SS__DIM_CMJ + 4u);
+    c[SS__SMP_G] = c1;
+    c[2u * SS__SMP_G] = c1 % s->spp_;
+    c[3u * SS__SMP_G] = c3;
+    c[4u * SS__SMP_G] = c3 % s->kc_[0];
+    c[5u * SS__SMP_G] = c5;
+    c[6u * SS__SMP_G] = c5 % s->kc_[1];
+    c[7u * SS__SMP_G] = ss__key(c0, SS__DIM_CMJ + 0u);
+    c[8u * SS__SMP_G] = ss__key(c0, SS__DIM_CMJ + 1u);
+}
+
+/* ss__cmj_point, its state from kc_ and the slot's keys */
+static void ss__smp_lanes_cmj(const ss_sampler *s, const uint32_t *c, const uint32_t *j, uint32_t *o)
+{
+    ss__cmj g;
+    uint32_t l;
+    g.m = s->kc_[0];
+    g.n2 = s->kc_[1];
+    g.inv = s->kc_[2];
+    g.ish = s->kc_[3];
+    STRATSAMP_MEMCPY(&g.fx, s->kc_ + 4, sizeof g.fx);
+    STRATSAMP_MEMCPY(&g.fy, s->kc_ + 14, sizeof g.fy);
+    g.ps.l = s->spp_;
+    g.pc.l = g.m;
+    g.pd.l = g.n2;
+    g.ps.w = s->kc_[24];
+    g.pc.w = s->kc_[25];
+    g.pd.w = s->kc_[26];
+    for (l = 0; l < SS__SMP_G; ++l) {
+        g.ps.p = c[SS__SMP_G + l];
+        g.ps.add = c[2u * SS__SMP_G + l];
+        g.pc.p = c[3u * SS__SMP_G + l];
+        g.pc.add = c[4u * SS__SMP_G + l];
+        g.pd.p = c[5u * SS__SMP_G + l];
+        g.pd.add = c[6u * SS__SMP_G + l];
+        g.kx = c[7u * SS__SMP_G + l];
+        g.ky = c[8u * SS__SMP_G + l];
+        ss__cmj_point(&g, j[l], o + 2u * l);
+    }
+}
+
+#if SS__X86_AVX2
+/* Both cell grids of power-of-two size: P0, then s / m, s % m through P1 and P2 (kc_ as set
+   up), the cells the top bits */
+SS__SMP_BODY SS__AVX2 int ss__smp_gv_cmj(const ss_sampler *s, const uint32_t *c, uint32_t g0,
+                                         uint32_t *o, float *of)
+{
+    uint32_t cm = s->kc_[0], cn2 = s->kc_[1], kfx = s->kc_[27], kfy = s->kc_[28];
+    __m256i inv = ss__v_u(s->kc_[2]), j, sv, b, a, cc, d, lo, hi;
+    __m128i ish = _mm_cvtsi32_si128((int)s->kc_[3]);
+    if (kfx >= 32u || kfy >= 32u) {
+        ss__smp_at_group_plain(s, c, g0, o);
+        return 0;
+    }
+    j = ss__smp_v_slot0(s, ss__v_u(s->pidx_), g0);
+    sv = ss__v_permute(j, s->kc_[24], ss__v_ld(c + SS__SMP_G), ss__v_ld(c + 2u * SS__SMP_G),
+                       s->spp_);
+    /* b = (s * inv) >> ish per lane: the even lanes' 64-bit products, then the odd ones' */
+    lo = _mm256_srl_epi64(_mm256_mul_epu32(sv, inv), ish);
+    hi = _mm256_srl_epi64(_mm256_mul_epu32(_mm256_srli_epi64(sv, 32), inv), ish);
+    b = _mm256_blend_epi32(lo, _mm256_slli_epi64(hi, 32), 0xaa);
+    a = _mm256_sub_epi32(sv, _mm256_mullo_epi32(b, ss__v_u(cm)));
+    cc = ss__v_permute(a, s->kc_[25], ss__v_ld(c + 3u * SS__SMP_G), ss__v_ld(c + 4u * SS__SMP_G), cm);
+    d = ss__v_permute(b, s->kc_[26], ss__v_ld(c + 5u * SS__SMP_G), ss__v_ld(c + 6u * SS__SMP_G), cn2);
+    cc = _mm256_add_epi32(_mm256_mullo_epi32(cc, ss__v_u(cn2)), d);
+    /* ss__fcell_point on grids of 2^k cells: the cell's top k bits, the draw's top 32 - k */
+    ss__v_store_xyf(o, of,
+                    _mm256_add_epi32(ss__v_sll(cc, 32u - kfx),
+                                     ss__v_srl(ss__v_rand(ss__v_ld(c + 7u * SS__SMP_G), sv), kfx)),
+                    _mm256_add_epi32(ss__v_sll(sv, 32u - kfy),
+                                     ss__v_srl(ss__v_rand(ss__v_ld(c + 8u * SS__SMP_G), sv), kfy)));
+    return 1;
+}
+SS__AVX2 static int ss__smp_group_avx2_cmj(const ss_sampler *s, const uint32_t *c, uint32_t g0,
+                                           uint32_t *o, float *of)
+{
+    return ss__smp_gv_cmj(s, c, g0, o, of);
+}
+SS__SMP_FASTFILL(ss__smp_ff_cmj, ss__smp_gv_cmj, SS__SMP_NC_LESS, s, g0, cs, (void)0)
+#endif
+
+static void ss__smp_setup_cmj(ss_sampler *s)
+{
+    ss__cmj g;
+    ss__cmj_init(&g, 0u, s->spp_);
+    s->kc_[0] = g.m;
+    s->kc_[1] = g.n2;
+    s->kc_[2] = g.inv;
+    s->kc_[3] = (uint32_t)g.ish;
+    STRATSAMP_MEMCPY(s->kc_ + 4, &g.fx, sizeof g.fx);
+    STRATSAMP_MEMCPY(s->kc_ + 14, &g.fy, sizeof g.fy);
+    s->kc_[24] = g.ps.w;
+    s->kc_[25] = g.pc.w;
+    s->kc_[26] = g.pd.w;
+    s->kc_[27] = (uint32_t)g.fx.k; /* 2^k cells (99: not a power of two) */
+    s->kc_[28] = (uint32_t)g.fy.k;
+#if SS__X86_AVX2
+    if (ss__smp_fast_ok(s) && s->kc_[27] < 32u && s->kc_[28] < 32u) s->ff_ = ss__smp_ff_cmj;
+#endif
+}
+
+static const ss__smp_ops *ss__smp_ops_cmj(void)
+{
+    static const ss__smp_ops o = {SS__SMP_NC_LESS, ss__smp_setup_cmj, ss__smp_consts_cmj,
+                                  ss__smp_lanes_cmj, 0, 0, 0, 0
+                                  SS__SMP_OPS_AVX2(0, ss__smp_group_avx2_cmj, 0)};
+    return &o;
+}
+#endif /* STRATSAMP_NO_SAMPLER */
+
+#endif
+#ifndef STRATSAMP_NO_QMC
+/* ---------------------------------------------------------------------------------------------
+   qmc family: implementation (Sobol, Halton, Hammersley)
+
+   SOBOL (0,2) WITH HASH-BASED OWEN SCRAMBLING
+     I. M. Sobol', "On the distribution of points in a cube and the approximate evaluation of
+     integrals", USSR Computational Mathematics and Mathematical Physics 7(4):86-112, 1967.
+     A. B. Owen, "Randomly permuted (t,m,s)-nets and (t,s)-sequences", in Monte Carlo and
+     Quasi-Monte Carlo Methods in Scientific Computing, H. Niederreiter and P. J.-S. Shiue
+     (eds.), Lecture Notes in Statistics 106, Springer, 1995, pp. 299-317.
+     B. Burley, "Practical Hash-based Owen Scrambling", Journal of Computer Graphics
+     Techniques (JCGT) 9(4):1-20, 2020.
+     N. Vegdahl, "Building a Better LK Hash", psychopath.io, 2021-01-30 (rev. 2021-05-08): the
+     hash inside ss__owen.
+   The exact definition (the GPU port in stratsamp_gl.h computes the same bits):
+     d0(i) = ss__reverse(i)                                  (van der Corput)
+     d1(i) = XOR over the set bits j of i of V[j], V[0] = 0x80000000, V[j] = V[j-1]^(V[j-1]>>1)
+             (the second Sobol dimension: the Pascal matrix mod 2)
+     x = ss__owen(d0(i), ss__key(S, 0)),  y = ss__owen(d1(i), ss__key(S, 1))
+     shuffled variant: i' = ss__owen(i, ss__key(S, 2)), then the same with i'.
+   Stream dims of the seed: 0 = x scramble, 1 = y scramble, 2 = index shuffle.
+   Guarantee: for every k <= 32 every aligned block [c 2^k, (c+1) 2^k) of indices, so every
+   power-of-two prefix, is a (0,k,2)-net: each elementary interval of area 2^-k of any shape
+   holds exactly one point; in the float output too for k <= 24 (floats keep 24 bits). The
+   shuffled variant maps aligned index blocks onto aligned blocks, so the same holds.
+   Cost: O(1) per point, no tables, random access to any i < 2^32. Used here: the bits of
+   reverse(d1(i)) are the superset-XOR (Moebius) transform of the bits of i, since bit k of
+   V[j] from the top is binomial(j,k) mod 2 = [k subset of j]; five shift-mask-xor steps give
+   it, and ss__owen(d, key) = reverse(owen_rev(reverse(d), h)), so a point costs two hashes,
+   two bit reversals and the transform, in the batch and in random access alike (no
+   count-trailing-zeros stepping is needed, and points are independent, so they vectorize).
+
+   HALTON, BASES 2 AND 3, SCRAMBLED
+     J. H. Halton, "On the efficiency of certain quasi-random sequences of points in evaluating
+     multi-dimensional integrals", Numerische Mathematik 2:84-90, 1960.
+     (Owen 1995 and Burley 2020 as above for the scrambling.)
+   x = ss__owen(ss__reverse(i), ss__key(S, 3)): the Owen-scrambled base-2 radical inverse.
+   y: base-3 digits d_0, d_1, ... of i (d_0 least significant) become the output digits
+   e_0, e_1, ... (e_0 most significant), each by one of the 6 permutations of {0,1,2}:
+     k < 7:       chosen by a hash of (seed, k, i mod 3^k): Owen's nested uniform scrambling
+                  of the leading 7 digits (stream dim 4);
+     7 <= k < 15: chosen by a hash of (seed, i mod 3^7) (one hash gives all 8 choices, stream
+                  dim 5): random digit permutations, drawn anew in each of the 3^7 leading
+                  cells.
+   D = e_0 e_1 ... e_14 (base 3) is the point's cell among 3^15 equal cells. Inside that cell
+   the point is placed by a random tail t = ss__rand(ss__key(S, 6), i) in the range
+   [ceil(D 2^24 / 3^15) 2^-24, (D+1) / 3^15): the lower end is on the 2^-24 grid, so the float
+   rounding of the point stays in the cell, and the cells of 3^b, b <= 15, nest exactly in
+   those of 3^15. All integer arithmetic.
+   Guarantee: every prefix of 2^a 3^b points, b <= 15 (a <= 24 for floats), has exactly one
+   point in each cell [c/2^a, (c+1)/2^a) x [d/3^b, (d+1)/3^b), in the u32 (exact bounds) and
+   the float output (more generally every aligned index block of that length).
+   Cost: O(1) per point in the batch (a table of 3^7 cells' digit contributions, updated each
+   3^7 points; 8 min(n, 3^7) + 1093 bytes of scratch through STRATSAMP_MALLOC for n > 256,
+   at most 18.2 KB), random access about
+   twenty hashes (the ones the batch tabulates).
+
+   HAMMERSLEY
+     J. M. Hammersley, "Monte Carlo methods for solving multivariable problems", Annals of the
+     New York Academy of Sciences 86(3):844-874, 1960.
+   The set of n points: x_i jittered by r = ss__rand(ss__key(S, 7), i) inside column i,
+   x_i = lo + floor(r (hi - lo) / 2^32) with lo = ss__cell_lo(i, n) (on the 2^-24 grid for
+   n <= 2^24) and hi = ceil((i+1) 2^32 / n), the exact column end; y_i = ss__owen(
+   ss__reverse(i), ss__key(S, 8)), the Owen-scrambled base-2 radical inverse.
+   Guarantee: point i lies in the exact column [i/n, (i+1)/n) in the u32 and double output,
+   and in the float output for n <= 2^24 (then also ss__cell_of(x, n) = i); for n = 2^k the set
+   is a (0,k,2)-net (u32 for any k, float for k <= 24): x's top k bits are i and y's top bits
+   an Owen-scrambled bit reversal of i, which is the Owen-scrambled classic net. It is a SET:
+   the points depend on n, and the first m points of the n-point set are not the m-point set.
+   Cost: O(1) per point (two hashes, one bit reversal, column bounds stepped as quotient and
+   remainder), random access in O(1) (one 64-bit division).
+
+   SPEED. The batches work in blocks of 64 points (16 on 32-bit and smaller targets:
+   STRATSAMP_BLOCK) in local arrays; on x86 with GCC or Clang
+   the Sobol and Hammersley blocks also exist as AVX2 code, used when the processor has AVX2
+   (__builtin_cpu_supports). Integer operations only: both give the same bits, and the tests
+   compare them. Define STRATSAMP_NO_SIMD to compile the portable loops alone.
+   ------------------------------------------------------------------------------------------- */
+
+/* The batches work in blocks of SS__QMC_BLOCK points written to a local array by a loop the
+   compiler vectorizes, then copied out. On x86 with GCC or Clang the block loops are also
+   compiled for AVX2 (8 lanes with a native 32-bit multiply) and picked at run time when the
+   processor has it; integer operations only, so both give the same bits (define
+   STRATSAMP_NO_SIMD to keep only the portable loop). */
+#define SS__QMC_BLOCK SS__BLOCK(64u)
+
+/* ---- Halton ---------------------------------------------------------------------------- */
+
+#define SS__H3_7 2187u      /* 3^7 */
+#define SS__H3_8 6561u      /* 3^8 */
+#define SS__H3_15 14348907u /* 3^15 */
+
+/* The 6 permutations of {0,1,2}, three entries each. */
+static const SS__ROM unsigned char ss__perm3[18] = {0, 1, 2, 0, 2, 1, 1, 0, 2, 1, 2, 0, 2, 0, 1, 2, 1, 0};
+
+/* Permutation choice of the node (digit k < 7, prefix p = i mod 3^k). */
+SS__INLINE uint32_t ss__halton_node(uint32_t key, uint32_t k, uint32_t p)
+{
+    return ss__scale(ss__rand(key, p * 8u + k), 6u);
+}
+
+/* The 8 permutation choices of digits 7..14 in the leading cell p7 = i mod 3^7, packed in
+   3-bit fields (field j for digit 7 + j): base-6 digits of a hash, most significant first. */
+SS__INLINE uint32_t ss__halton_low_sels(uint32_t key, uint32_t p7)
+{
+    uint32_t w = ss__rand(key, p7), s = 0, j;
+    for (j = 0; j < 8u; ++j) {
+        uint64_t t = (uint64_t)w * 6u;
+        s |= (uint32_t)(t >> 32) << (3u * j);
+        w = (uint32_t)t;
+    }
+    return s;
+}
+
+/* The point in cell D of 3^15 from the tail draw r: in [ceil(D 2^24/3^15) 256,
+   ceil((D+1) 2^32/3^15)), both bounds exact integer divisions. */
+SS__INLINE uint32_t ss__halton_place(uint32_t dc, uint32_t r)
+{
+    uint32_t lo = (uint32_t)((((uint64_t)dc << 24) + (SS__H3_15 - 1u)) / SS__H3_15) << 8;
+    uint64_t hi = (((uint64_t)(dc + 1u) << 32) + (SS__H3_15 - 1u)) / SS__H3_15;
+    return lo + (uint32_t)(((uint64_t)r * (hi - lo)) >> 32);
+}
+
+/* Point i from the seed's keys: kn the node permutations, kw the low digits' choices, hx
+   the pre-hashed Owen seed of x, kt the tail draws. */
+SS__INLINE void ss__halton_point(uint32_t kn, uint32_t kw, uint32_t hx, uint32_t kt, uint32_t i,
+                                 uint32_t out[2])
+{
+    uint32_t sels, t = i, p = 0, w = 1, dc = 0, k;
+    sels = ss__halton_low_sels(kw, i % SS__H3_7);
+    for (k = 0; k < 15u; ++k) {
+        uint32_t d = t % 3u, s;
+        t /= 3u;
+        s = k < 7u ? ss__halton_node(kn, k, p) : (sels >> (3u * (k - 7u))) & 7u;
+        dc = dc * 3u + ss__perm3[3u * s + d];
+        p += d * w;
+        w *= 3u;
+    }
+    out[0] = ss__reverse(ss__owen_rev(i, hx));
+    out[1] = ss__halton_place(dc, ss__rand(kt, i));
+}
+
+SSDEF int ss_halton_at(uint32_t seed, uint32_t i, uint32_t out[2])
+{
+    if (!out) return SS_ERR_NULL;
+    ss__halton_point(ss__key(seed, 4), ss__key(seed, 5), ss__owen_seed(ss__key(seed, 3)),
+                     ss__key(seed, 6), i, out);
+    return SS_OK;
+}
+
+static int ss__at_halton(uint32_t seed, uint32_t n, uint32_t i, uint32_t out[2])
+{
+    (void)n;
+    return ss_halton_at(seed, i, out);
+}
+
+/* Batch: C[p] is D for the index q 3^7 + p of the current block q (digits 7..14 of the index
+   are q's low 8 base-3 digits, the same for the whole block); going to the next block
+   changes the digits that the base-3 increment of q changes, so C is updated in place. */
+static int ss__gen_halton(uint32_t seed, uint32_t n, void *xy)
+{
+    uint32_t *cell, *sel, hx, kt, i, p, k, m, dq[8];
+    if (n <= 256u) {
+        for (i = 0; i < n; ++i) {
+            uint32_t o[2];
+            ss_halton_at(seed, i, o);
+            ss__st(xy, 2u * (size_t)i, o[0]);
+            ss__st(xy, 2u * (size_t)i + 1u, o[1]);
+        }
+        return (int)n;
+    }
+    /* the leading cells that occur: all 3^7 from n = 3^7 on, else the first n */
+    m = n < SS__H3_7 ? n : SS__H3_7;
+    cell = (uint32_t *)ss__alloc(2u * sizeof(uint32_t) * (uint64_t)m + 1093u);
+    if (!cell) return SS_ERR_NOMEM;
+    sel = cell + m;
+    {
+        /* leading 7 digits: the node permutations of the 3^0 + ... + 3^6 = 1093 nodes */
+        unsigned char *node = (unsigned char *)(sel + m);
+        uint32_t kn = ss__key(seed, 4), kw = ss__key(seed, 5), base = 0, cnt = 1;
+        for (k = 0; k < 7u; ++k) {
+            for (p = 0; p < cnt; ++p) node[base + p] = (unsigned char)ss__halton_node(kn, k, p);
+            base += cnt;
+            cnt *= 3u;
+        }
+        for (p = 0; p < m; ++p) {
+            uint32_t t = p, q = 0, w = 1, dc = 0, j;
+            base = 0;
+            for (k = 0; k < 7u; ++k) {
+                uint32_t d = t % 3u;
+                t /= 3u;
+                dc = dc * 3u + ss__perm3[3u * node[base + q] + d];
+                q += d * w;
+                base += w;
+                w *= 3u;
+            }
+            sel[p] = ss__halton_low_sels(kw, p);
+            for (j = 0; j < 8u; ++j) dc = dc * 3u + ss__perm3[3u * ((sel[p] >> (3u * j)) & 7u)];
+            cell[p] = dc;
+        }
+    }
+    for (k = 0; k < 8u; ++k) dq[k] = 0;
+    hx = ss__owen_seed(ss__key(seed, 3));
+    kt = ss__key(seed, 6);
+    for (i = 0, p = 0; i < n; ++i) {
+        if (p == SS__H3_7) {
+            uint32_t j = 0, wj = SS__H3_8 / 3u; /* digit 7 + j has weight 3^(7 - j) */
+            p = 0;
+            for (;;) {
+                uint32_t od = dq[j], nd = od == 2u ? 0u : od + 1u, c;
+                dq[j] = nd;
+                for (c = 0; c < SS__H3_7; ++c) {
+                    const SS__ROM unsigned char *pm = ss__perm3 + 3u * ((sel[c] >> (3u * j)) & 7u);
+                    cell[c] = cell[c] + wj * pm[nd] - wj * pm[od];
+                }
+                if (nd != 0u || ++j == 8u) break;
+                wj /= 3u;
+            }
+        }
+        ss__st(xy, 2u * (size_t)i, ss__reverse(ss__owen_rev(i, hx)));
+        ss__st(xy, 2u * (size_t)i + 1u, ss__halton_place(cell[p], ss__rand(kt, i)));
+        ++p;
+    }
+    ss__free(cell);
+    return (int)n;
+}
+
+SSDEF int ss_halton_u32(uint32_t seed, uint32_t n, uint32_t *xy)
+{
+    int r = ss__args_batch(xy, n);
+    return r < 0 ? r : ss__gen_halton(seed, n, xy);
+}
+
+
+/* ---- Hammersley ------------------------------------------------------------------------ */
+
+SSDEF int ss_hammersley_at(uint32_t seed, uint32_t n, uint32_t i, uint32_t out[2])
+{
+    int e = ss__args_at(out, n, i);
+    if (e != SS_OK) return e;
+    out[0] = ss__cell_point(i, n, ss__rand(ss__key(seed, 7), i));
+    out[1] = ss__reverse(ss__owen_rev(i, ss__owen_seed(ss__key(seed, 8))));
+    return SS_OK;
+}
+
+static int ss__at_hammersley(uint32_t seed, uint32_t n, uint32_t i, uint32_t out[2])
+{
+    return ss_hammersley_at(seed, n, i, out);
+}
+
+/* Block of the hash draws of x (in the x slots) and the y coordinates of points i0 ..
+   i0 + SS__QMC_BLOCK - 1. */
+static void ss__hamm_block(uint32_t i0, uint32_t kx, uint32_t hy, uint32_t *b)
+{
+    uint32_t j;
+    for (j = 0; j < SS__QMC_BLOCK; ++j) {
+        b[2u * j] = ss__rand(kx, i0 + j);
+        b[2u * j + 1u] = ss__reverse(ss__owen_rev(i0 + j, hy));
+    }
+}
+
+/* The column bounds are stepped as quotient and remainder: for a grid G (2^24 or 2^32),
+   i G + n - 1 = L n + R with 0 <= R < n gives L = ceil(i G / n); adding d points adds
+   d G = A n + B, so L += A + [R + B >= n] and R = (R + B) mod n. All R, B < n < 2^31. */
+#if SS__X86_AVX2
+/* 8 lanes, lane k at point i = i0 + 8t + k. st: L, R of the lo grid (G = 2^(32-sh)), then
+   H, R' of the 2^32 grid (H = ceil(i 2^32 / n)), 8 words each, carried from block to block.
+   c = {n, A8, B8, A8', B8', A1', B1', sh}: 8 G = A8 n + B8, 2^35 = A8' n + B8',
+   2^32 = A1' n + B1'. Needs n >= 2 (a width below 2^32). */
+SS__AVX2 SS__INLINE __m256i ss__v_ge(__m256i a, __m256i b) /* a >= b, unsigned */
+{
+    return _mm256_cmpeq_epi32(_mm256_max_epu32(a, b), a);
+}
+
+SS__AVX2 static void ss__hamm_block_avx2(uint32_t i0, uint32_t kx, uint32_t hy, uint32_t *st,
+                                         const uint32_t *c, uint32_t *b)
+{
+    const __m256i vk = _mm256_set1_epi32((int)kx), vkm = _mm256_set1_epi32((int)((kx >> 1) | 1u));
+    const __m256i vh = _mm256_set1_epi32((int)hy), vhm = _mm256_set1_epi32((int)((hy >> 16) | 1u));
+    const __m256i vc1 = _mm256_set1_epi32((int)0x7feb352du);
+    const __m256i vc2 = _mm256_set1_epi32((int)0x846ca68bu);
+    const __m256i vn = _mm256_set1_epi32((int)c[0]), va8 = _mm256_set1_epi32((int)c[1]);
+    const __m256i vb8 = _mm256_set1_epi32((int)c[2]), va8x = _mm256_set1_epi32((int)c[3]);
+    const __m256i vb8x = _mm256_set1_epi32((int)c[4]), va1x = _mm256_set1_epi32((int)c[5]);
+    const __m256i vb1x = _mm256_set1_epi32((int)c[6]), vhimask = _mm256_set1_epi64x(-((int64_t)1 << 32));
+    const __m128i vsh = _mm_cvtsi32_si128((int)c[7]);
+    __m256i vl = _mm256_loadu_si256((const __m256i *)(const void *)st);
+    __m256i vr = _mm256_loadu_si256((const __m256i *)(const void *)(st + 8));
+    __m256i vhx = _mm256_loadu_si256((const __m256i *)(const void *)(st + 16));
+    __m256i vrx = _mm256_loadu_si256((const __m256i *)(const void *)(st + 24));
+    __m256i iv = ss__v_index(i0);
+    uint32_t j;
+    for (j = 0; j < SS__QMC_BLOCK; j += 8u) {
+        __m256i r, x, lo, w, ge, pe, po;
+        r = _mm256_mullo_epi32(_mm256_xor_si256(iv, vk), vkm); /* ss__rand = lowbias32 of */
+        r = _mm256_xor_si256(r, _mm256_srli_epi32(r, 16));
+        r = _mm256_mullo_epi32(r, vc1);
+        r = _mm256_xor_si256(r, _mm256_srli_epi32(r, 15));
+        r = _mm256_mullo_epi32(r, vc2);
+        r = _mm256_xor_si256(r, _mm256_srli_epi32(r, 16));
+        /* hi = H(i+1) = H + A1' + [R' + B1' >= n] (mod 2^32), lo = L << sh, w = hi - lo */
+        ge = ss__v_ge(_mm256_add_epi32(vrx, vb1x), vn);
+        lo = _mm256_sll_epi32(vl, vsh);
+        w = _mm256_sub_epi32(_mm256_sub_epi32(_mm256_add_epi32(vhx, va1x), ge), lo);
+        /* x = lo + ((r * w) >> 32): the high words of the even and odd lane products */
+        pe = _mm256_srli_epi64(_mm256_mul_epu32(r, w), 32);
+        po = _mm256_and_si256(_mm256_mul_epu32(_mm256_srli_epi64(r, 32), _mm256_srli_epi64(w, 32)),
+                              vhimask);
+        x = _mm256_add_epi32(lo, _mm256_or_si256(pe, po));
+        ss__v_store_xy(b + 2u * j, x, ss__v_rev(ss__v_owen_rev(iv, vh, vhm)));
+        /* every lane 8 points on */
+        vr = _mm256_add_epi32(vr, vb8);
+        ge = ss__v_ge(vr, vn);
+        vr = _mm256_sub_epi32(vr, _mm256_and_si256(ge, vn));
+        vl = _mm256_sub_epi32(_mm256_add_epi32(vl, va8), ge);
+        vrx = _mm256_add_epi32(vrx, vb8x);
+        ge = ss__v_ge(vrx, vn);
+        vrx = _mm256_sub_epi32(vrx, _mm256_and_si256(ge, vn));
+        vhx = _mm256_sub_epi32(_mm256_add_epi32(vhx, va8x), ge);
+        iv = _mm256_add_epi32(iv, _mm256_set1_epi32(8));
+    }
+    _mm256_storeu_si256((__m256i *)(void *)st, vl);
+    _mm256_storeu_si256((__m256i *)(void *)(st + 8), vr);
+    _mm256_storeu_si256((__m256i *)(void *)(st + 16), vhx);
+    _mm256_storeu_si256((__m256i *)(void *)(st + 24), vrx);
+}
+#endif
+
+/* Batch: the same bits as ss__cell_point, the bounds stepped (simd = 0: portable loop only). */
+static int ss__gen_hammersley_any(uint32_t seed, uint32_t n, void *xy, int simd)
+{
+    uint32_t kx = ss__key(seed, 7), hy = ss__owen_seed(ss__key(seed, 8)), i0, j;
+    uint32_t b[2u * SS__QMC_BLOCK];
+    unsigned sh = n <= ((uint32_t)1 << 24) ? 8u : 0u;
+    uint64_t gl = (uint64_t)1 << (32u - sh), e32 = (uint64_t)1 << 32, lo = 0, h = 0, ln;
+    uint32_t qa = (uint32_t)(gl / n), qb = (uint32_t)(gl % n), rem = n - 1u;
+    uint64_t qax = e32 / n; /* 2^32 when n = 1 */
+    uint32_t qbx = (uint32_t)(e32 % n), remx = n - 1u;
+#if SS__X86_AVX2
+    if (simd && n >= SS__QMC_BLOCK && ss__avx2()) {
+        uint32_t st[32], c[8];
+        for (j = 0; j < 8u; ++j) {
+            uint64_t tx = j * gl + (n - 1u), ty = j * e32 + (n - 1u);
+            st[j] = (uint32_t)(tx / n);
+            st[8u + j] = (uint32_t)(tx % n);
+            st[16u + j] = (uint32_t)(ty / n);
+            st[24u + j] = (uint32_t)(ty % n);
+        }
+        c[0] = n;
+        c[1] = (uint32_t)((8u * gl) / n);
+        c[2] = (uint32_t)((8u * gl) % n);
+        c[3] = (uint32_t)((8u * e32) / n);
+        c[4] = (uint32_t)((8u * e32) % n);
+        c[5] = (uint32_t)qax;
+        c[6] = qbx;
+        c[7] = sh;
+        for (i0 = 0; i0 < n; i0 += SS__QMC_BLOCK) {
+            uint32_t m = n - i0 < SS__QMC_BLOCK ? n - i0 : SS__QMC_BLOCK;
+            ss__hamm_block_avx2(i0, kx, hy, st, c, b);
+            STRATSAMP_MEMCPY((unsigned char *)xy + 8u * (size_t)i0, b, 8u * (size_t)m);
+        }
+        return (int)n;
+    }
+#endif
+    /* lo = L(i) << sh with L(0) = 0, R(0) = n - 1; h = H(i) with the same start */
+    for (i0 = 0; i0 < n; i0 += SS__QMC_BLOCK) {
+        uint32_t m = n - i0 < SS__QMC_BLOCK ? n - i0 : SS__QMC_BLOCK;
+        ss__hamm_block(i0, kx, hy, b);
+        for (j = 0; j < m; ++j) {
+            uint32_t cy;
+            rem += qb;
+            cy = rem >= n;
+            rem -= n & (0u - cy);
+            ln = (lo >> sh) + qa + cy; /* L(i+1) */
+            remx += qbx;
+            cy = remx >= n;
+            remx -= n & (0u - cy);
+            h += qax + cy; /* H(i+1), the exact upper bound of column i */
+            b[2u * j] = (uint32_t)lo + (uint32_t)(((uint64_t)b[2u * j] * (h - lo)) >> 32);
+            lo = ln << sh;
+        }
+        STRATSAMP_MEMCPY((unsigned char *)xy + 8u * (size_t)i0, b, 8u * (size_t)m);
+    }
+    (void)simd;
+    return (int)n;
+}
+
+static int ss__gen_hammersley(uint32_t seed, uint32_t n, void *xy)
+{
+    return ss__gen_hammersley_any(seed, n, xy, 1);
+}
+
+SSDEF int ss_hammersley_u32(uint32_t seed, uint32_t n, uint32_t *xy)
+{
+    int r = ss__args_batch(xy, n);
+    return r < 0 ? r : ss__gen_hammersley(seed, n, xy);
+}
+
+/* ---- Sobol ---------------------------------------------------------------------------- */
+
+/* reverse(d1(i)): bit k of the result is the XOR of the bits j of i with k subset of j. */
+SS__STEP uint32_t ss__sobol_d1r(uint32_t i)
+{
+    i ^= (i >> 1) & 0x55555555u;
+    i ^= (i >> 2) & 0x33333333u;
+    i ^= (i >> 4) & 0x0f0f0f0fu;
+    i ^= (i >> 8) & 0x00ff00ffu;
+    i ^= i >> 16;
+    return i;
+}
+
+SSDEF int ss_sobol_at(uint32_t seed, uint32_t i, uint32_t out[2])
+{
+    if (!out) return SS_ERR_NULL;
+    out[0] = ss__reverse(ss__owen_rev(i, ss__owen_seed(ss__key(seed, 0))));
+    out[1] = ss__reverse(ss__owen_rev(ss__sobol_d1r(i), ss__owen_seed(ss__key(seed, 1))));
+    return SS_OK;
+}
+
+SSDEF int ss_sobol_shuffled_at(uint32_t seed, uint32_t i, uint32_t out[2])
+{
+    if (!out) return SS_ERR_NULL;
+    return ss_sobol_at(seed, ss__owen(i, ss__key(seed, 2)), out);
+}
+
+
+/* Block of Sobol points i0 .. i0 + SS__QMC_BLOCK - 1 (h0, h1, h2 the pre-hashed scramble seeds
+   of x, y and the index shuffle) into b[0 .. 2 SS__QMC_BLOCK - 1]. */
+static void ss__sobol_block(uint32_t i0, uint32_t h0, uint32_t h1, uint32_t h2, int shuffled,
+                            uint32_t *b)
+{
+    uint32_t j;
+    for (j = 0; j < SS__QMC_BLOCK; ++j) {
+        uint32_t i = i0 + j;
+        if (shuffled) i = ss__reverse(ss__owen_rev(ss__reverse(i), h2));
+        b[2u * j] = ss__reverse(ss__owen_rev(i, h0));
+        b[2u * j + 1u] = ss__reverse(ss__owen_rev(ss__sobol_d1r(i), h1));
+    }
+}
+
+#if SS__X86_AVX2
+
+/* ss__v_sobol_d1r for v < 2^bits: the steps that move no bit left out */
+SS__INLINE SS__AVX2 __m256i ss__v_sobol_d1r_bits(__m256i v, uint32_t bits)
+{
+    const __m256i m1 = ss__vk(SS__VK_M1), m2 = ss__vk(SS__VK_M2);
+    const __m256i m4 = ss__vk(SS__VK_NIB), m8 = ss__vk(SS__VK_M8);
+    v = _mm256_xor_si256(v, _mm256_and_si256(_mm256_srli_epi32(v, 1), m1));
+    v = _mm256_xor_si256(v, _mm256_and_si256(_mm256_srli_epi32(v, 2), m2));
+    v = _mm256_xor_si256(v, _mm256_and_si256(_mm256_srli_epi32(v, 4), m4));
+    if (bits > 8u) v = _mm256_xor_si256(v, _mm256_and_si256(_mm256_srli_epi32(v, 8), m8));
+    if (bits > 16u) v = _mm256_xor_si256(v, _mm256_srli_epi32(v, 16));
+    return v;
+}
+
+SS__INLINE SS__AVX2 __m256i ss__v_sobol_d1r(__m256i v)
+{
+    return ss__v_sobol_d1r_bits(v, 32u);
+}
+
+SS__AVX2 static void ss__sobol_block_avx2(uint32_t i0, uint32_t h0, uint32_t h1, uint32_t h2,
+                                          int shuffled, uint32_t *b)
+{
+    const __m256i hv0 = _mm256_set1_epi32((int)h0), mv0 = _mm256_set1_epi32((int)((h0 >> 16) | 1u));
+    const __m256i hv1 = _mm256_set1_epi32((int)h1), mv1 = _mm256_set1_epi32((int)((h1 >> 16) | 1u));
+    const __m256i hv2 = _mm256_set1_epi32((int)h2), mv2 = _mm256_set1_epi32((int)((h2 >> 16) | 1u));
+    __m256i iv = ss__v_index(i0);
+    uint32_t j;
+    for (j = 0; j < SS__QMC_BLOCK; j += 8u) {
+        __m256i i = iv;
+        if (shuffled) i = ss__v_rev(ss__v_owen_rev(ss__v_rev(i), hv2, mv2));
+        ss__v_store_xy(b + 2u * j, ss__v_rev(ss__v_owen_rev(i, hv0, mv0)),
+                       ss__v_rev(ss__v_owen_rev(ss__v_sobol_d1r(i), hv1, mv1)));
+        iv = _mm256_add_epi32(iv, _mm256_set1_epi32(8));
+    }
+}
+#endif
+
+/* simd = 0 forces the portable loop (the tests compare the two). */
+static int ss__gen_sobol_any(uint32_t seed, uint32_t n, void *xy, int shuffled, int simd)
+{
+    uint32_t h0 = ss__owen_seed(ss__key(seed, 0)), h1 = ss__owen_seed(ss__key(seed, 1));
+    uint32_t h2 = ss__owen_seed(ss__key(seed, 2)), i0, b[2u * SS__QMC_BLOCK];
+    int avx2 = simd && ss__avx2();
+    for (i0 = 0; i0 < n; i0 += SS__QMC_BLOCK) {
+        uint32_t m = n - i0 < SS__QMC_BLOCK ? n - i0 : SS__QMC_BLOCK;
+#if SS__X86_AVX2
+        if (avx2)
+            ss__sobol_block_avx2(i0, h0, h1, h2, shuffled, b);
+        else
+#endif
+            ss__sobol_block(i0, h0, h1, h2, shuffled, b);
+        STRATSAMP_MEMCPY((unsigned char *)xy + 8u * (size_t)i0, b, 8u * (size_t)m);
+    }
+    (void)avx2;
+    return (int)n;
+}
+
+static int ss__gen_sobol(uint32_t seed, uint32_t n, void *xy)
+{
+    return ss__gen_sobol_any(seed, n, xy, 0, 1);
+}
+
+static int ss__gen_sobol_shuffled(uint32_t seed, uint32_t n, void *xy)
+{
+    return ss__gen_sobol_any(seed, n, xy, 1, 1);
+}
+
+static int ss__at_sobol(uint32_t seed, uint32_t n, uint32_t i, uint32_t out[2])
+{
+    (void)n;
+    return ss_sobol_at(seed, i, out);
+}
+
+SSDEF int ss_sobol_u32(uint32_t seed, uint32_t n, uint32_t *xy)
+{
+    int r = ss__args_batch(xy, n);
+    return r < 0 ? r : ss__gen_sobol(seed, n, xy);
+}
+
+SSDEF int ss_sobol_shuffled_u32(uint32_t seed, uint32_t n, uint32_t *xy)
+{
+    int r = ss__args_batch(xy, n);
+    return r < 0 ? r : ss__gen_sobol_shuffled(seed, n, xy);
+}
+
+
+
+#ifndef STRATSAMP_NO_SAMPLER
+/* >>qmc: the sampler's kernels. Rows 3 and on: the keys ss__at_<fn> derives from the pattern
+   seed (pre-hashed Owen seeds where the kind Owen-scrambles). */
+
+/* Halton: rows 3, 4, 6 the keys of the base-3 digits' selection, 5 the Owen seed of x */
+static void ss__smp_consts_halton(const ss_sampler *s, uint32_t *c)
+{
+    (void)s;
+    c[3u * SS__SMP_G] = ss__key(c[0], 4u);
+    c[4u * SS__SMP_G] = ss__key(c[0], 5u);
+    c[5u * SS__SMP_G] = ss__owen_seed(ss__key(c[0], 3u));
+    c[6u * SS__SMP_G] = ss__key(c[0], 6u);
+}
+
+static void ss__smp_lanes_halton(const ss_sampler *s, const uint32_t *c, const uint32_t *j, uint32_t *o)
+{
+    uint32_t l;
+    (void)s;
+    for (l = 0; l < SS__SMP_G; ++l)
+        ss__halton_point(c[3u * SS__SMP_G + l], c[4u * SS__SMP_G + l], c[5u * SS__SMP_G + l],
+                         c[6u * SS__SMP_G + l], j[l], o + 2u * l);
+}
+
+static const ss__smp_ops *ss__smp_ops_halton(void)
+{
+    static const ss__smp_ops o = {SS__SMP_NC_LESS, 0, ss__smp_consts_halton, ss__smp_lanes_halton,
+                                  0, 0, 0, 0 SS__SMP_OPS_AVX2(0, 0, 0)};
+    return &o;
+}
+
+/* Hammersley (ss_hammersley_at): row 3 the jitter key, 4 the Owen seed of y; kc_[4..13] the
+   1/spp cell stepper. */
+static void ss__smp_setup_hammersley(ss_sampler *s)
+{
+    ss__fcell f;
+    ss__fcell_init(&f, s->spp_);
+    STRATSAMP_MEMCPY(s->kc_ + 4, &f, sizeof f);
+}
+
+static void ss__smp_consts_hammersley(const ss_sampler *s, uint32_t *c)
+{
+    (void)s;
+    c[3u * SS__SMP_G] = ss__key(c[0], 7u);
+    c[4u * SS__SMP_G] = ss__owen_seed(ss__key(c[0], 8u));
+}
+
+static void ss__smp_lanes_hammersley(const ss_sampler *s, const uint32_t *c, const uint32_t *j, uint32_t *o)
+{
+    ss__fcell f;
+    uint32_t l;
+    STRATSAMP_MEMCPY(&f, s->kc_ + 4, sizeof f);
+    for (l = 0; l < SS__SMP_G; ++l) {
+        o[2u * l] = ss__fcell_point(&f, j[l], ss__rand(c[3u * SS__SMP_G + l], j[l]));
+        o[2u * l + 1u] = ss__reverse(ss__owen_rev(j[l], c[4u * SS__SMP_G + l]));
+    }
+}
+
+static const ss__smp_ops *ss__smp_ops_hammersley(void)
+{
+    static const ss__smp_ops o = {SS__SMP_NC_LESS, ss__smp_setup_hammersley, ss__smp_consts_hammersley,
+                                  ss__smp_lanes_hammersley, 0, 0, 0, 0 SS__SMP_OPS_AVX2(0, 0, 0)};
+    return &o;
+}
+
+/* Sobol: rows 3, 4 the Owen seeds of x and y (ss_sobol_at's steps) */
+static void ss__smp_consts_sobol(const ss_sampler *s, uint32_t *c)
+{
+    (void)s;
+    c[3u * SS__SMP_G] = ss__owen_seed(ss__key(c[0], 0u));
+    c[4u * SS__SMP_G] = ss__owen_seed(ss__key(c[0], 1u));
+}
+
+static void ss__smp_lanes_sobol(const ss_sampler *s, const uint32_t *c, const uint32_t *j, uint32_t *o)
+{
+    uint32_t l;
+    (void)s;
+    for (l = 0; l < SS__SMP_G; ++l) {
+        o[2u * l] = ss__reverse(ss__owen_rev(j[l], c[3u * SS__SMP_G + l]));
+        o[2u * l + 1u] = ss__reverse(ss__owen_rev(ss__sobol_d1r(j[l]), c[4u * SS__SMP_G + l]));
+    }
+}
+
+/* blue noise: index g of the slot's sequence through ss_sobol_at's steps (rows 2, 3 its
+   pre-hashed x, y seeds) */
+static void ss__smp_bn_sobol(const ss_sampler *s, const uint32_t *c, uint32_t *o)
+{
+    uint32_t l;
+    for (l = 0; l < SS__SMP_G; ++l) {
+        uint32_t g = ss__smp_bn_index(s, c, l);
+        o[2u * l] = ss__reverse(ss__owen_rev(g, c[2u * SS__SMP_G + l]));
+        o[2u * l + 1u] = ss__reverse(ss__owen_rev(ss__sobol_d1r(g), c[3u * SS__SMP_G + l]));
+    }
+}
+
+#if SS__X86_AVX2
+SS__AVX2 static int ss__smp_consts_avx2_sobol(const ss_sampler *s, uint32_t ps, uint32_t g0, uint32_t *c)
+{
+    __m256i d0, h0 = ss__smp_v_consts_base(ps, g0, 1, c, &d0);
+    (void)s;
+    ss__smp_v_consts_rest(c, SS__SMP_NC_LESS,
+                          ss__v_hash(_mm256_xor_si256(ss__v_key_h(h0, 0u), ss__v_u(0x79c68e4au))),
+                          ss__v_hash(_mm256_xor_si256(ss__v_key_h(h0, 1u), ss__v_u(0x79c68e4au))),
+                          _mm256_setzero_si256());
+    return 1;
+}
+
+SS__SMP_BODY SS__AVX2 int ss__smp_gv_sobol(const ss_sampler *s, const uint32_t *c, uint32_t g0,
+                                           uint32_t *o, float *of)
+{
+    __m256i j, hx = ss__v_ld(c + 3u * SS__SMP_G), hy = ss__v_ld(c + 4u * SS__SMP_G);
+    if (!ss__smp_v_seq(s, c, &j)) {
+        ss__smp_at_group_plain(s, c, g0, o);
+        return 0;
+    }
+    j = ss__smp_v_slot0(s, j, g0);
+    ss__v_store_xyf(o, of, ss__v_rev(ss__v_owen_rev(j, hx, ss__v_owen_mul(hx))),
+                    ss__v_rev(ss__v_owen_rev(ss__v_sobol_d1r_bits(j, ss__smp_v_levels(s)), hy,
+                                             ss__v_owen_mul(hy))));
+    return 1;
+}
+SS__AVX2 static int ss__smp_group_avx2_sobol(const ss_sampler *s, const uint32_t *c, uint32_t g0,
+                                             uint32_t *o, float *of)
+{
+    return ss__smp_gv_sobol(s, c, g0, o, of);
+}
+SS__SMP_FASTFILL(ss__smp_ff_sobol, ss__smp_gv_sobol, SS__SMP_NC_LESS, s, g0, cs, (void)0)
+
+SS__AVX2 static void ss__smp_bn_avx2_sobol(const ss_sampler *s, const uint32_t *c, uint32_t *o)
+{
+    __m256i g = ss__smp_v_bn_index(s, c), hx = ss__v_ld(c + 2u * SS__SMP_G), hy = ss__v_ld(c + 3u * SS__SMP_G);
+    ss__v_store_xy(o, ss__v_rev(ss__v_owen_rev(g, hx, ss__v_owen_mul(hx))),
+                   ss__v_rev(ss__v_owen_rev(ss__v_sobol_d1r(g), hy, ss__v_owen_mul(hy))));
+}
+#endif
+
+static void ss__smp_setup_sobol(ss_sampler *s)
+{
+#if SS__X86_AVX2
+    if (ss__smp_fast_ok(s)) s->ff_ = ss__smp_ff_sobol;
+#else
+    (void)s;
+#endif
+}
+
+static const ss__smp_ops *ss__smp_ops_sobol(void)
+{
+    static const ss__smp_ops o = {SS__SMP_NC_LESS, ss__smp_setup_sobol, ss__smp_consts_sobol,
+                                  ss__smp_lanes_sobol, ss__smp_bn_sobol, 0, 0, 0
+                                  SS__SMP_OPS_AVX2(ss__smp_consts_avx2_sobol, ss__smp_group_avx2_sobol,
+                                                   ss__smp_bn_avx2_sobol)};
+    return &o;
+}
+#endif /* STRATSAMP_NO_SAMPLER */
 
 #endif
 #ifndef STRATSAMP_NO_PROGRESSIVE
@@ -3005,182 +5492,6 @@ SS__INLINE uint32_t ss__pmj02_digital(uint32_t g, uint32_t a)
 
 /* ---- PMJ02BN ------------------------------------------------------------------------------ */
 
-/* PMJ02BN's renderer patterns (ss_sampler, where each pixel and slot is a pattern of its own
-   seed and the tree below would cost its 4096-point optimisation per pattern): PMJ02 with each
-   point's free bits chosen by best candidate among SS__BNC_K draws, Christensen, Kensler and
-   Kilpatrick's method, O(n). */
-
-/* Candidates per point. Streams (dims of the seed, indexed by the point): SS__BNC_DIM + j for
-   candidate j (its draw: the top 16 free bits of x in the high half, of y in the low half),
-   SS__BNC_DIM + 16 and + 17 the free bits of x and y below those 16. */
-#define SS__BNC_K 16u
-#define SS__BNC_DIM 0x20u
-
-static size_t ss__bnc_scratch_size(uint32_t n)
-{
-    uint32_t r;
-    if (n == 0 || n > SS__MAX_N) return 0;
-    if (n == 1) return 1; /* nothing is needed; 1 so that a size is never 0 */
-    r = ss__pg_log2(n - 1u) + 1u; /* the last level fills the cells of the 2^r-point net */
-    return 4u * ((size_t)1 << r) + 3u;
-}
-
-/* The cell of (x, y) in the grid of ax x ay bits: an elementary interval of the 2^(ax+ay)-point
-   net, which holds exactly one of its points. */
-SS__INLINE uint32_t ss__bnc_cell(uint32_t x, uint32_t y, uint32_t ax, uint32_t ay)
-{
-    uint32_t cx = ax ? x >> (32u - ax) : 0u, cy = ay ? y >> (32u - ay) : 0u;
-    return (cy << ax) | cx;
-}
-
-/* Level k places points 2^k .. 2^(k+1) - 1 as PMJ02 does (top k + 1 bits of each coordinate
-   from the parents), choosing the free bits below by best candidate. The neighbours of a new
-   point are the points in the 8 cells around its cell of the ax x ay grid (ax + ay = k + 1),
-   whose cells hold one point each at most. Distances are measured in units of 2^s
-   (3 cells of height 2^(32 - ay) fit 16 bits) relative to the corner of the 3 x 3 block: a
-   score, not a bound, so any rounding is fine as long as it is the same everywhere. */
-#if SS__X86_AVX2
-/* The same pick as the portable loops of ss__bnc_run, the 16 candidates in the lanes of one
-   register: their draws (written to r), their positions rbx + (h >> hs) per axis, the least
-   over the neighbours of (dx^2 >> 17) + (dy^2 >> 17), the first largest. */
-static SS__AVX2 uint32_t ss__bnc_pick_avx2(const uint32_t *kc, uint32_t q, uint32_t rbx,
-                                            uint32_t rby, uint32_t hs, const uint32_t *nx_,
-                                            const uint32_t *ny_, uint32_t nn, uint32_t *r)
-{
-    const __m256i ones = _mm256_set1_epi16(-1);
-    const __m128i hsv = _mm_cvtsi32_si128((int)hs);
-    __m256i k0 = _mm256_loadu_si256((const __m256i *)(const void *)kc);
-    __m256i k1 = _mm256_loadu_si256((const __m256i *)(const void *)(kc + 8));
-    __m256i qv = _mm256_set1_epi32((int)q), r0, r1, hx, hy, cx, cy, m = ones;
-    __m128i lo, hi;
-    uint32_t j, a, b;
-    /* ss__rand(kc[c], q) for the 16 keys */
-    r0 = ss__v_rand(k0, qv);
-    r1 = ss__v_rand(k1, qv);
-    _mm256_storeu_si256((__m256i *)(void *)r, r0);
-    _mm256_storeu_si256((__m256i *)(void *)(r + 8), r1);
-    /* the 16 candidates as 16-bit lanes in order (packus works per 128-bit half) */
-    hx = _mm256_permute4x64_epi64(_mm256_packus_epi32(_mm256_srli_epi32(r0, 16), _mm256_srli_epi32(r1, 16)), 0xd8);
-    hy = _mm256_permute4x64_epi64(_mm256_packus_epi32(_mm256_and_si256(r0, _mm256_set1_epi32(0xffff)),
-                                                      _mm256_and_si256(r1, _mm256_set1_epi32(0xffff))), 0xd8);
-    cx = _mm256_add_epi16(_mm256_set1_epi16((short)(uint16_t)rbx), _mm256_srl_epi16(hx, hsv));
-    cy = _mm256_add_epi16(_mm256_set1_epi16((short)(uint16_t)rby), _mm256_srl_epi16(hy, hsv));
-    for (j = 0; j < nn; ++j) {
-        __m256i ux = _mm256_set1_epi16((short)(uint16_t)nx_[j]), uy = _mm256_set1_epi16((short)(uint16_t)ny_[j]);
-        __m256i dx = _mm256_or_si256(_mm256_subs_epu16(cx, ux), _mm256_subs_epu16(ux, cx));
-        __m256i dy = _mm256_or_si256(_mm256_subs_epu16(cy, uy), _mm256_subs_epu16(uy, cy));
-        __m256i d2 = _mm256_add_epi16(_mm256_srli_epi16(_mm256_mulhi_epu16(dx, dx), 1),
-                                      _mm256_srli_epi16(_mm256_mulhi_epu16(dy, dy), 1));
-        m = _mm256_min_epu16(m, d2);
-    }
-    m = _mm256_xor_si256(m, ones);
-    lo = _mm_minpos_epu16(_mm256_castsi256_si128(m));
-    hi = _mm_minpos_epu16(_mm256_extracti128_si256(m, 1));
-    a = (uint32_t)_mm_cvtsi128_si32(lo);
-    b = (uint32_t)_mm_cvtsi128_si32(hi);
-    if ((b & 0xffffu) < (a & 0xffffu)) a = b + 0x80000u;
-    return (a >> 16) & 15u;
-}
-#endif
-
-static void ss__bnc_run(uint32_t seed, uint32_t n, void *xy, void *scratch, int simd)
-{
-    uint32_t kc[SS__BNC_K], kfx = ss__key(seed, SS__BNC_DIM + SS__BNC_K);
-    uint32_t kfy = ss__key(seed, SS__BNC_DIM + SS__BNC_K + 1u), k, j;
-    uint32_t *grid;
-    unsigned char *base = (unsigned char *)scratch;
-    base += (4u - (unsigned)((uintptr_t)base & 3u)) & 3u;
-    grid = (uint32_t *)(void *)base;
-    (void)simd;
-    for (j = 0; j < SS__BNC_K; ++j) kc[j] = ss__key(seed, SS__BNC_DIM + j);
-    ss__st(xy, 0, ss__rand(kfx, 0));
-    ss__st(xy, 1, ss__rand(kfy, 0));
-    for (k = 0; k < 31u && ((uint32_t)1 << k) < n; ++k) {
-        uint32_t half = (uint32_t)1 << k, sh = 31u - k, bit = (uint32_t)1 << sh, top = ~(uint32_t)0 << sh;
-        uint32_t tx = ss__pmj02_xor[0][k], ty = ss__pmj02_xor[1][k], i, p;
-        uint32_t ax = (k + 2u) / 2u, ay = (k + 1u) / 2u, gx = (uint32_t)1 << ax, gy = (uint32_t)1 << ay;
-        uint32_t s = 18u - ay, end = (n - half < half) ? n - half : half;
-        uint64_t wx = (uint64_t)1 << (32u - ax), wy = (uint64_t)1 << (32u - ay);
-        /* the grid of the 2^(k+1)-point net, with the points placed so far */
-        STRATSAMP_MEMSET(grid, 0, 4u * ((size_t)gx * gy));
-        for (p = 0; p < half; ++p)
-            grid[ss__bnc_cell(ss__ld(xy, 2u * (size_t)p), ss__ld(xy, 2u * (size_t)p + 1u), ax, ay)] = p + 1u;
-        for (i = 0; i < end; ++i) {
-            uint32_t q = half + i, bx, by, cx, cy, nx_[8], ny_[8], nn = 0, best = 0, c, r[SS__BNC_K];
-            uint32_t fx, fy;
-            uint16_t sc[SS__BNC_K], vcx[SS__BNC_K], vcy[SS__BNC_K];
-            uint64_t ox, oy;
-            int dx, dy;
-            bx = (ss__ld(xy, 2u * (size_t)(i ^ tx)) ^ bit) & top;
-            by = (ss__ld(xy, 2u * (size_t)(i ^ ty) + 1u) ^ bit) & top;
-            cx = ax ? bx >> (32u - ax) : 0u;
-            cy = ay ? by >> (32u - ay) : 0u;
-            /* the origin of the 3 x 3 block: one cell before the new point's (exact in 64 bits) */
-            ox = (uint64_t)cx * wx;
-            oy = (uint64_t)cy * wy;
-            for (dy = -1; dy <= 1; ++dy)
-                for (dx = -1; dx <= 1; ++dx) {
-                    uint32_t ux = cx + (uint32_t)dx, uy = cy + (uint32_t)dy, e;
-                    if ((dx == 0 && dy == 0) || ux >= gx || uy >= gy) continue;
-                    e = grid[(uy << ax) | ux];
-                    if (!e) continue;
-                    nx_[nn] = (uint32_t)(((uint64_t)ss__ld(xy, 2u * (size_t)(e - 1u)) + wx - ox) >> s);
-                    ny_[nn] = (uint32_t)(((uint64_t)ss__ld(xy, 2u * (size_t)(e - 1u) + 1u) + wy - oy) >> s);
-                    ++nn;
-                }
-#if SS__X86_AVX2
-            if (simd) {
-                best = ss__bnc_pick_avx2(kc, q, (uint32_t)(((uint64_t)bx + wx - ox) >> s),
-                                          (uint32_t)(((uint64_t)by + wy - oy) >> s), s + k - 15u,
-                                          nx_, ny_, nn, r);
-            } else
-#endif
-            {
-            /* the candidates, their top 16 free bits per axis, in the same units */
-            {
-                uint32_t rbx = (uint32_t)(((uint64_t)bx + wx - ox) >> s);
-                uint32_t rby = (uint32_t)(((uint64_t)by + wy - oy) >> s);
-                /* the 16 bits h sit at bits 15 - k .. 30 - k (k < 15) or are cut to the 31 - k
-                   free bits: h 2^(15-k) / 2^s units, a shift right by s + k - 15 (s + k >= 15) */
-                uint32_t hs = s + k - 15u;
-                for (c = 0; c < SS__BNC_K; ++c) r[c] = ss__rand(kc[c], q);
-                for (c = 0; c < SS__BNC_K; ++c) {
-                    vcx[c] = (uint16_t)(rbx + ((r[c] >> 16) >> hs));
-                    vcy[c] = (uint16_t)(rby + ((r[c] & 0xffffu) >> hs));
-                    sc[c] = 0xffffu;
-                }
-            }
-            /* 16-bit arithmetic on local arrays (compilers vectorise it): squares >> 17 */
-            for (p = 0; p < nn; ++p) {
-                uint16_t ux = (uint16_t)nx_[p], uy = (uint16_t)ny_[p];
-                for (c = 0; c < SS__BNC_K; ++c) {
-                    uint16_t a = vcx[c], b = vcy[c];
-                    uint16_t ddx = (uint16_t)((a > ux ? (uint16_t)(a - ux) : 0u) | (ux > a ? (uint16_t)(ux - a) : 0u));
-                    uint16_t ddy = (uint16_t)((b > uy ? (uint16_t)(b - uy) : 0u) | (uy > b ? (uint16_t)(uy - b) : 0u));
-                    uint16_t qx = (uint16_t)(((uint32_t)ddx * ddx) >> 16), qy = (uint16_t)(((uint32_t)ddy * ddy) >> 16);
-                    uint16_t d2 = (uint16_t)((qx >> 1) + (qy >> 1));
-                    sc[c] = sc[c] < d2 ? sc[c] : d2;
-                }
-            }
-            for (c = 1; c < SS__BNC_K; ++c)
-                if (sc[c] > sc[best]) best = c;
-            }
-            /* the chosen candidate's 16 bits, then the free bits below them */
-            fx = r[best] >> 16;
-            fy = r[best] & 0xffffu;
-            if (k < 15u) {
-                bx |= (fx << (15u - k)) | (ss__rand(kfx, q) >> (k + 17u));
-                by |= (fy << (15u - k)) | (ss__rand(kfy, q) >> (k + 17u));
-            } else {
-                bx |= fx >> (k - 15u);
-                by |= fy >> (k - 15u);
-            }
-            ss__st(xy, 2u * (size_t)q, bx);
-            ss__st(xy, 2u * (size_t)q + 1u, by);
-            grid[ss__bnc_cell(bx, by, ax, ay)] = q + 1u;
-        }
-    }
-}
 
 /* PMJ02BN proper: */
 
@@ -3500,16 +5811,6 @@ static void ss__bn02_run(uint32_t seed, uint32_t n, void *xy, void *scratch, int
     }
 }
 
-/* a renderer pattern of PMJ02BN (best candidate); SS_ERR_NOMEM without memory */
-static int ss__gen_pmj02bn_bc(uint32_t seed, uint32_t n, void *xy)
-{
-    void *scratch = ss__alloc(ss__bnc_scratch_size(n));
-    if (!scratch) return SS_ERR_NOMEM;
-    ss__bnc_run(seed, n, xy, scratch, ss__avx2());
-    ss__free(scratch);
-    return (int)n;
-}
-
 static int ss__gen_pmj02bn(uint32_t seed, uint32_t n, void *xy)
 {
     size_t bytes = ss_pmj02bn_scratch_size(n);
@@ -3537,537 +5838,550 @@ SSDEF int ss_pmj02bn_u32_scratch(uint32_t seed, uint32_t n, uint32_t *xy, void *
     return (int)n;
 }
 
-#endif
-#ifndef STRATSAMP_NO_QMC
-/* ---------------------------------------------------------------------------------------------
-   qmc family: implementation (Sobol, Halton, Hammersley)
 
-   SOBOL (0,2) WITH HASH-BASED OWEN SCRAMBLING
-     I. M. Sobol', "On the distribution of points in a cube and the approximate evaluation of
-     integrals", USSR Computational Mathematics and Mathematical Physics 7(4):86-112, 1967.
-     A. B. Owen, "Randomly permuted (t,m,s)-nets and (t,s)-sequences", in Monte Carlo and
-     Quasi-Monte Carlo Methods in Scientific Computing, H. Niederreiter and P. J.-S. Shiue
-     (eds.), Lecture Notes in Statistics 106, Springer, 1995, pp. 299-317.
-     B. Burley, "Practical Hash-based Owen Scrambling", Journal of Computer Graphics
-     Techniques (JCGT) 9(4):1-20, 2020.
-     N. Vegdahl, "Building a Better LK Hash", psychopath.io, 2021-01-30 (rev. 2021-05-08): the
-     hash inside ss__owen.
-   The exact definition (the GPU port in stratsamp_gl.h computes the same bits):
-     d0(i) = ss__reverse(i)                                  (van der Corput)
-     d1(i) = XOR over the set bits j of i of V[j], V[0] = 0x80000000, V[j] = V[j-1]^(V[j-1]>>1)
-             (the second Sobol dimension: the Pascal matrix mod 2)
-     x = ss__owen(d0(i), ss__key(S, 0)),  y = ss__owen(d1(i), ss__key(S, 1))
-     shuffled variant: i' = ss__owen(i, ss__key(S, 2)), then the same with i'.
-   Stream dims of the seed: 0 = x scramble, 1 = y scramble, 2 = index shuffle.
-   Guarantee: for every k <= 32 every aligned block [c 2^k, (c+1) 2^k) of indices, so every
-   power-of-two prefix, is a (0,k,2)-net: each elementary interval of area 2^-k of any shape
-   holds exactly one point; in the float output too for k <= 24 (floats keep 24 bits). The
-   shuffled variant maps aligned index blocks onto aligned blocks, so the same holds.
-   Cost: O(1) per point, no tables, random access to any i < 2^32. Used here: the bits of
-   reverse(d1(i)) are the superset-XOR (Moebius) transform of the bits of i, since bit k of
-   V[j] from the top is binomial(j,k) mod 2 = [k subset of j]; five shift-mask-xor steps give
-   it, and ss__owen(d, key) = reverse(owen_rev(reverse(d), h)), so a point costs two hashes,
-   two bit reversals and the transform, in the batch and in random access alike (no
-   count-trailing-zeros stepping is needed, and points are independent, so they vectorize).
+#ifndef STRATSAMP_NO_SAMPLER
+/* >>progressive: the sampler's kernels. */
 
-   HALTON, BASES 2 AND 3, SCRAMBLED
-     J. H. Halton, "On the efficiency of certain quasi-random sequences of points in evaluating
-     multi-dimensional integrals", Numerische Mathematik 2:84-90, 1960.
-     (Owen 1995 and Burley 2020 as above for the scrambling.)
-   x = ss__owen(ss__reverse(i), ss__key(S, 3)): the Owen-scrambled base-2 radical inverse.
-   y: base-3 digits d_0, d_1, ... of i (d_0 least significant) become the output digits
-   e_0, e_1, ... (e_0 most significant), each by one of the 6 permutations of {0,1,2}:
-     k < 7:       chosen by a hash of (seed, k, i mod 3^k): Owen's nested uniform scrambling
-                  of the leading 7 digits (stream dim 4);
-     7 <= k < 15: chosen by a hash of (seed, i mod 3^7) (one hash gives all 8 choices, stream
-                  dim 5): random digit permutations, drawn anew in each of the 3^7 leading
-                  cells.
-   D = e_0 e_1 ... e_14 (base 3) is the point's cell among 3^15 equal cells. Inside that cell
-   the point is placed by a random tail t = ss__rand(ss__key(S, 6), i) in the range
-   [ceil(D 2^24 / 3^15) 2^-24, (D+1) / 3^15): the lower end is on the 2^-24 grid, so the float
-   rounding of the point stays in the cell, and the cells of 3^b, b <= 15, nest exactly in
-   those of 3^15. All integer arithmetic.
-   Guarantee: every prefix of 2^a 3^b points, b <= 15 (a <= 24 for floats), has exactly one
-   point in each cell [c/2^a, (c+1)/2^a) x [d/3^b, (d+1)/3^b), in the u32 (exact bounds) and
-   the float output (more generally every aligned index block of that length).
-   Cost: O(1) per point in the batch (a table of 3^7 cells' digit contributions, updated each
-   3^7 points; 8 min(n, 3^7) + 1093 bytes of scratch through STRATSAMP_MALLOC for n > 256,
-   at most 18.2 KB), random access about
-   twenty hashes (the ones the batch tabulates).
+/* PJ: rows 3, 4, 5 the keys of x, y and the flips (ss_pj_at's), rows 6 .. 13 its first level
+   (ss__smp_pj_level0), row 14 its flips of levels 1 and 2 once made (ss__smp_pj_flips). */
+#define SS__SMP_PJ_ROWS SS__SMP_NC
 
-   HAMMERSLEY
-     J. M. Hammersley, "Monte Carlo methods for solving multivariable problems", Annals of the
-     New York Academy of Sciences 86(3):844-874, 1960.
-   The set of n points: x_i jittered by r = ss__rand(ss__key(S, 7), i) inside column i,
-   x_i = lo + floor(r (hi - lo) / 2^32) with lo = ss__cell_lo(i, n) (on the 2^-24 grid for
-   n <= 2^24) and hi = ceil((i+1) 2^32 / n), the exact column end; y_i = ss__owen(
-   ss__reverse(i), ss__key(S, 8)), the Owen-scrambled base-2 radical inverse.
-   Guarantee: point i lies in the exact column [i/n, (i+1)/n) in the u32 and double output,
-   and in the float output for n <= 2^24 (then also ss__cell_of(x, n) = i); for n = 2^k the set
-   is a (0,k,2)-net (u32 for any k, float for k <= 24): x's top k bits are i and y's top bits
-   an Owen-scrambled bit reversal of i, which is the Owen-scrambled classic net. It is a SET:
-   the points depend on n, and the first m points of the n-point set are not the m-point set.
-   Cost: O(1) per point (two hashes, one bit reversal, column bounds stepped as quotient and
-   remainder), random access in O(1) (one 64-bit division).
-
-   SPEED. The batches work in blocks of 64 points (16 on 32-bit and smaller targets:
-   STRATSAMP_BLOCK) in local arrays; on x86 with GCC or Clang
-   the Sobol and Hammersley blocks also exist as AVX2 code, used when the processor has AVX2
-   (__builtin_cpu_supports). Integer operations only: both give the same bits, and the tests
-   compare them. Define STRATSAMP_NO_SIMD to compile the portable loops alone.
-   ------------------------------------------------------------------------------------------- */
-
-/* ---- Sobol ---------------------------------------------------------------------------- */
-
-/* reverse(d1(i)): bit k of the result is the XOR of the bits j of i with k subset of j. */
-SS__STEP uint32_t ss__sobol_d1r(uint32_t i)
+/* PJ's first level, made per slot with its constants: point b (b < 4) of the slot's pattern
+   (ss__pj_point: point 0 and its three children), x at t[8 b], y at t[8 (4 + b)] (rows of
+   SS__SMP_G lanes). A point's walk starts from point (index & 3) and goes on from level 1. */
+static void ss__smp_pj_level0(uint32_t kx, uint32_t ky, uint32_t kc, uint32_t *t)
 {
-    i ^= (i >> 1) & 0x55555555u;
-    i ^= (i >> 2) & 0x33333333u;
-    i ^= (i >> 4) & 0x0f0f0f0fu;
-    i ^= (i >> 8) & 0x00ff00ffu;
-    i ^= i >> 16;
-    return i;
-}
-
-SSDEF int ss_sobol_at(uint32_t seed, uint32_t i, uint32_t out[2])
-{
-    if (!out) return SS_ERR_NULL;
-    out[0] = ss__reverse(ss__owen_rev(i, ss__owen_seed(ss__key(seed, 0))));
-    out[1] = ss__reverse(ss__owen_rev(ss__sobol_d1r(i), ss__owen_seed(ss__key(seed, 1))));
-    return SS_OK;
-}
-
-SSDEF int ss_sobol_shuffled_at(uint32_t seed, uint32_t i, uint32_t out[2])
-{
-    if (!out) return SS_ERR_NULL;
-    return ss_sobol_at(seed, ss__owen(i, ss__key(seed, 2)), out);
-}
-
-/* The batches work in blocks of SS__QMC_BLOCK points written to a local array by a loop the
-   compiler vectorizes, then copied out. On x86 with GCC or Clang the block loops are also
-   compiled for AVX2 (8 lanes with a native 32-bit multiply) and picked at run time when the
-   processor has it; integer operations only, so both give the same bits (define
-   STRATSAMP_NO_SIMD to keep only the portable loop). */
-#define SS__QMC_BLOCK SS__BLOCK(64u)
-
-/* Block of Sobol points i0 .. i0 + SS__QMC_BLOCK - 1 (h0, h1, h2 the pre-hashed scramble seeds
-   of x, y and the index shuffle) into b[0 .. 2 SS__QMC_BLOCK - 1]. */
-static void ss__sobol_block(uint32_t i0, uint32_t h0, uint32_t h1, uint32_t h2, int shuffled,
-                            uint32_t *b)
-{
-    uint32_t j;
-    for (j = 0; j < SS__QMC_BLOCK; ++j) {
-        uint32_t i = i0 + j;
-        if (shuffled) i = ss__reverse(ss__owen_rev(ss__reverse(i), h2));
-        b[2u * j] = ss__reverse(ss__owen_rev(i, h0));
-        b[2u * j + 1u] = ss__reverse(ss__owen_rev(ss__sobol_d1r(i), h1));
+    uint32_t x0 = ss__rand(kx, 0u), y0 = ss__rand(ky, 0u), cbit = ss__rand(kc, 1u) >> 31, b;
+    t[0] = x0;
+    t[4u * SS__SMP_G] = y0;
+    for (b = 1; b < 4u; ++b) {
+        uint32_t flx = (b == 1u || (b == 2u) == (cbit != 0u)) ? 0x80000000u : 0u;
+        uint32_t fly = (b == 1u || (b == 2u) != (cbit != 0u)) ? 0x80000000u : 0u;
+        t[b * SS__SMP_G] = ((x0 ^ flx) & 0x80000000u) | (ss__rand(kx, b) >> 1);
+        t[(4u + b) * SS__SMP_G] = ((y0 ^ fly) & 0x80000000u) | (ss__rand(ky, b) >> 1);
     }
 }
 
-#if SS__X86_AVX2
-
-/* ss__v_sobol_d1r for v < 2^bits: the steps that move no bit left out */
-SS__INLINE SS__AVX2 __m256i ss__v_sobol_d1r_bits(__m256i v, uint32_t bits)
+/* PJ's flips of levels 1 and 2 in row 14 of a cached group (the same for every sample of the
+   pixel): bit s the top bit of draw 4 + s of kc (level 1, parent s < 4), bit 4 + s that of
+   draw 16 + s (level 2, parent s < 16), bit 31 set once made. Made when the renderer has come
+   back to the group on the same pixel three times (ss__smp_due), so that a renderer that
+   comes for one or two samples a visit never pays for them. */
+SS__INLINE uint32_t ss__smp_pj_flip_draw(uint32_t t) /* the draw of kc that bit t takes */
 {
-    const __m256i m1 = ss__vk(SS__VK_M1), m2 = ss__vk(SS__VK_M2);
-    const __m256i m4 = ss__vk(SS__VK_NIB), m8 = ss__vk(SS__VK_M8);
-    v = _mm256_xor_si256(v, _mm256_and_si256(_mm256_srli_epi32(v, 1), m1));
-    v = _mm256_xor_si256(v, _mm256_and_si256(_mm256_srli_epi32(v, 2), m2));
-    v = _mm256_xor_si256(v, _mm256_and_si256(_mm256_srli_epi32(v, 4), m4));
-    if (bits > 8u) v = _mm256_xor_si256(v, _mm256_and_si256(_mm256_srli_epi32(v, 8), m8));
-    if (bits > 16u) v = _mm256_xor_si256(v, _mm256_srli_epi32(v, 16));
-    return v;
+    return t < 4u ? 4u + t : 12u + t;
 }
 
-SS__INLINE SS__AVX2 __m256i ss__v_sobol_d1r(__m256i v)
+/* 1 when the group's flips are made */
+SS__INLINE int ss__smp_pj_made(const uint32_t *c)
 {
-    return ss__v_sobol_d1r_bits(v, 32u);
+    return (c[14u * SS__SMP_G] >> 31) != 0u;
 }
 
-SS__INLINE SS__AVX2 __m256i ss__v_index(uint32_t i0)
+static void ss__smp_pj_flips(uint32_t *c)
 {
-    return _mm256_add_epi32(_mm256_set1_epi32((int)i0), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7));
-}
-
-SS__AVX2 static void ss__sobol_block_avx2(uint32_t i0, uint32_t h0, uint32_t h1, uint32_t h2,
-                                          int shuffled, uint32_t *b)
-{
-    const __m256i hv0 = _mm256_set1_epi32((int)h0), mv0 = _mm256_set1_epi32((int)((h0 >> 16) | 1u));
-    const __m256i hv1 = _mm256_set1_epi32((int)h1), mv1 = _mm256_set1_epi32((int)((h1 >> 16) | 1u));
-    const __m256i hv2 = _mm256_set1_epi32((int)h2), mv2 = _mm256_set1_epi32((int)((h2 >> 16) | 1u));
-    __m256i iv = ss__v_index(i0);
-    uint32_t j;
-    for (j = 0; j < SS__QMC_BLOCK; j += 8u) {
-        __m256i i = iv;
-        if (shuffled) i = ss__v_rev(ss__v_owen_rev(ss__v_rev(i), hv2, mv2));
-        ss__v_store_xy(b + 2u * j, ss__v_rev(ss__v_owen_rev(i, hv0, mv0)),
-                       ss__v_rev(ss__v_owen_rev(ss__v_sobol_d1r(i), hv1, mv1)));
-        iv = _mm256_add_epi32(iv, _mm256_set1_epi32(8));
+    uint32_t l, t;
+    for (l = 0; l < SS__SMP_G; ++l) {
+        uint32_t kc = c[5u * SS__SMP_G + l], w = 0x80000000u;
+        for (t = 0; t < 20u; ++t) w |= (ss__rand(kc, ss__smp_pj_flip_draw(t)) >> 31) << t;
+        c[14u * SS__SMP_G + l] = w;
     }
 }
-#endif
 
-/* simd = 0 forces the portable loop (the tests compare the two). */
-static int ss__gen_sobol_any(uint32_t seed, uint32_t n, void *xy, int shuffled, int simd)
+static void ss__smp_consts_pj(const ss_sampler *s, uint32_t *c)
 {
-    uint32_t h0 = ss__owen_seed(ss__key(seed, 0)), h1 = ss__owen_seed(ss__key(seed, 1));
-    uint32_t h2 = ss__owen_seed(ss__key(seed, 2)), i0, b[2u * SS__QMC_BLOCK];
-    int avx2 = simd && ss__avx2();
-    for (i0 = 0; i0 < n; i0 += SS__QMC_BLOCK) {
-        uint32_t m = n - i0 < SS__QMC_BLOCK ? n - i0 : SS__QMC_BLOCK;
-#if SS__X86_AVX2
-        if (avx2)
-            ss__sobol_block_avx2(i0, h0, h1, h2, shuffled, b);
-        else
-#endif
-            ss__sobol_block(i0, h0, h1, h2, shuffled, b);
-        STRATSAMP_MEMCPY((unsigned char *)xy + 8u * (size_t)i0, b, 8u * (size_t)m);
+    uint32_t c3 = ss__key(c[0], 0u), c4 = ss__key(c[0], 1u), c5 = ss__key(c[0], 2u);
+    (void)s;
+    c[3u * SS__SMP_G] = c3;
+    c[4u * SS__SMP_G] = c4;
+    c[5u * SS__SMP_G] = c5;
+    ss__smp_pj_level0(c3, c4, c5, c + 6u * SS__SMP_G);
+}
+
+/* ss__pj_point with the levels in a fixed loop: the element of level k is the index cut to
+   its digits 0..k (base 4), present when digit k is not 0 */
+static void ss__smp_lanes_pj(const ss_sampler *s, const uint32_t *c, const uint32_t *j, uint32_t *o)
+{
+    uint32_t x[SS__SMP_G], y[SS__SMP_G], kk, l, levels = s->jbits_, b0m = levels ? 3u : 0u;
+    for (l = 0; l < SS__SMP_G; ++l) { /* level 0 from the slot's table */
+        uint32_t b0 = j[l] & b0m;
+        x[l] = c[(6u + b0) * SS__SMP_G + l];
+        y[l] = c[(10u + b0) * SS__SMP_G + l];
     }
-    (void)avx2;
-    return (int)n;
-}
-
-static int ss__gen_sobol(uint32_t seed, uint32_t n, void *xy)
-{
-    return ss__gen_sobol_any(seed, n, xy, 0, 1);
-}
-
-static int ss__gen_sobol_shuffled(uint32_t seed, uint32_t n, void *xy)
-{
-    return ss__gen_sobol_any(seed, n, xy, 1, 1);
-}
-
-static int ss__at_sobol(uint32_t seed, uint32_t n, uint32_t i, uint32_t out[2])
-{
-    (void)n;
-    return ss_sobol_at(seed, i, out);
-}
-
-SSDEF int ss_sobol_u32(uint32_t seed, uint32_t n, uint32_t *xy)
-{
-    int r = ss__args_batch(xy, n);
-    return r < 0 ? r : ss__gen_sobol(seed, n, xy);
-}
-
-SSDEF int ss_sobol_shuffled_u32(uint32_t seed, uint32_t n, uint32_t *xy)
-{
-    int r = ss__args_batch(xy, n);
-    return r < 0 ? r : ss__gen_sobol_shuffled(seed, n, xy);
-}
-
-
-/* ---- Halton ---------------------------------------------------------------------------- */
-
-#define SS__H3_7 2187u      /* 3^7 */
-#define SS__H3_8 6561u      /* 3^8 */
-#define SS__H3_15 14348907u /* 3^15 */
-
-/* The 6 permutations of {0,1,2}, three entries each. */
-static const SS__ROM unsigned char ss__perm3[18] = {0, 1, 2, 0, 2, 1, 1, 0, 2, 1, 2, 0, 2, 0, 1, 2, 1, 0};
-
-/* Permutation choice of the node (digit k < 7, prefix p = i mod 3^k). */
-SS__INLINE uint32_t ss__halton_node(uint32_t key, uint32_t k, uint32_t p)
-{
-    return ss__scale(ss__rand(key, p * 8u + k), 6u);
-}
-
-/* The 8 permutation choices of digits 7..14 in the leading cell p7 = i mod 3^7, packed in
-   3-bit fields (field j for digit 7 + j): base-6 digits of a hash, most significant first. */
-SS__INLINE uint32_t ss__halton_low_sels(uint32_t key, uint32_t p7)
-{
-    uint32_t w = ss__rand(key, p7), s = 0, j;
-    for (j = 0; j < 8u; ++j) {
-        uint64_t t = (uint64_t)w * 6u;
-        s |= (uint32_t)(t >> 32) << (3u * j);
-        w = (uint32_t)t;
-    }
-    return s;
-}
-
-/* The point in cell D of 3^15 from the tail draw r: in [ceil(D 2^24/3^15) 256,
-   ceil((D+1) 2^32/3^15)), both bounds exact integer divisions. */
-SS__INLINE uint32_t ss__halton_place(uint32_t dc, uint32_t r)
-{
-    uint32_t lo = (uint32_t)((((uint64_t)dc << 24) + (SS__H3_15 - 1u)) / SS__H3_15) << 8;
-    uint64_t hi = (((uint64_t)(dc + 1u) << 32) + (SS__H3_15 - 1u)) / SS__H3_15;
-    return lo + (uint32_t)(((uint64_t)r * (hi - lo)) >> 32);
-}
-
-/* Point i from the seed's keys: kn the node permutations, kw the low digits' choices, hx
-   the pre-hashed Owen seed of x, kt the tail draws. */
-SS__INLINE void ss__halton_point(uint32_t kn, uint32_t kw, uint32_t hx, uint32_t kt, uint32_t i,
-                                 uint32_t out[2])
-{
-    uint32_t sels, t = i, p = 0, w = 1, dc = 0, k;
-    sels = ss__halton_low_sels(kw, i % SS__H3_7);
-    for (k = 0; k < 15u; ++k) {
-        uint32_t d = t % 3u, s;
-        t /= 3u;
-        s = k < 7u ? ss__halton_node(kn, k, p) : (sels >> (3u * (k - 7u))) & 7u;
-        dc = dc * 3u + ss__perm3[3u * s + d];
-        p += d * w;
-        w *= 3u;
-    }
-    out[0] = ss__reverse(ss__owen_rev(i, hx));
-    out[1] = ss__halton_place(dc, ss__rand(kt, i));
-}
-
-SSDEF int ss_halton_at(uint32_t seed, uint32_t i, uint32_t out[2])
-{
-    if (!out) return SS_ERR_NULL;
-    ss__halton_point(ss__key(seed, 4), ss__key(seed, 5), ss__owen_seed(ss__key(seed, 3)),
-                     ss__key(seed, 6), i, out);
-    return SS_OK;
-}
-
-static int ss__at_halton(uint32_t seed, uint32_t n, uint32_t i, uint32_t out[2])
-{
-    (void)n;
-    return ss_halton_at(seed, i, out);
-}
-
-/* Batch: C[p] is D for the index q 3^7 + p of the current block q (digits 7..14 of the index
-   are q's low 8 base-3 digits, the same for the whole block); going to the next block
-   changes the digits that the base-3 increment of q changes, so C is updated in place. */
-static int ss__gen_halton(uint32_t seed, uint32_t n, void *xy)
-{
-    uint32_t *cell, *sel, hx, kt, i, p, k, m, dq[8];
-    if (n <= 256u) {
-        for (i = 0; i < n; ++i) {
-            uint32_t o[2];
-            ss_halton_at(seed, i, o);
-            ss__st(xy, 2u * (size_t)i, o[0]);
-            ss__st(xy, 2u * (size_t)i + 1u, o[1]);
-        }
-        return (int)n;
-    }
-    /* the leading cells that occur: all 3^7 from n = 3^7 on, else the first n */
-    m = n < SS__H3_7 ? n : SS__H3_7;
-    cell = (uint32_t *)ss__alloc(2u * sizeof(uint32_t) * (uint64_t)m + 1093u);
-    if (!cell) return SS_ERR_NOMEM;
-    sel = cell + m;
-    {
-        /* leading 7 digits: the node permutations of the 3^0 + ... + 3^6 = 1093 nodes */
-        unsigned char *node = (unsigned char *)(sel + m);
-        uint32_t kn = ss__key(seed, 4), kw = ss__key(seed, 5), base = 0, cnt = 1;
-        for (k = 0; k < 7u; ++k) {
-            for (p = 0; p < cnt; ++p) node[base + p] = (unsigned char)ss__halton_node(kn, k, p);
-            base += cnt;
-            cnt *= 3u;
-        }
-        for (p = 0; p < m; ++p) {
-            uint32_t t = p, q = 0, w = 1, dc = 0, j;
-            base = 0;
-            for (k = 0; k < 7u; ++k) {
-                uint32_t d = t % 3u;
-                t /= 3u;
-                dc = dc * 3u + ss__perm3[3u * node[base + q] + d];
-                q += d * w;
-                base += w;
-                w *= 3u;
-            }
-            sel[p] = ss__halton_low_sels(kw, p);
-            for (j = 0; j < 8u; ++j) dc = dc * 3u + ss__perm3[3u * ((sel[p] >> (3u * j)) & 7u)];
-            cell[p] = dc;
-        }
-    }
-    for (k = 0; k < 8u; ++k) dq[k] = 0;
-    hx = ss__owen_seed(ss__key(seed, 3));
-    kt = ss__key(seed, 6);
-    for (i = 0, p = 0; i < n; ++i) {
-        if (p == SS__H3_7) {
-            uint32_t j = 0, wj = SS__H3_8 / 3u; /* digit 7 + j has weight 3^(7 - j) */
-            p = 0;
-            for (;;) {
-                uint32_t od = dq[j], nd = od == 2u ? 0u : od + 1u, c;
-                dq[j] = nd;
-                for (c = 0; c < SS__H3_7; ++c) {
-                    const SS__ROM unsigned char *pm = ss__perm3 + 3u * ((sel[c] >> (3u * j)) & 7u);
-                    cell[c] = cell[c] + wj * pm[nd] - wj * pm[od];
-                }
-                if (nd != 0u || ++j == 8u) break;
-                wj /= 3u;
+    for (kk = 1; 2u * kk < levels; ++kk) {
+        uint32_t sh = 31u - kk, bit = (uint32_t)1 << sh, top = 0xffffffffu << sh;
+        uint32_t nn = (uint32_t)1 << (2u * kk), lowm = nn - 1u, cutm = kk < 15u ? 4u * nn - 1u : 0xffffffffu;
+        for (l = 0; l < SS__SMP_G; ++l) {
+            uint32_t jl = j[l], b = (jl >> (2u * kk)) & 3u, e = jl & cutm;
+            uint32_t w = c[14u * SS__SMP_G + l], cbit;
+            if ((w >> 31) && kk <= 2u) /* the flips made ahead (ss__smp_pj_flips) */
+                cbit = (w >> ((kk == 1u ? 0u : 4u) + (jl & lowm))) & 1u;
+            else
+                cbit = ss__rand(c[5u * SS__SMP_G + l], nn + (jl & lowm)) >> 31;
+            {
+                uint32_t flx = (b == 1u || (b == 2u) == (cbit != 0u)) ? bit : 0u;
+                uint32_t fly = (b == 1u || (b == 2u) != (cbit != 0u)) ? bit : 0u;
+                uint32_t nx = ((x[l] ^ flx) & top) | (ss__rand(c[3u * SS__SMP_G + l], e) >> (kk + 1u));
+                uint32_t ny = ((y[l] ^ fly) & top) | (ss__rand(c[4u * SS__SMP_G + l], e) >> (kk + 1u));
+                x[l] = b ? nx : x[l];
+                y[l] = b ? ny : y[l];
             }
         }
-        ss__st(xy, 2u * (size_t)i, ss__reverse(ss__owen_rev(i, hx)));
-        ss__st(xy, 2u * (size_t)i + 1u, ss__halton_place(cell[p], ss__rand(kt, i)));
-        ++p;
     }
-    ss__free(cell);
-    return (int)n;
-}
-
-SSDEF int ss_halton_u32(uint32_t seed, uint32_t n, uint32_t *xy)
-{
-    int r = ss__args_batch(xy, n);
-    return r < 0 ? r : ss__gen_halton(seed, n, xy);
-}
-
-
-/* ---- Hammersley ------------------------------------------------------------------------ */
-
-SSDEF int ss_hammersley_at(uint32_t seed, uint32_t n, uint32_t i, uint32_t out[2])
-{
-    int e = ss__args_at(out, n, i);
-    if (e != SS_OK) return e;
-    out[0] = ss__cell_point(i, n, ss__rand(ss__key(seed, 7), i));
-    out[1] = ss__reverse(ss__owen_rev(i, ss__owen_seed(ss__key(seed, 8))));
-    return SS_OK;
-}
-
-static int ss__at_hammersley(uint32_t seed, uint32_t n, uint32_t i, uint32_t out[2])
-{
-    return ss_hammersley_at(seed, n, i, out);
-}
-
-/* Block of the hash draws of x (in the x slots) and the y coordinates of points i0 ..
-   i0 + SS__QMC_BLOCK - 1. */
-static void ss__hamm_block(uint32_t i0, uint32_t kx, uint32_t hy, uint32_t *b)
-{
-    uint32_t j;
-    for (j = 0; j < SS__QMC_BLOCK; ++j) {
-        b[2u * j] = ss__rand(kx, i0 + j);
-        b[2u * j + 1u] = ss__reverse(ss__owen_rev(i0 + j, hy));
+    for (l = 0; l < SS__SMP_G; ++l) {
+        o[2u * l] = x[l];
+        o[2u * l + 1u] = y[l];
     }
 }
 
-/* The column bounds are stepped as quotient and remainder: for a grid G (2^24 or 2^32),
-   i G + n - 1 = L n + R with 0 <= R < n gives L = ceil(i G / n); adding d points adds
-   d G = A n + B, so L += A + [R + B >= n] and R = (R + B) mod n. All R, B < n < 2^31. */
 #if SS__X86_AVX2
-/* 8 lanes, lane k at point i = i0 + 8t + k. st: L, R of the lo grid (G = 2^(32-sh)), then
-   H, R' of the 2^32 grid (H = ceil(i 2^32 / n)), 8 words each, carried from block to block.
-   c = {n, A8, B8, A8', B8', A1', B1', sh}: 8 G = A8 n + B8, 2^35 = A8' n + B8',
-   2^32 = A1' n + B1'. Needs n >= 2 (a width below 2^32). */
-SS__AVX2 SS__INLINE __m256i ss__v_ge(__m256i a, __m256i b) /* a >= b, unsigned */
+/* ss__smp_pj_flips with AVX2 intrinsics, the 8 slots at once (the tests compare the two) */
+SS__AVX2 static void ss__smp_pj_flips_avx2(uint32_t *c)
 {
-    return _mm256_cmpeq_epi32(_mm256_max_epu32(a, b), a);
+    __m256i kc = ss__v_ld(c + 5u * SS__SMP_G), w = ss__v_u(0x80000000u);
+    uint32_t t;
+    for (t = 0; t < 20u; ++t)
+        w = _mm256_or_si256(w, ss__v_sll(ss__v_srl(ss__v_rand(kc, ss__v_u(ss__smp_pj_flip_draw(t))), 31u), t));
+    _mm256_storeu_si256((__m256i *)(void *)(c + 14u * SS__SMP_G), w);
 }
 
-SS__AVX2 static void ss__hamm_block_avx2(uint32_t i0, uint32_t kx, uint32_t hy, uint32_t *st,
-                                         const uint32_t *c, uint32_t *b)
+/* and ss__smp_pj_level0's table */
+SS__AVX2 static int ss__smp_consts_avx2_pj(const ss_sampler *s, uint32_t ps, uint32_t g0, uint32_t *c)
 {
-    const __m256i vk = _mm256_set1_epi32((int)kx), vkm = _mm256_set1_epi32((int)((kx >> 1) | 1u));
-    const __m256i vh = _mm256_set1_epi32((int)hy), vhm = _mm256_set1_epi32((int)((hy >> 16) | 1u));
-    const __m256i vc1 = _mm256_set1_epi32((int)0x7feb352du);
-    const __m256i vc2 = _mm256_set1_epi32((int)0x846ca68bu);
-    const __m256i vn = _mm256_set1_epi32((int)c[0]), va8 = _mm256_set1_epi32((int)c[1]);
-    const __m256i vb8 = _mm256_set1_epi32((int)c[2]), va8x = _mm256_set1_epi32((int)c[3]);
-    const __m256i vb8x = _mm256_set1_epi32((int)c[4]), va1x = _mm256_set1_epi32((int)c[5]);
-    const __m256i vb1x = _mm256_set1_epi32((int)c[6]), vhimask = _mm256_set1_epi64x(-((int64_t)1 << 32));
-    const __m128i vsh = _mm_cvtsi32_si128((int)c[7]);
-    __m256i vl = _mm256_loadu_si256((const __m256i *)(const void *)st);
-    __m256i vr = _mm256_loadu_si256((const __m256i *)(const void *)(st + 8));
-    __m256i vhx = _mm256_loadu_si256((const __m256i *)(const void *)(st + 16));
-    __m256i vrx = _mm256_loadu_si256((const __m256i *)(const void *)(st + 24));
-    __m256i iv = ss__v_index(i0);
-    uint32_t j;
-    for (j = 0; j < SS__QMC_BLOCK; j += 8u) {
-        __m256i r, x, lo, w, ge, pe, po;
-        r = _mm256_mullo_epi32(_mm256_xor_si256(iv, vk), vkm); /* ss__rand = lowbias32 of */
-        r = _mm256_xor_si256(r, _mm256_srli_epi32(r, 16));
-        r = _mm256_mullo_epi32(r, vc1);
-        r = _mm256_xor_si256(r, _mm256_srli_epi32(r, 15));
-        r = _mm256_mullo_epi32(r, vc2);
-        r = _mm256_xor_si256(r, _mm256_srli_epi32(r, 16));
-        /* hi = H(i+1) = H + A1' + [R' + B1' >= n] (mod 2^32), lo = L << sh, w = hi - lo */
-        ge = ss__v_ge(_mm256_add_epi32(vrx, vb1x), vn);
-        lo = _mm256_sll_epi32(vl, vsh);
-        w = _mm256_sub_epi32(_mm256_sub_epi32(_mm256_add_epi32(vhx, va1x), ge), lo);
-        /* x = lo + ((r * w) >> 32): the high words of the even and odd lane products */
-        pe = _mm256_srli_epi64(_mm256_mul_epu32(r, w), 32);
-        po = _mm256_and_si256(_mm256_mul_epu32(_mm256_srli_epi64(r, 32), _mm256_srli_epi64(w, 32)),
-                              vhimask);
-        x = _mm256_add_epi32(lo, _mm256_or_si256(pe, po));
-        ss__v_store_xy(b + 2u * j, x, ss__v_rev(ss__v_owen_rev(iv, vh, vhm)));
-        /* every lane 8 points on */
-        vr = _mm256_add_epi32(vr, vb8);
-        ge = ss__v_ge(vr, vn);
-        vr = _mm256_sub_epi32(vr, _mm256_and_si256(ge, vn));
-        vl = _mm256_sub_epi32(_mm256_add_epi32(vl, va8), ge);
-        vrx = _mm256_add_epi32(vrx, vb8x);
-        ge = ss__v_ge(vrx, vn);
-        vrx = _mm256_sub_epi32(vrx, _mm256_and_si256(ge, vn));
-        vhx = _mm256_sub_epi32(_mm256_add_epi32(vhx, va8x), ge);
-        iv = _mm256_add_epi32(iv, _mm256_set1_epi32(8));
+    __m256i d0, h0 = ss__smp_v_consts_base(ps, g0, 1, c, &d0), c3, c4, c5, x0, y0, cb;
+    __m256i z = _mm256_setzero_si256(), top = ss__v_u(0x80000000u);
+    uint32_t k;
+    (void)s;
+    c3 = ss__v_key_h(h0, 0u);
+    c4 = ss__v_key_h(h0, 1u);
+    c5 = ss__v_key_h(h0, 2u);
+    ss__smp_v_consts_rest(c, SS__SMP_PJ_ROWS, c3, c4, c5); /* row 14: no flips made ahead */
+    x0 = ss__v_rand(c3, z);
+    y0 = ss__v_rand(c4, z);
+    cb = _mm256_and_si256(ss__v_rand(c5, ss__v_u(1u)), top); /* c: the top bit */
+    _mm256_storeu_si256((__m256i *)(void *)(c + 6u * SS__SMP_G), x0);
+    _mm256_storeu_si256((__m256i *)(void *)(c + 10u * SS__SMP_G), y0);
+    for (k = 1; k < 4u; ++k) {
+        /* b = 1: both halves flip; b = 2: x's when c, else y's; b = 3: the other */
+        __m256i fx = k == 1u ? top : k == 2u ? cb : _mm256_xor_si256(cb, top);
+        __m256i fy = k == 1u ? top : k == 2u ? _mm256_xor_si256(cb, top) : cb;
+        __m256i bk = ss__v_u(k);
+        _mm256_storeu_si256((__m256i *)(void *)(c + (6u + k) * SS__SMP_G),
+                            _mm256_or_si256(_mm256_and_si256(_mm256_xor_si256(x0, fx), top),
+                                            ss__v_srl(ss__v_rand(c3, bk), 1u)));
+        _mm256_storeu_si256((__m256i *)(void *)(c + (10u + k) * SS__SMP_G),
+                            _mm256_or_si256(_mm256_and_si256(_mm256_xor_si256(y0, fy), top),
+                                            ss__v_srl(ss__v_rand(c4, bk), 1u)));
     }
-    _mm256_storeu_si256((__m256i *)(void *)st, vl);
-    _mm256_storeu_si256((__m256i *)(void *)(st + 8), vr);
-    _mm256_storeu_si256((__m256i *)(void *)(st + 16), vhx);
-    _mm256_storeu_si256((__m256i *)(void *)(st + 24), vrx);
+    return 1;
+}
+
+SS__SMP_BODY SS__AVX2 int ss__smp_gv_pj(const ss_sampler *s, const uint32_t *c, uint32_t g0,
+                                        uint32_t *o, float *of)
+{
+    __m256i j, x, y, zero = _mm256_setzero_si256(), one = ss__v_u(1u);
+    __m256i kx = ss__v_ld(c + 3u * SS__SMP_G), ky = ss__v_ld(c + 4u * SS__SMP_G);
+    __m256i kc = ss__v_ld(c + 5u * SS__SMP_G), two = ss__vk(SS__VK_TWO), three = ss__vk(SS__VK_THREE);
+    __m256 m0, m1;
+    __m256i bit, nnv, jb, fw, ox, oy, oc;
+    uint32_t kk, flips, levels;
+    if (!ss__smp_v_seq(s, c, &j)) {
+        ss__smp_at_group_plain(s, c, g0, o);
+        return 0;
+    }
+    j = ss__smp_v_slot0(s, j, g0);
+    levels = ss__smp_v_levels(s);
+    /* the index's digit 0 (none for levels = 0): bit 0 and bit 1 as sign masks */
+    m0 = _mm256_castsi256_ps(levels ? _mm256_slli_epi32(j, 31) : zero);
+    m1 = _mm256_castsi256_ps(levels ? _mm256_slli_epi32(j, 30) : zero);
+    /* level kk's masks, stepped from kk = 1 by a shift each: bit = 2^(31-kk), nn = 4^kk,
+       jb = j >> 2kk; from them top = -bit (the bits from bit up), nn - 1 and the index bits
+       below the next level, 4 nn - 1 (all of them from kk = 15, where 4 nn wraps to 0) */
+    bit = _mm256_slli_epi32(one, 30);
+    nnv = _mm256_slli_epi32(one, 2);
+    jb = _mm256_srli_epi32(j, 2);
+    fw = ss__v_ld(c + 14u * SS__SMP_G);
+    flips = (uint32_t)ss__smp_pj_made(c);
+    ox = ss__v_rand_mul(kx);
+    oy = ss__v_rand_mul(ky);
+    oc = ss__v_rand_mul(kc);
+    /* level 0 from the slot's table (ss__smp_pj_level0): a two-step choice by the bits */
+    x = _mm256_castps_si256(_mm256_blendv_ps(
+        _mm256_blendv_ps(ss__v_ldf(c + 6u * SS__SMP_G), ss__v_ldf(c + 7u * SS__SMP_G), m0),
+        _mm256_blendv_ps(ss__v_ldf(c + 8u * SS__SMP_G), ss__v_ldf(c + 9u * SS__SMP_G), m0), m1));
+    y = _mm256_castps_si256(_mm256_blendv_ps(
+        _mm256_blendv_ps(ss__v_ldf(c + 10u * SS__SMP_G), ss__v_ldf(c + 11u * SS__SMP_G), m0),
+        _mm256_blendv_ps(ss__v_ldf(c + 12u * SS__SMP_G), ss__v_ldf(c + 13u * SS__SMP_G), m0), m1));
+    for (kk = 1; 2u * kk < levels; ++kk) {
+        __m256i ones = _mm256_cmpeq_epi32(zero, zero), top = _mm256_sub_epi32(zero, bit);
+        __m256i nm1 = _mm256_add_epi32(nnv, ones), b = _mm256_and_si256(jb, three);
+        __m256i e = _mm256_and_si256(j, _mm256_add_epi32(_mm256_slli_epi32(nnv, 2), ones));
+        /* c as a mask (the draw's top bit spread by an arithmetic shift; levels 1 and 2 from
+           the flips made ahead, when they are: bit (0 or 4) + (j & (nn - 1)) of row 14) */
+        __m256i cs = kk <= 2u && flips
+                         ? _mm256_srai_epi32(_mm256_sllv_epi32(fw, _mm256_sub_epi32(ss__v_u(kk == 1u ? 31u : 27u),
+                                                                                    _mm256_and_si256(j, nm1))),
+                                             31)
+                         : _mm256_srai_epi32(ss__v_hash_top(_mm256_mullo_epi32(
+                                                 _mm256_xor_si256(_mm256_or_si256(nnv, _mm256_and_si256(j, nm1)), kc), oc)),
+                                             31);
+        __m256i is1 = _mm256_cmpeq_epi32(b, one), is2 = _mm256_cmpeq_epi32(b, two);
+        __m256i d2 = _mm256_xor_si256(is2, cs), absent = _mm256_cmpeq_epi32(b, zero);
+        /* x flips for b = 1 or when (b == 2) == c: bit & (is1 | ~d2); y: bit & (is1 | d2) */
+        __m256i flx = _mm256_andnot_si256(_mm256_andnot_si256(is1, d2), bit);
+        __m256i fly = _mm256_and_si256(bit, _mm256_or_si256(is1, d2));
+        __m256i nx = _mm256_or_si256(_mm256_and_si256(_mm256_xor_si256(x, flx), top),
+                                     ss__v_srl(ss__v_rand_odd(kx, ox, e), kk + 1u));
+        __m256i ny = _mm256_or_si256(_mm256_and_si256(_mm256_xor_si256(y, fly), top),
+                                     ss__v_srl(ss__v_rand_odd(ky, oy, e), kk + 1u));
+        x = _mm256_blendv_epi8(nx, x, absent);
+        y = _mm256_blendv_epi8(ny, y, absent);
+        bit = _mm256_srli_epi32(bit, 1);
+        nnv = _mm256_slli_epi32(nnv, 2);
+        jb = _mm256_srli_epi32(jb, 2);
+    }
+    ss__v_store_xyf(o, of, x, y);
+    return 1;
+}
+SS__AVX2 static int ss__smp_group_avx2_pj(const ss_sampler *s, const uint32_t *c, uint32_t g0,
+                                          uint32_t *o, float *of)
+{
+    return ss__smp_gv_pj(s, c, g0, o, of);
+}
+/* (its flips made ahead, when they are due) */
+SS__SMP_FASTFILL(ss__smp_ff_pj, ss__smp_gv_pj, SS__SMP_PJ_ROWS, s, g0, cs,
+                 if (ss__smp_due(s, ss__smp_pj_made(cs), g0)) ss__smp_pj_flips_avx2(cs))
+#endif
+
+/* a group taken again on the pixel: its flips, once due */
+static void ss__smp_revisit_pj(ss_sampler *s, uint32_t *c, uint32_t g0)
+{
+    if (!ss__smp_due(s, ss__smp_pj_made(c), g0)) return;
+#if SS__X86_AVX2
+    if (s->simd_) ss__smp_pj_flips_avx2(c);
+    else
+#endif
+        ss__smp_pj_flips(c);
+}
+
+static void ss__smp_setup_pj(ss_sampler *s)
+{
+#if SS__X86_AVX2
+    if (ss__smp_fast_ok(s)) s->ff_ = ss__smp_ff_pj;
+#else
+    (void)s;
+#endif
+}
+
+static const ss__smp_ops *ss__smp_ops_pj(void)
+{
+    static const ss__smp_ops o = {SS__SMP_PJ_ROWS, ss__smp_setup_pj, ss__smp_consts_pj, ss__smp_lanes_pj,
+                                  0, ss__smp_revisit_pj, 0, 0
+                                  SS__SMP_OPS_AVX2(ss__smp_consts_avx2_pj, ss__smp_group_avx2_pj, 0)};
+    return &o;
+}
+
+SS__SMP_BATCH_OPS(pmj, 0)
+
+/* PMJ02 in its digital form (see ss_sampler): Sobol's steps with PMJ02's matrices; rows 3, 4
+   the Owen seeds of x and y */
+static void ss__smp_consts_pmj02(const ss_sampler *s, uint32_t *c)
+{
+    (void)s;
+    c[3u * SS__SMP_G] = ss__owen_seed(ss__key(c[0], 0u));
+    c[4u * SS__SMP_G] = ss__owen_seed(ss__key(c[0], 1u));
+}
+
+static void ss__smp_lanes_pmj02(const ss_sampler *s, const uint32_t *c, const uint32_t *j, uint32_t *o)
+{
+    uint32_t l;
+    (void)s;
+    for (l = 0; l < SS__SMP_G; ++l) {
+        o[2u * l] = ss__reverse(ss__owen_rev(ss__pmj02_digital(j[l], 0u), c[3u * SS__SMP_G + l]));
+        o[2u * l + 1u] = ss__reverse(ss__owen_rev(ss__pmj02_digital(j[l], 1u), c[4u * SS__SMP_G + l]));
+    }
+}
+
+/* blue noise: index g of the slot's sequence in the digital form (rows 2, 3 its Owen seeds) */
+static void ss__smp_bn_pmj02(const ss_sampler *s, const uint32_t *c, uint32_t *o)
+{
+    uint32_t l;
+    for (l = 0; l < SS__SMP_G; ++l) {
+        uint32_t g = ss__smp_bn_index(s, c, l);
+        o[2u * l] = ss__reverse(ss__owen_rev(ss__pmj02_digital(g, 0u), c[2u * SS__SMP_G + l]));
+        o[2u * l + 1u] = ss__reverse(ss__owen_rev(ss__pmj02_digital(g, 1u), c[3u * SS__SMP_G + l]));
+    }
+}
+
+#if SS__X86_AVX2
+SS__AVX2 static int ss__smp_consts_avx2_pmj02(const ss_sampler *s, uint32_t ps, uint32_t g0, uint32_t *c)
+{
+    __m256i d0, h0 = ss__smp_v_consts_base(ps, g0, 1, c, &d0);
+    (void)s;
+    ss__smp_v_consts_rest(c, SS__SMP_NC_LESS,
+                          ss__v_hash(_mm256_xor_si256(ss__v_key_h(h0, 0u), ss__v_u(0x79c68e4au))),
+                          ss__v_hash(_mm256_xor_si256(ss__v_key_h(h0, 1u), ss__v_u(0x79c68e4au))),
+                          _mm256_setzero_si256());
+    return 1;
+}
+
+/* ss__pmj02_digital over the index's `levels` bits, then Sobol's steps */
+SS__SMP_BODY SS__AVX2 int ss__smp_gv_pmj02(const ss_sampler *s, const uint32_t *c, uint32_t g0,
+                                           uint32_t *o, float *of)
+{
+    __m256i j, v, x, y, hx = ss__v_ld(c + 3u * SS__SMP_G), hy = ss__v_ld(c + 4u * SS__SMP_G);
+    uint32_t b, levels;
+    if (!ss__smp_v_seq(s, c, &j)) {
+        ss__smp_at_group_plain(s, c, g0, o);
+        return 0;
+    }
+    v = ss__smp_v_slot0(s, j, g0);
+    levels = ss__smp_v_levels(s);
+    x = y = _mm256_setzero_si256();
+    for (b = 0; b < levels; ++b) {
+        __m256i mk = _mm256_srai_epi32(_mm256_slli_epi32(v, 31), 31);
+        x = _mm256_xor_si256(x, _mm256_and_si256(mk, ss__v_u(ss__pmj02_col[0][b])));
+        y = _mm256_xor_si256(y, _mm256_and_si256(mk, ss__v_u(ss__pmj02_col[1][b])));
+        v = _mm256_srli_epi32(v, 1);
+    }
+    ss__v_store_xyf(o, of, ss__v_rev(ss__v_owen_rev(x, hx, ss__v_owen_mul(hx))),
+                    ss__v_rev(ss__v_owen_rev(y, hy, ss__v_owen_mul(hy))));
+    return 1;
+}
+SS__AVX2 static int ss__smp_group_avx2_pmj02(const ss_sampler *s, const uint32_t *c, uint32_t g0,
+                                             uint32_t *o, float *of)
+{
+    return ss__smp_gv_pmj02(s, c, g0, o, of);
+}
+SS__SMP_FASTFILL(ss__smp_ff_pmj02, ss__smp_gv_pmj02, SS__SMP_NC_LESS, s, g0, cs, (void)0)
+
+/* ss__pmj02_digital for both axes: the columns stepped as there */
+SS__AVX2 static void ss__smp_bn_avx2_pmj02(const ss_sampler *s, const uint32_t *c, uint32_t *o)
+{
+    __m256i g = ss__smp_v_bn_index(s, c), hx = ss__v_ld(c + 2u * SS__SMP_G), hy = ss__v_ld(c + 3u * SS__SMP_G);
+    __m256i ax = _mm256_setzero_si256(), ay = ax, one = ss__v_u(1u);
+    uint32_t colx = 1u, coly = 1u, cc;
+    for (cc = 0; cc < 32u; ++cc) {
+        __m256i bit = _mm256_sub_epi32(_mm256_setzero_si256(), _mm256_and_si256(ss__v_srl(g, cc), one));
+        ax = _mm256_xor_si256(ax, _mm256_and_si256(bit, ss__v_u(colx)));
+        ay = _mm256_xor_si256(ay, _mm256_and_si256(bit, ss__v_u(coly)));
+        colx = (colx << 1) ^ ((cc & 1u) ? colx : 0u);
+        coly = (coly << 1) ^ ((cc & 1u) ? 0u : coly);
+    }
+    ss__v_store_xy(o, ss__v_rev(ss__v_owen_rev(ax, hx, ss__v_owen_mul(hx))),
+                   ss__v_rev(ss__v_owen_rev(ay, hy, ss__v_owen_mul(hy))));
 }
 #endif
 
-/* Batch: the same bits as ss__cell_point, the bounds stepped (simd = 0: portable loop only). */
-static int ss__gen_hammersley_any(uint32_t seed, uint32_t n, void *xy, int simd)
+static void ss__smp_setup_pmj02(ss_sampler *s)
 {
-    uint32_t kx = ss__key(seed, 7), hy = ss__owen_seed(ss__key(seed, 8)), i0, j;
-    uint32_t b[2u * SS__QMC_BLOCK];
-    unsigned sh = n <= ((uint32_t)1 << 24) ? 8u : 0u;
-    uint64_t gl = (uint64_t)1 << (32u - sh), e32 = (uint64_t)1 << 32, lo = 0, h = 0, ln;
-    uint32_t qa = (uint32_t)(gl / n), qb = (uint32_t)(gl % n), rem = n - 1u;
-    uint64_t qax = e32 / n; /* 2^32 when n = 1 */
-    uint32_t qbx = (uint32_t)(e32 % n), remx = n - 1u;
 #if SS__X86_AVX2
-    if (simd && n >= SS__QMC_BLOCK && ss__avx2()) {
-        uint32_t st[32], c[8];
-        for (j = 0; j < 8u; ++j) {
-            uint64_t tx = j * gl + (n - 1u), ty = j * e32 + (n - 1u);
-            st[j] = (uint32_t)(tx / n);
-            st[8u + j] = (uint32_t)(tx % n);
-            st[16u + j] = (uint32_t)(ty / n);
-            st[24u + j] = (uint32_t)(ty % n);
-        }
-        c[0] = n;
-        c[1] = (uint32_t)((8u * gl) / n);
-        c[2] = (uint32_t)((8u * gl) % n);
-        c[3] = (uint32_t)((8u * e32) / n);
-        c[4] = (uint32_t)((8u * e32) % n);
-        c[5] = (uint32_t)qax;
-        c[6] = qbx;
-        c[7] = sh;
-        for (i0 = 0; i0 < n; i0 += SS__QMC_BLOCK) {
-            uint32_t m = n - i0 < SS__QMC_BLOCK ? n - i0 : SS__QMC_BLOCK;
-            ss__hamm_block_avx2(i0, kx, hy, st, c, b);
-            STRATSAMP_MEMCPY((unsigned char *)xy + 8u * (size_t)i0, b, 8u * (size_t)m);
-        }
-        return (int)n;
-    }
+    if (ss__smp_fast_ok(s)) s->ff_ = ss__smp_ff_pmj02;
+#else
+    (void)s;
 #endif
-    /* lo = L(i) << sh with L(0) = 0, R(0) = n - 1; h = H(i) with the same start */
-    for (i0 = 0; i0 < n; i0 += SS__QMC_BLOCK) {
-        uint32_t m = n - i0 < SS__QMC_BLOCK ? n - i0 : SS__QMC_BLOCK;
-        ss__hamm_block(i0, kx, hy, b);
-        for (j = 0; j < m; ++j) {
-            uint32_t cy;
-            rem += qb;
-            cy = rem >= n;
-            rem -= n & (0u - cy);
-            ln = (lo >> sh) + qa + cy; /* L(i+1) */
-            remx += qbx;
-            cy = remx >= n;
-            remx -= n & (0u - cy);
-            h += qax + cy; /* H(i+1), the exact upper bound of column i */
-            b[2u * j] = (uint32_t)lo + (uint32_t)(((uint64_t)b[2u * j] * (h - lo)) >> 32);
-            lo = ln << sh;
-        }
-        STRATSAMP_MEMCPY((unsigned char *)xy + 8u * (size_t)i0, b, 8u * (size_t)m);
+}
+
+static const ss__smp_ops *ss__smp_ops_pmj02(void)
+{
+    static const ss__smp_ops o = {SS__SMP_NC_LESS, ss__smp_setup_pmj02, ss__smp_consts_pmj02,
+                                  ss__smp_lanes_pmj02, ss__smp_bn_pmj02, 0, 0, 0
+                                  SS__SMP_OPS_AVX2(ss__smp_consts_avx2_pmj02, ss__smp_group_avx2_pmj02,
+                                                   ss__smp_bn_avx2_pmj02)};
+    return &o;
+}
+
+/* PMJ02BN's renderer patterns (ss_sampler, where each pixel and slot is a pattern of its own
+   seed and the tree below would cost its 4096-point optimisation per pattern): PMJ02 with each
+   point's free bits chosen by best candidate among SS__BNC_K draws, Christensen, Kensler and
+   Kilpatrick's method, O(n). */
+
+/* Candidates per point. Streams (dims of the seed, indexed by the point): SS__BNC_DIM + j for
+   candidate j (its draw: the top 16 free bits of x in the high half, of y in the low half),
+   SS__BNC_DIM + 16 and + 17 the free bits of x and y below those 16. */
+#define SS__BNC_K 16u
+#define SS__BNC_DIM 0x20u
+
+static size_t ss__bnc_scratch_size(uint32_t n)
+{
+    uint32_t r;
+    if (n == 0 || n > SS__MAX_N) return 0;
+    if (n == 1) return 1; /* nothing is needed; 1 so that a size is never 0 */
+    r = ss__pg_log2(n - 1u) + 1u; /* the last level fills the cells of the 2^r-point net */
+    return 4u * ((size_t)1 << r) + 3u;
+}
+
+/* The cell of (x, y) in the grid of ax x ay bits: an elementary interval of the 2^(ax+ay)-point
+   net, which holds exactly one of its points. */
+SS__INLINE uint32_t ss__bnc_cell(uint32_t x, uint32_t y, uint32_t ax, uint32_t ay)
+{
+    uint32_t cx = ax ? x >> (32u - ax) : 0u, cy = ay ? y >> (32u - ay) : 0u;
+    return (cy << ax) | cx;
+}
+
+/* Level k places points 2^k .. 2^(k+1) - 1 as PMJ02 does (top k + 1 bits of each coordinate
+   from the parents), choosing the free bits below by best candidate. The neighbours of a new
+   point are the points in the 8 cells around its cell of the ax x ay grid (ax + ay = k + 1),
+   whose cells hold one point each at most. Distances are measured in units of 2^s
+   (3 cells of height 2^(32 - ay) fit 16 bits) relative to the corner of the 3 x 3 block: a
+   score, not a bound, so any rounding is fine as long as it is the same everywhere. */
+#if SS__X86_AVX2
+/* The same pick as the portable loops of ss__bnc_run, the 16 candidates in the lanes of one
+   register: their draws (written to r), their positions rbx + (h >> hs) per axis, the least
+   over the neighbours of (dx^2 >> 17) + (dy^2 >> 17), the first largest. */
+static SS__AVX2 uint32_t ss__bnc_pick_avx2(const uint32_t *kc, uint32_t q, uint32_t rbx,
+                                            uint32_t rby, uint32_t hs, const uint32_t *nx_,
+                                            const uint32_t *ny_, uint32_t nn, uint32_t *r)
+{
+    const __m256i ones = _mm256_set1_epi16(-1);
+    const __m128i hsv = _mm_cvtsi32_si128((int)hs);
+    __m256i k0 = _mm256_loadu_si256((const __m256i *)(const void *)kc);
+    __m256i k1 = _mm256_loadu_si256((const __m256i *)(const void *)(kc + 8));
+    __m256i qv = _mm256_set1_epi32((int)q), r0, r1, hx, hy, cx, cy, m = ones;
+    __m128i lo, hi;
+    uint32_t j, a, b;
+    /* ss__rand(kc[c], q) for the 16 keys */
+    r0 = ss__v_rand(k0, qv);
+    r1 = ss__v_rand(k1, qv);
+    _mm256_storeu_si256((__m256i *)(void *)r, r0);
+    _mm256_storeu_si256((__m256i *)(void *)(r + 8), r1);
+    /* the 16 candidates as 16-bit lanes in order (packus works per 128-bit half) */
+    hx = _mm256_permute4x64_epi64(_mm256_packus_epi32(_mm256_srli_epi32(r0, 16), _mm256_srli_epi32(r1, 16)), 0xd8);
+    hy = _mm256_permute4x64_epi64(_mm256_packus_epi32(_mm256_and_si256(r0, _mm256_set1_epi32(0xffff)),
+                                                      _mm256_and_si256(r1, _mm256_set1_epi32(0xffff))), 0xd8);
+    cx = _mm256_add_epi16(_mm256_set1_epi16((short)(uint16_t)rbx), _mm256_srl_epi16(hx, hsv));
+    cy = _mm256_add_epi16(_mm256_set1_epi16((short)(uint16_t)rby), _mm256_srl_epi16(hy, hsv));
+    for (j = 0; j < nn; ++j) {
+        __m256i ux = _mm256_set1_epi16((short)(uint16_t)nx_[j]), uy = _mm256_set1_epi16((short)(uint16_t)ny_[j]);
+        __m256i dx = _mm256_or_si256(_mm256_subs_epu16(cx, ux), _mm256_subs_epu16(ux, cx));
+        __m256i dy = _mm256_or_si256(_mm256_subs_epu16(cy, uy), _mm256_subs_epu16(uy, cy));
+        __m256i d2 = _mm256_add_epi16(_mm256_srli_epi16(_mm256_mulhi_epu16(dx, dx), 1),
+                                      _mm256_srli_epi16(_mm256_mulhi_epu16(dy, dy), 1));
+        m = _mm256_min_epu16(m, d2);
     }
+    m = _mm256_xor_si256(m, ones);
+    lo = _mm_minpos_epu16(_mm256_castsi256_si128(m));
+    hi = _mm_minpos_epu16(_mm256_extracti128_si256(m, 1));
+    a = (uint32_t)_mm_cvtsi128_si32(lo);
+    b = (uint32_t)_mm_cvtsi128_si32(hi);
+    if ((b & 0xffffu) < (a & 0xffffu)) a = b + 0x80000u;
+    return (a >> 16) & 15u;
+}
+#endif
+
+static void ss__bnc_run(uint32_t seed, uint32_t n, void *xy, void *scratch, int simd)
+{
+    uint32_t kc[SS__BNC_K], kfx = ss__key(seed, SS__BNC_DIM + SS__BNC_K);
+    uint32_t kfy = ss__key(seed, SS__BNC_DIM + SS__BNC_K + 1u), k, j;
+    uint32_t *grid;
+    unsigned char *base = (unsigned char *)scratch;
+    base += (4u - (unsigned)((uintptr_t)base & 3u)) & 3u;
+    grid = (uint32_t *)(void *)base;
     (void)simd;
+    for (j = 0; j < SS__BNC_K; ++j) kc[j] = ss__key(seed, SS__BNC_DIM + j);
+    ss__st(xy, 0, ss__rand(kfx, 0));
+    ss__st(xy, 1, ss__rand(kfy, 0));
+    for (k = 0; k < 31u && ((uint32_t)1 << k) < n; ++k) {
+        uint32_t half = (uint32_t)1 << k, sh = 31u - k, bit = (uint32_t)1 << sh, top = ~(uint32_t)0 << sh;
+        uint32_t tx = ss__pmj02_xor[0][k], ty = ss__pmj02_xor[1][k], i, p;
+        uint32_t ax = (k + 2u) / 2u, ay = (k + 1u) / 2u, gx = (uint32_t)1 << ax, gy = (uint32_t)1 << ay;
+        uint32_t s = 18u - ay, end = (n - half < half) ? n - half : half;
+        uint64_t wx = (uint64_t)1 << (32u - ax), wy = (uint64_t)1 << (32u - ay);
+        /* the grid of the 2^(k+1)-point net, with the points placed so far */
+        STRATSAMP_MEMSET(grid, 0, 4u * ((size_t)gx * gy));
+        for (p = 0; p < half; ++p)
+            grid[ss__bnc_cell(ss__ld(xy, 2u * (size_t)p), ss__ld(xy, 2u * (size_t)p + 1u), ax, ay)] = p + 1u;
+        for (i = 0; i < end; ++i) {
+            uint32_t q = half + i, bx, by, cx, cy, nx_[8], ny_[8], nn = 0, best = 0, c, r[SS__BNC_K];
+            uint32_t fx, fy;
+            uint16_t sc[SS__BNC_K], vcx[SS__BNC_K], vcy[SS__BNC_K];
+            uint64_t ox, oy;
+            int dx, dy;
+            bx = (ss__ld(xy, 2u * (size_t)(i ^ tx)) ^ bit) & top;
+            by = (ss__ld(xy, 2u * (size_t)(i ^ ty) + 1u) ^ bit) & top;
+            cx = ax ? bx >> (32u - ax) : 0u;
+            cy = ay ? by >> (32u - ay) : 0u;
+            /* the origin of the 3 x 3 block: one cell before the new point's (exact in 64 bits) */
+            ox = (uint64_t)cx * wx;
+            oy = (uint64_t)cy * wy;
+            for (dy = -1; dy <= 1; ++dy)
+                for (dx = -1; dx <= 1; ++dx) {
+                    uint32_t ux = cx + (uint32_t)dx, uy = cy + (uint32_t)dy, e;
+                    if ((dx == 0 && dy == 0) || ux >= gx || uy >= gy) continue;
+                    e = grid[(uy << ax) | ux];
+                    if (!e) continue;
+                    nx_[nn] = (uint32_t)(((uint64_t)ss__ld(xy, 2u * (size_t)(e - 1u)) + wx - ox) >> s);
+                    ny_[nn] = (uint32_t)(((uint64_t)ss__ld(xy, 2u * (size_t)(e - 1u) + 1u) + wy - oy) >> s);
+                    ++nn;
+                }
+#if SS__X86_AVX2
+            if (simd) {
+                best = ss__bnc_pick_avx2(kc, q, (uint32_t)(((uint64_t)bx + wx - ox) >> s),
+                                          (uint32_t)(((uint64_t)by + wy - oy) >> s), s + k - 15u,
+                                          nx_, ny_, nn, r);
+            } else
+#endif
+            {
+            /* the candidates, their top 16 free bits per axis, in the same units */
+            {
+                uint32_t rbx = (uint32_t)(((uint64_t)bx + wx - ox) >> s);
+                uint32_t rby = (uint32_t)(((uint64_t)by + wy - oy) >> s);
+                /* the 16 bits h sit at bits 15 - k .. 30 - k (k < 15) or are cut to the 31 - k
+                   free bits: h 2^(15-k) / 2^s units, a shift right by s + k - 15 (s + k >= 15) */
+                uint32_t hs = s + k - 15u;
+                for (c = 0; c < SS__BNC_K; ++c) r[c] = ss__rand(kc[c], q);
+                for (c = 0; c < SS__BNC_K; ++c) {
+                    vcx[c] = (uint16_t)(rbx + ((r[c] >> 16) >> hs));
+                    vcy[c] = (uint16_t)(rby + ((r[c] & 0xffffu) >> hs));
+                    sc[c] = 0xffffu;
+                }
+            }
+            /* 16-bit arithmetic on local arrays (compilers vectorise it): squares >> 17 */
+            for (p = 0; p < nn; ++p) {
+                uint16_t ux = (uint16_t)nx_[p], uy = (uint16_t)ny_[p];
+                for (c = 0; c < SS__BNC_K; ++c) {
+                    uint16_t a = vcx[c], b = vcy[c];
+                    uint16_t ddx = (uint16_t)((a > ux ? (uint16_t)(a - ux) : 0u) | (ux > a ? (uint16_t)(ux - a) : 0u));
+                    uint16_t ddy = (uint16_t)((b > uy ? (uint16_t)(b - uy) : 0u) | (uy > b ? (uint16_t)(uy - b) : 0u));
+                    uint16_t qx = (uint16_t)(((uint32_t)ddx * ddx) >> 16), qy = (uint16_t)(((uint32_t)ddy * ddy) >> 16);
+                    uint16_t d2 = (uint16_t)((qx >> 1) + (qy >> 1));
+                    sc[c] = sc[c] < d2 ? sc[c] : d2;
+                }
+            }
+            for (c = 1; c < SS__BNC_K; ++c)
+                if (sc[c] > sc[best]) best = c;
+            }
+            /* the chosen candidate's 16 bits, then the free bits below them */
+            fx = r[best] >> 16;
+            fy = r[best] & 0xffffu;
+            if (k < 15u) {
+                bx |= (fx << (15u - k)) | (ss__rand(kfx, q) >> (k + 17u));
+                by |= (fy << (15u - k)) | (ss__rand(kfy, q) >> (k + 17u));
+            } else {
+                bx |= fx >> (k - 15u);
+                by |= fy >> (k - 15u);
+            }
+            ss__st(xy, 2u * (size_t)q, bx);
+            ss__st(xy, 2u * (size_t)q + 1u, by);
+            grid[ss__bnc_cell(bx, by, ax, ay)] = q + 1u;
+        }
+    }
+}
+
+/* a renderer pattern of PMJ02BN (best candidate); SS_ERR_NOMEM without memory */
+static int ss__gen_pmj02bn_bc(uint32_t seed, uint32_t n, void *xy)
+{
+    void *scratch = ss__alloc(ss__bnc_scratch_size(n));
+    if (!scratch) return SS_ERR_NOMEM;
+    ss__bnc_run(seed, n, xy, scratch, ss__avx2());
+    ss__free(scratch);
     return (int)n;
 }
 
-static int ss__gen_hammersley(uint32_t seed, uint32_t n, void *xy)
-{
-    return ss__gen_hammersley_any(seed, n, xy, 1);
-}
-
-SSDEF int ss_hammersley_u32(uint32_t seed, uint32_t n, uint32_t *xy)
-{
-    int r = ss__args_batch(xy, n);
-    return r < 0 ? r : ss__gen_hammersley(seed, n, xy);
-}
+/* pmj02bn's patterns in the sampler: the best-candidate variation (its scramble tree costs a
+   fixed optimisation per set, too much for a pattern per pixel and slot) */
+SS__SMP_BATCH_OPS(pmj02bn, ss__gen_pmj02bn_bc)
+#endif /* STRATSAMP_NO_SAMPLER */
 
 #endif
 #if !defined(STRATSAMP_NO_BLUENOISE) || !defined(STRATSAMP_NO_ANALYSIS)
@@ -4156,6 +6470,34 @@ static void ss__md_search(const ss__md_grid *gr, int torus, void *ctx, ss__md_pa
     }
 }
 #endif
+
+#if !defined(STRATSAMP_NO_BLUENOISE) || !defined(STRATSAMP_NO_ANALYSIS)
+/* sqrt(v), v >= 0. With the analysis (which includes <math.h>) the library's sqrt: correctly
+   rounded, so rho is the same in x87 and SSE2 builds (section 6). Without it, blue noise
+   must not need libm: Newton's iteration from above, which decreases to the root and stops
+   within an ulp of it (a few steps here, where v >= 0.86 or v = 0). */
+SS__INLINE double ss__sqrt(double v)
+{
+#ifndef STRATSAMP_NO_ANALYSIS
+    return v > 0.0 ? sqrt(v) : 0.0;
+#else
+    double x = 1.0, y;
+    if (!(v > 0.0)) return 0.0;
+    while (x * x < v) x *= 2.0;
+    for (;;) {
+        y = 0.5 * (x + v / x);
+        if (!(y < x)) return x;
+        x = y;
+    }
+#endif
+}
+
+SSDEF double ss_rho(double min_distance, uint32_t n)
+{
+    return min_distance * ss__sqrt(0.8660254037844386 * (double)n);
+}
+#endif
+
 
 #ifndef STRATSAMP_NO_BLUENOISE
 /* ---------------------------------------------------------------------------------------------
@@ -5094,7 +7436,6 @@ done:
 #define SS__BN_BRI_B 3457u /* b = 0.844 */
 #define SS__BN_BRI_S 901u  /* s = 0.22 (measured 0.14 .. 0.20) */
 #define SS__BN_BRI_K 12u   /* ss_generate's candidates per active point */
-#define SS__BN_NMAX ((uint32_t)1 << 27)
 
 static uint32_t ss__bn_target_radius(uint32_t n, uint64_t a, uint64_t b, uint64_t s)
 {
@@ -5205,7 +7546,6 @@ static const SS__ROM uint32_t ss__ds_c1[64] = {
 
 #define SS__DS_PAD 8u    /* border of rejected sites: > max offset 7 */
 #define SS__DS_LMAX (65535u - 2u * SS__DS_PAD)
-#define SS__DS_NMAX ((uint32_t)1 << 26)
 
 SSDEF void ss_dartstrat_defaults(ss_dartstrat_params *p)
 {
@@ -7305,6 +9645,16 @@ SSDEF int ss_min_distance_u32(const uint32_t *xy, uint32_t n, uint64_t *d2)
     return SS_OK;
 }
 
+
+#ifndef STRATSAMP_NO_SAMPLER
+/* >>bluenoise: the sampler's kernels: every kind here is a batch kind, its pattern
+   ss_generate's */
+SS__SMP_BATCH_OPS(poisson, 0)
+SS__SMP_BATCH_OPS(bridson, 0)
+SS__SMP_BATCH_OPS(dartstrat, 0)
+SS__SMP_BATCH_OPS(dartstrat_jittered, 0)
+#endif /* STRATSAMP_NO_SAMPLER */
+
 #endif
 #ifndef STRATSAMP_NO_ANALYSIS
 /* ---------------------------------------------------------------------------------------------
@@ -7342,7 +9692,6 @@ SSDEF int ss_min_distance_u32(const uint32_t *xy, uint32_t n, uint64_t *d2)
      so that the moment expansions cancel little.
    ------------------------------------------------------------------------------------------- */
 
-#include <math.h>
 
 #define SS__PI 3.14159265358979323846
 
@@ -8075,1950 +10424,6 @@ SSDEF int ss_integrate(ss_integrand f, const double *xy, uint32_t n, double *est
 
 #undef SS__PI
 #endif
-
-#if !defined(STRATSAMP_NO_BLUENOISE) || !defined(STRATSAMP_NO_ANALYSIS)
-/* sqrt(v), v >= 0. With the analysis (which includes <math.h>) the library's sqrt: correctly
-   rounded, so rho is the same in x87 and SSE2 builds (section 6). Without it, blue noise
-   must not need libm: Newton's iteration from above, which decreases to the root and stops
-   within an ulp of it (a few steps here, where v >= 0.86 or v = 0). */
-SS__INLINE double ss__sqrt(double v)
-{
-#ifndef STRATSAMP_NO_ANALYSIS
-    return v > 0.0 ? sqrt(v) : 0.0;
-#else
-    double x = 1.0, y;
-    if (!(v > 0.0)) return 0.0;
-    while (x * x < v) x *= 2.0;
-    for (;;) {
-        y = 0.5 * (x + v / x);
-        if (!(y < x)) return x;
-        x = y;
-    }
-#endif
-}
-
-SSDEF double ss_rho(double min_distance, uint32_t n)
-{
-    return min_distance * ss__sqrt(0.8660254037844386 * (double)n);
-}
-#endif
-
-/* ---------------------------------------------------------------------------------------------
-   ss_generate: the one dispatch table
-   ------------------------------------------------------------------------------------------- */
-
-typedef int (*ss__genfn)(uint32_t seed, uint32_t n, void *xy);
-typedef int (*ss__atfn)(uint32_t seed, uint32_t n, uint32_t i, uint32_t out[2]);
-
-/* Generated from SS_KIND_LIST. A kind's batch generator ss__gen_<fn> is
-   int f(uint32_t seed, uint32_t n, void *xy): it writes 2n fixed-point words through ss__st,
-   may read them back through ss__ld, and returns the count or a negative ss_result; it is
-   called only with xy != NULL and 1 <= n <= SS__MAX_N. Its random access ss__at_<fn>
-   (access AT) is int f(uint32_t seed, uint32_t n, uint32_t i, uint32_t out[2]): point i of
-   the n-point set exactly as the batch writes it, called only with out != NULL and
-   i < n <= SS__MAX_N. A family compiled out leaves 0 in both tables. */
-#define SS__IF_CORE(x) x
-#ifdef STRATSAMP_NO_STRATIFIED
-#define SS__IF_STRATIFIED(x) 0
-#else
-#define SS__IF_STRATIFIED(x) x
-#endif
-#ifdef STRATSAMP_NO_PROGRESSIVE
-#define SS__IF_PROGRESSIVE(x) 0
-#else
-#define SS__IF_PROGRESSIVE(x) x
-#endif
-#ifdef STRATSAMP_NO_QMC
-#define SS__IF_QMC(x) 0
-#else
-#define SS__IF_QMC(x) x
-#endif
-#ifdef STRATSAMP_NO_BLUENOISE
-#define SS__IF_BLUENOISE(x) 0
-#else
-#define SS__IF_BLUENOISE(x) x
-#endif
-#define SS__ACCESS_AT(fn) ss__at_##fn
-#define SS__ACCESS_BATCH(fn) 0
-#define SS__OUT_FLOAT(fn) ss__genf_##fn
-#define SS__OUT_WORDS(fn) 0
-/* bit 0: a sequence (any index); bit 1: the padding permutes the indices */
-#define SS__ORDER_SEQ 3u
-#define SS__ORDER_IID 1u
-#define SS__ORDER_SET 2u
-#define SS__ORDER_SHUF 0u
-
-#define SS__KIND_GEN(kind, name, family, fn, access, order, out, limit) SS__IF_##family(ss__gen_##fn),
-static const ss__genfn ss__gen_table[SS_KIND_COUNT] = {SS_KIND_LIST(SS__KIND_GEN)};
-#undef SS__KIND_GEN
-#define SS__KIND_AT(kind, name, family, fn, access, order, out, limit) \
-    SS__IF_##family(SS__ACCESS_##access(fn)),
-static const ss__atfn ss__at_table[SS_KIND_COUNT] = {SS_KIND_LIST(SS__KIND_AT)};
-#undef SS__KIND_AT
-#define SS__KIND_GENF(kind, name, family, fn, access, order, out, limit) SS__IF_##family(SS__OUT_##out(fn)),
-static const ss__genfn ss__genf_table[SS_KIND_COUNT] = {SS_KIND_LIST(SS__KIND_GENF)};
-#undef SS__KIND_GENF
-#define SS__KIND_NAME(kind, name, family, fn, access, order, out, limit) name,
-static const char *const ss__kind_names[SS_KIND_COUNT] = {SS_KIND_LIST(SS__KIND_NAME)};
-#undef SS__KIND_NAME
-#define SS__KIND_ORDER(kind, name, family, fn, access, order, out, limit) SS__ORDER_##order,
-static const unsigned char ss__kind_order[SS_KIND_COUNT] = {SS_KIND_LIST(SS__KIND_ORDER)};
-#undef SS__KIND_ORDER
-#define SS__KIND_LIMIT(kind, name, family, fn, access, order, out, limit) SS__IF_##family(limit),
-static const uint32_t ss__kind_limit[SS_KIND_COUNT] = {SS_KIND_LIST(SS__KIND_LIMIT)};
-#undef SS__KIND_LIMIT
-
-/* A kind in range, tested on uint32_t: with -fshort-enums the enum may be unsigned, where
-   "kind < 0" is always false. */
-SS__INLINE int ss__kind_ok(ss_kind kind)
-{
-    return (uint32_t)kind < (uint32_t)SS_KIND_COUNT;
-}
-
-/* strcmp(a, b) == 0, without <string.h> */
-SS__INLINE int ss__streq(const char *a, const char *b)
-{
-    while (*a && *a == *b) ++a, ++b;
-    return *a == *b;
-}
-
-SSDEF const char *ss_kind_name(ss_kind kind)
-{
-    if (!ss__kind_ok(kind)) return NULL;
-    return ss__kind_names[kind];
-}
-
-SSDEF int ss_kind_from_name(const char *name, ss_kind *kind)
-{
-    uint32_t k;
-    if (!name || !kind) return SS_ERR_NULL;
-    for (k = 0; k < (uint32_t)SS_KIND_COUNT; ++k)
-        if (ss__streq(name, ss__kind_names[k])) {
-            *kind = (ss_kind)k;
-            return SS_OK;
-        }
-    return SS_ERR_KIND;
-}
-
-SSDEF int ss_kind_available(ss_kind kind)
-{
-    if (!ss__kind_ok(kind)) return 0;
-    return ss__gen_table[kind] != 0;
-}
-
-SSDEF int ss_kind_random_access(ss_kind kind)
-{
-    if (!ss__kind_ok(kind)) return 0;
-    return ss__at_table[kind] != 0;
-}
-
-SSDEF int ss_kind_progressive(ss_kind kind)
-{
-    if (!ss__kind_ok(kind)) return 0;
-    return (ss__kind_order[kind] & 1u) != 0u;
-}
-
-SSDEF uint32_t ss_kind_max_n(ss_kind kind)
-{
-    return ss__kind_ok(kind) ? ss__kind_limit[kind] : 0u;
-}
-
-/* ---------------------------------------------------------------------------------------------
-   Padding
-   ------------------------------------------------------------------------------------------- */
-
-SSDEF uint32_t ss_pad_seed(uint32_t seed, uint32_t dim)
-{
-    return dim ? ss__key(seed ^ 0x2545f491u, dim) : seed;
-}
-
-/* ceil(log2 n) for n >= 1 */
-SS__INLINE uint32_t ss__log2_ceil(uint32_t n)
-{
-    uint32_t m = 0;
-    while (m < 32u && ((n - 1u) >> m) != 0u) ++m;
-    return m;
-}
-
-/* The Owen scramble of the low m bits of j (1 <= m <= 32) with the pre-hashed seed h: bit b
-   of the result depends only on bits b..m-1 of j, so aligned 2^k blocks map onto aligned
-   2^k blocks. */
-SS__INLINE uint32_t ss__owen_low(uint32_t j, uint32_t m, uint32_t h)
-{
-    return ss__reverse(ss__owen_rev(ss__reverse(j << (32u - m)), h)) >> (32u - m);
-}
-
-/* The pre-hashed keys of dimension dim's index order (SEQ kinds): the Owen scramble of the
-   low m bits, and that of the bits above them. */
-SS__INLINE uint32_t ss__pad_owen_key(uint32_t seed, uint32_t dim)
-{
-    return ss__owen_seed(ss__key(ss_pad_seed(seed, dim), 0x7fffffffu));
-}
-
-SS__INLINE uint32_t ss__pad_high_key(uint32_t seed, uint32_t dim)
-{
-    return ss__owen_seed(ss__key(ss_pad_seed(seed, dim), 0x7ffffffdu));
-}
-
-/* floor(log2 x) for x >= 1 */
-SS__INLINE uint32_t ss__log2_floor(uint32_t x)
-{
-    uint32_t r = 0;
-    if (x >> 16) { x >>= 16; r += 16u; }
-    if (x >> 8) { x >>= 8; r += 8u; }
-    if (x >> 4) { x >>= 4; r += 4u; }
-    if (x >> 2) { x >>= 2; r += 2u; }
-    if (x >> 1) r += 1u;
-    return r;
-}
-
-/* SEQ order, m = ceil(log2 n), h and hh the pre-hashed keys. Index i < n goes to the Owen
-   scramble of its m bits, walked until it lands below n (for n = 2^m no walk: aligned blocks
-   go to aligned blocks); n <= i < 2^m stays. From 2^m on, the low m bits go through the same
-   scramble and the block number q = i >> m >= 1 to another block of its octave
-   [2^k, 2^(k+1)), k = floor(log2 q), by the Owen scramble of its k low bits: every
-   power-of-two prefix of at least 2^m indices maps onto itself (the same prefix of the
-   sequence, in another order), while two dimensions visit the blocks in unrelated orders. */
-SS__INLINE uint32_t ss__pad_seq(uint32_t n, uint32_t m, uint32_t h, uint32_t hh, uint32_t i)
-{
-    uint32_t mask = m < 32u ? ((uint32_t)1 << m) - 1u : 0xffffffffu, j;
-    if (i >= n) {
-        uint32_t q, k;
-        if (i <= mask) return i;
-        q = i >> m;
-        k = ss__log2_floor(q);
-        if (k) q = ((uint32_t)1 << k) | ss__owen_low(q ^ ((uint32_t)1 << k), k, hh);
-        return m ? (q << m) | ss__owen_low(i & mask, m, h) : q;
-    }
-    if (m == 0u) return i;
-    j = i;
-    do j = ss__owen_low(j, m, h);
-    while (j >= n);
-    return j;
-}
-
-/* The index order of one dimension: SEQ kinds the scramble above, SET kinds a Kensler
-   permutation of [0, n) (a hashed bijection: every pairing of two dimensions is as likely),
-   the others (and dimension 0) the identity. */
-typedef struct ss__pad {
-    uint32_t how, n, m, h, hh; /* how: 0 identity, 1 SEQ scramble, 2 SET permutation */
-    ss__perm q;
-} ss__pad;
-
-static void ss__pad_init(ss__pad *p, ss_kind kind, uint32_t seed, uint32_t n, uint32_t dim)
-{
-    uint32_t order = ss__kind_ok(kind) ? ss__kind_order[kind] : SS__ORDER_SHUF;
-    p->how = 0;
-    p->n = n;
-    p->m = p->h = p->hh = 0;
-    ss__perm_init(&p->q, 1u, 0u);
-    if (dim == 0 || n == 0u) return;
-    if (order == SS__ORDER_SEQ) {
-        p->how = 1;
-        p->m = ss__log2_ceil(n);
-        p->h = ss__pad_owen_key(seed, dim);
-        p->hh = ss__pad_high_key(seed, dim);
-    } else if (order == SS__ORDER_SET && n > 1u) {
-        p->how = 2;
-        ss__perm_init(&p->q, n, ss__key(ss_pad_seed(seed, dim), 0x7ffffffeu));
-    }
-}
-
-SS__INLINE uint32_t ss__pad_apply(const ss__pad *p, uint32_t i)
-{
-    if (p->how == 1u) return ss__pad_seq(p->n, p->m, p->h, p->hh, i);
-    if (p->how == 2u && i < p->n) return ss__permute(&p->q, i);
-    return i;
-}
-
-SSDEF uint32_t ss_pad_index(ss_kind kind, uint32_t seed, uint32_t n, uint32_t i, uint32_t dim)
-{
-    ss__pad p;
-    ss__pad_init(&p, kind, seed, n, dim);
-    return ss__pad_apply(&p, i);
-}
-
-SSDEF int ss_sample_u32(ss_kind kind, uint32_t seed, uint32_t n, uint32_t i, uint32_t dim,
-                        uint32_t out[2])
-{
-    if (!ss__kind_ok(kind)) return SS_ERR_KIND;
-    if (!ss__gen_table[kind]) return SS_ERR_DISABLED;
-    if (!ss__at_table[kind]) return SS_ERR_NO_ACCESS;
-    if (!out) return SS_ERR_NULL;
-    if (n == 0) return SS_ERR_COUNT;
-    if (n > SS__MAX_N || (i >= n && !(ss__kind_order[kind] & 1u))) return SS_ERR_TOO_LARGE;
-    return ss__at_table[kind](ss_pad_seed(seed, dim), n, ss_pad_index(kind, seed, n, i, dim),
-                              out);
-}
-
-SSDEF const char *ss_strerror(int code)
-{
-    if (code >= 0) return "success";
-    switch (code) {
-    case SS_ERR_NULL: return "a required pointer is NULL";
-    case SS_ERR_COUNT: return "the count must be at least 1";
-    case SS_ERR_TOO_LARGE: return "a count, grid, index or dimension is beyond its limit";
-    case SS_ERR_KIND: return "not a sampler kind";
-    case SS_ERR_DISABLED: return "this sampler's family was compiled out (STRATSAMP_NO_*)";
-    case SS_ERR_NOMEM: return "out of memory";
-    case SS_ERR_ARG: return "an argument is out of its domain";
-    case SS_ERR_NO_ACCESS: return "this sampler has no random access; generate the whole set";
-    case SS_ERR_UNSUPPORTED: return "this option does not apply to this sampler";
-    default: break;
-    }
-    return "unknown error code";
-}
-
-/* ss_generate's checks, in the order the manual gives them: SS_OK or the error. */
-static int ss__gen_args(ss_kind kind, uint32_t n, const void *xy, size_t elem)
-{
-    if (!ss__kind_ok(kind)) return SS_ERR_KIND;
-    if (!ss__gen_table[kind]) return SS_ERR_DISABLED;
-    if (!xy) return SS_ERR_NULL;
-    if (n == 0) return SS_ERR_COUNT;
-    if (n > ss__kind_limit[kind] || !ss__fits(n, elem)) return SS_ERR_TOO_LARGE;
-    return SS_OK;
-}
-
-static int ss__dispatch(ss_kind kind, uint32_t seed, uint32_t n, void *xy, size_t elem)
-{
-    int e = ss__gen_args(kind, n, xy, elem);
-    if (e != SS_OK) return e;
-    return ss__gen_table[kind](seed, n, xy);
-}
-
-SSDEF int ss_generate_u32(ss_kind kind, uint32_t seed, uint32_t n, uint32_t *xy)
-{
-    return ss__dispatch(kind, seed, n, xy, sizeof(uint32_t));
-}
-
-SSDEF int ss_pad_u32(ss_kind kind, uint32_t seed, uint32_t n, uint32_t dim, uint32_t *xy)
-{
-    unsigned char seen_buf[256], *seen;
-    uint32_t i;
-    ss__pad pad;
-    int r = ss__dispatch(kind, ss_pad_seed(seed, dim), n, xy, sizeof(uint32_t));
-    if (r <= 0 || dim == 0) return r;
-    n = (uint32_t)r; /* Poisson and Bridson may give fewer: permute what there is */
-    ss__pad_init(&pad, kind, seed, n, dim);
-    if (pad.how == 0u) return r;
-    seen = (n <= 8u * sizeof seen_buf) ? seen_buf : (unsigned char *)ss__alloc(((uint64_t)n + 7u) / 8u);
-    if (!seen) return SS_ERR_NOMEM;
-    STRATSAMP_MEMSET(seen, 0, (n + 7u) / 8u);
-    /* xy[i] <- xy[pi(i)], one cycle at a time */
-    for (i = 0; i < n; ++i) {
-        uint32_t j = i, tx, ty;
-        if (seen[i >> 3] & ((uint32_t)1 << (i & 7u))) continue;
-        tx = xy[2u * (size_t)i];
-        ty = xy[2u * (size_t)i + 1u];
-        for (;;) {
-            uint32_t k = ss__pad_apply(&pad, j);
-            seen[j >> 3] |= (unsigned char)((uint32_t)1 << (j & 7u));
-            if (k == i) {
-                xy[2u * (size_t)j] = tx;
-                xy[2u * (size_t)j + 1u] = ty;
-                break;
-            }
-            xy[2u * (size_t)j] = xy[2u * (size_t)k];
-            xy[2u * (size_t)j + 1u] = xy[2u * (size_t)k + 1u];
-            j = k;
-        }
-    }
-    if (seen != seen_buf) ss__free(seen);
-    return r;
-}
-
-SSDEF int ss_generate(ss_kind kind, uint32_t seed, uint32_t n, float *xy)
-{
-    int r;
-    size_t i, m;
-    if (ss__kind_ok(kind) && ss__genf_table[kind]) { /* the kind writes floats itself */
-        r = ss__gen_args(kind, n, xy, sizeof(float));
-        if (r != SS_OK) return r;
-        return ss__genf_table[kind](seed, n, xy);
-    }
-    r = ss__dispatch(kind, seed, n, xy, sizeof(float));
-    if (r <= 0) return r;
-    m = 2u * (size_t)r;
-    for (i = 0; i < m; ++i) {
-        float f = ss__to_float(ss__ld(xy, i));
-        SS__COPY(xy + i, &f, sizeof f);
-    }
-    return r;
-}
-
-SSDEF int ss_generate_d(ss_kind kind, uint32_t seed, uint32_t n, double *xy)
-{
-    int r = ss__dispatch(kind, seed, n, xy, sizeof(double));
-    size_t i;
-    if (r <= 0) return r;
-    /* The words fill the first half of the buffer; widen from the end so that no word is
-       overwritten before it is read (double j covers words 2j and 2j+1, both >= j). */
-    for (i = 2u * (size_t)r; i-- > 0;) {
-        double d = ss__to_double(ss__ld(xy, i));
-        SS__COPY(xy + i, &d, sizeof d);
-    }
-    return r;
-}
-
-#ifndef STRATSAMP_NO_SAMPLER
-/* ---------------------------------------------------------------------------------------------
-   The renderer sampler
-   ------------------------------------------------------------------------------------------- */
-
-/* A get reads the group of SS__SMP_G slots that holds its slot, made all at once: the slot
-   constants (pattern seed, index order, kind keys) of the current pixel are kept for the first
-   SS__SMP_CSLOTS slots, so a renderer that stays on a pixel pays for them once per pixel. */
-#define SS__SMP_G 8u
-#define SS__SMP_CSLOTS 32u
-#define SS__SMP_NC 15u /* rows at most (PJ's; every other kind has SS__SMP_NC_LESS) */
-#define SS__SMP_NC_LESS 10u
-#define SS__SMP_MAX_SPP 0x1000000u
-#define SS__SMP_EMPTY 0xfffffff8u /* gbase_ of no group: slot - gbase_ >= SS__SMP_G for every
-                                     slot below 2^32 - 8 */
-/* how_ */
-#define SS__SMP_OFF 0u   /* not initialised (or released): gets give 0 */
-#define SS__SMP_AT 1u    /* random access */
-#define SS__SMP_BATCH 2u /* patterns made whole and kept */
-#define SS__SMP_BN 3u    /* blue noise */
-/* The group kernels are compiled twice, as they are and for AVX2 (picked at run time; the
-   same integer steps, so the same bits): their bodies are forced inline into both. */
-#define SS__SMP_BODY SS__STEP
-
-/* The rows of a kind's slot constants (the words of a group: rows x SS__SMP_G): PJ keeps its
-   first level and its flips there too; a small target's sampler memory stays as small as the
-   rest need. */
-SS__INLINE uint32_t ss__smp_nc(uint32_t kind)
-{
-    return kind == (uint32_t)SS_PJ ? SS__SMP_NC : SS__SMP_NC_LESS;
-}
-
-/* The group just made holds slot `slot` and starts at g0: the gets go on from there. */
-SS__INLINE void ss__smp_took(ss_sampler *s, uint32_t slot, uint32_t g0)
-{
-    s->gk_ = slot - g0;
-    s->gbase_ = g0;
-}
-
-/* The cached constants of the group of slot g0 (g0 < SS__SMP_CSLOTS) of a sampler of `kind` */
-SS__INLINE uint32_t *ss__smp_cgroup(const ss_sampler *s, uint32_t kind, uint32_t g0)
-{
-    return s->consts_ + (size_t)(g0 / SS__SMP_G) * ss__smp_nc(kind) * SS__SMP_G;
-}
-
-/* Jittered at spp = 2^m <= SS__SMP_PMAX: each cached group keeps a table of its slots' index
-   orders on the pixel (ss__smp_ptab_make), 8 16-bit entries (the slots' permuted index) per
-   index, made once the renderer has come back to the group on the pixel three times, and
-   marked by row 9 of the group's constants (1: made). A sample then starts from a load, not
-   from the permutation's chain of multiplies. 64 spp bytes; none where size_t has 16 bits. */
-#if defined(SIZE_MAX) && SIZE_MAX <= 0xffffu
-#define SS__SMP_PMAX 0u
-#else
-#define SS__SMP_PMAX 256u
-#endif
-SS__INLINE uint32_t ss__smp_pwords(ss_kind kind, uint32_t spp)
-{
-    return kind == SS_JITTERED && spp > 1u && (spp & (spp - 1u)) == 0u && spp <= SS__SMP_PMAX
-               ? (SS__SMP_CSLOTS / SS__SMP_G) * spp * (SS__SMP_G / 2u)
-               : 0u;
-}
-
-/* The entries of index i of the group of slot g0 */
-SS__INLINE const uint16_t *ss__smp_ptab(const ss_sampler *s, uint32_t g0, uint32_t i)
-{
-    return (const uint16_t *)(const void *)s->ptab_ + ((size_t)(g0 / SS__SMP_G) * s->spp_ + i) * SS__SMP_G;
-}
-
-/* 1 when jittered's group constants c have their table of orders (row 9) */
-SS__INLINE int ss__smp_ptab_made(const uint32_t *c)
-{
-    return c[9u * SS__SMP_G] == 1u;
-}
-
-/* 1 when the cached group g0's extra table (PJ's flips, jittered's orders) is to be made now:
-   the third time the renderer takes the group again on the same pixel, so that a renderer
-   that comes for one or two samples a visit never pays for it (made: it is there already) */
-SS__INLINE int ss__smp_due(ss_sampler *s, int made, uint32_t g0)
-{
-    uint32_t sh = 8u * (g0 / SS__SMP_G), n;
-    if (made) return 0;
-    n = ((s->puse_ >> sh) & 0xffu) + 1u;
-    s->puse_ = (s->puse_ & ~((uint32_t)0xffu << sh)) | (n << sh);
-    return n >= 3u;
-}
-
-/* d[0] = m, d[2], d[3]: a multiplier and shift with (j * d[2]) >> d[3] == j / m for every
-   j < 2^31 (Granlund-Montgomery, as ss__cmj_init's). */
-SS__INLINE void ss__smp_divisor(uint32_t m, uint32_t *d)
-{
-    uint32_t l = 0;
-    while (((uint64_t)1 << l) < m) ++l;
-    d[0] = m;
-    d[3] = 31u + l;
-    d[2] = (uint32_t)(((((uint64_t)1) << d[3]) + m - 1u) / m);
-}
-
-SS__INLINE uint32_t ss__smp_round_seed(uint32_t ps, uint32_t r)
-{
-    return r ? ss__hash(ps + 0x9e3779b9u * r) : ps;
-}
-
-SSDEF uint32_t ss_sampler_pixel_seed(const ss_sampler *s, uint32_t px, uint32_t py, uint32_t r)
-{
-    uint32_t h = s ? s->hseed_ : 0u;
-    return ss__smp_round_seed(ss__hash(ss__hash(h ^ px) + ss__hash(py ^ 0x510e527fu)), r);
-}
-
-/* The order of a slot's indices, as ss_pad_index gives it (d = 0: none). */
-SS__INLINE uint32_t ss__smp_pad(const ss_sampler *s, uint32_t h, uint32_t hh, uint32_t d,
-                                uint32_t i)
-{
-    uint32_t order = ss__kind_order[s->kind_];
-    if (d == 0u) return i;
-    if (order == SS__ORDER_SEQ) return ss__pad_seq(s->spp_, s->m_, h, hh, i);
-    if (order == SS__ORDER_SET && s->spp_ > 1u) {
-        ss__perm q;
-        q.l = s->spp_;
-        q.w = s->pw_;
-        q.p = h;
-        q.add = hh;
-        return ss__permute(&q, i);
-    }
-    return i;
-}
-
-#ifndef STRATSAMP_NO_PROGRESSIVE
-/* PJ's first level, made per slot with its constants: point b (b < 4) of the slot's pattern
-   (ss__pj_point: point 0 and its three children), x at t[8 b], y at t[8 (4 + b)] (rows of
-   SS__SMP_G lanes). A point's walk starts from point (index & 3) and goes on from level 1. */
-static void ss__smp_pj_level0(uint32_t kx, uint32_t ky, uint32_t kc, uint32_t *t)
-{
-    uint32_t x0 = ss__rand(kx, 0u), y0 = ss__rand(ky, 0u), cbit = ss__rand(kc, 1u) >> 31, b;
-    t[0] = x0;
-    t[4u * SS__SMP_G] = y0;
-    for (b = 1; b < 4u; ++b) {
-        uint32_t flx = (b == 1u || (b == 2u) == (cbit != 0u)) ? 0x80000000u : 0u;
-        uint32_t fly = (b == 1u || (b == 2u) != (cbit != 0u)) ? 0x80000000u : 0u;
-        t[b * SS__SMP_G] = ((x0 ^ flx) & 0x80000000u) | (ss__rand(kx, b) >> 1);
-        t[(4u + b) * SS__SMP_G] = ((y0 ^ fly) & 0x80000000u) | (ss__rand(ky, b) >> 1);
-    }
-}
-
-/* PJ's flips of levels 1 and 2 in row 14 of a cached group (the same for every sample of the
-   pixel): bit s the top bit of draw 4 + s of kc (level 1, parent s < 4), bit 4 + s that of
-   draw 16 + s (level 2, parent s < 16), bit 31 set once made. Made when the renderer has come
-   back to the group on the same pixel three times (ss__smp_due), so that a renderer that
-   comes for one or two samples a visit never pays for them. */
-SS__INLINE uint32_t ss__smp_pj_flip_draw(uint32_t t) /* the draw of kc that bit t takes */
-{
-    return t < 4u ? 4u + t : 12u + t;
-}
-
-/* 1 when the group's flips are made */
-SS__INLINE int ss__smp_pj_made(const uint32_t *c)
-{
-    return (c[14u * SS__SMP_G] >> 31) != 0u;
-}
-
-static void ss__smp_pj_flips(uint32_t *c)
-{
-    uint32_t l, t;
-    for (l = 0; l < SS__SMP_G; ++l) {
-        uint32_t kc = c[5u * SS__SMP_G + l], w = 0x80000000u;
-        for (t = 0; t < 20u; ++t) w |= (ss__rand(kc, ss__smp_pj_flip_draw(t)) >> 31) << t;
-        c[14u * SS__SMP_G + l] = w;
-    }
-}
-#endif
-
-/* The constants of the group of slots g0 .. g0 + 7 of the pixel seed ps, as ss__smp_nc rows
-   of SS__SMP_G lanes: row 0 the pattern seed, rows 1, 2 the index order (the two Owen keys,
-   or the permutation's key and rotation), rows 3 .. 8 the keys the kind derives from the
-   pattern seed (the same as its ss__at_<fn> derives, for the kernels below); PJ's rows 6 .. 13
-   hold its first level (ss__smp_pj_level0), row 14 its flips once made (ss__smp_pj_flips). */
-static void ss__smp_consts(const ss_sampler *s, uint32_t ps, uint32_t g0, uint32_t *c)
-{
-    uint32_t order = ss__kind_order[s->kind_], l, k;
-    for (l = 0; l < SS__SMP_G; ++l) {
-        uint32_t d = g0 + l, c0 = ss_pad_seed(ps, d), c1 = 0, c2 = 0, c3 = 0, c4 = 0, c5 = 0;
-        if (d != 0u) {
-            if (order == SS__ORDER_SEQ) {
-                c1 = ss__pad_owen_key(ps, d);
-                c2 = ss__pad_high_key(ps, d);
-            } else if (order == SS__ORDER_SET && s->spp_ > 1u) {
-                c1 = ss__key(c0, 0x7ffffffeu);
-                c2 = c1 % s->spp_;
-            }
-        }
-        for (k = 3; k < ss__smp_nc(s->kind_); ++k) c[k * SS__SMP_G + l] = 0u;
-        switch (s->kind_) {
-        case SS_RANDOM:
-            c3 = ss__key(c0, 0u);
-            c4 = ss__key(c0, 1u);
-            break;
-        case SS_PJ:
-            c3 = ss__key(c0, 0u);
-            c4 = ss__key(c0, 1u);
-            c5 = ss__key(c0, 2u);
-#ifndef STRATSAMP_NO_PROGRESSIVE
-            ss__smp_pj_level0(c3, c4, c5, c + 6u * SS__SMP_G + l);
-#endif
-            break;
-        case SS_SOBOL:
-        case SS_PMJ02: /* its digital form: the Owen seeds of x and y */
-            c3 = ss__owen_seed(ss__key(c0, 0u));
-            c4 = ss__owen_seed(ss__key(c0, 1u));
-            break;
-        case SS_HALTON:
-            c3 = ss__key(c0, 4u);
-            c4 = ss__key(c0, 5u);
-            c5 = ss__owen_seed(ss__key(c0, 3u));
-            c[6u * SS__SMP_G + l] = ss__key(c0, 6u);
-            break;
-        case SS_HAMMERSLEY:
-            c3 = ss__key(c0, 7u);
-            c4 = ss__owen_seed(ss__key(c0, 8u));
-            break;
-#ifndef STRATSAMP_NO_STRATIFIED
-        case SS_JITTERED:
-            c3 = ss__key(c0, SS__DIM_JIT + 0u);
-            c4 = ss__key(c0, SS__DIM_JIT + 1u);
-            break;
-        case SS_NROOKS: /* the two permutations' keys and rotations, the jitter keys */
-            c3 = ss__key(c0, SS__DIM_NROOKS + 2u);
-            c4 = ss__key(c0, SS__DIM_NROOKS + 3u);
-            c5 = c3 % s->spp_;
-            c[6u * SS__SMP_G + l] = c4 % s->spp_;
-            c[7u * SS__SMP_G + l] = ss__key(c0, SS__DIM_NROOKS + 0u);
-            c[8u * SS__SMP_G + l] = ss__key(c0, SS__DIM_NROOKS + 1u);
-            break;
-        case SS_CMJ: { /* P0, P1, P2: keys and rotations; the jitter keys */
-            uint32_t cm = s->kc_[0], cn2 = s->kc_[1];
-            c1 = ss__key(c0, SS__DIM_CMJ + 2u);
-            c2 = c1 % s->spp_;
-            c3 = ss__key(c0, SS__DIM_CMJ + 3u);
-            c4 = c3 % cm;
-            c5 = ss__key(c0, SS__DIM_CMJ + 4u);
-            c[6u * SS__SMP_G + l] = c5 % cn2;
-            c[7u * SS__SMP_G + l] = ss__key(c0, SS__DIM_CMJ + 0u);
-            c[8u * SS__SMP_G + l] = ss__key(c0, SS__DIM_CMJ + 1u);
-            break;
-        }
-#endif
-        default: break;
-        }
-        c[l] = c0;
-        c[SS__SMP_G + l] = c1;
-        c[2u * SS__SMP_G + l] = c2;
-        c[3u * SS__SMP_G + l] = c3;
-        c[4u * SS__SMP_G + l] = c4;
-        c[5u * SS__SMP_G + l] = c5;
-    }
-}
-
-/* Blue noise: the Morton index of the pixel (the low (32 - m) / 2 bits of each coordinate,
-   x in the even bits) above the sample's m bits, Owen-scrambled as a whole by the slot's key
-   (SS__SMP_NC words per slot: c[0] the pattern seed, c[1] the key, c[2], c[3] the pre-hashed
-   Owen seeds of x and y for PMJ02's digital form). */
-SS__INLINE uint32_t ss__smp_bn_bits(uint32_t m)
-{
-    return m + ((32u - m) & ~(uint32_t)1);
-}
-
-static void ss__smp_bn_consts(const ss_sampler *s, uint32_t round, uint32_t g0, uint32_t *c)
-{
-    uint32_t base = ss__hash(s->hseed_ ^ 0x9b05688cu ^ (0x9e3779b9u * round)), l;
-    for (l = 0; l < SS__SMP_G; ++l) {
-        uint32_t c0 = ss_pad_seed(base, g0 + l + 1u);
-        c[l] = c0;
-        c[SS__SMP_G + l] = ss__owen_seed(ss__key(c0, 0x7fffffffu));
-        c[2u * SS__SMP_G + l] = ss__owen_seed(ss__key(c0, 0u));
-        c[3u * SS__SMP_G + l] = ss__owen_seed(ss__key(c0, 1u));
-        c[4u * SS__SMP_G + l] = c[5u * SS__SMP_G + l] = 0u;
-    }
-}
-
-SS__INLINE uint32_t ss__smp_morton(uint32_t x, uint32_t y, uint32_t bits)
-{
-    uint32_t v = 0, b;
-    for (b = 0; b < bits; ++b) {
-        v |= ((x >> b) & 1u) << (2u * b);
-        v |= ((y >> b) & 1u) << (2u * b + 1u);
-    }
-    return v;
-}
-
-
-/* The group in blue-noise mode: index g of each slot's sequence from the scramble of the
-   pixel's index bits; Sobol through ss_sobol_at's steps (c[2], c[3] are its pre-hashed x, y
-   seeds), PMJ02 in its digital form. */
-static void ss__smp_bn_group(const ss_sampler *s, const uint32_t *c, uint32_t *o)
-{
-    uint32_t kbits = ss__smp_bn_bits(s->m_), l;
-    for (l = 0; l < SS__SMP_G; ++l) {
-        uint32_t g = ss__reverse(ss__owen_rev(s->rev_, c[SS__SMP_G + l])) >> (32u - kbits);
-        uint32_t hx = c[2u * SS__SMP_G + l], hy = c[3u * SS__SMP_G + l], x = 0, y = 0;
-        (void)g; /* (blue noise needs Sobol or PMJ02: unused when both are compiled out) */
-        (void)hx;
-        (void)hy;
-#ifndef STRATSAMP_NO_PROGRESSIVE
-        if (s->kind_ == (uint32_t)SS_PMJ02) {
-            x = ss__reverse(ss__owen_rev(ss__pmj02_digital(g, 0u), hx));
-            y = ss__reverse(ss__owen_rev(ss__pmj02_digital(g, 1u), hy));
-        }
-#endif
-#ifndef STRATSAMP_NO_QMC
-        if (s->kind_ == (uint32_t)SS_SOBOL) {
-            x = ss__reverse(ss__owen_rev(g, hx));
-            y = ss__reverse(ss__owen_rev(ss__sobol_d1r(g), hy));
-        }
-#endif
-        o[2u * l] = x;
-        o[2u * l + 1u] = y;
-    }
-}
-
-/* Batch kinds: the pattern entry of slot d (2 tag words, then 2 spp point words). */
-SS__INLINE size_t ss__smp_entry_words(uint32_t spp)
-{
-    return 2u + 2u * (size_t)spp;
-}
-
-/* Makes the slot's pattern: ss_generate's points of the pattern seed; a Poisson or Bridson
-   set short of spp points is completed by further sets of the same kind, each made for the
-   count still missing (a few rounds; independent random points if one ever fails). */
-static int ss__smp_make(const ss_sampler *s, uint32_t seed, uint32_t *w)
-{
-    uint32_t spp = s->spp_, have = 0, round = 0;
-    int err = SS_OK;
-    while (have < spp) {
-        uint32_t rs = round ? ss__hash(seed + 0x632be5abu * round) : seed;
-        int r;
-#ifndef STRATSAMP_NO_PROGRESSIVE
-        if (s->kind_ == SS_PMJ02BN) r = ss__gen_pmj02bn_bc(rs, spp - have, w + 2u * (size_t)have); else
-#endif
-        r = ss__gen_table[s->kind_](rs, spp - have, w + 2u * (size_t)have);
-        if (r < 0 && err == SS_OK) err = r;
-        if (r <= 0 || ++round > 64u) break;
-        have += (uint32_t)r;
-    }
-    if (have < spp) {
-        uint32_t kx = ss__key(seed, 0x5eedu), ky = ss__key(seed, 0x5eeeu), i;
-        for (i = have; i < spp; ++i) {
-            w[2u * (size_t)i] = ss__rand(kx, i);
-            w[2u * (size_t)i + 1u] = ss__rand(ky, i);
-        }
-    }
-    return err;
-}
-
-/* Grows the pattern entries to hold slot d (STRATSAMP_MALLOC mode); 0 when it cannot. */
-static int ss__smp_grow(ss_sampler *s, uint32_t d)
-{
-    size_t ew = ss__smp_entry_words(s->spp_);
-    uint32_t want = s->ncache_ ? s->ncache_ : 8u, i;
-    uint32_t *nc;
-    while (want <= d && want < s->ccap_) want *= 2u;
-    if (want > s->ccap_) want = s->ccap_;
-    if (want <= s->ncache_ || (size_t)want > ((size_t)-1) / (ew * sizeof(uint32_t))) return 0;
-    nc = (uint32_t *)ss__alloc((size_t)want * ew * sizeof(uint32_t));
-    if (!nc) return 0;
-    if (s->ncache_) STRATSAMP_MEMCPY(nc, s->cache_, (size_t)s->ncache_ * ew * sizeof(uint32_t));
-    for (i = s->ncache_; i < want; ++i) nc[(size_t)i * ew] = nc[(size_t)i * ew + 1u] = 0u;
-    for (i = s->ncache_; i < want; ++i) nc[(size_t)i * ew + 1u] = 0xffffffffu; /* no slot */
-    ss__free(s->cache_);
-    s->cache_ = nc;
-    s->ncache_ = want;
-    return 1;
-}
-
-static void ss__smp_batch_point(ss_sampler *s, const uint32_t *c, uint32_t d, uint32_t out[2])
-{
-    size_t ew = ss__smp_entry_words(s->spp_);
-    uint32_t *e, j;
-    if (d >= s->ncache_ && s->mem_ && s->ncache_ < s->ccap_) ss__smp_grow(s, d);
-    if (s->ncache_ == 0u) { /* no memory at all: independent random points */
-        out[0] = ss__rand(ss__key(c[0], 0x5eedu), s->pidx_);
-        out[1] = ss__rand(ss__key(c[0], 0x5eeeu), s->pidx_);
-        s->status_ = SS_ERR_NOMEM;
-        return;
-    }
-    e = s->cache_ + (size_t)(d % s->ncache_) * ew;
-    if (e[0] != s->pseed_ || e[1] != d) {
-        int r = ss__smp_make(s, c[0], e + 2);
-        e[0] = s->pseed_;
-        e[1] = d;
-        if (r < 0) s->status_ = r;
-    }
-    j = ss__smp_pad(s, c[SS__SMP_G], c[2u * SS__SMP_G], d, s->pidx_);
-    out[0] = e[2u + 2u * (size_t)j];
-    out[1] = e[3u + 2u * (size_t)j];
-}
-
-/* Random access: the group's points, each exactly ss__at_<fn>(pattern seed, spp, padded
-   index). The index stage and the kinds below are written as fixed-count loops over the
-   lanes (the steps of ss__pad_seq and of each kind's ss__at_<fn>, with the keys
-   precomputed), which compilers vectorise; the other kinds go through ss__at_<fn>. */
-SS__SMP_BODY void ss__smp_at_group(const ss_sampler *s, const uint32_t *c, uint32_t g0,
-                                   uint32_t *o)
-{
-    uint32_t j[SS__SMP_G], ox[SS__SMP_G], oy[SS__SMP_G], l, i = s->pidx_, m = s->m_;
-    uint32_t kind = s->kind_, levels = s->jbits_;
-    (void)levels;
-    /* index stage */
-    if (s->ixhow_ == 1u || s->ixhow_ == 2u) { /* SEQ, spp = 2^m: ss__pad_seq without walks */
-        uint32_t rl = s->rev_, rq = s->revq_, k = s->qk_;
-        uint32_t qb = (uint32_t)1 << k;
-        for (l = 0; l < SS__SMP_G; ++l)
-            j[l] = ss__top_bits(ss__reverse(ss__owen_rev(rl, c[SS__SMP_G + l])), m);
-        if (s->ixhow_ == 2u) {
-            for (l = 0; l < SS__SMP_G; ++l) {
-                uint32_t hi = ss__top_bits(ss__reverse(ss__owen_rev(rq, c[2u * SS__SMP_G + l])), k);
-                j[l] |= (k ? (qb | hi) : 1u) << m;
-            }
-        }
-        if (g0 == 0u) j[0] = i;
-    } else {
-        for (l = 0; l < SS__SMP_G; ++l)
-            j[l] = ss__smp_pad(s, c[SS__SMP_G + l], c[2u * SS__SMP_G + l], g0 + l, i);
-    }
-    switch (kind) {
-    case SS_RANDOM:
-        for (l = 0; l < SS__SMP_G; ++l) {
-            ox[l] = ss__rand(c[3u * SS__SMP_G + l], j[l]);
-            oy[l] = ss__rand(c[4u * SS__SMP_G + l], j[l]);
-        }
-        break;
-#ifndef STRATSAMP_NO_QMC
-    case SS_SOBOL:
-        for (l = 0; l < SS__SMP_G; ++l) {
-            ox[l] = ss__reverse(ss__owen_rev(j[l], c[3u * SS__SMP_G + l]));
-            oy[l] = ss__reverse(ss__owen_rev(ss__sobol_d1r(j[l]), c[4u * SS__SMP_G + l]));
-        }
-        break;
-#endif
-#ifndef STRATSAMP_NO_PROGRESSIVE
-    case SS_PMJ02: /* the digital form (see ss_sampler): Sobol's steps with PMJ02's matrices */
-        for (l = 0; l < SS__SMP_G; ++l) {
-            ox[l] = ss__reverse(ss__owen_rev(ss__pmj02_digital(j[l], 0u), c[3u * SS__SMP_G + l]));
-            oy[l] = ss__reverse(ss__owen_rev(ss__pmj02_digital(j[l], 1u), c[4u * SS__SMP_G + l]));
-        }
-        break;
-    case SS_PJ: {
-        /* ss__pj_point with the levels in a fixed loop: the element of level k is the index
-           cut to its digits 0..k (base 4), present when digit k is not 0 */
-        uint32_t x[SS__SMP_G], y[SS__SMP_G], kk, b0m = levels ? 3u : 0u;
-        for (l = 0; l < SS__SMP_G; ++l) { /* level 0 from the slot's table */
-            uint32_t b0 = j[l] & b0m;
-            x[l] = c[(6u + b0) * SS__SMP_G + l];
-            y[l] = c[(10u + b0) * SS__SMP_G + l];
-        }
-        for (kk = 1; 2u * kk < levels; ++kk) {
-            uint32_t sh = 31u - kk, bit = (uint32_t)1 << sh, top = 0xffffffffu << sh;
-            uint32_t nn = (uint32_t)1 << (2u * kk), lowm = nn - 1u, cutm = kk < 15u ? 4u * nn - 1u : 0xffffffffu;
-            for (l = 0; l < SS__SMP_G; ++l) {
-                uint32_t jl = j[l], b = (jl >> (2u * kk)) & 3u, e = jl & cutm;
-                uint32_t w = c[14u * SS__SMP_G + l], cbit;
-                if ((w >> 31) && kk <= 2u) /* the flips made ahead (ss__smp_pj_flips) */
-                    cbit = (w >> ((kk == 1u ? 0u : 4u) + (jl & lowm))) & 1u;
-                else
-                    cbit = ss__rand(c[5u * SS__SMP_G + l], nn + (jl & lowm)) >> 31;
-                uint32_t flx = (b == 1u || (b == 2u) == (cbit != 0u)) ? bit : 0u;
-                uint32_t fly = (b == 1u || (b == 2u) != (cbit != 0u)) ? bit : 0u;
-                uint32_t nx = ((x[l] ^ flx) & top) | (ss__rand(c[3u * SS__SMP_G + l], e) >> (kk + 1u));
-                uint32_t ny = ((y[l] ^ fly) & top) | (ss__rand(c[4u * SS__SMP_G + l], e) >> (kk + 1u));
-                x[l] = b ? nx : x[l];
-                y[l] = b ? ny : y[l];
-            }
-        }
-        for (l = 0; l < SS__SMP_G; ++l) {
-            ox[l] = x[l];
-            oy[l] = y[l];
-        }
-        break;
-    }
-#endif
-#ifndef STRATSAMP_NO_STRATIFIED
-    case SS_JITTERED: { /* ss__jit_point: cell (j % nx, j / nx), ss__cell_point's bits */
-        ss__fcell fx, fy;
-        uint32_t nx = s->kc_[0], inv = s->kc_[2], ish = s->kc_[3];
-        STRATSAMP_MEMCPY(&fx, s->kc_ + 4, sizeof fx);
-        STRATSAMP_MEMCPY(&fy, s->kc_ + 14, sizeof fy);
-        for (l = 0; l < SS__SMP_G; ++l) {
-            uint32_t cy = (uint32_t)(((uint64_t)j[l] * inv) >> ish), cx = j[l] - cy * nx;
-            ox[l] = ss__fcell_point(&fx, cx, ss__rand(c[3u * SS__SMP_G + l], j[l]));
-            oy[l] = ss__fcell_point(&fy, cy, ss__rand(c[4u * SS__SMP_G + l], j[l]));
-        }
-        break;
-    }
-    case SS_NROOKS: { /* ss__nrooks_point */
-        ss__fcell f;
-        ss__perm px, py;
-        STRATSAMP_MEMCPY(&f, s->kc_ + 4, sizeof f);
-        px.l = py.l = s->spp_;
-        px.w = py.w = s->pw_;
-        for (l = 0; l < SS__SMP_G; ++l) {
-            px.p = c[3u * SS__SMP_G + l];
-            py.p = c[4u * SS__SMP_G + l];
-            px.add = c[5u * SS__SMP_G + l];
-            py.add = c[6u * SS__SMP_G + l];
-            ox[l] = ss__fcell_point(&f, ss__permute(&px, j[l]), ss__rand(c[7u * SS__SMP_G + l], j[l]));
-            oy[l] = ss__fcell_point(&f, ss__permute(&py, j[l]), ss__rand(c[8u * SS__SMP_G + l], j[l]));
-        }
-        break;
-    }
-    case SS_CMJ: { /* ss__cmj_point, its state from kc_ and the slot's keys */
-        ss__cmj g;
-        uint32_t w[2];
-        g.m = s->kc_[0];
-        g.n2 = s->kc_[1];
-        g.inv = s->kc_[2];
-        g.ish = s->kc_[3];
-        STRATSAMP_MEMCPY(&g.fx, s->kc_ + 4, sizeof g.fx);
-        STRATSAMP_MEMCPY(&g.fy, s->kc_ + 14, sizeof g.fy);
-        g.ps.l = s->spp_;
-        g.pc.l = g.m;
-        g.pd.l = g.n2;
-        g.ps.w = s->kc_[24];
-        g.pc.w = s->kc_[25];
-        g.pd.w = s->kc_[26];
-        for (l = 0; l < SS__SMP_G; ++l) {
-            g.ps.p = c[SS__SMP_G + l];
-            g.ps.add = c[2u * SS__SMP_G + l];
-            g.pc.p = c[3u * SS__SMP_G + l];
-            g.pc.add = c[4u * SS__SMP_G + l];
-            g.pd.p = c[5u * SS__SMP_G + l];
-            g.pd.add = c[6u * SS__SMP_G + l];
-            g.kx = c[7u * SS__SMP_G + l];
-            g.ky = c[8u * SS__SMP_G + l];
-            ss__cmj_point(&g, j[l], w);
-            ox[l] = w[0];
-            oy[l] = w[1];
-        }
-        break;
-    }
-#endif
-#ifndef STRATSAMP_NO_QMC
-    case SS_HALTON:
-        for (l = 0; l < SS__SMP_G; ++l) {
-            uint32_t w[2];
-            ss__halton_point(c[3u * SS__SMP_G + l], c[4u * SS__SMP_G + l], c[5u * SS__SMP_G + l],
-                             c[6u * SS__SMP_G + l], j[l], w);
-            ox[l] = w[0];
-            oy[l] = w[1];
-        }
-        break;
-#ifndef STRATSAMP_NO_STRATIFIED
-    case SS_HAMMERSLEY: { /* ss_hammersley_at */
-        ss__fcell f;
-        STRATSAMP_MEMCPY(&f, s->kc_ + 4, sizeof f);
-        for (l = 0; l < SS__SMP_G; ++l) {
-            ox[l] = ss__fcell_point(&f, j[l], ss__rand(c[3u * SS__SMP_G + l], j[l]));
-            oy[l] = ss__reverse(ss__owen_rev(j[l], c[4u * SS__SMP_G + l]));
-        }
-        break;
-    }
-#endif
-#endif
-    default:
-        for (l = 0; l < SS__SMP_G; ++l) ss__at_table[kind](c[l], s->spp_, j[l], o + 2u * l);
-        return;
-    }
-    for (l = 0; l < SS__SMP_G; ++l) {
-        o[2u * l] = ox[l];
-        o[2u * l + 1u] = oy[l];
-    }
-}
-
-/* kept out of ss__smp_fill (which holds two constant blocks of its own), so that neither
-   frame passes 1 KB on 8-bit targets */
-SS__NOINLINE static void ss__smp_at_group_plain(const ss_sampler *s, const uint32_t *c,
-                                                uint32_t g0, uint32_t *o)
-{
-    ss__smp_at_group(s, c, g0, o);
-}
-
-#if SS__X86_AVX2
-SS__INLINE SS__AVX2 __m256i ss__v_ld(const uint32_t *p)
-{
-    return _mm256_loadu_si256((const __m256i *)(const void *)p);
-}
-
-SS__INLINE SS__AVX2 __m256i ss__v_srl(__m256i v, uint32_t k) /* k >= 32 gives 0 */
-{
-    return _mm256_srl_epi32(v, _mm_cvtsi32_si128((int)k));
-}
-
-SS__INLINE SS__AVX2 __m256i ss__v_sll(__m256i v, uint32_t k)
-{
-    return _mm256_sll_epi32(v, _mm_cvtsi32_si128((int)k));
-}
-
-SS__INLINE SS__AVX2 __m256i ss__v_u(uint32_t v)
-{
-    return _mm256_set1_epi32((int)v);
-}
-
-/* ss__smp_at_group with AVX2 intrinsics (the same steps in the same order: the tests compare
-   the two) for random, Sobol, PJ and PMJ02 with the SEQ index stage at spp = 2^m, jittered at
-   spp = 2^m and CMJ on power-of-two cell grids; everything else goes to the portable kernel
-   (returns 0: the caller makes the floats). */
-SS__SMP_BODY SS__AVX2 int ss__smp_at_group_v(const ss_sampler *s, const uint32_t *c,
-                                             uint32_t g0, uint32_t *o, float *of, uint32_t kind)
-{
-    uint32_t m = s->m_, ix = s->ixhow_, levels = ix >= 3u ? m : s->jbits_;
-    __m256i j, x, y, zero = _mm256_setzero_si256(), one = ss__v_u(1u);
-    (void)levels;
-    if (ix == 1u || ix == 2u || ix == 3u) {
-        __m256i h = ss__v_ld(c + SS__SMP_G), rl;
-        /* ix 3 (the inline start): ss__smp_ready's reversed index, made here, or the first
-           step of its scramble from the sampler's table (ss__smp_tables) */
-        if (ix == 3u && s->qtab_) {
-            j = ss__v_owen_rev_post(ss__v_u(s->qtab_[s->pidx_]), h, ss__v_owen_mul(h));
-        } else {
-            if (ix == 3u)
-                rl = m ? ss__v_rev(ss__v_u((s->pidx_ & (((uint32_t)1 << m) - 1u)) << (32u - m))) : zero;
-            else
-                rl = ss__v_u(s->rev_);
-            j = ss__v_owen_rev(rl, h, ss__v_owen_mul(h));
-        }
-        j = ss__v_rev(j);
-        j = m ? ss__v_srl(j, 32u - m) : zero;
-        if (ix == 2u) {
-            uint32_t k = s->qk_;
-            __m256i hh = ss__v_ld(c + 2u * SS__SMP_G), q;
-            q = ss__v_rev(ss__v_owen_rev(ss__v_u(s->revq_), hh, ss__v_owen_mul(hh)));
-            q = k ? _mm256_or_si256(ss__v_srl(q, 32u - k), ss__v_u((uint32_t)1 << k)) : one;
-            j = _mm256_or_si256(j, ss__v_sll(q, m));
-        }
-    } else if (kind == (uint32_t)SS_RANDOM) {
-        j = ss__v_u(s->pidx_); /* IID: no permutation */
-    } else if (kind == (uint32_t)SS_CMJ && s->kc_[27] < 32u && s->kc_[28] < 32u) {
-        /* CMJ (SHUF: its own permutation is the order) with both cell grids of power-of-two
-           size (2^kc_[27] and 2^kc_[28] cells) */
-        j = ss__v_u(s->pidx_);
-    } else if (kind == (uint32_t)SS_JITTERED && s->spp_ > 1u && (s->spp_ & (s->spp_ - 1u)) == 0u) {
-        /* SET with a power-of-two grid: the slot's Kensler permutation lane by lane, or its
-           entry in the group's table of the pixel's orders once made (ss__smp_ptab_make) */
-        if (ss__smp_ptab_made(c))
-            j = _mm256_cvtepu16_epi32(_mm_loadu_si128((const __m128i *)(const void *)ss__smp_ptab(s, g0, s->pidx_)));
-        else
-            j = ss__v_permute(ss__v_u(s->pidx_), s->pw_, ss__v_ld(c + SS__SMP_G),
-                              ss__v_ld(c + 2u * SS__SMP_G), s->spp_);
-    } else {
-        ss__smp_at_group_plain(s, c, g0, o);
-        return 0;
-    }
-    if (g0 == 0u) j = _mm256_blend_epi32(j, ss__v_u(s->pidx_), 1);
-    switch (kind) {
-    case SS_RANDOM:
-        x = ss__v_rand(ss__v_ld(c + 3u * SS__SMP_G), j);
-        y = ss__v_rand(ss__v_ld(c + 4u * SS__SMP_G), j);
-        break;
-#ifndef STRATSAMP_NO_QMC
-    case SS_SOBOL: {
-        __m256i hx = ss__v_ld(c + 3u * SS__SMP_G), hy = ss__v_ld(c + 4u * SS__SMP_G);
-        x = ss__v_rev(ss__v_owen_rev(j, hx, ss__v_owen_mul(hx)));
-        y = ss__v_rev(ss__v_owen_rev(ss__v_sobol_d1r_bits(j, levels), hy, ss__v_owen_mul(hy)));
-        break;
-    }
-#endif
-#ifndef STRATSAMP_NO_PROGRESSIVE
-    case SS_PMJ02: { /* ss__pmj02_digital over the index's `levels` bits, then Sobol's steps */
-        __m256i hx = ss__v_ld(c + 3u * SS__SMP_G), hy = ss__v_ld(c + 4u * SS__SMP_G), v = j;
-        uint32_t b;
-        x = y = zero;
-        for (b = 0; b < levels; ++b) {
-            __m256i mk = _mm256_srai_epi32(_mm256_slli_epi32(v, 31), 31);
-            x = _mm256_xor_si256(x, _mm256_and_si256(mk, ss__v_u(ss__pmj02_col[0][b])));
-            y = _mm256_xor_si256(y, _mm256_and_si256(mk, ss__v_u(ss__pmj02_col[1][b])));
-            v = _mm256_srli_epi32(v, 1);
-        }
-        x = ss__v_rev(ss__v_owen_rev(x, hx, ss__v_owen_mul(hx)));
-        y = ss__v_rev(ss__v_owen_rev(y, hy, ss__v_owen_mul(hy)));
-        break;
-    }
-    case SS_PJ: {
-        __m256i kx = ss__v_ld(c + 3u * SS__SMP_G), ky = ss__v_ld(c + 4u * SS__SMP_G);
-        __m256i kc = ss__v_ld(c + 5u * SS__SMP_G), two = ss__vk(SS__VK_TWO), three = ss__vk(SS__VK_THREE);
-        /* the index's digit 0 (none for levels = 0): bit 0 and bit 1 as sign masks */
-        __m256 m0 = _mm256_castsi256_ps(levels ? _mm256_slli_epi32(j, 31) : zero);
-        __m256 m1 = _mm256_castsi256_ps(levels ? _mm256_slli_epi32(j, 30) : zero);
-        /* level kk's masks, stepped from kk = 1 by a shift each: bit = 2^(31-kk), nn = 4^kk,
-           jb = j >> 2kk; from them top = -bit (the bits from bit up), nn - 1 and the index bits
-           below the next level, 4 nn - 1 (all of them from kk = 15, where 4 nn wraps to 0) */
-        __m256i bit = _mm256_slli_epi32(one, 30), nnv = _mm256_slli_epi32(one, 2);
-        __m256i jb = _mm256_srli_epi32(j, 2), fw = ss__v_ld(c + 14u * SS__SMP_G);
-        uint32_t kk, flips = (uint32_t)ss__smp_pj_made(c);
-        __m256i ox = ss__v_rand_mul(kx), oy = ss__v_rand_mul(ky), oc = ss__v_rand_mul(kc);
-        /* level 0 from the slot's table (ss__smp_pj_level0): a two-step choice by the bits */
-        x = _mm256_castps_si256(_mm256_blendv_ps(
-            _mm256_blendv_ps(ss__v_ldf(c + 6u * SS__SMP_G), ss__v_ldf(c + 7u * SS__SMP_G), m0),
-            _mm256_blendv_ps(ss__v_ldf(c + 8u * SS__SMP_G), ss__v_ldf(c + 9u * SS__SMP_G), m0), m1));
-        y = _mm256_castps_si256(_mm256_blendv_ps(
-            _mm256_blendv_ps(ss__v_ldf(c + 10u * SS__SMP_G), ss__v_ldf(c + 11u * SS__SMP_G), m0),
-            _mm256_blendv_ps(ss__v_ldf(c + 12u * SS__SMP_G), ss__v_ldf(c + 13u * SS__SMP_G), m0), m1));
-        for (kk = 1; 2u * kk < levels; ++kk) {
-            __m256i ones = _mm256_cmpeq_epi32(zero, zero), top = _mm256_sub_epi32(zero, bit);
-            __m256i nm1 = _mm256_add_epi32(nnv, ones), b = _mm256_and_si256(jb, three);
-            __m256i e = _mm256_and_si256(j, _mm256_add_epi32(_mm256_slli_epi32(nnv, 2), ones));
-            /* c as a mask (the draw's top bit spread by an arithmetic shift; levels 1 and 2 from
-               the flips made ahead, when they are: bit (0 or 4) + (j & (nn - 1)) of row 14) */
-            __m256i cs = kk <= 2u && flips
-                             ? _mm256_srai_epi32(_mm256_sllv_epi32(fw, _mm256_sub_epi32(ss__v_u(kk == 1u ? 31u : 27u),
-                                                                                        _mm256_and_si256(j, nm1))),
-                                                 31)
-                             : _mm256_srai_epi32(ss__v_hash_top(_mm256_mullo_epi32(
-                                                     _mm256_xor_si256(_mm256_or_si256(nnv, _mm256_and_si256(j, nm1)), kc), oc)),
-                                                 31);
-            __m256i is1 = _mm256_cmpeq_epi32(b, one), is2 = _mm256_cmpeq_epi32(b, two);
-            __m256i d2 = _mm256_xor_si256(is2, cs), absent = _mm256_cmpeq_epi32(b, zero);
-            /* x flips for b = 1 or when (b == 2) == c: bit & (is1 | ~d2); y: bit & (is1 | d2) */
-            __m256i flx = _mm256_andnot_si256(_mm256_andnot_si256(is1, d2), bit);
-            __m256i fly = _mm256_and_si256(bit, _mm256_or_si256(is1, d2));
-            __m256i nx = _mm256_or_si256(_mm256_and_si256(_mm256_xor_si256(x, flx), top),
-                                         ss__v_srl(ss__v_rand_odd(kx, ox, e), kk + 1u));
-            __m256i ny = _mm256_or_si256(_mm256_and_si256(_mm256_xor_si256(y, fly), top),
-                                         ss__v_srl(ss__v_rand_odd(ky, oy, e), kk + 1u));
-            x = _mm256_blendv_epi8(nx, x, absent);
-            y = _mm256_blendv_epi8(ny, y, absent);
-            bit = _mm256_srli_epi32(bit, 1);
-            nnv = _mm256_slli_epi32(nnv, 2);
-            jb = _mm256_srli_epi32(jb, 2);
-        }
-        break;
-    }
-#endif
-#ifndef STRATSAMP_NO_STRATIFIED
-    case SS_CMJ: { /* ss__cmj_point: P0, then s / m, s % m through P1 and P2 (kc_ as set up) */
-        uint32_t cm = s->kc_[0], cn2 = s->kc_[1], kfx = s->kc_[27], kfy = s->kc_[28];
-        __m256i inv = ss__v_u(s->kc_[2]), sv, b, a, cc, d, lo, hi;
-        __m128i ish = _mm_cvtsi32_si128((int)s->kc_[3]);
-        sv = ss__v_permute(j, s->kc_[24], ss__v_ld(c + SS__SMP_G), ss__v_ld(c + 2u * SS__SMP_G),
-                           s->spp_);
-        /* b = (s * inv) >> ish per lane: the even lanes' 64-bit products, then the odd ones' */
-        lo = _mm256_srl_epi64(_mm256_mul_epu32(sv, inv), ish);
-        hi = _mm256_srl_epi64(_mm256_mul_epu32(_mm256_srli_epi64(sv, 32), inv), ish);
-        b = _mm256_blend_epi32(lo, _mm256_slli_epi64(hi, 32), 0xaa);
-        a = _mm256_sub_epi32(sv, _mm256_mullo_epi32(b, ss__v_u(cm)));
-        cc = ss__v_permute(a, s->kc_[25], ss__v_ld(c + 3u * SS__SMP_G), ss__v_ld(c + 4u * SS__SMP_G), cm);
-        d = ss__v_permute(b, s->kc_[26], ss__v_ld(c + 5u * SS__SMP_G), ss__v_ld(c + 6u * SS__SMP_G), cn2);
-        cc = _mm256_add_epi32(_mm256_mullo_epi32(cc, ss__v_u(cn2)), d);
-        /* ss__fcell_point on grids of 2^k cells: the cell's top k bits, the draw's top 32 - k */
-        x = _mm256_add_epi32(ss__v_sll(cc, 32u - kfx),
-                             ss__v_srl(ss__v_rand(ss__v_ld(c + 7u * SS__SMP_G), sv), kfx));
-        y = _mm256_add_epi32(ss__v_sll(sv, 32u - kfy),
-                             ss__v_srl(ss__v_rand(ss__v_ld(c + 8u * SS__SMP_G), sv), kfy));
-        break;
-    }
-    case SS_JITTERED: { /* power-of-two grid 2^kx x 2^ky: cells are the top bits */
-        uint32_t nx = s->kc_[0], kx = s->kc_[29], ky = s->kc_[30]; /* the grid is 2^kx x 2^ky */
-        __m256i cx = _mm256_and_si256(j, ss__v_u(nx - 1u)), cy = ss__v_srl(j, kx);
-        __m256i rx = ss__v_rand(ss__v_ld(c + 3u * SS__SMP_G), j);
-        __m256i ry = ss__v_rand(ss__v_ld(c + 4u * SS__SMP_G), j);
-        x = _mm256_add_epi32(ss__v_sll(cx, 32u - kx), ss__v_srl(rx, kx));
-        y = _mm256_add_epi32(ss__v_sll(cy, 32u - ky), ss__v_srl(ry, ky));
-        break;
-    }
-#endif
-    default:
-        ss__smp_at_group_plain(s, c, g0, o);
-        return 0;
-    }
-    ss__v_store_xyf(o, of, x, y);
-    return 1;
-}
-
-SS__AVX2 static int ss__smp_at_group_avx2(const ss_sampler *s, const uint32_t *c,
-                                          uint32_t g0, uint32_t *o, float *of)
-{
-    return ss__smp_at_group_v(s, c, g0, o, of, s->kind_);
-}
-
-#ifndef STRATSAMP_NO_PROGRESSIVE
-/* ss__smp_pj_flips with AVX2 intrinsics, the 8 slots at once (the tests compare the two) */
-SS__AVX2 static void ss__smp_pj_flips_avx2(uint32_t *c)
-{
-    __m256i kc = ss__v_ld(c + 5u * SS__SMP_G), w = ss__v_u(0x80000000u);
-    uint32_t t;
-    for (t = 0; t < 20u; ++t)
-        w = _mm256_or_si256(w, ss__v_sll(ss__v_srl(ss__v_rand(kc, ss__v_u(ss__smp_pj_flip_draw(t))), 31u), t));
-    _mm256_storeu_si256((__m256i *)(void *)(c + 14u * SS__SMP_G), w);
-}
-#endif
-
-#ifndef STRATSAMP_NO_STRATIFIED
-/* Jittered's table of the group g0's orders on the pixel (see ss__smp_ptab): entry i of slot
-   l is the slot's Kensler permutation of i, as the kernel makes it */
-SS__AVX2 static void ss__smp_ptab_make(ss_sampler *s, uint32_t *c, uint32_t g0)
-{
-    uint16_t *t = (uint16_t *)(void *)s->ptab_ + (size_t)(g0 / SS__SMP_G) * s->spp_ * SS__SMP_G;
-    __m256i p = ss__v_ld(c + SS__SMP_G), add = ss__v_ld(c + 2u * SS__SMP_G);
-    uint32_t i;
-    for (i = 0; i < s->spp_; ++i) {
-        __m256i v = ss__v_permute(ss__v_u(i), s->pw_, p, add, s->spp_);
-        /* the 8 words as 16-bit entries (each < spp <= 2^16), in order */
-        v = _mm256_permute4x64_epi64(_mm256_packus_epi32(v, v), 0x08);
-        _mm_storeu_si128((__m128i *)(void *)(t + (size_t)i * SS__SMP_G), _mm256_castsi256_si128(v));
-    }
-    c[9u * SS__SMP_G] = 1u;
-}
-#endif
-
-/* The fill's short way for one kind each (the kind a constant: each keeps only its own steps,
-   so the fill runs a small function): the group of the next slot when its constants are kept;
-   0 when they are not (ss__smp_fill then does everything). s->ff_ names the sampler's. */
-#define SS__SMP_FASTFILL(name, k, s, g0, cs, extra)                                               \
-    SS__AVX2 static int name(ss_sampler *s)                                                      \
-    {                                                                                            \
-        uint32_t g0 = (s->gbase_ + s->gk_) & ~(SS__SMP_G - 1u), *cs;                             \
-        if (g0 >= SS__SMP_CSLOTS || !((s->cvalid_ >> (g0 / SS__SMP_G)) & 1u)) return 0;          \
-        cs = ss__smp_cgroup(s, (uint32_t)(k), g0);                                               \
-        extra;                                                                                   \
-        if (!ss__smp_at_group_v(s, cs, g0, s->grp_, s->grpf_, (uint32_t)(k))) return 0;          \
-        ss__smp_took(s, s->gbase_ + s->gk_, g0);                                                 \
-        return 1;                                                                                \
-    }
-SS__SMP_FASTFILL(ss__smp_ff_random, SS_RANDOM, s, g0, cs, (void)0)
-#ifndef STRATSAMP_NO_QMC
-SS__SMP_FASTFILL(ss__smp_ff_sobol, SS_SOBOL, s, g0, cs, (void)0)
-#endif
-#ifndef STRATSAMP_NO_PROGRESSIVE
-/* (PJ: its flips made ahead, when they are due; jittered: its orders) */
-SS__SMP_FASTFILL(ss__smp_ff_pj, SS_PJ, s, g0, cs, if (ss__smp_due(s, ss__smp_pj_made(cs), g0)) ss__smp_pj_flips_avx2(cs))
-SS__SMP_FASTFILL(ss__smp_ff_pmj02, SS_PMJ02, s, g0, cs, (void)0)
-#endif
-#ifndef STRATSAMP_NO_STRATIFIED
-SS__SMP_FASTFILL(ss__smp_ff_jittered, SS_JITTERED, s, g0, cs,
-                 if (s->ptab_ && ss__smp_due(s, ss__smp_ptab_made(cs), g0)) ss__smp_ptab_make(s, cs, g0))
-SS__SMP_FASTFILL(ss__smp_ff_cmj, SS_CMJ, s, g0, cs, (void)0)
-#endif
-
-/* The short way of a sampler whose groups its kind's AVX2 kernel makes whole (the index stage
-   of spp = 2^m; jittered with more than one cell, CMJ on power-of-two cell grids), or NULL */
-static int (*ss__smp_fast_fill(const ss_sampler *s))(ss_sampler *)
-{
-    uint32_t spp = s->spp_;
-    if (!s->simd_ || s->how_ != SS__SMP_AT || (spp & (spp - 1u)) != 0u) return 0;
-    switch (s->kind_) {
-    case SS_RANDOM: return ss__smp_ff_random;
-#ifndef STRATSAMP_NO_QMC
-    case SS_SOBOL: return ss__smp_ff_sobol;
-#endif
-#ifndef STRATSAMP_NO_PROGRESSIVE
-    case SS_PJ: return ss__smp_ff_pj;
-    case SS_PMJ02: return ss__smp_ff_pmj02;
-#endif
-#ifndef STRATSAMP_NO_STRATIFIED
-    case SS_JITTERED: return spp > 1u ? ss__smp_ff_jittered : 0;
-    case SS_CMJ: return s->kc_[27] < 32u && s->kc_[28] < 32u ? ss__smp_ff_cmj : 0;
-#endif
-    default: return 0;
-    }
-}
-#endif
-
-#if SS__X86_AVX2
-/* ss__key(seed, dim) lane by lane for a vector of dims: ss__hash(ss__hash(seed ^ a) + g (dim + 1)) */
-SS__INLINE SS__AVX2 __m256i ss__v_key_h(__m256i h0, uint32_t dim)
-{
-    return ss__v_hash(_mm256_add_epi32(h0, ss__v_u(0x9e3779b9u * (dim + 1u))));
-}
-
-/* ss__smp_consts for the kinds whose constants are keys only (random, Sobol, PJ, PMJ02, and
-   jittered with a power-of-two spp, where the rotation p % spp is a mask): the same values,
-   8 slots at a time; 0 when the kind is not one of them (the caller then uses the other). */
-SS__AVX2 static int ss__smp_consts_avx2(const ss_sampler *s, uint32_t ps, uint32_t g0, uint32_t *c)
-{
-    uint32_t kind = s->kind_, k;
-    __m256i d = _mm256_add_epi32(ss__v_u(g0), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7));
-    __m256i c0, h0, z = _mm256_setzero_si256(), c1 = z, c2 = z, c3 = z, c4 = z, c5 = z;
-    __m256i d0 = _mm256_cmpeq_epi32(d, z);
-    int seq = ss__kind_order[kind] == SS__ORDER_SEQ;
-    if (!(kind == (uint32_t)SS_RANDOM || kind == (uint32_t)SS_SOBOL || kind == (uint32_t)SS_PJ ||
-          kind == (uint32_t)SS_PMJ02 ||
-          (kind == (uint32_t)SS_JITTERED && s->spp_ > 1u && (s->spp_ & (s->spp_ - 1u)) == 0u)))
-        return 0;
-    /* c0 = ss_pad_seed(ps, d): ss__key(ps ^ 0x2545f491, d), ps itself for d = 0 */
-    c0 = ss__v_hash(_mm256_add_epi32(ss__v_u(ss__hash(ps ^ 0x2545f491u ^ 0xa511e9b3u)),
-                                     _mm256_mullo_epi32(ss__v_u(0x9e3779b9u),
-                                                        _mm256_add_epi32(d, ss__v_u(1u)))));
-    c0 = _mm256_blendv_epi8(c0, ss__v_u(ps), d0);
-    h0 = ss__v_hash(_mm256_xor_si256(c0, ss__v_u(0xa511e9b3u)));
-    if (seq) { /* ss__pad_owen_key, ss__pad_high_key: owen seeds of keys 0x7fffffff, 0x7ffffffd */
-        c1 = ss__v_hash(_mm256_xor_si256(ss__v_key_h(h0, 0x7fffffffu), ss__v_u(0x79c68e4au)));
-        c2 = ss__v_hash(_mm256_xor_si256(ss__v_key_h(h0, 0x7ffffffdu), ss__v_u(0x79c68e4au)));
-    } else if (kind == (uint32_t)SS_JITTERED) { /* the permutation's key and rotation */
-        c1 = ss__v_key_h(h0, 0x7ffffffeu);
-        c2 = _mm256_and_si256(c1, ss__v_u(s->spp_ - 1u));
-    }
-    c1 = _mm256_andnot_si256(d0, c1);
-    c2 = _mm256_andnot_si256(d0, c2);
-    switch (kind) {
-    case SS_RANDOM:
-        c3 = ss__v_key_h(h0, 0u);
-        c4 = ss__v_key_h(h0, 1u);
-        break;
-    case SS_PJ: { /* and ss__smp_pj_level0's table */
-        __m256i x0, y0, cb, top = ss__v_u(0x80000000u);
-        c3 = ss__v_key_h(h0, 0u);
-        c4 = ss__v_key_h(h0, 1u);
-        c5 = ss__v_key_h(h0, 2u);
-        x0 = ss__v_rand(c3, z);
-        y0 = ss__v_rand(c4, z);
-        cb = _mm256_and_si256(ss__v_rand(c5, ss__v_u(1u)), top); /* c: the top bit */
-        _mm256_storeu_si256((__m256i *)(void *)(c + 6u * SS__SMP_G), x0);
-        _mm256_storeu_si256((__m256i *)(void *)(c + 10u * SS__SMP_G), y0);
-        for (k = 1; k < 4u; ++k) {
-            /* b = 1: both halves flip; b = 2: x's when c, else y's; b = 3: the other */
-            __m256i fx = k == 1u ? top : k == 2u ? cb : _mm256_xor_si256(cb, top);
-            __m256i fy = k == 1u ? top : k == 2u ? _mm256_xor_si256(cb, top) : cb;
-            __m256i bk = ss__v_u(k);
-            _mm256_storeu_si256((__m256i *)(void *)(c + (6u + k) * SS__SMP_G),
-                                _mm256_or_si256(_mm256_and_si256(_mm256_xor_si256(x0, fx), top),
-                                                ss__v_srl(ss__v_rand(c3, bk), 1u)));
-            _mm256_storeu_si256((__m256i *)(void *)(c + (10u + k) * SS__SMP_G),
-                                _mm256_or_si256(_mm256_and_si256(_mm256_xor_si256(y0, fy), top),
-                                                ss__v_srl(ss__v_rand(c4, bk), 1u)));
-        }
-        break;
-    }
-    case SS_SOBOL:
-    case SS_PMJ02:
-        c3 = ss__v_hash(_mm256_xor_si256(ss__v_key_h(h0, 0u), ss__v_u(0x79c68e4au)));
-        c4 = ss__v_hash(_mm256_xor_si256(ss__v_key_h(h0, 1u), ss__v_u(0x79c68e4au)));
-        break;
-    default: /* jittered */
-#ifndef STRATSAMP_NO_STRATIFIED
-        c3 = ss__v_key_h(h0, SS__DIM_JIT + 0u);
-        c4 = ss__v_key_h(h0, SS__DIM_JIT + 1u);
-#endif
-        break;
-    }
-    _mm256_storeu_si256((__m256i *)(void *)c, c0);
-    _mm256_storeu_si256((__m256i *)(void *)(c + SS__SMP_G), c1);
-    _mm256_storeu_si256((__m256i *)(void *)(c + 2u * SS__SMP_G), c2);
-    _mm256_storeu_si256((__m256i *)(void *)(c + 3u * SS__SMP_G), c3);
-    _mm256_storeu_si256((__m256i *)(void *)(c + 4u * SS__SMP_G), c4);
-    _mm256_storeu_si256((__m256i *)(void *)(c + 5u * SS__SMP_G), c5);
-    if (kind != (uint32_t)SS_PJ)
-        for (k = 6; k < SS__SMP_NC_LESS; ++k) _mm256_storeu_si256((__m256i *)(void *)(c + k * SS__SMP_G), z);
-    else
-        _mm256_storeu_si256((__m256i *)(void *)(c + 14u * SS__SMP_G), z); /* no flips made ahead */
-    return 1;
-}
-#endif
-
-#if SS__X86_AVX2 && (!defined(STRATSAMP_NO_QMC) || !defined(STRATSAMP_NO_PROGRESSIVE))
-#define SS__SMP_BN_AVX2 1
-/* ss__smp_bn_group with AVX2 intrinsics (the same steps; the tests compare the two). */
-SS__AVX2 static void ss__smp_bn_group_avx2(const ss_sampler *s, const uint32_t *c, uint32_t *o)
-{
-    uint32_t kbits = ss__smp_bn_bits(s->m_);
-    __m256i h = ss__v_ld(c + SS__SMP_G), hx = ss__v_ld(c + 2u * SS__SMP_G);
-    __m256i hy = ss__v_ld(c + 3u * SS__SMP_G), g, x, y;
-    g = ss__v_srl(ss__v_rev(ss__v_owen_rev(ss__v_u(s->rev_), h, ss__v_owen_mul(h))), 32u - kbits);
-#ifndef STRATSAMP_NO_PROGRESSIVE
-    if (s->kind_ == (uint32_t)SS_PMJ02) {
-        /* ss__pmj02_digital for both axes: the columns stepped as there */
-        __m256i ax = _mm256_setzero_si256(), ay = ax, one = ss__v_u(1u);
-        uint32_t colx = 1u, coly = 1u, cc;
-        for (cc = 0; cc < 32u; ++cc) {
-            __m256i bit = _mm256_sub_epi32(_mm256_setzero_si256(), _mm256_and_si256(ss__v_srl(g, cc), one));
-            ax = _mm256_xor_si256(ax, _mm256_and_si256(bit, ss__v_u(colx)));
-            ay = _mm256_xor_si256(ay, _mm256_and_si256(bit, ss__v_u(coly)));
-            colx = (colx << 1) ^ ((cc & 1u) ? colx : 0u);
-            coly = (coly << 1) ^ ((cc & 1u) ? 0u : coly);
-        }
-        x = ss__v_rev(ss__v_owen_rev(ax, hx, ss__v_owen_mul(hx)));
-        y = ss__v_rev(ss__v_owen_rev(ay, hy, ss__v_owen_mul(hy)));
-        ss__v_store_xy(o, x, y);
-        return;
-    }
-#endif
-#ifndef STRATSAMP_NO_QMC
-    x = ss__v_rev(ss__v_owen_rev(g, hx, ss__v_owen_mul(hx)));
-    y = ss__v_rev(ss__v_owen_rev(ss__v_sobol_d1r(g), hy, ss__v_owen_mul(hy)));
-    ss__v_store_xy(o, x, y);
-#else
-    ss__smp_bn_group(s, c, o);
-#endif
-}
-#else
-#define SS__SMP_BN_AVX2 0
-#endif
-
-/* Makes the group of slots that holds the next slot (gbase_ + gk_). */
-/* The inline start's index stage, as ss__sampler_start makes it for an index below spp
-   (ixhow_ 3: a sequence at spp = 2^m, 4: any other kind with random access). */
-SS__INLINE void ss__smp_ready(ss_sampler *s)
-{
-    if (s->ixhow_ >= 3u) {
-        uint32_t m = s->m_;
-        s->jbits_ = m;
-        if (s->ixhow_ == 3u) {
-            s->rev_ = m ? ss__reverse((s->pidx_ & (((uint32_t)1 << m) - 1u)) << (32u - m)) : 0u;
-            s->ixhow_ = 1u;
-        } else
-            s->ixhow_ = 0u;
-    }
-}
-
-/* The group of slot `slot` from its constants at w (have: they are made already). */
-static void ss__smp_fill_from(ss_sampler *s, uint32_t slot, uint32_t *w, int have)
-{
-    uint32_t g0 = slot & ~(SS__SMP_G - 1u), l;
-    const uint32_t *cs = w;
-    int fl = 0; /* fl: the kernel wrote grpf_ too */
-    if (!have) {
-        if (s->how_ == SS__SMP_BN) ss__smp_bn_consts(s, s->pidx_, g0, w);
-#if SS__X86_AVX2
-        else if (s->simd_ && ss__smp_consts_avx2(s, s->pseed_, g0, w)) (void)0;
-#endif
-        else ss__smp_consts(s, s->pseed_, g0, w);
-    }
-    if (s->how_ == SS__SMP_AT) {
-#if SS__X86_AVX2
-        if (s->simd_) fl = ss__smp_at_group_avx2(s, cs, g0, s->grp_, s->grpf_);
-        else
-#endif
-            ss__smp_at_group_plain(s, cs, g0, s->grp_);
-    } else if (s->how_ == SS__SMP_BN) {
-#if SS__SMP_BN_AVX2
-        if (s->simd_) ss__smp_bn_group_avx2(s, cs, s->grp_);
-        else
-#endif
-            ss__smp_bn_group(s, cs, s->grp_);
-    } else {
-        for (l = 0; l < SS__SMP_G; ++l) /* lane l's constants: (cs + l)[k * SS__SMP_G] */
-            ss__smp_batch_point(s, cs + l, g0 + l, s->grp_ + 2u * l);
-    }
-    if (!fl)
-        for (l = 0; l < SS__SMP_G; ++l) {
-            s->grpf_[l] = ss__to_float(s->grp_[2u * l]);
-            s->grpf_[SS__SMP_G + l] = ss__to_float(s->grp_[2u * l + 1u]);
-        }
-    ss__smp_took(s, slot, g0);
-}
-
-/* A slot past the cached groups: its constants made in a frame of its own, so that the
-   common way's frame (under a batch kind's pattern, the deepest) holds none of them; on an
-   8-bit target that is 480 bytes of its 8 KB */
-SS__NOINLINE static void ss__smp_fill_far(ss_sampler *s, uint32_t slot)
-{
-    uint32_t cl[SS__SMP_NC * SS__SMP_G];
-    ss__smp_fill_from(s, slot, cl, 0);
-}
-
-static void ss__smp_fill(ss_sampler *s)
-{
-    uint32_t slot = s->gbase_ + s->gk_, g0 = slot & ~(SS__SMP_G - 1u), l;
-    ss__smp_ready(s);
-    if (s->how_ == SS__SMP_OFF) {
-        for (l = 0; l < 2u * SS__SMP_G; ++l) {
-            s->grp_[l] = 0u;
-            s->grpf_[l] = 0.0f;
-        }
-        ss__smp_took(s, slot, g0);
-        return;
-    }
-    if (g0 < SS__SMP_CSLOTS && s->consts_) {
-        uint32_t bit = (uint32_t)1 << (g0 / SS__SMP_G);
-        int have = (s->cvalid_ & bit) != 0u;
-        uint32_t *cs = ss__smp_cgroup(s, s->kind_, g0);
-        s->cvalid_ |= bit;
-#ifndef STRATSAMP_NO_PROGRESSIVE
-        if (have && s->kind_ == (uint32_t)SS_PJ && s->how_ == SS__SMP_AT && ss__smp_due(s, ss__smp_pj_made(cs), g0)) {
-#if SS__X86_AVX2
-            if (s->simd_) ss__smp_pj_flips_avx2(cs);
-            else
-#endif
-                ss__smp_pj_flips(cs);
-        }
-#endif
-        ss__smp_fill_from(s, slot, cs, have);
-    } else {
-        ss__smp_fill_far(s, slot);
-    }
-}
-
-static void ss__smp_clear(ss_sampler *s)
-{
-    STRATSAMP_MEMSET(s, 0, sizeof *s);
-    s->ff_ = 0;
-    s->how_ = SS__SMP_OFF;
-    s->gk_ = SS__SMP_G;
-    s->gbase_ = SS__SMP_EMPTY;
-    s->status_ = SS_OK;
-}
-
-/* The checks of init; SS_OK or the error. */
-static int ss__smp_check(ss_kind kind, uint32_t spp, unsigned flags)
-{
-    if (!ss__kind_ok(kind)) return SS_ERR_KIND;
-    if (!ss__gen_table[kind]) return SS_ERR_DISABLED;
-    if (spp == 0) return SS_ERR_COUNT;
-    if (spp > SS__SMP_MAX_SPP) return SS_ERR_TOO_LARGE;
-    if (flags & ~(unsigned)SS_SAMPLER_BLUE_NOISE) return SS_ERR_ARG;
-    if (flags & SS_SAMPLER_BLUE_NOISE) {
-        if (kind != SS_SOBOL && kind != SS_PMJ02) return SS_ERR_UNSUPPORTED;
-        if (spp & (spp - 1u)) return SS_ERR_ARG;
-    }
-    return SS_OK;
-}
-
-/* The inline start's table (qtab_): for a sequence with random access at spp = 2^m <=
-   SS__SMP_QMAX, entry i is the first step of the index scramble of sample i, from i alone
-   (ss__owen_rev_pre of the reversed index, as ss__smp_ready makes it): a renderer's sample
-   then starts its index stage from a load, not from a chain of dependent steps. spp words;
-   none where size_t has 16 bits. */
-#if defined(SIZE_MAX) && SIZE_MAX <= 0xffffu
-#define SS__SMP_QMAX 0u
-#else
-#define SS__SMP_QMAX 1024u
-#endif
-SS__INLINE uint32_t ss__smp_qwords(ss_kind kind, uint32_t spp)
-{
-    return ss__at_table[kind] && ss__kind_order[kind] == SS__ORDER_SEQ && (spp & (spp - 1u)) == 0u &&
-                   spp <= SS__SMP_QMAX
-               ? spp
-               : 0u;
-}
-
-/* Words of the constants and of the tables (qtab_, ptab_) */
-SS__INLINE size_t ss__smp_fixed(ss_kind kind, uint32_t spp)
-{
-    return (size_t)SS__SMP_CSLOTS * ss__smp_nc((uint32_t)kind) + ss__smp_qwords(kind, spp) +
-           ss__smp_pwords(kind, spp);
-}
-
-/* The tables the sampler has (after ss__smp_setup), at t: the inline start's, made here, and
-   jittered's room for its orders (with the AVX2 kernels) */
-static void ss__smp_tables(ss_sampler *s, uint32_t *t)
-{
-    uint32_t i, m = s->m_, q = ss__smp_qwords((ss_kind)s->kind_, s->spp_);
-    if (s->how_ != SS__SMP_AT) return;
-    if (q && s->quick_ == 1u) {
-        for (i = 0; i < s->spp_; ++i) t[i] = ss__owen_rev_pre(m ? ss__reverse(i << (32u - m)) : 0u);
-        s->qtab_ = t;
-    }
-    if (ss__smp_pwords((ss_kind)s->kind_, s->spp_) && s->simd_) s->ptab_ = t + q;
-}
-
-/* Bytes of the constants, the table and `slots` pattern entries. */
-static size_t ss__smp_bytes(ss_kind kind, uint32_t spp, uint32_t slots)
-{
-    size_t b = ss__smp_fixed(kind, spp) * sizeof(uint32_t);
-    if (!ss__at_table[kind]) {
-        size_t ew = ss__smp_entry_words(spp) * sizeof(uint32_t);
-        if (slots == 0u || (size_t)slots > (((size_t)-1) - b) / ew) return 0;
-        b += (size_t)slots * ew;
-    }
-    return b;
-}
-
-SSDEF size_t ss_sampler_buffer_size(ss_kind kind, uint32_t spp, unsigned flags, uint32_t slots)
-{
-    size_t b;
-    if (ss__smp_check(kind, spp, flags) != SS_OK) return 0;
-    b = ss__smp_bytes(kind, spp, slots);
-    return b ? b + sizeof(uint32_t) : 0; /* room to align */
-}
-
-/* s->kc_: what the kernels below take from spp alone (grids, cell steppers, divisors). */
-static void ss__smp_kind_setup(ss_sampler *s)
-{
-    uint32_t n = s->spp_;
-    STRATSAMP_MEMSET(s->kc_, 0, sizeof s->kc_);
-    (void)n;
-    switch (s->kind_) {
-#ifndef STRATSAMP_NO_STRATIFIED
-    case SS_JITTERED: {
-        ss__fcell f;
-        uint32_t nx, ny;
-        ss__grid(n, &nx, &ny);
-        ss__smp_divisor(nx, s->kc_);
-        s->kc_[29] = ss__log2_floor(nx); /* for a power-of-two grid (the AVX2 kernel's) */
-        s->kc_[30] = ss__log2_floor(ny);
-        ss__fcell_init(&f, nx);
-        STRATSAMP_MEMCPY(s->kc_ + 4, &f, sizeof f);
-        ss__fcell_init(&f, ny);
-        STRATSAMP_MEMCPY(s->kc_ + 14, &f, sizeof f);
-        break;
-    }
-    case SS_NROOKS: {
-        ss__fcell f;
-        ss__fcell_init(&f, n);
-        STRATSAMP_MEMCPY(s->kc_ + 4, &f, sizeof f);
-        break;
-    }
-    case SS_CMJ: { /* the spp-dependent part of ss__cmj_init */
-        ss__cmj g;
-        ss__cmj_init(&g, 0u, n);
-        s->kc_[0] = g.m;
-        s->kc_[1] = g.n2;
-        s->kc_[2] = g.inv;
-        s->kc_[3] = (uint32_t)g.ish;
-        STRATSAMP_MEMCPY(s->kc_ + 4, &g.fx, sizeof g.fx);
-        STRATSAMP_MEMCPY(s->kc_ + 14, &g.fy, sizeof g.fy);
-        s->kc_[24] = g.ps.w;
-        s->kc_[25] = g.pc.w;
-        s->kc_[26] = g.pd.w;
-        s->kc_[27] = (uint32_t)g.fx.k; /* 2^k cells (99: not a power of two) */
-        s->kc_[28] = (uint32_t)g.fy.k;
-        break;
-    }
-#endif
-#if !defined(STRATSAMP_NO_QMC) && !defined(STRATSAMP_NO_STRATIFIED)
-    case SS_HAMMERSLEY: {
-        ss__fcell f;
-        ss__fcell_init(&f, n);
-        STRATSAMP_MEMCPY(s->kc_ + 4, &f, sizeof f);
-        break;
-    }
-#endif
-    default: break;
-    }
-}
-
-/* Fills the fields every mode shares; the memory is placed by the callers. */
-static void ss__smp_setup(ss_sampler *s, ss_kind kind, uint32_t spp, uint32_t seed,
-                          unsigned flags)
-{
-    uint32_t w = spp - 1u;
-    s->kind_ = (uint32_t)kind;
-    s->spp_ = spp;
-    s->seed_ = seed;
-    s->flags_ = (uint32_t)flags;
-    s->m_ = ss__log2_ceil(spp);
-    s->hseed_ = ss__hash(seed ^ 0x6a09e667u);
-    w |= w >> 1;
-    w |= w >> 2;
-    w |= w >> 4;
-    w |= w >> 8;
-    w |= w >> 16;
-    s->pw_ = w;
-    s->how_ = (flags & SS_SAMPLER_BLUE_NOISE) ? SS__SMP_BN
-              : ss__at_table[kind]            ? SS__SMP_AT
-                                              : SS__SMP_BATCH;
-    s->ccap_ = 256u;
-    s->simd_ = (uint32_t)ss__avx2();
-    ss__smp_kind_setup(s);
-    /* what ss__sampler_start does for an index below spp of the same pixel (round 0), done
-       inline: a sequence at spp = 2^m takes the index stage of ixhow_ 1, every other kind with
-       random access none */
-    s->quick_ = 0;
-    s->ff_ = 0;
-#if SS__X86_AVX2
-    s->ff_ = ss__smp_fast_fill(s);
-#endif
-    if (s->how_ == SS__SMP_AT)
-        s->quick_ = ss__kind_order[kind] == SS__ORDER_SEQ && (spp & (spp - 1u)) == 0u ? 1u : 2u;
-    s->pok_ = 0;
-    s->cvalid_ = 0;
-    s->puse_ = 0;
-    ss__sampler_start(s, 0, 0, 0);
-}
-
-/* 4-byte aligned start of a caller's buffer */
-SS__INLINE uint32_t *ss__smp_align(void *buf)
-{
-    unsigned char *p = (unsigned char *)buf;
-    while (((size_t)p & (sizeof(uint32_t) - 1u)) != 0u) ++p;
-    return (uint32_t *)(void *)p;
-}
-
-SSDEF int ss_sampler_init(ss_sampler *s, ss_kind kind, uint32_t spp, uint32_t seed,
-                          unsigned flags)
-{
-    int e;
-    if (!s) return SS_ERR_NULL;
-    ss__smp_clear(s);
-    if ((e = ss__smp_check(kind, spp, flags)) != SS_OK) return e;
-    s->mem_ = ss__alloc(ss__smp_fixed(kind, spp) * sizeof(uint32_t));
-    if (!s->mem_) return SS_ERR_NOMEM;
-    s->consts_ = (uint32_t *)s->mem_;
-    ss__smp_setup(s, kind, spp, seed, flags);
-    ss__smp_tables(s, s->consts_ + (size_t)SS__SMP_CSLOTS * ss__smp_nc((uint32_t)kind));
-    if (s->how_ == SS__SMP_BATCH && !ss__smp_grow(s, 0)) {
-        ss_sampler_release(s);
-        return SS_ERR_NOMEM;
-    }
-    return SS_OK;
-}
-
-SSDEF int ss_sampler_init_buffer(ss_sampler *s, ss_kind kind, uint32_t spp, uint32_t seed,
-                                 unsigned flags, void *buf, size_t bytes)
-{
-    size_t fixed, ew;
-    uint32_t *p;
-    int e;
-    if (!s) return SS_ERR_NULL;
-    ss__smp_clear(s);
-    if ((e = ss__smp_check(kind, spp, flags)) != SS_OK) return e;
-    if (!buf) return SS_ERR_NULL;
-    fixed = ss__smp_bytes(kind, spp, 1u) + sizeof(uint32_t);
-    if (bytes < fixed) return SS_ERR_ARG;
-    p = ss__smp_align(buf);
-    bytes -= (size_t)((unsigned char *)p - (unsigned char *)buf);
-    s->consts_ = p;
-    ss__smp_setup(s, kind, spp, seed, flags);
-    ss__smp_tables(s, p + (size_t)SS__SMP_CSLOTS * ss__smp_nc((uint32_t)kind));
-    if (s->how_ == SS__SMP_BATCH) {
-        size_t cb = (size_t)SS__SMP_CSLOTS * ss__smp_nc((uint32_t)kind) * sizeof(uint32_t), n, i;
-        ew = ss__smp_entry_words(spp);
-        n = (bytes - cb) / (ew * sizeof(uint32_t));
-        if (n > 256u) n = 256u;
-        s->cache_ = p + (size_t)SS__SMP_CSLOTS * ss__smp_nc((uint32_t)kind);
-        s->ncache_ = s->ccap_ = (uint32_t)n;
-        for (i = 0; i < n; ++i) {
-            s->cache_[i * ew] = 0u;
-            s->cache_[i * ew + 1u] = 0xffffffffu;
-        }
-    }
-    s->buf_ = buf;
-    s->buf_bytes_ = bytes;
-    return SS_OK;
-}
-
-SSDEF void ss_sampler_release(ss_sampler *s)
-{
-    if (!s) return;
-    if (s->mem_) {
-        ss__free(s->cache_);
-        ss__free(s->mem_);
-    }
-    ss__smp_clear(s);
-}
-
-SSDEF int ss_sampler_status(const ss_sampler *s)
-{
-    if (!s) return SS_ERR_NULL;
-    if (s->how_ == SS__SMP_OFF) return SS_ERR_ARG;
-    return s->status_;
-}
-
-SSDEF void ss__sampler_start(ss_sampler *s, uint32_t px, uint32_t py, uint32_t index)
-{
-    uint32_t r = 0, i = index;
-    if (!s) return;
-    s->gk_ = SS__SMP_G; /* slot 0, past the empty group */
-    s->gbase_ = SS__SMP_EMPTY;
-    if (s->how_ == SS__SMP_OFF) return;
-    if (s->how_ == SS__SMP_BN) {
-        /* the index bits (Morton index above the sample's m bits), reversed for the scramble;
-           the slot constants depend on the round only */
-        uint32_t m = s->m_, kbits = ss__smp_bn_bits(m), mb = (kbits - m) / 2u;
-        uint32_t v = (ss__smp_morton(px, py, mb) << m) | (index & (((uint32_t)1 << m) - 1u));
-        r = index >> m;
-        s->rev_ = ss__reverse(v << (32u - kbits));
-        if (!s->pok_ || r != s->ctag_) {
-            s->cvalid_ = 0;
-            s->puse_ = 0;
-            s->ctag_ = r;
-            s->pok_ = 1;
-        }
-        s->pidx_ = r;
-        return;
-    }
-    if ((ss__kind_order[s->kind_] & 1u) == 0u || s->how_ == SS__SMP_BATCH) {
-        if (i >= s->spp_) { /* sets and batch kinds: round r of the pixel */
-            r = i / s->spp_;
-            i -= r * s->spp_;
-        }
-    }
-    s->ixhow_ = 0;
-    s->jbits_ = s->m_;
-    if (ss__kind_order[s->kind_] == SS__ORDER_SEQ && s->how_ == SS__SMP_AT) {
-        /* the index scramble's reversed inputs, shared by the group's slots */
-        uint32_t m = s->m_, q = m < 32u ? i >> m : 0u, k = q ? ss__log2_floor(q) : 0u;
-        uint32_t mask = ((uint32_t)1 << m) - 1u;
-        if (q) s->jbits_ = m + k + 1u;
-        if (s->spp_ == mask + 1u) {
-            s->ixhow_ = q ? 2u : 1u;
-            s->rev_ = m ? ss__reverse((i & mask) << (32u - m)) : 0u;
-            s->revq_ = k ? ss__reverse((q ^ ((uint32_t)1 << k)) << (32u - k)) : 0u;
-            s->qk_ = k;
-        }
-    }
-    if (!s->pok_ || px != s->px_ || py != s->py_ || r != s->pr_) {
-        uint32_t ps = ss_sampler_pixel_seed(s, px, py, r);
-        s->px_ = px;
-        s->py_ = py;
-        s->pr_ = r;
-        s->pok_ = 1;
-        s->pseed_ = ps;
-        if (ps != s->ctag_) {
-            s->cvalid_ = 0;
-            s->puse_ = 0;
-            s->ctag_ = ps;
-        }
-    }
-    s->pidx_ = i;
-}
-
-/* The gets (ss_get2u, ss_get2f, ss_get1f) are defined inline with the declarations; this is
-   their one call. (A sampler that is not initialised has a group of zeros that ss__smp_fill
-   keeps refilling, so the common path needs no test of its state.) */
-typedef char ss__smp_group_is_8[(SS__SMP_G == 8u && sizeof(((ss_sampler *)0)->grp_) ==
-                                 2u * SS__SMP_G * sizeof(uint32_t)) ? 1 : -1];
-
-/* never inlined: a renderer's loop then holds one plain call, on its rare path (a compiler
-   that inlined the fill's calls there kept the loop's own values in memory) */
-SS__NOINLINE SSDEF void ss__sampler_fill(ss_sampler *s)
-{
-#if SS__X86_AVX2
-    /* the common case first: the AVX2 kernel of a kind it makes whole, the slot's constants
-       kept (ss__smp_fill does the same with every check on the way) */
-    if (s->ff_ && s->ff_(s)) return;
-#endif
-    ss__smp_fill(s);
-}
-
-#endif /* STRATSAMP_NO_SAMPLER */
-
-/* ---------------------------------------------------------------------------------------------
-   Warps
-   ------------------------------------------------------------------------------------------- */
-
-/* Float sine and cosine of t in [-pi/4, pi/4] (Taylor terms to t^9 and t^10: errors below
-   2e-9 and 3e-8, under the float rounding of the result), and a square root by Newton's
-   method: the warps need no libm. */
-SS__INLINE float ss__sin_q(float t)
-{
-    float t2 = t * t;
-    return t + t * t2 * (-1.0f / 6.0f +
-                         t2 * (1.0f / 120.0f + t2 * (-1.0f / 5040.0f + t2 * (1.0f / 362880.0f))));
-}
-
-SS__INLINE float ss__cos_q(float t)
-{
-    float t2 = t * t;
-    return 1.0f + t2 * (-0.5f + t2 * (1.0f / 24.0f +
-                                      t2 * (-1.0f / 720.0f + t2 * (1.0f / 40320.0f))));
-}
-
-/* sqrt(x) for x >= 0: the exponent halved in the bits as a first guess (within 4%), then
-   three Newton steps (quadratic: 6e-4, 2e-7, then the float's rounding). */
-SS__INLINE float ss__sqrtf(float x)
-{
-    uint32_t b;
-    float g;
-    if (!(x > 1e-30f)) return 0.0f; /* also NaN */
-    if (!(x < 1e30f)) return x;
-    SS__COPY(&b, &x, sizeof b);
-    b = 0x1fbd1df5u + (b >> 1);
-    SS__COPY(&g, &b, sizeof g);
-    g = 0.5f * (g + x / g);
-    g = 0.5f * (g + x / g);
-    g = 0.5f * (g + x / g);
-    return g;
-}
-
-/* cos and sin of 2 pi u, u in [0, 1): the octant and a reduced angle in [-pi/4, pi/4]. */
-static void ss__cos_sin_turn(float u, float *c, float *s)
-{
-    float q = u * 4.0f, t;
-    int k = (int)(q + 0.5f); /* nearest quarter turn, 0..4 */
-    float cs, sn;
-    t = (q - (float)k) * 1.5707963267948966f;
-    cs = ss__cos_q(t);
-    sn = ss__sin_q(t);
-    switch (k & 3) {
-    case 0: *c = cs; *s = sn; break;
-    case 1: *c = -sn; *s = cs; break;
-    case 2: *c = -cs; *s = -sn; break;
-    default: *c = sn; *s = -cs; break;
-    }
-}
-
-SSDEF void ss_disk_concentric(const float u[2], float p[2])
-{
-    float a, b, r, t;
-    if (!u || !p) return;
-    a = 2.0f * u[0] - 1.0f;
-    b = 2.0f * u[1] - 1.0f;
-    if (a == 0.0f && b == 0.0f) {
-        p[0] = p[1] = 0.0f;
-        return;
-    }
-    if (a * a > b * b) { /* the wedge |b| < |a|: angle (pi/4) b/a */
-        r = a;
-        t = 0.78539816339744831f * (b / a);
-        p[0] = r * ss__cos_q(t);
-        p[1] = r * ss__sin_q(t);
-    } else { /* angle pi/2 - (pi/4) a/b: cos and sin swap */
-        r = b;
-        t = 0.78539816339744831f * (a / b);
-        p[0] = r * ss__sin_q(t);
-        p[1] = r * ss__cos_q(t);
-    }
-}
-
-SSDEF void ss_hemisphere_cosine(const float u[2], float dir[3])
-{
-    float p[2], z2;
-    if (!u || !dir) return;
-    ss_disk_concentric(u, p);
-    z2 = 1.0f - p[0] * p[0] - p[1] * p[1];
-    dir[0] = p[0];
-    dir[1] = p[1];
-    dir[2] = ss__sqrtf(z2 > 0.0f ? z2 : 0.0f);
-}
-
-/* z uniform (Archimedes: equal heights, equal areas), phi = 2 pi u1 */
-SSDEF void ss_hemisphere_uniform(const float u[2], float dir[3])
-{
-    float z, r2, r, c, s;
-    if (!u || !dir) return;
-    z = u[0];
-    r2 = 1.0f - z * z;
-    r = ss__sqrtf(r2 > 0.0f ? r2 : 0.0f);
-    ss__cos_sin_turn(u[1], &c, &s);
-    dir[0] = r * c;
-    dir[1] = r * s;
-    dir[2] = z;
-}
-
-SSDEF void ss_sphere_uniform(const float u[2], float dir[3])
-{
-    float z, r2, r, c, s;
-    if (!u || !dir) return;
-    z = 1.0f - 2.0f * u[0];
-    r2 = 1.0f - z * z;
-    r = ss__sqrtf(r2 > 0.0f ? r2 : 0.0f);
-    ss__cos_sin_turn(u[1], &c, &s);
-    dir[0] = r * c;
-    dir[1] = r * s;
-    dir[2] = z;
-}
-
-/* Heitz 2019: the half of the square above the diagonal is sheared onto the triangle by
-   halving x, the other half by halving y; both maps have Jacobian 1/2 (equal areas). */
-SSDEF void ss_triangle_uniform(const float u[2], float bary[2])
-{
-    float b0, b1;
-    if (!u || !bary) return;
-    b0 = u[0];
-    b1 = u[1];
-    if (b1 > b0) {
-        b0 *= 0.5f;
-        b1 -= b0;
-    } else {
-        b1 *= 0.5f;
-        b0 -= b1;
-    }
-    bary[0] = b0;
-    bary[1] = b1;
-}
-
-SSDEF float ss_disk_concentric_pdf(void) { return 0.31830988618379067f; }
-SSDEF float ss_hemisphere_cosine_pdf(float cos_theta)
-{
-    return cos_theta > 0.0f ? cos_theta * 0.31830988618379067f : 0.0f;
-}
-SSDEF float ss_hemisphere_uniform_pdf(void) { return 0.15915494309189534f; }
-SSDEF float ss_sphere_uniform_pdf(void) { return 0.079577471545947668f; }
 
 #ifdef __cplusplus
 }

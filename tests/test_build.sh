@@ -7,7 +7,7 @@
 #   2. as C++: g++ and clang++ -Wall -Wextra -pedantic -Werror, -std=c++98, c++11 and c++17;
 #   3. two translation units link: C impl + C user, C impl + C++ user, C++ + C++;
 #      STRATSAMP_STATIC in two TUs (each its own copy), clean under -Werror too;
-#   4. each STRATSAMP_NO_* alone (the five families and SIMD), all together, and each family
+#   4. each STRATSAMP_NO_* alone (the five families, the sampler and SIMD), all together, and each family
 #      alone (every other one opted out): compiles, the removed kinds give SS_ERR_DISABLED
 #      from every entry point (tests/build_probe.c checks), and the kinds left give the same
 #      bits as the full build;
@@ -105,7 +105,7 @@ job tu_mix    two_tu tu_mix gcc c g++ c++ g++ -Wall -Wextra -pedantic -Werror -O
 job tu_cxx    two_tu tu_cxx clang++ c++ clang++ c++ clang++ -std=c++11 $CXXW -O2
 job static_w  static_tu static_w $C99 -O2
 job static_l  static_tu static_l $C99 -O2 -Wno-unused-function
-optouts="STRATIFIED PROGRESSIVE QMC BLUENOISE ANALYSIS SIMD"
+optouts="STRATIFIED PROGRESSIVE QMC BLUENOISE ANALYSIS SAMPLER SIMD"
 fams="STRATIFIED PROGRESSIVE QMC BLUENOISE ANALYSIS"
 for f in $optouts; do job "no_$f" probe "no_$f" gcc $C99 -O2 -DSTRATSAMP_NO_$f; done
 allno=""; for f in $optouts; do allno="$allno -DSTRATSAMP_NO_$f"; done

@@ -45,6 +45,32 @@
       3. Errors             6. Analysis           9. References
                                                  10. Embedded and freestanding
 
+   CONTENTS (each part opens with an anchor line: grep for the name and its ">>")
+      >>api                  declarations: the list of samplers, errors, ss_generate, padding,
+                             the renderer sampler, warps, random
+      >>api-stratified  >>api-qmc  >>api-progressive  >>api-bluenoise  >>api-analysis
+                             each family's declarations
+      >>config               the implementation's configuration (allocator, assert, inline)
+      >>core                 the hash, stream keys, conversions, cells, permutations, limits
+      >>simd                 block sizes, AVX2 and AVX-512 detection, SS__TWICE, lane helpers
+      >>dispatch             the kind tables from SS_KIND_LIST, ss_generate, ss_strerror
+      >>padding              padded dimensions: ss_sample_u32, ss_pad_u32
+      >>sampler              the renderer sampler's spine (init, start, fill, patterns)
+      >>warps                disk, hemisphere, sphere, triangle
+      >>random               independent random
+      >>sampler-random       its kernels of the renderer sampler
+      >>stratified           jittered, N-rooks, multi-jittered, CMJ
+      >>sampler-stratified   their kernels of the renderer sampler
+      >>qmc                  Halton, Hammersley, Sobol
+      >>sampler-qmc          their kernels of the renderer sampler
+      >>progressive          PJ, PMJ, PMJ02, PMJ02BN
+      >>sampler-progressive  their kernels of the renderer sampler
+      >>distance             the minimum-distance grid and rho (blue noise and analysis)
+      >>bluenoise            Poisson disk, Bridson, dartstrat, dartstrat-jittered
+      >>sampler-bluenoise    their part of the renderer sampler
+      >>analysis             discrepancies, minimum distance, spectra, integrands
+      >>licence              MIT or public domain
+
    1. OPTIONS (define before the implementation include)
       STRATSAMP_STATIC          every function static (private copy per translation unit)
       SSDEF                     linkage of the public functions (default: extern)
@@ -288,12 +314,13 @@
 extern "C" {
 #endif
 
-/* ---------------------------------------------------------------------------------------------
+/* >>api ---------------------------------------------------------------------------------------
    Declarations: core
    ------------------------------------------------------------------------------------------- */
 
-/* THE ONE LIST OF SAMPLERS, in ss_kind order. Each entry X(KIND, name, family, fn, access,
-   order, out, limit) gives the enum value SS_<KIND>, the ssgen name, the family whose opt-out macro
+/* THE ONE LIST OF SAMPLERS, in ss_kind order. Each entry X(KIND, id, name, family, fn, access,
+   order, out, limit) gives the enum value SS_<KIND> = id (its position: stored values and the
+   GLSL constants depend on it), the ssgen name, the family whose opt-out macro
    STRATSAMP_NO_<family> removes it (CORE: always there), the batch generator ss__gen_<fn>,
    AT when ss__at_<fn> gives random access to point i (BATCH otherwise), and the order of its
    points, which decides how the padding pairs its dimensions (see PADDING):
@@ -304,32 +331,45 @@ extern "C" {
      SHUF  a point set already in a hashed order: no permutation needed.
    out is FLOAT when ss__genf_<fn> also writes ss_generate's floats itself (in the same pass,
    while the words are in cache), WORDS when ss_generate converts the words after the batch.
-   The enum, the names, availability, random access and every dispatch are generated from
-   it; see "Adding a sampler" in the manual. */
-#define SS_KIND_LIST(X)                                                            \
-    X(RANDOM,        "random",     CORE,        random,     AT,    IID,  FLOAT, SS__MAX_N) \
-    X(JITTERED,      "jittered",   STRATIFIED,  jittered,   AT,    SET,  FLOAT, SS__MAX_N) \
-    X(NROOKS,        "nrooks",     STRATIFIED,  nrooks,     AT,    SHUF, WORDS, SS__MAX_N) \
-    X(MULTIJITTERED, "mj",         STRATIFIED,  mj,         BATCH, SET,  WORDS, SS__MAX_N) \
-    X(CMJ,           "cmj",        STRATIFIED,  cmj,        AT,    SHUF, WORDS, SS__MAX_N) \
-    X(HALTON,        "halton",     QMC,         halton,     AT,    SEQ,  WORDS, SS__MAX_N) \
-    X(HAMMERSLEY,    "hammersley", QMC,         hammersley, AT,    SET,  WORDS, SS__MAX_N) \
-    X(SOBOL,         "sobol",      QMC,         sobol,      AT,    SEQ,  WORDS, SS__MAX_N) \
-    X(PJ,            "pj",         PROGRESSIVE, pj,         AT,    SEQ,  FLOAT, SS__MAX_N) \
-    X(PMJ,           "pmj",        PROGRESSIVE, pmj,        BATCH, SEQ,  WORDS, SS__MAX_N) \
-    X(PMJ02,         "pmj02",      PROGRESSIVE, pmj02,      AT,    SEQ,  WORDS, SS__MAX_N) \
-    X(POISSON,       "poisson",    BLUENOISE,   poisson,    BATCH, SET,  WORDS, SS__BN_NMAX) \
-    X(BRIDSON,       "bridson",    BLUENOISE,   bridson,    BATCH, SET,  WORDS, SS__BN_NMAX) \
-    X(DARTSTRAT,     "dartstrat",  BLUENOISE,   dartstrat,  BATCH, SET,  WORDS, SS__DS_NMAX) \
-    X(DARTSTRAT_JITTERED, "dartstrat-jittered", BLUENOISE, dartstrat_jittered, BATCH, SET, WORDS, SS__MAX_N) \
-    X(PMJ02BN,       "pmj02bn",    PROGRESSIVE, pmj02bn,    BATCH, SEQ,  WORDS, SS__MAX_N)
+   limit is the largest n (ss_kind_max_n). The enum, the names, availability, random access,
+   the limits, every dispatch, the renderer sampler's table and the GLSL constants are
+   generated from it; see "Adding a sampler" in the manual. */
+#define SS_KIND_LIST(X)                                                                                              \
+    X(RANDOM,              0, "random",            CORE,        random,             AT,    IID,  FLOAT, SS__MAX_N)   \
+    X(JITTERED,            1, "jittered",          STRATIFIED,  jittered,           AT,    SET,  FLOAT, SS__MAX_N)   \
+    X(NROOKS,              2, "nrooks",            STRATIFIED,  nrooks,             AT,    SHUF, WORDS, SS__MAX_N)   \
+    X(MULTIJITTERED,       3, "mj",                STRATIFIED,  mj,                 BATCH, SET,  WORDS, SS__MAX_N)   \
+    X(CMJ,                 4, "cmj",               STRATIFIED,  cmj,                AT,    SHUF, WORDS, SS__MAX_N)   \
+    X(HALTON,              5, "halton",            QMC,         halton,             AT,    SEQ,  WORDS, SS__MAX_N)   \
+    X(HAMMERSLEY,          6, "hammersley",        QMC,         hammersley,         AT,    SET,  WORDS, SS__MAX_N)   \
+    X(SOBOL,               7, "sobol",             QMC,         sobol,              AT,    SEQ,  WORDS, SS__MAX_N)   \
+    X(PJ,                  8, "pj",                PROGRESSIVE, pj,                 AT,    SEQ,  FLOAT, SS__MAX_N)   \
+    X(PMJ,                 9, "pmj",               PROGRESSIVE, pmj,                BATCH, SEQ,  WORDS, SS__MAX_N)   \
+    X(PMJ02,              10, "pmj02",             PROGRESSIVE, pmj02,              AT,    SEQ,  WORDS, SS__MAX_N)   \
+    X(POISSON,            11, "poisson",           BLUENOISE,   poisson,            BATCH, SET,  WORDS, SS__BN_NMAX) \
+    X(BRIDSON,            12, "bridson",           BLUENOISE,   bridson,            BATCH, SET,  WORDS, SS__BN_NMAX) \
+    X(DARTSTRAT,          13, "dartstrat",         BLUENOISE,   dartstrat,          BATCH, SET,  WORDS, SS__DS_NMAX) \
+    X(DARTSTRAT_JITTERED, 14, "dartstrat-jittered", BLUENOISE,  dartstrat_jittered, BATCH, SET,  WORDS, SS__MAX_N)   \
+    X(PMJ02BN,            15, "pmj02bn",           PROGRESSIVE, pmj02bn,            BATCH, SEQ,  WORDS, SS__MAX_N)
 
 typedef enum ss_kind {
-#define SS__KIND_ENUM(kind, name, family, fn, access, order, out, limit) SS_##kind,
+#define SS__KIND_ENUM(kind, id, name, family, fn, access, order, out, limit) SS_##kind = id,
     SS_KIND_LIST(SS__KIND_ENUM)
 #undef SS__KIND_ENUM
     SS_KIND_COUNT /* the number of kinds, one past the last */
 } ss_kind;
+/* the ids are the list's positions (every table is indexed by kind): checked here */
+enum {
+#define SS__KIND_POS(kind, id, name, family, fn, access, order, out, limit) SS__POS_##kind,
+    SS_KIND_LIST(SS__KIND_POS)
+#undef SS__KIND_POS
+    SS__POS_COUNT
+};
+#define SS__KIND_ID_CHECK(kind, id, name, family, fn, access, order, out, limit) \
+    typedef char ss__kind_id_##kind[((int)SS_##kind == (int)SS__POS_##kind && (int)SS__POS_COUNT == (int)SS_KIND_COUNT) ? 1 \
+                                                                                          : -1];
+SS_KIND_LIST(SS__KIND_ID_CHECK)
+#undef SS__KIND_ID_CHECK
 
 typedef enum ss_result {
     SS_OK = 0,
@@ -645,7 +685,7 @@ SSDEF int ss_random_at(uint32_t seed, uint32_t i, uint32_t out[2]);
 SSDEF int ss_random_u32(uint32_t seed, uint32_t n, uint32_t *xy);
 
 /* Family declarations follow, one block per family. */
-/* ---------------------------------------------------------------------------------------------
+/* >>api-stratified ----------------------------------------------------------------------------
    stratified family: declarations (jittered, N-rooks, multi-jittered, correlated multi-jittered)
 
    Every function writes or returns 32-bit fixed point (u / 2^32); ss_generate, ss_generate_d
@@ -704,7 +744,7 @@ SSDEF int ss_cmj_u32(uint32_t seed, uint32_t n, uint32_t *xy);
 SSDEF int ss_cmj_at(uint32_t seed, uint32_t n, uint32_t i, uint32_t out[2]);
 
 #endif /* STRATSAMP_NO_STRATIFIED */
-/* ---------------------------------------------------------------------------------------------
+/* >>api-qmc -----------------------------------------------------------------------------------
    qmc family: declarations (Sobol, Halton, Hammersley)
 
    Every function writes or returns 32-bit fixed-point coordinates (u / 2^32, in [0,1)); the
@@ -740,7 +780,7 @@ SSDEF int ss_hammersley_at(uint32_t seed, uint32_t n, uint32_t i, uint32_t out[2
 SSDEF int ss_hammersley_u32(uint32_t seed, uint32_t n, uint32_t *xy);
 
 #endif /* STRATSAMP_NO_QMC */
-/* ---------------------------------------------------------------------------------------------
+/* >>api-progressive ---------------------------------------------------------------------------
    progressive family: declarations
 
    Progressive sequences: the first n points of a longer run are the same n points, for every
@@ -794,7 +834,7 @@ SSDEF int ss_pmj02bn_u32_scratch(uint32_t seed, uint32_t n, uint32_t *xy, void *
                                  size_t scratch_bytes);
 
 #endif /* STRATSAMP_NO_PROGRESSIVE */
-/* ---------------------------------------------------------------------------------------------
+/* >>api-bluenoise -----------------------------------------------------------------------------
    bluenoise family: declarations (Poisson disk by dart throwing, Bridson, dart-throw stratified)
 
    All generation is in 32-bit fixed point with integer geometry: coordinates are uint32_t
@@ -881,7 +921,7 @@ SSDEF int ss_min_distance_u32(const uint32_t *xy, uint32_t n, uint64_t *d2);
    blue-noise family or the analysis family (it needs no libm). */
 SSDEF double ss_rho(double min_distance, uint32_t n);
 #endif
-/* ---------------------------------------------------------------------------------------------
+/* >>api-analysis ------------------------------------------------------------------------------
    analysis family: declarations
 
    Measures of a 2D point set, in double precision (analysis is not on the generation path, so
@@ -1002,6 +1042,11 @@ SSDEF int ss_integrate(ss_integrand f, const double *xy, uint32_t n, double *est
 #ifndef STRATSAMP_IMPLEMENTATION_DONE
 #define STRATSAMP_IMPLEMENTATION_DONE
 
+/* >>config ------------------------------------------------------------------------------------
+   Configuration: the C library or the caller's replacements, assert, inline and attribute
+   macros, libm for the analysis
+   ------------------------------------------------------------------------------------------- */
+
 #if !defined(STRATSAMP_MEMCPY) || !defined(STRATSAMP_MEMSET)
 #include <string.h>
 #endif
@@ -1092,7 +1137,7 @@ SSDEF int ss_integrate(ss_integrand f, const double *xy, uint32_t n, double *est
 extern "C" {
 #endif
 
-/* ---------------------------------------------------------------------------------------------
+/* >>core --------------------------------------------------------------------------------------
    Core: the hash, the stream keys, conversions, cells on the 24-bit grid, buffers
    ------------------------------------------------------------------------------------------- */
 
@@ -1452,6 +1497,11 @@ SS__INLINE uint32_t ss__fcell_point(const ss__fcell *f, uint32_t c, uint32_t rnd
     return (uint32_t)lo + (uint32_t)(((uint64_t)rnd * (hi - lo)) >> 32);
 }
 
+/* >>simd --------------------------------------------------------------------------------------
+   Block sizes and SIMD: AVX2 and AVX-512 detection, SS__TWICE (one loop body compiled portable
+   and for AVX2), the 8-lane helpers the kernels share
+   ------------------------------------------------------------------------------------------- */
+
 /* Points per block of the batch loops that run over local arrays (stratified, progressive,
    QMC): STRATSAMP_BLOCK if the user sets it (a power of two, 8 to 1024), else the family's own
    size on 64-bit targets, whose stacks are large and whose vector units the long fixed-count
@@ -1758,7 +1808,7 @@ SS__INLINE SS__AVX2 __m256i ss__v_index(uint32_t i0)
 }
 
 #endif
-/* ---------------------------------------------------------------------------------------------
+/* >>dispatch ----------------------------------------------------------------------------------
    ss_generate: the one dispatch table
    ------------------------------------------------------------------------------------------- */
 
@@ -1817,12 +1867,12 @@ typedef int (*ss__atfn)(uint32_t seed, uint32_t n, uint32_t i, uint32_t out[2]);
 #endif
 /* Every kind's generators, declared here from the list: their definitions are in the
    families' parts, after the spine that calls them. */
-#define SS__PROTO_AT_AT(fn) static int ss__at_##fn(uint32_t seed, uint32_t n, uint32_t i, uint32_t out[2]);
+#define SS__PROTO_AT_AT(fn) static int ss__at_##fn(uint32_t, uint32_t, uint32_t, uint32_t[2]);
 #define SS__PROTO_AT_BATCH(fn)
-#define SS__PROTO_OUT_FLOAT(fn) static int ss__genf_##fn(uint32_t seed, uint32_t n, void *xy);
+#define SS__PROTO_OUT_FLOAT(fn) static int ss__genf_##fn(uint32_t, uint32_t, void *);
 #define SS__PROTO_OUT_WORDS(fn)
-#define SS__KIND_PROTO(kind, name, family, fn, access, order, out, limit)                       \
-    SS__DECL_##family(static int ss__gen_##fn(uint32_t seed, uint32_t n, void *xy);             \
+#define SS__KIND_PROTO(kind, id, name, family, fn, access, order, out, limit)                       \
+    SS__DECL_##family(static int ss__gen_##fn(uint32_t, uint32_t, void *);                      \
                       SS__PROTO_AT_##access(fn) SS__PROTO_OUT_##out(fn))
 SS_KIND_LIST(SS__KIND_PROTO)
 #undef SS__KIND_PROTO
@@ -1836,23 +1886,23 @@ SS_KIND_LIST(SS__KIND_PROTO)
 #define SS__ORDER_SET 2u
 #define SS__ORDER_SHUF 0u
 
-#define SS__KIND_GEN(kind, name, family, fn, access, order, out, limit) SS__IF_##family(ss__gen_##fn),
+#define SS__KIND_GEN(kind, id, name, family, fn, access, order, out, limit) SS__IF_##family(ss__gen_##fn),
 static const ss__genfn ss__gen_table[SS_KIND_COUNT] = {SS_KIND_LIST(SS__KIND_GEN)};
 #undef SS__KIND_GEN
-#define SS__KIND_AT(kind, name, family, fn, access, order, out, limit) \
+#define SS__KIND_AT(kind, id, name, family, fn, access, order, out, limit) \
     SS__IF_##family(SS__ACCESS_##access(fn)),
 static const ss__atfn ss__at_table[SS_KIND_COUNT] = {SS_KIND_LIST(SS__KIND_AT)};
 #undef SS__KIND_AT
-#define SS__KIND_GENF(kind, name, family, fn, access, order, out, limit) SS__IF_##family(SS__OUT_##out(fn)),
+#define SS__KIND_GENF(kind, id, name, family, fn, access, order, out, limit) SS__IF_##family(SS__OUT_##out(fn)),
 static const ss__genfn ss__genf_table[SS_KIND_COUNT] = {SS_KIND_LIST(SS__KIND_GENF)};
 #undef SS__KIND_GENF
-#define SS__KIND_NAME(kind, name, family, fn, access, order, out, limit) name,
+#define SS__KIND_NAME(kind, id, name, family, fn, access, order, out, limit) name,
 static const char *const ss__kind_names[SS_KIND_COUNT] = {SS_KIND_LIST(SS__KIND_NAME)};
 #undef SS__KIND_NAME
-#define SS__KIND_ORDER(kind, name, family, fn, access, order, out, limit) SS__ORDER_##order,
+#define SS__KIND_ORDER(kind, id, name, family, fn, access, order, out, limit) SS__ORDER_##order,
 static const unsigned char ss__kind_order[SS_KIND_COUNT] = {SS_KIND_LIST(SS__KIND_ORDER)};
 #undef SS__KIND_ORDER
-#define SS__KIND_LIMIT(kind, name, family, fn, access, order, out, limit) SS__IF_##family(limit),
+#define SS__KIND_LIMIT(kind, id, name, family, fn, access, order, out, limit) SS__IF_##family(limit),
 static const uint32_t ss__kind_limit[SS_KIND_COUNT] = {SS_KIND_LIST(SS__KIND_LIMIT)};
 #undef SS__KIND_LIMIT
 
@@ -1911,7 +1961,7 @@ SSDEF uint32_t ss_kind_max_n(ss_kind kind)
     return ss__kind_ok(kind) ? ss__kind_limit[kind] : 0u;
 }
 
-/* ---------------------------------------------------------------------------------------------
+/* >>padding -----------------------------------------------------------------------------------
    Padding
    ------------------------------------------------------------------------------------------- */
 
@@ -2150,7 +2200,7 @@ SSDEF int ss_generate_d(ss_kind kind, uint32_t seed, uint32_t n, double *xy)
 }
 
 #ifndef STRATSAMP_NO_SAMPLER
-/* >>sampler ------------------------------------------------------------------------------------
+/* >>sampler -----------------------------------------------------------------------------------
    The renderer sampler: the spine (init, start, the fill, the batch kinds' patterns, the
    tables). Each kind's own steps (its slot constants, its group kernels, portable and AVX2)
    are in its family's part, under ">>family: the sampler's kernels"; the spine reaches them
@@ -2215,18 +2265,18 @@ typedef struct ss__smp_ops {
 #define SS__SMP_BATCH_OPS(fn, make)                                                            \
     static const ss__smp_ops *ss__smp_ops_##fn(void)                                          \
     {                                                                                          \
-        static const ss__smp_ops o = {SS__SMP_NC_LESS, 0, 0, 0, 0, 0, make,                    \
-                                      0 SS__SMP_OPS_AVX2(0, 0, 0)};                            \
-        return &o;                                                                             \
+        static const ss__smp_ops ss__smp_ops_##fn##_o = {SS__SMP_NC_LESS, 0, 0, 0, 0, 0, make,   \
+                                                        0 SS__SMP_OPS_AVX2(0, 0, 0)};          \
+        return &ss__smp_ops_##fn##_o;                                                          \
     }
 
 /* every kind's ops, in ss_kind order (a family compiled out leaves 0) */
-#define SS__KIND_SMP_DECL(kind, name, family, fn, access, order, out, limit) \
+#define SS__KIND_SMP_DECL(kind, id, name, family, fn, access, order, out, limit) \
     SS__DECL_##family(static const ss__smp_ops *ss__smp_ops_##fn(void);)
 SS_KIND_LIST(SS__KIND_SMP_DECL)
 #undef SS__KIND_SMP_DECL
 typedef const ss__smp_ops *(*ss__smp_opsfn)(void);
-#define SS__KIND_SMP(kind, name, family, fn, access, order, out, limit) SS__IF_##family(ss__smp_ops_##fn),
+#define SS__KIND_SMP(kind, id, name, family, fn, access, order, out, limit) SS__IF_##family(ss__smp_ops_##fn),
 static const ss__smp_opsfn ss__smp_ops_table[SS_KIND_COUNT] = {SS_KIND_LIST(SS__KIND_SMP)};
 #undef SS__KIND_SMP
 
@@ -3034,7 +3084,7 @@ SS__NOINLINE SSDEF void ss__sampler_fill(ss_sampler *s)
 
 #endif /* STRATSAMP_NO_SAMPLER */
 
-/* ---------------------------------------------------------------------------------------------
+/* >>warps -------------------------------------------------------------------------------------
    Warps
    ------------------------------------------------------------------------------------------- */
 
@@ -3178,7 +3228,7 @@ SSDEF float ss_hemisphere_uniform_pdf(void) { return 0.15915494309189534f; }
 SSDEF float ss_sphere_uniform_pdf(void) { return 0.079577471545947668f; }
 
 
-/* ---------------------------------------------------------------------------------------------
+/* >>random ------------------------------------------------------------------------------------
    Independent random
    ------------------------------------------------------------------------------------------- */
 
@@ -3275,7 +3325,9 @@ SSDEF int ss_random_u32(uint32_t seed, uint32_t n, uint32_t *xy)
 }
 
 #ifndef STRATSAMP_NO_SAMPLER
-/* >>random: the sampler's kernels. Rows 3, 4: the keys of x and y. */
+/* >>sampler-random ----------------------------------------------------------------------------
+   The renderer sampler's kernels of random (see ss__smp_ops): rows 3, 4 the keys of x and y.
+   ------------------------------------------------------------------------------------------- */
 static void ss__smp_consts_random(const ss_sampler *s, uint32_t *c)
 {
     (void)s;
@@ -3340,7 +3392,7 @@ static const ss__smp_ops *ss__smp_ops_random(void)
 #endif
 
 #ifndef STRATSAMP_NO_STRATIFIED
-/* ---------------------------------------------------------------------------------------------
+/* >>stratified --------------------------------------------------------------------------------
    stratified family: implementation
 
    Four samplers that split the square into strata and put one point in each. All arithmetic
@@ -3918,9 +3970,12 @@ SSDEF int ss_cmj_at(uint32_t seed, uint32_t n, uint32_t i, uint32_t out[2])
 
 
 #ifndef STRATSAMP_NO_SAMPLER
-/* >>stratified: the sampler's kernels. s->kc_ holds what spp alone decides: the grid, its
-   cell steppers (ss__fcell, kc_[4..13] and kc_[14..23]) and divisor; rows 3 and on the slot's
-   keys (and a permutation's rotations, key % l), as ss__at_<fn> derives them. */
+/* >>sampler-stratified ------------------------------------------------------------------------
+   The renderer sampler's kernels of the stratified family (see ss__smp_ops): s->kc_ holds what
+   spp alone decides (the grid, its cell steppers, ss__fcell at kc_[4..13] and kc_[14..23], and
+   its divisor); rows 3 and on the slot's keys (and a permutation's rotations, key % l), as
+   ss__at_<fn> derives them.
+   ------------------------------------------------------------------------------------------- */
 
 /* Jittered: rows 3, 4 the jitter keys; kc_ the grid nx x ny (kc_[0], its divisor kc_[2..3],
    kc_[29..30] log2 of a power-of-two grid) and its two cell steppers. */
@@ -4206,7 +4261,7 @@ static const ss__smp_ops *ss__smp_ops_cmj(void)
 
 #endif
 #ifndef STRATSAMP_NO_QMC
-/* ---------------------------------------------------------------------------------------------
+/* >>qmc ---------------------------------------------------------------------------------------
    qmc family: implementation (Sobol, Halton, Hammersley)
 
    SOBOL (0,2) WITH HASH-BASED OWEN SCRAMBLING
@@ -4734,8 +4789,10 @@ SSDEF int ss_sobol_shuffled_u32(uint32_t seed, uint32_t n, uint32_t *xy)
 
 
 #ifndef STRATSAMP_NO_SAMPLER
-/* >>qmc: the sampler's kernels. Rows 3 and on: the keys ss__at_<fn> derives from the pattern
-   seed (pre-hashed Owen seeds where the kind Owen-scrambles). */
+/* >>sampler-qmc -------------------------------------------------------------------------------
+   The renderer sampler's kernels of the QMC family (see ss__smp_ops): rows 3 and on the keys
+   ss__at_<fn> derives from the pattern seed (pre-hashed Owen seeds where it Owen-scrambles).
+   ------------------------------------------------------------------------------------------- */
 
 /* Halton: rows 3, 4, 6 the keys of the base-3 digits' selection, 5 the Owen seed of x */
 static void ss__smp_consts_halton(const ss_sampler *s, uint32_t *c)
@@ -4889,7 +4946,7 @@ static const ss__smp_ops *ss__smp_ops_sobol(void)
 
 #endif
 #ifndef STRATSAMP_NO_PROGRESSIVE
-/* ---------------------------------------------------------------------------------------------
+/* >>progressive -------------------------------------------------------------------------------
    progressive family: implementation
 
    Three progressive sequences (and PMJ02BN, a variation of PMJ02, at the end) from
@@ -5840,7 +5897,9 @@ SSDEF int ss_pmj02bn_u32_scratch(uint32_t seed, uint32_t n, uint32_t *xy, void *
 
 
 #ifndef STRATSAMP_NO_SAMPLER
-/* >>progressive: the sampler's kernels. */
+/* >>sampler-progressive -----------------------------------------------------------------------
+   The renderer sampler's kernels of the progressive family (see ss__smp_ops).
+   ------------------------------------------------------------------------------------------- */
 
 /* PJ: rows 3, 4, 5 the keys of x, y and the flips (ss_pj_at's), rows 6 .. 13 its first level
    (ss__smp_pj_level0), row 14 its flips of levels 1 and 2 once made (ss__smp_pj_flips). */
@@ -6385,7 +6444,7 @@ SS__SMP_BATCH_OPS(pmj02bn, ss__gen_pmj02bn_bc)
 
 #endif
 #if !defined(STRATSAMP_NO_BLUENOISE) || !defined(STRATSAMP_NO_ANALYSIS)
-/* ---------------------------------------------------------------------------------------------
+/* >>distance ----------------------------------------------------------------------------------
    The minimum-distance grid of ss_min_distance_u32 (blue noise) and ss_min_distance
    (analysis). The n >= 2 points go into g x g cells, g = floor(sqrt(n/2)) (at least 1), so
    g^2 < n and some cell holds two points: the closest pair, in the square or on the torus, is
@@ -6500,7 +6559,7 @@ SSDEF double ss_rho(double min_distance, uint32_t n)
 
 
 #ifndef STRATSAMP_NO_BLUENOISE
-/* ---------------------------------------------------------------------------------------------
+/* >>bluenoise ---------------------------------------------------------------------------------
    bluenoise family: Poisson disk by dart throwing, Bridson, dart-throw stratified (dartstrat),
    dart-throw jittered (dartstrat-jittered)
 
@@ -9647,8 +9706,10 @@ SSDEF int ss_min_distance_u32(const uint32_t *xy, uint32_t n, uint64_t *d2)
 
 
 #ifndef STRATSAMP_NO_SAMPLER
-/* >>bluenoise: the sampler's kernels: every kind here is a batch kind, its pattern
-   ss_generate's */
+/* >>sampler-bluenoise -------------------------------------------------------------------------
+   The renderer sampler's kernels of the blue-noise family (see ss__smp_ops): every kind here is
+   a batch kind, its patterns ss_generate's.
+   ------------------------------------------------------------------------------------------- */
 SS__SMP_BATCH_OPS(poisson, 0)
 SS__SMP_BATCH_OPS(bridson, 0)
 SS__SMP_BATCH_OPS(dartstrat, 0)
@@ -9657,7 +9718,7 @@ SS__SMP_BATCH_OPS(dartstrat_jittered, 0)
 
 #endif
 #ifndef STRATSAMP_NO_ANALYSIS
-/* ---------------------------------------------------------------------------------------------
+/* >>analysis ----------------------------------------------------------------------------------
    analysis family: implementation
 
    Discrepancy (closed forms as in scipy.stats.qmc: Warnock 1972 for L2-star; F. J. Hickernell,
@@ -10431,6 +10492,10 @@ SSDEF int ss_integrate(ss_integrand f, const double *xy, uint32_t n, double *est
 
 #endif /* STRATSAMP_IMPLEMENTATION_DONE */
 #endif /* STRATSAMP_IMPLEMENTATION */
+
+/* >>licence -----------------------------------------------------------------------------------
+   The licence
+   ------------------------------------------------------------------------------------------- */
 
 /*
 ------------------------------------------------------------------------------

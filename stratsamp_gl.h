@@ -2167,14 +2167,27 @@ static void ssgl__drop_platform(ssgl_context *ctx)
 extern "C" {
 #endif
 
-/* The GLSL constants are the ss_kind values and the flag of stratsamp.h (which the header
-   checks here; STRATSAMP_NO_SAMPLER, which removes the CPU sampler, leaves the GLSL one). */
+/* The GLSL constants come from SS_KIND_LIST (every kind's name and id, and as bit masks the
+   kinds with random access, whose GLSL is below, the sequences, and the sets the padding
+   permutes), and the flag is stratsamp.h's (checked here; STRATSAMP_NO_SAMPLER, which removes
+   the CPU sampler, leaves the GLSL one). */
 #define SSGL__BLUE_NOISE 1u
-typedef char ssgl__sampler_kinds_check[(SS_RANDOM == 0 && SS_JITTERED == 1 && SS_NROOKS == 2 &&
-                                        SS_CMJ == 4 && SS_HALTON == 5 && SS_HAMMERSLEY == 6 &&
-                                        SS_SOBOL == 7 && SS_PJ == 8 && SS_PMJ02 == 10)
-                                           ? 1
-                                           : -1];
+typedef char ssgl__sampler_kinds_check[SS_KIND_COUNT <= 32 ? 1 : -1]; /* the masks' bits */
+#define SSGL__KIND_CONST(kind, id, name, family, fn, access, order, out, limit) \
+    "const uint SS_" #kind " = " #id "u;\n"
+#define SSGL__BIT_AT(id) " | (1u << " #id "u)"
+#define SSGL__BIT_BATCH(id)
+#define SSGL__KIND_AT(kind, id, name, family, fn, access, order, out, limit) SSGL__BIT_##access(id)
+#define SSGL__BIT_SEQ_SEQ(id) " | (1u << " #id "u)"
+#define SSGL__BIT_SEQ_IID(id) " | (1u << " #id "u)"
+#define SSGL__BIT_SEQ_SET(id)
+#define SSGL__BIT_SEQ_SHUF(id)
+#define SSGL__KIND_SEQ(kind, id, name, family, fn, access, order, out, limit) SSGL__BIT_SEQ_##order(id)
+#define SSGL__BIT_SET_SET(id) " | (1u << " #id "u)"
+#define SSGL__BIT_SET_SEQ(id)
+#define SSGL__BIT_SET_IID(id)
+#define SSGL__BIT_SET_SHUF(id)
+#define SSGL__KIND_SET(kind, id, name, family, fn, access, order, out, limit) SSGL__BIT_SET_##order(id)
 #ifdef SS_SAMPLER_BLUE_NOISE
 typedef char ssgl__sampler_flag_check[SS_SAMPLER_BLUE_NOISE == SSGL__BLUE_NOISE ? 1 : -1];
 #endif
@@ -2195,17 +2208,13 @@ typedef char ssgl__sampler_prog_check[SSGL__NPROG > SSGL__SAMPLER_PROG ? 1 : -1]
 static const char ssgl__sampler_src[] =
     "precision highp float;\n"
     "precision highp int;\n"
-    /* The kinds (their ss_kind values) and the flag */
-    "const uint SS_RANDOM = 0u;\n"
-    "const uint SS_JITTERED = 1u;\n"
-    "const uint SS_NROOKS = 2u;\n"
-    "const uint SS_CMJ = 4u;\n"
-    "const uint SS_HALTON = 5u;\n"
-    "const uint SS_HAMMERSLEY = 6u;\n"
-    "const uint SS_SOBOL = 7u;\n"
-    "const uint SS_PJ = 8u;\n"
-    "const uint SS_PMJ02 = 10u;\n"
+    /* The kinds (their ss_kind values, from SS_KIND_LIST) and the flag; the kinds with random
+       access (which the GLSL has), the sequences, the sets the padding permutes */
+    SS_KIND_LIST(SSGL__KIND_CONST)
     "const uint SS_SAMPLER_BLUE_NOISE = 1u;\n"
+    "const uint SSI_RANDOM_ACCESS = 0u" SS_KIND_LIST(SSGL__KIND_AT) ";\n"
+    "const uint SSI_SEQUENCES = 0u" SS_KIND_LIST(SSGL__KIND_SEQ) ";\n"
+    "const uint SSI_SETS = 0u" SS_KIND_LIST(SSGL__KIND_SET) ";\n"
     /* ss__hash (lowbias32), ss__key, ss__rand */
     "uint ssi_hash(uint x)\n"
     "{\n"
@@ -2485,7 +2494,7 @@ static const char ssgl__sampler_src[] =
     "    if (spp == 0u || spp > 0x1000000u || flags > 1u) return false;\n"
     "    if (flags != 0u)\n"
     "        return (kind == SS_SOBOL || kind == SS_PMJ02) && (spp & (spp - 1u)) == 0u;\n"
-    "    return kind <= SS_PMJ02 && kind != 3u && kind != 9u;\n"
+    "    return kind < 32u && ((SSI_RANDOM_ACCESS >> kind) & 1u) != 0u;\n"
     "}\n"
     /* Slot `slot` of sample `index` of pixel `pixel`: ss_start_pixel_sample, then the slot-th
        get of ss_get2u. Arguments ss_sampler_init refuses give 0, as a failed sampler does. */
@@ -2497,8 +2506,7 @@ static const char ssgl__sampler_src[] =
     "    uint m = spp > 1u ? uint(findMSB(spp - 1u)) + 1u : 0u;\n"
     "    if (flags != 0u) return ssi_blue_noise(kind, m, hs, pixel, index, slot);\n"
         /* the sets take round r = index / spp: another pixel seed */
-    "    bool seq = kind == SS_RANDOM || kind == SS_HALTON || kind == SS_SOBOL ||\n"
-    "               kind == SS_PJ || kind == SS_PMJ02;\n"
+    "    bool seq = ((SSI_SEQUENCES >> kind) & 1u) != 0u;\n"
     "    uint r = seq ? 0u : index / spp, i = index - r * spp;\n"
     "    uint ps = ssi_hash(ssi_hash(hs ^ pixel.x) + ssi_hash(pixel.y ^ 0x510e527fu));\n"
     "    if (r != 0u) ps = ssi_hash(ps + 0x9e3779b9u * r);\n"
@@ -2507,7 +2515,7 @@ static const char ssgl__sampler_src[] =
     "    if (slot != 0u && seq && kind != SS_RANDOM)\n"
     "        j = ssi_pad_seq(spp, m, ssi_owen_seed(ssi_key(c, 0x7fffffffu)),\n"
     "                        ssi_owen_seed(ssi_key(c, 0x7ffffffdu)), i);\n"
-    "    else if (slot != 0u && (kind == SS_JITTERED || kind == SS_HAMMERSLEY) && spp > 1u)\n"
+    "    else if (slot != 0u && ((SSI_SETS >> kind) & 1u) != 0u && spp > 1u)\n"
     "        j = ssi_permute(i, spp, ssi_key(c, 0x7ffffffeu));\n"
     "    switch (kind) {\n"
     "    case SS_RANDOM: return uvec2(ssi_rand(ssi_key(c, 0u), j), ssi_rand(ssi_key(c, 1u), j));\n"
@@ -2565,23 +2573,6 @@ SSGLDEF const char *ssgl_sampler_glsl(void)
     return ssgl__sampler_src;
 }
 
-/* 1 for the kinds the GLSL above has. */
-static int ssgl__sampler_kind(ss_kind kind)
-{
-    switch (kind) {
-    case SS_RANDOM:
-    case SS_JITTERED:
-    case SS_NROOKS:
-    case SS_CMJ:
-    case SS_HALTON:
-    case SS_HAMMERSLEY:
-    case SS_SOBOL:
-    case SS_PJ:
-    case SS_PMJ02: return 1;
-    default: return 0;
-    }
-}
-
 SSGLDEF int ssgl_sampler_supported(ss_kind kind, uint32_t spp, unsigned flags)
 {
     /* ss_sampler_init's checks, in its order (tests/test_gl.c compares the two) */
@@ -2594,7 +2585,7 @@ SSGLDEF int ssgl_sampler_supported(ss_kind kind, uint32_t spp, unsigned flags)
         if (kind != SS_SOBOL && kind != SS_PMJ02) return SS_ERR_UNSUPPORTED;
         if (spp & (spp - 1u)) return SS_ERR_ARG;
     }
-    if (!ssgl__sampler_kind(kind) || !ss_kind_random_access(kind)) return SSGL_ERR_KIND;
+    if (!ss_kind_random_access(kind)) return SSGL_ERR_KIND; /* the GLSL has every one of them */
     return SS_OK;
 }
 

@@ -103,7 +103,7 @@ static int fails;
 #else
 #define PROBE_FAM_BLUENOISE 0
 #endif
-#define PROBE_REMOVED(kind, name, family, fn, access, order, out, limit) PROBE_FAM_##family,
+#define PROBE_REMOVED(kind, id, name, family, fn, access, order, out, limit) PROBE_FAM_##family,
 static const unsigned char probe_removed[SS_KIND_COUNT] = {SS_KIND_LIST(PROBE_REMOVED)};
 #undef PROBE_REMOVED
 static int removed(int k)

@@ -459,7 +459,7 @@ int main(void)
     fw_platform_init();
 #if FW_HOST && defined(SS_KIND_LIST)
     {
-#define FW_FAMILY(kind, name, family, fn, access, order, out, limit) printf("# family %s %s\n", name, #family);
+#define FW_FAMILY(kind, id, name, family, fn, access, order, out, limit) printf("# family %s %s\n", name, #family);
         SS_KIND_LIST(FW_FAMILY)
 #undef FW_FAMILY
     }

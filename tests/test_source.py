@@ -16,7 +16,9 @@
 #      (ss_..., ss__...), a type, a keyword or a compiler builtin, unless the macro is a helper
 #      of one function (#undef'd before the function ends);
 #   5. comments describe the code, not its history (a list of diary phrases), and the thesis
-#      is cited in full once, in the manual's references.
+#      is cited in full once, in the manual's references;
+#   6. the manual's CONTENTS names each part's anchor line (/* >>name), once each, in the
+#      file's order, which is the spine's, then the families' as SS_KIND_LIST first names them.
 # Prints one line per rule and "#result P F". Run with /usr/bin/python3 from the repository.
 import os, re, sys
 
@@ -164,6 +166,31 @@ refs = flat[flat.find('9. REFERENCES'):flat.find('10. EMBEDDED')]
 gl = re.sub(r'\s+', ' ', open('stratsamp_gl.h').read())
 report(flat.count(title) == 1 and title in refs and 'Sungkyunkwan University' in refs and title not in gl,
        'the thesis is cited in full once, in the manual\'s references (%d citations)' % flat.count(title))
+
+# ---- 6. the contents ----------------------------------------------------------------------------
+# the manual's CONTENTS names every part's anchor (a line that starts "/* >>name"), each once,
+# in the order of the file
+toc = src[src.find('   CONTENTS'):src.find('   1. OPTIONS')]
+toc_names = re.findall(r'>>([a-z-]+)', toc)
+anchors = re.findall(r'^/\* >>([a-z-]+)', src, re.M)
+dups = sorted(set(a for a in anchors if anchors.count(a) > 1))
+report(toc_names and toc_names == anchors and not dups,
+       'the manual\'s CONTENTS lists the %d anchors of the parts, in order, each once' % len(anchors),
+       ['contents: ' + ' '.join(toc_names), 'anchors:  ' + ' '.join(anchors)] + ['twice: ' + d for d in dups])
+# the implementation in the manual's order: the spine first, then the families as they first
+# appear in SS_KIND_LIST, the analysis last
+lst = src[src.find('#define SS_KIND_LIST(X)'):src.find('typedef enum ss_kind')]
+fam_order = []
+for f in re.findall(r'X\(\s*\w+,\s*"[^"]*",\s*(\w+),', lst):
+    f = 'random' if f == 'CORE' else f.lower()
+    if f not in fam_order:
+        fam_order.append(f)
+impl = [a for a in anchors if not a.startswith('api') and not a.startswith('sampler-')]
+spine = ['config', 'core', 'simd', 'dispatch', 'padding', 'sampler', 'warps']
+fams = [a for a in impl if a in fam_order]
+report(impl[:len(spine)] == spine and fams == fam_order and impl[-2:] == ['analysis', 'licence'],
+       'the implementation: the spine, the families in the list\'s order (%s), analysis last' % ' '.join(fam_order),
+       ['parts: ' + ' '.join(impl)])
 
 print('#result %d %d' % (passed, failed))
 sys.exit(1 if failed else 0)

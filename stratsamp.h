@@ -44,6 +44,7 @@
       2. The one idea       5. Renderers          8. GPU
       3. Errors             6. Analysis           9. References
                                                  10. Embedded and freestanding
+                                                 11. Figures
 
    CONTENTS (each part opens with an anchor line: grep for the name and its ">>")
       >>api                  declarations: the list of samplers, errors, ss_generate, padding,
@@ -101,9 +102,8 @@
                                 list in scratch memory instead of the output buffer, band and
                                 rows (a power of two) the window; none of them changes a bit
       Independent random sampling and the core (hash, conversions, ss_generate, padding)
-      always stay. A removed kind makes ss_generate return SS_ERR_DISABLED. Sizes at -Os
-      (gcc, x86-64, .text added to the 1.6 KB core): stratified 5.4 KB, progressive 4.4 KB,
-      QMC 4.0 KB (2.5 KB with STRATSAMP_NO_SIMD), blue noise 18 KB, analysis 8.5 KB.
+      always stay. A removed kind makes ss_generate return SS_ERR_DISABLED. What each family
+      adds to the code: section 11 (FIGURES).
 
    2. THE ONE IDEA
       Every sampler works in 32-bit fixed point: a coordinate is a uint32_t u meaning u / 2^32.
@@ -161,7 +161,7 @@
                                   batch; Mitchell 1991, the thesis's chapter 4
       SS_PMJ02BN / pmj02bn        PMJ02 under a scramble tree chosen for blue noise over the
                                   first 4096 points: every 2^m prefix a (0,m,2)-net; batch;
-                                  a fixed 4 ms of optimisation a call (renderer: best candidate)
+                                  a fixed optimisation a call (renderer: best candidate)
       The sequences (random, Halton, Sobol, PJ, PMJ, PMJ02, PMJ02BN) are prefix-consistent: the first n
       points of a longer run are the same points. Each family's section below states its
       exact guarantees, cost, random streams and paper.
@@ -178,11 +178,8 @@
       rows decide 64 sites at once, but a site's "earlier neighbour" masks (west, north-west,
       north, north-east) only describe exclusions up to E = exclusion2 = 4, the defaults among
       them; the site-by-site resolution serves every E in 1..64 and costs a priority lookup
-      and a branch per neighbour. On the same sets (E = 4, J = 128, gcc -O2, one core, thread
-      CPU time, best of 5 interleaved runs on a loaded 2-core x86-64) bit rows take 20-26 ns
-      a point at n = 2^20 against 83-106 site by site (4.1x with AVX2, 3.3x portable), and
-      33 against 91 ns at n = 2^16 (2.8x); at E = 2, 3.1x. So E <= 4 runs on bit rows and
-      larger E, which bit rows cannot express, site by site.
+      and a branch per neighbour, several times the bit rows' time (section 11). So E <= 4
+      runs on bit rows and larger E, which bit rows cannot express, site by site.
 
    5. RENDERERS: ss_sampler (declarations: "THE RENDERER SAMPLER") gives sample i of pixel
       (x, y) slot by slot; every kind works through it (the batch-only ones keep a pixel's
@@ -215,9 +212,9 @@
    7. LIMITS
       n: 1 .. 2^31 - 1 points for ss_generate (it returns an int), less where the buffer would
       not be addressable (32-bit machines); Poisson and Bridson up to 2^27, dartstrat 2^26.
-      Poisson's practical ceiling is about 2^24 points: 63 bytes of scratch a point (1.1 GB
-      at 2^24, 8.5 GB at 2^27, taken at the start: too much fails at once) and 2 to 15 us a
-      point, growing with n as the darts wait for memory (minutes at 2^24).
+      Poisson's practical ceiling is about 2^24 points: 63 bytes of scratch a point (section
+      10), taken at the start (too much fails at once), and a time per point that grows with
+      n as the darts wait for memory (section 11).
       dartstrat-jittered: any nx x ny up to 2^31 - 1 cells; pmj02bn borrows 102395 bytes of
       scratch for any n (none where size_t has 16 bits: SS_ERR_NOMEM there).
       Random access: any index below 2^32 for the sequences (ss_sobol_at, ss_halton_at,
@@ -250,10 +247,10 @@
       a trap, so without -DNDEBUG no stdio is linked; define STRATSAMP_ASSERT(x) for your own.
       The bits are those of every other target: no expression depends on the width of int
       (16 bits on AVR) or size_t; sizes that a 16-bit size_t cannot hold are refused
-      (SS_ERR_TOO_LARGE or SS_ERR_NOMEM), never wrapped. No function's frame passes 1 KB at
-      -Os with the 32-bit default STRATSAMP_BLOCK = 16 (the deepest ss_generate call takes
-      about 1 KB of stack on Cortex-M0). AVR: avr-gcc's GNU dialects (its default, -std=gnu99)
-      keep the 1.9 KB of tables in flash (__flash); under -std=c99 they are copied to RAM.
+      (SS_ERR_TOO_LARGE or SS_ERR_NOMEM), never wrapped. No function's frame passes 1024
+      bytes at -Os with the 32-bit default STRATSAMP_BLOCK = 16 (the stack each kind takes on
+      Cortex-M0: section 11). AVR: avr-gcc's GNU dialects (its default, -std=gnu99) keep the
+      constant tables in flash (__flash); under -std=c99 they are copied to RAM.
       A 32-bit double (avr-gcc): ss_to_double and ss_generate_d give the float values (the top
       24 bits times 2^-24: never 1.0), ss_poisson_radius, ss_bridson_radius,
       ss_dartstrat_bound and ss_rho are rounded to 24 bits, ss_poisson_u32 and ss_bridson_u32
@@ -269,16 +266,23 @@
                     d = r 2^32 for r = ss_poisson_radius(n): about 2.9 cells a point, so 63 n
                     (75 n at n = 64, 64 n at 1024)
          Bridson    the grid 8 (g + 4)^2 + 8 (g + 1), g ~ 1.55 sqrt(n), and 8 n of active list:
-                    about 27 n + 110 sqrt(n) + 140, plus 16 KB from n = 2048 (a table of the
-                    candidates' offsets)
+                    about 27 n + 110 sqrt(n) + 140, plus 16384 bytes from n = 2048 (a table of
+                    the candidates' offsets)
          dartstrat  L ~ 2.3 sqrt(n) lattice rows: a window of 48 (ceil(L/64) + 2) bytes a row,
                     128 rows from L = 512, else the least power of two >= 2 max(4, L/8) + 4,
                     a bit map of L ceil(L/64) 8 bytes, two rows of priorities
-                    8 (64 ceil(L/64) + 2), a histogram of 4 2^ceil(log2 n) bytes (64 B to
-                    256 KB), 10 L + 12: 3.5 KB at n = 64, 13 KB at 1024, 5.2 n at 10^5
+                    8 (64 ceil(L/64) + 2), a histogram of 4 2^ceil(log2 n) bytes (64 to
+                    2^18), 10 L + 12: 3486 bytes at n = 64, 13272 at 1024, 5.2 n at 10^5
       The heap and stack each kind takes at n = 64 and 1024 on Cortex-M0/M4 and AVR, the code
-      size per family and the instructions per point are in the README (make cross-test
-      measures them: tests/embedded.sh).
+      size per family and the instructions per point are in examples/results/embedded.md
+      (make cross-test measures them: tests/embedded.sh).
+
+   11. FIGURES
+      Every measured figure (speed as ratios within one run, errors and convergence, spectra
+      and distances, renders, code size, the memory and stack each kind takes on the embedded
+      targets, the GPU tables) is in examples/results/README.md, with the command and the
+      machine that gave it: `make results` regenerates them in one run. The comments in this
+      file say what and why; the bounds, formulas and counts they give are facts of the code.
 */
 
 #ifndef STRATSAMP_H
@@ -488,7 +492,7 @@ SSDEF uint32_t ss_kind_max_n(ss_kind kind);
    matrices: Helmer, Christensen, Kensler 2021) at the cost of Sobol instead of O(log i) draws;
    the tests check its nets per pixel and slot directly. PMJ02BN's patterns are its
    best-candidate variation (O(spp), the same nets, weaker blue noise at large spp), not
-   ss_pmj02bn_u32's tree, whose fixed 4 ms a pattern no renderer can pay per pixel. Change the
+   ss_pmj02bn_u32's tree, whose fixed optimisation no renderer can pay per pixel and slot. Change the
    seed for every frame of an animation (or every pass that must not repeat the last one's
    samples).
    Indices past spp: for a sequence (random, Halton, Sobol, PJ, PMJ02) any index continues
@@ -822,8 +826,8 @@ SSDEF int ss_pmj02_at(uint32_t seed, uint32_t i, uint32_t out[2]);
    scramble whose flips on the top 11 digits of each axis are chosen, per seed, for blue noise
    over the prefixes of 4, 16, ..., 4096 points (greedy energy descent, then a repair of close
    pairs); so every prefix of 2^m points is a (0,m,2)-net and the sequence is prefix-consistent.
-   Batch only (no random access). Cost: a fixed optimisation of about 4 ms (AVX2; 6 ms portable)
-   whatever n, then O(n); scratch of SS__BN02_BYTES + 3 = 102395 bytes for any n, from
+   Batch only (no random access). Cost: a fixed optimisation of the first 4096 points whatever
+   n, then O(n); scratch of SS__BN02_BYTES + 3 = 102395 bytes for any n, from
    STRATSAMP_MALLOC or the caller (ss_pmj02bn_u32_scratch, any alignment, SS_ERR_ARG when too
    small; ss_pmj02bn_scratch_size returns 0 for n = 0, n > 2^31 - 1, and where size_t has 16
    bits, where both calls give SS_ERR_NOMEM). ss_sampler's pmj02bn patterns, one per pixel and
@@ -858,9 +862,8 @@ SSDEF int ss_pmj02bn_u32_scratch(uint32_t seed, uint32_t n, uint32_t *xy, void *
 SSDEF int ss_poisson_u32(uint32_t seed, double radius, uint32_t capacity, uint32_t *xy);
 /* Bridson 2007 with Roberts' 2019 candidates: k candidates per active point, on the circle
    just beyond the radius at k equally spaced angles (k in 1..1024; ss_generate uses 12):
-   never closer than radius, near-maximal (see the implementation for the measured
-   uncovered fraction: about 0.01% at k = 12). Same radius range, capacity rule and return
-   as ss_poisson_u32. */
+   never closer than radius, near-maximal (see the implementation; the uncovered fraction is
+   measured in section 11). Same radius range, capacity rule and return as ss_poisson_u32. */
 SSDEF int ss_bridson_u32(uint32_t seed, double radius, uint32_t k, uint32_t capacity,
                          uint32_t *xy);
 /* An upper bound on the number of points any set with minimum distance radius can have in
@@ -879,8 +882,8 @@ SSDEF double ss_bridson_radius(uint32_t n);
    first n chosen areas each get one sample, uniform in the central jitter/256 of the area
    (per axis), written in raster order of the areas (row by row). L is chosen from n so that
    the maximal set has at least n areas. Expected O(n) time; exclusion2 <= 4 (the defaults)
-   is the fast path (about 19 ns a point at n = 2^20 with AVX2, make bench), larger values
-   cost 7x to 50x that. */
+   is the fast path (bit rows), larger values resolve site by site at several times the
+   cost (section 11). */
 typedef struct ss_dartstrat_params {
     uint32_t exclusion2; /* squared exclusion distance in lattice steps, 1..64 (default 4) */
     uint32_t jitter;     /* extent of the sample inside its area, in 1/256 of the area's
@@ -1068,7 +1071,7 @@ SSDEF int ss_integrate(ss_integrand f, const double *xy, uint32_t n, double *est
 
 /* The default assert: assert.h's on hosted targets; on bare-metal AVR and Cortex-M, and in
    freestanding builds, a trap instruction instead, since a C library's assert prints through
-   stdio (newlib's pulls in fiprintf, about 7 KB); -DNDEBUG removes the checks either way. */
+   stdio (newlib's pulls in fiprintf and its buffers); -DNDEBUG removes the checks either way. */
 #ifndef STRATSAMP_ASSERT
 #if defined(NDEBUG)
 #define STRATSAMP_ASSERT(x) ((void)0)
@@ -1505,7 +1508,8 @@ SS__INLINE uint32_t ss__fcell_point(const ss__fcell *f, uint32_t c, uint32_t rnd
 /* Points per block of the batch loops that run over local arrays (stratified, progressive,
    QMC): STRATSAMP_BLOCK if the user sets it (a power of two, 8 to 1024), else the family's own
    size on 64-bit targets, whose stacks are large and whose vector units the long fixed-count
-   loops feed, and 16 on the others, so that no frame passes 1 KB. Any size gives the same bits. */
+   loops feed, and 16 on the others, so that no frame passes 1024 bytes. Any size gives the
+   same bits. */
 #if defined(STRATSAMP_BLOCK)
 #if STRATSAMP_BLOCK < 8 || STRATSAMP_BLOCK > 1024 || (STRATSAMP_BLOCK & (STRATSAMP_BLOCK - 1)) != 0
 #error "stratsamp.h: STRATSAMP_BLOCK must be a power of two from 8 to 1024"
@@ -2569,7 +2573,7 @@ SS__SMP_BODY void ss__smp_at_group(const ss_sampler *s, const uint32_t *c, uint3
 }
 
 /* kept out of ss__smp_fill (which holds two constant blocks of its own), so that neither
-   frame passes 1 KB on 8-bit targets */
+   frame passes 1024 bytes on 8-bit targets */
 SS__NOINLINE static void ss__smp_at_group_plain(const ss_sampler *s, const uint32_t *c,
                                                 uint32_t g0, uint32_t *o)
 {
@@ -2774,7 +2778,7 @@ static void ss__smp_fill_from(ss_sampler *s, uint32_t slot, uint32_t *w, int hav
 
 /* A slot past the cached groups: its constants made in a frame of its own, so that the
    common way's frame (under a batch kind's pattern, the deepest) holds none of them; on an
-   8-bit target that is 480 bytes of its 8 KB */
+   8-bit target that is 480 bytes of the AVR's 8192 */
 SS__NOINLINE static void ss__smp_fill_far(ss_sampler *s, uint32_t slot)
 {
     uint32_t cl[SS__SMP_NC * SS__SMP_G];
@@ -3105,7 +3109,7 @@ SS__INLINE float ss__cos_q(float t)
                                       t2 * (-1.0f / 720.0f + t2 * (1.0f / 40320.0f))));
 }
 
-/* sqrt(x) for x >= 0: the exponent halved in the bits as a first guess (within 4%), then
+/* sqrt(x) for x >= 0: the exponent halved in the bits as a first guess (within 1/25), then
    three Newton steps (quadratic: 6e-4, 2e-7, then the float's rounding). */
 SS__INLINE float ss__sqrtf(float x)
 {
@@ -4314,8 +4318,7 @@ static const ss__smp_ops *ss__smp_ops_cmj(void)
    the float output (more generally every aligned index block of that length).
    Cost: O(1) per point in the batch (a table of 3^7 cells' digit contributions, updated each
    3^7 points; 8 min(n, 3^7) + 1093 bytes of scratch through STRATSAMP_MALLOC for n > 256,
-   at most 18.2 KB), random access about
-   twenty hashes (the ones the batch tabulates).
+   at most 18589), random access about twenty hashes (the ones the batch tabulates).
 
    HAMMERSLEY
      J. M. Hammersley, "Monte Carlo methods for solving multivariable problems", Annals of the
@@ -4988,9 +4991,9 @@ static const ss__smp_ops *ss__smp_ops_sobol(void)
    axis (x for c_k = 1), and all points 3*4^k + s the other's. This balances the prefixes
    between powers of two, the part the paper leaves to optional balanced choices (pmj-cpp's
    "ox-plowing"): every prefix of 3*4^k points (k >= 1) has exactly 3*2^(k-1) points in each
-   column and each row of width 2^-(k+1), where independent bits give binomial counts; in a
-   measurement (smooth integrands, 400 seeds) the RMS error of prefixes between 2*4^k and
-   4^(k+1) fell by 25-50%, and was unchanged at powers of two. Each new coordinate is also
+   column and each row of width 2^-(k+1), where independent bits give binomial counts, so
+   the error of the prefixes between 2*4^k and 4^(k+1) is lower than with independent bits,
+   and that at the powers of two the same. Each new coordinate is also
    placed in a free 1D stratum: the points 4^k .. 2*4^k - 1 at resolution 2*4^k, the points
    2*4^k .. 4^(k+1) - 1 at resolution 4^(k+1), so every prefix of 2^j points has one point in
    each 1/2^j column and each 1/2^j row (and PJ's 2D strata). The new point's column of width
@@ -5051,19 +5054,19 @@ static const ss__smp_ops *ss__smp_ops_sobol(void)
    in every prefix. The digits below the tree take ss__owen's scramble. Points within a 2^k x 2^k
    prefix grid hold one point a cell, so each energy is 8 neighbours (AVX2: one gather).
    The tree needs the first 4096 points whatever n, the price of prefix consistency: a flip of
-   an early point's path moves later points too. Figures (make bench, 8 seeds, see README):
-   least rho over the prefixes 4^k <= 4096 about 0.25 (PMJ02 0.07), low-frequency power at
-   n = 1024 about 0.6 of PMJ02's; convergence stays PMJ02's. Cost: about 4 ms of optimisation
-   (AVX2; the portable loops, the same bits, about 6 ms) then 15 ns a point: 70 to 90 ns a
-   point at n = 2^16, 4 ms at n = 16. Prefix-consistent O(n) variants that decide each node
-   when its first point appears, looking 1 to 3 prefixes ahead, reach only 0.8 of PMJ02's
-   low-frequency power: the early points' flips must see the 4096-point prefix. Scratch:
+   an early point's path moves later points too. Its least rho over the prefixes and its
+   low-frequency power against PMJ02's are measured by make bench (section 11); convergence
+   stays PMJ02's. Cost: a fixed optimisation of the 4096-point prefix (AVX2, or the portable
+   loops with the same bits), then O(1) a point. Prefix-consistent O(n) variants that decide
+   each node when its first point appears, looking a few prefixes ahead, cannot get there:
+   the early points' flips must see the 4096-point prefix. Scratch:
    102395 bytes for any n (u of the first 4096 points, their positions, the grids, the tree).
    Streams: dims 0x20, 0x21 (draw j: the starting flip of node j of x, y: node 2^(d-1) + v
    for digit d under the digits v above it), 0x22, 0x23 (the seeds of the scramble below).
-   In ss_sampler, where each pixel and slot is a pattern of its own seed and 4 ms a pattern
-   would be some 2000 s for make demo's 128 x 128 image (about 28 patterns a pixel), pmj02bn's patterns are the best-candidate ones
-   (ss__bnc_run, O(n): the streams 0x20 + j for candidate j, 0x30, 0x31 for the bits below).
+   In ss_sampler, where each pixel and slot is a pattern of its own seed, the fixed
+   optimisation would be paid for every pattern (make demo's image takes some 28 a pixel), so
+   pmj02bn's patterns are the best-candidate ones (ss__bnc_run, O(n): the streams 0x20 + j for
+   candidate j, 0x30, 0x31 for the bits below).
    M. Pharr, "Efficient generation of points that satisfy two-dimensional elementary
    intervals", Journal of Computer Graphics Techniques 8(1), 2019.
    ------------------------------------------------------------------------------------------- */
@@ -6615,34 +6618,26 @@ SSDEF double ss_rho(double min_distance, uint32_t n)
    so the offsets are exact integers on every platform; exactness of the radius does not
    depend on them (every candidate is tested against the set in squared integers).
    Guarantees: no pair closer than D; near-maximal: the fraction of the domain still
-   uncovered (random probes that would land) measured at n = 20000, 6 seeds (1e6 probes):
-   k = 4: 0.28% (worst 0.30%), k = 5: 0.091% (0.11%), k = 8: 0.033% (0.041%), k = 10: 0.011%
-   (0.013%), k = 12: 0.0075% (0.010%), k = 16: 0.0027% (0.0037%), k = 30: 0.0004% (0.0007%),
-   k = 100: under 0.0001% (Bridson's annulus, k = 30: 0.12%); least rho 0.80 (k = 4),
-   0.85 (k = 12), 0.88 (k = 30).
-   At n = 2^20 (radius 0.000767, one seed, 4e5 probes): k = 8: 0.026%, k = 12: 0.0055%,
-   k = 16: 0.001%, k = 30: 0.001%; the test allows 0.05% at k = 12 and k = 30. Candidates on the
-   circle pack far denser than Bridson's annulus: rho 0.85 (k = 12) against 0.73, and
-   a = 0.836 below against 0.6155; k = 12 (30 degree steps, the 60 degree hexagonal angles
-   among them) is denser than its neighbours k = 10 and 14. Cost: exactly k candidate tests
-   per point; 8 bytes per grid cell (about 2.4 cells per point) and 8 per point, and from an
-   active list of 2048 points on a table of the offsets at all 1024 angles (16 KB; below it
-   each candidate computes its own, the same integers).
+   uncovered (random probes that would land) falls fast with k, and the test bounds it at
+   k = 12 and k = 30 (its measure per k: section 11). Candidates on the circle pack far
+   denser than Bridson's annulus (a larger rho, and a larger a below); k = 12 (30 degree
+   steps, the 60 degree hexagonal angles among them) is denser than its neighbours k = 10 and
+   14. Cost: exactly k candidate tests per point; 8 bytes per grid cell (about 2.4 cells per
+   point) and 8 per point, and from an active list of 2048 points on a table of the offsets
+   at all 1024 angles (16384 bytes; below it each candidate computes its own, the same
+   integers).
 
    TARGET COUNT (ss_generate, at most n points). A maximal set of radius d has on average
-   a/d^2 + b/d points in [0,1)^2 and a spread of about s sqrt(count), measured at
-   d = 0.08 .. 0.0025 (40 or 8 seeds each): dart throwing a = 0.6962 (the torus density of
-   maximal sets, 0.6965), b = 0.950, s = 0.30; Bridson k = 12 a = 0.8363, b = 0.844, s = 0.22
-   (measured spread 0.14 .. 0.20; d = 0.08 .. 0.0025, 40, 12 or 6 seeds).
-   The start radius solves a/d^2 + b/d = m with m = n - 2 s sqrt(n) - 1, in integers:
+   a/d^2 + b/d points in [0,1)^2 and a spread of about S sqrt(count), the constants fitted by
+   measurement over d = 0.08 .. 0.0025: dart throwing a = 0.6962 (the torus density of
+   maximal sets, 0.6965), b = 0.950, S = 0.30; Bridson k = 12 a = 0.8363, b = 0.844, S = 0.22
+   (above the spread measured).
+   The start radius solves a/d^2 + b/d = m with m = n - 2 S sqrt(n) - 1, in integers:
    D = ceil(2^33 A / (isqrt(B^2 + 4 A m 2^12) - B)) with A = a 2^12, B = b 2^12
    (ss_poisson_radius, ss_bridson_radius give it). If the set still has more than n points the
-   radius grows by D/512 + 1 and the set is made again (2 standard deviations: about 1 call in
-   40 makes the set twice; the count then drops by about 0.4% a step); at the
-   largest radius, just below 1/2 (only n <= 4 gets there), the first n points are kept.
-   Typical counts (seed 1): n = 1024: 1010 (dart throwing), 1008 (Bridson); n = 100000: 99774,
-   99796; n = 2^20: Bridson 1048426; least over 8 seeds at n = 1000: 973 and 981 (Bridson's
-   first radius overshot n = 5000 in none of 200 seeds).
+   radius grows by D/512 + 1 and the set is made again (2 standard deviations: a call now
+   and then makes the set twice); at the largest radius, just below 1/2 (only n <= 4 gets
+   there), the first n points are kept. The counts ss_generate gives: section 11.
    Limits: radius in [2^-14, 0.5), n <= 2^27.
 
    DARTSTRAT (ss_dartstrat_u32, SS_DARTSTRAT). Parameters: exclusion2 = E (squared exclusion,
@@ -6684,12 +6679,10 @@ SSDEF double ss_rho(double min_distance, uint32_t n)
    power, larger rho) at a cost in time and memory of 1/c2 lattice sites per point (2.7 for
    E = 2, 5.4 for E = 4, 13 for E = 9, 35 for E = 21); a larger J trades minimum distance for
    less lattice regularity. E = 4, J = 128 meets low <= 0.6 and rho >= 0.4 with margin at the
-   least cost among the settings that do (E = 2 is faster but at the limit: at n = 1024,
-   8 seeds, E = 2 gives low/jittered 0.569 (J = 16), 0.573 (32), 0.590 (64), 0.655 (128)
-   against 0.393 .. 0.435 for E = 4, J = 16 .. 128; at n = 2^20, E = 4 takes about 19 ns a
-   point, E = 2 about half that, E = 5 about 7x, E = 9 about 14x: beyond 4 the resolution is
-   site by site). Cost: O(n) expected. E <= 4: a window of 128 or more
-   lattice rows of six bit rows each (0.75 bytes a site; 0.24 MB at n = 2^20, grown only when
+   least cost among the settings that do (E = 2 is faster but at the limit of the low
+   frequencies; beyond E = 4 the resolution is site by site, several times slower).
+   Cost: O(n) expected. E <= 4: a window of 128 or more
+   lattice rows of six bit rows each (0.75 bytes a site, grown only when
    a chain of decisions spans it; lattices below 512 rows sweep bands of L/8 rows, at least 4,
    in a window of the next power of two above twice that, so the memory of a small set stays
    proportional to it), a bit map of the chosen areas (1 bit a site, 0.7 bytes a point), the
@@ -6736,24 +6729,18 @@ SSDEF double ss_rho(double min_distance, uint32_t n)
    the candidates' units, 43 for half a candidate's sub-box, at most 21667 / 512); a score of
    floor_q or more proves a distance of at least rg. When no candidate reaches it, the point
    is drawn in the cell's inner box [lo + rg, hi - rg) per axis (always at least rg from any
-   point of another cell), and the pool is left as it is (0.3% of the cells at n = 2^10 ..
-   2^20, 8 seeds).
+   point of another cell), and the pool is left as it is (a few cells in a thousand).
    GUARANTEES (exact, u32 and double outputs; tested): one point per cell; every pair at
    least rg apart, rg = 127/256 of the narrowest cell side less 2^-24
    (ss_dartstrat_jittered_bound): rho >= 0.4616 on square grids up to n = 2^22, 0.4603 at
-   46340 x 46340. Measured (make bench, n = 1024, 8 seeds; 4 sets for the spike): the
-   low-frequency power (mean periodogram over 0 < |f| < sqrt(n)/2) 0.42 of jittered's
-   (Poisson 0.33, dartstrat 0.45); least rho 0.46 at n = 256 .. 2^18; radially averaged power at most 1.05 over
-   1.5 .. 4 sqrt(n) (jittered 1.03, Poisson 1.33, dartstrat 3.2 at 2.38 sqrt(n)); the
-   anisotropy stays at jittered's level (no peaks at the lattice frequencies); RMSE slopes
-   those of jittered (over powers of two 16 .. 2^18, 256 seeds: disc -0.75, Gaussian -1.04;
-   jittered -0.75, -1.00).
+   46340 x 46340. make bench measures the rest (section 11): the low-frequency power against
+   jittered's, the least rho, the radially averaged power (no spike), the anisotropy (no peaks
+   at the lattice frequencies) and RMSE slopes those of jittered.
    COST: expected O(n), exactly: one pass, 4 neighbours and 8 candidates per cell on average,
    512 bytes of pools on the stack and no memory beyond the output. The vector loops place the
    16 or 32 cells of a block in the lanes of 16-bit words (the neighbours unpacked from the
-   rows by vector loads, the draws 8 or 16 at a time): 3.1 ns a point with AVX-512 (F, BW)
-   at n = 2^22, 6.0x jittered's float path at 2^20 (make bench); AVX2 takes about 1.5x as
-   long, and the portable loops give the same bits about 12x slower than AVX2. Streams: dims
+   rows by vector loads, the draws 8 or 16 at a time), AVX-512 (F, BW) before AVX2 before the
+   portable loops, all with the same bits (their times: section 11). Streams: dims
    0x60 (x) and 0x61 (y) of the seed, indexed by cell: phase 0's jitter and each placed
    cell's draw (draw n + 32 k + j: slot k of pool j's first fill); 0x62, 0x63: the inner-box
    fallback.
@@ -6762,10 +6749,10 @@ SSDEF double ss_rho(double min_distance, uint32_t n)
    dim 1 (in order); dartstrat dim 0 = site priorities, 1 = x jitter, 2 = y jitter, each
    indexed by the site's position in the padded lattice.
 
-   SPEED (make bench measures each as a ratio within one run): dartstrat on bit rows with
-   AVX2 about 8x the library's jittered at n = 2^20, site by site about 30x; Bridson k = 12
-   at n = 2^20 about 11-16x faster than the npm package fast-2d-poisson-disk-sampling
-   (tries = 30) at the same radius; dart throwing about 15x slower than Bridson.
+   SPEED: make bench measures each as a ratio within one run (section 11): dartstrat on bit
+   rows and site by site against the library's jittered, Bridson k = 12 against the npm
+   package fast-2d-poisson-disk-sampling (tries = 30) at the same radius, dart throwing
+   against Bridson.
 
    UNIFORMITY. Dart throwing picks a grid cell uniformly and then a point uniformly in it; the
    cells' widths are floor or ceil of 2^32 / g, so the density of darts differs between cells
@@ -7417,7 +7404,7 @@ static int ss__bn_bridson(uint32_t seed, uint32_t d, uint32_t kc, uint32_t cap, 
         res = SS_ERR_NOMEM;
         goto done;
     }
-    /* the offsets of all 1024 angles in a table (16 KB) once the set is large enough for the
+    /* the offsets of all 1024 angles in a table (16384 bytes) once the set is large enough for the
        table to be small beside the rest; below that each candidate computes its own (the
        same integers) */
     if (amax >= SS__BN_OFS_MIN) {
@@ -7486,14 +7473,14 @@ done:
 
 /* A maximal set of radius d in [0,1)^2 has on average about a / d^2 + b / d points (a from the
    torus density, b the boundary excess), fitted by measurement; the spread of the count is
-   about s sqrt(n). Constants times 2^12. ss_generate aims at n - 2 s sqrt(n) - 1, and if the
+   about S sqrt(n). Constants times 2^12. ss_generate aims at n - 2 S sqrt(n) - 1, and if the
    set still comes out larger than n, grows the radius by 1/512 and tries again. */
 #define SS__BN_POI_A 2852u /* a = 0.6962 (the torus density 0.6965 of maximal sets) */
 #define SS__BN_POI_B 3892u /* b = 0.950 */
-#define SS__BN_POI_S 1229u /* s = 0.30 */
+#define SS__BN_POI_S 1229u /* S = 0.30 */
 #define SS__BN_BRI_A 3425u /* a = 0.8363 (k = 12) */
 #define SS__BN_BRI_B 3457u /* b = 0.844 */
-#define SS__BN_BRI_S 901u  /* s = 0.22 (measured 0.14 .. 0.20) */
+#define SS__BN_BRI_S 901u  /* S = 0.22 (above the measured spread) */
 #define SS__BN_BRI_K 12u   /* ss_generate's candidates per active point */
 
 static uint32_t ss__bn_target_radius(uint32_t n, uint64_t a, uint64_t b, uint64_t s)

@@ -2386,7 +2386,7 @@ static const char ssgl__sampler_src[] =
     "    return uvec2(ssi_cell_point(c * n2 + d, m * n2, ssi_rand(ssi_key(s, 64u), t)),\n"
     "                 ssi_cell_point(t, n, ssi_rand(ssi_key(s, 65u), t)));\n"
     "}\n"
-    /* ss__perm3[3 s + d], the 6 permutations of {0, 1, 2} in 2-bit fields */
+    /* ss__perm3[3 * s + d], the 6 permutations of {0, 1, 2} in 2-bit fields */
     "uint ssi_perm3(uint s, uint d)\n"
     "{\n"
     "    uint w = s < 3u ? 0x21624u : 0x06489u;\n"

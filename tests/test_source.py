@@ -18,7 +18,9 @@
 #   5. comments describe the code, not its history (a list of diary phrases), and the thesis
 #      is cited in full once, in the manual's references;
 #   6. the manual's CONTENTS names each part's anchor line (/* >>name), once each, in the
-#      file's order, which is the spine's, then the families' as SS_KIND_LIST first names them.
+#      file's order, which is the spine's, then the families' as SS_KIND_LIST first names them;
+#   7. no measured figure in a comment of either header (a time, %, dB, a ratio, KB/MB after a
+#      number) outside the manual's section 11, which sends the reader to examples/results.
 # Prints one line per rule and "#result P F". Run with /usr/bin/python3 from the repository.
 import os, re, sys
 
@@ -191,6 +193,25 @@ fams = [a for a in impl if a in fam_order]
 report(impl[:len(spine)] == spine and fams == fam_order and impl[-2:] == ['analysis', 'licence'],
        'the implementation: the spine, the families in the list\'s order (%s), analysis last' % ' '.join(fam_order),
        ['parts: ' + ' '.join(impl)])
+
+# ---- 7. no measured figures in comments ----------------------------------------------------------
+# a time, a percentage, decibels, a ratio ("6x", "x faster") or a size in KB/MB/GB after a
+# number is a measurement: it lives in examples/results (make results), and the manual's
+# section 11 says so; facts of the code are written in plain numbers (bytes, bounds, counts)
+unit = re.compile(r'(?<![\w.^])\d+(?:\.\d+)?(?:\s?(?:ns|us|ms|s|dB|KB|kB|MB|GB)\b|\s?%|x\b(?!\s*[-+*/=^(\d]))'
+                  r'|\bx (?:faster|slower)\b')
+figs = []
+for fn in ('stratsamp.h', 'stratsamp_gl.h'):
+    text = open(fn).read()
+    lo = text.find('   11. FIGURES') if fn == 'stratsamp.h' else -1
+    hi = text.find('*/', lo) if lo >= 0 else -1
+    for m in re.finditer(r'/\*.*?\*/|//[^\n]*', text, re.S):
+        off = m.start()
+        for line in m.group(0).split('\n'):
+            if not (lo <= off <= hi) and unit.search(line):
+                figs.append('%s:%d: %s' % (fn, text.count('\n', 0, off) + 1, line.strip()))
+            off += len(line) + 1
+report(not figs, 'no measured figure in a comment (a unit after a number: %d lines)' % len(figs), figs)
 
 print('#result %d %d' % (passed, failed))
 sys.exit(1 if failed else 0)

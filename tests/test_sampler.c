@@ -4,7 +4,8 @@
    batch-only kinds equal ss_pad_u32 of the same seed; per pixel and slot the kind's strata and
    nets hold, for power-of-two prefixes past spp too; two slots pair as independent ones; the
    rounds of the sets; the blue-noise mode's nets and its error spectrum; every error code;
-   memory failure; the warps' domains, areas and moments. */
+   memory failure; the warps' domains, moments, quadrant counts, continuity, and where each
+   stratum goes (one piece of equal area, measured on the output). */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -751,75 +752,349 @@ static void test_blue_noise(void)
     }
 }
 
-/* warps: domain, unit length, equal areas (fractions of a jittered set), moments */
-static void test_warps(void)
+/* Warps: domain, unit length, and on the 256 x 256 midpoint grid of the square (a quadrature
+   exact to about 1e-5 for these smooth maps, 1.3e-4 for the cosine's E[z] with its square
+   root at the rim, so each moment is checked to 3e-4, and a wrong map misses by more): the
+   exact first and second moments of each target density and its counts by quadrant (octant,
+   sub-triangle), which a warp that leaves part of its domain unreached fails. Disk and cosine
+   hemisphere (x, y uniform on the disk): E[x] = E[y] = E[xy] = 0, E[x^2] = E[y^2] = 1/4,
+   cosine's E[z] = 2/3, E[z^2] = 1/2. Uniform hemisphere: E[x] = E[y] = 0, E[x^2] = E[y^2] =
+   E[z^2] = 1/3, E[z] = 1/2. Sphere: E[x] = E[y] = E[z] = 0, E[x^2] = E[y^2] = E[z^2] = 1/3.
+   Triangle (Dirichlet(1,1,1) barycentrics): E[b0] = E[b1] = 1/3, E[b0^2] = E[b1^2] = 1/6,
+   E[b0 b1] = 1/12. */
+enum { W_DISK, W_COS, W_HEMI, W_SPHERE, W_TRI, W_COUNT };
+static const char *const warp_names[W_COUNT] = {"concentric disk", "cosine hemisphere", "uniform hemisphere",
+                                                "uniform sphere", "triangle"};
+
+/* the warp w at u: the point (2 or 3 coordinates) into p */
+static void warp_at(int w, const float u[2], float p[3])
 {
-    const uint32_t g = 256, n = g * g;
-    uint32_t i, bad = 0;
-    double mz = 0, mz2 = 0, mcos = 0, quad[4] = {0, 0, 0, 0}, inner = 0, tri = 0, hemi = 0;
-    double sx = 0, sy = 0, sb0 = 0, sb1 = 0, ring = 0;
-    for (i = 0; i < n; ++i) {
-        float u[2], p[2], d[3], b[2];
-        double l;
-        u[0] = ((float)(i % g) + 0.5f) / (float)g;
-        u[1] = ((float)(i / g) + 0.5f) / (float)g;
-        ss_disk_concentric(u, p);
-        if (p[0] * p[0] + p[1] * p[1] > 1.0f + 1e-6f) ++bad;
-        quad[(p[0] >= 0) + 2 * (p[1] >= 0)] += 1;
-        inner += p[0] * p[0] + p[1] * p[1] < 0.25f; /* radius 1/2: a quarter of the area */
-        ring += p[0] * p[0] + p[1] * p[1];
-        sx += p[0];
-        sy += p[1];
-        ss_hemisphere_cosine(u, d);
-        l = sqrt((double)d[0] * d[0] + (double)d[1] * d[1] + (double)d[2] * d[2]);
-        if (fabs(l - 1.0) > 2e-6 || d[2] < 0.0f) ++bad;
-        mcos += d[2]; /* E[cos] = 2/3 under cos/pi */
-        ss_hemisphere_uniform(u, d);
-        l = sqrt((double)d[0] * d[0] + (double)d[1] * d[1] + (double)d[2] * d[2]);
-        if (fabs(l - 1.0) > 2e-6 || d[2] < 0.0f) ++bad;
-        hemi += d[2]; /* E[z] = 1/2 */
-        ss_sphere_uniform(u, d);
-        l = sqrt((double)d[0] * d[0] + (double)d[1] * d[1] + (double)d[2] * d[2]);
-        if (fabs(l - 1.0) > 2e-6) ++bad;
-        mz += d[2];
-        mz2 += (double)d[2] * d[2]; /* E[z^2] = 1/3 */
-        ss_triangle_uniform(u, b);
-        if (b[0] < 0.0f || b[1] < 0.0f || b[0] + b[1] > 1.0f) ++bad;
-        tri += b[0] + b[1] < 0.5f; /* a quarter of the triangle's area */
-        sb0 += b[0];
-        sb1 += b[1];
+    p[2] = 0.0f;
+    switch (w) {
+    case W_DISK: ss_disk_concentric(u, p); break;
+    case W_COS: ss_hemisphere_cosine(u, p); break;
+    case W_HEMI: ss_hemisphere_uniform(u, p); break;
+    case W_SPHERE: ss_sphere_uniform(u, p); break;
+    default: ss_triangle_uniform(u, p); break;
     }
-    CHECK(bad == 0, "warps: in their domains, directions of unit length (%u bad)", bad);
-    CHECK(fabs(quad[0] - n / 4.0) <= 1 && fabs(quad[1] - n / 4.0) <= 1 && fabs(quad[2] - n / 4.0) <= 1,
-          "concentric disk: each quadrant a quarter (%.0f %.0f %.0f %.0f of %u)", quad[0], quad[1], quad[2], quad[3], n);
-    CHECK(fabs(inner / n - 0.25) < 0.002, "concentric disk: radius 1/2 holds a quarter (%.4f)", inner / n);
-    CHECK(fabs(ring / n - 0.5) < 0.001 && fabs(sx / n) < 1e-3 && fabs(sy / n) < 1e-3,
-          "concentric disk: E[r^2] = 1/2, centred (%.4f %.1e %.1e)", ring / n, sx / n, sy / n);
-    CHECK(fabs(mcos / n - 2.0 / 3.0) < 0.001, "cosine hemisphere: E[cos] = 2/3 (%.4f)", mcos / n);
-    CHECK(fabs(hemi / n - 0.5) < 0.001, "uniform hemisphere: E[z] = 1/2 (%.4f)", hemi / n);
-    CHECK(fabs(mz / n) < 0.001 && fabs(mz2 / n - 1.0 / 3.0) < 0.001, "uniform sphere: E[z] = 0, E[z^2] = 1/3 (%.4f %.4f)",
-          mz / n, mz2 / n);
-    CHECK(fabs(tri / n - 0.25) < 0.002 && fabs(sb0 / n - 1.0 / 3.0) < 0.001 && fabs(sb1 / n - 1.0 / 3.0) < 0.001,
-          "triangle: b0 + b1 < 1/2 holds a quarter, E[b] = 1/3 (%.4f %.4f %.4f)", tri / n, sb0 / n, sb1 / n);
-    CHECK(fabs(ss_disk_concentric_pdf() - 1.0 / 3.14159265358979) < 1e-6 &&
-              fabs(ss_hemisphere_cosine_pdf(0.5f) - 0.5 / 3.14159265358979) < 1e-6 && ss_hemisphere_cosine_pdf(-0.1f) == 0.0f &&
-              fabs(ss_hemisphere_uniform_pdf() - 0.5 / 3.14159265358979) < 1e-6 &&
-              fabs(ss_sphere_uniform_pdf() - 0.25 / 3.14159265358979) < 1e-6,
-          "warp densities");
-    /* strata kept: the 4 x 4 cells of the square go to 16 pieces of equal area of the disk */
+}
+
+static void test_warp_moments(void)
+{
+    /* expected: E[x], E[y], E[z], E[x^2], E[y^2], E[z^2], E[xy] (triangle: x = b0, y = b1) */
+    static const double ex[W_COUNT][7] = {
+        {0, 0, 0, 0.25, 0.25, 0, 0},
+        {0, 0, 2.0 / 3.0, 0.25, 0.25, 0.5, 0},
+        {0, 0, 0.5, 1.0 / 3.0, 1.0 / 3.0, 1.0 / 3.0, 0},
+        {0, 0, 0, 1.0 / 3.0, 1.0 / 3.0, 1.0 / 3.0, 0},
+        {1.0 / 3.0, 1.0 / 3.0, 0, 1.0 / 6.0, 1.0 / 6.0, 0, 1.0 / 12.0}};
+    static const char *const mname[7] = {"E[x]", "E[y]", "E[z]", "E[x^2]", "E[y^2]", "E[z^2]", "E[xy]"};
+    const uint32_t g = 256, n = g * g;
+    int w;
+    for (w = 0; w < W_COUNT; ++w) {
+        double m[7] = {0, 0, 0, 0, 0, 0, 0}, cell[8] = {0, 0, 0, 0, 0, 0, 0, 0}, worst = 0;
+        uint32_t i, bad = 0, ncell = w == W_SPHERE ? 8u : 4u, c;
+        int q, wq = 0;
+        for (i = 0; i < n; ++i) {
+            float u[2], p[3];
+            double x, y, z;
+            u[0] = ((float)(i % g) + 0.5f) / (float)g;
+            u[1] = ((float)(i / g) + 0.5f) / (float)g;
+            warp_at(w, u, p);
+            x = p[0];
+            y = p[1];
+            z = p[2];
+            if (w == W_TRI) {
+                bad += !(x >= 0 && y >= 0 && x + y <= 1);
+                /* the 4 sub-triangles of the midpoint subdivision: b0 > 1/2, b1 > 1/2,
+                   b2 > 1/2, and the middle one */
+                cell[x > 0.5 ? 0 : y > 0.5 ? 1 : x + y < 0.5 ? 2 : 3] += 1;
+            } else {
+                if (w == W_DISK)
+                    bad += !(x * x + y * y <= 1.0 + 1e-6);
+                else
+                    bad += fabs(sqrt(x * x + y * y + z * z) - 1.0) > 2e-6 || (w != W_SPHERE && z < 0);
+                cell[(x >= 0) + 2 * (y >= 0) + 4 * (w == W_SPHERE && z >= 0)] += 1;
+            }
+            m[0] += x;
+            m[1] += y;
+            m[2] += z;
+            m[3] += x * x;
+            m[4] += y * y;
+            m[5] += z * z;
+            m[6] += x * y;
+        }
+        CHECK(bad == 0, "%s: every point in the domain%s (%u not)", warp_names[w],
+              w == W_DISK || w == W_TRI ? "" : ", of unit length", bad);
+        for (q = 0; q < 7; ++q) {
+            double d = fabs(m[q] / n - ex[w][q]);
+            if (d > worst) {
+                worst = d;
+                wq = q;
+            }
+        }
+        CHECK(worst < 3e-4, "%s: E[x], E[y], E[z], E[x^2], E[y^2], E[z^2], E[xy] exact (worst %s = %.6f, expected %.6f)",
+              warp_names[w], mname[wq], m[wq] / n, ex[w][wq]);
+        /* each quadrant (octant, sub-triangle) an equal share: the midpoint grid splits them
+           exactly but for the cells a boundary crosses (at most a row of g) */
+        for (bad = 0, c = 0; c < ncell; ++c) bad += fabs(cell[c] - (double)n / ncell) > g;
+        CHECK(bad == 0, "%s: each of the %u %s holds 1/%u (%.0f %.0f %.0f %.0f%s of %u)", warp_names[w], ncell,
+              w == W_TRI ? "sub-triangles" : w == W_SPHERE ? "octants" : "quadrants", ncell, cell[0], cell[1],
+              cell[2], cell[3], w == W_SPHERE ? " ..." : "", n);
+    }
+    /* the disk's radius 1/2 holds a quarter; the pdfs against 1/pi, cos/pi, 1/(2 pi), 1/(4 pi) */
     {
-        double area[16] = {0};
-        uint32_t c;
+        uint32_t i, inner = 0;
         for (i = 0; i < n; ++i) {
             float u[2], p[2];
             u[0] = ((float)(i % g) + 0.5f) / (float)g;
             u[1] = ((float)(i / g) + 0.5f) / (float)g;
             ss_disk_concentric(u, p);
-            area[(i % g) / 64 + 4 * ((i / g) / 64)] += 1;
+            inner += p[0] * p[0] + p[1] * p[1] < 0.25f;
         }
-        for (bad = 0, c = 0; c < 16; ++c) bad += area[c] != n / 16.0;
-        CHECK(bad == 0, "warps are pure functions of the point: a stratum stays one piece of equal area");
+        CHECK(fabs((double)inner / n - 0.25) < 0.002, "concentric disk: radius 1/2 holds a quarter (%.4f)",
+              (double)inner / n);
     }
+    CHECK(fabs(ss_disk_concentric_pdf() - 1.0 / 3.14159265358979) < 1e-6 &&
+              fabs(ss_hemisphere_cosine_pdf(0.5f) - 0.5 / 3.14159265358979) < 1e-6 && ss_hemisphere_cosine_pdf(-0.1f) == 0.0f &&
+              fabs(ss_hemisphere_uniform_pdf() - 0.5 / 3.14159265358979) < 1e-6 &&
+              fabs(ss_sphere_uniform_pdf() - 0.25 / 3.14159265358979) < 1e-6,
+          "warp densities");
+}
+
+/* Strata kept: where the warp puts each of the S x S strata of the square, measured on the
+   warp's output. Each stratum's boundary (E points an edge, the right and top edges of the
+   square at 1 - 2^-24) goes through the warp to a closed polygon. Checks: every point of the
+   domain lies in exactly one image (the images tile it: no overlap, no gap); each image holds
+   1/S^2 of the points of a Fibonacci lattice of the domain to within 0.5% (its share of the
+   area: the lattice's error is about 0.2% on the disk, 0.1% on the triangle, and a warp a
+   percent off equal area fails); each image is one 4-connected piece of the G x G pixel
+   centres; the warp's values at points inside each stratum lie inside its own image. For the
+   disk also the concentric property: a stratum in the k-th square ring of the square (k = 0
+   inner) maps inside the annulus k/2 <= r <= (k+1)/2. */
+#define SI_S 4u
+#define SI_E 64u
+#define SI_G 251
+struct si_poly {
+    double v[2 * 4 * SI_E];
+    double lo[2], hi[2];
+};
+
+/* crossing number of the ray from (x, y) towards +x with the polygon: each edge taken with
+   its endpoints in a fixed order, so two polygons that share an edge decide alike */
+static int si_inside(const struct si_poly *pg, double x, double y)
+{
+    uint32_t e, m = 4u * SI_E;
+    int in = 0;
+    if (x < pg->lo[0] || x > pg->hi[0] || y < pg->lo[1] || y > pg->hi[1]) return 0;
+    for (e = 0; e < m; ++e) {
+        const double *a = pg->v + 2u * e, *b = pg->v + 2u * ((e + 1u) % m);
+        if (a[1] > b[1] || (a[1] == b[1] && a[0] > b[0])) {
+            const double *t = a;
+            a = b;
+            b = t;
+        }
+        if ((a[1] > y) != (b[1] > y) && x < a[0] + (y - a[1]) * (b[0] - a[0]) / (b[1] - a[1])) in ^= 1;
+    }
+    return in;
+}
+
+/* inside the warp's domain (the disk's rim less 1e-5, below the polygons' chords' sagitta) */
+static int si_domain(int w, double x, double y)
+{
+    return w == W_DISK ? x * x + y * y < 1.0 - 1e-5 : x > 0.0 && y > 0.0 && x + y < 1.0;
+}
+
+static void si_point(int w, double u0, double u1, double *q)
+{
+    float u[2], p[3];
+    u[0] = (float)u0;
+    u[1] = (float)u1;
+    warp_at(w, u, p);
+    q[0] = p[0];
+    q[1] = p[1];
+}
+
+static void check_stratum_images(int w)
+{
+    const double top = 1.0 - 1.0 / 16777216.0, lo = w == W_DISK ? -1.0 : 0.0, hi = 1.0;
+    struct si_poly *pg = (struct si_poly *)malloc(SI_S * SI_S * sizeof *pg);
+    signed char *lab = (signed char *)malloc((size_t)SI_G * SI_G);
+    int *stack = (int *)malloc(sizeof(int) * SI_G * SI_G);
+    uint32_t c, i, j, cnt[SI_S * SI_S], npix[SI_S * SI_S], dom = 0, multi = 0, none = 0, uneven = 0, pieces = 0, stray = 0, ring = 0;
+    double worst = 0.0;
+    if (!pg || !lab || !stack) {
+        CHECK(0, "stratum images: out of memory");
+        free(pg);
+        free(lab);
+        free(stack);
+        return;
+    }
+    for (c = 0; c < SI_S * SI_S; ++c) {
+        double x0 = (double)(c % SI_S) / SI_S, y0 = (double)(c / SI_S) / SI_S;
+        double x1 = c % SI_S == SI_S - 1u ? top : (double)(c % SI_S + 1u) / SI_S;
+        double y1 = c / SI_S == SI_S - 1u ? top : (double)(c / SI_S + 1u) / SI_S;
+        struct si_poly *p = pg + c;
+        p->lo[0] = p->lo[1] = 1e9;
+        p->hi[0] = p->hi[1] = -1e9;
+        for (i = 0; i < SI_E; ++i) {
+            double t = (double)i / SI_E, *q = p->v + 2u * i;
+            si_point(w, x0 + t * (x1 - x0), y0, q);
+            si_point(w, x1, y0 + t * (y1 - y0), q + 2u * SI_E);
+            si_point(w, x1 - t * (x1 - x0), y1, q + 4u * SI_E);
+            si_point(w, x0, y1 - t * (y1 - y0), q + 6u * SI_E);
+        }
+        for (i = 0; i < 4u * SI_E; ++i)
+            for (j = 0; j < 2u; ++j) {
+                if (p->v[2 * i + j] < p->lo[j]) p->lo[j] = p->v[2 * i + j];
+                if (p->v[2 * i + j] > p->hi[j]) p->hi[j] = p->v[2 * i + j];
+            }
+        cnt[c] = npix[c] = 0;
+    }
+    /* the areas: the points of a Fibonacci lattice of the output box (F_25 = 75025 points,
+       rows k / F_25, columns frac(k F_24 / F_25): no row or column lines up with the images'
+       straight edges, as a pixel grid's would) counted in each image */
+    for (i = 0; i < 75025u; ++i) {
+        double x = lo + (hi - lo) * (i + 0.5) / 75025.0;
+        double y = lo + (hi - lo) * (((i * 46368ull) % 75025u) + 0.5) / 75025.0;
+        uint32_t k = 0, which = 0;
+        if (!si_domain(w, x, y)) continue;
+        ++dom;
+        for (c = 0; c < SI_S * SI_S; ++c)
+            if (si_inside(pg + c, x, y)) {
+                ++k;
+                which = c;
+            }
+        if (k == 1) ++cnt[which];
+        multi += k > 1;
+        none += k == 0;
+    }
+    /* the pixel centres for the pieces: -1 outside the domain, else the image holding it */
+    for (j = 0; j < (uint32_t)SI_G; ++j)
+        for (i = 0; i < (uint32_t)SI_G; ++i) {
+            double x = lo + (hi - lo) * (i + 0.5) / SI_G, y = lo + (hi - lo) * (j + 0.5) / SI_G;
+            uint32_t k = 0, which = 0;
+            lab[j * SI_G + i] = -1;
+            if (!si_domain(w, x, y)) continue;
+            for (c = 0; c < SI_S * SI_S; ++c)
+                if (si_inside(pg + c, x, y)) {
+                    ++k;
+                    which = c;
+                }
+            if (k == 1) {
+                lab[j * SI_G + i] = (signed char)which;
+                ++npix[which];
+            }
+            multi += k > 1;
+            none += k == 0;
+        }
+    CHECK(multi == 0 && none == 0, "%s: the images of the %u strata tile the domain (%u points in two, %u in none)",
+          warp_names[w], SI_S * SI_S, multi, none);
+    for (c = 0; c < SI_S * SI_S; ++c) {
+        double d = fabs(cnt[c] * (double)(SI_S * SI_S) / dom - 1.0);
+        if (d > worst) worst = d;
+        uneven += d > 0.005;
+    }
+    CHECK(uneven == 0, "%s: each stratum's image holds 1/%u of the domain to 0.5%% (worst off by %.2f%%)", warp_names[w],
+          SI_S * SI_S, 100.0 * worst);
+    /* one piece: a flood fill from the image's first centre reaches all its centres */
+    for (c = 0; c < SI_S * SI_S; ++c) {
+        uint32_t seen = 0;
+        int sp = 0, first = -1, k;
+        for (k = 0; k < SI_G * SI_G && first < 0; ++k)
+            if (lab[k] == (signed char)c) first = k;
+        if (first < 0) {
+            ++pieces;
+            continue;
+        }
+        lab[first] = (signed char)(c + 64u);
+        stack[sp++] = first;
+        while (sp > 0) {
+            int at = stack[--sp], d;
+            ++seen;
+            for (d = 0; d < 4; ++d) {
+                int nx = at % SI_G + (d == 0) - (d == 1), ny = at / SI_G + (d == 2) - (d == 3);
+                if (nx < 0 || ny < 0 || nx >= SI_G || ny >= SI_G || lab[ny * SI_G + nx] != (signed char)c) continue;
+                lab[ny * SI_G + nx] = (signed char)(c + 64u);
+                stack[sp++] = ny * SI_G + nx;
+            }
+        }
+        pieces += seen != npix[c];
+    }
+    CHECK(pieces == 0, "%s: each stratum's image is one piece (%u are not)", warp_names[w], pieces);
+    /* the warp's values inside each stratum fall inside its image */
+    for (c = 0; c < SI_S * SI_S; ++c)
+        for (j = 0; j < 32u; ++j)
+            for (i = 0; i < 32u; ++i) {
+                double q[2];
+                si_point(w, ((c % SI_S) + (i + 0.5) / 32.0) / SI_S, ((c / SI_S) + (j + 0.5) / 32.0) / SI_S, q);
+                stray += !si_inside(pg + c, q[0], q[1]);
+                if (w == W_DISK) {
+                    /* square ring k of the 4 x 4 strata: max(|2u - 1|) in [k/2, (k+1)/2] */
+                    uint32_t cx = c % SI_S, cy = c / SI_S;
+                    uint32_t kx = cx < SI_S / 2u ? SI_S / 2u - 1u - cx : cx - SI_S / 2u;
+                    uint32_t ky = cy < SI_S / 2u ? SI_S / 2u - 1u - cy : cy - SI_S / 2u, k = kx > ky ? kx : ky;
+                    double r = sqrt(q[0] * q[0] + q[1] * q[1]);
+                    ring += r < k / 2.0 - 1e-6 || r > (k + 1) / 2.0 + 1e-6;
+                }
+            }
+    CHECK(stray == 0, "%s: each stratum's points lie inside its image (%u of %u do not)", warp_names[w], stray,
+          SI_S * SI_S * 1024u);
+    if (w == W_DISK)
+        CHECK(ring == 0, "%s: the strata of each square ring map into its annulus (%u points outside)", warp_names[w],
+              ring);
+    free(pg);
+    free(lab);
+    free(stack);
+}
+
+/* Continuity: where a warp is made of pieces (the disk's wedges meet on the diagonals, the
+   triangle's shears on the diagonal, the azimuth's quarter turns at u1 = k/4 and its turn from
+   u1 -> 1 back to 0), they must meet. Each map has bounded derivatives (the disk |dp/du0|,
+   |dp/du1| <= 2 sqrt(1 + (pi/4)^2) < 2.6, the triangle 1, the azimuth of the hemisphere and
+   sphere 2 pi, their heights not Lipschitz at the poles, so only u1 is stepped there), so two
+   points h = 2^-18 apart map within L h (plus 1e-6 of float rounding): checked from each point
+   of the 512 x 512 midpoint grid, whose diagonal points lie on the seams; a seam that is off
+   by 1e-5 fails. */
+static void test_warp_continuity(void)
+{
+    static const int ws[4] = {W_DISK, W_TRI, W_HEMI, W_SPHERE};
+    static const double lip[4] = {2.6, 1.0, 6.2832, 6.2832};
+    const float h = 1.0f / 262144.0f;
+    int t;
+    for (t = 0; t < 4; ++t) {
+        uint32_t i, j, bad = 0, dir;
+        double worst = 0.0;
+        for (j = 0; j < 513u; ++j)
+            for (i = 0; i < 512u; ++i)
+                for (dir = ws[t] == W_DISK || ws[t] == W_TRI ? 0u : 1u; dir < 2u; ++dir) {
+                    /* j = 512: from just below u1 = 1 across the wrap to u1 = 0 */
+                    float u[2], v[2], p[3], q[3];
+                    double d;
+                    u[0] = ((float)i + 0.5f) / 512.0f;
+                    u[1] = j < 512u ? ((float)j + 0.5f) / 512.0f : 1.0f - h;
+                    if (j == 512u && dir == 0u) continue;
+                    v[0] = u[0] + (dir == 0u ? h : 0.0f);
+                    v[1] = j < 512u ? u[1] + (dir == 1u ? h : 0.0f) : 0.0f;
+                    if (j == 512u && ws[t] != W_HEMI && ws[t] != W_SPHERE) continue;
+                    warp_at(ws[t], u, p);
+                    warp_at(ws[t], v, q);
+                    d = sqrt(((double)p[0] - q[0]) * ((double)p[0] - q[0]) + ((double)p[1] - q[1]) * ((double)p[1] - q[1]) +
+                             ((double)p[2] - q[2]) * ((double)p[2] - q[2]));
+                    if (d / h > worst) worst = d / h;
+                    bad += d > lip[t] * h + 1e-6;
+                }
+        CHECK(bad == 0, "%s: continuous across its seams: points 2^-18 apart map within %.1f x that (%u do not; worst %.2f x)",
+              warp_names[ws[t]], lip[t], bad, worst);
+    }
+}
+
+static void test_warps(void)
+{
+    test_warp_moments();
+    test_warp_continuity();
+    check_stratum_images(W_DISK);
+    check_stratum_images(W_TRI);
     /* the disk is continuous at the wedge boundaries and the edge maps to the circle */
     {
         float u[2] = {1.0f - 1.0f / 16777216.0f, 0.5f}, p[2];

@@ -1,6 +1,7 @@
 /* tests/test_analysis.c - the analysis family: discrepancies (expected values of random sets,
    fast path = exact path), periodogram (brute force, white noise averages 1, a grid's peaks),
-   spectral statistics, minimum distance, integrands, error codes.
+   spectral statistics (exact on grids' closed-form periodograms and as documented on a random
+   set's), minimum distance, integrands, error codes.
 
    Statistical checks use a tolerance of 4 standard errors, the standard error measured from
    the same samples (so the bound follows the real variance), and each also checks that this
@@ -245,6 +246,145 @@ static void test_periodogram_grid(void)
         free(wx);
     }
     CHECK(osc > 3.0 * osc_white, "grid oscillation %.4g should dwarf white noise's %.4g", osc, osc_white);
+}
+
+/* Spectral statistics against exact values. The radial bin of (fx, fy) by the documented
+   rule b - 1/2 <= |f| < b + 1/2, in integers: (2b - 1)^2 <= 4 |f|^2 < (2b + 1)^2 (never equal:
+   odd squares against an even number). */
+static int ref_bin(int fx, int fy)
+{
+    long q4 = 4L * ((long)fx * fx + (long)fy * fy), b = 0;
+    while ((2 * b + 1) * (2 * b + 1) <= q4) ++b;
+    return (int)b;
+}
+
+/* The documented figures of a periodogram p of half-width r (radial mean, anisotropy =
+   unbiased variance over the annulus / mean^2, oscillation = 10 sqrt(sum (mean_b - 1)^2 b /
+   sum b) over bins x0 = the first with mean >= 0.98 .. x0 + round(5 sqrt(n)) clamped to r),
+   computed here with two passes over each annulus. */
+static double ref_figures(const double *p, int r, uint32_t n, double *mean, double *aniso)
+{
+    int w = 2 * r + 1, fx, fy, b, x0 = -1, x1;
+    long cnt[64];
+    double num = 0.0, den = 0.0;
+    for (b = 0; b <= r; ++b) {
+        cnt[b] = 0;
+        mean[b] = aniso[b] = 0.0;
+    }
+    for (fy = -r; fy <= r; ++fy)
+        for (fx = -r; fx <= r; ++fx)
+            if ((b = ref_bin(fx, fy)) <= r) {
+                ++cnt[b];
+                mean[b] += p[(fy + r) * w + fx + r];
+            }
+    for (b = 0; b <= r; ++b) mean[b] /= (double)cnt[b];
+    for (fy = -r; fy <= r; ++fy)
+        for (fx = -r; fx <= r; ++fx)
+            if ((b = ref_bin(fx, fy)) <= r) {
+                double d = p[(fy + r) * w + fx + r] - mean[b];
+                aniso[b] += d * d;
+            }
+    for (b = 0; b <= r; ++b)
+        aniso[b] = cnt[b] > 1 && mean[b] != 0.0 ? aniso[b] / (double)(cnt[b] - 1) / (mean[b] * mean[b]) : 0.0;
+    for (b = 1; b <= r && x0 < 0; ++b)
+        if (mean[b] >= 0.98) x0 = b;
+    if (x0 < 0) return 0.0;
+    x1 = x0 + (int)floor(5.0 * sqrt((double)n) + 0.5);
+    if (x1 > r) x1 = r;
+    for (b = x0; b <= x1; ++b) {
+        num += (mean[b] - 1.0) * (mean[b] - 1.0) * b;
+        den += b;
+    }
+    return 10.0 * sqrt(num / den);
+}
+
+static int close12(double a, double b)
+{
+    return fabs(a - b) <= 1e-12 * (fabs(b) > 1.0 ? fabs(b) : 1.0);
+}
+
+/* A kx x ky grid of n = kx ky points has P(f) = n where kx | fx and ky | fy, else 0 (exactly:
+   test_periodogram_grid checks ss_periodogram's). An annulus of c frequencies holding m of
+   those peaks then has mean n m / c and anisotropy c (c - m) / ((c - 1) m) (0 for m = 0):
+   the unbiased variance n^2 m (c - m) / (c (c - 1)) over mean^2. The header's radial mean,
+   anisotropy, effective Nyquist frequency (1 for a square grid) and oscillation (from those
+   exact means) must match to 1e-12; so must its figures of a random set's periodogram,
+   computed here by the direct double sum, against ref_figures. */
+static void test_spectral_exact(void)
+{
+    static const uint32_t grids[3][2] = {{8, 8}, {16, 4}, {4, 4}};
+    static const int rs[2] = {20, 60};
+    int t, u;
+    for (t = 0; t < 3; ++t)
+        for (u = 0; u < 2; ++u) {
+            const uint32_t kx = grids[t][0], ky = grids[t][1], n = kx * ky;
+            const int r = rs[u], w = 2 * r + 1;
+            double *p = (double *)malloc(sizeof(double) * (size_t)w * (size_t)w);
+            double mean[61], aniso[61], em[61], ea[61], osc = -1.0, nu = -1.0, eosc, num = 0.0, den = 0.0;
+            long c[61], m[61];
+            int fx, fy, b, x0 = -1, x1, bad = 0;
+            for (b = 0; b <= r; ++b) c[b] = m[b] = 0;
+            for (fy = -r; fy <= r; ++fy)
+                for (fx = -r; fx <= r; ++fx) {
+                    int peak = fx % (int)kx == 0 && fy % (int)ky == 0;
+                    p[(fy + r) * w + fx + r] = peak ? (double)n : 0.0;
+                    if ((b = ref_bin(fx, fy)) <= r) {
+                        ++c[b];
+                        m[b] += peak;
+                    }
+                }
+            for (b = 0; b <= r; ++b) {
+                em[b] = (double)n * (double)m[b] / (double)c[b];
+                ea[b] = c[b] > 1 && m[b] > 0 ? (double)(c[b] * (c[b] - m[b])) / (double)((c[b] - 1) * m[b]) : 0.0;
+            }
+            for (b = 1; b <= r && x0 < 0; ++b)
+                if (em[b] >= 0.98) x0 = b;
+            x1 = x0 + (int)floor(5.0 * sqrt((double)n) + 0.5);
+            if (x1 > r) x1 = r;
+            for (b = x0; b <= x1; ++b) {
+                num += (em[b] - 1.0) * (em[b] - 1.0) * b;
+                den += b;
+            }
+            eosc = 10.0 * sqrt(num / den);
+            CHECK(ss_radial_power(p, r, mean, aniso) == SS_OK && ss_spectral_stats(p, r, n, &nu, &osc) == SS_OK,
+                  "%ux%u grid, r = %d: spectral figures", kx, ky, r);
+            for (b = 0; b <= r; ++b) bad += !close12(mean[b], em[b]) || !close12(aniso[b], ea[b]);
+            CHECK(bad == 0, "%ux%u grid, r = %d: radial mean n m / c and anisotropy c (c - m) / ((c - 1) m) exact (%d bins off)",
+                  kx, ky, r, bad);
+            CHECK(close12(osc, eosc), "%ux%u grid, r = %d: oscillation %.17g, exactly %.17g (bins %d .. %d)", kx, ky, r, osc,
+                  eosc, x0, x1);
+            CHECK(x0 > 0 && eosc > 1.0, "%ux%u grid, r = %d: the oscillation is over the peaks (bins %d ..; %.4g)", kx, ky, r,
+                  x0, eosc);
+            if (kx == ky) CHECK(close12(nu, 1.0), "%ux%u grid, r = %d: effective Nyquist %.17g, exactly 1", kx, ky, r, nu);
+            free(p);
+        }
+    /* a random set's periodogram by the direct double sum: every figure against ref_figures */
+    {
+        const uint32_t n = 64;
+        const int r = 48, w = 97;
+        double *xy = points(77u, n), *p = (double *)malloc(sizeof(double) * w * w);
+        double mean[49], aniso[49], em[49], ea[49], osc = -1.0, eosc;
+        int fx, fy, b, bad = 0;
+        uint32_t j;
+        for (fy = -r; fy <= r; ++fy)
+            for (fx = -r; fx <= r; ++fx) {
+                double re = 0.0, im = 0.0;
+                for (j = 0; j < n; ++j) {
+                    double a = 2.0 * 3.14159265358979323846 * (fx * xy[2 * j] + fy * xy[2 * j + 1]);
+                    re += cos(a);
+                    im -= sin(a);
+                }
+                p[(fy + r) * w + fx + r] = (re * re + im * im) / n;
+            }
+        eosc = ref_figures(p, r, n, em, ea);
+        CHECK(ss_radial_power(p, r, mean, aniso) == SS_OK && ss_spectral_stats(p, r, n, NULL, &osc) == SS_OK,
+              "random set: spectral figures");
+        for (b = 0; b <= r; ++b) bad += !close12(mean[b], em[b]) || !close12(aniso[b], ea[b]);
+        CHECK(bad == 0, "random set: radial mean and anisotropy as documented, to 1e-12 (%d bins off)", bad);
+        CHECK(close12(osc, eosc) && eosc > 0.0, "random set: oscillation %.17g, as documented %.17g", osc, eosc);
+        free(xy);
+        free(p);
+    }
 }
 
 static double brute_min(const double *xy, uint32_t n, int torus)
@@ -536,6 +676,7 @@ int main(void)
     test_periodogram_brute();
     test_periodogram_white();
     test_periodogram_grid();
+    test_spectral_exact();
     test_min_distance();
     test_integrands();
     test_errors();

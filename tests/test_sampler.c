@@ -1107,6 +1107,66 @@ static void test_warps(void)
     }
 }
 
+/* Pixel seeding, for every kind, without and (where the kind takes it) with blue noise: the
+   pixels (x, 0) and (x, 1) get different words in every sample and slot (and so do (0, y) and
+   (1, y)); the 64 pixels of an 8 x 8 block all differ; and a renderer that goes back and forth
+   between two pixels (x, 0) and (x, 1) between samples gets the same words as one that
+   finishes each pixel first. Without blue noise, ss_sampler_pixel_seed too differs between
+   (x, 0) and (x, 1). (test_gl also catches a pixel seed that drops y, against the GLSL, but
+   only where a GL library is present.) */
+static void test_pixel_seeds(void)
+{
+    static const uint32_t idx[3] = {0, 5, 15};
+    uint32_t k;
+    for (k = 0; k < (uint32_t)SS_KIND_COUNT; ++k) {
+        unsigned flags;
+        if (!ss_kind_available((ss_kind)k)) continue;
+        for (flags = 0; flags <= SS_SAMPLER_BLUE_NOISE; flags += SS_SAMPLER_BLUE_NOISE) {
+            uint32_t sig[64][18], p, q, t, d, x, y, same = 0, dup = 0, moved = 0, seeds = 0;
+            ss_sampler s;
+            int r = ss_sampler_init(&s, (ss_kind)k, 16, 7, flags);
+            if (flags && r == SS_ERR_UNSUPPORTED) {
+                ss_sampler_release(&s);
+                continue;
+            }
+            CHECK(r == SS_OK, "%s%s: init at 16 spp", ss_kind_name((ss_kind)k), flags ? " (blue noise)" : "");
+            /* pixel by pixel: samples 0, 5, 15, slots 0 .. 2 */
+            for (p = 0; p < 64u; ++p)
+                for (t = 0; t < 3u; ++t) {
+                    ss_start_pixel_sample(&s, p % 8u, p / 8u, idx[t]);
+                    for (d = 0; d < 3u; ++d) ss_get2u(&s, sig[p] + 6u * t + 2u * d);
+                }
+            /* back and forth between (x, 0) and (x, 1) */
+            for (x = 0; x < 8u; ++x)
+                for (t = 0; t < 3u; ++t)
+                    for (y = 0; y < 2u; ++y) {
+                        ss_start_pixel_sample(&s, x, y, idx[t]);
+                        for (d = 0; d < 3u; ++d) {
+                            uint32_t o[2];
+                            ss_get2u(&s, o);
+                            moved += o[0] != sig[8u * y + x][6u * t + 2u * d] || o[1] != sig[8u * y + x][6u * t + 2u * d + 1u];
+                        }
+                    }
+            for (x = 0; x < 8u; ++x) {
+                for (t = 0; t < 18u; t += 2u) {
+                    same += sig[x][t] == sig[8u + x][t] && sig[x][t + 1u] == sig[8u + x][t + 1u];
+                    same += sig[8u * x][t] == sig[8u * x + 1u][t] && sig[8u * x][t + 1u] == sig[8u * x + 1u][t + 1u];
+                }
+                if (!flags) seeds += ss_sampler_pixel_seed(&s, x, 0, 0) == ss_sampler_pixel_seed(&s, x, 1, 0);
+            }
+            for (p = 0; p < 64u; ++p)
+                for (q = p + 1u; q < 64u; ++q) dup += memcmp(sig[p], sig[q], sizeof sig[p]) == 0;
+            CHECK(same == 0 && dup == 0 && seeds == 0,
+                  "%s%s: pixels (x, 0), (x, 1) differ in every sample and slot (%u points alike, %u seeds), the 8 x 8 block's "
+                  "pixels all differ (%u alike)",
+                  ss_kind_name((ss_kind)k), flags ? " (blue noise)" : "", same, seeds, dup);
+            CHECK(moved == 0, "%s%s: going back and forth between two pixels gives each its own samples (%u differ)",
+                  ss_kind_name((ss_kind)k), flags ? " (blue noise)" : "", moved);
+            ss_sampler_release(&s);
+        }
+    }
+}
+
 /* two samplers in turn give what each gives alone: no shared state */
 static void test_independence(void)
 {
@@ -1150,5 +1210,6 @@ int main(void)
     test_blue_noise();
     test_warps();
     test_independence();
+    test_pixel_seeds();
     return check_done("sampler");
 }

@@ -1,5 +1,7 @@
 /* Core: the hash, conversions, random sampling, ss_generate's error codes and buffers, and
-   the manual's rule for the caller's buffer after an error, for every kind. */
+   the manual's rule for the caller's buffer after an error, for every kind; the Owen
+   scramble's levels, each fair and nested, and every scrambling kind's points uniform over
+   the seeds level by level. */
 #include <stdlib.h>
 
 /* Allocation failure on demand: t_fail_at counts down the allocations (-1: none fails). */
@@ -21,6 +23,7 @@ static void t_free(void *p)
 #include "stratsamp.h"
 #include "check.h"
 #include <string.h>
+#include <math.h>
 
 /* entry point e of the dispatch: 0 ss_generate_u32, 1 ss_generate, 2 ss_generate_d,
    3 ss_pad_u32 (dimension 3) */
@@ -103,6 +106,146 @@ static void test_buffer_rule(void)
                 free(ref);
             }
     }
+}
+
+/* Every level of the scrambles. For one word per seed (or pixel), the number of (level,
+   prefix) cells where the bit is not fair: each of the top `levels` bits alone, and for each
+   level l < L each prefix of the l bits above it met by at least 64 words, must have its count
+   of ones within 6 sigma (sigma = sqrt(count) / 2) of half, as for uniform points (every dyadic
+   digit a fair coin given the ones above). A level that is never flipped (always the input's
+   bit, or always the same) misses by the whole count. With 4096 words a level-5 prefix holds
+   about 128, its band 30 .. 98; with 256 words a bit alone has the band 80 .. 176. */
+static uint32_t unfair_levels(const uint32_t *v, uint32_t cnt, uint32_t levels, uint32_t L)
+{
+    uint32_t l, p, i, bad = 0;
+    for (l = 0; l < levels; ++l) {
+        uint32_t np = l < L ? 1u << l : 1u; /* the prefixes of l bits, or the bit alone */
+        for (p = 0; p < np; ++p) {
+            uint32_t n = 0, ones = 0;
+            for (i = 0; i < cnt; ++i)
+                if (np == 1u || v[i] >> (32u - l) == p) {
+                    ++n;
+                    ones += (v[i] >> (31u - l)) & 1u;
+                }
+            if (n >= 64u) bad += fabs(ones - n / 2.0) > 3.0 * sqrt((double)n);
+        }
+    }
+    return bad;
+}
+
+/* SS_KIND_LIST's family and order columns */
+#define KIND_FAMILY(kind, name, family, fn, access, order, out) #family,
+#define KIND_ORDER(kind, name, family, fn, access, order, out) #order,
+static const char *const kind_family[SS_KIND_COUNT] = {SS_KIND_LIST(KIND_FAMILY)};
+static const char *const kind_order[SS_KIND_COUNT] = {SS_KIND_LIST(KIND_ORDER)};
+#undef KIND_FAMILY
+#undef KIND_ORDER
+
+/* Each level scrambled. ss_owen (4096 seeds, inputs 0, 2^31, 0x12345678, 2^32 - 1): every
+   level fair, the top 6 given the levels above; two inputs that share their top j bits share
+   the flips of those levels (nested) and flip the levels below independently. The families
+   that scramble (QMC: Sobol, Halton, Hammersley; PROGRESSIVE: PJ, PMJ, PMJ02, PMJ02BN, whose
+   index orders for dim > 0 are Owen scrambles too): a point alone is uniform over the seeds,
+   which an Owen scramble that never flips a level fails: the 1-point set's point, and a
+   sequence's points 0, 1, 2, 3 and 37 of its 64-point batch (256 seeds, the top 24 bits
+   alone: the batch kernels, AVX2 included, and pmj02bn's tree, 4 ms a call, with its
+   Owen-scrambled digits below); ss_sample_u32's point 0
+   of 1 and 3 of 16 (sequences) in dims 0, 1 and 9 (4096 seeds, the top 6 levels given the
+   ones above); ss_pad_index of a SEQ kind (its index scramble, 4 bits); and the sampler's
+   sample 0 at 1 spp over the pixels of a 64 x 64 block, slots 0 .. 2, with and without blue
+   noise (PMJ02's digital form among them). (Dart-thrown sets promise no uniform point:
+   dartstrat places each in the central half of a lattice area.) */
+static void test_owen_levels(void)
+{
+    enum { NS = 4096, NB = 256 };
+    uint32_t *v = (uint32_t *)malloc(4u * 6u * NS), *pts = (uint32_t *)malloc(8u * 64u), s, k, t;
+    if (!v || !pts) {
+        CHECK(0, "owen levels: out of memory");
+        free(v);
+        free(pts);
+        return;
+    }
+    {
+        static const uint32_t xs[4] = {0u, 0x80000000u, 0x12345678u, 0xffffffffu};
+        uint32_t bad = 0, nest = 0, indep = 0, j;
+        for (t = 0; t < 4u; ++t) {
+            for (s = 0; s < NS; ++s) v[s] = ss_owen(xs[t], s);
+            bad += unfair_levels(v, NS, 24, 6);
+        }
+        CHECK(bad == 0, "ss_owen: each of the top 24 levels fair over %u seeds, the top 6 given the levels above (%u cells off)",
+              (unsigned)NS, bad);
+        /* x = 0 and x' = 2^(31 - j): the same flips above level j, independent ones below */
+        for (j = 0; j < 8u; ++j) {
+            for (s = 0; s < NS; ++s) {
+                uint32_t f0 = ss_owen(0u, s), f1 = ss_owen(0x80000000u >> j, s) ^ (0x80000000u >> j);
+                nest += j && (f0 ^ f1) >> (32u - j) != 0u;
+                v[s] = (f0 ^ f1) << (j + 1u); /* whether the flips below level j agree */
+            }
+            indep += unfair_levels(v, NS, 16, 1);
+        }
+        CHECK(nest == 0, "ss_owen: inputs with the same top bits take the same flips there (%u differ)", nest);
+        CHECK(indep == 0, "ss_owen: below the first level where two inputs differ their flips are independent (%u levels off)",
+              indep);
+    }
+    for (k = 0; k < (uint32_t)SS_KIND_COUNT; ++k) {
+        static const uint32_t pick[5] = {0, 1, 2, 3, 37}, dims[3] = {0, 1, 9};
+        uint32_t bad = 0, runs = 0, d, i, q;
+        int seq = ss_kind_progressive((ss_kind)k);
+        unsigned flags;
+        if (!ss_kind_available((ss_kind)k) ||
+            (strcmp(kind_family[k], "QMC") != 0 && strcmp(kind_family[k], "PROGRESSIVE") != 0))
+            continue;
+        for (s = 0; s < NB; ++s) {
+            uint32_t n = seq ? 64u : 1u;
+            bad += ss_generate_u32((ss_kind)k, s, n, pts) != (int)n;
+            for (t = 0; t < (seq ? 5u : 1u); ++t) {
+                v[2u * t * NB + s] = pts[2u * pick[t]];
+                v[(2u * t + 1u) * NB + s] = pts[2u * pick[t] + 1u];
+            }
+        }
+        for (t = 0; t < (seq ? 10u : 2u); ++t) bad += unfair_levels(v + t * NB, NB, 24, 0);
+        runs += seq ? 10u : 2u;
+        if (ss_kind_random_access((ss_kind)k))
+            for (d = 0; d < 3u; ++d)
+                for (t = 0; t < (seq ? 2u : 1u); ++t) {
+                    for (s = 0; s < NS; ++s) {
+                        uint32_t o[2] = {0, 0};
+                        bad += ss_sample_u32((ss_kind)k, s, t ? 16u : 1u, t ? 3u : 0u, dims[d], o) != SS_OK;
+                        v[s] = o[0];
+                        v[NS + s] = o[1];
+                    }
+                    bad += unfair_levels(v, NS, 24, 6) + unfair_levels(v + NS, NS, 24, 6);
+                    runs += 2;
+                }
+        if (strcmp(kind_order[k], "SEQ") == 0)
+            for (i = 0; i < 16u; i += 5u) {
+                for (s = 0; s < NS; ++s) v[s] = ss_pad_index((ss_kind)k, s, 16, i, 1) << 28;
+                bad += unfair_levels(v, NS, 4, 4);
+                ++runs;
+            }
+#ifndef STRATSAMP_NO_SAMPLER
+        for (flags = 0; flags <= SS_SAMPLER_BLUE_NOISE; flags += SS_SAMPLER_BLUE_NOISE) {
+            ss_sampler sm;
+            int r = ss_sampler_init(&sm, (ss_kind)k, 1, 5, flags);
+            if (r == SS_OK) {
+                for (s = 0; s < NS; ++s) {
+                    ss_start_pixel_sample(&sm, s % 64u, s / 64u, 0);
+                    for (q = 0; q < 3u; ++q) ss_get2u(&sm, pts + 2u * q);
+                    for (q = 0; q < 6u; ++q) v[q * NS + s] = pts[q];
+                }
+                for (q = 0; q < 6u; ++q) bad += unfair_levels(v + q * NS, NS, 24, 6);
+                runs += 6;
+            } else {
+                bad += !(flags && r == SS_ERR_UNSUPPORTED);
+            }
+            ss_sampler_release(&sm);
+        }
+#endif
+        CHECK(bad == 0, "%s: a point alone is uniform over the seeds, every level scrambled (%u cells off in %u coordinates)",
+              ss_kind_name((ss_kind)k), bad, runs);
+    }
+    free(v);
+    free(pts);
 }
 
 int main(void)
@@ -385,5 +528,6 @@ int main(void)
         CHECK(ss_reverse_bits(1u) == 0x80000000u && ss_reverse_bits(0x12345678u) == 0x1e6a2c48u, "bit reversal");
     }
     test_buffer_rule();
+    test_owen_levels();
     return check_done("core");
 }

@@ -453,7 +453,7 @@ int main(void)
        the rows of one dimension with the rows of another (jittered's raster order did: 16). */
     {
         uint32_t *a = (uint32_t *)malloc(2 * 256 * sizeof *a), *b = (uint32_t *)malloc(2 * 256 * sizeof *b);
-        uint32_t k;
+        uint32_t k, t;
         for (k = 0; k < (uint32_t)SS_KIND_COUNT; ++k) {
             int pair;
             if (!ss_kind_available((ss_kind)k)) continue;
@@ -481,6 +481,38 @@ int main(void)
                 CHECK(runs == 12 && tot >= 12 * 140 && tot <= 12 * 185 && lo >= 120,
                       "%s: padded dims 1 and 3 pair like independent ones (pair %d: mean %.1f, least %u of 256 cells)",
                       ss_kind_name((ss_kind)k), pair, runs ? (double)tot / runs : 0.0, lo);
+            }
+            /* and dims past 8, past the sampler's 32 cached slots, 32 and 256 apart, far out:
+               the mean over 8 seeds of each coordinate pairing (a SEQ kind's Owen-scrambled
+               index order pairs two dims degenerately for about one seed in 400, at every pair
+               of dims, so no floor per seed) */
+            for (t = 0; t < 9u; ++t) {
+                static const uint32_t dp[9][2] = {{8, 9}, {15, 16}, {31, 32}, {1, 33}, {33, 40}, {0, 100},
+                                                  {2, 258}, {1000, 1001}, {3, 65539}};
+                uint32_t s, c3, runs = 0, badp = 0;
+                double mean[3] = {0, 0, 0};
+                for (s = 0; s < 8; ++s) {
+                    int ra = ss_pad_u32((ss_kind)k, 100 + s, 256, dp[t][0], a);
+                    int rb = ss_pad_u32((ss_kind)k, 100 + s, 256, dp[t][1], b);
+                    uint32_t n2 = (uint32_t)(ra < rb ? ra : rb);
+                    if (ra <= 0 || rb <= 0) break;
+                    for (c3 = 0; c3 < 3u; ++c3) {
+                        unsigned char cell[256];
+                        uint32_t c = 0;
+                        memset(cell, 0, sizeof cell);
+                        for (i = 0; i < n2; ++i) {
+                            uint32_t u = c3 == 1 ? a[2 * i] : a[2 * i + 1], v = c3 == 0 ? b[2 * i + 1] : b[2 * i];
+                            cell[(u >> 28) * 16 + (v >> 28)] = 1;
+                        }
+                        for (i = 0; i < 256; ++i) c += cell[i];
+                        mean[c3] += c / 8.0;
+                    }
+                    ++runs;
+                }
+                for (c3 = 0; c3 < 3u; ++c3) badp += mean[c3] < 140 || mean[c3] > 185;
+                CHECK(runs == 8 && badp == 0,
+                      "%s: padded dims %u and %u pair like independent ones (mean cells y-y %.1f, x-x %.1f, x-y %.1f of 256)",
+                      ss_kind_name((ss_kind)k), dp[t][0], dp[t][1], mean[0], mean[1], mean[2]);
             }
         }
         free(a);

@@ -475,6 +475,7 @@ static uint32_t empty_cells(const uint32_t *a, const uint32_t *b, uint32_t s)
     return e;
 }
 
+#define NDP 12 /* dimension pairs of the decorrelation test */
 static void test_padding(void)
 {
     static const ss_kind kinds[3] = {SS_SOBOL, SS_HALTON, SS_HAMMERSLEY};
@@ -526,17 +527,20 @@ static void test_padding(void)
        a uniformly random pairing of the same two patterns (computed here by Fisher-Yates), as
        pbrt's PaddedSobol and Cycles intend; the same-index pairing of two Owen-scrambled
        Sobol patterns is degenerate (x against x is a nested permutation: a stretched
-       diagonal), and the statistic must tell it apart. */
+       diagonal), and the statistic must tell it apart. Dims 0 .. 7, and past 8, past the
+       sampler's 32 cached slots, 32 and 256 apart (where dims that lost their high bits would
+       meet: the same-index pairing of one pattern with itself) and far out. */
     {
-        static const uint32_t dpair[3][2] = {{0, 1}, {1, 2}, {3, 7}};
-        double pad[3][4][8], rnd[4][8], same[4][8];
+        static const uint32_t dpair[NDP][2] = {{0, 1},  {1, 2},   {3, 7},   {8, 9},   {15, 16},     {31, 32},
+                                               {1, 33}, {33, 40}, {0, 100}, {2, 258}, {1000, 1001}, {3, 65539}};
+        double pad[NDP][4][8], rnd[4][8], same[4][8];
         uint32_t A[2][256], B[2][256], P[2][256], S2[2][256], p, c, sh;
         memset(pad, 0, sizeof pad);
         memset(rnd, 0, sizeof rnd);
         memset(same, 0, sizeof same);
         for (s = 0; s < 64; ++s) {
             uint32_t o[2], perm[256];
-            for (p = 0; p < 3; ++p) {
+            for (p = 0; p < NDP; ++p) {
                 for (i = 0; i < 256; ++i) {
                     ss_sample_u32(SS_SOBOL, s, 256, i, dpair[p][0], o);
                     A[0][i] = o[0];
@@ -572,7 +576,7 @@ static void test_padding(void)
                     same[c][sh] += empty_cells(A[c >> 1], S2[c & 1], sh) / 64.0;
                 }
         }
-        for (bad = 0, p = 0; p < 3; ++p)
+        for (bad = 0, p = 0; p < NDP; ++p)
             for (c = 0; c < 4; ++c)
                 for (sh = 1; sh < 8; ++sh) {
                     double dlt = pad[p][c][sh] - rnd[c][sh];

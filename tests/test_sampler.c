@@ -420,13 +420,26 @@ static void test_strata(void)
     free(xy);
 }
 
-/* two slots pair as independent ones: cells of 16 x 16 filled by (y of slot 1, y of slot 3) */
+/* Two slots pair as independent ones: the 256 samples of a pixel put (a coordinate of slot a,
+   one of slot b) into the cells of a 16 x 16 grid, and fill about 162 of them as independent
+   pairs would (256 (1 - 1/e); 165 for two nets), a degenerate pairing 16 to 120. Slots 1 and
+   3 (8 pixels, each at least 120: y against y), and over 16 pixels, y-y, x-x and x-y, the mean
+   within 145 .. 185 for pairs past the first group of 8, past the 32 slots whose constants
+   the sampler keeps, 32 and 256 apart (where slot numbers that lost high bits would meet)
+   and far out. (Only the mean: an Owen-scrambled index order pairs two slots degenerately
+   for about one pixel in 400, 16 to 120 cells, at every pair of slots, so a floor per pixel
+   would only be luck.) The kinds without random access make each slot's pattern per pixel
+   (ss_pad_u32's, test_far_slots), keeping 256 of them, so they take the pairs below 64 here
+   and the far ones through ss_pad_u32 in test_core. */
 static void test_pairing(void)
 {
-    uint32_t k;
+    static const uint32_t sp[8][2] = {{8, 9}, {15, 16}, {31, 32}, {1, 33}, {33, 40}, {0, 100}, {2, 258}, {1000, 1001}};
+    uint32_t k, t;
     uint32_t *a = (uint32_t *)malloc(8u * 256), *b = (uint32_t *)malloc(8u * 256);
+    uint32_t *kept = (uint32_t *)malloc(8u * 256u * 16u);
     for (k = 0; k < (uint32_t)SS_KIND_COUNT; ++k) {
-        uint32_t px, tot = 0, lo = 256;
+        uint32_t px, tot = 0, lo = 256, last;
+        double mean[8][3];
         ss_sampler s;
         if (ss_sampler_init(&s, (ss_kind)k, 256, 21, 0) != SS_OK) continue;
         for (px = 0; px < 8; ++px) {
@@ -443,10 +456,50 @@ static void test_pairing(void)
         CHECK(tot >= 8 * 140 && tot <= 8 * 185 && lo >= 120,
               "%s: slots 1 and 3 pair like independent ones (mean %.1f, least %u of 256 cells)",
               ss_kind_name((ss_kind)k), tot / 8.0, lo);
+        /* one walk per sample to the last slot needed, keeping the slots of the pairs */
+        memset(mean, 0, sizeof mean);
+        for (last = 0, t = 0; t < 8u; ++t)
+            if (sp[t][1] > last && (sp[t][1] < 64u || ss_kind_random_access((ss_kind)k))) last = sp[t][1];
+        for (px = 0; px < 16u; ++px) {
+            uint32_t i, q;
+            for (i = 0; i < 256u; ++i) {
+                ss_start_pixel_sample(&s, px, 1, i);
+                for (q = 0; q <= last; ++q) {
+                    uint32_t o[2];
+                    ss_get2u(&s, o);
+                    for (t = 0; t < 16u; ++t)
+                        if (sp[t / 2u][t % 2u] == q) memcpy(kept + 2u * (256u * t + i), o, sizeof o);
+                }
+            }
+            for (t = 0; t < 8u; ++t) {
+                const uint32_t *ka = kept + 2u * 256u * (2u * t), *kb = kept + 2u * 256u * (2u * t + 1u);
+                uint32_t c3;
+                if (sp[t][1] > last) continue;
+                for (c3 = 0; c3 < 3u; ++c3) {
+                    unsigned char cell[256];
+                    uint32_t c = 0;
+                    memset(cell, 0, sizeof cell);
+                    for (i = 0; i < 256u; ++i) {
+                        uint32_t u = c3 == 1 ? ka[2 * i] : ka[2 * i + 1], v = c3 == 0 ? kb[2 * i + 1] : kb[2 * i];
+                        cell[(u >> 28) * 16 + (v >> 28)] = 1;
+                    }
+                    for (i = 0; i < 256u; ++i) c += cell[i];
+                    mean[t][c3] += c / 16.0;
+                }
+            }
+        }
+        for (t = 0; t < 8u; ++t) {
+            uint32_t c3, bad = 0;
+            if (sp[t][1] > last) continue;
+            for (c3 = 0; c3 < 3u; ++c3) bad += mean[t][c3] < 145 || mean[t][c3] > 185;
+            CHECK(bad == 0, "%s: slots %u and %u pair like independent ones (mean cells y-y %.1f, x-x %.1f, x-y %.1f of 256)",
+                  ss_kind_name((ss_kind)k), sp[t][0], sp[t][1], mean[t][0], mean[t][1], mean[t][2]);
+        }
         ss_sampler_release(&s);
     }
     free(a);
     free(b);
+    free(kept);
 }
 
 static void test_errors(void)
@@ -526,7 +579,8 @@ static void test_errors(void)
 /* Slots past the sampler's cached groups (32 slots), whose constants are made in a frame of
    their own each time: the same words as ss_sample_u32 / ss_pad_u32 there too, interleaved
    with the cached slots, the samples of a pixel in order (the AVX2 kernels' short way) and out
-   of order. */
+   of order; every slot up to 1003 for a few samples, and a batch kind's slots 37, 258 (past
+   the 256 patterns the sampler keeps) and 1001. */
 static void test_far_slots(void)
 {
     static const uint32_t spps[] = {16, 64, 100};
@@ -553,13 +607,30 @@ static void test_far_slots(void)
                         ++runs;
                     }
                 }
+                /* and every slot up to 1003 (past 256 and 1000: slot numbers that lost high
+                   bits would meet), for samples 0, 1, spp - 1 and one past spp */
+                for (q = 0; q < 4u; ++q) {
+                    uint32_t i = q < 2u ? q : q == 2u ? spp - 1u : spp + 5u;
+                    ss_start_pixel_sample(&s, 5, 1, i);
+                    for (d = 0; d < 1004u; ++d) {
+                        uint32_t o[2], e[2];
+                        ss_get2u(&s, o);
+                        expect_at(&s, (ss_kind)k, spp, 5, 1, i, d, e);
+                        bad += o[0] != e[0] || o[1] != e[1];
+                        ++runs;
+                    }
+                }
             } else if (spp <= 64u) {
-                uint32_t *pat = (uint32_t *)malloc(8u * spp), *got = (uint32_t *)malloc(8u * spp), i;
-                int m = pat ? pad_pattern((ss_kind)k, ss_sampler_pixel_seed(&s, 2, 3, 0), spp, 37u, pat) : 0;
-                if (pat && got && m == (int)spp) {
-                    slot_points(&s, 2, 3, 37u, 0u, spp, got);
-                    for (i = 0; i < spp; ++i) bad += pat[2 * i] != got[2 * i] || pat[2 * i + 1] != got[2 * i + 1];
-                    runs += spp;
+                static const uint32_t far[3] = {37u, 258u, 1001u};
+                uint32_t *pat = (uint32_t *)malloc(8u * spp), *got = (uint32_t *)malloc(8u * spp), i, f;
+                for (f = 0; f < 3u; ++f) {
+                    int m = pat ? pad_pattern((ss_kind)k, ss_sampler_pixel_seed(&s, 2, 3, 0), spp, far[f], pat) : 0;
+                    if (pat && got && m == (int)spp) {
+                        slot_points(&s, 2, 3, far[f], 0u, f == 2u ? 2u : spp, got);
+                        for (i = 0; i < (f == 2u ? 2u : spp); ++i)
+                            bad += pat[2 * i] != got[2 * i] || pat[2 * i + 1] != got[2 * i + 1];
+                        runs += f == 2u ? 2u : spp;
+                    }
                 }
                 free(pat);
                 free(got);

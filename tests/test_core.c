@@ -134,8 +134,8 @@ static uint32_t unfair_levels(const uint32_t *v, uint32_t cnt, uint32_t levels, 
 }
 
 /* SS_KIND_LIST's family and order columns */
-#define KIND_FAMILY(kind, name, family, fn, access, order, out, limit) #family,
-#define KIND_ORDER(kind, name, family, fn, access, order, out, limit) #order,
+#define KIND_FAMILY(kind, id, name, family, fn, access, order, out, limit) #family,
+#define KIND_ORDER(kind, id, name, family, fn, access, order, out, limit) #order,
 static const char *const kind_family[SS_KIND_COUNT] = {SS_KIND_LIST(KIND_FAMILY)};
 static const char *const kind_order[SS_KIND_COUNT] = {SS_KIND_LIST(KIND_ORDER)};
 #undef KIND_FAMILY

@@ -69,7 +69,7 @@ $(BUILD)/pathtrace$(EXE): examples/pathtrace.c $(HDR) | $(BUILD)
 	$(CC) $(STD) $(WARN) $(CPPFLAGS_ALL) $(CFLAGS) -o $@ examples/pathtrace.c $(LDFLAGS) $(LDLIBS)
 
 # the bench binary is $(BUILD)/benchmark: $(BUILD)/bench is the directory it writes to
-$(BUILD)/benchmark$(EXE): examples/bench.c $(HDR) $(wildcard $(GLHDR)) | $(BUILD)
+$(BUILD)/benchmark$(EXE): examples/bench.c examples/raster.h $(HDR) $(wildcard $(GLHDR)) | $(BUILD)
 	$(CC) $(STD) $(WARN) $(CPPFLAGS_ALL) $(GL_DEFS) $(CFLAGS) -o $@ examples/bench.c $(LDFLAGS) $(GL_LIBS) -lgsl -lgslcblas $(LDLIBS)
 
 $(BUILD)/glbench$(EXE): examples/glbench.c $(HDR) $(GLHDR) | $(BUILD)

@@ -25,6 +25,7 @@ ss_probe = $(shell t=$$(mktemp); printf '$(1)' | $(CC) $(LDFLAGS) -x c - -o $$t 
 PROBE_DL := \043include <dlfcn.h>\nint main(void) { return dlopen("", RTLD_NOW) == 0; }\n
 PROBE_OSMESA := \043include <GL/osmesa.h>\nint main(void) { return OSMesaGetCurrentContext() != 0; }\n
 PROBE_EGL := \043include <EGL/egl.h>\nint main(void) { return eglGetError() == 0; }\n
+PROBE_STB := \043define STB_IMAGE_WRITE_IMPLEMENTATION\n\043include <stb_image_write.h>\nint main(void) { unsigned char p[3] = {0}; return stbi_write_png("", 1, 1, 3, p, 3); }\n
 
 # GPU path of ssgen (--gl): GL=1 builds it in, GL=0 leaves it out (ssgen --gl then exits 2 with
 # a message). It loads libOSMesa, else libEGL, with dlopen only when --gl is given, so the
@@ -41,6 +42,17 @@ endif
 ifeq ($(GL),1)
 GL_DEFS := -DSSGEN_WITH_GL
 GL_LIBS := -ldl
+endif
+# ssgen --png (pictures of points, spectra and error curves) needs stb_image_write.h (libstb-dev,
+# found under /usr/include/stb): PNG=1 builds it in, PNG=0 leaves it out (ssgen --png then
+# exits 2 with a message), auto: on where $(CC) compiles and links it cleanly, so tcc, cross and
+# Windows builds pick it up where the header is there and build without it where it is not.
+PNG ?= auto
+ifeq ($(PNG),auto)
+PNG := $(call ss_probe,$(PROBE_STB),$(CPPFLAGS_ALL) -lm)
+endif
+ifeq ($(PNG),1)
+PNG_DEFS := -DSSGEN_WITH_PNG
 endif
 # OSMesa and EGL linked the usual way (tests/test_gl.c, glbench): where headers and libraries
 # are installed (libosmesa6-dev, libegl-dev)
@@ -62,8 +74,9 @@ tests: $(TEST_BINS)
 $(BUILD) $(BUILD)/tests:
 	mkdir -p $@
 
-$(BUILD)/ssgen$(EXE): examples/ssgen.c $(HDR) $(wildcard $(GLHDR)) | $(BUILD)
-	$(CC) $(STD) $(WARN) $(CPPFLAGS_ALL) $(GL_DEFS) $(CFLAGS) -o $@ examples/ssgen.c $(LDFLAGS) $(GL_LIBS) $(LDLIBS)
+SSGEN_SRCS := examples/ssgen.c examples/raster.h
+$(BUILD)/ssgen$(EXE): $(SSGEN_SRCS) $(HDR) $(wildcard $(GLHDR)) | $(BUILD)
+	$(CC) $(STD) $(WARN) $(CPPFLAGS_ALL) $(GL_DEFS) $(PNG_DEFS) $(CFLAGS) -o $@ examples/ssgen.c $(LDFLAGS) $(GL_LIBS) $(LDLIBS)
 
 $(BUILD)/pathtrace$(EXE): examples/pathtrace.c $(HDR) | $(BUILD)
 	$(CC) $(STD) $(WARN) $(CPPFLAGS_ALL) $(CFLAGS) -o $@ examples/pathtrace.c $(LDFLAGS) $(LDLIBS)
@@ -90,13 +103,16 @@ DEFS_test_gl := $(if $(filter 1,$(HAVE_OSMESA)),,-DTEST_GL_NO_OSMESA) $(if $(fil
 LIBS_test_gl := $(if $(filter 1,$(HAVE_OSMESA)),-lOSMesa) $(if $(filter 1,$(HAVE_EGL)),-lEGL)
 $(BUILD)/tests/%$(EXE): tests/%.c tests/check.h $(HDR) $(wildcard $(GLHDR)) | $(BUILD)/tests
 	$(CC) $(STD) $(WARN) $(CPPFLAGS_ALL) $(DEFS_$*) $(CFLAGS) -o $@ $< $(LDFLAGS) $(LIBS_$*) $(LDLIBS)
+# tests/test_ssgen_nomem.c compiles examples/ssgen.c into itself (without --png: stb_image_write
+# cannot survive a failed allocation)
+$(BUILD)/tests/test_ssgen_nomem$(EXE): $(SSGEN_SRCS)
 
 # ssgen --gl where OSMesa does not load (its library name replaced by one that does not exist):
 # tests/test_gl.sh checks that it falls back to EGL. -O0: only the GL plumbing differs.
 ifeq ($(GL),1)
 tests: $(BUILD)/tests/ssgen_egl_only$(EXE)
 endif
-$(BUILD)/tests/ssgen_egl_only$(EXE): examples/ssgen.c $(HDR) $(GLHDR) | $(BUILD)/tests
+$(BUILD)/tests/ssgen_egl_only$(EXE): $(SSGEN_SRCS) $(HDR) $(GLHDR) | $(BUILD)/tests
 	$(CC) $(STD) $(WARN) $(CPPFLAGS_ALL) $(GL_DEFS) '-DSTRATSAMP_GL_OSMESA_LIBS="libOSMesa-not-installed.so.0"' $(CFLAGS) -O0 -o $@ examples/ssgen.c $(LDFLAGS) $(GL_LIBS) $(LDLIBS)
 
 test: all
@@ -143,7 +159,7 @@ cross-test:
 .PHONY: fuzz size
 FUZZ_CC ?= clang
 fuzz: $(BUILD)/fuzz/fuzz_api $(BUILD)/fuzz/fuzz_ssgen
-$(BUILD)/fuzz/%: tests/%.c examples/ssgen.c $(HDR)
+$(BUILD)/fuzz/%: tests/%.c $(SSGEN_SRCS) $(HDR)
 	mkdir -p $(BUILD)/fuzz
 	$(FUZZ_CC) $(STD) -Wall -Wextra -Werror -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all $(CPPFLAGS_ALL) -o $@ $< $(LDLIBS)
 

@@ -30,7 +30,7 @@ unset MAKEFLAGS MFLAGS MAKELEVEL CFLAGS LDFLAGS CPPFLAGS CC CXX GL
 # Every build of this run compiles one copy of the sources, so that all of them see the same
 # text even while the working tree is being edited.
 mkdir -p "$B/tree/tests" "$B/tree/examples" &&
-cp -R stratsamp*.h Makefile "$B/tree/" && cp examples/ssgen.c "$B/tree/examples/" &&
+cp -R stratsamp*.h Makefile "$B/tree/" && cp examples/ssgen.c examples/raster.h "$B/tree/examples/" &&
 cp tests/build_probe.c "$B/tree/tests/" || exit 1
 B=$(cd "$B" && pwd)
 cd "$B/tree" || exit 1

@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """ssgen --stats against scipy: the discrepancies must equal scipy.stats.qmc.discrepancy
-(methods 'L2-star', 'CD', 'WD') on the same float points to 1e-4 relative, and min_distance
+(methods 'L2-star', 'CD', 'WD') on the same float points to 1e-4 relative (and with --format
+f64 on the exact doubles), and min_distance
 and rho must equal a k-d tree's nearest pair and the Lagae-Dutre normalisation. Covers both
 paths of ss_discrepancy (exact for n <= 256, O(n log n) above) and every sampler built in.
 Prints '#result P F'."""
@@ -89,10 +90,17 @@ def main():
         if name == "random":
             compare(name, 4096, 1)
     check("random" in tested, "random was not tested")
-    # --stats with --format bin is an impossible combination: exit 2, nothing on stdout
-    p = run(["random", "10", "--stats", "--format", "bin"])
-    check(p.returncode == 2 and p.stdout == b"" and p.stderr.count(b"\n") == 1,
-          "--stats --format bin: exit %d" % p.returncode)
+    # --stats --format f64 (or u32): the figures of the exact doubles u / 2^32, scipy's on them
+    for name in ("sobol", "pmj02"):
+        p = run([name, "1000", "--seed", "3", "--format", "f64"])
+        x = np.frombuffer(p.stdout, dtype="<f8").astype(np.float64).reshape(-1, 2)
+        s = run([name, "1000", "--seed", "3", "--format", "f64", "--stats"])
+        kv = dict(l.split("=", 1) for l in s.stdout.decode().split())
+        for key, method in (("l2star", "L2-star"), ("centered", "CD"), ("wraparound", "WD")):
+            ref = qmc.discrepancy(x, method=method)
+            check(len(x) == 1000 and close(float(kv[key]), ref),
+                  "%s 1000 --format f64 --stats %s: %s, scipy on the doubles %.17g"
+                  % (name, key, kv.get(key), ref))
     print("[discrepancy] samplers compared with scipy: %s" % " ".join(tested))
     print("#result %d %d" % (passed, failed))
     return 1 if failed else 0

@@ -23,7 +23,7 @@ B=${BUILD:-build}/test_gl_build
 rm -rf "$B" && mkdir -p "$B/tree/examples" "$B/tree/tests" || exit 1
 unset MAKEFLAGS MFLAGS MAKELEVEL CFLAGS LDFLAGS CPPFLAGS CC CXX GL
 # one copy of the sources for every build of this run
-cp stratsamp.h stratsamp_gl.h Makefile "$B/tree/" && cp examples/ssgen.c "$B/tree/examples/" || exit 1
+cp stratsamp.h stratsamp_gl.h Makefile "$B/tree/" && cp examples/ssgen.c examples/raster.h "$B/tree/examples/" || exit 1
 B=$(cd "$B" && pwd)
 cd "$B/tree" || exit 1
 C99="-std=c99 -Wall -Wextra -pedantic -Werror"

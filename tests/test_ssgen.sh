@@ -88,7 +88,7 @@ refuse sobol 5 --format
 refuse sobol 5 --format xml
 refuse sobol 5 6
 refuse sobol 5 --bogus
-refuse random 10 --stats --format bin
+refuse random 10 --stats --format xml
 refuse sobol 2147483648
 # the limit message names this build's cap as a number
 "$ssgen" sobol 2147483648 2>&1 >/dev/null | grep -q 'at most 2147483647'

@@ -48,6 +48,8 @@ static FILE *t_out, *t_err;
 
 #define OUT_FILE "test_ssgen_nomem.out"
 #define ERR_FILE "test_ssgen_nomem.err"
+#define PTS_FILE "test_ssgen_nomem.pts"
+#define PTS_FILE_F64 "test_ssgen_nomem.f64"
 
 /* The whole of a file, NUL-terminated, in buf (at most cap - 1 bytes); returns its length. */
 static size_t slurp(const char *path, char *buf, size_t cap)
@@ -156,6 +158,36 @@ int main(void)
         every_failure(pts_dartstrat, "dartstrat 700");
     if (ss_kind_from_name("pmj", &k) == SS_OK && ss_kind_available(k))
         every_failure(pts_pmj, "pmj 600");
+#ifndef STRATSAMP_NO_ANALYSIS
+    /* the prototyping paths: exact doubles, sets, the spectrum, analyse of a txt file with
+       '# set' lines (70 sets: its buffers grow several times) and of a binary one, converge
+       of kinds and of that file */
+    {
+        static const char *const f64_stats[] = {"ssgen", "random", "300", "--format", "f64", "--stats", NULL};
+        static const char *const sets_spec[] = {"ssgen", "random", "200", "--sets", "3", "--stats",
+                                                "--spectrum", "--freq", "16", NULL};
+        static const char *const make_txt[] = {"ssgen", "random", "80", "--sets", "70", NULL};
+        static const char *const make_f64[] = {"ssgen", "random", "300", "--format", "f64", NULL};
+        static const char *const an_txt[] = {"ssgen", "analyse", PTS_FILE, "--spectrum", "--freq", "8", NULL};
+        static const char *const an_f64[] = {"ssgen", "analyse", PTS_FILE_F64, "--format", "f64",
+                                             "--set-size", "100", NULL};
+        static const char *const cv_kinds[] = {"ssgen", "converge", "random", "--n", "2..6", "--seeds",
+                                               "3", "--integrand", "disc,step", NULL};
+        static const char *const cv_file[] = {"ssgen", "converge", PTS_FILE, "--csv", "-", NULL};
+        every_failure(f64_stats, "random 300 --format f64 --stats");
+        every_failure(sets_spec, "random 200 --sets 3 --stats --spectrum");
+        rc = run(make_txt, -1, &calls, out_buf, err_buf, sizeof out_buf);
+        CHECK(rc == 0 && rename(OUT_FILE, PTS_FILE) == 0, "random 80 --sets 70 > %s", PTS_FILE);
+        rc = run(make_f64, -1, &calls, out_buf, err_buf, sizeof out_buf);
+        CHECK(rc == 0 && rename(OUT_FILE, PTS_FILE_F64) == 0, "random 300 --format f64 > %s", PTS_FILE_F64);
+        every_failure(an_txt, "analyse (70 txt sets) --spectrum");
+        every_failure(an_f64, "analyse --format f64 --set-size 100");
+        every_failure(cv_kinds, "converge random");
+        every_failure(cv_file, "converge FILE");
+        remove(PTS_FILE);
+        remove(PTS_FILE_F64);
+    }
+#endif
 
     /* the message names N, wherever it stands among the arguments */
     {

@@ -26,6 +26,7 @@ PROBE_DL := \043include <dlfcn.h>\nint main(void) { return dlopen("", RTLD_NOW) 
 PROBE_OSMESA := \043include <GL/osmesa.h>\nint main(void) { return OSMesaGetCurrentContext() != 0; }\n
 PROBE_EGL := \043include <EGL/egl.h>\nint main(void) { return eglGetError() == 0; }\n
 PROBE_STB := \043define STB_IMAGE_WRITE_IMPLEMENTATION\n\043include <stb_image_write.h>\nint main(void) { unsigned char p[3] = {0}; return stbi_write_png("", 1, 1, 3, p, 3); }\n
+PROBE_SO := int ss_probe_so(void);\nint ss_probe_so(void) { return 1; }\n
 
 # GPU path of ssgen (--gl): GL=1 builds it in, GL=0 leaves it out (ssgen --gl then exits 2 with
 # a message). It loads libOSMesa, else libEGL, with dlopen only when --gl is given, so the
@@ -54,6 +55,13 @@ endif
 ifeq ($(PNG),1)
 PNG_DEFS := -DSSGEN_WITH_PNG
 endif
+# build/libstratsamp.so, the shared library under examples/python/stratsamp.py (ctypes): where
+# $(CC) builds a shared object (not for Windows targets, not with -static); SO=0 leaves it out
+SO ?= auto
+ifeq ($(SO),auto)
+SO := $(if $(EXE),0,$(call ss_probe,$(PROBE_SO),-fPIC -shared))
+endif
+
 # OSMesa and EGL linked the usual way (tests/test_gl.c, glbench): where headers and libraries
 # are installed (libosmesa6-dev, libegl-dev)
 HAVE_OSMESA := $(if $(wildcard stratsamp_gl.h),$(call ss_probe,$(PROBE_OSMESA),-lOSMesa),0)
@@ -62,13 +70,14 @@ HAVE_EGL := $(if $(wildcard stratsamp_gl.h),$(call ss_probe,$(PROBE_EGL),-lEGL),
 TEST_SRCS := $(wildcard tests/test_*.c)
 TEST_BINS := $(patsubst tests/%.c,$(BUILD)/tests/%$(EXE),$(TEST_SRCS))
 
-.PHONY: all ssgen pathtrace bench-bin tests test bench demo stress cross-test clean glbench peers glbench-egl
-all: ssgen pathtrace bench-bin tests $(if $(filter 1,$(HAVE_OSMESA)),glbench)
+.PHONY: all ssgen pathtrace bench-bin tests test bench demo stress cross-test clean glbench peers glbench-egl pylib
+all: ssgen pathtrace bench-bin tests $(if $(filter 1,$(HAVE_OSMESA)),glbench) $(if $(filter 1,$(SO)),pylib)
 
 ssgen: $(BUILD)/ssgen$(EXE)
 pathtrace: $(BUILD)/pathtrace$(EXE)
 bench-bin: $(BUILD)/benchmark$(EXE)
 glbench: $(BUILD)/glbench$(EXE)
+pylib: $(BUILD)/libstratsamp.so
 tests: $(TEST_BINS)
 
 $(BUILD) $(BUILD)/tests:
@@ -77,6 +86,10 @@ $(BUILD) $(BUILD)/tests:
 SSGEN_SRCS := examples/ssgen.c examples/raster.h
 $(BUILD)/ssgen$(EXE): $(SSGEN_SRCS) $(HDR) $(wildcard $(GLHDR)) | $(BUILD)
 	$(CC) $(STD) $(WARN) $(CPPFLAGS_ALL) $(GL_DEFS) $(PNG_DEFS) $(CFLAGS) -o $@ examples/ssgen.c $(LDFLAGS) $(GL_LIBS) $(LDLIBS)
+
+# the library as a shared object for ctypes (examples/python/stratsamp.py)
+$(BUILD)/libstratsamp.so: examples/python/libstratsamp.c $(HDR) | $(BUILD)
+	$(CC) $(STD) $(WARN) $(CPPFLAGS_ALL) $(CFLAGS) -fPIC -shared -o $@ examples/python/libstratsamp.c $(LDFLAGS) $(LDLIBS)
 
 $(BUILD)/pathtrace$(EXE): examples/pathtrace.c $(HDR) | $(BUILD)
 	$(CC) $(STD) $(WARN) $(CPPFLAGS_ALL) $(CFLAGS) -o $@ examples/pathtrace.c $(LDFLAGS) $(LDLIBS)

@@ -131,9 +131,11 @@ $(BUILD)/tests/ssgen_egl_only$(EXE): $(SSGEN_SRCS) $(HDR) $(GLHDR) | $(BUILD)/te
 test: all
 	@BUILD=$(BUILD) bash tests/run.sh $(BUILD)
 
-bench: $(BUILD)/benchmark$(EXE) $(if $(filter 1,$(HAVE_OSMESA)),$(BUILD)/glbench$(EXE))
+# then the Python module against scipy.stats.qmc (examples/bench_python.py: build/bench/python.csv)
+bench: $(BUILD)/benchmark$(EXE) $(if $(filter 1,$(HAVE_OSMESA)),$(BUILD)/glbench$(EXE)) $(if $(filter 1,$(SO)),$(BUILD)/libstratsamp.so)
 	$(BUILD)/benchmark$(EXE) $(if $(QUICK),--quick) --out $(BUILD)/bench $(if $(wildcard $(NPM_DIR)/node_modules/fast-2d-poisson-disk-sampling),--npm $(NPM_DIR))
 	$(if $(filter 1,$(HAVE_OSMESA)),$(BUILD)/glbench$(EXE) $(if $(QUICK),--quick))
+	$(if $(filter 1,$(SO)),$(PYTHON) examples/bench_python.py $(if $(QUICK),--quick) --lib $(BUILD)/libstratsamp.so --out $(BUILD)/bench)
 
 # glbench on stratsamp_gl.h's headless EGL context (a real GPU), loading libEGL at run time (no
 # EGL header or library needed to build it), and a copy of the EGL loader beside it, for

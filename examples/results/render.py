@@ -4,8 +4,8 @@ behind, and the summary table of the top-level README.md.
 
 usage: render.py BENCH_DIR RAW_DIR OUT.md [TOP_README.md]
 
-BENCH_DIR: make bench's CSVs (results, slopes, speed, renderer, bluenoise; peer_npm when the
-npm peer was installed). RAW_DIR: update.sh's captures (bench.txt: make bench's stdout, the
+BENCH_DIR: make bench's CSVs (results, slopes, speed, renderer, bluenoise, python; peer_npm
+when the npm peer was installed). RAW_DIR: update.sh's captures (bench.txt: make bench's stdout, the
 GPU tables included; demo.txt and adaptive.txt: pathtrace's lines; buildcost.txt; size.md;
 machine.txt). Every figure on the page comes from those files; a section whose input is
 missing is left out with a line saying so."""
@@ -159,6 +159,36 @@ if speed:
     w("")
 else:
     w("(speed.csv missing)")
+    w("")
+
+# ------------------------------------------------------------------ python
+py = rows("python.csv")
+w("## Python against scipy")
+w("")
+if py:
+    w("`make bench` (`examples/bench_python.py`): `examples/python/stratsamp.py` over "
+      "`build/libstratsamp.so`, call overhead included, against `scipy.stats.qmc` in the same "
+      "run, best of 3, CPU time. Warm: after a first call, in an interpreter whose allocator "
+      "keeps its memory, so neither side pays for fresh pages (on a virtual machine a page "
+      "fault can cost more than the points on it): the computation and the call. Alone: each "
+      "side warm in an interpreter of its own with the default allocator, faults included, as "
+      "a loop calling it sees it. First call: a fresh interpreter each try, imports outside "
+      "the timing. Poisson disk: per point "
+      "returned, scipy's `PoissonDisk` at `ss_bridson_radius(n)`; `bridson` is the method "
+      "scipy's `PoissonDisk` implements, `poisson` is dart throwing (maximal). "
+      "`build/bench/python.csv`.")
+    w("")
+    w("| ours | scipy | n | ours ns/point | scipy ns/point | ratio |")
+    w("|---|---|---:|---:|---:|---:|")
+    for r in py:
+        w("| {} | {} | {} | {} | {} | **{}x** |".format(
+            r["subject"].replace("stratsamp ", ""), r["baseline"].replace("scipy ", ""),
+            "2^{}".format(int(r["n"]).bit_length() - 1) if int(r["n"]) & (int(r["n"]) - 1) == 0 else r["n"],
+            g(r["subject_ns_per_point"]), g(r["baseline_ns_per_point"]), g(r["ratio"])))
+    w("")
+else:
+    w("(python.csv missing: `make bench` runs it where `build/libstratsamp.so`, numpy and scipy "
+      "are there)")
     w("")
 
 # ------------------------------------------------------------------ renderer sampler

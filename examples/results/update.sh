@@ -4,8 +4,10 @@
 #
 #   usage: bash examples/results/update.sh [--quick]      (make results, make results QUICK=1)
 #
-# Runs `make bench` (its CSVs, plots and the GPU tables), `make demo` and the adaptive render
-# (pathtrace --compare-adaptive), times the implementation's compile, runs tests/size.sh,
+# Runs `make bench` (its CSVs, plots, the GPU tables and the Python module against scipy:
+# build/bench/python.csv, examples/bench_python.py), `make demo` and the adaptive render
+# (pathtrace --compare-adaptive), draws the README's Prototyping pictures with ssgen, times
+# the implementation's compile, runs tests/size.sh,
 # then writes examples/results/README.md from what they wrote (examples/results/render.py),
 # copies the plots and renders beside it, and refreshes the summary table of the top-level
 # README.md (between its "results-summary" markers). --quick runs `make bench QUICK=1` (fewer
@@ -30,6 +32,13 @@ echo "== make demo" >&2
 make --no-print-directory BUILD="$B" demo >"$raw/demo.txt"
 echo "== pathtrace --compare-adaptive" >&2
 "$B/pathtrace" --compare-adaptive --size 128 --spp 16 --render-dir "$B/render" --quiet >"$raw/adaptive.txt"
+
+echo "== the pictures of the README's Prototyping section (its commands)" >&2
+make --no-print-directory BUILD="$B" ssgen >/dev/null
+for k in pmj02bn dartstrat-jittered; do
+  "$B/ssgen" $k 1024 --sets 16 --spectrum --png "$out/proto_$k.png" >/dev/null
+done
+"$B/ssgen" converge random,sobol,pmj02bn --integrand disc,gaussian --png "$out/proto_converge.png" >/dev/null
 
 echo "== the implementation's build cost" >&2
 tu=$raw/impl.c

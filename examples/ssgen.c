@@ -252,6 +252,12 @@ static int fail(const char *fmt, const char *arg) { return say(2, fmt, arg); }
 
 static int out_of_memory(const char *what) { return say(1, "out of memory for %s", what); }
 
+/* malloc(count * size), or NULL where the product does not fit a size_t (a 32-bit one) */
+static void *alloc_array(size_t count, size_t size)
+{
+    return size && count > ((size_t)-1) / size ? NULL : malloc(count * size);
+}
+
 /* After a failed write: one line on stderr (none for a closed pipe), exit status 1. */
 static int write_error(int err)
 {
@@ -475,7 +481,7 @@ static int an_begin(analysis *a, uint32_t nsets, uint32_t n_first, double n_mean
     a->pg = NULL;
     a->first = NULL;
     a->first_n = 0;
-    if (a->stats && !(a->st = (double *)malloc(6u * sizeof(double) * nsets)))
+    if (a->stats && !(a->st = (double *)alloc_array(nsets, 6u * sizeof(double))))
         return out_of_memory("the statistics");
     if (a->spectrum) {
         size_t w;
@@ -488,7 +494,7 @@ static int an_begin(analysis *a, uint32_t nsets, uint32_t n_first, double n_mean
         }
         memset(a->pg, 0, w * w * sizeof(double));
     }
-    if (a->png && !(a->first = (double *)malloc(16u * (size_t)n_first))) {
+    if (a->png && !(a->first = (double *)alloc_array(n_first, 16u))) {
         an_free(a);
         return out_of_memory("the picture");
     }
@@ -935,7 +941,7 @@ static int read_points(const char *path, int fmt, uint32_t set_size, points *p)
         } else {
             size_t *st;
             p->nsets = p->n / set_size;
-            st = (size_t *)malloc(sizeof(size_t) * (p->nsets + 1));
+            st = (size_t *)alloc_array(p->nsets + 1, sizeof(size_t));
             if (!st) r = out_of_memory("the points file");
             else {
                 for (k = 0; k <= p->nsets; ++k) st[k] = k * set_size;
@@ -1183,7 +1189,7 @@ static void cv_close(curve *c, int nint, int at_mean)
 static int cv_kind(curve *c, const options *o, const int *ints, int nint, const double *ref)
 {
     uint32_t k, s, n = (uint32_t)1 << o->hi;
-    double *xy = (double *)malloc(16u * (size_t)n);
+    double *xy = (double *)alloc_array(n, 16u);
     char what[64];
     int r = 0;
     if (!xy) {
@@ -1320,6 +1326,7 @@ static int cmd_converge(const options *o)
 {
     int ints[SS_INT_COUNT], nint = 0, nc = 0, f, i, j, r = 0;
     double ref[SS_INT_COUNT];
+    const char *iname[SS_INT_COUNT]; /* the integrands' names */
     curve *c;
     const char *s;
     char item[1024];
@@ -1332,16 +1339,18 @@ static int cmd_converge(const options *o)
     s = o->integrands ? o->integrands : ss_integrand_name(SS_INT_DISC);
     while (*s) {
         size_t k = strcspn(s, ",");
+        const char *nm = NULL;
         for (f = 0; f < (int)SS_INT_COUNT; ++f)
-            if (strlen(ss_integrand_name((ss_integrand)f)) == k && strncmp(s, ss_integrand_name((ss_integrand)f), k) == 0) break;
+            if ((nm = ss_integrand_name((ss_integrand)f)) != NULL && strlen(nm) == k && strncmp(s, nm, k) == 0) break;
         if (f == (int)SS_INT_COUNT || k >= sizeof item) {
             memcpy(item, s, k < sizeof item ? k : sizeof item - 1);
             item[k < sizeof item ? k : sizeof item - 1] = 0;
             return fail("unknown integrand '%s' (ssgen --help names them)", item);
         }
         for (i = 0; i < nint && ints[i] != f; ++i) {}
-        if (i < nint) return fail("integrand '%s' named twice", ss_integrand_name((ss_integrand)f));
+        if (i < nint) return fail("integrand '%s' named twice", nm);
         ints[nint] = f;
+        iname[nint] = nm;
         ss_integrand_reference((ss_integrand)f, &ref[nint]);
         ++nint;
         s += k;
@@ -1394,7 +1403,7 @@ static int cmd_converge(const options *o)
         for (i = 0; i < nc; ++i)
             for (f = 0; f < nint; ++f)
                 for (j = 0; j < c[i].nn; ++j)
-                    fprintf(csv, "%s,%s,%.17g,%.17g,%lu,%.17g,%.17g\n", c[i].name, ss_integrand_name((ss_integrand)ints[f]),
+                    fprintf(csv, "%s,%s,%.17g,%.17g,%lu,%.17g,%.17g\n", c[i].name, iname[f],
                             c[i].n[j], c[i].pts[j], (unsigned long)c[i].sets[j], c[i].rmse[f][j], c[i].slope[f]);
         if (csv != stdout) {
             errno = 0;
@@ -1406,7 +1415,7 @@ static int cmd_converge(const options *o)
         printf("%-24s %-10s %8s %10s %12s %10s %12s %6s\n", "source", "integrand", "slope", "n_min", "rmse_n_min", "n_max", "rmse_n_max", "sets");
         for (i = 0; i < nc; ++i)
             for (f = 0; f < nint; ++f)
-                printf("%-24s %-10s %8.3f %10.6g %12.6g %10.6g %12.6g %6lu\n", c[i].name, ss_integrand_name((ss_integrand)ints[f]),
+                printf("%-24s %-10s %8.3f %10.6g %12.6g %10.6g %12.6g %6lu\n", c[i].name, iname[f],
                        c[i].slope[f], c[i].n[0], c[i].rmse[f][0], c[i].n[c[i].nn - 1], c[i].rmse[f][c[i].nn - 1],
                        (unsigned long)c[i].sets[0]);
     }
@@ -1451,7 +1460,7 @@ static int cmd_generate(const options *o)
         return 2;
     }
 
-    buf = malloc((size_t)format_pair[fmt] * (size_t)n);
+    buf = alloc_array(n, format_pair[fmt]);
     if (!buf) {
         snprintf(what, sizeof what, "%lu points", (unsigned long)n);
         return out_of_memory(what);
@@ -1473,7 +1482,7 @@ static int cmd_generate(const options *o)
         a.spectrum = GIVEN(o, O_SPECTRUM);
         a.png = o->png;
         snprintf(a.title, sizeof a.title, "%s, %lu points, seed %lu", sampler, (unsigned long)n, (unsigned long)o->seed);
-        d = fmt == FMT_F64 ? (double *)buf : (double *)malloc(16u * (size_t)n);
+        d = fmt == FMT_F64 ? (double *)buf : (double *)alloc_array(n, 16u);
         r = d ? an_begin(&a, o->sets, n, n, o->freq) : out_of_memory("the statistics");
         for (k = 0; k < o->sets && r == 0; ++k) {
             int m = generate(gl, kind, o->seed + k, n, fmt, buf);

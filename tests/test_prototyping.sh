@@ -20,7 +20,8 @@
 #   5. converge: the CSV's RMSE equals the one computed here from the same f64 sets; a points
 #      file of those sets gives the kind's figures exactly; txt sets grouped by size; slopes
 #      of random and sobol where the theory puts them;
-#   6. builds: STRATSAMP_NO_ANALYSIS (analyse, converge, --stats refused, points unchanged) and
+#   6. --gl gives the CPU path's f64 and u32 bytes, sets and --stats (where a GL context opens);
+#   7. builds: STRATSAMP_NO_ANALYSIS (analyse, converge, --stats refused, points unchanged) and
 #      PNG=0 (--png refused with its reason).
 # Prints "#result P F". BUILD names the build directory (default build).
 set -u
@@ -364,6 +365,17 @@ if [ "$have_png" = 1 ]; then
   "$ssgen" converge random,pmj02 --integrand disc,gaussian,step --n 4..8 --seeds 4 --png "$T/cv.png" >/dev/null &&
     "$PY" "$T/png.py" size "$T/cv.png" $((3 * 720)) 420
   check $? "converge --png: not one 720 x 420 panel per integrand"
+fi
+
+# ---- --gl: the same words, doubles, sets and figures as the CPU path ---------------------------
+if "$ssgen" pj 1 --gl >/dev/null 2>&1; then
+  for f in f64 u32; do
+    cmp -s <("$ssgen" pmj02 777 --seed 3 --sets 2 --gl --format $f) <("$ssgen" pmj02 777 --seed 3 --sets 2 --format $f) &&
+      cmp -s <("$ssgen" pj 500 --sets 2 --gl --format $f --stats) <("$ssgen" pj 500 --sets 2 --format $f --stats)
+    check $? "--gl --format $f (--sets 2, --stats) differs from the CPU path"
+  done
+else
+  echo "SKIP prototyping: no GL context here: --gl with f64, u32 and --sets untested"
 fi
 
 # ---- usage and help name the commands --------------------------------------------------------

@@ -25,6 +25,8 @@ ss_probe = $(shell t=$$(mktemp); printf '$(1)' | $(CC) $(LDFLAGS) -x c - -o $$t 
 PROBE_DL := \043include <dlfcn.h>\nint main(void) { return dlopen("", RTLD_NOW) == 0; }\n
 PROBE_OSMESA := \043include <GL/osmesa.h>\nint main(void) { return OSMesaGetCurrentContext() != 0; }\n
 PROBE_EGL := \043include <EGL/egl.h>\nint main(void) { return eglGetError() == 0; }\n
+PROBE_STB := \043define STB_IMAGE_WRITE_IMPLEMENTATION\n\043include <stb_image_write.h>\nint main(void) { unsigned char p[3] = {0}; return stbi_write_png("", 1, 1, 3, p, 3); }\n
+PROBE_SO := int ss_probe_so(void);\nint ss_probe_so(void) { return 1; }\n
 
 # GPU path of ssgen (--gl): GL=1 builds it in, GL=0 leaves it out (ssgen --gl then exits 2 with
 # a message). It loads libOSMesa, else libEGL, with dlopen only when --gl is given, so the
@@ -42,6 +44,24 @@ ifeq ($(GL),1)
 GL_DEFS := -DSSGEN_WITH_GL
 GL_LIBS := -ldl
 endif
+# ssgen --png (pictures of points, spectra and error curves) needs stb_image_write.h (libstb-dev,
+# found under /usr/include/stb): PNG=1 builds it in, PNG=0 leaves it out (ssgen --png then
+# exits 2 with a message), auto: on where $(CC) compiles and links it cleanly, so tcc, cross and
+# Windows builds pick it up where the header is there and build without it where it is not.
+PNG ?= auto
+ifeq ($(PNG),auto)
+PNG := $(call ss_probe,$(PROBE_STB),$(CPPFLAGS_ALL) -lm)
+endif
+ifeq ($(PNG),1)
+PNG_DEFS := -DSSGEN_WITH_PNG
+endif
+# build/libstratsamp.so, the shared library under examples/python/stratsamp.py (ctypes): where
+# $(CC) builds a shared object (not for Windows targets, not with -static); SO=0 leaves it out
+SO ?= auto
+ifeq ($(SO),auto)
+SO := $(if $(EXE),0,$(call ss_probe,$(PROBE_SO),-fPIC -shared))
+endif
+
 # OSMesa and EGL linked the usual way (tests/test_gl.c, glbench): where headers and libraries
 # are installed (libosmesa6-dev, libegl-dev)
 HAVE_OSMESA := $(if $(wildcard stratsamp_gl.h),$(call ss_probe,$(PROBE_OSMESA),-lOSMesa),0)
@@ -50,26 +70,32 @@ HAVE_EGL := $(if $(wildcard stratsamp_gl.h),$(call ss_probe,$(PROBE_EGL),-lEGL),
 TEST_SRCS := $(wildcard tests/test_*.c)
 TEST_BINS := $(patsubst tests/%.c,$(BUILD)/tests/%$(EXE),$(TEST_SRCS))
 
-.PHONY: all ssgen pathtrace bench-bin tests test bench demo stress sanitize cross-test clean glbench peers glbench-egl
-all: ssgen pathtrace bench-bin tests $(if $(filter 1,$(HAVE_OSMESA)),glbench)
+.PHONY: all ssgen pathtrace bench-bin tests test bench demo stress sanitize cross-test clean glbench peers glbench-egl pylib
+all: ssgen pathtrace bench-bin tests $(if $(filter 1,$(HAVE_OSMESA)),glbench) $(if $(filter 1,$(SO)),pylib)
 
 ssgen: $(BUILD)/ssgen$(EXE)
 pathtrace: $(BUILD)/pathtrace$(EXE)
 bench-bin: $(BUILD)/benchmark$(EXE)
 glbench: $(BUILD)/glbench$(EXE)
+pylib: $(BUILD)/libstratsamp.so
 tests: $(TEST_BINS)
 
 $(BUILD) $(BUILD)/tests:
 	mkdir -p $@
 
-$(BUILD)/ssgen$(EXE): examples/ssgen.c $(HDR) $(wildcard $(GLHDR)) | $(BUILD)
-	$(CC) $(STD) $(WARN) $(CPPFLAGS_ALL) $(GL_DEFS) $(CFLAGS) -o $@ examples/ssgen.c $(LDFLAGS) $(GL_LIBS) $(LDLIBS)
+SSGEN_SRCS := examples/ssgen.c examples/raster.h
+$(BUILD)/ssgen$(EXE): $(SSGEN_SRCS) $(HDR) $(wildcard $(GLHDR)) | $(BUILD)
+	$(CC) $(STD) $(WARN) $(CPPFLAGS_ALL) $(GL_DEFS) $(PNG_DEFS) $(CFLAGS) -o $@ examples/ssgen.c $(LDFLAGS) $(GL_LIBS) $(LDLIBS)
+
+# the library as a shared object for ctypes (examples/python/stratsamp.py)
+$(BUILD)/libstratsamp.so: examples/python/libstratsamp.c $(HDR) | $(BUILD)
+	$(CC) $(STD) $(WARN) $(CPPFLAGS_ALL) $(CFLAGS) -fPIC -shared -o $@ examples/python/libstratsamp.c $(LDFLAGS) $(LDLIBS)
 
 $(BUILD)/pathtrace$(EXE): examples/pathtrace.c $(HDR) | $(BUILD)
 	$(CC) $(STD) $(WARN) $(CPPFLAGS_ALL) $(CFLAGS) -o $@ examples/pathtrace.c $(LDFLAGS) $(LDLIBS)
 
 # the bench binary is $(BUILD)/benchmark: $(BUILD)/bench is the directory it writes to
-$(BUILD)/benchmark$(EXE): examples/bench.c $(HDR) $(wildcard $(GLHDR)) | $(BUILD)
+$(BUILD)/benchmark$(EXE): examples/bench.c examples/raster.h $(HDR) $(wildcard $(GLHDR)) | $(BUILD)
 	$(CC) $(STD) $(WARN) $(CPPFLAGS_ALL) $(GL_DEFS) $(CFLAGS) -o $@ examples/bench.c $(LDFLAGS) $(GL_LIBS) -lgsl -lgslcblas $(LDLIBS)
 
 $(BUILD)/glbench$(EXE): examples/glbench.c $(HDR) $(GLHDR) | $(BUILD)
@@ -90,21 +116,26 @@ DEFS_test_gl := $(if $(filter 1,$(HAVE_OSMESA)),,-DTEST_GL_NO_OSMESA) $(if $(fil
 LIBS_test_gl := $(if $(filter 1,$(HAVE_OSMESA)),-lOSMesa) $(if $(filter 1,$(HAVE_EGL)),-lEGL)
 $(BUILD)/tests/%$(EXE): tests/%.c tests/check.h $(HDR) $(wildcard $(GLHDR)) | $(BUILD)/tests
 	$(CC) $(STD) $(WARN) $(CPPFLAGS_ALL) $(DEFS_$*) $(CFLAGS) -o $@ $< $(LDFLAGS) $(LIBS_$*) $(LDLIBS)
+# tests/test_ssgen_nomem.c compiles examples/ssgen.c into itself (without --png: stb_image_write
+# cannot survive a failed allocation)
+$(BUILD)/tests/test_ssgen_nomem$(EXE): $(SSGEN_SRCS)
 
 # ssgen --gl where OSMesa does not load (its library name replaced by one that does not exist):
 # tests/test_gl.sh checks that it falls back to EGL. -O0: only the GL plumbing differs.
 ifeq ($(GL),1)
 tests: $(BUILD)/tests/ssgen_egl_only$(EXE)
 endif
-$(BUILD)/tests/ssgen_egl_only$(EXE): examples/ssgen.c $(HDR) $(GLHDR) | $(BUILD)/tests
+$(BUILD)/tests/ssgen_egl_only$(EXE): $(SSGEN_SRCS) $(HDR) $(GLHDR) | $(BUILD)/tests
 	$(CC) $(STD) $(WARN) $(CPPFLAGS_ALL) $(GL_DEFS) '-DSTRATSAMP_GL_OSMESA_LIBS="libOSMesa-not-installed.so.0"' $(CFLAGS) -O0 -o $@ examples/ssgen.c $(LDFLAGS) $(GL_LIBS) $(LDLIBS)
 
 test: all
 	@BUILD=$(BUILD) bash tests/run.sh $(BUILD)
 
-bench: $(BUILD)/benchmark$(EXE) $(if $(filter 1,$(HAVE_OSMESA)),$(BUILD)/glbench$(EXE))
+# then the Python module against scipy.stats.qmc (examples/bench_python.py: build/bench/python.csv)
+bench: $(BUILD)/benchmark$(EXE) $(if $(filter 1,$(HAVE_OSMESA)),$(BUILD)/glbench$(EXE)) $(if $(filter 1,$(SO)),$(BUILD)/libstratsamp.so)
 	$(BUILD)/benchmark$(EXE) $(if $(QUICK),--quick) --out $(BUILD)/bench $(if $(wildcard $(NPM_DIR)/node_modules/fast-2d-poisson-disk-sampling),--npm $(NPM_DIR))
 	$(if $(filter 1,$(HAVE_OSMESA)),$(BUILD)/glbench$(EXE) $(if $(QUICK),--quick))
+	$(if $(filter 1,$(SO)),$(PYTHON) examples/bench_python.py $(if $(QUICK),--quick) --lib $(BUILD)/libstratsamp.so --out $(BUILD)/bench)
 
 # glbench on stratsamp_gl.h's headless EGL context (a real GPU), loading libEGL at run time (no
 # EGL header or library needed to build it), and a copy of the EGL loader beside it, for
@@ -148,7 +179,7 @@ cross-test:
 .PHONY: fuzz size
 FUZZ_CC ?= clang
 fuzz: $(BUILD)/fuzz/fuzz_api $(BUILD)/fuzz/fuzz_ssgen
-$(BUILD)/fuzz/%: tests/%.c examples/ssgen.c $(HDR)
+$(BUILD)/fuzz/%: tests/%.c $(SSGEN_SRCS) $(HDR)
 	mkdir -p $(BUILD)/fuzz
 	$(FUZZ_CC) $(STD) -Wall -Wextra -Werror -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all $(CPPFLAGS_ALL) -o $@ $< $(LDLIBS)
 

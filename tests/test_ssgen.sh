@@ -88,7 +88,7 @@ refuse sobol 5 --format
 refuse sobol 5 --format xml
 refuse sobol 5 6
 refuse sobol 5 --bogus
-refuse random 10 --stats --format bin
+refuse random 10 --stats --format xml
 refuse sobol 2147483648
 # an option given twice is bad input, whichever the option
 refuse sobol 5 --seed 1 --seed 2

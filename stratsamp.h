@@ -199,9 +199,36 @@
       kind's own order (raster for jittered): a renderer that gives each sub-pixel a block of
       indices of dimension 0 gets bands, not a filter.
 
-   6. ANALYSIS: discrepancies equal to scipy.stats.qmc.discrepancy (L2-star, CD, WD; exact
-      O(n^2) and O(n log n)), minimum distance and rho, periodogram, radial power and
-      anisotropy, effective Nyquist frequency and oscillation, test integrands.
+   6. ANALYSIS (declarations: >>api-analysis): measures of any 2D point set, taken as
+      interleaved doubles in [0,1] (ss_generate_d gives a kind's points exactly); each
+      validates its input and returns an ss_result. ssgen analyse FILE and ssgen converge run
+      them on any points file from the shell, examples/python/stratsamp.py on numpy arrays.
+      ss_discrepancy(kind, xy, n, &d)   L2-star (the square root), CD and WD (squared): scipy's
+                                        qmc.discrepancy methods 'L2-star', 'CD', 'WD' (UTK's
+                                        L2 is the L2-star figure, its CenteredL2 the square
+                                        root of CD); exact O(n^2) up to 256 points, O(n log n)
+                                        above
+      ss_discrepancy_exact, _fast       either method alone: O(n^2) (scipy's sum), or
+                                        O(n log n) time and O(n) scratch
+      ss_min_distance(xy, n, torus, &d) the smallest distance between two points, in the unit
+                                        square or on the unit torus; O(n) expected, 18 bytes
+                                        of scratch a point (UTK's MinDist)
+      ss_rho(d, n)                      Lagae and Dutre's relative radius d / sqrt(2 /
+                                        (sqrt(3) n)), ssgen --stats's rho; O(1)
+      ss_periodogram, _add              |sum_j exp(-2 pi i f.x_j)|^2 / n for |fx|, |fy| <= r,
+                                        n (r+1)(2r+1) complex terms; _add sums sets for a
+                                        mean (UTK's Spectrum)
+      ss_radial_power(p, r, mean, an)   the radial mean power and anisotropy of a
+                                        periodogram; O(r^2) (UTK's RadialSpectrum)
+      ss_spectral_stats(p, r, n, ...)   Heck et al.'s effective Nyquist frequency and
+                                        oscillation; O(r^2), r^2 + 1 doubles of scratch
+      ss_integrate(f, xy, n, &e)        the Monte Carlo estimate of a test integrand (disc,
+                                        gaussian, bilinear, triangle, step); O(n); its error
+                                        against ss_integrand_reference is what ssgen converge
+                                        and make bench average (UTK's integration tests do
+                                        the same on their integrands)
+      ss_integrand_name, _eval          an integrand's name, its value at (x, y)
+      (ss_min_distance_u32, in the blue-noise section, is the distance of fixed-point points.)
       Precision: the points are the same bits everywhere; the analysis is double precision,
       so its values can differ between builds by rounding (x87 extended precision on 32-bit
       x86 without SSE2, FMA contraction, -ffast-math). Measured between x87 and SSE2 builds
@@ -456,7 +483,7 @@ SSDEF uint32_t ss_pad_seed(uint32_t seed, uint32_t dim);
 SSDEF uint32_t ss_pad_index(ss_kind kind, uint32_t seed, uint32_t n, uint32_t i, uint32_t dim);
 /* 1 when kind has random access (ss_sample_u32 works), else 0. */
 SSDEF int ss_kind_random_access(ss_kind kind);
-/* 1 when kind is a sequence (random, Halton, Sobol, PJ, PMJ, PMJ02: the first n points of a
+/* 1 when kind is a sequence (order SEQ or IID in SS_KIND_LIST: the first n points of a
    longer run are the same points; ss_sample_u32 and ss_sampler take any index), else 0. */
 SSDEF int ss_kind_progressive(ss_kind kind);
 /* The largest n that ss_generate takes for kind (2^31 - 1, less for Poisson, Bridson and

@@ -12,8 +12,9 @@
 #      compiled -ffreestanding -nostdinc with only the compiler's own headers.
 #   2. The "Use in a renderer" block has at most 15 lines and ends within the first 50 lines
 #      of the README (its first screen), after the quick start.
-#   3. The install line is there as root (`apt-get update && apt-get install -y ...`) and with
-#      sudo, each with exactly the packages .ci/run installs.
+#   3. The install line is there once, as root (`apt-get update && apt-get install -y ...`),
+#      with exactly the packages .ci/run installs (sudo is one word of prose before it), and
+#      the README stays within 250 lines.
 #   4. No placeholder (a word in capitals ending in _HERE) is left, and every relative link of
 #      README.md and examples/results/README.md names a file of the tree
 #      (examples/results/embedded.md, written by the embedded measurements, excepted while
@@ -110,16 +111,18 @@ fi
 # ---- 3. the install line
 ci=$(awk '/apt-get install/ { on = 1 } on { print } on && !/\\$/ { exit }' .ci/run |
      tr ' \\' '\n\n' | grep -Ev '^(|apt-get|install|-y|--no-install-recommends)$' | sort -u)
-for form in root sudo; do
-  case $form in
-    root) line=$(grep -E '^apt-get update && apt-get install -y ' README.md | head -n 1);;
-    sudo) line=$(grep -E '^sudo apt-get update && sudo apt-get install -y ' README.md | head -n 1);;
-  esac
+for form in root; do
+  line=$(grep -E '^apt-get update && apt-get install -y ' README.md | head -n 1)
   if [ -z "$line" ]; then bad "no install line as $form in the README"; continue; fi
   pk=$(echo "${line#*install -y }" | tr ' ' '\n' | grep -v '^$' | sort -u)
   if [ "$pk" = "$ci" ]; then ok "install line ($form) = .ci/run's $(echo "$ci" | wc -l) packages"
   else bad "install line ($form) differs from .ci/run:"; diff <(echo "$ci") <(echo "$pk") | sed 's/^/     | /'; fi
 done
+
+n=$(grep -c 'apt-get install' README.md)
+if [ "$n" = 1 ]; then ok "one install line in the README"; else bad "$n install lines in the README (one is enough)"; fi
+n=$(wc -l <README.md)
+if [ "$n" -le 250 ]; then ok "README.md has $n lines (at most 250)"; else bad "README.md has $n lines, over 250"; fi
 
 # ---- 4. placeholders and links
 if grep -nE '\b[A-Z][A-Z_]*_HERE\b' README.md examples/results/README.md 2>/dev/null >"$B/ph"; then

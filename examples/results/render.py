@@ -1,13 +1,14 @@
 #!/usr/bin/env python3
-"""Writes examples/results/README.md from what one run of examples/results/update.sh left
-behind, and the summary table of the top-level README.md.
+"""Writes examples/results/README.md (its summary table first) from what one run of
+examples/results/update.sh left behind.
 
-usage: render.py BENCH_DIR RAW_DIR OUT.md [TOP_README.md]
+usage: render.py BENCH_DIR RAW_DIR OUT.md
 
 BENCH_DIR: make bench's CSVs (results, slopes, speed, renderer, bluenoise, python; peer_npm
 when the npm peer was installed). RAW_DIR: update.sh's captures (bench.txt: make bench's stdout, the
 GPU tables included; demo.txt and adaptive.txt: pathtrace's lines; buildcost.txt; size.md;
-machine.txt). Every figure on the page comes from those files; a section whose input is
+machine.txt; kinds.txt, `ssgen --list`: the kinds, in SS_KIND_LIST's order; gltest.txt, the
+GPU tests' counts). Every figure on the page comes from those files; a section whose input is
 missing is left out with a line saying so."""
 import csv
 import os
@@ -15,10 +16,10 @@ import re
 import sys
 
 bench, raw, out_path = sys.argv[1], sys.argv[2], sys.argv[3]
-top = sys.argv[4] if len(sys.argv) > 4 else None
 
-KINDS = ["random", "jittered", "nrooks", "mj", "cmj", "halton", "hammersley", "sobol", "pj",
-         "pmj", "pmj02", "poisson", "bridson", "dartstrat", "dartstrat-jittered", "pmj02bn"]
+# the kinds in the header's order: `ssgen --list` (update.sh saves it)
+with open(os.path.join(raw, "kinds.txt")) as f:
+    KINDS = [k.strip() for k in f if k.strip()]
 INTEGRANDS = ["disc", "gaussian", "bilinear", "triangle", "step"]
 
 
@@ -456,6 +457,18 @@ def gl_tables(s):
 tabs = gl_tables(bt)
 w("## GPU")
 w("")
+glt = os.path.join(raw, "gltest.txt")
+if os.path.exists(glt):
+    with open(glt) as f:
+        cnt = [l.strip() for l in f if "GLSL sampler = CPU sampler" in l]
+    if cnt:
+        w("What `make test` compares (tests/test_gl.c, this run): " + "; ".join(cnt) + ". Each "
+          "tuple is a (pixel, index, slot) of every kind with random access, spp 1 to 2^24, "
+          "indices past spp and near 2^32, slots 0..40 and far ones, both flags, bit for bit "
+          "the CPU sampler's. Mesa's llvmpipe ends a shader invocation's loops after 65535 "
+          "iterations in all, which the GLSL sampler's index walk can exceed at an spp just above "
+          "a power of two from 2^16 + 1 on.")
+        w("")
 if tabs:
     for title, hdr, body in tabs:
         if title.startswith("GLSL sampler"):
@@ -500,14 +513,12 @@ w("`make cross-test` checks that `ssgen SAMPLER N --seed S --format bin` is byte
   "per point on each target) are in [embedded.md](embedded.md).")
 w("")
 
-page = "\n".join(L).rstrip() + "\n"
-with open(out_path, "w") as f:
-    f.write(page)
 
-# ------------------------------------------------------------------ the top README's summary
-if top and os.path.exists(top) and speed and slopes:
-    S = []
-    S.append("<!-- results-summary begin: written by make results (examples/results/update.sh) -->")
+# ------------------------------------------------------------------ the summary, first
+S = []
+if speed and slopes:
+    S.append("## Summary")
+    S.append("")
     S.append("| sampler | ns/point (`ss_generate`) | ns per 2D sample (`ss_sampler`, x the floor loop) | RMSE slope disc / Gaussian | PSNR at 16 spp (dB) |")
     S.append("|---|---:|---:|---|---:|")
     rs = {r["sampler"]: r for r in (ren or []) if r["flags"] == "0"}
@@ -525,18 +536,10 @@ if top and os.path.exists(top) and speed and slopes:
     if fl:
         S.append("`ss_sampler`: the renderer pattern (64 x 64 pixels, 64 samples each, 8 slots through "
                  "`ss_get2f`), against the floor loop of two hashes per 2D sample ({:.2f} ns) in the "
-                 "same run.".format(fl[0]))
-    S.append("{}, {}{}; n = 2^22 unless said.".format(
-        machine.get("cpu", "?"), "{} cores".format(machine.get("cores", "?")),
-        " (a quick run: `make results` for the full figures)" if quick else ""))
-    S.append("<!-- results-summary end -->")
-    with open(top) as f:
-        t = f.read()
-    a = t.find("<!-- results-summary begin")
-    b = t.find("<!-- results-summary end -->")
-    if a >= 0 and b > a:
-        t = t[:a] + "\n".join(S) + t[b + len("<!-- results-summary end -->"):]
-        with open(top, "w") as f:
-            f.write(t)
-    else:
-        sys.stderr.write("render.py: no results-summary markers in %s; left as it is\n" % top)
+                 "same run. n = 2^22 unless said.".format(fl[0]))
+        S.append("")
+first = next((i for i, l in enumerate(L) if l.startswith("## ")), len(L))
+L[first:first] = S
+page = "\n".join(L).rstrip() + "\n"
+with open(out_path, "w") as f:
+    f.write(page)

@@ -8,10 +8,10 @@
 # build/bench/python.csv, examples/bench_python.py), `make demo` and the adaptive render
 # (pathtrace --compare-adaptive), draws the README's Prototyping pictures with ssgen, times
 # the implementation's compile, runs tests/size.sh,
-# then writes examples/results/README.md from what they wrote (examples/results/render.py),
-# copies the plots and renders beside it, and refreshes the summary table of the top-level
-# README.md (between its "results-summary" markers). --quick runs `make bench QUICK=1` (fewer
-# sizes and seeds; the page then says so). Honours BUILD (default build).
+# runs the GPU tests for their counts, then writes examples/results/README.md from what they
+# wrote (examples/results/render.py, its summary table first) and copies the plots and renders
+# beside it. --quick runs `make bench QUICK=1` (fewer sizes and seeds; the page then says so).
+# Honours BUILD (default build).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 B=${BUILD:-build}
@@ -74,5 +74,7 @@ done
 for f in compare.png compare_crops.png errors.png; do
   [ -f "$B/render/$f" ] && cp "$B/render/$f" "$out/$f"
 done
-"$PY" "$out/render.py" "$B/bench" "$raw" "$out/README.md" README.md
-echo "wrote $out/README.md and the summary table of README.md" >&2
+"$B/ssgen" --list >"$raw/kinds.txt"
+if [ -x "$B/tests/test_gl" ]; then "$B/tests/test_gl" >"$raw/gltest.txt" 2>&1 || true; fi
+"$PY" "$out/render.py" "$B/bench" "$raw" "$out/README.md"
+echo "wrote $out/README.md" >&2

@@ -377,9 +377,9 @@ extern "C" {
     X(PJ,                  8, "pj",                PROGRESSIVE, pj,                 AT,    SEQ,  FLOAT, SS__MAX_N)   \
     X(PMJ,                 9, "pmj",               PROGRESSIVE, pmj,                BATCH, SEQ,  WORDS, SS__MAX_N)   \
     X(PMJ02,              10, "pmj02",             PROGRESSIVE, pmj02,              AT,    SEQ,  WORDS, SS__MAX_N)   \
-    X(POISSON,            11, "poisson",           BLUENOISE,   poisson,            BATCH, SET,  WORDS, SS__BN_NMAX) \
-    X(BRIDSON,            12, "bridson",           BLUENOISE,   bridson,            BATCH, SET,  WORDS, SS__BN_NMAX) \
-    X(DARTSTRAT,          13, "dartstrat",         BLUENOISE,   dartstrat,          BATCH, SET,  WORDS, SS__DS_NMAX) \
+    X(POISSON,            11, "poisson",           BLUENOISE,   poisson,            BATCH, SET,  WORDS, SS__PDISK_NMAX) \
+    X(BRIDSON,            12, "bridson",           BLUENOISE,   bridson,            BATCH, SET,  WORDS, SS__PDISK_NMAX) \
+    X(DARTSTRAT,          13, "dartstrat",         BLUENOISE,   dartstrat,          BATCH, SET,  WORDS, SS__DART_NMAX) \
     X(DARTSTRAT_JITTERED, 14, "dartstrat-jittered", BLUENOISE,  dartstrat_jittered, BATCH, SET,  WORDS, SS__MAX_N)   \
     X(PMJ02BN,            15, "pmj02bn",           PROGRESSIVE, pmj02bn,            BATCH, SEQ,  WORDS, SS__MAX_N)
 
@@ -854,7 +854,7 @@ SSDEF int ss_pmj02_at(uint32_t seed, uint32_t i, uint32_t out[2]);
    over the prefixes of 4, 16, ..., 4096 points (greedy energy descent, then a repair of close
    pairs); so every prefix of 2^m points is a (0,m,2)-net and the sequence is prefix-consistent.
    Batch only (no random access). Cost: a fixed optimisation of the first 4096 points whatever
-   n, then O(n); scratch of SS__BN02_BYTES + 3 = 102395 bytes for any n, from
+   n, then O(n); scratch of SS__PMJ02BN_BYTES + 3 = 102395 bytes for any n, from
    STRATSAMP_MALLOC or the caller (ss_pmj02bn_u32_scratch, any alignment, SS_ERR_ARG when too
    small; ss_pmj02bn_scratch_size returns 0 for n = 0, n > 2^31 - 1, and where size_t has 16
    bits, where both calls give SS_ERR_NOMEM). ss_sampler's pmj02bn patterns, one per pixel and
@@ -1417,8 +1417,8 @@ SS__INLINE int ss__fits(uint32_t n, size_t elem)
    the families' batch and random-access functions share. */
 #define SS__MAX_N 0x7fffffffu
 /* Poisson and Bridson (ss_poisson_radius, the grid), dartstrat (its lattice): their n */
-#define SS__BN_NMAX ((uint32_t)1 << 27)
-#define SS__DS_NMAX ((uint32_t)1 << 26)
+#define SS__PDISK_NMAX ((uint32_t)1 << 27)
+#define SS__DART_NMAX ((uint32_t)1 << 26)
 
 SS__INLINE int ss__args_batch(const void *xy, uint32_t n)
 {
@@ -2287,6 +2287,25 @@ typedef struct ss__smp_ops {
     void (*bn_avx2)(const ss_sampler *s, const uint32_t *c, uint32_t *o);
 #endif
 } ss__smp_ops;
+/* s->kc_: what a kind keeps of spp alone (its setup fills it), at these words */
+enum {
+    SS__KC_M = 0,   /* a grid's columns (jittered's nx, CMJ's m) */
+    SS__KC_N2 = 1,  /* CMJ's bands */
+    SS__KC_INV = 2, /* with SS__KC_ISH, j / m = (j * inv) >> ish for every j < 2^31 */
+    SS__KC_ISH = 3,
+    SS__KC_FX = 4,  /* a cell stepper (ss__fcell) of x, 10 words */
+    SS__KC_FY = 14, /* one of y */
+    SS__KC_PS = 24, /* CMJ's permutations P0, P1, P2: their masks */
+    SS__KC_PC = 25,
+    SS__KC_PD = 26,
+    SS__KC_KX = 27, /* CMJ: log2 of power-of-two cell grids (99: not a power of two) */
+    SS__KC_KY = 28,
+    SS__KC_LX = 29, /* jittered: log2 of a power-of-two grid's sides */
+    SS__KC_LY = 30
+};
+typedef char ss__kc_fits[sizeof(ss__fcell) <= 10u * sizeof(uint32_t) &&
+                         sizeof(((ss_sampler *)0)->kc_) > SS__KC_LY * sizeof(uint32_t) ? 1 : -1];
+
 #if SS__X86_AVX2
 #define SS__SMP_OPS_AVX2(consts, group, bn) , consts, group, bn
 #else
@@ -3289,21 +3308,21 @@ static int ss__at_random(uint32_t seed, uint32_t n, uint32_t i, uint32_t out[2])
 
 /* The words (asf = 0) or ss_generate's floats (asf = 1), in one pass; compiled twice where
    AVX2 may exist (8 lanes of 32-bit products instead of SSE2's emulated ones). */
-#define SS__RND_B SS__BLOCK(256u) /* points a block of the random loops */
+#define SS__RANDOM_BLOCK SS__BLOCK(256u) /* points a block of the random loops */
 SS__STEP void ss__random_run(uint32_t seed, uint32_t n, void *xy, unsigned asf)
 {
-    uint32_t kx = ss__key(seed, 0), ky = ss__key(seed, 1), i0, j, full = n & ~(SS__RND_B - 1u);
+    uint32_t kx = ss__key(seed, 0), ky = ss__key(seed, 1), i0, j, full = n & ~(SS__RANDOM_BLOCK - 1u);
     /* whole blocks of a fixed count (they vectorise), then the rest */
-    for (i0 = 0; i0 < full; i0 += SS__RND_B) {
+    for (i0 = 0; i0 < full; i0 += SS__RANDOM_BLOCK) {
         if (asf) {
             float *f = (float *)xy + 2u * (size_t)i0;
-            for (j = 0; j < SS__RND_B; ++j) {
+            for (j = 0; j < SS__RANDOM_BLOCK; ++j) {
                 f[2u * j] = ss__to_float(ss__rand(kx, i0 + j));
                 f[2u * j + 1u] = ss__to_float(ss__rand(ky, i0 + j));
             }
         } else {
             uint32_t *w = (uint32_t *)xy + 2u * (size_t)i0;
-            for (j = 0; j < SS__RND_B; ++j) {
+            for (j = 0; j < SS__RANDOM_BLOCK; ++j) {
                 w[2u * j] = ss__rand(kx, i0 + j);
                 w[2u * j + 1u] = ss__rand(ky, i0 + j);
             }
@@ -3377,7 +3396,7 @@ static void ss__smp_lanes_random(const ss_sampler *s, const uint32_t *c, const u
 }
 
 #if SS__X86_AVX2
-SS__AVX2 static int ss__smp_consts_avx2_random(const ss_sampler *s, uint32_t ps, uint32_t g0, uint32_t *c)
+SS__AVX2 static int ss__smp_consts_random_avx2(const ss_sampler *s, uint32_t ps, uint32_t g0, uint32_t *c)
 {
     __m256i d0, h0 = ss__smp_v_consts_base(ps, g0, 0, c, &d0);
     ss__smp_v_consts_rest(c, SS__SMP_NC_LESS, ss__v_key_h(h0, 0u), ss__v_key_h(h0, 1u),
@@ -3387,7 +3406,7 @@ SS__AVX2 static int ss__smp_consts_avx2_random(const ss_sampler *s, uint32_t ps,
 }
 
 /* IID: no permutation, every slot at the index itself */
-SS__SMP_BODY SS__AVX2 int ss__smp_gv_random(const ss_sampler *s, const uint32_t *c, uint32_t g0,
+SS__SMP_BODY SS__AVX2 int ss__smp_kernel_random_avx2(const ss_sampler *s, const uint32_t *c, uint32_t g0,
                                             uint32_t *o, float *of)
 {
     __m256i j = ss__v_u(s->pidx_);
@@ -3396,12 +3415,12 @@ SS__SMP_BODY SS__AVX2 int ss__smp_gv_random(const ss_sampler *s, const uint32_t 
                     ss__v_rand(ss__v_ld(c + 4u * SS__SMP_G), j));
     return 1;
 }
-SS__AVX2 static int ss__smp_group_avx2_random(const ss_sampler *s, const uint32_t *c, uint32_t g0,
+SS__AVX2 static int ss__smp_group_random_avx2(const ss_sampler *s, const uint32_t *c, uint32_t g0,
                                               uint32_t *o, float *of)
 {
-    return ss__smp_gv_random(s, c, g0, o, of);
+    return ss__smp_kernel_random_avx2(s, c, g0, o, of);
 }
-SS__SMP_FASTFILL(ss__smp_ff_random, ss__smp_gv_random, SS__SMP_NC_LESS, s, g0, cs, (void)0)
+SS__SMP_FASTFILL(ss__smp_ff_random, ss__smp_kernel_random_avx2, SS__SMP_NC_LESS, s, g0, cs, (void)0)
 #endif
 
 static void ss__smp_setup_random(ss_sampler *s)
@@ -3417,7 +3436,7 @@ static const ss__smp_ops *ss__smp_ops_random(void)
 {
     static const ss__smp_ops o = {SS__SMP_NC_LESS, ss__smp_setup_random, ss__smp_consts_random,
                                   ss__smp_lanes_random, 0, 0, 0, 0
-                                  SS__SMP_OPS_AVX2(ss__smp_consts_avx2_random, ss__smp_group_avx2_random, 0)};
+                                  SS__SMP_OPS_AVX2(ss__smp_consts_random_avx2, ss__smp_group_random_avx2, 0)};
     return &o;
 }
 #endif
@@ -3438,7 +3457,7 @@ static const ss__smp_ops *ss__smp_ops_random(void)
    <= 2^24: jittered and N-rooks on every axis of at most 2^24 cells; multi-jittered and CMJ
    for n <= 2^24 (for larger n they place points in 2^-32-grid sub-cells, so a float rounding
    may leave even a coarse cell). Every coordinate is in [0,1) in every output type.
-   Speed: the batch loops work in blocks of SS__ST_B points (256 on 64-bit targets, 16 on
+   Speed: the batch loops work in blocks of SS__STRAT_BLOCK points (256 on 64-bit targets, 16 on
    the others: STRATSAMP_BLOCK) with fixed-count inner loops that compilers vectorise (about
    40 bytes of stack a point of the block); power-of-two cell counts take the
    top bits directly (same bits).
@@ -3452,7 +3471,7 @@ static const ss__smp_ops *ss__smp_ops_random(void)
      ss_jittered_grid(n): the most square nx * ny = n with nx >= ny; a prime n gives n x 1
      (then it is only 1D-stratified in x: n columns, one row). Random access: ss_jittered_at,
      O(1) (through ss_generate's table, O(sqrt n) for the factorisation). Cost: O(n), two
-     hash draws and two products per point; the cell bounds of a chunk of SS__ST_B columns
+     hash draws and two products per point; the cell bounds of a chunk of SS__STRAT_BLOCK columns
      are stepped once (no division per point) and serve every row; no memory.
 
    N-ROOKS / Latin hypercube. McKay, M. D., Beckman, R. J., Conover, W. J., "A comparison of
@@ -3519,9 +3538,9 @@ static const ss__smp_ops *ss__smp_ops_random(void)
 #define SS__DIM_MJ 0x30u
 #define SS__DIM_CMJ 0x40u
 
-/* Block loops: the hot loops run over local arrays of SS__ST_B entries and a fixed count, which
+/* Block loops: the hot loops run over local arrays of SS__STRAT_BLOCK entries and a fixed count, which
    compilers vectorise at -O2; a partial block computes a few values that are not copied out. */
-#define SS__ST_B SS__BLOCK(256u)
+#define SS__STRAT_BLOCK SS__BLOCK(256u)
 
 /* o[2j + odd] = ss__fcell_point(f, c[j], r[j]) for j < cnt; for m = 2^k the same bits are
    the cell's top k bits and the draw's top 32 - k. */
@@ -3531,7 +3550,7 @@ SS__INLINE void ss__fcell_block(const ss__fcell *f, const uint32_t *c, const uin
     uint32_t j;
     if (f->k < 32u) {
         unsigned k = f->k, up = 32u - f->k;
-        for (j = 0; j < SS__ST_B; ++j)
+        for (j = 0; j < SS__STRAT_BLOCK; ++j)
             o[2u * j + odd] = (uint32_t)((uint64_t)c[j] << up) + (r[j] >> k);
     } else {
         ss__fcell g = *f; /* a local copy: o may alias *f as far as the compiler knows */
@@ -3539,7 +3558,7 @@ SS__INLINE void ss__fcell_block(const ss__fcell *f, const uint32_t *c, const uin
     }
 }
 
-/* v[j] = ss__permute(q, i0 + j) for j < SS__ST_B: the first round for the whole block in a
+/* v[j] = ss__permute(q, i0 + j) for j < SS__STRAT_BLOCK: the first round for the whole block in a
    fixed-count loop, then the walks of the few that need one. Indices at or past l (a partial
    block) are replaced by 0 (an index outside [0, l) could walk a cycle that never enters
    [0, l)); their values are not used. */
@@ -3547,15 +3566,15 @@ SS__INLINE void ss__permute_block(const ss__perm *q, uint32_t i0, uint32_t *v)
 {
     /* the fields in locals: v may alias *q as far as the compiler knows */
     uint32_t j, walk = 0, l = q->l, w = q->w, p = q->p, add = q->add;
-    for (j = 0; j < SS__ST_B; ++j) {
+    for (j = 0; j < SS__STRAT_BLOCK; ++j) {
         uint32_t i = i0 + j < l ? i0 + j : 0u;
         v[j] = ss__perm_round(i, w, p);
         walk |= (uint32_t)(v[j] >= l);
     }
     if (walk)
-        for (j = 0; j < SS__ST_B; ++j)
+        for (j = 0; j < SS__STRAT_BLOCK; ++j)
             while (v[j] >= l) v[j] = ss__perm_round(v[j], w, p);
-    for (j = 0; j < SS__ST_B; ++j) {
+    for (j = 0; j < SS__STRAT_BLOCK; ++j) {
         uint32_t t = v[j] + add;
         v[j] = t >= l ? t - l : t;
     }
@@ -3579,7 +3598,7 @@ SS__INLINE uint32_t ss__mulw(uint32_t r, uint32_t w, uint32_t full)
     return (uint32_t)(((uint64_t)r * w) >> 32) + (r & full);
 }
 
-/* Grids narrower than a block (nx < SS__ST_B): blocks of SS__ST_B consecutive points; the
+/* Grids narrower than a block (nx < SS__STRAT_BLOCK): blocks of SS__STRAT_BLOCK consecutive points; the
    bounds of all nx columns in a table, each lane's row bounds stepped as the rows go by.
    asf: write ss_generate's floats instead of the words (each block converted in place). */
 static int ss__jit_fill_narrow(uint32_t seed, uint32_t nx, uint32_t ny, void *xy, unsigned asf)
@@ -3587,8 +3606,8 @@ static int ss__jit_fill_narrow(uint32_t seed, uint32_t nx, uint32_t ny, void *xy
     uint32_t kx = ss__key(seed, SS__DIM_JIT + 0u), ky = ss__key(seed, SS__DIM_JIT + 1u);
     uint32_t n = nx * ny, i0, j, cx = 0;
     uint32_t fullx = nx == 1u ? ~(uint32_t)0 : 0u, fully = ny == 1u ? ~(uint32_t)0 : 0u;
-    uint32_t tlo[SS__ST_B], tw[SS__ST_B], xlo[SS__ST_B], xw[SS__ST_B], ylo[SS__ST_B];
-    uint32_t yw[SS__ST_B], rx[SS__ST_B], ry[SS__ST_B], o[2u * SS__ST_B], y0, w0;
+    uint32_t tlo[SS__STRAT_BLOCK], tw[SS__STRAT_BLOCK], xlo[SS__STRAT_BLOCK], xw[SS__STRAT_BLOCK], ylo[SS__STRAT_BLOCK];
+    uint32_t yw[SS__STRAT_BLOCK], rx[SS__STRAT_BLOCK], ry[SS__STRAT_BLOCK], o[2u * SS__STRAT_BLOCK], y0, w0;
     unsigned char *buf = (unsigned char *)xy;
     uint64_t q = 0, r = 0, l;
     ss__fcell fx, fy;
@@ -3605,8 +3624,8 @@ static int ss__jit_fill_narrow(uint32_t seed, uint32_t nx, uint32_t ny, void *xy
     ss__fcell_step(&fy, &q, &r);
     y0 = (uint32_t)l;
     w0 = (uint32_t)(ss__fcell_hi(q, r) - l);
-    for (i0 = 0; i0 < n; i0 += SS__ST_B) {
-        uint32_t cnt = n - i0 < SS__ST_B ? n - i0 : SS__ST_B;
+    for (i0 = 0; i0 < n; i0 += SS__STRAT_BLOCK) {
+        uint32_t cnt = n - i0 < SS__STRAT_BLOCK ? n - i0 : SS__STRAT_BLOCK;
         for (j = 0; j < cnt; ++j) {
             xlo[j] = tlo[cx];
             xw[j] = tw[cx];
@@ -3620,22 +3639,22 @@ static int ss__jit_fill_narrow(uint32_t seed, uint32_t nx, uint32_t ny, void *xy
                 w0 = (uint32_t)(ss__fcell_hi(q, r) - l);
             }
         }
-        for (; j < SS__ST_B; ++j) xlo[j] = xw[j] = ylo[j] = yw[j] = 0;
-        for (j = 0; j < SS__ST_B; ++j) {
+        for (; j < SS__STRAT_BLOCK; ++j) xlo[j] = xw[j] = ylo[j] = yw[j] = 0;
+        for (j = 0; j < SS__STRAT_BLOCK; ++j) {
             rx[j] = ss__rand(kx, i0 + j);
             ry[j] = ss__rand(ky, i0 + j);
         }
-        for (j = 0; j < SS__ST_B; ++j) {
+        for (j = 0; j < SS__STRAT_BLOCK; ++j) {
             o[2u * j] = xlo[j] + ss__mulw(rx[j], xw[j], fullx);
             o[2u * j + 1u] = ylo[j] + ss__mulw(ry[j], yw[j], fully);
         }
-        if (asf) ss__words_to_float(o, 2u * SS__ST_B);
+        if (asf) ss__words_to_float(o, 2u * SS__STRAT_BLOCK);
         STRATSAMP_MEMCPY(buf + 8u * (size_t)i0, o, 8u * (size_t)cnt);
     }
     return (int)n;
 }
 
-/* Power-of-two grids, nx >= SS__ST_B (so nx is a multiple of the block): row by row, the
+/* Power-of-two grids, nx >= SS__STRAT_BLOCK (so nx is a multiple of the block): row by row, the
    buffer written in order, a cell's bounds its index shifted (ss__cell_point's bits), blocks
    of a fixed count (they vectorise); asf: the floats straight into the buffer. Compiled twice
    where AVX2 may exist (8 lanes of 32-bit products instead of SSE2's emulated ones). */
@@ -3644,17 +3663,17 @@ SS__STEP void ss__jit_pow2_run(uint32_t seed, uint32_t nx, uint32_t ny, uint32_t
 {
     uint32_t kx = ss__key(seed, SS__DIM_JIT + 0u), ky = ss__key(seed, SS__DIM_JIT + 1u);
     uint32_t p0, j, n = nx * ny, upx = 32u - lx, upy = ly ? 32u - ly : 0u; /* ly = 0: one row */
-    for (p0 = 0; p0 < n; p0 += SS__ST_B) {
+    for (p0 = 0; p0 < n; p0 += SS__STRAT_BLOCK) {
         uint32_t cy = p0 >> lx, x0 = p0 & (nx - 1u), ylo = cy << upy;
         if (asf) {
             float *f = (float *)xy + 2u * (size_t)p0;
-            for (j = 0; j < SS__ST_B; ++j) {
+            for (j = 0; j < SS__STRAT_BLOCK; ++j) {
                 f[2u * j] = ss__to_float(((x0 + j) << upx) + (ss__rand(kx, p0 + j) >> lx));
                 f[2u * j + 1u] = ss__to_float(ylo + (ss__rand(ky, p0 + j) >> ly));
             }
         } else {
             uint32_t *w = (uint32_t *)xy + 2u * (size_t)p0;
-            for (j = 0; j < SS__ST_B; ++j) {
+            for (j = 0; j < SS__STRAT_BLOCK; ++j) {
                 w[2u * j] = ((x0 + j) << upx) + (ss__rand(kx, p0 + j) >> lx);
                 w[2u * j + 1u] = ylo + (ss__rand(ky, p0 + j) >> ly);
             }
@@ -3667,7 +3686,7 @@ SS__TWICE(ss__jit_fill_pow2, ss__jit_pow2_run,
            unsigned asf),
           (seed, nx, ny, lx, ly, xy, asf))
 
-/* Column-chunk major: the bounds of SS__ST_B columns are stepped once (as ss__fcell_step, so
+/* Column-chunk major: the bounds of SS__STRAT_BLOCK columns are stepped once (as ss__fcell_step, so
    the bits are ss__cell_point's) and serve every row; each row of the chunk is one block
    (a partial chunk wastes less than one block per row: at most as much work again). */
 static int ss__jit_fill(uint32_t seed, uint32_t nx, uint32_t ny, void *xy, unsigned asf)
@@ -3675,18 +3694,18 @@ static int ss__jit_fill(uint32_t seed, uint32_t nx, uint32_t ny, void *xy, unsig
     uint32_t kx = ss__key(seed, SS__DIM_JIT + 0u), ky = ss__key(seed, SS__DIM_JIT + 1u);
     uint32_t c0, cy, j;
     uint32_t fullx = nx == 1u ? ~(uint32_t)0 : 0u, fully = ny == 1u ? ~(uint32_t)0 : 0u;
-    uint32_t lo[SS__ST_B], w[SS__ST_B], rx[SS__ST_B], ry[SS__ST_B], o[2u * SS__ST_B];
+    uint32_t lo[SS__STRAT_BLOCK], w[SS__STRAT_BLOCK], rx[SS__STRAT_BLOCK], ry[SS__STRAT_BLOCK], o[2u * SS__STRAT_BLOCK];
     unsigned char *buf = (unsigned char *)xy;
     ss__fcell fx, fy;
-    if (nx < SS__ST_B) return ss__jit_fill_narrow(seed, nx, ny, xy, asf);
+    if (nx < SS__STRAT_BLOCK) return ss__jit_fill_narrow(seed, nx, ny, xy, asf);
     ss__fcell_init(&fx, nx);
     ss__fcell_init(&fy, ny);
     if (fx.k < 32u && fy.k < 32u) {
         ss__jit_fill_pow2(seed, nx, ny, fx.k, fy.k, xy, asf);
         return (int)(nx * ny);
     }
-    for (c0 = 0; c0 < nx; c0 += SS__ST_B) {
-        uint32_t cnt = nx - c0 < SS__ST_B ? nx - c0 : SS__ST_B;
+    for (c0 = 0; c0 < nx; c0 += SS__STRAT_BLOCK) {
+        uint32_t cnt = nx - c0 < SS__STRAT_BLOCK ? nx - c0 : SS__STRAT_BLOCK;
         uint64_t q, r, yq = 0, yr = 0;
         q = ss__fcell_div(&fx, c0, &r);
         for (j = 0; j < cnt; ++j) {
@@ -3695,26 +3714,26 @@ static int ss__jit_fill(uint32_t seed, uint32_t nx, uint32_t ny, void *xy, unsig
             lo[j] = (uint32_t)l;
             w[j] = (uint32_t)(ss__fcell_hi(q, r) - l);
         }
-        for (; j < SS__ST_B; ++j) lo[j] = w[j] = 0;
+        for (; j < SS__STRAT_BLOCK; ++j) lo[j] = w[j] = 0;
         for (cy = 0; cy < ny; ++cy) {
             uint64_t yl = ss__fcell_lo(&fy, yq, yr);
             uint32_t ylo = (uint32_t)yl, yw, p0 = cy * nx + c0;
             ss__fcell_step(&fy, &yq, &yr);
             yw = (uint32_t)(ss__fcell_hi(yq, yr) - yl);
-            for (j = 0; j < SS__ST_B; ++j) {
+            for (j = 0; j < SS__STRAT_BLOCK; ++j) {
                 rx[j] = ss__rand(kx, p0 + j);
                 ry[j] = ss__rand(ky, p0 + j);
             }
             /* a power-of-two count 2^k: the width is 2^(32-k), the product a shift */
             if (fx.k < 32u)
-                for (j = 0; j < SS__ST_B; ++j) o[2u * j] = lo[j] + (rx[j] >> fx.k);
+                for (j = 0; j < SS__STRAT_BLOCK; ++j) o[2u * j] = lo[j] + (rx[j] >> fx.k);
             else
-                for (j = 0; j < SS__ST_B; ++j) o[2u * j] = lo[j] + ss__mulw(rx[j], w[j], fullx);
+                for (j = 0; j < SS__STRAT_BLOCK; ++j) o[2u * j] = lo[j] + ss__mulw(rx[j], w[j], fullx);
             if (fy.k < 32u)
-                for (j = 0; j < SS__ST_B; ++j) o[2u * j + 1u] = ylo + (ry[j] >> fy.k);
+                for (j = 0; j < SS__STRAT_BLOCK; ++j) o[2u * j + 1u] = ylo + (ry[j] >> fy.k);
             else
-                for (j = 0; j < SS__ST_B; ++j) o[2u * j + 1u] = ylo + ss__mulw(ry[j], yw, fully);
-            if (asf) ss__words_to_float(o, 2u * SS__ST_B);
+                for (j = 0; j < SS__STRAT_BLOCK; ++j) o[2u * j + 1u] = ylo + ss__mulw(ry[j], yw, fully);
+            if (asf) ss__words_to_float(o, 2u * SS__STRAT_BLOCK);
             STRATSAMP_MEMCPY(buf + 8u * (size_t)p0, o, 8u * (size_t)cnt);
         }
     }
@@ -3798,14 +3817,14 @@ SS__INLINE void ss__nrooks_point(const ss__nrooks *g, uint32_t i, uint32_t out[2
 static int ss__gen_nrooks(uint32_t seed, uint32_t n, void *xy)
 {
     ss__nrooks g;
-    uint32_t i0, j, cx[SS__ST_B], cy[SS__ST_B], rx[SS__ST_B], ry[SS__ST_B], o[2u * SS__ST_B];
+    uint32_t i0, j, cx[SS__STRAT_BLOCK], cy[SS__STRAT_BLOCK], rx[SS__STRAT_BLOCK], ry[SS__STRAT_BLOCK], o[2u * SS__STRAT_BLOCK];
     unsigned char *buf = (unsigned char *)xy;
     ss__nrooks_init(&g, seed, n);
-    for (i0 = 0; i0 < n; i0 += SS__ST_B) {
-        uint32_t cnt = n - i0 < SS__ST_B ? n - i0 : SS__ST_B;
+    for (i0 = 0; i0 < n; i0 += SS__STRAT_BLOCK) {
+        uint32_t cnt = n - i0 < SS__STRAT_BLOCK ? n - i0 : SS__STRAT_BLOCK;
         ss__permute_block(&g.px, i0, cx);
         ss__permute_block(&g.py, i0, cy);
-        for (j = 0; j < SS__ST_B; ++j) {
+        for (j = 0; j < SS__STRAT_BLOCK; ++j) {
             rx[j] = ss__rand(g.kx, i0 + j);
             ry[j] = ss__rand(g.ky, i0 + j);
         }
@@ -3942,7 +3961,7 @@ SS__INLINE void ss__cmj_point(const ss__cmj *g, uint32_t i, uint32_t out[2])
 static int ss__gen_cmj(uint32_t seed, uint32_t n, void *xy)
 {
     ss__cmj g;
-    uint32_t i0, j, *tab, s[SS__ST_B], c[SS__ST_B], rx[SS__ST_B], ry[SS__ST_B], o[2u * SS__ST_B];
+    uint32_t i0, j, *tab, s[SS__STRAT_BLOCK], c[SS__STRAT_BLOCK], rx[SS__STRAT_BLOCK], ry[SS__STRAT_BLOCK], o[2u * SS__STRAT_BLOCK];
     unsigned char *buf = (unsigned char *)xy;
     ss__cmj_init(&g, seed, n);
     tab = (uint32_t *)ss__alloc(sizeof(uint32_t) * ((uint64_t)g.m + g.n2));
@@ -3950,22 +3969,22 @@ static int ss__gen_cmj(uint32_t seed, uint32_t n, void *xy)
         for (j = 0; j < g.m; ++j) tab[j] = ss__permute(&g.pc, j) * g.n2;
         for (j = 0; j < g.n2; ++j) tab[g.m + j] = ss__permute(&g.pd, j);
     }
-    for (i0 = 0; i0 < n; i0 += SS__ST_B) {
-        uint32_t cnt = n - i0 < SS__ST_B ? n - i0 : SS__ST_B;
+    for (i0 = 0; i0 < n; i0 += SS__STRAT_BLOCK) {
+        uint32_t cnt = n - i0 < SS__STRAT_BLOCK ? n - i0 : SS__STRAT_BLOCK;
         ss__permute_block(&g.ps, i0, s);
         if (tab) {
             const uint32_t *td = tab + g.m;
-            for (j = 0; j < SS__ST_B; ++j) {
+            for (j = 0; j < SS__STRAT_BLOCK; ++j) {
                 uint32_t b = (uint32_t)(((uint64_t)s[j] * g.inv) >> g.ish);
                 c[j] = tab[s[j] - b * g.m] + td[b];
             }
         } else {
-            for (j = 0; j < SS__ST_B; ++j) {
+            for (j = 0; j < SS__STRAT_BLOCK; ++j) {
                 uint32_t b = (uint32_t)(((uint64_t)s[j] * g.inv) >> g.ish);
                 c[j] = ss__permute(&g.pc, s[j] - b * g.m) * g.n2 + ss__permute(&g.pd, b);
             }
         }
-        for (j = 0; j < SS__ST_B; ++j) {
+        for (j = 0; j < SS__STRAT_BLOCK; ++j) {
             rx[j] = ss__rand(g.kx, s[j]);
             ry[j] = ss__rand(g.ky, s[j]);
         }
@@ -4003,13 +4022,13 @@ SSDEF int ss_cmj_at(uint32_t seed, uint32_t n, uint32_t i, uint32_t out[2])
 #ifndef STRATSAMP_NO_SAMPLER
 /* >>sampler-stratified ------------------------------------------------------------------------
    The renderer sampler's kernels of the stratified family (see ss__smp_ops): s->kc_ holds what
-   spp alone decides (the grid, its cell steppers, ss__fcell at kc_[4..13] and kc_[14..23], and
-   its divisor); rows 3 and on the slot's keys (and a permutation's rotations, key % l), as
+   spp alone decides (the grid, its cell steppers and its divisor, at the SS__KC_ indices);
+   rows 3 and on the slot's keys (and a permutation's rotations, key % l), as
    ss__at_<fn> derives them.
    ------------------------------------------------------------------------------------------- */
 
-/* Jittered: rows 3, 4 the jitter keys; kc_ the grid nx x ny (kc_[0], its divisor kc_[2..3],
-   kc_[29..30] log2 of a power-of-two grid) and its two cell steppers. */
+/* Jittered: rows 3, 4 the jitter keys; kc_ the grid nx x ny (nx at SS__KC_M with its divisor,
+   SS__KC_LX, SS__KC_LY log2 of a power-of-two grid) and its two cell steppers. */
 static void ss__smp_setup_jittered(ss_sampler *s);
 static void ss__smp_consts_jittered(const ss_sampler *s, uint32_t *c)
 {
@@ -4022,9 +4041,9 @@ static void ss__smp_consts_jittered(const ss_sampler *s, uint32_t *c)
 static void ss__smp_lanes_jittered(const ss_sampler *s, const uint32_t *c, const uint32_t *j, uint32_t *o)
 {
     ss__fcell fx, fy;
-    uint32_t nx = s->kc_[0], inv = s->kc_[2], ish = s->kc_[3], l;
-    STRATSAMP_MEMCPY(&fx, s->kc_ + 4, sizeof fx);
-    STRATSAMP_MEMCPY(&fy, s->kc_ + 14, sizeof fy);
+    uint32_t nx = s->kc_[SS__KC_M], inv = s->kc_[SS__KC_INV], ish = s->kc_[SS__KC_ISH], l;
+    STRATSAMP_MEMCPY(&fx, s->kc_ + SS__KC_FX, sizeof fx);
+    STRATSAMP_MEMCPY(&fy, s->kc_ + SS__KC_FY, sizeof fy);
     for (l = 0; l < SS__SMP_G; ++l) {
         uint32_t cy = (uint32_t)(((uint64_t)j[l] * inv) >> ish), cx = j[l] - cy * nx;
         o[2u * l] = ss__fcell_point(&fx, cx, ss__rand(c[3u * SS__SMP_G + l], j[l]));
@@ -4034,7 +4053,7 @@ static void ss__smp_lanes_jittered(const ss_sampler *s, const uint32_t *c, const
 
 #if SS__X86_AVX2
 /* (a power-of-two spp, where the rotation p % spp is a mask) */
-SS__AVX2 static int ss__smp_consts_avx2_jittered(const ss_sampler *s, uint32_t ps, uint32_t g0, uint32_t *c)
+SS__AVX2 static int ss__smp_consts_jittered_avx2(const ss_sampler *s, uint32_t ps, uint32_t g0, uint32_t *c)
 {
     __m256i d0, h0, c1;
     if (s->spp_ < 2u || (s->spp_ & (s->spp_ - 1u)) != 0u) return 0;
@@ -4067,10 +4086,10 @@ SS__AVX2 static void ss__smp_ptab_make(ss_sampler *s, uint32_t *c, uint32_t g0)
 
 /* A power-of-two spp (grid 2^kx x 2^ky: cells are the top bits): the slot's Kensler
    permutation lane by lane, or its entry in the group's table of orders once made */
-SS__SMP_BODY SS__AVX2 int ss__smp_gv_jittered(const ss_sampler *s, const uint32_t *c, uint32_t g0,
+SS__SMP_BODY SS__AVX2 int ss__smp_kernel_jittered_avx2(const ss_sampler *s, const uint32_t *c, uint32_t g0,
                                               uint32_t *o, float *of)
 {
-    uint32_t nx = s->kc_[0], kx = s->kc_[29], ky = s->kc_[30];
+    uint32_t nx = s->kc_[SS__KC_M], kx = s->kc_[SS__KC_LX], ky = s->kc_[SS__KC_LY];
     __m256i j, cx, cy, rx, ry;
     if (s->spp_ < 2u || (s->spp_ & (s->spp_ - 1u)) != 0u) {
         ss__smp_at_group_plain(s, c, g0, o);
@@ -4090,13 +4109,13 @@ SS__SMP_BODY SS__AVX2 int ss__smp_gv_jittered(const ss_sampler *s, const uint32_
                     _mm256_add_epi32(ss__v_sll(cy, 32u - ky), ss__v_srl(ry, ky)));
     return 1;
 }
-SS__AVX2 static int ss__smp_group_avx2_jittered(const ss_sampler *s, const uint32_t *c, uint32_t g0,
+SS__AVX2 static int ss__smp_group_jittered_avx2(const ss_sampler *s, const uint32_t *c, uint32_t g0,
                                                 uint32_t *o, float *of)
 {
-    return ss__smp_gv_jittered(s, c, g0, o, of);
+    return ss__smp_kernel_jittered_avx2(s, c, g0, o, of);
 }
 /* (its orders made ahead, when they are due) */
-SS__SMP_FASTFILL(ss__smp_ff_jittered, ss__smp_gv_jittered, SS__SMP_NC_LESS, s, g0, cs,
+SS__SMP_FASTFILL(ss__smp_ff_jittered, ss__smp_kernel_jittered_avx2, SS__SMP_NC_LESS, s, g0, cs,
                  if (s->ptab_ && ss__smp_due(s, ss__smp_ptab_made(cs), g0)) ss__smp_ptab_make(s, cs, g0))
 #endif
 
@@ -4106,12 +4125,12 @@ static void ss__smp_setup_jittered(ss_sampler *s)
     uint32_t nx, ny;
     ss__grid(s->spp_, &nx, &ny);
     ss__smp_divisor(nx, s->kc_);
-    s->kc_[29] = ss__log2_floor(nx); /* for a power-of-two grid (the AVX2 kernel's) */
-    s->kc_[30] = ss__log2_floor(ny);
+    s->kc_[SS__KC_LX] = ss__log2_floor(nx); /* for a power-of-two grid (the AVX2 kernel's) */
+    s->kc_[SS__KC_LY] = ss__log2_floor(ny);
     ss__fcell_init(&f, nx);
-    STRATSAMP_MEMCPY(s->kc_ + 4, &f, sizeof f);
+    STRATSAMP_MEMCPY(s->kc_ + SS__KC_FX, &f, sizeof f);
     ss__fcell_init(&f, ny);
-    STRATSAMP_MEMCPY(s->kc_ + 14, &f, sizeof f);
+    STRATSAMP_MEMCPY(s->kc_ + SS__KC_FY, &f, sizeof f);
 #if SS__X86_AVX2
     if (ss__smp_fast_ok(s) && s->spp_ > 1u) s->ff_ = ss__smp_ff_jittered;
 #endif
@@ -4121,17 +4140,17 @@ static const ss__smp_ops *ss__smp_ops_jittered(void)
 {
     static const ss__smp_ops o = {SS__SMP_NC_LESS, ss__smp_setup_jittered, ss__smp_consts_jittered,
                                   ss__smp_lanes_jittered, 0, 0, 0, 1
-                                  SS__SMP_OPS_AVX2(ss__smp_consts_avx2_jittered, ss__smp_group_avx2_jittered, 0)};
+                                  SS__SMP_OPS_AVX2(ss__smp_consts_jittered_avx2, ss__smp_group_jittered_avx2, 0)};
     return &o;
 }
 
 /* N-rooks: rows 3, 4 the permutations' keys, 5, 6 their rotations, 7, 8 the jitter keys;
-   kc_[4..13] the 1/spp cell stepper. */
+   kc_'s SS__KC_FX the 1/spp cell stepper. */
 static void ss__smp_setup_nrooks(ss_sampler *s)
 {
     ss__fcell f;
     ss__fcell_init(&f, s->spp_);
-    STRATSAMP_MEMCPY(s->kc_ + 4, &f, sizeof f);
+    STRATSAMP_MEMCPY(s->kc_ + SS__KC_FX, &f, sizeof f);
 }
 
 static void ss__smp_consts_nrooks(const ss_sampler *s, uint32_t *c)
@@ -4151,7 +4170,7 @@ static void ss__smp_lanes_nrooks(const ss_sampler *s, const uint32_t *c, const u
     ss__fcell f;
     ss__perm px, py;
     uint32_t l;
-    STRATSAMP_MEMCPY(&f, s->kc_ + 4, sizeof f);
+    STRATSAMP_MEMCPY(&f, s->kc_ + SS__KC_FX, sizeof f);
     px.l = py.l = s->spp_;
     px.w = py.w = s->pw_;
     for (l = 0; l < SS__SMP_G; ++l) {
@@ -4175,8 +4194,8 @@ SS__SMP_BATCH_OPS(mj, 0)
 
 /* CMJ (SHUF: its own point permutation P0 is the order, rows 1, 2): rows 3, 4 P1's key and
    rotation, 5, 6 P2's, 7, 8 the jitter keys; kc_ the spp-dependent part of ss__cmj_init
-   (m, n2, the divisor, the cell steppers, the permutations' masks; kc_[27..28] log2 of
-   power-of-two cell grids, 99 otherwise). */
+   (m, n2, the divisor, the cell steppers, the permutations' masks; SS__KC_KX, SS__KC_KY log2
+   of power-of-two cell grids, 99 otherwise). */
 static void ss__smp_consts_cmj(const ss_sampler *s, uint32_t *c)
 {
     uint32_t c0 = c[0], c1 = ss__key(c0, SS__DIM_CMJ + 2u), c3 = ss__key(c0, SS__DIM_CMJ + 3u);
@@ -4184,9 +4203,9 @@ static void ss__smp_consts_cmj(const ss_sampler *s, uint32_t *c)
     c[SS__SMP_G] = c1;
     c[2u * SS__SMP_G] = c1 % s->spp_;
     c[3u * SS__SMP_G] = c3;
-    c[4u * SS__SMP_G] = c3 % s->kc_[0];
+    c[4u * SS__SMP_G] = c3 % s->kc_[SS__KC_M];
     c[5u * SS__SMP_G] = c5;
-    c[6u * SS__SMP_G] = c5 % s->kc_[1];
+    c[6u * SS__SMP_G] = c5 % s->kc_[SS__KC_N2];
     c[7u * SS__SMP_G] = ss__key(c0, SS__DIM_CMJ + 0u);
     c[8u * SS__SMP_G] = ss__key(c0, SS__DIM_CMJ + 1u);
 }
@@ -4196,18 +4215,18 @@ static void ss__smp_lanes_cmj(const ss_sampler *s, const uint32_t *c, const uint
 {
     ss__cmj g;
     uint32_t l;
-    g.m = s->kc_[0];
-    g.n2 = s->kc_[1];
-    g.inv = s->kc_[2];
-    g.ish = s->kc_[3];
-    STRATSAMP_MEMCPY(&g.fx, s->kc_ + 4, sizeof g.fx);
-    STRATSAMP_MEMCPY(&g.fy, s->kc_ + 14, sizeof g.fy);
+    g.m = s->kc_[SS__KC_M];
+    g.n2 = s->kc_[SS__KC_N2];
+    g.inv = s->kc_[SS__KC_INV];
+    g.ish = s->kc_[SS__KC_ISH];
+    STRATSAMP_MEMCPY(&g.fx, s->kc_ + SS__KC_FX, sizeof g.fx);
+    STRATSAMP_MEMCPY(&g.fy, s->kc_ + SS__KC_FY, sizeof g.fy);
     g.ps.l = s->spp_;
     g.pc.l = g.m;
     g.pd.l = g.n2;
-    g.ps.w = s->kc_[24];
-    g.pc.w = s->kc_[25];
-    g.pd.w = s->kc_[26];
+    g.ps.w = s->kc_[SS__KC_PS];
+    g.pc.w = s->kc_[SS__KC_PC];
+    g.pd.w = s->kc_[SS__KC_PD];
     for (l = 0; l < SS__SMP_G; ++l) {
         g.ps.p = c[SS__SMP_G + l];
         g.ps.add = c[2u * SS__SMP_G + l];
@@ -4224,26 +4243,26 @@ static void ss__smp_lanes_cmj(const ss_sampler *s, const uint32_t *c, const uint
 #if SS__X86_AVX2
 /* Both cell grids of power-of-two size: P0, then s / m, s % m through P1 and P2 (kc_ as set
    up), the cells the top bits */
-SS__SMP_BODY SS__AVX2 int ss__smp_gv_cmj(const ss_sampler *s, const uint32_t *c, uint32_t g0,
+SS__SMP_BODY SS__AVX2 int ss__smp_kernel_cmj_avx2(const ss_sampler *s, const uint32_t *c, uint32_t g0,
                                          uint32_t *o, float *of)
 {
-    uint32_t cm = s->kc_[0], cn2 = s->kc_[1], kfx = s->kc_[27], kfy = s->kc_[28];
-    __m256i inv = ss__v_u(s->kc_[2]), j, sv, b, a, cc, d, lo, hi;
-    __m128i ish = _mm_cvtsi32_si128((int)s->kc_[3]);
+    uint32_t cm = s->kc_[SS__KC_M], cn2 = s->kc_[SS__KC_N2], kfx = s->kc_[SS__KC_KX], kfy = s->kc_[SS__KC_KY];
+    __m256i inv = ss__v_u(s->kc_[SS__KC_INV]), j, sv, b, a, cc, d, lo, hi;
+    __m128i ish = _mm_cvtsi32_si128((int)s->kc_[SS__KC_ISH]);
     if (kfx >= 32u || kfy >= 32u) {
         ss__smp_at_group_plain(s, c, g0, o);
         return 0;
     }
     j = ss__smp_v_slot0(s, ss__v_u(s->pidx_), g0);
-    sv = ss__v_permute(j, s->kc_[24], ss__v_ld(c + SS__SMP_G), ss__v_ld(c + 2u * SS__SMP_G),
+    sv = ss__v_permute(j, s->kc_[SS__KC_PS], ss__v_ld(c + SS__SMP_G), ss__v_ld(c + 2u * SS__SMP_G),
                        s->spp_);
     /* b = (s * inv) >> ish per lane: the even lanes' 64-bit products, then the odd ones' */
     lo = _mm256_srl_epi64(_mm256_mul_epu32(sv, inv), ish);
     hi = _mm256_srl_epi64(_mm256_mul_epu32(_mm256_srli_epi64(sv, 32), inv), ish);
     b = _mm256_blend_epi32(lo, _mm256_slli_epi64(hi, 32), 0xaa);
     a = _mm256_sub_epi32(sv, _mm256_mullo_epi32(b, ss__v_u(cm)));
-    cc = ss__v_permute(a, s->kc_[25], ss__v_ld(c + 3u * SS__SMP_G), ss__v_ld(c + 4u * SS__SMP_G), cm);
-    d = ss__v_permute(b, s->kc_[26], ss__v_ld(c + 5u * SS__SMP_G), ss__v_ld(c + 6u * SS__SMP_G), cn2);
+    cc = ss__v_permute(a, s->kc_[SS__KC_PC], ss__v_ld(c + 3u * SS__SMP_G), ss__v_ld(c + 4u * SS__SMP_G), cm);
+    d = ss__v_permute(b, s->kc_[SS__KC_PD], ss__v_ld(c + 5u * SS__SMP_G), ss__v_ld(c + 6u * SS__SMP_G), cn2);
     cc = _mm256_add_epi32(_mm256_mullo_epi32(cc, ss__v_u(cn2)), d);
     /* ss__fcell_point on grids of 2^k cells: the cell's top k bits, the draw's top 32 - k */
     ss__v_store_xyf(o, of,
@@ -4253,31 +4272,31 @@ SS__SMP_BODY SS__AVX2 int ss__smp_gv_cmj(const ss_sampler *s, const uint32_t *c,
                                      ss__v_srl(ss__v_rand(ss__v_ld(c + 8u * SS__SMP_G), sv), kfy)));
     return 1;
 }
-SS__AVX2 static int ss__smp_group_avx2_cmj(const ss_sampler *s, const uint32_t *c, uint32_t g0,
+SS__AVX2 static int ss__smp_group_cmj_avx2(const ss_sampler *s, const uint32_t *c, uint32_t g0,
                                            uint32_t *o, float *of)
 {
-    return ss__smp_gv_cmj(s, c, g0, o, of);
+    return ss__smp_kernel_cmj_avx2(s, c, g0, o, of);
 }
-SS__SMP_FASTFILL(ss__smp_ff_cmj, ss__smp_gv_cmj, SS__SMP_NC_LESS, s, g0, cs, (void)0)
+SS__SMP_FASTFILL(ss__smp_ff_cmj, ss__smp_kernel_cmj_avx2, SS__SMP_NC_LESS, s, g0, cs, (void)0)
 #endif
 
 static void ss__smp_setup_cmj(ss_sampler *s)
 {
     ss__cmj g;
     ss__cmj_init(&g, 0u, s->spp_);
-    s->kc_[0] = g.m;
-    s->kc_[1] = g.n2;
-    s->kc_[2] = g.inv;
-    s->kc_[3] = (uint32_t)g.ish;
-    STRATSAMP_MEMCPY(s->kc_ + 4, &g.fx, sizeof g.fx);
-    STRATSAMP_MEMCPY(s->kc_ + 14, &g.fy, sizeof g.fy);
-    s->kc_[24] = g.ps.w;
-    s->kc_[25] = g.pc.w;
-    s->kc_[26] = g.pd.w;
-    s->kc_[27] = (uint32_t)g.fx.k; /* 2^k cells (99: not a power of two) */
-    s->kc_[28] = (uint32_t)g.fy.k;
+    s->kc_[SS__KC_M] = g.m;
+    s->kc_[SS__KC_N2] = g.n2;
+    s->kc_[SS__KC_INV] = g.inv;
+    s->kc_[SS__KC_ISH] = (uint32_t)g.ish;
+    STRATSAMP_MEMCPY(s->kc_ + SS__KC_FX, &g.fx, sizeof g.fx);
+    STRATSAMP_MEMCPY(s->kc_ + SS__KC_FY, &g.fy, sizeof g.fy);
+    s->kc_[SS__KC_PS] = g.ps.w;
+    s->kc_[SS__KC_PC] = g.pc.w;
+    s->kc_[SS__KC_PD] = g.pd.w;
+    s->kc_[SS__KC_KX] = (uint32_t)g.fx.k; /* 2^k cells (99: not a power of two) */
+    s->kc_[SS__KC_KY] = (uint32_t)g.fy.k;
 #if SS__X86_AVX2
-    if (ss__smp_fast_ok(s) && s->kc_[27] < 32u && s->kc_[28] < 32u) s->ff_ = ss__smp_ff_cmj;
+    if (ss__smp_fast_ok(s) && s->kc_[SS__KC_KX] < 32u && s->kc_[SS__KC_KY] < 32u) s->ff_ = ss__smp_ff_cmj;
 #endif
 }
 
@@ -4285,7 +4304,7 @@ static const ss__smp_ops *ss__smp_ops_cmj(void)
 {
     static const ss__smp_ops o = {SS__SMP_NC_LESS, ss__smp_setup_cmj, ss__smp_consts_cmj,
                                   ss__smp_lanes_cmj, 0, 0, 0, 0
-                                  SS__SMP_OPS_AVX2(0, ss__smp_group_avx2_cmj, 0)};
+                                  SS__SMP_OPS_AVX2(0, ss__smp_group_cmj_avx2, 0)};
     return &o;
 }
 #endif /* STRATSAMP_NO_SAMPLER */
@@ -4378,9 +4397,9 @@ static const ss__smp_ops *ss__smp_ops_cmj(void)
 
 /* ---- Halton ---------------------------------------------------------------------------- */
 
-#define SS__H3_7 2187u      /* 3^7 */
-#define SS__H3_8 6561u      /* 3^8 */
-#define SS__H3_15 14348907u /* 3^15 */
+#define SS__POW3_7 2187u      /* 3^7 */
+#define SS__POW3_8 6561u      /* 3^8 */
+#define SS__POW3_15 14348907u /* 3^15 */
 
 /* The 6 permutations of {0,1,2}, three entries each. */
 static const SS__ROM unsigned char ss__perm3[18] = {0, 1, 2, 0, 2, 1, 1, 0, 2, 1, 2, 0, 2, 0, 1, 2, 1, 0};
@@ -4408,8 +4427,8 @@ SS__INLINE uint32_t ss__halton_low_sels(uint32_t key, uint32_t p7)
    ceil((D+1) 2^32/3^15)), both bounds exact integer divisions. */
 SS__INLINE uint32_t ss__halton_place(uint32_t dc, uint32_t r)
 {
-    uint32_t lo = (uint32_t)((((uint64_t)dc << 24) + (SS__H3_15 - 1u)) / SS__H3_15) << 8;
-    uint64_t hi = (((uint64_t)(dc + 1u) << 32) + (SS__H3_15 - 1u)) / SS__H3_15;
+    uint32_t lo = (uint32_t)((((uint64_t)dc << 24) + (SS__POW3_15 - 1u)) / SS__POW3_15) << 8;
+    uint64_t hi = (((uint64_t)(dc + 1u) << 32) + (SS__POW3_15 - 1u)) / SS__POW3_15;
     return lo + (uint32_t)(((uint64_t)r * (hi - lo)) >> 32);
 }
 
@@ -4419,7 +4438,7 @@ SS__INLINE void ss__halton_point(uint32_t kn, uint32_t kw, uint32_t hx, uint32_t
                                  uint32_t out[2])
 {
     uint32_t sels, t = i, p = 0, w = 1, dc = 0, k;
-    sels = ss__halton_low_sels(kw, i % SS__H3_7);
+    sels = ss__halton_low_sels(kw, i % SS__POW3_7);
     for (k = 0; k < 15u; ++k) {
         uint32_t d = t % 3u, s;
         t /= 3u;
@@ -4462,7 +4481,7 @@ static int ss__gen_halton(uint32_t seed, uint32_t n, void *xy)
         return (int)n;
     }
     /* the leading cells that occur: all 3^7 from n = 3^7 on, else the first n */
-    m = n < SS__H3_7 ? n : SS__H3_7;
+    m = n < SS__POW3_7 ? n : SS__POW3_7;
     cell = (uint32_t *)ss__alloc(2u * sizeof(uint32_t) * (uint64_t)m + 1093u);
     if (!cell) return SS_ERR_NOMEM;
     sel = cell + m;
@@ -4495,13 +4514,13 @@ static int ss__gen_halton(uint32_t seed, uint32_t n, void *xy)
     hx = ss__owen_seed(ss__key(seed, 3));
     kt = ss__key(seed, 6);
     for (i = 0, p = 0; i < n; ++i) {
-        if (p == SS__H3_7) {
-            uint32_t j = 0, wj = SS__H3_8 / 3u; /* digit 7 + j has weight 3^(7 - j) */
+        if (p == SS__POW3_7) {
+            uint32_t j = 0, wj = SS__POW3_8 / 3u; /* digit 7 + j has weight 3^(7 - j) */
             p = 0;
             for (;;) {
                 uint32_t od = dq[j], nd = od == 2u ? 0u : od + 1u, c;
                 dq[j] = nd;
-                for (c = 0; c < SS__H3_7; ++c) {
+                for (c = 0; c < SS__POW3_7; ++c) {
                     const SS__ROM unsigned char *pm = ss__perm3 + 3u * ((sel[c] >> (3u * j)) & 7u);
                     cell[c] = cell[c] + wj * pm[nd] - wj * pm[od];
                 }
@@ -4542,7 +4561,7 @@ static int ss__at_hammersley(uint32_t seed, uint32_t n, uint32_t i, uint32_t out
 
 /* Block of the hash draws of x (in the x slots) and the y coordinates of points i0 ..
    i0 + SS__QMC_BLOCK - 1. */
-static void ss__hamm_block(uint32_t i0, uint32_t kx, uint32_t hy, uint32_t *b)
+static void ss__hammersley_block(uint32_t i0, uint32_t kx, uint32_t hy, uint32_t *b)
 {
     uint32_t j;
     for (j = 0; j < SS__QMC_BLOCK; ++j) {
@@ -4564,7 +4583,7 @@ SS__AVX2 SS__INLINE __m256i ss__v_ge(__m256i a, __m256i b) /* a >= b, unsigned *
     return _mm256_cmpeq_epi32(_mm256_max_epu32(a, b), a);
 }
 
-SS__AVX2 static void ss__hamm_block_avx2(uint32_t i0, uint32_t kx, uint32_t hy, uint32_t *st,
+SS__AVX2 static void ss__hammersley_block_avx2(uint32_t i0, uint32_t kx, uint32_t hy, uint32_t *st,
                                          const uint32_t *c, uint32_t *b)
 {
     const __m256i vk = _mm256_set1_epi32((int)kx), vkm = _mm256_set1_epi32((int)((kx >> 1) | 1u));
@@ -4648,7 +4667,7 @@ static int ss__gen_hammersley_any(uint32_t seed, uint32_t n, void *xy, int simd)
         c[7] = sh;
         for (i0 = 0; i0 < n; i0 += SS__QMC_BLOCK) {
             uint32_t m = n - i0 < SS__QMC_BLOCK ? n - i0 : SS__QMC_BLOCK;
-            ss__hamm_block_avx2(i0, kx, hy, st, c, b);
+            ss__hammersley_block_avx2(i0, kx, hy, st, c, b);
             STRATSAMP_MEMCPY((unsigned char *)xy + 8u * (size_t)i0, b, 8u * (size_t)m);
         }
         return (int)n;
@@ -4657,7 +4676,7 @@ static int ss__gen_hammersley_any(uint32_t seed, uint32_t n, void *xy, int simd)
     /* lo = L(i) << sh with L(0) = 0, R(0) = n - 1; h = H(i) with the same start */
     for (i0 = 0; i0 < n; i0 += SS__QMC_BLOCK) {
         uint32_t m = n - i0 < SS__QMC_BLOCK ? n - i0 : SS__QMC_BLOCK;
-        ss__hamm_block(i0, kx, hy, b);
+        ss__hammersley_block(i0, kx, hy, b);
         for (j = 0; j < m; ++j) {
             uint32_t cy;
             rem += qb;
@@ -4850,13 +4869,13 @@ static const ss__smp_ops *ss__smp_ops_halton(void)
     return &o;
 }
 
-/* Hammersley (ss_hammersley_at): row 3 the jitter key, 4 the Owen seed of y; kc_[4..13] the
+/* Hammersley (ss_hammersley_at): row 3 the jitter key, 4 the Owen seed of y; SS__KC_FX the
    1/spp cell stepper. */
 static void ss__smp_setup_hammersley(ss_sampler *s)
 {
     ss__fcell f;
     ss__fcell_init(&f, s->spp_);
-    STRATSAMP_MEMCPY(s->kc_ + 4, &f, sizeof f);
+    STRATSAMP_MEMCPY(s->kc_ + SS__KC_FX, &f, sizeof f);
 }
 
 static void ss__smp_consts_hammersley(const ss_sampler *s, uint32_t *c)
@@ -4870,7 +4889,7 @@ static void ss__smp_lanes_hammersley(const ss_sampler *s, const uint32_t *c, con
 {
     ss__fcell f;
     uint32_t l;
-    STRATSAMP_MEMCPY(&f, s->kc_ + 4, sizeof f);
+    STRATSAMP_MEMCPY(&f, s->kc_ + SS__KC_FX, sizeof f);
     for (l = 0; l < SS__SMP_G; ++l) {
         o[2u * l] = ss__fcell_point(&f, j[l], ss__rand(c[3u * SS__SMP_G + l], j[l]));
         o[2u * l + 1u] = ss__reverse(ss__owen_rev(j[l], c[4u * SS__SMP_G + l]));
@@ -4915,7 +4934,7 @@ static void ss__smp_bn_sobol(const ss_sampler *s, const uint32_t *c, uint32_t *o
 }
 
 #if SS__X86_AVX2
-SS__AVX2 static int ss__smp_consts_avx2_sobol(const ss_sampler *s, uint32_t ps, uint32_t g0, uint32_t *c)
+SS__AVX2 static int ss__smp_consts_sobol_avx2(const ss_sampler *s, uint32_t ps, uint32_t g0, uint32_t *c)
 {
     __m256i d0, h0 = ss__smp_v_consts_base(ps, g0, 1, c, &d0);
     (void)s;
@@ -4926,7 +4945,7 @@ SS__AVX2 static int ss__smp_consts_avx2_sobol(const ss_sampler *s, uint32_t ps, 
     return 1;
 }
 
-SS__SMP_BODY SS__AVX2 int ss__smp_gv_sobol(const ss_sampler *s, const uint32_t *c, uint32_t g0,
+SS__SMP_BODY SS__AVX2 int ss__smp_kernel_sobol_avx2(const ss_sampler *s, const uint32_t *c, uint32_t g0,
                                            uint32_t *o, float *of)
 {
     __m256i j, hx = ss__v_ld(c + 3u * SS__SMP_G), hy = ss__v_ld(c + 4u * SS__SMP_G);
@@ -4940,14 +4959,14 @@ SS__SMP_BODY SS__AVX2 int ss__smp_gv_sobol(const ss_sampler *s, const uint32_t *
                                              ss__v_owen_mul(hy))));
     return 1;
 }
-SS__AVX2 static int ss__smp_group_avx2_sobol(const ss_sampler *s, const uint32_t *c, uint32_t g0,
+SS__AVX2 static int ss__smp_group_sobol_avx2(const ss_sampler *s, const uint32_t *c, uint32_t g0,
                                              uint32_t *o, float *of)
 {
-    return ss__smp_gv_sobol(s, c, g0, o, of);
+    return ss__smp_kernel_sobol_avx2(s, c, g0, o, of);
 }
-SS__SMP_FASTFILL(ss__smp_ff_sobol, ss__smp_gv_sobol, SS__SMP_NC_LESS, s, g0, cs, (void)0)
+SS__SMP_FASTFILL(ss__smp_ff_sobol, ss__smp_kernel_sobol_avx2, SS__SMP_NC_LESS, s, g0, cs, (void)0)
 
-SS__AVX2 static void ss__smp_bn_avx2_sobol(const ss_sampler *s, const uint32_t *c, uint32_t *o)
+SS__AVX2 static void ss__smp_bn_sobol_avx2(const ss_sampler *s, const uint32_t *c, uint32_t *o)
 {
     __m256i g = ss__smp_v_bn_index(s, c), hx = ss__v_ld(c + 2u * SS__SMP_G), hy = ss__v_ld(c + 3u * SS__SMP_G);
     ss__v_store_xy(o, ss__v_rev(ss__v_owen_rev(g, hx, ss__v_owen_mul(hx))),
@@ -4968,8 +4987,8 @@ static const ss__smp_ops *ss__smp_ops_sobol(void)
 {
     static const ss__smp_ops o = {SS__SMP_NC_LESS, ss__smp_setup_sobol, ss__smp_consts_sobol,
                                   ss__smp_lanes_sobol, ss__smp_bn_sobol, 0, 0, 0
-                                  SS__SMP_OPS_AVX2(ss__smp_consts_avx2_sobol, ss__smp_group_avx2_sobol,
-                                                   ss__smp_bn_avx2_sobol)};
+                                  SS__SMP_OPS_AVX2(ss__smp_consts_sobol_avx2, ss__smp_group_sobol_avx2,
+                                                   ss__smp_bn_sobol_avx2)};
     return &o;
 }
 #endif /* STRATSAMP_NO_SAMPLER */
@@ -5072,9 +5091,9 @@ static const ss__smp_ops *ss__smp_ops_sobol(void)
    as Ahmed and Wonka choose the flips of a single net (A. G. M. Ahmed, P. Wonka, "Optimizing
    dyadic nets", ACM TOG 40(4), 2021), but for the prefixes of the sequence: PMJ02's digital
    form (ss__pmj02_digital, the same (0,2)-sequence), the tree's nodes on the top
-   SS__BN02_D = 11 digits of each axis start from the seed's draws and are kept or flipped,
+   SS__PMJ02BN_D = 11 digits of each axis start from the seed's draws and are kept or flipped,
    coarse to fine, one sweep, when the flip lowers the energy of the node's points (the
-   compact kernel of ss__bn02_e, on the torus, radius sqrt(3) spacings) in the prefixes
+   compact kernel of ss__pmj02bn_e, on the torus, radius sqrt(3) spacings) in the prefixes
    4^k <= 4096 where it moves them by 1 to 1/32 of their spacing; then every pair of points
    of a prefix 4^k closer than rho = 0.25 takes the flip, among the nodes of depth k - 2 ..
    k + 4 on the two points' paths, that most raises the least distance of the points it moves
@@ -5092,23 +5111,11 @@ static const ss__smp_ops *ss__smp_ops_sobol(void)
    for digit d under the digits v above it), 0x22, 0x23 (the seeds of the scramble below).
    In ss_sampler, where each pixel and slot is a pattern of its own seed, the fixed
    optimisation would be paid for every pattern (make demo's image takes some 28 a pixel), so
-   pmj02bn's patterns are the best-candidate ones (ss__bnc_run, O(n): the streams 0x20 + j for
+   pmj02bn's patterns are the best-candidate ones (ss__bestcand_run, O(n): the streams 0x20 + j for
    candidate j, 0x30, 0x31 for the bits below).
    M. Pharr, "Efficient generation of points that satisfy two-dimensional elementary
    intervals", Journal of Computer Graphics Techniques 8(1), 2019.
    ------------------------------------------------------------------------------------------- */
-
-/* floor(log2 x) for x >= 1 */
-SS__INLINE uint32_t ss__pg_log2(uint32_t x)
-{
-    uint32_t r = 0;
-    if (x >> 16) { x >>= 16; r += 16; }
-    if (x >> 8) { x >>= 8; r += 8; }
-    if (x >> 4) { x >>= 4; r += 4; }
-    if (x >> 2) { x >>= 2; r += 2; }
-    if (x >> 1) r += 1;
-    return r;
-}
 
 /* ---- PJ ---------------------------------------------------------------------------------- */
 
@@ -5118,14 +5125,14 @@ SS__INLINE void ss__pj_point(uint32_t kx, uint32_t ky, uint32_t kc, uint32_t i, 
     uint32_t chain[16], x, y;
     int d = 0;
     while (i) {
-        uint32_t k = ss__pg_log2(i) >> 1;
+        uint32_t k = ss__log2_floor(i) >> 1;
         chain[d++] = i;
         i &= ((uint32_t)1 << (2u * k)) - 1u;
     }
     x = ss__rand(kx, 0);
     y = ss__rand(ky, 0);
     while (d-- > 0) {
-        uint32_t j = chain[d], k = ss__pg_log2(j) >> 1, pw = (uint32_t)1 << (2u * k);
+        uint32_t j = chain[d], k = ss__log2_floor(j) >> 1, pw = (uint32_t)1 << (2u * k);
         uint32_t b = j >> (2u * k), s = j & (pw - 1u), sh = 31u - k;
         uint32_t bit = (uint32_t)1 << sh, top = ~(uint32_t)0 << sh, fx = bit, fy = bit;
         if (b != 1u) {
@@ -5153,38 +5160,38 @@ static int ss__at_pj(uint32_t seed, uint32_t n, uint32_t i, uint32_t out[2])
     return ss_pj_at(seed, i, out);
 }
 
-/* Level by level from the stored words, in blocks of SS__PG_B parents: the parents are copied
+/* Level by level from the stored words, in blocks of SS__PJ_BLOCK parents: the parents are copied
    to a local array and every block loop runs over local arrays only and a fixed count, which
    compilers vectorise (a partial block computes a few words that are not copied out). Point
    3N+s takes the subquadrant diagonally opposite to point 2N+s's: the b = 3 rule. */
-#define SS__PG_B SS__BLOCK(128u)
+#define SS__PJ_BLOCK SS__BLOCK(128u)
 
 /* A cache hint only (no effect on any bit); compilers without the builtin skip it. */
 #if defined(__GNUC__) || defined(__clang__)
-#define SS__PG_PREFETCH(p) __builtin_prefetch(p)
+#define SS__PJ_PREFETCH(p) __builtin_prefetch(p)
 #else
-#define SS__PG_PREFETCH(p) ((void)(p))
+#define SS__PJ_PREFETCH(p) ((void)(p))
 #endif
 
 /* Copies between the output buffer and local arrays: word loops (which compile to vector
    moves) rather than memcpy, which some compilers turn into a slow string instruction. */
-SS__INLINE void ss__pg_get(const void *xy, size_t w0, uint32_t *d)
+SS__INLINE void ss__pj_get(const void *xy, size_t w0, uint32_t *d)
 {
     uint32_t j;
-    for (j = 0; j < 2u * SS__PG_B; ++j) d[j] = ss__ld(xy, w0 + j);
+    for (j = 0; j < 2u * SS__PJ_BLOCK; ++j) d[j] = ss__ld(xy, w0 + j);
 }
 
-SS__INLINE void ss__pg_put(void *xy, size_t w0, const uint32_t *o, uint32_t m)
+SS__INLINE void ss__pj_put(void *xy, size_t w0, const uint32_t *o, uint32_t m)
 {
     uint32_t j;
-    if (m == SS__PG_B)
-        for (j = 0; j < 2u * SS__PG_B; ++j) ss__st(xy, w0 + j, o[j]);
+    if (m == SS__PJ_BLOCK)
+        for (j = 0; j < 2u * SS__PJ_BLOCK; ++j) ss__st(xy, w0 + j, o[j]);
     else
         for (j = 0; j < 2u * m; ++j) ss__st(xy, w0 + j, o[j]);
 }
 
 /* Words w0 .. w0 + cnt - 1 of the buffer to ss_generate's floats, in place. */
-SS__INLINE void ss__pg_tail_to_float(void *xy, size_t w0, size_t cnt)
+SS__INLINE void ss__pj_tail_to_float(void *xy, size_t w0, size_t cnt)
 {
     unsigned char *buf = (unsigned char *)xy;
     size_t j;
@@ -5194,21 +5201,21 @@ SS__INLINE void ss__pg_tail_to_float(void *xy, size_t w0, size_t cnt)
     }
 }
 
-/* r[j] = ss__rand(key, i0 + j) for j < SS__PG_B */
-SS__INLINE void ss__pg_draws(uint32_t key, uint32_t i0, uint32_t *r)
+/* r[j] = ss__rand(key, i0 + j) for j < SS__PJ_BLOCK */
+SS__INLINE void ss__pj_draws(uint32_t key, uint32_t i0, uint32_t *r)
 {
     uint32_t j;
-    for (j = 0; j < SS__PG_B; ++j) r[j] = ss__rand(key, i0 + j);
+    for (j = 0; j < SS__PJ_BLOCK; ++j) r[j] = ss__rand(key, i0 + j);
 }
 
 /* o[2j], o[2j+1] = ((p[2j] ^ fx[j]) & top) | rx[j] >> js, ((p[2j+1] ^ fx[j] ^ fy) & top) |
    ry[j] >> js */
-SS__INLINE void ss__pg_child(const uint32_t *p, const uint32_t *rx, const uint32_t *ry,
+SS__INLINE void ss__pj_child(const uint32_t *p, const uint32_t *rx, const uint32_t *ry,
                              const uint32_t *fx, uint32_t fy, uint32_t top, uint32_t js,
                              uint32_t *o)
 {
     uint32_t j;
-    for (j = 0; j < SS__PG_B; ++j) {
+    for (j = 0; j < SS__PJ_BLOCK; ++j) {
         o[2u * j] = ((p[2u * j] ^ fx[j]) & top) | (rx[j] >> js);
         o[2u * j + 1u] = ((p[2u * j + 1u] ^ fx[j] ^ fy) & top) | (ry[j] >> js);
     }
@@ -5220,12 +5227,12 @@ SS__INLINE void ss__pg_child(const uint32_t *p, const uint32_t *rx, const uint32
 SS__STEP void ss__pj_run(uint32_t seed, uint32_t n, void *xy, unsigned asf)
 {
     uint32_t kx = ss__key(seed, 0), ky = ss__key(seed, 1), kc = ss__key(seed, 2);
-    uint32_t k, par[2u * SS__PG_B], o[2u * SS__PG_B], rx[SS__PG_B], ry[SS__PG_B],
-        fx[SS__PG_B];
+    uint32_t k, par[2u * SS__PJ_BLOCK], o[2u * SS__PJ_BLOCK], rx[SS__PJ_BLOCK], ry[SS__PJ_BLOCK],
+        fx[SS__PJ_BLOCK];
     unsigned char *buf = (unsigned char *)xy;
     ss__st(xy, 0, ss__rand(kx, 0));
     ss__st(xy, 1, ss__rand(ky, 0));
-    if (asf && n == 1u) ss__pg_tail_to_float(xy, 0, 2u);
+    if (asf && n == 1u) ss__pj_tail_to_float(xy, 0, 2u);
     for (k = 0; k < 16u; ++k) {
         uint32_t pw = (uint32_t)1 << (2u * k), sh = 31u - k, bit = (uint32_t)1 << sh;
         uint32_t top = ~(uint32_t)0 << sh, js = k + 1u, s0, smax, j;
@@ -5233,49 +5240,49 @@ SS__STEP void ss__pj_run(uint32_t seed, uint32_t n, void *xy, unsigned asf)
         if (pw >= n) break;
         smax = (n - pw < pw) ? n - pw : pw;
         fl = asf && n - pw <= 3u * pw; /* the last level: n <= 4 pw (3 pw fits 32 bits) */
-        for (s0 = 0; s0 < smax; s0 += SS__PG_B) {
-            uint32_t m = (smax - s0 < SS__PG_B) ? smax - s0 : SS__PG_B, m2 = 0, m3 = 0;
+        for (s0 = 0; s0 < smax; s0 += SS__PJ_BLOCK) {
+            uint32_t m = (smax - s0 < SS__PJ_BLOCK) ? smax - s0 : SS__PJ_BLOCK, m2 = 0, m3 = 0;
             if (n > 2u * pw && n - 2u * pw > s0) m2 = n - 2u * pw - s0;
             if (m2 > m) m2 = m;
             if (n > 3u * pw && n - 3u * pw > s0) m3 = n - 3u * pw - s0;
             if (m3 > m) m3 = m;
-            if (m < SS__PG_B) {
+            if (m < SS__PJ_BLOCK) {
                 STRATSAMP_MEMSET(par, 0, sizeof par);
                 STRATSAMP_MEMCPY(par, buf + 8u * (size_t)s0, 8u * (size_t)m);
             } else {
-                ss__pg_get(xy, 2u * (size_t)s0, par);
+                ss__pj_get(xy, 2u * (size_t)s0, par);
             }
             if (fl) { /* the parents are final: back as floats */
-                for (j = 0; j < 2u * SS__PG_B; ++j) o[j] = par[j];
-                ss__words_to_float(o, 2u * SS__PG_B);
-                ss__pg_put(xy, 2u * (size_t)s0, o, m);
+                for (j = 0; j < 2u * SS__PJ_BLOCK; ++j) o[j] = par[j];
+                ss__words_to_float(o, 2u * SS__PJ_BLOCK);
+                ss__pj_put(xy, 2u * (size_t)s0, o, m);
             }
             /* b = 1: point N+s, diagonally opposite to s */
-            for (j = 0; j < SS__PG_B; ++j) fx[j] = bit;
-            ss__pg_draws(kx, pw + s0, rx);
-            ss__pg_draws(ky, pw + s0, ry);
-            ss__pg_child(par, rx, ry, fx, 0u, top, js, o);
-            if (fl) ss__words_to_float(o, 2u * SS__PG_B);
-            ss__pg_put(xy, 2u * ((size_t)pw + s0), o, m);
+            for (j = 0; j < SS__PJ_BLOCK; ++j) fx[j] = bit;
+            ss__pj_draws(kx, pw + s0, rx);
+            ss__pj_draws(ky, pw + s0, ry);
+            ss__pj_child(par, rx, ry, fx, 0u, top, js, o);
+            if (fl) ss__words_to_float(o, 2u * SS__PJ_BLOCK);
+            ss__pj_put(xy, 2u * ((size_t)pw + s0), o, m);
             if (!m2) continue;
             /* b = 2: point 2N+s flips x (c = 1) or y (c = 0); fx holds the flip of x */
-            ss__pg_draws(kc, pw + s0, fx);
-            for (j = 0; j < SS__PG_B; ++j) fx[j] = (0u - (fx[j] >> 31)) & bit;
-            ss__pg_draws(kx, 2u * pw + s0, rx);
-            ss__pg_draws(ky, 2u * pw + s0, ry);
-            ss__pg_child(par, rx, ry, fx, bit, top, js, o);
-            if (fl) ss__words_to_float(o, 2u * SS__PG_B);
-            ss__pg_put(xy, 2u * ((size_t)2u * pw + s0), o, m2);
+            ss__pj_draws(kc, pw + s0, fx);
+            for (j = 0; j < SS__PJ_BLOCK; ++j) fx[j] = (0u - (fx[j] >> 31)) & bit;
+            ss__pj_draws(kx, 2u * pw + s0, rx);
+            ss__pj_draws(ky, 2u * pw + s0, ry);
+            ss__pj_child(par, rx, ry, fx, bit, top, js, o);
+            if (fl) ss__words_to_float(o, 2u * SS__PJ_BLOCK);
+            ss__pj_put(xy, 2u * ((size_t)2u * pw + s0), o, m2);
             if (!m3) continue;
             /* b = 3: point 3N+s, the last free subquadrant (opposite to point 2N+s's) */
-            for (j = 0; j < SS__PG_B; ++j) fx[j] ^= bit;
-            ss__pg_draws(kx, 3u * pw + s0, rx);
-            ss__pg_draws(ky, 3u * pw + s0, ry);
-            ss__pg_child(par, rx, ry, fx, bit, top, js, o);
-            if (fl) ss__words_to_float(o, 2u * SS__PG_B);
-            ss__pg_put(xy, 2u * ((size_t)3u * pw + s0), o, m3);
+            for (j = 0; j < SS__PJ_BLOCK; ++j) fx[j] ^= bit;
+            ss__pj_draws(kx, 3u * pw + s0, rx);
+            ss__pj_draws(ky, 3u * pw + s0, ry);
+            ss__pj_child(par, rx, ry, fx, bit, top, js, o);
+            if (fl) ss__words_to_float(o, 2u * SS__PJ_BLOCK);
+            ss__pj_put(xy, 2u * ((size_t)3u * pw + s0), o, m3);
         }
-        if (fl) ss__pg_tail_to_float(xy, 2u * (size_t)smax, 2u * (size_t)(pw - smax));
+        if (fl) ss__pj_tail_to_float(xy, 2u * (size_t)smax, 2u * (size_t)(pw - smax));
     }
 }
 
@@ -5309,7 +5316,7 @@ SSDEF int ss_pj_u32(uint32_t seed, uint32_t n, uint32_t *xy)
 SS__INLINE uint32_t ss__pmj_res_log2(uint32_t n)
 {
     /* the largest resolution any half level of an n-point run uses: 2^ceil(log2 n) */
-    uint32_t r = ss__pg_log2(n);
+    uint32_t r = ss__log2_floor(n);
     return (((uint32_t)1 << r) < n) ? r + 1u : r;
 }
 
@@ -5336,7 +5343,7 @@ static void ss__pmj_axis(uint32_t seed, uint32_t k, uint32_t r, uint32_t lo, uin
     uint32_t top = ~(uint32_t)0 << sh, ncol = (uint32_t)2 << k, lgL = r - k - 1u;
     uint32_t per = (uint32_t)1 << lgL, rsh = 32u - r;
     uint32_t kj = ss__key(seed, a), kc = ss__key(seed, 2), ks = ss__key(seed, 3u + a);
-    uint32_t p, c, pos, i0, cx, f2, rs[SS__PG_B], rj[SS__PG_B];
+    uint32_t p, c, pos, i0, cx, f2, rs[SS__PJ_BLOCK], rj[SS__PJ_BLOCK];
     STRATSAMP_MEMSET(bm, 0, 4u * ((((size_t)1 << r) + 31u) / 32u));
     for (p = 0; p < lo; ++p) {
         uint32_t st = ss__ld(xy, 2u * (size_t)p + a) >> rsh;
@@ -5350,7 +5357,7 @@ static void ss__pmj_axis(uint32_t seed, uint32_t k, uint32_t r, uint32_t lo, uin
             for (l = 0; l < per; l += 32u) {
                 uint32_t w = ~bm[(st0 + l) >> 5];
                 while (w) {
-                    uint32_t low = w & (0u - w), b = ss__pg_log2(low);
+                    uint32_t low = w & (0u - w), b = ss__log2_floor(low);
                     list[pos++] = (uint16_t)(l + b);
                     w ^= low;
                 }
@@ -5368,10 +5375,10 @@ static void ss__pmj_axis(uint32_t seed, uint32_t k, uint32_t r, uint32_t lo, uin
     cx = (ss__rand(kc, k) >> 31) ? bit : 0u;
     f2 = a ? cx ^ bit : cx;
     /* the draws of a block first (vectorised loops over local arrays), then the choices */
-    for (i0 = lo; i0 < hi; i0 += SS__PG_B) {
-        uint32_t mb = (hi - i0 < SS__PG_B) ? hi - i0 : SS__PG_B, j;
-        ss__pg_draws(ks, i0, rs);
-        ss__pg_draws(kj, i0, rj);
+    for (i0 = lo; i0 < hi; i0 += SS__PJ_BLOCK) {
+        uint32_t mb = (hi - i0 < SS__PJ_BLOCK) ? hi - i0 : SS__PJ_BLOCK, j;
+        ss__pj_draws(ks, i0, rs);
+        ss__pj_draws(kj, i0, rj);
         for (j = 0; j < mb; ++j) {
             uint32_t i = i0 + j, b = i >> (2u * k), s = i & (pw - 1u), v, m, e, col;
             uint32_t pv = ss__ld(xy, 2u * (size_t)s + a);
@@ -5465,13 +5472,13 @@ SS__INLINE uint32_t ss__pmj02_coord(uint32_t key, uint32_t a, uint32_t i)
     uint32_t chain[32], v;
     int d = 0;
     while (i) {
-        uint32_t k = ss__pg_log2(i);
+        uint32_t k = ss__log2_floor(i);
         chain[d++] = i;
         i = (i - ((uint32_t)1 << k)) ^ ss__pmj02_xor[a][k];
     }
     v = ss__rand(key, 0);
     while (d-- > 0) {
-        uint32_t j = chain[d], k = ss__pg_log2(j), sh = 31u - k;
+        uint32_t j = chain[d], k = ss__log2_floor(j), sh = 31u - k;
         v = ((v ^ ((uint32_t)1 << sh)) & (~(uint32_t)0 << sh));
         if (k < 31u) v |= ss__rand(key, j) >> (k + 1u);
     }
@@ -5492,14 +5499,14 @@ static int ss__at_pmj02(uint32_t seed, uint32_t n, uint32_t i, uint32_t out[2])
     return ss_pmj02_at(seed, i, out);
 }
 
-/* Level by level. From level 2^k >= SS__PG_B on, in blocks: block [i0, i0 + B) reads the
+/* Level by level. From level 2^k >= SS__PJ_BLOCK on, in blocks: block [i0, i0 + B) reads the
    aligned block that contains i0 ^ t (t's low bits permute inside it), gathered into local
    arrays, so that the draws and the bit operations run vectorised over local arrays. */
 static int ss__gen_pmj02(uint32_t seed, uint32_t n, void *xy)
 {
     uint32_t kx = ss__key(seed, 0), ky = ss__key(seed, 1), k;
-    uint32_t px[2u * SS__PG_B], py[2u * SS__PG_B], rx[SS__PG_B], ry[SS__PG_B],
-        o[2u * SS__PG_B];
+    uint32_t px[2u * SS__PJ_BLOCK], py[2u * SS__PJ_BLOCK], rx[SS__PJ_BLOCK], ry[SS__PJ_BLOCK],
+        o[2u * SS__PJ_BLOCK];
     ss__st(xy, 0, ss__rand(kx, 0));
     ss__st(xy, 1, ss__rand(ky, 0));
     for (k = 0; k < 31u && ((uint32_t)1 << k) < n; ++k) {
@@ -5507,7 +5514,7 @@ static int ss__gen_pmj02(uint32_t seed, uint32_t n, void *xy)
         uint32_t top = ~(uint32_t)0 << sh, js = k + 1u;
         uint32_t tx = ss__pmj02_xor[0][k], ty = ss__pmj02_xor[1][k], i, j;
         uint32_t end = (n - pw < pw) ? n - pw : pw;
-        if (pw < SS__PG_B) {
+        if (pw < SS__PJ_BLOCK) {
             for (i = 0; i < end; ++i) {
                 uint32_t q = pw + i;
                 uint32_t x = ss__ld(xy, 2u * (size_t)(i ^ tx));
@@ -5517,28 +5524,28 @@ static int ss__gen_pmj02(uint32_t seed, uint32_t n, void *xy)
             }
             continue;
         }
-        for (i = 0; i < end; i += SS__PG_B) {
-            uint32_t m = (end - i < SS__PG_B) ? end - i : SS__PG_B;
-            uint32_t bx = (i ^ tx) & ~(SS__PG_B - 1u), lx = tx & (SS__PG_B - 1u);
-            uint32_t by = (i ^ ty) & ~(SS__PG_B - 1u), ly = ty & (SS__PG_B - 1u);
-            if (i + 2u * SS__PG_B < end) {
+        for (i = 0; i < end; i += SS__PJ_BLOCK) {
+            uint32_t m = (end - i < SS__PJ_BLOCK) ? end - i : SS__PJ_BLOCK;
+            uint32_t bx = (i ^ tx) & ~(SS__PJ_BLOCK - 1u), lx = tx & (SS__PJ_BLOCK - 1u);
+            uint32_t by = (i ^ ty) & ~(SS__PJ_BLOCK - 1u), ly = ty & (SS__PJ_BLOCK - 1u);
+            if (i + 2u * SS__PJ_BLOCK < end) {
                 /* the source blocks two blocks ahead: they are far behind in memory */
-                uint32_t fx = ((i + 2u * SS__PG_B) ^ tx) & ~(SS__PG_B - 1u);
-                uint32_t fy = ((i + 2u * SS__PG_B) ^ ty) & ~(SS__PG_B - 1u), c;
-                for (c = 0; c < 8u * SS__PG_B; c += 64u) {
-                    SS__PG_PREFETCH((const unsigned char *)xy + 8u * (size_t)fx + c);
-                    SS__PG_PREFETCH((const unsigned char *)xy + 8u * (size_t)fy + c);
+                uint32_t fx = ((i + 2u * SS__PJ_BLOCK) ^ tx) & ~(SS__PJ_BLOCK - 1u);
+                uint32_t fy = ((i + 2u * SS__PJ_BLOCK) ^ ty) & ~(SS__PJ_BLOCK - 1u), c;
+                for (c = 0; c < 8u * SS__PJ_BLOCK; c += 64u) {
+                    SS__PJ_PREFETCH((const unsigned char *)xy + 8u * (size_t)fx + c);
+                    SS__PJ_PREFETCH((const unsigned char *)xy + 8u * (size_t)fy + c);
                 }
             }
-            ss__pg_get(xy, 2u * (size_t)bx, px);
-            ss__pg_get(xy, 2u * (size_t)by, py);
-            ss__pg_draws(kx, pw + i, rx);
-            ss__pg_draws(ky, pw + i, ry);
-            for (j = 0; j < SS__PG_B; ++j) {
+            ss__pj_get(xy, 2u * (size_t)bx, px);
+            ss__pj_get(xy, 2u * (size_t)by, py);
+            ss__pj_draws(kx, pw + i, rx);
+            ss__pj_draws(ky, pw + i, ry);
+            for (j = 0; j < SS__PJ_BLOCK; ++j) {
                 o[2u * j] = ((px[2u * (j ^ lx)] ^ bit) & top) | (rx[j] >> js);
                 o[2u * j + 1u] = ((py[2u * (j ^ ly) + 1u] ^ bit) & top) | (ry[j] >> js);
             }
-            ss__pg_put(xy, 2u * ((size_t)pw + i), o, m);
+            ss__pj_put(xy, 2u * ((size_t)pw + i), o, m);
         }
     }
     return (int)n;
@@ -5583,57 +5590,57 @@ SS__INLINE uint32_t ss__pmj02_digital(uint32_t g, uint32_t a)
 /* PMJ02BN proper: */
 
 /* The sequence is PMJ02's digital form (ss__pmj02_digital) under a nested scramble whose flips
-   down to depth SS__BN02_D are a tree chosen for blue noise over the first SS__BN02_M points;
+   down to depth SS__PMJ02BN_D are a tree chosen for blue noise over the first SS__PMJ02BN_M points;
    the digits below take ss__owen's scramble. Any flips keep every prefix of 2^m points a
    (0,m,2)-net, so the choice only moves points among the positions the nets allow, and as
    the tree does not depend on n the sequence is prefix-consistent. Streams: dims
-   SS__BN02_DIM + a (draw j: the flip the tree starts with at node j of axis a, the node of
-   the digits u_1 .. u_(d-1) being 2^(d-1) + their value) and SS__BN02_DIM + 2 + a (the seed of
+   SS__PMJ02BN_DIM + a (draw j: the flip the tree starts with at node j of axis a, the node of
+   the digits u_1 .. u_(d-1) being 2^(d-1) + their value) and SS__PMJ02BN_DIM + 2 + a (the seed of
    the scramble below the tree). */
-#define SS__BN02_M 4096u   /* points whose prefixes 4^k (k = 1 .. 6) are optimised */
-#define SS__BN02_K 6u      /* log4 of SS__BN02_M */
-#define SS__BN02_D 11u     /* depth of the tree: digits 1 .. 11 of each axis */
-#define SS__BN02_DIM 0x20u
-#define SS__BN02_CELLS 5460u /* cells of the grids of the prefixes 4^1 .. 4^6 */
+#define SS__PMJ02BN_M 4096u   /* points whose prefixes 4^k (k = 1 .. 6) are optimised */
+#define SS__PMJ02BN_K 6u      /* log4 of SS__PMJ02BN_M */
+#define SS__PMJ02BN_D 11u     /* depth of the tree: digits 1 .. 11 of each axis */
+#define SS__PMJ02BN_DIM 0x20u
+#define SS__PMJ02BN_CELLS 5460u /* cells of the grids of the prefixes 4^1 .. 4^6 */
 /* the least plain distance the repair wants, as rho^2 n 2 / sqrt(3) in units of 2^-32:
    rho = 0.25 (309962565 = floor(0.25^2 2 / sqrt(3) 2^32)) */
-#define SS__BN02_REPAIR 309962565u
+#define SS__PMJ02BN_REPAIR 309962565u
 
 /* The working memory: per axis u of the first 4096 points (lo), the packed position
    x | y << 16 of each (top 16 bits, pk), the grids of each prefix 4^k (one point a cell: the
    2^k x 2^k squares are elementary intervals) as packed positions (gp) and as point indices
    (gi), per axis the point of each value of the top 12
    digits (inv: a node's points are a run of it) and the tree (fl, nodes 1 .. 2^D - 1). */
-typedef struct ss__bn02 {
+typedef struct ss__pmj02bn {
     uint32_t *lo[2], *pk, *gp;
     uint16_t *gi, *inv[2];
     uint8_t *fl[2];
-} ss__bn02;
+} ss__pmj02bn;
 
-#define SS__BN02_BYTES (4u * (2u * SS__BN02_M + SS__BN02_M + SS__BN02_CELLS) + \
-                        2u * (SS__BN02_CELLS + 2u * SS__BN02_M) + 2u * ((size_t)1 << SS__BN02_D))
+#define SS__PMJ02BN_BYTES (4u * (2u * SS__PMJ02BN_M + SS__PMJ02BN_M + SS__PMJ02BN_CELLS) + \
+                        2u * (SS__PMJ02BN_CELLS + 2u * SS__PMJ02BN_M) + 2u * ((size_t)1 << SS__PMJ02BN_D))
 
 SSDEF size_t ss_pmj02bn_scratch_size(uint32_t n)
 {
     /* 0 also where size_t cannot count the bytes (16-bit targets: no PMJ02BN there) */
     if (n == 0 || n > SS__MAX_N || (size_t)-1 < (size_t)0xffffffu) return 0;
-    return (size_t)SS__BN02_BYTES + 3u;
+    return (size_t)SS__PMJ02BN_BYTES + 3u;
 }
 
 /* where the grid of prefix 4^k starts: (4^k - 4) / 3 */
-SS__INLINE uint32_t ss__bn02_goff(uint32_t k)
+SS__INLINE uint32_t ss__pmj02bn_goff(uint32_t k)
 {
     return (((uint32_t)1 << (2u * k)) - 4u) / 3u;
 }
 
 /* the smallest k with p < 4^k (k >= 1): the first prefix that holds point p */
-SS__INLINE uint32_t ss__bn02_stage(uint32_t p)
+SS__INLINE uint32_t ss__pmj02bn_stage(uint32_t p)
 {
-    return p < 4u ? 1u : (ss__pg_log2(p) >> 1) + 1u;
+    return p < 4u ? 1u : (ss__log2_floor(p) >> 1) + 1u;
 }
 
 /* the cell of packed position v in the grid of prefix 4^k */
-SS__INLINE uint32_t ss__bn02_cell(uint32_t v, uint32_t k)
+SS__INLINE uint32_t ss__pmj02bn_cell(uint32_t v, uint32_t k)
 {
     return ((v >> (32u - k)) << k) | ((v & 0xffffu) >> (16u - k));
 }
@@ -5644,7 +5651,7 @@ SS__INLINE uint32_t ss__bn02_cell(uint32_t v, uint32_t k)
    >> 17, squared again (at most 3.4e8 a neighbour, so 32 bits hold the sum). A compact
    stand-in for the Gaussian of sigma about half a cell that blue-noise optimisers use (the
    kernel of Ahmed and Wonka's dyadic-net optimisation, of Gaussian blue noise). */
-static uint32_t ss__bn02_e(const uint32_t *g, uint32_t v, uint32_t k)
+static uint32_t ss__pmj02bn_e(const uint32_t *g, uint32_t v, uint32_t k)
 {
     uint32_t m = ((uint32_t)1 << k) - 1u, cx = (v & 0xffffu) >> (16u - k), cy = v >> (32u - k);
     uint32_t r2 = (uint32_t)12 << (30u - 2u * k), sh = 18u - 2u * k, e = 0, j;
@@ -5665,8 +5672,8 @@ static uint32_t ss__bn02_e(const uint32_t *g, uint32_t v, uint32_t k)
 }
 
 #if SS__X86_AVX2
-/* ss__bn02_e with the 8 neighbours in the lanes of one register (the same sums) */
-static SS__AVX2 uint32_t ss__bn02_e_avx2(const uint32_t *g, uint32_t v, uint32_t k)
+/* ss__pmj02bn_e with the 8 neighbours in the lanes of one register (the same sums) */
+static SS__AVX2 uint32_t ss__pmj02bn_e_avx2(const uint32_t *g, uint32_t v, uint32_t k)
 {
     const __m256i dx = _mm256_setr_epi32(-1, 0, 1, -1, 1, -1, 0, 1);
     const __m256i dy = _mm256_setr_epi32(-1, -1, -1, 0, 0, 1, 1, 1);
@@ -5700,10 +5707,10 @@ static SS__AVX2 uint32_t ss__bn02_e_avx2(const uint32_t *g, uint32_t v, uint32_t
 /* The least plain squared distance of the point at packed position v to its 8 neighbours in
    prefix 4^k, times 4^k (so that prefixes compare: rho^2 2 / sqrt(3) in units of 2^-32), and
    the index of that neighbour in *q (when q is not NULL). */
-static uint64_t ss__bn02_near(const ss__bn02 *w, uint32_t v, uint32_t k, uint32_t *q)
+static uint64_t ss__pmj02bn_near(const ss__pmj02bn *w, uint32_t v, uint32_t k, uint32_t *q)
 {
     uint32_t m = ((uint32_t)1 << k) - 1u, cx = (v & 0xffffu) >> (16u - k), cy = v >> (32u - k);
-    uint32_t o = ss__bn02_goff(k), j, x = v & 0xffffu, y = v >> 16;
+    uint32_t o = ss__pmj02bn_goff(k), j, x = v & 0xffffu, y = v >> 16;
     uint64_t best = ~(uint64_t)0;
     for (j = 0; j < 9u; ++j) {
         uint32_t c, u, ax, ay;
@@ -5726,15 +5733,15 @@ static uint64_t ss__bn02_near(const ss__bn02 *w, uint32_t v, uint32_t k, uint32_
    pre (a run of inv), and writes their new positions into the grids of the prefixes that
    hold them (in those of 4^k, k >= d, they change cells: the node's points swap the halves
    of its interval, so the cells they leave are the cells they take). */
-static void ss__bn02_flip(ss__bn02 *w, uint32_t a, uint32_t d, uint32_t pre)
+static void ss__pmj02bn_flip(ss__pmj02bn *w, uint32_t a, uint32_t d, uint32_t pre)
 {
     uint32_t t0 = pre << (13u - d), t1 = (pre + 1u) << (13u - d), t;
     uint32_t bit = (uint32_t)1 << (16u * a + 16u - d);
     for (t = t0; t < t1; ++t) {
-        uint32_t p = w->inv[a][t], v = w->pk[p] ^ bit, k = ss__bn02_stage(p);
+        uint32_t p = w->inv[a][t], v = w->pk[p] ^ bit, k = ss__pmj02bn_stage(p);
         w->pk[p] = v;
-        for (; k <= SS__BN02_K; ++k) {
-            uint32_t c = ss__bn02_goff(k) + ss__bn02_cell(v, k);
+        for (; k <= SS__PMJ02BN_K; ++k) {
+            uint32_t c = ss__pmj02bn_goff(k) + ss__pmj02bn_cell(v, k);
             w->gp[c] = v;
             w->gi[c] = (uint16_t)p;
         }
@@ -5745,36 +5752,36 @@ static void ss__bn02_flip(ss__bn02 *w, uint32_t a, uint32_t d, uint32_t pre)
 /* The energy of node (d, pre)'s points in the prefixes 4^k, d - 5 <= k <= d: where a flip
    of digit d moves points by 1 to 1/32 of their spacing (coarser prefixes see it as jitter;
    in finer ones it swaps two blocks of points, which keep most of their inner distances). */
-static uint64_t ss__bn02_node_e(const ss__bn02 *w, uint32_t a, uint32_t d, uint32_t pre, int simd)
+static uint64_t ss__pmj02bn_node_e(const ss__pmj02bn *w, uint32_t a, uint32_t d, uint32_t pre, int simd)
 {
     uint32_t t0 = pre << (13u - d), t1 = (pre + 1u) << (13u - d), t, k;
-    uint32_t klo = d > 5u ? d - 5u : 1u, khi = d < SS__BN02_K ? d : SS__BN02_K;
+    uint32_t klo = d > 5u ? d - 5u : 1u, khi = d < SS__PMJ02BN_K ? d : SS__PMJ02BN_K;
     uint64_t e = 0;
     (void)simd;
     for (t = t0; t < t1; ++t) {
         uint32_t p = w->inv[a][t], v = w->pk[p];
-        k = ss__bn02_stage(p);
+        k = ss__pmj02bn_stage(p);
         for (k = k > klo ? k : klo; k <= khi; ++k) {
 #if SS__X86_AVX2
-            if (simd) e += ss__bn02_e_avx2(w->gp + ss__bn02_goff(k), v, k); else
+            if (simd) e += ss__pmj02bn_e_avx2(w->gp + ss__pmj02bn_goff(k), v, k); else
 #endif
-            e += ss__bn02_e(w->gp + ss__bn02_goff(k), v, k);
+            e += ss__pmj02bn_e(w->gp + ss__pmj02bn_goff(k), v, k);
         }
     }
     return e;
 }
 
-/* The least relative squared distance (as ss__bn02_near) between node (d, pre)'s points and
+/* The least relative squared distance (as ss__pmj02bn_near) between node (d, pre)'s points and
    their neighbours in every prefix that holds them; stops once it is at most floor. */
-static uint64_t ss__bn02_node_near(const ss__bn02 *w, uint32_t a, uint32_t d, uint32_t pre,
+static uint64_t ss__pmj02bn_node_near(const ss__pmj02bn *w, uint32_t a, uint32_t d, uint32_t pre,
                                    uint64_t floor)
 {
     uint32_t t0 = pre << (13u - d), t1 = (pre + 1u) << (13u - d), t, k;
     uint64_t m = ~(uint64_t)0;
     for (t = t0; t < t1; ++t) {
         uint32_t p = w->inv[a][t], v = w->pk[p];
-        for (k = ss__bn02_stage(p); k <= SS__BN02_K; ++k) {
-            uint64_t s = ss__bn02_near(w, v, k, NULL);
+        for (k = ss__pmj02bn_stage(p); k <= SS__PMJ02BN_K; ++k) {
+            uint64_t s = ss__pmj02bn_near(w, v, k, NULL);
             if (s < m) m = s;
             if (m <= floor) return m;
         }
@@ -5784,92 +5791,92 @@ static uint64_t ss__bn02_node_near(const ss__bn02 *w, uint32_t a, uint32_t d, ui
 
 /* A coordinate from u (PMJ02's digital coordinate, digit 1 in bit 31): the tree's flips m on
    digits 1 .. D (m's bit D - d for digit d), ss__owen's scramble below (hs: its hashed seed). */
-SS__INLINE uint32_t ss__bn02_coord(uint32_t m, uint32_t hs, uint32_t u)
+SS__INLINE uint32_t ss__pmj02bn_coord(uint32_t m, uint32_t hs, uint32_t u)
 {
-    return ((u ^ (m << (32u - SS__BN02_D))) & (~(uint32_t)0 << (32u - SS__BN02_D))) |
-           (ss__reverse(ss__owen_rev(ss__reverse(u), hs)) & ((uint32_t)-1 >> SS__BN02_D));
+    return ((u ^ (m << (32u - SS__PMJ02BN_D))) & (~(uint32_t)0 << (32u - SS__PMJ02BN_D))) |
+           (ss__reverse(ss__owen_rev(ss__reverse(u), hs)) & ((uint32_t)-1 >> SS__PMJ02BN_D));
 }
 
 /* The tree's mask of digits 1 .. D for the top D digits t of u */
-static uint32_t ss__bn02_mask(const ss__bn02 *w, uint32_t a, uint32_t t)
+static uint32_t ss__pmj02bn_mask(const ss__pmj02bn *w, uint32_t a, uint32_t t)
 {
     uint32_t m = 0, d;
-    for (d = 1; d <= SS__BN02_D; ++d)
-        m |= (uint32_t)w->fl[a][((uint32_t)1 << (d - 1u)) | (t >> (SS__BN02_D + 1u - d))]
-             << (SS__BN02_D - d);
+    for (d = 1; d <= SS__PMJ02BN_D; ++d)
+        m |= (uint32_t)w->fl[a][((uint32_t)1 << (d - 1u)) | (t >> (SS__PMJ02BN_D + 1u - d))]
+             << (SS__PMJ02BN_D - d);
     return m;
 }
 
-static void ss__bn02_run(uint32_t seed, uint32_t n, void *xy, void *scratch, int simd)
+static void ss__pmj02bn_run(uint32_t seed, uint32_t n, void *xy, void *scratch, int simd)
 {
-    ss__bn02 w;
+    ss__pmj02bn w;
     uint32_t kf[2], hs[2], a, i, d, k, pre;
     uint16_t *mask;
     unsigned char *base = (unsigned char *)scratch;
     base += (4u - (unsigned)((uintptr_t)base & 3u)) & 3u;
     w.lo[0] = (uint32_t *)(void *)base;
-    w.lo[1] = w.lo[0] + SS__BN02_M;
-    w.pk = w.lo[1] + SS__BN02_M;
-    w.gp = w.pk + SS__BN02_M;
-    w.gi = (uint16_t *)(void *)(w.gp + SS__BN02_CELLS);
-    w.inv[0] = w.gi + SS__BN02_CELLS;
-    w.inv[1] = w.inv[0] + SS__BN02_M;
-    w.fl[0] = (uint8_t *)(void *)(w.inv[1] + SS__BN02_M);
-    w.fl[1] = w.fl[0] + ((size_t)1 << SS__BN02_D);
+    w.lo[1] = w.lo[0] + SS__PMJ02BN_M;
+    w.pk = w.lo[1] + SS__PMJ02BN_M;
+    w.gp = w.pk + SS__PMJ02BN_M;
+    w.gi = (uint16_t *)(void *)(w.gp + SS__PMJ02BN_CELLS);
+    w.inv[0] = w.gi + SS__PMJ02BN_CELLS;
+    w.inv[1] = w.inv[0] + SS__PMJ02BN_M;
+    w.fl[0] = (uint8_t *)(void *)(w.inv[1] + SS__PMJ02BN_M);
+    w.fl[1] = w.fl[0] + ((size_t)1 << SS__PMJ02BN_D);
     for (a = 0; a < 2u; ++a) {
-        kf[a] = ss__key(seed, SS__BN02_DIM + a);
-        hs[a] = ss__owen_seed(ss__key(seed, SS__BN02_DIM + 2u + a));
-        for (i = 1; i < ((uint32_t)1 << SS__BN02_D); ++i) w.fl[a][i] = (uint8_t)(ss__rand(kf[a], i) >> 31);
+        kf[a] = ss__key(seed, SS__PMJ02BN_DIM + a);
+        hs[a] = ss__owen_seed(ss__key(seed, SS__PMJ02BN_DIM + 2u + a));
+        for (i = 1; i < ((uint32_t)1 << SS__PMJ02BN_D); ++i) w.fl[a][i] = (uint8_t)(ss__rand(kf[a], i) >> 31);
     }
     /* the first 4096 points under the tree the seed starts with */
     for (a = 0; a < 2u; ++a) {
-        for (i = 0; i < SS__BN02_M; ++i) {
+        for (i = 0; i < SS__PMJ02BN_M; ++i) {
             uint32_t u = ss__reverse(ss__pmj02_digital(i, a));
             w.lo[a][i] = u;
             w.inv[a][u >> 20] = (uint16_t)i;
         }
     }
-    for (i = 0; i < SS__BN02_M; ++i) {
+    for (i = 0; i < SS__PMJ02BN_M; ++i) {
         uint32_t v = 0;
         for (a = 0; a < 2u; ++a) {
             uint32_t u = w.lo[a][i];
-            v |= (ss__bn02_coord(ss__bn02_mask(&w, a, u >> (32u - SS__BN02_D)), hs[a], u) >> 16) << (16u * a);
+            v |= (ss__pmj02bn_coord(ss__pmj02bn_mask(&w, a, u >> (32u - SS__PMJ02BN_D)), hs[a], u) >> 16) << (16u * a);
         }
         w.pk[i] = v;
     }
-    for (k = 1; k <= SS__BN02_K; ++k)
+    for (k = 1; k <= SS__PMJ02BN_K; ++k)
         for (i = 0; i < ((uint32_t)1 << (2u * k)); ++i) {
-            uint32_t c = ss__bn02_goff(k) + ss__bn02_cell(w.pk[i], k);
+            uint32_t c = ss__pmj02bn_goff(k) + ss__pmj02bn_cell(w.pk[i], k);
             w.gp[c] = w.pk[i];
             w.gi[c] = (uint16_t)i;
         }
     /* greedy, coarse to fine: keep a node's flip when it lowers the energy of its points */
-    for (d = 1; d <= SS__BN02_D; ++d)
+    for (d = 1; d <= SS__PMJ02BN_D; ++d)
         for (a = 0; a < 2u; ++a)
             for (pre = 0; pre < ((uint32_t)1 << (d - 1u)); ++pre) {
-                uint64_t e0 = ss__bn02_node_e(&w, a, d, pre, simd), e1;
-                ss__bn02_flip(&w, a, d, pre);
-                e1 = ss__bn02_node_e(&w, a, d, pre, simd);
-                if (e1 >= e0) ss__bn02_flip(&w, a, d, pre);
+                uint64_t e0 = ss__pmj02bn_node_e(&w, a, d, pre, simd), e1;
+                ss__pmj02bn_flip(&w, a, d, pre);
+                e1 = ss__pmj02bn_node_e(&w, a, d, pre, simd);
+                if (e1 >= e0) ss__pmj02bn_flip(&w, a, d, pre);
             }
     /* repair: a pair closer than rho = 0.25 in some prefix takes the flip, among the nodes of
        depth k - 2 .. k + 4 on either point's paths, that most raises the least distance of
        the points it moves (in every prefix), when it raises it */
-    for (k = 1; k <= SS__BN02_K; ++k) {
+    for (k = 1; k <= SS__PMJ02BN_K; ++k) {
         uint32_t np = (uint32_t)1 << (2u * k), p;
         for (p = 0; p < np; ++p) {
             uint32_t q = 0, c, ca, cd, bc = 2u, ba = 0, bd = 0, dlo = k > 2u ? k - 2u : 1u;
-            uint32_t dhi = k + 4u < SS__BN02_D ? k + 4u : SS__BN02_D;
-            uint64_t best = ss__bn02_near(&w, w.pk[p], k, &q);
-            if (best >= SS__BN02_REPAIR) continue;
+            uint32_t dhi = k + 4u < SS__PMJ02BN_D ? k + 4u : SS__PMJ02BN_D;
+            uint64_t best = ss__pmj02bn_near(&w, w.pk[p], k, &q);
+            if (best >= SS__PMJ02BN_REPAIR) continue;
             for (c = 0; c < 2u; ++c)
                 for (ca = 0; ca < 2u; ++ca)
                     for (cd = dlo; cd <= dhi; ++cd) {
                         uint32_t pt = c ? q : p, pr = cd == 1u ? 0u : w.lo[ca][pt] >> (33u - cd);
                         uint64_t s;
-                        ss__bn02_flip(&w, ca, cd, pr);
-                        s = ss__bn02_node_near(&w, ca, cd, pr, best);
-                        ss__bn02_flip(&w, ca, cd, pr);
+                        ss__pmj02bn_flip(&w, ca, cd, pr);
+                        s = ss__pmj02bn_node_near(&w, ca, cd, pr, best);
+                        ss__pmj02bn_flip(&w, ca, cd, pr);
                         if (s > best) {
                             best = s;
                             bc = c;
@@ -5878,22 +5885,22 @@ static void ss__bn02_run(uint32_t seed, uint32_t n, void *xy, void *scratch, int
                         }
                     }
             if (bc < 2u)
-                ss__bn02_flip(&w, ba, bd, bd == 1u ? 0u : w.lo[ba][bc ? q : p] >> (33u - bd));
+                ss__pmj02bn_flip(&w, ba, bd, bd == 1u ? 0u : w.lo[ba][bc ? q : p] >> (33u - bd));
         }
     }
     /* the points: u of point i from the table of the low 12 bits of i (the digital form is
        linear), the tree's masks for the top D digits (in inv, free now) */
     mask = w.inv[0];
     for (a = 0; a < 2u; ++a)
-        for (i = 0; i < ((uint32_t)1 << SS__BN02_D); ++i) mask[((size_t)a << SS__BN02_D) + i] = (uint16_t)ss__bn02_mask(&w, a, i);
-    for (i = 0; i < n; i += SS__BN02_M) {
+        for (i = 0; i < ((uint32_t)1 << SS__PMJ02BN_D); ++i) mask[((size_t)a << SS__PMJ02BN_D) + i] = (uint16_t)ss__pmj02bn_mask(&w, a, i);
+    for (i = 0; i < n; i += SS__PMJ02BN_M) {
         uint32_t hx = ss__reverse(ss__pmj02_digital(i, 0u)), hy = ss__reverse(ss__pmj02_digital(i, 1u));
-        uint32_t e = n - i < SS__BN02_M ? n - i : SS__BN02_M, j;
+        uint32_t e = n - i < SS__PMJ02BN_M ? n - i : SS__PMJ02BN_M, j;
         for (j = 0; j < e; ++j) {
             uint32_t ux = hx ^ w.lo[0][j], uy = hy ^ w.lo[1][j];
-            ss__st(xy, 2u * ((size_t)i + j), ss__bn02_coord(mask[ux >> (32u - SS__BN02_D)], hs[0], ux));
+            ss__st(xy, 2u * ((size_t)i + j), ss__pmj02bn_coord(mask[ux >> (32u - SS__PMJ02BN_D)], hs[0], ux));
             ss__st(xy, 2u * ((size_t)i + j) + 1u,
-                   ss__bn02_coord(mask[((size_t)1 << SS__BN02_D) + (uy >> (32u - SS__BN02_D))], hs[1], uy));
+                   ss__pmj02bn_coord(mask[((size_t)1 << SS__PMJ02BN_D) + (uy >> (32u - SS__PMJ02BN_D))], hs[1], uy));
         }
     }
 }
@@ -5903,7 +5910,7 @@ static int ss__gen_pmj02bn(uint32_t seed, uint32_t n, void *xy)
     size_t bytes = ss_pmj02bn_scratch_size(n);
     void *scratch = bytes ? ss__alloc(bytes) : NULL;
     if (!scratch) return SS_ERR_NOMEM;
-    ss__bn02_run(seed, n, xy, scratch, ss__avx2());
+    ss__pmj02bn_run(seed, n, xy, scratch, ss__avx2());
     ss__free(scratch);
     return (int)n;
 }
@@ -5921,7 +5928,7 @@ SSDEF int ss_pmj02bn_u32_scratch(uint32_t seed, uint32_t n, uint32_t *xy, void *
     if (r < 0) return r;
     if (ss_pmj02bn_scratch_size(n) == 0) return SS_ERR_NOMEM; /* 16-bit size_t */
     if (scratch_bytes < ss_pmj02bn_scratch_size(n)) return SS_ERR_ARG;
-    ss__bn02_run(seed, n, xy, scratch, ss__avx2());
+    ss__pmj02bn_run(seed, n, xy, scratch, ss__avx2());
     return (int)n;
 }
 
@@ -6035,7 +6042,7 @@ SS__AVX2 static void ss__smp_pj_flips_avx2(uint32_t *c)
 }
 
 /* and ss__smp_pj_level0's table */
-SS__AVX2 static int ss__smp_consts_avx2_pj(const ss_sampler *s, uint32_t ps, uint32_t g0, uint32_t *c)
+SS__AVX2 static int ss__smp_consts_pj_avx2(const ss_sampler *s, uint32_t ps, uint32_t g0, uint32_t *c)
 {
     __m256i d0, h0 = ss__smp_v_consts_base(ps, g0, 1, c, &d0), c3, c4, c5, x0, y0, cb;
     __m256i z = _mm256_setzero_si256(), top = ss__v_u(0x80000000u);
@@ -6065,7 +6072,7 @@ SS__AVX2 static int ss__smp_consts_avx2_pj(const ss_sampler *s, uint32_t ps, uin
     return 1;
 }
 
-SS__SMP_BODY SS__AVX2 int ss__smp_gv_pj(const ss_sampler *s, const uint32_t *c, uint32_t g0,
+SS__SMP_BODY SS__AVX2 int ss__smp_kernel_pj_avx2(const ss_sampler *s, const uint32_t *c, uint32_t g0,
                                         uint32_t *o, float *of)
 {
     __m256i j, x, y, zero = _mm256_setzero_si256(), one = ss__v_u(1u);
@@ -6132,13 +6139,13 @@ SS__SMP_BODY SS__AVX2 int ss__smp_gv_pj(const ss_sampler *s, const uint32_t *c, 
     ss__v_store_xyf(o, of, x, y);
     return 1;
 }
-SS__AVX2 static int ss__smp_group_avx2_pj(const ss_sampler *s, const uint32_t *c, uint32_t g0,
+SS__AVX2 static int ss__smp_group_pj_avx2(const ss_sampler *s, const uint32_t *c, uint32_t g0,
                                           uint32_t *o, float *of)
 {
-    return ss__smp_gv_pj(s, c, g0, o, of);
+    return ss__smp_kernel_pj_avx2(s, c, g0, o, of);
 }
 /* (its flips made ahead, when they are due) */
-SS__SMP_FASTFILL(ss__smp_ff_pj, ss__smp_gv_pj, SS__SMP_PJ_ROWS, s, g0, cs,
+SS__SMP_FASTFILL(ss__smp_ff_pj, ss__smp_kernel_pj_avx2, SS__SMP_PJ_ROWS, s, g0, cs,
                  if (ss__smp_due(s, ss__smp_pj_made(cs), g0)) ss__smp_pj_flips_avx2(cs))
 #endif
 
@@ -6166,7 +6173,7 @@ static const ss__smp_ops *ss__smp_ops_pj(void)
 {
     static const ss__smp_ops o = {SS__SMP_PJ_ROWS, ss__smp_setup_pj, ss__smp_consts_pj, ss__smp_lanes_pj,
                                   0, ss__smp_revisit_pj, 0, 0
-                                  SS__SMP_OPS_AVX2(ss__smp_consts_avx2_pj, ss__smp_group_avx2_pj, 0)};
+                                  SS__SMP_OPS_AVX2(ss__smp_consts_pj_avx2, ss__smp_group_pj_avx2, 0)};
     return &o;
 }
 
@@ -6203,7 +6210,7 @@ static void ss__smp_bn_pmj02(const ss_sampler *s, const uint32_t *c, uint32_t *o
 }
 
 #if SS__X86_AVX2
-SS__AVX2 static int ss__smp_consts_avx2_pmj02(const ss_sampler *s, uint32_t ps, uint32_t g0, uint32_t *c)
+SS__AVX2 static int ss__smp_consts_pmj02_avx2(const ss_sampler *s, uint32_t ps, uint32_t g0, uint32_t *c)
 {
     __m256i d0, h0 = ss__smp_v_consts_base(ps, g0, 1, c, &d0);
     (void)s;
@@ -6215,7 +6222,7 @@ SS__AVX2 static int ss__smp_consts_avx2_pmj02(const ss_sampler *s, uint32_t ps, 
 }
 
 /* ss__pmj02_digital over the index's `levels` bits, then Sobol's steps */
-SS__SMP_BODY SS__AVX2 int ss__smp_gv_pmj02(const ss_sampler *s, const uint32_t *c, uint32_t g0,
+SS__SMP_BODY SS__AVX2 int ss__smp_kernel_pmj02_avx2(const ss_sampler *s, const uint32_t *c, uint32_t g0,
                                            uint32_t *o, float *of)
 {
     __m256i j, v, x, y, hx = ss__v_ld(c + 3u * SS__SMP_G), hy = ss__v_ld(c + 4u * SS__SMP_G);
@@ -6237,15 +6244,15 @@ SS__SMP_BODY SS__AVX2 int ss__smp_gv_pmj02(const ss_sampler *s, const uint32_t *
                     ss__v_rev(ss__v_owen_rev(y, hy, ss__v_owen_mul(hy))));
     return 1;
 }
-SS__AVX2 static int ss__smp_group_avx2_pmj02(const ss_sampler *s, const uint32_t *c, uint32_t g0,
+SS__AVX2 static int ss__smp_group_pmj02_avx2(const ss_sampler *s, const uint32_t *c, uint32_t g0,
                                              uint32_t *o, float *of)
 {
-    return ss__smp_gv_pmj02(s, c, g0, o, of);
+    return ss__smp_kernel_pmj02_avx2(s, c, g0, o, of);
 }
-SS__SMP_FASTFILL(ss__smp_ff_pmj02, ss__smp_gv_pmj02, SS__SMP_NC_LESS, s, g0, cs, (void)0)
+SS__SMP_FASTFILL(ss__smp_ff_pmj02, ss__smp_kernel_pmj02_avx2, SS__SMP_NC_LESS, s, g0, cs, (void)0)
 
 /* ss__pmj02_digital for both axes: the columns stepped as there */
-SS__AVX2 static void ss__smp_bn_avx2_pmj02(const ss_sampler *s, const uint32_t *c, uint32_t *o)
+SS__AVX2 static void ss__smp_bn_pmj02_avx2(const ss_sampler *s, const uint32_t *c, uint32_t *o)
 {
     __m256i g = ss__smp_v_bn_index(s, c), hx = ss__v_ld(c + 2u * SS__SMP_G), hy = ss__v_ld(c + 3u * SS__SMP_G);
     __m256i ax = _mm256_setzero_si256(), ay = ax, one = ss__v_u(1u);
@@ -6275,34 +6282,34 @@ static const ss__smp_ops *ss__smp_ops_pmj02(void)
 {
     static const ss__smp_ops o = {SS__SMP_NC_LESS, ss__smp_setup_pmj02, ss__smp_consts_pmj02,
                                   ss__smp_lanes_pmj02, ss__smp_bn_pmj02, 0, 0, 0
-                                  SS__SMP_OPS_AVX2(ss__smp_consts_avx2_pmj02, ss__smp_group_avx2_pmj02,
-                                                   ss__smp_bn_avx2_pmj02)};
+                                  SS__SMP_OPS_AVX2(ss__smp_consts_pmj02_avx2, ss__smp_group_pmj02_avx2,
+                                                   ss__smp_bn_pmj02_avx2)};
     return &o;
 }
 
 /* PMJ02BN's renderer patterns (ss_sampler, where each pixel and slot is a pattern of its own
    seed and the tree below would cost its 4096-point optimisation per pattern): PMJ02 with each
-   point's free bits chosen by best candidate among SS__BNC_K draws, Christensen, Kensler and
+   point's free bits chosen by best candidate among SS__BESTCAND_K draws, Christensen, Kensler and
    Kilpatrick's method, O(n). */
 
-/* Candidates per point. Streams (dims of the seed, indexed by the point): SS__BNC_DIM + j for
+/* Candidates per point. Streams (dims of the seed, indexed by the point): SS__BESTCAND_DIM + j for
    candidate j (its draw: the top 16 free bits of x in the high half, of y in the low half),
-   SS__BNC_DIM + 16 and + 17 the free bits of x and y below those 16. */
-#define SS__BNC_K 16u
-#define SS__BNC_DIM 0x20u
+   SS__BESTCAND_DIM + 16 and + 17 the free bits of x and y below those 16. */
+#define SS__BESTCAND_K 16u
+#define SS__BESTCAND_DIM 0x20u
 
-static size_t ss__bnc_scratch_size(uint32_t n)
+static size_t ss__bestcand_scratch_size(uint32_t n)
 {
     uint32_t r;
     if (n == 0 || n > SS__MAX_N) return 0;
     if (n == 1) return 1; /* nothing is needed; 1 so that a size is never 0 */
-    r = ss__pg_log2(n - 1u) + 1u; /* the last level fills the cells of the 2^r-point net */
+    r = ss__log2_floor(n - 1u) + 1u; /* the last level fills the cells of the 2^r-point net */
     return 4u * ((size_t)1 << r) + 3u;
 }
 
 /* The cell of (x, y) in the grid of ax x ay bits: an elementary interval of the 2^(ax+ay)-point
    net, which holds exactly one of its points. */
-SS__INLINE uint32_t ss__bnc_cell(uint32_t x, uint32_t y, uint32_t ax, uint32_t ay)
+SS__INLINE uint32_t ss__bestcand_cell(uint32_t x, uint32_t y, uint32_t ax, uint32_t ay)
 {
     uint32_t cx = ax ? x >> (32u - ax) : 0u, cy = ay ? y >> (32u - ay) : 0u;
     return (cy << ax) | cx;
@@ -6315,10 +6322,10 @@ SS__INLINE uint32_t ss__bnc_cell(uint32_t x, uint32_t y, uint32_t ax, uint32_t a
    (3 cells of height 2^(32 - ay) fit 16 bits) relative to the corner of the 3 x 3 block: a
    score, not a bound, so any rounding is fine as long as it is the same everywhere. */
 #if SS__X86_AVX2
-/* The same pick as the portable loops of ss__bnc_run, the 16 candidates in the lanes of one
+/* The same pick as the portable loops of ss__bestcand_run, the 16 candidates in the lanes of one
    register: their draws (written to r), their positions rbx + (h >> hs) per axis, the least
    over the neighbours of (dx^2 >> 17) + (dy^2 >> 17), the first largest. */
-static SS__AVX2 uint32_t ss__bnc_pick_avx2(const uint32_t *kc, uint32_t q, uint32_t rbx,
+static SS__AVX2 uint32_t ss__bestcand_pick_avx2(const uint32_t *kc, uint32_t q, uint32_t rbx,
                                             uint32_t rby, uint32_t hs, const uint32_t *nx_,
                                             const uint32_t *ny_, uint32_t nn, uint32_t *r)
 {
@@ -6358,16 +6365,16 @@ static SS__AVX2 uint32_t ss__bnc_pick_avx2(const uint32_t *kc, uint32_t q, uint3
 }
 #endif
 
-static void ss__bnc_run(uint32_t seed, uint32_t n, void *xy, void *scratch, int simd)
+static void ss__bestcand_run(uint32_t seed, uint32_t n, void *xy, void *scratch, int simd)
 {
-    uint32_t kc[SS__BNC_K], kfx = ss__key(seed, SS__BNC_DIM + SS__BNC_K);
-    uint32_t kfy = ss__key(seed, SS__BNC_DIM + SS__BNC_K + 1u), k, j;
+    uint32_t kc[SS__BESTCAND_K], kfx = ss__key(seed, SS__BESTCAND_DIM + SS__BESTCAND_K);
+    uint32_t kfy = ss__key(seed, SS__BESTCAND_DIM + SS__BESTCAND_K + 1u), k, j;
     uint32_t *grid;
     unsigned char *base = (unsigned char *)scratch;
     base += (4u - (unsigned)((uintptr_t)base & 3u)) & 3u;
     grid = (uint32_t *)(void *)base;
     (void)simd;
-    for (j = 0; j < SS__BNC_K; ++j) kc[j] = ss__key(seed, SS__BNC_DIM + j);
+    for (j = 0; j < SS__BESTCAND_K; ++j) kc[j] = ss__key(seed, SS__BESTCAND_DIM + j);
     ss__st(xy, 0, ss__rand(kfx, 0));
     ss__st(xy, 1, ss__rand(kfy, 0));
     for (k = 0; k < 31u && ((uint32_t)1 << k) < n; ++k) {
@@ -6379,11 +6386,11 @@ static void ss__bnc_run(uint32_t seed, uint32_t n, void *xy, void *scratch, int 
         /* the grid of the 2^(k+1)-point net, with the points placed so far */
         STRATSAMP_MEMSET(grid, 0, 4u * ((size_t)gx * gy));
         for (p = 0; p < half; ++p)
-            grid[ss__bnc_cell(ss__ld(xy, 2u * (size_t)p), ss__ld(xy, 2u * (size_t)p + 1u), ax, ay)] = p + 1u;
+            grid[ss__bestcand_cell(ss__ld(xy, 2u * (size_t)p), ss__ld(xy, 2u * (size_t)p + 1u), ax, ay)] = p + 1u;
         for (i = 0; i < end; ++i) {
-            uint32_t q = half + i, bx, by, cx, cy, nx_[8], ny_[8], nn = 0, best = 0, c, r[SS__BNC_K];
+            uint32_t q = half + i, bx, by, cx, cy, nx_[8], ny_[8], nn = 0, best = 0, c, r[SS__BESTCAND_K];
             uint32_t fx, fy;
-            uint16_t sc[SS__BNC_K], vcx[SS__BNC_K], vcy[SS__BNC_K];
+            uint16_t sc[SS__BESTCAND_K], vcx[SS__BESTCAND_K], vcy[SS__BESTCAND_K];
             uint64_t ox, oy;
             int dx, dy;
             bx = (ss__ld(xy, 2u * (size_t)(i ^ tx)) ^ bit) & top;
@@ -6405,7 +6412,7 @@ static void ss__bnc_run(uint32_t seed, uint32_t n, void *xy, void *scratch, int 
                 }
 #if SS__X86_AVX2
             if (simd) {
-                best = ss__bnc_pick_avx2(kc, q, (uint32_t)(((uint64_t)bx + wx - ox) >> s),
+                best = ss__bestcand_pick_avx2(kc, q, (uint32_t)(((uint64_t)bx + wx - ox) >> s),
                                           (uint32_t)(((uint64_t)by + wy - oy) >> s), s + k - 15u,
                                           nx_, ny_, nn, r);
             } else
@@ -6418,8 +6425,8 @@ static void ss__bnc_run(uint32_t seed, uint32_t n, void *xy, void *scratch, int 
                 /* the 16 bits h sit at bits 15 - k .. 30 - k (k < 15) or are cut to the 31 - k
                    free bits: h 2^(15-k) / 2^s units, a shift right by s + k - 15 (s + k >= 15) */
                 uint32_t hs = s + k - 15u;
-                for (c = 0; c < SS__BNC_K; ++c) r[c] = ss__rand(kc[c], q);
-                for (c = 0; c < SS__BNC_K; ++c) {
+                for (c = 0; c < SS__BESTCAND_K; ++c) r[c] = ss__rand(kc[c], q);
+                for (c = 0; c < SS__BESTCAND_K; ++c) {
                     vcx[c] = (uint16_t)(rbx + ((r[c] >> 16) >> hs));
                     vcy[c] = (uint16_t)(rby + ((r[c] & 0xffffu) >> hs));
                     sc[c] = 0xffffu;
@@ -6428,7 +6435,7 @@ static void ss__bnc_run(uint32_t seed, uint32_t n, void *xy, void *scratch, int 
             /* 16-bit arithmetic on local arrays (compilers vectorise it): squares >> 17 */
             for (p = 0; p < nn; ++p) {
                 uint16_t ux = (uint16_t)nx_[p], uy = (uint16_t)ny_[p];
-                for (c = 0; c < SS__BNC_K; ++c) {
+                for (c = 0; c < SS__BESTCAND_K; ++c) {
                     uint16_t a = vcx[c], b = vcy[c];
                     uint16_t ddx = (uint16_t)((a > ux ? (uint16_t)(a - ux) : 0u) | (ux > a ? (uint16_t)(ux - a) : 0u));
                     uint16_t ddy = (uint16_t)((b > uy ? (uint16_t)(b - uy) : 0u) | (uy > b ? (uint16_t)(uy - b) : 0u));
@@ -6437,7 +6444,7 @@ static void ss__bnc_run(uint32_t seed, uint32_t n, void *xy, void *scratch, int 
                     sc[c] = sc[c] < d2 ? sc[c] : d2;
                 }
             }
-            for (c = 1; c < SS__BNC_K; ++c)
+            for (c = 1; c < SS__BESTCAND_K; ++c)
                 if (sc[c] > sc[best]) best = c;
             }
             /* the chosen candidate's 16 bits, then the free bits below them */
@@ -6452,7 +6459,7 @@ static void ss__bnc_run(uint32_t seed, uint32_t n, void *xy, void *scratch, int 
             }
             ss__st(xy, 2u * (size_t)q, bx);
             ss__st(xy, 2u * (size_t)q + 1u, by);
-            grid[ss__bnc_cell(bx, by, ax, ay)] = q + 1u;
+            grid[ss__bestcand_cell(bx, by, ax, ay)] = q + 1u;
         }
     }
 }
@@ -6460,9 +6467,9 @@ static void ss__bnc_run(uint32_t seed, uint32_t n, void *xy, void *scratch, int 
 /* a renderer pattern of PMJ02BN (best candidate); SS_ERR_NOMEM without memory */
 static int ss__gen_pmj02bn_bc(uint32_t seed, uint32_t n, void *xy)
 {
-    void *scratch = ss__alloc(ss__bnc_scratch_size(n));
+    void *scratch = ss__alloc(ss__bestcand_scratch_size(n));
     if (!scratch) return SS_ERR_NOMEM;
-    ss__bnc_run(seed, n, xy, scratch, ss__avx2());
+    ss__bestcand_run(seed, n, xy, scratch, ss__avx2());
     ss__free(scratch);
     return (int)n;
 }
@@ -6484,27 +6491,27 @@ SS__SMP_BATCH_OPS(pmj02bn, ss__gen_pmj02bn_bc)
    on the cell itself is skipped), so every such pair of cells is searched: expected O(n) for
    sets that do not cluster, O(n^2) at worst. Scratch: 4 (g^2 + 1) bytes and a copy of the points.
    ------------------------------------------------------------------------------------------- */
-static const SS__ROM signed char ss__md_fwd[12][2] = {{1, 0},  {2, 0},  {-2, 1}, {-1, 1},
+static const SS__ROM signed char ss__mindist_fwd[12][2] = {{1, 0},  {2, 0},  {-2, 1}, {-1, 1},
                                                       {0, 1},  {1, 1},  {2, 1},  {-2, 2},
                                                       {-1, 2}, {0, 2},  {1, 2},  {2, 2}};
 
 /* cell c holds the points start[c] .. start[c + 1] - 1 of pts, the points in cell order (a
    copy, so that the search reads each cell from contiguous memory) */
-typedef struct ss__md_grid {
+typedef struct ss__mindist_grid {
     uint32_t g, *start;
     void *pts;
-} ss__md_grid;
+} ss__mindist_grid;
 
 /* the cell (row-major, of g x g) of point i of src */
-typedef uint32_t (*ss__md_cellfn)(const void *src, uint32_t i, uint32_t g);
+typedef uint32_t (*ss__mindist_cellfn)(const void *src, uint32_t i, uint32_t g);
 /* point i of src to slot k of dst */
-typedef void (*ss__md_copyfn)(void *dst, uint32_t k, const void *src, uint32_t i);
+typedef void (*ss__mindist_copyfn)(void *dst, uint32_t k, const void *src, uint32_t i);
 /* the pairs of the points a0 .. a0 + na - 1 and b0 .. b0 + nb - 1 of pts (each pair once when
    b0 == a0); nonzero: distance 0 found, stop */
-typedef int (*ss__md_pairfn)(void *ctx, const void *pts, uint32_t a0, uint32_t na, uint32_t b0,
+typedef int (*ss__mindist_pairfn)(void *ctx, const void *pts, uint32_t a0, uint32_t na, uint32_t b0,
                              uint32_t nb);
 
-static void ss__md_free(ss__md_grid *gr)
+static void ss__mindist_free(ss__mindist_grid *gr)
 {
     ss__free(gr->start);
     ss__free(gr->pts);
@@ -6512,8 +6519,8 @@ static void ss__md_free(ss__md_grid *gr)
 
 /* Sorts the n >= 2 points (elem bytes each) into their cells, a counting sort: SS_OK or
    SS_ERR_NOMEM. */
-static int ss__md_build(ss__md_grid *gr, const void *src, uint32_t n, size_t elem,
-                        ss__md_cellfn cell_of, ss__md_copyfn copy)
+static int ss__mindist_build(ss__mindist_grid *gr, const void *src, uint32_t n, size_t elem,
+                        ss__mindist_cellfn cell_of, ss__mindist_copyfn copy)
 {
     uint32_t g = (uint32_t)ss__isqrt(n / 2u), cells, i, c;
     if (g < 1u) g = 1u;
@@ -6522,7 +6529,7 @@ static int ss__md_build(ss__md_grid *gr, const void *src, uint32_t n, size_t ele
     gr->start = (uint32_t *)ss__alloc(sizeof(uint32_t) * ((uint64_t)cells + 1u));
     gr->pts = ss__alloc((uint64_t)elem * n);
     if (!gr->start || !gr->pts) {
-        ss__md_free(gr);
+        ss__mindist_free(gr);
         return SS_ERR_NOMEM;
     }
     STRATSAMP_MEMSET(gr->start, 0, sizeof(uint32_t) * ((size_t)cells + 1u));
@@ -6534,7 +6541,7 @@ static int ss__md_build(ss__md_grid *gr, const void *src, uint32_t n, size_t ele
     return SS_OK;
 }
 
-static void ss__md_search(const ss__md_grid *gr, int torus, void *ctx, ss__md_pairfn pairs)
+static void ss__mindist_search(const ss__mindist_grid *gr, int torus, void *ctx, ss__mindist_pairfn pairs)
 {
     uint32_t g = gr->g, c, k;
     for (c = 0; c < g * g; ++c) {
@@ -6543,8 +6550,8 @@ static void ss__md_search(const ss__md_grid *gr, int torus, void *ctx, ss__md_pa
         if (pairs(ctx, gr->pts, a0, na, a0, na)) return;
         for (k = 0; k < 12u; ++k) {
             /* cx + dx modulo 2^32 (whatever int's width): beyond the grid when below 0 */
-            uint32_t nx = cx + (uint32_t)(int32_t)ss__md_fwd[k][0];
-            uint32_t ny = cy + (uint32_t)ss__md_fwd[k][1], nc, b0;
+            uint32_t nx = cx + (uint32_t)(int32_t)ss__mindist_fwd[k][0];
+            uint32_t ny = cy + (uint32_t)ss__mindist_fwd[k][1], nc, b0;
             if (torus) {
                 nx = (nx + g) % g; /* + g: -1 and -2 become g - 1 and g - 2 */
                 ny %= g;
@@ -6798,11 +6805,11 @@ SSDEF double ss_rho(double min_distance, uint32_t n)
 /* ---- integer helpers ---------------------------------------------------------------------- */
 
 /* One random stream (seed, dim) read in order; after 2^32 draws it moves to another dim. */
-typedef struct ss__bn_rng {
+typedef struct ss__pdisk_rng {
     uint32_t seed, dim, key, i;
-} ss__bn_rng;
+} ss__pdisk_rng;
 
-SS__INLINE void ss__bn_rng_init(ss__bn_rng *g, uint32_t seed, uint32_t dim)
+SS__INLINE void ss__pdisk_rng_init(ss__pdisk_rng *g, uint32_t seed, uint32_t dim)
 {
     g->seed = seed;
     g->dim = dim;
@@ -6810,7 +6817,7 @@ SS__INLINE void ss__bn_rng_init(ss__bn_rng *g, uint32_t seed, uint32_t dim)
     g->i = 0;
 }
 
-SS__INLINE uint32_t ss__bn_next(ss__bn_rng *g)
+SS__INLINE uint32_t ss__pdisk_next(ss__pdisk_rng *g)
 {
     uint32_t r = ss__rand(g->key, g->i);
     if (++g->i == 0) {
@@ -6820,14 +6827,14 @@ SS__INLINE uint32_t ss__bn_next(ss__bn_rng *g)
     return r;
 }
 
-SS__INLINE uint32_t ss__bn_absdiff(uint32_t a, uint32_t b)
+SS__INLINE uint32_t ss__pdisk_absdiff(uint32_t a, uint32_t b)
 {
     return a > b ? a - b : b - a;
 }
 
 /* 1 when the offset with absolute components (ax, ay) is strictly shorter than sqrt(d2):
    exact, and no sum can overflow. */
-SS__INLINE int ss__bn_near(uint32_t ax, uint32_t ay, uint64_t d2)
+SS__INLINE int ss__pdisk_near(uint32_t ax, uint32_t ay, uint64_t d2)
 {
     uint64_t x2 = (uint64_t)ax * ax;
     if (x2 >= d2) return 0;
@@ -6842,28 +6849,28 @@ SS__INLINE int ss__bn_near(uint32_t ax, uint32_t ay, uint64_t d2)
    holds at most one point and a point covers its whole cell. Each cell stores its point's
    x, y; an empty cell of column c stores x = (c ? 0 : 2^32 - 1), a value outside column c
    (g >= 3 since d < 2^31). */
-typedef struct ss__bn_grid {
+typedef struct ss__pdisk_grid {
     uint32_t g, stride, d, count, cap;
     uint64_t d2;
     uint64_t *lo;
     uint32_t *cell; /* 2 (g + 4)^2 words: the grid and a border of 2 empty cells */
     void *xy;
-} ss__bn_grid;
+} ss__pdisk_grid;
 
-#define SS__BN_DMAX 0x7fffffffu   /* radius < 1/2 */
-#define SS__BN_DMIN 0x40000u      /* radius >= 2^-14 */
-#define SS__BN_GMAX 32768u
-#define SS__BN_EMPTY(c) ((c) ? 0u : 0xffffffffu)
+#define SS__PDISK_DMAX 0x7fffffffu   /* radius < 1/2 */
+#define SS__PDISK_DMIN 0x40000u      /* radius >= 2^-14 */
+#define SS__PDISK_GMAX 32768u
+#define SS__PDISK_EMPTY(c) ((c) ? 0u : 0xffffffffu)
 /* the two words of cell (i, j), i and j from -2 to g + 1 (as uint32_t) */
-#define SS__BN_CELL(gr, i, j) \
+#define SS__PDISK_CELL(gr, i, j) \
     ((gr)->cell + 2u * ((size_t)((j) + 2u) * (gr)->stride + (size_t)((i) + 2u)))
 
-SS__INLINE uint32_t ss__bn_cell_of(uint32_t u, uint32_t g)
+SS__INLINE uint32_t ss__pdisk_cell_of(uint32_t u, uint32_t g)
 {
     return (uint32_t)(((uint64_t)u * g) >> 32);
 }
 
-static void ss__bn_grid_free(ss__bn_grid *gr)
+static void ss__pdisk_grid_free(ss__pdisk_grid *gr)
 {
     ss__free(gr->lo);
     ss__free(gr->cell);
@@ -6871,7 +6878,7 @@ static void ss__bn_grid_free(ss__bn_grid *gr)
     gr->cell = NULL;
 }
 
-static int ss__bn_grid_init(ss__bn_grid *gr, uint32_t d, uint32_t cap, void *xy)
+static int ss__pdisk_grid_init(ss__pdisk_grid *gr, uint32_t d, uint32_t cap, void *xy)
 {
     uint64_t d2 = (uint64_t)d * d, v = ss__isqrt((d2 - 1u) / 2u), g64, c;
     uint32_t g, i, j;
@@ -6879,7 +6886,7 @@ static int ss__bn_grid_init(ss__bn_grid *gr, uint32_t d, uint32_t cap, void *xy)
     gr->cell = NULL;
     g64 = (((uint64_t)1 << 32) + v) / (v + 1u); /* ceil(2^32 / (v + 1)): wmax - 1 <= v */
     if (g64 < 3u) g64 = 3u;
-    if (g64 > SS__BN_GMAX) return SS_ERR_TOO_LARGE;
+    if (g64 > SS__PDISK_GMAX) return SS_ERR_TOO_LARGE;
     g = (uint32_t)g64;
     if ((size_t)(g + 4u) * (g + 4u) > ((size_t)-1) / (2u * sizeof(uint32_t))) return SS_ERR_TOO_LARGE;
     gr->g = g;
@@ -6892,14 +6899,14 @@ static int ss__bn_grid_init(ss__bn_grid *gr, uint32_t d, uint32_t cap, void *xy)
     gr->lo = (uint64_t *)ss__alloc(sizeof(uint64_t) * ((uint64_t)g + 1u));
     gr->cell = (uint32_t *)ss__alloc(2u * sizeof(uint32_t) * (uint64_t)(g + 4u) * (g + 4u));
     if (!gr->lo || !gr->cell) {
-        ss__bn_grid_free(gr);
+        ss__pdisk_grid_free(gr);
         return SS_ERR_NOMEM;
     }
     for (c = 0; c <= g; ++c) gr->lo[c] = ((c << 32) + g - 1u) / g;
     for (j = 0; j < g + 4u; ++j) {
         uint32_t *row = gr->cell + 2u * (size_t)j * (g + 4u);
         for (i = 0; i < g + 4u; ++i) {
-            row[2u * i] = SS__BN_EMPTY(i - 2u);
+            row[2u * i] = SS__PDISK_EMPTY(i - 2u);
             row[2u * i + 1u] = 0;
         }
     }
@@ -6907,32 +6914,32 @@ static int ss__bn_grid_init(ss__bn_grid *gr, uint32_t d, uint32_t cap, void *xy)
 }
 
 /* The 5 x 5 cell offsets nearest first (a conflict is usually found in the first few). */
-static const SS__ROM signed char ss__bn_ring[24][2] = {
+static const SS__ROM signed char ss__pdisk_ring[24][2] = {
     {1, 0},   {-1, 0},  {0, 1},   {0, -1}, {1, 1},  {-1, 1},  {1, -1}, {-1, -1},
     {2, 0},   {-2, 0},  {0, 2},   {0, -2}, {2, 1},  {2, -1},  {-2, 1}, {-2, -1},
     {1, 2},   {-1, 2},  {1, -2},  {-1, -2}, {2, 2}, {-2, 2},  {2, -2}, {-2, -2}};
 
 #if (defined(__GNUC__) || defined(__clang__)) && !defined(__TINYC__)
-#define SS__BN_HOT static inline __attribute__((always_inline))
+#define SS__PDISK_HOT static inline __attribute__((always_inline))
 #else
-#define SS__BN_HOT static
+#define SS__PDISK_HOT static
 #endif
 
 /* 1 when a point of the set is closer than d to (x, y) (it is then stored in *hx, *hy).
    Only the cells that meet [x - d, x + d] x [y - d, y + d] are looked at, nearest first.
    The test per cell is branch-free: both offsets clamped to d (so the squares stay below
    2^62), near when the sum of squares is below d^2. */
-SS__BN_HOT int ss__bn_hit(const ss__bn_grid *gr, uint32_t x, uint32_t y, uint32_t *hx,
+SS__PDISK_HOT int ss__pdisk_hit(const ss__pdisk_grid *gr, uint32_t x, uint32_t y, uint32_t *hx,
                       uint32_t *hy)
 {
-    uint32_t g = gr->g, d = gr->d, cx = ss__bn_cell_of(x, g), cy = ss__bn_cell_of(y, g);
-    uint32_t x0 = ss__bn_cell_of(x >= d ? x - d + 1u : 0, g);
-    uint32_t x1 = ss__bn_cell_of(x <= 0xffffffffu - d ? x + d - 1u : 0xffffffffu, g);
-    uint32_t y0 = ss__bn_cell_of(y >= d ? y - d + 1u : 0, g);
-    uint32_t y1 = ss__bn_cell_of(y <= 0xffffffffu - d ? y + d - 1u : 0xffffffffu, g), i, j, k;
+    uint32_t g = gr->g, d = gr->d, cx = ss__pdisk_cell_of(x, g), cy = ss__pdisk_cell_of(y, g);
+    uint32_t x0 = ss__pdisk_cell_of(x >= d ? x - d + 1u : 0, g);
+    uint32_t x1 = ss__pdisk_cell_of(x <= 0xffffffffu - d ? x + d - 1u : 0xffffffffu, g);
+    uint32_t y0 = ss__pdisk_cell_of(y >= d ? y - d + 1u : 0, g);
+    uint32_t y1 = ss__pdisk_cell_of(y <= 0xffffffffu - d ? y + d - 1u : 0xffffffffu, g), i, j, k;
     uint64_t d2 = gr->d2;
-    const uint32_t *c = SS__BN_CELL(gr, cx, cy);
-    if (c[0] != SS__BN_EMPTY(cx)) {
+    const uint32_t *c = SS__PDISK_CELL(gr, cx, cy);
+    if (c[0] != SS__PDISK_EMPTY(cx)) {
         *hx = c[0];
         *hy = c[1];
         return 1;
@@ -6943,15 +6950,15 @@ SS__BN_HOT int ss__bn_hit(const ss__bn_grid *gr, uint32_t x, uint32_t y, uint32_
         for (k = 0; k < 24u; ++k) {
             uint32_t px, py;
             uint64_t ax, ay;
-            i = cx + (uint32_t)(int)ss__bn_ring[k][0];
-            c = SS__BN_CELL(gr, i, cy + (uint32_t)(int)ss__bn_ring[k][1]);
+            i = cx + (uint32_t)(int)ss__pdisk_ring[k][0];
+            c = SS__PDISK_CELL(gr, i, cy + (uint32_t)(int)ss__pdisk_ring[k][1]);
             px = c[0];
             py = c[1];
-            ax = ss__bn_absdiff(x, px);
-            ay = ss__bn_absdiff(y, py);
+            ax = ss__pdisk_absdiff(x, px);
+            ay = ss__pdisk_absdiff(y, py);
             ax = ax < d ? ax : d;
             ay = ay < d ? ay : d;
-            if ((ax * ax + ay * ay < d2) & (px != SS__BN_EMPTY(i))) {
+            if ((ax * ax + ay * ay < d2) & (px != SS__PDISK_EMPTY(i))) {
                 *hx = px;
                 *hy = py;
                 return 1;
@@ -6960,13 +6967,13 @@ SS__BN_HOT int ss__bn_hit(const ss__bn_grid *gr, uint32_t x, uint32_t y, uint32_
         return 0;
     }
     for (j = y0; j <= y1; ++j) {
-        const uint32_t *row = SS__BN_CELL(gr, 0u, j);
+        const uint32_t *row = SS__PDISK_CELL(gr, 0u, j);
         for (i = x0; i <= x1; ++i) {
             uint32_t px = row[2u * i], py = row[2u * i + 1u];
-            uint64_t ax = ss__bn_absdiff(x, px), ay = ss__bn_absdiff(y, py);
+            uint64_t ax = ss__pdisk_absdiff(x, px), ay = ss__pdisk_absdiff(y, py);
             ax = ax < d ? ax : d;
             ay = ay < d ? ay : d;
-            if ((ax * ax + ay * ay < d2) & (px != SS__BN_EMPTY(i))) {
+            if ((ax * ax + ay * ay < d2) & (px != SS__PDISK_EMPTY(i))) {
                 *hx = px;
                 *hy = py;
                 return 1;
@@ -6979,30 +6986,30 @@ SS__BN_HOT int ss__bn_hit(const ss__bn_grid *gr, uint32_t x, uint32_t y, uint32_
 /* A hint to the cache (no effect on any result): the rows of cells that the candidates
    around (x, y) will look at, requested together so that their misses overlap. */
 #if (defined(__GNUC__) || defined(__clang__)) && !defined(__TINYC__)
-#define SS__BN_PREFETCH(p) __builtin_prefetch(p)
+#define SS__PDISK_PREFETCH(p) __builtin_prefetch(p)
 #else
-#define SS__BN_PREFETCH(p) ((void)(p))
+#define SS__PDISK_PREFETCH(p) ((void)(p))
 #endif
-SS__INLINE void ss__bn_prefetch_block(const ss__bn_grid *gr, uint32_t x, uint32_t y)
+SS__INLINE void ss__pdisk_prefetch_block(const ss__pdisk_grid *gr, uint32_t x, uint32_t y)
 {
-    uint32_t g = gr->g, cx = ss__bn_cell_of(x, g), cy = ss__bn_cell_of(y, g), j;
+    uint32_t g = gr->g, cx = ss__pdisk_cell_of(x, g), cy = ss__pdisk_cell_of(y, g), j;
     uint32_t i0 = cx > 3u ? cx - 3u : 0, i1 = cx + 3u < g ? cx + 3u : g - 1u;
     uint32_t j0 = cy > 3u ? cy - 3u : 0, j1 = cy + 3u < g ? cy + 3u : g - 1u;
     for (j = j0; j <= j1; ++j) {
-        SS__BN_PREFETCH(SS__BN_CELL(gr, i0, j));
-        SS__BN_PREFETCH(SS__BN_CELL(gr, i1, j));
+        SS__PDISK_PREFETCH(SS__PDISK_CELL(gr, i0, j));
+        SS__PDISK_PREFETCH(SS__PDISK_CELL(gr, i1, j));
     }
 }
 
 /* Adds a point known to be free. Returns 0, or 1 when the buffer is full. */
-static int ss__bn_add(ss__bn_grid *gr, uint32_t x, uint32_t y)
+static int ss__pdisk_add(ss__pdisk_grid *gr, uint32_t x, uint32_t y)
 {
     uint32_t g = gr->g, *c;
     if (gr->count == gr->cap) return 1;
     ss__st(gr->xy, 2u * (size_t)gr->count, x);
     ss__st(gr->xy, 2u * (size_t)gr->count + 1u, y);
     gr->count++;
-    c = SS__BN_CELL(gr, ss__bn_cell_of(x, g), ss__bn_cell_of(y, g));
+    c = SS__PDISK_CELL(gr, ss__pdisk_cell_of(x, g), ss__pdisk_cell_of(y, g));
     c[0] = x;
     c[1] = y;
     return 0;
@@ -7010,30 +7017,30 @@ static int ss__bn_add(ss__bn_grid *gr, uint32_t x, uint32_t y)
 
 /* 1 when (px, py) is closer than d to all four corners of [x0,x1] x [y0,y1]: then (a disk
    being convex) to every point of the rectangle. */
-static int ss__bn_covers(const ss__bn_grid *gr, uint32_t px, uint32_t py, uint32_t x0,
+static int ss__pdisk_covers(const ss__pdisk_grid *gr, uint32_t px, uint32_t py, uint32_t x0,
                          uint32_t y0, uint32_t x1, uint32_t y1)
 {
-    uint32_t ax = ss__bn_absdiff(x0, px), bx = ss__bn_absdiff(x1, px);
-    uint32_t ay = ss__bn_absdiff(y0, py), by = ss__bn_absdiff(y1, py);
+    uint32_t ax = ss__pdisk_absdiff(x0, px), bx = ss__pdisk_absdiff(x1, px);
+    uint32_t ay = ss__pdisk_absdiff(y0, py), by = ss__pdisk_absdiff(y1, py);
     uint64_t d2 = gr->d2;
-    return ss__bn_near(ax, ay, d2) && ss__bn_near(bx, ay, d2) && ss__bn_near(ax, by, d2) &&
-           ss__bn_near(bx, by, d2);
+    return ss__pdisk_near(ax, ay, d2) && ss__pdisk_near(bx, ay, d2) && ss__pdisk_near(ax, by, d2) &&
+           ss__pdisk_near(bx, by, d2);
 }
 
 /* 1 when one point covers the whole rectangle (which lies inside one grid cell). */
-static int ss__bn_covered(const ss__bn_grid *gr, uint32_t x0, uint32_t y0, uint32_t x1,
+static int ss__pdisk_covered(const ss__pdisk_grid *gr, uint32_t x0, uint32_t y0, uint32_t x1,
                           uint32_t y1)
 {
-    uint32_t g = gr->g, d = gr->d, cx = ss__bn_cell_of(x0, g), cy = ss__bn_cell_of(y0, g);
-    uint32_t i0 = ss__bn_cell_of(x0 >= d ? x0 - d + 1u : 0, g);
-    uint32_t i1 = ss__bn_cell_of(x1 <= 0xffffffffu - d ? x1 + d - 1u : 0xffffffffu, g);
-    uint32_t j0 = ss__bn_cell_of(y0 >= d ? y0 - d + 1u : 0, g);
-    uint32_t j1 = ss__bn_cell_of(y1 <= 0xffffffffu - d ? y1 + d - 1u : 0xffffffffu, g), i, j;
-    if (SS__BN_CELL(gr, cx, cy)[0] != SS__BN_EMPTY(cx)) return 1;
+    uint32_t g = gr->g, d = gr->d, cx = ss__pdisk_cell_of(x0, g), cy = ss__pdisk_cell_of(y0, g);
+    uint32_t i0 = ss__pdisk_cell_of(x0 >= d ? x0 - d + 1u : 0, g);
+    uint32_t i1 = ss__pdisk_cell_of(x1 <= 0xffffffffu - d ? x1 + d - 1u : 0xffffffffu, g);
+    uint32_t j0 = ss__pdisk_cell_of(y0 >= d ? y0 - d + 1u : 0, g);
+    uint32_t j1 = ss__pdisk_cell_of(y1 <= 0xffffffffu - d ? y1 + d - 1u : 0xffffffffu, g), i, j;
+    if (SS__PDISK_CELL(gr, cx, cy)[0] != SS__PDISK_EMPTY(cx)) return 1;
     for (j = j0; j <= j1; ++j)
         for (i = i0; i <= i1; ++i) {
-            const uint32_t *c = SS__BN_CELL(gr, i, j);
-            if (c[0] != SS__BN_EMPTY(i) && ss__bn_covers(gr, c[0], c[1], x0, y0, x1, y1))
+            const uint32_t *c = SS__PDISK_CELL(gr, i, j);
+            if (c[0] != SS__PDISK_EMPTY(i) && ss__pdisk_covers(gr, c[0], c[1], x0, y0, x1, y1))
                 return 1;
         }
     return 0;
@@ -7042,7 +7049,7 @@ static int ss__bn_covered(const ss__bn_grid *gr, uint32_t x0, uint32_t y0, uint3
 /* Fixed-point radius of a double radius: ceil(radius 2^32) (exact). Returns SS_OK, SS_ERR_ARG
    (not in (0, 0.5), NaN; tested on the bits, so -ffast-math cannot drop the test) or
    SS_ERR_TOO_LARGE (below 2^-14). */
-static int ss__bn_radius_check(double radius, uint32_t *d)
+static int ss__pdisk_radius_check(double radius, uint32_t *d)
 {
     double s;
 #if SS__DOUBLE32
@@ -7058,39 +7065,39 @@ static int ss__bn_radius_check(double radius, uint32_t *d)
 #endif
     if (!(radius < 0.5)) return SS_ERR_ARG;
     s = radius * 4294967296.0; /* exact: a power of two */
-    if (s < (double)SS__BN_DMIN) return SS_ERR_TOO_LARGE;
+    if (s < (double)SS__PDISK_DMIN) return SS_ERR_TOO_LARGE;
     *d = (double)(uint32_t)s < s ? (uint32_t)s + 1u : (uint32_t)s;
     return SS_OK;
 }
 
-static uint32_t ss__bn_radius_fixed(double radius)
+static uint32_t ss__pdisk_radius_fixed(double radius)
 {
     uint32_t d;
-    return ss__bn_radius_check(radius, &d) == SS_OK ? d : 0;
+    return ss__pdisk_radius_check(radius, &d) == SS_OK ? d : 0;
 }
 
 /* ---- Poisson disk by dart throwing --------------------------------------------------------- */
 
 /* Rectangles [x0,x1] x [y0,y1] (inclusive) still possibly uncovered, in phase 2. */
-typedef struct ss__bn_rect {
+typedef struct ss__pdisk_rect {
     uint32_t x0, y0, x1, y1;
-} ss__bn_rect;
+} ss__pdisk_rect;
 
-#define SS__BN_PHASE1_DARTS 1u /* darts per grid cell in phase 1 */
-#define SS__BN_PHASE2_DARTS 1u /* darts per remaining rectangle at each later level */
+#define SS__PDISK_PHASE1_DARTS 1u /* darts per grid cell in phase 1 */
+#define SS__PDISK_PHASE2_DARTS 1u /* darts per remaining rectangle at each later level */
 /* The work block, in bytes per grid cell: phase 1's free-cell list (4) in the first part,
    then phase 2's lists of rectangles (8 bytes each) and their split masks (1) alternating
    between the two parts. Measured at n = 10^3 .. 2^20: 0.65 free cells per grid cell after
    phase 1, 0.83 rectangles per cell at the first level of phase 2 (7.3 bytes a cell with
    the masks), 0.47 at the second (4.6 bytes); a level that does not fit gets its own block. */
-#define SS__BN_WORK_A 5u
-#define SS__BN_WORK_B 9u
+#define SS__PDISK_WORK_A 5u
+#define SS__PDISK_WORK_B 9u
 
 /* The upper end of the rectangle of phase-2 level lev that starts at u, in the cell span
    [a, b] of one axis: the split below halved the span lev times (the lower part
    [a, a + (b - a) / 2]; a span of one lattice point is not split). So a rectangle is stored
    as its lower corner alone. */
-SS__INLINE uint32_t ss__bn_span_end(uint32_t a, uint32_t b, uint32_t u, uint32_t lev)
+SS__INLINE uint32_t ss__pdisk_span_end(uint32_t a, uint32_t b, uint32_t u, uint32_t lev)
 {
     while (lev-- && b > a) {
         uint32_t m = a + (b - a) / 2u;
@@ -7101,20 +7108,20 @@ SS__INLINE uint32_t ss__bn_span_end(uint32_t a, uint32_t b, uint32_t u, uint32_t
 }
 
 /* The rectangle of level lev (0: the whole cell) whose lower corner is (x0, y0). */
-static ss__bn_rect ss__bn_rect_at(const ss__bn_grid *gr, uint32_t x0, uint32_t y0, uint32_t lev)
+static ss__pdisk_rect ss__pdisk_rect_at(const ss__pdisk_grid *gr, uint32_t x0, uint32_t y0, uint32_t lev)
 {
-    ss__bn_rect r;
-    uint32_t cx = ss__bn_cell_of(x0, gr->g), cy = ss__bn_cell_of(y0, gr->g);
+    ss__pdisk_rect r;
+    uint32_t cx = ss__pdisk_cell_of(x0, gr->g), cy = ss__pdisk_cell_of(y0, gr->g);
     r.x0 = x0;
     r.y0 = y0;
-    r.x1 = ss__bn_span_end((uint32_t)gr->lo[cx], (uint32_t)(gr->lo[cx + 1u] - 1u), x0, lev);
-    r.y1 = ss__bn_span_end((uint32_t)gr->lo[cy], (uint32_t)(gr->lo[cy + 1u] - 1u), y0, lev);
+    r.x1 = ss__pdisk_span_end((uint32_t)gr->lo[cx], (uint32_t)(gr->lo[cx + 1u] - 1u), x0, lev);
+    r.y1 = ss__pdisk_span_end((uint32_t)gr->lo[cy], (uint32_t)(gr->lo[cy + 1u] - 1u), y0, lev);
     return r;
 }
 
 /* The children of r (in four, or two along a side of one lattice point, or r itself) in the
    order b (y) outer, a (x) inner; returns how many. */
-static uint32_t ss__bn_children(ss__bn_rect r, ss__bn_rect *q)
+static uint32_t ss__pdisk_children(ss__pdisk_rect r, ss__pdisk_rect *q)
 {
     uint32_t xm = r.x0 + (r.x1 - r.x0) / 2u, ym = r.y0 + (r.y1 - r.y0) / 2u;
     uint32_t a, b, k = 0, na = r.x1 > r.x0 ? 2u : 1u, nb = r.y1 > r.y0 ? 2u : 1u;
@@ -7128,36 +7135,36 @@ static uint32_t ss__bn_children(ss__bn_rect r, ss__bn_rect *q)
     return k;
 }
 
-/* Bit k set: child k of r is not covered by one point (ss__bn_covered of each child). The
+/* Bit k set: child k of r is not covered by one point (ss__pdisk_covered of each child). The
    points that can cover a child are gathered once for r: all of them lie in the at most
    5 x 5 cells around r's cell (a cell is at least d / sqrt(2) wide). */
-static unsigned ss__bn_split_mask(const ss__bn_grid *gr, ss__bn_rect r)
+static unsigned ss__pdisk_split_mask(const ss__pdisk_grid *gr, ss__pdisk_rect r)
 {
-    ss__bn_rect q[4];
-    uint32_t g = gr->g, d = gr->d, px[25], py[25], np = 0, i, j, k, nq = ss__bn_children(r, q);
-    uint32_t cx = ss__bn_cell_of(r.x0, g), cy = ss__bn_cell_of(r.y0, g);
-    uint32_t i0 = ss__bn_cell_of(r.x0 >= d ? r.x0 - d + 1u : 0, g);
-    uint32_t i1 = ss__bn_cell_of(r.x1 <= 0xffffffffu - d ? r.x1 + d - 1u : 0xffffffffu, g);
-    uint32_t j0 = ss__bn_cell_of(r.y0 >= d ? r.y0 - d + 1u : 0, g);
-    uint32_t j1 = ss__bn_cell_of(r.y1 <= 0xffffffffu - d ? r.y1 + d - 1u : 0xffffffffu, g);
+    ss__pdisk_rect q[4];
+    uint32_t g = gr->g, d = gr->d, px[25], py[25], np = 0, i, j, k, nq = ss__pdisk_children(r, q);
+    uint32_t cx = ss__pdisk_cell_of(r.x0, g), cy = ss__pdisk_cell_of(r.y0, g);
+    uint32_t i0 = ss__pdisk_cell_of(r.x0 >= d ? r.x0 - d + 1u : 0, g);
+    uint32_t i1 = ss__pdisk_cell_of(r.x1 <= 0xffffffffu - d ? r.x1 + d - 1u : 0xffffffffu, g);
+    uint32_t j0 = ss__pdisk_cell_of(r.y0 >= d ? r.y0 - d + 1u : 0, g);
+    uint32_t j1 = ss__pdisk_cell_of(r.y1 <= 0xffffffffu - d ? r.y1 + d - 1u : 0xffffffffu, g);
     unsigned mask = 0;
-    if (SS__BN_CELL(gr, cx, cy)[0] != SS__BN_EMPTY(cx)) return 0; /* its own point covers it */
+    if (SS__PDISK_CELL(gr, cx, cy)[0] != SS__PDISK_EMPTY(cx)) return 0; /* its own point covers it */
     if (i1 - i0 >= 5u || j1 - j0 >= 5u) { /* not for any radius; kept for safety */
         for (k = 0; k < nq; ++k)
-            if (!ss__bn_covered(gr, q[k].x0, q[k].y0, q[k].x1, q[k].y1)) mask |= (unsigned)((uint32_t)1 << k);
+            if (!ss__pdisk_covered(gr, q[k].x0, q[k].y0, q[k].x1, q[k].y1)) mask |= (unsigned)((uint32_t)1 << k);
         return mask;
     }
     for (j = j0; j <= j1; ++j)
         for (i = i0; i <= i1; ++i) {
-            const uint32_t *c = SS__BN_CELL(gr, i, j);
-            if (c[0] != SS__BN_EMPTY(i)) {
+            const uint32_t *c = SS__PDISK_CELL(gr, i, j);
+            if (c[0] != SS__PDISK_EMPTY(i)) {
                 px[np] = c[0];
                 py[np++] = c[1];
             }
         }
     for (k = 0; k < nq; ++k) {
         for (i = 0; i < np; ++i)
-            if (ss__bn_covers(gr, px[i], py[i], q[k].x0, q[k].y0, q[k].x1, q[k].y1)) break;
+            if (ss__pdisk_covers(gr, px[i], py[i], q[k].x0, q[k].y0, q[k].x1, q[k].y1)) break;
         if (i == np) mask |= (unsigned)((uint32_t)1 << k);
     }
     return mask;
@@ -7165,12 +7172,12 @@ static unsigned ss__bn_split_mask(const ss__bn_grid *gr, ss__bn_rect r)
 
 /* A hint to the cache (no effect on any result): the 5 x 5 cells around cell (cx, cy), which
    a dart or a split there reads. */
-SS__INLINE void ss__bn_prefetch_cell(const ss__bn_grid *gr, uint32_t cx, uint32_t cy)
+SS__INLINE void ss__pdisk_prefetch_cell(const ss__pdisk_grid *gr, uint32_t cx, uint32_t cy)
 {
     uint32_t j;
     for (j = cy - 2u; j != cy + 3u; ++j) { /* rows -2 .. g + 1 exist (the border) */
-        SS__BN_PREFETCH(SS__BN_CELL(gr, cx - 2u, j));
-        SS__BN_PREFETCH(SS__BN_CELL(gr, cx + 2u, j) + 1);
+        SS__PDISK_PREFETCH(SS__PDISK_CELL(gr, cx - 2u, j));
+        SS__PDISK_PREFETCH(SS__PDISK_CELL(gr, cx + 2u, j) + 1);
     }
 }
 
@@ -7181,32 +7188,32 @@ SS__INLINE void ss__bn_prefetch_cell(const ss__bn_grid *gr, uint32_t cx, uint32_
    Memory: the grid (8 bytes a cell) and one work block of 14 bytes a cell, both taken
    before the first dart (so a size beyond the memory fails at once); about 2.9 cells a
    point at ss_generate's radius, so 63 bytes a point. */
-static int ss__bn_poisson(uint32_t seed, uint32_t d, uint32_t cap, int truncate, void *xy)
+static int ss__pdisk_darts(uint32_t seed, uint32_t d, uint32_t cap, int truncate, void *xy)
 {
-    ss__bn_grid gr;
-    ss__bn_rng rng;
+    ss__pdisk_grid gr;
+    ss__pdisk_rng rng;
     unsigned char *work = NULL, *part[2], *own = NULL;
     size_t cells, size[2], nr, t, darts;
     uint32_t *fl, *list, nfree, g, j, lev;
-    int res = ss__bn_grid_init(&gr, d, cap, xy), in;
+    int res = ss__pdisk_grid_init(&gr, d, cap, xy), in;
     if (res < 0) return res;
     g = gr.g;
     cells = (size_t)g * g;
-    if (cells > ((size_t)-1 - 3u) / (SS__BN_WORK_A + SS__BN_WORK_B)) {
-        ss__bn_grid_free(&gr);
+    if (cells > ((size_t)-1 - 3u) / (SS__PDISK_WORK_A + SS__PDISK_WORK_B)) {
+        ss__pdisk_grid_free(&gr);
         return SS_ERR_TOO_LARGE;
     }
     /* the second part holds words too: it starts 4-byte aligned (Cortex-M0 faults otherwise) */
-    size[0] = (cells * SS__BN_WORK_A + 3u) & ~(size_t)3;
-    size[1] = cells * SS__BN_WORK_B;
+    size[0] = (cells * SS__PDISK_WORK_A + 3u) & ~(size_t)3;
+    size[1] = cells * SS__PDISK_WORK_B;
     work = (unsigned char *)ss__alloc(size[0] + size[1]);
     if (!work) {
-        ss__bn_grid_free(&gr);
+        ss__pdisk_grid_free(&gr);
         return SS_ERR_NOMEM;
     }
     part[0] = work;
     part[1] = work + size[0];
-    ss__bn_rng_init(&rng, seed, 0);
+    ss__pdisk_rng_init(&rng, seed, 0);
     /* Phase 1: darts at uniformly chosen free cells (swap-remove when a point lands or one
        point covers the cell). Cells are packed as cy << 16 | cx (g <= 2^15). */
     fl = (uint32_t *)(void *)part[0];
@@ -7215,24 +7222,24 @@ static int ss__bn_poisson(uint32_t seed, uint32_t d, uint32_t cap, int truncate,
         uint32_t i;
         for (i = 0; i < g; ++i) fl[nfree++] = (j << 16) | i;
     }
-    darts = (size_t)nfree * SS__BN_PHASE1_DARTS;
+    darts = (size_t)nfree * SS__PDISK_PHASE1_DARTS;
     while (nfree && darts--) {
         uint32_t c1 = fl[ss__scale(ss__rand(rng.key, rng.i + 3u), nfree)], jj, c, cx, cy, x, y, hx, hy;
         uint64_t xl, yl;
-        SS__BN_PREFETCH(fl + ss__scale(ss__rand(rng.key, rng.i + 6u), nfree));
-        ss__bn_prefetch_cell(&gr, c1 & 0xffffu, c1 >> 16);
-        jj = ss__scale(ss__bn_next(&rng), nfree);
+        SS__PDISK_PREFETCH(fl + ss__scale(ss__rand(rng.key, rng.i + 6u), nfree));
+        ss__pdisk_prefetch_cell(&gr, c1 & 0xffffu, c1 >> 16);
+        jj = ss__scale(ss__pdisk_next(&rng), nfree);
         c = fl[jj];
         cx = c & 0xffffu;
         cy = c >> 16;
         xl = gr.lo[cx];
         yl = gr.lo[cy];
-        x = (uint32_t)(xl + (((uint64_t)ss__bn_next(&rng) * (gr.lo[cx + 1u] - xl)) >> 32));
-        y = (uint32_t)(yl + (((uint64_t)ss__bn_next(&rng) * (gr.lo[cy + 1u] - yl)) >> 32));
-        if (!ss__bn_hit(&gr, x, y, &hx, &hy)) {
-            if (ss__bn_add(&gr, x, y)) goto full;
+        x = (uint32_t)(xl + (((uint64_t)ss__pdisk_next(&rng) * (gr.lo[cx + 1u] - xl)) >> 32));
+        y = (uint32_t)(yl + (((uint64_t)ss__pdisk_next(&rng) * (gr.lo[cy + 1u] - yl)) >> 32));
+        if (!ss__pdisk_hit(&gr, x, y, &hx, &hy)) {
+            if (ss__pdisk_add(&gr, x, y)) goto full;
             fl[jj] = fl[--nfree];
-        } else if (ss__bn_covers(&gr, hx, hy, (uint32_t)xl, (uint32_t)yl,
+        } else if (ss__pdisk_covers(&gr, hx, hy, (uint32_t)xl, (uint32_t)yl,
                                  (uint32_t)(gr.lo[cx + 1u] - 1u), (uint32_t)(gr.lo[cy + 1u] - 1u))) {
             fl[jj] = fl[--nfree];
         }
@@ -7242,7 +7249,7 @@ static int ss__bn_poisson(uint32_t seed, uint32_t d, uint32_t cap, int truncate,
        none is left. A 1 x 1 rectangle is one lattice point: either covered or a dart there
        lands, so the loop ends with every lattice point of [0, 2^32)^2 within d of the set.
        The free cells are level 0; a rectangle of level lev >= 1 is its lower corner (two
-       words), its upper corner found by ss__bn_rect_at. Each split first records a mask of
+       words), its upper corner found by ss__pdisk_rect_at. Each split first records a mask of
        the uncovered children of every parent (at the end of the part the children go to),
        then writes the children, in the same order as one pass would. */
     nr = nfree;
@@ -7266,16 +7273,16 @@ static int ss__bn_poisson(uint32_t seed, uint32_t d, uint32_t cap, int truncate,
             room = size[to] - nr;
         }
         for (t = 0; t < nr; ++t) {
-            ss__bn_rect r = lev ? ss__bn_rect_at(&gr, list[2u * t], list[2u * t + 1u], lev)
-                                : ss__bn_rect_at(&gr, (uint32_t)gr.lo[list[t] & 0xffffu],
+            ss__pdisk_rect r = lev ? ss__pdisk_rect_at(&gr, list[2u * t], list[2u * t + 1u], lev)
+                                : ss__pdisk_rect_at(&gr, (uint32_t)gr.lo[list[t] & 0xffffu],
                                                  (uint32_t)gr.lo[list[t] >> 16], 0);
             unsigned m;
             if (t + 4u < nr) { /* the cells of the parent four ahead */
-                if (lev) ss__bn_prefetch_cell(&gr, ss__bn_cell_of(list[2u * (t + 4u)], g),
-                                              ss__bn_cell_of(list[2u * (t + 4u) + 1u], g));
-                else ss__bn_prefetch_cell(&gr, list[t + 4u] & 0xffffu, list[t + 4u] >> 16);
+                if (lev) ss__pdisk_prefetch_cell(&gr, ss__pdisk_cell_of(list[2u * (t + 4u)], g),
+                                              ss__pdisk_cell_of(list[2u * (t + 4u) + 1u], g));
+                else ss__pdisk_prefetch_cell(&gr, list[t + 4u] & 0xffffu, list[t + 4u] >> 16);
             }
-            m = ss__bn_split_mask(&gr, r);
+            m = ss__pdisk_split_mask(&gr, r);
             mask[t] = (unsigned char)m;
             nn += (m & 1u) + ((m >> 1) & 1u) + ((m >> 2) & 1u) + (m >> 3);
         }
@@ -7292,13 +7299,13 @@ static int ss__bn_poisson(uint32_t seed, uint32_t d, uint32_t cap, int truncate,
         }
         kids = (uint32_t *)(void *)dst;
         for (t = 0, k = 0; t < nr; ++t) {
-            ss__bn_rect r, q[4];
+            ss__pdisk_rect r, q[4];
             uint32_t nq, c;
             if (!mask[t]) continue;
-            r = lev ? ss__bn_rect_at(&gr, list[2u * t], list[2u * t + 1u], lev)
-                    : ss__bn_rect_at(&gr, (uint32_t)gr.lo[list[t] & 0xffffu],
+            r = lev ? ss__pdisk_rect_at(&gr, list[2u * t], list[2u * t + 1u], lev)
+                    : ss__pdisk_rect_at(&gr, (uint32_t)gr.lo[list[t] & 0xffffu],
                                      (uint32_t)gr.lo[list[t] >> 16], 0);
-            nq = ss__bn_children(r, q);
+            nq = ss__pdisk_children(r, q);
             for (c = 0; c < nq; ++c)
                 if ((uint32_t)mask[t] & ((uint32_t)1 << c)) {
                     kids[2u * k] = q[c].x0;
@@ -7313,22 +7320,22 @@ static int ss__bn_poisson(uint32_t seed, uint32_t d, uint32_t cap, int truncate,
         in = to;
         nr = nn;
         /* darts at uniformly chosen children of this level (lev + 1) */
-        darts = nr * SS__BN_PHASE2_DARTS;
+        darts = nr * SS__PDISK_PHASE2_DARTS;
         while (nr && darts--) {
             size_t jj, j1 = (size_t)ss__scale(ss__rand(rng.key, rng.i + 3u), (uint32_t)nr);
-            ss__bn_rect r;
+            ss__pdisk_rect r;
             uint32_t x, y, hx, hy;
             int gone = 0;
-            SS__BN_PREFETCH(list + 2u * ss__scale(ss__rand(rng.key, rng.i + 6u), (uint32_t)nr));
-            ss__bn_prefetch_cell(&gr, ss__bn_cell_of(list[2u * j1], g), ss__bn_cell_of(list[2u * j1 + 1u], g));
-            jj = (size_t)ss__scale(ss__bn_next(&rng), (uint32_t)nr);
-            r = ss__bn_rect_at(&gr, list[2u * jj], list[2u * jj + 1u], lev + 1u);
-            x = r.x0 + (uint32_t)(((uint64_t)ss__bn_next(&rng) * ((uint64_t)r.x1 - r.x0 + 1u)) >> 32);
-            y = r.y0 + (uint32_t)(((uint64_t)ss__bn_next(&rng) * ((uint64_t)r.y1 - r.y0 + 1u)) >> 32);
-            if (!ss__bn_hit(&gr, x, y, &hx, &hy)) {
-                if (ss__bn_add(&gr, x, y)) goto full;
+            SS__PDISK_PREFETCH(list + 2u * ss__scale(ss__rand(rng.key, rng.i + 6u), (uint32_t)nr));
+            ss__pdisk_prefetch_cell(&gr, ss__pdisk_cell_of(list[2u * j1], g), ss__pdisk_cell_of(list[2u * j1 + 1u], g));
+            jj = (size_t)ss__scale(ss__pdisk_next(&rng), (uint32_t)nr);
+            r = ss__pdisk_rect_at(&gr, list[2u * jj], list[2u * jj + 1u], lev + 1u);
+            x = r.x0 + (uint32_t)(((uint64_t)ss__pdisk_next(&rng) * ((uint64_t)r.x1 - r.x0 + 1u)) >> 32);
+            y = r.y0 + (uint32_t)(((uint64_t)ss__pdisk_next(&rng) * ((uint64_t)r.y1 - r.y0 + 1u)) >> 32);
+            if (!ss__pdisk_hit(&gr, x, y, &hx, &hy)) {
+                if (ss__pdisk_add(&gr, x, y)) goto full;
                 gone = 1;
-            } else if (ss__bn_covers(&gr, hx, hy, r.x0, r.y0, r.x1, r.y1)) {
+            } else if (ss__pdisk_covers(&gr, hx, hy, r.x0, r.y0, r.x1, r.y1)) {
                 gone = 1;
             }
             if (gone) {
@@ -7345,14 +7352,14 @@ full:
 done:
     ss__free(own);
     ss__free(work);
-    ss__bn_grid_free(&gr);
+    ss__pdisk_grid_free(&gr);
     return res;
 }
 
 /* ---- Bridson ------------------------------------------------------------------------------- */
 
 /* sin(2 pi i / 1024) 2^30, rounded, i = 0 .. 256 (a quarter turn; the rest by symmetry). */
-static const SS__ROM uint32_t ss__bn_sin[257] = {
+static const SS__ROM uint32_t ss__pdisk_sin[257] = {
     0u, 6588356u, 13176464u, 19764076u, 26350943u, 32936819u, 39521455u, 46104602u, 52686014u,
     59265442u, 65842639u, 72417357u, 78989349u, 85558366u, 92124163u, 98686491u, 105245103u,
     111799753u, 118350194u, 124896179u, 131437462u, 137973796u, 144504935u, 151030634u,
@@ -7394,16 +7401,16 @@ static const SS__ROM uint32_t ss__bn_sin[257] = {
 
 /* The candidate offset at angle a (units of 2 pi / 1024) and length rr: round(rr cos),
    round(rr sin), from the table (exact integers: the same on every platform). */
-SS__INLINE int64_t ss__bn_polar(uint32_t a, uint32_t rr)
+SS__INLINE int64_t ss__pdisk_polar(uint32_t a, uint32_t rr)
 {
     uint32_t q = (a >> 8) & 3u, i = a & 255u;
-    uint64_t t = q & 1u ? ss__bn_sin[256u - i] : ss__bn_sin[i];
+    uint64_t t = q & 1u ? ss__pdisk_sin[256u - i] : ss__pdisk_sin[i];
     int64_t m = (int64_t)(((uint64_t)rr * t + ((uint64_t)1 << 29)) >> 30);
     return q & 2u ? -m : m;
 }
 
-#define SS__BN_EPS_SHIFT 10u /* candidates at distance d (1 + 2^-10) + 1 */
-#define SS__BN_OFS_MIN 2048u /* the least active-list capacity that tabulates the offsets */
+#define SS__PDISK_EPS_SHIFT 10u /* candidates at distance d (1 + 2^-10) + 1 */
+#define SS__PDISK_OFS_MIN 2048u /* the least active-list capacity that tabulates the offsets */
 
 /* Bridson's method with Roberts' candidates: an active point chosen uniformly at random from
    the active list is processed once: its k candidates lie on the circle of radius
@@ -7412,18 +7419,18 @@ SS__INLINE int64_t ss__bn_polar(uint32_t a, uint32_t rr)
    closer than d to is added (and becomes active); then the point leaves the list.
    Random stream: dim 1 of the seed, read in order (first point x, y; then for every active
    point: the list choice, the start angle). */
-static int ss__bn_bridson(uint32_t seed, uint32_t d, uint32_t kc, uint32_t cap, int truncate,
+static int ss__pdisk_bridson(uint32_t seed, uint32_t d, uint32_t kc, uint32_t cap, int truncate,
                           void *xy)
 {
-    ss__bn_grid gr;
-    ss__bn_rng rng;
+    ss__pdisk_grid gr;
+    ss__pdisk_rng rng;
     uint32_t *act = NULL, nact = 0, x, y, amax, hx, hy, rr, t, sq = 1024u / kc, sr = 1024u % kc;
     int64_t *ofs = NULL; /* 1024 (dx, dy): the offsets at every angle, made once */
     uint64_t d2;
-    int res = ss__bn_grid_init(&gr, d, cap, xy);
+    int res = ss__pdisk_grid_init(&gr, d, cap, xy);
     if (res < 0) return res;
     d2 = gr.d2;
-    rr = d + (d >> SS__BN_EPS_SHIFT) + 1u; /* < 2^32: d < 2^31 */
+    rr = d + (d >> SS__PDISK_EPS_SHIFT) + 1u; /* < 2^32: d < 2^31 */
     amax = cap;
     if ((uint64_t)amax > (uint64_t)gr.g * gr.g) amax = gr.g * gr.g;
     act = (uint32_t *)ss__alloc(2u * sizeof(uint32_t) * (uint64_t)amax); /* x, y pairs */
@@ -7434,38 +7441,38 @@ static int ss__bn_bridson(uint32_t seed, uint32_t d, uint32_t kc, uint32_t cap, 
     /* the offsets of all 1024 angles in a table (16384 bytes) once the set is large enough for the
        table to be small beside the rest; below that each candidate computes its own (the
        same integers) */
-    if (amax >= SS__BN_OFS_MIN) {
+    if (amax >= SS__PDISK_OFS_MIN) {
         ofs = (int64_t *)ss__alloc(2048u * sizeof(int64_t));
         if (!ofs) {
             res = SS_ERR_NOMEM;
             goto done;
         }
         for (t = 0; t < 1024u; ++t) {
-            ofs[2u * t] = ss__bn_polar(t + 256u, rr);
-            ofs[2u * t + 1u] = ss__bn_polar(t, rr);
+            ofs[2u * t] = ss__pdisk_polar(t + 256u, rr);
+            ofs[2u * t + 1u] = ss__pdisk_polar(t, rr);
         }
     }
-    ss__bn_rng_init(&rng, seed, 1);
-    x = ss__bn_next(&rng);
-    y = ss__bn_next(&rng);
+    ss__pdisk_rng_init(&rng, seed, 1);
+    x = ss__pdisk_next(&rng);
+    y = ss__pdisk_next(&rng);
     hx = x;
     hy = y;
-    if (ss__bn_add(&gr, x, y)) goto full;
+    if (ss__pdisk_add(&gr, x, y)) goto full;
     act[0] = x;
     act[1] = y;
     nact = 1;
     while (nact) {
-        uint32_t ja = ss__scale(ss__bn_next(&rng), nact), a0 = ss__bn_next(&rng) >> 22;
+        uint32_t ja = ss__scale(ss__pdisk_next(&rng), nact), a0 = ss__pdisk_next(&rng) >> 22;
         uint32_t px = act[2u * (size_t)ja], py = act[2u * (size_t)ja + 1u];
         uint32_t st = 0, srem = 0; /* the angle step floor(t 1024 / k), stepped */
         --nact;
         act[2u * (size_t)ja] = act[2u * (size_t)nact];
         act[2u * (size_t)ja + 1u] = act[2u * (size_t)nact + 1u];
-        ss__bn_prefetch_block(&gr, px, py);
+        ss__pdisk_prefetch_block(&gr, px, py);
         for (t = 0; t < kc; ++t) {
             uint32_t a = (a0 + st) & 1023u;
-            int64_t cx = (int64_t)px + (ofs ? ofs[2u * a] : ss__bn_polar(a + 256u, rr));
-            int64_t cy = (int64_t)py + (ofs ? ofs[2u * a + 1u] : ss__bn_polar(a, rr));
+            int64_t cx = (int64_t)px + (ofs ? ofs[2u * a] : ss__pdisk_polar(a + 256u, rr));
+            int64_t cy = (int64_t)py + (ofs ? ofs[2u * a + 1u] : ss__pdisk_polar(a, rr));
             st += sq;
             srem += sr;
             if (srem >= kc) {
@@ -7474,10 +7481,10 @@ static int ss__bn_bridson(uint32_t seed, uint32_t d, uint32_t kc, uint32_t cap, 
             }
             if (cx < 0 || cy < 0 || cx > (int64_t)0xffffffffu || cy > (int64_t)0xffffffffu) continue;
             /* the point that stopped the last candidate often stops this one too */
-            if (ss__bn_near(ss__bn_absdiff((uint32_t)cx, hx), ss__bn_absdiff((uint32_t)cy, hy), d2))
+            if (ss__pdisk_near(ss__pdisk_absdiff((uint32_t)cx, hx), ss__pdisk_absdiff((uint32_t)cy, hy), d2))
                 continue;
-            if (ss__bn_hit(&gr, (uint32_t)cx, (uint32_t)cy, &hx, &hy)) continue;
-            if (ss__bn_add(&gr, (uint32_t)cx, (uint32_t)cy)) goto full;
+            if (ss__pdisk_hit(&gr, (uint32_t)cx, (uint32_t)cy, &hx, &hy)) continue;
+            if (ss__pdisk_add(&gr, (uint32_t)cx, (uint32_t)cy)) goto full;
             act[2u * (size_t)nact] = (uint32_t)cx; /* nact < count <= amax */
             act[2u * (size_t)nact + 1u] = (uint32_t)cy;
             ++nact;
@@ -7492,7 +7499,7 @@ full:
 done:
     ss__free(act);
     ss__free(ofs);
-    ss__bn_grid_free(&gr);
+    ss__pdisk_grid_free(&gr);
     return res;
 }
 
@@ -7502,74 +7509,74 @@ done:
    torus density, b the boundary excess), fitted by measurement; the spread of the count is
    about S sqrt(n). Constants times 2^12. ss_generate aims at n - 2 S sqrt(n) - 1, and if the
    set still comes out larger than n, grows the radius by 1/512 and tries again. */
-#define SS__BN_POI_A 2852u /* a = 0.6962 (the torus density 0.6965 of maximal sets) */
-#define SS__BN_POI_B 3892u /* b = 0.950 */
-#define SS__BN_POI_S 1229u /* S = 0.30 */
-#define SS__BN_BRI_A 3425u /* a = 0.8363 (k = 12) */
-#define SS__BN_BRI_B 3457u /* b = 0.844 */
-#define SS__BN_BRI_S 901u  /* S = 0.22 (above the measured spread) */
-#define SS__BN_BRI_K 12u   /* ss_generate's candidates per active point */
+#define SS__PDISK_POI_A 2852u /* a = 0.6962 (the torus density 0.6965 of maximal sets) */
+#define SS__PDISK_POI_B 3892u /* b = 0.950 */
+#define SS__PDISK_POI_S 1229u /* S = 0.30 */
+#define SS__PDISK_BRI_A 3425u /* a = 0.8363 (k = 12) */
+#define SS__PDISK_BRI_B 3457u /* b = 0.844 */
+#define SS__PDISK_BRI_S 901u  /* S = 0.22 (above the measured spread) */
+#define SS__PDISK_BRI_K 12u   /* ss_generate's candidates per active point */
 
-static uint32_t ss__bn_target_radius(uint32_t n, uint64_t a, uint64_t b, uint64_t s)
+static uint32_t ss__pdisk_target_radius(uint32_t n, uint64_t a, uint64_t b, uint64_t s)
 {
     uint64_t margin = ((2u * s * ss__isqrt((uint64_t)n << 8)) >> 16) + 1u, m, sq, den, dd;
-    if (n == 0 || n > SS__BN_NMAX) return 0;
-    if ((uint64_t)n <= margin) return SS__BN_DMAX;
+    if (n == 0 || n > SS__PDISK_NMAX) return 0;
+    if ((uint64_t)n <= margin) return SS__PDISK_DMAX;
     m = n - margin;
     /* 1/d = (sqrt(b^2 + 4 a m) - b) / (2 a), all times 2^12: d 2^32 = 2^33 A / (S - B) */
     sq = ss__isqrt(b * b + 4u * a * (m << 12));
-    if (sq <= b) return SS__BN_DMAX;
+    if (sq <= b) return SS__PDISK_DMAX;
     den = sq - b;
     dd = (((uint64_t)a << 33) + den - 1u) / den;
-    if (dd > SS__BN_DMAX) return SS__BN_DMAX;
-    if (dd < SS__BN_DMIN) dd = SS__BN_DMIN;
+    if (dd > SS__PDISK_DMAX) return SS__PDISK_DMAX;
+    if (dd < SS__PDISK_DMIN) dd = SS__PDISK_DMIN;
     return (uint32_t)dd;
 }
 
 /* method 0: dart throwing, 1: Bridson with k = 12. At most n points: tries radii from the
    target upward; if even the largest radius (just below 1/2) gives more than n points (tiny
    n), the first n points of that set are kept. */
-static int ss__bn_gen_target(int method, uint32_t seed, uint32_t n, void *xy)
+static int ss__pdisk_gen_target(int method, uint32_t seed, uint32_t n, void *xy)
 {
-    uint32_t d = method ? ss__bn_target_radius(n, SS__BN_BRI_A, SS__BN_BRI_B, SS__BN_BRI_S)
-                        : ss__bn_target_radius(n, SS__BN_POI_A, SS__BN_POI_B, SS__BN_POI_S);
+    uint32_t d = method ? ss__pdisk_target_radius(n, SS__PDISK_BRI_A, SS__PDISK_BRI_B, SS__PDISK_BRI_S)
+                        : ss__pdisk_target_radius(n, SS__PDISK_POI_A, SS__PDISK_POI_B, SS__PDISK_POI_S);
     if (!d) return SS_ERR_TOO_LARGE;
     for (;;) {
-        int last = d == SS__BN_DMAX;
-        int r = method ? ss__bn_bridson(seed, d, SS__BN_BRI_K, n, last, xy)
-                       : ss__bn_poisson(seed, d, n, last, xy);
+        int last = d == SS__PDISK_DMAX;
+        int r = method ? ss__pdisk_bridson(seed, d, SS__PDISK_BRI_K, n, last, xy)
+                       : ss__pdisk_darts(seed, d, n, last, xy);
         if (r != SS_ERR_TOO_LARGE) return r;
-        d = (uint64_t)d + d / 512u + 1u > SS__BN_DMAX ? SS__BN_DMAX : d + d / 512u + 1u;
+        d = (uint64_t)d + d / 512u + 1u > SS__PDISK_DMAX ? SS__PDISK_DMAX : d + d / 512u + 1u;
     }
 }
 
 static int ss__gen_poisson(uint32_t seed, uint32_t n, void *xy)
 {
-    return ss__bn_gen_target(0, seed, n, xy);
+    return ss__pdisk_gen_target(0, seed, n, xy);
 }
 
 static int ss__gen_bridson(uint32_t seed, uint32_t n, void *xy)
 {
-    return ss__bn_gen_target(1, seed, n, xy);
+    return ss__pdisk_gen_target(1, seed, n, xy);
 }
 
 
 SSDEF double ss_poisson_radius(uint32_t n)
 {
-    return (double)ss__bn_target_radius(n, SS__BN_POI_A, SS__BN_POI_B, SS__BN_POI_S) *
+    return (double)ss__pdisk_target_radius(n, SS__PDISK_POI_A, SS__PDISK_POI_B, SS__PDISK_POI_S) *
            (1.0 / 4294967296.0);
 }
 
 SSDEF double ss_bridson_radius(uint32_t n)
 {
-    return (double)ss__bn_target_radius(n, SS__BN_BRI_A, SS__BN_BRI_B, SS__BN_BRI_S) *
+    return (double)ss__pdisk_target_radius(n, SS__PDISK_BRI_A, SS__PDISK_BRI_B, SS__PDISK_BRI_S) *
            (1.0 / 4294967296.0);
 }
 
 SSDEF uint32_t ss_poisson_capacity(double radius)
 {
     double b;
-    if (!ss__bn_radius_fixed(radius)) return 0;
+    if (!ss__pdisk_radius_fixed(radius)) return 0;
     b = 4.0 * (1.0 + radius) * (1.0 + radius) / (3.14159265358979 * radius * radius) + 2.0;
     return b >= 4294967295.0 ? 0xffffffffu : (uint32_t)b;
 }
@@ -7580,10 +7587,10 @@ SSDEF int ss_poisson_u32(uint32_t seed, double radius, uint32_t capacity, uint32
     int r;
     if (!xy) return SS_ERR_NULL;
     if (capacity == 0) return SS_ERR_COUNT;
-    r = ss__bn_radius_check(radius, &d);
+    r = ss__pdisk_radius_check(radius, &d);
     if (r != SS_OK) return r;
     if (capacity > SS__MAX_N || !ss__fits(capacity, 4)) return SS_ERR_TOO_LARGE;
-    return ss__bn_poisson(seed, d, capacity, 0, xy);
+    return ss__pdisk_darts(seed, d, capacity, 0, xy);
 }
 
 SSDEF int ss_bridson_u32(uint32_t seed, double radius, uint32_t k, uint32_t capacity,
@@ -7594,10 +7601,10 @@ SSDEF int ss_bridson_u32(uint32_t seed, double radius, uint32_t k, uint32_t capa
     if (!xy) return SS_ERR_NULL;
     if (capacity == 0) return SS_ERR_COUNT;
     if (k < 1u || k > 1024u) return SS_ERR_ARG;
-    r = ss__bn_radius_check(radius, &d);
+    r = ss__pdisk_radius_check(radius, &d);
     if (r != SS_OK) return r;
     if (capacity > SS__MAX_N || !ss__fits(capacity, 4)) return SS_ERR_TOO_LARGE;
-    return ss__bn_bridson(seed, d, k, capacity, 0, xy);
+    return ss__pdisk_bridson(seed, d, k, capacity, 0, xy);
 }
 
 /* ---- dart-throw stratified ------------------------------------------------------------------ */
@@ -7606,19 +7613,19 @@ SSDEF int ss_bridson_u32(uint32_t seed, double radius, uint32_t k, uint32_t capa
    (6 seeds each at L = 200 and 800; c2 of exclusion2 = 2..4 from 6 to 12 seeds at L = 1000,
    4000 and 8000), for exclusion2 = 1..64, times 2^16 (c2) and 2^8 (c1). The spread is below
    0.31 sqrt(count). */
-static const SS__ROM uint32_t ss__ds_c2[64] = {
+static const SS__ROM uint32_t ss__dart_c2[64] = {
     65536, 23863, 12254, 12254, 9167, 5686, 5686, 5686, 4956, 4334, 3446, 3446, 3446, 2829,
     2829, 2829, 2664, 2305, 2141, 2141, 1875, 1875, 1875, 1875, 1875, 1645, 1490, 1490, 1490,
     1361, 1361, 1361, 1313, 1313, 1217, 1217, 1191, 1106, 1106, 1106, 1042, 978, 978, 978, 978,
     923, 923, 923, 923, 912, 847, 847, 804, 765, 765, 765, 765, 765, 732, 732, 732, 702, 702,
     702};
-static const SS__ROM uint32_t ss__ds_c1[64] = {
+static const SS__ROM uint32_t ss__dart_c1[64] = {
     0, 30, 41, 41, 35, 60, 60, 60, 49, 39, 26, 26, 26, 44, 44, 44, 49, 53, 43, 43, 47, 47, 47,
     47, 47, 38, 42, 42, 42, 41, 41, 41, 44, 44, 40, 40, 34, 31, 31, 31, 28, 29, 29, 29, 29, 26,
     26, 26, 26, 22, 17, 17, 20, 22, 22, 22, 22, 22, 18, 18, 18, 25, 25, 25};
 
-#define SS__DS_PAD 8u    /* border of rejected sites: > max offset 7 */
-#define SS__DS_LMAX (65535u - 2u * SS__DS_PAD)
+#define SS__DART_PAD 8u    /* border of rejected sites: > max offset 7 */
+#define SS__DART_LMAX (65535u - 2u * SS__DART_PAD)
 
 SSDEF void ss_dartstrat_defaults(ss_dartstrat_params *p)
 {
@@ -7627,7 +7634,7 @@ SSDEF void ss_dartstrat_defaults(ss_dartstrat_params *p)
     p->jitter = 128;
 }
 
-static int ss__ds_check(const ss_dartstrat_params *p)
+static int ss__dart_check(const ss_dartstrat_params *p)
 {
     return p->exclusion2 >= 1u && p->exclusion2 <= 64u && p->jitter >= 1u && p->jitter <= 256u;
 }
@@ -7636,7 +7643,7 @@ static int ss__ds_check(const ss_dartstrat_params *p)
    areas whose lattice offset is v have samples at least g(|vx|), g(|vy|) apart per axis, with
    g(0) = 0 and g(m) = (m - 1) wmin + 2 amin + 1 (wmin the narrowest area, amin its margin);
    the bound is the least g(vx)^2 + g(vy)^2 over vx^2 + vy^2 >= exclusion2. */
-static uint64_t ss__ds_bound2(uint32_t e2, uint32_t jit, uint32_t lat)
+static uint64_t ss__dart_bound2(uint32_t e2, uint32_t jit, uint32_t lat)
 {
     uint64_t wmin = ((uint64_t)1 << 32) / lat, amin = (wmin * (256u - jit)) >> 9, best = ~(uint64_t)0;
     uint32_t vx, vy;
@@ -7660,16 +7667,16 @@ SSDEF double ss_dartstrat_bound(const ss_dartstrat_params *p, uint32_t lattice)
         ss_dartstrat_defaults(&q);
         p = &q;
     }
-    if (!ss__ds_check(p) || lattice == 0) return -1.0;
-    return (double)ss__isqrt(ss__ds_bound2(p->exclusion2, p->jitter, lattice)) *
+    if (!ss__dart_check(p) || lattice == 0) return -1.0;
+    return (double)ss__isqrt(ss__dart_bound2(p->exclusion2, p->jitter, lattice)) *
            (1.0 / 4294967296.0);
 }
 
 /* The first lattice tried for n: the least L with c2 L^2 + c1 L >= n + 2 sqrt(n) + n/2048 + 2
    (over 6 standard deviations above n, and the model's own error). */
-static uint32_t ss__ds_lattice(uint32_t n, uint32_t e2)
+static uint32_t ss__dart_lattice(uint32_t n, uint32_t e2)
 {
-    uint64_t c2 = ss__ds_c2[e2 - 1u], c1 = ss__ds_c1[e2 - 1u];
+    uint64_t c2 = ss__dart_c2[e2 - 1u], c1 = ss__dart_c1[e2 - 1u];
     uint64_t want = (uint64_t)n + 2u * ss__isqrt(n) + n / 2048u + 2u, lat;
     lat = ss__isqrt((want << 16) / c2);
     if (lat > 8u) lat -= 8u;
@@ -7682,20 +7689,20 @@ static uint32_t ss__ds_lattice(uint32_t n, uint32_t e2)
    (so that neighbour lookups need no bounds checks); a site is named by its index u in that
    array, (j + 8)(L + 16) + i + 8. Random streams (dims of the seed), each indexed by u:
    0 = the site priority (the order of the darts), 1 = x jitter, 2 = y jitter. */
-SS__INLINE uint32_t ss__ds_prio(uint32_t prio_key, size_t u)
+SS__INLINE uint32_t ss__dart_prio(uint32_t prio_key, size_t u)
 {
     return ss__rand(prio_key, (uint32_t)u);
 }
 
 /* the priority of site u from the ring pr of the rows ahead of the cursor (the sites below
    pend_fill, each hashed once), else hashed where it is needed: the same value */
-SS__INLINE uint32_t ss__ds_pri(const uint32_t *pr, size_t pmask, size_t pend_fill,
+SS__INLINE uint32_t ss__dart_pri(const uint32_t *pr, size_t pmask, size_t pend_fill,
                                uint32_t prio_key, size_t u)
 {
-    return u < pend_fill ? pr[u & pmask] : ss__ds_prio(prio_key, u);
+    return u < pend_fill ? pr[u & pmask] : ss__dart_prio(prio_key, u);
 }
 
-static uint32_t ss__ds_heapsort(uint32_t *a, uint32_t na, uint32_t k)
+static uint32_t ss__dart_heapsort(uint32_t *a, uint32_t na, uint32_t k)
 {
     /* the k-th smallest (1-based) of a[0 .. na-1], by heap sort (O(na log na)) */
     uint32_t hn = na, i, c, v;
@@ -7729,7 +7736,7 @@ static uint32_t ss__ds_heapsort(uint32_t *a, uint32_t na, uint32_t k)
 
 /* The cut shared by both resolutions, which keep the n darts thrown first: the histogram
    bucket b of the n-th smallest chosen priority (*want of the n fall in it) ... */
-static uint32_t ss__ds_bucket(const uint32_t *hist, uint32_t n, uint32_t *want)
+static uint32_t ss__dart_bucket(const uint32_t *hist, uint32_t n, uint32_t *want)
 {
     uint32_t b, cum = 0;
     for (b = 0; cum + hist[b] < n; ++b) cum += hist[b];
@@ -7739,10 +7746,10 @@ static uint32_t ss__ds_bucket(const uint32_t *hist, uint32_t n, uint32_t *want)
 
 /* ... then, from that bucket's nt priorities, the n-th smallest thr (returned), *neq of them
    equal to thr and *eq of those kept (never more than n in all) */
-static uint32_t ss__ds_threshold(uint32_t *tie, uint32_t nt, uint32_t want, uint32_t *eq,
+static uint32_t ss__dart_threshold(uint32_t *tie, uint32_t nt, uint32_t want, uint32_t *eq,
                                  uint32_t *neq)
 {
-    uint32_t thr = ss__ds_heapsort(tie, nt, want), lt, k; /* sorts tie */
+    uint32_t thr = ss__dart_heapsort(tie, nt, want), lt, k; /* sorts tie */
     for (lt = 0; tie[lt] < thr; ++lt) {}
     for (k = lt; k < nt && tie[k] == thr; ++k) {}
     *neq = k - lt;
@@ -7751,14 +7758,14 @@ static uint32_t ss__ds_threshold(uint32_t *tie, uint32_t nt, uint32_t want, uint
 }
 
 /* lo[i] = ceil(i 2^32 / L), i = 0..L: area i spans [lo[i], lo[i + 1]) per axis */
-static void ss__ds_edges(uint64_t *lo, uint32_t lat)
+static void ss__dart_edges(uint64_t *lo, uint32_t lat)
 {
     uint32_t i;
     for (i = 0; i <= lat; ++i) lo[i] = (((uint64_t)i << 32) + lat - 1u) / lat;
 }
 
 /* one coordinate of the sample of area c: uniform (draw h) in its central jit/256 */
-SS__INLINE uint32_t ss__ds_coord(const uint64_t *lo, uint32_t c, uint32_t jit, uint32_t h)
+SS__INLINE uint32_t ss__dart_coord(const uint64_t *lo, uint32_t c, uint32_t jit, uint32_t h)
 {
     uint64_t w = lo[c + 1u] - lo[c], a = (w * (256u - jit)) >> 9;
     return (uint32_t)(lo[c] + a + (((uint64_t)h * (w - 2u * a)) >> 32));
@@ -7767,21 +7774,21 @@ SS__INLINE uint32_t ss__ds_coord(const uint64_t *lo, uint32_t c, uint32_t jit, u
 /* The resolution of the whole lattice (below); always inlined, so that the calls with the
    offset counts of exclusion2 = 2 .. 4 (2 forward, 4 in all; 4 and 8) run fixed-length,
    unrolled loops. */
-typedef struct ss__ds_ctx {
+typedef struct ss__dart_ctx {
     unsigned char *state;
     uint32_t *pr, *stack, *acc_list, *hist;
     const ptrdiff_t *off;
     size_t pbuf, pmask, pend_fill, nsite;
     uint32_t scap, acap, nacc, wpad, lat, prio_key, hist_shift;
-} ss__ds_ctx;
+} ss__dart_ctx;
 
 #if (defined(__GNUC__) || defined(__clang__)) && !defined(__TINYC__)
-#define SS__DS_HOT static inline __attribute__((always_inline))
+#define SS__DART_HOT static inline __attribute__((always_inline))
 #else
-#define SS__DS_HOT static
+#define SS__DART_HOT static
 #endif
 
-SS__DS_HOT int ss__ds_resolve(ss__ds_ctx *cx, uint32_t nfut, uint32_t noff)
+SS__DART_HOT int ss__dart_resolve(ss__dart_ctx *cx, uint32_t nfut, uint32_t noff)
 {
     unsigned char *state = cx->state;
     uint32_t *pr = cx->pr, *stack = cx->stack, *acc_list = cx->acc_list, *hist = cx->hist;
@@ -7793,13 +7800,13 @@ SS__DS_HOT int ss__ds_resolve(ss__ds_ctx *cx, uint32_t nfut, uint32_t noff)
     uint32_t i, j, sp;
     int res = SS_OK;
     for (j = 0; j < lat; ++j) {
-        size_t row = (size_t)(j + SS__DS_PAD) * wpad + SS__DS_PAD;
-        size_t fill_to = (size_t)(j + SS__DS_PAD + 17u) * wpad;
+        size_t row = (size_t)(j + SS__DART_PAD) * wpad + SS__DART_PAD;
+        size_t fill_to = (size_t)(j + SS__DART_PAD + 17u) * wpad;
         if (fill_to > nsite) fill_to = nsite;
         while (pend_fill < fill_to) {
             size_t s0 = pend_fill & pmask, cnt = fill_to - pend_fill, q;
             if (cnt > pbuf - s0) cnt = pbuf - s0;
-            for (q = 0; q < cnt; ++q) pr[s0 + q] = ss__ds_prio(prio_key, pend_fill + q);
+            for (q = 0; q < cnt; ++q) pr[s0 + q] = ss__dart_prio(prio_key, pend_fill + q);
             pend_fill += cnt;
         }
         for (i = 0; i < lat; ++i) {
@@ -7833,7 +7840,7 @@ SS__DS_HOT int ss__ds_resolve(ss__ds_ctx *cx, uint32_t nfut, uint32_t noff)
                     --sp;
                     continue;
                 }
-                pt = ss__ds_pri(pr, pmask, pend_fill, prio_key, t);
+                pt = ss__dart_pri(pr, pmask, pend_fill, prio_key, t);
                 /* branch-free: any chosen lower neighbour? else any unresolved one? At the
                    bottom of the stack t is the raster cursor: every site before it is
                    resolved and none of its neighbours is chosen (it would be flagged), so only
@@ -7849,7 +7856,7 @@ SS__DS_HOT int ss__ds_resolve(ss__ds_ctx *cx, uint32_t nfut, uint32_t noff)
                 } else {
                     for (k = 0; k < noff; ++k) {
                         uint32_t u = (uint32_t)((ptrdiff_t)t + off[k]);
-                        uint32_t su = state[u], pu = ss__ds_pri(pr, pmask, pend_fill, prio_key, u);
+                        uint32_t su = state[u], pu = ss__dart_pri(pr, pmask, pend_fill, prio_key, u);
                         /* the dart order: priority, then index (backward offsets come
                            first on a tie), a strict total order */
                         uint32_t lower = (pu < pt) | ((pu == pt) & (k >= nfut));
@@ -7904,10 +7911,10 @@ out:
     return res;
 }
 
-static int ss__ds_run(uint32_t seed, uint32_t n, uint32_t e2, uint32_t jit, uint32_t lat,
+static int ss__dart_run(uint32_t seed, uint32_t n, uint32_t e2, uint32_t jit, uint32_t lat,
                       void *xy, uint32_t *chosen)
 {
-    uint32_t wpad = lat + 2u * SS__DS_PAD, *hist = NULL, *stack = NULL, *tie = NULL, *pr = NULL;
+    uint32_t wpad = lat + 2u * SS__DART_PAD, *hist = NULL, *stack = NULL, *tie = NULL, *pr = NULL;
     unsigned char *state = NULL, *state_mem = NULL;
     size_t pbuf, pmask, pend_fill;
     uint64_t *lo = NULL;
@@ -7949,7 +7956,7 @@ static int ss__ds_run(uint32_t seed, uint32_t n, uint32_t e2, uint32_t jit, uint
     pbuf = 64u;
     while (pbuf < 32u * (size_t)wpad) pbuf *= 2u;
     pmask = pbuf - 1u;
-    pend_fill = (size_t)(SS__DS_PAD - 1u) * wpad;
+    pend_fill = (size_t)(SS__DART_PAD - 1u) * wpad;
     pr = (uint32_t *)ss__alloc(sizeof(uint32_t) * (uint64_t)pbuf);
     while (hb < 16u && ((uint32_t)1 << hb) < n) ++hb; /* 2^hb histogram buckets: n or more */
     hist = (uint32_t *)ss__alloc((uint64_t)sizeof(uint32_t) << hb);
@@ -7962,7 +7969,7 @@ static int ss__ds_run(uint32_t seed, uint32_t n, uint32_t e2, uint32_t jit, uint
         goto done;
     }
     STRATSAMP_MEMSET(state, 2, nsite); /* the border stays "rejected" */
-    for (j = 0; j < lat; ++j) STRATSAMP_MEMSET(state + (size_t)(j + SS__DS_PAD) * wpad + SS__DS_PAD, 0, lat);
+    for (j = 0; j < lat; ++j) STRATSAMP_MEMSET(state + (size_t)(j + SS__DART_PAD) * wpad + SS__DART_PAD, 0, lat);
     STRATSAMP_MEMSET(hist, 0, sizeof(uint32_t) << hb);
     /* Dart throwing in priority order: a site is chosen when no neighbour of lower priority
        is chosen. This is exactly the uniformly random order of darts over the free sites (a
@@ -7970,7 +7977,7 @@ static int ss__ds_run(uint32_t seed, uint32_t n, uint32_t e2, uint32_t jit, uint
        unresolved lower-priority neighbours first, on an explicit stack (the chain of
        decreasing priorities is short). A chosen site flags all its neighbours. */
     {
-        ss__ds_ctx cx;
+        ss__dart_ctx cx;
         cx.state = state;
         cx.pr = pr;
         cx.stack = stack;
@@ -7989,11 +7996,11 @@ static int ss__ds_run(uint32_t seed, uint32_t n, uint32_t e2, uint32_t jit, uint
         cx.prio_key = prio_key;
         cx.hist_shift = 32u - hb;
         if (nfut == 4u && noff == 8u)
-            res = ss__ds_resolve(&cx, 4u, 8u);
+            res = ss__dart_resolve(&cx, 4u, 8u);
         else if (nfut == 2u && noff == 4u)
-            res = ss__ds_resolve(&cx, 2u, 4u);
+            res = ss__dart_resolve(&cx, 2u, 4u);
         else
-            res = ss__ds_resolve(&cx, nfut, noff);
+            res = ss__dart_resolve(&cx, nfut, noff);
         stack = cx.stack;
         acc_list = cx.acc_list;
         nacc = cx.nacc;
@@ -8005,7 +8012,7 @@ static int ss__ds_run(uint32_t seed, uint32_t n, uint32_t e2, uint32_t jit, uint
         goto done;
     }
     /* keep the n chosen first: priorities up to the n-th smallest chosen one */
-    b = ss__ds_bucket(hist, n, &need);
+    b = ss__dart_bucket(hist, n, &need);
     tie = (uint32_t *)ss__alloc(sizeof(uint32_t) * (uint64_t)hist[b]);
     if (!tie) {
         res = SS_ERR_NOMEM;
@@ -8013,25 +8020,25 @@ static int ss__ds_run(uint32_t seed, uint32_t n, uint32_t e2, uint32_t jit, uint
     }
     nt = 0;
     for (i = 0; i < nacc; ++i) {
-        uint32_t pu = ss__ds_prio(prio_key, acc_list[i]);
+        uint32_t pu = ss__dart_prio(prio_key, acc_list[i]);
         if ((pu >> (32u - hb)) == b) tie[nt++] = pu;
     }
-    thr = ss__ds_threshold(tie, nt, need, &eq, &neq);
+    thr = ss__dart_threshold(tie, nt, need, &eq, &neq);
     /* the samples, in the order the areas were resolved: uniform in the central jit/256 of
        each kept area, per axis */
-    ss__ds_edges(lo, lat);
+    ss__dart_edges(lo, lat);
     out = 0;
     for (k = 0; k < nacc; ++k) {
-        uint32_t u = acc_list[k], ci, cj, pu = ss__ds_prio(prio_key, u);
+        uint32_t u = acc_list[k], ci, cj, pu = ss__dart_prio(prio_key, u);
         if (pu > thr) continue;
         if (pu == thr) {
             if (!eq) continue;
             --eq;
         }
-        cj = u / wpad - SS__DS_PAD;
-        ci = u - (cj + SS__DS_PAD) * wpad - SS__DS_PAD;
-        ss__st(xy, out++, ss__ds_coord(lo, ci, jit, ss__rand(kx, u)));
-        ss__st(xy, out++, ss__ds_coord(lo, cj, jit, ss__rand(ky, u)));
+        cj = u / wpad - SS__DART_PAD;
+        ci = u - (cj + SS__DART_PAD) * wpad - SS__DART_PAD;
+        ss__st(xy, out++, ss__dart_coord(lo, ci, jit, ss__rand(kx, u)));
+        ss__st(xy, out++, ss__dart_coord(lo, cj, jit, ss__rand(ky, u)));
     }
     res = (int)n;
 done:
@@ -8057,7 +8064,7 @@ done:
    when an earlier neighbour is chosen: both are final, so the rows may be swept in any order
    and as often as needed (Blelloch, Fineman and Shun 2012: the greedy maximal set in random
    order is decided in few such rounds). The rows are made and swept in bands of
-   SS__DSB_BAND, down then up, re-sweeping only rows next to a change, and a row leaves the
+   SS__DARTROW_BAND, down then up, re-sweeping only rows next to a change, and a row leaves the
    window (a ring) once all its sites are decided; its chosen sites go to a bit map. Sites
    outside the lattice are rejected; the row below the window counts as earlier and
    undecided, so nothing is decided that depends on it. The set is the one the site-by-site
@@ -8076,9 +8083,9 @@ SS__INLINE uint32_t ss__ctz64(uint64_t m)
 #endif
 }
 
-#define SS__DSB_BAND 64u
+#define SS__DARTROW_BAND 64u
 
-typedef struct ss__dsb {
+typedef struct ss__dartrow {
     uint64_t *ring, *bits;
     uint32_t *pcur, *pprev, *hist;
     uint32_t *pr; /* the chosen sites' priorities in raster order; NULL: in the output buffer */
@@ -8091,13 +8098,13 @@ typedef struct ss__dsb {
     uint32_t nacc, nbhood;             /* chosen so far; 0 no neighbour, 1 the 4 edge, 2 all 8 */
     uint32_t band;
     int avx2;
-} ss__dsb;
+} ss__dartrow;
 
 /* record r (lattice row r - 1; records 0 and L + 1 are the borders): Mw, Mnw, Mn, Mne, C, R */
-#define SS__DSB_ROW(d, r) ((d)->ring + ((size_t)(r) & (d)->rmask) * 6u * (d)->stride)
+#define SS__DARTROW_ROW(d, r) ((d)->ring + ((size_t)(r) & (d)->rmask) * 6u * (d)->stride)
 
 /* R of a row: the sites beyond the lattice (guard words, the tail of the last word) */
-static void ss__dsb_edge(const ss__dsb *d, uint64_t *rej)
+static void ss__dartrow_edge(const ss__dartrow *d, uint64_t *rej)
 {
     uint32_t tb = d->lat & 63u;
     STRATSAMP_MEMSET(rej, 0, sizeof(uint64_t) * d->stride);
@@ -8108,18 +8115,18 @@ static void ss__dsb_edge(const ss__dsb *d, uint64_t *rej)
 
 /* a border record (every site rejected), or the unknown row below the window (every site
    earlier and undecided: masks 0, so the forward masks are all ones) */
-static void ss__dsb_blank(const ss__dsb *d, uint32_t r, int border)
+static void ss__dartrow_blank(const ss__dartrow *d, uint32_t r, int border)
 {
-    uint64_t *p = SS__DSB_ROW(d, r);
+    uint64_t *p = SS__DARTROW_ROW(d, r);
     STRATSAMP_MEMSET(p, 0, sizeof(uint64_t) * 5u * d->stride);
     if (border)
         STRATSAMP_MEMSET(p + 5u * d->stride, 0xff, sizeof(uint64_t) * d->stride);
     else
-        ss__dsb_edge(d, p + 5u * d->stride);
+        ss__dartrow_edge(d, p + 5u * d->stride);
 }
 
 /* 8 bytes (0 or 1 each) to 8 bits, byte k to bit k: the products land in distinct bits */
-SS__INLINE uint64_t ss__dsb_pack8(const unsigned char *c)
+SS__INLINE uint64_t ss__dartrow_pack8(const unsigned char *c)
 {
     uint64_t v = (uint64_t)c[0] | (uint64_t)c[1] << 8 | (uint64_t)c[2] << 16 |
                  (uint64_t)c[3] << 24 | (uint64_t)c[4] << 32 | (uint64_t)c[5] << 40 |
@@ -8129,8 +8136,8 @@ SS__INLINE uint64_t ss__dsb_pack8(const unsigned char *c)
 
 
 #if SS__X86_AVX2
-/* The masks of ss__dsb_masks_c, 8 sites at a time (the same bits: integer operations). */
-static SS__AVX2 void ss__dsb_masks_avx2(ss__dsb *d, uint64_t *p, uint32_t base)
+/* The masks of ss__dartrow_masks, 8 sites at a time (the same bits: integer operations). */
+static SS__AVX2 void ss__dartrow_masks_avx2(ss__dartrow *d, uint64_t *p, uint32_t base)
 {
     const __m256i bias = _mm256_set1_epi32((int)0x80000000u), lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
     const __m256i key = _mm256_set1_epi32((int)d->prio_key);
@@ -8152,13 +8159,13 @@ static SS__AVX2 void ss__dsb_masks_avx2(ss__dsb *d, uint64_t *p, uint32_t base)
         for (g = 0; g < 8u; ++g) {
             const uint32_t *pp = pcur + 1u + 64u * w + 8u * g, *qq = pprev + 1u + 64u * w + 8u * g;
             __m256i x = _mm256_xor_si256(_mm256_loadu_si256((const __m256i *)(const void *)pp), bias);
-#define SS__DSB_LE(src) (uint64_t)(~_mm256_movemask_ps(_mm256_castsi256_ps(_mm256_cmpgt_epi32(      \
+#define SS__DARTROW_LE(src) (uint64_t)(~_mm256_movemask_ps(_mm256_castsi256_ps(_mm256_cmpgt_epi32(      \
                              _mm256_xor_si256(_mm256_loadu_si256((const __m256i *)(const void *)(src)), bias), x))) & 0xffu)
-            m0 |= SS__DSB_LE(pp - 1) << (8u * g);
-            m1 |= SS__DSB_LE(qq - 1) << (8u * g);
-            m2 |= SS__DSB_LE(qq) << (8u * g);
-            m3 |= SS__DSB_LE(qq + 1) << (8u * g);
-#undef SS__DSB_LE
+            m0 |= SS__DARTROW_LE(pp - 1) << (8u * g);
+            m1 |= SS__DARTROW_LE(qq - 1) << (8u * g);
+            m2 |= SS__DARTROW_LE(qq) << (8u * g);
+            m3 |= SS__DARTROW_LE(qq + 1) << (8u * g);
+#undef SS__DARTROW_LE
         }
         if (d->nbhood == 1u) m1 = m3 = 0;
         p[1u + w] = m0;
@@ -8170,16 +8177,16 @@ static SS__AVX2 void ss__dsb_masks_avx2(ss__dsb *d, uint64_t *p, uint32_t base)
 #endif
 /* priorities of lattice row j into P[1 ..] (the index u of the site-by-site resolution),
    then the four masks of record j + 1 against the previous row Q */
-static void ss__dsb_masks(ss__dsb *d, uint32_t j)
+static void ss__dartrow_masks(ss__dartrow *d, uint32_t j)
 {
     uint32_t *pcur = d->pcur, *pprev = d->pprev, w, b, k, stride = d->stride;
     uint32_t prio_key = d->prio_key;
-    uint32_t base = (j + SS__DS_PAD) * d->wpad + SS__DS_PAD;
-    uint64_t *p = SS__DSB_ROW(d, j + 1u);
+    uint32_t base = (j + SS__DART_PAD) * d->wpad + SS__DART_PAD;
+    uint64_t *p = SS__DARTROW_ROW(d, j + 1u);
     unsigned char c[4][64];
 #if SS__X86_AVX2
     if (d->avx2 && d->nbhood) {
-        ss__dsb_masks_avx2(d, p, base);
+        ss__dartrow_masks_avx2(d, p, base);
         goto edges;
     }
 #endif
@@ -8198,10 +8205,10 @@ static void ss__dsb_masks(ss__dsb *d, uint32_t j)
                 c[3][b] = (unsigned char)(qe[b] <= x);
             }
             for (k = 0; k < 8u; ++k) {
-                m[0] |= ss__dsb_pack8(c[0] + 8u * k) << (8u * k);
-                m[1] |= ss__dsb_pack8(c[1] + 8u * k) << (8u * k);
-                m[2] |= ss__dsb_pack8(c[2] + 8u * k) << (8u * k);
-                m[3] |= ss__dsb_pack8(c[3] + 8u * k) << (8u * k);
+                m[0] |= ss__dartrow_pack8(c[0] + 8u * k) << (8u * k);
+                m[1] |= ss__dartrow_pack8(c[1] + 8u * k) << (8u * k);
+                m[2] |= ss__dartrow_pack8(c[2] + 8u * k) << (8u * k);
+                m[3] |= ss__dartrow_pack8(c[3] + 8u * k) << (8u * k);
             }
             if (d->nbhood == 1u) m[1] = m[3] = 0;
         }
@@ -8216,21 +8223,21 @@ edges:
     p[0] = p[stride - 1u] = p[stride] = p[2u * stride - 1u] = p[2u * stride] = p[3u * stride - 1u] = p[3u * stride] =
         p[4u * stride - 1u] = 0;
     STRATSAMP_MEMSET(p + 4u * stride, 0, sizeof(uint64_t) * stride);
-    ss__dsb_edge(d, p + 5u * stride);
+    ss__dartrow_edge(d, p + 5u * stride);
     d->pcur = pprev;
     d->pprev = pcur;
 }
 
-SS__INLINE uint64_t ss__dsb_w(const uint64_t *p) { return (p[0] << 1) | (p[-1] >> 63); } /* at i-1 */
-SS__INLINE uint64_t ss__dsb_e(const uint64_t *p) { return (p[0] >> 1) | (p[1] << 63); } /* at i+1 */
+SS__INLINE uint64_t ss__dartrow_w(const uint64_t *p) { return (p[0] << 1) | (p[-1] >> 63); } /* at i-1 */
+SS__INLINE uint64_t ss__dartrow_e(const uint64_t *p) { return (p[0] >> 1) | (p[1] << 63); } /* at i+1 */
 
 /* One sweep of record r: returns bit 0 if anything changed, bit 1 if a change reached bit 0
    of a word (the word before, already swept, may then move); *und: some site undecided. */
-static int ss__dsb_sweep(ss__dsb *d, uint32_t r, int *und)
+static int ss__dartrow_sweep(ss__dartrow *d, uint32_t r, int *und)
 {
     uint32_t stride = d->stride, w, nb = d->nbhood;
-    const uint64_t *a = SS__DSB_ROW(d, r - 1u), *c = SS__DSB_ROW(d, r + 1u);
-    uint64_t *b = SS__DSB_ROW(d, r), anyu = 0;
+    const uint64_t *a = SS__DARTROW_ROW(d, r - 1u), *c = SS__DARTROW_ROW(d, r + 1u);
+    uint64_t *b = SS__DARTROW_ROW(d, r), anyu = 0;
     int ch = 0;
     for (w = 1; w <= d->words; ++w) {
         uint64_t *cb = b + 4u * stride + w, *rb = b + 5u * stride + w, um = ~(*cb | *rb), ob = 0, oh = 0, mw, me;
@@ -8246,24 +8253,24 @@ static int ss__dsb_sweep(ss__dsb *d, uint32_t r, int *und)
             oh |= m & *cc;
             if (nb == 2u) {
                 m = b[stride + w];
-                ob |= m & ~ss__dsb_w(ra);
-                oh |= m & ss__dsb_w(ca);
+                ob |= m & ~ss__dartrow_w(ra);
+                oh |= m & ss__dartrow_w(ca);
                 m = b[3u * stride + w];
-                ob |= m & ~ss__dsb_e(ra);
-                oh |= m & ss__dsb_e(ca);
-                m = ~ss__dsb_e(c + stride + w);
-                ob |= m & ~ss__dsb_e(rc);
-                oh |= m & ss__dsb_e(cc);
-                m = ~ss__dsb_w(c + 3u * stride + w);
-                ob |= m & ~ss__dsb_w(rc);
-                oh |= m & ss__dsb_w(cc);
+                ob |= m & ~ss__dartrow_e(ra);
+                oh |= m & ss__dartrow_e(ca);
+                m = ~ss__dartrow_e(c + stride + w);
+                ob |= m & ~ss__dartrow_e(rc);
+                oh |= m & ss__dartrow_e(cc);
+                m = ~ss__dartrow_w(c + 3u * stride + w);
+                ob |= m & ~ss__dartrow_w(rc);
+                oh |= m & ss__dartrow_w(cc);
             }
         }
         mw = b[w];
-        me = nb ? ~ss__dsb_e(b + w) : 0;
+        me = nb ? ~ss__dartrow_e(b + w) : 0;
         for (;;) { /* west and east lie in this word: repeat until it settles */
-            uint64_t blk = ob | (mw & ~ss__dsb_w(rb)) | (me & ~ss__dsb_e(rb));
-            uint64_t hit = oh | (mw & ss__dsb_w(cb)) | (me & ss__dsb_e(cb));
+            uint64_t blk = ob | (mw & ~ss__dartrow_w(rb)) | (me & ~ss__dartrow_e(rb));
+            uint64_t hit = oh | (mw & ss__dartrow_w(cb)) | (me & ss__dartrow_e(cb));
             uint64_t nc = um & ~blk, nr = um & hit;
             if (!(nc | nr)) break;
             *cb |= nc;
@@ -8278,7 +8285,7 @@ static int ss__dsb_sweep(ss__dsb *d, uint32_t r, int *und)
     return ch;
 }
 
-static int ss__dsb_grow(ss__dsb *d, uint32_t lo, uint32_t hi)
+static int ss__dartrow_grow(ss__dartrow *d, uint32_t lo, uint32_t hi)
 {
     size_t cap = (d->rmask + 1u) * 2u, rs = 6u * (size_t)d->stride;
     uint64_t *nr;
@@ -8287,7 +8294,7 @@ static int ss__dsb_grow(ss__dsb *d, uint32_t lo, uint32_t hi)
     nr = (uint64_t *)ss__alloc(sizeof(uint64_t) * (uint64_t)rs * cap);
     if (!nr) return SS_ERR_NOMEM;
     for (r = lo; r <= hi; ++r)
-        STRATSAMP_MEMCPY(nr + (r & (cap - 1u)) * rs, SS__DSB_ROW(d, r), sizeof(uint64_t) * rs);
+        STRATSAMP_MEMCPY(nr + (r & (cap - 1u)) * rs, SS__DARTROW_ROW(d, r), sizeof(uint64_t) * rs);
     ss__free(d->ring);
     d->ring = nr;
     d->rmask = cap - 1u;
@@ -8297,11 +8304,11 @@ static int ss__dsb_grow(ss__dsb *d, uint32_t lo, uint32_t hi)
 /* a decided row leaves the window: its chosen sites to the bit map, their priorities to the
    list (in the output buffer while its 2n words hold them, then in scratch memory) and the
    histogram */
-static int ss__dsb_retire(ss__dsb *d, uint32_t r)
+static int ss__dartrow_retire(ss__dartrow *d, uint32_t r)
 {
-    const uint64_t *cm = SS__DSB_ROW(d, r) + 4u * d->stride + 1u;
+    const uint64_t *cm = SS__DARTROW_ROW(d, r) + 4u * d->stride + 1u;
     uint64_t *out = d->bits + (size_t)(r - 1u) * d->words;
-    uint32_t w, base = (r - 1u + SS__DS_PAD) * d->wpad + SS__DS_PAD;
+    uint32_t w, base = (r - 1u + SS__DART_PAD) * d->wpad + SS__DART_PAD;
     for (w = 0; w < d->words; ++w) {
         uint64_t m = cm[w];
         out[w] = m;
@@ -8329,19 +8336,19 @@ static int ss__dsb_retire(ss__dsb *d, uint32_t r)
     return SS_OK;
 }
 
-SS__INLINE uint32_t ss__dsb_pr(const ss__dsb *d, uint32_t k)
+SS__INLINE uint32_t ss__dartrow_pr(const ss__dartrow *d, uint32_t k)
 {
     return d->pr ? d->pr[k] : ss__ld(d->xy, k);
 }
 
 /* sweeps record r if it is marked; a change marks the rows above and below (and r again
    when the word before may move). Returns 1 on a change. */
-static int ss__dsb_visit(ss__dsb *d, uint32_t r)
+static int ss__dartrow_visit(ss__dartrow *d, uint32_t r)
 {
     int u, c;
     if (!d->need[r]) return 0;
     d->need[r] = 0;
-    c = ss__dsb_sweep(d, r, &u);
+    c = ss__dartrow_sweep(d, r, &u);
     d->und[r] = (unsigned char)u;
     if (!c) return 0;
     d->need[r - 1u] = d->need[r + 1u] = 1;
@@ -8349,35 +8356,35 @@ static int ss__dsb_visit(ss__dsb *d, uint32_t r)
     return 1;
 }
 
-static int ss__dsb_resolve(ss__dsb *d)
+static int ss__dartrow_resolve(ss__dartrow *d)
 {
     uint32_t lat = d->lat, top = 0, lo = 1, r;
     int res;
-    ss__dsb_blank(d, 0, 1);
+    ss__dartrow_blank(d, 0, 1);
     STRATSAMP_MEMSET(d->pprev, 0, sizeof(uint32_t) * (64u * (size_t)d->words + 2u));
     STRATSAMP_MEMSET(d->pcur, 0, sizeof(uint32_t) * (64u * (size_t)d->words + 2u));
     while (lo <= lat) {
         uint32_t topn = lat - top > d->band ? top + d->band : lat, top0 = top;
         if ((size_t)topn + 2u - (lo - 1u) > d->rmask + 1u) {
-            res = ss__dsb_grow(d, lo - 1u, top + 1u);
+            res = ss__dartrow_grow(d, lo - 1u, top + 1u);
             if (res < 0) return res;
             continue;
         }
         for (; top < topn; ++top) {
-            ss__dsb_masks(d, top);
+            ss__dartrow_masks(d, top);
             d->need[top + 1u] = 1;
         }
-        ss__dsb_blank(d, top + 1u, top == lat);
+        ss__dartrow_blank(d, top + 1u, top == lat);
         if (top0 >= lo) d->need[top0] = 1; /* the row that was above the unknown one */
         for (;;) {
             int any = 0;
-            for (r = lo; r <= top; ++r) any |= ss__dsb_visit(d, r);
-            for (r = top; r >= lo; --r) any |= ss__dsb_visit(d, r);
+            for (r = lo; r <= top; ++r) any |= ss__dartrow_visit(d, r);
+            for (r = top; r >= lo; --r) any |= ss__dartrow_visit(d, r);
             if (!any) break;
         }
         STRATSAMP_MEMSET(d->need + lo - 1u, 0, (size_t)top + 3u - lo);
         while (lo <= top && !d->und[lo]) {
-            res = ss__dsb_retire(d, lo++);
+            res = ss__dartrow_retire(d, lo++);
             if (res < 0) return res;
         }
         if (top == lat && lo <= lat) return SS_ERR_ARG; /* cannot happen: the earliest undecided site is decidable */
@@ -8407,7 +8414,7 @@ SS__INLINE uint32_t ss__top64(uint64_t m)
    for the k-th chosen area): the q-th kept area is at least the q-th chosen one, so the writes
    stay at or above the entries still to be read, except near the start when many early
    entries are dropped; those first T entries are copied aside first. */
-static int ss__dsb_emit(ss__dsb *d, uint32_t n, uint32_t jit, uint32_t seed, uint32_t thr,
+static int ss__dartrow_emit(ss__dartrow *d, uint32_t n, uint32_t jit, uint32_t seed, uint32_t thr,
                         uint32_t eq, uint32_t neq)
 {
     uint32_t lat = d->lat, kx = ss__key(seed, 1), ky = ss__key(seed, 2), ncopy = 0, j, k, q, w, eb;
@@ -8435,25 +8442,25 @@ static int ss__dsb_emit(ss__dsb *d, uint32_t n, uint32_t jit, uint32_t seed, uin
         }
         for (k = 0; k < ncopy; ++k) tmp[k] = ss__ld(xy, k);
     }
-    ss__ds_edges(lo, lat);
+    ss__dart_edges(lo, lat);
     k = d->nacc;
     q = n;
     eb = 0; /* equal ones seen (from the end) */
     for (j = lat; j-- > 0;) {
-        uint32_t base = (j + SS__DS_PAD) * d->wpad + SS__DS_PAD;
+        uint32_t base = (j + SS__DART_PAD) * d->wpad + SS__DART_PAD;
         for (w = d->words; w-- > 0;) {
             uint64_t m = d->bits[(size_t)j * d->words + w];
             while (m && k) {
                 uint32_t t = ss__top64(m), ci = 64u * w + t, u = base + ci, pu;
                 m ^= (uint64_t)1 << t;
                 --k;
-                pu = k < ncopy ? tmp[k] : ss__dsb_pr(d, k);
+                pu = k < ncopy ? tmp[k] : ss__dartrow_pr(d, k);
                 if (pu > thr) continue;
                 if (pu == thr && neq - 1u - eb++ >= eq) continue; /* its rank from the start */
                 if (!q) break;
                 --q;
-                ss__st(xy, 2u * (size_t)q, ss__ds_coord(lo, ci, jit, ss__rand(kx, u)));
-                ss__st(xy, 2u * (size_t)q + 1u, ss__ds_coord(lo, j, jit, ss__rand(ky, u)));
+                ss__st(xy, 2u * (size_t)q, ss__dart_coord(lo, ci, jit, ss__rand(kx, u)));
+                ss__st(xy, 2u * (size_t)q + 1u, ss__dart_coord(lo, j, jit, ss__rand(ky, u)));
             }
         }
     }
@@ -8467,16 +8474,16 @@ static int ss__dsb_emit(ss__dsb *d, uint32_t n, uint32_t jit, uint32_t seed, uin
 #define STRATSAMP_TEST_DARTSTRAT(avx2, scratch, band, rows) ((void)0)
 #endif
 
-/* The whole bit-row dartstrat, the contract of ss__ds_run (above). The window: bands of 64
+/* The whole bit-row dartstrat, the contract of ss__dart_run (above). The window: bands of 64
    rows in 128 for large lattices; a small lattice's bands of L/8 rows (at least 4) in a ring
    of at least twice as many, so that its memory stays proportional to n (the window grows
    where it must). The priority list lives in the output buffer while its 2n words suffice. */
-static int ss__dsb_run(uint32_t seed, uint32_t n, uint32_t e2, uint32_t jit, uint32_t lat,
+static int ss__dartrow_run(uint32_t seed, uint32_t n, uint32_t e2, uint32_t jit, uint32_t lat,
                        void *xy, uint32_t *chosen)
 {
-    ss__dsb d;
+    ss__dartrow d;
     uint32_t hb = 4, k, b, want, nt, thr, eq, neq, *tie = NULL;
-    uint32_t band = lat / 8u < 4u ? 4u : lat / 8u < SS__DSB_BAND ? lat / 8u : SS__DSB_BAND;
+    uint32_t band = lat / 8u < 4u ? 4u : lat / 8u < SS__DARTROW_BAND ? lat / 8u : SS__DARTROW_BAND;
     size_t rows = 8u;
     int res, avx2 = 1, scratch = 0;
     while (rows < 2u * (size_t)band + 4u) rows *= 2u;
@@ -8485,7 +8492,7 @@ static int ss__dsb_run(uint32_t seed, uint32_t n, uint32_t e2, uint32_t jit, uin
     d.lat = lat;
     d.words = (lat + 63u) / 64u;
     d.stride = d.words + 2u;
-    d.wpad = lat + 2u * SS__DS_PAD;
+    d.wpad = lat + 2u * SS__DART_PAD;
     d.prio_key = ss__key(seed, 0);
     d.nbhood = e2 <= 1u ? 0u : e2 == 2u ? 1u : 2u;
     while (hb < 16u && ((uint32_t)1 << hb) < n) ++hb;
@@ -8514,7 +8521,7 @@ static int ss__dsb_run(uint32_t seed, uint32_t n, uint32_t e2, uint32_t jit, uin
     STRATSAMP_MEMSET(d.hist, 0, sizeof(uint32_t) << hb);
     STRATSAMP_MEMSET(d.need, 0, (size_t)lat + 2u);
     STRATSAMP_MEMSET(d.und, 0, (size_t)lat + 2u);
-    res = ss__dsb_resolve(&d);
+    res = ss__dartrow_resolve(&d);
     if (res < 0) goto done;
     *chosen = d.nacc;
     if (d.nacc < n) {
@@ -8523,7 +8530,7 @@ static int ss__dsb_run(uint32_t seed, uint32_t n, uint32_t e2, uint32_t jit, uin
     }
     /* keep the n darts thrown first: the n smallest priorities, of those equal to the n-th
        the first eq in raster order */
-    b = ss__ds_bucket(d.hist, n, &want);
+    b = ss__dart_bucket(d.hist, n, &want);
     tie = (uint32_t *)ss__alloc(sizeof(uint32_t) * (uint64_t)d.hist[b]);
     if (!tie) {
         res = SS_ERR_NOMEM;
@@ -8531,11 +8538,11 @@ static int ss__dsb_run(uint32_t seed, uint32_t n, uint32_t e2, uint32_t jit, uin
     }
     nt = 0;
     for (k = 0; k < d.nacc; ++k) {
-        uint32_t pu = ss__dsb_pr(&d, k);
+        uint32_t pu = ss__dartrow_pr(&d, k);
         if ((pu >> d.hist_shift) == b) tie[nt++] = pu;
     }
-    thr = ss__ds_threshold(tie, nt, want, &eq, &neq);
-    res = ss__dsb_emit(&d, n, jit, seed, thr, eq, neq);
+    thr = ss__dart_threshold(tie, nt, want, &eq, &neq);
+    res = ss__dartrow_emit(&d, n, jit, seed, thr, eq, neq);
 done:
     ss__free(d.ring);
     ss__free(d.bits);
@@ -8549,19 +8556,19 @@ done:
     return res;
 }
 
-static int ss__ds_generate(uint32_t seed, uint32_t n, const ss_dartstrat_params *p, void *xy,
+static int ss__dart_generate(uint32_t seed, uint32_t n, const ss_dartstrat_params *p, void *xy,
                            uint32_t *lattice)
 {
     uint32_t lat, nacc = 0;
-    if (n > SS__DS_NMAX) return SS_ERR_TOO_LARGE;
-    lat = ss__ds_lattice(n, p->exclusion2);
+    if (n > SS__DART_NMAX) return SS_ERR_TOO_LARGE;
+    lat = ss__dart_lattice(n, p->exclusion2);
     for (;;) {
         int r;
-        if (lat > SS__DS_LMAX) return SS_ERR_TOO_LARGE;
+        if (lat > SS__DART_LMAX) return SS_ERR_TOO_LARGE;
         if (p->exclusion2 <= 4u)
-            r = ss__dsb_run(seed, n, p->exclusion2, p->jitter, lat, xy, &nacc);
+            r = ss__dartrow_run(seed, n, p->exclusion2, p->jitter, lat, xy, &nacc);
         else
-            r = ss__ds_run(seed, n, p->exclusion2, p->jitter, lat, xy, &nacc);
+            r = ss__dart_run(seed, n, p->exclusion2, p->jitter, lat, xy, &nacc);
         if (r > -100) {
             if (r > 0 && lattice) *lattice = lat;
             return r;
@@ -8580,56 +8587,56 @@ SSDEF int ss_dartstrat_u32(uint32_t seed, uint32_t n, const ss_dartstrat_params 
     }
     if (!xy) return SS_ERR_NULL;
     if (n == 0) return SS_ERR_COUNT;
-    if (!ss__ds_check(p)) return SS_ERR_ARG;
+    if (!ss__dart_check(p)) return SS_ERR_ARG;
     if (!ss__fits(n, 4)) return SS_ERR_TOO_LARGE;
-    return ss__ds_generate(seed, n, p, xy, lattice);
+    return ss__dart_generate(seed, n, p, xy, lattice);
 }
 
 static int ss__gen_dartstrat(uint32_t seed, uint32_t n, void *xy)
 {
     ss_dartstrat_params p;
     ss_dartstrat_defaults(&p);
-    return ss__ds_generate(seed, n, &p, xy, NULL);
+    return ss__dart_generate(seed, n, &p, xy, NULL);
 }
 
 
 /* ---- dart-throw jittered (dartstrat-jittered) ---------------------------------------------- */
 
-/* SS__DJ_L pools of SS__DJ_K candidates each: the cells of one phase of a row take them in
+/* SS__DARTJIT_L pools of SS__DARTJIT_K candidates each: the cells of one phase of a row take them in
    turn (lane j = ((x - 1) / 2) mod 32 for column x), so that 16 or 32 cells of a row can be
    placed at once and none waits for another's choice. A candidate is the top 8 bits of a draw
    per axis (a sub-box of 1/256 of the cell); the point placed there takes the low 24 bits of
-   the cell's own draw, whose top 8 bits refill the slot. SS__DJ_E is the margin, in units of
-   2^s, for the errors of the 16-bit geometry (see ss__dj_nbr); streams are dims SS__DJ_DIM +
+   the cell's own draw, whose top 8 bits refill the slot. SS__DARTJIT_E is the margin, in units of
+   2^s, for the errors of the 16-bit geometry (see ss__dartjit_nbr); streams are dims SS__DARTJIT_DIM +
    0 (x), + 1 (y): the refills and the first phase's jitter, indexed by cell, slot k of lane
    j's first fill by n + 32 k + j (the lane, not its storage place, so the layouts agree);
    + 2, + 3: the fallback x, y by cell. */
-#define SS__DJ_K 8u
-#define SS__DJ_L 32u
-#define SS__DJ_E 56u
-#define SS__DJ_DIM 0x60u
+#define SS__DARTJIT_K 8u
+#define SS__DARTJIT_L 32u
+#define SS__DARTJIT_E 56u
+#define SS__DARTJIT_DIM 0x60u
 
-/* The pools: slot k of lane j at [k][ss__dj_slot(lay, j)], in the order in which the run's
+/* The pools: slot k of lane j at [k][ss__dartjit_slot(lay, j)], in the order in which the run's
    vector loop holds its lanes (chosen per run; the portable loops take AVX2's). */
-typedef struct ss__dj_pool {
-    uint8_t hx[SS__DJ_K][SS__DJ_L], hy[SS__DJ_K][SS__DJ_L];
-} ss__dj_pool;
+typedef struct ss__dartjit_pool {
+    uint8_t hx[SS__DARTJIT_K][SS__DARTJIT_L], hy[SS__DARTJIT_K][SS__DARTJIT_L];
+} ss__dartjit_pool;
 
-typedef struct ss__dj {
+typedef struct ss__dartjit {
     uint32_t nx, ny, s, floor_q, lgx; /* lgx: log2 nx, or 32 when nx is not a power of two */
     uint32_t lay;               /* the pools' layout: 0 AVX2's (and the portable loops'), 1 AVX-512's */
     uint64_t whx, why, rg;      /* the widest cell of each axis (plus slack), the floor distance */
     uint32_t kx, ky, kfx, kfy, bx, by; /* bx, by: floor(wh / 2^s) + 1 per axis */
-    ss__dj_pool *pool;
+    ss__dartjit_pool *pool;
     void *xy;
 #if SS__X86_AVX2
     uint32_t lw[64]; /* the vector loops' column bounds, where they are stepped */
 #endif
-} ss__dj;
+} ss__dartjit;
 
 /* The exact upper bound of cell c of m: floor(((c + 1) 2^32 + m - 1) / m) (its lower one is
-   ss__cell_lo; ss__dj_step steps both). */
-SS__INLINE uint64_t ss__dj_hi(uint32_t c, uint32_t m)
+   ss__cell_lo; ss__dartjit_step steps both). */
+SS__INLINE uint64_t ss__dartjit_hi(uint32_t c, uint32_t m)
 {
     return (((uint64_t)(c + 1u) << 32) + (m - 1u)) / m;
 }
@@ -8637,7 +8644,7 @@ SS__INLINE uint64_t ss__dj_hi(uint32_t c, uint32_t m)
 /* The slot position of lane j (of column x: j = ((x - 1) / 2) mod 32) in the pools: AVX2's
    order holds each half of 16 lanes as its even lanes then its odd ones, AVX-512's holds lane
    4u + t at 8t + u (the orders in which the loops unpack the points). */
-SS__INLINE uint32_t ss__dj_slot(uint32_t lay, uint32_t j)
+SS__INLINE uint32_t ss__dartjit_slot(uint32_t lay, uint32_t j)
 {
     if (lay) return ((j & 3u) << 3) | (j >> 2);
     return (j & 16u) | ((j >> 1) & 7u) | ((j & 1u) << 3);
@@ -8646,12 +8653,12 @@ SS__INLINE uint32_t ss__dj_slot(uint32_t lay, uint32_t j)
 /* The bounds of cells c, c + 2, c + 4, ... of m, stepped without a division: lo = ss__cell_lo
    = floor((c 2^k + m - 1) / m) 2^(32-k) (k = 24, or 32 beyond 2^24 cells) and the exact
    hi = floor(((c + 1) 2^32 + m - 1) / m), each kept as quotient and remainder. */
-typedef struct ss__dj_step {
+typedef struct ss__dartjit_step {
     uint64_t lq, lr, hq, hr, ldq, ldr, hdq, hdr, m;
     unsigned lk;
-} ss__dj_step;
+} ss__dartjit_step;
 
-static void ss__dj_step_init(ss__dj_step *t, uint32_t c, uint32_t m)
+static void ss__dartjit_step_init(ss__dartjit_step *t, uint32_t c, uint32_t m)
 {
     unsigned k = m <= ((uint32_t)1 << 24) ? 24u : 32u;
     uint64_t tl = ((uint64_t)c << k) + (m - 1u), th = ((uint64_t)c << 32) + ((uint64_t)1 << 32) + (m - 1u);
@@ -8668,7 +8675,7 @@ static void ss__dj_step_init(ss__dj_step *t, uint32_t c, uint32_t m)
     t->hdr = dh % m;
 }
 
-SS__INLINE void ss__dj_step_next(ss__dj_step *t)
+SS__INLINE void ss__dartjit_step_next(ss__dartjit_step *t)
 {
     t->lq += t->ldq;
     t->lr += t->ldr;
@@ -8691,20 +8698,20 @@ SS__INLINE void ss__dj_step_next(ss__dj_step *t)
    distance in units (one term is always 0), and the score of candidate k is the least over
    the neighbours of min((ax^2 >> 16) + (ay^2 >> 16), 65535). Returns the first candidate of
    the largest score and that score in *best. */
-static uint32_t ss__dj_pick(const ss__dj *d, uint32_t p, uint32_t wux, uint32_t wuy,
+static uint32_t ss__dartjit_pick(const ss__dartjit *d, uint32_t p, uint32_t wux, uint32_t wuy,
                             const uint16_t *t, uint32_t nn, uint32_t *best)
 {
     /* uint16_t arithmetic on local arrays: compilers vectorise the candidate loops */
     uint32_t j, k, bk = 0;
-    uint16_t cx[SS__DJ_K], cy[SS__DJ_K], sc[SS__DJ_K];
-    for (k = 0; k < SS__DJ_K; ++k) {
+    uint16_t cx[SS__DARTJIT_K], cy[SS__DARTJIT_K], sc[SS__DARTJIT_K];
+    for (k = 0; k < SS__DARTJIT_K; ++k) {
         cx[k] = (uint16_t)(d->bx + (((((uint32_t)d->pool->hx[k][p] << 8) | 0x80u) * wux) >> 16));
         cy[k] = (uint16_t)(d->by + (((((uint32_t)d->pool->hy[k][p] << 8) | 0x80u) * wuy) >> 16));
         sc[k] = 0xffffu;
     }
     for (j = 0; j < nn; ++j) {
         uint16_t x1 = t[4u * j], x2 = t[4u * j + 1u], y1 = t[4u * j + 2u], y2 = t[4u * j + 3u];
-        for (k = 0; k < SS__DJ_K; ++k) {
+        for (k = 0; k < SS__DARTJIT_K; ++k) {
             uint16_t a = cx[k], b = cy[k], qx, qy, v;
             uint16_t ax = (uint16_t)((a > x1 ? (uint16_t)(a - x1) : 0u) | (x2 > a ? (uint16_t)(x2 - a) : 0u));
             uint16_t ay = (uint16_t)((b > y1 ? (uint16_t)(b - y1) : 0u) | (y2 > b ? (uint16_t)(y2 - b) : 0u));
@@ -8715,7 +8722,7 @@ static uint32_t ss__dj_pick(const ss__dj *d, uint32_t p, uint32_t wux, uint32_t 
             sc[k] = sc[k] < v ? sc[k] : v;
         }
     }
-    for (k = 1; k < SS__DJ_K; ++k)
+    for (k = 1; k < SS__DARTJIT_K; ++k)
         if (sc[k] > sc[bk]) bk = k;
     *best = sc[bk];
     return bk;
@@ -8728,37 +8735,37 @@ static uint32_t ss__dj_pick(const ss__dj *d, uint32_t p, uint32_t wux, uint32_t 
    the exact (v - lo + wh) / 2^s + 1 (so never below 0, and below 65003); the candidates'
    positions are within [-1, 4) of their points' plus half a sub-box (at most 21667 / 512 <
    43 units), so a margin of 56 units (51 needed) keeps every score a lower bound. */
-SS__BN_HOT void ss__dj_nbr(const ss__dj *d, size_t q, int sx, int sy, uint32_t basex,
+SS__PDISK_HOT void ss__dartjit_nbr(const ss__dartjit *d, size_t q, int sx, int sy, uint32_t basex,
                        uint32_t basey, uint16_t *t)
 {
     uint32_t rx = ((ss__ld(d->xy, 2u * q) >> d->s) + basex) & 0xffffu;
     uint32_t ry = ((ss__ld(d->xy, 2u * q + 1u) >> d->s) + basey) & 0xffffu;
-    t[0] = (uint16_t)(sx > 0 ? 0xffffu : rx + SS__DJ_E);
-    t[1] = (uint16_t)(sx < 0 ? 0u : (rx > SS__DJ_E ? rx - SS__DJ_E : 0u));
-    t[2] = (uint16_t)(sy > 0 ? 0xffffu : ry + SS__DJ_E);
-    t[3] = (uint16_t)(sy < 0 ? 0u : (ry > SS__DJ_E ? ry - SS__DJ_E : 0u));
+    t[0] = (uint16_t)(sx > 0 ? 0xffffu : rx + SS__DARTJIT_E);
+    t[1] = (uint16_t)(sx < 0 ? 0u : (rx > SS__DARTJIT_E ? rx - SS__DARTJIT_E : 0u));
+    t[2] = (uint16_t)(sy > 0 ? 0xffffu : ry + SS__DARTJIT_E);
+    t[3] = (uint16_t)(sy < 0 ? 0u : (ry > SS__DARTJIT_E ? ry - SS__DARTJIT_E : 0u));
 }
 
 /* The neighbours each phase looks at (dx, dy): phase 1 (odd x, odd y) the 4 diagonal ones,
    phase 2 (odd x, even y) the 4 edge ones, phase 3 (even x, odd y) all 8. */
-static const signed char ss__dj_nb[8][2] = {{-1, -1}, {1, -1}, {-1, 1}, {1, 1},
+static const signed char ss__dartjit_nb[8][2] = {{-1, -1}, {1, -1}, {-1, 1}, {1, 1},
                                             {-1, 0},  {1, 0},  {0, -1}, {0, 1}};
 
 #if SS__X86_AVX2
 /* The lanes (bit j: lane j) of a movemask of 16 words in AVX2's slot order. */
-SS__INLINE uint32_t ss__dj_lanes16(uint32_t m)
+SS__INLINE uint32_t ss__dartjit_lanes16(uint32_t m)
 {
     uint32_t j, r = 0;
     if (!m) return 0;
     for (j = 0; j < 16u; ++j)
-        if ((m >> (2u * ss__dj_slot(0, j))) & 1u) r |= (uint32_t)1 << j;
+        if ((m >> (2u * ss__dartjit_slot(0, j))) & 1u) r |= (uint32_t)1 << j;
     return r;
 }
 #endif
 
 /* The fallback: no candidate keeps the floor, so a point at least rg inside the cell on both
    axes (at least rg from any point of another cell); the pool stays as it is. */
-static void ss__dj_fallback(ss__dj *d, uint32_t c, uint32_t lox, uint64_t wx, uint32_t loy, uint64_t wy)
+static void ss__dartjit_fallback(ss__dartjit *d, uint32_t c, uint32_t lox, uint64_t wx, uint32_t loy, uint64_t wy)
 {
     uint64_t gx = wx - 2u * d->rg, gy = wy - 2u * d->rg;
     ss__st(d->xy, 2u * (size_t)c, lox + (uint32_t)d->rg + (uint32_t)(((uint64_t)ss__rand(d->kfx, c) * gx) >> 32));
@@ -8769,39 +8776,39 @@ static void ss__dj_fallback(ss__dj *d, uint32_t c, uint32_t lox, uint64_t wx, ui
 #if SS__X86_AVX2
 /* The fallback of the lanes set in m (bit j: cell x0 + 2j of row y) of a vector block; the
    cells' bounds from ss__cell_lo (those the blocks step to). */
-static void ss__dj_fallbacks(ss__dj *d, uint32_t y, uint32_t x0, uint32_t cnt, uint32_t m, uint32_t loy,
+static void ss__dartjit_fallbacks(ss__dartjit *d, uint32_t y, uint32_t x0, uint32_t cnt, uint32_t m, uint32_t loy,
                              uint64_t wy)
 {
     uint32_t j;
     for (j = 0; j < cnt; ++j)
         if ((m >> j) & 1u) {
             uint32_t x = x0 + 2u * j, lox = ss__cell_lo(x, d->nx);
-            ss__dj_fallback(d, y * d->nx + x, lox, ss__dj_hi(x, d->nx) - lox, loy, wy);
+            ss__dartjit_fallback(d, y * d->nx + x, lox, ss__dartjit_hi(x, d->nx) - lox, loy, wy);
         }
 }
 #endif
 
 /* Places the point of cell (x, y) of phase 1..3, bounds lo + [0, w) per axis. */
-static void ss__dj_place(ss__dj *d, uint32_t x, uint32_t y, unsigned phase, uint32_t lox,
+static void ss__dartjit_place(ss__dartjit *d, uint32_t x, uint32_t y, unsigned phase, uint32_t lox,
                          uint64_t wx, uint32_t loy, uint64_t wy)
 {
-    uint32_t nn = 0, j, bk, score, c = y * d->nx + x, p = ss__dj_slot(d->lay, ((x - 1u) >> 1) & 31u), rx, ry;
+    uint32_t nn = 0, j, bk, score, c = y * d->nx + x, p = ss__dartjit_slot(d->lay, ((x - 1u) >> 1) & 31u), rx, ry;
     uint32_t basex = d->bx - (lox >> d->s), basey = d->by - (loy >> d->s);
     uint32_t j0 = phase == 2u ? 4u : 0u, j1 = phase == 1u ? 4u : 8u;
-    ss__dj_pool *pl = d->pool;
+    ss__dartjit_pool *pl = d->pool;
     uint16_t t[32];
     for (j = j0; j < j1; ++j) {
-        int dx = ss__dj_nb[j][0], dy = ss__dj_nb[j][1];
+        int dx = ss__dartjit_nb[j][0], dy = ss__dartjit_nb[j][1];
         if ((dx < 0 && x == 0) || (dy < 0 && y == 0) || (dx > 0 && x + 1u >= d->nx) ||
             (dy > 0 && y + 1u >= d->ny))
             continue;
-        ss__dj_nbr(d, (size_t)(y + (uint32_t)dy) * d->nx + (x + (uint32_t)dx), dx, dy, basex, basey,
+        ss__dartjit_nbr(d, (size_t)(y + (uint32_t)dy) * d->nx + (x + (uint32_t)dx), dx, dy, basex, basey,
                    t + 4u * nn);
         ++nn;
     }
-    bk = ss__dj_pick(d, p, (uint32_t)(wx >> d->s), (uint32_t)(wy >> d->s), t, nn, &score);
+    bk = ss__dartjit_pick(d, p, (uint32_t)(wx >> d->s), (uint32_t)(wy >> d->s), t, nn, &score);
     if (score < d->floor_q) {
-        ss__dj_fallback(d, c, lox, wx, loy, wy);
+        ss__dartjit_fallback(d, c, lox, wx, loy, wy);
         return;
     }
     rx = ss__rand(d->kx, c);
@@ -8816,19 +8823,19 @@ static void ss__dj_place(ss__dj *d, uint32_t x, uint32_t y, unsigned phase, uint
 
 #if SS__X86_AVX2
 #if (defined(__GNUC__) || defined(__clang__))
-#define SS__DJ_AVX2_HOT static inline __attribute__((always_inline, target("avx2")))
+#define SS__DARTJIT_AVX2_HOT static inline __attribute__((always_inline, target("avx2")))
 #else
-#define SS__DJ_AVX2_HOT static inline
+#define SS__DARTJIT_AVX2_HOT static inline
 #endif
 
 /* Draws ss__rand(key, i0 + st j) for j < 8, in the lanes (the core's vector hash). */
-SS__DJ_AVX2_HOT __m256i ss__dj_draws_avx2(uint32_t key, uint32_t i0, __m256i st)
+SS__DARTJIT_AVX2_HOT __m256i ss__dartjit_draws_avx2(uint32_t key, uint32_t i0, __m256i st)
 {
     return ss__v_rand(_mm256_set1_epi32((int)key), _mm256_add_epi32(_mm256_set1_epi32((int)i0), st));
 }
 
 /* The high words of the 32 x 32-bit products of the lanes. */
-SS__DJ_AVX2_HOT __m256i ss__dj_mulhi_avx2(__m256i a, __m256i b)
+SS__DARTJIT_AVX2_HOT __m256i ss__dartjit_mulhi_avx2(__m256i a, __m256i b)
 {
     __m256i e = _mm256_srli_epi64(_mm256_mul_epu32(a, b), 32);
     __m256i o = _mm256_mul_epu32(_mm256_srli_epi64(a, 32), _mm256_srli_epi64(b, 32));
@@ -8836,23 +8843,23 @@ SS__DJ_AVX2_HOT __m256i ss__dj_mulhi_avx2(__m256i a, __m256i b)
 }
 
 /* The neighbours of a block in row r: O, the columns x0 - 1 + 2j (left of lane j), S, the
-   columns x0 + 2j (lane j's own), as 16-bit positions in each lane's units (ss__dj_nbr), the
+   columns x0 + 2j (lane j's own), as 16-bit positions in each lane's units (ss__dartjit_nbr), the
    lanes in slot order; R, the columns x0 + 1 + 2j (right of lane j): O moved by one lane, the
    next block's first O in lane 15, and moved into each lane's own units by dl. The points
    start at cell c0 (column x0 - 1); lim < 33 (a block at the row's end): only the first lim
    columns are read. */
-typedef struct ss__dj_strip {
+typedef struct ss__dartjit_strip16 {
     __m256i ox, oy, rx, ry, sx, sy;
-} ss__dj_strip;
+} ss__dartjit_strip16;
 
 /* The bases of a block's loads: (base x, base y) of lanes 4i, 4i + 2 | 4i + 1, 4i + 3 in b[i]. */
-typedef struct ss__dj_bq {
+typedef struct ss__dartjit_bq16 {
     __m256i b0, b1, b2, b3;
-} ss__dj_bq;
+} ss__dartjit_bq16;
 
 /* Loads i (columns x0 - 1 + 8i .. x0 + 6 + 8i: O 4i, S 4i, O 4i+1, S 4i+1 | O 4i+2, ...) and
    their O (q) and S (r) points in units. */
-SS__DJ_AVX2_HOT void ss__dj_quad_avx2(const unsigned char *v, uint32_t i, uint32_t lim, __m128i sh, __m256i bq,
+SS__DARTJIT_AVX2_HOT void ss__dartjit_quad_avx2(const unsigned char *v, uint32_t i, uint32_t lim, __m128i sh, __m256i bq,
                                       int ws, __m256i *q, __m256i *r)
 {
     __m256i a, b;
@@ -8870,9 +8877,9 @@ SS__DJ_AVX2_HOT void ss__dj_quad_avx2(const unsigned char *v, uint32_t i, uint32
     *r = ws ? _mm256_add_epi32(_mm256_srl_epi32(_mm256_unpackhi_epi64(a, b), sh), bq) : *q;
 }
 
-SS__DJ_AVX2_HOT void ss__dj_strip_avx2(const ss__dj *d, size_t c0, const ss__dj_bq *bq, __m256i dl,
+SS__DARTJIT_AVX2_HOT void ss__dartjit_strip_avx2(const ss__dartjit *d, size_t c0, const ss__dartjit_bq16 *bq, __m256i dl,
                                        uint32_t bx15, uint32_t basey, int wo, int ws, uint32_t lim,
-                                       ss__dj_strip *o)
+                                       ss__dartjit_strip16 *o)
 {
     const __m128i sh = _mm_cvtsi32_si128((int)d->s);
     const __m256i lo16 = _mm256_set1_epi32(0xffff);
@@ -8884,10 +8891,10 @@ SS__DJ_AVX2_HOT void ss__dj_strip_avx2(const ss__dj *d, size_t c0, const ss__dj_
         ey = ((ss__ld(d->xy, 2u * (c0 + 32u) + 1u) >> d->s) + basey) & 0xffffu;
     }
     /* written out (no loop), so that no compiler keeps q and r in memory */
-    ss__dj_quad_avx2(v, 0u, lim, sh, bq->b0, ws, &q0, &r0);
-    ss__dj_quad_avx2(v, 1u, lim, sh, bq->b1, ws, &q1, &r1);
-    ss__dj_quad_avx2(v, 2u, lim, sh, bq->b2, ws, &q2, &r2);
-    ss__dj_quad_avx2(v, 3u, lim, sh, bq->b3, ws, &q3, &r3);
+    ss__dartjit_quad_avx2(v, 0u, lim, sh, bq->b0, ws, &q0, &r0);
+    ss__dartjit_quad_avx2(v, 1u, lim, sh, bq->b1, ws, &q1, &r1);
+    ss__dartjit_quad_avx2(v, 2u, lim, sh, bq->b2, ws, &q2, &r2);
+    ss__dartjit_quad_avx2(v, 3u, lim, sh, bq->b3, ws, &q3, &r3);
     o->ox = o->oy = o->rx = o->ry = o->sx = o->sy = _mm256_setzero_si256();
     if (wo) {
     /* (x | y << 16) words of O 0, 2, 4, 6 | 1, 3, 5, 7, then the axes apart */
@@ -8912,7 +8919,7 @@ SS__DJ_AVX2_HOT void ss__dj_strip_avx2(const ss__dj *d, size_t c0, const ss__dj_
 
 /* Stores the point in the low (hi = 0) or high half of u at w when slot p is set in okm
    (2 bits a slot). */
-SS__DJ_AVX2_HOT void ss__dj_put_avx2(uint32_t *w, __m128i u, int hi, uint32_t okm, uint32_t p)
+SS__DARTJIT_AVX2_HOT void ss__dartjit_put_avx2(uint32_t *w, __m128i u, int hi, uint32_t okm, uint32_t p)
 {
     if (okm == 0xffffffffu || ((okm >> (2u * p)) & 1u))
         _mm_storel_epi64((__m128i *)(void *)w, hi ? _mm_unpackhi_epi64(u, u) : u);
@@ -8920,41 +8927,41 @@ SS__DJ_AVX2_HOT void ss__dj_put_avx2(uint32_t *w, __m128i u, int hi, uint32_t ok
 
 /* A slot row of 16 bytes as 16-bit words (bits << 8 | 0x80: the middle of the byte's 1/256
    of the cell). */
-SS__DJ_AVX2_HOT __m256i ss__dj_h_avx2(const uint8_t *p)
+SS__DARTJIT_AVX2_HOT __m256i ss__dartjit_h_avx2(const uint8_t *p)
 {
     __m256i w = _mm256_cvtepu8_epi16(_mm_loadu_si128((const __m128i *)(const void *)p));
     return _mm256_or_si256(_mm256_slli_epi16(w, 8), _mm256_set1_epi16(0x80));
 }
 
 /* 16 words (each 0 .. 127, or -1) to 16 bytes. */
-SS__DJ_AVX2_HOT __m128i ss__dj_bytes_avx2(__m256i w)
+SS__DARTJIT_AVX2_HOT __m128i ss__dartjit_bytes_avx2(__m256i w)
 {
     return _mm_packs_epi16(_mm256_castsi256_si128(w), _mm256_extracti128_si256(w, 1));
 }
 
 /* Two vectors of 8 words to 16 words in order (each word below 2^16). */
-SS__DJ_AVX2_HOT __m256i ss__dj_pack_avx2(__m256i a, __m256i b)
+SS__DARTJIT_AVX2_HOT __m256i ss__dartjit_pack_avx2(__m256i a, __m256i b)
 {
     return _mm256_permute4x64_epi64(_mm256_packus_epi32(a, b), 0xd8);
 }
 
 /* The cells x0, x0 + 2, ..., x0 + 2 (cnt - 1) of row y (lanes 0 .. cnt - 1 of a block; each
    inside the grid, so every neighbour exists: x0 + 2 cnt - 1 < nx, 0 < y < ny - 1), phase
-   1..3: the same points as ss__dj_place, with every lane's candidates scored at once. st steps
+   1..3: the same points as ss__dartjit_place, with every lane's candidates scored at once. st steps
    the columns' bounds (not needed for a power-of-two count of columns). */
-SS__DJ_AVX2_HOT void ss__dj_block_avx2_in(ss__dj *d, uint32_t y, unsigned phase, uint32_t x0,
-                                          uint32_t cnt, ss__dj_step *st, uint32_t loy, uint64_t wy)
+SS__DARTJIT_AVX2_HOT void ss__dartjit_block_avx2_in(ss__dartjit *d, uint32_t y, unsigned phase, uint32_t x0,
+                                          uint32_t cnt, ss__dartjit_step *st, uint32_t loy, uint64_t wy)
 {
-    const __m256i ev = _mm256_set1_epi16((short)SS__DJ_E), ones = _mm256_set1_epi16(-1);
+    const __m256i ev = _mm256_set1_epi16((short)SS__DARTJIT_E), ones = _mm256_set1_epi16(-1);
     const __m256i st4 = _mm256_setr_epi32(0, 4, 8, 12, 16, 20, 24, 28);
     const __m128i sh = _mm_cvtsi32_si128((int)d->s);
     uint32_t s = d->s, nx = d->nx, basey = d->by - (loy >> s), j, k, okm, c = y * nx + x0;
     uint32_t bx15, lim = nx - x0 + 1u, fbm;
-    ss__dj_bq bqv;
+    ss__dartjit_bq16 bqv;
     __m256i wuv, cbx, cby, wuy, bs, bi, bhx, bhy, ok, ra, rb, nhx, nhy, dl, la, lb, wa, wb, valid;
-    ss__dj_strip lo, mid, hi;
+    ss__dartjit_strip16 lo, mid, hi;
     const uint32_t h = x0 & 32u ? 16u : 0u; /* the half of the pools: lanes 16.. of 32 */
-    ss__dj_pool *pl = d->pool;
+    ss__dartjit_pool *pl = d->pool;
     /* the lanes' bounds in slot order (a: lanes 0, 2, .., 14; b: 1, 3, .., 15); lanes past
        cnt repeat lane cnt - 1 (so that every R is of a real column in units that fit) */
     if (d->lgx < 32u) {
@@ -8972,13 +8979,13 @@ SS__DJ_AVX2_HOT void ss__dj_block_avx2_in(ss__dj *d, uint32_t y, unsigned phase,
     } else {
         uint32_t *lw = d->lw;
         for (j = 0; j < 16u; ++j) {
-            uint32_t p = ss__dj_slot(0, j);
+            uint32_t p = ss__dartjit_slot(0, j);
             if (j < cnt) {
                 lw[p] = (uint32_t)(st->lq << st->lk);
                 lw[16u + p] = (uint32_t)(st->hq - (uint64_t)lw[p]);
-                ss__dj_step_next(st);
+                ss__dartjit_step_next(st);
             } else {
-                uint32_t q = ss__dj_slot(0, cnt - 1u);
+                uint32_t q = ss__dartjit_slot(0, cnt - 1u);
                 lw[p] = lw[q];
                 lw[16u + p] = lw[16u + q];
             }
@@ -8990,7 +8997,7 @@ SS__DJ_AVX2_HOT void ss__dj_block_avx2_in(ss__dj *d, uint32_t y, unsigned phase,
     }
     {
         /* per lane: base x = bx - floor(lo / 2^s); bq[i] = (base x, base y) of lanes 4i, 4i + 2
-           | 4i + 1, 4i + 3 (the order of ss__dj_strip_avx2's loads); dl = floor(lo' / 2^s) -
+           | 4i + 1, 4i + 3 (the order of ss__dartjit_strip_avx2's loads); dl = floor(lo' / 2^s) -
            floor(lo / 2^s), lo' the next lane's (lane 15: 0) */
         __m256i cb = _mm256_set1_epi32((int)d->bx), by = _mm256_set1_epi32((int)basey);
         __m256i sa = _mm256_srl_epi32(la, sh), sb = _mm256_srl_epi32(lb, sh);
@@ -9002,8 +9009,8 @@ SS__DJ_AVX2_HOT void ss__dj_block_avx2_in(ss__dj *d, uint32_t y, unsigned phase,
         bqv.b1 = _mm256_permute2x128_si256(uha, uhb, 0x20);
         bqv.b2 = _mm256_permute2x128_si256(ula, ulb, 0x31);
         bqv.b3 = _mm256_permute2x128_si256(uha, uhb, 0x31);
-        dl = ss__dj_pack_avx2(_mm256_sub_epi32(sb, sa), _mm256_sub_epi32(san, sb));
-        wuv = ss__dj_pack_avx2(_mm256_srl_epi32(wa, sh), _mm256_srl_epi32(wb, sh));
+        dl = ss__dartjit_pack_avx2(_mm256_sub_epi32(sb, sa), _mm256_sub_epi32(san, sb));
+        wuv = ss__dartjit_pack_avx2(_mm256_srl_epi32(wa, sh), _mm256_srl_epi32(wb, sh));
         bx15 = (uint32_t)_mm256_extract_epi32(bb, 7);
         /* the valid lanes, slot order */
         valid = _mm256_permute4x64_epi64(
@@ -9015,10 +9022,10 @@ SS__DJ_AVX2_HOT void ss__dj_block_avx2_in(ss__dj *d, uint32_t y, unsigned phase,
     cby = _mm256_set1_epi16((short)(uint16_t)d->by);
     wuy = _mm256_set1_epi16((short)(uint16_t)(wy >> s));
     /* the neighbours: rows y - 1, y, y + 1 as the phase needs them */
-    ss__dj_strip_avx2(d, (size_t)c - nx - 1u, &bqv, dl, bx15, basey, phase != 2u, phase != 1u, lim, &lo);
-    ss__dj_strip_avx2(d, (size_t)c + nx - 1u, &bqv, dl, bx15, basey, phase != 2u, phase != 1u, lim, &hi);
+    ss__dartjit_strip_avx2(d, (size_t)c - nx - 1u, &bqv, dl, bx15, basey, phase != 2u, phase != 1u, lim, &lo);
+    ss__dartjit_strip_avx2(d, (size_t)c + nx - 1u, &bqv, dl, bx15, basey, phase != 2u, phase != 1u, lim, &hi);
     mid = lo;
-    if (phase != 1u) ss__dj_strip_avx2(d, (size_t)c - 1u, &bqv, dl, bx15, basey, 1, 0, lim, &mid);
+    if (phase != 1u) ss__dartjit_strip_avx2(d, (size_t)c - 1u, &bqv, dl, bx15, basey, 1, 0, lim, &mid);
     {
         /* the thresholds: below (+ E), above (- E) */
         __m256i lopx = _mm256_adds_epu16(lo.ox, ev), lopy = _mm256_adds_epu16(lo.oy, ev);
@@ -9028,37 +9035,37 @@ SS__DJ_AVX2_HOT void ss__dj_block_avx2_in(ss__dj *d, uint32_t y, unsigned phase,
         __m256i lspy = _mm256_adds_epu16(lo.sy, ev), hsmy = _mm256_subs_epu16(hi.sy, ev);
         __m256i mpx = _mm256_adds_epu16(mid.ox, ev), mrx = _mm256_subs_epu16(mid.rx, ev);
         bs = bi = bhx = bhy = _mm256_setzero_si256();
-        for (k = 0; k < SS__DJ_K; ++k) {
-            __m256i hx = ss__dj_h_avx2(pl->hx[k] + h), hy = ss__dj_h_avx2(pl->hy[k] + h);
+        for (k = 0; k < SS__DARTJIT_K; ++k) {
+            __m256i hx = ss__dartjit_h_avx2(pl->hx[k] + h), hy = ss__dartjit_h_avx2(pl->hy[k] + h);
             __m256i cx = _mm256_add_epi16(cbx, _mm256_mulhi_epu16(hx, wuv));
             __m256i cy = _mm256_add_epi16(cby, _mm256_mulhi_epu16(hy, wuy));
             __m256i m = ones, ax, ay, keep;
-#define SS__DJ_SCORE(ax_, ay_)                                                                   \
+#define SS__DARTJIT_SCORE(ax_, ay_)                                                                   \
     m = _mm256_min_epu16(m, _mm256_adds_epu16(_mm256_mulhi_epu16(ax_, ax_), _mm256_mulhi_epu16(ay_, ay_)))
             if (phase != 2u) {
                 /* the diagonal neighbours: row y - 1 below in y, row y + 1 above */
                 ay = _mm256_subs_epu16(cy, lopy);
-                SS__DJ_SCORE(_mm256_subs_epu16(cx, lopx), ay);
+                SS__DARTJIT_SCORE(_mm256_subs_epu16(cx, lopx), ay);
                 ay = _mm256_subs_epu16(cy, lory);
-                SS__DJ_SCORE(_mm256_subs_epu16(lorx, cx), ay);
+                SS__DARTJIT_SCORE(_mm256_subs_epu16(lorx, cx), ay);
                 ay = _mm256_subs_epu16(himy, cy);
-                SS__DJ_SCORE(_mm256_subs_epu16(cx, hipx), ay);
+                SS__DARTJIT_SCORE(_mm256_subs_epu16(cx, hipx), ay);
                 ay = _mm256_subs_epu16(hiry, cy);
-                SS__DJ_SCORE(_mm256_subs_epu16(hirx, cx), ay);
+                SS__DARTJIT_SCORE(_mm256_subs_epu16(hirx, cx), ay);
             }
             if (phase != 1u) {
                 /* the edge neighbours: the same column in rows y - 1, y + 1, the same row */
                 /* the same column or row: max(|c - r| - E, 0) */
                 ax = _mm256_subs_epu16(_mm256_or_si256(_mm256_subs_epu16(cx, lo.sx), _mm256_subs_epu16(lo.sx, cx)), ev);
-                SS__DJ_SCORE(ax, _mm256_subs_epu16(cy, lspy));
+                SS__DARTJIT_SCORE(ax, _mm256_subs_epu16(cy, lspy));
                 ax = _mm256_subs_epu16(_mm256_or_si256(_mm256_subs_epu16(cx, hi.sx), _mm256_subs_epu16(hi.sx, cx)), ev);
-                SS__DJ_SCORE(ax, _mm256_subs_epu16(hsmy, cy));
+                SS__DARTJIT_SCORE(ax, _mm256_subs_epu16(hsmy, cy));
                 ay = _mm256_subs_epu16(_mm256_or_si256(_mm256_subs_epu16(cy, mid.oy), _mm256_subs_epu16(mid.oy, cy)), ev);
-                SS__DJ_SCORE(_mm256_subs_epu16(cx, mpx), ay);
+                SS__DARTJIT_SCORE(_mm256_subs_epu16(cx, mpx), ay);
                 ay = _mm256_subs_epu16(_mm256_or_si256(_mm256_subs_epu16(cy, mid.ry), _mm256_subs_epu16(mid.ry, cy)), ev);
-                SS__DJ_SCORE(_mm256_subs_epu16(mrx, cx), ay);
+                SS__DARTJIT_SCORE(_mm256_subs_epu16(mrx, cx), ay);
             }
-#undef SS__DJ_SCORE
+#undef SS__DARTJIT_SCORE
             if (k == 0) {
                 bs = m;
                 bhx = hx;
@@ -9074,25 +9081,25 @@ SS__DJ_AVX2_HOT void ss__dj_block_avx2_in(ss__dj *d, uint32_t y, unsigned phase,
         }
     }
     ok = _mm256_cmpeq_epi16(_mm256_max_epu16(bs, _mm256_set1_epi16((short)(uint16_t)d->floor_q)), bs);
-    fbm = ss__dj_lanes16((uint32_t)_mm256_movemask_epi8(_mm256_andnot_si256(ok, valid)));
+    fbm = ss__dartjit_lanes16((uint32_t)_mm256_movemask_epi8(_mm256_andnot_si256(ok, valid)));
     ok = _mm256_and_si256(ok, valid);
     okm = (uint32_t)_mm256_movemask_epi8(ok);
     /* the cells' draws: slots 0..7 lanes 0, 2, .., 14 (cells c + 4i), 8..15 lanes 1, 3, .. */
-    ra = ss__dj_draws_avx2(d->kx, c, st4);
-    rb = ss__dj_draws_avx2(d->kx, c + 2u, st4);
-    nhx = ss__dj_pack_avx2(_mm256_srli_epi32(ra, 24), _mm256_srli_epi32(rb, 24));
+    ra = ss__dartjit_draws_avx2(d->kx, c, st4);
+    rb = ss__dartjit_draws_avx2(d->kx, c + 2u, st4);
+    nhx = ss__dartjit_pack_avx2(_mm256_srli_epi32(ra, 24), _mm256_srli_epi32(rb, 24));
     {
-        __m256i ya = ss__dj_draws_avx2(d->ky, c, st4), yb = ss__dj_draws_avx2(d->ky, c + 2u, st4);
+        __m256i ya = ss__dartjit_draws_avx2(d->ky, c, st4), yb = ss__dartjit_draws_avx2(d->ky, c + 2u, st4);
         const __m256i top8 = _mm256_set1_epi32((int)0xff000000u), wyv = _mm256_set1_epi32((int)(uint32_t)wy);
         const __m256i loyv = _mm256_set1_epi32((int)loy);
         __m256i xa, xb, ya2, yb2, pa, pb;
-        nhy = ss__dj_pack_avx2(_mm256_srli_epi32(ya, 24), _mm256_srli_epi32(yb, 24));
+        nhy = ss__dartjit_pack_avx2(_mm256_srli_epi32(ya, 24), _mm256_srli_epi32(yb, 24));
         {
             /* the slots' bytes: the chosen ones take the cells' draws' top 8 bits */
-            __m128i b8 = ss__dj_bytes_avx2(bi), o8 = ss__dj_bytes_avx2(ok);
+            __m128i b8 = ss__dartjit_bytes_avx2(bi), o8 = ss__dartjit_bytes_avx2(ok);
             __m128i nx8 = _mm_packus_epi16(_mm256_castsi256_si128(nhx), _mm256_extracti128_si256(nhx, 1));
             __m128i ny8 = _mm_packus_epi16(_mm256_castsi256_si128(nhy), _mm256_extracti128_si256(nhy, 1));
-            for (k = 0; k < SS__DJ_K; ++k) {
+            for (k = 0; k < SS__DARTJIT_K; ++k) {
                 __m128i sel = _mm_and_si128(_mm_cmpeq_epi8(b8, _mm_set1_epi8((char)k)), o8);
                 __m128i *px8 = (__m128i *)(void *)(pl->hx[k] + h), *py8 = (__m128i *)(void *)(pl->hy[k] + h);
                 _mm_storeu_si128(px8, _mm_blendv_epi8(_mm_loadu_si128(px8), nx8, sel));
@@ -9110,11 +9117,11 @@ SS__DJ_AVX2_HOT void ss__dj_block_avx2_in(ss__dj *d, uint32_t y, unsigned phase,
             xa = _mm256_add_epi32(la, _mm256_srl_epi32(xa, gs));
             xb = _mm256_add_epi32(lb, _mm256_srl_epi32(xb, gs));
         } else {
-            xa = _mm256_add_epi32(la, ss__dj_mulhi_avx2(xa, wa));
-            xb = _mm256_add_epi32(lb, ss__dj_mulhi_avx2(xb, wb));
+            xa = _mm256_add_epi32(la, ss__dartjit_mulhi_avx2(xa, wa));
+            xb = _mm256_add_epi32(lb, ss__dartjit_mulhi_avx2(xb, wb));
         }
-        ya2 = _mm256_add_epi32(loyv, ss__dj_mulhi_avx2(ya2, wyv));
-        yb2 = _mm256_add_epi32(loyv, ss__dj_mulhi_avx2(yb2, wyv));
+        ya2 = _mm256_add_epi32(loyv, ss__dartjit_mulhi_avx2(ya2, wyv));
+        yb2 = _mm256_add_epi32(loyv, ss__dartjit_mulhi_avx2(yb2, wyv));
         {
             /* slot i of a: column x0 + 4i (word 8i from the block's first), of b: x0 + 2 + 4i;
                at the row's end or without a candidate at the floor (rare) a lane is skipped */
@@ -9122,54 +9129,54 @@ SS__DJ_AVX2_HOT void ss__dj_block_avx2_in(ss__dj *d, uint32_t y, unsigned phase,
             for (j = 0; j < 2u; ++j) {
                 pa = _mm256_unpacklo_epi32(j ? xb : xa, j ? yb2 : ya2); /* slots 0, 1 | 4, 5 */
                 pb = _mm256_unpackhi_epi32(j ? xb : xa, j ? yb2 : ya2); /* 2, 3 | 6, 7 */
-                ss__dj_put_avx2(w + 0, _mm256_castsi256_si128(pa), 0, okm, 8u * j + 0u);
-                ss__dj_put_avx2(w + 8, _mm256_castsi256_si128(pa), 1, okm, 8u * j + 1u);
-                ss__dj_put_avx2(w + 32, _mm256_extracti128_si256(pa, 1), 0, okm, 8u * j + 4u);
-                ss__dj_put_avx2(w + 40, _mm256_extracti128_si256(pa, 1), 1, okm, 8u * j + 5u);
-                ss__dj_put_avx2(w + 16, _mm256_castsi256_si128(pb), 0, okm, 8u * j + 2u);
-                ss__dj_put_avx2(w + 24, _mm256_castsi256_si128(pb), 1, okm, 8u * j + 3u);
-                ss__dj_put_avx2(w + 48, _mm256_extracti128_si256(pb, 1), 0, okm, 8u * j + 6u);
-                ss__dj_put_avx2(w + 56, _mm256_extracti128_si256(pb, 1), 1, okm, 8u * j + 7u);
+                ss__dartjit_put_avx2(w + 0, _mm256_castsi256_si128(pa), 0, okm, 8u * j + 0u);
+                ss__dartjit_put_avx2(w + 8, _mm256_castsi256_si128(pa), 1, okm, 8u * j + 1u);
+                ss__dartjit_put_avx2(w + 32, _mm256_extracti128_si256(pa, 1), 0, okm, 8u * j + 4u);
+                ss__dartjit_put_avx2(w + 40, _mm256_extracti128_si256(pa, 1), 1, okm, 8u * j + 5u);
+                ss__dartjit_put_avx2(w + 16, _mm256_castsi256_si128(pb), 0, okm, 8u * j + 2u);
+                ss__dartjit_put_avx2(w + 24, _mm256_castsi256_si128(pb), 1, okm, 8u * j + 3u);
+                ss__dartjit_put_avx2(w + 48, _mm256_extracti128_si256(pb, 1), 0, okm, 8u * j + 6u);
+                ss__dartjit_put_avx2(w + 56, _mm256_extracti128_si256(pb, 1), 1, okm, 8u * j + 7u);
                 w += 4;
             }
         }
     }
-    if (fbm) ss__dj_fallbacks(d, y, x0, cnt, fbm, loy, wy);
+    if (fbm) ss__dartjit_fallbacks(d, y, x0, cnt, fbm, loy, wy);
 }
 
 /* One copy of the block per phase (the phase a constant in each), each its own frame. */
-static SS__AVX2 SS__NOINLINE void ss__dj_block1_avx2(ss__dj *d, uint32_t y, uint32_t x0, uint32_t cnt,
-                                                        ss__dj_step *st, uint32_t loy, uint64_t wy)
+static SS__AVX2 SS__NOINLINE void ss__dartjit_block1_avx2(ss__dartjit *d, uint32_t y, uint32_t x0, uint32_t cnt,
+                                                        ss__dartjit_step *st, uint32_t loy, uint64_t wy)
 {
-    ss__dj_block_avx2_in(d, y, 1u, x0, cnt, st, loy, wy);
+    ss__dartjit_block_avx2_in(d, y, 1u, x0, cnt, st, loy, wy);
 }
 
-static SS__AVX2 SS__NOINLINE void ss__dj_block2_avx2(ss__dj *d, uint32_t y, uint32_t x0, uint32_t cnt,
-                                                        ss__dj_step *st, uint32_t loy, uint64_t wy)
+static SS__AVX2 SS__NOINLINE void ss__dartjit_block2_avx2(ss__dartjit *d, uint32_t y, uint32_t x0, uint32_t cnt,
+                                                        ss__dartjit_step *st, uint32_t loy, uint64_t wy)
 {
-    ss__dj_block_avx2_in(d, y, 2u, x0, cnt, st, loy, wy);
+    ss__dartjit_block_avx2_in(d, y, 2u, x0, cnt, st, loy, wy);
 }
 
-static SS__AVX2 SS__NOINLINE void ss__dj_block3_avx2(ss__dj *d, uint32_t y, uint32_t x0, uint32_t cnt,
-                                                        ss__dj_step *st, uint32_t loy, uint64_t wy)
+static SS__AVX2 SS__NOINLINE void ss__dartjit_block3_avx2(ss__dartjit *d, uint32_t y, uint32_t x0, uint32_t cnt,
+                                                        ss__dartjit_step *st, uint32_t loy, uint64_t wy)
 {
-    ss__dj_block_avx2_in(d, y, 3u, x0, cnt, st, loy, wy);
+    ss__dartjit_block_avx2_in(d, y, 3u, x0, cnt, st, loy, wy);
 }
 
-static void ss__dj_block_avx2(ss__dj *d, uint32_t y, unsigned phase, uint32_t x0, uint32_t cnt,
-                               ss__dj_step *st, uint32_t loy, uint64_t wy)
+static void ss__dartjit_block_avx2(ss__dartjit *d, uint32_t y, unsigned phase, uint32_t x0, uint32_t cnt,
+                               ss__dartjit_step *st, uint32_t loy, uint64_t wy)
 {
     if (phase == 1u)
-        ss__dj_block1_avx2(d, y, x0, cnt, st, loy, wy);
+        ss__dartjit_block1_avx2(d, y, x0, cnt, st, loy, wy);
     else if (phase == 2u)
-        ss__dj_block2_avx2(d, y, x0, cnt, st, loy, wy);
+        ss__dartjit_block2_avx2(d, y, x0, cnt, st, loy, wy);
     else
-        ss__dj_block3_avx2(d, y, x0, cnt, st, loy, wy);
+        ss__dartjit_block3_avx2(d, y, x0, cnt, st, loy, wy);
 }
 
 /* Phase 0 of row y (plain jitter in the cells of even x) for a power-of-two number of columns,
    8 cells at a time: the same points as the portable loop. */
-static SS__AVX2 void ss__dj_row0_avx2(ss__dj *d, uint32_t y, uint32_t loy, uint64_t wy)
+static SS__AVX2 void ss__dartjit_row0_avx2(ss__dartjit *d, uint32_t y, uint32_t loy, uint64_t wy)
 {
     const __m128i kx = _mm_cvtsi32_si128((int)d->lgx);
     const __m256i step = _mm256_setr_epi32(0, 2, 4, 6, 8, 10, 12, 14);
@@ -9177,7 +9184,7 @@ static SS__AVX2 void ss__dj_row0_avx2(ss__dj *d, uint32_t y, uint32_t loy, uint6
     uint32_t x, j, nx = d->nx, c0 = y * d->nx, o[16];
     for (x = 0; x < nx; x += 16u) {
         uint32_t cnt = (nx - x + 1u) / 2u < 8u ? (nx - x + 1u) / 2u : 8u;
-        __m256i rx = ss__dj_draws_avx2(d->kx, c0 + x, step), ry = ss__dj_draws_avx2(d->ky, c0 + x, step);
+        __m256i rx = ss__dartjit_draws_avx2(d->kx, c0 + x, step), ry = ss__dartjit_draws_avx2(d->ky, c0 + x, step);
         /* x: the column's lower bound x 2^(32 - lgx) plus the draw's top bits (wx = 2^(32-lgx)) */
         __m256i vx = _mm256_add_epi32(_mm256_sll_epi32(_mm256_add_epi32(_mm256_set1_epi32((int)x), step),
                                                        _mm_cvtsi32_si128((int)(32u - d->lgx))),
@@ -9208,16 +9215,16 @@ static SS__AVX2 void ss__dj_row0_avx2(ss__dj *d, uint32_t y, uint32_t loy, uint6
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #pragma GCC diagnostic ignored "-Wuninitialized"
 #endif
-#define SS__DJ_AVX512_HOT static inline __attribute__((always_inline, target("avx512f,avx512bw")))
+#define SS__DARTJIT_AVX512_HOT static inline __attribute__((always_inline, target("avx512f,avx512bw")))
 
 /* The 16-bit words of two vectors of 16 words (each below 2^16), in order. */
-SS__DJ_AVX512_HOT __m512i ss__dj_pack_avx512(__m512i a, __m512i b)
+SS__DARTJIT_AVX512_HOT __m512i ss__dartjit_pack_avx512(__m512i a, __m512i b)
 {
     return _mm512_inserti64x4(_mm512_castsi256_si512(_mm512_cvtepi32_epi16(a)), _mm512_cvtepi32_epi16(b), 1);
 }
 
-/* ss__dj_draws_avx2 with 16 lanes (ss__v_rand's steps). */
-SS__DJ_AVX512_HOT __m512i ss__dj_draws_avx512(uint32_t key, uint32_t i0, __m512i st)
+/* ss__dartjit_draws_avx2 with 16 lanes (ss__v_rand's steps). */
+SS__DARTJIT_AVX512_HOT __m512i ss__dartjit_draws_avx512(uint32_t key, uint32_t i0, __m512i st)
 {
     __m512i i = _mm512_add_epi32(_mm512_set1_epi32((int)i0), st);
     __m512i x = _mm512_mullo_epi32(_mm512_xor_si512(i, _mm512_set1_epi32((int)key)),
@@ -9229,7 +9236,7 @@ SS__DJ_AVX512_HOT __m512i ss__dj_draws_avx512(uint32_t key, uint32_t i0, __m512i
     return _mm512_xor_si512(x, _mm512_srli_epi32(x, 16));
 }
 
-SS__DJ_AVX512_HOT __m512i ss__dj_mulhi_avx512(__m512i a, __m512i b)
+SS__DARTJIT_AVX512_HOT __m512i ss__dartjit_mulhi_avx512(__m512i a, __m512i b)
 {
     __m512i e = _mm512_srli_epi64(_mm512_mul_epu32(a, b), 32);
     __m512i o = _mm512_mul_epu32(_mm512_srli_epi64(a, 32), _mm512_srli_epi64(b, 32));
@@ -9237,7 +9244,7 @@ SS__DJ_AVX512_HOT __m512i ss__dj_mulhi_avx512(__m512i a, __m512i b)
 }
 
 /* A slot row of 32 bytes as words (bits << 8 | 0x80). */
-SS__DJ_AVX512_HOT __m512i ss__dj_h_avx512(const uint8_t *p)
+SS__DARTJIT_AVX512_HOT __m512i ss__dartjit_h_avx512(const uint8_t *p)
 {
     __m512i w = _mm512_cvtepu8_epi16(_mm256_loadu_si256((const __m256i *)(const void *)p));
     return _mm512_or_si512(_mm512_slli_epi16(w, 8), _mm512_set1_epi16(0x80));
@@ -9245,25 +9252,25 @@ SS__DJ_AVX512_HOT __m512i ss__dj_h_avx512(const uint8_t *p)
 
 /* 16 points on one axis: lo + ((the slots' 8 bits h << 24 | the draw's low 24 bits) w >> 32),
    the slots' bits as 16-bit words h << 8 | 0x80. */
-SS__DJ_AVX512_HOT __m512i ss__dj_point_avx512(__m256i h8, __m512i r, __m512i lo, __m512i w)
+SS__DARTJIT_AVX512_HOT __m512i ss__dartjit_point_avx512(__m256i h8, __m512i r, __m512i lo, __m512i w)
 {
     __m512i p = _mm512_mask_blend_epi8(((uint64_t)0x88888888u << 32) | 0x88888888u, r, _mm512_slli_epi32(_mm512_cvtepu16_epi32(h8), 16));
-    return _mm512_add_epi32(lo, ss__dj_mulhi_avx512(p, w));
+    return _mm512_add_epi32(lo, ss__dartjit_mulhi_avx512(p, w));
 }
 
-/* ss__dj_strip for a block of 32 lanes (slot 8t + u holds lane t + 4u): O, R, S of row r,
+/* ss__dartjit_strip16 for a block of 32 lanes (slot 8t + u holds lane t + 4u): O, R, S of row r,
    the points from cell c0 (column x0 - 1), only the first lim columns read when lim < 65. */
-typedef struct ss__dj_strip512 {
+typedef struct ss__dartjit_strip32 {
     __m512i ox, oy, rx, ry, sx, sy;
-} ss__dj_strip512;
+} ss__dartjit_strip32;
 
-typedef struct ss__dj_bq512 {
+typedef struct ss__dartjit_bq32 {
     __m512i b0, b1, b2, b3;
-} ss__dj_bq512;
+} ss__dartjit_bq32;
 
 /* Loads 2i and 2i + 1 (8 points each: O 4m + t, S 4m + t in 128-bit lane t of load m), their
    O (q) and S (r) points in units. */
-SS__DJ_AVX512_HOT void ss__dj_quad_avx512(const unsigned char *v, uint32_t i, uint32_t lim, __m128i sh,
+SS__DARTJIT_AVX512_HOT void ss__dartjit_quad_avx512(const unsigned char *v, uint32_t i, uint32_t lim, __m128i sh,
                                           __m512i bq, int ws, __m512i *q, __m512i *r)
 {
     __m512i a, b;
@@ -9282,9 +9289,9 @@ SS__DJ_AVX512_HOT void ss__dj_quad_avx512(const unsigned char *v, uint32_t i, ui
     *r = ws ? _mm512_add_epi32(_mm512_srl_epi32(_mm512_unpackhi_epi64(a, b), sh), bq) : *q;
 }
 
-SS__DJ_AVX512_HOT void ss__dj_strip_avx512(const ss__dj *d, size_t c0, const ss__dj_bq512 *bq, __m512i dl,
+SS__DARTJIT_AVX512_HOT void ss__dartjit_strip_avx512(const ss__dartjit *d, size_t c0, const ss__dartjit_bq32 *bq, __m512i dl,
                                            __m512i ridx, uint32_t bx31, uint32_t basey, int wo,
-                                           int ws, uint32_t lim, ss__dj_strip512 *o)
+                                           int ws, uint32_t lim, ss__dartjit_strip32 *o)
 {
     const __m128i sh = _mm_cvtsi32_si128((int)d->s);
     const __m512i lo16 = _mm512_set1_epi32(0xffff);
@@ -9295,10 +9302,10 @@ SS__DJ_AVX512_HOT void ss__dj_strip_avx512(const ss__dj *d, size_t c0, const ss_
         ex = ((ss__ld(d->xy, 2u * (c0 + 64u)) >> d->s) + bx31) & 0xffffu;
         ey = ((ss__ld(d->xy, 2u * (c0 + 64u) + 1u) >> d->s) + basey) & 0xffffu;
     }
-    ss__dj_quad_avx512(v, 0u, lim, sh, bq->b0, ws, &q0, &r0);
-    ss__dj_quad_avx512(v, 1u, lim, sh, bq->b1, ws, &q1, &r1);
-    ss__dj_quad_avx512(v, 2u, lim, sh, bq->b2, ws, &q2, &r2);
-    ss__dj_quad_avx512(v, 3u, lim, sh, bq->b3, ws, &q3, &r3);
+    ss__dartjit_quad_avx512(v, 0u, lim, sh, bq->b0, ws, &q0, &r0);
+    ss__dartjit_quad_avx512(v, 1u, lim, sh, bq->b1, ws, &q1, &r1);
+    ss__dartjit_quad_avx512(v, 2u, lim, sh, bq->b2, ws, &q2, &r2);
+    ss__dartjit_quad_avx512(v, 3u, lim, sh, bq->b3, ws, &q3, &r3);
     o->ox = o->oy = o->rx = o->ry = o->sx = o->sy = _mm512_setzero_si512();
     if (wo) {
         p0 = _mm512_packus_epi32(q0, q1);
@@ -9318,35 +9325,35 @@ SS__DJ_AVX512_HOT void ss__dj_strip_avx512(const ss__dj *d, size_t c0, const ss_
 
 /* Constants of the AVX-512 block: per slot s its lane (s >> 3) + 4 (s & 7), per lane j its
    slot; R's sources (slot s + 8, then u + 1, then the next block's first O). */
-static const uint16_t ss__dj_z_lane[32] = {0, 4, 8, 12, 16, 20, 24, 28, 1, 5, 9, 13, 17, 21, 25, 29,
+static const uint16_t ss__dartjit_z_lane[32] = {0, 4, 8, 12, 16, 20, 24, 28, 1, 5, 9, 13, 17, 21, 25, 29,
                                            2, 6, 10, 14, 18, 22, 26, 30, 3, 7, 11, 15, 19, 23, 27, 31};
-static const uint16_t ss__dj_z_slot[32] = {0, 8, 16, 24, 1, 9, 17, 25, 2, 10, 18, 26, 3, 11, 19, 27,
+static const uint16_t ss__dartjit_z_slot[32] = {0, 8, 16, 24, 1, 9, 17, 25, 2, 10, 18, 26, 3, 11, 19, 27,
                                            4, 12, 20, 28, 5, 13, 21, 29, 6, 14, 22, 30, 7, 15, 23, 31};
-static const uint16_t ss__dj_z_r[32] = {8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23,
+static const uint16_t ss__dartjit_z_r[32] = {8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23,
                                         24, 25, 26, 27, 28, 29, 30, 31, 1, 2, 3, 4, 5, 6, 7, 32};
 /* the word mask of a store of 8 points from 4 bits of lanes */
-static const uint16_t ss__dj_z_wm[16] = {0x0000, 0x0003, 0x0030, 0x0033, 0x0300, 0x0303, 0x0330, 0x0333,
+static const uint16_t ss__dartjit_z_wm[16] = {0x0000, 0x0003, 0x0030, 0x0033, 0x0300, 0x0303, 0x0330, 0x0333,
                                          0x3000, 0x3003, 0x3030, 0x3033, 0x3300, 0x3303, 0x3330, 0x3333};
 
 /* The cells x0, x0 + 2, ..., x0 + 2 (cnt - 1) of row y (lanes 0 .. cnt - 1 of a block of 32,
-   x0 = 1 or 2 mod 64, every neighbour inside the grid), phase 1..3: ss__dj_block_avx2 with 32
+   x0 = 1 or 2 mod 64, every neighbour inside the grid), phase 1..3: ss__dartjit_block_avx2 with 32
    lanes and the pools in AVX-512's layout. */
-SS__DJ_AVX512_HOT void ss__dj_block_avx512_in(ss__dj *d, uint32_t y, unsigned phase, uint32_t x0,
-                                              uint32_t cnt, ss__dj_step *st, uint32_t loy, uint64_t wy)
+SS__DARTJIT_AVX512_HOT void ss__dartjit_block_avx512_in(ss__dartjit *d, uint32_t y, unsigned phase, uint32_t x0,
+                                              uint32_t cnt, ss__dartjit_step *st, uint32_t loy, uint64_t wy)
 {
-    const __m512i ev = _mm512_set1_epi16((short)SS__DJ_E), ones = _mm512_set1_epi16(-1);
+    const __m512i ev = _mm512_set1_epi16((short)SS__DARTJIT_E), ones = _mm512_set1_epi16(-1);
     const __m512i j2 = _mm512_setr_epi32(0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30);
-    const __m512i zlane = _mm512_loadu_si512((const void *)ss__dj_z_lane);
-    const __m512i zslot = _mm512_loadu_si512((const void *)ss__dj_z_slot);
-    const __m512i ridx = _mm512_loadu_si512((const void *)ss__dj_z_r);
+    const __m512i zlane = _mm512_loadu_si512((const void *)ss__dartjit_z_lane);
+    const __m512i zslot = _mm512_loadu_si512((const void *)ss__dartjit_z_slot);
+    const __m512i ridx = _mm512_loadu_si512((const void *)ss__dartjit_z_r);
     const __m128i sh = _mm_cvtsi32_si128((int)d->s);
     uint32_t s = d->s, nx = d->nx, basey = d->by - (loy >> s), j, k, m, c = y * nx + x0;
     uint32_t bx31, lim = nx - x0 + 1u, okl, fb;
-    ss__dj_bq512 bqv;
+    ss__dartjit_bq32 bqv;
     __m512i lx0, lx1, wx0, wx1, wuv, cbx, cby, wuy, bs, bi, bhx, bhy, dl, byv;
     __mmask32 valid, ok;
-    ss__dj_strip512 lo, mid, hi;
-    ss__dj_pool *pl = d->pool;
+    ss__dartjit_strip32 lo, mid, hi;
+    ss__dartjit_pool *pl = d->pool;
     if (d->lgx < 32u) {
         __m128i gs = _mm_cvtsi32_si128((int)(32u - d->lgx));
         __m512i xl = _mm512_set1_epi32((int)(x0 + 2u * (cnt - 1u)));
@@ -9359,7 +9366,7 @@ SS__DJ_AVX512_HOT void ss__dj_block_avx512_in(ss__dj *d, uint32_t y, unsigned ph
             if (j < cnt) {
                 lw[j] = (uint32_t)(st->lq << st->lk);
                 lw[32u + j] = (uint32_t)(st->hq - (uint64_t)lw[j]);
-                ss__dj_step_next(st);
+                ss__dartjit_step_next(st);
             } else {
                 lw[j] = lw[cnt - 1u];
                 lw[32u + j] = lw[32u + cnt - 1u];
@@ -9387,18 +9394,18 @@ SS__DJ_AVX512_HOT void ss__dj_block_avx512_in(ss__dj *d, uint32_t y, unsigned ph
             bqv.b2 = _mm512_mask_blend_epi32(0xaaaa, _mm512_permutex2var_epi32(ba, _mm512_add_epi32(jw, _mm512_set1_epi32(16)), bb), byv);
             bqv.b3 = _mm512_mask_blend_epi32(0xaaaa, _mm512_permutex2var_epi32(ba, _mm512_add_epi32(jw, _mm512_set1_epi32(24)), bb), byv);
         }
-        dl = _mm512_permutexvar_epi16(zlane, ss__dj_pack_avx512(da, db));
-        wuv = _mm512_permutexvar_epi16(zlane, ss__dj_pack_avx512(_mm512_srl_epi32(wx0, sh), _mm512_srl_epi32(wx1, sh)));
+        dl = _mm512_permutexvar_epi16(zlane, ss__dartjit_pack_avx512(da, db));
+        wuv = _mm512_permutexvar_epi16(zlane, ss__dartjit_pack_avx512(_mm512_srl_epi32(wx0, sh), _mm512_srl_epi32(wx1, sh)));
         bx31 = (uint32_t)_mm_extract_epi32(_mm512_extracti32x4_epi32(bb, 3), 3);
     }
     valid = _mm512_cmplt_epu16_mask(zlane, _mm512_set1_epi16((short)cnt));
     cbx = _mm512_set1_epi16((short)(uint16_t)d->bx);
     cby = _mm512_set1_epi16((short)(uint16_t)d->by);
     wuy = _mm512_set1_epi16((short)(uint16_t)(wy >> s));
-    ss__dj_strip_avx512(d, (size_t)c - nx - 1u, &bqv, dl, ridx, bx31, basey, phase != 2u, phase != 1u, lim, &lo);
-    ss__dj_strip_avx512(d, (size_t)c + nx - 1u, &bqv, dl, ridx, bx31, basey, phase != 2u, phase != 1u, lim, &hi);
+    ss__dartjit_strip_avx512(d, (size_t)c - nx - 1u, &bqv, dl, ridx, bx31, basey, phase != 2u, phase != 1u, lim, &lo);
+    ss__dartjit_strip_avx512(d, (size_t)c + nx - 1u, &bqv, dl, ridx, bx31, basey, phase != 2u, phase != 1u, lim, &hi);
     mid = lo;
-    if (phase != 1u) ss__dj_strip_avx512(d, (size_t)c - 1u, &bqv, dl, ridx, bx31, basey, 1, 0, lim, &mid);
+    if (phase != 1u) ss__dartjit_strip_avx512(d, (size_t)c - 1u, &bqv, dl, ridx, bx31, basey, 1, 0, lim, &mid);
     {
         __m512i lopx = _mm512_adds_epu16(lo.ox, ev), lopy = _mm512_adds_epu16(lo.oy, ev);
         __m512i lorx = _mm512_subs_epu16(lo.rx, ev), lory = _mm512_adds_epu16(lo.ry, ev);
@@ -9407,36 +9414,36 @@ SS__DJ_AVX512_HOT void ss__dj_block_avx512_in(ss__dj *d, uint32_t y, unsigned ph
         __m512i lspy = _mm512_adds_epu16(lo.sy, ev), hsmy = _mm512_subs_epu16(hi.sy, ev);
         __m512i mpx = _mm512_adds_epu16(mid.ox, ev), mrx = _mm512_subs_epu16(mid.rx, ev);
         bs = bi = bhx = bhy = _mm512_setzero_si512();
-        for (k = 0; k < SS__DJ_K; ++k) {
-            __m512i hx = ss__dj_h_avx512(pl->hx[k]), hy = ss__dj_h_avx512(pl->hy[k]);
+        for (k = 0; k < SS__DARTJIT_K; ++k) {
+            __m512i hx = ss__dartjit_h_avx512(pl->hx[k]), hy = ss__dartjit_h_avx512(pl->hy[k]);
             __m512i cx = _mm512_add_epi16(cbx, _mm512_mulhi_epu16(hx, wuv));
             __m512i cy = _mm512_add_epi16(cby, _mm512_mulhi_epu16(hy, wuy));
             __m512i mm = ones, ax, ay;
             __mmask32 keep;
-#define SS__DJ_SCORE(ax_, ay_)                                                                   \
+#define SS__DARTJIT_SCORE(ax_, ay_)                                                                   \
     mm = _mm512_min_epu16(mm, _mm512_adds_epu16(_mm512_mulhi_epu16(ax_, ax_), _mm512_mulhi_epu16(ay_, ay_)))
             if (phase != 2u) {
                 ay = _mm512_subs_epu16(cy, lopy);
-                SS__DJ_SCORE(_mm512_subs_epu16(cx, lopx), ay);
+                SS__DARTJIT_SCORE(_mm512_subs_epu16(cx, lopx), ay);
                 ay = _mm512_subs_epu16(cy, lory);
-                SS__DJ_SCORE(_mm512_subs_epu16(lorx, cx), ay);
+                SS__DARTJIT_SCORE(_mm512_subs_epu16(lorx, cx), ay);
                 ay = _mm512_subs_epu16(himy, cy);
-                SS__DJ_SCORE(_mm512_subs_epu16(cx, hipx), ay);
+                SS__DARTJIT_SCORE(_mm512_subs_epu16(cx, hipx), ay);
                 ay = _mm512_subs_epu16(hiry, cy);
-                SS__DJ_SCORE(_mm512_subs_epu16(hirx, cx), ay);
+                SS__DARTJIT_SCORE(_mm512_subs_epu16(hirx, cx), ay);
             }
             if (phase != 1u) {
                 /* the same column or row: max(|c - r| - E, 0) */
                 ax = _mm512_subs_epu16(_mm512_or_si512(_mm512_subs_epu16(cx, lo.sx), _mm512_subs_epu16(lo.sx, cx)), ev);
-                SS__DJ_SCORE(ax, _mm512_subs_epu16(cy, lspy));
+                SS__DARTJIT_SCORE(ax, _mm512_subs_epu16(cy, lspy));
                 ax = _mm512_subs_epu16(_mm512_or_si512(_mm512_subs_epu16(cx, hi.sx), _mm512_subs_epu16(hi.sx, cx)), ev);
-                SS__DJ_SCORE(ax, _mm512_subs_epu16(hsmy, cy));
+                SS__DARTJIT_SCORE(ax, _mm512_subs_epu16(hsmy, cy));
                 ay = _mm512_subs_epu16(_mm512_or_si512(_mm512_subs_epu16(cy, mid.oy), _mm512_subs_epu16(mid.oy, cy)), ev);
-                SS__DJ_SCORE(_mm512_subs_epu16(cx, mpx), ay);
+                SS__DARTJIT_SCORE(_mm512_subs_epu16(cx, mpx), ay);
                 ay = _mm512_subs_epu16(_mm512_or_si512(_mm512_subs_epu16(cy, mid.ry), _mm512_subs_epu16(mid.ry, cy)), ev);
-                SS__DJ_SCORE(_mm512_subs_epu16(mrx, cx), ay);
+                SS__DARTJIT_SCORE(_mm512_subs_epu16(mrx, cx), ay);
             }
-#undef SS__DJ_SCORE
+#undef SS__DARTJIT_SCORE
             if (k == 0) {
                 bs = mm;
                 bhx = hx;
@@ -9455,64 +9462,64 @@ SS__DJ_AVX512_HOT void ss__dj_block_avx512_in(ss__dj *d, uint32_t y, unsigned ph
     fb = (uint32_t)_mm512_movepi16_mask(_mm512_permutexvar_epi16(zslot, _mm512_movm_epi16(valid & ~ok)));
     {
         /* the cells' draws in lane order (cells c + 2j), the slots' refills in slot order */
-        __m512i rx0 = ss__dj_draws_avx512(d->kx, c, j2), rx1 = ss__dj_draws_avx512(d->kx, c + 32u, j2);
-        __m512i ry0 = ss__dj_draws_avx512(d->ky, c, j2), ry1 = ss__dj_draws_avx512(d->ky, c + 32u, j2);
-        __m512i nhx = _mm512_permutexvar_epi16(zlane, ss__dj_pack_avx512(_mm512_srli_epi32(rx0, 24), _mm512_srli_epi32(rx1, 24)));
-        __m512i nhy = _mm512_permutexvar_epi16(zlane, ss__dj_pack_avx512(_mm512_srli_epi32(ry0, 24), _mm512_srli_epi32(ry1, 24)));
+        __m512i rx0 = ss__dartjit_draws_avx512(d->kx, c, j2), rx1 = ss__dartjit_draws_avx512(d->kx, c + 32u, j2);
+        __m512i ry0 = ss__dartjit_draws_avx512(d->ky, c, j2), ry1 = ss__dartjit_draws_avx512(d->ky, c + 32u, j2);
+        __m512i nhx = _mm512_permutexvar_epi16(zlane, ss__dartjit_pack_avx512(_mm512_srli_epi32(rx0, 24), _mm512_srli_epi32(rx1, 24)));
+        __m512i nhy = _mm512_permutexvar_epi16(zlane, ss__dartjit_pack_avx512(_mm512_srli_epi32(ry0, 24), _mm512_srli_epi32(ry1, 24)));
         __m512i bxl = _mm512_permutexvar_epi16(zslot, bhx), byl = _mm512_permutexvar_epi16(zslot, bhy);
         const __m512i wyv = _mm512_set1_epi32((int)(uint32_t)wy);
         const __m512i loyv = _mm512_set1_epi32((int)loy);
         __m512i vx0, vx1, vy0, vy1;
         uint32_t *w = (uint32_t *)d->xy + 2u * (size_t)c;
-        for (k = 0; k < SS__DJ_K; ++k) {
+        for (k = 0; k < SS__DARTJIT_K; ++k) {
             __mmask32 sel = _mm512_cmpeq_epi16_mask(bi, _mm512_set1_epi16((short)k)) & ok;
             __m256i *px8 = (__m256i *)(void *)pl->hx[k], *py8 = (__m256i *)(void *)pl->hy[k];
             _mm256_storeu_si256(px8, _mm512_cvtepi16_epi8(_mm512_mask_blend_epi16(sel, _mm512_cvtepu8_epi16(_mm256_loadu_si256(px8)), nhx)));
             _mm256_storeu_si256(py8, _mm512_cvtepi16_epi8(_mm512_mask_blend_epi16(sel, _mm512_cvtepu8_epi16(_mm256_loadu_si256(py8)), nhy)));
         }
-        vx0 = ss__dj_point_avx512(_mm512_castsi512_si256(bxl), rx0, lx0, wx0);
-        vx1 = ss__dj_point_avx512(_mm512_extracti64x4_epi64(bxl, 1), rx1, lx1, wx1);
-        vy0 = ss__dj_point_avx512(_mm512_castsi512_si256(byl), ry0, loyv, wyv);
-        vy1 = ss__dj_point_avx512(_mm512_extracti64x4_epi64(byl, 1), ry1, loyv, wyv);
+        vx0 = ss__dartjit_point_avx512(_mm512_castsi512_si256(bxl), rx0, lx0, wx0);
+        vx1 = ss__dartjit_point_avx512(_mm512_extracti64x4_epi64(bxl, 1), rx1, lx1, wx1);
+        vy0 = ss__dartjit_point_avx512(_mm512_castsi512_si256(byl), ry0, loyv, wyv);
+        vy1 = ss__dartjit_point_avx512(_mm512_extracti64x4_epi64(byl, 1), ry1, loyv, wyv);
         /* store m: columns x0 + 8m .. x0 + 8m + 7, lanes 4m .. 4m + 3 at points 0, 2, 4, 6 */
         for (m = 0; m < 8u; ++m) {
-            __mmask16 wm = (__mmask16)ss__dj_z_wm[(okl >> (4u * m)) & 15u];
+            __mmask16 wm = (__mmask16)ss__dartjit_z_wm[(okl >> (4u * m)) & 15u];
             __m512i id = _mm512_add_epi32(_mm512_set1_epi32((int)(4u * (m & 3u))),
                                           _mm512_setr_epi32(0, 16, 0, 0, 1, 17, 0, 0, 2, 18, 0, 0, 3, 19, 0, 0));
             if (wm) _mm512_mask_storeu_epi32(w + 16u * m, wm, _mm512_permutex2var_epi32(m < 4u ? vx0 : vx1, id, m < 4u ? vy0 : vy1));
         }
     }
-    if (fb) ss__dj_fallbacks(d, y, x0, cnt, fb, loy, wy); /* lanes without a candidate at the floor (rare) */
+    if (fb) ss__dartjit_fallbacks(d, y, x0, cnt, fb, loy, wy); /* lanes without a candidate at the floor (rare) */
 }
 
 /* One copy of the block per phase (the phase a constant in each), each its own frame. */
-static __attribute__((target("avx512f,avx512bw"))) SS__NOINLINE void ss__dj_block1_avx512(ss__dj *d, uint32_t y, uint32_t x0, uint32_t cnt,
-                                                        ss__dj_step *st, uint32_t loy, uint64_t wy)
+static __attribute__((target("avx512f,avx512bw"))) SS__NOINLINE void ss__dartjit_block1_avx512(ss__dartjit *d, uint32_t y, uint32_t x0, uint32_t cnt,
+                                                        ss__dartjit_step *st, uint32_t loy, uint64_t wy)
 {
-    ss__dj_block_avx512_in(d, y, 1u, x0, cnt, st, loy, wy);
+    ss__dartjit_block_avx512_in(d, y, 1u, x0, cnt, st, loy, wy);
 }
 
-static __attribute__((target("avx512f,avx512bw"))) SS__NOINLINE void ss__dj_block2_avx512(ss__dj *d, uint32_t y, uint32_t x0, uint32_t cnt,
-                                                        ss__dj_step *st, uint32_t loy, uint64_t wy)
+static __attribute__((target("avx512f,avx512bw"))) SS__NOINLINE void ss__dartjit_block2_avx512(ss__dartjit *d, uint32_t y, uint32_t x0, uint32_t cnt,
+                                                        ss__dartjit_step *st, uint32_t loy, uint64_t wy)
 {
-    ss__dj_block_avx512_in(d, y, 2u, x0, cnt, st, loy, wy);
+    ss__dartjit_block_avx512_in(d, y, 2u, x0, cnt, st, loy, wy);
 }
 
-static __attribute__((target("avx512f,avx512bw"))) SS__NOINLINE void ss__dj_block3_avx512(ss__dj *d, uint32_t y, uint32_t x0, uint32_t cnt,
-                                                        ss__dj_step *st, uint32_t loy, uint64_t wy)
+static __attribute__((target("avx512f,avx512bw"))) SS__NOINLINE void ss__dartjit_block3_avx512(ss__dartjit *d, uint32_t y, uint32_t x0, uint32_t cnt,
+                                                        ss__dartjit_step *st, uint32_t loy, uint64_t wy)
 {
-    ss__dj_block_avx512_in(d, y, 3u, x0, cnt, st, loy, wy);
+    ss__dartjit_block_avx512_in(d, y, 3u, x0, cnt, st, loy, wy);
 }
 
-static void ss__dj_block_avx512(ss__dj *d, uint32_t y, unsigned phase, uint32_t x0, uint32_t cnt,
-                               ss__dj_step *st, uint32_t loy, uint64_t wy)
+static void ss__dartjit_block_avx512(ss__dartjit *d, uint32_t y, unsigned phase, uint32_t x0, uint32_t cnt,
+                               ss__dartjit_step *st, uint32_t loy, uint64_t wy)
 {
     if (phase == 1u)
-        ss__dj_block1_avx512(d, y, x0, cnt, st, loy, wy);
+        ss__dartjit_block1_avx512(d, y, x0, cnt, st, loy, wy);
     else if (phase == 2u)
-        ss__dj_block2_avx512(d, y, x0, cnt, st, loy, wy);
+        ss__dartjit_block2_avx512(d, y, x0, cnt, st, loy, wy);
     else
-        ss__dj_block3_avx512(d, y, x0, cnt, st, loy, wy);
+        ss__dartjit_block3_avx512(d, y, x0, cnt, st, loy, wy);
 }
 #if defined(__cplusplus) && defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic pop
@@ -9520,21 +9527,21 @@ static void ss__dj_block_avx512(ss__dj *d, uint32_t y, unsigned phase, uint32_t 
 #endif
 
 /* One phase of one row: the cells of row y whose column parity is px. */
-static void ss__dj_row(ss__dj *d, uint32_t y, unsigned phase, uint32_t px, int simd)
+static void ss__dartjit_row(ss__dartjit *d, uint32_t y, unsigned phase, uint32_t px, int simd)
 {
     uint32_t x = px, loy = ss__cell_lo(y, d->ny);
-    uint64_t wy = ss__dj_hi(y, d->ny) - loy;
-    ss__dj_step st;
+    uint64_t wy = ss__dartjit_hi(y, d->ny) - loy;
+    ss__dartjit_step st;
     if (px >= d->nx) return;
-    ss__dj_step_init(&st, px, d->nx);
+    ss__dartjit_step_init(&st, px, d->nx);
     if (phase == 0u) {
 #if SS__X86_AVX2
         if (simd && d->lgx < 32u) {
-            ss__dj_row0_avx2(d, y, loy, wy);
+            ss__dartjit_row0_avx2(d, y, loy, wy);
             return;
         }
 #endif
-        for (; x < d->nx; x += 2u, ss__dj_step_next(&st)) {
+        for (; x < d->nx; x += 2u, ss__dartjit_step_next(&st)) {
             uint32_t lox = (uint32_t)(st.lq << st.lk), c = y * d->nx + x;
             uint64_t wx = st.hq - ((uint64_t)lox);
             ss__st(d->xy, 2u * (size_t)c, lox + (uint32_t)(((uint64_t)ss__rand(d->kx, c) * wx) >> 32));
@@ -9547,9 +9554,9 @@ static void ss__dj_row(ss__dj *d, uint32_t y, unsigned phase, uint32_t px, int s
     if (simd && y >= 1u && y + 1u < d->ny && d->nx > 33u) {
         if (x == 0) { /* the first column: a border cell */
             uint32_t lox = (uint32_t)(st.lq << st.lk);
-            ss__dj_place(d, x, y, phase, lox, st.hq - (uint64_t)lox, loy, wy);
+            ss__dartjit_place(d, x, y, phase, lox, st.hq - (uint64_t)lox, loy, wy);
             x += 2u;
-            ss__dj_step_next(&st);
+            ss__dartjit_step_next(&st);
         }
         /* blocks of 16 (AVX2) or 32 (AVX-512) interior cells, lane 0 at x = 1 or 2 mod 32 or
            64, the last one of those left before the row's last column */
@@ -9557,30 +9564,30 @@ static void ss__dj_row(ss__dj *d, uint32_t y, unsigned phase, uint32_t px, int s
             uint32_t lanes = simd == 2 ? 32u : 16u, cnt = (d->nx - x) / 2u < lanes ? (d->nx - x) / 2u : lanes;
 #if SS__X86_AVX512
             if (simd == 2)
-                ss__dj_block_avx512(d, y, phase, x, cnt, &st, loy, wy);
+                ss__dartjit_block_avx512(d, y, phase, x, cnt, &st, loy, wy);
             else
 #endif
-                ss__dj_block_avx2(d, y, phase, x, cnt, &st, loy, wy);
+                ss__dartjit_block_avx2(d, y, phase, x, cnt, &st, loy, wy);
             x += 2u * cnt;
         }
-        if (d->lgx < 32u) ss__dj_step_init(&st, x, d->nx); /* blocks do not step it then */
+        if (d->lgx < 32u) ss__dartjit_step_init(&st, x, d->nx); /* blocks do not step it then */
     }
 #else
     (void)simd;
 #endif
-    for (; x < d->nx; x += 2u, ss__dj_step_next(&st)) {
+    for (; x < d->nx; x += 2u, ss__dartjit_step_next(&st)) {
         uint32_t lox = (uint32_t)(st.lq << st.lk);
-        ss__dj_place(d, x, y, phase, lox, st.hq - (uint64_t)lox, loy, wy);
+        ss__dartjit_place(d, x, y, phase, lox, st.hq - (uint64_t)lox, loy, wy);
     }
 }
 
 /* The widest cell of m (plus the 2^-24 rounding of ss__cell_lo) and the narrowest. */
-SS__INLINE uint64_t ss__dj_wmax(uint32_t m)
+SS__INLINE uint64_t ss__dartjit_wmax(uint32_t m)
 {
     return (((uint64_t)1 << 32) + m - 1u) / m + 256u;
 }
 
-SS__INLINE uint64_t ss__dj_wmin(uint32_t m)
+SS__INLINE uint64_t ss__dartjit_wmin(uint32_t m)
 {
     uint64_t w = ((uint64_t)1 << 32) / m;
     if (m == 1u) return w;
@@ -9588,17 +9595,17 @@ SS__INLINE uint64_t ss__dj_wmin(uint32_t m)
 }
 
 /* The floor distance rg (units of 2^-32): 127/256 of the narrowest cell side less its
-   rounding (ss__dj_wmin). */
-SS__INLINE uint64_t ss__dj_rg(uint32_t nx, uint32_t ny)
+   rounding (ss__dartjit_wmin). */
+SS__INLINE uint64_t ss__dartjit_rg(uint32_t nx, uint32_t ny)
 {
-    uint64_t a = ss__dj_wmin(nx), b = ss__dj_wmin(ny), w = a < b ? a : b;
+    uint64_t a = ss__dartjit_wmin(nx), b = ss__dartjit_wmin(ny), w = a < b ? a : b;
     return (w * 127u) >> 8;
 }
 
-static int ss__dj_run(uint32_t seed, uint32_t nx, uint32_t ny, void *xy, int simd)
+static int ss__dartjit_run(uint32_t seed, uint32_t nx, uint32_t ny, void *xy, int simd)
 {
-    ss__dj d;
-    ss__dj_pool pool;
+    ss__dartjit d;
+    ss__dartjit_pool pool;
     uint32_t j, k, n = nx * ny;
     uint64_t wh;
     d.nx = nx;
@@ -9608,8 +9615,8 @@ static int ss__dj_run(uint32_t seed, uint32_t nx, uint32_t ny, void *xy, int sim
     if ((nx & (nx - 1u)) == 0)
         for (d.lgx = 0; ((uint32_t)1 << d.lgx) < nx; ++d.lgx) {
         }
-    d.whx = ss__dj_wmax(nx);
-    d.why = ss__dj_wmax(ny);
+    d.whx = ss__dartjit_wmax(nx);
+    d.why = ss__dartjit_wmax(ny);
     wh = d.whx > d.why ? d.whx : d.why;
     d.s = 0;
     while (((3u * wh) >> d.s) > 65000u) d.s++;
@@ -9617,29 +9624,29 @@ static int ss__dj_run(uint32_t seed, uint32_t nx, uint32_t ny, void *xy, int sim
        neighbour position (within 2 units of the exact one) at 0 or more */
     d.bx = (uint32_t)(d.whx >> d.s) + 1u;
     d.by = (uint32_t)(d.why >> d.s) + 1u;
-    d.rg = ss__dj_rg(nx, ny);
-    /* a score of floor_q or more proves a distance of at least rg (see ss__dj_pick) */
+    d.rg = ss__dartjit_rg(nx, ny);
+    /* a score of floor_q or more proves a distance of at least rg (see ss__dartjit_pick) */
     d.floor_q = (uint32_t)(((d.rg * d.rg) >> (2u * d.s + 16u)) + 1u);
-    d.kx = ss__key(seed, SS__DJ_DIM + 0u);
-    d.ky = ss__key(seed, SS__DJ_DIM + 1u);
-    d.kfx = ss__key(seed, SS__DJ_DIM + 2u);
-    d.kfy = ss__key(seed, SS__DJ_DIM + 3u);
+    d.kx = ss__key(seed, SS__DARTJIT_DIM + 0u);
+    d.ky = ss__key(seed, SS__DARTJIT_DIM + 1u);
+    d.kfx = ss__key(seed, SS__DARTJIT_DIM + 2u);
+    d.kfy = ss__key(seed, SS__DARTJIT_DIM + 3u);
     d.pool = &pool;
     d.lay = simd == 2;
-    for (k = 0; k < SS__DJ_K * SS__DJ_L; ++k) {
-        uint32_t p = ss__dj_slot(d.lay, k % SS__DJ_L);
-        pool.hx[k / SS__DJ_L][p] = (uint8_t)(ss__rand(d.kx, n + k) >> 24);
-        pool.hy[k / SS__DJ_L][p] = (uint8_t)(ss__rand(d.ky, n + k) >> 24);
+    for (k = 0; k < SS__DARTJIT_K * SS__DARTJIT_L; ++k) {
+        uint32_t p = ss__dartjit_slot(d.lay, k % SS__DARTJIT_L);
+        pool.hx[k / SS__DARTJIT_L][p] = (uint8_t)(ss__rand(d.kx, n + k) >> 24);
+        pool.hy[k / SS__DARTJIT_L][p] = (uint8_t)(ss__rand(d.ky, n + k) >> 24);
     }
     /* the wavefront: step j places phase 0 of row 2j, 1 of row 2j - 1, 2 of row 2j - 2 and 3 of
        row 2j - 3, so that every cell's earlier-phase neighbours are placed before it and its
        later-phase ones after */
     for (j = 0; 2u * j < ny + 4u; ++j) {
         uint32_t r = 2u * j;
-        if (r < ny) ss__dj_row(&d, r, 0u, 0u, simd);
-        if (r >= 1u && r - 1u < ny) ss__dj_row(&d, r - 1u, 1u, 1u, simd);
-        if (r >= 2u && r - 2u < ny) ss__dj_row(&d, r - 2u, 2u, 1u, simd);
-        if (r >= 3u && r - 3u < ny) ss__dj_row(&d, r - 3u, 3u, 0u, simd);
+        if (r < ny) ss__dartjit_row(&d, r, 0u, 0u, simd);
+        if (r >= 1u && r - 1u < ny) ss__dartjit_row(&d, r - 1u, 1u, 1u, simd);
+        if (r >= 2u && r - 2u < ny) ss__dartjit_row(&d, r - 2u, 2u, 1u, simd);
+        if (r >= 3u && r - 3u < ny) ss__dartjit_row(&d, r - 3u, 3u, 0u, simd);
     }
     return (int)n;
 }
@@ -9648,7 +9655,7 @@ static int ss__gen_dartstrat_jittered(uint32_t seed, uint32_t n, void *xy)
 {
     uint32_t nx, ny;
     ss__grid(n, &nx, &ny);
-    return ss__dj_run(seed, nx, ny, xy, ss__avx512() ? 2 : ss__avx2());
+    return ss__dartjit_run(seed, nx, ny, xy, ss__avx512() ? 2 : ss__avx2());
 }
 
 SSDEF int ss_dartstrat_jittered_u32(uint32_t seed, uint32_t nx, uint32_t ny, uint32_t *xy)
@@ -9656,31 +9663,31 @@ SSDEF int ss_dartstrat_jittered_u32(uint32_t seed, uint32_t nx, uint32_t ny, uin
     int e;
     if (!xy) return SS_ERR_NULL;
     if ((e = ss__grid_check(nx, ny)) != SS_OK) return e;
-    return ss__dj_run(seed, nx, ny, xy, ss__avx512() ? 2 : ss__avx2());
+    return ss__dartjit_run(seed, nx, ny, xy, ss__avx512() ? 2 : ss__avx2());
 }
 
 SSDEF double ss_dartstrat_jittered_bound(uint32_t nx, uint32_t ny)
 {
     if (ss__grid_args(nx, ny) != SS_OK) return -1.0;
-    return (double)ss__dj_rg(nx, ny) * (1.0 / 4294967296.0);
+    return (double)ss__dartjit_rg(nx, ny) * (1.0 / 4294967296.0);
 }
 
 /* ---- minimum distance ------------------------------------------------------------------------ */
 
-static uint32_t ss__md_cell_u32(const void *src, uint32_t i, uint32_t g)
+static uint32_t ss__mindist_cell_u32(const void *src, uint32_t i, uint32_t g)
 {
     const uint32_t *xy = (const uint32_t *)src;
-    return ss__bn_cell_of(xy[2u * (size_t)i + 1u], g) * g + ss__bn_cell_of(xy[2u * (size_t)i], g);
+    return ss__pdisk_cell_of(xy[2u * (size_t)i + 1u], g) * g + ss__pdisk_cell_of(xy[2u * (size_t)i], g);
 }
 
-static void ss__md_copy_u32(void *dst, uint32_t k, const void *src, uint32_t i)
+static void ss__mindist_copy_u32(void *dst, uint32_t k, const void *src, uint32_t i)
 {
     ((uint32_t *)dst)[2u * (size_t)k] = ((const uint32_t *)src)[2u * (size_t)i];
     ((uint32_t *)dst)[2u * (size_t)k + 1u] = ((const uint32_t *)src)[2u * (size_t)i + 1u];
 }
 
 /* exact squared distances (saturating at UINT64_MAX); ctx: the least so far */
-static int ss__md_pairs_u32(void *ctx, const void *pts, uint32_t a0, uint32_t na, uint32_t b0,
+static int ss__mindist_pairs_u32(void *ctx, const void *pts, uint32_t a0, uint32_t na, uint32_t b0,
                             uint32_t nb)
 {
     const uint32_t *xy = (const uint32_t *)pts;
@@ -9689,8 +9696,8 @@ static int ss__md_pairs_u32(void *ctx, const void *pts, uint32_t a0, uint32_t na
     for (i = a0; i < a0 + na; ++i) {
         uint32_t px = xy[2u * (size_t)i], py = xy[2u * (size_t)i + 1u];
         for (j = b0 == a0 ? i + 1u : b0; j < b0 + nb; ++j) {
-            uint64_t ax = ss__bn_absdiff(px, xy[2u * (size_t)j]);
-            uint64_t ay = ss__bn_absdiff(py, xy[2u * (size_t)j + 1u]), sum;
+            uint64_t ax = ss__pdisk_absdiff(px, xy[2u * (size_t)j]);
+            uint64_t ay = ss__pdisk_absdiff(py, xy[2u * (size_t)j + 1u]), sum;
             ax *= ax;
             ay *= ay;
             sum = ax + ay;
@@ -9704,15 +9711,15 @@ static int ss__md_pairs_u32(void *ctx, const void *pts, uint32_t a0, uint32_t na
 
 SSDEF int ss_min_distance_u32(const uint32_t *xy, uint32_t n, uint64_t *d2)
 {
-    ss__md_grid gr;
+    ss__mindist_grid gr;
     uint64_t best = ~(uint64_t)0;
     if (!xy || !d2) return SS_ERR_NULL;
     if (n == 0) return SS_ERR_COUNT;
     if (n >= 2u) {
-        if (ss__md_build(&gr, xy, n, 8u, ss__md_cell_u32, ss__md_copy_u32) != SS_OK)
+        if (ss__mindist_build(&gr, xy, n, 8u, ss__mindist_cell_u32, ss__mindist_copy_u32) != SS_OK)
             return SS_ERR_NOMEM;
-        ss__md_search(&gr, 0, &best, ss__md_pairs_u32);
-        ss__md_free(&gr);
+        ss__mindist_search(&gr, 0, &best, ss__mindist_pairs_u32);
+        ss__mindist_free(&gr);
     }
     *d2 = best;
     return SS_OK;
@@ -10153,7 +10160,7 @@ SSDEF int ss_discrepancy(ss_discrepancy_kind kind, const double *xy, uint32_t n,
 
 /* ----- minimum distance ----- */
 
-static uint32_t ss__md_cell_d(const void *src, uint32_t i, uint32_t g)
+static uint32_t ss__mindist_cell_d(const void *src, uint32_t i, uint32_t g)
 {
     const double *xy = (const double *)src;
     uint32_t cx = (uint32_t)(xy[2u * (size_t)i] * (double)g);
@@ -10161,21 +10168,21 @@ static uint32_t ss__md_cell_d(const void *src, uint32_t i, uint32_t g)
     return (cy < g ? cy : g - 1u) * g + (cx < g ? cx : g - 1u); /* 1.0 is in the last cell */
 }
 
-static void ss__md_copy_d(void *dst, uint32_t k, const void *src, uint32_t i)
+static void ss__mindist_copy_d(void *dst, uint32_t k, const void *src, uint32_t i)
 {
     ((double *)dst)[2u * (size_t)k] = ((const double *)src)[2u * (size_t)i];
     ((double *)dst)[2u * (size_t)k + 1u] = ((const double *)src)[2u * (size_t)i + 1u];
 }
 
-typedef struct ss__md_d {
+typedef struct ss__mindist_d {
     double best2;
     int torus;
-} ss__md_d;
+} ss__mindist_d;
 
-static int ss__md_pairs_d(void *ctx, const void *pts, uint32_t a0, uint32_t na, uint32_t b0,
+static int ss__mindist_pairs_d(void *ctx, const void *pts, uint32_t a0, uint32_t na, uint32_t b0,
                           uint32_t nb)
 {
-    ss__md_d *m = (ss__md_d *)ctx;
+    ss__mindist_d *m = (ss__mindist_d *)ctx;
     const double *xy = (const double *)pts;
     double best2 = m->best2;
     uint32_t i, j;
@@ -10196,18 +10203,18 @@ static int ss__md_pairs_d(void *ctx, const void *pts, uint32_t a0, uint32_t na, 
 
 SSDEF int ss_min_distance(const double *xy, uint32_t n, int torus, double *out)
 {
-    ss__md_grid gr;
-    ss__md_d m;
+    ss__mindist_grid gr;
+    ss__mindist_d m;
     int r;
     if (!out) return SS_ERR_NULL;
     r = ss__check_points(xy, n);
     if (r != SS_OK) return r;
     if (n < 2) return SS_ERR_COUNT;
-    if (ss__md_build(&gr, xy, n, 16u, ss__md_cell_d, ss__md_copy_d) != SS_OK) return SS_ERR_NOMEM;
+    if (ss__mindist_build(&gr, xy, n, 16u, ss__mindist_cell_d, ss__mindist_copy_d) != SS_OK) return SS_ERR_NOMEM;
     m.best2 = HUGE_VAL;
     m.torus = torus != 0;
-    ss__md_search(&gr, m.torus, &m, ss__md_pairs_d);
-    ss__md_free(&gr);
+    ss__mindist_search(&gr, m.torus, &m, ss__mindist_pairs_d);
+    ss__mindist_free(&gr);
     *out = sqrt(m.best2);
     return SS_OK;
 }

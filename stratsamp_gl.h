@@ -675,7 +675,7 @@ static const char ssgl__glsl_pmj02[] =
     "    0x276067u, 0xb808bu, 0x160117u, 0x138033bu, 0x3600767u, 0x3800b8bu,\n"
     "    0x6001617u, 0x1800383bu, 0x20006067u, 0x808bu\n"
     ");\n"
-    /* ss__pg_log2: floor(log2 x), x >= 1 (GLSL 3.30 / ES 3.00 have no findMSB) */
+    /* ss__log2_floor: floor(log2 x), x >= 1 (GLSL 3.30 / ES 3.00 have no findMSB) */
     "uint pmj02_log2(uint x)\n"
     "{\n"
     "    uint r = 0u;\n"

@@ -42,7 +42,7 @@ static int t_dsb_run(uint32_t seed, uint32_t n, uint32_t e2, uint32_t jit, uint3
     t_dsb_scratch = scratch;
     t_dsb_band = band;
     t_dsb_rows = rows;
-    r = ss__dsb_run(seed, n, e2, jit, lat, xy, chosen);
+    r = ss__dartrow_run(seed, n, e2, jit, lat, xy, chosen);
     t_dsb_set = 0;
     return r;
 }
@@ -110,17 +110,17 @@ static uint32_t fnv(const uint32_t *xy, uint32_t words)
 static double uncovered(const uint32_t *xy, uint32_t n, uint32_t d, uint32_t probes,
                         uint32_t seed)
 {
-    ss__bn_grid gr;
+    ss__pdisk_grid gr;
     uint32_t i, free_ = 0, hx, hy;
     uint32_t *copy = (uint32_t *)malloc(8u * (size_t)n);
-    if (!copy || ss__bn_grid_init(&gr, d, n, copy) != SS_OK) {
+    if (!copy || ss__pdisk_grid_init(&gr, d, n, copy) != SS_OK) {
         free(copy);
         return 1.0;
     }
-    for (i = 0; i < n; ++i) ss__bn_add(&gr, xy[2 * i], xy[2 * i + 1]);
+    for (i = 0; i < n; ++i) ss__pdisk_add(&gr, xy[2 * i], xy[2 * i + 1]);
     for (i = 0; i < probes; ++i)
-        if (!ss__bn_hit(&gr, ss_rand(seed, 2 * i), ss_rand(seed, 2 * i + 1), &hx, &hy)) ++free_;
-    ss__bn_grid_free(&gr);
+        if (!ss__pdisk_hit(&gr, ss_rand(seed, 2 * i), ss_rand(seed, 2 * i + 1), &hx, &hy)) ++free_;
+    ss__pdisk_grid_free(&gr);
     free(copy);
     return (double)free_ / probes;
 }
@@ -306,7 +306,7 @@ static void test_dartstrat_jittered(void)
             uint32_t seed = s == 2u ? 0xffffffffu : s + 1u;
             uint64_t rg;
             ss_jittered_grid(n, &nx, &ny);
-            rg = ss__dj_rg(nx, ny);
+            rg = ss__dartjit_rg(nx, ny);
             if (ss_generate_u32(SS_DARTSTRAT_JITTERED, seed, n, a) != (int)n) ++bad;
             bad += dj_cells_bad(a, nx, ny);
             if (n > 1u && brute_d2(a, n) < rg * rg) ++badd;
@@ -318,13 +318,13 @@ static void test_dartstrat_jittered(void)
         uint64_t rg;
         n = ns[i];
         ss_jittered_grid(n, &nx, &ny);
-        rg = ss__dj_rg(nx, ny);
+        rg = ss__dartjit_rg(nx, ny);
         CHECK(ss_generate_u32(SS_DARTSTRAT_JITTERED, 7u + i, n, a) == (int)n &&
                   dj_cells_bad(a, nx, ny) == 0 && grid_d2(a, n) >= rg * rg,
               "dartstrat-jittered n = %u (%u x %u): one point per cell, above the bound", n, nx, ny);
     }
     {
-        uint64_t rg = ss__dj_rg(1024, 1024);
+        uint64_t rg = ss__dartjit_rg(1024, 1024);
         CHECK(ss_generate_u32(SS_DARTSTRAT_JITTERED, 5, big, a) == (int)big &&
                   dj_cells_bad(a, 1024, 1024) == 0 && grid_d2(a, big) >= rg * rg,
               "dartstrat-jittered n = 2^20: one point per cell, above the bound");
@@ -334,7 +334,7 @@ static void test_dartstrat_jittered(void)
         uint64_t rg;
         nx = grids[g][0];
         ny = grids[g][1];
-        rg = ss__dj_rg(nx, ny);
+        rg = ss__dartjit_rg(nx, ny);
         if (ss_dartstrat_jittered_u32(3, nx, ny, a) != (int)(nx * ny)) ++bad;
         bad += dj_cells_bad(a, nx, ny);
         if (nx * ny > 1u && grid_d2(a, nx * ny) < rg * rg) ++badd;
@@ -357,12 +357,12 @@ static void test_dartstrat_jittered(void)
             for (bad = 0, g = 0; g < sizeof grids / sizeof grids[0]; ++g) {
                 nx = grids[g][0];
                 ny = grids[g][1];
-                ss__dj_run(11, nx, ny, a, 0);
-                ss__dj_run(11, nx, ny, b, simd);
+                ss__dartjit_run(11, nx, ny, a, 0);
+                ss__dartjit_run(11, nx, ny, b, simd);
                 if (memcmp(a, b, 8u * (size_t)nx * ny) != 0) ++bad;
             }
-            ss__dj_run(12, 1024, 1024, a, 0);
-            ss__dj_run(12, 1024, 1024, b, simd);
+            ss__dartjit_run(12, 1024, 1024, a, 0);
+            ss__dartjit_run(12, 1024, 1024, b, simd);
             if (memcmp(a, b, 8u * big) != 0) ++bad;
             CHECK(bad == 0, "dartstrat-jittered: %s and portable loops give the same bits (%u differ)",
                   simd == 1 ? "AVX2" : "AVX-512", bad);
@@ -601,7 +601,7 @@ int main(void)
     {
         static const double rads[4] = {0.3, 0.05, 0.011, 0.003};
         for (i = 0; i < 4; ++i) {
-            uint32_t d = ss__bn_radius_fixed(rads[i]), cap = ss_poisson_capacity(rads[i]);
+            uint32_t d = ss__pdisk_radius_fixed(rads[i]), cap = ss_poisson_capacity(rads[i]);
             double u;
             CHECK(cap > 0 && cap <= 8u * nmax, "capacity bound for r=%g (%u)", rads[i], cap);
             r = ss_poisson_u32(3 + i, rads[i], cap, a);
@@ -632,7 +632,7 @@ int main(void)
                       "bridson k=12 r=%g: rho >= 0.80", rads[i]);
         }
         r = ss_bridson_u32(1, 0.01, 5, 20000, a);
-        CHECK(r > 0 && grid_d2(a, (uint32_t)r) >= (uint64_t)ss__bn_radius_fixed(0.01) * ss__bn_radius_fixed(0.01),
+        CHECK(r > 0 && grid_d2(a, (uint32_t)r) >= (uint64_t)ss__pdisk_radius_fixed(0.01) * ss__pdisk_radius_fixed(0.01),
               "bridson k=5 keeps the radius");
     }
 
@@ -645,7 +645,7 @@ int main(void)
         for (n = 1; n <= 50; ++n) {
             r = ss_dartstrat_u32(n, n, &p, a, &L);
             if (r != (int)n) ++bad;
-            else if (grid_d2(a, n) < ss__ds_bound2(p.exclusion2, p.jitter, L)) ++badd;
+            else if (grid_d2(a, n) < ss__dart_bound2(p.exclusion2, p.jitter, L)) ++badd;
         }
         CHECK(bad == 0, "dartstrat n = 1..50: exactly n points (%u wrong)", bad);
         CHECK(badd == 0, "dartstrat n = 1..50: no pair below the bound (%u wrong)", badd);
@@ -654,7 +654,7 @@ int main(void)
             if (!is_prime(n)) continue;
             r = ss_dartstrat_u32(9, n, &p, a, &L);
             if (r != (int)n) ++bad;
-            else if (grid_d2(a, n) < ss__ds_bound2(4, 128, L)) ++badd;
+            else if (grid_d2(a, n) < ss__dart_bound2(4, 128, L)) ++badd;
         }
         CHECK(bad == 0 && badd == 0, "dartstrat primes 53..599: exact (%u wrong), above the bound (%u)",
               bad, badd);
@@ -664,9 +664,9 @@ int main(void)
                 uint64_t bound;
                 n = ns[i];
                 r = ss_dartstrat_u32(21, n, NULL, a, &L);
-                bound = ss__ds_bound2(4, 128, L);
+                bound = ss__dart_bound2(4, 128, L);
                 CHECK(r == (int)n, "dartstrat n=%u: exactly n (%d)", n, r);
-                CHECK(L == ss__ds_lattice(n, 4), "dartstrat n=%u: the first lattice was enough (%u)", n, L);
+                CHECK(L == ss__dart_lattice(n, 4), "dartstrat n=%u: the first lattice was enough (%u)", n, L);
                 CHECK(r == (int)n && grid_d2(a, n) >= bound,
                       "dartstrat n=%u: min distance >= bound %.3g", n,
                       sqrt((double)bound) / 4294967296.0);
@@ -693,9 +693,9 @@ int main(void)
                         uint32_t jit = (s * 37u) % 256u + 1u, q, cx, cy, px = 0, py = 0;
                         int r1, r2;
                         n = ns[i];
-                        L = ss__ds_lattice(n, e2);
-                        r1 = ss__ds_run(s, n, e2, jit, L, a, &M1);
-                        r2 = ss__dsb_run(s, n, e2, jit, L, b, &M2);
+                        L = ss__dart_lattice(n, e2);
+                        r1 = ss__dart_run(s, n, e2, jit, L, a, &M1);
+                        r2 = ss__dartrow_run(s, n, e2, jit, L, b, &M2);
                         ++runs;
                         if (r1 != r2 || M1 != M2 || (r1 > 0 && !same_set(a, b, n))) ++bad_set;
                         if (r2 <= 0) continue;
@@ -731,7 +731,7 @@ int main(void)
            dropped (no real set does that: the words set aside are then needed): an 8 x 8
            lattice, every area chosen, the first 31 of the 64 dropped */
         {
-            ss__dsb d, e;
+            ss__dartrow d, e;
             uint64_t bits[8];
             uint32_t list[64], q;
             int r1, r2;
@@ -739,7 +739,7 @@ int main(void)
             d.lat = 8;
             d.words = 1;
             d.stride = 3;
-            d.wpad = 8u + 2u * SS__DS_PAD;
+            d.wpad = 8u + 2u * SS__DART_PAD;
             d.nacc = 64;
             d.bits = bits;
             for (q = 0; q < 8u; ++q) bits[q] = 0xffu;
@@ -749,14 +749,14 @@ int main(void)
             e.xy = b;
             d.xy = a;
             memcpy(a, list, sizeof list);
-            r1 = ss__dsb_emit(&d, 33, 128, 7, 63, 1, 1);
-            r2 = ss__dsb_emit(&e, 33, 128, 7, 63, 1, 1);
+            r1 = ss__dartrow_emit(&d, 33, 128, 7, 63, 1, 1);
+            r2 = ss__dartrow_emit(&e, 33, 128, 7, 63, 1, 1);
             CHECK(r1 == 33 && r2 == 33 && memcmp(a, b, 8u * 33u) == 0,
                   "dartstrat: points written over their own list = from a separate list (%d %d)", r1, r2);
             /* and the counts that cannot meet give an error, never a write beyond n */
             memcpy(a, list, sizeof list);
             a[66] = 0x5eed;
-            CHECK(ss__dsb_emit(&d, 33, 128, 7, 0xffffffffu, 1, 1) == SS_ERR_ARG && a[66] == 0x5eed,
+            CHECK(ss__dartrow_emit(&d, 33, 128, 7, 0xffffffffu, 1, 1) == SS_ERR_ARG && a[66] == 0x5eed,
                   "dartstrat: inconsistent counts -> error, nothing beyond n written");
         }
         /* every allocation that can fail, failing in turn: SS_ERR_NOMEM, nothing leaked, and the
@@ -767,7 +767,7 @@ int main(void)
             for (v = 0; v < 5u; ++v) {
                 long k;
                 int ref = 0, r;
-                uint32_t M = 0, nn = v == 1u ? 5u : 3000u, Lv = ss__ds_lattice(nn, v == 2u ? 9u : 4u);
+                uint32_t M = 0, nn = v == 1u ? 5u : 3000u, Lv = ss__dart_lattice(nn, v == 2u ? 9u : 4u);
                 for (k = 0;; ++k) {
                     long before = t_allocs - t_frees;
                     t_calls = 0;
@@ -775,7 +775,7 @@ int main(void)
                     switch (v) {
                     case 0: r = t_dsb_run(5, nn, 4, 128, Lv, b, &M, 1, 0, 1, 4); break;
                     case 1: r = t_dsb_run(5, nn, 4, 128, Lv, b, &M, 0, 0, 2, 8); break;
-                    case 2: r = ss__ds_run(5, nn, 9, 128, Lv, b, &M); break;
+                    case 2: r = ss__dart_run(5, nn, 9, 128, Lv, b, &M); break;
                     case 3: r = ss_poisson_u32(5, 0.02, 4000, b); break;
                     default: r = ss_bridson_u32(5, 0.02, 12, 4000, b); break;
                     }
@@ -804,7 +804,7 @@ int main(void)
                 p.exclusion2 = e2s[i];
                 p.jitter = js[i];
                 r = ss_dartstrat_u32(4, 3000, &p, a, &L);
-                CHECK(r == 3000 && grid_d2(a, 3000) >= ss__ds_bound2(e2s[i], js[i], L),
+                CHECK(r == 3000 && grid_d2(a, 3000) >= ss__dart_bound2(e2s[i], js[i], L),
                       "dartstrat E2=%u J=%u: exact, above its bound", e2s[i], js[i]);
             }
             CHECK(ss_dartstrat_bound(&p, 0) < 0, "bound: lattice 0");

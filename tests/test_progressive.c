@@ -502,7 +502,7 @@ static void test_pmj02bn_patterns(void)
 {
     const uint32_t top = 14;
     uint32_t *w = t_words(1u << top), *w2 = t_words(1u << top), seed, m, a, i, bad;
-    void *scr = malloc(ss__bnc_scratch_size(1u << top));
+    void *scr = malloc(ss__bestcand_scratch_size(1u << top));
     double bn = 9, pm = 9;
     for (bad = 0, seed = 0; seed < 3u; ++seed) {
         CHECK(ss__gen_pmj02bn_bc(seed * 977u + 5u, 1u << top, w) == (int)(1u << top), "best candidate returns n");
@@ -518,8 +518,8 @@ static void test_pmj02bn_patterns(void)
     if (ss__avx2() && scr) {
         for (bad = 0, seed = 0; seed < 4u; ++seed) {
             uint32_t nn = seed == 0u ? 1u << top : 777u * seed + 5u;
-            ss__bnc_run(seed + 60u, nn, w, scr, 0);
-            ss__bnc_run(seed + 60u, nn, w2, scr, 1);
+            ss__bestcand_run(seed + 60u, nn, w, scr, 0);
+            ss__bestcand_run(seed + 60u, nn, w2, scr, 1);
             if (memcmp(w, w2, 8u * nn) != 0) ++bad;
         }
         CHECK(bad == 0, "PMJ02BN renderer patterns: AVX2 and portable loops give the same bits (%u differ)", bad);
@@ -623,8 +623,8 @@ static void test_pmj02bn(void)
         void *scr2 = malloc(ss_pmj02bn_scratch_size(1u << 16));
         for (bad = 0, seed = 0; scr2 && seed < 4u; ++seed) {
             uint32_t nn = seed == 0u ? 1u << 16 : 777u * seed + 5u;
-            ss__bn02_run(seed + 60u, nn, w, scr2, 0);
-            ss__bn02_run(seed + 60u, nn, w2, scr2, 1);
+            ss__pmj02bn_run(seed + 60u, nn, w, scr2, 0);
+            ss__pmj02bn_run(seed + 60u, nn, w2, scr2, 1);
             if (memcmp(w, w2, 8u * nn) != 0) ++bad;
         }
         CHECK(scr2 && bad == 0, "PMJ02BN: AVX2 and portable loops give the same bits (%u differ)", bad);
@@ -635,7 +635,7 @@ static void test_pmj02bn(void)
     CHECK(t_fnv(w, 8192) == 0x1cfbc1c8u, "PMJ02BN pinned bits (%08x)", t_fnv(w, 8192));
     /* the scratch: its size, the caller's buffer at any alignment, too small, no memory */
     need = ss_pmj02bn_scratch_size(5000);
-    CHECK(need == SS__BN02_BYTES + 3u && ss_pmj02bn_scratch_size(1) == need &&
+    CHECK(need == SS__PMJ02BN_BYTES + 3u && ss_pmj02bn_scratch_size(1) == need &&
               ss_pmj02bn_scratch_size(0) == 0 && ss_pmj02bn_scratch_size(0x80000000u) == 0 &&
               ss_pmj02bn_scratch_size(0x7fffffffu) == need && need == 102395u,
           "ss_pmj02bn_scratch_size: the same %u bytes for every n", (unsigned)need);

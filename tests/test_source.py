@@ -8,7 +8,7 @@
 #   2. no dead code: nothing tests a macro that is defined nowhere (SS__STRERROR_EXTRA), no
 #      SS_HAVE_STATS (it said the same as !STRATSAMP_NO_ANALYSIS) in the header, examples or
 #      tests;
-#   3. no test knobs in production signatures: ss__dsb_run takes only what ss__ds_run takes,
+#   3. no test knobs in production signatures: ss__dartrow_run takes only what ss__dart_run takes,
 #      and the test-only macro that replaces them (STRATSAMP_TEST_DARTSTRAT) is documented in
 #      the manual's options;
 #   4. names: the dartstrat state's fields say what they hold; no function-like macro that reads a name its caller must have in scope: every lower-case
@@ -60,7 +60,7 @@ lit = []
 for i, l in enumerate(lines):
     if not re.search(r'0x7fffffff', l, re.I):
         continue
-    if re.match(r'\s*#\s*define\s+(SS__MAX_N|SS__BN_DMAX)\s', l):
+    if re.match(r'\s*#\s*define\s+(SS__MAX_N|SS__PDISK_DMAX)\s', l):
         continue
     if re.search(r'key\w*\([^;]*0x7fffffff', l):
         continue  # a hash key (the renderer sampler's padding keys), not a count
@@ -72,10 +72,10 @@ report(len(isq) == 1, 'one integer square root (%s)' % ', '.join(isq))
 grids = []
 for fn in ('ss_min_distance_u32', 'ss_min_distance'):
     mm = re.search(r'SSDEF int %s\([^)]*\)\s*\{(.*?)\n\}' % fn, code, re.S)
-    if not mm or 'ss__md_search' not in mm.group(1):
+    if not mm or 'ss__mindist_search' not in mm.group(1):
         grids.append('%s does not search the shared grid' % fn)
-report(not grids and len(re.findall(r'static void ss__md_search\(', code)) == 1,
-       'one minimum-distance grid (ss__md_search) for the u32 and the double minimum distance', grids)
+report(not grids and len(re.findall(r'static void ss__mindist_search\(', code)) == 1,
+       'one minimum-distance grid (ss__mindist_search) for the u32 and the double minimum distance', grids)
 protos = {}
 for m in re.finditer(r'^SSDEF\s[^;{]*?\b(ss_\w+)\s*\([^;{]*\)\s*;', code, re.M):
     protos.setdefault(m.group(1), []).append(code.count('\n', 0, m.start()) + 1)
@@ -101,12 +101,12 @@ for root in ('stratsamp.h', 'stratsamp_gl.h', 'examples', 'tests'):
 report(not stats, 'no SS_HAVE_STATS (STRATSAMP_NO_ANALYSIS says it)', stats)
 
 # ---- 3. test knobs ----------------------------------------------------------------------------
-m = re.search(r'static int ss__dsb_run\(([^)]*)\)', code)
-m2 = re.search(r'static int ss__ds_run\(([^)]*)\)', code)
+m = re.search(r'static int ss__dartrow_run\(([^)]*)\)', code)
+m2 = re.search(r'static int ss__dart_run\(([^)]*)\)', code)
 norm = lambda s: re.sub(r'\s+', ' ', s).strip()
 report(m and m2 and norm(m.group(1)) == norm(m2.group(1)),
-       'ss__dsb_run takes the arguments of ss__ds_run, no test knobs',
-       [norm(m.group(1)) if m else 'ss__dsb_run not found'])
+       'ss__dartrow_run takes the arguments of ss__dart_run, no test knobs',
+       [norm(m.group(1)) if m else 'ss__dartrow_run not found'])
 opts = src[src.find('1. OPTIONS'):src.find('2. THE ONE IDEA')]
 report('STRATSAMP_TEST_DARTSTRAT' in opts and re.search(r'#\s*ifndef\s+STRATSAMP_TEST_DARTSTRAT', code),
        'the test-only macro STRATSAMP_TEST_DARTSTRAT is documented in OPTIONS and has a default')
@@ -144,7 +144,7 @@ report(not bad_macros, 'no function-like macro reads a name it is not given (%d)
 # the dartstrat state: no field of the cryptic names it had (one or two letters, no note)
 cryptic = {'P', 'Q', 'S', 'NW', 'L', 'Wd', 'M', 'kp', 'nb', 'hs', 'nw'}
 fields = []
-for st in ('ss__ds_ctx', 'ss__dsb'):
+for st in ('ss__dart_ctx', 'ss__dartrow'):
     mm = re.search(r'typedef struct %s \{(.*?)\} %s;' % (st, st), code, re.S)
     names = set(re.findall(r'\**\s*\b([A-Za-z_]\w*)\s*(?=[,;])', mm.group(1))) if mm else set()
     fields += ['%s.%s' % (st, f) for f in sorted(names & cryptic)]

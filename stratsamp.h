@@ -2285,6 +2285,9 @@ typedef struct ss__smp_ops {
        floats) */
     int (*group_avx2)(const ss_sampler *s, const uint32_t *c, uint32_t g0, uint32_t *o, float *of);
     void (*bn_avx2)(const ss_sampler *s, const uint32_t *c, uint32_t *o);
+    /* the fill's short way (SS__SMP_AVX2_FILLS), offered where ss__smp_fast_ok holds; the
+       kind's setup may take it back */
+    int (*fast)(ss_sampler *s);
 #endif
 } ss__smp_ops;
 /* s->kc_: what a kind keeps of spp alone (its setup fills it), at these words */
@@ -2307,18 +2310,22 @@ typedef char ss__kc_fits[sizeof(ss__fcell) <= 10u * sizeof(uint32_t) &&
                          sizeof(((ss_sampler *)0)->kc_) > SS__KC_LY * sizeof(uint32_t) ? 1 : -1];
 
 #if SS__X86_AVX2
-#define SS__SMP_OPS_AVX2(consts, group, bn) , consts, group, bn
+#define SS__SMP_OPS_AVX2(consts, group, bn, fast) , consts, group, bn, fast
 #else
-#define SS__SMP_OPS_AVX2(consts, group, bn)
+#define SS__SMP_OPS_AVX2(consts, group, bn, fast)
 #endif
-/* the ops of a batch kind: its patterns from make (0: its ss__gen_<fn>) */
-#define SS__SMP_BATCH_OPS(fn, make)                                                            \
-    static const ss__smp_ops *ss__smp_ops_##fn(void)                                          \
-    {                                                                                          \
-        static const ss__smp_ops ss__smp_ops_##fn##_o = {SS__SMP_NC_LESS, 0, 0, 0, 0, 0, make,   \
-                                                        0 SS__SMP_OPS_AVX2(0, 0, 0)};          \
-        return &ss__smp_ops_##fn##_o;                                                          \
+/* Defines a kind's ops, ss__smp_ops_<fn> (the fields in ss__smp_ops's order, the four AVX2
+   ones last: dropped where there is no AVX2), and a batch kind's: its patterns from make
+   (0: its ss__gen_<fn>) */
+#define SS__SMP_OPS(fn, rows, setup, consts, lanes, bn, revisit, make, orders, consts2, group2, bn2, \
+                    fast)                                                                          \
+    static const ss__smp_ops *ss__smp_ops_##fn(void)                                               \
+    {                                                                                              \
+        static const ss__smp_ops ss__smp_ops_##fn##_o = {                                          \
+            rows, setup, consts, lanes, bn, revisit, make, orders SS__SMP_OPS_AVX2(consts2, group2, bn2, fast)}; \
+        return &ss__smp_ops_##fn##_o;                                                              \
     }
+#define SS__SMP_BATCH_OPS(fn, make) SS__SMP_OPS(fn, SS__SMP_NC_LESS, 0, 0, 0, 0, 0, make, 0, 0, 0, 0, 0)
 
 /* every kind's ops, in ss_kind order (a family compiled out leaves 0) */
 #define SS__KIND_SMP_DECL(kind, id, name, family, fn, access, order, out, limit) \
@@ -2459,6 +2466,16 @@ static void ss__smp_consts(const ss_sampler *s, uint32_t ps, uint32_t g0, uint32
         for (k = 3; k < ops->rows; ++k) c[k * SS__SMP_G + l] = 0u;
         if (ops->consts) ops->consts(s, c + l);
     }
+}
+
+/* The constants of the kinds that scramble a digital sequence with Owen's scramble (Sobol,
+   PMJ02's digital form; their ops take these): rows 3, 4 the pre-hashed Owen seeds of x and y,
+   ss_sobol_at's */
+static void ss__smp_consts_owen2(const ss_sampler *s, uint32_t *c)
+{
+    (void)s;
+    c[3u * SS__SMP_G] = ss__owen_seed(ss__key(c[0], 0u));
+    c[4u * SS__SMP_G] = ss__owen_seed(ss__key(c[0], 1u));
 }
 
 /* Blue noise: the Morton index of the pixel (the low (32 - m) / 2 bits of each coordinate,
@@ -2697,6 +2714,16 @@ SS__AVX2 static int ss__smp_at_group_avx2(const ss_sampler *s, const uint32_t *c
         return 1;                                                                                \
     }
 
+/* A kind's AVX2 group (ss__smp_group_<fn>_avx2, its ops' group) and its fill's short way
+   (ss__smp_ff_<fn>, its ops' fast) from its kernel ss__smp_kernel_<fn>_avx2 */
+#define SS__SMP_AVX2_FILLS(fn, rows, s, g0, cs, extra)                                              \
+    SS__AVX2 static int ss__smp_group_##fn##_avx2(const ss_sampler *ss__s, const uint32_t *ss__c,   \
+                                                  uint32_t ss__g0, uint32_t *ss__o, float *ss__of)   \
+    {                                                                                              \
+        return ss__smp_kernel_##fn##_avx2(ss__s, ss__c, ss__g0, ss__o, ss__of);                    \
+    }                                                                                              \
+    SS__SMP_FASTFILL(ss__smp_ff_##fn, ss__smp_kernel_##fn##_avx2, rows, s, g0, cs, extra)
+
 /* ss__key(seed, dim) lane by lane for a vector of dims: ss__hash(ss__hash(seed ^ a) + g (dim + 1)) */
 SS__INLINE SS__AVX2 __m256i ss__v_key_h(__m256i h0, uint32_t dim)
 {
@@ -2738,6 +2765,18 @@ SS__INLINE SS__AVX2 void ss__smp_v_consts_rest(uint32_t *c, uint32_t rows, __m25
     _mm256_storeu_si256((__m256i *)(void *)(c + 4u * SS__SMP_G), r4);
     _mm256_storeu_si256((__m256i *)(void *)(c + 5u * SS__SMP_G), r5);
     for (k = 6; k < rows; ++k) _mm256_storeu_si256((__m256i *)(void *)(c + k * SS__SMP_G), _mm256_setzero_si256());
+}
+
+/* ss__smp_consts_owen2, 8 slots at once */
+SS__AVX2 static int ss__smp_consts_owen2_avx2(const ss_sampler *s, uint32_t ps, uint32_t g0, uint32_t *c)
+{
+    __m256i d0, h0 = ss__smp_v_consts_base(ps, g0, 1, c, &d0);
+    (void)s;
+    ss__smp_v_consts_rest(c, SS__SMP_NC_LESS,
+                          ss__v_hash(_mm256_xor_si256(ss__v_key_h(h0, 0u), ss__v_u(0x79c68e4au))),
+                          ss__v_hash(_mm256_xor_si256(ss__v_key_h(h0, 1u), ss__v_u(0x79c68e4au))),
+                          _mm256_setzero_si256());
+    return 1;
 }
 
 /* ss__smp_consts through the kind's AVX2 form, 0 where it has none for this sampler */
@@ -2961,9 +3000,13 @@ static void ss__smp_setup(ss_sampler *s, ss_kind kind, uint32_t spp, uint32_t se
                                               : SS__SMP_BATCH;
     s->ccap_ = 256u;
     s->simd_ = (uint32_t)ss__avx2();
-    /* the kind's constants of spp and its fill's short way */
+    /* the kind's fill's short way, offered, then its setup (its constants of spp; it may take
+       the short way back) */
     STRATSAMP_MEMSET(s->kc_, 0, sizeof s->kc_);
     s->ff_ = 0;
+#if SS__X86_AVX2
+    if (ss__smp_fast_ok(s)) s->ff_ = ss__smp_ops_of(s->kind_)->fast;
+#endif
     if (ss__smp_ops_of(s->kind_)->setup) ss__smp_ops_of(s->kind_)->setup(s);
     /* what ss__sampler_start does for an index below spp of the same pixel (round 0), done
        inline: a sequence at spp = 2^m takes the index stage of ixhow_ 1, every other kind with
@@ -3415,30 +3458,13 @@ SS__SMP_BODY SS__AVX2 int ss__smp_kernel_random_avx2(const ss_sampler *s, const 
                     ss__v_rand(ss__v_ld(c + 4u * SS__SMP_G), j));
     return 1;
 }
-SS__AVX2 static int ss__smp_group_random_avx2(const ss_sampler *s, const uint32_t *c, uint32_t g0,
-                                              uint32_t *o, float *of)
-{
-    return ss__smp_kernel_random_avx2(s, c, g0, o, of);
-}
-SS__SMP_FASTFILL(ss__smp_ff_random, ss__smp_kernel_random_avx2, SS__SMP_NC_LESS, s, g0, cs, (void)0)
+SS__SMP_AVX2_FILLS(random, SS__SMP_NC_LESS, s, g0, cs, (void)0)
 #endif
 
-static void ss__smp_setup_random(ss_sampler *s)
-{
-#if SS__X86_AVX2
-    if (ss__smp_fast_ok(s)) s->ff_ = ss__smp_ff_random;
-#else
-    (void)s;
-#endif
-}
 
-static const ss__smp_ops *ss__smp_ops_random(void)
-{
-    static const ss__smp_ops o = {SS__SMP_NC_LESS, ss__smp_setup_random, ss__smp_consts_random,
-                                  ss__smp_lanes_random, 0, 0, 0, 0
-                                  SS__SMP_OPS_AVX2(ss__smp_consts_random_avx2, ss__smp_group_random_avx2, 0)};
-    return &o;
-}
+
+SS__SMP_OPS(random, SS__SMP_NC_LESS, 0, ss__smp_consts_random, ss__smp_lanes_random, 0, 0, 0,
+            0, ss__smp_consts_random_avx2, ss__smp_group_random_avx2, 0, ss__smp_ff_random)
 #endif
 
 #ifndef STRATSAMP_NO_STRATIFIED
@@ -4029,7 +4055,6 @@ SSDEF int ss_cmj_at(uint32_t seed, uint32_t n, uint32_t i, uint32_t out[2])
 
 /* Jittered: rows 3, 4 the jitter keys; kc_ the grid nx x ny (nx at SS__KC_M with its divisor,
    SS__KC_LX, SS__KC_LY log2 of a power-of-two grid) and its two cell steppers. */
-static void ss__smp_setup_jittered(ss_sampler *s);
 static void ss__smp_consts_jittered(const ss_sampler *s, uint32_t *c)
 {
     (void)s;
@@ -4109,13 +4134,8 @@ SS__SMP_BODY SS__AVX2 int ss__smp_kernel_jittered_avx2(const ss_sampler *s, cons
                     _mm256_add_epi32(ss__v_sll(cy, 32u - ky), ss__v_srl(ry, ky)));
     return 1;
 }
-SS__AVX2 static int ss__smp_group_jittered_avx2(const ss_sampler *s, const uint32_t *c, uint32_t g0,
-                                                uint32_t *o, float *of)
-{
-    return ss__smp_kernel_jittered_avx2(s, c, g0, o, of);
-}
 /* (its orders made ahead, when they are due) */
-SS__SMP_FASTFILL(ss__smp_ff_jittered, ss__smp_kernel_jittered_avx2, SS__SMP_NC_LESS, s, g0, cs,
+SS__SMP_AVX2_FILLS(jittered, SS__SMP_NC_LESS, s, g0, cs,
                  if (s->ptab_ && ss__smp_due(s, ss__smp_ptab_made(cs), g0)) ss__smp_ptab_make(s, cs, g0))
 #endif
 
@@ -4131,18 +4151,13 @@ static void ss__smp_setup_jittered(ss_sampler *s)
     STRATSAMP_MEMCPY(s->kc_ + SS__KC_FX, &f, sizeof f);
     ss__fcell_init(&f, ny);
     STRATSAMP_MEMCPY(s->kc_ + SS__KC_FY, &f, sizeof f);
-#if SS__X86_AVX2
-    if (ss__smp_fast_ok(s) && s->spp_ > 1u) s->ff_ = ss__smp_ff_jittered;
-#endif
+    if (s->spp_ < 2u) s->ff_ = 0; /* one cell: the portable kernel */
 }
 
-static const ss__smp_ops *ss__smp_ops_jittered(void)
-{
-    static const ss__smp_ops o = {SS__SMP_NC_LESS, ss__smp_setup_jittered, ss__smp_consts_jittered,
-                                  ss__smp_lanes_jittered, 0, 0, 0, 1
-                                  SS__SMP_OPS_AVX2(ss__smp_consts_jittered_avx2, ss__smp_group_jittered_avx2, 0)};
-    return &o;
-}
+
+SS__SMP_OPS(jittered, SS__SMP_NC_LESS, ss__smp_setup_jittered, ss__smp_consts_jittered,
+            ss__smp_lanes_jittered, 0, 0, 0, 1, ss__smp_consts_jittered_avx2,
+            ss__smp_group_jittered_avx2, 0, ss__smp_ff_jittered)
 
 /* N-rooks: rows 3, 4 the permutations' keys, 5, 6 their rotations, 7, 8 the jitter keys;
    kc_'s SS__KC_FX the 1/spp cell stepper. */
@@ -4183,12 +4198,9 @@ static void ss__smp_lanes_nrooks(const ss_sampler *s, const uint32_t *c, const u
     }
 }
 
-static const ss__smp_ops *ss__smp_ops_nrooks(void)
-{
-    static const ss__smp_ops o = {SS__SMP_NC_LESS, ss__smp_setup_nrooks, ss__smp_consts_nrooks,
-                                  ss__smp_lanes_nrooks, 0, 0, 0, 0 SS__SMP_OPS_AVX2(0, 0, 0)};
-    return &o;
-}
+
+SS__SMP_OPS(nrooks, SS__SMP_NC_LESS, ss__smp_setup_nrooks, ss__smp_consts_nrooks,
+            ss__smp_lanes_nrooks, 0, 0, 0, 0, 0, 0, 0, 0)
 
 SS__SMP_BATCH_OPS(mj, 0)
 
@@ -4272,12 +4284,7 @@ SS__SMP_BODY SS__AVX2 int ss__smp_kernel_cmj_avx2(const ss_sampler *s, const uin
                                      ss__v_srl(ss__v_rand(ss__v_ld(c + 8u * SS__SMP_G), sv), kfy)));
     return 1;
 }
-SS__AVX2 static int ss__smp_group_cmj_avx2(const ss_sampler *s, const uint32_t *c, uint32_t g0,
-                                           uint32_t *o, float *of)
-{
-    return ss__smp_kernel_cmj_avx2(s, c, g0, o, of);
-}
-SS__SMP_FASTFILL(ss__smp_ff_cmj, ss__smp_kernel_cmj_avx2, SS__SMP_NC_LESS, s, g0, cs, (void)0)
+SS__SMP_AVX2_FILLS(cmj, SS__SMP_NC_LESS, s, g0, cs, (void)0)
 #endif
 
 static void ss__smp_setup_cmj(ss_sampler *s)
@@ -4295,18 +4302,11 @@ static void ss__smp_setup_cmj(ss_sampler *s)
     s->kc_[SS__KC_PD] = g.pd.w;
     s->kc_[SS__KC_KX] = (uint32_t)g.fx.k; /* 2^k cells (99: not a power of two) */
     s->kc_[SS__KC_KY] = (uint32_t)g.fy.k;
-#if SS__X86_AVX2
-    if (ss__smp_fast_ok(s) && s->kc_[SS__KC_KX] < 32u && s->kc_[SS__KC_KY] < 32u) s->ff_ = ss__smp_ff_cmj;
-#endif
+    if (s->kc_[SS__KC_KX] >= 32u || s->kc_[SS__KC_KY] >= 32u) s->ff_ = 0; /* cells not 2^k */
 }
 
-static const ss__smp_ops *ss__smp_ops_cmj(void)
-{
-    static const ss__smp_ops o = {SS__SMP_NC_LESS, ss__smp_setup_cmj, ss__smp_consts_cmj,
-                                  ss__smp_lanes_cmj, 0, 0, 0, 0
-                                  SS__SMP_OPS_AVX2(0, ss__smp_group_cmj_avx2, 0)};
-    return &o;
-}
+SS__SMP_OPS(cmj, SS__SMP_NC_LESS, ss__smp_setup_cmj, ss__smp_consts_cmj, ss__smp_lanes_cmj, 0,
+            0, 0, 0, 0, ss__smp_group_cmj_avx2, 0, ss__smp_ff_cmj)
 #endif /* STRATSAMP_NO_SAMPLER */
 
 #endif
@@ -4862,12 +4862,9 @@ static void ss__smp_lanes_halton(const ss_sampler *s, const uint32_t *c, const u
                          c[6u * SS__SMP_G + l], j[l], o + 2u * l);
 }
 
-static const ss__smp_ops *ss__smp_ops_halton(void)
-{
-    static const ss__smp_ops o = {SS__SMP_NC_LESS, 0, ss__smp_consts_halton, ss__smp_lanes_halton,
-                                  0, 0, 0, 0 SS__SMP_OPS_AVX2(0, 0, 0)};
-    return &o;
-}
+
+SS__SMP_OPS(halton, SS__SMP_NC_LESS, 0, ss__smp_consts_halton, ss__smp_lanes_halton, 0, 0, 0,
+            0, 0, 0, 0, 0)
 
 /* Hammersley (ss_hammersley_at): row 3 the jitter key, 4 the Owen seed of y; SS__KC_FX the
    1/spp cell stepper. */
@@ -4896,20 +4893,11 @@ static void ss__smp_lanes_hammersley(const ss_sampler *s, const uint32_t *c, con
     }
 }
 
-static const ss__smp_ops *ss__smp_ops_hammersley(void)
-{
-    static const ss__smp_ops o = {SS__SMP_NC_LESS, ss__smp_setup_hammersley, ss__smp_consts_hammersley,
-                                  ss__smp_lanes_hammersley, 0, 0, 0, 0 SS__SMP_OPS_AVX2(0, 0, 0)};
-    return &o;
-}
+
+SS__SMP_OPS(hammersley, SS__SMP_NC_LESS, ss__smp_setup_hammersley, ss__smp_consts_hammersley,
+            ss__smp_lanes_hammersley, 0, 0, 0, 0, 0, 0, 0, 0)
 
 /* Sobol: rows 3, 4 the Owen seeds of x and y (ss_sobol_at's steps) */
-static void ss__smp_consts_sobol(const ss_sampler *s, uint32_t *c)
-{
-    (void)s;
-    c[3u * SS__SMP_G] = ss__owen_seed(ss__key(c[0], 0u));
-    c[4u * SS__SMP_G] = ss__owen_seed(ss__key(c[0], 1u));
-}
 
 static void ss__smp_lanes_sobol(const ss_sampler *s, const uint32_t *c, const uint32_t *j, uint32_t *o)
 {
@@ -4934,16 +4922,6 @@ static void ss__smp_bn_sobol(const ss_sampler *s, const uint32_t *c, uint32_t *o
 }
 
 #if SS__X86_AVX2
-SS__AVX2 static int ss__smp_consts_sobol_avx2(const ss_sampler *s, uint32_t ps, uint32_t g0, uint32_t *c)
-{
-    __m256i d0, h0 = ss__smp_v_consts_base(ps, g0, 1, c, &d0);
-    (void)s;
-    ss__smp_v_consts_rest(c, SS__SMP_NC_LESS,
-                          ss__v_hash(_mm256_xor_si256(ss__v_key_h(h0, 0u), ss__v_u(0x79c68e4au))),
-                          ss__v_hash(_mm256_xor_si256(ss__v_key_h(h0, 1u), ss__v_u(0x79c68e4au))),
-                          _mm256_setzero_si256());
-    return 1;
-}
 
 SS__SMP_BODY SS__AVX2 int ss__smp_kernel_sobol_avx2(const ss_sampler *s, const uint32_t *c, uint32_t g0,
                                            uint32_t *o, float *of)
@@ -4959,12 +4937,7 @@ SS__SMP_BODY SS__AVX2 int ss__smp_kernel_sobol_avx2(const ss_sampler *s, const u
                                              ss__v_owen_mul(hy))));
     return 1;
 }
-SS__AVX2 static int ss__smp_group_sobol_avx2(const ss_sampler *s, const uint32_t *c, uint32_t g0,
-                                             uint32_t *o, float *of)
-{
-    return ss__smp_kernel_sobol_avx2(s, c, g0, o, of);
-}
-SS__SMP_FASTFILL(ss__smp_ff_sobol, ss__smp_kernel_sobol_avx2, SS__SMP_NC_LESS, s, g0, cs, (void)0)
+SS__SMP_AVX2_FILLS(sobol, SS__SMP_NC_LESS, s, g0, cs, (void)0)
 
 SS__AVX2 static void ss__smp_bn_sobol_avx2(const ss_sampler *s, const uint32_t *c, uint32_t *o)
 {
@@ -4974,23 +4947,10 @@ SS__AVX2 static void ss__smp_bn_sobol_avx2(const ss_sampler *s, const uint32_t *
 }
 #endif
 
-static void ss__smp_setup_sobol(ss_sampler *s)
-{
-#if SS__X86_AVX2
-    if (ss__smp_fast_ok(s)) s->ff_ = ss__smp_ff_sobol;
-#else
-    (void)s;
-#endif
-}
 
-static const ss__smp_ops *ss__smp_ops_sobol(void)
-{
-    static const ss__smp_ops o = {SS__SMP_NC_LESS, ss__smp_setup_sobol, ss__smp_consts_sobol,
-                                  ss__smp_lanes_sobol, ss__smp_bn_sobol, 0, 0, 0
-                                  SS__SMP_OPS_AVX2(ss__smp_consts_sobol_avx2, ss__smp_group_sobol_avx2,
-                                                   ss__smp_bn_sobol_avx2)};
-    return &o;
-}
+SS__SMP_OPS(sobol, SS__SMP_NC_LESS, 0, ss__smp_consts_owen2, ss__smp_lanes_sobol,
+            ss__smp_bn_sobol, 0, 0, 0, ss__smp_consts_owen2_avx2, ss__smp_group_sobol_avx2,
+            ss__smp_bn_sobol_avx2, ss__smp_ff_sobol)
 #endif /* STRATSAMP_NO_SAMPLER */
 
 #endif
@@ -6139,13 +6099,8 @@ SS__SMP_BODY SS__AVX2 int ss__smp_kernel_pj_avx2(const ss_sampler *s, const uint
     ss__v_store_xyf(o, of, x, y);
     return 1;
 }
-SS__AVX2 static int ss__smp_group_pj_avx2(const ss_sampler *s, const uint32_t *c, uint32_t g0,
-                                          uint32_t *o, float *of)
-{
-    return ss__smp_kernel_pj_avx2(s, c, g0, o, of);
-}
 /* (its flips made ahead, when they are due) */
-SS__SMP_FASTFILL(ss__smp_ff_pj, ss__smp_kernel_pj_avx2, SS__SMP_PJ_ROWS, s, g0, cs,
+SS__SMP_AVX2_FILLS(pj, SS__SMP_PJ_ROWS, s, g0, cs,
                  if (ss__smp_due(s, ss__smp_pj_made(cs), g0)) ss__smp_pj_flips_avx2(cs))
 #endif
 
@@ -6160,33 +6115,15 @@ static void ss__smp_revisit_pj(ss_sampler *s, uint32_t *c, uint32_t g0)
         ss__smp_pj_flips(c);
 }
 
-static void ss__smp_setup_pj(ss_sampler *s)
-{
-#if SS__X86_AVX2
-    if (ss__smp_fast_ok(s)) s->ff_ = ss__smp_ff_pj;
-#else
-    (void)s;
-#endif
-}
 
-static const ss__smp_ops *ss__smp_ops_pj(void)
-{
-    static const ss__smp_ops o = {SS__SMP_PJ_ROWS, ss__smp_setup_pj, ss__smp_consts_pj, ss__smp_lanes_pj,
-                                  0, ss__smp_revisit_pj, 0, 0
-                                  SS__SMP_OPS_AVX2(ss__smp_consts_pj_avx2, ss__smp_group_pj_avx2, 0)};
-    return &o;
-}
+
+SS__SMP_OPS(pj, SS__SMP_PJ_ROWS, 0, ss__smp_consts_pj, ss__smp_lanes_pj, 0, ss__smp_revisit_pj,
+            0, 0, ss__smp_consts_pj_avx2, ss__smp_group_pj_avx2, 0, ss__smp_ff_pj)
 
 SS__SMP_BATCH_OPS(pmj, 0)
 
 /* PMJ02 in its digital form (see ss_sampler): Sobol's steps with PMJ02's matrices; rows 3, 4
    the Owen seeds of x and y */
-static void ss__smp_consts_pmj02(const ss_sampler *s, uint32_t *c)
-{
-    (void)s;
-    c[3u * SS__SMP_G] = ss__owen_seed(ss__key(c[0], 0u));
-    c[4u * SS__SMP_G] = ss__owen_seed(ss__key(c[0], 1u));
-}
 
 static void ss__smp_lanes_pmj02(const ss_sampler *s, const uint32_t *c, const uint32_t *j, uint32_t *o)
 {
@@ -6210,16 +6147,6 @@ static void ss__smp_bn_pmj02(const ss_sampler *s, const uint32_t *c, uint32_t *o
 }
 
 #if SS__X86_AVX2
-SS__AVX2 static int ss__smp_consts_pmj02_avx2(const ss_sampler *s, uint32_t ps, uint32_t g0, uint32_t *c)
-{
-    __m256i d0, h0 = ss__smp_v_consts_base(ps, g0, 1, c, &d0);
-    (void)s;
-    ss__smp_v_consts_rest(c, SS__SMP_NC_LESS,
-                          ss__v_hash(_mm256_xor_si256(ss__v_key_h(h0, 0u), ss__v_u(0x79c68e4au))),
-                          ss__v_hash(_mm256_xor_si256(ss__v_key_h(h0, 1u), ss__v_u(0x79c68e4au))),
-                          _mm256_setzero_si256());
-    return 1;
-}
 
 /* ss__pmj02_digital over the index's `levels` bits, then Sobol's steps */
 SS__SMP_BODY SS__AVX2 int ss__smp_kernel_pmj02_avx2(const ss_sampler *s, const uint32_t *c, uint32_t g0,
@@ -6244,12 +6171,7 @@ SS__SMP_BODY SS__AVX2 int ss__smp_kernel_pmj02_avx2(const ss_sampler *s, const u
                     ss__v_rev(ss__v_owen_rev(y, hy, ss__v_owen_mul(hy))));
     return 1;
 }
-SS__AVX2 static int ss__smp_group_pmj02_avx2(const ss_sampler *s, const uint32_t *c, uint32_t g0,
-                                             uint32_t *o, float *of)
-{
-    return ss__smp_kernel_pmj02_avx2(s, c, g0, o, of);
-}
-SS__SMP_FASTFILL(ss__smp_ff_pmj02, ss__smp_kernel_pmj02_avx2, SS__SMP_NC_LESS, s, g0, cs, (void)0)
+SS__SMP_AVX2_FILLS(pmj02, SS__SMP_NC_LESS, s, g0, cs, (void)0)
 
 /* ss__pmj02_digital for both axes: the columns stepped as there */
 SS__AVX2 static void ss__smp_bn_pmj02_avx2(const ss_sampler *s, const uint32_t *c, uint32_t *o)
@@ -6269,23 +6191,11 @@ SS__AVX2 static void ss__smp_bn_pmj02_avx2(const ss_sampler *s, const uint32_t *
 }
 #endif
 
-static void ss__smp_setup_pmj02(ss_sampler *s)
-{
-#if SS__X86_AVX2
-    if (ss__smp_fast_ok(s)) s->ff_ = ss__smp_ff_pmj02;
-#else
-    (void)s;
-#endif
-}
 
-static const ss__smp_ops *ss__smp_ops_pmj02(void)
-{
-    static const ss__smp_ops o = {SS__SMP_NC_LESS, ss__smp_setup_pmj02, ss__smp_consts_pmj02,
-                                  ss__smp_lanes_pmj02, ss__smp_bn_pmj02, 0, 0, 0
-                                  SS__SMP_OPS_AVX2(ss__smp_consts_pmj02_avx2, ss__smp_group_pmj02_avx2,
-                                                   ss__smp_bn_pmj02_avx2)};
-    return &o;
-}
+
+SS__SMP_OPS(pmj02, SS__SMP_NC_LESS, 0, ss__smp_consts_owen2, ss__smp_lanes_pmj02,
+            ss__smp_bn_pmj02, 0, 0, 0, ss__smp_consts_owen2_avx2, ss__smp_group_pmj02_avx2,
+            ss__smp_bn_pmj02_avx2, ss__smp_ff_pmj02)
 
 /* PMJ02BN's renderer patterns (ss_sampler, where each pixel and slot is a pattern of its own
    seed and the tree below would cost its 4096-point optimisation per pattern): PMJ02 with each
@@ -8828,6 +8738,59 @@ static void ss__dartjit_place(ss__dartjit *d, uint32_t x, uint32_t y, unsigned p
 #define SS__DARTJIT_AVX2_HOT static inline
 #endif
 
+/* The candidates' scores of a block (ss__dartjit_block_avx2 and _avx512: one body, its lanes'
+   ops in each width): for each of the SS__DARTJIT_K candidates of each lane, its position
+   (cx, cy) in units from the pool's bytes, the least squared distance (in units, less the
+   margin E) to the neighbours the phase has, and the first candidate of the largest score
+   (bs its score, bi its slot, bhx, bhy its bits as words). lo, mid, hi: the neighbours in rows
+   y - 1, y, y + 1; h: the pools' half (AVX2 takes 16 of the 32 lanes' bytes). */
+#define SS__DARTJIT_SCORES(W, V, HOT)                                                              \
+    HOT void ss__dartjit_scores_##W(const ss__dartjit_pool *pl, uint32_t h, unsigned phase,        \
+                                    const ss__dartjit_rowpts_##W *lo, const ss__dartjit_rowpts_##W *mid, \
+                                    const ss__dartjit_rowpts_##W *hi, V cbx, V cby, V wuv, V wuy,  \
+                                    V *bs, V *bi, V *bhx, V *bhy)                                  \
+    {                                                                                              \
+        const V ev = ss__dartjit_w_##W((uint16_t)SS__DARTJIT_E), ones = ss__dartjit_w_##W(0xffffu); \
+        /* the thresholds: below (+ E), above (- E) */                                             \
+        V lopx = ss__dartjit_adds_##W(lo->ox, ev), lopy = ss__dartjit_adds_##W(lo->oy, ev);        \
+        V lorx = ss__dartjit_subs_##W(lo->rx, ev), lory = ss__dartjit_adds_##W(lo->ry, ev);        \
+        V hipx = ss__dartjit_adds_##W(hi->ox, ev), himy = ss__dartjit_subs_##W(hi->oy, ev);        \
+        V hirx = ss__dartjit_subs_##W(hi->rx, ev), hiry = ss__dartjit_subs_##W(hi->ry, ev);        \
+        V lspy = ss__dartjit_adds_##W(lo->sy, ev), hsmy = ss__dartjit_subs_##W(hi->sy, ev);        \
+        V mpx = ss__dartjit_adds_##W(mid->ox, ev), mrx = ss__dartjit_subs_##W(mid->rx, ev);        \
+        uint32_t k;                                                                                \
+        for (k = 0; k < SS__DARTJIT_K; ++k) {                                                      \
+            V hx = ss__dartjit_h_##W(pl->hx[k] + h), hy = ss__dartjit_h_##W(pl->hy[k] + h);         \
+            V cx = ss__dartjit_add16_##W(cbx, ss__dartjit_mulhi16_##W(hx, wuv));                   \
+            V cy = ss__dartjit_add16_##W(cby, ss__dartjit_mulhi16_##W(hy, wuy));                   \
+            V m = ones;                                                                            \
+            if (phase != 2u) { /* the diagonal neighbours: row y - 1 below in y, row y + 1 above */  \
+                m = ss__dartjit_near_##W(m, ss__dartjit_subs_##W(cx, lopx), ss__dartjit_subs_##W(cy, lopy)); \
+                m = ss__dartjit_near_##W(m, ss__dartjit_subs_##W(lorx, cx), ss__dartjit_subs_##W(cy, lory)); \
+                m = ss__dartjit_near_##W(m, ss__dartjit_subs_##W(cx, hipx), ss__dartjit_subs_##W(himy, cy)); \
+                m = ss__dartjit_near_##W(m, ss__dartjit_subs_##W(hirx, cx), ss__dartjit_subs_##W(hiry, cy)); \
+            }                                                                                      \
+            if (phase != 1u) { /* the same column in rows y - 1, y + 1, the same row: max(|c - r| - E, 0) */ \
+                m = ss__dartjit_near_##W(m, ss__dartjit_subs_##W(ss__dartjit_absd_##W(cx, lo->sx), ev), \
+                                         ss__dartjit_subs_##W(cy, lspy));                         \
+                m = ss__dartjit_near_##W(m, ss__dartjit_subs_##W(ss__dartjit_absd_##W(cx, hi->sx), ev), \
+                                         ss__dartjit_subs_##W(hsmy, cy));                         \
+                m = ss__dartjit_near_##W(m, ss__dartjit_subs_##W(cx, mpx),                          \
+                                         ss__dartjit_subs_##W(ss__dartjit_absd_##W(cy, mid->oy), ev)); \
+                m = ss__dartjit_near_##W(m, ss__dartjit_subs_##W(mrx, cx),                          \
+                                         ss__dartjit_subs_##W(ss__dartjit_absd_##W(cy, mid->ry), ev)); \
+            }                                                                                      \
+            if (k == 0) {                                                                          \
+                *bs = m;                                                                           \
+                *bi = ss__dartjit_w_##W(0u);                                                       \
+                *bhx = hx;                                                                         \
+                *bhy = hy;                                                                         \
+            } else /* the first largest: a later candidate wins only when strictly larger */      \
+                ss__dartjit_best_##W(bs, bi, bhx, bhy, m, hx, hy, k);                              \
+        }                                                                                          \
+    }
+
+
 /* Draws ss__rand(key, i0 + st j) for j < 8, in the lanes (the core's vector hash). */
 SS__DARTJIT_AVX2_HOT __m256i ss__dartjit_draws_avx2(uint32_t key, uint32_t i0, __m256i st)
 {
@@ -8848,14 +8811,14 @@ SS__DARTJIT_AVX2_HOT __m256i ss__dartjit_mulhi_avx2(__m256i a, __m256i b)
    next block's first O in lane 15, and moved into each lane's own units by dl. The points
    start at cell c0 (column x0 - 1); lim < 33 (a block at the row's end): only the first lim
    columns are read. */
-typedef struct ss__dartjit_strip16 {
+typedef struct ss__dartjit_rowpts_avx2 {
     __m256i ox, oy, rx, ry, sx, sy;
-} ss__dartjit_strip16;
+} ss__dartjit_rowpts_avx2;
 
 /* The bases of a block's loads: (base x, base y) of lanes 4i, 4i + 2 | 4i + 1, 4i + 3 in b[i]. */
-typedef struct ss__dartjit_bq16 {
+typedef struct ss__dartjit_bases_avx2 {
     __m256i b0, b1, b2, b3;
-} ss__dartjit_bq16;
+} ss__dartjit_bases_avx2;
 
 /* Loads i (columns x0 - 1 + 8i .. x0 + 6 + 8i: O 4i, S 4i, O 4i+1, S 4i+1 | O 4i+2, ...) and
    their O (q) and S (r) points in units. */
@@ -8877,9 +8840,9 @@ SS__DARTJIT_AVX2_HOT void ss__dartjit_quad_avx2(const unsigned char *v, uint32_t
     *r = ws ? _mm256_add_epi32(_mm256_srl_epi32(_mm256_unpackhi_epi64(a, b), sh), bq) : *q;
 }
 
-SS__DARTJIT_AVX2_HOT void ss__dartjit_strip_avx2(const ss__dartjit *d, size_t c0, const ss__dartjit_bq16 *bq, __m256i dl,
+SS__DARTJIT_AVX2_HOT void ss__dartjit_strip_avx2(const ss__dartjit *d, size_t c0, const ss__dartjit_bases_avx2 *bq, __m256i dl,
                                        uint32_t bx15, uint32_t basey, int wo, int ws, uint32_t lim,
-                                       ss__dartjit_strip16 *o)
+                                       ss__dartjit_rowpts_avx2 *o)
 {
     const __m128i sh = _mm_cvtsi32_si128((int)d->s);
     const __m256i lo16 = _mm256_set1_epi32(0xffff);
@@ -8945,6 +8908,34 @@ SS__DARTJIT_AVX2_HOT __m256i ss__dartjit_pack_avx2(__m256i a, __m256i b)
     return _mm256_permute4x64_epi64(_mm256_packus_epi32(a, b), 0xd8);
 }
 
+/* the lanes' ops of SS__DARTJIT_SCORES, 16 words */
+SS__DARTJIT_AVX2_HOT __m256i ss__dartjit_w_avx2(uint32_t v) { return _mm256_set1_epi16((short)(uint16_t)v); }
+SS__DARTJIT_AVX2_HOT __m256i ss__dartjit_adds_avx2(__m256i a, __m256i b) { return _mm256_adds_epu16(a, b); }
+SS__DARTJIT_AVX2_HOT __m256i ss__dartjit_subs_avx2(__m256i a, __m256i b) { return _mm256_subs_epu16(a, b); }
+SS__DARTJIT_AVX2_HOT __m256i ss__dartjit_add16_avx2(__m256i a, __m256i b) { return _mm256_add_epi16(a, b); }
+SS__DARTJIT_AVX2_HOT __m256i ss__dartjit_mulhi16_avx2(__m256i a, __m256i b) { return _mm256_mulhi_epu16(a, b); }
+/* |a - b| (unsigned words) */
+SS__DARTJIT_AVX2_HOT __m256i ss__dartjit_absd_avx2(__m256i a, __m256i b)
+{
+    return _mm256_or_si256(_mm256_subs_epu16(a, b), _mm256_subs_epu16(b, a));
+}
+/* min(m, ax^2 + ay^2), the squares' high words, saturating */
+SS__DARTJIT_AVX2_HOT __m256i ss__dartjit_near_avx2(__m256i m, __m256i ax, __m256i ay)
+{
+    return _mm256_min_epu16(m, _mm256_adds_epu16(_mm256_mulhi_epu16(ax, ax), _mm256_mulhi_epu16(ay, ay)));
+}
+/* candidate k of score m takes the lanes where it is strictly larger */
+SS__DARTJIT_AVX2_HOT void ss__dartjit_best_avx2(__m256i *bs, __m256i *bi, __m256i *bhx, __m256i *bhy, __m256i m,
+                                                __m256i hx, __m256i hy, uint32_t k)
+{
+    __m256i keep = _mm256_cmpeq_epi16(_mm256_max_epu16(*bs, m), *bs);
+    *bs = _mm256_max_epu16(*bs, m);
+    *bi = _mm256_blendv_epi8(_mm256_set1_epi16((short)k), *bi, keep);
+    *bhx = _mm256_blendv_epi8(hx, *bhx, keep);
+    *bhy = _mm256_blendv_epi8(hy, *bhy, keep);
+}
+SS__DARTJIT_SCORES(avx2, __m256i, SS__DARTJIT_AVX2_HOT)
+
 /* The cells x0, x0 + 2, ..., x0 + 2 (cnt - 1) of row y (lanes 0 .. cnt - 1 of a block; each
    inside the grid, so every neighbour exists: x0 + 2 cnt - 1 < nx, 0 < y < ny - 1), phase
    1..3: the same points as ss__dartjit_place, with every lane's candidates scored at once. st steps
@@ -8952,14 +8943,13 @@ SS__DARTJIT_AVX2_HOT __m256i ss__dartjit_pack_avx2(__m256i a, __m256i b)
 SS__DARTJIT_AVX2_HOT void ss__dartjit_block_avx2_in(ss__dartjit *d, uint32_t y, unsigned phase, uint32_t x0,
                                           uint32_t cnt, ss__dartjit_step *st, uint32_t loy, uint64_t wy)
 {
-    const __m256i ev = _mm256_set1_epi16((short)SS__DARTJIT_E), ones = _mm256_set1_epi16(-1);
     const __m256i st4 = _mm256_setr_epi32(0, 4, 8, 12, 16, 20, 24, 28);
     const __m128i sh = _mm_cvtsi32_si128((int)d->s);
     uint32_t s = d->s, nx = d->nx, basey = d->by - (loy >> s), j, k, okm, c = y * nx + x0;
     uint32_t bx15, lim = nx - x0 + 1u, fbm;
-    ss__dartjit_bq16 bqv;
+    ss__dartjit_bases_avx2 bqv;
     __m256i wuv, cbx, cby, wuy, bs, bi, bhx, bhy, ok, ra, rb, nhx, nhy, dl, la, lb, wa, wb, valid;
-    ss__dartjit_strip16 lo, mid, hi;
+    ss__dartjit_rowpts_avx2 lo, mid, hi;
     const uint32_t h = x0 & 32u ? 16u : 0u; /* the half of the pools: lanes 16.. of 32 */
     ss__dartjit_pool *pl = d->pool;
     /* the lanes' bounds in slot order (a: lanes 0, 2, .., 14; b: 1, 3, .., 15); lanes past
@@ -9026,60 +9016,7 @@ SS__DARTJIT_AVX2_HOT void ss__dartjit_block_avx2_in(ss__dartjit *d, uint32_t y, 
     ss__dartjit_strip_avx2(d, (size_t)c + nx - 1u, &bqv, dl, bx15, basey, phase != 2u, phase != 1u, lim, &hi);
     mid = lo;
     if (phase != 1u) ss__dartjit_strip_avx2(d, (size_t)c - 1u, &bqv, dl, bx15, basey, 1, 0, lim, &mid);
-    {
-        /* the thresholds: below (+ E), above (- E) */
-        __m256i lopx = _mm256_adds_epu16(lo.ox, ev), lopy = _mm256_adds_epu16(lo.oy, ev);
-        __m256i lorx = _mm256_subs_epu16(lo.rx, ev), lory = _mm256_adds_epu16(lo.ry, ev);
-        __m256i hipx = _mm256_adds_epu16(hi.ox, ev), himy = _mm256_subs_epu16(hi.oy, ev);
-        __m256i hirx = _mm256_subs_epu16(hi.rx, ev), hiry = _mm256_subs_epu16(hi.ry, ev);
-        __m256i lspy = _mm256_adds_epu16(lo.sy, ev), hsmy = _mm256_subs_epu16(hi.sy, ev);
-        __m256i mpx = _mm256_adds_epu16(mid.ox, ev), mrx = _mm256_subs_epu16(mid.rx, ev);
-        bs = bi = bhx = bhy = _mm256_setzero_si256();
-        for (k = 0; k < SS__DARTJIT_K; ++k) {
-            __m256i hx = ss__dartjit_h_avx2(pl->hx[k] + h), hy = ss__dartjit_h_avx2(pl->hy[k] + h);
-            __m256i cx = _mm256_add_epi16(cbx, _mm256_mulhi_epu16(hx, wuv));
-            __m256i cy = _mm256_add_epi16(cby, _mm256_mulhi_epu16(hy, wuy));
-            __m256i m = ones, ax, ay, keep;
-#define SS__DARTJIT_SCORE(ax_, ay_)                                                                   \
-    m = _mm256_min_epu16(m, _mm256_adds_epu16(_mm256_mulhi_epu16(ax_, ax_), _mm256_mulhi_epu16(ay_, ay_)))
-            if (phase != 2u) {
-                /* the diagonal neighbours: row y - 1 below in y, row y + 1 above */
-                ay = _mm256_subs_epu16(cy, lopy);
-                SS__DARTJIT_SCORE(_mm256_subs_epu16(cx, lopx), ay);
-                ay = _mm256_subs_epu16(cy, lory);
-                SS__DARTJIT_SCORE(_mm256_subs_epu16(lorx, cx), ay);
-                ay = _mm256_subs_epu16(himy, cy);
-                SS__DARTJIT_SCORE(_mm256_subs_epu16(cx, hipx), ay);
-                ay = _mm256_subs_epu16(hiry, cy);
-                SS__DARTJIT_SCORE(_mm256_subs_epu16(hirx, cx), ay);
-            }
-            if (phase != 1u) {
-                /* the edge neighbours: the same column in rows y - 1, y + 1, the same row */
-                /* the same column or row: max(|c - r| - E, 0) */
-                ax = _mm256_subs_epu16(_mm256_or_si256(_mm256_subs_epu16(cx, lo.sx), _mm256_subs_epu16(lo.sx, cx)), ev);
-                SS__DARTJIT_SCORE(ax, _mm256_subs_epu16(cy, lspy));
-                ax = _mm256_subs_epu16(_mm256_or_si256(_mm256_subs_epu16(cx, hi.sx), _mm256_subs_epu16(hi.sx, cx)), ev);
-                SS__DARTJIT_SCORE(ax, _mm256_subs_epu16(hsmy, cy));
-                ay = _mm256_subs_epu16(_mm256_or_si256(_mm256_subs_epu16(cy, mid.oy), _mm256_subs_epu16(mid.oy, cy)), ev);
-                SS__DARTJIT_SCORE(_mm256_subs_epu16(cx, mpx), ay);
-                ay = _mm256_subs_epu16(_mm256_or_si256(_mm256_subs_epu16(cy, mid.ry), _mm256_subs_epu16(mid.ry, cy)), ev);
-                SS__DARTJIT_SCORE(_mm256_subs_epu16(mrx, cx), ay);
-            }
-#undef SS__DARTJIT_SCORE
-            if (k == 0) {
-                bs = m;
-                bhx = hx;
-                bhy = hy;
-                continue;
-            }
-            /* the first largest: a later candidate wins only when strictly larger */
-            keep = _mm256_cmpeq_epi16(_mm256_max_epu16(bs, m), bs);
-            bs = _mm256_max_epu16(bs, m);
-            bi = _mm256_blendv_epi8(_mm256_set1_epi16((short)k), bi, keep);
-            bhx = _mm256_blendv_epi8(hx, bhx, keep);
-            bhy = _mm256_blendv_epi8(hy, bhy, keep);
-        }
-    }
+    ss__dartjit_scores_avx2(pl, h, phase, &lo, &mid, &hi, cbx, cby, wuv, wuy, &bs, &bi, &bhx, &bhy);
     ok = _mm256_cmpeq_epi16(_mm256_max_epu16(bs, _mm256_set1_epi16((short)(uint16_t)d->floor_q)), bs);
     fbm = ss__dartjit_lanes16((uint32_t)_mm256_movemask_epi8(_mm256_andnot_si256(ok, valid)));
     ok = _mm256_and_si256(ok, valid);
@@ -9258,15 +9195,15 @@ SS__DARTJIT_AVX512_HOT __m512i ss__dartjit_point_avx512(__m256i h8, __m512i r, _
     return _mm512_add_epi32(lo, ss__dartjit_mulhi_avx512(p, w));
 }
 
-/* ss__dartjit_strip16 for a block of 32 lanes (slot 8t + u holds lane t + 4u): O, R, S of row r,
+/* ss__dartjit_rowpts_avx2 for a block of 32 lanes (slot 8t + u holds lane t + 4u): O, R, S of row r,
    the points from cell c0 (column x0 - 1), only the first lim columns read when lim < 65. */
-typedef struct ss__dartjit_strip32 {
+typedef struct ss__dartjit_rowpts_avx512 {
     __m512i ox, oy, rx, ry, sx, sy;
-} ss__dartjit_strip32;
+} ss__dartjit_rowpts_avx512;
 
-typedef struct ss__dartjit_bq32 {
+typedef struct ss__dartjit_bases_avx512 {
     __m512i b0, b1, b2, b3;
-} ss__dartjit_bq32;
+} ss__dartjit_bases_avx512;
 
 /* Loads 2i and 2i + 1 (8 points each: O 4m + t, S 4m + t in 128-bit lane t of load m), their
    O (q) and S (r) points in units. */
@@ -9289,9 +9226,9 @@ SS__DARTJIT_AVX512_HOT void ss__dartjit_quad_avx512(const unsigned char *v, uint
     *r = ws ? _mm512_add_epi32(_mm512_srl_epi32(_mm512_unpackhi_epi64(a, b), sh), bq) : *q;
 }
 
-SS__DARTJIT_AVX512_HOT void ss__dartjit_strip_avx512(const ss__dartjit *d, size_t c0, const ss__dartjit_bq32 *bq, __m512i dl,
+SS__DARTJIT_AVX512_HOT void ss__dartjit_strip_avx512(const ss__dartjit *d, size_t c0, const ss__dartjit_bases_avx512 *bq, __m512i dl,
                                            __m512i ridx, uint32_t bx31, uint32_t basey, int wo,
-                                           int ws, uint32_t lim, ss__dartjit_strip32 *o)
+                                           int ws, uint32_t lim, ss__dartjit_rowpts_avx512 *o)
 {
     const __m128i sh = _mm_cvtsi32_si128((int)d->s);
     const __m512i lo16 = _mm512_set1_epi32(0xffff);
@@ -9323,6 +9260,31 @@ SS__DARTJIT_AVX512_HOT void ss__dartjit_strip_avx512(const ss__dartjit *d, size_
     }
 }
 
+/* the lanes' ops of SS__DARTJIT_SCORES, 32 words (h: the whole pools) */
+SS__DARTJIT_AVX512_HOT __m512i ss__dartjit_w_avx512(uint32_t v) { return _mm512_set1_epi16((short)(uint16_t)v); }
+SS__DARTJIT_AVX512_HOT __m512i ss__dartjit_adds_avx512(__m512i a, __m512i b) { return _mm512_adds_epu16(a, b); }
+SS__DARTJIT_AVX512_HOT __m512i ss__dartjit_subs_avx512(__m512i a, __m512i b) { return _mm512_subs_epu16(a, b); }
+SS__DARTJIT_AVX512_HOT __m512i ss__dartjit_add16_avx512(__m512i a, __m512i b) { return _mm512_add_epi16(a, b); }
+SS__DARTJIT_AVX512_HOT __m512i ss__dartjit_mulhi16_avx512(__m512i a, __m512i b) { return _mm512_mulhi_epu16(a, b); }
+SS__DARTJIT_AVX512_HOT __m512i ss__dartjit_absd_avx512(__m512i a, __m512i b)
+{
+    return _mm512_or_si512(_mm512_subs_epu16(a, b), _mm512_subs_epu16(b, a));
+}
+SS__DARTJIT_AVX512_HOT __m512i ss__dartjit_near_avx512(__m512i m, __m512i ax, __m512i ay)
+{
+    return _mm512_min_epu16(m, _mm512_adds_epu16(_mm512_mulhi_epu16(ax, ax), _mm512_mulhi_epu16(ay, ay)));
+}
+SS__DARTJIT_AVX512_HOT void ss__dartjit_best_avx512(__m512i *bs, __m512i *bi, __m512i *bhx, __m512i *bhy, __m512i m,
+                                                    __m512i hx, __m512i hy, uint32_t k)
+{
+    __mmask32 keep = _mm512_cmple_epu16_mask(m, *bs);
+    *bs = _mm512_max_epu16(*bs, m);
+    *bi = _mm512_mask_blend_epi16(keep, _mm512_set1_epi16((short)k), *bi);
+    *bhx = _mm512_mask_blend_epi16(keep, hx, *bhx);
+    *bhy = _mm512_mask_blend_epi16(keep, hy, *bhy);
+}
+SS__DARTJIT_SCORES(avx512, __m512i, SS__DARTJIT_AVX512_HOT)
+
 /* Constants of the AVX-512 block: per slot s its lane (s >> 3) + 4 (s & 7), per lane j its
    slot; R's sources (slot s + 8, then u + 1, then the next block's first O). */
 static const uint16_t ss__dartjit_z_lane[32] = {0, 4, 8, 12, 16, 20, 24, 28, 1, 5, 9, 13, 17, 21, 25, 29,
@@ -9341,7 +9303,6 @@ static const uint16_t ss__dartjit_z_wm[16] = {0x0000, 0x0003, 0x0030, 0x0033, 0x
 SS__DARTJIT_AVX512_HOT void ss__dartjit_block_avx512_in(ss__dartjit *d, uint32_t y, unsigned phase, uint32_t x0,
                                               uint32_t cnt, ss__dartjit_step *st, uint32_t loy, uint64_t wy)
 {
-    const __m512i ev = _mm512_set1_epi16((short)SS__DARTJIT_E), ones = _mm512_set1_epi16(-1);
     const __m512i j2 = _mm512_setr_epi32(0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30);
     const __m512i zlane = _mm512_loadu_si512((const void *)ss__dartjit_z_lane);
     const __m512i zslot = _mm512_loadu_si512((const void *)ss__dartjit_z_slot);
@@ -9349,10 +9310,10 @@ SS__DARTJIT_AVX512_HOT void ss__dartjit_block_avx512_in(ss__dartjit *d, uint32_t
     const __m128i sh = _mm_cvtsi32_si128((int)d->s);
     uint32_t s = d->s, nx = d->nx, basey = d->by - (loy >> s), j, k, m, c = y * nx + x0;
     uint32_t bx31, lim = nx - x0 + 1u, okl, fb;
-    ss__dartjit_bq32 bqv;
+    ss__dartjit_bases_avx512 bqv;
     __m512i lx0, lx1, wx0, wx1, wuv, cbx, cby, wuy, bs, bi, bhx, bhy, dl, byv;
     __mmask32 valid, ok;
-    ss__dartjit_strip32 lo, mid, hi;
+    ss__dartjit_rowpts_avx512 lo, mid, hi;
     ss__dartjit_pool *pl = d->pool;
     if (d->lgx < 32u) {
         __m128i gs = _mm_cvtsi32_si128((int)(32u - d->lgx));
@@ -9406,57 +9367,7 @@ SS__DARTJIT_AVX512_HOT void ss__dartjit_block_avx512_in(ss__dartjit *d, uint32_t
     ss__dartjit_strip_avx512(d, (size_t)c + nx - 1u, &bqv, dl, ridx, bx31, basey, phase != 2u, phase != 1u, lim, &hi);
     mid = lo;
     if (phase != 1u) ss__dartjit_strip_avx512(d, (size_t)c - 1u, &bqv, dl, ridx, bx31, basey, 1, 0, lim, &mid);
-    {
-        __m512i lopx = _mm512_adds_epu16(lo.ox, ev), lopy = _mm512_adds_epu16(lo.oy, ev);
-        __m512i lorx = _mm512_subs_epu16(lo.rx, ev), lory = _mm512_adds_epu16(lo.ry, ev);
-        __m512i hipx = _mm512_adds_epu16(hi.ox, ev), himy = _mm512_subs_epu16(hi.oy, ev);
-        __m512i hirx = _mm512_subs_epu16(hi.rx, ev), hiry = _mm512_subs_epu16(hi.ry, ev);
-        __m512i lspy = _mm512_adds_epu16(lo.sy, ev), hsmy = _mm512_subs_epu16(hi.sy, ev);
-        __m512i mpx = _mm512_adds_epu16(mid.ox, ev), mrx = _mm512_subs_epu16(mid.rx, ev);
-        bs = bi = bhx = bhy = _mm512_setzero_si512();
-        for (k = 0; k < SS__DARTJIT_K; ++k) {
-            __m512i hx = ss__dartjit_h_avx512(pl->hx[k]), hy = ss__dartjit_h_avx512(pl->hy[k]);
-            __m512i cx = _mm512_add_epi16(cbx, _mm512_mulhi_epu16(hx, wuv));
-            __m512i cy = _mm512_add_epi16(cby, _mm512_mulhi_epu16(hy, wuy));
-            __m512i mm = ones, ax, ay;
-            __mmask32 keep;
-#define SS__DARTJIT_SCORE(ax_, ay_)                                                                   \
-    mm = _mm512_min_epu16(mm, _mm512_adds_epu16(_mm512_mulhi_epu16(ax_, ax_), _mm512_mulhi_epu16(ay_, ay_)))
-            if (phase != 2u) {
-                ay = _mm512_subs_epu16(cy, lopy);
-                SS__DARTJIT_SCORE(_mm512_subs_epu16(cx, lopx), ay);
-                ay = _mm512_subs_epu16(cy, lory);
-                SS__DARTJIT_SCORE(_mm512_subs_epu16(lorx, cx), ay);
-                ay = _mm512_subs_epu16(himy, cy);
-                SS__DARTJIT_SCORE(_mm512_subs_epu16(cx, hipx), ay);
-                ay = _mm512_subs_epu16(hiry, cy);
-                SS__DARTJIT_SCORE(_mm512_subs_epu16(hirx, cx), ay);
-            }
-            if (phase != 1u) {
-                /* the same column or row: max(|c - r| - E, 0) */
-                ax = _mm512_subs_epu16(_mm512_or_si512(_mm512_subs_epu16(cx, lo.sx), _mm512_subs_epu16(lo.sx, cx)), ev);
-                SS__DARTJIT_SCORE(ax, _mm512_subs_epu16(cy, lspy));
-                ax = _mm512_subs_epu16(_mm512_or_si512(_mm512_subs_epu16(cx, hi.sx), _mm512_subs_epu16(hi.sx, cx)), ev);
-                SS__DARTJIT_SCORE(ax, _mm512_subs_epu16(hsmy, cy));
-                ay = _mm512_subs_epu16(_mm512_or_si512(_mm512_subs_epu16(cy, mid.oy), _mm512_subs_epu16(mid.oy, cy)), ev);
-                SS__DARTJIT_SCORE(_mm512_subs_epu16(cx, mpx), ay);
-                ay = _mm512_subs_epu16(_mm512_or_si512(_mm512_subs_epu16(cy, mid.ry), _mm512_subs_epu16(mid.ry, cy)), ev);
-                SS__DARTJIT_SCORE(_mm512_subs_epu16(mrx, cx), ay);
-            }
-#undef SS__DARTJIT_SCORE
-            if (k == 0) {
-                bs = mm;
-                bhx = hx;
-                bhy = hy;
-                continue;
-            }
-            keep = _mm512_cmple_epu16_mask(mm, bs); /* the first largest stays */
-            bs = _mm512_max_epu16(bs, mm);
-            bi = _mm512_mask_blend_epi16(keep, _mm512_set1_epi16((short)k), bi);
-            bhx = _mm512_mask_blend_epi16(keep, hx, bhx);
-            bhy = _mm512_mask_blend_epi16(keep, hy, bhy);
-        }
-    }
+    ss__dartjit_scores_avx512(pl, 0u, phase, &lo, &mid, &hi, cbx, cby, wuv, wuy, &bs, &bi, &bhx, &bhy);
     ok = _mm512_cmpge_epu16_mask(bs, _mm512_set1_epi16((short)(uint16_t)d->floor_q)) & valid;
     okl = (uint32_t)_mm512_movepi16_mask(_mm512_permutexvar_epi16(zslot, _mm512_movm_epi16(ok)));
     fb = (uint32_t)_mm512_movepi16_mask(_mm512_permutexvar_epi16(zslot, _mm512_movm_epi16(valid & ~ok)));

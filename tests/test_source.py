@@ -11,7 +11,9 @@
 #   3. no test knobs in production signatures: ss__dartrow_run takes only what ss__dart_run takes,
 #      and the test-only macro that replaces them (STRATSAMP_TEST_DARTSTRAT) is documented in
 #      the manual's options;
-#   4. names: the dartstrat state's fields say what they hold; no function-like macro that reads a name its caller must have in scope: every lower-case
+#   4. names: the dartstrat state's fields say what they hold; no function-like macro that
+#      reads a name its caller must have in scope (a macro that defines a function has names of
+#      its own): every lower-case
 #      identifier in a macro's body is a parameter, a member (after . or ->), a library name
 #      (ss_..., ss__...), a type, a keyword or a compiler builtin, unless the macro is a helper
 #      of one function (#undef'd before the function ends);
@@ -131,6 +133,8 @@ for i, l in enumerate(lines):
     end = next((k for k in range(j + 1, len(lines)) if lines[k].startswith('}')), len(lines))
     if any(re.match(r'\s*#\s*undef\s+%s\b' % mm.group(1), lines[k]) for k in range(j + 1, end)):
         continue  # a helper of one function, #undef'd before that function ends
+    if re.match(r'\s*(?:[A-Za-z_]\w*\s+)+\**\s*[A-Za-z_]\w*(?:##\w+)*\s*\([^;{}]*\)\s*\{', body):
+        continue  # defines a function at file scope: its parameters and locals are its own
     for t in re.finditer(r'(?<![\w.>#])(?<!->)([a-z_][a-z0-9_]*)\b', body):
         w = t.group(1)
         if w in params or w in keywords or w.startswith(('ss_', '_', 'ss__')):

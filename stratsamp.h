@@ -1345,7 +1345,8 @@ typedef struct ss__perm {
     uint32_t l, w, p, add;
 } ss__perm;
 
-SS__INLINE void ss__perm_init(ss__perm *q, uint32_t l, uint32_t p)
+/* 2^bits(l - 1) - 1: the least all-ones mask that covers l - 1 (0 for l = 1) */
+SS__INLINE uint32_t ss__perm_mask(uint32_t l)
 {
     uint32_t w = l - 1u;
     w |= w >> 1;
@@ -1353,8 +1354,13 @@ SS__INLINE void ss__perm_init(ss__perm *q, uint32_t l, uint32_t p)
     w |= w >> 4;
     w |= w >> 8;
     w |= w >> 16;
+    return w;
+}
+
+SS__INLINE void ss__perm_init(ss__perm *q, uint32_t l, uint32_t p)
+{
     q->l = l;
-    q->w = w;
+    q->w = ss__perm_mask(l);
     q->p = p;
     q->add = p % l;
 }
@@ -1435,6 +1441,43 @@ SS__INLINE int ss__args_at(const void *out, uint32_t n, uint32_t i)
     if (n > SS__MAX_N || i >= n) return SS_ERR_TOO_LARGE;
     return SS_OK;
 }
+
+/* The checks of a batch in the caller's scratch (ss_pmj_u32_scratch and the like), in this
+   order: SS_OK or the error (need 0: no scratch size exists here, SS_ERR_NOMEM) */
+SS__INLINE int ss__args_scratch(const void *xy, uint32_t n, const void *scratch, size_t have,
+                                size_t need)
+{
+    int r = scratch ? ss__args_batch(xy, n) : SS_ERR_NULL;
+    if (r < 0) return r;
+    if (need == 0) return SS_ERR_NOMEM;
+    return have < need ? SS_ERR_ARG : SS_OK;
+}
+
+/* ss__at_<fn> of a kind whose point i comes from a state of (seed, n), ss__<fn>, made by
+   ss__<fn>_init and read by ss__<fn>_point */
+#define SS__AT_FROM_STATE(fn)                                                                      \
+    static int ss__at_##fn(uint32_t ss__seed, uint32_t ss__n, uint32_t ss__i, uint32_t ss__out[2]) \
+    {                                                                                              \
+        ss__##fn ss__g;                                                                            \
+        ss__##fn##_init(&ss__g, ss__seed, ss__n);                                                  \
+        ss__##fn##_point(&ss__g, ss__i, ss__out);                                                  \
+        return SS_OK;                                                                              \
+    }
+
+/* The public batch and random-access functions of a kind whose work is its dispatch's
+   generator (ss__gen_<fn>, ss__at_<fn>): the arguments checked first */
+#define SS__PUBLIC_U32(fn)                                                                         \
+    SSDEF int ss_##fn##_u32(uint32_t ss__seed, uint32_t ss__n, uint32_t *ss__xy)                  \
+    {                                                                                              \
+        int ss__e = ss__args_batch(ss__xy, ss__n);                                                 \
+        return ss__e != SS_OK ? ss__e : ss__gen_##fn(ss__seed, ss__n, ss__xy);                      \
+    }
+#define SS__PUBLIC_AT(fn)                                                                          \
+    SSDEF int ss_##fn##_at(uint32_t ss__seed, uint32_t ss__n, uint32_t ss__i, uint32_t ss__out[2])   \
+    {                                                                                              \
+        int ss__e = ss__args_at(ss__out, ss__n, ss__i);                                            \
+        return ss__e != SS_OK ? ss__e : ss__at_##fn(ss__seed, ss__n, ss__i, ss__out);               \
+    }
 
 /* Arguments of a grid sampler: SS_OK or the error. The batch also needs 2 nx ny words to be
    addressable (on a 32-bit machine, less than SS__MAX_N points); random access does not. */
@@ -2982,19 +3025,13 @@ SSDEF size_t ss_sampler_buffer_size(ss_kind kind, uint32_t spp, unsigned flags, 
 static void ss__smp_setup(ss_sampler *s, ss_kind kind, uint32_t spp, uint32_t seed,
                           unsigned flags)
 {
-    uint32_t w = spp - 1u;
     s->kind_ = (uint32_t)kind;
     s->spp_ = spp;
     s->seed_ = seed;
     s->flags_ = (uint32_t)flags;
     s->m_ = ss__log2_ceil(spp);
     s->hseed_ = ss__hash(seed ^ 0x6a09e667u);
-    w |= w >> 1;
-    w |= w >> 2;
-    w |= w >> 4;
-    w |= w >> 8;
-    w |= w >> 16;
-    s->pw_ = w;
+    s->pw_ = ss__perm_mask(spp);
     s->how_ = (flags & SS_SAMPLER_BLUE_NOISE) ? SS__SMP_BN
               : ss__at_table[kind]            ? SS__SMP_AT
                                               : SS__SMP_BATCH;
@@ -3267,30 +3304,24 @@ SSDEF void ss_hemisphere_cosine(const float u[2], float dir[3])
 }
 
 /* z uniform (Archimedes: equal heights, equal areas), phi = 2 pi u1 */
-SSDEF void ss_hemisphere_uniform(const float u[2], float dir[3])
+/* the unit direction of height z and azimuth 2 pi t */
+static void ss__dir_zt(float z, float t, float dir[3])
 {
-    float z, r2, r, c, s;
-    if (!u || !dir) return;
-    z = u[0];
-    r2 = 1.0f - z * z;
-    r = ss__sqrtf(r2 > 0.0f ? r2 : 0.0f);
-    ss__cos_sin_turn(u[1], &c, &s);
+    float r2 = 1.0f - z * z, r = ss__sqrtf(r2 > 0.0f ? r2 : 0.0f), c, s;
+    ss__cos_sin_turn(t, &c, &s);
     dir[0] = r * c;
     dir[1] = r * s;
     dir[2] = z;
 }
 
+SSDEF void ss_hemisphere_uniform(const float u[2], float dir[3])
+{
+    if (u && dir) ss__dir_zt(u[0], u[1], dir);
+}
+
 SSDEF void ss_sphere_uniform(const float u[2], float dir[3])
 {
-    float z, r2, r, c, s;
-    if (!u || !dir) return;
-    z = 1.0f - 2.0f * u[0];
-    r2 = 1.0f - z * z;
-    r = ss__sqrtf(r2 > 0.0f ? r2 : 0.0f);
-    ss__cos_sin_turn(u[1], &c, &s);
-    dir[0] = r * c;
-    dir[1] = r * s;
-    dir[2] = z;
+    if (u && dir) ss__dir_zt(1.0f - 2.0f * u[0], u[1], dir);
 }
 
 /* Heitz 2019: the half of the square above the diagonal is sheared onto the triangle by
@@ -3319,7 +3350,6 @@ SSDEF float ss_hemisphere_cosine_pdf(float cos_theta)
 }
 SSDEF float ss_hemisphere_uniform_pdf(void) { return 0.15915494309189534f; }
 SSDEF float ss_sphere_uniform_pdf(void) { return 0.079577471545947668f; }
-
 
 /* >>random ------------------------------------------------------------------------------------
    Independent random
@@ -3410,12 +3440,7 @@ static int ss__genf_random(uint32_t seed, uint32_t n, void *xy)
     return (int)n;
 }
 
-SSDEF int ss_random_u32(uint32_t seed, uint32_t n, uint32_t *xy)
-{
-    int e = ss__args_batch(xy, n);
-    if (e != SS_OK) return e;
-    return ss__gen_random(seed, n, xy);
-}
+SS__PUBLIC_U32(random) /* ss_random_u32 */
 
 #ifndef STRATSAMP_NO_SAMPLER
 /* >>sampler-random ----------------------------------------------------------------------------
@@ -3460,8 +3485,6 @@ SS__SMP_BODY SS__AVX2 int ss__smp_kernel_random_avx2(const ss_sampler *s, const 
 }
 SS__SMP_AVX2_FILLS(random, SS__SMP_NC_LESS, s, g0, cs, (void)0)
 #endif
-
-
 
 SS__SMP_OPS(random, SS__SMP_NC_LESS, 0, ss__smp_consts_random, ss__smp_lanes_random, 0, 0, 0,
             0, ss__smp_consts_random_avx2, ss__smp_group_random_avx2, 0, ss__smp_ff_random)
@@ -3814,7 +3837,6 @@ SSDEF int ss_jittered_at(uint32_t seed, uint32_t nx, uint32_t ny, uint32_t i, ui
     return SS_OK;
 }
 
-
 /* ----- N-rooks ----- */
 
 typedef struct ss__nrooks {
@@ -3861,28 +3883,11 @@ static int ss__gen_nrooks(uint32_t seed, uint32_t n, void *xy)
     return (int)n;
 }
 
-static int ss__at_nrooks(uint32_t seed, uint32_t n, uint32_t i, uint32_t out[2])
-{
-    ss__nrooks g;
-    ss__nrooks_init(&g, seed, n);
-    ss__nrooks_point(&g, i, out);
-    return SS_OK;
-}
+SS__AT_FROM_STATE(nrooks) /* ss__at_nrooks */
 
-SSDEF int ss_nrooks_u32(uint32_t seed, uint32_t n, uint32_t *xy)
-{
-    int e = ss__args_batch(xy, n);
-    if (e != SS_OK) return e;
-    return ss__gen_nrooks(seed, n, xy);
-}
+SS__PUBLIC_U32(nrooks) /* ss_nrooks_u32 */
 
-SSDEF int ss_nrooks_at(uint32_t seed, uint32_t n, uint32_t i, uint32_t out[2])
-{
-    int e = ss__args_at(out, n, i);
-    if (e != SS_OK) return e;
-    return ss__at_nrooks(seed, n, i, out);
-}
-
+SS__PUBLIC_AT(nrooks) /* ss_nrooks_at */
 
 /* ----- multi-jittered ----- */
 
@@ -3939,7 +3944,6 @@ SSDEF int ss_mj_u32(uint32_t seed, uint32_t nx, uint32_t ny, uint32_t *xy)
     if ((e = ss__grid_check(nx, ny)) != SS_OK) return e;
     return ss__mj_fill(seed, nx, ny, xy);
 }
-
 
 /* ----- correlated multi-jittered ----- */
 
@@ -4022,28 +4026,11 @@ static int ss__gen_cmj(uint32_t seed, uint32_t n, void *xy)
     return (int)n;
 }
 
-static int ss__at_cmj(uint32_t seed, uint32_t n, uint32_t i, uint32_t out[2])
-{
-    ss__cmj g;
-    ss__cmj_init(&g, seed, n);
-    ss__cmj_point(&g, i, out);
-    return SS_OK;
-}
+SS__AT_FROM_STATE(cmj) /* ss__at_cmj */
 
-SSDEF int ss_cmj_u32(uint32_t seed, uint32_t n, uint32_t *xy)
-{
-    int e = ss__args_batch(xy, n);
-    if (e != SS_OK) return e;
-    return ss__gen_cmj(seed, n, xy);
-}
+SS__PUBLIC_U32(cmj) /* ss_cmj_u32 */
 
-SSDEF int ss_cmj_at(uint32_t seed, uint32_t n, uint32_t i, uint32_t out[2])
-{
-    int e = ss__args_at(out, n, i);
-    if (e != SS_OK) return e;
-    return ss__at_cmj(seed, n, i, out);
-}
-
+SS__PUBLIC_AT(cmj) /* ss_cmj_at */
 
 #ifndef STRATSAMP_NO_SAMPLER
 /* >>sampler-stratified ------------------------------------------------------------------------
@@ -4154,7 +4141,6 @@ static void ss__smp_setup_jittered(ss_sampler *s)
     if (s->spp_ < 2u) s->ff_ = 0; /* one cell: the portable kernel */
 }
 
-
 SS__SMP_OPS(jittered, SS__SMP_NC_LESS, ss__smp_setup_jittered, ss__smp_consts_jittered,
             ss__smp_lanes_jittered, 0, 0, 0, 1, ss__smp_consts_jittered_avx2,
             ss__smp_group_jittered_avx2, 0, ss__smp_ff_jittered)
@@ -4197,7 +4183,6 @@ static void ss__smp_lanes_nrooks(const ss_sampler *s, const uint32_t *c, const u
         o[2u * l + 1u] = ss__fcell_point(&f, ss__permute(&py, j[l]), ss__rand(c[8u * SS__SMP_G + l], j[l]));
     }
 }
-
 
 SS__SMP_OPS(nrooks, SS__SMP_NC_LESS, ss__smp_setup_nrooks, ss__smp_consts_nrooks,
             ss__smp_lanes_nrooks, 0, 0, 0, 0, 0, 0, 0, 0)
@@ -4536,12 +4521,7 @@ static int ss__gen_halton(uint32_t seed, uint32_t n, void *xy)
     return (int)n;
 }
 
-SSDEF int ss_halton_u32(uint32_t seed, uint32_t n, uint32_t *xy)
-{
-    int r = ss__args_batch(xy, n);
-    return r < 0 ? r : ss__gen_halton(seed, n, xy);
-}
-
+SS__PUBLIC_U32(halton) /* ss_halton_u32 */
 
 /* ---- Hammersley ------------------------------------------------------------------------ */
 
@@ -4701,11 +4681,7 @@ static int ss__gen_hammersley(uint32_t seed, uint32_t n, void *xy)
     return ss__gen_hammersley_any(seed, n, xy, 1);
 }
 
-SSDEF int ss_hammersley_u32(uint32_t seed, uint32_t n, uint32_t *xy)
-{
-    int r = ss__args_batch(xy, n);
-    return r < 0 ? r : ss__gen_hammersley(seed, n, xy);
-}
+SS__PUBLIC_U32(hammersley) /* ss_hammersley_u32 */
 
 /* ---- Sobol ---------------------------------------------------------------------------- */
 
@@ -4733,7 +4709,6 @@ SSDEF int ss_sobol_shuffled_at(uint32_t seed, uint32_t i, uint32_t out[2])
     if (!out) return SS_ERR_NULL;
     return ss_sobol_at(seed, ss__owen(i, ss__key(seed, 2)), out);
 }
-
 
 /* Block of Sobol points i0 .. i0 + SS__QMC_BLOCK - 1 (h0, h1, h2 the pre-hashed scramble seeds
    of x, y and the index shuffle) into b[0 .. 2 SS__QMC_BLOCK - 1]. */
@@ -4823,19 +4798,9 @@ static int ss__at_sobol(uint32_t seed, uint32_t n, uint32_t i, uint32_t out[2])
     return ss_sobol_at(seed, i, out);
 }
 
-SSDEF int ss_sobol_u32(uint32_t seed, uint32_t n, uint32_t *xy)
-{
-    int r = ss__args_batch(xy, n);
-    return r < 0 ? r : ss__gen_sobol(seed, n, xy);
-}
+SS__PUBLIC_U32(sobol) /* ss_sobol_u32 */
 
-SSDEF int ss_sobol_shuffled_u32(uint32_t seed, uint32_t n, uint32_t *xy)
-{
-    int r = ss__args_batch(xy, n);
-    return r < 0 ? r : ss__gen_sobol_shuffled(seed, n, xy);
-}
-
-
+SS__PUBLIC_U32(sobol_shuffled) /* ss_sobol_shuffled_u32 */
 
 #ifndef STRATSAMP_NO_SAMPLER
 /* >>sampler-qmc -------------------------------------------------------------------------------
@@ -4861,7 +4826,6 @@ static void ss__smp_lanes_halton(const ss_sampler *s, const uint32_t *c, const u
         ss__halton_point(c[3u * SS__SMP_G + l], c[4u * SS__SMP_G + l], c[5u * SS__SMP_G + l],
                          c[6u * SS__SMP_G + l], j[l], o + 2u * l);
 }
-
 
 SS__SMP_OPS(halton, SS__SMP_NC_LESS, 0, ss__smp_consts_halton, ss__smp_lanes_halton, 0, 0, 0,
             0, 0, 0, 0, 0)
@@ -4892,7 +4856,6 @@ static void ss__smp_lanes_hammersley(const ss_sampler *s, const uint32_t *c, con
         o[2u * l + 1u] = ss__reverse(ss__owen_rev(j[l], c[4u * SS__SMP_G + l]));
     }
 }
-
 
 SS__SMP_OPS(hammersley, SS__SMP_NC_LESS, ss__smp_setup_hammersley, ss__smp_consts_hammersley,
             ss__smp_lanes_hammersley, 0, 0, 0, 0, 0, 0, 0, 0)
@@ -4946,7 +4909,6 @@ SS__AVX2 static void ss__smp_bn_sobol_avx2(const ss_sampler *s, const uint32_t *
                    ss__v_rev(ss__v_owen_rev(ss__v_sobol_d1r(g), hy, ss__v_owen_mul(hy))));
 }
 #endif
-
 
 SS__SMP_OPS(sobol, SS__SMP_NC_LESS, 0, ss__smp_consts_owen2, ss__smp_lanes_sobol,
             ss__smp_bn_sobol, 0, 0, 0, ss__smp_consts_owen2_avx2, ss__smp_group_sobol_avx2,
@@ -5076,6 +5038,27 @@ SS__SMP_OPS(sobol, SS__SMP_NC_LESS, 0, ss__smp_consts_owen2, ss__smp_lanes_sobol
    M. Pharr, "Efficient generation of points that satisfy two-dimensional elementary
    intervals", Journal of Computer Graphics Techniques 8(1), 2019.
    ------------------------------------------------------------------------------------------- */
+
+/* (PMJ, PMJ02BN) A batch that runs in `bytes` of scratch from STRATSAMP_MALLOC (0: none exists
+   here), and in the caller's scratch of `have` bytes (the checks of ss__args_scratch first) */
+static int ss__gen_scratch(size_t bytes, void (*run)(uint32_t, uint32_t, void *, void *),
+                           uint32_t seed, uint32_t n, void *xy)
+{
+    void *scratch = bytes ? ss__alloc(bytes) : NULL;
+    if (!scratch) return SS_ERR_NOMEM;
+    run(seed, n, xy, scratch);
+    ss__free(scratch);
+    return (int)n;
+}
+
+static int ss__run_scratch(void (*run)(uint32_t, uint32_t, void *, void *), uint32_t seed,
+                           uint32_t n, void *xy, void *scratch, size_t have, size_t need)
+{
+    int r = ss__args_scratch(xy, n, scratch, have, need);
+    if (r < 0) return r;
+    run(seed, n, xy, scratch);
+    return (int)n;
+}
 
 /* ---- PJ ---------------------------------------------------------------------------------- */
 
@@ -5261,12 +5244,7 @@ static int ss__genf_pj(uint32_t seed, uint32_t n, void *xy)
     return (int)n;
 }
 
-SSDEF int ss_pj_u32(uint32_t seed, uint32_t n, uint32_t *xy)
-{
-    int r = ss__args_batch(xy, n);
-    return r < 0 ? r : ss__gen_pj(seed, n, xy);
-}
-
+SS__PUBLIC_U32(pj) /* ss_pj_u32 */
 
 /* ---- PMJ --------------------------------------------------------------------------------- */
 
@@ -5388,30 +5366,16 @@ static void ss__pmj_run(uint32_t seed, uint32_t n, void *xy, void *scratch)
 
 static int ss__gen_pmj(uint32_t seed, uint32_t n, void *xy)
 {
-    size_t bytes = ss_pmj_scratch_size(n);
-    void *scratch = ss__alloc(bytes);
-    if (!scratch) return SS_ERR_NOMEM;
-    ss__pmj_run(seed, n, xy, scratch);
-    ss__free(scratch);
-    return (int)n;
+    return ss__gen_scratch(ss_pmj_scratch_size(n), ss__pmj_run, seed, n, xy);
 }
 
-SSDEF int ss_pmj_u32(uint32_t seed, uint32_t n, uint32_t *xy)
-{
-    int r = ss__args_batch(xy, n);
-    return r < 0 ? r : ss__gen_pmj(seed, n, xy);
-}
+SS__PUBLIC_U32(pmj) /* ss_pmj_u32 */
 
 SSDEF int ss_pmj_u32_scratch(uint32_t seed, uint32_t n, uint32_t *xy, void *scratch,
                              size_t scratch_bytes)
 {
-    int r = scratch ? ss__args_batch(xy, n) : SS_ERR_NULL;
-    if (r < 0) return r;
-    if (scratch_bytes < ss_pmj_scratch_size(n)) return SS_ERR_ARG;
-    ss__pmj_run(seed, n, xy, scratch);
-    return (int)n;
+    return ss__run_scratch(ss__pmj_run, seed, n, xy, scratch, scratch_bytes, ss_pmj_scratch_size(n));
 }
-
 
 /* ---- PMJ02 ------------------------------------------------------------------------------- */
 
@@ -5511,11 +5475,7 @@ static int ss__gen_pmj02(uint32_t seed, uint32_t n, void *xy)
     return (int)n;
 }
 
-SSDEF int ss_pmj02_u32(uint32_t seed, uint32_t n, uint32_t *xy)
-{
-    int r = ss__args_batch(xy, n);
-    return r < 0 ? r : ss__gen_pmj02(seed, n, xy);
-}
+SS__PUBLIC_U32(pmj02) /* ss_pmj02_u32 */
 
 /* PMJ02's generator matrices in the digital form: column c of C_x is the polynomial
    t^ceil(c/2) (1 + t)^floor(c/2) over GF(2) (the unsigned Stirling numbers of the first kind
@@ -5545,7 +5505,6 @@ SS__INLINE uint32_t ss__pmj02_digital(uint32_t g, uint32_t a)
 }
 
 /* ---- PMJ02BN ------------------------------------------------------------------------------ */
-
 
 /* PMJ02BN proper: */
 
@@ -5865,33 +5824,26 @@ static void ss__pmj02bn_run(uint32_t seed, uint32_t n, void *xy, void *scratch, 
     }
 }
 
-static int ss__gen_pmj02bn(uint32_t seed, uint32_t n, void *xy)
+/* the tree with the AVX2 loops where they may run */
+static void ss__pmj02bn_run_here(uint32_t seed, uint32_t n, void *xy, void *scratch)
 {
-    size_t bytes = ss_pmj02bn_scratch_size(n);
-    void *scratch = bytes ? ss__alloc(bytes) : NULL;
-    if (!scratch) return SS_ERR_NOMEM;
     ss__pmj02bn_run(seed, n, xy, scratch, ss__avx2());
-    ss__free(scratch);
-    return (int)n;
 }
 
-SSDEF int ss_pmj02bn_u32(uint32_t seed, uint32_t n, uint32_t *xy)
+static int ss__gen_pmj02bn(uint32_t seed, uint32_t n, void *xy)
 {
-    int r = ss__args_batch(xy, n);
-    return r < 0 ? r : ss__gen_pmj02bn(seed, n, xy);
+    return ss__gen_scratch(ss_pmj02bn_scratch_size(n), ss__pmj02bn_run_here, seed, n, xy);
 }
+
+SS__PUBLIC_U32(pmj02bn) /* ss_pmj02bn_u32 */
 
 SSDEF int ss_pmj02bn_u32_scratch(uint32_t seed, uint32_t n, uint32_t *xy, void *scratch,
                                  size_t scratch_bytes)
 {
-    int r = scratch ? ss__args_batch(xy, n) : SS_ERR_NULL;
-    if (r < 0) return r;
-    if (ss_pmj02bn_scratch_size(n) == 0) return SS_ERR_NOMEM; /* 16-bit size_t */
-    if (scratch_bytes < ss_pmj02bn_scratch_size(n)) return SS_ERR_ARG;
-    ss__pmj02bn_run(seed, n, xy, scratch, ss__avx2());
-    return (int)n;
+    /* (a size of 0: where size_t has 16 bits, SS_ERR_NOMEM) */
+    return ss__run_scratch(ss__pmj02bn_run_here, seed, n, xy, scratch, scratch_bytes,
+                           ss_pmj02bn_scratch_size(n));
 }
-
 
 #ifndef STRATSAMP_NO_SAMPLER
 /* >>sampler-progressive -----------------------------------------------------------------------
@@ -6115,8 +6067,6 @@ static void ss__smp_revisit_pj(ss_sampler *s, uint32_t *c, uint32_t g0)
         ss__smp_pj_flips(c);
 }
 
-
-
 SS__SMP_OPS(pj, SS__SMP_PJ_ROWS, 0, ss__smp_consts_pj, ss__smp_lanes_pj, 0, ss__smp_revisit_pj,
             0, 0, ss__smp_consts_pj_avx2, ss__smp_group_pj_avx2, 0, ss__smp_ff_pj)
 
@@ -6190,8 +6140,6 @@ SS__AVX2 static void ss__smp_bn_pmj02_avx2(const ss_sampler *s, const uint32_t *
                    ss__v_rev(ss__v_owen_rev(ay, hy, ss__v_owen_mul(hy))));
 }
 #endif
-
-
 
 SS__SMP_OPS(pmj02, SS__SMP_NC_LESS, 0, ss__smp_consts_owen2, ss__smp_lanes_pmj02,
             ss__smp_bn_pmj02, 0, 0, 0, ss__smp_consts_owen2_avx2, ss__smp_group_pmj02_avx2,
@@ -6503,7 +6451,6 @@ SSDEF double ss_rho(double min_distance, uint32_t n)
     return min_distance * ss__sqrt(0.8660254037844386 * (double)n);
 }
 #endif
-
 
 #ifndef STRATSAMP_NO_BLUENOISE
 /* >>bluenoise ---------------------------------------------------------------------------------
@@ -7308,7 +7255,6 @@ static const SS__ROM uint32_t ss__pdisk_sin[257] = {
     1072448455u, 1072751542u, 1073014240u, 1073236540u, 1073418433u, 1073559913u, 1073660973u,
     1073721611u, 1073741824u};
 
-
 /* The candidate offset at angle a (units of 2 pi / 1024) and length rr: round(rr cos),
    round(rr sin), from the table (exact integers: the same on every platform). */
 SS__INLINE int64_t ss__pdisk_polar(uint32_t a, uint32_t rr)
@@ -7470,7 +7416,6 @@ static int ss__gen_bridson(uint32_t seed, uint32_t n, void *xy)
     return ss__pdisk_gen_target(1, seed, n, xy);
 }
 
-
 SSDEF double ss_poisson_radius(uint32_t n)
 {
     return (double)ss__pdisk_target_radius(n, SS__PDISK_POI_A, SS__PDISK_POI_B, SS__PDISK_POI_S) *
@@ -7612,34 +7557,28 @@ SS__INLINE uint32_t ss__dart_pri(const uint32_t *pr, size_t pmask, size_t pend_f
     return u < pend_fill ? pr[u & pmask] : ss__dart_prio(prio_key, u);
 }
 
+/* v sifted down a max-heap a[0 .. hn-1] from position c */
+SS__INLINE void ss__dart_sift(uint32_t *a, uint32_t hn, uint32_t c, uint32_t v)
+{
+    while (2u * c + 1u < hn) {
+        uint32_t ch = 2u * c + 1u;
+        if (ch + 1u < hn && a[ch + 1u] > a[ch]) ++ch;
+        if (a[ch] <= v) break;
+        a[c] = a[ch];
+        c = ch;
+    }
+    a[c] = v;
+}
+
 static uint32_t ss__dart_heapsort(uint32_t *a, uint32_t na, uint32_t k)
 {
     /* the k-th smallest (1-based) of a[0 .. na-1], by heap sort (O(na log na)) */
-    uint32_t hn = na, i, c, v;
-    for (i = na / 2u; i-- > 0;) {
-        v = a[i];
-        c = i;
-        while (2u * c + 1u < hn) {
-            uint32_t ch = 2u * c + 1u;
-            if (ch + 1u < hn && a[ch + 1u] > a[ch]) ++ch;
-            if (a[ch] <= v) break;
-            a[c] = a[ch];
-            c = ch;
-        }
-        a[c] = v;
-    }
+    uint32_t hn = na, i, v;
+    for (i = na / 2u; i-- > 0;) ss__dart_sift(a, hn, i, a[i]);
     while (hn > 1u) {
         v = a[--hn];
         a[hn] = a[0];
-        c = 0;
-        while (2u * c + 1u < hn) {
-            uint32_t ch = 2u * c + 1u;
-            if (ch + 1u < hn && a[ch + 1u] > a[ch]) ++ch;
-            if (a[ch] <= v) break;
-            a[c] = a[ch];
-            c = ch;
-        }
-        a[c] = v;
+        ss__dart_sift(a, hn, 0u, v);
     }
     return a[k - 1u];
 }
@@ -7887,24 +7826,9 @@ static int ss__dart_run(uint32_t seed, uint32_t n, uint32_t e2, uint32_t jit, ui
        unresolved lower-priority neighbours first, on an explicit stack (the chain of
        decreasing priorities is short). A chosen site flags all its neighbours. */
     {
-        ss__dart_ctx cx;
-        cx.state = state;
-        cx.pr = pr;
-        cx.stack = stack;
-        cx.acc_list = acc_list;
-        cx.hist = hist;
-        cx.off = off;
-        cx.pbuf = pbuf;
-        cx.pmask = pmask;
-        cx.pend_fill = pend_fill;
-        cx.nsite = nsite;
-        cx.scap = scap;
-        cx.acap = acap;
-        cx.nacc = 0;
-        cx.wpad = wpad;
-        cx.lat = lat;
-        cx.prio_key = prio_key;
-        cx.hist_shift = 32u - hb;
+        /* in the fields' order */
+        ss__dart_ctx cx = {state, pr, stack, acc_list, hist, off, pbuf, pmask, pend_fill, nsite,
+                           scap, acap, 0u, wpad, lat, prio_key, 32u - hb};
         if (nfut == 4u && noff == 8u)
             res = ss__dart_resolve(&cx, 4u, 8u);
         else if (nfut == 2u && noff == 4u)
@@ -8043,7 +7967,6 @@ SS__INLINE uint64_t ss__dartrow_pack8(const unsigned char *c)
                  (uint64_t)c[6] << 48 | (uint64_t)c[7] << 56;
     return (v * (((uint64_t)0x01020408u << 32) | 0x10204080u)) >> 56;
 }
-
 
 #if SS__X86_AVX2
 /* The masks of ss__dartrow_masks, 8 sites at a time (the same bits: integer operations). */
@@ -8509,7 +8432,6 @@ static int ss__gen_dartstrat(uint32_t seed, uint32_t n, void *xy)
     return ss__dart_generate(seed, n, &p, xy, NULL);
 }
 
-
 /* ---- dart-throw jittered (dartstrat-jittered) ---------------------------------------------- */
 
 /* SS__DARTJIT_L pools of SS__DARTJIT_K candidates each: the cells of one phase of a row take them in
@@ -8790,6 +8712,129 @@ static void ss__dartjit_place(ss__dartjit *d, uint32_t x, uint32_t y, unsigned p
         }                                                                                          \
     }
 
+/* The lane ops of SS__DARTJIT_SCORES and SS__DARTJIT_ROWS that are the same in both widths:
+   their intrinsics' prefix PFX (_mm256, _mm512) and the vector's bits */
+#define SS__DARTJIT_OPS(W, V, PFX, BITS, HOT)                                                       \
+    HOT V ss__dartjit_w_##W(uint32_t ss__v) { return PFX##_set1_epi16((short)(uint16_t)ss__v); }    \
+    HOT V ss__dartjit_adds_##W(V ss__a, V ss__b) { return PFX##_adds_epu16(ss__a, ss__b); }         \
+    HOT V ss__dartjit_subs_##W(V ss__a, V ss__b) { return PFX##_subs_epu16(ss__a, ss__b); }         \
+    HOT V ss__dartjit_add16_##W(V ss__a, V ss__b) { return PFX##_add_epi16(ss__a, ss__b); }         \
+    HOT V ss__dartjit_mulhi16_##W(V ss__a, V ss__b) { return PFX##_mulhi_epu16(ss__a, ss__b); }     \
+    /* |a - b| (unsigned words) */                                                                 \
+    HOT V ss__dartjit_absd_##W(V ss__a, V ss__b)                                                   \
+    {                                                                                              \
+        return PFX##_or_si##BITS(PFX##_subs_epu16(ss__a, ss__b), PFX##_subs_epu16(ss__b, ss__a));   \
+    }                                                                                              \
+    /* min(m, ax^2 + ay^2), the squares' high words, saturating */                                 \
+    HOT V ss__dartjit_near_##W(V ss__m, V ss__ax, V ss__ay)                                        \
+    {                                                                                              \
+        return PFX##_min_epu16(ss__m, PFX##_adds_epu16(PFX##_mulhi_epu16(ss__ax, ss__ax),         \
+                                                        PFX##_mulhi_epu16(ss__ay, ss__ay)));       \
+    }                                                                                              \
+    HOT V ss__dartjit_unpacklo64_##W(V ss__a, V ss__b) { return PFX##_unpacklo_epi64(ss__a, ss__b); } \
+    HOT V ss__dartjit_unpackhi64_##W(V ss__a, V ss__b) { return PFX##_unpackhi_epi64(ss__a, ss__b); } \
+    HOT V ss__dartjit_srl32_##W(V ss__a, __m128i ss__sh) { return PFX##_srl_epi32(ss__a, ss__sh); } \
+    HOT V ss__dartjit_add32_##W(V ss__a, V ss__b) { return PFX##_add_epi32(ss__a, ss__b); }         \
+    HOT V ss__dartjit_packus32_##W(V ss__a, V ss__b) { return PFX##_packus_epi32(ss__a, ss__b); }   \
+    HOT V ss__dartjit_lo16_##W(V ss__a) { return PFX##_and_si##BITS(ss__a, PFX##_set1_epi32(0xffff)); } \
+    HOT V ss__dartjit_hi16_##W(V ss__a) { return PFX##_srli_epi32(ss__a, 16); }                     \
+    HOT V ss__dartjit_zero_##W(void) { return PFX##_setzero_si##BITS(); }
+
+/* The rows of neighbours a block reads (see ss__dartjit_strip_<w>) and its loads' bases:
+   (base x, base y) of lanes 4i, 4i + 2 | 4i + 1, 4i + 3 in b[i] (AVX2; AVX-512 its own) */
+#define SS__DARTJIT_TYPES(W, V)                                                                     \
+    typedef struct ss__dartjit_rowpts_##W {                                                         \
+        V ox, oy, rx, ry, sx, sy;                                                                  \
+    } ss__dartjit_rowpts_##W;                                                                      \
+    typedef struct ss__dartjit_bases_##W {                                                          \
+        V b0, b1, b2, b3;                                                                          \
+    } ss__dartjit_bases_##W;
+
+/* The neighbours' rows of a block (ss__dartjit_rowpts_<w>, one body for both widths, over the
+   lane ops of each: loadpts, the 64-bit unpacks, srl, add, packus, and, hi16, zero and right,
+   P points a vector). quad_<w>: loads i and their O (q) and S (r) points in units (AVX2: columns
+   x0 - 1 + 8i .. x0 + 6 + 8i, O 4i, S 4i, O 4i+1, S 4i+1 | O 4i+2, ...; AVX-512: loads 2i,
+   2i + 1, O 4m + t, S 4m + t in the 128-bit lane t of load m). strip_<w>: the rows' O, R, S
+   (see ss__dartjit_rowpts_avx2): the points from cell c0 (column x0 - 1), only the first lim
+   columns read when lim <= 8 P; bxl, basey the bases of the block's last lane, ridx R's
+   sources (AVX-512). */
+#define SS__DARTJIT_ROWS(W, V, P, HOT)                                                             \
+    HOT void ss__dartjit_quad_##W(const unsigned char *v, uint32_t i, uint32_t lim, __m128i sh, V bq, \
+                                  int ws, V *q, V *r)                                              \
+    {                                                                                              \
+        V a = ss__dartjit_loadpts_##W(v + 16u * P * i, 2u * P * i, lim);                           \
+        V b = ss__dartjit_loadpts_##W(v + 16u * P * i + 8u * P, 2u * P * i + P, lim);              \
+        *q = ss__dartjit_add32_##W(ss__dartjit_srl32_##W(ss__dartjit_unpacklo64_##W(a, b), sh), bq); \
+        *r = ws ? ss__dartjit_add32_##W(ss__dartjit_srl32_##W(ss__dartjit_unpackhi64_##W(a, b), sh), bq) \
+                : *q;                                                                              \
+    }                                                                                              \
+    HOT void ss__dartjit_strip_##W(const ss__dartjit *d, size_t c0, const ss__dartjit_bases_##W *bq, V dl, \
+                                   V ridx, uint32_t bxl, uint32_t basey, int wo, int ws, uint32_t lim, \
+                                   ss__dartjit_rowpts_##W *o)                                      \
+    {                                                                                              \
+        const __m128i sh = _mm_cvtsi32_si128((int)d->s);                                           \
+        const unsigned char *v = (const unsigned char *)d->xy + 8u * c0;                           \
+        V q0, q1, q2, q3, r0, r1, r2, r3;                                                          \
+        uint32_t ex = 0, ey = 0;                                                                   \
+        if (lim > 8u * P) { /* the next block's first O, for the last lane's R */                  \
+            ex = ((ss__ld(d->xy, 2u * (c0 + 8u * P)) >> d->s) + bxl) & 0xffffu;                    \
+            ey = ((ss__ld(d->xy, 2u * (c0 + 8u * P) + 1u) >> d->s) + basey) & 0xffffu;             \
+        }                                                                                          \
+        /* written out (no loop), so that no compiler keeps q and r in memory */                   \
+        ss__dartjit_quad_##W(v, 0u, lim, sh, bq->b0, ws, &q0, &r0);                                \
+        ss__dartjit_quad_##W(v, 1u, lim, sh, bq->b1, ws, &q1, &r1);                                \
+        ss__dartjit_quad_##W(v, 2u, lim, sh, bq->b2, ws, &q2, &r2);                                \
+        ss__dartjit_quad_##W(v, 3u, lim, sh, bq->b3, ws, &q3, &r3);                                \
+        o->ox = o->oy = o->rx = o->ry = o->sx = o->sy = ss__dartjit_zero_##W();                    \
+        if (wo) { /* (x | y << 16) words of the O points, then the axes apart, then R */           \
+            V p0 = ss__dartjit_packus32_##W(q0, q1), p1 = ss__dartjit_packus32_##W(q2, q3);        \
+            o->ox = ss__dartjit_packus32_##W(ss__dartjit_lo16_##W(p0), ss__dartjit_lo16_##W(p1));   \
+            o->oy = ss__dartjit_packus32_##W(ss__dartjit_hi16_##W(p0), ss__dartjit_hi16_##W(p1));   \
+            ss__dartjit_right_##W(o, ex, ey, dl, ridx);                                            \
+        }                                                                                          \
+        if (ws) {                                                                                  \
+            V p0 = ss__dartjit_packus32_##W(r0, r1), p1 = ss__dartjit_packus32_##W(r2, r3);        \
+            o->sx = ss__dartjit_packus32_##W(ss__dartjit_lo16_##W(p0), ss__dartjit_lo16_##W(p1));   \
+            o->sy = ss__dartjit_packus32_##W(ss__dartjit_hi16_##W(p0), ss__dartjit_hi16_##W(p1));   \
+        }                                                                                          \
+    }                                                                                              \
+    /* the neighbours of the block at cell c: rows y - 1, y, y + 1 as the phase needs them */     \
+    HOT void ss__dartjit_rows_##W(const ss__dartjit *d, size_t c, unsigned phase,                  \
+                                  const ss__dartjit_bases_##W *bq, V dl, V ridx, uint32_t bxl,     \
+                                  uint32_t basey, uint32_t lim, ss__dartjit_rowpts_##W *lo,        \
+                                  ss__dartjit_rowpts_##W *mid, ss__dartjit_rowpts_##W *hi)         \
+    {                                                                                              \
+        ss__dartjit_strip_##W(d, c - d->nx - 1u, bq, dl, ridx, bxl, basey, phase != 2u, phase != 1u, lim, lo); \
+        ss__dartjit_strip_##W(d, c + d->nx - 1u, bq, dl, ridx, bxl, basey, phase != 2u, phase != 1u, lim, hi); \
+        *mid = *lo;                                                                                \
+        if (phase != 1u) ss__dartjit_strip_##W(d, c - 1u, bq, dl, ridx, bxl, basey, 1, 0, lim, mid); \
+    }
+
+/* The block's kernel for each phase 1..3 (the phase a constant in each, its own frame), and the
+   choice among them */
+#define SS__DARTJIT_PHASE(W, ATTR, K)                                                              \
+    static ATTR SS__NOINLINE void ss__dartjit_block##K##_##W(ss__dartjit *ss__d, uint32_t ss__y,   \
+                                                            uint32_t ss__x0, uint32_t ss__cnt,     \
+                                                            ss__dartjit_step *ss__st,              \
+                                                            uint32_t ss__loy, uint64_t ss__wy)     \
+    {                                                                                              \
+        ss__dartjit_block_##W##_in(ss__d, ss__y, K##u, ss__x0, ss__cnt, ss__st, ss__loy, ss__wy);   \
+    }
+#define SS__DARTJIT_PHASES(W, ATTR)                                                                \
+    SS__DARTJIT_PHASE(W, ATTR, 1)                                                                  \
+    SS__DARTJIT_PHASE(W, ATTR, 2)                                                                  \
+    SS__DARTJIT_PHASE(W, ATTR, 3)                                                                  \
+    static void ss__dartjit_block_##W(ss__dartjit *ss__d, uint32_t ss__y, unsigned ss__phase,      \
+                                      uint32_t ss__x0, uint32_t ss__cnt, ss__dartjit_step *ss__st,  \
+                                      uint32_t ss__loy, uint64_t ss__wy)                           \
+    {                                                                                              \
+        if (ss__phase == 1u)                                                                       \
+            ss__dartjit_block1_##W(ss__d, ss__y, ss__x0, ss__cnt, ss__st, ss__loy, ss__wy);         \
+        else if (ss__phase == 2u)                                                                  \
+            ss__dartjit_block2_##W(ss__d, ss__y, ss__x0, ss__cnt, ss__st, ss__loy, ss__wy);         \
+        else                                                                                       \
+            ss__dartjit_block3_##W(ss__d, ss__y, ss__x0, ss__cnt, ss__st, ss__loy, ss__wy);         \
+    }
 
 /* Draws ss__rand(key, i0 + st j) for j < 8, in the lanes (the core's vector hash). */
 SS__DARTJIT_AVX2_HOT __m256i ss__dartjit_draws_avx2(uint32_t key, uint32_t i0, __m256i st)
@@ -8811,74 +8856,31 @@ SS__DARTJIT_AVX2_HOT __m256i ss__dartjit_mulhi_avx2(__m256i a, __m256i b)
    next block's first O in lane 15, and moved into each lane's own units by dl. The points
    start at cell c0 (column x0 - 1); lim < 33 (a block at the row's end): only the first lim
    columns are read. */
-typedef struct ss__dartjit_rowpts_avx2 {
-    __m256i ox, oy, rx, ry, sx, sy;
-} ss__dartjit_rowpts_avx2;
+SS__DARTJIT_TYPES(avx2, __m256i)
+SS__DARTJIT_OPS(avx2, __m256i, _mm256, 256, SS__DARTJIT_AVX2_HOT)
 
-/* The bases of a block's loads: (base x, base y) of lanes 4i, 4i + 2 | 4i + 1, 4i + 3 in b[i]. */
-typedef struct ss__dartjit_bases_avx2 {
-    __m256i b0, b1, b2, b3;
-} ss__dartjit_bases_avx2;
-
-/* Loads i (columns x0 - 1 + 8i .. x0 + 6 + 8i: O 4i, S 4i, O 4i+1, S 4i+1 | O 4i+2, ...) and
-   their O (q) and S (r) points in units. */
-SS__DARTJIT_AVX2_HOT void ss__dartjit_quad_avx2(const unsigned char *v, uint32_t i, uint32_t lim, __m128i sh, __m256i bq,
-                                      int ws, __m256i *q, __m256i *r)
+/* the lanes' ops of SS__DARTJIT_ROWS of AVX2's own, 4 points a vector */
+SS__DARTJIT_AVX2_HOT __m256i ss__dartjit_loadpts_avx2(const unsigned char *v, uint32_t col0, uint32_t lim)
 {
-    __m256i a, b;
-    if (lim > 32u) {
-        a = _mm256_loadu_si256((const __m256i *)(const void *)(v + 64u * i));
-        b = _mm256_loadu_si256((const __m256i *)(const void *)(v + 64u * i + 32u));
-    } else {
-        const __m256i col = _mm256_setr_epi32(0, 0, 1, 1, 2, 2, 3, 3), l = _mm256_set1_epi32((int)lim);
-        a = _mm256_maskload_epi32((const int *)(const void *)(v + 64u * i),
-                                  _mm256_cmpgt_epi32(l, _mm256_add_epi32(col, _mm256_set1_epi32((int)(8u * i)))));
-        b = _mm256_maskload_epi32((const int *)(const void *)(v + 64u * i + 32u),
-                                  _mm256_cmpgt_epi32(l, _mm256_add_epi32(col, _mm256_set1_epi32((int)(8u * i + 4u)))));
-    }
-    *q = _mm256_add_epi32(_mm256_srl_epi32(_mm256_unpacklo_epi64(a, b), sh), bq);
-    *r = ws ? _mm256_add_epi32(_mm256_srl_epi32(_mm256_unpackhi_epi64(a, b), sh), bq) : *q;
+    const __m256i col = _mm256_setr_epi32(0, 0, 1, 1, 2, 2, 3, 3);
+    if (lim > 32u) return _mm256_loadu_si256((const __m256i *)(const void *)v);
+    return _mm256_maskload_epi32((const int *)(const void *)v,
+                                 _mm256_cmpgt_epi32(_mm256_set1_epi32((int)lim),
+                                                    _mm256_add_epi32(col, _mm256_set1_epi32((int)col0))));
 }
-
-SS__DARTJIT_AVX2_HOT void ss__dartjit_strip_avx2(const ss__dartjit *d, size_t c0, const ss__dartjit_bases_avx2 *bq, __m256i dl,
-                                       uint32_t bx15, uint32_t basey, int wo, int ws, uint32_t lim,
-                                       ss__dartjit_rowpts_avx2 *o)
+/* R: slot p < 8 (lane 2p) is O of slot p + 8, slot p >= 8 (lane 2p - 15) O of slot p - 7, the
+   last the next block's first (ex, ey); in each lane's own units by dl */
+SS__DARTJIT_AVX2_HOT void ss__dartjit_right_avx2(ss__dartjit_rowpts_avx2 *o, uint32_t ex, uint32_t ey, __m256i dl,
+                                                 __m256i ridx)
 {
-    const __m128i sh = _mm_cvtsi32_si128((int)d->s);
-    const __m256i lo16 = _mm256_set1_epi32(0xffff);
-    const unsigned char *v = (const unsigned char *)d->xy + 8u * c0;
-    __m256i q0, q1, q2, q3, r0, r1, r2, r3, p0, p1;
-    uint32_t ex = 0, ey = 0;
-    if (lim > 32u) {
-        ex = ((ss__ld(d->xy, 2u * (c0 + 32u)) >> d->s) + bx15) & 0xffffu;
-        ey = ((ss__ld(d->xy, 2u * (c0 + 32u) + 1u) >> d->s) + basey) & 0xffffu;
-    }
-    /* written out (no loop), so that no compiler keeps q and r in memory */
-    ss__dartjit_quad_avx2(v, 0u, lim, sh, bq->b0, ws, &q0, &r0);
-    ss__dartjit_quad_avx2(v, 1u, lim, sh, bq->b1, ws, &q1, &r1);
-    ss__dartjit_quad_avx2(v, 2u, lim, sh, bq->b2, ws, &q2, &r2);
-    ss__dartjit_quad_avx2(v, 3u, lim, sh, bq->b3, ws, &q3, &r3);
-    o->ox = o->oy = o->rx = o->ry = o->sx = o->sy = _mm256_setzero_si256();
-    if (wo) {
-    /* (x | y << 16) words of O 0, 2, 4, 6 | 1, 3, 5, 7, then the axes apart */
-    p0 = _mm256_packus_epi32(q0, q1);
-    p1 = _mm256_packus_epi32(q2, q3);
-    o->ox = _mm256_packus_epi32(_mm256_and_si256(p0, lo16), _mm256_and_si256(p1, lo16));
-    o->oy = _mm256_packus_epi32(_mm256_srli_epi32(p0, 16), _mm256_srli_epi32(p1, 16));
-    /* R: slot p < 8 (lane 2p) is O of slot p + 8, slot p >= 8 (lane 2p - 15) O of slot p - 7 */
+    (void)ridx;
     o->rx = _mm256_inserti128_si256(_mm256_castsi128_si256(_mm256_extracti128_si256(o->ox, 1)),
                                     _mm_alignr_epi8(_mm_cvtsi32_si128((int)ex), _mm256_castsi256_si128(o->ox), 2), 1);
     o->rx = _mm256_add_epi16(o->rx, dl);
     o->ry = _mm256_inserti128_si256(_mm256_castsi128_si256(_mm256_extracti128_si256(o->oy, 1)),
                                     _mm_alignr_epi8(_mm_cvtsi32_si128((int)ey), _mm256_castsi256_si128(o->oy), 2), 1);
-    }
-    if (ws) {
-        p0 = _mm256_packus_epi32(r0, r1);
-        p1 = _mm256_packus_epi32(r2, r3);
-        o->sx = _mm256_packus_epi32(_mm256_and_si256(p0, lo16), _mm256_and_si256(p1, lo16));
-        o->sy = _mm256_packus_epi32(_mm256_srli_epi32(p0, 16), _mm256_srli_epi32(p1, 16));
-    }
 }
+SS__DARTJIT_ROWS(avx2, __m256i, 4u, SS__DARTJIT_AVX2_HOT)
 
 /* Stores the point in the low (hi = 0) or high half of u at w when slot p is set in okm
    (2 bits a slot). */
@@ -8908,23 +8910,6 @@ SS__DARTJIT_AVX2_HOT __m256i ss__dartjit_pack_avx2(__m256i a, __m256i b)
     return _mm256_permute4x64_epi64(_mm256_packus_epi32(a, b), 0xd8);
 }
 
-/* the lanes' ops of SS__DARTJIT_SCORES, 16 words */
-SS__DARTJIT_AVX2_HOT __m256i ss__dartjit_w_avx2(uint32_t v) { return _mm256_set1_epi16((short)(uint16_t)v); }
-SS__DARTJIT_AVX2_HOT __m256i ss__dartjit_adds_avx2(__m256i a, __m256i b) { return _mm256_adds_epu16(a, b); }
-SS__DARTJIT_AVX2_HOT __m256i ss__dartjit_subs_avx2(__m256i a, __m256i b) { return _mm256_subs_epu16(a, b); }
-SS__DARTJIT_AVX2_HOT __m256i ss__dartjit_add16_avx2(__m256i a, __m256i b) { return _mm256_add_epi16(a, b); }
-SS__DARTJIT_AVX2_HOT __m256i ss__dartjit_mulhi16_avx2(__m256i a, __m256i b) { return _mm256_mulhi_epu16(a, b); }
-/* |a - b| (unsigned words) */
-SS__DARTJIT_AVX2_HOT __m256i ss__dartjit_absd_avx2(__m256i a, __m256i b)
-{
-    return _mm256_or_si256(_mm256_subs_epu16(a, b), _mm256_subs_epu16(b, a));
-}
-/* min(m, ax^2 + ay^2), the squares' high words, saturating */
-SS__DARTJIT_AVX2_HOT __m256i ss__dartjit_near_avx2(__m256i m, __m256i ax, __m256i ay)
-{
-    return _mm256_min_epu16(m, _mm256_adds_epu16(_mm256_mulhi_epu16(ax, ax), _mm256_mulhi_epu16(ay, ay)));
-}
-/* candidate k of score m takes the lanes where it is strictly larger */
 SS__DARTJIT_AVX2_HOT void ss__dartjit_best_avx2(__m256i *bs, __m256i *bi, __m256i *bhx, __m256i *bhy, __m256i m,
                                                 __m256i hx, __m256i hy, uint32_t k)
 {
@@ -9011,11 +8996,7 @@ SS__DARTJIT_AVX2_HOT void ss__dartjit_block_avx2_in(ss__dartjit *d, uint32_t y, 
     cbx = _mm256_set1_epi16((short)(uint16_t)d->bx);
     cby = _mm256_set1_epi16((short)(uint16_t)d->by);
     wuy = _mm256_set1_epi16((short)(uint16_t)(wy >> s));
-    /* the neighbours: rows y - 1, y, y + 1 as the phase needs them */
-    ss__dartjit_strip_avx2(d, (size_t)c - nx - 1u, &bqv, dl, bx15, basey, phase != 2u, phase != 1u, lim, &lo);
-    ss__dartjit_strip_avx2(d, (size_t)c + nx - 1u, &bqv, dl, bx15, basey, phase != 2u, phase != 1u, lim, &hi);
-    mid = lo;
-    if (phase != 1u) ss__dartjit_strip_avx2(d, (size_t)c - 1u, &bqv, dl, bx15, basey, 1, 0, lim, &mid);
+    ss__dartjit_rows_avx2(d, c, phase, &bqv, dl, dl, bx15, basey, lim, &lo, &mid, &hi);
     ss__dartjit_scores_avx2(pl, h, phase, &lo, &mid, &hi, cbx, cby, wuv, wuy, &bs, &bi, &bhx, &bhy);
     ok = _mm256_cmpeq_epi16(_mm256_max_epu16(bs, _mm256_set1_epi16((short)(uint16_t)d->floor_q)), bs);
     fbm = ss__dartjit_lanes16((uint32_t)_mm256_movemask_epi8(_mm256_andnot_si256(ok, valid)));
@@ -9081,35 +9062,7 @@ SS__DARTJIT_AVX2_HOT void ss__dartjit_block_avx2_in(ss__dartjit *d, uint32_t y, 
     if (fbm) ss__dartjit_fallbacks(d, y, x0, cnt, fbm, loy, wy);
 }
 
-/* One copy of the block per phase (the phase a constant in each), each its own frame. */
-static SS__AVX2 SS__NOINLINE void ss__dartjit_block1_avx2(ss__dartjit *d, uint32_t y, uint32_t x0, uint32_t cnt,
-                                                        ss__dartjit_step *st, uint32_t loy, uint64_t wy)
-{
-    ss__dartjit_block_avx2_in(d, y, 1u, x0, cnt, st, loy, wy);
-}
-
-static SS__AVX2 SS__NOINLINE void ss__dartjit_block2_avx2(ss__dartjit *d, uint32_t y, uint32_t x0, uint32_t cnt,
-                                                        ss__dartjit_step *st, uint32_t loy, uint64_t wy)
-{
-    ss__dartjit_block_avx2_in(d, y, 2u, x0, cnt, st, loy, wy);
-}
-
-static SS__AVX2 SS__NOINLINE void ss__dartjit_block3_avx2(ss__dartjit *d, uint32_t y, uint32_t x0, uint32_t cnt,
-                                                        ss__dartjit_step *st, uint32_t loy, uint64_t wy)
-{
-    ss__dartjit_block_avx2_in(d, y, 3u, x0, cnt, st, loy, wy);
-}
-
-static void ss__dartjit_block_avx2(ss__dartjit *d, uint32_t y, unsigned phase, uint32_t x0, uint32_t cnt,
-                               ss__dartjit_step *st, uint32_t loy, uint64_t wy)
-{
-    if (phase == 1u)
-        ss__dartjit_block1_avx2(d, y, x0, cnt, st, loy, wy);
-    else if (phase == 2u)
-        ss__dartjit_block2_avx2(d, y, x0, cnt, st, loy, wy);
-    else
-        ss__dartjit_block3_avx2(d, y, x0, cnt, st, loy, wy);
-}
+SS__DARTJIT_PHASES(avx2, SS__AVX2)
 
 /* Phase 0 of row y (plain jitter in the cells of even x) for a power-of-two number of columns,
    8 cells at a time: the same points as the portable loop. */
@@ -9195,85 +9148,28 @@ SS__DARTJIT_AVX512_HOT __m512i ss__dartjit_point_avx512(__m256i h8, __m512i r, _
     return _mm512_add_epi32(lo, ss__dartjit_mulhi_avx512(p, w));
 }
 
-/* ss__dartjit_rowpts_avx2 for a block of 32 lanes (slot 8t + u holds lane t + 4u): O, R, S of row r,
-   the points from cell c0 (column x0 - 1), only the first lim columns read when lim < 65. */
-typedef struct ss__dartjit_rowpts_avx512 {
-    __m512i ox, oy, rx, ry, sx, sy;
-} ss__dartjit_rowpts_avx512;
+/* (the rows and bases of a block of 32 lanes: slot 8t + u holds lane t + 4u) */
+SS__DARTJIT_TYPES(avx512, __m512i)
+SS__DARTJIT_OPS(avx512, __m512i, _mm512, 512, SS__DARTJIT_AVX512_HOT)
 
-typedef struct ss__dartjit_bases_avx512 {
-    __m512i b0, b1, b2, b3;
-} ss__dartjit_bases_avx512;
+/* the lanes' ops of SS__DARTJIT_ROWS of AVX-512's own, 8 points a vector */
+SS__DARTJIT_AVX512_HOT __m512i ss__dartjit_loadpts_avx512(const unsigned char *v, uint32_t col0, uint32_t lim)
+{
+    const __m512i col = _mm512_setr_epi32(0, 0, 1, 1, 2, 2, 3, 3, 4, 4, 5, 5, 6, 6, 7, 7);
+    if (lim > 64u) return _mm512_loadu_si512((const void *)v);
+    return _mm512_maskz_loadu_epi32(
+        _mm512_cmplt_epu32_mask(_mm512_add_epi32(col, _mm512_set1_epi32((int)col0)), _mm512_set1_epi32((int)lim)),
+        (const void *)v);
+}
+/* R from O by ridx (the next block's first O at index 32), in each lane's own units by dl */
+SS__DARTJIT_AVX512_HOT void ss__dartjit_right_avx512(ss__dartjit_rowpts_avx512 *o, uint32_t ex, uint32_t ey, __m512i dl,
+                                                     __m512i ridx)
+{
+    o->rx = _mm512_add_epi16(_mm512_permutex2var_epi16(o->ox, ridx, _mm512_set1_epi16((short)(uint16_t)ex)), dl);
+    o->ry = _mm512_permutex2var_epi16(o->oy, ridx, _mm512_set1_epi16((short)(uint16_t)ey));
+}
+SS__DARTJIT_ROWS(avx512, __m512i, 8u, SS__DARTJIT_AVX512_HOT)
 
-/* Loads 2i and 2i + 1 (8 points each: O 4m + t, S 4m + t in 128-bit lane t of load m), their
-   O (q) and S (r) points in units. */
-SS__DARTJIT_AVX512_HOT void ss__dartjit_quad_avx512(const unsigned char *v, uint32_t i, uint32_t lim, __m128i sh,
-                                          __m512i bq, int ws, __m512i *q, __m512i *r)
-{
-    __m512i a, b;
-    if (lim > 64u) {
-        a = _mm512_loadu_si512((const void *)(v + 128u * i));
-        b = _mm512_loadu_si512((const void *)(v + 128u * i + 64u));
-    } else {
-        const __m512i col = _mm512_setr_epi32(0, 0, 1, 1, 2, 2, 3, 3, 4, 4, 5, 5, 6, 6, 7, 7);
-        const __m512i l = _mm512_set1_epi32((int)lim);
-        a = _mm512_maskz_loadu_epi32(_mm512_cmplt_epu32_mask(_mm512_add_epi32(col, _mm512_set1_epi32((int)(16u * i))), l),
-                                     (const void *)(v + 128u * i));
-        b = _mm512_maskz_loadu_epi32(_mm512_cmplt_epu32_mask(_mm512_add_epi32(col, _mm512_set1_epi32((int)(16u * i + 8u))), l),
-                                     (const void *)(v + 128u * i + 64u));
-    }
-    *q = _mm512_add_epi32(_mm512_srl_epi32(_mm512_unpacklo_epi64(a, b), sh), bq);
-    *r = ws ? _mm512_add_epi32(_mm512_srl_epi32(_mm512_unpackhi_epi64(a, b), sh), bq) : *q;
-}
-
-SS__DARTJIT_AVX512_HOT void ss__dartjit_strip_avx512(const ss__dartjit *d, size_t c0, const ss__dartjit_bases_avx512 *bq, __m512i dl,
-                                           __m512i ridx, uint32_t bx31, uint32_t basey, int wo,
-                                           int ws, uint32_t lim, ss__dartjit_rowpts_avx512 *o)
-{
-    const __m128i sh = _mm_cvtsi32_si128((int)d->s);
-    const __m512i lo16 = _mm512_set1_epi32(0xffff);
-    const unsigned char *v = (const unsigned char *)d->xy + 8u * c0;
-    __m512i q0, q1, q2, q3, r0, r1, r2, r3, p0, p1;
-    uint32_t ex = 0, ey = 0;
-    if (lim > 64u) {
-        ex = ((ss__ld(d->xy, 2u * (c0 + 64u)) >> d->s) + bx31) & 0xffffu;
-        ey = ((ss__ld(d->xy, 2u * (c0 + 64u) + 1u) >> d->s) + basey) & 0xffffu;
-    }
-    ss__dartjit_quad_avx512(v, 0u, lim, sh, bq->b0, ws, &q0, &r0);
-    ss__dartjit_quad_avx512(v, 1u, lim, sh, bq->b1, ws, &q1, &r1);
-    ss__dartjit_quad_avx512(v, 2u, lim, sh, bq->b2, ws, &q2, &r2);
-    ss__dartjit_quad_avx512(v, 3u, lim, sh, bq->b3, ws, &q3, &r3);
-    o->ox = o->oy = o->rx = o->ry = o->sx = o->sy = _mm512_setzero_si512();
-    if (wo) {
-        p0 = _mm512_packus_epi32(q0, q1);
-        p1 = _mm512_packus_epi32(q2, q3);
-        o->ox = _mm512_packus_epi32(_mm512_and_si512(p0, lo16), _mm512_and_si512(p1, lo16));
-        o->oy = _mm512_packus_epi32(_mm512_srli_epi32(p0, 16), _mm512_srli_epi32(p1, 16));
-        o->rx = _mm512_add_epi16(_mm512_permutex2var_epi16(o->ox, ridx, _mm512_set1_epi16((short)(uint16_t)ex)), dl);
-        o->ry = _mm512_permutex2var_epi16(o->oy, ridx, _mm512_set1_epi16((short)(uint16_t)ey));
-    }
-    if (ws) {
-        p0 = _mm512_packus_epi32(r0, r1);
-        p1 = _mm512_packus_epi32(r2, r3);
-        o->sx = _mm512_packus_epi32(_mm512_and_si512(p0, lo16), _mm512_and_si512(p1, lo16));
-        o->sy = _mm512_packus_epi32(_mm512_srli_epi32(p0, 16), _mm512_srli_epi32(p1, 16));
-    }
-}
-
-/* the lanes' ops of SS__DARTJIT_SCORES, 32 words (h: the whole pools) */
-SS__DARTJIT_AVX512_HOT __m512i ss__dartjit_w_avx512(uint32_t v) { return _mm512_set1_epi16((short)(uint16_t)v); }
-SS__DARTJIT_AVX512_HOT __m512i ss__dartjit_adds_avx512(__m512i a, __m512i b) { return _mm512_adds_epu16(a, b); }
-SS__DARTJIT_AVX512_HOT __m512i ss__dartjit_subs_avx512(__m512i a, __m512i b) { return _mm512_subs_epu16(a, b); }
-SS__DARTJIT_AVX512_HOT __m512i ss__dartjit_add16_avx512(__m512i a, __m512i b) { return _mm512_add_epi16(a, b); }
-SS__DARTJIT_AVX512_HOT __m512i ss__dartjit_mulhi16_avx512(__m512i a, __m512i b) { return _mm512_mulhi_epu16(a, b); }
-SS__DARTJIT_AVX512_HOT __m512i ss__dartjit_absd_avx512(__m512i a, __m512i b)
-{
-    return _mm512_or_si512(_mm512_subs_epu16(a, b), _mm512_subs_epu16(b, a));
-}
-SS__DARTJIT_AVX512_HOT __m512i ss__dartjit_near_avx512(__m512i m, __m512i ax, __m512i ay)
-{
-    return _mm512_min_epu16(m, _mm512_adds_epu16(_mm512_mulhi_epu16(ax, ax), _mm512_mulhi_epu16(ay, ay)));
-}
 SS__DARTJIT_AVX512_HOT void ss__dartjit_best_avx512(__m512i *bs, __m512i *bi, __m512i *bhx, __m512i *bhy, __m512i m,
                                                     __m512i hx, __m512i hy, uint32_t k)
 {
@@ -9363,10 +9259,7 @@ SS__DARTJIT_AVX512_HOT void ss__dartjit_block_avx512_in(ss__dartjit *d, uint32_t
     cbx = _mm512_set1_epi16((short)(uint16_t)d->bx);
     cby = _mm512_set1_epi16((short)(uint16_t)d->by);
     wuy = _mm512_set1_epi16((short)(uint16_t)(wy >> s));
-    ss__dartjit_strip_avx512(d, (size_t)c - nx - 1u, &bqv, dl, ridx, bx31, basey, phase != 2u, phase != 1u, lim, &lo);
-    ss__dartjit_strip_avx512(d, (size_t)c + nx - 1u, &bqv, dl, ridx, bx31, basey, phase != 2u, phase != 1u, lim, &hi);
-    mid = lo;
-    if (phase != 1u) ss__dartjit_strip_avx512(d, (size_t)c - 1u, &bqv, dl, ridx, bx31, basey, 1, 0, lim, &mid);
+    ss__dartjit_rows_avx512(d, c, phase, &bqv, dl, ridx, bx31, basey, lim, &lo, &mid, &hi);
     ss__dartjit_scores_avx512(pl, 0u, phase, &lo, &mid, &hi, cbx, cby, wuv, wuy, &bs, &bi, &bhx, &bhy);
     ok = _mm512_cmpge_epu16_mask(bs, _mm512_set1_epi16((short)(uint16_t)d->floor_q)) & valid;
     okl = (uint32_t)_mm512_movepi16_mask(_mm512_permutexvar_epi16(zslot, _mm512_movm_epi16(ok)));
@@ -9403,35 +9296,7 @@ SS__DARTJIT_AVX512_HOT void ss__dartjit_block_avx512_in(ss__dartjit *d, uint32_t
     if (fb) ss__dartjit_fallbacks(d, y, x0, cnt, fb, loy, wy); /* lanes without a candidate at the floor (rare) */
 }
 
-/* One copy of the block per phase (the phase a constant in each), each its own frame. */
-static __attribute__((target("avx512f,avx512bw"))) SS__NOINLINE void ss__dartjit_block1_avx512(ss__dartjit *d, uint32_t y, uint32_t x0, uint32_t cnt,
-                                                        ss__dartjit_step *st, uint32_t loy, uint64_t wy)
-{
-    ss__dartjit_block_avx512_in(d, y, 1u, x0, cnt, st, loy, wy);
-}
-
-static __attribute__((target("avx512f,avx512bw"))) SS__NOINLINE void ss__dartjit_block2_avx512(ss__dartjit *d, uint32_t y, uint32_t x0, uint32_t cnt,
-                                                        ss__dartjit_step *st, uint32_t loy, uint64_t wy)
-{
-    ss__dartjit_block_avx512_in(d, y, 2u, x0, cnt, st, loy, wy);
-}
-
-static __attribute__((target("avx512f,avx512bw"))) SS__NOINLINE void ss__dartjit_block3_avx512(ss__dartjit *d, uint32_t y, uint32_t x0, uint32_t cnt,
-                                                        ss__dartjit_step *st, uint32_t loy, uint64_t wy)
-{
-    ss__dartjit_block_avx512_in(d, y, 3u, x0, cnt, st, loy, wy);
-}
-
-static void ss__dartjit_block_avx512(ss__dartjit *d, uint32_t y, unsigned phase, uint32_t x0, uint32_t cnt,
-                               ss__dartjit_step *st, uint32_t loy, uint64_t wy)
-{
-    if (phase == 1u)
-        ss__dartjit_block1_avx512(d, y, x0, cnt, st, loy, wy);
-    else if (phase == 2u)
-        ss__dartjit_block2_avx512(d, y, x0, cnt, st, loy, wy);
-    else
-        ss__dartjit_block3_avx512(d, y, x0, cnt, st, loy, wy);
-}
+SS__DARTJIT_PHASES(avx512, __attribute__((target("avx512f,avx512bw"))))
 #if defined(__cplusplus) && defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic pop
 #endif
@@ -9636,7 +9501,6 @@ SSDEF int ss_min_distance_u32(const uint32_t *xy, uint32_t n, uint64_t *d2)
     return SS_OK;
 }
 
-
 #ifndef STRATSAMP_NO_SAMPLER
 /* >>sampler-bluenoise -------------------------------------------------------------------------
    The renderer sampler's kernels of the blue-noise family (see ss__smp_ops): every kind here is
@@ -9684,7 +9548,6 @@ SS__SMP_BATCH_OPS(dartstrat_jittered, 0)
      over the rank of y. Coordinates are first centred on their mean (no difference changes)
      so that the moment expansions cancel little.
    ------------------------------------------------------------------------------------------- */
-
 
 #define SS__PI 3.14159265358979323846
 
@@ -9945,6 +9808,17 @@ static double ss__disc_centered_fast(const double *xy, uint32_t n, ss__rec *r, s
     return (13.0 / 12.0) * (13.0 / 12.0) - 2.0 * ss__kval(&s1) / dn + ss__kval(&pair) / (dn * dn);
 }
 
+/* the records' key and other coordinate swapped */
+static void ss__swap_ka(ss__rec *r, uint32_t n)
+{
+    uint32_t i;
+    for (i = 0; i < n; ++i) {
+        double k = r[i].k;
+        r[i].k = r[i].a;
+        r[i].a = k;
+    }
+}
+
 /* For records sorted by k (payload a): sum_{i,j} |k_i - k_j| over ordered pairs, and
    sum_{i,j} |k_i - k_j| (a_i - a_j)^2. */
 static void ss__sorted_abs_terms(const ss__rec *r, uint32_t n, double *abs1, double *abs_sq)
@@ -10007,19 +9881,11 @@ static double ss__disc_wrap_fast(const double *xy, uint32_t n, ss__rec *r, ss__r
     ss__sort_pairs(r, tmp, n, -1);
     ss__sorted_abs_terms(r, n, &ay, &cyx);
     /* by x: |dx| and |dx| dy^2 */
-    for (i = 0; i < n; ++i) {
-        double k = r[i].k;
-        r[i].k = r[i].a;
-        r[i].a = k;
-    }
+    ss__swap_ka(r, n);
     ss__sort_pairs(r, tmp, n, -1);
     ss__sorted_abs_terms(r, n, &ax, &cxy);
     /* |dx| |dy|: in x order, merge by y */
-    for (i = 0; i < n; ++i) {
-        double k = r[i].k;
-        r[i].k = r[i].a;
-        r[i].a = k;
-    }
+    ss__swap_ka(r, n);
     b = 2.0 * ss__sort_pairs(r, tmp, n, 1);
     ss__kinit(&t);
     ss__kadd(&t, 2.25 * dn * dn);
@@ -10132,16 +9998,21 @@ SSDEF int ss_min_distance(const double *xy, uint32_t n, int torus, double *out)
 
 /* ----- spectrum ----- */
 
+/* The checks of ss_periodogram and ss_periodogram_add, in their order */
+static int ss__periodogram_args(const double *xy, uint32_t n, int r, const double *p)
+{
+    if (!p) return SS_ERR_NULL;
+    if (r < 1) return SS_ERR_ARG;
+    if (r > SS_PERIODOGRAM_MAX_R) return SS_ERR_TOO_LARGE;
+    return ss__check_points(xy, n);
+}
+
 SSDEF int ss_periodogram_add(const double *xy, uint32_t n, int r, double *p)
 {
     size_t w, i, rows, k;
     int fx, fy;
     double *acc, *ex, *ey;
-    int res;
-    if (!p) return SS_ERR_NULL;
-    if (r < 1) return SS_ERR_ARG;
-    if (r > SS_PERIODOGRAM_MAX_R) return SS_ERR_TOO_LARGE;
-    res = ss__check_points(xy, n);
+    int res = ss__periodogram_args(xy, n, r, p);
     if (res != SS_OK) return res;
     w = 2u * (size_t)r + 1u;
     rows = (size_t)r + 1u; /* fy = 0..r */
@@ -10202,11 +10073,7 @@ SSDEF int ss_periodogram_add(const double *xy, uint32_t n, int r, double *p)
 SSDEF int ss_periodogram(const double *xy, uint32_t n, int r, double *p)
 {
     size_t k, m;
-    int res;
-    if (!p) return SS_ERR_NULL;
-    if (r < 1) return SS_ERR_ARG;
-    if (r > SS_PERIODOGRAM_MAX_R) return SS_ERR_TOO_LARGE;
-    res = ss__check_points(xy, n);
+    int res = ss__periodogram_args(xy, n, r, p);
     if (res != SS_OK) return res;
     m = (2u * (size_t)r + 1u) * (2u * (size_t)r + 1u);
     for (k = 0; k < m; ++k) p[k] = 0.0;

@@ -135,6 +135,8 @@ for i, l in enumerate(lines):
         continue  # a helper of one function, #undef'd before that function ends
     if re.match(r'\s*(?:[A-Za-z_]\w*\s+)+\**\s*[A-Za-z_]\w*(?:##\w+)*\s*\([^;{}]*\)\s*\{', body):
         continue  # defines a function at file scope: its parameters and locals are its own
+    if re.match(r'\s*typedef\s+struct\b', body):
+        continue  # defines types: the members are its own
     for t in re.finditer(r'(?<![\w.>#])(?<!->)([a-z_][a-z0-9_]*)\b', body):
         w = t.group(1)
         if w in params or w in keywords or w.startswith(('ss_', '_', 'ss__')):

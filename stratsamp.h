@@ -1467,16 +1467,16 @@ SS__INLINE int ss__args_scratch(const void *xy, uint32_t n, const void *scratch,
 /* The public batch and random-access functions of a kind whose work is its dispatch's
    generator (ss__gen_<fn>, ss__at_<fn>): the arguments checked first */
 #define SS__PUBLIC_U32(fn)                                                                         \
-    SSDEF int ss_##fn##_u32(uint32_t ss__seed, uint32_t ss__n, uint32_t *ss__xy)                  \
+    SSDEF int ss_##fn##_u32(uint32_t ss__seed, uint32_t ss__n, uint32_t *ss__xy)                   \
     {                                                                                              \
         int ss__e = ss__args_batch(ss__xy, ss__n);                                                 \
-        return ss__e != SS_OK ? ss__e : ss__gen_##fn(ss__seed, ss__n, ss__xy);                      \
+        return ss__e != SS_OK ? ss__e : ss__gen_##fn(ss__seed, ss__n, ss__xy);                     \
     }
 #define SS__PUBLIC_AT(fn)                                                                          \
-    SSDEF int ss_##fn##_at(uint32_t ss__seed, uint32_t ss__n, uint32_t ss__i, uint32_t ss__out[2])   \
+    SSDEF int ss_##fn##_at(uint32_t ss__seed, uint32_t ss__n, uint32_t ss__i, uint32_t ss__out[2]) \
     {                                                                                              \
         int ss__e = ss__args_at(ss__out, ss__n, ss__i);                                            \
-        return ss__e != SS_OK ? ss__e : ss__at_##fn(ss__seed, ss__n, ss__i, ss__out);               \
+        return ss__e != SS_OK ? ss__e : ss__at_##fn(ss__seed, ss__n, ss__i, ss__out);              \
     }
 
 /* Arguments of a grid sampler: SS_OK or the error. The batch also needs 2 nx ny words to be
@@ -2745,23 +2745,23 @@ SS__AVX2 static int ss__smp_at_group_avx2(const ss_sampler *s, const uint32_t *c
    constants are kept, 0 when they are not (ss__smp_fill then does everything). A kind's
    setup puts it in s->ff_ where ss__smp_fast_ok holds. rows: the kind's; `extra` runs before
    the kernel, with cs the group's constants (PJ's flips, jittered's orders when due). */
-#define SS__SMP_FASTFILL(name, kernel, rows, s, g0, cs, extra)                                    \
-    SS__AVX2 static int name(ss_sampler *s)                                                      \
-    {                                                                                            \
-        uint32_t g0 = (s->gbase_ + s->gk_) & ~(SS__SMP_G - 1u), *cs;                             \
-        if (g0 >= SS__SMP_CSLOTS || !((s->cvalid_ >> (g0 / SS__SMP_G)) & 1u)) return 0;          \
-        cs = s->consts_ + (size_t)(g0 / SS__SMP_G) * (rows) * SS__SMP_G;                         \
-        extra;                                                                                   \
-        if (!kernel(s, cs, g0, s->grp_, s->grpf_)) return 0;                                     \
-        ss__smp_took(s, s->gbase_ + s->gk_, g0);                                                 \
-        return 1;                                                                                \
+#define SS__SMP_FASTFILL(name, kernel, rows, s, g0, cs, extra)                                     \
+    SS__AVX2 static int name(ss_sampler *s)                                                        \
+    {                                                                                              \
+        uint32_t g0 = (s->gbase_ + s->gk_) & ~(SS__SMP_G - 1u), *cs;                               \
+        if (g0 >= SS__SMP_CSLOTS || !((s->cvalid_ >> (g0 / SS__SMP_G)) & 1u)) return 0;            \
+        cs = s->consts_ + (size_t)(g0 / SS__SMP_G) * (rows) * SS__SMP_G;                           \
+        extra;                                                                                     \
+        if (!kernel(s, cs, g0, s->grp_, s->grpf_)) return 0;                                       \
+        ss__smp_took(s, s->gbase_ + s->gk_, g0);                                                   \
+        return 1;                                                                                  \
     }
 
 /* A kind's AVX2 group (ss__smp_group_<fn>_avx2, its ops' group) and its fill's short way
    (ss__smp_ff_<fn>, its ops' fast) from its kernel ss__smp_kernel_<fn>_avx2 */
-#define SS__SMP_AVX2_FILLS(fn, rows, s, g0, cs, extra)                                              \
-    SS__AVX2 static int ss__smp_group_##fn##_avx2(const ss_sampler *ss__s, const uint32_t *ss__c,   \
-                                                  uint32_t ss__g0, uint32_t *ss__o, float *ss__of)   \
+#define SS__SMP_AVX2_FILLS(fn, rows, s, g0, cs, extra)                                             \
+    SS__AVX2 static int ss__smp_group_##fn##_avx2(const ss_sampler *ss__s, const uint32_t *ss__c,  \
+                                                  uint32_t ss__g0, uint32_t *ss__o, float *ss__of) \
     {                                                                                              \
         return ss__smp_kernel_##fn##_avx2(ss__s, ss__c, ss__g0, ss__o, ss__of);                    \
     }                                                                                              \
@@ -8666,89 +8666,94 @@ static void ss__dartjit_place(ss__dartjit *d, uint32_t x, uint32_t y, unsigned p
    margin E) to the neighbours the phase has, and the first candidate of the largest score
    (bs its score, bi its slot, bhx, bhy its bits as words). lo, mid, hi: the neighbours in rows
    y - 1, y, y + 1; h: the pools' half (AVX2 takes 16 of the 32 lanes' bytes). */
-#define SS__DARTJIT_SCORES(W, V, HOT)                                                              \
-    HOT void ss__dartjit_scores_##W(const ss__dartjit_pool *pl, uint32_t h, unsigned phase,        \
-                                    const ss__dartjit_rowpts_##W *lo, const ss__dartjit_rowpts_##W *mid, \
-                                    const ss__dartjit_rowpts_##W *hi, V cbx, V cby, V wuv, V wuy,  \
-                                    V *bs, V *bi, V *bhx, V *bhy)                                  \
+#define SS__DARTJIT_SCORES(w_, vec_, hot_)                                                         \
+    hot_ void ss__dartjit_scores_##w_(const ss__dartjit_pool *pl, uint32_t h, unsigned phase,      \
+                                    const ss__dartjit_rowpts_##w_ *lo, const ss__dartjit_rowpts_##w_ *mid, \
+                                    const ss__dartjit_rowpts_##w_ *hi, vec_ cbx, vec_ cby, vec_ wuv, vec_ wuy, \
+                                    vec_ *bs, vec_ *bi, vec_ *bhx, vec_ *bhy)                      \
     {                                                                                              \
-        const V ev = ss__dartjit_w_##W((uint16_t)SS__DARTJIT_E), ones = ss__dartjit_w_##W(0xffffu); \
+        const vec_ ev = ss__dartjit_w_##w_((uint16_t)SS__DARTJIT_E), ones = ss__dartjit_w_##w_(0xffffu); \
         /* the thresholds: below (+ E), above (- E) */                                             \
-        V lopx = ss__dartjit_adds_##W(lo->ox, ev), lopy = ss__dartjit_adds_##W(lo->oy, ev);        \
-        V lorx = ss__dartjit_subs_##W(lo->rx, ev), lory = ss__dartjit_adds_##W(lo->ry, ev);        \
-        V hipx = ss__dartjit_adds_##W(hi->ox, ev), himy = ss__dartjit_subs_##W(hi->oy, ev);        \
-        V hirx = ss__dartjit_subs_##W(hi->rx, ev), hiry = ss__dartjit_subs_##W(hi->ry, ev);        \
-        V lspy = ss__dartjit_adds_##W(lo->sy, ev), hsmy = ss__dartjit_subs_##W(hi->sy, ev);        \
-        V mpx = ss__dartjit_adds_##W(mid->ox, ev), mrx = ss__dartjit_subs_##W(mid->rx, ev);        \
+        vec_ lopx = ss__dartjit_adds_##w_(lo->ox, ev), lopy = ss__dartjit_adds_##w_(lo->oy, ev);   \
+        vec_ lorx = ss__dartjit_subs_##w_(lo->rx, ev), lory = ss__dartjit_adds_##w_(lo->ry, ev);   \
+        vec_ hipx = ss__dartjit_adds_##w_(hi->ox, ev), himy = ss__dartjit_subs_##w_(hi->oy, ev);   \
+        vec_ hirx = ss__dartjit_subs_##w_(hi->rx, ev), hiry = ss__dartjit_subs_##w_(hi->ry, ev);   \
+        vec_ lspy = ss__dartjit_adds_##w_(lo->sy, ev), hsmy = ss__dartjit_subs_##w_(hi->sy, ev);   \
+        vec_ mpx = ss__dartjit_adds_##w_(mid->ox, ev), mrx = ss__dartjit_subs_##w_(mid->rx, ev);   \
+        vec_ rs = ones, ri = ones, rhx = ones, rhy = ones; /* (the loop's values; *bs .. at the end) */ \
         uint32_t k;                                                                                \
         for (k = 0; k < SS__DARTJIT_K; ++k) {                                                      \
-            V hx = ss__dartjit_h_##W(pl->hx[k] + h), hy = ss__dartjit_h_##W(pl->hy[k] + h);         \
-            V cx = ss__dartjit_add16_##W(cbx, ss__dartjit_mulhi16_##W(hx, wuv));                   \
-            V cy = ss__dartjit_add16_##W(cby, ss__dartjit_mulhi16_##W(hy, wuy));                   \
-            V m = ones;                                                                            \
-            if (phase != 2u) { /* the diagonal neighbours: row y - 1 below in y, row y + 1 above */  \
-                m = ss__dartjit_near_##W(m, ss__dartjit_subs_##W(cx, lopx), ss__dartjit_subs_##W(cy, lopy)); \
-                m = ss__dartjit_near_##W(m, ss__dartjit_subs_##W(lorx, cx), ss__dartjit_subs_##W(cy, lory)); \
-                m = ss__dartjit_near_##W(m, ss__dartjit_subs_##W(cx, hipx), ss__dartjit_subs_##W(himy, cy)); \
-                m = ss__dartjit_near_##W(m, ss__dartjit_subs_##W(hirx, cx), ss__dartjit_subs_##W(hiry, cy)); \
+            vec_ hx = ss__dartjit_h_##w_(pl->hx[k] + h), hy = ss__dartjit_h_##w_(pl->hy[k] + h);   \
+            vec_ cx = ss__dartjit_add16_##w_(cbx, ss__dartjit_mulhi16_##w_(hx, wuv));              \
+            vec_ cy = ss__dartjit_add16_##w_(cby, ss__dartjit_mulhi16_##w_(hy, wuy));              \
+            vec_ m = ones;                                                                         \
+            if (phase != 2u) { /* the diagonal neighbours: row y - 1 below in y, row y + 1 above */ \
+                m = ss__dartjit_near_##w_(m, ss__dartjit_subs_##w_(cx, lopx), ss__dartjit_subs_##w_(cy, lopy)); \
+                m = ss__dartjit_near_##w_(m, ss__dartjit_subs_##w_(lorx, cx), ss__dartjit_subs_##w_(cy, lory)); \
+                m = ss__dartjit_near_##w_(m, ss__dartjit_subs_##w_(cx, hipx), ss__dartjit_subs_##w_(himy, cy)); \
+                m = ss__dartjit_near_##w_(m, ss__dartjit_subs_##w_(hirx, cx), ss__dartjit_subs_##w_(hiry, cy)); \
             }                                                                                      \
             if (phase != 1u) { /* the same column in rows y - 1, y + 1, the same row: max(|c - r| - E, 0) */ \
-                m = ss__dartjit_near_##W(m, ss__dartjit_subs_##W(ss__dartjit_absd_##W(cx, lo->sx), ev), \
-                                         ss__dartjit_subs_##W(cy, lspy));                         \
-                m = ss__dartjit_near_##W(m, ss__dartjit_subs_##W(ss__dartjit_absd_##W(cx, hi->sx), ev), \
-                                         ss__dartjit_subs_##W(hsmy, cy));                         \
-                m = ss__dartjit_near_##W(m, ss__dartjit_subs_##W(cx, mpx),                          \
-                                         ss__dartjit_subs_##W(ss__dartjit_absd_##W(cy, mid->oy), ev)); \
-                m = ss__dartjit_near_##W(m, ss__dartjit_subs_##W(mrx, cx),                          \
-                                         ss__dartjit_subs_##W(ss__dartjit_absd_##W(cy, mid->ry), ev)); \
+                m = ss__dartjit_near_##w_(m, ss__dartjit_subs_##w_(ss__dartjit_absd_##w_(cx, lo->sx), ev), \
+                                         ss__dartjit_subs_##w_(cy, lspy));                         \
+                m = ss__dartjit_near_##w_(m, ss__dartjit_subs_##w_(ss__dartjit_absd_##w_(cx, hi->sx), ev), \
+                                         ss__dartjit_subs_##w_(hsmy, cy));                         \
+                m = ss__dartjit_near_##w_(m, ss__dartjit_subs_##w_(cx, mpx),                       \
+                                         ss__dartjit_subs_##w_(ss__dartjit_absd_##w_(cy, mid->oy), ev)); \
+                m = ss__dartjit_near_##w_(m, ss__dartjit_subs_##w_(mrx, cx),                       \
+                                         ss__dartjit_subs_##w_(ss__dartjit_absd_##w_(cy, mid->ry), ev)); \
             }                                                                                      \
             if (k == 0) {                                                                          \
-                *bs = m;                                                                           \
-                *bi = ss__dartjit_w_##W(0u);                                                       \
-                *bhx = hx;                                                                         \
-                *bhy = hy;                                                                         \
-            } else /* the first largest: a later candidate wins only when strictly larger */      \
-                ss__dartjit_best_##W(bs, bi, bhx, bhy, m, hx, hy, k);                              \
+                rs = m;                                                                            \
+                ri = ss__dartjit_w_##w_(0u);                                                       \
+                rhx = hx;                                                                          \
+                rhy = hy;                                                                          \
+            } else /* the first largest: a later candidate wins only when strictly larger */       \
+                ss__dartjit_best_##w_(&rs, &ri, &rhx, &rhy, m, hx, hy, k);                         \
         }                                                                                          \
+        *bs = rs;                                                                                  \
+        *bi = ri;                                                                                  \
+        *bhx = rhx;                                                                                \
+        *bhy = rhy;                                                                                \
     }
 
 /* The lane ops of SS__DARTJIT_SCORES and SS__DARTJIT_ROWS that are the same in both widths:
    their intrinsics' prefix PFX (_mm256, _mm512) and the vector's bits */
-#define SS__DARTJIT_OPS(W, V, PFX, BITS, HOT)                                                       \
-    HOT V ss__dartjit_w_##W(uint32_t ss__v) { return PFX##_set1_epi16((short)(uint16_t)ss__v); }    \
-    HOT V ss__dartjit_adds_##W(V ss__a, V ss__b) { return PFX##_adds_epu16(ss__a, ss__b); }         \
-    HOT V ss__dartjit_subs_##W(V ss__a, V ss__b) { return PFX##_subs_epu16(ss__a, ss__b); }         \
-    HOT V ss__dartjit_add16_##W(V ss__a, V ss__b) { return PFX##_add_epi16(ss__a, ss__b); }         \
-    HOT V ss__dartjit_mulhi16_##W(V ss__a, V ss__b) { return PFX##_mulhi_epu16(ss__a, ss__b); }     \
+#define SS__DARTJIT_OPS(w_, vec_, pfx_, bits_, hot_)                                               \
+    hot_ vec_ ss__dartjit_w_##w_(uint32_t ss__v) { return pfx_##_set1_epi16((short)(uint16_t)ss__v); } \
+    hot_ vec_ ss__dartjit_adds_##w_(vec_ ss__a, vec_ ss__b) { return pfx_##_adds_epu16(ss__a, ss__b); } \
+    hot_ vec_ ss__dartjit_subs_##w_(vec_ ss__a, vec_ ss__b) { return pfx_##_subs_epu16(ss__a, ss__b); } \
+    hot_ vec_ ss__dartjit_add16_##w_(vec_ ss__a, vec_ ss__b) { return pfx_##_add_epi16(ss__a, ss__b); } \
+    hot_ vec_ ss__dartjit_mulhi16_##w_(vec_ ss__a, vec_ ss__b) { return pfx_##_mulhi_epu16(ss__a, ss__b); } \
     /* |a - b| (unsigned words) */                                                                 \
-    HOT V ss__dartjit_absd_##W(V ss__a, V ss__b)                                                   \
+    hot_ vec_ ss__dartjit_absd_##w_(vec_ ss__a, vec_ ss__b)                                        \
     {                                                                                              \
-        return PFX##_or_si##BITS(PFX##_subs_epu16(ss__a, ss__b), PFX##_subs_epu16(ss__b, ss__a));   \
+        return pfx_##_or_si##bits_(pfx_##_subs_epu16(ss__a, ss__b), pfx_##_subs_epu16(ss__b, ss__a)); \
     }                                                                                              \
     /* min(m, ax^2 + ay^2), the squares' high words, saturating */                                 \
-    HOT V ss__dartjit_near_##W(V ss__m, V ss__ax, V ss__ay)                                        \
+    hot_ vec_ ss__dartjit_near_##w_(vec_ ss__m, vec_ ss__ax, vec_ ss__ay)                          \
     {                                                                                              \
-        return PFX##_min_epu16(ss__m, PFX##_adds_epu16(PFX##_mulhi_epu16(ss__ax, ss__ax),         \
-                                                        PFX##_mulhi_epu16(ss__ay, ss__ay)));       \
+        return pfx_##_min_epu16(ss__m, pfx_##_adds_epu16(pfx_##_mulhi_epu16(ss__ax, ss__ax),       \
+                                                        pfx_##_mulhi_epu16(ss__ay, ss__ay)));      \
     }                                                                                              \
-    HOT V ss__dartjit_unpacklo64_##W(V ss__a, V ss__b) { return PFX##_unpacklo_epi64(ss__a, ss__b); } \
-    HOT V ss__dartjit_unpackhi64_##W(V ss__a, V ss__b) { return PFX##_unpackhi_epi64(ss__a, ss__b); } \
-    HOT V ss__dartjit_srl32_##W(V ss__a, __m128i ss__sh) { return PFX##_srl_epi32(ss__a, ss__sh); } \
-    HOT V ss__dartjit_add32_##W(V ss__a, V ss__b) { return PFX##_add_epi32(ss__a, ss__b); }         \
-    HOT V ss__dartjit_packus32_##W(V ss__a, V ss__b) { return PFX##_packus_epi32(ss__a, ss__b); }   \
-    HOT V ss__dartjit_lo16_##W(V ss__a) { return PFX##_and_si##BITS(ss__a, PFX##_set1_epi32(0xffff)); } \
-    HOT V ss__dartjit_hi16_##W(V ss__a) { return PFX##_srli_epi32(ss__a, 16); }                     \
-    HOT V ss__dartjit_zero_##W(void) { return PFX##_setzero_si##BITS(); }
+    hot_ vec_ ss__dartjit_unpacklo64_##w_(vec_ ss__a, vec_ ss__b) { return pfx_##_unpacklo_epi64(ss__a, ss__b); } \
+    hot_ vec_ ss__dartjit_unpackhi64_##w_(vec_ ss__a, vec_ ss__b) { return pfx_##_unpackhi_epi64(ss__a, ss__b); } \
+    hot_ vec_ ss__dartjit_srl32_##w_(vec_ ss__a, __m128i ss__sh) { return pfx_##_srl_epi32(ss__a, ss__sh); } \
+    hot_ vec_ ss__dartjit_add32_##w_(vec_ ss__a, vec_ ss__b) { return pfx_##_add_epi32(ss__a, ss__b); } \
+    hot_ vec_ ss__dartjit_packus32_##w_(vec_ ss__a, vec_ ss__b) { return pfx_##_packus_epi32(ss__a, ss__b); } \
+    hot_ vec_ ss__dartjit_lo16_##w_(vec_ ss__a) { return pfx_##_and_si##bits_(ss__a, pfx_##_set1_epi32(0xffff)); } \
+    hot_ vec_ ss__dartjit_hi16_##w_(vec_ ss__a) { return pfx_##_srli_epi32(ss__a, 16); }           \
+    hot_ vec_ ss__dartjit_zero_##w_(void) { return pfx_##_setzero_si##bits_(); }
 
 /* The rows of neighbours a block reads (see ss__dartjit_strip_<w>) and its loads' bases:
    (base x, base y) of lanes 4i, 4i + 2 | 4i + 1, 4i + 3 in b[i] (AVX2; AVX-512 its own) */
-#define SS__DARTJIT_TYPES(W, V)                                                                     \
-    typedef struct ss__dartjit_rowpts_##W {                                                         \
-        V ox, oy, rx, ry, sx, sy;                                                                  \
-    } ss__dartjit_rowpts_##W;                                                                      \
-    typedef struct ss__dartjit_bases_##W {                                                          \
-        V b0, b1, b2, b3;                                                                          \
-    } ss__dartjit_bases_##W;
+#define SS__DARTJIT_TYPES(w_, vec_)                                                                \
+    typedef struct ss__dartjit_rowpts_##w_ {                                                       \
+        vec_ ox, oy, rx, ry, sx, sy;                                                               \
+    } ss__dartjit_rowpts_##w_;                                                                     \
+    typedef struct ss__dartjit_bases_##w_ {                                                        \
+        vec_ b0, b1, b2, b3;                                                                       \
+    } ss__dartjit_bases_##w_;
 
 /* The neighbours' rows of a block (ss__dartjit_rowpts_<w>, one body for both widths, over the
    lane ops of each: loadpts, the 64-bit unpacks, srl, add, packus, and, hi16, zero and right,
@@ -8758,82 +8763,82 @@ static void ss__dartjit_place(ss__dartjit *d, uint32_t x, uint32_t y, unsigned p
    (see ss__dartjit_rowpts_avx2): the points from cell c0 (column x0 - 1), only the first lim
    columns read when lim <= 8 P; bxl, basey the bases of the block's last lane, ridx R's
    sources (AVX-512). */
-#define SS__DARTJIT_ROWS(W, V, P, HOT)                                                             \
-    HOT void ss__dartjit_quad_##W(const unsigned char *v, uint32_t i, uint32_t lim, __m128i sh, V bq, \
-                                  int ws, V *q, V *r)                                              \
+#define SS__DARTJIT_ROWS(w_, vec_, np_, hot_)                                                      \
+    hot_ void ss__dartjit_quad_##w_(const unsigned char *v, uint32_t i, uint32_t lim, __m128i sh, vec_ bq, \
+                                  int ws, vec_ *q, vec_ *r)                                        \
     {                                                                                              \
-        V a = ss__dartjit_loadpts_##W(v + 16u * P * i, 2u * P * i, lim);                           \
-        V b = ss__dartjit_loadpts_##W(v + 16u * P * i + 8u * P, 2u * P * i + P, lim);              \
-        *q = ss__dartjit_add32_##W(ss__dartjit_srl32_##W(ss__dartjit_unpacklo64_##W(a, b), sh), bq); \
-        *r = ws ? ss__dartjit_add32_##W(ss__dartjit_srl32_##W(ss__dartjit_unpackhi64_##W(a, b), sh), bq) \
+        vec_ a = ss__dartjit_loadpts_##w_(v + 16u * np_ * i, 2u * np_ * i, lim);                   \
+        vec_ b = ss__dartjit_loadpts_##w_(v + 16u * np_ * i + 8u * np_, 2u * np_ * i + np_, lim);  \
+        *q = ss__dartjit_add32_##w_(ss__dartjit_srl32_##w_(ss__dartjit_unpacklo64_##w_(a, b), sh), bq); \
+        *r = ws ? ss__dartjit_add32_##w_(ss__dartjit_srl32_##w_(ss__dartjit_unpackhi64_##w_(a, b), sh), bq) \
                 : *q;                                                                              \
     }                                                                                              \
-    HOT void ss__dartjit_strip_##W(const ss__dartjit *d, size_t c0, const ss__dartjit_bases_##W *bq, V dl, \
-                                   V ridx, uint32_t bxl, uint32_t basey, int wo, int ws, uint32_t lim, \
-                                   ss__dartjit_rowpts_##W *o)                                      \
+    hot_ void ss__dartjit_strip_##w_(const ss__dartjit *d, size_t c0, const ss__dartjit_bases_##w_ *bq, vec_ dl, \
+                                   vec_ ridx, uint32_t bxl, uint32_t basey, int wo, int ws, uint32_t lim, \
+                                   ss__dartjit_rowpts_##w_ *o)                                     \
     {                                                                                              \
         const __m128i sh = _mm_cvtsi32_si128((int)d->s);                                           \
         const unsigned char *v = (const unsigned char *)d->xy + 8u * c0;                           \
-        V q0, q1, q2, q3, r0, r1, r2, r3;                                                          \
+        vec_ q0, q1, q2, q3, r0, r1, r2, r3;                                                       \
         uint32_t ex = 0, ey = 0;                                                                   \
-        if (lim > 8u * P) { /* the next block's first O, for the last lane's R */                  \
-            ex = ((ss__ld(d->xy, 2u * (c0 + 8u * P)) >> d->s) + bxl) & 0xffffu;                    \
-            ey = ((ss__ld(d->xy, 2u * (c0 + 8u * P) + 1u) >> d->s) + basey) & 0xffffu;             \
+        if (lim > 8u * np_) { /* the next block's first O, for the last lane's R */                \
+            ex = ((ss__ld(d->xy, 2u * (c0 + 8u * np_)) >> d->s) + bxl) & 0xffffu;                  \
+            ey = ((ss__ld(d->xy, 2u * (c0 + 8u * np_) + 1u) >> d->s) + basey) & 0xffffu;           \
         }                                                                                          \
         /* written out (no loop), so that no compiler keeps q and r in memory */                   \
-        ss__dartjit_quad_##W(v, 0u, lim, sh, bq->b0, ws, &q0, &r0);                                \
-        ss__dartjit_quad_##W(v, 1u, lim, sh, bq->b1, ws, &q1, &r1);                                \
-        ss__dartjit_quad_##W(v, 2u, lim, sh, bq->b2, ws, &q2, &r2);                                \
-        ss__dartjit_quad_##W(v, 3u, lim, sh, bq->b3, ws, &q3, &r3);                                \
-        o->ox = o->oy = o->rx = o->ry = o->sx = o->sy = ss__dartjit_zero_##W();                    \
+        ss__dartjit_quad_##w_(v, 0u, lim, sh, bq->b0, ws, &q0, &r0);                               \
+        ss__dartjit_quad_##w_(v, 1u, lim, sh, bq->b1, ws, &q1, &r1);                               \
+        ss__dartjit_quad_##w_(v, 2u, lim, sh, bq->b2, ws, &q2, &r2);                               \
+        ss__dartjit_quad_##w_(v, 3u, lim, sh, bq->b3, ws, &q3, &r3);                               \
+        o->ox = o->oy = o->rx = o->ry = o->sx = o->sy = ss__dartjit_zero_##w_();                   \
         if (wo) { /* (x | y << 16) words of the O points, then the axes apart, then R */           \
-            V p0 = ss__dartjit_packus32_##W(q0, q1), p1 = ss__dartjit_packus32_##W(q2, q3);        \
-            o->ox = ss__dartjit_packus32_##W(ss__dartjit_lo16_##W(p0), ss__dartjit_lo16_##W(p1));   \
-            o->oy = ss__dartjit_packus32_##W(ss__dartjit_hi16_##W(p0), ss__dartjit_hi16_##W(p1));   \
-            ss__dartjit_right_##W(o, ex, ey, dl, ridx);                                            \
+            vec_ p0 = ss__dartjit_packus32_##w_(q0, q1), p1 = ss__dartjit_packus32_##w_(q2, q3);   \
+            o->ox = ss__dartjit_packus32_##w_(ss__dartjit_lo16_##w_(p0), ss__dartjit_lo16_##w_(p1)); \
+            o->oy = ss__dartjit_packus32_##w_(ss__dartjit_hi16_##w_(p0), ss__dartjit_hi16_##w_(p1)); \
+            ss__dartjit_right_##w_(o, ex, ey, dl, ridx);                                           \
         }                                                                                          \
         if (ws) {                                                                                  \
-            V p0 = ss__dartjit_packus32_##W(r0, r1), p1 = ss__dartjit_packus32_##W(r2, r3);        \
-            o->sx = ss__dartjit_packus32_##W(ss__dartjit_lo16_##W(p0), ss__dartjit_lo16_##W(p1));   \
-            o->sy = ss__dartjit_packus32_##W(ss__dartjit_hi16_##W(p0), ss__dartjit_hi16_##W(p1));   \
+            vec_ p0 = ss__dartjit_packus32_##w_(r0, r1), p1 = ss__dartjit_packus32_##w_(r2, r3);   \
+            o->sx = ss__dartjit_packus32_##w_(ss__dartjit_lo16_##w_(p0), ss__dartjit_lo16_##w_(p1)); \
+            o->sy = ss__dartjit_packus32_##w_(ss__dartjit_hi16_##w_(p0), ss__dartjit_hi16_##w_(p1)); \
         }                                                                                          \
     }                                                                                              \
-    /* the neighbours of the block at cell c: rows y - 1, y, y + 1 as the phase needs them */     \
-    HOT void ss__dartjit_rows_##W(const ss__dartjit *d, size_t c, unsigned phase,                  \
-                                  const ss__dartjit_bases_##W *bq, V dl, V ridx, uint32_t bxl,     \
-                                  uint32_t basey, uint32_t lim, ss__dartjit_rowpts_##W *lo,        \
-                                  ss__dartjit_rowpts_##W *mid, ss__dartjit_rowpts_##W *hi)         \
+    /* the neighbours of the block at cell c: rows y - 1, y, y + 1 as the phase needs them */      \
+    hot_ void ss__dartjit_rows_##w_(const ss__dartjit *d, size_t c, unsigned phase,                \
+                                  const ss__dartjit_bases_##w_ *bq, vec_ dl, vec_ ridx, uint32_t bxl, \
+                                  uint32_t basey, uint32_t lim, ss__dartjit_rowpts_##w_ *lo,       \
+                                  ss__dartjit_rowpts_##w_ *mid, ss__dartjit_rowpts_##w_ *hi)       \
     {                                                                                              \
-        ss__dartjit_strip_##W(d, c - d->nx - 1u, bq, dl, ridx, bxl, basey, phase != 2u, phase != 1u, lim, lo); \
-        ss__dartjit_strip_##W(d, c + d->nx - 1u, bq, dl, ridx, bxl, basey, phase != 2u, phase != 1u, lim, hi); \
+        ss__dartjit_strip_##w_(d, c - d->nx - 1u, bq, dl, ridx, bxl, basey, phase != 2u, phase != 1u, lim, lo); \
+        ss__dartjit_strip_##w_(d, c + d->nx - 1u, bq, dl, ridx, bxl, basey, phase != 2u, phase != 1u, lim, hi); \
         *mid = *lo;                                                                                \
-        if (phase != 1u) ss__dartjit_strip_##W(d, c - 1u, bq, dl, ridx, bxl, basey, 1, 0, lim, mid); \
+        if (phase != 1u) ss__dartjit_strip_##w_(d, c - 1u, bq, dl, ridx, bxl, basey, 1, 0, lim, mid); \
     }
 
 /* The block's kernel for each phase 1..3 (the phase a constant in each, its own frame), and the
    choice among them */
-#define SS__DARTJIT_PHASE(W, ATTR, K)                                                              \
-    static ATTR SS__NOINLINE void ss__dartjit_block##K##_##W(ss__dartjit *ss__d, uint32_t ss__y,   \
+#define SS__DARTJIT_PHASE(w_, attr_, k_)                                                           \
+    static attr_ SS__NOINLINE void ss__dartjit_block##k_##_##w_(ss__dartjit *ss__d, uint32_t ss__y, \
                                                             uint32_t ss__x0, uint32_t ss__cnt,     \
                                                             ss__dartjit_step *ss__st,              \
                                                             uint32_t ss__loy, uint64_t ss__wy)     \
     {                                                                                              \
-        ss__dartjit_block_##W##_in(ss__d, ss__y, K##u, ss__x0, ss__cnt, ss__st, ss__loy, ss__wy);   \
+        ss__dartjit_block_##w_##_in(ss__d, ss__y, k_##u, ss__x0, ss__cnt, ss__st, ss__loy, ss__wy); \
     }
-#define SS__DARTJIT_PHASES(W, ATTR)                                                                \
-    SS__DARTJIT_PHASE(W, ATTR, 1)                                                                  \
-    SS__DARTJIT_PHASE(W, ATTR, 2)                                                                  \
-    SS__DARTJIT_PHASE(W, ATTR, 3)                                                                  \
-    static void ss__dartjit_block_##W(ss__dartjit *ss__d, uint32_t ss__y, unsigned ss__phase,      \
-                                      uint32_t ss__x0, uint32_t ss__cnt, ss__dartjit_step *ss__st,  \
+#define SS__DARTJIT_PHASES(w_, attr_)                                                              \
+    SS__DARTJIT_PHASE(w_, attr_, 1)                                                                \
+    SS__DARTJIT_PHASE(w_, attr_, 2)                                                                \
+    SS__DARTJIT_PHASE(w_, attr_, 3)                                                                \
+    static void ss__dartjit_block_##w_(ss__dartjit *ss__d, uint32_t ss__y, unsigned ss__phase,     \
+                                      uint32_t ss__x0, uint32_t ss__cnt, ss__dartjit_step *ss__st, \
                                       uint32_t ss__loy, uint64_t ss__wy)                           \
     {                                                                                              \
         if (ss__phase == 1u)                                                                       \
-            ss__dartjit_block1_##W(ss__d, ss__y, ss__x0, ss__cnt, ss__st, ss__loy, ss__wy);         \
+            ss__dartjit_block1_##w_(ss__d, ss__y, ss__x0, ss__cnt, ss__st, ss__loy, ss__wy);       \
         else if (ss__phase == 2u)                                                                  \
-            ss__dartjit_block2_##W(ss__d, ss__y, ss__x0, ss__cnt, ss__st, ss__loy, ss__wy);         \
+            ss__dartjit_block2_##w_(ss__d, ss__y, ss__x0, ss__cnt, ss__st, ss__loy, ss__wy);       \
         else                                                                                       \
-            ss__dartjit_block3_##W(ss__d, ss__y, ss__x0, ss__cnt, ss__st, ss__loy, ss__wy);         \
+            ss__dartjit_block3_##w_(ss__d, ss__y, ss__x0, ss__cnt, ss__st, ss__loy, ss__wy);       \
     }
 
 /* Draws ss__rand(key, i0 + st j) for j < 8, in the lanes (the core's vector hash). */

@@ -95,6 +95,12 @@
                                 warps stay)
       STRATSAMP_NO_SIMD         no AVX2 code paths (x86 GCC/Clang pick them at run time; the
                                 portable loops give the same bits)
+      STRATSAMP_SMALL           1: the short bodies, for the least code: the random, Sobol,
+                                Halton and Hammersley batches are loops of their random
+                                access (no blocks, no Halton scratch) and ss_generate converts
+                                every kind's words in one loop; the same bits, slower batches.
+                                0: the fast bodies. Default: 1 when the compiler optimises
+                                for size (-Os, -Oz: __OPTIMIZE_SIZE__), else 0
       STRATSAMP_TEST_DARTSTRAT(avx2, scratch, band, rows)
                                 for tests only (tests/test_bluenoise.c): a statement at the
                                 start of dartstrat's bit-row resolution that may set its
@@ -285,7 +291,7 @@
       left out there (the header defines STRATSAMP_NO_ANALYSIS itself).
       Scratch (STRATSAMP_MALLOC) per call, n points; every other kind needs none:
          CMJ        4 (m + ceil(n/m)) bytes, m = floor(sqrt n) (optional: works without)
-         Halton     0 for n <= 256, else 8 min(n, 3^7) + 1093 bytes
+         Halton     0 for n <= 256 (and under STRATSAMP_SMALL), else 8 min(n, 3^7) + 1093 bytes
          PMJ        ss_pmj_scratch_size(n) < 2.25 n + 16 sqrt(n) + 20 bytes (or the caller's)
          Poisson    8 (g + 4)^2 + 8 (g + 1) + 14 g^2 (+ 3 to round to 4 bytes), all taken before
                     the first dart: the grid and one work block of g x g cells of side at most
@@ -781,7 +787,8 @@ SSDEF int ss_cmj_at(uint32_t seed, uint32_t n, uint32_t i, uint32_t out[2]);
    Every function writes or returns 32-bit fixed-point coordinates (u / 2^32, in [0,1)); the
    float form is ss_generate's (top 24 bits). The batch forms return n or a negative ss_result
    (SS_ERR_NULL, SS_ERR_COUNT for n = 0, SS_ERR_TOO_LARGE for n > 2^31 - 1, SS_ERR_NOMEM when
-   Halton's scratch of 8 min(n, 3^7) + 1093 bytes cannot be had, for n > 256); the _at forms
+   Halton's scratch of 8 min(n, 3^7) + 1093 bytes cannot be had, for n > 256 without
+   STRATSAMP_SMALL); the _at forms
    return SS_OK or SS_ERR_NULL (and SS_ERR_COUNT / SS_ERR_TOO_LARGE for Hammersley's n, i).
    The sequences (Sobol, Halton) are functions of (seed, i) alone: the first n points of a
    longer run are the same points. Hammersley is a point SET that depends on n.
@@ -1077,6 +1084,24 @@ SSDEF int ss_integrate(ss_integrand f, const double *xy, uint32_t n, double *est
    macros, libm for the analysis
    ------------------------------------------------------------------------------------------- */
 
+/* The short bodies: where a batch is a faster second way to what the kind's random access
+   computes (Halton, Hammersley, Sobol) or a loop unrolled into blocks (random),
+   STRATSAMP_SMALL = 1 keeps only the short way: the same bits, less code, slower batches.
+   Default: 1 when the compiler optimises for size (__OPTIMIZE_SIZE__: -Os, -Oz), else 0. */
+#if !defined(STRATSAMP_SMALL)
+#ifdef __OPTIMIZE_SIZE__
+#define SS__SMALL 1
+#else
+#define SS__SMALL 0
+#endif
+#elif (0 - STRATSAMP_SMALL - 1) == 1 /* defined empty: on, like the NO_ options */
+#define SS__SMALL 1
+#elif (STRATSAMP_SMALL + 0) == 0 || (STRATSAMP_SMALL + 0) == 1
+#define SS__SMALL (STRATSAMP_SMALL + 0)
+#else
+#error "stratsamp.h: STRATSAMP_SMALL must be 0 or 1"
+#endif
+
 #if !defined(STRATSAMP_MEMCPY) || !defined(STRATSAMP_MEMSET)
 #include <string.h>
 #endif
@@ -1286,9 +1311,13 @@ SS__INLINE void ss__grid(uint32_t n, uint32_t *nx, uint32_t *ny)
 SS__STEP uint32_t ss__reverse(uint32_t x)
 {
     uint32_t t;
+#if SS__SMALL && (defined(__GNUC__) || defined(__clang__))
+    x = __builtin_bswap32(x); /* one instruction on most targets, the same as the two swaps */
+#else
     x = (x >> 16) | (x << 16);
     t = (x ^ (x >> 8)) & 0x00ff00ffu;
     x ^= t ^ (t << 8);
+#endif
     t = (x ^ (x >> 4)) & 0x0f0f0f0fu;
     x ^= t ^ (t << 4);
     t = (x ^ (x >> 2)) & 0x33333333u;
@@ -1465,18 +1494,31 @@ SS__INLINE int ss__args_scratch(const void *xy, uint32_t n, const void *scratch,
     }
 
 /* The public batch and random-access functions of a kind whose work is its dispatch's
-   generator (ss__gen_<fn>, ss__at_<fn>): the arguments checked first */
+   generator (ss__gen_<fn>, ss__at_<fn>): the arguments checked first, by one body each */
+typedef int (*ss__genfn)(uint32_t seed, uint32_t n, void *xy);
+typedef int (*ss__atfn)(uint32_t seed, uint32_t n, uint32_t i, uint32_t out[2]);
+
+SS__INLINE int ss__checked_u32(ss__genfn gen, uint32_t seed, uint32_t n, uint32_t *xy)
+{
+    int e = ss__args_batch(xy, n);
+    return e != SS_OK ? e : gen(seed, n, xy);
+}
+
+SS__INLINE int ss__checked_at(ss__atfn at, uint32_t seed, uint32_t n, uint32_t i, uint32_t out[2])
+{
+    int e = ss__args_at(out, n, i);
+    return e != SS_OK ? e : at(seed, n, i, out);
+}
+
 #define SS__PUBLIC_U32(fn)                                                                         \
     SSDEF int ss_##fn##_u32(uint32_t ss__seed, uint32_t ss__n, uint32_t *ss__xy)                   \
     {                                                                                              \
-        int ss__e = ss__args_batch(ss__xy, ss__n);                                                 \
-        return ss__e != SS_OK ? ss__e : ss__gen_##fn(ss__seed, ss__n, ss__xy);                     \
+        return ss__checked_u32(ss__gen_##fn, ss__seed, ss__n, ss__xy);                             \
     }
 #define SS__PUBLIC_AT(fn)                                                                          \
     SSDEF int ss_##fn##_at(uint32_t ss__seed, uint32_t ss__n, uint32_t ss__i, uint32_t ss__out[2]) \
     {                                                                                              \
-        int ss__e = ss__args_at(ss__out, ss__n, ss__i);                                            \
-        return ss__e != SS_OK ? ss__e : ss__at_##fn(ss__seed, ss__n, ss__i, ss__out);              \
+        return ss__checked_at(ss__at_##fn, ss__seed, ss__n, ss__i, ss__out);                       \
     }
 
 /* Arguments of a grid sampler: SS_OK or the error. The batch also needs 2 nx ny words to be
@@ -1886,9 +1928,6 @@ SS__INLINE SS__AVX2 __m256i ss__v_index(uint32_t i0)
    ss_generate: the one dispatch table
    ------------------------------------------------------------------------------------------- */
 
-typedef int (*ss__genfn)(uint32_t seed, uint32_t n, void *xy);
-typedef int (*ss__atfn)(uint32_t seed, uint32_t n, uint32_t i, uint32_t out[2]);
-
 /* Generated from SS_KIND_LIST. A kind's batch generator ss__gen_<fn> is
    int f(uint32_t seed, uint32_t n, void *xy): it writes 2n fixed-point words through ss__st,
    may read them back through ss__ld, and returns the count or a negative ss_result; it is
@@ -1952,7 +1991,8 @@ SS_KIND_LIST(SS__KIND_PROTO)
 #undef SS__KIND_PROTO
 #define SS__ACCESS_AT(fn) ss__at_##fn
 #define SS__ACCESS_BATCH(fn) 0
-#define SS__OUT_FLOAT(fn) ss__genf_##fn
+/* (STRATSAMP_SMALL: ss_generate's own conversion loop serves every kind) */
+#define SS__OUT_FLOAT(fn) (SS__SMALL ? 0 : ss__genf_##fn)
 #define SS__OUT_WORDS(fn) 0
 /* bit 0: a sequence (any index); bit 1: the padding permutes the indices */
 #define SS__ORDER_SEQ 3u
@@ -2033,6 +2073,80 @@ SSDEF int ss_kind_progressive(ss_kind kind)
 SSDEF uint32_t ss_kind_max_n(ss_kind kind)
 {
     return ss__kind_ok(kind) ? ss__kind_limit[kind] : 0u;
+}
+
+SSDEF const char *ss_strerror(int code)
+{
+    if (code >= 0) return "success";
+    switch (code) {
+    case SS_ERR_NULL: return "a required pointer is NULL";
+    case SS_ERR_COUNT: return "the count must be at least 1";
+    case SS_ERR_TOO_LARGE: return "a count, grid, index or dimension is beyond its limit";
+    case SS_ERR_KIND: return "not a sampler kind";
+    case SS_ERR_DISABLED: return "this sampler's family was compiled out (STRATSAMP_NO_*)";
+    case SS_ERR_NOMEM: return "out of memory";
+    case SS_ERR_ARG: return "an argument is out of its domain";
+    case SS_ERR_NO_ACCESS: return "this sampler has no random access; generate the whole set";
+    case SS_ERR_UNSUPPORTED: return "this option does not apply to this sampler";
+    default: break;
+    }
+    return "unknown error code";
+}
+
+/* ss_generate's checks, in the order the manual gives them: SS_OK or the error. */
+static int ss__gen_args(ss_kind kind, uint32_t n, const void *xy, size_t elem)
+{
+    if (!ss__kind_ok(kind)) return SS_ERR_KIND;
+    if (!ss__gen_table[kind]) return SS_ERR_DISABLED;
+    if (!xy) return SS_ERR_NULL;
+    if (n == 0) return SS_ERR_COUNT;
+    if (n > ss__kind_limit[kind] || !ss__fits(n, elem)) return SS_ERR_TOO_LARGE;
+    return SS_OK;
+}
+
+static int ss__dispatch(ss_kind kind, uint32_t seed, uint32_t n, void *xy, size_t elem)
+{
+    int e = ss__gen_args(kind, n, xy, elem);
+    if (e != SS_OK) return e;
+    return ss__gen_table[kind](seed, n, xy);
+}
+
+SSDEF int ss_generate_u32(ss_kind kind, uint32_t seed, uint32_t n, uint32_t *xy)
+{
+    return ss__dispatch(kind, seed, n, xy, sizeof(uint32_t));
+}
+
+/* The r points' words in xy to floats, in place; r itself (an error passes through) */
+static int ss__to_floats(int r, void *xy)
+{
+    size_t i, m = r > 0 ? 2u * (size_t)r : 0u;
+    for (i = 0; i < m; ++i) {
+        float f = ss__to_float(ss__ld(xy, i));
+        SS__COPY((float *)xy + i, &f, sizeof f);
+    }
+    return r;
+}
+
+SSDEF int ss_generate(ss_kind kind, uint32_t seed, uint32_t n, float *xy)
+{
+    int r = ss__gen_args(kind, n, xy, sizeof(float));
+    if (r != SS_OK) return r;
+    if (ss__genf_table[kind]) return ss__genf_table[kind](seed, n, xy); /* it writes floats */
+    return ss__to_floats(ss__gen_table[kind](seed, n, xy), xy);
+}
+
+SSDEF int ss_generate_d(ss_kind kind, uint32_t seed, uint32_t n, double *xy)
+{
+    int r = ss__dispatch(kind, seed, n, xy, sizeof(double));
+    size_t i;
+    if (r <= 0) return r;
+    /* The words fill the first half of the buffer; widen from the end so that no word is
+       overwritten before it is read (double j covers words 2j and 2j+1, both >= j). */
+    for (i = 2u * (size_t)r; i-- > 0;) {
+        double d = ss__to_double(ss__ld(xy, i));
+        SS__COPY(xy + i, &d, sizeof d);
+    }
+    return r;
 }
 
 /* >>padding -----------------------------------------------------------------------------------
@@ -2163,47 +2277,6 @@ SSDEF int ss_sample_u32(ss_kind kind, uint32_t seed, uint32_t n, uint32_t i, uin
                               out);
 }
 
-SSDEF const char *ss_strerror(int code)
-{
-    if (code >= 0) return "success";
-    switch (code) {
-    case SS_ERR_NULL: return "a required pointer is NULL";
-    case SS_ERR_COUNT: return "the count must be at least 1";
-    case SS_ERR_TOO_LARGE: return "a count, grid, index or dimension is beyond its limit";
-    case SS_ERR_KIND: return "not a sampler kind";
-    case SS_ERR_DISABLED: return "this sampler's family was compiled out (STRATSAMP_NO_*)";
-    case SS_ERR_NOMEM: return "out of memory";
-    case SS_ERR_ARG: return "an argument is out of its domain";
-    case SS_ERR_NO_ACCESS: return "this sampler has no random access; generate the whole set";
-    case SS_ERR_UNSUPPORTED: return "this option does not apply to this sampler";
-    default: break;
-    }
-    return "unknown error code";
-}
-
-/* ss_generate's checks, in the order the manual gives them: SS_OK or the error. */
-static int ss__gen_args(ss_kind kind, uint32_t n, const void *xy, size_t elem)
-{
-    if (!ss__kind_ok(kind)) return SS_ERR_KIND;
-    if (!ss__gen_table[kind]) return SS_ERR_DISABLED;
-    if (!xy) return SS_ERR_NULL;
-    if (n == 0) return SS_ERR_COUNT;
-    if (n > ss__kind_limit[kind] || !ss__fits(n, elem)) return SS_ERR_TOO_LARGE;
-    return SS_OK;
-}
-
-static int ss__dispatch(ss_kind kind, uint32_t seed, uint32_t n, void *xy, size_t elem)
-{
-    int e = ss__gen_args(kind, n, xy, elem);
-    if (e != SS_OK) return e;
-    return ss__gen_table[kind](seed, n, xy);
-}
-
-SSDEF int ss_generate_u32(ss_kind kind, uint32_t seed, uint32_t n, uint32_t *xy)
-{
-    return ss__dispatch(kind, seed, n, xy, sizeof(uint32_t));
-}
-
 SSDEF int ss_pad_u32(ss_kind kind, uint32_t seed, uint32_t n, uint32_t dim, uint32_t *xy)
 {
     unsigned char seen_buf[256], *seen;
@@ -2237,39 +2310,6 @@ SSDEF int ss_pad_u32(ss_kind kind, uint32_t seed, uint32_t n, uint32_t dim, uint
         }
     }
     if (seen != seen_buf) ss__free(seen);
-    return r;
-}
-
-SSDEF int ss_generate(ss_kind kind, uint32_t seed, uint32_t n, float *xy)
-{
-    int r;
-    size_t i, m;
-    if (ss__kind_ok(kind) && ss__genf_table[kind]) { /* the kind writes floats itself */
-        r = ss__gen_args(kind, n, xy, sizeof(float));
-        if (r != SS_OK) return r;
-        return ss__genf_table[kind](seed, n, xy);
-    }
-    r = ss__dispatch(kind, seed, n, xy, sizeof(float));
-    if (r <= 0) return r;
-    m = 2u * (size_t)r;
-    for (i = 0; i < m; ++i) {
-        float f = ss__to_float(ss__ld(xy, i));
-        SS__COPY(xy + i, &f, sizeof f);
-    }
-    return r;
-}
-
-SSDEF int ss_generate_d(ss_kind kind, uint32_t seed, uint32_t n, double *xy)
-{
-    int r = ss__dispatch(kind, seed, n, xy, sizeof(double));
-    size_t i;
-    if (r <= 0) return r;
-    /* The words fill the first half of the buffer; widen from the end so that no word is
-       overwritten before it is read (double j covers words 2j and 2j+1, both >= j). */
-    for (i = 2u * (size_t)r; i-- > 0;) {
-        double d = ss__to_double(ss__ld(xy, i));
-        SS__COPY(xy + i, &d, sizeof d);
-    }
     return r;
 }
 
@@ -2514,12 +2554,14 @@ static void ss__smp_consts(const ss_sampler *s, uint32_t ps, uint32_t g0, uint32
 /* The constants of the kinds that scramble a digital sequence with Owen's scramble (Sobol,
    PMJ02's digital form; their ops take these): rows 3, 4 the pre-hashed Owen seeds of x and y,
    ss_sobol_at's */
+#if !defined(STRATSAMP_NO_QMC) || !defined(STRATSAMP_NO_PROGRESSIVE)
 static void ss__smp_consts_owen2(const ss_sampler *s, uint32_t *c)
 {
     (void)s;
     c[3u * SS__SMP_G] = ss__owen_seed(ss__key(c[0], 0u));
     c[4u * SS__SMP_G] = ss__owen_seed(ss__key(c[0], 1u));
 }
+#endif
 
 /* Blue noise: the Morton index of the pixel (the low (32 - m) / 2 bits of each coordinate,
    x in the even bits) above the sample's m bits, Owen-scrambled as a whole by the slot's key
@@ -2810,6 +2852,7 @@ SS__INLINE SS__AVX2 void ss__smp_v_consts_rest(uint32_t *c, uint32_t rows, __m25
     for (k = 6; k < rows; ++k) _mm256_storeu_si256((__m256i *)(void *)(c + k * SS__SMP_G), _mm256_setzero_si256());
 }
 
+#if !defined(STRATSAMP_NO_QMC) || !defined(STRATSAMP_NO_PROGRESSIVE)
 /* ss__smp_consts_owen2, 8 slots at once */
 SS__AVX2 static int ss__smp_consts_owen2_avx2(const ss_sampler *s, uint32_t ps, uint32_t g0, uint32_t *c)
 {
@@ -2821,6 +2864,7 @@ SS__AVX2 static int ss__smp_consts_owen2_avx2(const ss_sampler *s, uint32_t ps, 
                           _mm256_setzero_si256());
     return 1;
 }
+#endif
 
 /* ss__smp_consts through the kind's AVX2 form, 0 where it has none for this sampler */
 SS__AVX2 static int ss__smp_consts_avx2(const ss_sampler *s, uint32_t ps, uint32_t g0, uint32_t *c)
@@ -3261,12 +3305,17 @@ static void ss__cos_sin_turn(float u, float *c, float *s)
     t = (q - (float)k) * 1.5707963267948966f;
     cs = ss__cos_q(t);
     sn = ss__sin_q(t);
-    switch (k & 3) {
-    case 0: *c = cs; *s = sn; break;
-    case 1: *c = -sn; *s = cs; break;
-    case 2: *c = -cs; *s = -sn; break;
-    default: *c = sn; *s = -cs; break;
+    if (k & 1) { /* a quarter turn: (cos, sin) -> (-sin, cos) */
+        t = cs;
+        cs = -sn;
+        sn = t;
     }
+    if (k & 2) { /* a half turn */
+        cs = -cs;
+        sn = -sn;
+    }
+    *c = cs;
+    *s = sn;
 }
 
 SSDEF void ss_disk_concentric(const float u[2], float p[2])
@@ -3417,8 +3466,22 @@ SS__STEP void ss__random_run(uint32_t seed, uint32_t n, void *xy, unsigned asf)
 SS__TWICE(ss__random_fill, ss__random_run, (uint32_t seed, uint32_t n, void *xy, unsigned asf),
           (seed, n, xy, asf))
 
+/* A batch as a loop of the kind's random access: the short body of random, Sobol, Halton
+   and Hammersley under STRATSAMP_SMALL, and Halton's first points */
+static int ss__gen_by_at(ss__atfn at, uint32_t seed, uint32_t n, void *xy)
+{
+    uint32_t i, o[2];
+    for (i = 0; i < n; ++i) {
+        at(seed, n, i, o);
+        ss__st(xy, 2u * (size_t)i, o[0]);
+        ss__st(xy, 2u * (size_t)i + 1u, o[1]);
+    }
+    return (int)n;
+}
+
 static int ss__gen_random(uint32_t seed, uint32_t n, void *xy)
 {
+    if (SS__SMALL) return ss__gen_by_at(ss__at_random, seed, n, xy);
     ss__random_fill(seed, n, xy, 0u);
     return (int)n;
 }
@@ -3436,6 +3499,7 @@ SS__INLINE void ss__words_to_float(uint32_t *o, uint32_t cnt)
 
 static int ss__genf_random(uint32_t seed, uint32_t n, void *xy)
 {
+    if (SS__SMALL) return ss__to_floats(ss__gen_by_at(ss__at_random, seed, n, xy), xy);
     ss__random_fill(seed, n, xy, 1u);
     return (int)n;
 }
@@ -4349,7 +4413,8 @@ SS__SMP_OPS(cmj, SS__SMP_NC_LESS, ss__smp_setup_cmj, ss__smp_consts_cmj, ss__smp
    the float output (more generally every aligned index block of that length).
    Cost: O(1) per point in the batch (a table of 3^7 cells' digit contributions, updated each
    3^7 points; 8 min(n, 3^7) + 1093 bytes of scratch through STRATSAMP_MALLOC for n > 256,
-   at most 18589), random access about twenty hashes (the ones the batch tabulates).
+   at most 18589; none under STRATSAMP_SMALL, whose batch is the random access), random access
+   about twenty hashes (the ones the batch tabulates).
 
    HAMMERSLEY
      J. M. Hammersley, "Monte Carlo methods for solving multivariable problems", Annals of the
@@ -4456,15 +4521,7 @@ static int ss__at_halton(uint32_t seed, uint32_t n, uint32_t i, uint32_t out[2])
 static int ss__gen_halton(uint32_t seed, uint32_t n, void *xy)
 {
     uint32_t *cell, *sel, hx, kt, i, p, k, m, dq[8];
-    if (n <= 256u) {
-        for (i = 0; i < n; ++i) {
-            uint32_t o[2];
-            ss_halton_at(seed, i, o);
-            ss__st(xy, 2u * (size_t)i, o[0]);
-            ss__st(xy, 2u * (size_t)i + 1u, o[1]);
-        }
-        return (int)n;
-    }
+    if (n <= 256u || SS__SMALL) return ss__gen_by_at(ss__at_halton, seed, n, xy);
     /* the leading cells that occur: all 3^7 from n = 3^7 on, else the first n */
     m = n < SS__POW3_7 ? n : SS__POW3_7;
     cell = (uint32_t *)ss__alloc(2u * sizeof(uint32_t) * (uint64_t)m + 1093u);
@@ -4678,6 +4735,7 @@ static int ss__gen_hammersley_any(uint32_t seed, uint32_t n, void *xy, int simd)
 
 static int ss__gen_hammersley(uint32_t seed, uint32_t n, void *xy)
 {
+    if (SS__SMALL) return ss__gen_by_at(ss__at_hammersley, seed, n, xy);
     return ss__gen_hammersley_any(seed, n, xy, 1);
 }
 
@@ -4782,20 +4840,28 @@ static int ss__gen_sobol_any(uint32_t seed, uint32_t n, void *xy, int shuffled, 
     return (int)n;
 }
 
+static int ss__at_sobol(uint32_t seed, uint32_t n, uint32_t i, uint32_t out[2])
+{
+    (void)n;
+    return ss_sobol_at(seed, i, out);
+}
+
+static int ss__at_sobol_shuffled(uint32_t seed, uint32_t n, uint32_t i, uint32_t out[2])
+{
+    (void)n;
+    return ss_sobol_shuffled_at(seed, i, out);
+}
+
 static int ss__gen_sobol(uint32_t seed, uint32_t n, void *xy)
 {
+    if (SS__SMALL) return ss__gen_by_at(ss__at_sobol, seed, n, xy);
     return ss__gen_sobol_any(seed, n, xy, 0, 1);
 }
 
 static int ss__gen_sobol_shuffled(uint32_t seed, uint32_t n, void *xy)
 {
+    if (SS__SMALL) return ss__gen_by_at(ss__at_sobol_shuffled, seed, n, xy);
     return ss__gen_sobol_any(seed, n, xy, 1, 1);
-}
-
-static int ss__at_sobol(uint32_t seed, uint32_t n, uint32_t i, uint32_t out[2])
-{
-    (void)n;
-    return ss_sobol_at(seed, i, out);
 }
 
 SS__PUBLIC_U32(sobol) /* ss_sobol_u32 */

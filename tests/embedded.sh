@@ -246,6 +246,10 @@ if [ $have_arm = 1 ] && [ -s "$B/out-m0.txt" ]; then
     fl=$([ $c = m0 ] && echo "$M0" || echo "$M4")
     SIZE_FLAGS="$fl" SIZE_OUT="$B/size-$c.txt" bash tests/size.sh $ARM >"$B/size-$c.log" 2>&1 || { bad "tests/size.sh for $c fails"; show "$B/size-$c.log"; }
   done
+  # the Sobol-only build (every family but QMC and the sampler opted out): at most 4 KB on M0
+  q0=$(awk '$2 == "qmc" { print $3 }' "$B/size-m0.txt" 2>/dev/null)
+  if [ -n "$q0" ] && [ "$q0" -le 4096 ]; then ok "the Sobol-only build (qmc only, no sampler) is $q0 bytes of .text on Cortex-M0 -Os (limit 4096)"
+  else bad "the Sobol-only build is ${q0:-?} bytes of .text on Cortex-M0 -Os (limit 4096)"; fi
   printf '\n%-14s %-16s %-16s\n' family ".text M0" ".text M4"
   for f in core stratified progressive qmc bluenoise analysis all; do
     a=$(awk -v f=$f '$2 == f { print $3 }' "$B/size-m0.txt" 2>/dev/null); c0=$(awk '$2 == "core" { print $3 }' "$B/size-m0.txt" 2>/dev/null)
@@ -261,12 +265,23 @@ tables() {
   c0=$(awk '$2 == "core" { print $3 }' "$B/size-m0.txt"); c4=$(awk '$2 == "core" { print $3 }' "$B/size-m4.txt")
   echo "| family | .text M0 | .text M4 |"
   echo "|---|---:|---:|"
-  echo "| core (hash, conversions, random, ss_generate, padding; no renderer sampler) | $c0 | $c4 |"
+  echo "| core (hash, conversions, random, ss_generate, padding, warps; no renderer sampler) | $c0 | $c4 |"
   for f in stratified progressive qmc bluenoise analysis; do
     a=$(awk -v f=$f '$2 == f { print $3 }' "$B/size-m0.txt"); b=$(awk -v f=$f '$2 == f { print $3 }' "$B/size-m4.txt")
     echo "| $f | +$((a - c0)) | +$((b - c4)) |"
   done
   echo "| all | $(awk '$2 == "all" { print $3 }' "$B/size-m0.txt") | $(awk '$2 == "all" { print $3 }' "$B/size-m4.txt") |"
+  echo
+  echo "The core and the Sobol-only build (every family but QMC, and the sampler, opted out) by"
+  echo "part of the header (the >>anchor a function is defined in; inlined helpers count where"
+  echo "they went):"
+  echo
+  echo "| part | core M0 | core M4 | Sobol-only M0 | Sobol-only M4 |"
+  echo "|---|---:|---:|---:|---:|"
+  for f in $(awk '$2 ~ /^part:/ { sub("part:", "", $2); print $2 }' "$B/size-m0.txt"); do
+    echo "| $f | $(awk -v p=part:$f '$2 == p { print $3 }' "$B/size-m0.txt") | $(awk -v p=part:$f '$2 == p { print $3 }' "$B/size-m4.txt") | $(awk -v p=part:$f '$2 == p { print $4 }' "$B/size-m0.txt") | $(awk -v p=part:$f '$2 == p { print $4 }' "$B/size-m4.txt") |"
+  done
+  echo "| total | $c0 | $c4 | $(awk '$2 == "qmc" { print $3 }' "$B/size-m0.txt") | $(awk '$2 == "qmc" { print $3 }' "$B/size-m4.txt") |"
   echo
   echo "| kind | family | heap n = 64 | heap n = 1024 | stack M0 / M4 / AVR | instructions per point M0 / M4 |"
   echo "|---|---|---:|---:|---:|---:|"

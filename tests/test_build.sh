@@ -15,8 +15,9 @@
 #      of the two must stop the compile with the header's #error;
 #   6. `make CC=tcc ssgen` builds;
 #   7. ssgen at -O0, -O2, -O3, -O2 -ffast-math, -O3 -ffast-math -march=native (FMA), clang -O2
-#      -ffast-math, -DSTRATSAMP_NO_SIMD (portable loops instead of AVX2) and tcc: identical
-#      `ssgen X N --seed S --format bin` bytes for every available sampler.
+#      -ffast-math, -DSTRATSAMP_NO_SIMD (portable loops instead of AVX2), tcc, gcc -Os and
+#      clang -Oz (STRATSAMP_SMALL: the short bodies): identical `ssgen X N --seed S --format F`
+#      bytes for every available sampler, F = bin (floats), and f64 and u32 at n = 100 and 4097.
 # Prints one line per check and "#result P F". BUILD names the build dir (default build);
 # everything goes under $BUILD/test_build. Needs gcc, g++, clang, tcc, make, md5sum.
 set -u
@@ -126,6 +127,8 @@ job ss_fm   mk_ssgen fm   CC=gcc "CFLAGS=-O2 -ffast-math"
 job ss_fmn  mk_ssgen fmn  CC=gcc "CFLAGS=-O3 -ffast-math -march=native -ffp-contract=fast"
 job ss_cl   mk_ssgen clang CC=clang "CFLAGS=-O2 -ffast-math"
 job ss_nosimd mk_ssgen nosimd CC=gcc "CFLAGS=-O2 -DSTRATSAMP_NO_SIMD"
+job ss_os   mk_ssgen os   CC=gcc CFLAGS=-Os
+job ss_oz   mk_ssgen oz   CC=clang CFLAGS=-Oz
 job ss_tcc  make --no-print-directory CC=tcc BUILD="$B/tcc" ssgen
 wait
 
@@ -185,18 +188,22 @@ else
   digest() { # SSGEN -> one line per (kind, n, seed)
     local k n s
     for k in $kinds; do for n in 1 100 4097 65536; do for s in 0 0xFFFFFFFF; do
-      printf '%s %s %s %s\n' $k $n $s "$("$1" $k $n --seed $s --format bin 2>&1 | md5sum | cut -c1-32)"
+      fs=bin; [ $n = 100 ] || [ $n = 4097 ] && fs="bin f64 u32"
+      for f in $fs; do
+        printf '%s %s %s %s %s\n' $k $n $s $f "$("$1" $k $n --seed $s --format $f 2>&1 | md5sum | cut -c1-32)"
+      done
     done; done; done
   }
   digest "$ref" >"$B/ref.md5"
   for b in o0:ss_o0:"gcc -O0" o3:ss_o3:"gcc -O3" fm:ss_fm:"gcc -O2 -ffast-math" \
            fmn:ss_fmn:"gcc -O3 -ffast-math -march=native" clang:ss_cl:"clang -O2 -ffast-math" \
-           nosimd:ss_nosimd:"gcc -O2 -DSTRATSAMP_NO_SIMD" tcc:ss_tcc:"tcc"; do
+           nosimd:ss_nosimd:"gcc -O2 -DSTRATSAMP_NO_SIMD" tcc:ss_tcc:"tcc" \
+           os:ss_os:"gcc -Os (STRATSAMP_SMALL's short bodies)" oz:ss_oz:"clang -Oz"; do
     dir=${b%%:*}; rest=${b#*:}; j=${rest%%:*}; label=${rest#*:}
     if [ "$(rc $j)" != 0 ]; then bad "ssgen $label did not build"; show "$B/$j.log"; continue; fi
     digest "$B/$dir/ssgen" >"$B/$dir.md5"
-    d=$(diff "$B/ref.md5" "$B/$dir.md5" | grep '^>' | cut -c3- | cut -d' ' -f1-3 | tr '\n' ';')
-    if [ -z "$d" ]; then ok "ssgen $label: same bytes as gcc -O2 for every sampler, n 1 100 4097 65536 (the power-of-two block paths), seeds 0 0xFFFFFFFF"
+    d=$(diff "$B/ref.md5" "$B/$dir.md5" | grep '^>' | cut -c3- | cut -d' ' -f1-4 | tr '\n' ';')
+    if [ -z "$d" ]; then ok "ssgen $label: same bytes as gcc -O2 for every sampler, n 1 100 4097 65536 (the power-of-two block paths), seeds 0 0xFFFFFFFF, floats (doubles and words at n 100 4097)"
     else bad "ssgen $label differs from gcc -O2 at: $d"; fi
   done
 fi

@@ -97,6 +97,10 @@ $(BUILD)/pathtrace$(EXE): examples/pathtrace.c $(HDR) | $(BUILD)
 # the bench binary is $(BUILD)/benchmark: $(BUILD)/bench is the directory it writes to
 $(BUILD)/benchmark$(EXE): examples/bench.c examples/raster.h $(HDR) $(wildcard $(GLHDR)) | $(BUILD)
 	$(CC) $(STD) $(WARN) $(CPPFLAGS_ALL) $(GL_DEFS) $(CFLAGS) -o $@ examples/bench.c $(LDFLAGS) $(GL_LIBS) -lgsl -lgslcblas $(LDLIBS)
+# the same with the portable kernels alone, compiled for AVX2 (-mavx2: what one body compiled
+# twice would give), against which make bench weighs the renderer sampler's AVX2 kernels
+$(BUILD)/benchmark-portable-avx2$(EXE): examples/bench.c examples/raster.h $(HDR) | $(BUILD)
+	$(CC) $(STD) $(WARN) $(CPPFLAGS_ALL) $(CFLAGS) -DSTRATSAMP_NO_SIMD -mavx2 -o $@ examples/bench.c $(LDFLAGS) -lgsl -lgslcblas $(LDLIBS)
 
 $(BUILD)/glbench$(EXE): examples/glbench.c $(HDR) $(GLHDR) | $(BUILD)
 	$(CC) $(STD) $(WARN) $(CPPFLAGS_ALL) $(CFLAGS) -o $@ examples/glbench.c $(LDFLAGS) -lOSMesa $(LDLIBS)
@@ -134,6 +138,9 @@ test: all
 # then the Python module against scipy.stats.qmc (examples/bench_python.py: build/bench/python.csv)
 bench: $(BUILD)/benchmark$(EXE) $(if $(filter 1,$(HAVE_OSMESA)),$(BUILD)/glbench$(EXE)) $(if $(filter 1,$(SO)),$(BUILD)/libstratsamp.so)
 	$(BUILD)/benchmark$(EXE) $(if $(QUICK),--quick) --out $(BUILD)/bench $(if $(wildcard $(NPM_DIR)/node_modules/fast-2d-poisson-disk-sampling),--npm $(NPM_DIR))
+	@if grep -qw avx2 /proc/cpuinfo 2>/dev/null; then $(MAKE) --no-print-directory $(BUILD)/benchmark-portable-avx2$(EXE) && \
+	  $(BUILD)/benchmark-portable-avx2$(EXE) --renderer $(if $(QUICK),--quick) --out $(BUILD)/bench/portable-avx2; \
+	  else echo "bench: no AVX2 here, so no portable-kernels-for-AVX2 comparison"; fi
 	$(if $(filter 1,$(HAVE_OSMESA)),$(BUILD)/glbench$(EXE) $(if $(QUICK),--quick))
 	$(if $(filter 1,$(SO)),$(PYTHON) examples/bench_python.py $(if $(QUICK),--quick) --lib $(BUILD)/libstratsamp.so --out $(BUILD)/bench)
 

@@ -60,14 +60,14 @@
       >>warps                disk, hemisphere, sphere, triangle
       >>random               independent random
       >>sampler-random       its kernels of the renderer sampler
-      >>stratified           jittered, N-rooks, multi-jittered, CMJ
+      >>stratified           the stratified family: one point per cell, row or column
       >>sampler-stratified   their kernels of the renderer sampler
-      >>qmc                  Halton, Hammersley, Sobol
+      >>qmc                  the QMC family: scrambled low-discrepancy sequences and nets
       >>sampler-qmc          their kernels of the renderer sampler
-      >>progressive          PJ, PMJ, PMJ02, PMJ02BN
+      >>progressive          the progressive family: sequences whose every prefix is stratified
       >>sampler-progressive  their kernels of the renderer sampler
       >>distance             the minimum-distance grid and rho (blue noise and analysis)
-      >>bluenoise            Poisson disk, Bridson, dartstrat, dartstrat-jittered
+      >>bluenoise            the blue-noise family: dart throwing, exact minimum distances
       >>sampler-bluenoise    their part of the renderer sampler
       >>analysis             discrepancies, minimum distance, spectra, integrands
       >>licence              MIT or public domain
@@ -85,11 +85,10 @@
                                 (default 256, 128, 64 by family on 64-bit targets, else 16;
                                 the largest frame takes 40 to 56 bytes a point of the block;
                                 any value gives the same bits)
-      STRATSAMP_NO_STRATIFIED   remove jittered, N-rooks, multi-jittered, CMJ
-      STRATSAMP_NO_PROGRESSIVE  remove PJ, PMJ, PMJ02, PMJ02BN
-      STRATSAMP_NO_QMC          remove Halton, Hammersley, Sobol
-      STRATSAMP_NO_BLUENOISE    remove Poisson disk, Bridson, dart-throw stratified and
-                                dart-throw jittered
+      STRATSAMP_NO_STRATIFIED   remove a family: the kinds whose family column in
+      STRATSAMP_NO_PROGRESSIVE  SS_KIND_LIST names it (section 4 gives each kind's family;
+      STRATSAMP_NO_QMC          ssgen --list prints what a build has)
+      STRATSAMP_NO_BLUENOISE
       STRATSAMP_NO_ANALYSIS     remove the discrepancy, spectrum and distance functions
       STRATSAMP_NO_SAMPLER      remove the renderer sampler (ss_sampler; the padding and the
                                 warps stay)
@@ -135,8 +134,11 @@
       or an outgrown capacity their content is unspecified (a generator may have used the
       output buffer as scratch, or written part of a set).
 
-   4. SAMPLERS (ss_generate kind / ssgen name: guarantee; random access; paper)
+   4. SAMPLERS (ss_generate kind / ssgen name: guarantee; random access; paper), by family:
+      the family column of SS_KIND_LIST, whose opt-out removes its kinds
+    core (always there)
       SS_RANDOM / random          independent uniform; ss_random_at
+    stratified (STRATSAMP_NO_STRATIFIED removes them)
       SS_JITTERED / jittered      one point per cell of the most square nx x ny = n grid
                                   (a prime n gives n x 1); ss_jittered_at; Cook 1986
       SS_NROOKS / nrooks          one per 1/n column and 1/n row; ss_nrooks_at; Shirley 1991
@@ -144,16 +146,22 @@
       SS_CMJ / cmj                one per 1/n row, one per cell of the m x ceil(n/m) bands,
                                   multi-jittered when m = floor(sqrt n) divides n; ss_cmj_at;
                                   Kensler 2013
+    qmc (STRATSAMP_NO_QMC)
       SS_HALTON / halton          bases 2, 3, seeded Owen-style scramble; prefixes of 2^a 3^b
                                   points one per cell of 2^a x 3^b (b <= 15); ss_halton_at
       SS_HAMMERSLEY / hammersley  an n-point set: one per 1/n column, 2^k points a (0,k,2)-net;
                                   ss_hammersley_at
       SS_SOBOL / sobol            Owen-scrambled (0,2)-sequence: every power-of-two prefix and
                                   aligned block a (0,k,2)-net; ss_sobol_at, shuffled variant
+    progressive (STRATSAMP_NO_PROGRESSIVE)
       SS_PJ / pj                  progressive jittered: every 4^k prefix one per cell of
                                   2^k x 2^k; ss_pj_at in O(log i) (what the GPU builds on)
       SS_PMJ / pmj                PJ plus 1/2^j columns and rows for every 2^j prefix; batch
       SS_PMJ02 / pmj02            every 2^m prefix a (0,m,2)-net; ss_pmj02_at in O(log i)
+      SS_PMJ02BN / pmj02bn        PMJ02 under a scramble tree chosen for blue noise over the
+                                  first 4096 points: every 2^m prefix a (0,m,2)-net; batch;
+                                  a fixed optimisation a call (renderer: best candidate)
+    bluenoise (STRATSAMP_NO_BLUENOISE)
       SS_POISSON / poisson        dart throwing, exact minimum distance, maximal; at most n
       SS_BRIDSON / bridson        Bridson's O(N) method, exact minimum distance, near-maximal;
                                   at most n
@@ -165,20 +173,25 @@
                                   under an exact exclusion floor (minimum distance at least
                                   ss_dartstrat_jittered_bound, rho >= 0.46 on square grids);
                                   batch; Mitchell 1991, the thesis's chapter 4
-      SS_PMJ02BN / pmj02bn        PMJ02 under a scramble tree chosen for blue noise over the
-                                  first 4096 points: every 2^m prefix a (0,m,2)-net; batch;
-                                  a fixed optimisation a call (renderer: best candidate)
-      The sequences (random, Halton, Sobol, PJ, PMJ, PMJ02, PMJ02BN) are prefix-consistent: the first n
-      points of a longer run are the same points. Each family's section below states its
-      exact guarantees, cost, random streams and paper.
+      The sequences (order SEQ or IID in SS_KIND_LIST; ss_kind_progressive at run time) are
+      prefix-consistent: the first n points of a longer run are the same points. Each
+      family's section below states its exact guarantees, cost, random streams and paper.
 
-      Adding a sampler: one entry in SS_KIND_LIST (in the declarations below: enum name,
-      ssgen name, family, generator, random access, order) generates its enum value, name,
-      availability and every dispatch (ss_generate, padding, the renderer sampler, ssgen,
-      and the scripts, which read `ssgen --list`). Write its generator ss__gen_<fn> (and
-      ss__at_<fn> for random access) in its family's section, with a declaration block and a
-      section comment (guarantee, cost, paper); add its exact properties to the family's
-      test file (tests/test_<family>.c). Nothing else needs to change.
+      Adding a sampler touches five places, no more:
+        1. its SS_KIND_LIST entry (enum name and value, ssgen name, family, generator,
+           access, order, out, limit), which generates its enum value, name, availability,
+           limit, every dispatch (ss_generate, padding, ssgen and the scripts, which read
+           `ssgen --list`), its GLSL constant and its row of the renderer sampler's table;
+        2. its family's code: ss__gen_<fn> (ss__at_<fn> for AT, ss__genf_<fn> for FLOAT)
+           with its section comment (guarantee, cost, paper) and its declarations in the
+           family's >>api part; its SS__SMP_OPS line in >>sampler-<family> (the renderer
+           sampler's choices for it); for a kind with random access, its GLSL twin in
+           stratsamp_gl.h's sampler (tests/test_gl.c compares every such kind with the CPU);
+        3. its exact properties in tests/test_<family>.c (every other test takes the kinds
+           from the header or from `ssgen --list`);
+        4. its row in the table above, under its family;
+        5. its row in the README's table, in the same place.
+      tests/test_source.py checks that both tables name every kind of the list, in this order.
 
       dartstrat has two resolutions of its dart throw, which give the same set (tested). Bit
       rows decide 64 sites at once, but a site's "earlier neighbour" masks (west, north-west,
@@ -314,8 +327,10 @@
       Every measured figure (speed as ratios within one run, errors and convergence, spectra
       and distances, renders, code size, the memory and stack each kind takes on the embedded
       targets, the GPU tables) is in examples/results/README.md, with the command and the
-      machine that gave it: `make results` regenerates them in one run. The comments in this
-      file say what and why; the bounds, formulas and counts they give are facts of the code.
+      machine that gave it: `make results` regenerates them in one run (the embedded tables,
+      examples/results/embedded.md, come from the cross toolchains and emulators of `make
+      cross-test`: its command is in that file). The comments in this file say what and why;
+      the bounds, formulas and counts they give are facts of the code.
 */
 
 #ifndef STRATSAMP_H
@@ -367,7 +382,8 @@ extern "C" {
      SET   a point set in an order of its own (raster, rows, index): shuffled fully;
      SHUF  a point set already in a hashed order: no permutation needed.
    out is FLOAT when ss__genf_<fn> also writes ss_generate's floats itself (in the same pass,
-   while the words are in cache), WORDS when ss_generate converts the words after the batch.
+   while the words are in cache; not under STRATSAMP_SMALL), WORDS when ss_generate converts
+   the words after the batch.
    limit is the largest n (ss_kind_max_n). The enum, the names, availability, random access,
    the limits, every dispatch, the renderer sampler's table and the GLSL constants are
    generated from it; see "Adding a sampler" in the manual. */
@@ -433,9 +449,8 @@ SSDEF int ss_generate_d(ss_kind kind, uint32_t seed, uint32_t n, double *xy);
 SSDEF int ss_generate_u32(ss_kind kind, uint32_t seed, uint32_t n, uint32_t *xy);
 
 SSDEF const char *ss_strerror(int code);
-/* "random", "jittered", "nrooks", "mj", "cmj", "halton", "hammersley", "sobol", "pj", "pmj",
-   "pmj02", "poisson", "bridson", "dartstrat", "dartstrat-jittered", "pmj02bn"; NULL for a value
-   that is not a kind. */
+/* The kind's name in SS_KIND_LIST (ssgen's: "sobol", "dartstrat-jittered", ...); NULL for a
+   value that is not a kind. */
 SSDEF const char *ss_kind_name(ss_kind kind);
 /* Looks a name up; returns SS_OK and sets *kind, or SS_ERR_KIND. */
 SSDEF int ss_kind_from_name(const char *name, ss_kind *kind);
@@ -466,16 +481,15 @@ SSDEF uint32_t ss_reverse_bits(uint32_t x);
    Dimension 0 keeps the kind's own order (raster for jittered and multi-jittered: a renderer
    that gives each sub-pixel a block of indices of dimension 0 gets bands, not a filter). For
    dim > 0 the order comes from the kind's entry in SS_KIND_LIST:
-     SEQ (Halton, Sobol, PJ, PMJ, PMJ02): an Owen scramble of the m = ceil(log2 n) index bits.
+     SEQ: an Owen scramble of the m = ceil(log2 n) index bits.
        For n = 2^m it maps aligned blocks of 2^k indices onto aligned blocks, so the first 2^k
        points of every dimension are a block of the sequence and nets stay nets; for other n
        it is walked to a bijection of [0, n). Indices past n are allowed: n <= i < 2^m stay,
        and from 2^m on every block of 2^m indices is scrambled within itself, so every
        power-of-two prefix of at least 2^m points is exact.
-     SET (jittered, multi-jittered, Hammersley, Poisson, Bridson, dartstrat): a hashed
-       permutation of [0, n) (Kensler 2013), so that the order of these sets (rows, raster,
-       index) does not pair the rows of one dimension with the rows of another.
-     IID, SHUF (random, N-rooks, CMJ): already in a hashed order, kept.
+     SET: a hashed permutation of [0, n) (Kensler 2013), so that the order of these sets
+       (rows, raster, index) does not pair the rows of one dimension with the rows of another.
+     IID, SHUF: already in a hashed order, kept.
    Every dimension's n points are the whole pattern (every stratum, net and distance property
    holds), and any two dimensions pair as independently drawn ones would (the tests count the
    cells of a grid that the pairs fill). ss_sample_u32 needs random access (SS_ERR_NO_ACCESS
@@ -528,16 +542,16 @@ SSDEF uint32_t ss_kind_max_n(ss_kind kind);
    ss_pmj02bn_u32's tree, whose fixed optimisation no renderer can pay per pixel and slot. Change the
    seed for every frame of an animation (or every pass that must not repeat the last one's
    samples).
-   Indices past spp: for a sequence (random, Halton, Sobol, PJ, PMJ02) any index continues
+   Indices past spp: for a sequence with random access (SEQ or IID, AT) any index continues
    the pixel's sequence: every power-of-two prefix of at least spp samples (and, for spp a
    power of two, every power-of-two prefix) keeps its strata / nets in every slot, so a
    progressive renderer can go on without a fixed count; spp is only the block the padding is
-   tuned for. For a set (and for PMJ, which has no random access) samples r * spp .. r * spp +
-   spp - 1 are round r: a new independent pattern of the pixel.
-   Kinds without random access (mj, pmj, Poisson, Bridson, dartstrat) compute a pixel's
-   pattern of a slot once and keep it while the renderer stays on that pixel (and round):
-   each pattern costs 8 * spp bytes, one per slot used, kept in memory the sampler grows as
-   new slots are used (STRATSAMP_MALLOC), or in the caller's buffer of ss_sampler_init_buffer.
+   tuned for. For a set (and for a BATCH sequence, which has no random access) samples
+   r * spp .. r * spp + spp - 1 are round r: a new independent pattern of the pixel.
+   Kinds without random access (BATCH) compute a pixel's pattern of a slot once and keep it
+   while the renderer stays on that pixel (and round): each pattern costs 8 * spp bytes, one
+   per slot used, kept in memory the sampler grows as new slots are used (STRATSAMP_MALLOC),
+   or in the caller's buffer of ss_sampler_init_buffer.
    Poisson and Bridson can give fewer than spp points: the missing samples come from further
    sets of the same kind, each for the count still missing, until there are spp.
    SS_SAMPLER_BLUE_NOISE (Sobol and PMJ02, spp a power of two): screen-space blue-noise error
@@ -2800,7 +2814,14 @@ SS__AVX2 static int ss__smp_at_group_avx2(const ss_sampler *s, const uint32_t *c
     }
 
 /* A kind's AVX2 group (ss__smp_group_<fn>_avx2, its ops' group) and its fill's short way
-   (ss__smp_ff_<fn>, its ops' fast) from its kernel ss__smp_kernel_<fn>_avx2 */
+   (ss__smp_ff_<fn>, its ops' fast) from its kernel ss__smp_kernel_<fn>_avx2.
+   Why a kernel is a second body of the kind's lanes (ss__smp_lanes_<fn>), not the lanes
+   compiled twice as SS__TWICE does: the kernel keeps a group's index stage, the kind's steps
+   and the float conversion in eight-lane registers from the constants to the interleaved
+   store, where the compiler vectorises each lane loop of the portable body on its own,
+   through memory; the lanes compiled for AVX2 take several times the kernel's time per
+   sample on the renderer pattern (make bench: the comparison table of examples/results).
+   tests/test_sampler.c compares every kernel with the lanes bit for bit. */
 #define SS__SMP_AVX2_FILLS(fn, rows, s, g0, cs, extra)                                             \
     SS__AVX2 static int ss__smp_group_##fn##_avx2(const ss_sampler *ss__s, const uint32_t *ss__c,  \
                                                   uint32_t ss__g0, uint32_t *ss__o, float *ss__of) \
@@ -6697,10 +6718,10 @@ SSDEF double ss_rho(double min_distance, uint32_t n)
    512 bytes of pools on the stack and no memory beyond the output. The vector loops place the
    16 or 32 cells of a block in the lanes of 16-bit words (the neighbours unpacked from the
    rows by vector loads, the draws 8 or 16 at a time), AVX-512 (F, BW) before AVX2 before the
-   portable loops, all with the same bits (their times: section 11). Streams: dims
-   0x60 (x) and 0x61 (y) of the seed, indexed by cell: phase 0's jitter and each placed
-   cell's draw (draw n + 32 k + j: slot k of pool j's first fill); 0x62, 0x63: the inner-box
-   fallback.
+   portable loops, all with the same bits (make bench times the one the machine picks).
+   Streams: dims 0x60 (x) and 0x61 (y) of the seed, indexed by cell: phase 0's jitter and
+   each placed cell's draw (draw n + 32 k + j: slot k of pool j's first fill); 0x62, 0x63:
+   the inner-box fallback.
 
    Random streams (dims of the seed): Poisson dim 0 (in order: cell, x, y per dart); Bridson
    dim 1 (in order); dartstrat dim 0 = site priorities, 1 = x jitter, 2 = y jitter, each

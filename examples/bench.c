@@ -527,8 +527,7 @@ static void renderer_pattern(const char *dir, int quick, float *fbuf)
         kind[nr] = (int)k;
         bn[nr] = 0;
         ++nr;
-        if ((k == SS_SOBOL || k == SS_PMJ02) &&
-            ss_sampler_init(&smp[nr], (ss_kind)k, RSPP, 7u, SS_SAMPLER_BLUE_NOISE) == SS_OK) {
+        if (ss_sampler_init(&smp[nr], (ss_kind)k, RSPP, 7u, SS_SAMPLER_BLUE_NOISE) == SS_OK) {
             kind[nr] = (int)k;
             bn[nr] = 1;
             ++nr;
@@ -610,13 +609,14 @@ static void renderer_pattern(const char *dir, int quick, float *fbuf)
     /* screen-space blue noise: the error image's low-frequency share, with the flag over without */
     {
         static const uint32_t spps[3] = {1, 4, 16};
-        static const ss_kind ks[2] = {SS_SOBOL, SS_PMJ02};
-        int a, b;
+        ss_kind ks[SS_KIND_COUNT]; /* the kinds the sampler takes the flag for */
+        int a, b, nk = 0;
+        for (r = 0; r < nr; ++r)
+            if (bn[r]) ks[nk++] = (ss_kind)kind[r];
         printf("\nscreen-space blue-noise error (%dx%d error image of a Gaussian bump, periodogram power at |f| < %d over\n"
                "the power above it; 2 seeds): with SS_SAMPLER_BLUE_NOISE over without (target <= 0.5, aim 0.2)\n",
                BNW, BNW, BNW / 8);
-        for (a = 0; a < 2; ++a) {
-            if (!ss_kind_available(ks[a])) continue;
+        for (a = 0; a < nk; ++a) {
             for (b = 0; b < 3; ++b) {
                 double r0 = 0, r1 = 0, q;
                 uint32_t sd;
@@ -1044,22 +1044,51 @@ static int spectrum(result *r, const char *dir, int quick, double *pts_scratch, 
 
 /* ============================== plots of the sweep ============================== */
 
-/* The sweep's samplers in three groups, one row of panels each (a panel per integrand), with
-   random in every row as the reference: sixteen curves in one panel cannot be told apart. */
+/* The sweep's samplers by family (the family column of SS_KIND_LIST), one row of panels each
+   (a panel per integrand), with the core's kinds (random) first in every row as the
+   reference: sixteen curves in one panel cannot be told apart. A family of more kinds than a
+   row has styles for takes more rows. */
+#define PLOT_ROW 8 /* curves a row: the styles below */
+#define PLOT_FAMILY(kind, id, name, family, fn, access, order, out, limit) #family,
+static const char *const kind_family[SS_KIND_COUNT] = {SS_KIND_LIST(PLOT_FAMILY)};
+#undef PLOT_FAMILY
+
 typedef struct plot_group {
-    const char *title;
-    const char *kinds[8]; /* ssgen names; random first, the reference */
+    const char *title; /* the family */
+    ss_kind kinds[PLOT_ROW]; /* the core's kinds first, the reference */
+    int nk;
 } plot_group;
 
-static const plot_group plot_groups[] = {
-    {"STRATIFIED", {"random", "jittered", "nrooks", "mj", "cmj", "dartstrat-jittered", NULL}},
-    {"LOW DISCREPANCY",
-     {"random", "halton", "hammersley", "sobol", "pj", "pmj", "pmj02", "pmj02bn"}},
-    {"BLUE NOISE", {"random", "poisson", "bridson", "dartstrat", "dartstrat-jittered", NULL}},
-};
+/* The rows, at most max; returns their count. */
+static int plot_groups(plot_group *g, int max)
+{
+    int ng = 0, k, j, nref = 0;
+    ss_kind ref[PLOT_ROW];
+    for (k = 0; k < SS_KIND_COUNT && nref < PLOT_ROW - 1; ++k)
+        if (strcmp(kind_family[k], "CORE") == 0) ref[nref++] = (ss_kind)k;
+    for (k = 0; k < SS_KIND_COUNT; ++k) {
+        int first = 1;
+        if (strcmp(kind_family[k], "CORE") == 0) continue;
+        for (j = 0; j < k; ++j) /* each family once, where it first appears */
+            if (strcmp(kind_family[j], kind_family[k]) == 0) first = 0;
+        if (!first) continue;
+        for (j = k; j < SS_KIND_COUNT; ++j) {
+            if (strcmp(kind_family[j], kind_family[k]) != 0) continue;
+            if (ng == 0 || g[ng - 1].title != kind_family[k] || g[ng - 1].nk == PLOT_ROW) {
+                if (ng == max) return ng;
+                g[ng].title = kind_family[k];
+                memcpy(g[ng].kinds, ref, sizeof ref[0] * (size_t)nref);
+                g[ng].nk = nref;
+                ++ng;
+            }
+            g[ng - 1].kinds[g[ng - 1].nk++] = (ss_kind)j;
+        }
+    }
+    return ng;
+}
 
 /* Colours, markers and dashes by position in a group (0 = random: grey, crosses, dashed). */
-static const unsigned group_colors[8] = {0x808080, 0x1f77b4, 0xd62728, 0x2ca02c, 0xff7f0e,
+static const unsigned group_colors[PLOT_ROW] = {0x808080, 0x1f77b4, 0xd62728, 0x2ca02c, 0xff7f0e,
                                          0x9467bd, 0x8c564b, 0xe377c2};
 
 /* A marker of the given shape centred on (x, y): 0 cross, 1 circle, 2 square, 3 triangle,
@@ -1144,10 +1173,11 @@ static int sweep_plot(const result *res, int nres, int vs_time, const char *path
 {
     image im;
     static const int pw = 300, ph = 230, gx = 100, gy = 110, legend = 330;
-    enum { NG = (int)(sizeof plot_groups / sizeof plot_groups[0]) };
+    plot_group groups[SS_KIND_COUNT];
+    int NG = plot_groups(groups, SS_KIND_COUNT);
     int f, g, i, j, ok, m;
-    double xb[8][MAXN_LIST], yb[8][MAXN_LIST];
-    series s[8];
+    double xb[PLOT_ROW][MAXN_LIST], yb[PLOT_ROW][MAXN_LIST];
+    series s[PLOT_ROW];
     if (!img_new(&im, 70 + NINT * (pw + gx) + legend, 60 + NG * (ph + gy)))
         return 0;
     draw_text(&im, 70, 14,
@@ -1155,13 +1185,13 @@ static int sweep_plot(const result *res, int nres, int vs_time, const char *path
                       : "RMSE AGAINST N, 256 SEEDS, N A POWER OF 2",
               0x000000, 2);
     for (g = 0; g < NG; ++g) {
-        const plot_group *pg = &plot_groups[g];
-        int ns = 0, idx[8];
-        for (j = 0; j < 8 && pg->kinds[j]; ++j)
+        const plot_group *pg = &groups[g];
+        int ns = 0, idx[PLOT_ROW];
+        for (j = 0; j < pg->nk; ++j)
             for (i = 0; i < nres; ++i)
-                if (strcmp(ss_kind_name((ss_kind)res[i].kind), pg->kinds[j]) == 0) {
+                if (res[i].kind == (int)pg->kinds[j]) {
                     idx[ns] = j;
-                    s[ns].name = pg->kinds[j];
+                    s[ns].name = ss_kind_name(pg->kinds[j]);
                     s[ns].color = group_colors[j];
                     s[ns].n = 0;
                     s[ns].x = xb[ns];
@@ -1214,6 +1244,131 @@ static int sweep_plot(const result *res, int nres, int vs_time, const char *path
 }
 
 /* ============================== main ============================== */
+
+/* What the manual says the blue-noise methods cost, measured (DIR/bluenoise_costs.csv:
+   measure,n,value): dartstrat's two resolutions (bit rows, its default exclusion2 = 4, and
+   site by site, which exclusion2 = 5 needs) against jittered, best of 3 in one run; Bridson's
+   uncovered fraction (random probes farther than the radius from every point: darts a maximal
+   set would still take) per k at n = 4096, with Poisson, maximal, as the control; Poisson's
+   count and time per point as n grows. */
+static double uncovered(const uint32_t *xy, int m, double r, uint32_t seed)
+{
+    /* cells of side >= r: a point within r of a probe is in the probe's 3 x 3 cells */
+    int g = (int)(1.0 / r), i, free_ = 0, probes = 1 << 16;
+    int *head, *next;
+    if (g < 1) g = 1;
+    if (g > 2048) g = 2048;
+    head = (int *)malloc(sizeof(int) * (size_t)g * (size_t)g);
+    next = (int *)malloc(sizeof(int) * (size_t)(m > 0 ? m : 1));
+    if (!head || !next) {
+        free(head);
+        free(next);
+        return -1;
+    }
+    for (i = 0; i < g * g; ++i) head[i] = -1;
+    for (i = 0; i < m; ++i) {
+        int cx = (int)(ss_to_double(xy[2 * i]) * g), cy = (int)(ss_to_double(xy[2 * i + 1]) * g);
+        next[i] = head[cy * g + cx];
+        head[cy * g + cx] = i;
+    }
+    for (i = 0; i < probes; ++i) {
+        double px = ss_to_double(ss_rand(ss_key(seed, 0x51u), (uint32_t)i));
+        double py = ss_to_double(ss_rand(ss_key(seed, 0x52u), (uint32_t)i));
+        int cx = (int)(px * g), cy = (int)(py * g), dx, dy, hit = 0;
+        for (dy = -1; dy <= 1 && !hit; ++dy)
+            for (dx = -1; dx <= 1 && !hit; ++dx) {
+                int x = cx + dx, y = cy + dy, j;
+                if (x < 0 || y < 0 || x >= g || y >= g) continue;
+                for (j = head[y * g + x]; j >= 0 && !hit; j = next[j]) {
+                    double ex = ss_to_double(xy[2 * j]) - px, ey = ss_to_double(xy[2 * j + 1]) - py;
+                    hit = ex * ex + ey * ey < r * r;
+                }
+            }
+        free_ += !hit;
+    }
+    free(head);
+    free(next);
+    return (double)free_ / probes;
+}
+
+static double best_of_3(ss_kind kind, uint32_t n, const ss_dartstrat_params *dp, uint32_t *ubuf, int *got)
+{
+    double best = 1e30;
+    int t;
+    for (t = 0; t < 3; ++t) {
+        double t0 = now(), dt;
+        *got = kind == SS_DARTSTRAT && dp ? ss_dartstrat_u32(7u + (uint32_t)t, n, dp, ubuf, NULL)
+                                          : ss_generate_u32(kind, 7u + (uint32_t)t, n, ubuf);
+        dt = now() - t0;
+        if (dt < best) best = dt;
+    }
+    return best;
+}
+
+static void bluenoise_costs(const char *dir, int quick, uint32_t *ubuf)
+{
+    static const uint32_t ks[6] = {1, 2, 4, 12, 30, 100};
+    uint32_t n = quick ? 16384u : 65536u, a, sd;
+    char path[1024];
+    FILE *csv;
+    int got = 0;
+    snprintf(path, sizeof path, "%s/bluenoise_costs.csv", dir);
+    csv = fopen(path, "w");
+    if (csv) fprintf(csv, "measure,n,value\n");
+    if (ss_kind_available(SS_DARTSTRAT) && ss_kind_available(SS_JITTERED)) {
+        ss_dartstrat_params bits, sites;
+        double tj, tb, ts;
+        ss_dartstrat_defaults(&bits);
+        sites = bits;
+        sites.exclusion2 = 5u;
+        progress("blue noise %s", "dartstrat's resolutions", 0);
+        tj = best_of_3(SS_JITTERED, n, NULL, ubuf, &got);
+        tb = best_of_3(SS_DARTSTRAT, n, &bits, ubuf, &got);
+        ts = best_of_3(SS_DARTSTRAT, n, &sites, ubuf, &got);
+        printf("\ndartstrat at n = %u, time over jittered's (best of 3): bit rows (exclusion2 4) %.2f, "
+               "site by site (exclusion2 5) %.2f; site by site over bit rows %.2f\n", n, tb / tj, ts / tj, ts / tb);
+        if (csv)
+            fprintf(csv, "dartstrat_bitrows_over_jittered,%u,%.4f\ndartstrat_sites_over_jittered,%u,%.4f\n"
+                         "dartstrat_sites_over_bitrows,%u,%.4f\n", n, tb / tj, n, ts / tj, n, ts / tb);
+    }
+    if (ss_kind_available(SS_BRIDSON)) {
+        double r = ss_bridson_radius(4096), pu = 0;
+        uint32_t cap = ss_poisson_capacity(r);
+        printf("uncovered fraction at n = 4096 (2^16 random probes farther than the radius from every point, mean of 4 seeds):");
+        for (sd = 0; sd < 4u; ++sd) {
+            int m = ss_poisson_u32(11u + sd, r, cap, ubuf);
+            pu += m > 0 ? uncovered(ubuf, m, r, 90u + sd) / 4 : 0;
+        }
+        printf(" poisson %.5f;", pu);
+        if (csv) fprintf(csv, "poisson_uncovered,4096,%.6f\n", pu);
+        for (a = 0; a < 6u; ++a) {
+            double u = 0;
+            for (sd = 0; sd < 4u; ++sd) {
+                int m = ss_bridson_u32(11u + sd, r, ks[a], cap, ubuf);
+                u += m > 0 ? uncovered(ubuf, m, r, 90u + sd) / 4 : 0;
+            }
+            printf(" bridson k=%u %.5f", ks[a], u);
+            if (csv) fprintf(csv, "bridson_uncovered_k%u,4096,%.6f\n", ks[a], u);
+        }
+        printf("\n");
+    }
+    if (ss_kind_available(SS_POISSON)) {
+        uint32_t pn[3] = {1024u, 16384u, 262144u}, np = quick ? 2u : 3u;
+        double t0n = 0;
+        printf("poisson (ss_generate): points returned and time per point over the time per point at n = 1024:");
+        for (a = 0; a < np; ++a) {
+            double t = best_of_3(SS_POISSON, pn[a], NULL, ubuf, &got), per = got > 0 ? t / got : 0;
+            if (a == 0) t0n = per;
+            printf(" n %u: %d points, %.2f;", pn[a], got, t0n > 0 ? per / t0n : 0);
+            if (csv) fprintf(csv, "poisson_points,%u,%d\npoisson_time_per_point_over_1024,%u,%.4f\n", pn[a], got, pn[a],
+                             t0n > 0 ? per / t0n : 0);
+        }
+        printf("\n");
+    }
+    if (csv) fclose(csv);
+    fflush(stdout);
+}
+
 
 int main(int argc, char **argv)
 {
@@ -1559,6 +1714,7 @@ int main(int argc, char **argv)
 
     /* ---- blue noise ---- */
     bluenoise_quality(dir, quick, ubuf, dbl);
+    bluenoise_costs(dir, quick, ubuf);
     if (npm_dir) npm_peer(npm_dir, dir, ubuf);
 
     /* ---- spectra ---- */

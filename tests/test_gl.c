@@ -520,9 +520,26 @@ static void smp_big(ssgl_context *gl)
     free(q);
 }
 
-/* The kinds the GLSL sampler has, and the spp every one is checked at. */
-static const ss_kind smp_kinds[] = {SS_RANDOM, SS_JITTERED, SS_NROOKS, SS_CMJ, SS_HALTON,
-                                    SS_HAMMERSLEY, SS_SOBOL, SS_PJ, SS_PMJ02};
+/* The kinds the GLSL sampler has: every kind with random access (the header promises it, and
+   smp_suite checks that ssgl_sampler_supported agrees), from the library's list; and the spp
+   every one is checked at. */
+static uint32_t smp_kinds(ss_kind out[SS_KIND_COUNT])
+{
+    uint32_t k, n = 0;
+    for (k = 0; k < (uint32_t)SS_KIND_COUNT; ++k)
+        if (ss_kind_random_access((ss_kind)k)) out[n++] = (ss_kind)k;
+    return n;
+}
+
+/* 1 when the CPU sampler takes the blue-noise flag for kind at spp (it decides which kinds
+   have the flag; the GLSL must follow) */
+static int smp_bn(ss_kind kind, uint32_t spp)
+{
+    ss_sampler s;
+    int r = ss_sampler_init(&s, kind, spp, 1u, SS_SAMPLER_BLUE_NOISE);
+    if (r >= 0) ss_sampler_release(&s);
+    return r >= 0;
+}
 static const uint32_t smp_spps[] = {1, 3, 16, 64, 100, 256};
 
 /* floatBitsToUint of ss_sample2f and ss_sample1f for the queries, through a program of the
@@ -588,9 +605,15 @@ static void smp_floats(ssgl_context *gl)
     int r = ssgl_sampler_program(gl, smp_float_cs, &prog);
     CHECK(r == SS_OK, "%s: the float program: %d %s", smp_cur, r, ssgl_info_log(gl));
     if (r != SS_OK) return;
-    for (k = 0; k < sizeof smp_kinds / sizeof smp_kinds[0] + 2u; ++k) {
-        ss_kind kind = k < 9u ? smp_kinds[k] : k == 9u ? SS_SOBOL : SS_PMJ02;
-        unsigned flags = k < 9u ? 0u : SS_SAMPLER_BLUE_NOISE;
+    ss_kind kinds[2u * SS_KIND_COUNT];
+    uint32_t nk = smp_kinds(kinds), nall = nk, nbn = 0;
+    for (k = 0; k < nk; ++k) /* then the blue-noise kinds with the flag */
+        if (smp_bn(kinds[k], 64u)) kinds[nall++] = kinds[k];
+    nbn = nall - nk;
+    CHECK(nk >= 9u && nbn >= 2u, "%s: %u kinds, %u with blue noise", smp_cur, nk, nbn);
+    for (k = 0; k < nall; ++k) {
+        ss_kind kind = kinds[k];
+        unsigned flags = k < nk ? 0u : SS_SAMPLER_BLUE_NOISE;
         uint32_t spp = flags ? 64u : 100u, bad = 0, n = 0, pairs[3u * 96u];
         uint32_t np = smp_pairs(spp, 0, pairs);
         ss_sampler s;
@@ -755,7 +778,8 @@ static void test_sampler_glsl(ssgl_context *gl, const char *name, int es, int bi
     static const uint32_t large[] = {97u, 1000u, 65536u, 100000u, 1000003u, 0x1000000u,
                                      16777213u};
     static const uint32_t seeds[] = {1u, 0xdeadbeefu};
-    uint32_t k, a, d, bad;
+    uint32_t k, a, d, bad, nk;
+    ss_kind kinds[SS_KIND_COUNT];
     smp_q = (uint32_t *)malloc(16u * 96u * 44u);
     if (!smp_q) {
         CHECK(0, "out of memory");
@@ -763,14 +787,15 @@ static void test_sampler_glsl(ssgl_context *gl, const char *name, int es, int bi
     }
     smp_tuples = smp_configs = 0;
     smp_cur = name;
-    for (k = 0; k < sizeof smp_kinds / sizeof smp_kinds[0]; ++k) {
-        ss_kind kind = smp_kinds[k];
+    nk = smp_kinds(kinds);
+    for (k = 0; k < nk; ++k) {
+        ss_kind kind = kinds[k];
         CHECK(ssgl_sampler_supported(kind, 16, 0) == SS_OK, "%s is supported",
               ss_kind_name(kind));
         for (a = 0; a < sizeof smp_spps / sizeof smp_spps[0]; ++a)
             for (d = 0; d < (es ? 1u : 2u); ++d) {
                 smp_compare(gl, kind, smp_spps[a], seeds[d], 0, 0, 0);
-                if ((kind == SS_SOBOL || kind == SS_PMJ02) && !(smp_spps[a] & (smp_spps[a] - 1u)))
+                if (smp_bn(kind, smp_spps[a]))
                     smp_compare(gl, kind, smp_spps[a], seeds[d], SS_SAMPLER_BLUE_NOISE, 0, 0);
             }
         if (es) continue;
@@ -779,7 +804,7 @@ static void test_sampler_glsl(ssgl_context *gl, const char *name, int es, int bi
            jittered's n x 1 (no spp with a cycle walk llvmpipe could cut: see the header) */
         for (a = 0; a < sizeof large / sizeof large[0]; ++a) {
             smp_compare(gl, kind, large[a], 3u, 0, 1, 0);
-            if ((kind == SS_SOBOL || kind == SS_PMJ02) && !(large[a] & (large[a] - 1u)))
+            if (smp_bn(kind, large[a]))
                 smp_compare(gl, kind, large[a], 3u, SS_SAMPLER_BLUE_NOISE, 1, 0);
         }
     }

@@ -22,7 +22,9 @@
 #   6. the manual's CONTENTS names each part's anchor line (/* >>name), once each, in the
 #      file's order, which is the spine's, then the families' as SS_KIND_LIST first names them;
 #   7. no measured figure in a comment of either header (a time, %, dB, a ratio, KB/MB after a
-#      number) outside the manual's section 11, which sends the reader to examples/results.
+#      number) outside the manual's section 11, which sends the reader to examples/results;
+#   8. the manual's and the README's tables of kinds name every kind of SS_KIND_LIST, by family
+#      in the list's order (the two rows "Adding a sampler" says a new kind adds).
 # Prints one line per rule and "#result P F". Run with /usr/bin/python3 from the repository.
 import os, re, sys
 
@@ -189,16 +191,41 @@ report(toc_names and toc_names == anchors and not dups,
 # appear in SS_KIND_LIST, the analysis last
 lst = src[src.find('#define SS_KIND_LIST(X)'):src.find('typedef enum ss_kind')]
 fam_order = []
-for f in re.findall(r'X\(\s*\w+,\s*"[^"]*",\s*(\w+),', lst):
+kinds = re.findall(r'X\(\s*(\w+),\s*\d+,\s*"([^"]*)",\s*(\w+),', lst)  # (KIND, name, FAMILY)
+for _, _, f in kinds:
     f = 'random' if f == 'CORE' else f.lower()
     if f not in fam_order:
         fam_order.append(f)
 impl = [a for a in anchors if not a.startswith('api') and not a.startswith('sampler-')]
 spine = ['config', 'core', 'simd', 'dispatch', 'padding', 'sampler', 'warps']
 fams = [a for a in impl if a in fam_order]
-report(impl[:len(spine)] == spine and fams == fam_order and impl[-2:] == ['analysis', 'licence'],
+report(len(kinds) >= 16 and impl[:len(spine)] == spine and fams == fam_order and impl[-2:] == ['analysis', 'licence'],
        'the implementation: the spine, the families in the list\'s order (%s), analysis last' % ' '.join(fam_order),
        ['parts: ' + ' '.join(impl)])
+
+# ---- 8. the tables of kinds ------------------------------------------------------------------------
+# the manual's section 4 and the README's table name every kind of SS_KIND_LIST once, under (or
+# with) its family, the families in the list's order and the kinds of a family in list order:
+# the two rows a new kind adds, and the only hand-written lists of kinds ("Adding a sampler")
+want = []
+for fam in fam_order:
+    want += [(k, n, fam) for k, n, f in kinds if ('random' if f == 'CORE' else f.lower()) == fam]
+man = src[src.find('   4. SAMPLERS'):src.find('      Adding a sampler')]
+got_man, cur = [], None
+for line in man.split('\n'):
+    m = re.match(r'    (\w+) \(', line)
+    if m:
+        cur = 'random' if m.group(1) == 'core' else m.group(1)
+    m = re.match(r'      SS_(\w+) / (\S+)', line)
+    if m:
+        got_man.append((m.group(1), m.group(2), cur))
+readme = open('README.md').read()
+got_rd = [(k, n, 'random' if f == 'core' else f)
+          for k, n, f in re.findall(r'^\| `SS_(\w+)` \(([^)]+)\) \| (\w+) \|', readme, re.M)]
+report(got_man == want, 'the manual\'s table of kinds: every kind of the list under its family, in order (%d)' % len(want),
+       ['want: ' + ' '.join(k for k, _, _ in want), 'got:  ' + ' '.join('%s(%s)' % (k, f) for k, _, f in got_man)])
+report(got_rd == want, 'the README\'s table of kinds: every kind of the list with its family, in order (%d)' % len(want),
+       ['want: ' + ' '.join(k for k, _, _ in want), 'got:  ' + ' '.join('%s(%s)' % (k, f) for k, _, f in got_rd)])
 
 # ---- 7. no measured figures in comments ----------------------------------------------------------
 # a time, a percentage, decibels, a ratio ("6x", "x faster") or a size in KB/MB/GB after a

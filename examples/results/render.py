@@ -228,6 +228,24 @@ if ren:
 else:
     w("(renderer.csv missing)")
     w("")
+por = rows(os.path.join("portable-avx2", "renderer.csv"))
+if ren and por:
+    mine = {(r["sampler"], r["flags"]): float(r["ns_per_2d_sample"]) for r in ren
+            if not r["flags"].startswith("blue_noise_error")}
+    w("Why the sampler's kinds have AVX2 kernels beside their portable lanes: the same pattern "
+      "with the portable lanes alone compiled for AVX2 (`-DSTRATSAMP_NO_SIMD -mavx2`: what one "
+      "body compiled twice would give; `build/bench/portable-avx2/renderer.csv`), same run:")
+    w("")
+    w("| sampler | flags | ns per 2D sample, AVX2 kernels | portable lanes for AVX2 | portable / kernels |")
+    w("|---|---|---:|---:|---:|")
+    for r in por:
+        key = (r["sampler"], r["flags"])
+        if r["flags"].startswith("blue_noise_error") or key not in mine:
+            continue
+        p_ns = float(r["ns_per_2d_sample"])
+        w("| {} | {} | {} | {} | {:.2f} |".format(key[0], "blue noise" if key[1] == "blue_noise" else "–",
+                                               g(mine[key]), g(p_ns), p_ns / mine[key] if mine[key] > 0 else 0))
+    w("")
 
 # ------------------------------------------------------------------ error
 res = rows("results.csv")
@@ -308,7 +326,9 @@ w("")
 w("`make bench`: 1024 points, the periodogram averaged over several sets, its radial mean and "
   "anisotropy (Lagae and Dutre 2008):")
 w("")
-for k in ["jittered", "poisson", "dartstrat", "dartstrat-jittered", "pj", "pmj02bn"]:
+# the spectra make bench drew (it picks the kinds; their files say which)
+for k in order(f[len("spectrum_"):-len(".png")] for f in os.listdir(os.path.dirname(os.path.abspath(out_path)))
+               if f.startswith("spectrum_") and f.endswith(".png")):
     w("![{0} spectrum](spectrum_{0}.png)".format(k))
 w("")
 if blue:
@@ -358,6 +378,29 @@ if blue:
             w("| {} | {} | {} |".format(k, " | ".join("{:.3f}".format(d[n]) if n in d else "–" for n in ns),
                                         g(lowp[k]) if k in lowp else "–"))
         w("")
+
+costs = rows("bluenoise_costs.csv")
+if costs:
+    cv = {(r["measure"], int(r["n"])): float(r["value"]) for r in costs}
+    w("What the manual says these methods cost, measured (`build/bench/bluenoise_costs.csv`):")
+    w("")
+    for (m, n), v in sorted(cv.items()):
+        if m == "dartstrat_sites_over_bitrows":
+            w("- dartstrat at n = {}: bit rows (exclusion2 = 4, the default) take {:.2f}x jittered's time, "
+              "site by site (exclusion2 = 5) {:.2f}x, so site by site is {:.2f}x the bit rows (best of 3, one run).".format(
+                  n, cv.get(("dartstrat_bitrows_over_jittered", n), 0), cv.get(("dartstrat_sites_over_jittered", n), 0), v))
+    unc = sorted((int(m[len("bridson_uncovered_k"):]), v) for (m, n), v in cv.items() if m.startswith("bridson_uncovered_k"))
+    if unc:
+        w("- The fraction of the square a maximal set would still take (2^16 random probes farther than the "
+          "radius from every point, n = 4096, mean of 4 seeds): Poisson (maximal) {:.5f}; Bridson ".format(
+              cv.get(("poisson_uncovered", 4096), 0)) + ", ".join("k = {} {:.5f}".format(k, v) for k, v in unc) +
+          " (ss_generate uses k = 12).")
+    pts = sorted((n, v) for (m, n), v in cv.items() if m == "poisson_points")
+    if pts:
+        w("- Poisson through ss_generate: " + "; ".join(
+            "n = {}: {} points, time per point {:.2f}x that at n = 1024".format(
+                n, int(v), cv.get(("poisson_time_per_point_over_1024", n), 0)) for n, v in pts) + ".")
+    w("")
 
 # ------------------------------------------------------------------ rendering
 demo = text("demo.txt")

@@ -66,10 +66,9 @@ bash tests/size.sh gcc >"$raw/size.md"
 } >"$raw/machine.txt"
 
 echo "== $out/README.md" >&2
-for f in error_vs_n.png error_vs_time.png spectrum_jittered.png spectrum_poisson.png \
-         spectrum_dartstrat.png spectrum_dartstrat-jittered.png spectrum_pj.png \
-         spectrum_pmj02bn.png; do
-  cp "$B/bench/$f" "$out/$f"
+rm -f "$out"/spectrum_*.png # the spectra make bench drew this time (it picks the kinds)
+for f in "$B"/bench/error_vs_n.png "$B"/bench/error_vs_time.png "$B"/bench/spectrum_*.png; do
+  cp "$f" "$out/"
 done
 for f in compare.png compare_crops.png errors.png; do
   [ -f "$B/render/$f" ] && cp "$B/render/$f" "$out/$f"

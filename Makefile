@@ -169,6 +169,7 @@ results:
 
 demo: $(BUILD)/pathtrace$(EXE)
 	$(BUILD)/pathtrace$(EXE) --compare --size 128 --spp 16 --render-dir $(BUILD)/render
+	$(BUILD)/pathtrace$(EXE) --bn-metric --size 128 --render-dir $(BUILD)/render --quiet
 	@echo "pictures: $(BUILD)/render/"
 
 stress: all

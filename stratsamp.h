@@ -205,12 +205,22 @@
       patterns while the renderer stays on the pixel: loop over the samples of a pixel inside
       the pixel loop). Each pixel and slot is the kind's spp-point pattern with its own seed,
       so every stratum, net and prefix property holds per pixel in every slot, and two slots
-      pair as independent dimensions. Change the seed for every frame of an animation. The
-      sequences take indices past spp (progressive rendering: every power-of-two prefix of at
-      least spp samples keeps its nets); sets start a new independent pattern every spp
-      samples. SS_SAMPLER_BLUE_NOISE (Sobol, PMJ02) makes the error of neighbouring pixels
-      cancel (screen-space blue noise). Warps (ss_disk_concentric, ss_hemisphere_cosine, ...)
-      map a 2D sample to disk, hemisphere, sphere and triangle, keeping its strata.
+      pair as independent dimensions. What each get guarantees, per pixel and slot:
+        2D gets (ss_get2u, ss_get2f, ss_get2d: words, floats, exact doubles): the kind's
+          pattern, with every stratum, net and prefix property of the kind;
+        1D gets (ss_get1u, ss_get1f, ss_get1d): one value per 1/spp interval over a pixel's
+          spp samples for every kind but random (independent); for a sequence at spp = 2^m
+          every power-of-two prefix too, past spp as well;
+        past spp: the sequences continue (progressive rendering: every power-of-two prefix
+          of at least spp samples keeps its nets); sets start a new independent pattern every
+          spp samples (a round).
+      A new frame of an animation: ss_sampler_reseed(&s, frame_seed) (no allocation; the
+      same samples as a fresh init). The memory a sampler keeps is taken at init (the
+      formula: ss_sampler_buffer_size); ss_sampler_parse reads names such as "sobol+bn".
+      SS_SAMPLER_BLUE_NOISE (Sobol, PMJ02, any spp) makes the error of neighbouring pixels
+      cancel (screen-space blue noise). Warps (ss_disk_concentric, ss_hemisphere_cosine,
+      ...; the _d forms in double) map a 2D sample to disk, hemisphere, sphere and triangle,
+      keeping its strata.
       Underneath is the padding (ss_sample_u32 / ss_pad_u32): dimension d of a stream seed is
       the kind's pattern of seed ss_pad_seed(seed, d), its points in an order that pairs the
       dimensions like independent ones (Owen-scrambled by blocks for the sequences, a hashed
@@ -348,6 +358,12 @@
    as if STRATSAMP_NO_ANALYSIS had been defined, so the rest builds clean there. */
 #if defined(__SIZEOF_DOUBLE__) && __SIZEOF_DOUBLE__ < 8 && !defined(STRATSAMP_NO_ANALYSIS)
 #define STRATSAMP_NO_ANALYSIS
+#endif
+/* A double of 32 bits (avr-gcc's): the double conversions round to float's 24 bits. */
+#if defined(__SIZEOF_DOUBLE__) && __SIZEOF_DOUBLE__ < 8
+#define SS__DOUBLE32 1
+#else
+#define SS__DOUBLE32 0
 #endif
 
 #ifndef SSDEF
@@ -523,10 +539,11 @@ SSDEF uint32_t ss_kind_max_n(ss_kind kind);
            ss_get2f(&s, film);                            // slot 0: the pixel jitter
            ss_get2f(&s, lens);                            // slot 1: the lens ...
            float pick = ss_get1f(&s);                     // slot 2: a 1D decision
-       ss_sampler_release(&s);
+       ss_sampler_release(&s);                            // (ss_sampler_reseed per frame)
 
-   Each get takes the next dimension slot, in call order (ss_get1f takes a whole slot and
-   returns its x). Pixel seeding is inside: the pattern of pixel (px, py) in slot d is the
+   Each get takes the next dimension slot, in call order: a 2D get (ss_get2u, ss_get2f,
+   ss_get2d) the slot's 2D point, a 1D get (ss_get1u, ss_get1f, ss_get1d) the slot as one
+   coordinate with 1D strata of its own (below). Pixel seeding is inside: the pattern of pixel (px, py) in slot d is the
    kind's spp-point pattern of its own seed, so every stratum, net and prefix property of the
    kind holds for each pixel in every slot, and two slots pair as independent ones would (see
    PADDING). Exactly: for a kind with random access, slot d of sample i is
@@ -549,19 +566,35 @@ SSDEF uint32_t ss_kind_max_n(ss_kind kind);
    tuned for. For a set (and for a BATCH sequence, which has no random access) samples
    r * spp .. r * spp + spp - 1 are round r: a new independent pattern of the pixel.
    Kinds without random access (BATCH) compute a pixel's pattern of a slot once and keep it
-   while the renderer stays on that pixel (and round): each pattern costs 8 * spp bytes, one
-   per slot used, kept in memory the sampler grows as new slots are used (STRATSAMP_MALLOC),
-   or in the caller's buffer of ss_sampler_init_buffer.
+   while the renderer stays on that pixel (and round): each pattern costs 8 * spp + 8 bytes;
+   init takes room for 32 (slots past 32 share them: more time, never more memory) and the
+   scratch the kind's patterns are made in, or the caller's buffer of ss_sampler_init_buffer
+   holds them. No get allocates, except Poisson's, Bridson's and dartstrat's patterns, whose
+   working memory still comes from STRATSAMP_MALLOC as each is made (SS_ERR_NOMEM then goes
+   to ss_sampler_status, the pattern made of independent random points).
    Poisson and Bridson can give fewer than spp points: the missing samples come from further
    sets of the same kind, each for the count still missing, until there are spp.
-   SS_SAMPLER_BLUE_NOISE (Sobol and PMJ02, spp a power of two): screen-space blue-noise error
-   (Ahmed and Wonka 2020, as pbrt-v4's ZSobol). Pixels take consecutive blocks of spp indices
-   of one sequence along a Morton curve, Owen-scrambled per slot (a base-2 nested scramble of
-   the whole index: the 2^k pixels of every aligned 2^(k/2) square take 2^k blocks that form
-   one larger block), so each pixel's spp samples are a (0, m, 2)-net in every slot and the
-   errors of neighbouring pixels cancel, which moves the error to high screen frequencies.
-   Pixel coordinates wrap at 2^((32 - m) / 2) (8192 for spp = 64); samples past spp start a
-   new independent block (round). PMJ02 is its digital form here too. */
+   1D gets (the guarantee each gives, per pixel and slot, independent of the other slots):
+   random: the slot's x (independent draws). A sequence (order SEQ) at spp = 2^m: the
+   Owen-scrambled radical inverse of the sample index, so every aligned block of 2^j samples
+   (every power-of-two prefix, and past spp) has one value in each 1/2^j interval. Every
+   other kind, and a sequence at another spp: in round r = i / spp, sample k = i % spp takes
+   interval pi(k) of the spp intervals of 1/spp (pi a hashed permutation of the slot and
+   round) and a point inside it (exact bounds, the float's too for spp <= 2^24): one value
+   in each 1/spp interval per round, as pbrt's stratified sampler gives a 1D dimension.
+   With SS_SAMPLER_BLUE_NOISE: the slot's x (its block is a net, so x is stratified). The
+   exact steps: ss__sampler_get1; the GLSL twin's ss_sample1u gives the same bits.
+   SS_SAMPLER_BLUE_NOISE (Sobol and PMJ02, any spp): screen-space blue-noise error (Ahmed and
+   Wonka 2020, as pbrt-v4's ZSobol). Pixels take consecutive blocks of 2^m indices (m =
+   ceil(log2 spp): spp rounded up to a power of two, as ZSobol does) of one sequence along a
+   Morton curve, Owen-scrambled per slot (a base-2 nested scramble of the whole index: the
+   2^k pixels of every aligned 2^(k/2) square take 2^k blocks that form one larger block), so
+   each pixel's block is a (0, m, 2)-net in every slot, its first 2^j samples a (0, j, 2)-net
+   for every j <= m (what a spp that is not a power of two keeps: every power-of-two prefix,
+   not the whole spp), and the errors of neighbouring pixels cancel, which moves the error to
+   high screen frequencies. Pixel coordinates wrap at 2^((32 - m) / 2) (8192 for spp = 64);
+   samples from 2^m on start a new independent block (round). PMJ02 is its digital form here
+   too. */
 typedef struct ss_sampler {
     /* Private: set by ss_sampler_init and changed by the functions below; read none of it. */
     uint32_t kind_, spp_, seed_, flags_;
@@ -587,7 +620,8 @@ typedef struct ss_sampler {
     float grpf_[16];  /* the same as floats: x of the 8 slots, then their y */
     uint32_t kc_[32];          /* the kind's constants that depend on spp alone */
     uint32_t pw_, padd_;       /* SET kinds: the mask and rotation base of the permutation */
-    uint32_t ncache_, ccap_;   /* batch kinds: pattern entries allocated, and their capacity */
+    uint32_t ncache_, ccap_;   /* batch kinds: pattern entries, and how many init may take */
+    void *scr_;                /* batch kinds: the scratch their patterns are made in */
     uint32_t *consts_;         /* slot constants */
     uint32_t *qtab_;           /* the inline start's index stage, from the index alone */
     uint32_t *ptab_;           /* jittered: each cached group's index orders, once made */
@@ -601,8 +635,8 @@ typedef struct ss_sampler {
 
 /* Checks everything: kind (SS_ERR_KIND; SS_ERR_DISABLED when compiled out), spp in
    1 .. 2^24 (SS_ERR_COUNT, SS_ERR_TOO_LARGE), flags (SS_ERR_ARG for an unknown bit;
-   SS_ERR_UNSUPPORTED for SS_SAMPLER_BLUE_NOISE with a kind other than Sobol and PMJ02, and
-   SS_ERR_ARG for it with an spp that is not a power of two), memory (SS_ERR_NOMEM). Returns
+   SS_ERR_UNSUPPORTED for SS_SAMPLER_BLUE_NOISE with a kind that has no blue-noise form:
+   Sobol and PMJ02 have one, at any spp), memory (SS_ERR_NOMEM). Returns
    SS_OK, or the error and leaves a sampler whose gets give 0 (release is still safe). */
 SSDEF int ss_sampler_init(ss_sampler *s, ss_kind kind, uint32_t spp, uint32_t seed,
                           unsigned flags);
@@ -611,7 +645,11 @@ SSDEF int ss_sampler_init(ss_sampler *s, ss_kind kind, uint32_t spp, uint32_t se
    patterns per pixel there (slots past it share entries, each use regenerating its pattern:
    correct, slower). ss_sampler_buffer_size returns 0 on bad arguments; SS_ERR_ARG from init
    when the buffer is too small. (Poisson, Bridson and dartstrat still allocate their own
-   working memory through STRATSAMP_MALLOC while they make a pattern.) What a sampler keeps:
+   working memory through STRATSAMP_MALLOC while they make a pattern.) ss_sampler_init takes
+   ss_sampler_buffer_size(kind, spp, flags, 32) less 4 bytes, in one allocation: for a batch
+   kind 32 entries of 8 spp + 8 bytes and its scratch (PMJ: ss_pmj_scratch_size(spp), PMJ02BN:
+   its best-candidate grid; + 16), nothing for the kinds with random access but what follows.
+   What a sampler keeps:
    the slot constants of the first 32 slots of the current pixel (1280 bytes, PJ 1920), and
    where size_t has 32 bits or more, tables that shorten a sample's steps (same bits): 4 spp
    bytes for a sequence at spp = 2^m <= 1024, 64 spp bytes for jittered at spp = 2^m <= 256
@@ -619,9 +657,9 @@ SSDEF int ss_sampler_init(ss_sampler *s, ss_kind kind, uint32_t spp, uint32_t se
 SSDEF size_t ss_sampler_buffer_size(ss_kind kind, uint32_t spp, unsigned flags, uint32_t slots);
 SSDEF int ss_sampler_init_buffer(ss_sampler *s, ss_kind kind, uint32_t spp, uint32_t seed,
                                  unsigned flags, void *buf, size_t bytes);
-/* The next slot as fixed point (u / 2^32), as floats in [0,1) (the top 24 bits of the same
-   words, never 1.0), and its x alone as a float. A NULL out skips the slot (nothing written);
-   a NULL sampler gives zeros. */
+/* The 2D gets: the next slot as fixed point (u / 2^32), as floats in [0,1) (the top 24 bits
+   of the same words, never 1.0) and as doubles (ss_get2d, below); the 1D gets below. A NULL
+   out skips the slot (nothing written); a NULL sampler gives zeros. */
 /* (Defined here, inline, so that a renderer's loop pays no call for a get: they read the
    group of 8 slots that ss__sampler_fill, the one call, makes at once. An uninitialised
    sampler's group is zeros that the fill keeps giving.) */
@@ -693,12 +731,62 @@ SS__GETDEF void ss_get2f(ss_sampler *s, float out[2])
     out[0] = s->grpf_[k]; /* the top 24 bits of grp_'s words: never 1.0 */
     out[1] = (s->grpf_ + 8)[k];
 }
+/* u / 2^32 as a double, exactly (ss_to_double's value, inline) */
+SS__GETDEF double ss__sampler_double(uint32_t u)
+{
+#if SS__DOUBLE32
+    return (double)(u >> 8) * (1.0 / 16777216.0);
+#else
+    return (double)u * (1.0 / 4294967296.0);
+#endif
+}
+/* The next slot as doubles: exactly its words over 2^32 (where double has 32 bits, the
+   floats' values). */
+SS__GETDEF void ss_get2d(ss_sampler *s, double out[2])
+{
+    uint32_t k;
+    if (!s) {
+        if (out) out[0] = out[1] = 0.0;
+        return;
+    }
+    k = ss__sampler_take(s);
+    if (!out) return;
+    out[0] = ss__sampler_double(s->grp_[2u * k]);
+    out[1] = ss__sampler_double(s->grp_[2u * k + 1u]);
+}
+/* 1D gets: the next slot as one coordinate with the kind's 1D strata (section 5 of the
+   manual: over a pixel's spp samples one value in each 1/spp interval; for a sequence at
+   spp = 2^m every power-of-two block of samples; random and blue noise: the slot's x), as a
+   word, a float (its top 24 bits, never 1.0) and a double (exact). */
+SSDEF uint32_t ss__sampler_get1(ss_sampler *s);
+SS__GETDEF uint32_t ss_get1u(ss_sampler *s)
+{
+    return s ? ss__sampler_get1(s) : 0u;
+}
 SS__GETDEF float ss_get1f(ss_sampler *s)
 {
-    return s ? s->grpf_[ss__sampler_take(s)] : 0.0f;
+    return s ? (float)(ss__sampler_get1(s) >> 8) * (1.0f / 16777216.0f) : 0.0f;
 }
-/* Frees what init allocated; the sampler is then like a failed one (gets give 0). */
+SS__GETDEF double ss_get1d(ss_sampler *s)
+{
+    return s ? ss__sampler_double(ss__sampler_get1(s)) : 0.0;
+}
+/* Frees what init allocated; the sampler is then like a failed one (gets give 0). Safe on a
+   released sampler, on one whose init failed, and on a zeroed one (ss_sampler s = {0}, or
+   memset): those hold nothing. A sampler is a plain struct, but it may point into itself
+   and to its memory: do not copy one (a copy would share the memory and free it twice); make
+   a second sampler with init (or reseed one). */
 SSDEF void ss_sampler_release(ss_sampler *s);
+/* The same samples as a fresh ss_sampler_init with the same kind, spp and flags and this
+   seed, without allocating (the memory init took is kept): a renderer's new frame. O(1) for
+   the kinds with random access (the batch kinds forget their kept patterns: O(slots)).
+   SS_OK; SS_ERR_NULL; SS_ERR_ARG for a sampler that is not initialised. */
+SSDEF int ss_sampler_reseed(ss_sampler *s, uint32_t seed);
+/* A sampler's name as users write it: a kind's name (ss_kind_name), then "+bn" for
+   SS_SAMPLER_BLUE_NOISE ("sobol", "pmj02+bn"). SS_OK and *kind, *flags set; SS_ERR_NULL;
+   SS_ERR_KIND for a name that is no kind, SS_ERR_ARG for a suffix that is no flag (nothing
+   written then). Whether the kind takes the flag is ss_sampler_init's to say. */
+SSDEF int ss_sampler_parse(const char *name, ss_kind *kind, unsigned *flags);
 /* SS_OK, or the first error met since init: SS_ERR_NOMEM when a batch-only kind could not get
    the memory to make a slot's pattern (that pattern was then made of independent random
    points: never a crash, never a point outside [0,1)); SS_ERR_ARG for a sampler that is not
@@ -714,8 +802,10 @@ SSDEF uint32_t ss_sampler_pixel_seed(const ss_sampler *s, uint32_t px, uint32_t 
    areas to equal areas, continuously enough that a stratum stays one piece), with their
    densities. Shirley and Chiu, "A low distortion map between disk and square", JGT 2(3),
    1997 (concentric disk); Malley's method for the cosine hemisphere; Heitz, "A low-distortion
-   map between triangle and square", 2019 (triangle). Float in, float out; a NULL pointer makes
-   a warp a no-op. */
+   map between triangle and square", 2019 (triangle). Float in, float out; the _d forms are
+   the same maps in double (for a renderer that works in double: ss_get2d's samples, results
+   to double precision; where double has 32 bits they are the float maps). A NULL pointer
+   makes a warp a no-op. No libm: the sines, cosines and square roots are the header's own. */
 /* The unit disk: p inside it, density 1 / pi. */
 SSDEF void ss_disk_concentric(const float u[2], float p[2]);
 /* Directions about +z: cosine-weighted (density cos(theta) / pi, through the concentric disk),
@@ -729,6 +819,15 @@ SSDEF float ss_disk_concentric_pdf(void);
 SSDEF float ss_hemisphere_cosine_pdf(float cos_theta);
 SSDEF float ss_hemisphere_uniform_pdf(void);
 SSDEF float ss_sphere_uniform_pdf(void);
+SSDEF void ss_disk_concentric_d(const double u[2], double p[2]);
+SSDEF void ss_hemisphere_cosine_d(const double u[2], double dir[3]);
+SSDEF void ss_hemisphere_uniform_d(const double u[2], double dir[3]);
+SSDEF void ss_sphere_uniform_d(const double u[2], double dir[3]);
+SSDEF void ss_triangle_uniform_d(const double u[2], double bary[2]);
+SSDEF double ss_disk_concentric_pdf_d(void);
+SSDEF double ss_hemisphere_cosine_pdf_d(double cos_theta);
+SSDEF double ss_hemisphere_uniform_pdf_d(void);
+SSDEF double ss_sphere_uniform_pdf_d(void);
 
 /* Independent random sampling: point i of the set (seed) alone (any i; SS_OK, or SS_ERR_NULL),
    and n points in a batch. */
@@ -1161,13 +1260,6 @@ SSDEF int ss_integrate(ss_integrand f, const double *xy, uint32_t n, double *est
 #define SS__COPY(dst, src, bytes) __builtin_memcpy(dst, src, bytes)
 #else
 #define SS__COPY(dst, src, bytes) STRATSAMP_MEMCPY(dst, src, bytes)
-#endif
-
-/* A double of 32 bits (avr-gcc's): the double conversions round to float's 24 bits. */
-#if defined(__SIZEOF_DOUBLE__) && __SIZEOF_DOUBLE__ < 8
-#define SS__DOUBLE32 1
-#else
-#define SS__DOUBLE32 0
 #endif
 
 /* Where the constant tables live: AVR copies const data into its few KB of RAM unless it is
@@ -2371,8 +2463,10 @@ typedef struct ss__smp_ops {
     void (*bn)(const ss_sampler *s, const uint32_t *c, uint32_t *o);
     /* a cached group taken again on the same pixel (portable fill): what the kind makes ahead */
     void (*revisit)(ss_sampler *s, uint32_t *c, uint32_t g0);
-    /* batch kinds: a slot's pattern (NULL: the kind's ss__gen_<fn>) */
-    int (*make)(uint32_t seed, uint32_t n, void *xy);
+    /* batch kinds: a slot's pattern in the sampler's scratch (NULL: the kind's ss__gen_<fn>),
+       and the scratch's bytes for n points (NULL: none); the scratch is taken at init */
+    int (*make)(uint32_t seed, uint32_t n, void *xy, void *scratch);
+    size_t (*scratch)(uint32_t n);
     /* 1: with the AVX2 kernels each cached group keeps its slots' index orders (ss__smp_ptab) */
     uint32_t orders;
 #if SS__X86_AVX2
@@ -2414,15 +2508,19 @@ typedef char ss__kc_fits[sizeof(ss__fcell) <= 10u * sizeof(uint32_t) &&
 /* Defines a kind's ops, ss__smp_ops_<fn> (the fields in ss__smp_ops's order, the four AVX2
    ones last: dropped where there is no AVX2), and a batch kind's: its patterns from make
    (0: its ss__gen_<fn>) */
-#define SS__SMP_OPS(fn, rows, setup, consts, lanes, bn, revisit, make, orders, consts2, group2, bn2, \
-                    fast)                                                                          \
+#define SS__SMP_OPS_ALL(fn, rows, setup, consts, lanes, bn, revisit, make, scratch, orders, consts2, \
+                        group2, bn2, fast)                                                         \
     static const ss__smp_ops *ss__smp_ops_##fn(void)                                               \
     {                                                                                              \
         static const ss__smp_ops ss__smp_ops_##fn##_o = {                                          \
-            rows, setup, consts, lanes, bn, revisit, make, orders SS__SMP_OPS_AVX2(consts2, group2, bn2, fast)}; \
+            rows, setup, consts, lanes, bn, revisit, make, scratch, orders SS__SMP_OPS_AVX2(consts2, group2, bn2, fast)}; \
         return &ss__smp_ops_##fn##_o;                                                              \
     }
-#define SS__SMP_BATCH_OPS(fn, make) SS__SMP_OPS(fn, SS__SMP_NC_LESS, 0, 0, 0, 0, 0, make, 0, 0, 0, 0, 0)
+#define SS__SMP_OPS(fn, rows, setup, consts, lanes, bn, revisit, make, orders, consts2, group2, bn2, \
+                    fast)                                                                          \
+    SS__SMP_OPS_ALL(fn, rows, setup, consts, lanes, bn, revisit, 0, 0, orders, consts2, group2, bn2, fast)
+#define SS__SMP_BATCH_OPS(fn, make, scratch)                                                       \
+    SS__SMP_OPS_ALL(fn, SS__SMP_NC_LESS, 0, 0, 0, 0, 0, make, scratch, 0, 0, 0, 0, 0)
 
 /* every kind's ops, in ss_kind order (a family compiled out leaves 0) */
 #define SS__KIND_SMP_DECL(kind, id, name, family, fn, access, order, out, limit) \
@@ -2640,12 +2738,12 @@ SS__INLINE size_t ss__smp_entry_words(uint32_t spp)
 static int ss__smp_make(const ss_sampler *s, uint32_t seed, uint32_t *w)
 {
     uint32_t spp = s->spp_, have = 0, round = 0;
-    int (*make)(uint32_t, uint32_t, void *) = ss__smp_ops_of(s->kind_)->make;
+    int (*make)(uint32_t, uint32_t, void *, void *) = ss__smp_ops_of(s->kind_)->make;
     int err = SS_OK;
-    if (!make) make = ss__gen_table[s->kind_];
     while (have < spp) {
         uint32_t rs = round ? ss__hash(seed + 0x632be5abu * round) : seed;
-        int r = make(rs, spp - have, w + 2u * (size_t)have);
+        int r = make ? make(rs, spp - have, w + 2u * (size_t)have, s->scr_)
+                     : ss__gen_table[s->kind_](rs, spp - have, w + 2u * (size_t)have);
         if (r < 0 && err == SS_OK) err = r;
         if (r <= 0 || ++round > 64u) break;
         have += (uint32_t)r;
@@ -2660,31 +2758,10 @@ static int ss__smp_make(const ss_sampler *s, uint32_t seed, uint32_t *w)
     return err;
 }
 
-/* Grows the pattern entries to hold slot d (STRATSAMP_MALLOC mode); 0 when it cannot. */
-static int ss__smp_grow(ss_sampler *s, uint32_t d)
-{
-    size_t ew = ss__smp_entry_words(s->spp_);
-    uint32_t want = s->ncache_ ? s->ncache_ : 8u, i;
-    uint32_t *nc;
-    while (want <= d && want < s->ccap_) want *= 2u;
-    if (want > s->ccap_) want = s->ccap_;
-    if (want <= s->ncache_ || (size_t)want > ((size_t)-1) / (ew * sizeof(uint32_t))) return 0;
-    nc = (uint32_t *)ss__alloc((size_t)want * ew * sizeof(uint32_t));
-    if (!nc) return 0;
-    if (s->ncache_) STRATSAMP_MEMCPY(nc, s->cache_, (size_t)s->ncache_ * ew * sizeof(uint32_t));
-    for (i = s->ncache_; i < want; ++i) nc[(size_t)i * ew] = nc[(size_t)i * ew + 1u] = 0u;
-    for (i = s->ncache_; i < want; ++i) nc[(size_t)i * ew + 1u] = 0xffffffffu; /* no slot */
-    ss__free(s->cache_);
-    s->cache_ = nc;
-    s->ncache_ = want;
-    return 1;
-}
-
 static void ss__smp_batch_point(ss_sampler *s, const uint32_t *c, uint32_t d, uint32_t out[2])
 {
     size_t ew = ss__smp_entry_words(s->spp_);
     uint32_t *e, j;
-    if (d >= s->ncache_ && s->mem_ && s->ncache_ < s->ccap_) ss__smp_grow(s, d);
     if (s->ncache_ == 0u) { /* no memory at all: independent random points */
         out[0] = ss__rand(ss__key(c[0], 0x5eedu), s->pidx_);
         out[1] = ss__rand(ss__key(c[0], 0x5eeeu), s->pidx_);
@@ -3021,10 +3098,7 @@ static int ss__smp_check(ss_kind kind, uint32_t spp, unsigned flags)
     if (spp == 0) return SS_ERR_COUNT;
     if (spp > SS__SMP_MAX_SPP) return SS_ERR_TOO_LARGE;
     if (flags & ~(unsigned)SS_SAMPLER_BLUE_NOISE) return SS_ERR_ARG;
-    if (flags & SS_SAMPLER_BLUE_NOISE) {
-        if (!ss__smp_ops_of((uint32_t)kind)->bn) return SS_ERR_UNSUPPORTED;
-        if (spp & (spp - 1u)) return SS_ERR_ARG;
-    }
+    if ((flags & SS_SAMPLER_BLUE_NOISE) && !ss__smp_ops_of((uint32_t)kind)->bn) return SS_ERR_UNSUPPORTED;
     return SS_OK;
 }
 
@@ -3066,14 +3140,28 @@ static void ss__smp_tables(ss_sampler *s, uint32_t *t)
     if (ss__smp_pwords((ss_kind)s->kind_, s->spp_) && s->simd_) s->ptab_ = t + q;
 }
 
-/* Bytes of the constants, the table and `slots` pattern entries. */
+/* The patterns a batch kind keeps (one a slot; slots past them share entries, each use
+   making its pattern again: more time, never more memory), in ss_sampler_init's memory */
+#define SS__SMP_CACHE 32u
+
+/* A batch kind's pattern scratch: its make's bytes for spp points, and 16 to align them */
+SS__INLINE size_t ss__smp_scratch(ss_kind kind, uint32_t spp)
+{
+    size_t (*sz)(uint32_t) = ss__smp_ops_of((uint32_t)kind)->scratch;
+    return sz ? sz(spp) + 16u : 0u;
+}
+
+/* Bytes of the constants, the table, `slots` pattern entries and their scratch (0: too many
+   for a size_t). */
 static size_t ss__smp_bytes(ss_kind kind, uint32_t spp, uint32_t slots)
 {
     size_t b = ss__smp_fixed(kind, spp) * sizeof(uint32_t);
     if (!ss__at_table[kind]) {
-        size_t ew = ss__smp_entry_words(spp) * sizeof(uint32_t);
+        size_t ew = ss__smp_entry_words(spp) * sizeof(uint32_t), sc = ss__smp_scratch(kind, spp);
         if (slots == 0u || (size_t)slots > (((size_t)-1) - b) / ew) return 0;
         b += (size_t)slots * ew;
+        if (sc > ((size_t)-1) - b) return 0;
+        b += sc;
     }
     return b;
 }
@@ -3100,7 +3188,6 @@ static void ss__smp_setup(ss_sampler *s, ss_kind kind, uint32_t spp, uint32_t se
     s->how_ = (flags & SS_SAMPLER_BLUE_NOISE) ? SS__SMP_BN
               : ss__at_table[kind]            ? SS__SMP_AT
                                               : SS__SMP_BATCH;
-    s->ccap_ = 256u;
     s->simd_ = (uint32_t)ss__avx2();
     /* the kind's fill's short way, offered, then its setup (its constants of spp; it may take
        the short way back) */
@@ -3130,54 +3217,64 @@ SS__INLINE uint32_t *ss__smp_align(void *buf)
     return (uint32_t *)(void *)p;
 }
 
+/* The sampler in `bytes` of memory at p (4-byte aligned, at least ss__smp_bytes of one
+   pattern entry): the constants, the tables, then for a batch kind as many pattern entries
+   as fit (at most 256, and SS__SMP_CACHE from init) and the scratch they are made in */
+static void ss__smp_place(ss_sampler *s, ss_kind kind, uint32_t spp, uint32_t seed, unsigned flags,
+                          uint32_t *p, size_t bytes)
+{
+    size_t cw = (size_t)SS__SMP_CSLOTS * ss__smp_nc((uint32_t)kind);
+    s->consts_ = p;
+    ss__smp_setup(s, kind, spp, seed, flags);
+    ss__smp_tables(s, p + cw);
+    if (s->how_ == SS__SMP_BATCH) {
+        size_t ew = ss__smp_entry_words(spp), sc = ss__smp_scratch(kind, spp), n, i;
+        unsigned char *q;
+        n = (bytes - cw * sizeof(uint32_t) - sc) / (ew * sizeof(uint32_t));
+        if (n > 256u) n = 256u;
+        s->cache_ = p + cw;
+        s->ncache_ = s->ccap_ = (uint32_t)n;
+        for (i = 0; i < n; ++i) {
+            s->cache_[i * ew] = 0u;
+            s->cache_[i * ew + 1u] = 0xffffffffu;
+        }
+        q = (unsigned char *)(s->cache_ + n * ew); /* the scratch, 16-byte aligned */
+        while (sc && ((size_t)q & 15u) != 0u) ++q;
+        s->scr_ = sc ? (void *)q : NULL;
+    }
+}
+
 SSDEF int ss_sampler_init(ss_sampler *s, ss_kind kind, uint32_t spp, uint32_t seed,
                           unsigned flags)
 {
     int e;
+    size_t bytes;
     if (!s) return SS_ERR_NULL;
     ss__smp_clear(s);
     if ((e = ss__smp_check(kind, spp, flags)) != SS_OK) return e;
-    s->mem_ = ss__alloc(ss__smp_fixed(kind, spp) * sizeof(uint32_t));
+    /* everything the sampler will need, now: no get allocates */
+    bytes = ss__smp_bytes(kind, spp, SS__SMP_CACHE);
+    s->mem_ = bytes ? ss__alloc(bytes) : NULL;
     if (!s->mem_) return SS_ERR_NOMEM;
-    s->consts_ = (uint32_t *)s->mem_;
-    ss__smp_setup(s, kind, spp, seed, flags);
-    ss__smp_tables(s, s->consts_ + (size_t)SS__SMP_CSLOTS * ss__smp_nc((uint32_t)kind));
-    if (s->how_ == SS__SMP_BATCH && !ss__smp_grow(s, 0)) {
-        ss_sampler_release(s);
-        return SS_ERR_NOMEM;
-    }
+    ss__smp_place(s, kind, spp, seed, flags, (uint32_t *)s->mem_, bytes);
     return SS_OK;
 }
 
 SSDEF int ss_sampler_init_buffer(ss_sampler *s, ss_kind kind, uint32_t spp, uint32_t seed,
                                  unsigned flags, void *buf, size_t bytes)
 {
-    size_t fixed, ew;
+    size_t fixed;
     uint32_t *p;
     int e;
     if (!s) return SS_ERR_NULL;
     ss__smp_clear(s);
     if ((e = ss__smp_check(kind, spp, flags)) != SS_OK) return e;
     if (!buf) return SS_ERR_NULL;
-    fixed = ss__smp_bytes(kind, spp, 1u) + sizeof(uint32_t);
-    if (bytes < fixed) return SS_ERR_ARG;
+    fixed = ss__smp_bytes(kind, spp, 1u);
+    if (!fixed || bytes < fixed + sizeof(uint32_t)) return SS_ERR_ARG;
     p = ss__smp_align(buf);
     bytes -= (size_t)((unsigned char *)p - (unsigned char *)buf);
-    s->consts_ = p;
-    ss__smp_setup(s, kind, spp, seed, flags);
-    ss__smp_tables(s, p + (size_t)SS__SMP_CSLOTS * ss__smp_nc((uint32_t)kind));
-    if (s->how_ == SS__SMP_BATCH) {
-        size_t cb = (size_t)SS__SMP_CSLOTS * ss__smp_nc((uint32_t)kind) * sizeof(uint32_t), n, i;
-        ew = ss__smp_entry_words(spp);
-        n = (bytes - cb) / (ew * sizeof(uint32_t));
-        if (n > 256u) n = 256u;
-        s->cache_ = p + (size_t)SS__SMP_CSLOTS * ss__smp_nc((uint32_t)kind);
-        s->ncache_ = s->ccap_ = (uint32_t)n;
-        for (i = 0; i < n; ++i) {
-            s->cache_[i * ew] = 0u;
-            s->cache_[i * ew + 1u] = 0xffffffffu;
-        }
-    }
+    ss__smp_place(s, kind, spp, seed, flags, p, bytes);
     s->buf_ = buf;
     s->buf_bytes_ = bytes;
     return SS_OK;
@@ -3186,10 +3283,7 @@ SSDEF int ss_sampler_init_buffer(ss_sampler *s, ss_kind kind, uint32_t spp, uint
 SSDEF void ss_sampler_release(ss_sampler *s)
 {
     if (!s) return;
-    if (s->mem_) {
-        ss__free(s->cache_);
-        ss__free(s->mem_);
-    }
+    if (s->mem_) ss__free(s->mem_); /* (a zeroed or released sampler has none) */
     ss__smp_clear(s);
 }
 
@@ -3277,32 +3371,142 @@ SS__NOINLINE SSDEF void ss__sampler_fill(ss_sampler *s)
     ss__smp_fill(s);
 }
 
+/* A 1D get: slot d (consumed without its 2D group) as one coordinate. Random (IID) and blue
+   noise take the slot's x (independent; a pixel's blue-noise block is a net, so its x is
+   stratified already). A sequence at spp = 2^m: the Owen-scrambled radical inverse of the
+   sample index (Sobol's first dimension: every aligned power-of-two block of samples, so
+   every power-of-two prefix, one value per interval), of the slot's own key. Every other
+   kind and spp: round r = i / spp of the pixel, k = i % spp goes to interval pi(k) of spp
+   by a hashed permutation pi of the slot, jittered inside it (exact bounds, as ss__cell_point
+   gives a stratum): one value per 1/spp interval in each round. Keys: c = ss_pad_seed(pixel
+   seed of round r, d), dims 0x30 (the scramble), 0x31 (pi), 0x32 (the jitter). */
+SSDEF uint32_t ss__sampler_get1(ss_sampler *s)
+{
+    uint32_t d, spp = s->spp_, full, r, k, c;
+    ss__perm q;
+    if (s->how_ == SS__SMP_OFF || s->how_ == SS__SMP_BN || ss__kind_order[s->kind_] == SS__ORDER_IID)
+        return s->grp_[2u * ss__sampler_take(s)];
+    d = s->gbase_ + s->gk_;
+    s->gk_ += 1u;
+    full = s->pr_ * spp + s->pidx_; /* the sample index the renderer gave */
+    if (ss__kind_order[s->kind_] == SS__ORDER_SEQ && (spp & (spp - 1u)) == 0u) {
+        c = ss_pad_seed(s->pr_ == 0u ? s->pseed_ : ss_sampler_pixel_seed(s, s->px_, s->py_, 0u), d);
+        return ss__reverse(ss__owen_rev(full, ss__owen_seed(ss__key(c, 0x30u))));
+    }
+    r = full / spp;
+    k = full - r * spp;
+    c = ss_pad_seed(r == s->pr_ ? s->pseed_ : ss_sampler_pixel_seed(s, s->px_, s->py_, r), d);
+    ss__perm_init(&q, spp, ss__key(c, 0x31u));
+    return ss__cell_point(ss__permute(&q, k), spp, ss__rand(ss__key(c, 0x32u), k));
+}
+
+SSDEF int ss_sampler_reseed(ss_sampler *s, uint32_t seed)
+{
+    uint32_t i;
+    if (!s) return SS_ERR_NULL;
+    if (s->how_ == SS__SMP_OFF) return SS_ERR_ARG;
+    /* what init derives from the seed; the rest (the kind's constants of spp, the tables of
+       the index alone, the memory) stays */
+    s->seed_ = seed;
+    s->hseed_ = ss__hash(seed ^ 0x6a09e667u);
+    s->status_ = SS_OK;
+    s->pok_ = 0;
+    s->cvalid_ = 0;
+    s->puse_ = 0;
+    s->ctag_ = 0;
+    if (s->cache_) { /* the kept patterns: none (init's state) */
+        size_t ew = ss__smp_entry_words(s->spp_);
+        for (i = 0; i < s->ncache_; ++i) {
+            s->cache_[(size_t)i * ew] = 0u;
+            s->cache_[(size_t)i * ew + 1u] = 0xffffffffu;
+        }
+    }
+    ss__sampler_start(s, 0, 0, 0);
+    return SS_OK;
+}
+
+SSDEF int ss_sampler_parse(const char *name, ss_kind *kind, unsigned *flags)
+{
+    char base[32];
+    size_t n = 0;
+    unsigned f = 0;
+    ss_kind k;
+    if (!name || !kind || !flags) return SS_ERR_NULL;
+    while (name[n] && name[n] != '+') {
+        if (n + 1u >= sizeof base) return SS_ERR_KIND;
+        base[n] = name[n];
+        ++n;
+    }
+    base[n] = '\0';
+    if (ss_kind_from_name(base, &k) != SS_OK) return SS_ERR_KIND;
+    while (name[n] == '+') { /* the flags, each once */
+        const char *t = name + n + 1;
+        if (t[0] == 'b' && t[1] == 'n' && (t[2] == '\0' || t[2] == '+') && !(f & SS_SAMPLER_BLUE_NOISE)) {
+            f |= SS_SAMPLER_BLUE_NOISE;
+            n += 3u;
+        } else {
+            return SS_ERR_ARG;
+        }
+    }
+    *kind = k;
+    *flags = f;
+    return SS_OK;
+}
+
 #endif /* STRATSAMP_NO_SAMPLER */
 
 /* >>warps -------------------------------------------------------------------------------------
    Warps
    ------------------------------------------------------------------------------------------- */
 
-/* Float sine and cosine of t in [-pi/4, pi/4] (Taylor terms to t^9 and t^10: errors below
-   2e-9 and 3e-8, under the float rounding of the result), and a square root by Newton's
-   method: the warps need no libm. */
-SS__INLINE float ss__sin_q(float t)
+/* Sine and cosine of t in [-pi/4, pi/4] and a square root, the warps' only functions (no
+   libm). Float: Taylor terms to t^9 and t^10 (errors below 2e-9 and 3e-8, under the float
+   rounding of the result). Double: to t^17 and t^18 (below 1e-19 and 2e-18). */
+SS__INLINE float ss__sin_f(float t)
 {
     float t2 = t * t;
     return t + t * t2 * (-1.0f / 6.0f +
                          t2 * (1.0f / 120.0f + t2 * (-1.0f / 5040.0f + t2 * (1.0f / 362880.0f))));
 }
 
-SS__INLINE float ss__cos_q(float t)
+SS__INLINE float ss__cos_f(float t)
 {
     float t2 = t * t;
     return 1.0f + t2 * (-0.5f + t2 * (1.0f / 24.0f +
                                       t2 * (-1.0f / 720.0f + t2 * (1.0f / 40320.0f))));
 }
 
+SS__INLINE double ss__sin_d(double t)
+{
+    double t2 = t * t, p = 1.0 / 355687428096000.0; /* 1 / 17! */
+    p = 1.0 / 1307674368000.0 - t2 * p;
+    p = 1.0 / 6227020800.0 - t2 * p;
+    p = 1.0 / 39916800.0 - t2 * p;
+    p = 1.0 / 362880.0 - t2 * p;
+    p = 1.0 / 5040.0 - t2 * p;
+    p = 1.0 / 120.0 - t2 * p;
+    p = 1.0 / 6.0 - t2 * p;
+    return t - t * t2 * p;
+}
+
+SS__INLINE double ss__cos_d(double t)
+{
+    double t2 = t * t, p = 1.0 / 6402373705728000.0; /* 1 / 18! */
+    p = 1.0 / 20922789888000.0 - t2 * p;
+    p = 1.0 / 87178291200.0 - t2 * p;
+    p = 1.0 / 479001600.0 - t2 * p;
+    p = 1.0 / 3628800.0 - t2 * p;
+    p = 1.0 / 40320.0 - t2 * p;
+    p = 1.0 / 720.0 - t2 * p;
+    p = 1.0 / 24.0 - t2 * p;
+    p = 0.5 - t2 * p;
+    return 1.0 - t2 * p;
+}
+
 /* sqrt(x) for x >= 0: the exponent halved in the bits as a first guess (within 1/25), then
-   three Newton steps (quadratic: 6e-4, 2e-7, then the float's rounding). */
-SS__INLINE float ss__sqrtf(float x)
+   Newton steps (quadratic: 6e-4, 2e-7, then float's rounding after three; double's after
+   five). */
+SS__INLINE float ss__sqrt_f(float x)
 {
     uint32_t b;
     float g;
@@ -3317,109 +3521,141 @@ SS__INLINE float ss__sqrtf(float x)
     return g;
 }
 
-/* cos and sin of 2 pi u, u in [0, 1): the octant and a reduced angle in [-pi/4, pi/4]. */
-static void ss__cos_sin_turn(float u, float *c, float *s)
+SS__INLINE double ss__sqrt_d(double x)
 {
-    float q = u * 4.0f, t;
-    int k = (int)(q + 0.5f); /* nearest quarter turn, 0..4 */
-    float cs, sn;
-    t = (q - (float)k) * 1.5707963267948966f;
-    cs = ss__cos_q(t);
-    sn = ss__sin_q(t);
-    if (k & 1) { /* a quarter turn: (cos, sin) -> (-sin, cos) */
-        t = cs;
-        cs = -sn;
-        sn = t;
+#if SS__DOUBLE32
+    return (double)ss__sqrt_f((float)x);
+#else
+    uint64_t b;
+    double g;
+    int k;
+    if (!(x > 1e-300)) return 0.0; /* also NaN */
+    if (!(x < 1e300)) return x;
+    SS__COPY(&b, &x, sizeof b);
+    b = (((uint64_t)0x1ff7a3beu << 32) | 0xa91d9b1bu) + (b >> 1);
+    SS__COPY(&g, &b, sizeof g);
+    for (k = 0; k < 5; ++k) g = 0.5 * (g + x / g);
+    return g;
+#endif
+}
+
+/* The warps, one body for float (suffix f, the public names as they are) and double (suffix
+   d, the names with _d): T the type, K(x) a literal of the type, F the helpers' suffix. */
+#define SS__WARP_NAME_f(name) name
+#define SS__WARP_NAME_d(name) name##_d
+#define SS__WARP_K_f(x) x##f
+#define SS__WARP_K_d(x) x
+#define SS__WARPS(T, F)                                                                            \
+    /* cos and sin of 2 pi u, u in [0, 1): the octant and a reduced angle in [-pi/4, pi/4] */     \
+    static void ss__cos_sin_turn_##F(T u, T *c, T *s)                                               \
+    {                                                                                              \
+        T q = u * SS__WARP_K_##F(4.0), t;                                                          \
+        int k = (int)(q + SS__WARP_K_##F(0.5)); /* nearest quarter turn, 0..4 */                   \
+        T cs, sn;                                                                                  \
+        t = (q - (T)k) * SS__WARP_K_##F(1.5707963267948966);                                       \
+        cs = ss__cos_##F(t);                                                                       \
+        sn = ss__sin_##F(t);                                                                       \
+        if (k & 1) { /* a quarter turn: (cos, sin) -> (-sin, cos) */                               \
+            t = cs;                                                                                \
+            cs = -sn;                                                                              \
+            sn = t;                                                                                \
+        }                                                                                          \
+        if (k & 2) { /* a half turn */                                                             \
+            cs = -cs;                                                                              \
+            sn = -sn;                                                                              \
+        }                                                                                          \
+        *c = cs;                                                                                   \
+        *s = sn;                                                                                   \
+    }                                                                                              \
+    SSDEF void SS__WARP_NAME_##F(ss_disk_concentric)(const T u[2], T p[2])                         \
+    {                                                                                              \
+        T a, b, r, t;                                                                              \
+        if (!u || !p) return;                                                                      \
+        a = SS__WARP_K_##F(2.0) * u[0] - SS__WARP_K_##F(1.0);                                      \
+        b = SS__WARP_K_##F(2.0) * u[1] - SS__WARP_K_##F(1.0);                                      \
+        if (a == SS__WARP_K_##F(0.0) && b == SS__WARP_K_##F(0.0)) {                                \
+            p[0] = p[1] = SS__WARP_K_##F(0.0);                                                     \
+            return;                                                                                \
+        }                                                                                          \
+        if (a * a > b * b) { /* the wedge |b| < |a|: angle (pi/4) b/a */                           \
+            r = a;                                                                                 \
+            t = SS__WARP_K_##F(0.78539816339744831) * (b / a);                                     \
+            p[0] = r * ss__cos_##F(t);                                                             \
+            p[1] = r * ss__sin_##F(t);                                                             \
+        } else { /* angle pi/2 - (pi/4) a/b: cos and sin swap */                                   \
+            r = b;                                                                                 \
+            t = SS__WARP_K_##F(0.78539816339744831) * (a / b);                                     \
+            p[0] = r * ss__sin_##F(t);                                                             \
+            p[1] = r * ss__cos_##F(t);                                                             \
+        }                                                                                          \
+    }                                                                                              \
+    SSDEF void SS__WARP_NAME_##F(ss_hemisphere_cosine)(const T u[2], T dir[3])                     \
+    {                                                                                              \
+        T p[2], z2;                                                                                \
+        if (!u || !dir) return;                                                                    \
+        SS__WARP_NAME_##F(ss_disk_concentric)(u, p);                                               \
+        z2 = SS__WARP_K_##F(1.0) - p[0] * p[0] - p[1] * p[1];                                      \
+        dir[0] = p[0];                                                                             \
+        dir[1] = p[1];                                                                             \
+        dir[2] = ss__sqrt_##F(z2 > SS__WARP_K_##F(0.0) ? z2 : SS__WARP_K_##F(0.0));                \
+    }                                                                                              \
+    /* the unit direction of height z and azimuth 2 pi t (z uniform: Archimedes, equal heights \
+       have equal areas) */                                                                        \
+    static void ss__dir_zt_##F(T z, T t, T dir[3])                                                 \
+    {                                                                                              \
+        T r2 = SS__WARP_K_##F(1.0) - z * z, c, s;                                                  \
+        T r = ss__sqrt_##F(r2 > SS__WARP_K_##F(0.0) ? r2 : SS__WARP_K_##F(0.0));                   \
+        ss__cos_sin_turn_##F(t, &c, &s);                                                           \
+        dir[0] = r * c;                                                                            \
+        dir[1] = r * s;                                                                            \
+        dir[2] = z;                                                                                \
+    }                                                                                              \
+    SSDEF void SS__WARP_NAME_##F(ss_hemisphere_uniform)(const T u[2], T dir[3])                    \
+    {                                                                                              \
+        if (u && dir) ss__dir_zt_##F(u[0], u[1], dir);                                             \
+    }                                                                                              \
+    SSDEF void SS__WARP_NAME_##F(ss_sphere_uniform)(const T u[2], T dir[3])                        \
+    {                                                                                              \
+        if (u && dir) ss__dir_zt_##F(SS__WARP_K_##F(1.0) - SS__WARP_K_##F(2.0) * u[0], u[1], dir); \
+    }                                                                                              \
+    /* Heitz 2019: the half of the square above the diagonal is sheared onto the triangle by   \
+       halving x, the other half by halving y; both maps have Jacobian 1/2 (equal areas) */     \
+    SSDEF void SS__WARP_NAME_##F(ss_triangle_uniform)(const T u[2], T bary[2])                     \
+    {                                                                                              \
+        T b0, b1;                                                                                  \
+        if (!u || !bary) return;                                                                   \
+        b0 = u[0];                                                                                 \
+        b1 = u[1];                                                                                 \
+        if (b1 > b0) {                                                                             \
+            b0 *= SS__WARP_K_##F(0.5);                                                             \
+            b1 -= b0;                                                                              \
+        } else {                                                                                   \
+            b1 *= SS__WARP_K_##F(0.5);                                                             \
+            b0 -= b1;                                                                              \
+        }                                                                                          \
+        bary[0] = b0;                                                                              \
+        bary[1] = b1;                                                                              \
+    }                                                                                              \
+    SSDEF T SS__WARP_NAME_##F(ss_disk_concentric_pdf)(void)                                        \
+    {                                                                                              \
+        return SS__WARP_K_##F(0.31830988618379067);                                                \
+    }                                                                                              \
+    SSDEF T SS__WARP_NAME_##F(ss_hemisphere_cosine_pdf)(T cos_theta)                               \
+    {                                                                                              \
+        return cos_theta > SS__WARP_K_##F(0.0) ? cos_theta * SS__WARP_K_##F(0.31830988618379067)   \
+                                               : SS__WARP_K_##F(0.0);                              \
+    }                                                                                              \
+    SSDEF T SS__WARP_NAME_##F(ss_hemisphere_uniform_pdf)(void)                                     \
+    {                                                                                              \
+        return SS__WARP_K_##F(0.15915494309189534);                                                \
+    }                                                                                              \
+    SSDEF T SS__WARP_NAME_##F(ss_sphere_uniform_pdf)(void)                                         \
+    {                                                                                              \
+        return SS__WARP_K_##F(0.079577471545947668);                                               \
     }
-    if (k & 2) { /* a half turn */
-        cs = -cs;
-        sn = -sn;
-    }
-    *c = cs;
-    *s = sn;
-}
 
-SSDEF void ss_disk_concentric(const float u[2], float p[2])
-{
-    float a, b, r, t;
-    if (!u || !p) return;
-    a = 2.0f * u[0] - 1.0f;
-    b = 2.0f * u[1] - 1.0f;
-    if (a == 0.0f && b == 0.0f) {
-        p[0] = p[1] = 0.0f;
-        return;
-    }
-    if (a * a > b * b) { /* the wedge |b| < |a|: angle (pi/4) b/a */
-        r = a;
-        t = 0.78539816339744831f * (b / a);
-        p[0] = r * ss__cos_q(t);
-        p[1] = r * ss__sin_q(t);
-    } else { /* angle pi/2 - (pi/4) a/b: cos and sin swap */
-        r = b;
-        t = 0.78539816339744831f * (a / b);
-        p[0] = r * ss__sin_q(t);
-        p[1] = r * ss__cos_q(t);
-    }
-}
-
-SSDEF void ss_hemisphere_cosine(const float u[2], float dir[3])
-{
-    float p[2], z2;
-    if (!u || !dir) return;
-    ss_disk_concentric(u, p);
-    z2 = 1.0f - p[0] * p[0] - p[1] * p[1];
-    dir[0] = p[0];
-    dir[1] = p[1];
-    dir[2] = ss__sqrtf(z2 > 0.0f ? z2 : 0.0f);
-}
-
-/* z uniform (Archimedes: equal heights, equal areas), phi = 2 pi u1 */
-/* the unit direction of height z and azimuth 2 pi t */
-static void ss__dir_zt(float z, float t, float dir[3])
-{
-    float r2 = 1.0f - z * z, r = ss__sqrtf(r2 > 0.0f ? r2 : 0.0f), c, s;
-    ss__cos_sin_turn(t, &c, &s);
-    dir[0] = r * c;
-    dir[1] = r * s;
-    dir[2] = z;
-}
-
-SSDEF void ss_hemisphere_uniform(const float u[2], float dir[3])
-{
-    if (u && dir) ss__dir_zt(u[0], u[1], dir);
-}
-
-SSDEF void ss_sphere_uniform(const float u[2], float dir[3])
-{
-    if (u && dir) ss__dir_zt(1.0f - 2.0f * u[0], u[1], dir);
-}
-
-/* Heitz 2019: the half of the square above the diagonal is sheared onto the triangle by
-   halving x, the other half by halving y; both maps have Jacobian 1/2 (equal areas). */
-SSDEF void ss_triangle_uniform(const float u[2], float bary[2])
-{
-    float b0, b1;
-    if (!u || !bary) return;
-    b0 = u[0];
-    b1 = u[1];
-    if (b1 > b0) {
-        b0 *= 0.5f;
-        b1 -= b0;
-    } else {
-        b1 *= 0.5f;
-        b0 -= b1;
-    }
-    bary[0] = b0;
-    bary[1] = b1;
-}
-
-SSDEF float ss_disk_concentric_pdf(void) { return 0.31830988618379067f; }
-SSDEF float ss_hemisphere_cosine_pdf(float cos_theta)
-{
-    return cos_theta > 0.0f ? cos_theta * 0.31830988618379067f : 0.0f;
-}
-SSDEF float ss_hemisphere_uniform_pdf(void) { return 0.15915494309189534f; }
-SSDEF float ss_sphere_uniform_pdf(void) { return 0.079577471545947668f; }
+SS__WARPS(float, f)
+SS__WARPS(double, d)
 
 /* >>random ------------------------------------------------------------------------------------
    Independent random
@@ -4272,7 +4508,7 @@ static void ss__smp_lanes_nrooks(const ss_sampler *s, const uint32_t *c, const u
 SS__SMP_OPS(nrooks, SS__SMP_NC_LESS, ss__smp_setup_nrooks, ss__smp_consts_nrooks,
             ss__smp_lanes_nrooks, 0, 0, 0, 0, 0, 0, 0, 0)
 
-SS__SMP_BATCH_OPS(mj, 0)
+SS__SMP_BATCH_OPS(mj, 0, 0)
 
 /* CMJ (SHUF: its own point permutation P0 is the order, rows 1, 2): rows 3, 4 P1's key and
    rotation, 5, 6 P2's, 7, 8 the jitter keys; kc_ the spp-dependent part of ss__cmj_init
@@ -6157,7 +6393,12 @@ static void ss__smp_revisit_pj(ss_sampler *s, uint32_t *c, uint32_t g0)
 SS__SMP_OPS(pj, SS__SMP_PJ_ROWS, 0, ss__smp_consts_pj, ss__smp_lanes_pj, 0, ss__smp_revisit_pj,
             0, 0, ss__smp_consts_pj_avx2, ss__smp_group_pj_avx2, 0, ss__smp_ff_pj)
 
-SS__SMP_BATCH_OPS(pmj, 0)
+/* PMJ's patterns in the sampler's scratch (ss_pmj_u32_scratch: ss_pmj_u32's bits) */
+static int ss__smp_make_pmj(uint32_t seed, uint32_t n, void *xy, void *scratch)
+{
+    return ss_pmj_u32_scratch(seed, n, (uint32_t *)xy, scratch, ss_pmj_scratch_size(n));
+}
+SS__SMP_BATCH_OPS(pmj, ss__smp_make_pmj, ss_pmj_scratch_size)
 
 /* PMJ02 in its digital form (see ss_sampler): Sobol's steps with PMJ02's matrices; rows 3, 4
    the Owen seeds of x and y */
@@ -6409,19 +6650,17 @@ static void ss__bestcand_run(uint32_t seed, uint32_t n, void *xy, void *scratch,
     }
 }
 
-/* a renderer pattern of PMJ02BN (best candidate); SS_ERR_NOMEM without memory */
-static int ss__gen_pmj02bn_bc(uint32_t seed, uint32_t n, void *xy)
+/* a renderer pattern of PMJ02BN (best candidate), in the sampler's scratch of
+   ss__bestcand_scratch_size(n) bytes */
+static int ss__smp_make_pmj02bn(uint32_t seed, uint32_t n, void *xy, void *scratch)
 {
-    void *scratch = ss__alloc(ss__bestcand_scratch_size(n));
-    if (!scratch) return SS_ERR_NOMEM;
     ss__bestcand_run(seed, n, xy, scratch, ss__avx2());
-    ss__free(scratch);
     return (int)n;
 }
 
 /* pmj02bn's patterns in the sampler: the best-candidate variation (its scramble tree costs a
    fixed optimisation per set, too much for a pattern per pixel and slot) */
-SS__SMP_BATCH_OPS(pmj02bn, ss__gen_pmj02bn_bc)
+SS__SMP_BATCH_OPS(pmj02bn, ss__smp_make_pmj02bn, ss__bestcand_scratch_size)
 #endif /* STRATSAMP_NO_SAMPLER */
 
 #endif
@@ -9598,10 +9837,10 @@ SSDEF int ss_min_distance_u32(const uint32_t *xy, uint32_t n, uint64_t *d2)
    The renderer sampler's kernels of the blue-noise family (see ss__smp_ops): every kind here is
    a batch kind, its patterns ss_generate's.
    ------------------------------------------------------------------------------------------- */
-SS__SMP_BATCH_OPS(poisson, 0)
-SS__SMP_BATCH_OPS(bridson, 0)
-SS__SMP_BATCH_OPS(dartstrat, 0)
-SS__SMP_BATCH_OPS(dartstrat_jittered, 0)
+SS__SMP_BATCH_OPS(poisson, 0, 0)
+SS__SMP_BATCH_OPS(bridson, 0, 0)
+SS__SMP_BATCH_OPS(dartstrat, 0, 0)
+SS__SMP_BATCH_OPS(dartstrat_jittered, 0, 0)
 #endif /* STRATSAMP_NO_SAMPLER */
 
 #endif

@@ -373,15 +373,16 @@ SSGLDEF int ssgl_init_headless(ssgl_context *ctx);
        uvec2 ss_sample2u(uint kind, uint spp, uint seed, uint flags, uvec2 pixel, uint index,
                          uint slot);
        vec2  ss_sample2f(... the same ...);  // the top 24 bits of each word times 2^-24, < 1.0
-       float ss_sample1f(... the same ...);  // the slot's x alone, as ss_get1f
+       uint  ss_sample1u(... the same ...);  // the slot as one coordinate, as ss_get1u
+       float ss_sample1f(... the same ...);  // its float, as ss_get1f
 
    with the CPU sampler's bits: ss_sample2u(kind, spp, seed, flags, pixel, index, slot) is what
    ss_get2u gives at its slot-th call (slot 0 the first) after ss_sampler_init(&s, kind, spp,
    seed, flags) and ss_start_pixel_sample(&s, pixel.x, pixel.y, index), for every kind with
-   random access and both flag settings (0 and SS_SAMPLER_BLUE_NOISE); the floats are the
-   floats of ss_get2f / ss_get1f. The source defines the constants SS_RANDOM, SS_JITTERED,
-   SS_NROOKS, SS_CMJ, SS_HALTON, SS_HAMMERSLEY, SS_SOBOL, SS_PJ, SS_PMJ02 (the ss_kind values,
-   0, 1, 2, 4, 5, 6, 7, 8, 10) and SS_SAMPLER_BLUE_NOISE (1), functions named ssi_* (keep the
+   random access and both flag settings (0 and SS_SAMPLER_BLUE_NOISE), and ss_sample1u what
+   ss_get1u gives at that call; the floats are the floats of ss_get2f / ss_get1f. The source
+   defines every kind's constant SS_<KIND> (its ss_kind value, from SS_KIND_LIST) and
+   SS_SAMPLER_BLUE_NOISE (1), functions named ssi_* (keep the
    names free), and sets the default precision of int and float to highp for the code after
    it (GLSL ES; desktop GLSL ignores precision). Every sample is computed from the arguments
    alone with 32-bit integer operations (the grid, the cell bounds on the 2^-24 grid, the
@@ -2188,6 +2189,11 @@ typedef char ssgl__sampler_kinds_check[SS_KIND_COUNT <= 32 ? 1 : -1]; /* the mas
 #define SSGL__BIT_SET_IID(id)
 #define SSGL__BIT_SET_SHUF(id)
 #define SSGL__KIND_SET(kind, id, name, family, fn, access, order, out, limit) SSGL__BIT_SET_##order(id)
+#define SSGL__BIT_IID_IID(id) " | (1u << " #id "u)"
+#define SSGL__BIT_IID_SEQ(id)
+#define SSGL__BIT_IID_SET(id)
+#define SSGL__BIT_IID_SHUF(id)
+#define SSGL__KIND_IID(kind, id, name, family, fn, access, order, out, limit) SSGL__BIT_IID_##order(id)
 #ifdef SS_SAMPLER_BLUE_NOISE
 typedef char ssgl__sampler_flag_check[SS_SAMPLER_BLUE_NOISE == SSGL__BLUE_NOISE ? 1 : -1];
 #endif
@@ -2215,6 +2221,7 @@ static const char ssgl__sampler_src[] =
     "const uint SSI_RANDOM_ACCESS = 0u" SS_KIND_LIST(SSGL__KIND_AT) ";\n"
     "const uint SSI_SEQUENCES = 0u" SS_KIND_LIST(SSGL__KIND_SEQ) ";\n"
     "const uint SSI_SETS = 0u" SS_KIND_LIST(SSGL__KIND_SET) ";\n"
+    "const uint SSI_IID = 0u" SS_KIND_LIST(SSGL__KIND_IID) ";\n"
     /* ss__hash (lowbias32), ss__key, ss__rand */
     "uint ssi_hash(uint x)\n"
     "{\n"
@@ -2492,8 +2499,7 @@ static const char ssgl__sampler_src[] =
     "bool ssi_valid(uint kind, uint spp, uint flags)\n"
     "{\n"
     "    if (spp == 0u || spp > 0x1000000u || flags > 1u) return false;\n"
-    "    if (flags != 0u)\n"
-    "        return (kind == SS_SOBOL || kind == SS_PMJ02) && (spp & (spp - 1u)) == 0u;\n"
+    "    if (flags != 0u) return kind == SS_SOBOL || kind == SS_PMJ02;\n"
     "    return kind < 32u && ((SSI_RANDOM_ACCESS >> kind) & 1u) != 0u;\n"
     "}\n"
     /* Slot `slot` of sample `index` of pixel `pixel`: ss_start_pixel_sample, then the slot-th
@@ -2512,7 +2518,7 @@ static const char ssgl__sampler_src[] =
     "    if (r != 0u) ps = ssi_hash(ps + 0x9e3779b9u * r);\n"
         /* ss_sample_u32: the slot's pattern seed and index order (ss_pad_index) */
     "    uint c = ssi_pad_seed(ps, slot), j = i;\n"
-    "    if (slot != 0u && seq && kind != SS_RANDOM)\n"
+    "    if (slot != 0u && seq && ((SSI_IID >> kind) & 1u) == 0u)\n"
     "        j = ssi_pad_seq(spp, m, ssi_owen_seed(ssi_key(c, 0x7fffffffu)),\n"
     "                        ssi_owen_seed(ssi_key(c, 0x7ffffffdu)), i);\n"
     "    else if (slot != 0u && ((SSI_SETS >> kind) & 1u) != 0u && spp > 1u)\n"
@@ -2532,18 +2538,37 @@ static const char ssgl__sampler_src[] =
     "    return uvec2(ssi_owen(ssi_pmj02_digital(j, 0u), ssi_owen_seed(ssi_key(c, 0u))),\n"
     "                 ssi_owen(ssi_pmj02_digital(j, 1u), ssi_owen_seed(ssi_key(c, 1u))));\n"
     "}\n"
-    /* the same as floats: the top 24 bits times 2^-24 (never 1.0), and the slot's x alone */
+    /* the same as floats: the top 24 bits times 2^-24 (never 1.0) */
     "vec2 ss_sample2f(uint kind, uint spp, uint seed, uint flags, uvec2 pixel, uint index,\n"
     "                 uint slot)\n"
     "{\n"
     "    uvec2 u = ss_sample2u(kind, spp, seed, flags, pixel, index, slot) >> 8u;\n"
     "    return vec2(u) * (1.0 / 16777216.0);\n"
     "}\n"
+    /* ss__sampler_get1: the slot as one coordinate with 1D strata (random and blue noise:
+       its x; a sequence at spp = 2^m: the Owen-scrambled radical inverse of the index; else
+       the round's interval pi(k) of spp, jittered) */
+    "uint ss_sample1u(uint kind, uint spp, uint seed, uint flags, uvec2 pixel, uint index,\n"
+    "                 uint slot)\n"
+    "{\n"
+    "    if (!ssi_valid(kind, spp, flags)) return 0u;\n"
+    "    if (flags != 0u || ((SSI_IID >> kind) & 1u) != 0u)\n"
+    "        return ss_sample2u(kind, spp, seed, flags, pixel, index, slot).x;\n"
+    "    uint hs = ssi_hash(seed ^ 0x6a09e667u);\n"
+    "    bool prog = ((SSI_SEQUENCES >> kind) & 1u) != 0u && (spp & (spp - 1u)) == 0u;\n"
+    "    uint r = prog ? 0u : index / spp, i = index - r * spp;\n"
+    "    uint ps = ssi_hash(ssi_hash(hs ^ pixel.x) + ssi_hash(pixel.y ^ 0x510e527fu));\n"
+    "    if (r != 0u) ps = ssi_hash(ps + 0x9e3779b9u * r);\n"
+    "    uint c = ssi_pad_seed(ps, slot);\n"
+    "    if (prog) return ssi_owen(index, ssi_owen_seed(ssi_key(c, 0x30u)));\n"
+    "    return ssi_cell_point(ssi_permute(i, spp, ssi_key(c, 0x31u)), spp,\n"
+    "                          ssi_rand(ssi_key(c, 0x32u), i));\n"
+    "}\n"
     "float ss_sample1f(uint kind, uint spp, uint seed, uint flags, uvec2 pixel, uint index,\n"
     "                  uint slot)\n"
     "{\n"
-    "    uint u = ss_sample2u(kind, spp, seed, flags, pixel, index, slot).x >> 8u;\n"
-    "    return float(u) * (1.0 / 16777216.0);\n"
+    "    return float(ss_sample1u(kind, spp, seed, flags, pixel, index, slot) >> 8u) *\n"
+    "           (1.0 / 16777216.0);\n"
     "}\n";
 #if defined(__GNUC__) || defined(__clang__)
 #pragma GCC diagnostic pop
@@ -2581,10 +2606,7 @@ SSGLDEF int ssgl_sampler_supported(ss_kind kind, uint32_t spp, unsigned flags)
     if (spp == 0) return SS_ERR_COUNT;
     if (spp > 0x1000000u) return SS_ERR_TOO_LARGE;
     if (flags & ~SSGL__BLUE_NOISE) return SS_ERR_ARG;
-    if (flags & SSGL__BLUE_NOISE) {
-        if (kind != SS_SOBOL && kind != SS_PMJ02) return SS_ERR_UNSUPPORTED;
-        if (spp & (spp - 1u)) return SS_ERR_ARG;
-    }
+    if ((flags & SSGL__BLUE_NOISE) && kind != SS_SOBOL && kind != SS_PMJ02) return SS_ERR_UNSUPPORTED;
     if (!ss_kind_random_access(kind)) return SSGL_ERR_KIND; /* the GLSL has every one of them */
     return SS_OK;
 }

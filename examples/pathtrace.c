@@ -3,7 +3,7 @@
 
    usage: pathtrace [--sampler NAME] [--spp N] [--size W] [--out FILE.png] [--seed S] [--dof]
                     [--bounces B] [--compare | --compare-adaptive] [--ref-spp N]
-                    [--blue-noise] [--render-dir DIR] [--quiet]
+                    [--blue-noise] [--bn-metric] [--render-dir DIR] [--quiet]
 
    Defaults: --sampler random, --spp 16, --size 256, --out pathtrace.png, --seed 1,
    --bounces 8, --ref-spp 1024, --render-dir build/render. A progress bar goes to stderr
@@ -35,16 +35,19 @@
       this order:
          slot 0          pixel position (x, y) within the pixel
          slot 1          lens position (concentric disk), used only with --dof
-         slot 2 + 3b     light sample (u, v on the light) at vertex b = 0, 1, ...
-         slot 3 + 3b     BSDF sample (cosine-weighted hemisphere) at vertex b
-         slot 4 + 3b     x: Russian roulette, y: glass reflect / refract choice at vertex b
+         slot 2 + 4b     light sample (u, v on the light) at vertex b = 0, 1, ...
+         slot 3 + 4b     BSDF sample (cosine-weighted hemisphere) at vertex b
+         slot 4 + 4b     1D: glass reflect / refract choice at vertex b
+         slot 5 + 4b     1D: Russian roulette at vertex b
+      in double (ss_get2d, ss_get1d; the _d warps): the 1D slots have their own 1D strata.
       A slot is consumed whether or not its values are used, and a path that ends early reads
       no further slots, so which point a decision gets never depends on what the other
       samples of the pixel did: every slot's spp points are one pattern of the kind (its
       strata and nets), and two slots pair as independent ones would. The sampler keeps the
       patterns of batch-only kinds (mj, pmj, Poisson, Bridson, dartstrat, dartstrat-jittered,
-      pmj02bn) per pixel while the render stays on it. --blue-noise sets
-      SS_SAMPLER_BLUE_NOISE (screen-space blue-noise error, Sobol and PMJ02).
+      pmj02bn) per pixel while the render stays on it. --blue-noise, or a name with +bn
+      (--sampler sobol+bn), sets SS_SAMPLER_BLUE_NOISE (screen-space blue-noise error, Sobol
+      and PMJ02, any spp).
 
    --compare
       Renders a converged reference (--ref-spp samples per pixel, default 1024, with sobol
@@ -62,6 +65,14 @@
       RENDER_DIR/compare.png (labelled tiles, reference first), RENDER_DIR/compare_crops.png
       (the same tiles cropped to the glass sphere and the floor, enlarged 2x to 4x by pixel
       repetition, so the noise of each sampler can be seen).
+   --bn-metric
+      What SS_SAMPLER_BLUE_NOISE does to this render: for every kind that takes the flag, at
+      1 and 4 spp, with 1 and 8 bounces, over 3 seeds, the periodogram power of the linear
+      luminance error (against the reference) below a quarter of Nyquist, with the flag over
+      without (lower: the error moved to high screen frequencies). Prints
+         bn_metric KIND spp=S bounces=B ratio=R
+      and writes RENDER_DIR/bn_errors.png (the first kind's error images at 4 spp and one
+      bounce, without and with the flag).
    --compare-adaptive
       The same budget (--spp samples per pixel on average) spent uniformly and adaptively with
       a progressive sequence (pmj02, else sobol, else random; or --sampler): a first pass of
@@ -112,13 +123,12 @@
 
 #define PT_PI 3.14159265358979323846
 #define MAX_BOUNCES 8
-#define NDIM (2 + 3 * MAX_BOUNCES)
-#define REF_VERSION 3 /* bump when the scene, the integrator or the sampling changes */
+#define REF_VERSION 4 /* bump when the scene, the integrator or the sampling changes */
 
 static const char *usage =
     "usage: pathtrace [--sampler NAME] [--spp N] [--size W] [--out FILE.png] [--seed S] [--dof]\n"
     "                 [--bounces B] [--compare | --compare-adaptive] [--ref-spp N]\n"
-    "                 [--blue-noise] [--render-dir DIR] [--quiet]\n";
+    "                 [--blue-noise] [--bn-metric] [--render-dir DIR] [--quiet]\n";
 
 /* ---------------------------------------------------------------------------------------------
    Vectors and the scene
@@ -297,11 +307,11 @@ static void die(const char *what, int code)
 
 /* A cosine-weighted direction about the unit normal n from the 2D sample u (stratsamp's warp,
    about +z, turned into the frame of n). */
-static vec cosine_dir(vec n, const float u[2])
+static vec cosine_dir(vec n, const double u[2])
 {
-    float l[3];
+    double l[3];
     vec t, b;
-    ss_hemisphere_cosine(u, l);
+    ss_hemisphere_cosine_d(u, l);
     t = vnorm(vcross(fabs(n.x) > 0.5 ? v3(0, 1, 0) : v3(1, 0, 0), n));
     b = vcross(n, t);
     return vnorm(vadd(vadd(vscale(t, l[0]), vscale(b, l[1])), vscale(n, l[2])));
@@ -313,26 +323,27 @@ static vec reflect(vec d, vec n) { return vsub(d, vscale(n, 2.0 * vdot(d, n))); 
 
 /* Sample i of pixel (px, py). The slots: 0 the pixel position, 1 the lens (taken without
    --dof too, so the slots do not depend on it), then three a vertex, taken when the ray hit
-   something: light sample, BSDF direction, and one for the decisions (x: Russian roulette,
-   y: glass reflect / refract). */
+   something: light sample, BSDF direction (2D), then the glass reflect / refract choice and
+   Russian roulette (1D each: 1D strata of their own). A double renderer: double gets and
+   warps throughout. */
 static vec radiance(const scene *sc, ss_sampler *smp, uint32_t i, int px, int py, int w)
 {
-    float film[2], lens[2], lu[2], bu[2], cu[2];
+    double film[2], lens[2], lu[2], bu[2], pick, roulette;
     double sx, sy;
     vec o = sc->cam, d, L = v3(0, 0, 0), beta = v3(1, 1, 1);
     int b, specular = 1;
     hit h;
 
     ss_start_pixel_sample(smp, (uint32_t)px, (uint32_t)py, i);
-    ss_get2f(smp, film);
-    ss_get2f(smp, lens);
-    sx = (2.0 * ((px + (double)film[0]) / w) - 1.0) * sc->tanhalf;
-    sy = (1.0 - 2.0 * ((py + (double)film[1]) / w)) * sc->tanhalf;
+    ss_get2d(smp, film);
+    ss_get2d(smp, lens);
+    sx = (2.0 * ((px + film[0]) / w) - 1.0) * sc->tanhalf;
+    sy = (1.0 - 2.0 * ((py + film[1]) / w)) * sc->tanhalf;
     d = vnorm(v3(sx, sy, -1.0));
     if (sc->lens_r > 0.0) {
         vec focal = vadd(o, vscale(d, sc->focus / -d.z));
-        float disk[2];
-        ss_disk_concentric(lens, disk);
+        double disk[2];
+        ss_disk_concentric_d(lens, disk);
         o = vadd(o, v3(disk[0] * sc->lens_r, disk[1] * sc->lens_r, 0.0));
         d = vnorm(vsub(focal, o));
     }
@@ -341,9 +352,10 @@ static vec radiance(const scene *sc, ss_sampler *smp, uint32_t i, int px, int py
         vec n, p;
         int into;
         if (!intersect(sc, o, d, EPS, 1e30, &h)) break;
-        ss_get2f(smp, lu);
-        ss_get2f(smp, bu);
-        ss_get2f(smp, cu);
+        ss_get2d(smp, lu);
+        ss_get2d(smp, bu);
+        pick = ss_get1d(smp);
+        roulette = ss_get1d(smp);
         if (h.mat == MAT_LIGHT) {
             if (specular && vdot(d, h.n) < 0.0) L = vadd(L, vmul(beta, sc->le));
             break;
@@ -389,7 +401,7 @@ static vec radiance(const scene *sc, ss_sampler *smp, uint32_t i, int px, int py
                 m = 1.0 - ct;
                 f = r0 + (1.0 - r0) * m * m * m * m * m;
             }
-            if (cu[1] < f) {
+            if (pick < f) {
                 d = reflect(d, n);
                 o = vadd(p, vscale(n, EPS));
             } else {
@@ -402,7 +414,7 @@ static vec radiance(const scene *sc, ss_sampler *smp, uint32_t i, int px, int py
         if (b >= 3) { /* Russian roulette */
             double q = vmax(beta);
             if (q > 0.95) q = 0.95;
-            if (cu[0] >= q) break;
+            if (roulette >= q) break;
             beta = vscale(beta, 1.0 / q);
         }
     }
@@ -444,7 +456,7 @@ typedef struct options {
     int kind_set;
     uint32_t spp, size, seed, ref_spp, bounces;
     const char *out, *dir;
-    int dof, compare, adaptive, quiet;
+    int dof, compare, adaptive, quiet, bn_metric;
     unsigned flags; /* --blue-noise: SS_SAMPLER_BLUE_NOISE */
 } options;
 
@@ -786,25 +798,35 @@ static float *error_image(const float *img, const float *ref, int npx, double ga
     return e;
 }
 
-/* Sobol and PMJ02 again with SS_SAMPLER_BLUE_NOISE (NAME+bn lines), and their error images
+/* The kinds that take SS_SAMPLER_BLUE_NOISE at spp (the sampler says which), in ks */
+static int bn_kinds(ss_kind *ks, uint32_t spp)
+{
+    int k, n = 0;
+    for (k = 0; k < SS_KIND_COUNT; ++k) {
+        ss_sampler probe;
+        if (!ss_kind_available((ss_kind)k)) continue;
+        if (ss_sampler_init(&probe, (ss_kind)k, spp, 1u, SS_SAMPLER_BLUE_NOISE) == SS_OK) ks[n++] = (ss_kind)k;
+        ss_sampler_release(&probe);
+    }
+    return n;
+}
+
+/* The kinds with blue noise again with SS_SAMPLER_BLUE_NOISE (NAME+bn lines), and their error images
    beside those of the plain ones (RENDER_DIR/errors.png): the blue-noise error is fine grain. */
 static int compare_blue_noise(const scene *sc, const options *op, float *const *imgs,
                               char (*labels)[48], int count)
 {
-    static const ss_kind ks[2] = {SS_SOBOL, SS_PMJ02};
     int w = (int)op->size, npx = w * w, a, ne = 0, ok = 1, k;
     float *errs[4];
     char elab[4][48], path[1200], name[64];
-    ss_sampler probe;
-    if (op->spp & (op->spp - 1u)) return 1; /* the mode needs a power of two */
-    for (a = 0; a < 2; ++a) {
+    ss_kind ks[SS_KIND_COUNT];
+    int nk = bn_kinds(ks, op->spp);
+    for (a = 0; a < nk; ++a) {
         float *img;
         double t, p;
         const char *kn = ss_kind_name(ks[a]);
         int plain = -1;
         if (!ss_kind_available(ks[a]) || (op->kind_set && ks[a] != op->kind)) continue;
-        if (ss_sampler_init(&probe, ks[a], op->spp, op->seed, SS_SAMPLER_BLUE_NOISE) != SS_OK) continue;
-        ss_sampler_release(&probe);
         for (k = 1; k < count; ++k)
             if (strncmp(labels[k], kn, strlen(kn)) == 0 && labels[k][strlen(kn)] == ' ') plain = k;
         img = (float *)malloc(sizeof(float) * 3 * (size_t)npx);
@@ -831,6 +853,99 @@ static int compare_blue_noise(const scene *sc, const options *op, float *const *
         for (k = 0; k < ne; ++k) free(errs[k]);
     }
     return ok;
+}
+
+/* The luminance error's periodogram power below a quarter of Nyquist: |F(u, v)|^2 over
+   0 < u^2 + v^2 < (w/8)^2 of the w x w DFT of the error (rows, then columns, only the
+   frequencies kept). */
+static double low_power(const float *img, const float *ref, int w)
+{
+    int K = w / 8, x, y, u, v, nf = 2 * K + 1;
+    double *re = (double *)calloc((size_t)w * nf, sizeof(double)), *im = (double *)calloc((size_t)w * nf, sizeof(double));
+    double sum = 0;
+    if (!re || !im) die("periodogram", SS_ERR_NOMEM);
+    for (y = 0; y < w; ++y) /* row DFT at u = -K .. K */
+        for (u = -K; u <= K; ++u) {
+            double a = 0, b = 0;
+            for (x = 0; x < w; ++x) {
+                const float *p = img + 3 * (y * w + x), *q = ref + 3 * (y * w + x);
+                double d = 0.2126 * (p[0] - q[0]) + 0.7152 * (p[1] - q[1]) + 0.0722 * (p[2] - q[2]);
+                double t = -2.0 * PT_PI * u * x / w;
+                a += d * cos(t);
+                b += d * sin(t);
+            }
+            re[y * nf + u + K] = a;
+            im[y * nf + u + K] = b;
+        }
+    for (u = -K; u <= K; ++u)
+        for (v = -K; v <= K; ++v) {
+            double a = 0, b = 0;
+            if (u * u + v * v >= K * K || (u == 0 && v == 0)) continue;
+            for (y = 0; y < w; ++y) {
+                double t = -2.0 * PT_PI * v * y / w, c = cos(t), s = sin(t);
+                double r0 = re[y * nf + u + K], i0 = im[y * nf + u + K];
+                a += r0 * c - i0 * s;
+                b += r0 * s + i0 * c;
+            }
+            sum += a * a + b * b;
+        }
+    free(re);
+    free(im);
+    return sum;
+}
+
+/* --bn-metric: what SS_SAMPLER_BLUE_NOISE does to this render's error. For each kind that
+   takes the flag, 1 and 4 spp, 1 and 8 bounces, 3 seeds (op->seed on): the linear luminance
+   error against the reference (op->ref_spp samples, a seed of its own), its power below a
+   quarter of Nyquist, with the flag over without (summed over the seeds). Prints
+       bn_metric KIND spp=S bounces=B ratio=R
+   and writes RENDER_DIR/bn_errors.png: the error images of the first kind at 4 spp and one
+   bounce, without and with the flag, side by side (the same gain). */
+static int run_bn_metric(const options *op)
+{
+    static const uint32_t spps[2] = {1, 4}, bnc[2] = {1, 8};
+    int w = (int)op->size, npx = w * w, a, b, k, ok = 1, nk;
+    ss_kind ks[SS_KIND_COUNT];
+    float *img = (float *)malloc(sizeof(float) * 3 * (size_t)npx), *errs[2] = {NULL, NULL};
+    char elab[2][48], path[1200];
+    if (!img) die("image", SS_ERR_NOMEM);
+    nk = bn_kinds(ks, 4u);
+    make_dir(op->dir);
+    for (b = 0; b < 2; ++b) {
+        scene sc;
+        options o = *op;
+        float *ref;
+        o.bounces = bnc[b];
+        build_scene(&sc, op->dof, (int)bnc[b]);
+        ref = get_reference(&sc, &o);
+        for (k = 0; k < nk; ++k)
+            for (a = 0; a < 2; ++a) {
+                double pl = 0, pb = 0;
+                uint32_t sd;
+                for (sd = 0; sd < 3u; ++sd) {
+                    render(&sc, ks[k], 0u, op->seed + sd, spps[a], w, img, ss_kind_name(ks[k]), 1);
+                    pl += low_power(img, ref, w);
+                    if (k == 0 && a == 1 && b == 0 && sd == 0) errs[0] = error_image(img, ref, npx, 8.0);
+                    render(&sc, ks[k], SS_SAMPLER_BLUE_NOISE, op->seed + sd, spps[a], w, img, ss_kind_name(ks[k]), 1);
+                    pb += low_power(img, ref, w);
+                    if (k == 0 && a == 1 && b == 0 && sd == 0) errs[1] = error_image(img, ref, npx, 8.0);
+                }
+                printf("bn_metric %s spp=%u bounces=%u ratio=%.3f\n", ss_kind_name(ks[k]), (unsigned)spps[a],
+                       (unsigned)bnc[b], pl > 0 ? pb / pl : 0.0);
+                fflush(stdout);
+            }
+        free(ref);
+    }
+    if (errs[0] && errs[1]) {
+        snprintf(elab[0], sizeof elab[0], "%s error", ss_kind_name(ks[0]));
+        snprintf(elab[1], sizeof elab[1], "%s+bn error", ss_kind_name(ks[0]));
+        join(path, sizeof path, op->dir, "bn_errors.png");
+        ok &= write_tiles(path, errs, elab, 2, w, 0, 0, w, w <= 128 ? 2 : 1, 4);
+    }
+    free(errs[0]);
+    free(errs[1]);
+    free(img);
+    return ok ? 0 : 1;
 }
 
 static int run_compare(const scene *sc, const options *op)
@@ -1078,7 +1193,7 @@ int main(int argc, char **argv)
     op.bounces = MAX_BOUNCES;
     op.out = "pathtrace.png";
     op.dir = "build/render";
-    op.dof = op.compare = op.adaptive = op.quiet = 0;
+    op.dof = op.compare = op.adaptive = op.quiet = op.bn_metric = 0;
     op.flags = 0;
     for (a = 1; a < argc; ++a) {
         const char *f = argv[a];
@@ -1086,6 +1201,7 @@ int main(int argc, char **argv)
         if (strcmp(f, "--dof") == 0) op.dof = 1;
         else if (strcmp(f, "--blue-noise") == 0) op.flags |= SS_SAMPLER_BLUE_NOISE;
         else if (strcmp(f, "--compare") == 0) op.compare = 1;
+        else if (strcmp(f, "--bn-metric") == 0) op.bn_metric = 1;
         else if (strcmp(f, "--compare-adaptive") == 0) op.adaptive = 1;
         else if (strcmp(f, "--quiet") == 0) op.quiet = 1;
         else if (strcmp(f, "--help") == 0 || strcmp(f, "-h") == 0) {
@@ -1099,8 +1215,10 @@ int main(int argc, char **argv)
             if (!v) return bad("%s needs a value", f);
             ++a;
             if (strcmp(f, "--sampler") == 0) {
-                if (ss_kind_from_name(v, &op.kind) != SS_OK)
-                    return bad("unknown sampler '%s'", v);
+                unsigned fl = 0;
+                if (ss_sampler_parse(v, &op.kind, &fl) != SS_OK)
+                    return bad("unknown sampler '%s' (a kind's name, then +bn for blue noise)", v);
+                op.flags |= fl;
                 if (!ss_kind_available(op.kind))
                     return bad("sampler '%s' is not compiled in", v);
                 op.kind_set = 1;
@@ -1144,8 +1262,9 @@ int main(int argc, char **argv)
         ss_sampler_release(&probe);
         if (op.compare) return bad("%s", "--compare renders sobol and pmj02 with blue noise already; drop --blue-noise");
         if (r != SS_OK)
-            return bad("%s", "--blue-noise needs --sampler sobol or pmj02 and a power-of-two --spp");
+            return bad("%s", "--blue-noise (or NAME+bn) needs --sampler sobol or pmj02");
     }
+    if (op.bn_metric) return run_bn_metric(&op);
     build_scene(&sc, op.dof, (int)op.bounces);
     if (op.compare) return run_compare(&sc, &op);
     if (op.adaptive) return run_adaptive(&sc, &op);

@@ -13,8 +13,10 @@ static const char *const api_null_names[] = {
     "ss_kind_from_name", "ss_sample_u32", "ss_pad_u32", "ss_random_at", "ss_random_u32",
     "ss_sampler_init", "ss_sampler_init_buffer", "ss_sampler_release", "ss_sampler_status",
     "ss_sampler_pixel_seed", "ss_start_pixel_sample", "ss_get2u", "ss_get2f", "ss_get1f",
+    "ss_get2d", "ss_get1d", "ss_get1u", "ss_sampler_reseed", "ss_sampler_parse",
     "ss_disk_concentric", "ss_hemisphere_cosine", "ss_hemisphere_uniform", "ss_sphere_uniform",
-    "ss_triangle_uniform",
+    "ss_triangle_uniform", "ss_disk_concentric_d", "ss_hemisphere_cosine_d",
+    "ss_hemisphere_uniform_d", "ss_sphere_uniform_d", "ss_triangle_uniform_d",
     "ss_jittered_grid", "ss_jittered_u32", "ss_jittered_at", "ss_nrooks_u32", "ss_nrooks_at",
     "ss_mj_u32", "ss_cmj_u32", "ss_cmj_at",
     "ss_pj_u32", "ss_pj_at", "ss_pmj_u32", "ss_pmj_u32_scratch", "ss_pmj02_u32", "ss_pmj02_at",
@@ -71,6 +73,19 @@ static const char *const api_null_names[] = {
         ss_get2f(NULL, f_);                                                                    \
         NULL_CHECK(f_[0] == 0.0f && f_[1] == 0.0f, "ss_get2f", "s NULL: zeros");               \
         NULL_CHECK(ss_get1f(NULL) == 0.0f, "ss_get1f", "s NULL: 0");                           \
+        NULL_CHECK(ss_get1u(NULL) == 0u, "ss_get1u", "s NULL: 0");                             \
+        NULL_CHECK(ss_get1d(NULL) == 0.0, "ss_get1d", "s NULL: 0");                            \
+        d_[0] = d_[1] = 7.0;                                                                   \
+        ss_get2d(NULL, d_);                                                                    \
+        NULL_CHECK(d_[0] == 0.0 && d_[1] == 0.0, "ss_get2d", "s NULL: zeros");                 \
+        NULL_CHECK(ss_sampler_reseed(NULL, 1u) == SS_ERR_NULL, "ss_sampler_reseed", "s");      \
+        {                                                                                      \
+            unsigned fl_ = 0;                                                                  \
+            NULL_CHECK(ss_sampler_parse(NULL, &k_, &fl_) == SS_ERR_NULL &&                      \
+                           ss_sampler_parse("sobol", NULL, &fl_) == SS_ERR_NULL &&              \
+                           ss_sampler_parse("sobol", &k_, NULL) == SS_ERR_NULL,                 \
+                       "ss_sampler_parse", "each pointer");                                    \
+        }                                                                                      \
         if (ss_sampler_init(&s_, SS_SOBOL, 4u, 1u, 0u) == SS_OK) {                             \
             ss_start_pixel_sample(&s_, 0u, 0u, 0u);                                            \
             ss_get2u(&s_, NULL);                                                               \
@@ -97,6 +112,22 @@ static const char *const api_null_names[] = {
         ss_triangle_uniform(NULL, f_);                                                         \
         ss_triangle_uniform(v_, NULL);                                                         \
         NULL_CHECK(1, "ss_triangle_uniform", "NULL: a no-op");                                 \
+        d_[0] = 0.5; d_[1] = 0.5;                                                              \
+        ss_disk_concentric_d(NULL, d_ + 4);                                                    \
+        ss_disk_concentric_d(d_, NULL);                                                        \
+        ss_hemisphere_cosine_d(NULL, d_ + 4);                                                  \
+        ss_hemisphere_cosine_d(d_, NULL);                                                      \
+        ss_hemisphere_uniform_d(NULL, d_ + 4);                                                 \
+        ss_hemisphere_uniform_d(d_, NULL);                                                     \
+        ss_sphere_uniform_d(NULL, d_ + 4);                                                     \
+        ss_sphere_uniform_d(d_, NULL);                                                         \
+        ss_triangle_uniform_d(NULL, d_ + 4);                                                   \
+        ss_triangle_uniform_d(d_, NULL);                                                       \
+        NULL_CHECK(1, "ss_disk_concentric_d", "NULL: a no-op");                                \
+        NULL_CHECK(1, "ss_hemisphere_cosine_d", "NULL: a no-op");                              \
+        NULL_CHECK(1, "ss_hemisphere_uniform_d", "NULL: a no-op");                             \
+        NULL_CHECK(1, "ss_sphere_uniform_d", "NULL: a no-op");                                 \
+        NULL_CHECK(1, "ss_triangle_uniform_d", "NULL: a no-op");                               \
         API_NULL_STRATIFIED(NULL_CHECK);                                                       \
         API_NULL_PROGRESSIVE(NULL_CHECK);                                                      \
         API_NULL_QMC(NULL_CHECK);                                                              \

@@ -656,7 +656,7 @@ static void smp_floats(ssgl_context *gl)
     {
         static const uint32_t bad_args[][3] = {
             {SS_KIND_COUNT, 16, 0}, {0xffffffffu, 16, 0},  {SS_SOBOL, 0, 0},
-            {SS_PJ, 0x1000001u, 0}, {SS_SOBOL, 16, 2},      {SS_SOBOL, 12, 1},
+            {SS_PJ, 0x1000001u, 0}, {SS_SOBOL, 16, 2},      {SS_SOBOL, 12, 3},
             {SS_HALTON, 16, 1},     {SS_PMJ02, 16, 3},      {SS_MULTIJITTERED, 16, 0},
             {SS_PMJ, 16, 0},        {SS_POISSON, 16, 0},    {SS_BRIDSON, 16, 0},
             {SS_DARTSTRAT, 16, 0}};
@@ -722,7 +722,7 @@ static void smp_errors(ssgl_context *gl)
               ssgl_sampler_supported(SS_BRIDSON, 16, 0) == SSGL_ERR_KIND &&
               ssgl_sampler_supported(SS_DARTSTRAT, 16, 0) == SSGL_ERR_KIND &&
               ssgl_sampler_supported(SS_HALTON, 16, SS_SAMPLER_BLUE_NOISE) == SS_ERR_UNSUPPORTED &&
-              ssgl_sampler_supported(SS_SOBOL, 12, SS_SAMPLER_BLUE_NOISE) == SS_ERR_ARG &&
+              ssgl_sampler_supported(SS_SOBOL, 12, SS_SAMPLER_BLUE_NOISE) == SS_OK &&
               ssgl_sampler_supported(SS_SOBOL, 16, 2) == SS_ERR_ARG &&
               ssgl_sampler_supported(SS_SOBOL, 0, 0) == SS_ERR_COUNT &&
               ssgl_sampler_supported((ss_kind)99, 16, 0) == SS_ERR_KIND,
@@ -741,9 +741,8 @@ static void smp_errors(ssgl_context *gl)
           "eval: NULL");
     CHECK(ssgl_sampler_eval(gl, SS_SOBOL, 16, 1, 0, one, (1u << 26) + 1u, one) == SS_ERR_TOO_LARGE,
           "eval: count over 2^26");
-    CHECK(ssgl_sampler_eval(gl, SS_SOBOL, 12, 1, SS_SAMPLER_BLUE_NOISE, one, 1, one) ==
-              SS_ERR_ARG,
-          "eval: blue noise needs a power of two");
+    CHECK(ssgl_sampler_eval(gl, SS_SOBOL, 12, 1, SS_SAMPLER_BLUE_NOISE, one, 1, one) == 1,
+          "eval: blue noise at an spp that is not a power of two");
     /* a shader that does not compile with the sampler: the code and the driver's log */
     r = ssgl_sampler_program(gl, "void main() { ss_sample2u(1u); }\n", &prog);
     CHECK(r == SSGL_ERR_COMPILE && prog == 0 && ssgl_info_log(gl)[0] != 0,

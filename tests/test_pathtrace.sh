@@ -43,6 +43,12 @@ bad_args --compare --compare-adaptive
 bad_args --compare --size 8
 bad_args --bounces 0
 bad_args --bounces 9
+bad_args --sampler sobol+xy
+bad_args --sampler jittered+bn
+
+# --- a sampler name with +bn (ss_sampler_parse): blue noise at an spp not a power of two ---
+"$pt" --sampler sobol+bn --size 16 --spp 3 --out "$dir/bn.png" --quiet; rc=$?
+check $rc "--sampler sobol+bn --spp 3: exit $rc"
 
 # --- a plain render: a PNG of the asked size --------------------------------------------
 "$pt" --size 24 --spp 2 --out "$dir/a.png" --quiet; rc=$?

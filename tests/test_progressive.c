@@ -26,6 +26,15 @@ static void t_free(void *p)
 #include "stratsamp.h"
 #include "check.h"
 
+/* pmj02bn's renderer pattern (the sampler's make) with its scratch allocated here */
+static int bc_pattern(uint32_t seed, uint32_t n, void *xy)
+{
+    void *scratch = malloc(ss__bestcand_scratch_size(n));
+    int r = scratch ? ss__smp_make_pmj02bn(seed, n, xy, scratch) : SS_ERR_NOMEM;
+    free(scratch);
+    return r;
+}
+
 static uint32_t *t_words(size_t n)
 {
     uint32_t *p = (uint32_t *)malloc(8u * n + 16u);
@@ -505,15 +514,15 @@ static void test_pmj02bn_patterns(void)
     void *scr = malloc(ss__bestcand_scratch_size(1u << top));
     double bn = 9, pm = 9;
     for (bad = 0, seed = 0; seed < 3u; ++seed) {
-        CHECK(ss__gen_pmj02bn_bc(seed * 977u + 5u, 1u << top, w) == (int)(1u << top), "best candidate returns n");
+        CHECK(bc_pattern(seed * 977u + 5u, 1u << top, w) == (int)(1u << top), "best candidate returns n");
         for (m = 0; m <= top; ++m)
             for (a = 0; a <= m; ++a) bad += t_grid_dups(w, 1u << m, a, m - a);
         for (i = 1; i < (1u << top); ++i) bad += !t_pj_rule(w, i);
     }
     CHECK(bad == 0, "PMJ02BN renderer patterns: every prefix 2^m (m <= %u) a (0,m,2)-net, PJ's rule (%u bad)", top, bad);
-    ss__gen_pmj02bn_bc(77u, 5000u, w2);
+    bc_pattern(77u, 5000u, w2);
     for (bad = 0, m = 1; m < 5000u; m = m * 3u + 1u)
-        if (ss__gen_pmj02bn_bc(77u, m, w) != (int)m || memcmp(w, w2, 8u * m) != 0) ++bad;
+        if (bc_pattern(77u, m, w) != (int)m || memcmp(w, w2, 8u * m) != 0) ++bad;
     CHECK(bad == 0, "PMJ02BN renderer patterns: every n is the prefix of n = 5000 (%u differ)", bad);
     if (ss__avx2() && scr) {
         for (bad = 0, seed = 0; seed < 4u; ++seed) {
@@ -527,7 +536,7 @@ static void test_pmj02bn_patterns(void)
     for (seed = 0; seed < 8u; ++seed) {
         uint64_t d2;
         double r;
-        ss__gen_pmj02bn_bc(101u + seed, 16, w);
+        bc_pattern(101u + seed, 16, w);
         ss_min_distance_u32(w, 16, &d2);
         r = ss_rho(sqrt((double)d2) / 4294967296.0, 16);
         if (r < bn) bn = r;

@@ -10,8 +10,9 @@
 #      installed, else against a two-line stand-in with GLFW 3's declarations of GLFWglproc and
 #      glfwGetProcAddress. A block after the line `<!-- readme-test: freestanding -->` is
 #      compiled -ffreestanding -nostdinc with only the compiler's own headers.
-#   2. The "Use in a renderer" block has at most 15 lines and ends within the first 50 lines
-#      of the README (its first screen), after the quick start.
+#   2. The "Use in a renderer" block has at most 16 lines and ends within the first 50 lines
+#      of the README (its first screen), after the quick start; it shows a double renderer's
+#      loop (ss_get2d), a 1D draw (ss_get1d) and a new seed per frame (ss_sampler_reseed).
 #   3. The install line is there once, as root (`apt-get update && apt-get install -y ...`),
 #      with exactly the packages .ci/run installs (sudo is one word of prose before it), and
 #      the README stays within 250 lines.
@@ -95,15 +96,13 @@ q=$(grep -n '^## Quick start' README.md | head -n 1 | cut -d: -f1)
 if [ -n "$r" ] && [ -n "$q" ]; then
   set -- $r
   len=$(($2 - $1 - 1))
-  [ "$len" -le 15 ] && ok "the renderer loop has $len lines (<= 15)" || bad "the renderer loop has $len lines (> 15)"
+  [ "$len" -le 16 ] && ok "the renderer loop has $len lines (<= 16)" || bad "the renderer loop has $len lines (> 16)"
   [ "$2" -le 50 ] && [ "$q" -lt "$1" ] && ok "quick start, then the renderer loop, within the first 50 lines (ends at $2)" \
     || bad "the renderer loop ends at line $2 (quick start at $q): not on the first screen"
   sed -n "$(($1 + 1)),$(($2 - 1))p" README.md >"$B/renderer.c"
-  grep -q 'ss_sampler_init' "$B/renderer.c" && grep -q 'ss_start_pixel_sample' "$B/renderer.c" &&
-    grep -q 'ss_get2f' "$B/renderer.c" && grep -q 'ss_get1f' "$B/renderer.c" &&
-    grep -q 'ss_sampler_release' "$B/renderer.c" \
-    && ok "the renderer block uses ss_sampler_init, ss_start_pixel_sample, ss_get2f, ss_get1f, ss_sampler_release" \
-    || bad "the renderer block lacks one of ss_sampler_init, ss_start_pixel_sample, ss_get2f, ss_get1f, ss_sampler_release"
+  fns="ss_sampler_init ss_start_pixel_sample ss_get2d ss_get1d ss_sampler_reseed ss_sampler_release"
+  miss=; for f in $fns; do grep -q "$f" "$B/renderer.c" || miss="$miss $f"; done
+  [ -z "$miss" ] && ok "the renderer block uses $fns" || bad "the renderer block lacks$miss"
 else
   bad "no '## Quick start' or no C block under '## Use in a renderer'"
 fi

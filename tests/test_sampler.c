@@ -11,8 +11,10 @@
 #include <string.h>
 /* an allocator that fails on request, for the memory tests */
 static int fail_after = -1;
+static unsigned long n_allocs; /* every allocation, for the tests that none happens */
 static void *test_malloc(size_t n)
 {
+    ++n_allocs;
     if (fail_after == 0) return NULL;
     if (fail_after > 0) --fail_after;
     return malloc(n);
@@ -22,6 +24,15 @@ static void *test_malloc(size_t n)
 #define STRATSAMP_IMPLEMENTATION
 #include "stratsamp.h"
 #include "check.h"
+
+/* pmj02bn's renderer pattern (the sampler's make) with its scratch allocated here */
+static int bc_pattern(uint32_t seed, uint32_t n, void *xy)
+{
+    void *scratch = malloc(ss__bestcand_scratch_size(n));
+    int r = scratch ? ss__smp_make_pmj02bn(seed, n, xy, scratch) : SS_ERR_NOMEM;
+    free(scratch);
+    return r;
+}
 
 /* Pixel (px, py), slot d: the spp samples' words (first `count` samples from index first). */
 static void slot_points(ss_sampler *s, uint32_t px, uint32_t py, uint32_t d, uint32_t first,
@@ -56,7 +67,7 @@ static void expect_at(const ss_sampler *s, ss_kind k, uint32_t spp, uint32_t px,
     if (k == SS_PMJ02BN) { /* its renderer patterns: best candidate (see ss_sampler) */
         uint32_t ps = ss_sampler_pixel_seed(s, px, py, r), c = ss_pad_seed(ps, d);
         uint32_t j = ss_pad_index(k, ps, spp, ii, d), *pat = (uint32_t *)malloc(8u * spp);
-        if (!pat || ss__gen_pmj02bn_bc(c, spp, pat) != (int)spp) {
+        if (!pat || bc_pattern(c, spp, pat) != (int)spp) {
             e[0] = e[1] = 0;
         } else {
             e[0] = pat[2u * j];
@@ -71,13 +82,35 @@ static void expect_at(const ss_sampler *s, ss_kind k, uint32_t spp, uint32_t px,
 /* What the sampler's slot d of a batch kind holds for the pixel seed: ss_pad_u32, except for
    PMJ02BN, whose renderer patterns are its best-candidate ones (see ss_sampler), permuted the
    same way. */
+/* The 1D get of slot d of sample i of pixel (px, py), from the manual's definition (section 5
+   and ss__sampler_get1's comment), written out again here */
+static uint32_t expect_1d(const ss_sampler *s, ss_kind k, uint32_t spp, uint32_t px, uint32_t py,
+                          uint32_t i, uint32_t d)
+{
+    uint32_t e[2], c, r, j;
+    ss__perm q;
+    if (ss__kind_order[k] == SS__ORDER_IID) {
+        expect_at(s, k, spp, px, py, i, d, e);
+        return e[0];
+    }
+    if (ss__kind_order[k] == SS__ORDER_SEQ && (spp & (spp - 1u)) == 0u) {
+        c = ss_pad_seed(ss_sampler_pixel_seed(s, px, py, 0), d);
+        return ss_owen(ss_reverse_bits(i), ss_key(c, 0x30u));
+    }
+    r = i / spp;
+    c = ss_pad_seed(ss_sampler_pixel_seed(s, px, py, r), d);
+    ss__perm_init(&q, spp, ss_key(c, 0x31u));
+    j = ss__permute(&q, i - r * spp);
+    return ss__cell_point(j, spp, ss_rand(ss_key(c, 0x32u), i - r * spp));
+}
+
 static int pad_pattern(ss_kind k, uint32_t seed, uint32_t spp, uint32_t d, uint32_t *pat)
 {
     uint32_t *raw, i;
     int m;
     if (k != SS_PMJ02BN) return ss_pad_u32(k, seed, spp, d, pat);
     raw = (uint32_t *)malloc(8u * spp);
-    m = raw ? ss__gen_pmj02bn_bc(ss_pad_seed(seed, d), spp, raw) : SS_ERR_NOMEM;
+    m = raw ? bc_pattern(ss_pad_seed(seed, d), spp, raw) : SS_ERR_NOMEM;
     for (i = 0; m == (int)spp && i < spp; ++i) {
         uint32_t j = d ? ss_pad_index(k, seed, spp, i, d) : i;
         pat[2 * i] = raw[2 * j];
@@ -108,13 +141,12 @@ static void test_equal_padding(void)
                     for (d = 0; d < 19; ++d) {
                         uint32_t o[2] = {0, 0}, e[2];
                         float f[2];
-                        if (d % 3u == 2u) {
-                            float g = ss_get1f(&s);
-                            o[0] = o[1] = 0;
-                            if (ss_kind_random_access((ss_kind)k)) {
-                                expect_at(&s, (ss_kind)k, spp, px, 7u * px, i, d, e);
-                                if (g != ss_to_float(e[0])) ++badf;
-                            }
+                        if (d % 3u == 2u) { /* 1D: the definition, every kind */
+                            uint32_t g = d % 2u ? ss_get1u(&s) : 0u;
+                            float gf = d % 2u ? ss_to_float(g) : ss_get1f(&s);
+                            uint32_t want = expect_1d(&s, (ss_kind)k, spp, px, 7u * px, i, d);
+                            if (d % 2u ? g != want : gf != ss_to_float(want)) ++bad;
+                            if (!(gf >= 0.0f && gf < 1.0f)) ++badf;
                             continue;
                         }
                         if (d % 3u == 1u) {
@@ -530,8 +562,10 @@ static void test_errors(void)
           "blue noise with random");
     CHECK(ss_sampler_init(&s, SS_JITTERED, 4, 1, SS_SAMPLER_BLUE_NOISE) == SS_ERR_UNSUPPORTED,
           "blue noise with jittered");
-    CHECK(ss_sampler_init(&s, SS_SOBOL, 12, 1, SS_SAMPLER_BLUE_NOISE) == SS_ERR_ARG,
+    CHECK(ss_sampler_init(&s, SS_SOBOL, 12, 1, SS_SAMPLER_BLUE_NOISE) == SS_OK,
           "blue noise with spp not a power of two");
+    ss_sampler_release(&s);
+    CHECK(ss_sampler_init(&s, SS_SOBOL, 4, 1, 2u) == SS_ERR_ARG, "init unknown flag, again");
     /* a failed sampler: gets give 0, start and release are safe */
     ss_start_pixel_sample(&s, 1, 2, 3);
     ss_get2u(&s, o);
@@ -644,34 +678,78 @@ static void test_far_slots(void)
 
 static void test_memory(void)
 {
-    /* the pattern entries of a batch kind cannot grow: fewer entries, same samples */
+    /* init takes all the memory a sampler keeps, in one allocation of the documented size
+       (ss_sampler_buffer_size of 32 slots less its 4 bytes of alignment room), and no get
+       allocates: every kind but the three whose generators take working memory of their own
+       as each pattern is made (Poisson, Bridson, dartstrat: the manual says so) */
+    uint32_t k, a, bad = 0, badsz = 0, n = 0;
+    static const uint32_t spps[] = {1, 16, 100};
     ss_sampler s, t;
-    uint32_t i, d, bad = 0, ok = 1;
-    fail_after = 2; /* constants, first entries: granted; growth: refused */
-    ok = ss_sampler_init(&s, SS_MULTIJITTERED, 16, 4, 0) == SS_OK;
-    fail_after = -1;
-    ss_sampler_init(&t, SS_MULTIJITTERED, 16, 4, 0);
-    for (i = 0; i < 40 && ok; ++i) {
-        ss_start_pixel_sample(&s, 1, i % 2, i);
-        ss_start_pixel_sample(&t, 1, i % 2, i);
-        for (d = 0; d < 40; ++d) {
-            uint32_t p[2], q[2];
-            fail_after = 0;
-            ss_get2u(&s, p);
-            fail_after = -1;
-            ss_get2u(&t, q);
-            bad += p[0] != q[0] || p[1] != q[1];
+    for (k = 0; k < (uint32_t)SS_KIND_COUNT; ++k)
+        for (a = 0; a < 3; ++a) {
+            unsigned long before = n_allocs;
+            uint32_t p, i, d;
+            int own = k == (uint32_t)SS_POISSON || k == (uint32_t)SS_BRIDSON || k == (uint32_t)SS_DARTSTRAT;
+            if (ss_sampler_init(&s, (ss_kind)k, spps[a], 4, 0) != SS_OK) continue;
+            badsz += n_allocs - before != 1u;
+            before = n_allocs;
+            for (p = 0; p < 3; ++p)
+                for (i = 0; i < 2u * spps[a] + 1u; ++i) {
+                    ss_start_pixel_sample(&s, p, 2u * p, i);
+                    for (d = 0; d < 40; ++d) {
+                        float f[2];
+                        if (d % 5u == 4u) (void)ss_get1f(&s);
+                        else ss_get2f(&s, f);
+                    }
+                }
+            if (!own) bad += n_allocs != before;
+            bad += ss_sampler_status(&s) != SS_OK;
+            ++n;
+            ss_sampler_release(&s);
         }
+    CHECK(n > 0 && badsz == 0, "init: one allocation (%u samplers took more)", badsz);
+    CHECK(bad == 0, "no get allocates or fails after init (%u of %u samplers did)", bad, n);
+    {
+        /* the size: what init asks for is the buffer size of 32 slots less 4 */
+        size_t want = ss_sampler_buffer_size(SS_PMJ, 64, 0, 32) - 4u, got;
+        unsigned char *mem;
+        fail_after = -1;
+        ss_sampler_init(&s, SS_PMJ, 64, 1, 0);
+        got = (size_t)((unsigned char *)s.scr_ - (unsigned char *)s.mem_) + ss_pmj_scratch_size(64);
+        mem = (unsigned char *)s.mem_;
+        CHECK(got <= want && mem != NULL, "init's memory holds the entries and the scratch (%lu <= %lu)",
+              (unsigned long)got, (unsigned long)want);
+        ss_sampler_release(&s);
     }
-    CHECK(ok && bad == 0 && ss_sampler_status(&s) == SS_OK,
-          "a batch kind whose memory cannot grow shares its entries: same samples (init %d, %u differ, status %d)", ok, bad,
-          ss_sampler_status(&s));
-    ss_sampler_release(&s);
-    ss_sampler_release(&t);
+    {
+        /* a buffer of few entries: the slots share them, same samples */
+        size_t bytes = ss_sampler_buffer_size(SS_MULTIJITTERED, 16, 0, 2);
+        void *buf = malloc(bytes);
+        uint32_t i, d;
+        bad = 0;
+        ss_sampler_init_buffer(&s, SS_MULTIJITTERED, 16, 4, 0, buf, bytes);
+        ss_sampler_init(&t, SS_MULTIJITTERED, 16, 4, 0);
+        for (i = 0; i < 40; ++i) {
+            ss_start_pixel_sample(&s, 1, i % 2, i);
+            ss_start_pixel_sample(&t, 1, i % 2, i);
+            for (d = 0; d < 40; ++d) {
+                uint32_t p[2], q[2];
+                ss_get2u(&s, p);
+                ss_get2u(&t, q);
+                bad += p[0] != q[0] || p[1] != q[1];
+            }
+        }
+        CHECK(bad == 0 && ss_sampler_status(&s) == SS_OK && s.ncache_ == 2u,
+              "a batch kind with 2 entries shares them: same samples (%u differ, status %d)", bad,
+              ss_sampler_status(&s));
+        ss_sampler_release(&s);
+        ss_sampler_release(&t);
+        free(buf);
+    }
     fail_after = 0;
     CHECK(ss_sampler_init(&s, SS_SOBOL, 16, 4, 0) == SS_ERR_NOMEM, "init without memory: SS_ERR_NOMEM");
-    fail_after = 1;
-    CHECK(ss_sampler_init(&s, SS_MULTIJITTERED, 16, 4, 0) == SS_ERR_NOMEM, "init without the first entries");
+    fail_after = 0;
+    CHECK(ss_sampler_init(&s, SS_MULTIJITTERED, 16, 4, 0) == SS_ERR_NOMEM, "a batch kind's init without memory");
     fail_after = -1;
     /* a Poisson set that cannot be made (its generator's memory refused): random points,
        status SS_ERR_NOMEM, never outside [0,1) */
@@ -1268,6 +1346,344 @@ static void test_independence(void)
     ss_sampler_release(&c);
 }
 
+
+/* ---- doubles, 1D strata, reseeding, names (the gets a renderer needs) ------------------ */
+
+/* The 2D and 1D gets in words, floats and doubles are one value: the double is the word over
+   2^32 exactly, the float its top 24 bits. Three samplers of the same arguments, walked the
+   same way, one per representation. */
+static void test_doubles(void)
+{
+    uint32_t k, bad = 0, n = 0;
+    for (k = 0; k < (uint32_t)SS_KIND_COUNT; ++k) {
+        ss_sampler a, b, c;
+        uint32_t i, d;
+        if (ss_sampler_init(&a, (ss_kind)k, 16, 3, 0) != SS_OK) continue;
+        ss_sampler_init(&b, (ss_kind)k, 16, 3, 0);
+        ss_sampler_init(&c, (ss_kind)k, 16, 3, 0);
+        for (i = 0; i < 40; ++i) {
+            ss_start_pixel_sample(&a, 2, 5, i);
+            ss_start_pixel_sample(&b, 2, 5, i);
+            ss_start_pixel_sample(&c, 2, 5, i);
+            for (d = 0; d < 12; ++d) {
+                if (d % 3 == 2) { /* a 1D slot */
+                    uint32_t u = ss_get1u(&a);
+                    double x = ss_get1d(&b);
+                    float f = ss_get1f(&c);
+                    bad += x != (double)u / 4294967296.0 || f != (float)(u >> 8) / 16777216.0f;
+                } else {
+                    uint32_t u[2];
+                    double x[2];
+                    float f[2];
+                    ss_get2u(&a, u);
+                    ss_get2d(&b, x);
+                    ss_get2f(&c, f);
+                    bad += x[0] != (double)u[0] / 4294967296.0 || x[1] != (double)u[1] / 4294967296.0;
+                    bad += f[0] != (float)(u[0] >> 8) / 16777216.0f || f[1] != (float)(u[1] >> 8) / 16777216.0f;
+                    bad += x[0] >= 1.0 || x[1] >= 1.0;
+                }
+                ++n;
+            }
+        }
+        ss_sampler_release(&a);
+        ss_sampler_release(&b);
+        ss_sampler_release(&c);
+    }
+    CHECK(bad == 0 && n > 0, "ss_get2d / ss_get1d are the words over 2^32, ss_get*f their top 24 bits (%u of %u)", bad, n);
+    {
+        ss_sampler *z = NULL;
+        double x[2] = {1, 1};
+        ss_get2d(z, x);
+        CHECK(x[0] == 0.0 && x[1] == 0.0 && ss_get1d(z) == 0.0 && ss_get1u(z) == 0u, "NULL sampler: zeros");
+    }
+}
+
+/* The 1D slot's interval among spp (exact: the word's top bits times spp) */
+static uint32_t interval_of(uint32_t u, uint32_t spp)
+{
+    return (uint32_t)(((uint64_t)u * spp) >> 32);
+}
+
+/* 1D gets: over each round of spp samples one value per 1/spp interval, every kind but random,
+   in slots at any place among 2D gets, pixels and seeds apart; for a sequence at spp = 2^m
+   every aligned block of 2^j samples (j <= m + 2, up to four times spp) one per 1/2^j
+   interval; random's 1D get is its slot's x; two 1D slots are different orders. */
+static void test_1d_strata(void)
+{
+    static const uint32_t spps[] = {1, 2, 3, 16, 64, 100, 256};
+    uint32_t k, a, bad = 0, runs = 0, badseq = 0, badrnd = 0, same = 0;
+    unsigned char *seen = (unsigned char *)malloc(1024);
+    uint32_t *v = (uint32_t *)malloc(sizeof(uint32_t) * 4 * 256 * 3);
+    for (k = 0; k < (uint32_t)SS_KIND_COUNT; ++k)
+        for (a = 0; a < sizeof spps / sizeof spps[0]; ++a) {
+            uint32_t spp = spps[a], i, t, r, pix;
+            int seq = ss_kind_progressive((ss_kind)k) && (spp & (spp - 1u)) == 0u;
+            ss_sampler s, w;
+            if (ss_sampler_init(&s, (ss_kind)k, spp, 11u + a, 0) != SS_OK) continue;
+            ss_sampler_init(&w, (ss_kind)k, spp, 11u + a, 0);
+            for (pix = 0; pix < 2; ++pix)
+                /* slots 0, 2 and 5 are 1D: before, between and after 2D gets */
+                for (i = 0; i < 4u * spp; ++i) {
+                    float f[2];
+                    uint32_t u2[2];
+                    ss_start_pixel_sample(&s, 7u * pix, 3u + pix, i);
+                    v[3u * i] = ss_get1u(&s);
+                    ss_get2f(&s, f);
+                    v[3u * i + 1u] = ss_get1u(&s);
+                    ss_get2f(&s, f);
+                    ss_get2f(&s, f);
+                    v[3u * i + 2u] = ss_get1u(&s);
+                    if (k == (uint32_t)SS_RANDOM) { /* random: the slot's x */
+                        ss_start_pixel_sample(&w, 7u * pix, 3u + pix, i);
+                        ss_get2u(&w, u2);
+                        badrnd += u2[0] != v[3u * i];
+                    }
+                    (void)t;
+                }
+            if (k != (uint32_t)SS_RANDOM) {
+                for (pix = 0; pix < 3u; ++pix) /* (the last pixel's values: each slot) */
+                    for (r = 0; r < 4u; ++r) {
+                        uint32_t dup = 0;
+                        memset(seen, 0, spp);
+                        for (i = 0; i < spp; ++i) dup += seen[interval_of(v[3u * (r * spp + i) + pix], spp)]++ != 0;
+                        bad += dup != 0;
+                        ++runs;
+                    }
+                if (seq) { /* aligned blocks of 2^j of the first 4 spp samples */
+                    uint32_t j, b0;
+                    for (j = 0; (1u << j) <= 4u * spp; ++j)
+                        for (b0 = 0; b0 < 4u * spp; b0 += 1u << j)
+                            for (pix = 0; pix < 3u; ++pix) {
+                                memset(seen, 0, 1u << j);
+                                for (i = b0; i < b0 + (1u << j); ++i)
+                                    badseq += seen[interval_of(v[3u * i + pix], 1u << j)]++ != 0;
+                            }
+                }
+                if (spp >= 16) { /* slots 0 and 2 are not the same order */
+                    uint32_t eq = 0;
+                    for (i = 0; i < spp; ++i) eq += interval_of(v[3u * i], spp) == interval_of(v[3u * i + 1u], spp);
+                    same += eq == spp;
+                }
+            }
+            ss_sampler_release(&s);
+            ss_sampler_release(&w);
+        }
+    CHECK(bad == 0 && runs > 0, "1D gets: one value per 1/spp interval per round, every kind but random, any slot (%u of %u runs)", bad, runs);
+    CHECK(badseq == 0, "1D gets of a sequence at spp = 2^m: every aligned power-of-two block stratified, past spp (%u)", badseq);
+    CHECK(badrnd == 0, "1D gets of random: the slot's x (%u)", badrnd);
+    CHECK(same == 0, "1D gets: two slots are two orders (%u alike)", same);
+    /* blue noise: the slot's x, which the block's net stratifies */
+    {
+        ss_sampler s, w;
+        uint32_t i, u[2], b = 0;
+        ss_sampler_init(&s, SS_SOBOL, 16, 5, SS_SAMPLER_BLUE_NOISE);
+        ss_sampler_init(&w, SS_SOBOL, 16, 5, SS_SAMPLER_BLUE_NOISE);
+        memset(seen, 0, 16);
+        for (i = 0; i < 16; ++i) {
+            uint32_t x;
+            ss_start_pixel_sample(&s, 3, 4, i);
+            ss_start_pixel_sample(&w, 3, 4, i);
+            x = ss_get1u(&s);
+            ss_get2u(&w, u);
+            b += x != u[0] || seen[interval_of(x, 16)]++;
+        }
+        CHECK(b == 0, "1D gets with blue noise: the slot's x, stratified (%u)", b);
+        ss_sampler_release(&s);
+        ss_sampler_release(&w);
+    }
+    free(seen);
+    free(v);
+}
+
+/* A trace of gets (2D and 1D, several pixels, indices past spp) folded into a hash */
+static uint32_t trace(ss_sampler *s, uint32_t spp)
+{
+    uint32_t h = 0x811c9dc5u, p, i, d, u[2];
+    for (p = 0; p < 3; ++p)
+        for (i = 0; i < 2u * spp + 3u; ++i) {
+            ss_start_pixel_sample(s, 4u * p, p, i);
+            for (d = 0; d < 11; ++d) {
+                if (d % 4 == 3) {
+                    h = (h ^ ss_get1u(s)) * 0x01000193u;
+                } else {
+                    ss_get2u(s, u);
+                    h = (h ^ u[0]) * 0x01000193u;
+                    h = (h ^ u[1]) * 0x01000193u;
+                }
+            }
+        }
+    return h;
+}
+
+/* ss_sampler_reseed: the samples of a fresh init of that seed, for every kind and both flags,
+   after a sampler has been used; no allocation; its errors */
+static void test_reseed(void)
+{
+    static const uint32_t spps[] = {12, 16};
+    uint32_t k, a, fl, bad = 0, n = 0, allocs = 0, buf_bad = 0;
+    for (k = 0; k < (uint32_t)SS_KIND_COUNT; ++k)
+        for (a = 0; a < 2; ++a)
+            for (fl = 0; fl < 2; ++fl) {
+                ss_sampler s, f;
+                unsigned long before;
+                uint32_t h1, h2;
+                if (ss_sampler_init(&s, (ss_kind)k, spps[a], 1, fl ? SS_SAMPLER_BLUE_NOISE : 0) != SS_OK) continue;
+                (void)trace(&s, spps[a]);
+                before = n_allocs;
+                CHECK(ss_sampler_reseed(&s, 0xabcdefu) == SS_OK, "reseed %s", ss_kind_name((ss_kind)k));
+                allocs += (uint32_t)(n_allocs - before);
+                h1 = trace(&s, spps[a]);
+                ss_sampler_init(&f, (ss_kind)k, spps[a], 0xabcdefu, fl ? SS_SAMPLER_BLUE_NOISE : 0);
+                h2 = trace(&f, spps[a]);
+                bad += h1 != h2;
+                ++n;
+                ss_sampler_release(&s);
+                ss_sampler_release(&f);
+            }
+    CHECK(bad == 0 && n > 0, "reseed gives a fresh init's samples, every kind, both flags (%u of %u)", bad, n);
+    CHECK(allocs == 0, "reseed allocates nothing (%u allocations)", allocs);
+    /* in the caller's buffer too */
+    for (k = 0; k < (uint32_t)SS_KIND_COUNT; ++k) {
+        ss_sampler s, f;
+        size_t bytes = ss_sampler_buffer_size((ss_kind)k, 16, 0, 4);
+        void *buf = bytes ? malloc(bytes) : NULL;
+        if (!buf || ss_sampler_init_buffer(&s, (ss_kind)k, 16, 2, 0, buf, bytes) != SS_OK) {
+            free(buf);
+            continue;
+        }
+        (void)trace(&s, 16);
+        ss_sampler_reseed(&s, 77);
+        ss_sampler_init(&f, (ss_kind)k, 16, 77, 0);
+        buf_bad += trace(&s, 16) != trace(&f, 16);
+        ss_sampler_release(&s);
+        ss_sampler_release(&f);
+        free(buf);
+    }
+    CHECK(buf_bad == 0, "reseed of a sampler in the caller's buffer (%u)", buf_bad);
+    {
+        ss_sampler z;
+        memset(&z, 0, sizeof z);
+        CHECK(ss_sampler_reseed(NULL, 1) == SS_ERR_NULL && ss_sampler_reseed(&z, 1) == SS_ERR_ARG,
+              "reseed: NULL, a sampler never initialised");
+        ss_sampler_release(&z); /* a zeroed sampler: release is safe, twice too */
+        ss_sampler_release(&z);
+        CHECK(ss_get1u(&z) == 0u, "a zeroed sampler's gets give 0");
+    }
+}
+
+/* ss_sampler_parse: every kind's name, with and without "+bn"; the errors, nothing written */
+static void test_parse(void)
+{
+    uint32_t k, bad = 0;
+    ss_kind kind = SS_RANDOM;
+    unsigned flags = 9;
+    char name[64];
+    for (k = 0; k < (uint32_t)SS_KIND_COUNT; ++k) {
+        const char *nm = ss_kind_name((ss_kind)k);
+        if (!nm) continue;
+        bad += ss_sampler_parse(nm, &kind, &flags) != SS_OK || kind != (ss_kind)k || flags != 0u;
+        snprintf(name, sizeof name, "%s+bn", nm);
+        bad += ss_sampler_parse(name, &kind, &flags) != SS_OK || kind != (ss_kind)k || flags != SS_SAMPLER_BLUE_NOISE;
+    }
+    CHECK(bad == 0, "ss_sampler_parse: every kind's name, and NAME+bn (%u)", bad);
+    kind = SS_PJ;
+    flags = 5;
+    CHECK(ss_sampler_parse("sobol+bn+bn", &kind, &flags) == SS_ERR_ARG &&
+              ss_sampler_parse("sobol+", &kind, &flags) == SS_ERR_ARG &&
+              ss_sampler_parse("sobol+bnx", &kind, &flags) == SS_ERR_ARG &&
+              ss_sampler_parse("sobol+xy", &kind, &flags) == SS_ERR_ARG &&
+              ss_sampler_parse("nope", &kind, &flags) == SS_ERR_KIND &&
+              ss_sampler_parse("", &kind, &flags) == SS_ERR_KIND &&
+              ss_sampler_parse("+bn", &kind, &flags) == SS_ERR_KIND &&
+              ss_sampler_parse("sobolsobolsobolsobolsobolsobolsobol", &kind, &flags) == SS_ERR_KIND &&
+              ss_sampler_parse(NULL, &kind, &flags) == SS_ERR_NULL &&
+              ss_sampler_parse("sobol", NULL, &flags) == SS_ERR_NULL &&
+              ss_sampler_parse("sobol", &kind, NULL) == SS_ERR_NULL && kind == SS_PJ && flags == 5u,
+          "ss_sampler_parse's errors, nothing written");
+}
+
+/* Blue noise at an spp that is not a power of two: every power-of-two prefix of a pixel's
+   samples is a net in each slot */
+static void test_blue_noise_any_spp(void)
+{
+    static const uint32_t spps[] = {3, 12, 48, 100};
+    uint32_t a, k, bad = 0, n = 0;
+    ss_kind kinds[2] = {SS_SOBOL, SS_PMJ02};
+    uint32_t *xy = (uint32_t *)malloc(sizeof(uint32_t) * 2 * 128);
+    for (k = 0; k < 2; ++k)
+        for (a = 0; a < 4; ++a) {
+            ss_sampler s;
+            uint32_t spp = spps[a], px, d, i, j;
+            if (ss_sampler_init(&s, kinds[k], spp, 9, SS_SAMPLER_BLUE_NOISE) != SS_OK) {
+                ++bad;
+                continue;
+            }
+            for (px = 0; px < 5; ++px)
+                for (d = 0; d < 3; ++d) {
+                    for (i = 0; i < spp; ++i) {
+                        uint32_t t, u[2];
+                        ss_start_pixel_sample(&s, px, 2u * px, i);
+                        for (t = 0; t <= d; ++t) ss_get2u(&s, u);
+                        xy[2 * i] = u[0];
+                        xy[2 * i + 1] = u[1];
+                    }
+                    for (j = 0; (1u << j) <= spp; ++j) {
+                        bad += !is_net(xy, 1u << j, j);
+                        ++n;
+                    }
+                }
+            ss_sampler_release(&s);
+        }
+    free(xy);
+    CHECK(bad == 0 && n > 0, "blue noise at any spp: every power-of-two prefix of a pixel a net (%u of %u)", bad, n);
+}
+
+/* The double warps: the float maps in double precision (against libm's closed forms to 1e-14,
+   the float warps to float precision, unit length), the pdfs the same numbers */
+static void test_warps_double(void)
+{
+    uint32_t i, j, bad = 0, badf = 0;
+    double worst = 0;
+    for (i = 0; i < 128; ++i)
+        for (j = 0; j < 128; ++j) {
+            double u[2] = {(i + 0.37) / 128.0, (j + 0.61) / 128.0}, p[3], q[3], z, r, ph, e;
+            float uf[2] = {(float)u[0], (float)u[1]}, pf[3];
+            int k;
+            ss_sphere_uniform_d(u, p);
+            z = 1.0 - 2.0 * u[0];
+            r = sqrt(1.0 - z * z);
+            ph = 2.0 * 3.14159265358979323846 * u[1];
+            q[0] = r * cos(ph);
+            q[1] = r * sin(ph);
+            q[2] = z;
+            for (k = 0; k < 3; ++k) {
+                e = fabs(p[k] - q[k]);
+                if (e > worst) worst = e;
+            }
+            ss_hemisphere_uniform_d(u, p);
+            bad += fabs(p[0] * p[0] + p[1] * p[1] + p[2] * p[2] - 1.0) > 1e-14 || p[2] < 0.0;
+            ss_hemisphere_cosine_d(u, p);
+            bad += fabs(p[0] * p[0] + p[1] * p[1] + p[2] * p[2] - 1.0) > 1e-14 || p[2] < 0.0;
+            ss_hemisphere_cosine(uf, pf);
+            for (k = 0; k < 3; ++k) badf += fabs(p[k] - pf[k]) > 2e-6;
+            ss_disk_concentric_d(u, p);
+            bad += p[0] * p[0] + p[1] * p[1] >= 1.0;
+            ss_disk_concentric(uf, pf);
+            badf += fabs(p[0] - pf[0]) > 2e-6 || fabs(p[1] - pf[1]) > 2e-6;
+            ss_triangle_uniform_d(u, p);
+            bad += p[0] < 0.0 || p[1] < 0.0 || p[0] + p[1] > 1.0;
+        }
+    CHECK(worst < 1e-14, "ss_sphere_uniform_d against libm: %.3g (< 1e-14)", worst);
+    CHECK(bad == 0, "the double warps: unit directions, inside the disk and the triangle (%u)", bad);
+    CHECK(badf == 0, "the double warps are the float maps (to float precision: %u)", badf);
+    CHECK(ss_disk_concentric_pdf_d() == 1.0 / 3.14159265358979323846 &&
+              fabs(ss_hemisphere_cosine_pdf_d(0.5) - 0.5 / 3.14159265358979323846) < 1e-17 &&
+              ss_hemisphere_cosine_pdf_d(-0.5) == 0.0 &&
+              fabs(ss_hemisphere_uniform_pdf_d() - 0.5 / 3.14159265358979323846) < 1e-17 &&
+              fabs(ss_sphere_uniform_pdf_d() - 0.25 / 3.14159265358979323846) < 1e-17,
+          "the double pdfs");
+}
+
 int main(void)
 {
     test_equal_padding();
@@ -1282,5 +1698,11 @@ int main(void)
     test_warps();
     test_independence();
     test_pixel_seeds();
+    test_doubles();
+    test_1d_strata();
+    test_reseed();
+    test_parse();
+    test_blue_noise_any_spp();
+    test_warps_double();
     return check_done("sampler");
 }

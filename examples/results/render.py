@@ -432,6 +432,22 @@ if demo:
         w("")
         w("![error images](errors.png)")
         w("")
+    bnm = [re.match(r"^bn_metric (\S+) spp=(\d+) bounces=(\d+) ratio=([\d.]+)$", l) for l in demo.splitlines()]
+    bnm = [m for m in bnm if m]
+    if bnm:
+        w("Blue noise in this render (`build/pathtrace --bn-metric --size 128`, part of `make demo`): "
+          "the periodogram power of the linear luminance error below a quarter of Nyquist, with "
+          "`SS_SAMPLER_BLUE_NOISE` over without, 3 seeds (lower: the error moved to high screen "
+          "frequencies; the target is at most 0.5 at 4 spp with one bounce):")
+        w("")
+        w("| sampler | spp | bounces | low-frequency power, flag / plain |")
+        w("|---|---:|---:|---:|")
+        for m in bnm:
+            w("| {} | {} | {} | {} |".format(m.group(1), m.group(2), m.group(3), m.group(4)))
+        w("")
+        if os.path.exists(os.path.join(os.path.dirname(out_path), "bn_errors.png")):
+            w("![the error at 4 spp, one bounce, without and with the flag](bn_errors.png)")
+            w("")
 ad = text("adaptive.txt")
 if ad:
     w("Adaptive sampling (`build/pathtrace --compare-adaptive --size 128 --spp 16`): the same "

@@ -70,7 +70,7 @@ rm -f "$out"/spectrum_*.png # the spectra make bench drew this time (it picks th
 for f in "$B"/bench/error_vs_n.png "$B"/bench/error_vs_time.png "$B"/bench/spectrum_*.png; do
   cp "$f" "$out/"
 done
-for f in compare.png compare_crops.png errors.png; do
+for f in compare.png compare_crops.png errors.png bn_errors.png; do
   [ -f "$B/render/$f" ] && cp "$B/render/$f" "$out/$f"
 done
 "$B/ssgen" --list >"$raw/kinds.txt"

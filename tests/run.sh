@@ -27,9 +27,16 @@ for t in tests/test_*.sh; do
   [ -f "$t" ] || continue
   run_one "$(basename "$t")" env BUILD="$build" bash "$t"
 done
+# under the sanitizers (SS_SANITIZE, make sanitize) Python loads an instrumented
+# libstratsamp.so: the runtimes must come first in the process, and Python's own memory at
+# exit is not the library's leak
+pyenv=
+if [ "${SS_SANITIZE:-0}" = 1 ]; then
+  pyenv="LD_PRELOAD=$(${CC:-cc} -print-file-name=libasan.so):$(${CC:-cc} -print-file-name=libubsan.so) ASAN_OPTIONS=detect_leaks=0"
+fi
 for t in tests/test_*.py; do
   [ -f "$t" ] || continue
-  run_one "$(basename "$t")" env BUILD="$build" /usr/bin/python3 "$t"
+  run_one "$(basename "$t")" env BUILD="$build" $pyenv /usr/bin/python3 "$t"
 done
 rm -f "$log"
 echo "$pass passed, $fail failed"

@@ -51,13 +51,13 @@
                              the renderer sampler, warps, random
       >>api-stratified  >>api-qmc  >>api-progressive  >>api-bluenoise  >>api-analysis
                              each family's declarations
+      >>warps                disk, hemisphere, sphere, triangle: inline, in float and double
       >>config               the implementation's configuration (allocator, assert, inline)
       >>core                 the hash, stream keys, conversions, cells, permutations, limits
       >>simd                 block sizes, AVX2 and AVX-512 detection, SS__TWICE, lane helpers
       >>dispatch             the kind tables from SS_KIND_LIST, ss_generate, ss_strerror
       >>padding              padded dimensions: ss_sample_u32, ss_pad_u32
       >>sampler              the renderer sampler's spine (init, start, fill, patterns)
-      >>warps                disk, hemisphere, sphere, triangle
       >>random               independent random
       >>sampler-random       its kernels of the renderer sampler
       >>stratified           the stratified family: one point per cell, row or column
@@ -364,6 +364,26 @@
 #define SS__DOUBLE32 1
 #else
 #define SS__DOUBLE32 0
+#endif
+
+/* The warps (>>warps) are inline in every translation unit; they copy a float's bits with
+   the compiler's builtin, else STRATSAMP_MEMCPY, else string.h's memcpy. */
+#if defined(__cplusplus) || (defined(__STDC_VERSION__) && __STDC_VERSION__ >= 199901L)
+#define SS__WARPDEF static inline
+#elif defined(_MSC_VER)
+#define SS__WARPDEF static __inline
+#elif defined(__GNUC__)
+#define SS__WARPDEF static __inline__
+#else
+#define SS__WARPDEF static
+#endif
+#if (defined(__GNUC__) || defined(__clang__)) && !defined(__TINYC__)
+#define SS__WCOPY(dst, src, bytes) __builtin_memcpy(dst, src, bytes)
+#elif defined(STRATSAMP_MEMCPY)
+#define SS__WCOPY(dst, src, bytes) STRATSAMP_MEMCPY(dst, src, bytes)
+#else
+#include <string.h>
+#define SS__WCOPY(dst, src, bytes) memcpy(dst, src, bytes)
 #endif
 
 #ifndef SSDEF
@@ -807,27 +827,27 @@ SSDEF uint32_t ss_sampler_pixel_seed(const ss_sampler *s, uint32_t px, uint32_t 
    to double precision; where double has 32 bits they are the float maps). A NULL pointer
    makes a warp a no-op. No libm: the sines, cosines and square roots are the header's own. */
 /* The unit disk: p inside it, density 1 / pi. */
-SSDEF void ss_disk_concentric(const float u[2], float p[2]);
+SS__WARPDEF void ss_disk_concentric(const float u[2], float p[2]);
 /* Directions about +z: cosine-weighted (density cos(theta) / pi, through the concentric disk),
    uniform on the hemisphere (1 / (2 pi)) and on the sphere (1 / (4 pi)); unit length. */
-SSDEF void ss_hemisphere_cosine(const float u[2], float dir[3]);
-SSDEF void ss_hemisphere_uniform(const float u[2], float dir[3]);
-SSDEF void ss_sphere_uniform(const float u[2], float dir[3]);
+SS__WARPDEF void ss_hemisphere_cosine(const float u[2], float dir[3]);
+SS__WARPDEF void ss_hemisphere_uniform(const float u[2], float dir[3]);
+SS__WARPDEF void ss_sphere_uniform(const float u[2], float dir[3]);
 /* Barycentric (b0, b1) of a uniform point of a triangle (b2 = 1 - b0 - b1), density 1 / area. */
-SSDEF void ss_triangle_uniform(const float u[2], float bary[2]);
-SSDEF float ss_disk_concentric_pdf(void);
-SSDEF float ss_hemisphere_cosine_pdf(float cos_theta);
-SSDEF float ss_hemisphere_uniform_pdf(void);
-SSDEF float ss_sphere_uniform_pdf(void);
-SSDEF void ss_disk_concentric_d(const double u[2], double p[2]);
-SSDEF void ss_hemisphere_cosine_d(const double u[2], double dir[3]);
-SSDEF void ss_hemisphere_uniform_d(const double u[2], double dir[3]);
-SSDEF void ss_sphere_uniform_d(const double u[2], double dir[3]);
-SSDEF void ss_triangle_uniform_d(const double u[2], double bary[2]);
-SSDEF double ss_disk_concentric_pdf_d(void);
-SSDEF double ss_hemisphere_cosine_pdf_d(double cos_theta);
-SSDEF double ss_hemisphere_uniform_pdf_d(void);
-SSDEF double ss_sphere_uniform_pdf_d(void);
+SS__WARPDEF void ss_triangle_uniform(const float u[2], float bary[2]);
+SS__WARPDEF float ss_disk_concentric_pdf(void);
+SS__WARPDEF float ss_hemisphere_cosine_pdf(float cos_theta);
+SS__WARPDEF float ss_hemisphere_uniform_pdf(void);
+SS__WARPDEF float ss_sphere_uniform_pdf(void);
+SS__WARPDEF void ss_disk_concentric_d(const double u[2], double p[2]);
+SS__WARPDEF void ss_hemisphere_cosine_d(const double u[2], double dir[3]);
+SS__WARPDEF void ss_hemisphere_uniform_d(const double u[2], double dir[3]);
+SS__WARPDEF void ss_sphere_uniform_d(const double u[2], double dir[3]);
+SS__WARPDEF void ss_triangle_uniform_d(const double u[2], double bary[2]);
+SS__WARPDEF double ss_disk_concentric_pdf_d(void);
+SS__WARPDEF double ss_hemisphere_cosine_pdf_d(double cos_theta);
+SS__WARPDEF double ss_hemisphere_uniform_pdf_d(void);
+SS__WARPDEF double ss_sphere_uniform_pdf_d(void);
 
 /* Independent random sampling: point i of the set (seed) alone (any i; SS_OK, or SS_ERR_NULL),
    and n points in a batch. */
@@ -1177,6 +1197,209 @@ SSDEF int ss_integrand_eval(ss_integrand f, double x, double y, double *value);
 SSDEF int ss_integrate(ss_integrand f, const double *xy, uint32_t n, double *estimate);
 
 #endif /* STRATSAMP_NO_ANALYSIS */
+
+/* >>warps -------------------------------------------------------------------------------------
+   Warps: defined here, with the declarations and inline, so that a build pays only for the
+   warps it calls (a Cortex-M0 firmware that never warps, nor in double, carries none of them).
+   ------------------------------------------------------------------------------------------- */
+
+/* Sine and cosine of t in [-pi/4, pi/4] and a square root, the warps' only functions (no
+   libm). Float: Taylor terms to t^9 and t^10 (errors below 2e-9 and 3e-8, under the float
+   rounding of the result). Double: to t^17 and t^18 (below 1e-19 and 2e-18). */
+SS__WARPDEF float ss__sin_f(float t)
+{
+    float t2 = t * t;
+    return t + t * t2 * (-1.0f / 6.0f +
+                         t2 * (1.0f / 120.0f + t2 * (-1.0f / 5040.0f + t2 * (1.0f / 362880.0f))));
+}
+
+SS__WARPDEF float ss__cos_f(float t)
+{
+    float t2 = t * t;
+    return 1.0f + t2 * (-0.5f + t2 * (1.0f / 24.0f +
+                                      t2 * (-1.0f / 720.0f + t2 * (1.0f / 40320.0f))));
+}
+
+SS__WARPDEF double ss__sin_d(double t)
+{
+    double t2 = t * t, p = 1.0 / 355687428096000.0; /* 1 / 17! */
+    p = 1.0 / 1307674368000.0 - t2 * p;
+    p = 1.0 / 6227020800.0 - t2 * p;
+    p = 1.0 / 39916800.0 - t2 * p;
+    p = 1.0 / 362880.0 - t2 * p;
+    p = 1.0 / 5040.0 - t2 * p;
+    p = 1.0 / 120.0 - t2 * p;
+    p = 1.0 / 6.0 - t2 * p;
+    return t - t * t2 * p;
+}
+
+SS__WARPDEF double ss__cos_d(double t)
+{
+    double t2 = t * t, p = 1.0 / 6402373705728000.0; /* 1 / 18! */
+    p = 1.0 / 20922789888000.0 - t2 * p;
+    p = 1.0 / 87178291200.0 - t2 * p;
+    p = 1.0 / 479001600.0 - t2 * p;
+    p = 1.0 / 3628800.0 - t2 * p;
+    p = 1.0 / 40320.0 - t2 * p;
+    p = 1.0 / 720.0 - t2 * p;
+    p = 1.0 / 24.0 - t2 * p;
+    p = 0.5 - t2 * p;
+    return 1.0 - t2 * p;
+}
+
+/* sqrt(x) for x >= 0: the exponent halved in the bits as a first guess (within 1/25), then
+   Newton steps (quadratic: 6e-4, 2e-7, then float's rounding after three; double's after
+   five). */
+SS__WARPDEF float ss__sqrt_f(float x)
+{
+    uint32_t b;
+    float g;
+    if (!(x > 1e-30f)) return 0.0f; /* also NaN */
+    if (!(x < 1e30f)) return x;
+    SS__WCOPY(&b, &x, sizeof b);
+    b = 0x1fbd1df5u + (b >> 1);
+    SS__WCOPY(&g, &b, sizeof g);
+    g = 0.5f * (g + x / g);
+    g = 0.5f * (g + x / g);
+    g = 0.5f * (g + x / g);
+    return g;
+}
+
+SS__WARPDEF double ss__sqrt_d(double x)
+{
+#if SS__DOUBLE32
+    return (double)ss__sqrt_f((float)x);
+#else
+    uint64_t b;
+    double g;
+    int k;
+    if (!(x > 1e-300)) return 0.0; /* also NaN */
+    if (!(x < 1e300)) return x;
+    SS__WCOPY(&b, &x, sizeof b);
+    b = (((uint64_t)0x1ff7a3beu << 32) | 0xa91d9b1bu) + (b >> 1);
+    SS__WCOPY(&g, &b, sizeof g);
+    for (k = 0; k < 5; ++k) g = 0.5 * (g + x / g);
+    return g;
+#endif
+}
+
+/* The warps, one body for float (suffix f, the public names as they are) and double (suffix
+   d, the names with _d): ty the type, K(x) a literal of the type, sf the helpers' suffix. */
+#define SS__WARP_NAME_f(name) name
+#define SS__WARP_NAME_d(name) name##_d
+#define SS__WARP_K_f(x) x##f
+#define SS__WARP_K_d(x) x
+#define SS__WARPS(ty, sf)                                                                          \
+    /* cos and sin of 2 pi u, u in [0, 1): the octant and a reduced angle in [-pi/4, pi/4] */      \
+    SS__WARPDEF void ss__cos_sin_turn_##sf(ty u, ty *c, ty *s)                                     \
+    {                                                                                              \
+        ty q = u * SS__WARP_K_##sf(4.0), t;                                                        \
+        int k = (int)(q + SS__WARP_K_##sf(0.5)); /* nearest quarter turn, 0..4 */                  \
+        ty cs, sn;                                                                                 \
+        t = (q - (ty)k) * SS__WARP_K_##sf(1.5707963267948966);                                     \
+        cs = ss__cos_##sf(t);                                                                      \
+        sn = ss__sin_##sf(t);                                                                      \
+        if (k & 1) { /* a quarter turn: (cos, sin) -> (-sin, cos) */                               \
+            t = cs;                                                                                \
+            cs = -sn;                                                                              \
+            sn = t;                                                                                \
+        }                                                                                          \
+        if (k & 2) { /* a half turn */                                                             \
+            cs = -cs;                                                                              \
+            sn = -sn;                                                                              \
+        }                                                                                          \
+        *c = cs;                                                                                   \
+        *s = sn;                                                                                   \
+    }                                                                                              \
+    SS__WARPDEF void SS__WARP_NAME_##sf(ss_disk_concentric)(const ty u[2], ty p[2])                \
+    {                                                                                              \
+        ty a, b, r, t;                                                                             \
+        if (!u || !p) return;                                                                      \
+        a = SS__WARP_K_##sf(2.0) * u[0] - SS__WARP_K_##sf(1.0);                                    \
+        b = SS__WARP_K_##sf(2.0) * u[1] - SS__WARP_K_##sf(1.0);                                    \
+        if (a == SS__WARP_K_##sf(0.0) && b == SS__WARP_K_##sf(0.0)) {                              \
+            p[0] = p[1] = SS__WARP_K_##sf(0.0);                                                    \
+            return;                                                                                \
+        }                                                                                          \
+        if (a * a > b * b) { /* the wedge |b| < |a|: angle (pi/4) b/a */                           \
+            r = a;                                                                                 \
+            t = SS__WARP_K_##sf(0.78539816339744831) * (b / a);                                    \
+            p[0] = r * ss__cos_##sf(t);                                                            \
+            p[1] = r * ss__sin_##sf(t);                                                            \
+        } else { /* angle pi/2 - (pi/4) a/b: cos and sin swap */                                   \
+            r = b;                                                                                 \
+            t = SS__WARP_K_##sf(0.78539816339744831) * (a / b);                                    \
+            p[0] = r * ss__sin_##sf(t);                                                            \
+            p[1] = r * ss__cos_##sf(t);                                                            \
+        }                                                                                          \
+    }                                                                                              \
+    SS__WARPDEF void SS__WARP_NAME_##sf(ss_hemisphere_cosine)(const ty u[2], ty dir[3])            \
+    {                                                                                              \
+        ty p[2], z2;                                                                               \
+        if (!u || !dir) return;                                                                    \
+        SS__WARP_NAME_##sf(ss_disk_concentric)(u, p);                                              \
+        z2 = SS__WARP_K_##sf(1.0) - p[0] * p[0] - p[1] * p[1];                                     \
+        dir[0] = p[0];                                                                             \
+        dir[1] = p[1];                                                                             \
+        dir[2] = ss__sqrt_##sf(z2 > SS__WARP_K_##sf(0.0) ? z2 : SS__WARP_K_##sf(0.0));             \
+    }                                                                                              \
+    /* the unit direction of height z and azimuth 2 pi t (z uniform: Archimedes, equal heights     \
+       have equal areas) */                                                                        \
+    SS__WARPDEF void ss__dir_zt_##sf(ty z, ty t, ty dir[3])                                        \
+    {                                                                                              \
+        ty r2 = SS__WARP_K_##sf(1.0) - z * z, c, s;                                                \
+        ty r = ss__sqrt_##sf(r2 > SS__WARP_K_##sf(0.0) ? r2 : SS__WARP_K_##sf(0.0));               \
+        ss__cos_sin_turn_##sf(t, &c, &s);                                                          \
+        dir[0] = r * c;                                                                            \
+        dir[1] = r * s;                                                                            \
+        dir[2] = z;                                                                                \
+    }                                                                                              \
+    SS__WARPDEF void SS__WARP_NAME_##sf(ss_hemisphere_uniform)(const ty u[2], ty dir[3])           \
+    {                                                                                              \
+        if (u && dir) ss__dir_zt_##sf(u[0], u[1], dir);                                            \
+    }                                                                                              \
+    SS__WARPDEF void SS__WARP_NAME_##sf(ss_sphere_uniform)(const ty u[2], ty dir[3])               \
+    {                                                                                              \
+        if (u && dir) ss__dir_zt_##sf(SS__WARP_K_##sf(1.0) - SS__WARP_K_##sf(2.0) * u[0], u[1], dir); \
+    }                                                                                              \
+    /* Heitz 2019: the half of the square above the diagonal is sheared onto the triangle by       \
+       halving x, the other half by halving y; both maps have Jacobian 1/2 (equal areas) */        \
+    SS__WARPDEF void SS__WARP_NAME_##sf(ss_triangle_uniform)(const ty u[2], ty bary[2])            \
+    {                                                                                              \
+        ty b0, b1;                                                                                 \
+        if (!u || !bary) return;                                                                   \
+        b0 = u[0];                                                                                 \
+        b1 = u[1];                                                                                 \
+        if (b1 > b0) {                                                                             \
+            b0 *= SS__WARP_K_##sf(0.5);                                                            \
+            b1 -= b0;                                                                              \
+        } else {                                                                                   \
+            b1 *= SS__WARP_K_##sf(0.5);                                                            \
+            b0 -= b1;                                                                              \
+        }                                                                                          \
+        bary[0] = b0;                                                                              \
+        bary[1] = b1;                                                                              \
+    }                                                                                              \
+    SS__WARPDEF ty SS__WARP_NAME_##sf(ss_disk_concentric_pdf)(void)                                \
+    {                                                                                              \
+        return SS__WARP_K_##sf(0.31830988618379067);                                               \
+    }                                                                                              \
+    SS__WARPDEF ty SS__WARP_NAME_##sf(ss_hemisphere_cosine_pdf)(ty cos_theta)                      \
+    {                                                                                              \
+        return cos_theta > SS__WARP_K_##sf(0.0) ? cos_theta * SS__WARP_K_##sf(0.31830988618379067) \
+                                               : SS__WARP_K_##sf(0.0);                             \
+    }                                                                                              \
+    SS__WARPDEF ty SS__WARP_NAME_##sf(ss_hemisphere_uniform_pdf)(void)                             \
+    {                                                                                              \
+        return SS__WARP_K_##sf(0.15915494309189534);                                               \
+    }                                                                                              \
+    SS__WARPDEF ty SS__WARP_NAME_##sf(ss_sphere_uniform_pdf)(void)                                 \
+    {                                                                                              \
+        return SS__WARP_K_##sf(0.079577471545947668);                                              \
+    }
+
+SS__WARPS(float, f)
+SS__WARPS(double, d)
 
 #ifdef __cplusplus
 }
@@ -3454,208 +3677,6 @@ SSDEF int ss_sampler_parse(const char *name, ss_kind *kind, unsigned *flags)
 }
 
 #endif /* STRATSAMP_NO_SAMPLER */
-
-/* >>warps -------------------------------------------------------------------------------------
-   Warps
-   ------------------------------------------------------------------------------------------- */
-
-/* Sine and cosine of t in [-pi/4, pi/4] and a square root, the warps' only functions (no
-   libm). Float: Taylor terms to t^9 and t^10 (errors below 2e-9 and 3e-8, under the float
-   rounding of the result). Double: to t^17 and t^18 (below 1e-19 and 2e-18). */
-SS__INLINE float ss__sin_f(float t)
-{
-    float t2 = t * t;
-    return t + t * t2 * (-1.0f / 6.0f +
-                         t2 * (1.0f / 120.0f + t2 * (-1.0f / 5040.0f + t2 * (1.0f / 362880.0f))));
-}
-
-SS__INLINE float ss__cos_f(float t)
-{
-    float t2 = t * t;
-    return 1.0f + t2 * (-0.5f + t2 * (1.0f / 24.0f +
-                                      t2 * (-1.0f / 720.0f + t2 * (1.0f / 40320.0f))));
-}
-
-SS__INLINE double ss__sin_d(double t)
-{
-    double t2 = t * t, p = 1.0 / 355687428096000.0; /* 1 / 17! */
-    p = 1.0 / 1307674368000.0 - t2 * p;
-    p = 1.0 / 6227020800.0 - t2 * p;
-    p = 1.0 / 39916800.0 - t2 * p;
-    p = 1.0 / 362880.0 - t2 * p;
-    p = 1.0 / 5040.0 - t2 * p;
-    p = 1.0 / 120.0 - t2 * p;
-    p = 1.0 / 6.0 - t2 * p;
-    return t - t * t2 * p;
-}
-
-SS__INLINE double ss__cos_d(double t)
-{
-    double t2 = t * t, p = 1.0 / 6402373705728000.0; /* 1 / 18! */
-    p = 1.0 / 20922789888000.0 - t2 * p;
-    p = 1.0 / 87178291200.0 - t2 * p;
-    p = 1.0 / 479001600.0 - t2 * p;
-    p = 1.0 / 3628800.0 - t2 * p;
-    p = 1.0 / 40320.0 - t2 * p;
-    p = 1.0 / 720.0 - t2 * p;
-    p = 1.0 / 24.0 - t2 * p;
-    p = 0.5 - t2 * p;
-    return 1.0 - t2 * p;
-}
-
-/* sqrt(x) for x >= 0: the exponent halved in the bits as a first guess (within 1/25), then
-   Newton steps (quadratic: 6e-4, 2e-7, then float's rounding after three; double's after
-   five). */
-SS__INLINE float ss__sqrt_f(float x)
-{
-    uint32_t b;
-    float g;
-    if (!(x > 1e-30f)) return 0.0f; /* also NaN */
-    if (!(x < 1e30f)) return x;
-    SS__COPY(&b, &x, sizeof b);
-    b = 0x1fbd1df5u + (b >> 1);
-    SS__COPY(&g, &b, sizeof g);
-    g = 0.5f * (g + x / g);
-    g = 0.5f * (g + x / g);
-    g = 0.5f * (g + x / g);
-    return g;
-}
-
-SS__INLINE double ss__sqrt_d(double x)
-{
-#if SS__DOUBLE32
-    return (double)ss__sqrt_f((float)x);
-#else
-    uint64_t b;
-    double g;
-    int k;
-    if (!(x > 1e-300)) return 0.0; /* also NaN */
-    if (!(x < 1e300)) return x;
-    SS__COPY(&b, &x, sizeof b);
-    b = (((uint64_t)0x1ff7a3beu << 32) | 0xa91d9b1bu) + (b >> 1);
-    SS__COPY(&g, &b, sizeof g);
-    for (k = 0; k < 5; ++k) g = 0.5 * (g + x / g);
-    return g;
-#endif
-}
-
-/* The warps, one body for float (suffix f, the public names as they are) and double (suffix
-   d, the names with _d): T the type, K(x) a literal of the type, F the helpers' suffix. */
-#define SS__WARP_NAME_f(name) name
-#define SS__WARP_NAME_d(name) name##_d
-#define SS__WARP_K_f(x) x##f
-#define SS__WARP_K_d(x) x
-#define SS__WARPS(T, F)                                                                            \
-    /* cos and sin of 2 pi u, u in [0, 1): the octant and a reduced angle in [-pi/4, pi/4] */     \
-    static void ss__cos_sin_turn_##F(T u, T *c, T *s)                                               \
-    {                                                                                              \
-        T q = u * SS__WARP_K_##F(4.0), t;                                                          \
-        int k = (int)(q + SS__WARP_K_##F(0.5)); /* nearest quarter turn, 0..4 */                   \
-        T cs, sn;                                                                                  \
-        t = (q - (T)k) * SS__WARP_K_##F(1.5707963267948966);                                       \
-        cs = ss__cos_##F(t);                                                                       \
-        sn = ss__sin_##F(t);                                                                       \
-        if (k & 1) { /* a quarter turn: (cos, sin) -> (-sin, cos) */                               \
-            t = cs;                                                                                \
-            cs = -sn;                                                                              \
-            sn = t;                                                                                \
-        }                                                                                          \
-        if (k & 2) { /* a half turn */                                                             \
-            cs = -cs;                                                                              \
-            sn = -sn;                                                                              \
-        }                                                                                          \
-        *c = cs;                                                                                   \
-        *s = sn;                                                                                   \
-    }                                                                                              \
-    SSDEF void SS__WARP_NAME_##F(ss_disk_concentric)(const T u[2], T p[2])                         \
-    {                                                                                              \
-        T a, b, r, t;                                                                              \
-        if (!u || !p) return;                                                                      \
-        a = SS__WARP_K_##F(2.0) * u[0] - SS__WARP_K_##F(1.0);                                      \
-        b = SS__WARP_K_##F(2.0) * u[1] - SS__WARP_K_##F(1.0);                                      \
-        if (a == SS__WARP_K_##F(0.0) && b == SS__WARP_K_##F(0.0)) {                                \
-            p[0] = p[1] = SS__WARP_K_##F(0.0);                                                     \
-            return;                                                                                \
-        }                                                                                          \
-        if (a * a > b * b) { /* the wedge |b| < |a|: angle (pi/4) b/a */                           \
-            r = a;                                                                                 \
-            t = SS__WARP_K_##F(0.78539816339744831) * (b / a);                                     \
-            p[0] = r * ss__cos_##F(t);                                                             \
-            p[1] = r * ss__sin_##F(t);                                                             \
-        } else { /* angle pi/2 - (pi/4) a/b: cos and sin swap */                                   \
-            r = b;                                                                                 \
-            t = SS__WARP_K_##F(0.78539816339744831) * (a / b);                                     \
-            p[0] = r * ss__sin_##F(t);                                                             \
-            p[1] = r * ss__cos_##F(t);                                                             \
-        }                                                                                          \
-    }                                                                                              \
-    SSDEF void SS__WARP_NAME_##F(ss_hemisphere_cosine)(const T u[2], T dir[3])                     \
-    {                                                                                              \
-        T p[2], z2;                                                                                \
-        if (!u || !dir) return;                                                                    \
-        SS__WARP_NAME_##F(ss_disk_concentric)(u, p);                                               \
-        z2 = SS__WARP_K_##F(1.0) - p[0] * p[0] - p[1] * p[1];                                      \
-        dir[0] = p[0];                                                                             \
-        dir[1] = p[1];                                                                             \
-        dir[2] = ss__sqrt_##F(z2 > SS__WARP_K_##F(0.0) ? z2 : SS__WARP_K_##F(0.0));                \
-    }                                                                                              \
-    /* the unit direction of height z and azimuth 2 pi t (z uniform: Archimedes, equal heights \
-       have equal areas) */                                                                        \
-    static void ss__dir_zt_##F(T z, T t, T dir[3])                                                 \
-    {                                                                                              \
-        T r2 = SS__WARP_K_##F(1.0) - z * z, c, s;                                                  \
-        T r = ss__sqrt_##F(r2 > SS__WARP_K_##F(0.0) ? r2 : SS__WARP_K_##F(0.0));                   \
-        ss__cos_sin_turn_##F(t, &c, &s);                                                           \
-        dir[0] = r * c;                                                                            \
-        dir[1] = r * s;                                                                            \
-        dir[2] = z;                                                                                \
-    }                                                                                              \
-    SSDEF void SS__WARP_NAME_##F(ss_hemisphere_uniform)(const T u[2], T dir[3])                    \
-    {                                                                                              \
-        if (u && dir) ss__dir_zt_##F(u[0], u[1], dir);                                             \
-    }                                                                                              \
-    SSDEF void SS__WARP_NAME_##F(ss_sphere_uniform)(const T u[2], T dir[3])                        \
-    {                                                                                              \
-        if (u && dir) ss__dir_zt_##F(SS__WARP_K_##F(1.0) - SS__WARP_K_##F(2.0) * u[0], u[1], dir); \
-    }                                                                                              \
-    /* Heitz 2019: the half of the square above the diagonal is sheared onto the triangle by   \
-       halving x, the other half by halving y; both maps have Jacobian 1/2 (equal areas) */     \
-    SSDEF void SS__WARP_NAME_##F(ss_triangle_uniform)(const T u[2], T bary[2])                     \
-    {                                                                                              \
-        T b0, b1;                                                                                  \
-        if (!u || !bary) return;                                                                   \
-        b0 = u[0];                                                                                 \
-        b1 = u[1];                                                                                 \
-        if (b1 > b0) {                                                                             \
-            b0 *= SS__WARP_K_##F(0.5);                                                             \
-            b1 -= b0;                                                                              \
-        } else {                                                                                   \
-            b1 *= SS__WARP_K_##F(0.5);                                                             \
-            b0 -= b1;                                                                              \
-        }                                                                                          \
-        bary[0] = b0;                                                                              \
-        bary[1] = b1;                                                                              \
-    }                                                                                              \
-    SSDEF T SS__WARP_NAME_##F(ss_disk_concentric_pdf)(void)                                        \
-    {                                                                                              \
-        return SS__WARP_K_##F(0.31830988618379067);                                                \
-    }                                                                                              \
-    SSDEF T SS__WARP_NAME_##F(ss_hemisphere_cosine_pdf)(T cos_theta)                               \
-    {                                                                                              \
-        return cos_theta > SS__WARP_K_##F(0.0) ? cos_theta * SS__WARP_K_##F(0.31830988618379067)   \
-                                               : SS__WARP_K_##F(0.0);                              \
-    }                                                                                              \
-    SSDEF T SS__WARP_NAME_##F(ss_hemisphere_uniform_pdf)(void)                                     \
-    {                                                                                              \
-        return SS__WARP_K_##F(0.15915494309189534);                                                \
-    }                                                                                              \
-    SSDEF T SS__WARP_NAME_##F(ss_sphere_uniform_pdf)(void)                                         \
-    {                                                                                              \
-        return SS__WARP_K_##F(0.079577471545947668);                                               \
-    }
-
-SS__WARPS(float, f)
-SS__WARPS(double, d)
 
 /* >>random ------------------------------------------------------------------------------------
    Independent random

@@ -24,7 +24,7 @@ static int covered(const char *name)
     return 0;
 }
 
-/* Every declaration that starts a line with SSDEF or SS__GETDEF, up to its ')': the public
+/* Every declaration that starts a line with SSDEF, SS__GETDEF or SS__WARPDEF, up to its ')': the public
    functions (names with a double underscore are private), those with a pointer or array
    parameter must be in the sweep. */
 static void check_coverage(void)
@@ -44,7 +44,7 @@ static void check_coverage(void)
         char *d = p + 1, *open, *close, *name;
         char nm[96];
         size_t nl;
-        if (strncmp(d, "SSDEF ", 6) && strncmp(d, "SS__GETDEF ", 11)) continue;
+        if (strncmp(d, "SSDEF ", 6) && strncmp(d, "SS__GETDEF ", 11) && strncmp(d, "SS__WARPDEF ", 12)) continue;
         open = strchr(d, '(');
         close = open ? strchr(open, ')') : NULL;
         if (!open || !close || memchr(d, ';', (size_t)(open - d)) || memchr(d, '{', (size_t)(open - d))) continue;

@@ -196,12 +196,15 @@ for _, _, f in kinds:
     f = 'random' if f == 'CORE' else f.lower()
     if f not in fam_order:
         fam_order.append(f)
-impl = [a for a in anchors if not a.startswith('api') and not a.startswith('sampler-')]
-spine = ['config', 'core', 'simd', 'dispatch', 'padding', 'sampler', 'warps']
+# (the warps are inline, with the declarations: before the implementation)
+impl = [a for a in anchors if not a.startswith('api') and not a.startswith('sampler-') and a != 'warps']
+spine = ['config', 'core', 'simd', 'dispatch', 'padding', 'sampler']
 fams = [a for a in impl if a in fam_order]
 report(len(kinds) >= 16 and impl[:len(spine)] == spine and fams == fam_order and impl[-2:] == ['analysis', 'licence'],
        'the implementation: the spine, the families in the list\'s order (%s), analysis last' % ' '.join(fam_order),
        ['parts: ' + ' '.join(impl)])
+decl_end = src.find('#endif /* STRATSAMP_H */')
+report(0 < src.find('/* >>warps') < decl_end, 'the warps are with the declarations (inline: a build pays only for those it calls)')
 
 # ---- 8. the tables of kinds ------------------------------------------------------------------------
 # the manual's section 4 and the README's table name every kind of SS_KIND_LIST once, under (or

@@ -42,7 +42,8 @@
 
       // 4. ... or draw the samples in your own shaders, with ss_sampler's bits (THE GLSL
       //    RENDERER SAMPLER below): ssgl_sampler_glsl() after your #version line, then
-      //    vec2 u = ss_sample2f(SS_PMJ02, spp, seed, flags, pixel, index, slot);
+      //    vec2 u = ss_sample2f_pmj02(spp, seed, flags, pixel, index, slot);
+      //    (the kind fixed: the fast way; ss_sample2f(kind, ...) takes it as a value)
 
       // Headless (tests, servers, ssgen --gl): no window, no display server (HEADLESS below)
       r = ssgl_init_egl(&gl);                              // or ssgl_init_osmesa, _headless
@@ -247,11 +248,20 @@ typedef void *(*ssgl_loadfn)(const char *name);
     X(void, DispatchCompute, (unsigned int gx, unsigned int gy, unsigned int gz))            \
     X(void, MemoryBarrier, (unsigned int bits))
 
+/* The GL functions a context holds (ctx.gl), loaded through the caller's loader or by
+   ssgl_init_osmesa / ssgl_init_egl: every one named in SSGL__GL_FUNCS and
+   SSGL__GL_FUNCS_COMPUTE above, a member of the GL name less its "gl" (ctx.gl.DispatchCompute
+   is glDispatchCompute), the same arguments with GL's types spelled as C's (unsigned int for
+   GLuint and GLenum, int for GLint and GLsizei, ptrdiff_t for GLsizeiptr and GLintptr). A
+   renderer may call GL through it and need no loader of its own. What it must bring itself:
+   the GL constants (GL_SHADER_STORAGE_BUFFER = 0x90D2 and the like, from <GL/glext.h> or its
+   own), and any function outside the list (image load/store, uniform buffers, queries,
+   textures beyond 2D): load those with its loader, or ssgl_init's loader, once more. */
 #define SSGL__MEMBER(ret, name, args) ret(SSGL__APIENTRY *name) args;
-typedef struct ssgl__glfuncs {
+typedef struct ssgl_gl {
     SSGL__GL_FUNCS(SSGL__MEMBER)
     SSGL__GL_FUNCS_COMPUTE(SSGL__MEMBER)
-} ssgl__glfuncs;
+} ssgl_gl;
 #undef SSGL__MEMBER
 
 #define SSGL__NPROG 7 /* {fragment, compute} x {pj, sobol, pmj02}, the GLSL sampler's */
@@ -259,7 +269,7 @@ typedef struct ssgl__glfuncs {
 /* Caller-owned; fill with ssgl_init, ssgl_init_osmesa, ssgl_init_egl or ssgl_init_headless.
    Fields are readable; the ones ending in a double underscore name are private. */
 typedef struct ssgl_context {
-    ssgl__glfuncs gl;        /* the GL functions, loaded through the caller's loader */
+    ssgl_gl gl;              /* the GL functions (ssgl_gl), loaded through the caller's loader */
     int major, minor, es;    /* context version; es = 1 for OpenGL ES */
     int has_fragment;        /* GL 3.3 / GLES 3.0 */
     int has_compute;         /* GL 4.3 / GLES 3.1 and its functions loaded */
@@ -375,6 +385,14 @@ SSGLDEF int ssgl_init_headless(ssgl_context *ctx);
        vec2  ss_sample2f(... the same ...);  // the top 24 bits of each word times 2^-24, < 1.0
        uint  ss_sample1u(... the same ...);  // the slot as one coordinate, as ss_get1u
        float ss_sample1f(... the same ...);  // its float, as ss_get1f
+       ss_sample2u_<fn>(spp, seed, flags, pixel, index, slot), and _2f, _1u, _1f: the same
+                                             // with the kind fixed (fn: SS_KIND_LIST's, e.g.
+                                             // ss_sample2f_sobol): the fast way (below)
+       vec2 ss_disk_concentric(vec2 u); vec3 ss_hemisphere_cosine(vec2 u);
+       vec3 ss_hemisphere_uniform(vec2 u); vec3 ss_sphere_uniform(vec2 u);
+       vec2 ss_triangle_uniform(vec2 u);     // the warps, as stratsamp.h's float ones (within
+                                             // 2e-6 of the CPU's values: GLSL's sqrt and
+                                             // the GPU's rounding; tests/test_gl.c checks)
 
    with the CPU sampler's bits: ss_sample2u(kind, spp, seed, flags, pixel, index, slot) is what
    ss_get2u gives at its slot-th call (slot 0 the first) after ss_sampler_init(&s, kind, spp,
@@ -395,11 +413,16 @@ SSGLDEF int ssgl_init_headless(ssgl_context *ctx);
        // host: if (ssgl_sampler_supported(SS_PMJ02, spp, flags) != SS_OK) use the CPU sampler
        // shader, after the sampler source (ssgl_sampler_program puts it there for you):
        for (uint i = 0u; i < u_spp; ++i) {
-           vec2 film = ss_sample2f(SS_PMJ02, u_spp, u_seed, u_flags, pix, i, 0u);
-           vec2 lens = ss_sample2f(SS_PMJ02, u_spp, u_seed, u_flags, pix, i, 1u);
-           float pick = ss_sample1f(SS_PMJ02, u_spp, u_seed, u_flags, pix, i, 2u);
+           vec2 film = ss_sample2f_pmj02(u_spp, u_seed, u_flags, pix, i, 0u);
+           vec3 dir = ss_hemisphere_cosine(ss_sample2f_pmj02(u_spp, u_seed, u_flags, pix, i, 1u));
+           float pick = ss_sample1f_pmj02(u_spp, u_seed, u_flags, pix, i, 2u);
            ...
        }
+
+   The kind fixed at compile time (the _<fn> entry points, or ss_sample2f(SS_PMJ02, ...) with
+   the constant) lets the compiler keep only that kind's code; a kind in a uniform keeps every
+   kind's and pays for it (make bench's GPU table: both). Choose the shader per kind on the
+   host when the kind is a user's choice.
 
    Loops: the sampler's loops are short (Halton's 15 digits, PJ's walk and PMJ02's matrix
    product of at most 32 steps, jittered's grid search: one step for most spp, up to sqrt(spp) for a prime),
@@ -425,8 +448,10 @@ SSGLDEF int ssgl_init_headless(ssgl_context *ctx);
      kind without random access (mj, pmj, poisson, bridson, dartstrat and the other batch-only
      kinds: the CPU sampler makes their patterns whole and keeps them). Needs no context.
    ssgl_sampler_program: compiles and links a compute shader made of the context's version
-     line (#version 430 core, or 310 es on GLES), the sampler and source (yours, without a
-     #version line). SS_OK and *program (yours: glDeleteProgram it), or SSGL_ERR_VERSION
+     line (#version 430 core, or 310 es on GLES), your #extension lines (hoisted: GLSL wants
+     them before any code, and the sampler is code), the sampler, a "#line 1" and your source
+     (without a #version line; each hoisted #extension line left blank there, so the driver's
+     messages give your own line numbers). At most 16 #extension lines (SS_ERR_ARG past). SS_OK and *program (yours: glDeleteProgram it), or SSGL_ERR_VERSION
      without compute shaders, SSGL_ERR_COMPILE / SSGL_ERR_LINK with the driver's log in
      ssgl_info_log(ctx), SSGL_ERR_NO_CONTEXT before ssgl_init, SS_ERR_NULL.
    ssgl_sampler_eval: out[2j], out[2j + 1] = ss_sample2u(kind, spp, seed, flags, (query[4j],
@@ -979,20 +1004,24 @@ static void ssgl__keep_log(ssgl_context *ctx, int len, const char *none)
     if (!len) ssgl__say(ctx, none);
 }
 
-static int ssgl__shader(ssgl_context *ctx, unsigned int type, const char *const *src, int nsrc,
-                        unsigned int *out)
+#define SSGL__MAX_EXTENSIONS 16 /* a user's #extension lines ssgl_sampler_program hoists */
+/* A shader of nsrc pieces, len[j] the bytes of piece j (-1: up to its NUL; len NULL: all) */
+/* src and len have room for one piece more than nsrc (the test hook's) */
+static int ssgl__shader_n(ssgl_context *ctx, unsigned int type, const char **src, int *len,
+                          int nsrc, unsigned int *out)
 {
-    const char *parts[8];
-    int ok = 0, j;
+    int ok = 0, j = nsrc;
     unsigned int s;
-    for (j = 0; j < nsrc && j < 7; ++j) parts[j] = src[j];
-    if (SSGL_TEST_HOOK(ctx, "break shader")) parts[j++] = "\nthis is not GLSL (ssgl test hook) +\n";
+    if (SSGL_TEST_HOOK(ctx, "break shader")) {
+        src[j] = "\nthis is not GLSL (ssgl test hook) +\n";
+        len[j++] = -1;
+    }
     s = ctx->gl.CreateShader(type);
     if (!s) {
         int r = ssgl__gl_error(ctx, "glCreateShader");
         return r < 0 ? r : SSGL_ERR_GL;
     }
-    ctx->gl.ShaderSource(s, j, parts, NULL);
+    ctx->gl.ShaderSource(s, j, src, len);
     ctx->gl.CompileShader(s);
     ctx->gl.GetShaderiv(s, SSGL__COMPILE_STATUS, &ok);
     if (!ok) {
@@ -1004,6 +1033,18 @@ static int ssgl__shader(ssgl_context *ctx, unsigned int type, const char *const 
     }
     *out = s;
     return SS_OK;
+}
+
+static int ssgl__shader(ssgl_context *ctx, unsigned int type, const char *const *src, int nsrc,
+                        unsigned int *out)
+{
+    const char *parts[8];
+    int lens[8], j;
+    for (j = 0; j < nsrc && j < 7; ++j) {
+        parts[j] = src[j];
+        lens[j] = -1;
+    }
+    return ssgl__shader_n(ctx, type, parts, lens, j, out);
 }
 
 static int ssgl__link(ssgl_context *ctx, const unsigned int *sh, int nsh, unsigned int *out)
@@ -2194,6 +2235,16 @@ typedef char ssgl__sampler_kinds_check[SS_KIND_COUNT <= 32 ? 1 : -1]; /* the mas
 #define SSGL__BIT_IID_SET(id)
 #define SSGL__BIT_IID_SHUF(id)
 #define SSGL__KIND_IID(kind, id, name, family, fn, access, order, out, limit) SSGL__BIT_IID_##order(id)
+/* the per-kind entry points ss_sample2u_<fn> ... ss_sample1f_<fn> of the kinds with random access */
+#define SSGL__ENTRY(kind, fn, type, form)                                                        \
+    #type " ss_sample" #form "_" #fn "(uint spp, uint seed, uint flags, uvec2 pixel, uint index, "   \
+          "uint slot)\n{\n    return ss_sample" #form "(SS_" #kind ", spp, seed, flags, pixel, "       \
+          "index, slot);\n}\n"
+#define SSGL__ENTRY_AT(kind, fn)                                                                 \
+    SSGL__ENTRY(kind, fn, uvec2, 2u) SSGL__ENTRY(kind, fn, vec2, 2f) SSGL__ENTRY(kind, fn, uint, 1u) \
+        SSGL__ENTRY(kind, fn, float, 1f)
+#define SSGL__ENTRY_BATCH(kind, fn)
+#define SSGL__KIND_ENTRY(kind, id, name, family, fn, access, order, out, limit) SSGL__ENTRY_##access(kind, fn)
 #ifdef SS_SAMPLER_BLUE_NOISE
 typedef char ssgl__sampler_flag_check[SS_SAMPLER_BLUE_NOISE == SSGL__BLUE_NOISE ? 1 : -1];
 #endif
@@ -2569,6 +2620,56 @@ static const char ssgl__sampler_src[] =
     "{\n"
     "    return float(ss_sample1u(kind, spp, seed, flags, pixel, index, slot) >> 8u) *\n"
     "           (1.0 / 16777216.0);\n"
+    "}\n"
+    /* one entry point of each form per kind (from SS_KIND_LIST): the kind fixed at compile
+       time, so that the compiler keeps only that kind's steps */
+    SS_KIND_LIST(SSGL__KIND_ENTRY)
+    /* the warps: stratsamp.h's float maps step by step (ss__cos_f, ss__sin_f; GLSL's sqrt) */
+    "vec2 ssi_cos_sin_q(float t)\n"
+    "{\n"
+    "    float t2 = t * t;\n"
+    "    return vec2(1.0 + t2 * (-0.5 + t2 * (1.0 / 24.0 + t2 * (-1.0 / 720.0 + t2 * (1.0 / 40320.0)))),\n"
+    "                t + t * t2 * (-1.0 / 6.0 + t2 * (1.0 / 120.0 + t2 * (-1.0 / 5040.0 +\n"
+    "                                                                 t2 * (1.0 / 362880.0)))));\n"
+    "}\n"
+    "vec2 ss_disk_concentric(vec2 u)\n"
+    "{\n"
+    "    float a = 2.0 * u.x - 1.0, b = 2.0 * u.y - 1.0;\n"
+    "    if (a == 0.0 && b == 0.0) return vec2(0.0);\n"
+    "    if (a * a > b * b) return a * ssi_cos_sin_q(0.78539816339744831 * (b / a));\n"
+    "    return b * ssi_cos_sin_q(0.78539816339744831 * (a / b)).yx;\n"
+    "}\n"
+    "vec3 ss_hemisphere_cosine(vec2 u)\n"
+    "{\n"
+    "    vec2 p = ss_disk_concentric(u);\n"
+    "    return vec3(p, sqrt(max(1.0 - p.x * p.x - p.y * p.y, 0.0)));\n"
+    "}\n"
+    "vec2 ssi_cos_sin_turn(float u)\n"
+    "{\n"
+    "    float q = u * 4.0;\n"
+    "    int k = int(q + 0.5);\n"
+    "    vec2 cs = ssi_cos_sin_q((q - float(k)) * 1.5707963267948966);\n"
+    "    if ((k & 1) != 0) cs = vec2(-cs.y, cs.x);\n"
+    "    if ((k & 2) != 0) cs = -cs;\n"
+    "    return cs;\n"
+    "}\n"
+    "vec3 ssi_dir_zt(float z, float t)\n"
+    "{\n"
+    "    return vec3(sqrt(max(1.0 - z * z, 0.0)) * ssi_cos_sin_turn(t), z);\n"
+    "}\n"
+    "vec3 ss_hemisphere_uniform(vec2 u) { return ssi_dir_zt(u.x, u.y); }\n"
+    "vec3 ss_sphere_uniform(vec2 u) { return ssi_dir_zt(1.0 - 2.0 * u.x, u.y); }\n"
+    "vec2 ss_triangle_uniform(vec2 u)\n"
+    "{\n"
+    "    vec2 b = u;\n"
+    "    if (b.y > b.x) {\n"
+    "        b.x *= 0.5;\n"
+    "        b.y -= b.x;\n"
+    "    } else {\n"
+    "        b.y *= 0.5;\n"
+    "        b.x -= b.y;\n"
+    "    }\n"
+    "    return b;\n"
     "}\n";
 #if defined(__GNUC__) || defined(__clang__)
 #pragma GCC diagnostic pop
@@ -2628,20 +2729,61 @@ static int ssgl__sampler_ready(ssgl_context *ctx)
     return SS_OK;
 }
 
+/* The length of the line at p when it is a preprocessor #extension directive (blanks, '#',
+   blanks, "extension", a blank), else 0; the line's end at *end (its newline or the NUL). */
+static size_t ssgl__extension_line(const char *p, const char **end)
+{
+    const char *q = p;
+    while (*q == ' ' || *q == '\t') ++q;
+    *end = q;
+    while (**end && **end != '\n') ++*end;
+    if (*q != '#') return 0;
+    ++q;
+    while (*q == ' ' || *q == '\t') ++q;
+    if (strncmp(q, "extension", 9) != 0 || (q[9] != ' ' && q[9] != '\t')) return 0;
+    return (size_t)(*end - p);
+}
+
 SSGLDEF int ssgl_sampler_program(ssgl_context *ctx, const char *source, unsigned int *program)
 {
-    const char *src[3];
+    /* the pieces: the version, each hoisted line and a newline, the sampler, "#line 1", the
+       source between the hoisted lines (each a newline there), and the test hook's */
+    const char *src[3 * SSGL__MAX_EXTENSIONS + 5], *p, *end, *from;
+    int len[3 * SSGL__MAX_EXTENSIONS + 5], n = 0, ne = 0;
     unsigned int sh;
     int r;
+    size_t l;
     if (!ctx || !source || !program) return SS_ERR_NULL;
     *program = 0;
     if ((r = ssgl__sampler_ready(ctx)) < 0) return r;
     ssgl__gl_error(ctx, "ssgl_sampler_program (errors left by the caller)");
     ctx->log[0] = 0;
-    src[0] = ctx->es ? "#version 310 es\n" : "#version 430 core\n";
-    src[1] = ssgl__sampler_src;
-    src[2] = source;
-    r = ssgl__shader(ctx, SSGL__COMPUTE_SHADER, src, 3, &sh);
+    src[n] = ctx->es ? "#version 310 es\n" : "#version 430 core\n";
+    len[n++] = -1;
+    for (p = source; *p; p = *end ? end + 1 : end) {
+        if (!(l = ssgl__extension_line(p, &end))) continue;
+        if (ne++ == SSGL__MAX_EXTENSIONS) {
+            snprintf(ctx->log, sizeof ctx->log, "more than %d #extension lines", SSGL__MAX_EXTENSIONS);
+            return SS_ERR_ARG;
+        }
+        src[n] = p;
+        len[n++] = (int)l;
+        src[n] = "\n";
+        len[n++] = -1;
+    }
+    src[n] = ssgl__sampler_src;
+    len[n++] = -1;
+    src[n] = "#line 1\n";
+    len[n++] = -1;
+    for (from = p = source; *p; p = *end ? end + 1 : end) { /* the source less those lines */
+        if (!(l = ssgl__extension_line(p, &end))) continue;
+        src[n] = from;
+        len[n++] = (int)(p - from);
+        from = p + l;
+    }
+    src[n] = from;
+    len[n++] = -1;
+    r = ssgl__shader_n(ctx, SSGL__COMPUTE_SHADER, src, len, n, &sh);
     if (r < 0) return r;
     return ssgl__link(ctx, &sh, 1, program);
 }

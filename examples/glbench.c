@@ -111,6 +111,32 @@ static const char sb_shader[] =
     "    o[t] = u.x ^ u.y;\n"
     "}\n";
 
+/* The same with the kind fixed at compile time: ss_sample2u_<fn>, %s the kind's fn */
+static const char sb_shader_const[] =
+    "layout(local_size_x = 64) in;\n"
+    "layout(std430, binding = 0) writeonly buffer o_ { uint o[]; };\n"
+    "uniform uint u_flags;\n"
+    "void main()\n"
+    "{\n"
+    "    uint t = gl_GlobalInvocationID.y * 65536u + gl_GlobalInvocationID.x;\n"
+    "    uvec2 u = ss_sample2u_%s(64u, 7u, u_flags, uvec2((t >> 10) & 63u, t >> 16),\n"
+    "                          (t >> 4) & 63u, t & 15u);\n"
+    "    o[t] = u.x ^ u.y;\n"
+    "}\n";
+#define SB_FN(kind, id, name, family, fn, access, order, out, limit) #fn,
+static const char *const sb_fn[] = {SS_KIND_LIST(SB_FN)};
+
+/* One dispatch of the 2^22 tuples bracketed by glFinish: milliseconds */
+static double sb_dispatch(ssgl_context *gl)
+{
+    double t0;
+    ssgl_finish(gl);
+    t0 = now_ms();
+    gl->gl.DispatchCompute(65536u / 64u, (1u << SB_LOG2) / 65536u, 1u);
+    ssgl_finish(gl);
+    return now_ms() - t0;
+}
+
 /* The CPU sampler through the same tuples in the same order (ss_get2u, one thread); seconds. */
 static double sb_cpu(ss_kind kind, unsigned flags, uint32_t *ref)
 {
@@ -131,13 +157,14 @@ static double sb_cpu(ss_kind kind, unsigned flags, uint32_t *ref)
 
 /* GLSL sampler throughput beside the CPU sampler's, per kind, in M 2D samples per second: the
    dispatch bracketed by glFinish (best of several), the CPU loop likewise; the GPU's words
-   against the CPU's. Returns 1 if any differs. */
+   against the CPU's. Every kind the GLSL sampler takes (ssgl_sampler_supported), and with
+   SS_SAMPLER_BLUE_NOISE where it takes the flag, the kind passed as a uniform (one program for
+   all) and fixed at compile time (the kind's ss_sample2u_<fn>). Returns 1 if any differs. */
 static int sampler_table(ssgl_context *gl, int quick)
 {
-    static const ss_kind kinds[] = {SS_PMJ02, SS_PMJ02, SS_SOBOL, SS_SOBOL, SS_PJ, SS_RANDOM,
-                                    SS_JITTERED, SS_NROOKS, SS_CMJ, SS_HALTON, SS_HAMMERSLEY};
-    static const unsigned flags[] = {0, 1, 0, 1, 0, 0, 0, 0, 0, 0, 0};
-    size_t bytes = 4u << SB_LOG2, j, nk = quick ? 3u : sizeof kinds / sizeof kinds[0];
+    ss_kind kinds[2 * SS_KIND_COUNT];
+    unsigned flags[2 * SS_KIND_COUNT];
+    size_t bytes = 4u << SB_LOG2, j, nk = 0;
     uint32_t *ref = (uint32_t *)malloc(bytes);
     unsigned int prog = 0, buf = 0;
     int r, differ = 0, reps = quick ? 2 : 4, k;
@@ -145,6 +172,16 @@ static int sampler_table(ssgl_context *gl, int quick)
         fprintf(stderr, "glbench: out of memory\n");
         return 1;
     }
+    for (k = 0; k < (int)SS_KIND_COUNT; ++k) {
+        if (ssgl_sampler_supported((ss_kind)k, 64u, 0) != SS_OK) continue;
+        kinds[nk] = (ss_kind)k;
+        flags[nk++] = 0;
+        if (ssgl_sampler_supported((ss_kind)k, 64u, SS_SAMPLER_BLUE_NOISE) == SS_OK) {
+            kinds[nk] = (ss_kind)k;
+            flags[nk++] = SS_SAMPLER_BLUE_NOISE;
+        }
+    }
+    if (quick && nk > 3u) nk = 3u;
     r = ssgl_sampler_program(gl, sb_shader, &prog);
     if (r < 0) {
         printf("GLSL sampler: %s (%s)\n", ssgl_strerror(r), ssgl_info_log(gl));
@@ -163,22 +200,21 @@ static int sampler_table(ssgl_context *gl, int quick)
            gl->es ? " ES" : "",
            gl->platform == SSGL_EGL ? ", EGL" : gl->platform == SSGL_OSMESA ? ", OSMesa" : "",
            reps);
-    printf("%-12s %12s %12s %10s %10s  %s\n", "kind", "GPU ms", "GPU Ms/s", "CPU Ms/s", "GPU/CPU",
-           "GPU bits = CPU bits");
+    printf("%-12s %12s %12s %12s %10s %10s  %s\n", "kind", "GPU ms", "GPU Ms/s", "const. ms",
+           "uniform/c.", "CPU Ms/s", "GPU bits = CPU bits (uniform, constant)");
     for (j = 0; j < nk; ++j) {
-        double best = 1e30, cbest = 1e30, n = (double)(1u << SB_LOG2);
+        double best = 1e30, cbest = 1e30, kbest = 1e30, n = (double)(1u << SB_LOG2);
         void *p;
-        int same;
+        int same, same_c = 0;
+        unsigned int cprog = 0;
+        char csrc[sizeof sb_shader_const + 32], name[48];
+        snprintf(name, sizeof name, "%s%s", ss_kind_name(kinds[j]), flags[j] ? "+bn" : "");
+        gl->gl.UseProgram(prog);
         gl->gl.Uniform1ui(gl->gl.GetUniformLocation(prog, "u_kind"), (unsigned int)kinds[j]);
         gl->gl.Uniform1ui(gl->gl.GetUniformLocation(prog, "u_flags"), flags[j]);
         for (k = 0; k <= reps; ++k) { /* the first: warm-up */
-            double t0, t1, c;
-            ssgl_finish(gl);
-            t0 = now_ms();
-            gl->gl.DispatchCompute(65536u / 64u, (1u << SB_LOG2) / 65536u, 1u);
-            ssgl_finish(gl);
-            t1 = now_ms();
-            if (k > 0 && t1 - t0 < best) best = t1 - t0;
+            double t = sb_dispatch(gl), c;
+            if (k > 0 && t < best) best = t;
             c = sb_cpu(kinds[j], flags[j], ref); /* interleaved with the GPU runs */
             if (k > 0 && c >= 0 && c < cbest) cbest = c;
         }
@@ -186,11 +222,27 @@ static int sampler_table(ssgl_context *gl, int quick)
         p = gl->gl.MapBufferRange(0x90D2u, 0, (ptrdiff_t)bytes, 1u /* GL_MAP_READ_BIT */);
         same = p && memcmp(p, ref, bytes) == 0;
         if (p) gl->gl.UnmapBuffer(0x90D2u);
-        if (!same) differ = 1;
-        printf("%-12s %12.2f %12.1f %10.1f %10.2f  %s\n",
-               flags[j] ? (kinds[j] == SS_SOBOL ? "sobol+bn" : "pmj02+bn") : ss_kind_name(kinds[j]),
-               best, n / (best * 1e3), n / (cbest * 1e6), cbest * 1e3 / best,
-               same ? "same" : "DIFFERENT");
+        /* the kind as a constant: its own program */
+        snprintf(csrc, sizeof csrc, sb_shader_const, sb_fn[kinds[j]]);
+        if (ssgl_sampler_program(gl, csrc, &cprog) == SS_OK) {
+            gl->gl.UseProgram(cprog);
+            gl->gl.Uniform1ui(gl->gl.GetUniformLocation(cprog, "u_flags"), flags[j]);
+            for (k = 0; k <= reps; ++k) {
+                double t = sb_dispatch(gl);
+                if (k > 0 && t < kbest) kbest = t;
+            }
+            gl->gl.MemoryBarrier(0x200u);
+            p = gl->gl.MapBufferRange(0x90D2u, 0, (ptrdiff_t)bytes, 1u);
+            same_c = p && memcmp(p, ref, bytes) == 0;
+            if (p) gl->gl.UnmapBuffer(0x90D2u);
+            gl->gl.UseProgram(0);
+            gl->gl.DeleteProgram(cprog);
+        } else {
+            printf("GLSL sampler, %s as a constant: %s\n", name, ssgl_info_log(gl));
+        }
+        if (!same || !same_c) differ = 1;
+        printf("%-12s %12.2f %12.1f %12.2f %10.2f %10.1f  %s, %s\n", name, best, n / (best * 1e3), kbest,
+               best / kbest, n / (cbest * 1e6), same ? "same" : "DIFFERENT", same_c ? "same" : "DIFFERENT");
         fflush(stdout);
     }
     gl->gl.UseProgram(0);

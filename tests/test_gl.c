@@ -772,6 +772,221 @@ static void smp_errors(ssgl_context *gl)
 
 /* The GLSL sampler on a context: every kind, several spp, both flags, against the CPU. es: the
    context's shaders are GLSL ES (a shorter list); big: also BIG queries in one evaluation. */
+/* ---- issue 28: the per-kind entry points, the warps, the user's #extension and #line ------- */
+
+/* A compute program's run over n queries (4 words each, smp_q) into out (ow words each):
+   buffers 0 and 1, u_count n; the program in use and its other uniforms set by the caller. */
+static int cs_run(ssgl_context *gl, unsigned int prog, uint32_t n, uint32_t ow, uint32_t *out)
+{
+    unsigned int b[2];
+    void *p;
+    gl->gl.GenBuffers(2, b);
+    gl->gl.BindBuffer(0x90D2u, b[0]);
+    gl->gl.BufferData(0x90D2u, (ptrdiff_t)(16u * n), smp_q, 0x88EAu);
+    gl->gl.BindBuffer(0x90D2u, b[1]);
+    gl->gl.BufferData(0x90D2u, (ptrdiff_t)(4u * ow * n), NULL, 0x88EAu);
+    gl->gl.BindBufferRange(0x90D2u, 0, b[0], 0, (ptrdiff_t)(16u * n));
+    gl->gl.BindBufferRange(0x90D2u, 1, b[1], 0, (ptrdiff_t)(4u * ow * n));
+    gl->gl.Uniform1ui(gl->gl.GetUniformLocation(prog, "u_count"), n);
+    gl->gl.DispatchCompute((n + 63u) / 64u, 1, 1);
+    gl->gl.MemoryBarrier(0x200u);
+    p = gl->gl.MapBufferRange(0x90D2u, 0, (ptrdiff_t)(4u * ow * n), 1u);
+    if (p) memcpy(out, p, 4u * ow * (size_t)n);
+    gl->gl.UnmapBuffer(0x90D2u);
+    gl->gl.BindBuffer(0x90D2u, 0);
+    gl->gl.DeleteBuffers(2, b);
+    return p && gl->gl.GetError() == 0 ? SS_OK : -1;
+}
+
+/* The entry points with the kind fixed, ss_sample{2u,2f,1u,1f}_<fn> of every kind the GLSL
+   sampler takes (SS_KIND_LIST's fn column), give the CPU sampler's bits: one program per
+   kind, the four forms folded into four words per query. */
+#define KIND_FN(kind, id, name, family, fn, access, order, out, limit) #fn,
+static const char *const kind_fn[] = {SS_KIND_LIST(KIND_FN)};
+static void smp_entries(ssgl_context *gl)
+{
+    static char src[2048];
+    ss_kind kinds[SS_KIND_COUNT];
+    uint32_t nk = smp_kinds(kinds), k, a, n = 1024u, spp = 100u, *out = gpu_buf;
+    for (a = 0; a < n; ++a) { /* pixels, indices past spp, slots 0 .. SMP_SLOTS - 1 */
+        smp_q[4u * a] = a % 29u;
+        smp_q[4u * a + 1u] = a / 29u;
+        smp_q[4u * a + 2u] = (a * 7u) % 131u;
+        smp_q[4u * a + 3u] = a % SMP_SLOTS;
+    }
+    CHECK(nk >= 9u, "%s: %u kinds with entry points", smp_cur, nk);
+    for (k = 0; k < nk; ++k) {
+        const char *fn = kind_fn[kinds[k]];
+        unsigned int prog = 0;
+        uint32_t bad = 0;
+        ss_sampler s;
+        int r;
+        snprintf(src, sizeof src,
+                 "layout(local_size_x = 64) in;\n"
+                 "layout(std430, binding = 0) readonly buffer q_ { uvec4 q[]; };\n"
+                 "layout(std430, binding = 1) writeonly buffer o_ { uvec4 o[]; };\n"
+                 "uniform uint u_spp;\n"
+                 "uniform uint u_seed;\n"
+                 "uniform uint u_count;\n"
+                 "void main()\n"
+                 "{\n"
+                 "    uint j = gl_GlobalInvocationID.x;\n"
+                 "    if (j >= u_count) return;\n"
+                 "    uvec4 t = q[j];\n"
+                 "    vec2 f = ss_sample2f_%s(u_spp, u_seed, 0u, t.xy, t.z, t.w);\n"
+                 "    float g = ss_sample1f_%s(u_spp, u_seed, 0u, t.xy, t.z, t.w);\n"
+                 "    uvec2 u = ss_sample2u_%s(u_spp, u_seed, 0u, t.xy, t.z, t.w);\n"
+                 "    uint h = ss_sample1u_%s(u_spp, u_seed, 0u, t.xy, t.z, t.w);\n"
+                 "    o[j] = uvec4(floatBitsToUint(f), floatBitsToUint(g), u.x ^ u.y ^ (h * 0x9e3779b9u));\n"
+                 "}\n",
+                 fn, fn, fn, fn);
+        r = ssgl_sampler_program(gl, src, &prog);
+        CHECK(r == SS_OK, "%s: the program of ss_sample*_%s: %d %s", smp_cur, fn, r, ssgl_info_log(gl));
+        if (r != SS_OK) continue;
+        gl->gl.UseProgram(prog);
+        gl->gl.Uniform1ui(gl->gl.GetUniformLocation(prog, "u_spp"), spp);
+        gl->gl.Uniform1ui(gl->gl.GetUniformLocation(prog, "u_seed"), 9u);
+        r = cs_run(gl, prog, n, 4u, out);
+        gl->gl.UseProgram(0);
+        gl->gl.DeleteProgram(prog);
+        CHECK(r == SS_OK, "%s: dispatch of ss_sample*_%s", smp_cur, fn);
+        if (r != SS_OK) continue;
+        CHECK(ss_sampler_init(&s, kinds[k], spp, 9u, 0) == SS_OK, "%s: CPU sampler", fn);
+        for (a = 0; a < n; ++a) {
+            uint32_t w[4], t, u[2], h;
+            float f[2], g;
+            ss_start_pixel_sample(&s, smp_q[4u * a], smp_q[4u * a + 1u], smp_q[4u * a + 2u]);
+            for (t = 0; t < smp_q[4u * a + 3u]; ++t) ss_get2u(&s, NULL);
+            ss_get2f(&s, f);
+            ss_start_pixel_sample(&s, smp_q[4u * a], smp_q[4u * a + 1u], smp_q[4u * a + 2u]);
+            for (t = 0; t < smp_q[4u * a + 3u]; ++t) ss_get2u(&s, NULL);
+            ss_get2u(&s, u);
+            ss_start_pixel_sample(&s, smp_q[4u * a], smp_q[4u * a + 1u], smp_q[4u * a + 2u]);
+            for (t = 0; t < smp_q[4u * a + 3u]; ++t) ss_get2u(&s, NULL);
+            h = ss_get1u(&s);
+            g = (float)(h >> 8) * (1.0f / 16777216.0f);
+            memcpy(w, f, 8);
+            memcpy(w + 2, &g, 4);
+            w[3] = u[0] ^ u[1] ^ (h * 0x9e3779b9u);
+            if (memcmp(w, out + 4u * a, 16) != 0) ++bad;
+        }
+        ss_sampler_release(&s);
+        CHECK(bad == 0, "%s: ss_sample2u/2f/1u/1f_%s = the CPU sampler's: %u of %u differ", smp_cur, fn,
+              bad, n);
+    }
+}
+
+/* The GLSL warps give the CPU's float warps within 2e-6 (the manual's tolerance), on a grid
+   of 64 x 64 points jittered in their cells and the corners, edges and centre exactly. */
+static const char warp_cs[] =
+    "layout(local_size_x = 64) in;\n"
+    "layout(std430, binding = 0) readonly buffer q_ { uvec4 q[]; };\n"
+    "layout(std430, binding = 1) writeonly buffer o_ { vec4 o[]; };\n"
+    "uniform uint u_count;\n"
+    "void main()\n"
+    "{\n"
+    "    uint j = gl_GlobalInvocationID.x;\n"
+    "    if (j >= u_count) return;\n"
+    "    vec2 u = uintBitsToFloat(q[j].xy);\n"
+    "    vec2 d = ss_disk_concentric(u), t = ss_triangle_uniform(u);\n"
+    "    vec3 c = ss_hemisphere_cosine(u), h = ss_hemisphere_uniform(u), s = ss_sphere_uniform(u);\n"
+    "    o[4u * j] = vec4(d, t);\n"
+    "    o[4u * j + 1u] = vec4(c, 0.0);\n"
+    "    o[4u * j + 2u] = vec4(h, 0.0);\n"
+    "    o[4u * j + 3u] = vec4(s, 0.0);\n"
+    "}\n";
+static void smp_warps(ssgl_context *gl)
+{
+    static const float edge[] = {0.0f, 0.25f, 0.5f, 0.75f, 1.0f - 1.0f / 16777216.0f};
+    uint32_t n = 4096u, a, bad = 0;
+    unsigned int prog = 0;
+    float worst = 0.0f, *out = (float *)gpu_buf;
+    int r = ssgl_sampler_program(gl, warp_cs, &prog);
+    CHECK(r == SS_OK, "%s: the warp program: %d %s", smp_cur, r, ssgl_info_log(gl));
+    if (r != SS_OK) return;
+    for (a = 0; a < n; ++a) {
+        float u[2];
+        if (a < 25u) {
+            u[0] = edge[a % 5u];
+            u[1] = edge[a / 5u];
+        } else {
+            u[0] = ((float)(a % 64u) + ss_to_float(ss_rand(11u, a))) / 64.0f;
+            u[1] = ((float)(a / 64u) + ss_to_float(ss_rand(12u, a))) / 64.0f;
+            if (u[0] >= 1.0f) u[0] = edge[4];
+            if (u[1] >= 1.0f) u[1] = edge[4];
+        }
+        memcpy(smp_q + 4u * a, u, 8);
+        smp_q[4u * a + 2u] = smp_q[4u * a + 3u] = 0u;
+    }
+    gl->gl.UseProgram(prog);
+    r = cs_run(gl, prog, n, 16u, gpu_buf);
+    gl->gl.UseProgram(0);
+    gl->gl.DeleteProgram(prog);
+    CHECK(r == SS_OK, "%s: the warp dispatch", smp_cur);
+    if (r != SS_OK) return;
+    for (a = 0; a < n; ++a) {
+        float u[2], w[16] = {0}, e;
+        int i;
+        memcpy(u, smp_q + 4u * a, 8);
+        ss_disk_concentric(u, w);
+        ss_triangle_uniform(u, w + 2);
+        ss_hemisphere_cosine(u, w + 4);
+        ss_hemisphere_uniform(u, w + 8);
+        ss_sphere_uniform(u, w + 12);
+        for (i = 0; i < 16; ++i) {
+            e = (float)fabs(w[i] - out[16u * a + (uint32_t)i]);
+            if (!(e <= 2e-6f)) ++bad;
+            if (e > worst) worst = e;
+        }
+    }
+    CHECK(bad == 0, "%s: the GLSL warps within 2e-6 of the CPU's at %u points (worst %.2g, %u over)",
+          smp_cur, n, (double)worst, bad);
+}
+
+/* ssgl_sampler_program hoists the user's #extension lines above the sampler and resets the
+   line numbers: an #extension after code compiles, an error names the user's own line, and
+   more than 16 #extension lines are refused. */
+static void smp_source_lines(ssgl_context *gl)
+{
+    static char many[32 * 48 + 64];
+    unsigned int prog = 0;
+    const ssgl_gl *fns = &gl->gl; /* the public name of the function table */
+    int r, k;
+    size_t o = 0;
+    r = ssgl_sampler_program(gl,
+                             "layout(local_size_x = 1) in;\n"
+                             "  #  extension GL_ARB_compute_shader : enable\n"
+                             "#extension GL_ARB_shader_storage_buffer_object : enable\n"
+                             "void main() { uvec2 u = ss_sample2u(SS_SOBOL, 4u, 1u, 0u, uvec2(0u), 0u, 0u); }\n",
+                             &prog);
+    CHECK(r == SS_OK && prog != 0, "%s: #extension lines after code compile (hoisted): %d %s", smp_cur, r,
+          ssgl_info_log(gl));
+    if (prog) fns->DeleteProgram(prog);
+    prog = 0;
+    r = ssgl_sampler_program(gl,
+                             "layout(local_size_x = 1) in;\n"
+                             "#extension GL_ARB_compute_shader : enable\n"
+                             "void main()\n"
+                             "{\n"
+                             "    not_a_function();\n"
+                             "}\n",
+                             &prog);
+    CHECK(r == SSGL_ERR_COMPILE && strstr(ssgl_info_log(gl), "0:5(") != NULL,
+          "%s: a compile error names the user's line 5: %d %.80s", smp_cur, r, ssgl_info_log(gl));
+    o += (size_t)snprintf(many + o, sizeof many - o, "layout(local_size_x = 1) in;\n");
+    for (k = 0; k < 17; ++k) o += (size_t)snprintf(many + o, sizeof many - o, "#extension GL_ARB_compute_shader : enable\n");
+    snprintf(many + o, sizeof many - o, "void main() {}\n");
+    prog = 7;
+    r = ssgl_sampler_program(gl, many, &prog);
+    CHECK(r == SS_ERR_ARG && prog == 0 && strstr(ssgl_info_log(gl), "#extension") != NULL,
+          "%s: 17 #extension lines: SS_ERR_ARG (%d, %s)", smp_cur, r, ssgl_info_log(gl));
+    many[o - 42u] = '\0'; /* 16 of them: taken */
+    strcat(many, "void main() {}\n");
+    r = ssgl_sampler_program(gl, many, &prog);
+    CHECK(r == SS_OK, "%s: 16 #extension lines compile: %d %s", smp_cur, r, ssgl_info_log(gl));
+    if (r == SS_OK) fns->DeleteProgram(prog);
+}
+
 static void test_sampler_glsl(ssgl_context *gl, const char *name, int es, int big)
 {
     static const uint32_t large[] = {97u, 1000u, 65536u, 100000u, 1000003u, 0x1000000u,
@@ -834,6 +1049,9 @@ static void test_sampler_glsl(ssgl_context *gl, const char *name, int es, int bi
         /* more than 32768 work groups of 64: a 2D dispatch (random: against the definition) */
         if (big) smp_big(gl);
         smp_floats(gl);
+        smp_entries(gl);
+        smp_warps(gl);
+        smp_source_lines(gl);
         smp_errors(gl);
     }
     printf("%s: GLSL sampler = CPU sampler: %u (pixel, index, slot) tuples in %u "

@@ -534,12 +534,17 @@ if tabs:
             w("The GLSL renderer sampler (`ssgl_sampler_glsl`), measured by `make bench` "
               "(`build/glbench`): " + title[len("GLSL sampler "):].strip() + ".")
             w("")
-            w("| kind | GPU ms | GPU M samples/s | CPU M samples/s | GPU / CPU | GPU bits = CPU bits |")
-            w("|---|---:|---:|---:|---:|---|")
+            w("The kind passed as a uniform (`ss_sample2u(u_kind, ...)`, one program for every "
+              "kind) and fixed at compile time (`ss_sample2u_<name>(...)`, a program per kind), "
+              "both against the CPU sampler's bits:")
+            w("")
+            w("| kind | GPU ms, kind a uniform | GPU M samples/s | GPU ms, kind a constant | "
+              "uniform / constant | CPU M samples/s | GPU bits = CPU bits (uniform, constant) |")
+            w("|---|---:|---:|---:|---:|---:|---|")
             for b in body:
                 c = b.split()
-                if len(c) >= 6:
-                    w("| " + " | ".join(c[:5] + [" ".join(c[5:])]) + " |")
+                if len(c) >= 7 and not b.startswith("GLSL sampler"):
+                    w("| " + " | ".join(c[:6] + [" ".join(c[6:])]) + " |")
         else:
             w("The thesis's Table 2 in the same form, measured by `make bench` (`build/glbench`): "
               + title.strip() + "; GPU work timed between `glFinish` calls, then with the "

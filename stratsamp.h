@@ -3187,6 +3187,53 @@ SS__AVX2 static int ss__smp_consts_owen2_avx2(const ss_sampler *s, uint32_t ps, 
 }
 #endif
 
+/* Rows 0 .. 2 of a SET kind's slots at a power-of-two spp (the rotation p % spp a mask): the
+   pattern seeds and the permutation's key and rotation; returns the seeds' first hash
+   (ss__v_key_h's). Jittered's and Hammersley's consts_avx2. */
+SS__SMP_BODY SS__AVX2 __m256i ss__smp_v_consts_set(const ss_sampler *s, uint32_t ps, uint32_t g0, uint32_t *c)
+{
+    __m256i d0, h0 = ss__smp_v_consts_base(ps, g0, 0, c, &d0), c1 = ss__v_key_h(h0, 0x7ffffffeu);
+    _mm256_storeu_si256((__m256i *)(void *)(c + SS__SMP_G), _mm256_andnot_si256(d0, c1));
+    _mm256_storeu_si256((__m256i *)(void *)(c + 2u * SS__SMP_G),
+                        _mm256_andnot_si256(d0, _mm256_and_si256(c1, ss__v_u(s->spp_ - 1u))));
+    return h0;
+}
+
+/* 1 when spp is a power of two above 1: the AVX2 kernels' grids of 2^k cells */
+SS__INLINE int ss__smp_pow2(const ss_sampler *s)
+{
+    return s->spp_ >= 2u && (s->spp_ & (s->spp_ - 1u)) == 0u;
+}
+
+/* A SET kind's orders (jittered's, Hammersley's: ss__smp_ops' orders, ss__smp_ptab): the table of the group g0's orders on the
+   pixel, entry i of slot l the slot's Kensler permutation of i, as the kernel makes it */
+SS__AVX2 static void ss__smp_ptab_make(ss_sampler *s, uint32_t *c, uint32_t g0)
+{
+    uint16_t *t = (uint16_t *)(void *)s->ptab_ + (size_t)(g0 / SS__SMP_G) * s->spp_ * SS__SMP_G;
+    __m256i p = ss__v_ld(c + SS__SMP_G), add = ss__v_ld(c + 2u * SS__SMP_G);
+    uint32_t i;
+    for (i = 0; i < s->spp_; ++i) {
+        __m256i v = ss__v_permute(ss__v_u(i), s->pw_, p, add, s->spp_);
+        /* the 8 words as 16-bit entries (each < spp <= 2^16), in order */
+        v = _mm256_permute4x64_epi64(_mm256_packus_epi32(v, v), 0x08);
+        _mm_storeu_si128((__m128i *)(void *)(t + (size_t)i * SS__SMP_G), _mm256_castsi256_si128(v));
+    }
+    c[9u * SS__SMP_G] = 1u;
+}
+
+/* A SET kind's padded indices of the group at a power-of-two spp: each slot's Kensler
+   permutation of the index, or its entry in the group's table of orders once made */
+SS__SMP_BODY SS__AVX2 __m256i ss__smp_v_set_index(const ss_sampler *s, const uint32_t *c, uint32_t g0)
+{
+    __m256i j;
+    if (ss__smp_ptab_made(c))
+        j = _mm256_cvtepu16_epi32(_mm_loadu_si128((const __m128i *)(const void *)ss__smp_ptab(s, g0, s->pidx_)));
+    else
+        j = ss__v_permute(ss__v_u(s->pidx_), s->pw_, ss__v_ld(c + SS__SMP_G),
+                          ss__v_ld(c + 2u * SS__SMP_G), s->spp_);
+    return ss__smp_v_slot0(s, j, g0);
+}
+
 /* ss__smp_consts through the kind's AVX2 form, 0 where it has none for this sampler */
 SS__AVX2 static int ss__smp_consts_avx2(const ss_sampler *s, uint32_t ps, uint32_t g0, uint32_t *c)
 {
@@ -4406,55 +4453,31 @@ static void ss__smp_lanes_jittered(const ss_sampler *s, const uint32_t *c, const
 }
 
 #if SS__X86_AVX2
-/* (a power-of-two spp, where the rotation p % spp is a mask) */
+
 SS__AVX2 static int ss__smp_consts_jittered_avx2(const ss_sampler *s, uint32_t ps, uint32_t g0, uint32_t *c)
 {
-    __m256i d0, h0, c1;
-    if (s->spp_ < 2u || (s->spp_ & (s->spp_ - 1u)) != 0u) return 0;
-    h0 = ss__smp_v_consts_base(ps, g0, 0, c, &d0);
-    /* the SET order: the permutation's key and rotation */
-    c1 = ss__v_key_h(h0, 0x7ffffffeu);
-    _mm256_storeu_si256((__m256i *)(void *)(c + SS__SMP_G), _mm256_andnot_si256(d0, c1));
-    _mm256_storeu_si256((__m256i *)(void *)(c + 2u * SS__SMP_G),
-                        _mm256_andnot_si256(d0, _mm256_and_si256(c1, ss__v_u(s->spp_ - 1u))));
+    __m256i h0;
+    if (!ss__smp_pow2(s)) return 0;
+    h0 = ss__smp_v_consts_set(s, ps, g0, c);
     ss__smp_v_consts_rest(c, SS__SMP_NC_LESS, ss__v_key_h(h0, SS__DIM_JIT + 0u),
                           ss__v_key_h(h0, SS__DIM_JIT + 1u), _mm256_setzero_si256());
     return 1;
 }
 
-/* Jittered's orders (ss__smp_ops, ss__smp_ptab): the table of the group g0's orders on the
-   pixel, entry i of slot l the slot's Kensler permutation of i, as the kernel makes it */
-SS__AVX2 static void ss__smp_ptab_make(ss_sampler *s, uint32_t *c, uint32_t g0)
-{
-    uint16_t *t = (uint16_t *)(void *)s->ptab_ + (size_t)(g0 / SS__SMP_G) * s->spp_ * SS__SMP_G;
-    __m256i p = ss__v_ld(c + SS__SMP_G), add = ss__v_ld(c + 2u * SS__SMP_G);
-    uint32_t i;
-    for (i = 0; i < s->spp_; ++i) {
-        __m256i v = ss__v_permute(ss__v_u(i), s->pw_, p, add, s->spp_);
-        /* the 8 words as 16-bit entries (each < spp <= 2^16), in order */
-        v = _mm256_permute4x64_epi64(_mm256_packus_epi32(v, v), 0x08);
-        _mm_storeu_si128((__m128i *)(void *)(t + (size_t)i * SS__SMP_G), _mm256_castsi256_si128(v));
-    }
-    c[9u * SS__SMP_G] = 1u;
-}
 
 /* A power-of-two spp (grid 2^kx x 2^ky: cells are the top bits): the slot's Kensler
    permutation lane by lane, or its entry in the group's table of orders once made */
+
 SS__SMP_BODY SS__AVX2 int ss__smp_kernel_jittered_avx2(const ss_sampler *s, const uint32_t *c, uint32_t g0,
                                               uint32_t *o, float *of)
 {
     uint32_t nx = s->kc_[SS__KC_M], kx = s->kc_[SS__KC_LX], ky = s->kc_[SS__KC_LY];
     __m256i j, cx, cy, rx, ry;
-    if (s->spp_ < 2u || (s->spp_ & (s->spp_ - 1u)) != 0u) {
+    if (!ss__smp_pow2(s)) {
         ss__smp_at_group_plain(s, c, g0, o);
         return 0;
     }
-    if (ss__smp_ptab_made(c))
-        j = _mm256_cvtepu16_epi32(_mm_loadu_si128((const __m128i *)(const void *)ss__smp_ptab(s, g0, s->pidx_)));
-    else
-        j = ss__v_permute(ss__v_u(s->pidx_), s->pw_, ss__v_ld(c + SS__SMP_G),
-                          ss__v_ld(c + 2u * SS__SMP_G), s->spp_);
-    j = ss__smp_v_slot0(s, j, g0);
+    j = ss__smp_v_set_index(s, c, g0);
     cx = _mm256_and_si256(j, ss__v_u(nx - 1u));
     cy = ss__v_srl(j, kx);
     rx = ss__v_rand(ss__v_ld(c + 3u * SS__SMP_G), j);
@@ -4526,8 +4549,49 @@ static void ss__smp_lanes_nrooks(const ss_sampler *s, const uint32_t *c, const u
     }
 }
 
+#if SS__X86_AVX2
+/* (a power-of-two spp: the rotations are masks) */
+SS__AVX2 static int ss__smp_consts_nrooks_avx2(const ss_sampler *s, uint32_t ps, uint32_t g0, uint32_t *c)
+{
+    __m256i d0, h0, c3, c4, m = ss__v_u(s->spp_ - 1u);
+    uint32_t k;
+    if (!ss__smp_pow2(s)) return 0;
+    h0 = ss__smp_v_consts_base(ps, g0, 0, c, &d0);
+    c3 = ss__v_key_h(h0, SS__DIM_NROOKS + 2u);
+    c4 = ss__v_key_h(h0, SS__DIM_NROOKS + 3u);
+    ss__smp_v_consts_rest(c, SS__SMP_NC_LESS, c3, c4, _mm256_and_si256(c3, m));
+    _mm256_storeu_si256((__m256i *)(void *)(c + 6u * SS__SMP_G), _mm256_and_si256(c4, m));
+    _mm256_storeu_si256((__m256i *)(void *)(c + 7u * SS__SMP_G), ss__v_key_h(h0, SS__DIM_NROOKS + 0u));
+    _mm256_storeu_si256((__m256i *)(void *)(c + 8u * SS__SMP_G), ss__v_key_h(h0, SS__DIM_NROOKS + 1u));
+    for (k = 9; k < SS__SMP_NC_LESS; ++k) _mm256_storeu_si256((__m256i *)(void *)(c + k * SS__SMP_G), _mm256_setzero_si256());
+    return 1;
+}
+
+/* A power-of-two spp = 2^k: the two permutations of the index (their cycle walk needs no
+   step there), each the top k bits of its coordinate, the jitter draws the rest */
+SS__SMP_BODY SS__AVX2 int ss__smp_kernel_nrooks_avx2(const ss_sampler *s, const uint32_t *c, uint32_t g0,
+                                            uint32_t *o, float *of)
+{
+    uint32_t k = s->m_;
+    __m256i j, px, py;
+    if (!ss__smp_pow2(s)) {
+        ss__smp_at_group_plain(s, c, g0, o);
+        return 0;
+    }
+    j = ss__smp_v_slot0(s, ss__v_u(s->pidx_), g0);
+    px = ss__v_permute(j, s->pw_, ss__v_ld(c + 3u * SS__SMP_G), ss__v_ld(c + 5u * SS__SMP_G), s->spp_);
+    py = ss__v_permute(j, s->pw_, ss__v_ld(c + 4u * SS__SMP_G), ss__v_ld(c + 6u * SS__SMP_G), s->spp_);
+    ss__v_store_xyf(o, of,
+                    _mm256_add_epi32(ss__v_sll(px, 32u - k), ss__v_srl(ss__v_rand(ss__v_ld(c + 7u * SS__SMP_G), j), k)),
+                    _mm256_add_epi32(ss__v_sll(py, 32u - k), ss__v_srl(ss__v_rand(ss__v_ld(c + 8u * SS__SMP_G), j), k)));
+    return 1;
+}
+SS__SMP_AVX2_FILLS(nrooks, SS__SMP_NC_LESS, s, g0, cs, (void)0)
+#endif
+
 SS__SMP_OPS(nrooks, SS__SMP_NC_LESS, ss__smp_setup_nrooks, ss__smp_consts_nrooks,
-            ss__smp_lanes_nrooks, 0, 0, 0, 0, 0, 0, 0, 0)
+            ss__smp_lanes_nrooks, 0, 0, 0, 0, ss__smp_consts_nrooks_avx2, ss__smp_group_nrooks_avx2,
+            0, ss__smp_ff_nrooks)
 
 SS__SMP_BATCH_OPS(mj, 0, 0)
 
@@ -5171,8 +5235,122 @@ static void ss__smp_lanes_halton(const ss_sampler *s, const uint32_t *c, const u
                          c[6u * SS__SMP_G + l], j[l], o + 2u * l);
 }
 
+#if SS__X86_AVX2
+/* ss__smp_consts_halton, 8 slots at once */
+SS__AVX2 static int ss__smp_consts_halton_avx2(const ss_sampler *s, uint32_t ps, uint32_t g0, uint32_t *c)
+{
+    __m256i d0, h0 = ss__smp_v_consts_base(ps, g0, 1, c, &d0);
+    (void)s;
+    ss__smp_v_consts_rest(c, SS__SMP_NC_LESS, ss__v_key_h(h0, 4u), ss__v_key_h(h0, 5u),
+                          ss__v_hash(_mm256_xor_si256(ss__v_key_h(h0, 3u), ss__v_u(0x79c68e4au))));
+    _mm256_storeu_si256((__m256i *)(void *)(c + 6u * SS__SMP_G), ss__v_key_h(h0, 6u));
+    return 1;
+}
+
+/* The high words of the lanes' 64-bit products a b */
+SS__INLINE SS__AVX2 __m256i ss__v_mulhi(__m256i a, __m256i b)
+{
+    __m256i ev = _mm256_srli_epi64(_mm256_mul_epu32(a, b), 32);
+    __m256i od = _mm256_mul_epu32(_mm256_srli_epi64(a, 32), _mm256_srli_epi64(b, 32));
+    return _mm256_blend_epi32(ev, od, 0xaa);
+}
+
+/* floor(x / 3^15) and x mod 3^15 of 4 integers x below 2^49 held in doubles, exactly: the
+   product by the reciprocal is within 2^-27 of the quotient (the quotients are below 2^25),
+   so its floor is off by at most one, which the remainder (exact: every term an integer
+   below 2^53) shows and one step mends */
+SS__SMP_BODY SS__AVX2 __m256d ss__v_divmod_3p15(__m256d x, __m256d *rem)
+{
+    const __m256d den = _mm256_set1_pd(14348907.0), zero = _mm256_setzero_pd();
+    __m256d q = _mm256_floor_pd(_mm256_mul_pd(x, _mm256_set1_pd(1.0 / 14348907.0)));
+    __m256d r = _mm256_sub_pd(x, _mm256_mul_pd(q, den)), lt = _mm256_cmp_pd(r, zero, _CMP_LT_OQ);
+    __m256d ge = _mm256_cmp_pd(r, den, _CMP_GE_OQ), one = _mm256_set1_pd(1.0);
+    q = _mm256_add_pd(q, _mm256_sub_pd(_mm256_and_pd(ge, one), _mm256_and_pd(lt, one)));
+    *rem = _mm256_add_pd(r, _mm256_sub_pd(_mm256_and_pd(lt, den), _mm256_and_pd(ge, den)));
+    return q;
+}
+
+/* ss__halton_place of 8 cells, in doubles (exact integers all through): with dc 2^24 =
+   3^15 q0 + r0, lo = q0 + (r0 > 0); u = (dc + 1) 2^24 = 3^15 q1 + r1, where 3^15 < 2^24 <
+   2 3^15 gives q1 = q0 + 1 + (a >= 3^15) for a = r0 + 2^24 - 3^15; and hi = ceil(256 u /
+   3^15) = 256 q1 + ceil(256 r1 / 3^15). */
+SS__SMP_BODY SS__AVX2 __m256i ss__v_halton_place(__m256i dc, __m256i r)
+{
+    const __m256d one = _mm256_set1_pd(1.0), zero = _mm256_setzero_pd(), den = _mm256_set1_pd(14348907.0);
+    __m128i lo[2], wd[2];
+    int h;
+    for (h = 0; h < 2; ++h) {
+        __m256d d = _mm256_cvtepi32_pd(h ? _mm256_extracti128_si256(dc, 1) : _mm256_castsi256_si128(dc));
+        __m256d r0, r2, q0 = ss__v_divmod_3p15(_mm256_mul_pd(d, _mm256_set1_pd(16777216.0)), &r0);
+        __m256d a = _mm256_add_pd(r0, _mm256_set1_pd(16777216.0 - 14348907.0));
+        __m256d ge = _mm256_cmp_pd(a, den, _CMP_GE_OQ);
+        __m256d q1 = _mm256_add_pd(q0, _mm256_add_pd(one, _mm256_and_pd(ge, one)));
+        __m256d r1 = _mm256_sub_pd(a, _mm256_and_pd(ge, den));
+        __m256d cq = ss__v_divmod_3p15(_mm256_mul_pd(r1, _mm256_set1_pd(256.0)), &r2);
+        __m256d l = _mm256_add_pd(q0, _mm256_and_pd(_mm256_cmp_pd(r0, zero, _CMP_GT_OQ), one));
+        cq = _mm256_add_pd(cq, _mm256_and_pd(_mm256_cmp_pd(r2, zero, _CMP_GT_OQ), one));
+        lo[h] = _mm256_cvtpd_epi32(l);
+        wd[h] = _mm256_cvtpd_epi32(_mm256_add_pd(_mm256_mul_pd(_mm256_sub_pd(q1, l), _mm256_set1_pd(256.0)), cq));
+    }
+    return _mm256_add_epi32(ss__v_sll(_mm256_inserti128_si256(_mm256_castsi128_si256(lo[0]), lo[1], 1), 8u),
+                            ss__v_mulhi(r, _mm256_inserti128_si256(_mm256_castsi128_si256(wd[0]), wd[1], 1)));
+}
+
+/* ss__halton_point of the group's 8 indices: the 15 base-3 digits lane by lane (t / 3 as a
+   multiply), each digit's permutation from the 6 of {0,1,2} packed 2 bits an entry */
+SS__SMP_BODY SS__AVX2 int ss__smp_kernel_halton_avx2(const ss_sampler *s, const uint32_t *c, uint32_t g0,
+                                            uint32_t *o, float *of)
+{
+    __m256i j, t, p, dc, sels, perms, kn = ss__v_ld(c + 3u * SS__SMP_G), hx = ss__v_ld(c + 5u * SS__SMP_G);
+    __m256i third = ss__v_u(0xaaaaaaabu), six = ss__v_u(6u), three = ss__v_u(3u);
+    uint32_t k, w = 1, pk[8] = {0};
+    if (!ss__smp_v_seq(s, c, &j)) {
+        ss__smp_at_group_plain(s, c, g0, o);
+        return 0;
+    }
+    j = ss__smp_v_slot0(s, j, g0);
+    for (k = 0; k < 6u; ++k)
+        pk[k] = (uint32_t)ss__perm3[3u * k] | ((uint32_t)ss__perm3[3u * k + 1u] << 2) |
+                ((uint32_t)ss__perm3[3u * k + 2u] << 4);
+    perms = ss__v_ld(pk);
+    t = j;
+    p = dc = sels = _mm256_setzero_si256();
+    for (k = 0; k < 15u; ++k) {
+        __m256i q = t, d = t, sel; /* the digits above every lane's index: 0 (t = 0: no division) */
+        if (!_mm256_testz_si256(t, t)) {
+            q = ss__v_srl(ss__v_mulhi(t, third), 1u);
+            d = _mm256_sub_epi32(t, _mm256_add_epi32(q, _mm256_add_epi32(q, q)));
+        }
+        if (k < 7u) {
+            sel = ss__v_mulhi(ss__v_rand(kn, _mm256_add_epi32(ss__v_sll(p, 3u), ss__v_u(k))), six);
+        } else {
+            if (k == 7u) { /* ss__halton_low_sels of p = i mod 3^7: base-6 digits of a hash */
+                __m256i wv = ss__v_rand(ss__v_ld(c + 4u * SS__SMP_G), p);
+                uint32_t b;
+                for (b = 0; b < 8u; ++b) {
+                    sels = _mm256_or_si256(sels, ss__v_sll(ss__v_mulhi(wv, six), 3u * b));
+                    wv = _mm256_add_epi32(ss__v_sll(wv, 2u), _mm256_add_epi32(wv, wv)); /* 6 wv */
+                }
+            }
+            sel = _mm256_and_si256(ss__v_srl(sels, 3u * (k - 7u)), ss__v_u(7u));
+        }
+        dc = _mm256_add_epi32(_mm256_add_epi32(dc, _mm256_add_epi32(dc, dc)),
+                              _mm256_and_si256(_mm256_srlv_epi32(_mm256_permutevar8x32_epi32(perms, sel),
+                                                                 _mm256_add_epi32(d, d)),
+                                               three));
+        if (k < 7u) p = _mm256_add_epi32(p, _mm256_mullo_epi32(d, ss__v_u(w)));
+        w *= 3u;
+        t = q;
+    }
+    ss__v_store_xyf(o, of, ss__v_rev(ss__v_owen_rev(j, hx, ss__v_owen_mul(hx))),
+                    ss__v_halton_place(dc, ss__v_rand(ss__v_ld(c + 6u * SS__SMP_G), j)));
+    return 1;
+}
+SS__SMP_AVX2_FILLS(halton, SS__SMP_NC_LESS, s, g0, cs, (void)0)
+#endif
+
 SS__SMP_OPS(halton, SS__SMP_NC_LESS, 0, ss__smp_consts_halton, ss__smp_lanes_halton, 0, 0, 0,
-            0, 0, 0, 0, 0)
+            0, ss__smp_consts_halton_avx2, ss__smp_group_halton_avx2, 0, ss__smp_ff_halton)
 
 /* Hammersley (ss_hammersley_at): row 3 the jitter key, 4 the Owen seed of y; SS__KC_FX the
    1/spp cell stepper. */
@@ -5201,8 +5379,44 @@ static void ss__smp_lanes_hammersley(const ss_sampler *s, const uint32_t *c, con
     }
 }
 
+#if SS__X86_AVX2
+/* (a power-of-two spp: the SET order as jittered's) */
+SS__AVX2 static int ss__smp_consts_hammersley_avx2(const ss_sampler *s, uint32_t ps, uint32_t g0, uint32_t *c)
+{
+    __m256i h0;
+    if (!ss__smp_pow2(s)) return 0;
+    h0 = ss__smp_v_consts_set(s, ps, g0, c);
+    ss__smp_v_consts_rest(c, SS__SMP_NC_LESS, ss__v_key_h(h0, 7u),
+                          ss__v_hash(_mm256_xor_si256(ss__v_key_h(h0, 8u), ss__v_u(0x79c68e4au))),
+                          _mm256_setzero_si256());
+    return 1;
+}
+
+/* A power-of-two spp = 2^k: x the column j (its top k bits) and the jitter draw, y the
+   Owen-scrambled bit reversal of j */
+SS__SMP_BODY SS__AVX2 int ss__smp_kernel_hammersley_avx2(const ss_sampler *s, const uint32_t *c, uint32_t g0,
+                                                uint32_t *o, float *of)
+{
+    uint32_t k = s->m_;
+    __m256i j, hy = ss__v_ld(c + 4u * SS__SMP_G);
+    if (!ss__smp_pow2(s)) {
+        ss__smp_at_group_plain(s, c, g0, o);
+        return 0;
+    }
+    j = ss__smp_v_set_index(s, c, g0);
+    ss__v_store_xyf(o, of,
+                    _mm256_add_epi32(ss__v_sll(j, 32u - k), ss__v_srl(ss__v_rand(ss__v_ld(c + 3u * SS__SMP_G), j), k)),
+                    ss__v_rev(ss__v_owen_rev(j, hy, ss__v_owen_mul(hy))));
+    return 1;
+}
+/* (its orders made ahead, when they are due, as jittered's) */
+SS__SMP_AVX2_FILLS(hammersley, SS__SMP_NC_LESS, s, g0, cs,
+                 if (s->ptab_ && ss__smp_due(s, ss__smp_ptab_made(cs), g0)) ss__smp_ptab_make(s, cs, g0))
+#endif
+
 SS__SMP_OPS(hammersley, SS__SMP_NC_LESS, ss__smp_setup_hammersley, ss__smp_consts_hammersley,
-            ss__smp_lanes_hammersley, 0, 0, 0, 0, 0, 0, 0, 0)
+            ss__smp_lanes_hammersley, 0, 0, 0, 1, ss__smp_consts_hammersley_avx2,
+            ss__smp_group_hammersley_avx2, 0, ss__smp_ff_hammersley)
 
 /* Sobol: rows 3, 4 the Owen seeds of x and y (ss_sobol_at's steps) */
 

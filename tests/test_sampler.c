@@ -255,7 +255,7 @@ static void test_simd_paths(void)
                         for (l = 0; l < 16; ++l) bad += a2[l] != a[l] || b2[l] != a[l];
                         flipped += ss__smp_pj_made(c);
                     }
-                    if (k == SS_JITTERED && s.ptab_ && (i & 1u)) { /* with the table of orders */
+                    if (ss__smp_ops_of(k)->orders && s.ptab_ && (i & 1u)) { /* with the table of orders */
                         uint32_t b2[16];
                         ss__smp_ptab_make(&s, c, g);
                         ss__smp_at_group_avx2(&s, c, g, b2, f);
@@ -270,8 +270,9 @@ static void test_simd_paths(void)
               ss_kind_name((ss_kind)k), bad);
         if (k == SS_PJ)
             CHECK(flipped > 0, "pj: the flips made ahead were tested (%u groups)", flipped);
-        if (k == SS_JITTERED)
-            CHECK(ordered > 0, "jittered: the AVX2 kernel with its table of orders was tested (%u groups)", ordered);
+        if (ss__smp_ops_of(k)->orders)
+            CHECK(ordered > 0, "%s: the AVX2 kernel with its table of orders was tested (%u groups)",
+                  ss_kind_name((ss_kind)k), ordered);
         if (k == SS_SOBOL || k == SS_PJ || k == SS_PMJ02 || k == SS_HALTON)
             CHECK(tabled > 0, "%s: the AVX2 kernel's index stage from the inline start's table was tested (%u samples)",
                   ss_kind_name((ss_kind)k), tabled);

@@ -115,6 +115,14 @@ all: $(if $(filter 1,$(HAVE_OSMESA) $(HAVE_EGL)),gpu_integrate)
 $(BUILD)/gpu_integrate: examples/gpu_integrate.c $(HDR) $(GLHDR) | $(BUILD)
 	$(CC) $(STD) $(WARN) $(CPPFLAGS_ALL) $(GI_DEFS) $(CFLAGS) -o $@ examples/gpu_integrate.c $(LDFLAGS) $(GI_LIBS) $(LDLIBS)
 
+# a path tracer in one compute shader on the GLSL sampler against a PCG baseline, where OSMesa
+# links (make demo runs it; tests/test_gpu_pathtrace.sh); its PNG where stb_image_write is there
+.PHONY: gpu_pathtrace
+gpu_pathtrace: $(BUILD)/gpu_pathtrace
+all: $(if $(filter 1,$(HAVE_OSMESA)),gpu_pathtrace)
+$(BUILD)/gpu_pathtrace: examples/gpu_pathtrace.c $(HDR) $(GLHDR) | $(BUILD)
+	$(CC) $(STD) $(WARN) $(CPPFLAGS_ALL) $(GI_DEFS) $(if $(filter 1,$(PNG)),-DGPU_PATHTRACE_PNG) $(CFLAGS) -o $@ examples/gpu_pathtrace.c $(LDFLAGS) $(GI_LIBS) $(LDLIBS)
+
 # Per-test extra definitions and libraries: DEFS_test_NAME, LIBS_test_NAME
 DEFS_test_gl := $(if $(filter 1,$(HAVE_OSMESA)),,-DTEST_GL_NO_OSMESA) $(if $(filter 1,$(HAVE_EGL)),,-DTEST_GL_NO_EGL)
 LIBS_test_gl := $(if $(filter 1,$(HAVE_OSMESA)),-lOSMesa) $(if $(filter 1,$(HAVE_EGL)),-lEGL)
@@ -167,9 +175,13 @@ peers:
 results:
 	BUILD=$(BUILD) bash examples/results/update.sh $(if $(QUICK),--quick)
 
-demo: $(BUILD)/pathtrace$(EXE)
+# (then, where OSMesa links, the GPU path tracer: build/render/gpu/gpu_pathtrace.csv and .png;
+# its arguments in a variable, since a comma would end $(if)'s)
+GPT_DEMO := --size 128 --spp 16,64 --ref-spp 4096 --out $(BUILD)/render/gpu
+demo: $(BUILD)/pathtrace$(EXE) $(if $(filter 1,$(HAVE_OSMESA)),$(BUILD)/gpu_pathtrace)
 	$(BUILD)/pathtrace$(EXE) --compare --size 128 --spp 16 --render-dir $(BUILD)/render
 	$(BUILD)/pathtrace$(EXE) --bn-metric --size 128 --render-dir $(BUILD)/render --quiet
+	$(if $(filter 1,$(HAVE_OSMESA)),$(BUILD)/gpu_pathtrace $(GPT_DEMO))
 	@echo "pictures: $(BUILD)/render/"
 
 stress: all

@@ -8,7 +8,7 @@ BENCH_DIR: make bench's CSVs (results, slopes, speed, renderer, bluenoise, pytho
 when the npm peer was installed). RAW_DIR: update.sh's captures (bench.txt: make bench's stdout, the
 GPU tables included; demo.txt and adaptive.txt: pathtrace's lines; buildcost.txt; size.md;
 machine.txt; kinds.txt, `ssgen --list`: the kinds, in SS_KIND_LIST's order; gltest.txt, the
-GPU tests' counts). Every figure on the page comes from those files; a section whose input is
+GPU tests' counts; gpu_pathtrace.csv, examples/gpu_pathtrace.c's table from make demo). Every figure on the page comes from those files; a section whose input is
 missing is left out with a line saying so."""
 import csv
 import os
@@ -565,6 +565,55 @@ if tabs:
         w("")
 else:
     w("(no GPU table in this run: `make bench` runs `build/glbench` where OSMesa is installed)")
+    w("")
+
+# ------------------------------------------------------------------ GPU path tracer
+gpt = None
+if os.path.exists(os.path.join(raw, "gpu_pathtrace.csv")):
+    with open(os.path.join(raw, "gpu_pathtrace.csv"), newline="") as f:
+        gpt = list(csv.DictReader(f))
+w("## GPU path tracer")
+w("")
+if gpt:
+    g0 = gpt[0]
+    spps = []
+    for r in gpt:
+        if r["spp"] not in spps:
+            spps.append(r["spp"])
+    w("`make demo` (`build/gpu_pathtrace --spp {}`, examples/gpu_pathtrace.c): a path tracer in "
+      "one compute shader (a diffuse room with three spheres and a disk light, next-event "
+      "estimation, 4 path vertices, {} x {} pixels) on {}. Its random numbers come from the "
+      "GLSL sampler's per-kind entry points (`ss_sample2f_<name>`, `ss_sample1f_<name>`: a "
+      "fixed slot per decision and vertex, the kind fixed at compile time) or, for the "
+      "baseline, from a PCG generator in the same shader, drawn in the same order. PSNR "
+      "(tone-mapped, as in the renders above) against a {}-spp PCG reference rendered on the "
+      "GPU; frame time: the best of 3, over PCG's at the same spp in the same run.".format(
+          ",".join(spps), g0["size"], g0["size"], g0["renderer"], g0["ref_spp"]))
+    w("")
+    w("| sampler | spp | PSNR (dB) | PSNR over PCG's (dB) | frame ms | frame time / PCG's |")
+    w("|---|---:|---:|---:|---:|---:|")
+    base = {r["spp"]: float(r["psnr_db"]) for r in gpt if r["kind"] == "pcg"}
+    for r in gpt:
+        d = float(r["psnr_db"]) - base[r["spp"]] if r["spp"] in base else None
+        w("| {} | {} | {:.2f} | {} | {} | {:.2f} |".format(
+            r["kind"], r["spp"], float(r["psnr_db"]),
+            "–" if r["kind"] == "pcg" or d is None else "{:+.2f}".format(d),
+            g(r["frame_ms"]), float(r["time_ratio_pcg"])))
+    w("")
+    if "llvmpipe" in g0["renderer"]:
+        w("llvmpipe runs the shader on the machine's CPU cores: the time ratios weigh the "
+          "sampler's integer work on a CPU's SIMD lanes against the path's float work there, "
+          "not on a GPU.")
+        w("")
+    if os.path.exists(os.path.join(os.path.dirname(os.path.abspath(out_path)), "gpu_pathtrace.png")):
+        w("![the reference, then PCG and each kind at {} spp](gpu_pathtrace.png)".format(spps[0]))
+        w("")
+        w("Left to right: the reference, PCG, then " + ", ".join(
+            r["kind"] for r in gpt if r["spp"] == spps[0] and r["kind"] != "pcg") +
+          " at {} spp.".format(spps[0]))
+        w("")
+else:
+    w("(not run: `make demo` runs `build/gpu_pathtrace` where OSMesa is installed)")
     w("")
 
 # ------------------------------------------------------------------ portability

@@ -5,7 +5,8 @@
 #   usage: bash examples/results/update.sh [--quick]      (make results, make results QUICK=1)
 #
 # Runs `make bench` (its CSVs, plots, the GPU tables and the Python module against scipy:
-# build/bench/python.csv, examples/bench_python.py), `make demo` and the adaptive render
+# build/bench/python.csv, examples/bench_python.py), `make demo` (with the GPU path tracer's
+# build/render/gpu/gpu_pathtrace.csv where OSMesa links) and the adaptive render
 # (pathtrace --compare-adaptive), draws the README's Prototyping pictures with ssgen, times
 # the implementation's compile, runs tests/size.sh,
 # runs the GPU tests for their counts, then writes examples/results/README.md from what they
@@ -73,6 +74,12 @@ done
 for f in compare.png compare_crops.png errors.png bn_errors.png; do
   [ -f "$B/render/$f" ] && cp "$B/render/$f" "$out/$f"
 done
+# examples/gpu_pathtrace.c's table and picture, where this run's make demo wrote them (OSMesa)
+rm -f "$out/gpu_pathtrace.png"
+if grep -q "^wrote $B/render/gpu/gpu_pathtrace.csv" "$raw/demo.txt"; then
+  cp "$B/render/gpu/gpu_pathtrace.csv" "$raw/gpu_pathtrace.csv"
+  if [ -f "$B/render/gpu/gpu_pathtrace.png" ]; then cp "$B/render/gpu/gpu_pathtrace.png" "$out/"; fi
+fi
 "$B/ssgen" --list >"$raw/kinds.txt"
 if [ -x "$B/tests/test_gl" ]; then "$B/tests/test_gl" >"$raw/gltest.txt" 2>&1 || true; fi
 "$PY" "$out/render.py" "$B/bench" "$raw" "$out/README.md"

@@ -4000,7 +4000,7 @@ SS__INLINE void ss__fcell_block(const ss__fcell *f, const uint32_t *c, const uin
    fixed-count loop, then the walks of the few that need one. Indices at or past l (a partial
    block) are replaced by 0 (an index outside [0, l) could walk a cycle that never enters
    [0, l)); their values are not used. */
-SS__INLINE void ss__permute_block(const ss__perm *q, uint32_t i0, uint32_t *v)
+SS__STEP void ss__permute_block(const ss__perm *q, uint32_t i0, uint32_t *v)
 {
     /* the fields in locals: v may alias *q as far as the compiler knows */
     uint32_t j, walk = 0, l = q->l, w = q->w, p = q->p, add = q->add;
@@ -4250,13 +4250,12 @@ SS__INLINE void ss__nrooks_point(const ss__nrooks *g, uint32_t i, uint32_t out[2
 }
 
 /* Batch in blocks: both permutations through ss__permute_block, the draws and the cells in
-   fixed-count loops (the same bits as ss__nrooks_point). */
-static int ss__gen_nrooks(uint32_t seed, uint32_t n, void *xy)
+   fixed-count loops (the same bits as ss__nrooks_point), compiled portable and for AVX2. */
+SS__STEP void ss__nrooks_run(const ss__nrooks *gp, uint32_t n, void *xy)
 {
-    ss__nrooks g;
+    ss__nrooks g = *gp;
     uint32_t i0, j, cx[SS__STRAT_BLOCK], cy[SS__STRAT_BLOCK], rx[SS__STRAT_BLOCK], ry[SS__STRAT_BLOCK], o[2u * SS__STRAT_BLOCK];
     unsigned char *buf = (unsigned char *)xy;
-    ss__nrooks_init(&g, seed, n);
     for (i0 = 0; i0 < n; i0 += SS__STRAT_BLOCK) {
         uint32_t cnt = n - i0 < SS__STRAT_BLOCK ? n - i0 : SS__STRAT_BLOCK;
         ss__permute_block(&g.px, i0, cx);
@@ -4269,6 +4268,15 @@ static int ss__gen_nrooks(uint32_t seed, uint32_t n, void *xy)
         ss__fcell_block(&g.f, cy, ry, cnt, o, 1);
         STRATSAMP_MEMCPY(buf + 8u * (size_t)i0, o, 8u * (size_t)cnt);
     }
+}
+
+SS__TWICE(ss__nrooks_fill, ss__nrooks_run, (const ss__nrooks *g, uint32_t n, void *xy), (g, n, xy))
+
+static int ss__gen_nrooks(uint32_t seed, uint32_t n, void *xy)
+{
+    ss__nrooks g;
+    ss__nrooks_init(&g, seed, n);
+    ss__nrooks_fill(&g, n, xy);
     return (int)n;
 }
 
@@ -4377,17 +4385,12 @@ SS__INLINE void ss__cmj_point(const ss__cmj *g, uint32_t i, uint32_t out[2])
 /* Batch, in blocks: P0 per point; P1 and P2 from tables of m and n2 entries (scratch of
    4 (m + n2) bytes, about 8 sqrt(n); without it they are computed per point, same bits);
    the draws in fixed-count loops that compilers vectorise. */
-static int ss__gen_cmj(uint32_t seed, uint32_t n, void *xy)
+/* The batch's blocks (compiled portable and for AVX2: SS__TWICE) */
+SS__STEP void ss__cmj_run(const ss__cmj *gp, const uint32_t *tab, uint32_t n, void *xy)
 {
-    ss__cmj g;
-    uint32_t i0, j, *tab, s[SS__STRAT_BLOCK], c[SS__STRAT_BLOCK], rx[SS__STRAT_BLOCK], ry[SS__STRAT_BLOCK], o[2u * SS__STRAT_BLOCK];
+    ss__cmj g = *gp;
+    uint32_t i0, j, s[SS__STRAT_BLOCK], c[SS__STRAT_BLOCK], rx[SS__STRAT_BLOCK], ry[SS__STRAT_BLOCK], o[2u * SS__STRAT_BLOCK];
     unsigned char *buf = (unsigned char *)xy;
-    ss__cmj_init(&g, seed, n);
-    tab = (uint32_t *)ss__alloc(sizeof(uint32_t) * ((uint64_t)g.m + g.n2));
-    if (tab) {
-        for (j = 0; j < g.m; ++j) tab[j] = ss__permute(&g.pc, j) * g.n2;
-        for (j = 0; j < g.n2; ++j) tab[g.m + j] = ss__permute(&g.pd, j);
-    }
     for (i0 = 0; i0 < n; i0 += SS__STRAT_BLOCK) {
         uint32_t cnt = n - i0 < SS__STRAT_BLOCK ? n - i0 : SS__STRAT_BLOCK;
         ss__permute_block(&g.ps, i0, s);
@@ -4411,6 +4414,22 @@ static int ss__gen_cmj(uint32_t seed, uint32_t n, void *xy)
         ss__fcell_block(&g.fy, s, ry, cnt, o, 1);
         STRATSAMP_MEMCPY(buf + 8u * (size_t)i0, o, 8u * (size_t)cnt);
     }
+}
+
+SS__TWICE(ss__cmj_fill, ss__cmj_run, (const ss__cmj *g, const uint32_t *tab, uint32_t n, void *xy),
+          (g, tab, n, xy))
+
+static int ss__gen_cmj(uint32_t seed, uint32_t n, void *xy)
+{
+    ss__cmj g;
+    uint32_t j, *tab;
+    ss__cmj_init(&g, seed, n);
+    tab = (uint32_t *)ss__alloc(sizeof(uint32_t) * ((uint64_t)g.m + g.n2));
+    if (tab) {
+        for (j = 0; j < g.m; ++j) tab[j] = ss__permute(&g.pc, j) * g.n2;
+        for (j = 0; j < g.n2; ++j) tab[g.m + j] = ss__permute(&g.pd, j);
+    }
+    ss__cmj_fill(&g, tab, n, xy);
     ss__free(tab);
     return (int)n;
 }

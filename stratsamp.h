@@ -3207,7 +3207,7 @@ SS__INLINE int ss__smp_pow2(const ss_sampler *s)
 
 /* A SET kind's orders (jittered's, Hammersley's: ss__smp_ops' orders, ss__smp_ptab): the table of the group g0's orders on the
    pixel, entry i of slot l the slot's Kensler permutation of i, as the kernel makes it */
-SS__AVX2 static void ss__smp_ptab_make(ss_sampler *s, uint32_t *c, uint32_t g0)
+SS__INLINE SS__AVX2 void ss__smp_ptab_make(ss_sampler *s, uint32_t *c, uint32_t g0)
 {
     uint16_t *t = (uint16_t *)(void *)s->ptab_ + (size_t)(g0 / SS__SMP_G) * s->spp_ * SS__SMP_G;
     __m256i p = ss__v_ld(c + SS__SMP_G), add = ss__v_ld(c + 2u * SS__SMP_G);

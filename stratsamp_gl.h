@@ -424,22 +424,28 @@ SSGLDEF int ssgl_init_headless(ssgl_context *ctx);
    kind's and pays for it (make bench's GPU table: both). Choose the shader per kind on the
    host when the kind is a user's choice.
 
-   Loops: the sampler's loops are short (Halton's 15 digits, PJ's walk and PMJ02's matrix
-   product of at most 32 steps, jittered's grid search: one step for most spp, up to sqrt(spp) for a prime),
-   except the cycle walk of a sequence's index order at an spp that is not a power of two: 2
-   steps on average, but up to 2^m - spp + 1 (m = ceil(log2 spp)), e.g. 65536 at spp = 65537,
-   index 65536, in about one slot in ten, as on the CPU. Mesa's llvmpipe (22.x) ends the loops
-   of a shader invocation after 65535 iterations in all: there such a sample (spp just above a
-   power of two from 2^16 + 1 on) gets other bits, and the shader's own loops (over samples,
-   say) count against the same budget. GPUs have no such limit.
+   Loops: every other loop of the sampler has a fixed count the compiler unrolls (Halton's 15
+   digits, PJ's 16, PMJ02's matrix product, the long divisions, the square root), and what
+   depends on the data, the cycle walks of the slots' index orders and of the permutations
+   (N-rooks, CMJ, the 1D strata) and jittered's grid search (the largest divisor of spp not
+   above sqrt(spp)), is one loop a get (ss_sample2u or ss_sample1u call): once when every
+   walk ends at its first step (at spp = 2^m, and CMJ's at 4^k), else up to 2^m - spp + 1
+   times and more (m = ceil(log2 spp); e.g. 65536 at spp = 65537), as on the CPU. Random
+   with the kind fixed (ss_sample2u_random ...) has no loop at all. Mesa's llvmpipe (22.x)
+   ends the loops of a shader invocation after 65535 iterations in all, yours included, and
+   counts a loop its code passes even where no lane takes it: there an invocation that takes
+   more than ssgl_sampler_budget(kind, spp, flags) gets (counting each iteration of your own
+   loops as one) may get other bits, with no error: at spp = 2^m about 65000, e.g. 1600
+   samples of 16 slots, each slot a 2D and a 1D get, in a loop of two iterations a sample;
+   at spp = 257, 255 gets. Split such a frame over several invocations or dispatches there.
+   GPUs have no such limit.
 
    Cost per 2D sample: what the CPU sampler does per slot without its caches: the pixel seed
    and the slot's keys (about 10 hashes), the slot's index order, then the kind: random,
-   Sobol, PMJ02 (its digital form, as the CPU sampler's) and blue noise a few hashes; PJ a
-   walk of O(log index) draws; jittered,
-   N-rooks, CMJ, Hammersley 4 to 16 32-bit divisions for the cell bounds, and jittered's grid
-   the search of ss_jittered_grid (the largest divisor of spp not above sqrt(spp): one step
-   for squares and most counts, up to sqrt(spp) for primes); Halton about 25 hashes.
+   Sobol, PMJ02 (its digital form, as the CPU sampler's) and blue noise a few hashes; PJ 16
+   digits of a few hashes; jittered, N-rooks, CMJ, Hammersley 5 to 10 32-bit divisions for
+   the cell bounds, and jittered's grid the search of ss_jittered_grid (one step for squares
+   and most counts, up to sqrt(spp) for primes); Halton about 25 hashes.
    examples/glbench.c measures it (make bench), examples/gpu_integrate.c uses it.
 
    ssgl_sampler_supported: SS_OK when ss_sampler_init accepts (kind, spp, flags) and the GLSL
@@ -447,6 +453,13 @@ SSGLDEF int ssgl_init_headless(ssgl_context *ctx);
      SS_ERR_COUNT, SS_ERR_TOO_LARGE, SS_ERR_ARG, SS_ERR_UNSUPPORTED), or SSGL_ERR_KIND for a
      kind without random access (mj, pmj, poisson, bridson, dartstrat and the other batch-only
      kinds: the CPU sampler makes their patterns whole and keeps them). Needs no context.
+   ssgl_sampler_budget: how many gets (ss_sample2u, ss_sample1u and their forms) one shader
+     invocation may take on an implementation that ends its loops after 65535 iterations
+     (llvmpipe), counting each iteration of the caller's own loops as one get: 65471 / the
+     most iterations a get's loop may take for (kind, spp, flags) (the walks' longest chain:
+     2^m - spp + 1, for CMJ plus its columns' and bands', for jittered at least the grid
+     search's steps; 64 left to the compiler), so 65471 at spp = 2^m, for random and for blue
+     noise; 0 where ssgl_sampler_supported refuses. Needs no context.
    ssgl_sampler_program: compiles and links a compute shader made of the context's version
      line (#version 430 core, or 310 es on GLES), your #extension lines (hoisted: GLSL wants
      them before any code, and the sampler is code), the sampler, a "#line 1" and your source
@@ -471,6 +484,7 @@ extern "C" {
 
 SSGLDEF const char *ssgl_sampler_glsl(void);
 SSGLDEF int ssgl_sampler_supported(ss_kind kind, uint32_t spp, unsigned flags);
+SSGLDEF uint32_t ssgl_sampler_budget(ss_kind kind, uint32_t spp, unsigned flags);
 SSGLDEF int ssgl_sampler_program(ssgl_context *ctx, const char *source, unsigned int *program);
 SSGLDEF int ssgl_sampler_eval(ssgl_context *ctx, ss_kind kind, uint32_t spp, uint32_t seed,
                               unsigned flags, const uint32_t *query, uint32_t count,
@@ -2320,25 +2334,19 @@ static const char ssgl__sampler_src[] =
     "{\n"
     "    return ssi_owen(bitfieldReverse(j << (32u - m)), h) >> (32u - m);\n"
     "}\n"
-    /* ss__pad_seq: the index order of a sequence in a slot d > 0 (m = ceil(log2 n), n <= 2^24) */
-    "uint ssi_pad_seq(uint n, uint m, uint h, uint hh, uint i)\n"
+    /* ss__pad_seq past the pattern (i >= n: no cycle walk); the walk for i < n is
+       ssi_sample's stage 0 */
+    "uint ssi_pad_seq_past(uint n, uint m, uint h, uint hh, uint i)\n"
     "{\n"
     "    uint mask = (1u << m) - 1u;\n"
-    "    if (i >= n) {\n"
-    "        if (i <= mask) return i;\n"
-    "        uint q = i >> m, k = uint(findMSB(q));\n"
-    "        if (k != 0u) q = (1u << k) | ssi_owen_low(q ^ (1u << k), k, hh);\n"
-    "        return m != 0u ? (q << m) | ssi_owen_low(i & mask, m, h) : q;\n"
-    "    }\n"
-    "    if (m == 0u) return i;\n"
-    "    uint j = i;\n"
-    "    do {\n"
-    "        j = ssi_owen_low(j, m, h);\n"
-    "    } while (j >= n);\n"
-    "    return j;\n"
+    "    if (i <= mask) return i;\n"
+    "    uint q = i >> m, k = uint(findMSB(q));\n"
+    "    if (k != 0u) q = (1u << k) | ssi_owen_low(q ^ (1u << k), k, hh);\n"
+    "    return m != 0u ? (q << m) | ssi_owen_low(i & mask, m, h) : q;\n"
     "}\n"
-    /* ss__perm_round and ss__permute: Kensler's hashed permutation of [0, l), key p (the
-       mask w and the rotation p % l made here as ss__perm_init makes them) */
+    /* ss__perm_round: one round of Kensler's hashed permutation, key p, mask w; ss__permute
+       repeats it until the value is below the length l (the cycle walk: ssi_sample's loop),
+       then adds the rotation p % l (ssi_perm_end) */
     "uint ssi_perm_round(uint i, uint w, uint p)\n"
     "{\n"
     "    i ^= p;\n"
@@ -2361,52 +2369,55 @@ static const char ssgl__sampler_src[] =
     "    i ^= i >> 5;\n"
     "    return i;\n"
     "}\n"
-    "uint ssi_permute(uint i, uint l, uint p)\n"
+    "uint ssi_perm_mask(uint l)\n"
     "{\n"
-    "    uint w = l > 1u ? 0xffffffffu >> (31u - uint(findMSB(l - 1u))) : 0u;\n"
-    "    do {\n"
-    "        i = ssi_perm_round(i, w, p);\n"
-    "    } while (i >= l);\n"
+    "    return l > 1u ? 0xffffffffu >> (31u - uint(findMSB(l - 1u))) : 0u;\n"
+    "}\n"
+    "uint ssi_perm_end(uint i, uint l, uint p)\n"
+    "{\n"
     "    i += p % l;\n"
     "    return i >= l ? i - l : i;\n"
     "}\n"
     /* floor(a 2^32 / m) for a < m <= 2^24 (every count here: spp <= 2^24, CMJ's m n2 <= 2^24,
-       Halton's 3^15), by exact long division in 16-bit steps (m <= 2^16) or 8-bit steps
-       (each remainder stays below m, so no step overflows); r: a remainder is left */
-    "uint ssi_div32(uint a, uint m, out bool r)\n"
+       Halton's 3^15), by exact long division in four 8-bit steps (each remainder stays below
+       m, so no step overflows; a fixed count: no loop is left); r: the remainder */
+    "uint ssi_div32(uint a, uint m, out uint r)\n"
     "{\n"
-    "    uint q = 0u, t, d, bits = m <= 0x10000u ? 16u : 8u;\n"
-    "    for (uint s = 0u; s < 32u; s += bits) {\n"
-    "        t = a << bits;\n"
+    "    uint q = 0u, t, d;\n"
+    "    for (uint s = 0u; s < 4u; ++s) {\n"
+    "        t = a << 8;\n"
     "        d = t / m;\n"
-    "        q = (q << bits) | d;\n"
+    "        q = (q << 8) | d;\n"
     "        a = t - d * m;\n"
     "    }\n"
-    "    r = a != 0u;\n"
+    "    r = a;\n"
     "    return q;\n"
     "}\n"
     /* ss__cell_point: a point of cell c of m <= 2^24 from the draw u, in [lo, hi): lo =
        ceil(c 2^24 / m) 2^8 (on the 2^-24 grid; c 2^24 / m is whole exactly when c 2^32 / m
-       is, as m <= 2^24), hi = ceil((c + 1) 2^32 / m) (2^32, here 0, for the last cell) */
+       is, as m <= 2^24), hi = ceil((c + 1) 2^32 / m) (2^32, here 0, for the last cell): from
+       c 2^32 = q m + rc and 2^32 = q1 m + r1, (c + 1) 2^32 = (q + q1) m + rc + r1 */
     "uint ssi_cell_point(uint c, uint m, uint u)\n"
     "{\n"
     "    if (m == 1u) return u;\n"
-    "    bool r;\n"
-    "    uint lo = ssi_div32(c, m, r), hi = 0u, ph, pl;\n"
-    "    lo = ((lo >> 8) + (r ? 1u : 0u)) << 8;\n"
+    "    uint rc, q = ssi_div32(c, m, rc), hi = 0u, ph, pl;\n"
+    "    uint lo = ((q >> 8) + (rc != 0u ? 1u : 0u)) << 8;\n"
     "    if (c + 1u < m) {\n"
-    "        hi = ssi_div32(c + 1u, m, r);\n"
-    "        hi += r ? 1u : 0u;\n"
+    "        uint q1 = 0xffffffffu / m, r1 = 0xffffffffu - q1 * m + 1u;\n"
+    "        if (r1 == m) q1 += 1u, r1 = 0u;\n"
+    "        uint sr = rc + r1;\n"
+    "        if (sr >= m) q1 += 1u, sr -= m;\n"
+    "        hi = q + q1 + (sr != 0u ? 1u : 0u);\n"
     "    }\n"
     "    umulExtended(u, hi - lo, ph, pl);\n"
     "    return lo + ph;\n"
     "}\n"
-    /* ss__isqrt: floor(sqrt(n)), digit by digit */
+    /* ss__isqrt: floor(sqrt(n)), digit by digit from 2^30 (the CPU's first loop only skips
+       the digits above n, which change nothing here: a fixed count of 16) */
     "uint ssi_isqrt(uint n)\n"
     "{\n"
     "    uint r = 0u, b = 0x40000000u;\n"
-    "    while (b > n) b >>= 2;\n"
-    "    while (b != 0u) {\n"
+    "    for (uint k = 0u; k < 16u; ++k) {\n"
     "        if (n >= r + b) {\n"
     "            n -= r + b;\n"
     "            r = (r >> 1) + b;\n"
@@ -2416,33 +2427,6 @@ static const char ssgl__sampler_src[] =
     "        b >>= 2;\n"
     "    }\n"
     "    return r;\n"
-    "}\n"
-    /* ss__at_jittered: the grid of ss__grid (the largest divisor ny <= sqrt(n): O(sqrt n)
-       steps at worst), point i in cell (i % nx, i / nx) */
-    "uvec2 ssi_jittered(uint s, uint n, uint i)\n"
-    "{\n"
-    "    uint ny = ssi_isqrt(n);\n"
-    "    while (n % ny != 0u) --ny;\n"
-    "    uint nx = n / ny, cy = i / nx;\n"
-    "    return uvec2(ssi_cell_point(i - cy * nx, nx, ssi_rand(ssi_key(s, 16u), i)),\n"
-    "                 ssi_cell_point(cy, ny, ssi_rand(ssi_key(s, 17u), i)));\n"
-    "}\n"
-    /* ss__at_nrooks */
-    "uvec2 ssi_nrooks(uint s, uint n, uint i)\n"
-    "{\n"
-    "    uint cx = ssi_permute(i, n, ssi_key(s, 34u)), cy = ssi_permute(i, n, ssi_key(s, 35u));\n"
-    "    return uvec2(ssi_cell_point(cx, n, ssi_rand(ssi_key(s, 32u), i)),\n"
-    "                 ssi_cell_point(cy, n, ssi_rand(ssi_key(s, 33u), i)));\n"
-    "}\n"
-    /* ss__at_cmj (Kensler 2013): m columns, n2 bands */
-    "uvec2 ssi_cmj(uint s, uint n, uint i)\n"
-    "{\n"
-    "    uint m = ssi_isqrt(n), n2 = (n + m - 1u) / m;\n"
-    "    uint t = ssi_permute(i, n, ssi_key(s, 66u)), b = t / m;\n"
-    "    uint c = ssi_permute(t - b * m, m, ssi_key(s, 67u));\n"
-    "    uint d = ssi_permute(b, n2, ssi_key(s, 68u));\n"
-    "    return uvec2(ssi_cell_point(c * n2 + d, m * n2, ssi_rand(ssi_key(s, 64u), t)),\n"
-    "                 ssi_cell_point(t, n, ssi_rand(ssi_key(s, 65u), t)));\n"
     "}\n"
     /* ss__perm3[3 * s + d], the 6 permutations of {0, 1, 2} in 2-bit fields */
     "uint ssi_perm3(uint s, uint d)\n"
@@ -2488,25 +2472,32 @@ static const char ssgl__sampler_src[] =
     "}\n"
     /* ss__pj_point (Christensen, Kensler, Kilpatrick 2018): from the root up, the parent chain
        adds the base-4 digits of i from the lowest; digit k = b != 0 makes the point
-       b 4^k + i mod 4^k */
+       b 4^k + i mod 4^k (all 16 digits, in two fixed loops of 8 the compiler unrolls: the
+       zero digits above i's change nothing) */
+    "void ssi_pj_digits(uint kx, uint ky, uint kc, uint i, uint k0, inout uint x, inout uint y)\n"
+    "{\n"
+    "    for (uint e = 0u; e < 8u; ++e) {\n"
+    "        uint k = k0 + e, b = (i >> (2u * k)) & 3u;\n"
+    "        if (b != 0u) {\n"
+    "            uint nn = 1u << (2u * k), sub = i & (nn - 1u), j = (b << (2u * k)) | sub;\n"
+    "            uint sh = 31u - k;\n"
+    "            uint fx = 1u << sh, fy = fx, top = 0xffffffffu << sh;\n"
+    "            if (b != 1u) {\n"
+    "                bool c = (ssi_rand(kc, nn + sub) >> 31) != 0u;\n"
+    "                if ((b == 2u) == c) fy = 0u;\n"
+    "                else fx = 0u;\n"
+    "            }\n"
+    "            x = ((x ^ fx) & top) | (ssi_rand(kx, j) >> (k + 1u));\n"
+    "            y = ((y ^ fy) & top) | (ssi_rand(ky, j) >> (k + 1u));\n"
+    "        }\n"
+    "    }\n"
+    "}\n"
     "uvec2 ssi_pj(uint s, uint i)\n"
     "{\n"
     "    uint kx = ssi_key(s, 0u), ky = ssi_key(s, 1u), kc = ssi_key(s, 2u);\n"
     "    uint x = ssi_rand(kx, 0u), y = ssi_rand(ky, 0u);\n"
-    "    for (uint k = 0u; k < 16u && (i >> (2u * k)) != 0u; ++k) {\n"
-    "        uint b = (i >> (2u * k)) & 3u;\n"
-    "        if (b == 0u) continue;\n"
-    "        uint nn = 1u << (2u * k), sub = i & (nn - 1u), j = (b << (2u * k)) | sub;\n"
-    "        uint sh = 31u - k;\n"
-    "        uint fx = 1u << sh, fy = fx, top = 0xffffffffu << sh;\n"
-    "        if (b != 1u) {\n"
-    "            bool c = (ssi_rand(kc, nn + sub) >> 31) != 0u;\n"
-    "            if ((b == 2u) == c) fy = 0u;\n"
-    "            else fx = 0u;\n"
-    "        }\n"
-    "        x = ((x ^ fx) & top) | (ssi_rand(kx, j) >> (k + 1u));\n"
-    "        y = ((y ^ fy) & top) | (ssi_rand(ky, j) >> (k + 1u));\n"
-    "    }\n"
+    "    ssi_pj_digits(kx, ky, kc, i, 0u, x, y);\n"
+    "    ssi_pj_digits(kx, ky, kc, i, 8u, x, y);\n"
     "    return uvec2(x, y);\n"
     "}\n"
     /* ss__pmj02_digital: the index through PMJ02's generator matrix of axis a, reversed */
@@ -2554,31 +2545,116 @@ static const char ssgl__sampler_src[] =
     "    return kind < 32u && ((SSI_RANDOM_ACCESS >> kind) & 1u) != 0u;\n"
     "}\n"
     /* Slot `slot` of sample `index` of pixel `pixel`: ss_start_pixel_sample, then the slot-th
-       get of ss_get2u. Arguments ss_sampler_init refuses give 0, as a failed sampler does. */
-    "uvec2 ss_sample2u(uint kind, uint spp, uint seed, uint flags, uvec2 pixel, uint index,\n"
-    "                  uint slot)\n"
+       get of ss_get2u, or with one, of ss_get1u (in .x; ss__sampler_get1: random and blue
+       noise take their 2D x; a sequence at spp = 2^m the Owen-scrambled radical inverse of
+       the index; else the round's interval pi(k) of spp, jittered).
+       Every cycle walk and search of a get is one loop, each walk a step an iteration: stage
+       0 the slot's index order (ss__pad_seq's walk for a sequence, ss__permute's for a set)
+       or ss_get1u's permutation of the strata; beside it stage 1, N-rooks' two permutations
+       (cx, cy), CMJ's first (t), jittered's grid search (ss__grid: ny from floor(sqrt n)
+       down to a divisor of n); then stage 2, CMJ's other two, from t (their first step in
+       the iteration t ends). At spp = 2^m every walk ends at its first step (and CMJ's at
+       4^k): the loop runs once. A kind known at compile time without any walk (random) has
+       no loop; ssgl_sampler_budget bounds the iterations. */
+    "uvec2 ssi_sample(uint kind, uint spp, uint seed, uint flags, uvec2 pixel, uint index,\n"
+    "                 uint slot, bool one)\n"
     "{\n"
-    "    if (!ssi_valid(kind, spp, flags)) return uvec2(0u);\n"
     "    uint hs = ssi_hash(seed ^ 0x6a09e667u);\n"
     "    uint m = spp > 1u ? uint(findMSB(spp - 1u)) + 1u : 0u;\n"
     "    if (flags != 0u) return ssi_blue_noise(kind, m, hs, pixel, index, slot);\n"
-        /* the sets take round r = index / spp: another pixel seed */
-    "    bool seq = ((SSI_SEQUENCES >> kind) & 1u) != 0u;\n"
-    "    uint r = seq ? 0u : index / spp, i = index - r * spp;\n"
+    "    bool iid = ((SSI_IID >> kind) & 1u) != 0u, seq = ((SSI_SEQUENCES >> kind) & 1u) != 0u;\n"
+    "    one = one && !iid;\n"
+    "    bool prog = seq && (spp & (spp - 1u)) == 0u;\n"
+        /* the sets take round r = index / spp: another pixel seed (ss_get1u: all but the
+           sequences at spp = 2^m) */
+    "    uint r = (one ? prog : seq) ? 0u : index / spp, i = index - r * spp;\n"
     "    uint ps = ssi_hash(ssi_hash(hs ^ pixel.x) + ssi_hash(pixel.y ^ 0x510e527fu));\n"
     "    if (r != 0u) ps = ssi_hash(ps + 0x9e3779b9u * r);\n"
-        /* ss_sample_u32: the slot's pattern seed and index order (ss_pad_index) */
-    "    uint c = ssi_pad_seed(ps, slot), j = i;\n"
-    "    if (slot != 0u && seq && ((SSI_IID >> kind) & 1u) == 0u)\n"
-    "        j = ssi_pad_seq(spp, m, ssi_owen_seed(ssi_key(c, 0x7fffffffu)),\n"
-    "                        ssi_owen_seed(ssi_key(c, 0x7ffffffdu)), i);\n"
-    "    else if (slot != 0u && ((SSI_SETS >> kind) & 1u) != 0u && spp > 1u)\n"
-    "        j = ssi_permute(i, spp, ssi_key(c, 0x7ffffffeu));\n"
+    "    uint c = ssi_pad_seed(ps, slot);\n"
+    "    if (one && prog) return uvec2(ssi_owen(index, ssi_owen_seed(ssi_key(c, 0x30u))), 0u);\n"
+        /* x0 walks below spp from i (stage 0): by ss__owen_low of m bits, key h0, for a
+           sequence's 2D slots, else by ss__perm_round, key p0 (then j = x0 plus the rotation) */
+    "    uint x0 = i, p0 = 0u, h0 = 0u, ws = ssi_perm_mask(spp);\n"
+    "    bool owen0 = !one && seq, d0 = true;\n"
+    "    if (one) {\n"
+    "        p0 = ssi_key(c, 0x31u);\n"
+    "        d0 = false;\n"
+    "    } else if (slot != 0u && seq && !iid) {\n"
+    "        h0 = ssi_owen_seed(ssi_key(c, 0x7fffffffu));\n"
+    "        if (i >= spp) x0 = ssi_pad_seq_past(spp, m, h0, ssi_owen_seed(ssi_key(c, 0x7ffffffdu)), i);\n"
+    "        else d0 = m == 0u;\n"
+    "    } else if (slot != 0u && ((SSI_SETS >> kind) & 1u) != 0u && spp > 1u) {\n"
+    "        p0 = ssi_key(c, 0x7ffffffeu);\n"
+    "        d0 = false;\n"
+    "    }\n"
+    "    bool perm0 = !d0 && !owen0;\n"
+        /* beside it (stage 1) xa (key pa) and xb (key pb) walk below spp from i (N-rooks and
+           CMJ have no stage 0), ny down to a divisor of spp; after xa (stage 2) CMJ's xc
+           below mm (key pc) and xd below n2 (key pd) */
+    "    bool nrooks = !one && kind == SS_NROOKS, cmj = !one && kind == SS_CMJ;\n"
+    "    bool da = !nrooks && !cmj, db = !nrooks, dg = true, dc = !cmj, dd = !cmj, s2 = !cmj;\n"
+    "    uint xa = i, xb = i, xc = 0u, xd = 0u, ny = 1u, mm = 1u, n2 = 1u, t = 0u;\n"
+    "    uint pa = ssi_key(c, cmj ? 66u : 34u), pb = ssi_key(c, 35u);\n"
+    "    uint pc = ssi_key(c, 67u), pd = ssi_key(c, 68u);\n"
+    "    if (!one && (kind == SS_JITTERED || cmj)) {\n"
+    "        ny = mm = ssi_isqrt(spp);\n"
+    "        n2 = (spp + mm - 1u) / mm;\n"
+    "        dg = kind != SS_JITTERED || spp % ny == 0u;\n"
+    "    }\n"
+    "    uint wc = ssi_perm_mask(mm), wd = ssi_perm_mask(n2);\n"
+    "    if (!d0 || !da || !db || !dg || !dc) {\n"
+    "        do {\n"
+    "            if (!d0) {\n"
+    "                x0 = owen0 ? ssi_owen_low(x0, m, h0) : ssi_perm_round(x0, ws, p0);\n"
+    "                d0 = x0 < spp;\n"
+    "            }\n"
+    "            if (!da) {\n"
+    "                xa = ssi_perm_round(xa, ws, pa);\n"
+    "                da = xa < spp;\n"
+    "            }\n"
+    "            if (!db) {\n"
+    "                xb = ssi_perm_round(xb, ws, pb);\n"
+    "                db = xb < spp;\n"
+    "            }\n"
+    "            if (!dg) {\n"
+    "                --ny;\n"
+    "                dg = spp % ny == 0u;\n"
+    "            }\n"
+    "            if (!s2 && da) {\n"
+    "                s2 = true;\n"
+    "                t = ssi_perm_end(xa, spp, pa);\n"
+    "                xd = t / mm;\n"
+    "                xc = t - xd * mm;\n"
+    "            }\n"
+    "            if (s2 && !dc) {\n"
+    "                xc = ssi_perm_round(xc, wc, pc);\n"
+    "                dc = xc < mm;\n"
+    "            }\n"
+    "            if (s2 && !dd) {\n"
+    "                xd = ssi_perm_round(xd, wd, pd);\n"
+    "                dd = xd < n2;\n"
+    "            }\n"
+    "        } while (!d0 || !da || !db || !dg || !dc || !dd);\n"
+    "    }\n"
+    "    uint j = perm0 ? ssi_perm_end(x0, spp, p0) : x0;\n"
+    "    if (one) return uvec2(ssi_cell_point(j, spp, ssi_rand(ssi_key(c, 0x32u), i)), 0u);\n"
     "    switch (kind) {\n"
     "    case SS_RANDOM: return uvec2(ssi_rand(ssi_key(c, 0u), j), ssi_rand(ssi_key(c, 1u), j));\n"
-    "    case SS_JITTERED: return ssi_jittered(c, spp, j);\n"
-    "    case SS_NROOKS: return ssi_nrooks(c, spp, j);\n"
-    "    case SS_CMJ: return ssi_cmj(c, spp, j);\n"
+        /* ss__at_jittered: point j in cell (j % nx, j / nx) of the nx x ny grid */
+    "    case SS_JITTERED: {\n"
+    "        uint nx = spp / ny, cy = j / nx;\n"
+    "        return uvec2(ssi_cell_point(j - cy * nx, nx, ssi_rand(ssi_key(c, 16u), j)),\n"
+    "                     ssi_cell_point(cy, ny, ssi_rand(ssi_key(c, 17u), j)));\n"
+    "    }\n"
+        /* ss__at_nrooks */
+    "    case SS_NROOKS:\n"
+    "        return uvec2(ssi_cell_point(ssi_perm_end(xa, spp, pa), spp, ssi_rand(ssi_key(c, 32u), j)),\n"
+    "                     ssi_cell_point(ssi_perm_end(xb, spp, pb), spp, ssi_rand(ssi_key(c, 33u), j)));\n"
+        /* ss__at_cmj (Kensler 2013): mm columns, n2 bands */
+    "    case SS_CMJ:\n"
+    "        return uvec2(ssi_cell_point(ssi_perm_end(xc, mm, pc) * n2 + ssi_perm_end(xd, n2, pd),\n"
+    "                                    mm * n2, ssi_rand(ssi_key(c, 64u), t)),\n"
+    "                     ssi_cell_point(t, spp, ssi_rand(ssi_key(c, 65u), t)));\n"
     "    case SS_HALTON: return ssi_halton(c, j);\n"
     "    case SS_HAMMERSLEY: return ssi_hammersley(c, spp, j);\n"
     "    case SS_SOBOL: return ssi_sobol(c, j);\n"
@@ -2589,6 +2665,13 @@ static const char ssgl__sampler_src[] =
     "    return uvec2(ssi_owen(ssi_pmj02_digital(j, 0u), ssi_owen_seed(ssi_key(c, 0u))),\n"
     "                 ssi_owen(ssi_pmj02_digital(j, 1u), ssi_owen_seed(ssi_key(c, 1u))));\n"
     "}\n"
+    /* Arguments ss_sampler_init refuses give 0, as a failed sampler does. */
+    "uvec2 ss_sample2u(uint kind, uint spp, uint seed, uint flags, uvec2 pixel, uint index,\n"
+    "                  uint slot)\n"
+    "{\n"
+    "    if (!ssi_valid(kind, spp, flags)) return uvec2(0u);\n"
+    "    return ssi_sample(kind, spp, seed, flags, pixel, index, slot, false);\n"
+    "}\n"
     /* the same as floats: the top 24 bits times 2^-24 (never 1.0) */
     "vec2 ss_sample2f(uint kind, uint spp, uint seed, uint flags, uvec2 pixel, uint index,\n"
     "                 uint slot)\n"
@@ -2596,24 +2679,11 @@ static const char ssgl__sampler_src[] =
     "    uvec2 u = ss_sample2u(kind, spp, seed, flags, pixel, index, slot) >> 8u;\n"
     "    return vec2(u) * (1.0 / 16777216.0);\n"
     "}\n"
-    /* ss__sampler_get1: the slot as one coordinate with 1D strata (random and blue noise:
-       its x; a sequence at spp = 2^m: the Owen-scrambled radical inverse of the index; else
-       the round's interval pi(k) of spp, jittered) */
     "uint ss_sample1u(uint kind, uint spp, uint seed, uint flags, uvec2 pixel, uint index,\n"
     "                 uint slot)\n"
     "{\n"
     "    if (!ssi_valid(kind, spp, flags)) return 0u;\n"
-    "    if (flags != 0u || ((SSI_IID >> kind) & 1u) != 0u)\n"
-    "        return ss_sample2u(kind, spp, seed, flags, pixel, index, slot).x;\n"
-    "    uint hs = ssi_hash(seed ^ 0x6a09e667u);\n"
-    "    bool prog = ((SSI_SEQUENCES >> kind) & 1u) != 0u && (spp & (spp - 1u)) == 0u;\n"
-    "    uint r = prog ? 0u : index / spp, i = index - r * spp;\n"
-    "    uint ps = ssi_hash(ssi_hash(hs ^ pixel.x) + ssi_hash(pixel.y ^ 0x510e527fu));\n"
-    "    if (r != 0u) ps = ssi_hash(ps + 0x9e3779b9u * r);\n"
-    "    uint c = ssi_pad_seed(ps, slot);\n"
-    "    if (prog) return ssi_owen(index, ssi_owen_seed(ssi_key(c, 0x30u)));\n"
-    "    return ssi_cell_point(ssi_permute(i, spp, ssi_key(c, 0x31u)), spp,\n"
-    "                          ssi_rand(ssi_key(c, 0x32u), i));\n"
+    "    return ssi_sample(kind, spp, seed, flags, pixel, index, slot, true).x;\n"
     "}\n"
     "float ss_sample1f(uint kind, uint spp, uint seed, uint flags, uvec2 pixel, uint index,\n"
     "                  uint slot)\n"
@@ -2710,6 +2780,45 @@ SSGLDEF int ssgl_sampler_supported(ss_kind kind, uint32_t spp, unsigned flags)
     if ((flags & SSGL__BLUE_NOISE) && kind != SS_SOBOL && kind != SS_PMJ02) return SS_ERR_UNSUPPORTED;
     if (!ss_kind_random_access(kind)) return SSGL_ERR_KIND; /* the GLSL has every one of them */
     return SS_OK;
+}
+
+/* The most values below l in [0, 2^k) left out of a walk on [0, 2^k), 2^k the smallest power
+   of two >= l (ssi_perm_mask + 1): the most extra steps of ss__permute's and ss__pad_seq's
+   cycle walks (a walk never comes back to a value). */
+static uint32_t ssgl__walk_extra(uint32_t l)
+{
+    uint32_t p = 1;
+    while (p < l) p <<= 1;
+    return p - l;
+}
+
+/* iterations left to what the compiler arranges around the caller's loops */
+#define SSGL__LOOP_MARGIN 64u
+SSGLDEF uint32_t ssgl_sampler_budget(ss_kind kind, uint32_t spp, unsigned flags)
+{
+    /* ssi_sample's loop: once a get (its first step of every walk), then one iteration a
+       step of the longest chain: stage 0 or stage 1 (N-rooks, CMJ's t, jittered's grid
+       search), CMJ's stage 2 after its t */
+    uint32_t cost = 1, w, g;
+    if (ssgl_sampler_supported(kind, spp, flags) != SS_OK) return 0;
+    if (flags || kind == SS_RANDOM) return 65535u - SSGL__LOOP_MARGIN;
+    w = ssgl__walk_extra(spp);
+    cost += w;
+    if (kind == SS_JITTERED || kind == SS_CMJ) {
+        uint32_t m = 1, n2, ny;
+        while ((uint64_t)(m + 1u) * (m + 1u) <= spp) ++m; /* floor(sqrt(spp)) */
+        n2 = (spp + m - 1u) / m;
+        ny = m;
+        if (kind == SS_CMJ) {
+            uint32_t a = ssgl__walk_extra(m), b = ssgl__walk_extra(n2);
+            cost += a > b ? a : b;
+        } else {
+            while (spp % ny) --ny;
+            g = m - ny;
+            if (g > cost) cost = g;
+        }
+    }
+    return (65535u - SSGL__LOOP_MARGIN) / cost;
 }
 
 /* SS_OK when ctx can run the sampler's compute programs. */

@@ -689,6 +689,175 @@ static void smp_floats(ssgl_context *gl)
     gl->gl.DeleteProgram(prog);
 }
 
+/* the kinds' names in the per-kind entry points (SS_KIND_LIST's fn column) */
+#define KIND_FN(kind, id, name, family, fn, access, order, out, limit) #fn,
+static const char *const kind_fn[] = {SS_KIND_LIST(KIND_FN)};
+
+/* ---- issue 28: one invocation takes a pixel's whole frame ---------------------------------- */
+
+/* A pixel's frame in one invocation, the usual way: a loop over the samples (two iterations a
+   sample, 8 slots written out in each), every slot's ss_sample2u and ss_sample1u folded into
+   one hash a pixel, LOOP_PIXELS pixels; with the kind a uniform (fn NULL) or fixed (fn). */
+#define LOOP_PIXELS 64u
+#define LOOP_GETS 40u /* the gets a sample, counting each iteration of the loop as one: 2 x 16 + 8 */
+static unsigned int loop_program(ssgl_context *gl, const char *fn)
+{
+    static char src[4096];
+    char p2[96], p1[96];
+    unsigned int prog = 0;
+    size_t o = 0;
+    uint32_t k;
+    int r;
+    if (fn) {
+        snprintf(p2, sizeof p2, "ss_sample2u_%s(u_spp, u_seed, u_flags, pix, i, ", fn);
+        snprintf(p1, sizeof p1, "ss_sample1u_%s(u_spp, u_seed, u_flags, pix, i, ", fn);
+    } else {
+        snprintf(p2, sizeof p2, "ss_sample2u(u_kind, u_spp, u_seed, u_flags, pix, i, ");
+        snprintf(p1, sizeof p1, "ss_sample1u(u_kind, u_spp, u_seed, u_flags, pix, i, ");
+    }
+    o += (size_t)snprintf(src + o, sizeof src - o,
+                          "layout(local_size_x = 64) in;\n"
+                          "layout(std430, binding = 1) writeonly buffer o_ { uint o[]; };\n"
+                          "uniform uint u_kind;\n"
+                          "uniform uint u_spp;\n"
+                          "uniform uint u_seed;\n"
+                          "uniform uint u_flags;\n"
+                          "uniform uint u_samples;\n"
+                          "void main()\n"
+                          "{\n"
+                          "    uint g = gl_GlobalInvocationID.x, h = 2166136261u;\n"
+                          "    uvec2 pix = uvec2(g %% 8u + 3u, g / 8u + 5u), u;\n"
+                          "    for (uint t = 0u; t < 2u * u_samples; ++t) {\n"
+                          "        uint i = t >> 1, d = (t & 1u) * 8u;\n");
+    for (k = 0; k < 8u; ++k)
+        o += (size_t)snprintf(src + o, sizeof src - o,
+                              "        u = %sd + %uu);\n"
+                              "        h = (((h ^ u.x) * 16777619u) ^ u.y) * 16777619u;\n"
+                              "        h = (h ^ %sd + %uu)) * 16777619u;\n",
+                              p2, k, p1, k);
+    snprintf(src + o, sizeof src - o, "    }\n    o[g] = h;\n}\n");
+    r = ssgl_sampler_program(gl, src, &prog);
+    CHECK(r == SS_OK, "%s: the frame program (%s): %d %s", smp_cur, fn ? fn : "kind uniform", r,
+          ssgl_info_log(gl));
+    return r == SS_OK ? prog : 0u;
+}
+
+/* The number of pixels whose frame of `samples` samples differs from the CPU sampler's (all
+   of them when the dispatch fails): the CPU's hashes into ref, or taken from it (have_ref). */
+static uint32_t loop_frame(ssgl_context *gl, unsigned int prog, ss_kind kind, uint32_t spp,
+                           unsigned flags, uint32_t samples, uint32_t *ref, int have_ref)
+{
+    ss_sampler s2, s1;
+    uint32_t g, i, d, v[16][2], w[16], bad = 0, *out = gpu_buf;
+    unsigned int b;
+    void *p;
+    gl->gl.GenBuffers(1, &b);
+    gl->gl.BindBuffer(0x90D2u, b);
+    gl->gl.BufferData(0x90D2u, (ptrdiff_t)(4u * LOOP_PIXELS), NULL, 0x88EAu);
+    gl->gl.BindBufferRange(0x90D2u, 1, b, 0, (ptrdiff_t)(4u * LOOP_PIXELS));
+    gl->gl.UseProgram(prog);
+    gl->gl.Uniform1ui(gl->gl.GetUniformLocation(prog, "u_kind"), (unsigned int)kind);
+    gl->gl.Uniform1ui(gl->gl.GetUniformLocation(prog, "u_spp"), spp);
+    gl->gl.Uniform1ui(gl->gl.GetUniformLocation(prog, "u_seed"), 7u);
+    gl->gl.Uniform1ui(gl->gl.GetUniformLocation(prog, "u_flags"), flags);
+    gl->gl.Uniform1ui(gl->gl.GetUniformLocation(prog, "u_samples"), samples);
+    gl->gl.DispatchCompute(LOOP_PIXELS / 64u, 1, 1);
+    gl->gl.MemoryBarrier(0x200u);
+    p = gl->gl.MapBufferRange(0x90D2u, 0, (ptrdiff_t)(4u * LOOP_PIXELS), 1u);
+    if (p) memcpy(out, p, 4u * LOOP_PIXELS);
+    gl->gl.UnmapBuffer(0x90D2u);
+    gl->gl.UseProgram(0);
+    gl->gl.BindBuffer(0x90D2u, 0);
+    gl->gl.DeleteBuffers(1, &b);
+    if (!p || gl->gl.GetError() != 0) return LOOP_PIXELS;
+    if (have_ref) {
+        for (g = 0; g < LOOP_PIXELS; ++g) bad += ref[g] != out[g];
+        return bad;
+    }
+    ss_sampler_init(&s2, kind, spp, 7u, flags);
+    ss_sampler_init(&s1, kind, spp, 7u, flags);
+    for (g = 0; g < LOOP_PIXELS; ++g) {
+        uint32_t h = 2166136261u;
+        for (i = 0; i < samples; ++i) {
+            ss_start_pixel_sample(&s2, g % 8u + 3u, g / 8u + 5u, i);
+            ss_start_pixel_sample(&s1, g % 8u + 3u, g / 8u + 5u, i);
+            for (d = 0; d < 16u; ++d) ss_get2u(&s2, v[d]), w[d] = ss_get1u(&s1);
+            for (d = 0; d < 16u; ++d) {
+                h = (((h ^ v[d][0]) * 16777619u) ^ v[d][1]) * 16777619u;
+                h = (h ^ w[d]) * 16777619u;
+            }
+        }
+        ref[g] = h;
+        bad += h != out[g];
+    }
+    ss_sampler_release(&s2);
+    ss_sampler_release(&s1);
+    return bad;
+}
+
+/* Both sides of ssgl_sampler_budget, every kind, the kind a uniform and fixed: a frame of as
+   many samples as the budget takes (LOOP_GETS gets each) gives the CPU's bits, at spp = 256
+   (the budget 65471: the sampler's loop once a get) and at spp 3 and 257 (walks, a smaller
+   budget); twice that many samples at spp = 256 takes more than 65535 loop iterations, so
+   llvmpipe, which ends an invocation's loops there, gives other bits, except random with the
+   kind fixed, which has no loop: 4096 samples x 16 slots of it give the CPU's bits. */
+static void smp_loops(ssgl_context *gl)
+{
+    static const uint32_t spps[] = {256, 3, 257};
+    ss_kind kinds[2u * SS_KIND_COUNT];
+    uint32_t nk = smp_kinds(kinds), nall = nk, k, a, form, bad, ref[4][LOOP_PIXELS];
+    const char *renderer = (const char *)gl->gl.GetString(0x1F01);
+    int llvmpipe = renderer && strstr(renderer, "llvmpipe") != NULL;
+    unsigned int uni = loop_program(gl, NULL);
+    for (k = 0; k < nk; ++k)
+        if (smp_bn(kinds[k], 64u)) kinds[nall++] = kinds[k];
+    CHECK(ssgl_sampler_budget(SS_SOBOL, 256, 0) == 65471u &&
+              ssgl_sampler_budget(SS_RANDOM, 257, 0) == 65471u &&
+              ssgl_sampler_budget(SS_SOBOL, 257, SS_SAMPLER_BLUE_NOISE) == 65471u &&
+              ssgl_sampler_budget(SS_SOBOL, 257, 0) == 65471u / 256u &&
+              ssgl_sampler_budget(SS_CMJ, 257, 0) == 65471u / (256u + 15u) &&
+              ssgl_sampler_budget(SS_JITTERED, 65537, 0) == 65471u / 65536u &&
+              ssgl_sampler_budget(SS_JITTERED, 16777213u, 0) == 65471u / 4095u &&
+              ssgl_sampler_budget(SS_PMJ, 16, 0) == 0 && ssgl_sampler_budget(SS_SOBOL, 0, 0) == 0,
+          "ssgl_sampler_budget's values: %u %u %u", ssgl_sampler_budget(SS_SOBOL, 256, 0),
+          ssgl_sampler_budget(SS_CMJ, 257, 0), ssgl_sampler_budget(SS_JITTERED, 16777213u, 0));
+    for (k = 0; k < nall; ++k) {
+        ss_kind kind = kinds[k];
+        unsigned flags = k < nk ? 0u : SS_SAMPLER_BLUE_NOISE;
+        for (form = 0; form < 2u; ++form) {
+            unsigned int prog = form ? loop_program(gl, kind_fn[kind]) : uni;
+            const char *how = form ? "fixed" : "a uniform";
+            if (!prog) continue;
+            for (a = 0; a < sizeof spps / sizeof spps[0]; ++a) {
+                uint32_t budget = ssgl_sampler_budget(kind, spps[a], flags);
+                uint32_t samples = budget / LOOP_GETS;
+                CHECK(samples > 0u, "%s: budget of %s spp %u: %u", smp_cur, ss_kind_name(kind),
+                      spps[a], budget);
+                bad = loop_frame(gl, prog, kind, spps[a], flags, samples, ref[a],
+                                 form != 0 && uni != 0);
+                CHECK(bad == 0,
+                      "%s: %s%s (kind %s) spp %u: a frame of %u samples (the budget, %u gets): "
+                      "%u of %u pixels differ",
+                      smp_cur, ss_kind_name(kind), flags ? "+bn" : "", how, spps[a], samples,
+                      budget, bad, LOOP_PIXELS);
+            }
+            if (llvmpipe) {
+                uint32_t past = 2u * (ssgl_sampler_budget(kind, 256, flags) / LOOP_GETS);
+                int none = form && kind == SS_RANDOM;
+                if (none) past = 4096u;
+                bad = loop_frame(gl, prog, kind, 256, flags, past, ref[3], 0);
+                CHECK(none ? bad == 0 : bad == LOOP_PIXELS,
+                      "%s: %s%s (kind %s) spp 256: a frame of %u samples: %u of %u pixels "
+                      "differ (llvmpipe: %s)",
+                      smp_cur, ss_kind_name(kind), flags ? "+bn" : "", how, past, bad,
+                      LOOP_PIXELS, none ? "none, no loop" : "all, past the budget");
+            }
+            if (form) gl->gl.DeleteProgram(prog);
+        }
+    }
+    if (uni) gl->gl.DeleteProgram(uni);
+}
+
 /* The host side's errors and checks. */
 static void smp_errors(ssgl_context *gl)
 {
@@ -801,8 +970,6 @@ static int cs_run(ssgl_context *gl, unsigned int prog, uint32_t n, uint32_t ow, 
 /* The entry points with the kind fixed, ss_sample{2u,2f,1u,1f}_<fn> of every kind the GLSL
    sampler takes (SS_KIND_LIST's fn column), give the CPU sampler's bits: one program per
    kind, the four forms folded into four words per query. */
-#define KIND_FN(kind, id, name, family, fn, access, order, out, limit) #fn,
-static const char *const kind_fn[] = {SS_KIND_LIST(KIND_FN)};
 static void smp_entries(ssgl_context *gl)
 {
     static char src[2048];
@@ -1049,6 +1216,7 @@ static void test_sampler_glsl(ssgl_context *gl, const char *name, int es, int bi
         /* more than 32768 work groups of 64: a 2D dispatch (random: against the definition) */
         if (big) smp_big(gl);
         smp_floats(gl);
+        smp_loops(gl);
         smp_entries(gl);
         smp_warps(gl);
         smp_source_lines(gl);

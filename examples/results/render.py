@@ -525,8 +525,8 @@ if os.path.exists(glt):
           "tuple is a (pixel, index, slot) of every kind with random access, spp 1 to 2^24, "
           "indices past spp and near 2^32, slots 0..40 and far ones, both flags, bit for bit "
           "the CPU sampler's. Mesa's llvmpipe ends a shader invocation's loops after 65535 "
-          "iterations in all, which the GLSL sampler's index walk can exceed at an spp just above "
-          "a power of two from 2^16 + 1 on.")
+          "iterations in all, silently: `ssgl_sampler_budget` says how many gets one invocation "
+          "may take, and the tests check frames at the budget (the CPU's bits) and past it.")
         w("")
 if tabs:
     for title, hdr, body in tabs:

@@ -2981,26 +2981,34 @@ static int ss__smp_make(const ss_sampler *s, uint32_t seed, uint32_t *w)
     return err;
 }
 
-static void ss__smp_batch_point(ss_sampler *s, const uint32_t *c, uint32_t d, uint32_t out[2])
+/* The points of slot d's pattern (lane constants c), made into its cache entry when the
+   entry holds another slot's (ncache_ > 0) */
+SS__INLINE const uint32_t *ss__smp_batch_entry(ss_sampler *s, const uint32_t *c, uint32_t d)
 {
-    size_t ew = ss__smp_entry_words(s->spp_);
-    uint32_t *e, j;
-    if (s->ncache_ == 0u) { /* no memory at all: independent random points */
-        out[0] = ss__rand(ss__key(c[0], 0x5eedu), s->pidx_);
-        out[1] = ss__rand(ss__key(c[0], 0x5eeeu), s->pidx_);
-        s->status_ = SS_ERR_NOMEM;
-        return;
-    }
-    e = s->cache_ + (size_t)(d % s->ncache_) * ew;
+    uint32_t *e = s->cache_ + (size_t)(d % s->ncache_) * ss__smp_entry_words(s->spp_);
     if (e[0] != s->pseed_ || e[1] != d) {
         int r = ss__smp_make(s, c[0], e + 2);
         e[0] = s->pseed_;
         e[1] = d;
         if (r < 0) s->status_ = r;
     }
+    return e + 2;
+}
+
+static void ss__smp_batch_point(ss_sampler *s, const uint32_t *c, uint32_t d, uint32_t out[2])
+{
+    const uint32_t *e;
+    uint32_t j;
+    if (s->ncache_ == 0u) { /* no memory at all: independent random points */
+        out[0] = ss__rand(ss__key(c[0], 0x5eedu), s->pidx_);
+        out[1] = ss__rand(ss__key(c[0], 0x5eeeu), s->pidx_);
+        s->status_ = SS_ERR_NOMEM;
+        return;
+    }
+    e = ss__smp_batch_entry(s, c, d);
     j = ss__smp_pad(s, c[SS__SMP_G], c[2u * SS__SMP_G], d, s->pidx_);
-    out[0] = e[2u + 2u * (size_t)j];
-    out[1] = e[3u + 2u * (size_t)j];
+    out[0] = e[2u * (size_t)j];
+    out[1] = e[2u * (size_t)j + 1u];
 }
 
 /* Random access: the index stage of the group (each slot's padded index, the steps of
@@ -3094,6 +3102,24 @@ SS__AVX2 static int ss__smp_at_group_avx2(const ss_sampler *s, const uint32_t *c
     if (ops->group_avx2) return ops->group_avx2(s, c, g0, o, of);
     ss__smp_at_group_plain(s, c, g0, o);
     return 0;
+}
+
+/* A batch kind's group with a SET order (spp > 1): the 8 slots' permutations of the index at
+   once, then each slot's point from its pattern; 0 where the portable way is taken */
+SS__AVX2 static int ss__smp_batch_group_avx2(ss_sampler *s, const uint32_t *c, uint32_t g0)
+{
+    uint32_t j[SS__SMP_G], l;
+    if (ss__kind_order[s->kind_] != SS__ORDER_SET || s->spp_ < 2u || s->ncache_ == 0u) return 0;
+    _mm256_storeu_si256((__m256i *)(void *)j,
+                        ss__smp_v_slot0(s, ss__v_permute(ss__v_u(s->pidx_), s->pw_, ss__v_ld(c + SS__SMP_G),
+                                                         ss__v_ld(c + 2u * SS__SMP_G), s->spp_),
+                                        g0));
+    for (l = 0; l < SS__SMP_G; ++l) {
+        const uint32_t *e = ss__smp_batch_entry(s, c + l, g0 + l);
+        s->grp_[2u * l] = e[2u * (size_t)j[l]];
+        s->grp_[2u * l + 1u] = e[2u * (size_t)j[l] + 1u];
+    }
+    return 1;
 }
 
 /* The fill's short way for one kind (its AVX2 group kernel a constant, so the fill runs a
@@ -3305,8 +3331,12 @@ static void ss__smp_fill_from(ss_sampler *s, uint32_t slot, uint32_t *w, int hav
 #endif
             ss__smp_bn_group(s, cs, s->grp_);
     } else {
-        for (l = 0; l < SS__SMP_G; ++l) /* lane l's constants: (cs + l)[k * SS__SMP_G] */
-            ss__smp_batch_point(s, cs + l, g0 + l, s->grp_ + 2u * l);
+#if SS__X86_AVX2
+        if (s->simd_ && ss__smp_batch_group_avx2(s, cs, g0)) (void)0;
+        else
+#endif
+            for (l = 0; l < SS__SMP_G; ++l) /* lane l's constants: (cs + l)[k * SS__SMP_G] */
+                ss__smp_batch_point(s, cs + l, g0 + l, s->grp_ + 2u * l);
     }
     if (!fl)
         for (l = 0; l < SS__SMP_G; ++l) {
@@ -4288,43 +4318,80 @@ SS__PUBLIC_AT(nrooks) /* ss_nrooks_at */
 
 /* ----- multi-jittered ----- */
 
-static int ss__mj_fill(uint32_t seed, uint32_t nx, uint32_t ny, void *xy)
+/* The jitter of one coordinate (odd: y) of every point: xy's word there is the point's 1/n
+   row or column, which becomes a point in it (ss__fcell_point's bits), in blocks whose draws
+   and cells run in fixed-count loops */
+SS__STEP void ss__mj_jitter(const ss__fcell *fp, uint32_t key, uint32_t n, void *xy, unsigned odd)
+{
+    ss__fcell f = *fp;
+    uint32_t p0, j, r[SS__STRAT_BLOCK];
+    unsigned k = f.k, up = 32u - f.k;
+    for (p0 = 0; p0 < n; p0 += SS__STRAT_BLOCK) {
+        uint32_t cnt = n - p0 < SS__STRAT_BLOCK ? n - p0 : SS__STRAT_BLOCK;
+        for (j = 0; j < cnt; ++j) r[j] = ss__rand(key, p0 + j);
+        if (k < 32u) /* n = 2^k: the cell's top k bits, the draw's top 32 - k */
+            for (j = 0; j < cnt; ++j) {
+                size_t w = 2u * (size_t)(p0 + j) + odd;
+                ss__st(xy, w, (uint32_t)((uint64_t)ss__ld(xy, w) << up) + (r[j] >> k));
+            }
+        else
+            for (j = 0; j < cnt; ++j) {
+                size_t w = 2u * (size_t)(p0 + j) + odd;
+                ss__st(xy, w, ss__fcell_point(&f, ss__ld(xy, w), r[j]));
+            }
+    }
+}
+
+/* Chiu, Shirley and Wang's multi-jittered set: the canonical arrangement's sub-rows shuffled
+   within each row, the sub-columns within each column, then jittered. The shuffles' draws are
+   made a block at a time in fixed-count loops (the swaps that use them are sequential). */
+SS__STEP void ss__mj_run(uint32_t seed, uint32_t nx, uint32_t ny, void *xy)
 {
     uint32_t n = nx * ny, kx = ss__key(seed, SS__DIM_MJ + 0u), ky = ss__key(seed, SS__DIM_MJ + 1u);
     uint32_t ks = ss__key(seed, SS__DIM_MJ + 2u), kr = ss__key(seed, SS__DIM_MJ + 3u);
-    uint32_t cx, cy, p, k;
+    uint32_t cx, cy, p, k, c0, j, d[SS__STRAT_BLOCK];
     ss__fcell f;
     ss__fcell_init(&f, n);
     /* Rows: sub-rows cy * nx + cx, shuffled within the row (inside-out Fisher-Yates: the
-       word at j gets its canonical value, then swaps with a uniform earlier slot k <= j),
-       then placed in their 1/n rows. */
-    for (cy = 0, p = 0; cy < ny; ++cy, p += nx) {
-        for (cx = 0; cx < nx; ++cx) {
-            k = ss__scale(ss__rand(kr, p + cx), cx + 1u);
-            if (k != cx)
-                ss__st(xy, 2u * (size_t)(p + cx) + 1u, ss__ld(xy, 2u * (size_t)(p + k) + 1u));
-            ss__st(xy, 2u * (size_t)(p + k) + 1u, p + cx);
+       word at j gets its canonical value, then swaps with a uniform earlier slot k <= j). */
+    for (cy = 0, p = 0; cy < ny; ++cy, p += nx)
+        for (c0 = 0; c0 < nx; c0 += SS__STRAT_BLOCK) {
+            uint32_t cnt = nx - c0 < SS__STRAT_BLOCK ? nx - c0 : SS__STRAT_BLOCK;
+            for (j = 0; j < cnt; ++j) d[j] = ss__scale(ss__rand(kr, p + c0 + j), c0 + j + 1u);
+            for (j = 0; j < cnt; ++j) {
+                cx = c0 + j;
+                k = d[j];
+                if (k != cx)
+                    ss__st(xy, 2u * (size_t)(p + cx) + 1u, ss__ld(xy, 2u * (size_t)(p + k) + 1u));
+                ss__st(xy, 2u * (size_t)(p + k) + 1u, p + cx);
+            }
         }
-        for (cx = 0; cx < nx; ++cx) {
-            size_t w = 2u * (size_t)(p + cx) + 1u;
-            ss__st(xy, w, ss__fcell_point(&f, ss__ld(xy, w), ss__rand(ky, p + cx)));
-        }
-    }
+    ss__mj_jitter(&f, ky, n, xy, 1u); /* each in its 1/n row */
     /* Columns: sub-columns cx * ny + cy, shuffled within the column the same way (stride
        nx points: the ny cache lines of one column are reused by the next). */
     for (cx = 0; cx < nx; ++cx) {
         uint32_t base = cx * ny;
-        for (cy = 0, p = cx; cy < ny; ++cy, p += nx) {
-            k = ss__scale(ss__rand(ks, p), cy + 1u);
-            if (k != cy) ss__st(xy, 2u * (size_t)p, ss__ld(xy, 2u * ((size_t)k * nx + cx)));
-            ss__st(xy, 2u * ((size_t)k * nx + cx), base + cy);
+        for (c0 = 0; c0 < ny; c0 += SS__STRAT_BLOCK) {
+            uint32_t cnt = ny - c0 < SS__STRAT_BLOCK ? ny - c0 : SS__STRAT_BLOCK;
+            for (j = 0; j < cnt; ++j) d[j] = ss__scale(ss__rand(ks, (c0 + j) * nx + cx), c0 + j + 1u);
+            for (j = 0; j < cnt; ++j) {
+                cy = c0 + j;
+                p = cy * nx + cx;
+                k = d[j];
+                if (k != cy) ss__st(xy, 2u * (size_t)p, ss__ld(xy, 2u * ((size_t)k * nx + cx)));
+                ss__st(xy, 2u * ((size_t)k * nx + cx), base + cy);
+            }
         }
     }
-    for (p = 0; p < n; ++p) {
-        size_t w = 2u * (size_t)p;
-        ss__st(xy, w, ss__fcell_point(&f, ss__ld(xy, w), ss__rand(kx, p)));
-    }
-    return (int)n;
+    ss__mj_jitter(&f, kx, n, xy, 0u); /* each in its 1/n column */
+}
+
+SS__TWICE(ss__mj_fill2, ss__mj_run, (uint32_t seed, uint32_t nx, uint32_t ny, void *xy), (seed, nx, ny, xy))
+
+static int ss__mj_fill(uint32_t seed, uint32_t nx, uint32_t ny, void *xy)
+{
+    ss__mj_fill2(seed, nx, ny, xy);
+    return (int)(nx * ny);
 }
 
 static int ss__gen_mj(uint32_t seed, uint32_t n, void *xy)

@@ -644,7 +644,7 @@ typedef struct ss_sampler {
     void *scr_;                /* batch kinds: the scratch their patterns are made in */
     uint32_t *consts_;         /* slot constants */
     uint32_t *qtab_;           /* the inline start's index stage, from the index alone */
-    uint32_t *ptab_;           /* jittered: each cached group's index orders, once made */
+    uint32_t *ptab_;           /* jittered, Hammersley: each cached group's index orders, once made */
     uint32_t *cache_;          /* batch kinds: pattern entries */
     void *mem_;                /* what release frees (NULL: the caller's buffer) */
     void *buf_;
@@ -672,8 +672,9 @@ SSDEF int ss_sampler_init(ss_sampler *s, ss_kind kind, uint32_t spp, uint32_t se
    What a sampler keeps:
    the slot constants of the first 32 slots of the current pixel (1280 bytes, PJ 1920), and
    where size_t has 32 bits or more, tables that shorten a sample's steps (same bits): 4 spp
-   bytes for a sequence at spp = 2^m <= 1024, 64 spp bytes for jittered at spp = 2^m <= 256
-   (its orders on the pixel, made once a renderer takes a few samples of it in a row). */
+   bytes for a sequence at spp = 2^m <= 1024, 64 spp bytes for jittered and Hammersley at
+   spp = 2^m <= 256 (their orders on the pixel, made once a renderer takes a few samples of it
+   in a row). */
 SSDEF size_t ss_sampler_buffer_size(ss_kind kind, uint32_t spp, unsigned flags, uint32_t slots);
 SSDEF int ss_sampler_init_buffer(ss_sampler *s, ss_kind kind, uint32_t spp, uint32_t seed,
                                  unsigned flags, void *buf, size_t bytes);

@@ -666,11 +666,12 @@ SSDEF int ss_sampler_init(ss_sampler *s, ss_kind kind, uint32_t spp, uint32_t se
    correct, slower). ss_sampler_buffer_size returns 0 on bad arguments; SS_ERR_ARG from init
    when the buffer is too small. (Poisson, Bridson and dartstrat still allocate their own
    working memory through STRATSAMP_MALLOC while they make a pattern.) ss_sampler_init takes
-   ss_sampler_buffer_size(kind, spp, flags, 32) less 4 bytes, in one allocation: for a batch
-   kind 32 entries of 8 spp + 8 bytes and its scratch (PMJ: ss_pmj_scratch_size(spp), PMJ02BN:
+   ss_sampler_buffer_size(kind, spp, flags, 32) less 4 bytes, in one allocation (8 for 32
+   where size_t has 16 bits): for a batch kind 32 entries of 8 spp + 8 bytes and its scratch (PMJ: ss_pmj_scratch_size(spp), PMJ02BN:
    its best-candidate grid; + 16), nothing for the kinds with random access but what follows.
    What a sampler keeps:
-   the slot constants of the first 32 slots of the current pixel (1280 bytes, PJ 1920), and
+   the slot constants of the first 32 slots of the current pixel (1280 bytes, PJ 1920; 8
+   slots where size_t has 16 bits), and
    where size_t has 32 bits or more, tables that shorten a sample's steps (same bits): 4 spp
    bytes for a sequence at spp = 2^m <= 1024, 64 spp bytes for jittered and Hammersley at
    spp = 2^m <= 256 (their orders on the pixel, made once a renderer takes a few samples of it
@@ -2653,9 +2654,16 @@ SSDEF int ss_pad_u32(ss_kind kind, uint32_t seed, uint32_t n, uint32_t dim, uint
 
 /* A get reads the group of SS__SMP_G slots that holds its slot, made all at once: the slot
    constants (pattern seed, index order, kind keys) of the current pixel are kept for the first
-   SS__SMP_CSLOTS slots, so a renderer that stays on a pixel pays for them once per pixel. */
+   SS__SMP_CSLOTS slots, so a renderer that stays on a pixel pays for them once per pixel (8
+   where size_t has 16 bits: an AVR's RAM; the tests may set it, the bits never depend on it). */
 #define SS__SMP_G 8u
+#ifndef SS__SMP_CSLOTS
+#if defined(SIZE_MAX) && SIZE_MAX <= 0xffffu
+#define SS__SMP_CSLOTS 8u
+#else
 #define SS__SMP_CSLOTS 32u
+#endif
+#endif
 #define SS__SMP_NC 15u /* rows at most (PJ's; every other kind has SS__SMP_NC_LESS) */
 #define SS__SMP_NC_LESS 10u
 #define SS__SMP_MAX_SPP 0x1000000u
@@ -3442,8 +3450,13 @@ static void ss__smp_tables(ss_sampler *s, uint32_t *t)
 }
 
 /* The patterns a batch kind keeps (one a slot; slots past them share entries, each use
-   making its pattern again: more time, never more memory), in ss_sampler_init's memory */
+   making its pattern again: more time, never more memory), in ss_sampler_init's memory; 8
+   where size_t has 16 bits (an AVR's 8 KB of RAM also holds the pattern's own scratch) */
+#if defined(SIZE_MAX) && SIZE_MAX <= 0xffffu
+#define SS__SMP_CACHE 8u
+#else
 #define SS__SMP_CACHE 32u
+#endif
 
 /* A batch kind's pattern scratch: its make's bytes for spp points, and 16 to align them */
 SS__INLINE size_t ss__smp_scratch(ss_kind kind, uint32_t spp)

@@ -104,6 +104,7 @@ for src in tests/test_*.c; do
   if ! make --no-print-directory BUILD=$W/mingw CC=$MINGW GL=0 $W/mingw/tests/$name.exe >"$W/out/$name.build" 2>&1; then
     bad "$name: does not build with $MINGW"; sed 's/^/  | /' "$W/out/$name.build" | head -10; continue
   fi
+  cp stratsamp.h $W/mingw/tests/ # test_api reads the header's declarations from its directory
   (cd $W/mingw/tests && timeout "${CROSS_TEST_TIMEOUT:-900}" wine ./$name.exe) >"$W/out/$name.log" 2>&1; rc=$?
   res=$(tr -d '\r' <"$W/out/$name.log" | grep '^#result' | tail -1)
   set -- $res

@@ -255,7 +255,7 @@ static void test_simd_paths(void)
                         for (l = 0; l < 16; ++l) bad += a2[l] != a[l] || b2[l] != a[l];
                         flipped += ss__smp_pj_made(c);
                     }
-                    if (ss__smp_ops_of(k)->orders && s.ptab_ && (i & 1u)) { /* with the table of orders */
+                    if (ss__smp_ops_of(k)->orders && s.ptab_ && (i & 1u) && g < SS__SMP_CSLOTS) { /* with the table of orders */
                         uint32_t b2[16];
                         ss__smp_ptab_make(&s, c, g);
                         ss__smp_at_group_avx2(&s, c, g, b2, f);

@@ -3451,7 +3451,7 @@ static void ss__smp_tables(ss_sampler *s, uint32_t *t)
 
 /* The patterns a batch kind keeps (one a slot; slots past them share entries, each use
    making its pattern again: more time, never more memory), in ss_sampler_init's memory; 8
-   where size_t has 16 bits (an AVR's 8 KB of RAM also holds the pattern's own scratch) */
+   where size_t has 16 bits (an AVR's little RAM also holds the pattern's own scratch) */
 #if defined(SIZE_MAX) && SIZE_MAX <= 0xffffu
 #define SS__SMP_CACHE 8u
 #else

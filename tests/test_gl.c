@@ -564,36 +564,43 @@ static const char smp_float_cs[] =
     "    o[j] = uvec4(floatBitsToUint(f), floatBitsToUint(g), u.x ^ u.y);\n"
     "}\n";
 
-/* Runs smp_float_cs over n queries (n a multiple of 64) into out (4 words each); the code. */
-static int smp_float_run(ssgl_context *gl, unsigned int prog, uint32_t kind, uint32_t spp,
-                         uint32_t seed, uint32_t flags, uint32_t n, uint32_t *out)
+/* A compute program's run over n queries (4 words each, smp_q) into out (ow words each):
+   buffers 0 and 1, u_count n; the program in use and its other uniforms set by the caller. */
+static int cs_run(ssgl_context *gl, unsigned int prog, uint32_t n, uint32_t ow, uint32_t *out)
 {
     unsigned int b[2];
     void *p;
-    int r;
     gl->gl.GenBuffers(2, b);
     gl->gl.BindBuffer(0x90D2u, b[0]);
     gl->gl.BufferData(0x90D2u, (ptrdiff_t)(16u * n), smp_q, 0x88EAu);
     gl->gl.BindBuffer(0x90D2u, b[1]);
-    gl->gl.BufferData(0x90D2u, (ptrdiff_t)(16u * n), NULL, 0x88EAu);
+    gl->gl.BufferData(0x90D2u, (ptrdiff_t)(4u * ow * n), NULL, 0x88EAu);
     gl->gl.BindBufferRange(0x90D2u, 0, b[0], 0, (ptrdiff_t)(16u * n));
-    gl->gl.BindBufferRange(0x90D2u, 1, b[1], 0, (ptrdiff_t)(16u * n));
+    gl->gl.BindBufferRange(0x90D2u, 1, b[1], 0, (ptrdiff_t)(4u * ow * n));
+    gl->gl.Uniform1ui(gl->gl.GetUniformLocation(prog, "u_count"), n);
+    gl->gl.DispatchCompute((n + 63u) / 64u, 1, 1);
+    gl->gl.MemoryBarrier(0x200u);
+    p = gl->gl.MapBufferRange(0x90D2u, 0, (ptrdiff_t)(4u * ow * n), 1u);
+    if (p) memcpy(out, p, 4u * ow * (size_t)n);
+    gl->gl.UnmapBuffer(0x90D2u);
+    gl->gl.BindBuffer(0x90D2u, 0);
+    gl->gl.DeleteBuffers(2, b);
+    return p && gl->gl.GetError() == 0 ? SS_OK : -1;
+}
+
+/* Runs smp_float_cs over n queries (n a multiple of 64) into out (4 words each); the code. */
+static int smp_float_run(ssgl_context *gl, unsigned int prog, uint32_t kind, uint32_t spp,
+                         uint32_t seed, uint32_t flags, uint32_t n, uint32_t *out)
+{
+    int r;
     gl->gl.UseProgram(prog);
     gl->gl.Uniform1ui(gl->gl.GetUniformLocation(prog, "u_kind"), kind);
     gl->gl.Uniform1ui(gl->gl.GetUniformLocation(prog, "u_spp"), spp);
     gl->gl.Uniform1ui(gl->gl.GetUniformLocation(prog, "u_seed"), seed);
     gl->gl.Uniform1ui(gl->gl.GetUniformLocation(prog, "u_flags"), flags);
-    gl->gl.Uniform1ui(gl->gl.GetUniformLocation(prog, "u_count"), n);
-    gl->gl.DispatchCompute((n + 63u) / 64u, 1, 1);
-    gl->gl.MemoryBarrier(0x200u);
-    p = gl->gl.MapBufferRange(0x90D2u, 0, (ptrdiff_t)(16u * n), 1u);
-    if (p) memcpy(out, p, 16u * (size_t)n);
-    gl->gl.UnmapBuffer(0x90D2u);
+    r = cs_run(gl, prog, n, 4u, out);
     gl->gl.UseProgram(0);
-    gl->gl.BindBuffer(0x90D2u, 0);
-    gl->gl.DeleteBuffers(2, b);
-    r = (int)gl->gl.GetError();
-    return p && r == 0 ? SS_OK : -1;
+    return r;
 }
 
 /* ss_sample2f / ss_sample1f are ss_get2f / ss_get1f's floats, and arguments the CPU sampler
@@ -943,29 +950,6 @@ static void smp_errors(ssgl_context *gl)
    context's shaders are GLSL ES (a shorter list); big: also BIG queries in one evaluation. */
 /* ---- issue 28: the per-kind entry points, the warps, the user's #extension and #line ------- */
 
-/* A compute program's run over n queries (4 words each, smp_q) into out (ow words each):
-   buffers 0 and 1, u_count n; the program in use and its other uniforms set by the caller. */
-static int cs_run(ssgl_context *gl, unsigned int prog, uint32_t n, uint32_t ow, uint32_t *out)
-{
-    unsigned int b[2];
-    void *p;
-    gl->gl.GenBuffers(2, b);
-    gl->gl.BindBuffer(0x90D2u, b[0]);
-    gl->gl.BufferData(0x90D2u, (ptrdiff_t)(16u * n), smp_q, 0x88EAu);
-    gl->gl.BindBuffer(0x90D2u, b[1]);
-    gl->gl.BufferData(0x90D2u, (ptrdiff_t)(4u * ow * n), NULL, 0x88EAu);
-    gl->gl.BindBufferRange(0x90D2u, 0, b[0], 0, (ptrdiff_t)(16u * n));
-    gl->gl.BindBufferRange(0x90D2u, 1, b[1], 0, (ptrdiff_t)(4u * ow * n));
-    gl->gl.Uniform1ui(gl->gl.GetUniformLocation(prog, "u_count"), n);
-    gl->gl.DispatchCompute((n + 63u) / 64u, 1, 1);
-    gl->gl.MemoryBarrier(0x200u);
-    p = gl->gl.MapBufferRange(0x90D2u, 0, (ptrdiff_t)(4u * ow * n), 1u);
-    if (p) memcpy(out, p, 4u * ow * (size_t)n);
-    gl->gl.UnmapBuffer(0x90D2u);
-    gl->gl.BindBuffer(0x90D2u, 0);
-    gl->gl.DeleteBuffers(2, b);
-    return p && gl->gl.GetError() == 0 ? SS_OK : -1;
-}
 
 /* The entry points with the kind fixed, ss_sample{2u,2f,1u,1f}_<fn> of every kind the GLSL
    sampler takes (SS_KIND_LIST's fn column), give the CPU sampler's bits: one program per

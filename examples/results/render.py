@@ -543,7 +543,7 @@ if tabs:
             w("|---|---:|---:|---:|---:|---:|---|")
             for b in body:
                 c = b.split()
-                if len(c) >= 7 and not b.startswith("GLSL sampler"):
+                if len(c) >= 8 and c[-2].rstrip(",") in ("same", "DIFFERENT") and c[-1] in ("same", "DIFFERENT"):
                     w("| " + " | ".join(c[:6] + [" ".join(c[6:])]) + " |")
         else:
             w("The thesis's Table 2 in the same form, measured by `make bench` (`build/glbench`): "

@@ -544,20 +544,27 @@ static const uint32_t smp_spps[] = {1, 3, 16, 64, 100, 256};
 
 /* floatBitsToUint of ss_sample2f and ss_sample1f for the queries, through a program of the
    caller's kind (the host checks are bypassed: arguments the CPU refuses too) */
-static const char smp_float_cs[] =
-    "layout(local_size_x = 64) in;\n"
-    "layout(std430, binding = 0) readonly buffer q_ { uvec4 q[]; };\n"
+/* The query programs' shared text: the buffers (q: the queries, o: four words each), and
+   main's opening, which takes query t = q[j] of the u_count */
+#define SMP_CS_BUFFERS \
+    "layout(local_size_x = 64) in;\n" \
+    "layout(std430, binding = 0) readonly buffer q_ { uvec4 q[]; };\n" \
     "layout(std430, binding = 1) writeonly buffer o_ { uvec4 o[]; };\n"
+#define SMP_CS_MAIN \
+    "void main()\n" \
+    "{\n" \
+    "    uint j = gl_GlobalInvocationID.x;\n" \
+    "    if (j >= u_count) return;\n" \
+    "    uvec4 t = q[j];\n"
+
+static const char smp_float_cs[] =
+    SMP_CS_BUFFERS
     "uniform uint u_kind;\n"
     "uniform uint u_spp;\n"
     "uniform uint u_seed;\n"
     "uniform uint u_flags;\n"
     "uniform uint u_count;\n"
-    "void main()\n"
-    "{\n"
-    "    uint j = gl_GlobalInvocationID.x;\n"
-    "    if (j >= u_count) return;\n"
-    "    uvec4 t = q[j];\n"
+    SMP_CS_MAIN
     "    vec2 f = ss_sample2f(u_kind, u_spp, u_seed, u_flags, t.xy, t.z, t.w);\n"
     "    float g = ss_sample1f(u_kind, u_spp, u_seed, u_flags, t.xy, t.z, t.w);\n"
     "    uvec2 u = ss_sample2u(u_kind, u_spp, u_seed, u_flags, t.xy, t.z, t.w);\n"
@@ -973,17 +980,11 @@ static void smp_entries(ssgl_context *gl)
         ss_sampler s;
         int r;
         snprintf(src, sizeof src,
-                 "layout(local_size_x = 64) in;\n"
-                 "layout(std430, binding = 0) readonly buffer q_ { uvec4 q[]; };\n"
-                 "layout(std430, binding = 1) writeonly buffer o_ { uvec4 o[]; };\n"
+                 SMP_CS_BUFFERS
                  "uniform uint u_spp;\n"
                  "uniform uint u_seed;\n"
                  "uniform uint u_count;\n"
-                 "void main()\n"
-                 "{\n"
-                 "    uint j = gl_GlobalInvocationID.x;\n"
-                 "    if (j >= u_count) return;\n"
-                 "    uvec4 t = q[j];\n"
+                 SMP_CS_MAIN
                  "    vec2 f = ss_sample2f_%s(u_spp, u_seed, 0u, t.xy, t.z, t.w);\n"
                  "    float g = ss_sample1f_%s(u_spp, u_seed, 0u, t.xy, t.z, t.w);\n"
                  "    uvec2 u = ss_sample2u_%s(u_spp, u_seed, 0u, t.xy, t.z, t.w);\n"

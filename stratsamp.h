@@ -182,7 +182,7 @@
            access, order, out, limit), which generates its enum value, name, availability,
            limit, every dispatch (ss_generate, padding, ssgen and the scripts, which read
            `ssgen --list`), its GLSL constant and its row of the renderer sampler's table;
-        2. its family's code: ss__gen_<fn> (ss__at_<fn> for AT, ss__genf_<fn> for FLOAT)
+        2. its family's code: ss__gen_<fn> (ss__at_<fn> for AT, ss__genf_<fn> for FLOAT, ss__genx_<fn> for ANY)
            with its section comment (guarantee, cost, paper) and its declarations in the
            family's >>api part; its SS__SMP_OPS line in >>sampler-<family> (the renderer
            sampler's choices for it); for a kind with random access, its GLSL twin in
@@ -418,8 +418,10 @@ extern "C" {
      SET   a point set in an order of its own (raster, rows, index): shuffled fully;
      SHUF  a point set already in a hashed order: no permutation needed.
    out is FLOAT when ss__genf_<fn> also writes ss_generate's floats itself (in the same pass,
-   while the words are in cache; not under STRATSAMP_SMALL), WORDS when ss_generate converts
-   the words after the batch.
+   while the words are in cache; not under STRATSAMP_SMALL), ANY when ss__genx_<fn>(seed, n,
+   xy, fmt) writes the words, the floats or ss_generate_d's doubles itself, a block at a time
+   (fmt SS__FMT_U32, _F32, _F64; not under STRATSAMP_SMALL), WORDS when ss_generate and
+   ss_generate_d convert the words after the batch.
    limit is the largest n (ss_kind_max_n). The enum, the names, availability, random access,
    the limits, every dispatch, the renderer sampler's table and the GLSL constants are
    generated from it; see "Adding a sampler" in the manual. */
@@ -430,8 +432,8 @@ extern "C" {
     X(MULTIJITTERED,       3, "mj",                STRATIFIED,  mj,                 BATCH, SET,  WORDS, SS__MAX_N)   \
     X(CMJ,                 4, "cmj",               STRATIFIED,  cmj,                AT,    SHUF, WORDS, SS__MAX_N)   \
     X(HALTON,              5, "halton",            QMC,         halton,             AT,    SEQ,  WORDS, SS__MAX_N)   \
-    X(HAMMERSLEY,          6, "hammersley",        QMC,         hammersley,         AT,    SET,  WORDS, SS__MAX_N)   \
-    X(SOBOL,               7, "sobol",             QMC,         sobol,              AT,    SEQ,  WORDS, SS__MAX_N)   \
+    X(HAMMERSLEY,          6, "hammersley",        QMC,         hammersley,         AT,    SET,  ANY,   SS__MAX_N)   \
+    X(SOBOL,               7, "sobol",             QMC,         sobol,              AT,    SEQ,  ANY,   SS__MAX_N)   \
     X(PJ,                  8, "pj",                PROGRESSIVE, pj,                 AT,    SEQ,  FLOAT, SS__MAX_N)   \
     X(PMJ,                 9, "pmj",               PROGRESSIVE, pmj,                BATCH, SEQ,  WORDS, SS__MAX_N)   \
     X(PMJ02,              10, "pmj02",             PROGRESSIVE, pmj02,              AT,    SEQ,  WORDS, SS__MAX_N)   \
@@ -1827,6 +1829,11 @@ SS__INLINE int ss__args_scratch(const void *xy, uint32_t n, const void *scratch,
 /* The public batch and random-access functions of a kind whose work is its dispatch's
    generator (ss__gen_<fn>, ss__at_<fn>): the arguments checked first, by one body each */
 typedef int (*ss__genfn)(uint32_t seed, uint32_t n, void *xy);
+/* a generator writing the points in the format fmt: */
+#define SS__FMT_U32 0u /* the words */
+#define SS__FMT_F32 1u /* ss_generate's floats */
+#define SS__FMT_F64 2u /* ss_generate_d's doubles */
+typedef int (*ss__genxfn)(uint32_t seed, uint32_t n, void *xy, unsigned fmt);
 typedef int (*ss__atfn)(uint32_t seed, uint32_t n, uint32_t i, uint32_t out[2]);
 
 SS__INLINE int ss__checked_u32(ss__genfn gen, uint32_t seed, uint32_t n, uint32_t *xy)
@@ -1987,6 +1994,7 @@ SS__INLINE uint32_t ss__fcell_point(const ss__fcell *f, uint32_t c, uint32_t rnd
    later or clang, not under the MSVC ABI; picked at run time like AVX2's, the same bits. */
 #if SS__X86_AVX2 && !defined(_MSC_VER) && (defined(__clang__) || __GNUC__ >= 7)
 #define SS__X86_AVX512 1
+#define SS__AVX512 __attribute__((target("avx512f,avx512bw")))
 #else
 #define SS__X86_AVX512 0
 #endif
@@ -2015,6 +2023,13 @@ SS__INLINE int ss__avx512(void)
 #else
     return 0;
 #endif
+}
+
+/* The widest loops that may run here: 2 AVX-512, 1 AVX2, 0 the portable ones (a kernel with
+   all three takes the level as an argument, so that the tests run each). */
+SS__INLINE int ss__simd(void)
+{
+    return ss__avx512() ? 2 : ss__avx2();
 }
 
 /* SS__TWICE(fill, run, params, args) defines `static void fill params`, which runs the
@@ -2140,6 +2155,70 @@ SS__INLINE SS__AVX2 void ss__v_store_xyf(uint32_t *b, float *f, __m256i x, __m25
     _mm256_storeu_ps(f, _mm256_mul_ps(_mm256_cvtepi32_ps(_mm256_srli_epi32(x, 8)), sc));
     _mm256_storeu_ps(f + 8, _mm256_mul_ps(_mm256_cvtepi32_ps(_mm256_srli_epi32(y, 8)), sc));
     ss__v_store_xy(b, x, y);
+}
+
+/* ss__put_words' conversions, 8 words a step (cnt a multiple of 8): the floats as
+   ss__to_float, the doubles u / 2^32 exactly, from the signed word u - 2^31 (AVX2 converts
+   only signed words) times 2^-32 plus 1/2, each step exact. */
+SS__INLINE SS__AVX2 void ss__v_put_f(float *f, const uint32_t *b, uint32_t cnt)
+{
+    const __m256 sc = _mm256_set1_ps(1.0f / 16777216.0f);
+    uint32_t j;
+    for (j = 0; j < cnt; j += 8u) {
+        __m256i w = _mm256_loadu_si256((const __m256i *)(const void *)(b + j));
+        _mm256_storeu_ps(f + j, _mm256_mul_ps(_mm256_cvtepi32_ps(_mm256_srli_epi32(w, 8)), sc));
+    }
+}
+
+SS__INLINE SS__AVX2 void ss__v_put_d(double *d, const uint32_t *b, uint32_t cnt)
+{
+    const __m256d sc = _mm256_set1_pd(1.0 / 4294967296.0), half = _mm256_set1_pd(0.5);
+    const __m128i flip = _mm_set1_epi32((int)0x80000000u);
+    uint32_t j;
+    for (j = 0; j < cnt; j += 4u) {
+        __m128i w = _mm_xor_si128(_mm_loadu_si128((const __m128i *)(const void *)(b + j)), flip);
+        _mm256_storeu_pd(d + j, _mm256_add_pd(_mm256_mul_pd(_mm256_cvtepi32_pd(w), sc), half));
+    }
+}
+
+/* Lanes x and y as 8 interleaved points x0 y0 ... x7 y7 at element e of the output o, in the
+   format fmt (the conversions of ss__put_words, straight from the registers). */
+SS__INLINE SS__AVX2 void ss__v_put_xy(void *o, size_t e, __m256i x, __m256i y, unsigned fmt)
+{
+    if (fmt == SS__FMT_U32) {
+        ss__v_store_xy((uint32_t *)o + e, x, y);
+    } else if (fmt == SS__FMT_F32) {
+        const __m256 sc = _mm256_set1_ps(1.0f / 16777216.0f);
+        __m256 fx = _mm256_mul_ps(_mm256_cvtepi32_ps(_mm256_srli_epi32(x, 8)), sc);
+        __m256 fy = _mm256_mul_ps(_mm256_cvtepi32_ps(_mm256_srli_epi32(y, 8)), sc);
+        __m256 lo = _mm256_unpacklo_ps(fx, fy), hi = _mm256_unpackhi_ps(fx, fy);
+        _mm256_storeu_ps((float *)o + e, _mm256_permute2f128_ps(lo, hi, 0x20));
+        _mm256_storeu_ps((float *)o + e + 8, _mm256_permute2f128_ps(lo, hi, 0x31));
+    } else {
+        const __m256d sc = _mm256_set1_pd(1.0 / 4294967296.0), half = _mm256_set1_pd(0.5);
+        const __m256i flip = _mm256_set1_epi32((int)0x80000000u);
+        __m256i xf = _mm256_xor_si256(x, flip), yf = _mm256_xor_si256(y, flip);
+        __m256i lo = _mm256_unpacklo_epi32(xf, yf), hi = _mm256_unpackhi_epi32(xf, yf);
+        double *d = (double *)o + e;
+        /* lo: x0 y0 x1 y1 | x4 y4 x5 y5; hi: x2 y2 x3 y3 | x6 y6 x7 y7 */
+        _mm256_storeu_pd(d, _mm256_add_pd(_mm256_mul_pd(_mm256_cvtepi32_pd(_mm256_castsi256_si128(lo)), sc), half));
+        _mm256_storeu_pd(d + 4, _mm256_add_pd(_mm256_mul_pd(_mm256_cvtepi32_pd(_mm256_castsi256_si128(hi)), sc), half));
+        _mm256_storeu_pd(d + 8, _mm256_add_pd(_mm256_mul_pd(_mm256_cvtepi32_pd(_mm256_extracti128_si256(lo, 1)), sc), half));
+        _mm256_storeu_pd(d + 12, _mm256_add_pd(_mm256_mul_pd(_mm256_cvtepi32_pd(_mm256_extracti128_si256(hi, 1)), sc), half));
+    }
+}
+
+SS__AVX2 static void ss__put_words_avx2(void *xy, size_t at, const uint32_t *b, uint32_t cnt,
+                                        unsigned fmt)
+{
+    uint32_t v = cnt & ~7u, j;
+    if (fmt == SS__FMT_F32) {
+        ss__v_put_f((float *)xy + at, b, v);
+        for (j = v; j < cnt; ++j) ((float *)xy)[at + j] = ss__to_float(b[j]);
+    } else {
+        ss__v_put_d((double *)xy + at, b, v);
+        for (j = v; j < cnt; ++j) ((double *)xy)[at + j] = ss__to_double(b[j]);
+    }
 }
 
 /* ss__v_hash without its last step (x ^= x >> 16), which moves no bit of the top 16: for
@@ -2315,6 +2394,7 @@ SS__INLINE SS__AVX2 __m256i ss__v_index(uint32_t i0)
 #define SS__PROTO_AT_BATCH(fn)
 #define SS__PROTO_OUT_FLOAT(fn) static int ss__genf_##fn(uint32_t, uint32_t, void *);
 #define SS__PROTO_OUT_WORDS(fn)
+#define SS__PROTO_OUT_ANY(fn) static int ss__genx_##fn(uint32_t, uint32_t, void *, unsigned);
 #define SS__KIND_PROTO(kind, id, name, family, fn, access, order, out, limit)                       \
     SS__DECL_##family(static int ss__gen_##fn(uint32_t, uint32_t, void *);                      \
                       SS__PROTO_AT_##access(fn) SS__PROTO_OUT_##out(fn))
@@ -2325,6 +2405,10 @@ SS_KIND_LIST(SS__KIND_PROTO)
 /* (STRATSAMP_SMALL: ss_generate's own conversion loop serves every kind) */
 #define SS__OUT_FLOAT(fn) (SS__SMALL ? 0 : ss__genf_##fn)
 #define SS__OUT_WORDS(fn) 0
+#define SS__OUT_ANY(fn) 0
+#define SS__OUTX_FLOAT(fn) 0
+#define SS__OUTX_WORDS(fn) 0
+#define SS__OUTX_ANY(fn) (SS__SMALL ? 0 : ss__genx_##fn)
 /* bit 0: a sequence (any index); bit 1: the padding permutes the indices */
 #define SS__ORDER_SEQ 3u
 #define SS__ORDER_IID 1u
@@ -2341,6 +2425,9 @@ static const ss__atfn ss__at_table[SS_KIND_COUNT] = {SS_KIND_LIST(SS__KIND_AT)};
 #define SS__KIND_GENF(kind, id, name, family, fn, access, order, out, limit) SS__IF_##family(SS__OUT_##out(fn)),
 static const ss__genfn ss__genf_table[SS_KIND_COUNT] = {SS_KIND_LIST(SS__KIND_GENF)};
 #undef SS__KIND_GENF
+#define SS__KIND_GENX(kind, id, name, family, fn, access, order, out, limit) SS__IF_##family(SS__OUTX_##out(fn)),
+static const ss__genxfn ss__genx_table[SS_KIND_COUNT] = {SS_KIND_LIST(SS__KIND_GENX)};
+#undef SS__KIND_GENX
 #define SS__KIND_NAME(kind, id, name, family, fn, access, order, out, limit) name,
 static const char *const ss__kind_names[SS_KIND_COUNT] = {SS_KIND_LIST(SS__KIND_NAME)};
 #undef SS__KIND_NAME
@@ -2424,6 +2511,35 @@ SSDEF const char *ss_strerror(int code)
     return "unknown error code";
 }
 
+/* Words b[0 .. cnt - 1] into the output xy at its element `at`, in the format fmt: copied,
+   or as ss_generate's floats or ss_generate_d's doubles (simd: the AVX2 loop may run). The
+   batches that put a block at a time convert it here while it is in cache. */
+SS__INLINE void ss__put_words(void *xy, size_t at, const uint32_t *b, uint32_t cnt, unsigned fmt,
+                              int simd)
+{
+    uint32_t j;
+    if (fmt == SS__FMT_U32) {
+        STRATSAMP_MEMCPY((uint32_t *)xy + at, b, 4u * (size_t)cnt);
+        return;
+    }
+#if SS__X86_AVX2
+    if (simd) {
+        ss__put_words_avx2(xy, at, b, cnt, fmt);
+        return;
+    }
+#endif
+    (void)simd;
+    for (j = 0; j < cnt; ++j) {
+        if (fmt == SS__FMT_F32) {
+            float f = ss__to_float(b[j]);
+            SS__COPY((float *)xy + at + j, &f, sizeof f);
+        } else {
+            double d = ss__to_double(b[j]);
+            SS__COPY((double *)xy + at + j, &d, sizeof d);
+        }
+    }
+}
+
 /* ss_generate's checks, in the order the manual gives them: SS_OK or the error. */
 static int ss__gen_args(ss_kind kind, uint32_t n, const void *xy, size_t elem)
 {
@@ -2462,20 +2578,29 @@ SSDEF int ss_generate(ss_kind kind, uint32_t seed, uint32_t n, float *xy)
 {
     int r = ss__gen_args(kind, n, xy, sizeof(float));
     if (r != SS_OK) return r;
+    if (ss__genx_table[kind]) return ss__genx_table[kind](seed, n, xy, SS__FMT_F32);
     if (ss__genf_table[kind]) return ss__genf_table[kind](seed, n, xy); /* it writes floats */
     return ss__to_floats(ss__gen_table[kind](seed, n, xy), xy);
 }
 
+#define SS__WIDEN_BLOCK 128u /* words a step of ss_generate_d's widening */
+
 SSDEF int ss_generate_d(ss_kind kind, uint32_t seed, uint32_t n, double *xy)
 {
-    int r = ss__dispatch(kind, seed, n, xy, sizeof(double));
-    size_t i;
-    if (r <= 0) return r;
-    /* The words fill the first half of the buffer; widen from the end so that no word is
-       overwritten before it is read (double j covers words 2j and 2j+1, both >= j). */
-    for (i = 2u * (size_t)r; i-- > 0;) {
-        double d = ss__to_double(ss__ld(xy, i));
-        SS__COPY(xy + i, &d, sizeof d);
+    int r = ss__gen_args(kind, n, xy, sizeof(double)), simd = ss__avx2();
+    uint32_t b[SS__WIDEN_BLOCK];
+    size_t end;
+    if (r != SS_OK) return r;
+    if (ss__genx_table[kind]) return ss__genx_table[kind](seed, n, xy, SS__FMT_F64);
+    r = ss__gen_table[kind](seed, n, xy);
+    /* The words fill the first half of the buffer; widen a block at a time from the end, so
+       that no word is overwritten before it is read (doubles [e, e + k) cover the bytes of
+       words [2e, 2e + 2k), none of them below e). */
+    for (end = r > 0 ? 2u * (size_t)r : 0u; end > 0;) {
+        uint32_t k = end < SS__WIDEN_BLOCK ? (uint32_t)end : SS__WIDEN_BLOCK;
+        end -= k;
+        STRATSAMP_MEMCPY(b, (uint32_t *)(void *)xy + end, 4u * (size_t)k);
+        ss__put_words(xy, end, b, k, SS__FMT_F64, simd);
     }
     return r;
 }
@@ -5117,7 +5242,7 @@ SS__AVX2 static void ss__hammersley_block_avx2(uint32_t i0, uint32_t kx, uint32_
 #endif
 
 /* Batch: the same bits as ss__cell_point, the bounds stepped (simd = 0: portable loop only). */
-static int ss__gen_hammersley_any(uint32_t seed, uint32_t n, void *xy, int simd)
+static int ss__gen_hammersley_any(uint32_t seed, uint32_t n, void *xy, int simd, unsigned fmt)
 {
     uint32_t kx = ss__key(seed, 7), hy = ss__owen_seed(ss__key(seed, 8)), i0, j;
     uint32_t b[2u * SS__QMC_BLOCK];
@@ -5147,7 +5272,7 @@ static int ss__gen_hammersley_any(uint32_t seed, uint32_t n, void *xy, int simd)
         for (i0 = 0; i0 < n; i0 += SS__QMC_BLOCK) {
             uint32_t m = n - i0 < SS__QMC_BLOCK ? n - i0 : SS__QMC_BLOCK;
             ss__hammersley_block_avx2(i0, kx, hy, st, c, b);
-            STRATSAMP_MEMCPY((unsigned char *)xy + 8u * (size_t)i0, b, 8u * (size_t)m);
+            ss__put_words(xy, 2u * (size_t)i0, b, 2u * m, fmt, 1);
         }
         return (int)n;
     }
@@ -5169,7 +5294,7 @@ static int ss__gen_hammersley_any(uint32_t seed, uint32_t n, void *xy, int simd)
             b[2u * j] = (uint32_t)lo + (uint32_t)(((uint64_t)b[2u * j] * (h - lo)) >> 32);
             lo = ln << sh;
         }
-        STRATSAMP_MEMCPY((unsigned char *)xy + 8u * (size_t)i0, b, 8u * (size_t)m);
+        ss__put_words(xy, 2u * (size_t)i0, b, 2u * m, fmt, 0);
     }
     (void)simd;
     return (int)n;
@@ -5178,7 +5303,12 @@ static int ss__gen_hammersley_any(uint32_t seed, uint32_t n, void *xy, int simd)
 static int ss__gen_hammersley(uint32_t seed, uint32_t n, void *xy)
 {
     if (SS__SMALL) return ss__gen_by_at(ss__at_hammersley, seed, n, xy);
-    return ss__gen_hammersley_any(seed, n, xy, 1);
+    return ss__gen_hammersley_any(seed, n, xy, 1, SS__FMT_U32);
+}
+
+static int ss__genx_hammersley(uint32_t seed, uint32_t n, void *xy, unsigned fmt)
+{
+    return ss__gen_hammersley_any(seed, n, xy, 1, fmt);
 }
 
 SS__PUBLIC_U32(hammersley) /* ss_hammersley_u32 */
@@ -5244,41 +5374,146 @@ SS__INLINE SS__AVX2 __m256i ss__v_sobol_d1r(__m256i v)
     return ss__v_sobol_d1r_bits(v, 32u);
 }
 
+/* The block of points i0 .. i0 + SS__QMC_BLOCK - 1 (as ss__sobol_block) at element 2 i0 of
+   xy in the format fmt. Unshuffled, y's d1r(i) is d1r(i0 + 8k) ^ d1r(j) for lane j (d1r is
+   linear over GF(2) and i0 + 8k has no bit below 3): one scalar d1r a vector. */
 SS__AVX2 static void ss__sobol_block_avx2(uint32_t i0, uint32_t h0, uint32_t h1, uint32_t h2,
-                                          int shuffled, uint32_t *b)
+                                          int shuffled, void *xy, unsigned fmt)
 {
     const __m256i hv0 = _mm256_set1_epi32((int)h0), mv0 = _mm256_set1_epi32((int)((h0 >> 16) | 1u));
     const __m256i hv1 = _mm256_set1_epi32((int)h1), mv1 = _mm256_set1_epi32((int)((h1 >> 16) | 1u));
     const __m256i hv2 = _mm256_set1_epi32((int)h2), mv2 = _mm256_set1_epi32((int)((h2 >> 16) | 1u));
+    const __m256i dj = ss__v_sobol_d1r_bits(ss__v_index(0), 3u);
     __m256i iv = ss__v_index(i0);
     uint32_t j;
     for (j = 0; j < SS__QMC_BLOCK; j += 8u) {
-        __m256i i = iv;
-        if (shuffled) i = ss__v_rev(ss__v_owen_rev(ss__v_rev(i), hv2, mv2));
-        ss__v_store_xy(b + 2u * j, ss__v_rev(ss__v_owen_rev(i, hv0, mv0)),
-                       ss__v_rev(ss__v_owen_rev(ss__v_sobol_d1r(i), hv1, mv1)));
+        __m256i i = iv, d;
+        if (shuffled) {
+            i = ss__v_rev(ss__v_owen_rev(ss__v_rev(i), hv2, mv2));
+            d = ss__v_sobol_d1r(i);
+        } else {
+            d = _mm256_xor_si256(_mm256_set1_epi32((int)ss__sobol_d1r(i0 + j)), dj);
+        }
+        ss__v_put_xy(xy, 2u * ((size_t)i0 + j), ss__v_rev(ss__v_owen_rev(i, hv0, mv0)),
+                     ss__v_rev(ss__v_owen_rev(d, hv1, mv1)), fmt);
         iv = _mm256_add_epi32(iv, _mm256_set1_epi32(8));
     }
 }
 #endif
 
-/* simd = 0 forces the portable loop (the tests compare the two). */
-static int ss__gen_sobol_any(uint32_t seed, uint32_t n, void *xy, int shuffled, int simd)
+#if SS__X86_AVX512
+#if defined(__cplusplus) && defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push /* g++ 12's AVX-512 headers: see the dartstrat-jittered kernel */
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#pragma GCC diagnostic ignored "-Wuninitialized"
+#endif
+/* ss__v_rev in 16 lanes */
+SS__INLINE SS__AVX512 __m512i ss__w_rev(__m512i v)
+{
+    const __m512i m4 = _mm512_set1_epi8(0x0f);
+    const __m512i lo_t = _mm512_broadcast_i32x4(_mm_setr_epi8(0, 8, 4, 12, 2, 10, 6, 14, 1, 9, 5, 13, 3, 11, 7, 15));
+    const __m512i hi_t = _mm512_broadcast_i32x4(_mm_setr_epi8(0, -128, 64, -64, 32, -96, 96, -32, 16, -112, 80,
+                                                              -48, 48, -80, 112, -16));
+    const __m512i bs = _mm512_broadcast_i32x4(_mm_setr_epi8(3, 2, 1, 0, 7, 6, 5, 4, 11, 10, 9, 8, 15, 14, 13, 12));
+    __m512i l = _mm512_and_si512(v, m4), h = _mm512_and_si512(_mm512_srli_epi16(v, 4), m4);
+    v = _mm512_or_si512(_mm512_shuffle_epi8(hi_t, l), _mm512_shuffle_epi8(lo_t, h));
+    return _mm512_shuffle_epi8(v, bs);
+}
+
+/* ss__owen_rev in 16 lanes (hv the hashed seed, mv (hseed >> 16) | 1) */
+SS__INLINE SS__AVX512 __m512i ss__w_owen_rev(__m512i r, __m512i hv, __m512i mv)
+{
+    r = _mm512_xor_si512(r, _mm512_mullo_epi32(r, _mm512_set1_epi32(0x3d20adea)));
+    r = _mm512_mullo_epi32(_mm512_add_epi32(r, hv), mv);
+    r = _mm512_xor_si512(r, _mm512_mullo_epi32(r, _mm512_set1_epi32(0x05526c56)));
+    return _mm512_xor_si512(r, _mm512_mullo_epi32(r, _mm512_set1_epi32(0x53a22864)));
+}
+
+/* Lanes x and y as 16 interleaved points at element e of the output o in the format fmt
+   (ss__v_put_xy in 16 lanes; the doubles converted unsigned, u times 2^-32, exact). */
+SS__INLINE SS__AVX512 void ss__w_put_xy(void *o, size_t e, __m512i x, __m512i y, unsigned fmt)
+{
+    const __m512i il = _mm512_setr_epi32(0, 16, 1, 17, 2, 18, 3, 19, 4, 20, 5, 21, 6, 22, 7, 23);
+    const __m512i ih = _mm512_setr_epi32(8, 24, 9, 25, 10, 26, 11, 27, 12, 28, 13, 29, 14, 30, 15, 31);
+    if (fmt == SS__FMT_F32) {
+        const __m512 sc = _mm512_set1_ps(1.0f / 16777216.0f);
+        __m512 fx = _mm512_mul_ps(_mm512_cvtepi32_ps(_mm512_srli_epi32(x, 8)), sc);
+        __m512 fy = _mm512_mul_ps(_mm512_cvtepi32_ps(_mm512_srli_epi32(y, 8)), sc);
+        _mm512_storeu_ps((float *)o + e, _mm512_permutex2var_ps(fx, il, fy));
+        _mm512_storeu_ps((float *)o + e + 16, _mm512_permutex2var_ps(fx, ih, fy));
+    } else {
+        __m512i lo = _mm512_permutex2var_epi32(x, il, y), hi = _mm512_permutex2var_epi32(x, ih, y);
+        if (fmt == SS__FMT_U32) {
+            _mm512_storeu_si512((void *)((uint32_t *)o + e), lo);
+            _mm512_storeu_si512((void *)((uint32_t *)o + e + 16), hi);
+        } else {
+            const __m512d sc = _mm512_set1_pd(1.0 / 4294967296.0);
+            double *d = (double *)o + e;
+            _mm512_storeu_pd(d, _mm512_mul_pd(_mm512_cvtepu32_pd(_mm512_castsi512_si256(lo)), sc));
+            _mm512_storeu_pd(d + 8, _mm512_mul_pd(_mm512_cvtepu32_pd(_mm512_extracti64x4_epi64(lo, 1)), sc));
+            _mm512_storeu_pd(d + 16, _mm512_mul_pd(_mm512_cvtepu32_pd(_mm512_castsi512_si256(hi)), sc));
+            _mm512_storeu_pd(d + 24, _mm512_mul_pd(_mm512_cvtepu32_pd(_mm512_extracti64x4_epi64(hi, 1)), sc));
+        }
+    }
+}
+
+/* ss__sobol_block_avx2 in 16 lanes (unshuffled: the lanes' d1r(j), j < 16, from a table) */
+SS__AVX512 static void ss__sobol_block_avx512(uint32_t i0, uint32_t h0, uint32_t h1, uint32_t h2,
+                                              int shuffled, void *xy, unsigned fmt)
+{
+    const __m512i hv0 = _mm512_set1_epi32((int)h0), mv0 = _mm512_set1_epi32((int)((h0 >> 16) | 1u));
+    const __m512i hv1 = _mm512_set1_epi32((int)h1), mv1 = _mm512_set1_epi32((int)((h1 >> 16) | 1u));
+    const __m512i hv2 = _mm512_set1_epi32((int)h2), mv2 = _mm512_set1_epi32((int)((h2 >> 16) | 1u));
+    const __m512i lane = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+    const __m512i dj = _mm512_setr_epi32(0, 1, 3, 2, 5, 4, 6, 7, 15, 14, 12, 13, 10, 11, 9, 8);
+    uint32_t j;
+    for (j = 0; j < SS__QMC_BLOCK; j += 16u) {
+        __m512i i = _mm512_add_epi32(_mm512_set1_epi32((int)(i0 + j)), lane), d;
+        if (shuffled) {
+            i = ss__w_rev(ss__w_owen_rev(ss__w_rev(i), hv2, mv2));
+            d = i; /* d1r below, lane by lane as the words are: the same steps in 16 lanes */
+            d = _mm512_xor_si512(d, _mm512_and_si512(_mm512_srli_epi32(d, 1), _mm512_set1_epi32(0x55555555)));
+            d = _mm512_xor_si512(d, _mm512_and_si512(_mm512_srli_epi32(d, 2), _mm512_set1_epi32(0x33333333)));
+            d = _mm512_xor_si512(d, _mm512_and_si512(_mm512_srli_epi32(d, 4), _mm512_set1_epi32(0x0f0f0f0f)));
+            d = _mm512_xor_si512(d, _mm512_and_si512(_mm512_srli_epi32(d, 8), _mm512_set1_epi32(0x00ff00ff)));
+            d = _mm512_xor_si512(d, _mm512_srli_epi32(d, 16));
+        } else {
+            d = _mm512_xor_si512(_mm512_set1_epi32((int)ss__sobol_d1r(i0 + j)), dj);
+        }
+        ss__w_put_xy(xy, 2u * ((size_t)i0 + j), ss__w_rev(ss__w_owen_rev(i, hv0, mv0)),
+                     ss__w_rev(ss__w_owen_rev(d, hv1, mv1)), fmt);
+    }
+}
+#if defined(__cplusplus) && defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
+#endif
+
+/* simd: the loops' level (ss__simd; the tests run each level the CPU has). */
+static int ss__gen_sobol_any(uint32_t seed, uint32_t n, void *xy, int shuffled, int simd,
+                             unsigned fmt)
 {
     uint32_t h0 = ss__owen_seed(ss__key(seed, 0)), h1 = ss__owen_seed(ss__key(seed, 1));
     uint32_t h2 = ss__owen_seed(ss__key(seed, 2)), i0, b[2u * SS__QMC_BLOCK];
-    int avx2 = simd && ss__avx2();
     for (i0 = 0; i0 < n; i0 += SS__QMC_BLOCK) {
         uint32_t m = n - i0 < SS__QMC_BLOCK ? n - i0 : SS__QMC_BLOCK;
-#if SS__X86_AVX2
-        if (avx2)
-            ss__sobol_block_avx2(i0, h0, h1, h2, shuffled, b);
-        else
+        if (m == SS__QMC_BLOCK) { /* a whole block straight into the output */
+#if SS__X86_AVX512
+            if (simd == 2 && SS__QMC_BLOCK >= 16u) { /* (16 lanes a step) */
+                ss__sobol_block_avx512(i0, h0, h1, h2, shuffled, xy, fmt);
+                continue;
+            }
 #endif
-            ss__sobol_block(i0, h0, h1, h2, shuffled, b);
-        STRATSAMP_MEMCPY((unsigned char *)xy + 8u * (size_t)i0, b, 8u * (size_t)m);
+#if SS__X86_AVX2
+            if (simd >= 1) {
+                ss__sobol_block_avx2(i0, h0, h1, h2, shuffled, xy, fmt);
+                continue;
+            }
+#endif
+        }
+        ss__sobol_block(i0, h0, h1, h2, shuffled, b);
+        ss__put_words(xy, 2u * (size_t)i0, b, 2u * m, fmt, simd >= 1);
     }
-    (void)avx2;
     return (int)n;
 }
 
@@ -5297,13 +5532,18 @@ static int ss__at_sobol_shuffled(uint32_t seed, uint32_t n, uint32_t i, uint32_t
 static int ss__gen_sobol(uint32_t seed, uint32_t n, void *xy)
 {
     if (SS__SMALL) return ss__gen_by_at(ss__at_sobol, seed, n, xy);
-    return ss__gen_sobol_any(seed, n, xy, 0, 1);
+    return ss__gen_sobol_any(seed, n, xy, 0, ss__simd(), SS__FMT_U32);
+}
+
+static int ss__genx_sobol(uint32_t seed, uint32_t n, void *xy, unsigned fmt)
+{
+    return ss__gen_sobol_any(seed, n, xy, 0, ss__simd(), fmt);
 }
 
 static int ss__gen_sobol_shuffled(uint32_t seed, uint32_t n, void *xy)
 {
     if (SS__SMALL) return ss__gen_by_at(ss__at_sobol_shuffled, seed, n, xy);
-    return ss__gen_sobol_any(seed, n, xy, 1, 1);
+    return ss__gen_sobol_any(seed, n, xy, 1, ss__simd(), SS__FMT_U32);
 }
 
 SS__PUBLIC_U32(sobol) /* ss_sobol_u32 */

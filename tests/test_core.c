@@ -530,15 +530,17 @@ int main(void)
             for (t = 0; t < 5; ++t) {
                 uint32_t n = ns[t], *u = (uint32_t *)malloc(8u * n), j;
                 float *f = (float *)malloc(8u * n + 8u);
-                double *dd = (double *)malloc(16u * n);
+                double *dd = (double *)malloc(16u * n + 16u);
                 int ru = ss_generate_u32((ss_kind)k, 3, n, u), rf, rd;
                 f[2 * n] = f[2 * n + 1] = -5.0f;
+                dd[2 * n] = dd[2 * n + 1] = -5.0;
                 rf = ss_generate((ss_kind)k, 3, n, f);
                 rd = ss_generate_d((ss_kind)k, 3, n, dd);
                 if (ru != rf || ru != rd || ru <= 0) ++bad;
                 for (j = 0; ru > 0 && j < 2u * (uint32_t)ru; ++j)
                     bad += f[j] != ss_to_float(u[j]) || dd[j] != ss_to_double(u[j]);
                 bad += f[2 * n] != -5.0f || f[2 * n + 1] != -5.0f;
+                bad += dd[2 * n] != -5.0 || dd[2 * n + 1] != -5.0;
                 free(u);
                 free(f);
                 free(dd);

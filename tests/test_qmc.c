@@ -195,12 +195,38 @@ static void test_sobol(void)
     /* random access = batch; SIMD = portable; ss_generate_u32 = ss_sobol_u32; prefixes */
     for (s = 0; s < 3; ++s) {
         uint32_t o[2];
+        int lv;
         ss_sobol_u32(s, K16, u);
-        ss__gen_sobol_any(s, K16, v, 0, 0);
-        CHECK(memcmp(u, v, 8u * K16) == 0, "sobol SIMD batch = portable batch (seed %u)", s);
         ss_sobol_shuffled_u32(s, K16, w);
-        ss__gen_sobol_any(s, K16, v, 1, 0);
-        CHECK(memcmp(w, v, 8u * K16) == 0, "shuffled SIMD batch = portable batch (seed %u)", s);
+        for (lv = 0; lv <= ss__simd(); ++lv) { /* every loop this CPU can run */
+            ss__gen_sobol_any(s, K16, v, 0, lv, SS__FMT_U32);
+            CHECK(memcmp(u, v, 8u * K16) == 0, "sobol batch, level %d loops = the default (seed %u)",
+                  lv, s);
+            ss__gen_sobol_any(s, K16, v, 1, lv, SS__FMT_U32);
+            CHECK(memcmp(w, v, 8u * K16) == 0, "shuffled, level %d loops = the default (seed %u)",
+                  lv, s);
+        }
+        /* the floats and doubles each level's loops write themselves (whole blocks from the
+           registers, a last part block through ss__put_words): the words converted */
+        for (lv = 0; lv <= ss__simd(); ++lv) {
+            static const uint32_t ns[] = {1, 7, 64, 200, 4097};
+            uint32_t k, fb = 0;
+            for (k = 0; k < sizeof ns / sizeof ns[0]; ++k) {
+                uint32_t n = ns[k], shuf, fmt;
+                for (shuf = 0; shuf < 2u; ++shuf)
+                    for (fmt = SS__FMT_F32; fmt <= SS__FMT_F64; ++fmt) {
+                        const uint32_t *ref = shuf ? w : u;
+                        const double *dv = (const double *)(void *)v;
+                        const float *fv = (const float *)(void *)v;
+                        ss__gen_sobol_any(s, n, v, (int)shuf, lv, fmt);
+                        for (i = 0; i < 2u * n; ++i)
+                            fb += fmt == SS__FMT_F32 ? fv[i] != ss_to_float(ref[i])
+                                                     : dv[i] != ss_to_double(ref[i]);
+                    }
+            }
+            CHECK(fb == 0, "sobol's floats and doubles, level %d loops: the words converted (%u bad)",
+                  lv, fb);
+        }
         for (bad = 0, i = 0; i < K16; ++i) {
             ss_sobol_at(s, i, o);
             bad += o[0] != u[2 * i] || o[1] != u[2 * i + 1];
@@ -418,7 +444,7 @@ static void test_hammersley(void)
         for (bad = 0, kk = 0; kk < sizeof ns / sizeof ns[0]; ++kk) {
             uint32_t n = ns[kk];
             ss_hammersley_u32(kk, n, u);
-            ss__gen_hammersley_any(kk, n, v, 0);
+            ss__gen_hammersley_any(kk, n, v, 0, SS__FMT_U32);
             bad += memcmp(u, v, 8u * n) != 0;
             ss_generate(SS_HAMMERSLEY, kk, n, f);
             for (i = 0; i < n; ++i) {

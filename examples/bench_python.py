@@ -24,7 +24,7 @@ Each figure is the best of 3 tries, interleaved, in CPU time (time.process_time:
 machine's other load does not count). Writes OUT/python.csv
 (subject,baseline,n,subject_ns_per_point,baseline_ns_per_point,ratio,subject_points,
 baseline_points) and prints the table with the issue's targets (>= 3x scipy's Sobol', aim
-5x; >= 1000x its PoissonDisk). Skips, saying so, where numpy or scipy is missing."""
+5x; >= 1000x its PoissonDisk with bridson; poisson, maximal dart throwing, is printed without a target). Skips, saying so, where numpy or scipy is missing."""
 import argparse
 import ctypes
 import csv
@@ -152,6 +152,9 @@ tg = {(r["subject"], r["baseline"]): float(r["ratio"]) for r in rows}
 for key, want in ((("stratsamp sobol", "scipy Sobol (warm)"), 3),
                   (("stratsamp sobol (alone)", "scipy Sobol (warm, alone)"), 3),
                   (("stratsamp sobol (first call)", "scipy Sobol (first call)"), 3),
-                  (("stratsamp bridson", "scipy PoissonDisk"), 1000), (("stratsamp poisson", "scipy PoissonDisk"), 1000)):
+                  (("stratsamp bridson", "scipy PoissonDisk"), 1000)):
     print("target: %s >= %dx %s: %.4gx, %s" % (key[0], want, key[1], tg[key], "met" if tg[key] >= want else "missed"))
+# poisson is maximal dart throwing, not the method PoissonDisk implements (bridson is): no target
+print("(stratsamp poisson, maximal dart throwing, against scipy PoissonDisk: %.4gx; no target, "
+      "bridson is the comparable pair)" % tg[("stratsamp poisson", "scipy PoissonDisk")])
 print("wrote %s" % path)

@@ -616,7 +616,13 @@ SSDEF uint32_t ss_kind_max_n(ss_kind kind);
    not the whole spp), and the errors of neighbouring pixels cancel, which moves the error to
    high screen frequencies. Pixel coordinates wrap at 2^((32 - m) / 2) (8192 for spp = 64);
    samples from 2^m on start a new independent block (round). PMJ02 is its digital form here
-   too. */
+   too. Frames accumulated with the flag (frame f: samples f spp .. (f + 1) spp - 1) are
+   rounds: each frame's error is blue noise, but F frames converge like F independent
+   patterns, not like one of F spp (make bench measures both), because a pixel's samples
+   stratify across frames only when the frame's digits lie above the Morton digits of the
+   index, and the frame's error is blue noise only when they lie below. For a still image
+   accumulated over many frames, render without the flag (or give it the whole count as spp);
+   the flag is for frames seen one at a time. */
 typedef struct ss_sampler {
     /* Private: set by ss_sampler_init and changed by the functions below; read none of it. */
     uint32_t kind_, spp_, seed_, flags_;

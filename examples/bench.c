@@ -455,29 +455,43 @@ static double bn_bump(double x, double y)
     return exp(-3.0 * ((x - 0.3) * (x - 0.3) + (y - 0.6) * (y - 0.6)));
 }
 
-static double bn_error_ratio(ss_kind k, uint32_t spp, unsigned flags, uint32_t seed)
+/* The error image (estimate less the integral) of samples first .. first + count - 1 of
+   every pixel of a W x W frame; 0 when the sampler refuses the arguments. */
+static int bn_image(ss_kind k, uint32_t spp, unsigned flags, uint32_t seed, uint32_t first, uint32_t count,
+                    double *img)
 {
-    static double img[BNW * BNW], re[BNW * BNW], im[BNW * BNW];
-    double ref = 0.0, lo = 0.0, hi = 0.0;
-    uint32_t nlo = 0, nhi = 0, px, py, i, u, v;
+    static double ref = -1.0;
+    uint32_t px, py, i, u;
     ss_sampler s;
-    for (i = 0; i < 512; ++i)
-        for (u = 0; u < 512; ++u) ref += bn_bump((i + 0.5) / 512.0, (u + 0.5) / 512.0);
-    ref /= 512.0 * 512.0;
-    if (ss_sampler_init(&s, k, spp, seed, flags) != SS_OK) return -1.0;
+    if (ref < 0.0) {
+        double acc = 0.0;
+        for (i = 0; i < 512; ++i)
+            for (u = 0; u < 512; ++u) acc += bn_bump((i + 0.5) / 512.0, (u + 0.5) / 512.0);
+        ref = acc / (512.0 * 512.0);
+    }
+    if (ss_sampler_init(&s, k, spp, seed, flags) != SS_OK) return 0;
     for (py = 0; py < BNW; ++py)
         for (px = 0; px < BNW; ++px) {
             double acc = 0.0;
-            for (i = 0; i < spp; ++i) {
+            for (i = first; i < first + count; ++i) {
                 float f[2];
                 ss_start_pixel_sample(&s, px, py, i);
                 ss_get2f(&s, f);
                 ss_get2f(&s, f);
                 acc += bn_bump(f[0], f[1]);
             }
-            img[py * BNW + px] = acc / spp - ref;
+            img[py * BNW + px] = acc / count - ref;
         }
     ss_sampler_release(&s);
+    return 1;
+}
+
+/* An error image's periodogram: the mean power at 0 < |f| < W/8 over the mean above */
+static double bn_lowhigh(const double *img)
+{
+    static double re[BNW * BNW], im[BNW * BNW];
+    double lo = 0.0, hi = 0.0;
+    uint32_t nlo = 0, nhi = 0, px, py, u, v;
     for (py = 0; py < BNW; ++py)
         for (u = 0; u < BNW; ++u) {
             double a = 0, b = 0;
@@ -509,6 +523,71 @@ static double bn_error_ratio(ss_kind k, uint32_t spp, unsigned flags, uint32_t s
             }
         }
     return (lo / nlo) / (hi / nhi);
+}
+
+static double bn_error_ratio(ss_kind k, uint32_t spp, unsigned flags, uint32_t seed)
+{
+    static double img[BNW * BNW];
+    if (!bn_image(k, spp, flags, seed, 0, spp, img)) return -1.0;
+    return bn_lowhigh(img);
+}
+
+static double bn_rmse(const double *img)
+{
+    double e = 0.0;
+    uint32_t i;
+    for (i = 0; i < BNW * BNW; ++i) e += img[i] * img[i];
+    return sqrt(e / (BNW * BNW));
+}
+
+/* The flag across frames (issue 26 item 7): frame f takes samples f spp .. (f + 1) spp - 1.
+   With the flag those are round f, an independent blue-noise pattern: each frame's error is
+   blue noise, and F frames average like F independent patterns. Printed: the worst frame's
+   low/high ratio with the flag over the same frame's without; the RMSE of the average of the
+   F frames with the flag, and of one frame of F spp without it (plain: the same samples as F
+   plain frames), over the RMSE of F spp plain. */
+#define BN_FRAMES 8u
+static void bn_frames(FILE *csv, const ss_kind *ks, int nk)
+{
+    static double img[BNW * BNW], acc[BNW * BNW];
+    static const uint32_t spps[2] = {1, 4};
+    int a, b;
+    printf("\nthe flag across %u frames (frame f: samples f spp .. (f + 1) spp - 1; rounds), 2 seeds:\n"
+           "worst frame's low/high with the flag over without (target <= 0.5); RMSE of the %u frames' average\n"
+           "with the flag over one frame of %u spp without it (target <= 1.10)\n",
+           BN_FRAMES, BN_FRAMES, BN_FRAMES);
+    for (a = 0; a < nk; ++a)
+        for (b = 0; b < 2; ++b) {
+            uint32_t spp = spps[b], f, i, sd;
+            double worst = 0.0, rf = 0.0, rp = 0.0, q;
+            for (sd = 0; sd < 2u; ++sd) {
+                double w0 = 0.0;
+                for (i = 0; i < BNW * BNW; ++i) acc[i] = 0.0;
+                for (f = 0; f < BN_FRAMES; ++f) {
+                    double with, without;
+                    if (!bn_image(ks[a], spp, SS_SAMPLER_BLUE_NOISE, 100u + sd, f * spp, spp, img)) return;
+                    with = bn_lowhigh(img);
+                    for (i = 0; i < BNW * BNW; ++i) acc[i] += img[i] / BN_FRAMES;
+                    if (!bn_image(ks[a], spp, 0, 100u + sd, f * spp, spp, img)) return;
+                    without = bn_lowhigh(img);
+                    if (with / without > w0) w0 = with / without;
+                }
+                rf += bn_rmse(acc);
+                if (!bn_image(ks[a], BN_FRAMES * spp, 0, 100u + sd, 0, BN_FRAMES * spp, img)) return;
+                rp += bn_rmse(img);
+                worst += w0 / 2.0;
+            }
+            q = rf / rp;
+            printf("%-6s spp %u: worst frame %.3f %s; %u frames' RMSE %.3g, %u spp plain %.3g: ratio %.3f %s\n",
+                   ss_kind_name(ks[a]), spp, worst, worst <= 0.5 ? "met" : "NOT MET", BN_FRAMES, rf / 2.0,
+                   BN_FRAMES * spp, rp / 2.0, q, q <= 1.10 ? "met" : "NOT MET");
+            if (csv) {
+                fprintf(csv, "%s,blue_noise_frames_worst_spp%u,%.4f,,,,,<= 0.5,%d\n", ss_kind_name(ks[a]), spp, worst,
+                        worst <= 0.5);
+                fprintf(csv, "%s,blue_noise_frames_rmse_ratio_spp%u,%.4f,,,,,<= 1.10,%d\n", ss_kind_name(ks[a]), spp, q,
+                        q <= 1.10);
+            }
+        }
 }
 
 static void renderer_pattern(const char *dir, int quick, float *fbuf)
@@ -632,6 +711,7 @@ static void renderer_pattern(const char *dir, int quick, float *fbuf)
                             q <= 0.5);
             }
         }
+        bn_frames(csv, ks, nk);
     }
     if (csv) fclose(csv);
     fflush(stdout);

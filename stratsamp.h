@@ -591,9 +591,11 @@ SSDEF uint32_t ss_kind_max_n(ss_kind kind);
    while the renderer stays on that pixel (and round): each pattern costs 8 * spp + 8 bytes;
    init takes room for 32 (slots past 32 share them: more time, never more memory) and the
    scratch the kind's patterns are made in, or the caller's buffer of ss_sampler_init_buffer
-   holds them. No get allocates, except Poisson's, Bridson's and dartstrat's patterns, whose
-   working memory still comes from STRATSAMP_MALLOC as each is made (SS_ERR_NOMEM then goes
-   to ss_sampler_status, the pattern made of independent random points).
+   holds them. No get allocates, except Poisson's and dartstrat's patterns, whose working
+   memory still comes from STRATSAMP_MALLOC as each is made (SS_ERR_NOMEM then goes to
+   ss_sampler_status, the pattern made of independent random points): how much they take
+   depends on the darts (Poisson's subdivision, dartstrat's lattice retries), so no size
+   fixed at init bounds it. Bridson's is a function of spp, taken at init.
    Poisson and Bridson can give fewer than spp points: the missing samples come from further
    sets of the same kind, each for the count still missing, until there are spp.
    1D gets (the guarantee each gives, per pixel and slot, independent of the other slots):
@@ -672,11 +674,11 @@ SSDEF int ss_sampler_init(ss_sampler *s, ss_kind kind, uint32_t spp, uint32_t se
    slots) bytes (any alignment) holds everything; batch-only kinds keep up to `slots` slot
    patterns per pixel there (slots past it share entries, each use regenerating its pattern:
    correct, slower). ss_sampler_buffer_size returns 0 on bad arguments; SS_ERR_ARG from init
-   when the buffer is too small. (Poisson, Bridson and dartstrat still allocate their own
-   working memory through STRATSAMP_MALLOC while they make a pattern.) ss_sampler_init takes
+   when the buffer is too small. (Poisson and dartstrat still allocate their own working
+   memory through STRATSAMP_MALLOC while they make a pattern.) ss_sampler_init takes
    ss_sampler_buffer_size(kind, spp, flags, 32) less 4 bytes, in one allocation (8 for 32
    where size_t has 16 bits): for a batch kind 32 entries of 8 spp + 8 bytes and its scratch (PMJ: ss_pmj_scratch_size(spp), PMJ02BN:
-   its best-candidate grid; + 16), nothing for the kinds with random access but what follows.
+   its best-candidate grid, Bridson: its grid, active list and table of offsets; + 16), nothing for the kinds with random access but what follows.
    What a sampler keeps:
    the slot constants of the first 32 slots of the current pixel (1280 bytes, PJ 1920; 8
    slots where size_t has 16 bits), and
@@ -1891,6 +1893,32 @@ SS__INLINE void *ss__alloc(uint64_t bytes)
 SS__INLINE void ss__free(void *p)
 {
     if (p) STRATSAMP_FREE(p);
+}
+
+/* Working memory from a block the caller took before (the renderer sampler's scratch, so
+   that no get allocates): ar NULL allocates and frees as above; else each request takes the
+   next bytes of the block, 8-byte aligned (NULL once it is used up), and frees nothing. */
+typedef struct ss__arena {
+    unsigned char *at;
+    size_t left;
+} ss__arena;
+
+SS__INLINE void *ss__aalloc(ss__arena *ar, uint64_t bytes)
+{
+    size_t pad;
+    void *p;
+    if (!ar) return ss__alloc(bytes);
+    pad = (size_t)((8u - ((uintptr_t)ar->at & 7u)) & 7u);
+    if (!bytes || pad > ar->left || bytes > (uint64_t)(ar->left - pad)) return NULL;
+    p = ar->at + pad;
+    ar->at += pad + (size_t)bytes;
+    ar->left -= pad + (size_t)bytes;
+    return p;
+}
+
+SS__INLINE void ss__afree(ss__arena *ar, void *p)
+{
+    if (!ar) ss__free(p);
 }
 
 /* Cells: the core's ss__cell_point (lower bound on the 2^-24 grid, exact upper bound; see
@@ -7650,24 +7678,30 @@ SS__INLINE uint32_t ss__pdisk_cell_of(uint32_t u, uint32_t g)
     return (uint32_t)(((uint64_t)u * g) >> 32);
 }
 
-static void ss__pdisk_grid_free(ss__pdisk_grid *gr)
+static void ss__pdisk_grid_free(ss__pdisk_grid *gr, ss__arena *ar)
 {
-    ss__free(gr->lo);
-    ss__free(gr->cell);
+    ss__afree(ar, gr->lo);
+    ss__afree(ar, gr->cell);
     gr->lo = NULL;
     gr->cell = NULL;
 }
 
-static int ss__pdisk_grid_init(ss__pdisk_grid *gr, uint32_t d, uint32_t cap, void *xy)
+/* the grid's cells per axis for the radius d (0: more than SS__PDISK_GMAX) */
+SS__INLINE uint32_t ss__pdisk_grid_dim(uint32_t d)
 {
-    uint64_t d2 = (uint64_t)d * d, v = ss__isqrt((d2 - 1u) / 2u), g64, c;
-    uint32_t g, i, j;
+    uint64_t d2 = (uint64_t)d * d, v = ss__isqrt((d2 - 1u) / 2u);
+    uint64_t g64 = (((uint64_t)1 << 32) + v) / (v + 1u); /* ceil(2^32 / (v + 1)): wmax - 1 <= v */
+    if (g64 < 3u) g64 = 3u;
+    return g64 > SS__PDISK_GMAX ? 0u : (uint32_t)g64;
+}
+
+static int ss__pdisk_grid_init(ss__pdisk_grid *gr, uint32_t d, uint32_t cap, void *xy, ss__arena *ar)
+{
+    uint64_t d2 = (uint64_t)d * d, c;
+    uint32_t g = ss__pdisk_grid_dim(d), i, j;
     gr->lo = NULL;
     gr->cell = NULL;
-    g64 = (((uint64_t)1 << 32) + v) / (v + 1u); /* ceil(2^32 / (v + 1)): wmax - 1 <= v */
-    if (g64 < 3u) g64 = 3u;
-    if (g64 > SS__PDISK_GMAX) return SS_ERR_TOO_LARGE;
-    g = (uint32_t)g64;
+    if (!g) return SS_ERR_TOO_LARGE;
     if ((size_t)(g + 4u) * (g + 4u) > ((size_t)-1) / (2u * sizeof(uint32_t))) return SS_ERR_TOO_LARGE;
     gr->g = g;
     gr->stride = g + 4u;
@@ -7676,10 +7710,10 @@ static int ss__pdisk_grid_init(ss__pdisk_grid *gr, uint32_t d, uint32_t cap, voi
     gr->count = 0;
     gr->cap = cap;
     gr->xy = xy;
-    gr->lo = (uint64_t *)ss__alloc(sizeof(uint64_t) * ((uint64_t)g + 1u));
-    gr->cell = (uint32_t *)ss__alloc(2u * sizeof(uint32_t) * (uint64_t)(g + 4u) * (g + 4u));
+    gr->lo = (uint64_t *)ss__aalloc(ar, sizeof(uint64_t) * ((uint64_t)g + 1u));
+    gr->cell = (uint32_t *)ss__aalloc(ar, 2u * sizeof(uint32_t) * (uint64_t)(g + 4u) * (g + 4u));
     if (!gr->lo || !gr->cell) {
-        ss__pdisk_grid_free(gr);
+        ss__pdisk_grid_free(gr, ar);
         return SS_ERR_NOMEM;
     }
     for (c = 0; c <= g; ++c) gr->lo[c] = ((c << 32) + g - 1u) / g;
@@ -7975,12 +8009,12 @@ static int ss__pdisk_darts(uint32_t seed, uint32_t d, uint32_t cap, int truncate
     unsigned char *work = NULL, *part[2], *own = NULL;
     size_t cells, size[2], nr, t, darts;
     uint32_t *fl, *list, nfree, g, j, lev;
-    int res = ss__pdisk_grid_init(&gr, d, cap, xy), in;
+    int res = ss__pdisk_grid_init(&gr, d, cap, xy, NULL), in;
     if (res < 0) return res;
     g = gr.g;
     cells = (size_t)g * g;
     if (cells > ((size_t)-1 - 3u) / (SS__PDISK_WORK_A + SS__PDISK_WORK_B)) {
-        ss__pdisk_grid_free(&gr);
+        ss__pdisk_grid_free(&gr, NULL);
         return SS_ERR_TOO_LARGE;
     }
     /* the second part holds words too: it starts 4-byte aligned (Cortex-M0 faults otherwise) */
@@ -7988,7 +8022,7 @@ static int ss__pdisk_darts(uint32_t seed, uint32_t d, uint32_t cap, int truncate
     size[1] = cells * SS__PDISK_WORK_B;
     work = (unsigned char *)ss__alloc(size[0] + size[1]);
     if (!work) {
-        ss__pdisk_grid_free(&gr);
+        ss__pdisk_grid_free(&gr, NULL);
         return SS_ERR_NOMEM;
     }
     part[0] = work;
@@ -8132,7 +8166,7 @@ full:
 done:
     ss__free(own);
     ss__free(work);
-    ss__pdisk_grid_free(&gr);
+    ss__pdisk_grid_free(&gr, NULL);
     return res;
 }
 
@@ -8199,20 +8233,20 @@ SS__INLINE int64_t ss__pdisk_polar(uint32_t a, uint32_t rr)
    Random stream: dim 1 of the seed, read in order (first point x, y; then for every active
    point: the list choice, the start angle). */
 static int ss__pdisk_bridson(uint32_t seed, uint32_t d, uint32_t kc, uint32_t cap, int truncate,
-                          void *xy)
+                          void *xy, ss__arena *ar)
 {
     ss__pdisk_grid gr;
     ss__pdisk_rng rng;
     uint32_t *act = NULL, nact = 0, x, y, amax, hx, hy, rr, t, sq = 1024u / kc, sr = 1024u % kc;
     int64_t *ofs = NULL; /* 1024 (dx, dy): the offsets at every angle, made once */
     uint64_t d2;
-    int res = ss__pdisk_grid_init(&gr, d, cap, xy);
+    int res = ss__pdisk_grid_init(&gr, d, cap, xy, ar);
     if (res < 0) return res;
     d2 = gr.d2;
     rr = d + (d >> SS__PDISK_EPS_SHIFT) + 1u; /* < 2^32: d < 2^31 */
     amax = cap;
     if ((uint64_t)amax > (uint64_t)gr.g * gr.g) amax = gr.g * gr.g;
-    act = (uint32_t *)ss__alloc(2u * sizeof(uint32_t) * (uint64_t)amax); /* x, y pairs */
+    act = (uint32_t *)ss__aalloc(ar, 2u * sizeof(uint32_t) * (uint64_t)amax); /* x, y pairs */
     if (!act) {
         res = SS_ERR_NOMEM;
         goto done;
@@ -8221,7 +8255,7 @@ static int ss__pdisk_bridson(uint32_t seed, uint32_t d, uint32_t kc, uint32_t ca
        table to be small beside the rest; below that each candidate computes its own (the
        same integers) */
     if (amax >= SS__PDISK_OFS_MIN) {
-        ofs = (int64_t *)ss__alloc(2048u * sizeof(int64_t));
+        ofs = (int64_t *)ss__aalloc(ar, 2048u * sizeof(int64_t));
         if (!ofs) {
             res = SS_ERR_NOMEM;
             goto done;
@@ -8276,9 +8310,9 @@ static int ss__pdisk_bridson(uint32_t seed, uint32_t d, uint32_t kc, uint32_t ca
 full:
     res = truncate ? (int)gr.count : SS_ERR_TOO_LARGE;
 done:
-    ss__free(act);
-    ss__free(ofs);
-    ss__pdisk_grid_free(&gr);
+    ss__afree(ar, act);
+    ss__afree(ar, ofs);
+    ss__pdisk_grid_free(&gr, ar);
     return res;
 }
 
@@ -8315,15 +8349,20 @@ static uint32_t ss__pdisk_target_radius(uint32_t n, uint64_t a, uint64_t b, uint
 /* method 0: dart throwing, 1: Bridson with k = 12. At most n points: tries radii from the
    target upward; if even the largest radius (just below 1/2) gives more than n points (tiny
    n), the first n points of that set are kept. */
-static int ss__pdisk_gen_target(int method, uint32_t seed, uint32_t n, void *xy)
+/* (ar: Bridson's working memory from that block, each try from its start; the first try
+   takes the most, as each next one has a larger radius: ss__bridson_scratch_size) */
+static int ss__pdisk_gen_target(int method, uint32_t seed, uint32_t n, void *xy, const ss__arena *ar)
 {
     uint32_t d = method ? ss__pdisk_target_radius(n, SS__PDISK_BRI_A, SS__PDISK_BRI_B, SS__PDISK_BRI_S)
                         : ss__pdisk_target_radius(n, SS__PDISK_POI_A, SS__PDISK_POI_B, SS__PDISK_POI_S);
     if (!d) return SS_ERR_TOO_LARGE;
     for (;;) {
         int last = d == SS__PDISK_DMAX;
-        int r = method ? ss__pdisk_bridson(seed, d, SS__PDISK_BRI_K, n, last, xy)
-                       : ss__pdisk_darts(seed, d, n, last, xy);
+        ss__arena a;
+        int r;
+        if (ar) a = *ar;
+        r = method ? ss__pdisk_bridson(seed, d, SS__PDISK_BRI_K, n, last, xy, ar ? &a : NULL)
+                   : ss__pdisk_darts(seed, d, n, last, xy);
         if (r != SS_ERR_TOO_LARGE) return r;
         d = (uint64_t)d + d / 512u + 1u > SS__PDISK_DMAX ? SS__PDISK_DMAX : d + d / 512u + 1u;
     }
@@ -8331,12 +8370,12 @@ static int ss__pdisk_gen_target(int method, uint32_t seed, uint32_t n, void *xy)
 
 static int ss__gen_poisson(uint32_t seed, uint32_t n, void *xy)
 {
-    return ss__pdisk_gen_target(0, seed, n, xy);
+    return ss__pdisk_gen_target(0, seed, n, xy, NULL);
 }
 
 static int ss__gen_bridson(uint32_t seed, uint32_t n, void *xy)
 {
-    return ss__pdisk_gen_target(1, seed, n, xy);
+    return ss__pdisk_gen_target(1, seed, n, xy, NULL);
 }
 
 SSDEF double ss_poisson_radius(uint32_t n)
@@ -8382,7 +8421,7 @@ SSDEF int ss_bridson_u32(uint32_t seed, double radius, uint32_t k, uint32_t capa
     r = ss__pdisk_radius_check(radius, &d);
     if (r != SS_OK) return r;
     if (capacity > SS__MAX_N || !ss__fits(capacity, 4)) return SS_ERR_TOO_LARGE;
-    return ss__pdisk_bridson(seed, d, k, capacity, 0, xy);
+    return ss__pdisk_bridson(seed, d, k, capacity, 0, xy, NULL);
 }
 
 /* ---- dart-throw stratified ------------------------------------------------------------------ */
@@ -10434,8 +10473,33 @@ SSDEF int ss_min_distance_u32(const uint32_t *xy, uint32_t n, uint64_t *d2)
    The renderer sampler's kernels of the blue-noise family (see ss__smp_ops): every kind here is
    a batch kind, its patterns ss_generate's.
    ------------------------------------------------------------------------------------------- */
+/* The most working memory ss__gen_bridson takes for n points (its first try's: the grid, the
+   active list, the offsets' table), plus the arena's alignment; 0 past the grid's limit. It
+   grows with n, so the renderer sampler's scratch for spp serves every smaller count. */
+static size_t ss__bridson_scratch_size(uint32_t n)
+{
+    uint32_t d = ss__pdisk_target_radius(n, SS__PDISK_BRI_A, SS__PDISK_BRI_B, SS__PDISK_BRI_S);
+    uint32_t g = d ? ss__pdisk_grid_dim(d) : 0u;
+    uint64_t amax = n, b;
+    if (!g) return 0;
+    if (amax > (uint64_t)g * g) amax = (uint64_t)g * g;
+    b = 8u * ((uint64_t)g + 1u) + 8u * (uint64_t)(g + 4u) * (g + 4u) + 8u * amax +
+        (amax >= SS__PDISK_OFS_MIN ? 2048u * 8u : 0u) + 4u * 8u;
+    return (uint64_t)(size_t)b == b ? (size_t)b : 0u;
+}
+
+/* Bridson's pattern in the renderer sampler: ss__gen_bridson's points, its memory from the
+   scratch init took (ss__bridson_scratch_size(spp)) */
+static int ss__smp_make_bridson(uint32_t seed, uint32_t n, void *xy, void *scratch)
+{
+    ss__arena a;
+    a.at = (unsigned char *)scratch;
+    a.left = ss__bridson_scratch_size(n);
+    return ss__pdisk_gen_target(1, seed, n, xy, &a);
+}
+
 SS__SMP_BATCH_OPS(poisson, 0, 0)
-SS__SMP_BATCH_OPS(bridson, 0, 0)
+SS__SMP_BATCH_OPS(bridson, ss__smp_make_bridson, ss__bridson_scratch_size)
 SS__SMP_BATCH_OPS(dartstrat, 0, 0)
 SS__SMP_BATCH_OPS(dartstrat_jittered, 0, 0)
 #endif /* STRATSAMP_NO_SAMPLER */

@@ -113,14 +113,14 @@ static double uncovered(const uint32_t *xy, uint32_t n, uint32_t d, uint32_t pro
     ss__pdisk_grid gr;
     uint32_t i, free_ = 0, hx, hy;
     uint32_t *copy = (uint32_t *)malloc(8u * (size_t)n);
-    if (!copy || ss__pdisk_grid_init(&gr, d, n, copy) != SS_OK) {
+    if (!copy || ss__pdisk_grid_init(&gr, d, n, copy, NULL) != SS_OK) {
         free(copy);
         return 1.0;
     }
     for (i = 0; i < n; ++i) ss__pdisk_add(&gr, xy[2 * i], xy[2 * i + 1]);
     for (i = 0; i < probes; ++i)
         if (!ss__pdisk_hit(&gr, ss_rand(seed, 2 * i), ss_rand(seed, 2 * i + 1), &hx, &hy)) ++free_;
-    ss__pdisk_grid_free(&gr);
+    ss__pdisk_grid_free(&gr, NULL);
     free(copy);
     return (double)free_ / probes;
 }

@@ -681,8 +681,8 @@ static void test_memory(void)
 {
     /* init takes all the memory a sampler keeps, in one allocation of the documented size
        (ss_sampler_buffer_size of 32 slots less its 4 bytes of alignment room), and no get
-       allocates: every kind but the three whose generators take working memory of their own
-       as each pattern is made (Poisson, Bridson, dartstrat: the manual says so) */
+       allocates: every kind but the two whose generators take working memory of their own
+       as each pattern is made (Poisson, dartstrat: the manual says so) */
     uint32_t k, a, bad = 0, badsz = 0, n = 0;
     static const uint32_t spps[] = {1, 16, 100};
     ss_sampler s, t;
@@ -690,7 +690,7 @@ static void test_memory(void)
         for (a = 0; a < 3; ++a) {
             unsigned long before = n_allocs;
             uint32_t p, i, d;
-            int own = k == (uint32_t)SS_POISSON || k == (uint32_t)SS_BRIDSON || k == (uint32_t)SS_DARTSTRAT;
+            int own = k == (uint32_t)SS_POISSON || k == (uint32_t)SS_DARTSTRAT;
             if (ss_sampler_init(&s, (ss_kind)k, spps[a], 4, 0) != SS_OK) continue;
             badsz += n_allocs - before != 1u;
             before = n_allocs;
@@ -792,6 +792,39 @@ static void test_short_sets(void)
         ss_sampler_release(&s);
         free(pat);
         free(xy);
+    }    /* Bridson's working memory is taken at init (ss__bridson_scratch_size(spp) bounds every
+       try and every completing set): at every spp, the patterns of many pixels allocate
+       nothing, fail nowhere and are ss_generate's points */
+    if (ss_kind_available(SS_BRIDSON)) {
+        static const uint32_t spps[] = {1, 2, 5, 64, 1000, 4096, 30000};
+        uint32_t a, bad = 0, allocs = 0;
+        for (a = 0; a < sizeof spps / sizeof spps[0]; ++a) {
+            ss_sampler s;
+            uint32_t spp = spps[a], px, np = spp > 1000u ? 3u : 40u;
+            uint32_t *pat = (uint32_t *)malloc(8u * spp), *xy = (uint32_t *)malloc(8u * spp);
+            if (!pat || !xy || ss_sampler_init(&s, SS_BRIDSON, spp, 9, 0) != SS_OK) {
+                ++bad;
+                free(pat);
+                free(xy);
+                continue;
+            }
+            for (px = 0; px < np; ++px) {
+                int n = ss_generate_u32(SS_BRIDSON, ss_sampler_pixel_seed(&s, px, 1, 0), spp, pat);
+                uint32_t i;
+                unsigned long mid = n_allocs;
+                slot_points(&s, px, 1, 0, 0, spp, xy);
+                allocs += (uint32_t)(n_allocs - mid);
+                for (i = 0; n > 0 && i < (uint32_t)n; ++i)
+                    bad += xy[2 * i] != pat[2 * i] || xy[2 * i + 1] != pat[2 * i + 1];
+            }
+            bad += ss_sampler_status(&s) != SS_OK;
+            ss_sampler_release(&s);
+            free(pat);
+            free(xy);
+        }
+        CHECK(bad == 0 && allocs == 0,
+              "bridson: patterns from the memory init took, at spp 1 .. 30000 (%u bad, %u allocations)", bad,
+              allocs);
     }
 }
 

@@ -616,15 +616,15 @@ SSDEF uint32_t ss_kind_max_n(ss_kind kind);
    each pixel's block is a (0, m, 2)-net in every slot, its first 2^j samples a (0, j, 2)-net
    for every j <= m (what a spp that is not a power of two keeps: every power-of-two prefix,
    not the whole spp), and the errors of neighbouring pixels cancel, which moves the error to
-   high screen frequencies. Pixel coordinates wrap at 2^((32 - m) / 2) (8192 for spp = 64);
-   samples from 2^m on start a new independent block (round). PMJ02 is its digital form here
-   too. Frames accumulated with the flag (frame f: samples f spp .. (f + 1) spp - 1) are
-   rounds: each frame's error is blue noise, but F frames converge like F independent
-   patterns, not like one of F spp (make bench measures both), because a pixel's samples
-   stratify across frames only when the frame's digits lie above the Morton digits of the
-   index, and the frame's error is blue noise only when they lie below. For a still image
-   accumulated over many frames, render without the flag (or give it the whole count as spp);
-   the flag is for frames seen one at a time. */
+   high screen frequencies. Pixel coordinates wrap at 2^((32 - m) / 2) (8192 for spp = 64).
+   Past 2^m the pixel's samples go on progressively (frames: frame f takes samples
+   f spp .. (f + 1) spp - 1): block q = s >> m of pixel z's samples is the block of the Morton
+   index z ^ q, so every frame at spp = 2^m is a pattern of the same kind (the pixels permuted
+   within each aligned square, whose blocks still form one larger block: its error is blue
+   noise), and the pixel's first 2^(m + c) samples are the 2^c blocks of an aligned Morton
+   group, one (0, m + c, 2)-net: F frames converge like one frame of F spp (make bench
+   measures both). Only past 2^((32 - m) & ~1) blocks (2^32 samples, 2^31 for an odd m) does
+   a new independent round start. PMJ02 is its digital form here too. */
 typedef struct ss_sampler {
     /* Private: set by ss_sampler_init and changed by the functions below; read none of it. */
     uint32_t kind_, spp_, seed_, flags_;
@@ -3777,9 +3777,12 @@ SSDEF void ss__sampler_start(ss_sampler *s, uint32_t px, uint32_t py, uint32_t i
     if (s->how_ == SS__SMP_BN) {
         /* the index bits (Morton index above the sample's m bits), reversed for the scramble;
            the slot constants depend on the round only */
-        uint32_t m = s->m_, kbits = ss__smp_bn_bits(m), mb = (kbits - m) / 2u;
-        uint32_t v = (ss__smp_morton(px, py, mb) << m) | (index & (((uint32_t)1 << m) - 1u));
-        r = index >> m;
+        uint32_t m = s->m_, kbits = ss__smp_bn_bits(m), zb = kbits - m, q = index >> m;
+        uint32_t zm = zb < 32u ? ((uint32_t)1 << zb) - 1u : ~(uint32_t)0;
+        /* block q of the pixel's samples is the block of the Morton index z ^ q (its low zb
+           bits; past them, round q >> zb) */
+        uint32_t v = (((ss__smp_morton(px, py, zb / 2u) ^ q) & zm) << m) | (index & (((uint32_t)1 << m) - 1u));
+        r = zb < 32u ? q >> zb : 0u;
         s->rev_ = ss__reverse(v << (32u - kbits));
         if (!s->pok_ || r != s->ctag_) {
             s->cvalid_ = 0;

@@ -2525,9 +2525,10 @@ static const char ssgl__sampler_src[] =
        PMJ02's digital form */
     "uvec2 ssi_blue_noise(uint kind, uint m, uint hs, uvec2 pixel, uint index, uint slot)\n"
     "{\n"
-    "    uint kbits = m + ((32u - m) & ~1u), mask = (1u << ((kbits - m) / 2u)) - 1u;\n"
-    "    uint v = (ssi_spread(pixel.x & mask) | (ssi_spread(pixel.y & mask) << 1)) << m;\n"
-    "    uint c = ssi_hash(hs ^ 0x9b05688cu ^ (0x9e3779b9u * (index >> m)));\n"
+    "    uint kbits = m + ((32u - m) & ~1u), zb = kbits - m, mask = (1u << (zb / 2u)) - 1u;\n"
+    "    uint q = index >> m, zm = zb < 32u ? (1u << zb) - 1u : 0xffffffffu;\n"
+    "    uint v = (((ssi_spread(pixel.x & mask) | (ssi_spread(pixel.y & mask) << 1)) ^ q) & zm) << m;\n"
+    "    uint c = ssi_hash(hs ^ 0x9b05688cu ^ (0x9e3779b9u * (zb < 32u ? q >> zb : 0u)));\n"
     "    c = ssi_pad_seed(c, slot + 1u);\n"
     "    v = bitfieldReverse((v | (index & ((1u << m) - 1u))) << (32u - kbits));\n"
     "    uint g = ssi_owen(v, ssi_owen_seed(ssi_key(c, 0x7fffffffu))) >> (32u - kbits);\n"

@@ -916,6 +916,30 @@ static void test_blue_noise(void)
                 bad += !is_net(q, 256, 8);
             }
             CHECK(bad == 0, "%s blue noise: a 2x2 square of pixels is one (0,8,2)-net (%u not)", ss_kind_name(ks[t]), bad);
+            /* frames (frame f: samples 64 f .. 64 f + 63): each frame's 2x2 squares are one net
+               too, and a pixel's first 64 2^c samples one (0, 6 + c, 2)-net (c <= 4: the
+               frames accumulate like one pattern of all their samples) */
+            for (bad = 0, d = 0; d < 3; ++d) {
+                uint32_t f;
+                for (f = 1; f < 12u; f += 5u) {
+                    for (c = 0; c < 4; ++c) slot_points(&s, 10 + (c & 1), 20 + (c >> 1), d, 64u * f, 64, q + 128 * c);
+                    bad += !is_net(q, 256, 8);
+                }
+            }
+            CHECK(bad == 0, "%s blue noise: frames 1, 6, 11: a 2x2 square of pixels is one (0,8,2)-net (%u not)",
+                  ss_kind_name(ks[t]), bad);
+            free(q);
+        }
+        {
+            uint32_t *q = (uint32_t *)malloc(8u * 1024), c;
+            for (bad = 0, d = 0; d < 3; ++d)
+                for (c = 0; c <= 4u; ++c) {
+                    uint32_t cnt = 64u << c;
+                    slot_points(&s, 7u + 3u * c, 5u + c, d, 0, cnt, q);
+                    bad += !is_net(q, cnt, 6u + c);
+                }
+            CHECK(bad == 0, "%s blue noise: a pixel's first 64 2^c samples are a (0,6+c,2)-net, c = 0 .. 4 (%u not)",
+                  ss_kind_name(ks[t]), bad);
             free(q);
         }
         ss_sampler_release(&s);

@@ -6731,8 +6731,8 @@ static void ss__pmj02bn_run(uint32_t seed, uint32_t n, void *xy, void *scratch, 
        distance of the points it moves (in every prefix), when it raises it; the prefixes of
        4, 16 and 64 points SS__PMJ02BN_SMALL_PASSES times first, then every prefix once */
     for (pass = 0; pass < 3u * SS__PMJ02BN_SMALL_PASSES + SS__PMJ02BN_K; ++pass) {
-        uint32_t np, p, nsmall = 3u * SS__PMJ02BN_SMALL_PASSES;
-        k = pass < nsmall ? pass % 3u + 1u : pass - nsmall + 1u;
+        uint32_t np, p, small = 3u * SS__PMJ02BN_SMALL_PASSES;
+        k = pass < small ? pass % 3u + 1u : pass - small + 1u;
         np = (uint32_t)1 << (2u * k);
         for (p = 0; p < np; ++p) {
             uint32_t q = 0, c, ca, cd, bc = 2u, ba = 0, bd = 0, dlo = k > 3u ? k - 2u : 2u;

@@ -6457,10 +6457,8 @@ SS__INLINE uint32_t ss__pmj02_digital(uint32_t g, uint32_t a)
 #define SS__PMJ02BN_DIM 0x20u
 #define SS__PMJ02BN_CELLS 5460u /* cells of the grids of the prefixes 4^1 .. 4^6 */
 /* the least plain distance the repair wants, as rho^2 n 2 / sqrt(3) in units of 2^-32:
-   rho = 0.25 (309962565 = floor(0.25^2 2 / sqrt(3) 2^32)) in the prefixes past 64 points; the
-   smaller ones want more (ss__pmj02bn_floor_shift) */
+   rho = 0.25 (309962565 = floor(0.25^2 2 / sqrt(3) 2^32)) */
 #define SS__PMJ02BN_REPAIR 309962565u
-#define SS__PMJ02BN_SMALL_PASSES 2u /* extra repair passes over the prefixes 4, 16 and 64 */
 
 /* The working memory: per axis u of the first 4096 points (lo), the packed position
    x | y << 16 of each (top 16 bits, pk), the grids of each prefix 4^k (one point a cell: the
@@ -6627,19 +6625,8 @@ static uint64_t ss__pmj02bn_node_e(const ss__pmj02bn *w, uint32_t a, uint32_t d,
     return e;
 }
 
-/* The repair's floor for prefix 4^k: a squared relative distance counts >> s (s this value),
-   so the prefix wants rho 0.25 times 2^(s/2): 4 at 4 points, 1 at 16, 0.5 at 64, 0.25 past.
-   A flip must raise the least of these weighed distances over every prefix its points are in;
-   with one floor for all, the small prefixes, which have the most room (a (0,2)-net of 4
-   points can reach rho 1.47), stayed less spread than PMJ02's own. */
-SS__INLINE uint32_t ss__pmj02bn_floor_shift(uint32_t k)
-{
-    return k == 1u ? 8u : k == 2u ? 4u : k == 3u ? 2u : 0u;
-}
-
-/* The least relative squared distance (as ss__pmj02bn_near, weighed by the floors) between
-   node (d, pre)'s points and their neighbours in every prefix that holds them; stops once it
-   is at most floor. */
+/* The least relative squared distance (as ss__pmj02bn_near) between node (d, pre)'s points and
+   their neighbours in every prefix that holds them; stops once it is at most floor. */
 static uint64_t ss__pmj02bn_node_near(const ss__pmj02bn *w, uint32_t a, uint32_t d, uint32_t pre,
                                    uint64_t floor)
 {
@@ -6648,7 +6635,7 @@ static uint64_t ss__pmj02bn_node_near(const ss__pmj02bn *w, uint32_t a, uint32_t
     for (t = t0; t < t1; ++t) {
         uint32_t p = w->inv[a][t], v = w->pk[p];
         for (k = ss__pmj02bn_stage(p); k <= SS__PMJ02BN_K; ++k) {
-            uint64_t s = ss__pmj02bn_near(w, v, k, NULL) >> ss__pmj02bn_floor_shift(k);
+            uint64_t s = ss__pmj02bn_near(w, v, k, NULL);
             if (s < m) m = s;
             if (m <= floor) return m;
         }
@@ -6677,7 +6664,7 @@ static uint32_t ss__pmj02bn_mask(const ss__pmj02bn *w, uint32_t a, uint32_t t)
 static void ss__pmj02bn_run(uint32_t seed, uint32_t n, void *xy, void *scratch, int simd)
 {
     ss__pmj02bn w;
-    uint32_t kf[2], hs[2], a, i, d, k, pre, pass;
+    uint32_t kf[2], hs[2], a, i, d, k, pre;
     uint16_t *mask;
     unsigned char *base = (unsigned char *)scratch;
     base += (4u - (unsigned)((uintptr_t)base & 3u)) & 3u;
@@ -6726,18 +6713,15 @@ static void ss__pmj02bn_run(uint32_t seed, uint32_t n, void *xy, void *scratch, 
                 e1 = ss__pmj02bn_node_e(&w, a, d, pre, simd);
                 if (e1 >= e0) ss__pmj02bn_flip(&w, a, d, pre);
             }
-    /* repair: a pair closer than its prefix's floor takes the flip, among the nodes of depth
-       max(k - 2, 2) .. k + 5 on either point's paths, that most raises the least weighed
-       distance of the points it moves (in every prefix), when it raises it; the prefixes of
-       4, 16 and 64 points SS__PMJ02BN_SMALL_PASSES times first, then every prefix once */
-    for (pass = 0; pass < 3u * SS__PMJ02BN_SMALL_PASSES + SS__PMJ02BN_K; ++pass) {
-        uint32_t np, p, small = 3u * SS__PMJ02BN_SMALL_PASSES;
-        k = pass < small ? pass % 3u + 1u : pass - small + 1u;
-        np = (uint32_t)1 << (2u * k);
+    /* repair: a pair closer than rho = 0.25 in some prefix takes the flip, among the nodes of
+       depth k - 2 .. k + 4 on either point's paths, that most raises the least distance of
+       the points it moves (in every prefix), when it raises it */
+    for (k = 1; k <= SS__PMJ02BN_K; ++k) {
+        uint32_t np = (uint32_t)1 << (2u * k), p;
         for (p = 0; p < np; ++p) {
-            uint32_t q = 0, c, ca, cd, bc = 2u, ba = 0, bd = 0, dlo = k > 3u ? k - 2u : 2u;
-            uint32_t dhi = k + 5u < SS__PMJ02BN_D ? k + 5u : SS__PMJ02BN_D;
-            uint64_t best = ss__pmj02bn_near(&w, w.pk[p], k, &q) >> ss__pmj02bn_floor_shift(k);
+            uint32_t q = 0, c, ca, cd, bc = 2u, ba = 0, bd = 0, dlo = k > 2u ? k - 2u : 1u;
+            uint32_t dhi = k + 4u < SS__PMJ02BN_D ? k + 4u : SS__PMJ02BN_D;
+            uint64_t best = ss__pmj02bn_near(&w, w.pk[p], k, &q);
             if (best >= SS__PMJ02BN_REPAIR) continue;
             for (c = 0; c < 2u; ++c)
                 for (ca = 0; ca < 2u; ++ca)

@@ -2617,7 +2617,7 @@ SSDEF int ss_generate(ss_kind kind, uint32_t seed, uint32_t n, float *xy)
     return ss__to_floats(ss__gen_table[kind](seed, n, xy), xy);
 }
 
-#define SS__WIDEN_BLOCK 128u /* words a step of ss_generate_d's widening */
+#define SS__WIDEN_BLOCK (2u * SS__BLOCK(64u)) /* words a step of ss_generate_d's widening */
 
 SSDEF int ss_generate_d(ss_kind kind, uint32_t seed, uint32_t n, double *xy)
 {

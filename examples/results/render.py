@@ -204,10 +204,14 @@ if ren:
     w("")
     w("| sampler | flags | ns per 2D sample | / floor loop | batch ns/point | / batch |")
     w("|---|---|---:|---:|---:|---:|")
-    bn = []
+    bn, fr = [], {}
     for r in ren:
         if r["flags"].startswith("blue_noise_error_ratio"):
             bn.append(r)
+            continue
+        if r["flags"].startswith("blue_noise_frames_"):
+            what, spp = r["flags"][len("blue_noise_frames_"):].rsplit("_spp", 1)
+            fr.setdefault((r["sampler"], spp), {})[what] = r["ns_per_2d_sample"]
             continue
         w("| {} | {} | {} | {} | {} | {} |".format(
             r["sampler"], "blue noise" if r["flags"] == "blue_noise" else "–",
@@ -225,13 +229,24 @@ if ren:
             w("| {} | {} | {} |".format(r["sampler"], r["flags"].rsplit("spp", 1)[1],
                                         g(r["ns_per_2d_sample"])))
         w("")
+    if fr:
+        w("The flag across 8 frames (frame f: samples f spp .. (f + 1) spp - 1, accumulated): the "
+          "worst frame's low/high ratio with the flag over the same frame without it (target <= 0.5), "
+          "and the RMSE of the 8 frames' average with the flag over one frame of 8 spp without it "
+          "(target <= 1.10; 2 seeds):")
+        w("")
+        w("| sampler | spp | worst frame | 8 frames' RMSE / 8 spp plain |")
+        w("|---|---:|---:|---:|")
+        for (smp, spp), v in fr.items():
+            w("| {} | {} | {} | {} |".format(smp, spp, g(v.get("worst", "nan")), g(v.get("rmse_ratio", "nan"))))
+        w("")
 else:
     w("(renderer.csv missing)")
     w("")
 por = rows(os.path.join("portable-avx2", "renderer.csv"))
 if ren and por:
     mine = {(r["sampler"], r["flags"]): float(r["ns_per_2d_sample"]) for r in ren
-            if not r["flags"].startswith("blue_noise_error")}
+            if not r["flags"].startswith("blue_noise_")}
     w("Why the sampler's kinds have AVX2 kernels beside their portable lanes: the same pattern "
       "with the portable lanes alone compiled for AVX2 (`-DSTRATSAMP_NO_SIMD -mavx2`: what one "
       "body compiled twice would give; `build/bench/portable-avx2/renderer.csv`), same run:")

@@ -145,6 +145,8 @@ if [ "${CROSS_TESTS:-1}" != 0 ]; then
       fi
     done
   done
+  # a test stopped by the emulator leaves the files it writes in the working directory
+  rm -f test_ssgen_nomem.out test_ssgen_nomem.err test_ssgen_nomem.pts test_ssgen_nomem.f64
 fi
 # ---- microcontrollers: Cortex-M0/M4 under qemu-system-arm, AVR under simavr --------------
 if [ "${CROSS_EMBEDDED:-1}" != 0 ]; then

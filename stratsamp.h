@@ -2181,38 +2181,43 @@ SS__INLINE SS__AVX2 void ss__v_store_xy(uint32_t *b, __m256i x, __m256i y)
     _mm256_storeu_si256((__m256i *)(void *)(b + 8), _mm256_permute2x128_si256(lo, hi, 0x31));
 }
 
-/* ss__v_store_xy, and the same words as floats (the top 24 bits times 2^-24): the 8 x at f,
-   the 8 y at f + 8 (straight from the registers, so a get's floats wait on no shuffle) */
+/* 8 words as ss__to_float's floats: the top 24 bits times 2^-24 */
+SS__INLINE SS__AVX2 __m256 ss__v_tof(__m256i w)
+{
+    return _mm256_mul_ps(_mm256_cvtepi32_ps(_mm256_srli_epi32(w, 8)), _mm256_set1_ps(1.0f / 16777216.0f));
+}
+
+/* 4 words u, given as u ^ 2^31 (the signed word u - 2^31: AVX2 converts only signed words),
+   as ss__to_double's u / 2^32: times 2^-32 plus 1/2, each step exact */
+SS__INLINE SS__AVX2 __m256d ss__v_tod(__m128i flipped)
+{
+    return _mm256_add_pd(_mm256_mul_pd(_mm256_cvtepi32_pd(flipped), _mm256_set1_pd(1.0 / 4294967296.0)),
+                         _mm256_set1_pd(0.5));
+}
+
+/* ss__v_store_xy, and the same words as floats: the 8 x at f, the 8 y at f + 8 (straight
+   from the registers, so a get's floats wait on no shuffle) */
 SS__INLINE SS__AVX2 void ss__v_store_xyf(uint32_t *b, float *f, __m256i x, __m256i y)
 {
-    __m256 sc = _mm256_set1_ps(1.0f / 16777216.0f);
-    _mm256_storeu_ps(f, _mm256_mul_ps(_mm256_cvtepi32_ps(_mm256_srli_epi32(x, 8)), sc));
-    _mm256_storeu_ps(f + 8, _mm256_mul_ps(_mm256_cvtepi32_ps(_mm256_srli_epi32(y, 8)), sc));
+    _mm256_storeu_ps(f, ss__v_tof(x));
+    _mm256_storeu_ps(f + 8, ss__v_tof(y));
     ss__v_store_xy(b, x, y);
 }
 
-/* ss__put_words' conversions, 8 words a step (cnt a multiple of 8): the floats as
-   ss__to_float, the doubles u / 2^32 exactly, from the signed word u - 2^31 (AVX2 converts
-   only signed words) times 2^-32 plus 1/2, each step exact. */
+/* ss__put_words' conversions (cnt a multiple of 8) */
 SS__INLINE SS__AVX2 void ss__v_put_f(float *f, const uint32_t *b, uint32_t cnt)
 {
-    const __m256 sc = _mm256_set1_ps(1.0f / 16777216.0f);
     uint32_t j;
-    for (j = 0; j < cnt; j += 8u) {
-        __m256i w = _mm256_loadu_si256((const __m256i *)(const void *)(b + j));
-        _mm256_storeu_ps(f + j, _mm256_mul_ps(_mm256_cvtepi32_ps(_mm256_srli_epi32(w, 8)), sc));
-    }
+    for (j = 0; j < cnt; j += 8u)
+        _mm256_storeu_ps(f + j, ss__v_tof(_mm256_loadu_si256((const __m256i *)(const void *)(b + j))));
 }
 
 SS__INLINE SS__AVX2 void ss__v_put_d(double *d, const uint32_t *b, uint32_t cnt)
 {
-    const __m256d sc = _mm256_set1_pd(1.0 / 4294967296.0), half = _mm256_set1_pd(0.5);
     const __m128i flip = _mm_set1_epi32((int)0x80000000u);
     uint32_t j;
-    for (j = 0; j < cnt; j += 4u) {
-        __m128i w = _mm_xor_si128(_mm_loadu_si128((const __m128i *)(const void *)(b + j)), flip);
-        _mm256_storeu_pd(d + j, _mm256_add_pd(_mm256_mul_pd(_mm256_cvtepi32_pd(w), sc), half));
-    }
+    for (j = 0; j < cnt; j += 4u)
+        _mm256_storeu_pd(d + j, ss__v_tod(_mm_xor_si128(_mm_loadu_si128((const __m128i *)(const void *)(b + j)), flip)));
 }
 
 /* Lanes x and y as 8 interleaved points x0 y0 ... x7 y7 at element e of the output o, in the
@@ -2222,23 +2227,20 @@ SS__INLINE SS__AVX2 void ss__v_put_xy(void *o, size_t e, __m256i x, __m256i y, u
     if (fmt == SS__FMT_U32) {
         ss__v_store_xy((uint32_t *)o + e, x, y);
     } else if (fmt == SS__FMT_F32) {
-        const __m256 sc = _mm256_set1_ps(1.0f / 16777216.0f);
-        __m256 fx = _mm256_mul_ps(_mm256_cvtepi32_ps(_mm256_srli_epi32(x, 8)), sc);
-        __m256 fy = _mm256_mul_ps(_mm256_cvtepi32_ps(_mm256_srli_epi32(y, 8)), sc);
+        __m256 fx = ss__v_tof(x), fy = ss__v_tof(y);
         __m256 lo = _mm256_unpacklo_ps(fx, fy), hi = _mm256_unpackhi_ps(fx, fy);
         _mm256_storeu_ps((float *)o + e, _mm256_permute2f128_ps(lo, hi, 0x20));
         _mm256_storeu_ps((float *)o + e + 8, _mm256_permute2f128_ps(lo, hi, 0x31));
     } else {
-        const __m256d sc = _mm256_set1_pd(1.0 / 4294967296.0), half = _mm256_set1_pd(0.5);
         const __m256i flip = _mm256_set1_epi32((int)0x80000000u);
         __m256i xf = _mm256_xor_si256(x, flip), yf = _mm256_xor_si256(y, flip);
         __m256i lo = _mm256_unpacklo_epi32(xf, yf), hi = _mm256_unpackhi_epi32(xf, yf);
         double *d = (double *)o + e;
         /* lo: x0 y0 x1 y1 | x4 y4 x5 y5; hi: x2 y2 x3 y3 | x6 y6 x7 y7 */
-        _mm256_storeu_pd(d, _mm256_add_pd(_mm256_mul_pd(_mm256_cvtepi32_pd(_mm256_castsi256_si128(lo)), sc), half));
-        _mm256_storeu_pd(d + 4, _mm256_add_pd(_mm256_mul_pd(_mm256_cvtepi32_pd(_mm256_castsi256_si128(hi)), sc), half));
-        _mm256_storeu_pd(d + 8, _mm256_add_pd(_mm256_mul_pd(_mm256_cvtepi32_pd(_mm256_extracti128_si256(lo, 1)), sc), half));
-        _mm256_storeu_pd(d + 12, _mm256_add_pd(_mm256_mul_pd(_mm256_cvtepi32_pd(_mm256_extracti128_si256(hi, 1)), sc), half));
+        _mm256_storeu_pd(d, ss__v_tod(_mm256_castsi256_si128(lo)));
+        _mm256_storeu_pd(d + 4, ss__v_tod(_mm256_castsi256_si128(hi)));
+        _mm256_storeu_pd(d + 8, ss__v_tod(_mm256_extracti128_si256(lo, 1)));
+        _mm256_storeu_pd(d + 12, ss__v_tod(_mm256_extracti128_si256(hi, 1)));
     }
 }
 

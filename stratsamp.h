@@ -1562,6 +1562,19 @@ SS__STEP uint32_t ss__rand(uint32_t key, uint32_t i)
     return ss__hash((i ^ key) * ((key >> 1) | 1u));
 }
 
+/* r[j] = ss__rand(key, i0 + j step) for j < m rounded up to 8 (r has room for them): loops of
+   8, which compilers vectorise where they leave a loop of m scalar (GCC's -O2 among them), so
+   that a short batch (a renderer's pixel of 64 points) pays for its draws what a long one
+   does. The draws past m are never read. */
+SS__STEP void ss__draws(uint32_t key, uint32_t i0, uint32_t step, uint32_t *r, uint32_t m)
+{
+    uint32_t j, j0;
+    for (j0 = 0; j0 < m; j0 += 8u) {
+        uint32_t *rr = r + j0, b = i0 + j0 * step;
+        for (j = 0; j < 8u; ++j) rr[j] = ss__rand(key, b + j * step);
+    }
+}
+
 SS__INLINE float ss__to_float(uint32_t u)
 {
     return (float)(u >> 8) * (1.0f / 16777216.0f);
@@ -2681,6 +2694,9 @@ SS__INLINE uint32_t ss__pad_high_key(uint32_t seed, uint32_t dim)
 /* floor(log2 x) for x >= 1 */
 SS__INLINE uint32_t ss__log2_floor(uint32_t x)
 {
+#if (defined(__GNUC__) || defined(__clang__)) && !defined(__TINYC__)
+    return x ? 63u - (uint32_t)__builtin_clzll((unsigned long long)x) : 0u;
+#else
     uint32_t r = 0;
     if (x >> 16) { x >>= 16; r += 16u; }
     if (x >> 8) { x >>= 8; r += 8u; }
@@ -2688,6 +2704,7 @@ SS__INLINE uint32_t ss__log2_floor(uint32_t x)
     if (x >> 2) { x >>= 2; r += 2u; }
     if (x >> 1) r += 1u;
     return r;
+#endif
 }
 
 /* SEQ order, m = ceil(log2 n), h and hh the pre-hashed keys. Index i < n goes to the Owen
@@ -3155,7 +3172,7 @@ static int ss__smp_make(const ss_sampler *s, uint32_t seed, uint32_t *w)
    entry holds another slot's (ncache_ > 0) */
 SS__INLINE const uint32_t *ss__smp_batch_entry(ss_sampler *s, const uint32_t *c, uint32_t d)
 {
-    uint32_t *e = s->cache_ + (size_t)(d % s->ncache_) * ss__smp_entry_words(s->spp_);
+    uint32_t *e = s->cache_ + (size_t)(d < s->ncache_ ? d : d % s->ncache_) * ss__smp_entry_words(s->spp_);
     if (e[0] != s->pseed_ || e[1] != d) {
         int r = ss__smp_make(s, c[0], e + 2);
         e[0] = s->pseed_;
@@ -3274,16 +3291,26 @@ SS__AVX2 static int ss__smp_at_group_avx2(const ss_sampler *s, const uint32_t *c
     return 0;
 }
 
-/* A batch kind's group with a SET order (spp > 1): the 8 slots' permutations of the index at
-   once, then each slot's point from its pattern; 0 where the portable way is taken */
+/* A batch kind's group with a SET order (spp > 1), or a SEQ order at spp = 2^m > 1: the 8
+   slots' orders of the index at once (ss__smp_pad: a permutation, or ss__pad_seq's scramble of
+   the m bits, which needs no walk there), then each slot's point from its pattern; 0 where the
+   portable way is taken */
 SS__AVX2 static int ss__smp_batch_group_avx2(ss_sampler *s, const uint32_t *c, uint32_t g0)
 {
-    uint32_t j[SS__SMP_G], l;
-    if (ss__kind_order[s->kind_] != SS__ORDER_SET || s->spp_ < 2u || s->ncache_ == 0u) return 0;
-    _mm256_storeu_si256((__m256i *)(void *)j,
-                        ss__smp_v_slot0(s, ss__v_permute(ss__v_u(s->pidx_), s->pw_, ss__v_ld(c + SS__SMP_G),
-                                                         ss__v_ld(c + 2u * SS__SMP_G), s->spp_),
-                                        g0));
+    uint32_t j[SS__SMP_G], l, order = ss__kind_order[s->kind_], m = s->m_;
+    __m256i v;
+    if (s->spp_ < 2u || s->ncache_ == 0u) return 0;
+    if (order == SS__ORDER_SET) {
+        v = ss__v_permute(ss__v_u(s->pidx_), s->pw_, ss__v_ld(c + SS__SMP_G), ss__v_ld(c + 2u * SS__SMP_G),
+                          s->spp_);
+    } else if (order == SS__ORDER_SEQ && s->spp_ == (uint32_t)1 << m && s->pidx_ < s->spp_) {
+        __m256i h = ss__v_ld(c + SS__SMP_G);
+        v = ss__v_owen_rev(ss__v_u(ss__reverse(s->pidx_ << (32u - m))), h, ss__v_owen_mul(h));
+        v = ss__v_srl(ss__v_rev(v), 32u - m);
+    } else {
+        return 0;
+    }
+    _mm256_storeu_si256((__m256i *)(void *)j, ss__smp_v_slot0(s, v, g0));
     for (l = 0; l < SS__SMP_G; ++l) {
         const uint32_t *e = ss__smp_batch_entry(s, c + l, g0 + l);
         s->grp_[2u * l] = e[2u * (size_t)j[l]];
@@ -4506,7 +4533,7 @@ SS__STEP void ss__mj_jitter(const ss__fcell *fp, uint32_t key, uint32_t n, void 
     unsigned k = f.k, up = 32u - f.k;
     for (p0 = 0; p0 < n; p0 += SS__STRAT_BLOCK) {
         uint32_t cnt = n - p0 < SS__STRAT_BLOCK ? n - p0 : SS__STRAT_BLOCK;
-        for (j = 0; j < cnt; ++j) r[j] = ss__rand(key, p0 + j);
+        ss__draws(key, p0, 1u, r, cnt);
         if (k < 32u) /* n = 2^k: the cell's top k bits, the draw's top 32 - k */
             for (j = 0; j < cnt; ++j) {
                 size_t w = 2u * (size_t)(p0 + j) + odd;
@@ -4535,10 +4562,10 @@ SS__STEP void ss__mj_run(uint32_t seed, uint32_t nx, uint32_t ny, void *xy)
     for (cy = 0, p = 0; cy < ny; ++cy, p += nx)
         for (c0 = 0; c0 < nx; c0 += SS__STRAT_BLOCK) {
             uint32_t cnt = nx - c0 < SS__STRAT_BLOCK ? nx - c0 : SS__STRAT_BLOCK;
-            for (j = 0; j < cnt; ++j) d[j] = ss__scale(ss__rand(kr, p + c0 + j), c0 + j + 1u);
+            ss__draws(kr, p + c0, 1u, d, cnt);
             for (j = 0; j < cnt; ++j) {
                 cx = c0 + j;
-                k = d[j];
+                k = ss__scale(d[j], cx + 1u);
                 if (k != cx)
                     ss__st(xy, 2u * (size_t)(p + cx) + 1u, ss__ld(xy, 2u * (size_t)(p + k) + 1u));
                 ss__st(xy, 2u * (size_t)(p + k) + 1u, p + cx);
@@ -4551,11 +4578,11 @@ SS__STEP void ss__mj_run(uint32_t seed, uint32_t nx, uint32_t ny, void *xy)
         uint32_t base = cx * ny;
         for (c0 = 0; c0 < ny; c0 += SS__STRAT_BLOCK) {
             uint32_t cnt = ny - c0 < SS__STRAT_BLOCK ? ny - c0 : SS__STRAT_BLOCK;
-            for (j = 0; j < cnt; ++j) d[j] = ss__scale(ss__rand(ks, (c0 + j) * nx + cx), c0 + j + 1u);
+            ss__draws(ks, c0 * nx + cx, nx, d, cnt);
             for (j = 0; j < cnt; ++j) {
                 cy = c0 + j;
                 p = cy * nx + cx;
-                k = d[j];
+                k = ss__scale(d[j], cy + 1u);
                 if (k != cy) ss__st(xy, 2u * (size_t)p, ss__ld(xy, 2u * ((size_t)k * nx + cx)));
                 ss__st(xy, 2u * ((size_t)k * nx + cx), base + cy);
             }
@@ -6088,6 +6115,7 @@ SS__INLINE void ss__pj_draws(uint32_t key, uint32_t i0, uint32_t *r)
     for (j = 0; j < SS__PJ_BLOCK; ++j) r[j] = ss__rand(key, i0 + j);
 }
 
+
 /* o[2j], o[2j+1] = ((p[2j] ^ fx[j]) & top) | rx[j] >> js, ((p[2j+1] ^ fx[j] ^ fy) & top) |
    ry[j] >> js */
 SS__INLINE void ss__pj_child(const uint32_t *p, const uint32_t *rx, const uint32_t *ry,
@@ -6210,37 +6238,39 @@ SSDEF size_t ss_pmj_scratch_size(uint32_t n)
 
 /* One axis of one half level: places coordinate a (0 = x, 1 = y) of points lo .. hi-1 (hi <= n)
    of level k, whose strata have resolution 2^r, given that points 0 .. lo-1 are complete. */
-static void ss__pmj_axis(uint32_t seed, uint32_t k, uint32_t r, uint32_t lo, uint32_t hi,
-                         uint32_t a, void *xy, uint32_t *bm, uint32_t *start, uint32_t *cnt,
-                         uint16_t *list)
+SS__STEP void ss__pmj_axis_run(uint32_t seed, uint32_t k, uint32_t r, uint32_t lo, uint32_t hi,
+                               uint32_t a, void *xy, uint32_t *bm, uint32_t *start, uint32_t *cnt,
+                               uint16_t *list)
 {
     uint32_t pw = (uint32_t)1 << (2u * k), sh = 31u - k, bit = (uint32_t)1 << sh;
     uint32_t top = ~(uint32_t)0 << sh, ncol = (uint32_t)2 << k, lgL = r - k - 1u;
     uint32_t per = (uint32_t)1 << lgL, rsh = 32u - r;
     uint32_t kj = ss__key(seed, a), kc = ss__key(seed, 2), ks = ss__key(seed, 3u + a);
     uint32_t p, c, pos, i0, cx, f2, rs[SS__PJ_BLOCK], rj[SS__PJ_BLOCK];
-    STRATSAMP_MEMSET(bm, 0, 4u * ((((size_t)1 << r) + 31u) / 32u));
-    for (p = 0; p < lo; ++p) {
-        uint32_t st = ss__ld(xy, 2u * (size_t)p + a) >> rsh;
-        bm[st >> 5] |= (uint32_t)1 << (st & 31u);
+    if (r <= 6u) { /* up to 64 strata: the bitmap in a register (no chain through memory) */
+        uint64_t w = 0;
+        for (p = 0; p < lo; ++p) w |= (uint64_t)1 << (ss__ld(xy, 2u * (size_t)p + a) >> rsh);
+        bm[0] = (uint32_t)w;
+        if (r == 6u) bm[1] = (uint32_t)(w >> 32);
+    } else {
+        STRATSAMP_MEMSET(bm, 0, 4u * ((((size_t)1 << r) + 31u) / 32u));
+        for (p = 0; p < lo; ++p) {
+            uint32_t st = ss__ld(xy, 2u * (size_t)p + a) >> rsh;
+            bm[st >> 5] |= (uint32_t)1 << (st & 31u);
+        }
     }
     pos = 0;
     for (c = 0; c < ncol; ++c) {
         uint32_t st0 = c << lgL, l;
         start[c] = pos;
-        if (per >= 32u) {
-            for (l = 0; l < per; l += 32u) {
-                uint32_t w = ~bm[(st0 + l) >> 5];
-                while (w) {
-                    uint32_t low = w & (0u - w), b = ss__log2_floor(low);
-                    list[pos++] = (uint16_t)(l + b);
-                    w ^= low;
-                }
-            }
-        } else {
-            for (l = 0; l < per; ++l) {
-                uint32_t st = st0 + l;
-                if (!(bm[st >> 5] & ((uint32_t)1 << (st & 31u)))) list[pos++] = (uint16_t)l;
+        /* the free strata of the column, a bitmap word (or the column's bits of one) at a time */
+        for (l = 0; l < per; l += 32u) {
+            uint32_t w = ~bm[(st0 + l) >> 5];
+            if (per < 32u) w = (w >> (st0 & 31u)) & (((uint32_t)1 << per) - 1u);
+            while (w) {
+                uint32_t low = w & (0u - w), b = ss__log2_floor(low);
+                list[pos++] = (uint16_t)(l + b);
+                w ^= low;
             }
         }
         cnt[c] = pos - start[c];
@@ -6252,8 +6282,8 @@ static void ss__pmj_axis(uint32_t seed, uint32_t k, uint32_t r, uint32_t lo, uin
     /* the draws of a block first (vectorised loops over local arrays), then the choices */
     for (i0 = lo; i0 < hi; i0 += SS__PJ_BLOCK) {
         uint32_t mb = (hi - i0 < SS__PJ_BLOCK) ? hi - i0 : SS__PJ_BLOCK, j;
-        ss__pj_draws(ks, i0, rs);
-        ss__pj_draws(kj, i0, rj);
+        ss__draws(ks, i0, 1u, rs, mb); /* (the small levels: mb draws, not a block's) */
+        ss__draws(kj, i0, 1u, rj, mb);
         for (j = 0; j < mb; ++j) {
             uint32_t i = i0 + j, b = i >> (2u * k), s = i & (pw - 1u), v, m, e, col;
             uint32_t pv = ss__ld(xy, 2u * (size_t)s + a);
@@ -6269,6 +6299,11 @@ static void ss__pmj_axis(uint32_t seed, uint32_t k, uint32_t r, uint32_t lo, uin
         }
     }
 }
+
+SS__TWICE(ss__pmj_axis, ss__pmj_axis_run,
+          (uint32_t seed, uint32_t k, uint32_t r, uint32_t lo, uint32_t hi, uint32_t a, void *xy,
+           uint32_t *bm, uint32_t *start, uint32_t *cnt, uint16_t *list),
+          (seed, k, r, lo, hi, a, xy, bm, start, cnt, list))
 
 static void ss__pmj_run(uint32_t seed, uint32_t n, void *xy, void *scratch)
 {

@@ -2695,7 +2695,7 @@ SS__INLINE uint32_t ss__pad_high_key(uint32_t seed, uint32_t dim)
 SS__INLINE uint32_t ss__log2_floor(uint32_t x)
 {
 #if (defined(__GNUC__) || defined(__clang__)) && !defined(__TINYC__)
-    return x ? 63u - (uint32_t)__builtin_clzll((unsigned long long)x) : 0u;
+    return x ? (uint32_t)(8u * sizeof(unsigned long) - 1u) - (uint32_t)__builtin_clzl((unsigned long)x) : 0u;
 #else
     uint32_t r = 0;
     if (x >> 16) { x >>= 16; r += 16u; }
@@ -5661,49 +5661,65 @@ SS__INLINE SS__AVX2 __m256i ss__v_mulhi(__m256i a, __m256i b)
     return _mm256_blend_epi32(ev, od, 0xaa);
 }
 
-/* floor(x / 3^15) and x mod 3^15 of 4 integers x below 2^49 held in doubles, exactly: the
-   product by the reciprocal is within 2^-27 of the quotient (the quotients are below 2^25),
-   so its floor is off by at most one, which the remainder (exact: every term an integer
-   below 2^53) shows and one step mends */
-SS__SMP_BODY SS__AVX2 __m256d ss__v_divmod_3p15(__m256d x, __m256d *rem)
+/* floor(v / 3^15) and v mod 3^15 of 8 integers v (below 2^48), exactly in 32-bit lanes: the
+   caller passes x and kk whose product's high word is the quotient or one more (dc 2^24 as
+   x = dc 2^8 with kk = ceil(2^48 / 3^15): the excess is below x / 2^32 < 1; a word v as x = v
+   with kk = ceil(2^32 / 3^15)), and v's low word v2. The remainder v2 - q 3^15 then lies in
+   [-3^15, 3^15) mod 2^32, so read as signed it shows which, and one step mends it. */
+SS__SMP_BODY SS__AVX2 __m256i ss__v_divmod_3p15(__m256i x, __m256i v2, uint32_t kk, __m256i *rem)
 {
-    const __m256d den = _mm256_set1_pd(14348907.0), zero = _mm256_setzero_pd();
-    __m256d q = _mm256_floor_pd(_mm256_mul_pd(x, _mm256_set1_pd(1.0 / 14348907.0)));
-    __m256d r = _mm256_sub_pd(x, _mm256_mul_pd(q, den)), lt = _mm256_cmp_pd(r, zero, _CMP_LT_OQ);
-    __m256d ge = _mm256_cmp_pd(r, den, _CMP_GE_OQ), one = _mm256_set1_pd(1.0);
-    q = _mm256_add_pd(q, _mm256_sub_pd(_mm256_and_pd(ge, one), _mm256_and_pd(lt, one)));
-    *rem = _mm256_add_pd(r, _mm256_sub_pd(_mm256_and_pd(lt, den), _mm256_and_pd(ge, den)));
-    return q;
+    const __m256i den = ss__v_u(SS__POW3_15), zero = _mm256_setzero_si256();
+    __m256i q = ss__v_mulhi(x, ss__v_u(kk));
+    __m256i r = _mm256_sub_epi32(v2, _mm256_mullo_epi32(q, den)), neg = _mm256_cmpgt_epi32(zero, r);
+    *rem = _mm256_add_epi32(r, _mm256_and_si256(neg, den));
+    return _mm256_add_epi32(q, neg); /* neg: all ones, -1 */
 }
 
-/* ss__halton_place of 8 cells, in doubles (exact integers all through): with dc 2^24 =
-   3^15 q0 + r0, lo = q0 + (r0 > 0); u = (dc + 1) 2^24 = 3^15 q1 + r1, where 3^15 < 2^24 <
-   2 3^15 gives q1 = q0 + 1 + (a >= 3^15) for a = r0 + 2^24 - 3^15; and hi = ceil(256 u /
-   3^15) = 256 q1 + ceil(256 r1 / 3^15). */
+/* ss__halton_place of 8 cells in 32-bit lanes (exact): with dc 2^24 = 3^15 q0 + r0,
+   lo = q0 + (r0 > 0); (dc + 1) 2^24 = 3^15 q1 + r1, where 3^15 < 2^24 < 2 3^15 gives
+   q1 = q0 + 1 + (a >= 3^15) for a = r0 + 2^24 - 3^15; and hi = ceil(256 (dc + 1) 2^24 / 3^15)
+   = 256 q1 + ceil(256 r1 / 3^15) (both quotients by ss__v_divmod_3p15). */
 SS__SMP_BODY SS__AVX2 __m256i ss__v_halton_place(__m256i dc, __m256i r)
 {
-    const __m256d one = _mm256_set1_pd(1.0), zero = _mm256_setzero_pd(), den = _mm256_set1_pd(14348907.0);
-    __m128i lo[2], wd[2];
-    int h;
-    for (h = 0; h < 2; ++h) {
-        __m256d d = _mm256_cvtepi32_pd(h ? _mm256_extracti128_si256(dc, 1) : _mm256_castsi256_si128(dc));
-        __m256d r0, r2, q0 = ss__v_divmod_3p15(_mm256_mul_pd(d, _mm256_set1_pd(16777216.0)), &r0);
-        __m256d a = _mm256_add_pd(r0, _mm256_set1_pd(16777216.0 - 14348907.0));
-        __m256d ge = _mm256_cmp_pd(a, den, _CMP_GE_OQ);
-        __m256d q1 = _mm256_add_pd(q0, _mm256_add_pd(one, _mm256_and_pd(ge, one)));
-        __m256d r1 = _mm256_sub_pd(a, _mm256_and_pd(ge, den));
-        __m256d cq = ss__v_divmod_3p15(_mm256_mul_pd(r1, _mm256_set1_pd(256.0)), &r2);
-        __m256d l = _mm256_add_pd(q0, _mm256_and_pd(_mm256_cmp_pd(r0, zero, _CMP_GT_OQ), one));
-        cq = _mm256_add_pd(cq, _mm256_and_pd(_mm256_cmp_pd(r2, zero, _CMP_GT_OQ), one));
-        lo[h] = _mm256_cvtpd_epi32(l);
-        wd[h] = _mm256_cvtpd_epi32(_mm256_add_pd(_mm256_mul_pd(_mm256_sub_pd(q1, l), _mm256_set1_pd(256.0)), cq));
+    const __m256i den = ss__v_u(SS__POW3_15), zero = _mm256_setzero_si256(), one = ss__v_u(1u);
+    __m256i r0, r2, q0 = ss__v_divmod_3p15(ss__v_sll(dc, 8u), ss__v_sll(dc, 24u), 19616476u, &r0);
+    __m256i a = _mm256_add_epi32(r0, ss__v_u(16777216u - SS__POW3_15));
+    __m256i ge = _mm256_cmpgt_epi32(a, ss__v_u(SS__POW3_15 - 1u));
+    __m256i q1 = _mm256_sub_epi32(_mm256_add_epi32(q0, one), ge); /* ge: -1 */
+    __m256i r1s = ss__v_sll(_mm256_sub_epi32(a, _mm256_and_si256(ge, den)), 8u);
+    __m256i cq = ss__v_divmod_3p15(r1s, r1s, 300u, &r2);
+    __m256i l = _mm256_sub_epi32(q0, _mm256_cmpgt_epi32(r0, zero));
+    cq = _mm256_sub_epi32(cq, _mm256_cmpgt_epi32(r2, zero));
+    return _mm256_add_epi32(ss__v_sll(l, 8u),
+                            ss__v_mulhi(r, _mm256_add_epi32(ss__v_sll(_mm256_sub_epi32(q1, l), 8u), cq)));
+}
+
+/* The digits 7 .. 14 of 8 indices whose digits there are all 0 (indices below 3^7, any pixel
+   of up to 2048 spp): perm3's permutation s takes 0 to s >> 1 (the table is in lexicographic
+   order), and floor(floor(6 w / 2^32) / 2) = floor(3 w / 2^32), which is the top bit of w
+   plus the carry of (2 w mod 2^32) + w, so each digit is adds and shifts, no product (the
+   base-6 digits of ss__halton_low_sels: w goes on as 6 w mod 2^32). ss__v_floor3 is that
+   floor(3 w / 2^32) of 8 words (the kernel's digits below 7 that are 0 in every lane too). */
+SS__INLINE SS__AVX2 __m256i ss__v_floor3(__m256i w)
+{
+    __m256i w2 = _mm256_add_epi32(w, w), sum = _mm256_add_epi32(w2, w);
+    __m256i carry = _mm256_or_si256(_mm256_and_si256(w2, w), _mm256_andnot_si256(sum, _mm256_or_si256(w2, w)));
+    return _mm256_add_epi32(ss__v_srl(w, 31u), ss__v_srl(carry, 31u));
+}
+
+SS__SMP_BODY SS__AVX2 __m256i ss__v_halton_zero_tail(__m256i dc, __m256i w)
+{
+    uint32_t b;
+    for (b = 0; b < 8u; ++b) {
+        dc = _mm256_add_epi32(_mm256_add_epi32(dc, _mm256_add_epi32(dc, dc)), ss__v_floor3(w));
+        w = _mm256_add_epi32(ss__v_sll(w, 2u), _mm256_add_epi32(w, w)); /* 6 w */
     }
-    return _mm256_add_epi32(ss__v_sll(_mm256_inserti128_si256(_mm256_castsi128_si256(lo[0]), lo[1], 1), 8u),
-                            ss__v_mulhi(r, _mm256_inserti128_si256(_mm256_castsi128_si256(wd[0]), wd[1], 1)));
+    return dc;
 }
 
 /* ss__halton_point of the group's 8 indices: the 15 base-3 digits lane by lane (t / 3 as a
-   multiply), each digit's permutation from the 6 of {0,1,2} packed 2 bits an entry */
+   multiply), each digit's permutation from the 6 of {0,1,2} packed 2 bits an entry; digits 7
+   and on by ss__v_halton_zero_tail where every lane's are 0 */
 SS__SMP_BODY SS__AVX2 int ss__smp_kernel_halton_avx2(const ss_sampler *s, const uint32_t *c, uint32_t g0,
                                             uint32_t *o, float *of)
 {
@@ -5726,6 +5742,11 @@ SS__SMP_BODY SS__AVX2 int ss__smp_kernel_halton_avx2(const ss_sampler *s, const 
         if (!_mm256_testz_si256(t, t)) {
             q = ss__v_srl(ss__v_mulhi(t, third), 1u);
             d = _mm256_sub_epi32(t, _mm256_add_epi32(q, _mm256_add_epi32(q, q)));
+        } else if (k < 7u) { /* digit 0 in every lane: its image s >> 1 (see ss__v_halton_zero_tail) */
+            sel = ss__v_rand(kn, _mm256_add_epi32(ss__v_sll(p, 3u), ss__v_u(k)));
+            dc = _mm256_add_epi32(_mm256_add_epi32(dc, _mm256_add_epi32(dc, dc)), ss__v_floor3(sel));
+            w *= 3u;
+            continue;
         }
         if (k < 7u) {
             sel = ss__v_mulhi(ss__v_rand(kn, _mm256_add_epi32(ss__v_sll(p, 3u), ss__v_u(k))), six);
@@ -5733,6 +5754,10 @@ SS__SMP_BODY SS__AVX2 int ss__smp_kernel_halton_avx2(const ss_sampler *s, const 
             if (k == 7u) { /* ss__halton_low_sels of p = i mod 3^7: base-6 digits of a hash */
                 __m256i wv = ss__v_rand(ss__v_ld(c + 4u * SS__SMP_G), p);
                 uint32_t b;
+                if (_mm256_testz_si256(t, t)) {
+                    dc = ss__v_halton_zero_tail(dc, wv);
+                    break;
+                }
                 for (b = 0; b < 8u; ++b) {
                     sels = _mm256_or_si256(sels, ss__v_sll(ss__v_mulhi(wv, six), 3u * b));
                     wv = _mm256_add_epi32(ss__v_sll(wv, 2u), _mm256_add_epi32(wv, wv)); /* 6 wv */

@@ -662,15 +662,21 @@ static void renderer_pattern(const char *dir, int quick, float *fbuf)
         ss_kind kd = (ss_kind)kind[r];
         const char *kn = ss_kind_name(kd) ? ss_kind_name(kd) : "?";
         snprintf(name, sizeof name, "%s%s", kn, bn[r] ? "+bn" : "");
+        /* the targets: the kinds the floor bounds at 3x; every other kind with random access
+           <= 6x the floor (aim 3x), CMJ and Halton also <= 1.5x their batch; the batch kinds
+           <= 3x their batch and <= 10x the floor, but Poisson and Bridson, whose construction
+           is the cost (their figure is reported) */
         if (!bn[r] && (kd == SS_RANDOM || kd == SS_JITTERED || kd == SS_SOBOL || kd == SS_PJ || kd == SS_PMJ02)) {
             snprintf(tgt, sizeof tgt, "<= 3x floor (aim 1.5x)");
             met = rf <= 3.0;
-        } else if (!bn[r] && (kd == SS_CMJ || kd == SS_HALTON)) {
-            snprintf(tgt, sizeof tgt, "<= 1.5x batch");
-            met = rb <= 1.5;
+        } else if (!bn[r] && ss_kind_random_access(kd)) {
+            int b15 = kd == SS_CMJ || kd == SS_HALTON;
+            snprintf(tgt, sizeof tgt, "%s<= 6x floor (aim 3x)", b15 ? "<= 1.5x batch; " : "");
+            met = rf <= 6.0 && (!b15 || rb <= 1.5);
         } else if (!ss_kind_random_access(kd)) {
-            snprintf(tgt, sizeof tgt, "<= 3x batch");
-            met = rb <= 3.0;
+            int pd = kd == SS_POISSON || kd == SS_BRIDSON;
+            snprintf(tgt, sizeof tgt, "<= 3x batch%s", pd ? "" : "; <= 10x floor");
+            met = rb <= 3.0 && (pd || rf <= 10.0);
         } else {
             tgt[0] = '\0';
         }

@@ -202,6 +202,23 @@ static void test_equal_padding(void)
     }
 }
 
+#if SS__X86_AVX2
+/* Halton's AVX2 placement in its cell of 3^15 (exact integer divisions in 32-bit lanes)
+   against the portable one, for every cell: 8 draws a cell, the extremes among them */
+SS__AVX2 static uint32_t halton_place_bad(void)
+{
+    uint32_t dc, l, bad = 0, o[8];
+    for (dc = 0; dc < SS__POW3_15; ++dc) {
+        uint32_t r[8] = {0u, 0xffffffffu, 0, 0, 0, 0, 0, 0};
+        for (l = 2; l < 8u; ++l) r[l] = ss_hash(dc * 8u + l);
+        _mm256_storeu_si256((__m256i *)(void *)o, ss__v_halton_place(_mm256_set1_epi32((int)dc),
+                                                                    _mm256_loadu_si256((const __m256i *)(const void *)r)));
+        for (l = 0; l < 8u; ++l) bad += o[l] != ss__halton_place(dc, r[l]);
+    }
+    return bad;
+}
+#endif
+
 /* the AVX2 kernels against the portable ones, on the same sampler state */
 static void test_simd_paths(void)
 {
@@ -211,6 +228,8 @@ static void test_simd_paths(void)
         printf("note: no AVX2 here; the portable kernels alone are tested\n");
         return;
     }
+    k = halton_place_bad();
+    CHECK(k == 0, "halton: the AVX2 placement gives the portable one's word in every cell of 3^15 (%u differ)", k);
     for (k = 0; k < (uint32_t)SS_KIND_COUNT; ++k) {
         static const uint32_t spps[] = {1, 4, 64, 100, 1024};
         size_t t;

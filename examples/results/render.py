@@ -202,8 +202,8 @@ if ren:
       "sample, the same pattern) and against the kind's own batch cost per point "
       "(`build/bench/renderer.csv`).")
     w("")
-    w("| sampler | flags | ns per 2D sample | / floor loop | batch ns/point | / batch |")
-    w("|---|---|---:|---:|---:|---:|")
+    w("| sampler | flags | ns per 2D sample | / floor loop | batch ns/point | / batch | target (`make bench`) |")
+    w("|---|---|---:|---:|---:|---:|---|")
     bn, fr = [], {}
     for r in ren:
         if r["flags"].startswith("blue_noise_error_ratio"):
@@ -213,10 +213,13 @@ if ren:
             what, spp = r["flags"][len("blue_noise_frames_"):].rsplit("_spp", 1)
             fr.setdefault((r["sampler"], spp), {})[what] = r["ns_per_2d_sample"]
             continue
-        w("| {} | {} | {} | {} | {} | {} |".format(
+        tg = r.get("target", "")
+        if tg:
+            tg = "{}: {}".format(tg, "met" if r.get("met") == "1" else "**not met**")
+        w("| {} | {} | {} | {} | {} | {} | {} |".format(
             r["sampler"], "blue noise" if r["flags"] == "blue_noise" else "–",
             g(r["ns_per_2d_sample"]), g(r["ratio_floor"]), g(r["batch_ns_per_point"]),
-            g(r["ratio_batch"])))
+            g(r["ratio_batch"]), tg or "–"))
     w("")
     if bn:
         w("Screen-space blue noise (`SS_SAMPLER_BLUE_NOISE`): the mean periodogram power of the "

@@ -2707,6 +2707,16 @@ SS__INLINE uint32_t ss__log2_floor(uint32_t x)
 #endif
 }
 
+/* The index of the lowest set bit of x != 0 */
+SS__INLINE uint32_t ss__ctz32(uint32_t x)
+{
+#if (defined(__GNUC__) || defined(__clang__)) && !defined(__TINYC__)
+    return (uint32_t)__builtin_ctzl((unsigned long)x);
+#else
+    return ss__log2_floor(x & (0u - x));
+#endif
+}
+
 /* SEQ order, m = ceil(log2 n), h and hh the pre-hashed keys. Index i < n goes to the Owen
    scramble of its m bits, walked until it lands below n (for n = 2^m no walk: aligned blocks
    go to aligned blocks); n <= i < 2^m stays. From 2^m on, the low m bits go through the same
@@ -6263,14 +6273,13 @@ SSDEF size_t ss_pmj_scratch_size(uint32_t n)
 
 /* One axis of one half level: places coordinate a (0 = x, 1 = y) of points lo .. hi-1 (hi <= n)
    of level k, whose strata have resolution 2^r, given that points 0 .. lo-1 are complete. */
-SS__STEP void ss__pmj_axis_run(uint32_t seed, uint32_t k, uint32_t r, uint32_t lo, uint32_t hi,
-                               uint32_t a, void *xy, uint32_t *bm, uint32_t *start, uint32_t *cnt,
-                               uint16_t *list)
+SS__STEP void ss__pmj_axis(uint32_t kj, uint32_t kc, uint32_t ks, uint32_t k, uint32_t r, uint32_t lo,
+                           uint32_t hi, uint32_t a, void *xy, uint32_t *bm, uint32_t *start, uint32_t *cnt,
+                           uint16_t *list)
 {
     uint32_t pw = (uint32_t)1 << (2u * k), sh = 31u - k, bit = (uint32_t)1 << sh;
     uint32_t top = ~(uint32_t)0 << sh, ncol = (uint32_t)2 << k, lgL = r - k - 1u;
     uint32_t per = (uint32_t)1 << lgL, rsh = 32u - r;
-    uint32_t kj = ss__key(seed, a), kc = ss__key(seed, 2), ks = ss__key(seed, 3u + a);
     uint32_t p, c, pos, i0, cx, f2, rs[SS__PJ_BLOCK], rj[SS__PJ_BLOCK];
     if (r <= 6u) { /* up to 64 strata: the bitmap in a register (no chain through memory) */
         uint64_t w = 0;
@@ -6293,9 +6302,8 @@ SS__STEP void ss__pmj_axis_run(uint32_t seed, uint32_t k, uint32_t r, uint32_t l
             uint32_t w = ~bm[(st0 + l) >> 5];
             if (per < 32u) w = (w >> (st0 & 31u)) & (((uint32_t)1 << per) - 1u);
             while (w) {
-                uint32_t low = w & (0u - w), b = ss__log2_floor(low);
-                list[pos++] = (uint16_t)(l + b);
-                w ^= low;
+                list[pos++] = (uint16_t)(l + ss__ctz32(w));
+                w &= w - 1u;
             }
         }
         cnt[c] = pos - start[c];
@@ -6325,19 +6333,20 @@ SS__STEP void ss__pmj_axis_run(uint32_t seed, uint32_t k, uint32_t r, uint32_t l
     }
 }
 
-SS__TWICE(ss__pmj_axis, ss__pmj_axis_run,
-          (uint32_t seed, uint32_t k, uint32_t r, uint32_t lo, uint32_t hi, uint32_t a, void *xy,
-           uint32_t *bm, uint32_t *start, uint32_t *cnt, uint16_t *list),
-          (seed, k, r, lo, hi, a, xy, bm, start, cnt, list))
-
-static void ss__pmj_run(uint32_t seed, uint32_t n, void *xy, void *scratch)
+/* The half levels h = 0, 1, ...: points 2^h .. min(n, 2^(h+1)) - 1 at resolution 2^(h+1), x
+   then y, in one body compiled portable and for AVX2 (the draws' loops) */
+SS__STEP void ss__pmj_body(uint32_t seed, uint32_t n, void *xy, void *scratch)
 {
-    uint32_t k, r, rn, cols;
+    uint32_t h, r, rn, cols, kj[2], ks[2], kc = ss__key(seed, 2);
     uint32_t *bm, *start, *cnt;
     uint16_t *list;
     unsigned char *base = (unsigned char *)scratch;
-    ss__st(xy, 0, ss__rand(ss__key(seed, 0), 0));
-    ss__st(xy, 1, ss__rand(ss__key(seed, 1), 0));
+    kj[0] = ss__key(seed, 0);
+    kj[1] = ss__key(seed, 1);
+    ks[0] = ss__key(seed, 3);
+    ks[1] = ss__key(seed, 4);
+    ss__st(xy, 0, ss__rand(kj[0], 0));
+    ss__st(xy, 1, ss__rand(kj[1], 0));
     if (n == 1) return;
     /* 4-byte alignment for the arrays inside a caller's buffer of any alignment */
     base += (4u - (unsigned)((uintptr_t)base & 3u)) & 3u;
@@ -6348,18 +6357,15 @@ static void ss__pmj_run(uint32_t seed, uint32_t n, void *xy, void *scratch)
     start = bm + (rn + 31u) / 32u;
     cnt = start + cols;
     list = (uint16_t *)(void *)(cnt + cols);
-    for (k = 0; k < 16u; ++k) {
-        uint32_t pw = (uint32_t)1 << (2u * k), hi, a;
-        if (pw >= n) break;
-        hi = (n - pw < pw) ? n : 2u * pw;
-        for (a = 0; a < 2u; ++a)
-            ss__pmj_axis(seed, k, 2u * k + 1u, pw, hi, a, xy, bm, start, cnt, list);
-        if (2u * pw >= n) break;
-        hi = (n - 2u * pw < 2u * pw) ? n : 4u * pw;
-        for (a = 0; a < 2u; ++a)
-            ss__pmj_axis(seed, k, 2u * k + 2u, 2u * pw, hi, a, xy, bm, start, cnt, list);
+    for (h = 0; h < 31u; ++h) {
+        uint32_t lo = (uint32_t)1 << h, hi, a;
+        if (lo >= n) break;
+        hi = (n - lo < lo) ? n : 2u * lo;
+        for (a = 0; a < 2u; ++a) ss__pmj_axis(kj[a], kc, ks[a], h / 2u, h + 1u, lo, hi, a, xy, bm, start, cnt, list);
     }
 }
+
+SS__TWICE(ss__pmj_run, ss__pmj_body, (uint32_t seed, uint32_t n, void *xy, void *scratch), (seed, n, xy, scratch))
 
 static int ss__gen_pmj(uint32_t seed, uint32_t n, void *xy)
 {
@@ -9541,7 +9547,7 @@ SS__INLINE void ss__dartjit_step_next(ss__dartjit_step *t)
    distance in units (one term is always 0), and the score of candidate k is the least over
    the neighbours of min((ax^2 >> 16) + (ay^2 >> 16), 65535). Returns the first candidate of
    the largest score and that score in *best. */
-static uint32_t ss__dartjit_pick(const ss__dartjit *d, uint32_t p, uint32_t wux, uint32_t wuy,
+SS__STEP uint32_t ss__dartjit_pick(const ss__dartjit *d, uint32_t p, uint32_t wux, uint32_t wuy,
                             const uint16_t *t, uint32_t nn, uint32_t *best)
 {
     /* uint16_t arithmetic on local arrays: compilers vectorise the candidate loops */
@@ -9632,7 +9638,7 @@ static void ss__dartjit_fallbacks(ss__dartjit *d, uint32_t y, uint32_t x0, uint3
 #endif
 
 /* Places the point of cell (x, y) of phase 1..3, bounds lo + [0, w) per axis. */
-static void ss__dartjit_place(ss__dartjit *d, uint32_t x, uint32_t y, unsigned phase, uint32_t lox,
+SS__STEP void ss__dartjit_place(ss__dartjit *d, uint32_t x, uint32_t y, unsigned phase, uint32_t lox,
                          uint64_t wx, uint32_t loy, uint64_t wy)
 {
     uint32_t nn = 0, j, bk, score, c = y * d->nx + x, p = ss__dartjit_slot(d->lay, ((x - 1u) >> 1) & 31u), rx, ry;
@@ -10318,6 +10324,21 @@ SS__DARTJIT_PHASES(avx512, __attribute__((target("avx512f,avx512bw"))))
 #endif
 #endif
 
+/* The cells x, x + 2, ... of row y by ss__dartjit_place, one body compiled portable and for
+   AVX2 (the candidates' 16-bit loops: SSE2 has no unsigned 16-bit minimum) */
+SS__STEP void ss__dartjit_places_run(ss__dartjit *d, uint32_t x, uint32_t y, unsigned phase, ss__dartjit_step *st,
+                                     uint32_t loy, uint64_t wy)
+{
+    for (; x < d->nx; x += 2u, ss__dartjit_step_next(st)) {
+        uint32_t lox = (uint32_t)(st->lq << st->lk);
+        ss__dartjit_place(d, x, y, phase, lox, st->hq - (uint64_t)lox, loy, wy);
+    }
+}
+
+SS__TWICE(ss__dartjit_places, ss__dartjit_places_run,
+          (ss__dartjit *d, uint32_t x, uint32_t y, unsigned phase, ss__dartjit_step *st, uint32_t loy, uint64_t wy),
+          (d, x, y, phase, st, loy, wy))
+
 /* One phase of one row: the cells of row y whose column parity is px. */
 static void ss__dartjit_row(ss__dartjit *d, uint32_t y, unsigned phase, uint32_t px, int simd)
 {
@@ -10367,10 +10388,7 @@ static void ss__dartjit_row(ss__dartjit *d, uint32_t y, unsigned phase, uint32_t
 #else
     (void)simd;
 #endif
-    for (; x < d->nx; x += 2u, ss__dartjit_step_next(&st)) {
-        uint32_t lox = (uint32_t)(st.lq << st.lk);
-        ss__dartjit_place(d, x, y, phase, lox, st.hq - (uint64_t)lox, loy, wy);
-    }
+    ss__dartjit_places(d, x, y, phase, &st, loy, wy);
 }
 
 /* The widest cell of m (plus the 2^-24 rounding of ss__cell_lo) and the narrowest. */
@@ -10425,8 +10443,12 @@ static int ss__dartjit_run(uint32_t seed, uint32_t nx, uint32_t ny, void *xy, in
     d.kfy = ss__key(seed, SS__DARTJIT_DIM + 3u);
     d.pool = &pool;
     d.lay = simd == 2;
+    if (nx <= 33u) STRATSAMP_MEMSET(&pool, 0, sizeof pool); /* (the lanes left below) */
     for (k = 0; k < SS__DARTJIT_K * SS__DARTJIT_L; ++k) {
-        uint32_t p = ss__dartjit_slot(d.lay, k % SS__DARTJIT_L);
+        uint32_t p = ss__dartjit_slot(d.lay, k % SS__DARTJIT_L), l = k % SS__DARTJIT_L;
+        /* up to 33 columns no vector block runs, and cell x reads lane ((x - 1) >> 1) mod 32
+           alone: the lanes no cell reads are left (a small pattern's pool costs its columns) */
+        if (nx <= 33u && nx >= 2u && l != 31u && l > (nx - 2u) >> 1) continue;
         pool.hx[k / SS__DARTJIT_L][p] = (uint8_t)(ss__rand(d.kx, n + k) >> 24);
         pool.hy[k / SS__DARTJIT_L][p] = (uint8_t)(ss__rand(d.ky, n + k) >> 24);
     }

@@ -55,7 +55,7 @@
       build/render, as a float file named by scene, size, sampler, spp and a version tag, so
       later runs reuse it), then the scene with every sampler compiled in (or only --sampler),
       at --spp, and prints one line per sampler:
-         NAME psnr=XX.XX ssim=0.XXXX rmse=X.XXXXXX time=X.XXs
+         NAME psnr=XX.XX ssim=0.XXXX rmse=X.XXXXXX time=X.XXXs
       psnr: 20 log10(1 / RMSE) over the R, G, B values of the tone-mapped images (clamp to
       [0,1], then gamma 1/2.2, the values written to the PNG before rounding to 8 bits);
       ssim: Wang et al. 2004 with an 11x11 Gaussian window (sigma 1.5, K1 0.01, K2 0.03) on the
@@ -834,7 +834,7 @@ static int compare_blue_noise(const scene *sc, const options *op, float *const *
         snprintf(name, sizeof name, "%s+bn", kn);
         t = render(sc, ks[a], SS_SAMPLER_BLUE_NOISE, op->seed, op->spp, w, img, name, op->quiet);
         p = psnr(img, imgs[0], npx);
-        printf("%s psnr=%.2f ssim=%.4f rmse=%.6f time=%.2fs\n", name, p, ssim(img, imgs[0], w),
+        printf("%s psnr=%.2f ssim=%.4f rmse=%.6f time=%.3fs\n", name, p, ssim(img, imgs[0], w),
                rmse_linear(img, imgs[0], npx), t);
         fflush(stdout);
         snprintf(path, sizeof path, "%s/%s.png", op->dir, name);
@@ -969,7 +969,7 @@ static int run_compare(const scene *sc, const options *op)
         if (!img) die("image", SS_ERR_NOMEM);
         t = render(sc, kind, op->flags, op->seed, op->spp, w, img, ss_kind_name(kind), op->quiet);
         p = psnr(img, imgs[0], npx);
-        printf("%s psnr=%.2f ssim=%.4f rmse=%.6f time=%.2fs\n", ss_kind_name(kind), p,
+        printf("%s psnr=%.2f ssim=%.4f rmse=%.6f time=%.3fs\n", ss_kind_name(kind), p,
                ssim(img, imgs[0], w), rmse_linear(img, imgs[0], npx), t);
         fflush(stdout);
         snprintf(name, sizeof name, "%s.png", ss_kind_name(kind));

@@ -435,14 +435,16 @@ if demo:
     w("")
     w("![crops of the renders](compare_crops.png)")
     w("")
-    w("| sampler | PSNR (dB) | SSIM | render CPU s |")
-    w("|---|---:|---:|---:|")
-    for line in demo.splitlines():
-        m = re.match(r"^(\S+) psnr=([\d.]+) ssim=([\d.]+) rmse=[\d.]+ time=([\d.]+)s$", line)
-        if m:
-            psnr[m.group(1)] = float(m.group(2))
-            w("| {} | {} | {} | {} |".format(m.group(1).replace("+bn", " (blue noise)"),
-                                             m.group(2), m.group(3), m.group(4)))
+    w("| sampler | PSNR (dB) | SSIM | render CPU s | / random's |")
+    w("|---|---:|---:|---:|---:|")
+    rows_ = [m for m in (re.match(r"^(\S+) psnr=([\d.]+) ssim=([\d.]+) rmse=[\d.]+ time=([\d.]+)s$", line)
+                         for line in demo.splitlines()) if m]
+    t_rand = [float(m.group(4)) for m in rows_ if m.group(1) == "random"]
+    for m in rows_:
+        psnr[m.group(1)] = float(m.group(2))
+        ratio = "{:.2f}".format(float(m.group(4)) / t_rand[0]) if t_rand and t_rand[0] > 0 else "–"
+        w("| {} | {} | {} | {} | {} |".format(m.group(1).replace("+bn", " (blue noise)"),
+                                              m.group(2), m.group(3), m.group(4), ratio))
     w("")
     if os.path.exists(os.path.join(os.path.dirname(out_path), "errors.png")):
         w("The error images (absolute luminance difference x 4, enlarged 2x) of Sobol and PMJ02 "

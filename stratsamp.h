@@ -591,13 +591,16 @@ SSDEF uint32_t ss_kind_max_n(ss_kind kind);
    while the renderer stays on that pixel (and round): each pattern costs 8 * spp + 8 bytes;
    init takes room for 32 (slots past 32 share them: more time, never more memory) and the
    scratch the kind's patterns are made in, or the caller's buffer of ss_sampler_init_buffer
-   holds them. No get allocates, except Poisson's and dartstrat's patterns, whose working
-   memory still comes from STRATSAMP_MALLOC as each is made (SS_ERR_NOMEM then goes to
-   ss_sampler_status, the pattern made of independent random points): how much they take
-   depends on the darts (Poisson's subdivision, dartstrat's lattice retries), so no size
-   fixed at init bounds it. Bridson's is a function of spp, taken at init.
-   Poisson and Bridson can give fewer than spp points: the missing samples come from further
-   sets of the same kind, each for the count still missing, until there are spp.
+   holds them. No get allocates, except Poisson's patterns, whose working memory still comes
+   from STRATSAMP_MALLOC as each is made (SS_ERR_NOMEM then goes to ss_sampler_status, the
+   pattern made of independent random points): how much its subdivision takes depends on the
+   darts, so no size fixed at init bounds it. Bridson's is a function of spp, taken at init;
+   so is dartstrat's, which holds its lattice and three finer ones (the retries of a set that
+   falls short, itself rare) with room for the most areas a set can choose. A dartstrat set
+   still short after them keeps every area it chose (the same points as ss_generate's
+   otherwise). Poisson, Bridson and such a dartstrat set can give fewer than spp points: the
+   missing samples come from further sets of the same kind, each for the count still missing,
+   until there are spp.
    1D gets (the guarantee each gives, per pixel and slot, independent of the other slots):
    random: the slot's x (independent draws). A sequence (order SEQ) at spp = 2^m: the
    Owen-scrambled radical inverse of the sample index, so every aligned block of 2^j samples
@@ -674,11 +677,12 @@ SSDEF int ss_sampler_init(ss_sampler *s, ss_kind kind, uint32_t spp, uint32_t se
    slots) bytes (any alignment) holds everything; batch-only kinds keep up to `slots` slot
    patterns per pixel there (slots past it share entries, each use regenerating its pattern:
    correct, slower). ss_sampler_buffer_size returns 0 on bad arguments; SS_ERR_ARG from init
-   when the buffer is too small. (Poisson and dartstrat still allocate their own working
-   memory through STRATSAMP_MALLOC while they make a pattern.) ss_sampler_init takes
+   when the buffer is too small. (Poisson still allocates its own working memory through
+   STRATSAMP_MALLOC while it makes a pattern.) ss_sampler_init takes
    ss_sampler_buffer_size(kind, spp, flags, 32) less 4 bytes, in one allocation (8 for 32
    where size_t has 16 bits): for a batch kind 32 entries of 8 spp + 8 bytes and its scratch (PMJ: ss_pmj_scratch_size(spp), PMJ02BN:
-   its best-candidate grid, Bridson: its grid, active list and table of offsets; + 16), nothing for the kinds with random access but what follows.
+   its best-candidate grid, Bridson: its grid, active list and table of offsets, dartstrat: its bit rows
+   and lists for the lattice of spp and three finer ones; + 16), nothing for the kinds with random access but what follows.
    What a sampler keeps:
    the slot constants of the first 32 slots of the current pixel (1280 bytes, PJ 1920; 8
    slots where size_t has 16 bits), and
@@ -5735,12 +5739,13 @@ SS__SMP_BODY SS__AVX2 int ss__smp_kernel_halton_avx2(const ss_sampler *s, const 
 {
     __m256i j, t, p, dc, sels, perms, kn = ss__v_ld(c + 3u * SS__SMP_G), hx = ss__v_ld(c + 5u * SS__SMP_G);
     __m256i third = ss__v_u(0xaaaaaaabu), six = ss__v_u(6u), three = ss__v_u(3u);
-    uint32_t k, w = 1, pk[8] = {0};
+    uint32_t k, w = 1, pk[8] = {0}, narrow;
     if (!ss__smp_v_seq(s, c, &j)) {
         ss__smp_at_group_plain(s, c, g0, o);
         return 0;
     }
     j = ss__smp_v_slot0(s, j, g0);
+    narrow = ss__smp_v_levels(s) <= 16u;
     for (k = 0; k < 6u; ++k)
         pk[k] = (uint32_t)ss__perm3[3u * k] | ((uint32_t)ss__perm3[3u * k + 1u] << 2) |
                 ((uint32_t)ss__perm3[3u * k + 2u] << 4);
@@ -5750,7 +5755,9 @@ SS__SMP_BODY SS__AVX2 int ss__smp_kernel_halton_avx2(const ss_sampler *s, const 
     for (k = 0; k < 15u; ++k) {
         __m256i q = t, d = t, sel; /* the digits above every lane's index: 0 (t = 0: no division) */
         if (!_mm256_testz_si256(t, t)) {
-            q = ss__v_srl(ss__v_mulhi(t, third), 1u);
+            /* t / 3: for t < 2^16 (indices of 16 bits or fewer) (43691 t) >> 17, whose excess over
+               t / 3 is below 2^16 / (3 2^17), so its floor is exact */
+            q = narrow ? ss__v_srl(_mm256_mullo_epi32(t, ss__v_u(43691u)), 17u) : ss__v_srl(ss__v_mulhi(t, third), 1u);
             d = _mm256_sub_epi32(t, _mm256_add_epi32(q, _mm256_add_epi32(q, q)));
         } else if (k < 7u) { /* digit 0 in every lane: its image s >> 1 (see ss__v_halton_zero_tail) */
             sel = ss__v_rand(kn, _mm256_add_epi32(ss__v_sll(p, 3u), ss__v_u(k)));
@@ -8946,9 +8953,11 @@ typedef struct ss__dartrow {
     size_t rmask;
     uint32_t stride, words, lat, wpad; /* words: 64-site words a bit row, ceil(L/64) */
     uint32_t prio_key, hist_shift;     /* the priorities' stream key; bucket p >> hist_shift */
+    uint32_t pn, pmax;                 /* the set's n; the most areas it can choose */
     uint32_t nacc, nbhood;             /* chosen so far; 0 no neighbour, 1 the 4 edge, 2 all 8 */
     uint32_t band;
     int avx2;
+    ss__arena *ar; /* the working memory's block (NULL: STRATSAMP_MALLOC) */
 } ss__dartrow;
 
 /* record r (lattice row r - 1; records 0 and L + 1 are the borders): Mw, Mnw, Mn, Mne, C, R */
@@ -9141,11 +9150,11 @@ static int ss__dartrow_grow(ss__dartrow *d, uint32_t lo, uint32_t hi)
     uint64_t *nr;
     uint32_t r;
     if (cap > (size_t)-1 / sizeof(uint64_t) / rs) return SS_ERR_NOMEM; /* 32-bit size_t */
-    nr = (uint64_t *)ss__alloc(sizeof(uint64_t) * (uint64_t)rs * cap);
+    nr = (uint64_t *)ss__aalloc(d->ar, sizeof(uint64_t) * (uint64_t)rs * cap);
     if (!nr) return SS_ERR_NOMEM;
     for (r = lo; r <= hi; ++r)
         STRATSAMP_MEMCPY(nr + (r & (cap - 1u)) * rs, SS__DARTROW_ROW(d, r), sizeof(uint64_t) * rs);
-    ss__free(d->ring);
+    ss__afree(d->ar, d->ring);
     d->ring = nr;
     d->rmask = cap - 1u;
     return SS_OK;
@@ -9167,13 +9176,15 @@ static int ss__dartrow_retire(ss__dartrow *d, uint32_t r)
             m &= m - 1u;
             d->hist[pu >> d->hist_shift]++;
             if (d->nacc == d->pcap) {
-                uint64_t cap = 2u * (uint64_t)d->pcap + 64u;
+                /* (in a block: room for every area a set can choose at once, and n + 64 more:
+                   ss__dartrow_bytes' l2) */
+                uint64_t cap = d->ar ? d->pmax + d->pn + 64u : 2u * (uint64_t)d->pcap + 64u;
                 uint32_t *np;
                 if (cap > 0xffffffffu) return SS_ERR_TOO_LARGE;
-                np = (uint32_t *)ss__alloc(sizeof(uint32_t) * cap);
+                np = (uint32_t *)ss__aalloc(d->ar, sizeof(uint32_t) * cap);
                 if (!np) return SS_ERR_NOMEM;
                 STRATSAMP_MEMCPY(np, d->pr ? (const void *)d->pr : d->xy, sizeof(uint32_t) * d->nacc);
-                ss__free(d->pr);
+                ss__afree(d->ar, d->pr);
                 d->pr = np;
                 d->pcap = (uint32_t)cap;
             }
@@ -9269,7 +9280,7 @@ static int ss__dartrow_emit(ss__dartrow *d, uint32_t n, uint32_t jit, uint32_t s
 {
     uint32_t lat = d->lat, kx = ss__key(seed, 1), ky = ss__key(seed, 2), ncopy = 0, j, k, q, w, eb;
     uint32_t *tmp = NULL;
-    uint64_t *lo = (uint64_t *)ss__alloc(sizeof(uint64_t) * ((uint64_t)lat + 1u));
+    uint64_t *lo = (uint64_t *)ss__aalloc(d->ar, sizeof(uint64_t) * ((uint64_t)lat + 1u));
     void *xy = d->xy;
     if (!lo) return SS_ERR_NOMEM;
     if (!d->pr) {
@@ -9285,9 +9296,9 @@ static int ss__dartrow_emit(ss__dartrow *d, uint32_t n, uint32_t jit, uint32_t s
             }
             ++q;
         }
-        tmp = (uint32_t *)ss__alloc(sizeof(uint32_t) * (uint64_t)ncopy);
+        tmp = ncopy ? (uint32_t *)ss__aalloc(d->ar, sizeof(uint32_t) * (uint64_t)ncopy) : NULL;
         if (ncopy && !tmp) {
-            ss__free(lo);
+            ss__afree(d->ar, lo);
             return SS_ERR_NOMEM;
         }
         for (k = 0; k < ncopy; ++k) tmp[k] = ss__ld(xy, k);
@@ -9314,8 +9325,8 @@ static int ss__dartrow_emit(ss__dartrow *d, uint32_t n, uint32_t jit, uint32_t s
             }
         }
     }
-    ss__free(lo);
-    ss__free(tmp);
+    ss__afree(d->ar, lo);
+    ss__afree(d->ar, tmp);
     return q == 0 && k == 0 ? (int)n : SS_ERR_ARG; /* the counts always meet */
 }
 
@@ -9328,17 +9339,58 @@ static int ss__dartrow_emit(ss__dartrow *d, uint32_t n, uint32_t jit, uint32_t s
    rows in 128 for large lattices; a small lattice's bands of L/8 rows (at least 4) in a ring
    of at least twice as many, so that its memory stays proportional to n (the window grows
    where it must). The priority list lives in the output buffer while its 2n words suffice. */
+/* The window's rows for lattice lat (band its band): a ring of a power of two rows, twice the
+   band and more; whole (a run in a block of memory): all the lattice's, so that it never
+   grows. */
+SS__INLINE size_t ss__dartrow_rows(uint32_t lat, uint32_t band, int whole)
+{
+    size_t rows = 8u;
+    while (rows < 2u * (size_t)band + 4u || (whole && rows < (size_t)lat + 2u)) rows *= 2u;
+    return rows;
+}
+
+SS__INLINE uint32_t ss__dartrow_band(uint32_t lat)
+{
+    return lat / 8u < 4u ? 4u : lat / 8u < SS__DARTROW_BAND ? lat / 8u : SS__DARTROW_BAND;
+}
+
+/* The bytes a set of n points on lattice lat (exclusion e2) takes at most in a block
+   (ss__dartrow_run with ar): its ring, bit map, priority rows, histogram, marks, the list of
+   priorities (the most areas a set can choose; the test hook's list too), the ties, the edges
+   and the copy of emit, 8 bytes of alignment each. 0 where size_t cannot hold it. */
+static size_t ss__dartrow_bytes(uint32_t n, uint32_t lat, uint32_t e2)
+{
+    /* l2: the most areas a set can choose: every site (no neighbour), a checkerboard (the 4
+       edge ones) or one in each 2 x 2 block (all 8) */
+    uint64_t words = (lat + 63u) / 64u, stride = words + 2u, h = (lat + 1u) / 2u, b;
+    uint64_t l2 = e2 <= 1u ? (uint64_t)lat * lat : e2 == 2u ? ((uint64_t)lat * lat + 1u) / 2u : h * h;
+    uint32_t hb = 4;
+    while (hb < 16u && ((uint32_t)1 << hb) < n) ++hb;
+    b = 8u * 6u * stride * (uint64_t)ss__dartrow_rows(lat, ss__dartrow_band(lat), 1) + 8u * words * lat +
+        2u * 4u * (64u * words + 2u) + ((uint64_t)4u << hb) + 2u * ((uint64_t)lat + 2u) +
+        4u * (l2 + n + 64u) + 4u * ((uint64_t)n + n / 8u + 64u) + 4u * l2 + 8u * ((uint64_t)lat + 1u) +
+        4u * (2u * (uint64_t)n + 2u) + 16u * 8u;
+    return (uint64_t)(size_t)b == b ? (size_t)b : 0u;
+}
+
+/* ar: the working memory from that block (NULL: STRATSAMP_MALLOC); short_ok: a set of fewer
+   than n areas is kept whole (its count returned) instead of asking for a finer lattice */
 static int ss__dartrow_run(uint32_t seed, uint32_t n, uint32_t e2, uint32_t jit, uint32_t lat,
-                       void *xy, uint32_t *chosen)
+                       void *xy, uint32_t *chosen, const ss__arena *ar, int short_ok)
 {
     ss__dartrow d;
+    ss__arena a;
     uint32_t hb = 4, k, b, want, nt, thr, eq, neq, *tie = NULL;
-    uint32_t band = lat / 8u < 4u ? 4u : lat / 8u < SS__DARTROW_BAND ? lat / 8u : SS__DARTROW_BAND;
-    size_t rows = 8u;
+    uint32_t band = ss__dartrow_band(lat);
+    size_t rows;
     int res, avx2 = 1, scratch = 0;
-    while (rows < 2u * (size_t)band + 4u) rows *= 2u;
+    if (ar) a = *ar;
+    rows = ss__dartrow_rows(lat, band, ar != NULL);
     STRATSAMP_TEST_DARTSTRAT(avx2, scratch, band, rows);
     STRATSAMP_MEMSET(&d, 0, sizeof d);
+    d.ar = ar ? &a : NULL;
+    d.pn = n;
+    d.pmax = e2 <= 1u ? lat * lat : e2 == 2u ? (lat * lat + 1u) / 2u : ((lat + 1u) / 2u) * ((lat + 1u) / 2u);
     d.lat = lat;
     d.words = (lat + 63u) / 64u;
     d.stride = d.words + 2u;
@@ -9352,16 +9404,16 @@ static int ss__dartrow_run(uint32_t seed, uint32_t n, uint32_t e2, uint32_t jit,
     d.band = band;
     d.xy = xy;
     d.pcap = 2u * n; /* the output buffer's words */
-    d.ring = (uint64_t *)ss__alloc(sizeof(uint64_t) * 6u * (uint64_t)d.stride * rows);
-    d.bits = (uint64_t *)ss__alloc(sizeof(uint64_t) * (uint64_t)d.words * lat);
-    d.pcur = (uint32_t *)ss__alloc(sizeof(uint32_t) * (64u * (uint64_t)d.words + 2u));
-    d.pprev = (uint32_t *)ss__alloc(sizeof(uint32_t) * (64u * (uint64_t)d.words + 2u));
-    d.hist = (uint32_t *)ss__alloc((uint64_t)sizeof(uint32_t) << hb);
-    d.need = (unsigned char *)ss__alloc((uint64_t)lat + 2u);
-    d.und = (unsigned char *)ss__alloc((uint64_t)lat + 2u);
+    d.ring = (uint64_t *)ss__aalloc(d.ar, sizeof(uint64_t) * 6u * (uint64_t)d.stride * rows);
+    d.bits = (uint64_t *)ss__aalloc(d.ar, sizeof(uint64_t) * (uint64_t)d.words * lat);
+    d.pcur = (uint32_t *)ss__aalloc(d.ar, sizeof(uint32_t) * (64u * (uint64_t)d.words + 2u));
+    d.pprev = (uint32_t *)ss__aalloc(d.ar, sizeof(uint32_t) * (64u * (uint64_t)d.words + 2u));
+    d.hist = (uint32_t *)ss__aalloc(d.ar, (uint64_t)sizeof(uint32_t) << hb);
+    d.need = (unsigned char *)ss__aalloc(d.ar, (uint64_t)lat + 2u);
+    d.und = (unsigned char *)ss__aalloc(d.ar, (uint64_t)lat + 2u);
     if (scratch) {
         d.pcap = n + n / 8u + 64u;
-        d.pr = (uint32_t *)ss__alloc(sizeof(uint32_t) * (uint64_t)d.pcap);
+        d.pr = (uint32_t *)ss__aalloc(d.ar, sizeof(uint32_t) * (uint64_t)d.pcap);
     }
     if (!d.ring || !d.bits || !d.pcur || !d.pprev || !d.hist || !d.need || !d.und ||
         (scratch && !d.pr)) {
@@ -9375,13 +9427,16 @@ static int ss__dartrow_run(uint32_t seed, uint32_t n, uint32_t e2, uint32_t jit,
     if (res < 0) goto done;
     *chosen = d.nacc;
     if (d.nacc < n) {
-        res = -100;
-        goto done;
+        if (!short_ok || !d.nacc) {
+            res = -100;
+            goto done;
+        }
+        n = d.nacc; /* every area chosen, kept */
     }
     /* keep the n darts thrown first: the n smallest priorities, of those equal to the n-th
        the first eq in raster order */
     b = ss__dart_bucket(d.hist, n, &want);
-    tie = (uint32_t *)ss__alloc(sizeof(uint32_t) * (uint64_t)d.hist[b]);
+    tie = (uint32_t *)ss__aalloc(d.ar, sizeof(uint32_t) * (uint64_t)d.hist[b]);
     if (!tie) {
         res = SS_ERR_NOMEM;
         goto done;
@@ -9394,15 +9449,15 @@ static int ss__dartrow_run(uint32_t seed, uint32_t n, uint32_t e2, uint32_t jit,
     thr = ss__dart_threshold(tie, nt, want, &eq, &neq);
     res = ss__dartrow_emit(&d, n, jit, seed, thr, eq, neq);
 done:
-    ss__free(d.ring);
-    ss__free(d.bits);
-    ss__free(d.pcur);
-    ss__free(d.pprev);
-    ss__free(d.hist);
-    ss__free(d.pr);
-    ss__free(d.need);
-    ss__free(d.und);
-    ss__free(tie);
+    ss__afree(d.ar, d.ring);
+    ss__afree(d.ar, d.bits);
+    ss__afree(d.ar, d.pcur);
+    ss__afree(d.ar, d.pprev);
+    ss__afree(d.ar, d.hist);
+    ss__afree(d.ar, d.pr);
+    ss__afree(d.ar, d.need);
+    ss__afree(d.ar, d.und);
+    ss__afree(d.ar, tie);
     return res;
 }
 
@@ -9416,7 +9471,7 @@ static int ss__dart_generate(uint32_t seed, uint32_t n, const ss_dartstrat_param
         int r;
         if (lat > SS__DART_LMAX) return SS_ERR_TOO_LARGE;
         if (p->exclusion2 <= 4u)
-            r = ss__dartrow_run(seed, n, p->exclusion2, p->jitter, lat, xy, &nacc);
+            r = ss__dartrow_run(seed, n, p->exclusion2, p->jitter, lat, xy, &nacc, NULL, 0);
         else
             r = ss__dart_run(seed, n, p->exclusion2, p->jitter, lat, xy, &nacc);
         if (r > -100) {
@@ -9448,6 +9503,37 @@ static int ss__gen_dartstrat(uint32_t seed, uint32_t n, void *xy)
     ss_dartstrat_defaults(&p);
     return ss__dart_generate(seed, n, &p, xy, NULL);
 }
+
+#ifndef STRATSAMP_NO_SAMPLER
+/* The renderer sampler's dartstrat patterns: ss__gen_dartstrat's points (the defaults' bit
+   rows), their memory from the scratch init took, ss__dartstrat_scratch_size(spp): room for
+   the lattice and three finer ones (the retries of a set that falls short). A set still short
+   on the last of them (three rare events in a row) is kept whole, and ss__smp_make completes
+   it with further sets, as it does Poisson's. */
+static size_t ss__dartstrat_scratch_size(uint32_t n)
+{
+    uint32_t lat, i;
+    if (n == 0 || n > SS__DART_NMAX) return 0;
+    lat = ss__dart_lattice(n, 4u);
+    for (i = 0; i < 3u; ++i) lat += 1u + lat / 128u;
+    return ss__dartrow_bytes(n, lat, 4u);
+}
+
+static int ss__smp_make_dartstrat(uint32_t seed, uint32_t n, void *xy, void *scratch)
+{
+    ss__arena a;
+    uint32_t lat = ss__dart_lattice(n, 4u), nacc = 0;
+    a.at = (unsigned char *)scratch;
+    a.left = ss__dartstrat_scratch_size(n);
+    for (;;) {
+        uint32_t next = lat + 1u + lat / 128u;
+        size_t need = ss__dartrow_bytes(n, next, 4u);
+        int r = ss__dartrow_run(seed, n, 4u, 128u, lat, xy, &nacc, &a, !need || need > a.left);
+        if (r > -100) return r;
+        lat = next;
+    }
+}
+#endif
 
 /* ---- dart-throw jittered (dartstrat-jittered) ---------------------------------------------- */
 
@@ -10571,7 +10657,7 @@ static int ss__smp_make_bridson(uint32_t seed, uint32_t n, void *xy, void *scrat
 
 SS__SMP_BATCH_OPS(poisson, 0, 0)
 SS__SMP_BATCH_OPS(bridson, ss__smp_make_bridson, ss__bridson_scratch_size)
-SS__SMP_BATCH_OPS(dartstrat, 0, 0)
+SS__SMP_BATCH_OPS(dartstrat, ss__smp_make_dartstrat, ss__dartstrat_scratch_size)
 SS__SMP_BATCH_OPS(dartstrat_jittered, 0, 0)
 #endif /* STRATSAMP_NO_SAMPLER */
 

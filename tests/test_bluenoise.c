@@ -42,7 +42,7 @@ static int t_dsb_run(uint32_t seed, uint32_t n, uint32_t e2, uint32_t jit, uint3
     t_dsb_scratch = scratch;
     t_dsb_band = band;
     t_dsb_rows = rows;
-    r = ss__dartrow_run(seed, n, e2, jit, lat, xy, chosen);
+    r = ss__dartrow_run(seed, n, e2, jit, lat, xy, chosen, NULL, 0);
     t_dsb_set = 0;
     return r;
 }
@@ -209,6 +209,61 @@ static void test_poisson_memory(uint32_t *b)
         t_budget = 0;
         CHECK(r2 == r, "poisson n=%u: the measured need suffices (%d, %d)", n, r2, r);
     }
+}
+
+/* dartstrat in a block of memory (the renderer sampler's patterns): the same points as with
+   STRATSAMP_MALLOC, nothing allocated, within ss__dartstrat_scratch_size; a set kept whole
+   when it falls short (a lattice too coarse on purpose): every chosen area, one point each */
+static void test_dartstrat_block(uint32_t *a, uint32_t *b)
+{
+    static const uint32_t ns[] = {1, 2, 7, 16, 64, 100, 1000, 4096, 20000};
+    uint32_t t, bad = 0, badshort = 0, allocs = 0, tight = 0, runs = 0;
+    for (t = 0; t < sizeof ns / sizeof ns[0]; ++t) {
+        uint32_t n = ns[t], s;
+        size_t bytes = ss__dartstrat_scratch_size(n);
+        unsigned char *blk = (unsigned char *)malloc(bytes + 1u);
+        if (!blk) {
+            CHECK(0, "dartstrat block n=%u: %lu bytes", n, (unsigned long)bytes);
+            continue;
+        }
+        for (s = 0; s < 6u; ++s) {
+            long before;
+            uint32_t L, M = 0, M2 = 0, lat = ss__dart_lattice(n, 4u);
+            ss__arena ar;
+            int r1 = ss_generate_u32(SS_DARTSTRAT, s, n, a), r2, r3;
+            before = t_allocs;
+            r2 = ss__smp_make_dartstrat(s, n, b, blk + (s & 1u)); /* (any alignment) */
+            allocs += t_allocs != before;
+            bad += r1 != r2 || (r1 > 0 && memcmp(a, b, 8u * (size_t)n) != 0);
+            /* the memory is the block's: an eighth of it fails, cleanly */
+            if (n == 20000u && s == 0u) {
+                ar.at = blk;
+                ar.left = bytes / 8u;
+                before = t_allocs;
+                r3 = ss__dartrow_run(s, n, 4u, 128u, lat, b, &M, &ar, 1);
+                tight += r3 == SS_ERR_NOMEM && t_allocs == before;
+            }
+            /* a lattice too coarse for n: kept whole, M points of M areas */
+            L = lat / 2u > 1u ? lat / 2u : 1u;
+            ar.at = blk;
+            ar.left = bytes;
+            r3 = ss__dartrow_run(s, n, 4u, 128u, L, b, &M2, &ar, 1);
+            if (M2 < n) {
+                uint32_t q, dup = 0;
+                ++runs;
+                for (q = 1; q < M2; ++q) /* raster order of their areas: distinct areas ascend */
+                    dup += ((b[2u * q + 1u] / (0xffffffffu / L + 1u)) * L + b[2u * q] / (0xffffffffu / L + 1u)) <=
+                           ((b[2u * q - 1u] / (0xffffffffu / L + 1u)) * L + b[2u * q - 2u] / (0xffffffffu / L + 1u));
+                badshort += r3 != (int)M2 || dup != 0;
+            }
+        }
+        free(blk);
+    }
+    CHECK(bad == 0 && allocs == 0, "dartstrat in the sampler's block: ss_generate's points (%u differ), no allocation (%u did)",
+          bad, allocs);
+    CHECK(tight == 1, "dartstrat in a block of an eighth of the bound: SS_ERR_NOMEM, nothing allocated (n = 20000)");
+    CHECK(runs > 0 && badshort == 0, "dartstrat short of n in a block: every chosen area kept, once (%u of %u runs not)",
+          badshort, runs);
 }
 
 /* The rest of section 10's scratch lines for the blue-noise kinds, as measured peaks: Bridson
@@ -492,6 +547,7 @@ int main(void)
 
     test_poisson_memory(b);
     test_scratch_manual(b);
+    test_dartstrat_block(a, b);
 
     /* ---- the minimum distance checker against brute force ---- */
     for (s = 0; s < 40; ++s) {
@@ -695,7 +751,7 @@ int main(void)
                         n = ns[i];
                         L = ss__dart_lattice(n, e2);
                         r1 = ss__dart_run(s, n, e2, jit, L, a, &M1);
-                        r2 = ss__dartrow_run(s, n, e2, jit, L, b, &M2);
+                        r2 = ss__dartrow_run(s, n, e2, jit, L, b, &M2, NULL, 0);
                         ++runs;
                         if (r1 != r2 || M1 != M2 || (r1 > 0 && !same_set(a, b, n))) ++bad_set;
                         if (r2 <= 0) continue;

@@ -700,8 +700,8 @@ static void test_memory(void)
 {
     /* init takes all the memory a sampler keeps, in one allocation of the documented size
        (ss_sampler_buffer_size of 32 slots less its 4 bytes of alignment room), and no get
-       allocates: every kind but the two whose generators take working memory of their own
-       as each pattern is made (Poisson, dartstrat: the manual says so) */
+       allocates: every kind but Poisson, whose generator takes working memory of its own as
+       each pattern is made (the manual says so) */
     uint32_t k, a, bad = 0, badsz = 0, n = 0;
     static const uint32_t spps[] = {1, 16, 100};
     ss_sampler s, t;
@@ -709,7 +709,7 @@ static void test_memory(void)
         for (a = 0; a < 3; ++a) {
             unsigned long before = n_allocs;
             uint32_t p, i, d;
-            int own = k == (uint32_t)SS_POISSON || k == (uint32_t)SS_DARTSTRAT;
+            int own = k == (uint32_t)SS_POISSON;
             if (ss_sampler_init(&s, (ss_kind)k, spps[a], 4, 0) != SS_OK) continue;
             badsz += n_allocs - before != 1u;
             before = n_allocs;

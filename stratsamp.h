@@ -9355,10 +9355,10 @@ SS__INLINE uint32_t ss__dartrow_band(uint32_t lat)
 }
 
 /* The bytes a set of n points on lattice lat (exclusion e2) takes at most in a block
-   (ss__dartrow_run with ar): its ring, bit map, priority rows, histogram, marks, the list of
+   (ss__dartrow_build with ar): its ring, bit map, priority rows, histogram, marks, the list of
    priorities (the most areas a set can choose; the test hook's list too), the ties, the edges
    and the copy of emit, 8 bytes of alignment each. 0 where size_t cannot hold it. */
-static size_t ss__dartrow_bytes(uint32_t n, uint32_t lat, uint32_t e2)
+SS__INLINE size_t ss__dartrow_bytes(uint32_t n, uint32_t lat, uint32_t e2)
 {
     /* l2: the most areas a set can choose: every site (no neighbour), a checkerboard (the 4
        edge ones) or one in each 2 x 2 block (all 8) */
@@ -9375,8 +9375,8 @@ static size_t ss__dartrow_bytes(uint32_t n, uint32_t lat, uint32_t e2)
 
 /* ar: the working memory from that block (NULL: STRATSAMP_MALLOC); short_ok: a set of fewer
    than n areas is kept whole (its count returned) instead of asking for a finer lattice */
-static int ss__dartrow_run(uint32_t seed, uint32_t n, uint32_t e2, uint32_t jit, uint32_t lat,
-                       void *xy, uint32_t *chosen, const ss__arena *ar, int short_ok)
+static int ss__dartrow_build(uint32_t seed, uint32_t n, uint32_t e2, uint32_t jit, uint32_t lat,
+                             void *xy, uint32_t *chosen, const ss__arena *ar, int short_ok)
 {
     ss__dartrow d;
     ss__arena a;
@@ -9461,6 +9461,12 @@ done:
     return res;
 }
 
+static int ss__dartrow_run(uint32_t seed, uint32_t n, uint32_t e2, uint32_t jit, uint32_t lat,
+                       void *xy, uint32_t *chosen)
+{
+    return ss__dartrow_build(seed, n, e2, jit, lat, xy, chosen, NULL, 0);
+}
+
 static int ss__dart_generate(uint32_t seed, uint32_t n, const ss_dartstrat_params *p, void *xy,
                            uint32_t *lattice)
 {
@@ -9471,7 +9477,7 @@ static int ss__dart_generate(uint32_t seed, uint32_t n, const ss_dartstrat_param
         int r;
         if (lat > SS__DART_LMAX) return SS_ERR_TOO_LARGE;
         if (p->exclusion2 <= 4u)
-            r = ss__dartrow_run(seed, n, p->exclusion2, p->jitter, lat, xy, &nacc, NULL, 0);
+            r = ss__dartrow_run(seed, n, p->exclusion2, p->jitter, lat, xy, &nacc);
         else
             r = ss__dart_run(seed, n, p->exclusion2, p->jitter, lat, xy, &nacc);
         if (r > -100) {
@@ -9528,7 +9534,7 @@ static int ss__smp_make_dartstrat(uint32_t seed, uint32_t n, void *xy, void *scr
     for (;;) {
         uint32_t next = lat + 1u + lat / 128u;
         size_t need = ss__dartrow_bytes(n, next, 4u);
-        int r = ss__dartrow_run(seed, n, 4u, 128u, lat, xy, &nacc, &a, !need || need > a.left);
+        int r = ss__dartrow_build(seed, n, 4u, 128u, lat, xy, &nacc, &a, !need || need > a.left);
         if (r > -100) return r;
         lat = next;
     }

@@ -42,7 +42,7 @@ static int t_dsb_run(uint32_t seed, uint32_t n, uint32_t e2, uint32_t jit, uint3
     t_dsb_scratch = scratch;
     t_dsb_band = band;
     t_dsb_rows = rows;
-    r = ss__dartrow_run(seed, n, e2, jit, lat, xy, chosen, NULL, 0);
+    r = ss__dartrow_run(seed, n, e2, jit, lat, xy, chosen);
     t_dsb_set = 0;
     return r;
 }
@@ -240,14 +240,14 @@ static void test_dartstrat_block(uint32_t *a, uint32_t *b)
                 ar.at = blk;
                 ar.left = bytes / 8u;
                 before = t_allocs;
-                r3 = ss__dartrow_run(s, n, 4u, 128u, lat, b, &M, &ar, 1);
+                r3 = ss__dartrow_build(s, n, 4u, 128u, lat, b, &M, &ar, 1);
                 tight += r3 == SS_ERR_NOMEM && t_allocs == before;
             }
             /* a lattice too coarse for n: kept whole, M points of M areas */
             L = lat / 2u > 1u ? lat / 2u : 1u;
             ar.at = blk;
             ar.left = bytes;
-            r3 = ss__dartrow_run(s, n, 4u, 128u, L, b, &M2, &ar, 1);
+            r3 = ss__dartrow_build(s, n, 4u, 128u, L, b, &M2, &ar, 1);
             if (M2 < n) {
                 uint32_t q, dup = 0;
                 ++runs;
@@ -751,7 +751,7 @@ int main(void)
                         n = ns[i];
                         L = ss__dart_lattice(n, e2);
                         r1 = ss__dart_run(s, n, e2, jit, L, a, &M1);
-                        r2 = ss__dartrow_run(s, n, e2, jit, L, b, &M2, NULL, 0);
+                        r2 = ss__dartrow_run(s, n, e2, jit, L, b, &M2);
                         ++runs;
                         if (r1 != r2 || M1 != M2 || (r1 > 0 && !same_set(a, b, n))) ++bad_set;
                         if (r2 <= 0) continue;

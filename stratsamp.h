@@ -5754,24 +5754,26 @@ SS__SMP_BODY SS__AVX2 int ss__smp_kernel_halton_avx2(const ss_sampler *s, const 
     p = dc = sels = _mm256_setzero_si256();
     for (k = 0; k < 15u; ++k) {
         __m256i q = t, d = t, sel; /* the digits above every lane's index: 0 (t = 0: no division) */
-        if (!_mm256_testz_si256(t, t)) {
+        int zero = _mm256_testz_si256(t, t);
+        if (!zero) {
             /* t / 3: for t < 2^16 (indices of 16 bits or fewer) (43691 t) >> 17, whose excess over
                t / 3 is below 2^16 / (3 2^17), so its floor is exact */
             q = narrow ? ss__v_srl(_mm256_mullo_epi32(t, ss__v_u(43691u)), 17u) : ss__v_srl(ss__v_mulhi(t, third), 1u);
             d = _mm256_sub_epi32(t, _mm256_add_epi32(q, _mm256_add_epi32(q, q)));
-        } else if (k < 7u) { /* digit 0 in every lane: its image s >> 1 (see ss__v_halton_zero_tail) */
-            sel = ss__v_rand(kn, _mm256_add_epi32(ss__v_sll(p, 3u), ss__v_u(k)));
-            dc = _mm256_add_epi32(_mm256_add_epi32(dc, _mm256_add_epi32(dc, dc)), ss__v_floor3(sel));
-            w *= 3u;
-            continue;
         }
         if (k < 7u) {
-            sel = ss__v_mulhi(ss__v_rand(kn, _mm256_add_epi32(ss__v_sll(p, 3u), ss__v_u(k))), six);
+            __m256i h = ss__v_rand(kn, _mm256_add_epi32(ss__v_sll(p, 3u), ss__v_u(k)));
+            if (zero) { /* digit 0 in every lane: its image s >> 1 (see ss__v_halton_zero_tail) */
+                dc = _mm256_add_epi32(_mm256_add_epi32(dc, _mm256_add_epi32(dc, dc)), ss__v_floor3(h));
+                w *= 3u;
+                continue;
+            }
+            sel = ss__v_mulhi(h, six);
         } else {
             if (k == 7u) { /* ss__halton_low_sels of p = i mod 3^7: base-6 digits of a hash */
                 __m256i wv = ss__v_rand(ss__v_ld(c + 4u * SS__SMP_G), p);
                 uint32_t b;
-                if (_mm256_testz_si256(t, t)) {
+                if (zero) {
                     dc = ss__v_halton_zero_tail(dc, wv);
                     break;
                 }
@@ -6150,13 +6152,13 @@ SS__INLINE void ss__pj_tail_to_float(void *xy, size_t w0, size_t cnt)
     }
 }
 
-/* r[j] = ss__rand(key, i0 + j) for j < SS__PJ_BLOCK */
+/* r[j] = ss__rand(key, i0 + j) for j < SS__PJ_BLOCK (ss__draws' loop at one fixed count: the
+   whole block, which its loops then read; compilers vectorise it into one unrolled body) */
 SS__INLINE void ss__pj_draws(uint32_t key, uint32_t i0, uint32_t *r)
 {
     uint32_t j;
     for (j = 0; j < SS__PJ_BLOCK; ++j) r[j] = ss__rand(key, i0 + j);
 }
-
 
 /* o[2j], o[2j+1] = ((p[2j] ^ fx[j]) & top) | rx[j] >> js, ((p[2j+1] ^ fx[j] ^ fy) & top) |
    ry[j] >> js */

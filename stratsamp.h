@@ -646,6 +646,7 @@ typedef struct ss_sampler {
     uint32_t revq_, qk_, ixhow_, jbits_; /* the same for the block number; the index stage */
     uint32_t ctag_;   /* the pixel seed (round) whose slot constants are cached */
     uint32_t cvalid_; /* which groups of them are */
+    uint32_t c1valid_; /* which slots' 1D keys (c1_) are */
     uint32_t puse_;   /* PJ: how often each cached group was taken again on the pixel */
     int status_;
     uint32_t gbase_;  /* first slot of grp_ */
@@ -656,6 +657,7 @@ typedef struct ss_sampler {
     uint32_t ncache_, ccap_;   /* batch kinds: pattern entries, and how many init may take */
     void *scr_;                /* batch kinds: the scratch their patterns are made in */
     uint32_t *consts_;         /* slot constants */
+    uint32_t *c1_;             /* the 1D gets' keys of the same slots, 3 words a slot */
     uint32_t *qtab_;           /* the inline start's index stage, from the index alone */
     uint32_t *ptab_;           /* jittered, Hammersley: each cached group's index orders, once made */
     uint32_t *cache_;          /* batch kinds: pattern entries */
@@ -684,8 +686,8 @@ SSDEF int ss_sampler_init(ss_sampler *s, ss_kind kind, uint32_t spp, uint32_t se
    its best-candidate grid, Bridson: its grid, active list and table of offsets, dartstrat: its bit rows
    and lists for the lattice of spp and three finer ones; + 16), nothing for the kinds with random access but what follows.
    What a sampler keeps:
-   the slot constants of the first 32 slots of the current pixel (1280 bytes, PJ 1920; 8
-   slots where size_t has 16 bits), and
+   the slot constants of the first 32 slots of the current pixel with their 1D gets' keys
+   (1664 bytes, PJ 2304; 8 slots where size_t has 16 bits), and
    where size_t has 32 bits or more, tables that shorten a sample's steps (same bits): 4 spp
    bytes for a sequence at spp = 2^m <= 1024, 64 spp bytes for jittered and Hammersley at
    spp = 2^m <= 256 (their orders on the pixel, made once a renderer takes a few samples of it
@@ -2856,6 +2858,8 @@ SSDEF int ss_pad_u32(ss_kind kind, uint32_t seed, uint32_t n, uint32_t dim, uint
 #define SS__SMP_CSLOTS 32u
 #endif
 #endif
+/* the slots whose 1D gets' keys are kept too (c1valid_ has a bit a slot) */
+#define SS__SMP_C1 (SS__SMP_CSLOTS < 32u ? SS__SMP_CSLOTS : 32u)
 #define SS__SMP_NC 15u /* rows at most (PJ's; every other kind has SS__SMP_NC_LESS) */
 #define SS__SMP_NC_LESS 10u
 #define SS__SMP_MAX_SPP 0x1000000u
@@ -3631,11 +3635,16 @@ SS__INLINE uint32_t ss__smp_qwords(ss_kind kind, uint32_t spp)
                : 0u;
 }
 
+/* Words of the slot constants (the kind's rows, then 3 a slot for the 1D gets' keys: c1_) */
+SS__INLINE size_t ss__smp_cwords(uint32_t kind)
+{
+    return (size_t)SS__SMP_CSLOTS * ss__smp_nc(kind) + 3u * (size_t)SS__SMP_C1;
+}
+
 /* Words of the constants and of the tables (qtab_, ptab_) */
 SS__INLINE size_t ss__smp_fixed(ss_kind kind, uint32_t spp)
 {
-    return (size_t)SS__SMP_CSLOTS * ss__smp_nc((uint32_t)kind) + ss__smp_qwords(kind, spp) +
-           ss__smp_pwords(kind, spp);
+    return ss__smp_cwords((uint32_t)kind) + ss__smp_qwords(kind, spp) + ss__smp_pwords(kind, spp);
 }
 
 /* The tables the sampler has (after ss__smp_setup), at t: the inline start's, made here, and
@@ -3721,6 +3730,7 @@ static void ss__smp_setup(ss_sampler *s, ss_kind kind, uint32_t spp, uint32_t se
         s->quick_ = ss__kind_order[kind] == SS__ORDER_SEQ && (spp & (spp - 1u)) == 0u ? 1u : 2u;
     s->pok_ = 0;
     s->cvalid_ = 0;
+    s->c1valid_ = 0;
     s->puse_ = 0;
     ss__sampler_start(s, 0, 0, 0);
 }
@@ -3739,8 +3749,9 @@ SS__INLINE uint32_t *ss__smp_align(void *buf)
 static void ss__smp_place(ss_sampler *s, ss_kind kind, uint32_t spp, uint32_t seed, unsigned flags,
                           uint32_t *p, size_t bytes)
 {
-    size_t cw = (size_t)SS__SMP_CSLOTS * ss__smp_nc((uint32_t)kind);
+    size_t cw = ss__smp_cwords((uint32_t)kind);
     s->consts_ = p;
+    s->c1_ = p + (size_t)SS__SMP_CSLOTS * ss__smp_nc((uint32_t)kind);
     ss__smp_setup(s, kind, spp, seed, flags);
     ss__smp_tables(s, p + cw);
     if (s->how_ == SS__SMP_BATCH) {
@@ -3829,6 +3840,7 @@ SSDEF void ss__sampler_start(ss_sampler *s, uint32_t px, uint32_t py, uint32_t i
         s->rev_ = ss__reverse(v << (32u - kbits));
         if (!s->pok_ || r != s->ctag_) {
             s->cvalid_ = 0;
+            s->c1valid_ = 0;
             s->puse_ = 0;
             s->ctag_ = r;
             s->pok_ = 1;
@@ -3865,6 +3877,7 @@ SSDEF void ss__sampler_start(ss_sampler *s, uint32_t px, uint32_t py, uint32_t i
         s->pseed_ = ps;
         if (ps != s->ctag_) {
             s->cvalid_ = 0;
+            s->c1valid_ = 0;
             s->puse_ = 0;
             s->ctag_ = ps;
         }
@@ -3898,25 +3911,52 @@ SS__NOINLINE SSDEF void ss__sampler_fill(ss_sampler *s)
    kind and spp: round r = i / spp of the pixel, k = i % spp goes to interval pi(k) of spp
    by a hashed permutation pi of the slot, jittered inside it (exact bounds, as ss__cell_point
    gives a stratum): one value per 1/spp interval in each round. Keys: c = ss_pad_seed(pixel
-   seed of round r, d), dims 0x30 (the scramble), 0x31 (pi), 0x32 (the jitter). */
+   seed of round r, d), dims 0x30 (the scramble), 0x31 (pi), 0x32 (the jitter). The keys of
+   the first SS__SMP_C1 slots on the current pixel seed are kept (c1_): a get then hashes
+   once and permutes once. */
 SSDEF uint32_t ss__sampler_get1(ss_sampler *s)
 {
-    uint32_t d, spp = s->spp_, full, r, k, c;
+    uint32_t d, spp = s->spp_, m = s->m_, pow2 = (spp & (spp - 1u)) == 0u, full, r, k, c, x;
+    uint32_t kw[3], *w = kw, bit = 0;
     ss__perm q;
     if (s->how_ == SS__SMP_OFF || s->how_ == SS__SMP_BN || ss__kind_order[s->kind_] == SS__ORDER_IID)
         return s->grp_[2u * ss__sampler_take(s)];
     d = s->gbase_ + s->gk_;
     s->gk_ += 1u;
     full = s->pr_ * spp + s->pidx_; /* the sample index the renderer gave */
-    if (ss__kind_order[s->kind_] == SS__ORDER_SEQ && (spp & (spp - 1u)) == 0u) {
+    if (ss__kind_order[s->kind_] == SS__ORDER_SEQ && pow2) {
+        if (s->pr_ == 0u && d < SS__SMP_C1) { /* the key of round 0's pixel seed: kept */
+            w = s->c1_ + 3u * (size_t)d;
+            bit = (uint32_t)1 << d;
+            if ((s->c1valid_ & bit) != 0u) return ss__reverse(ss__owen_rev(full, w[0]));
+            s->c1valid_ |= bit;
+        }
         c = ss_pad_seed(s->pr_ == 0u ? s->pseed_ : ss_sampler_pixel_seed(s, s->px_, s->py_, 0u), d);
-        return ss__reverse(ss__owen_rev(full, ss__owen_seed(ss__key(c, 0x30u))));
+        w[0] = ss__owen_seed(ss__key(c, 0x30u));
+        return ss__reverse(ss__owen_rev(full, w[0]));
     }
-    r = full / spp;
+    r = pow2 ? full >> m : full / spp;
     k = full - r * spp;
-    c = ss_pad_seed(r == s->pr_ ? s->pseed_ : ss_sampler_pixel_seed(s, s->px_, s->py_, r), d);
-    ss__perm_init(&q, spp, ss__key(c, 0x31u));
-    return ss__cell_point(ss__permute(&q, k), spp, ss__rand(ss__key(c, 0x32u), k));
+    if (r == s->pr_ && d < SS__SMP_C1) {
+        w = s->c1_ + 3u * (size_t)d;
+        bit = (uint32_t)1 << d;
+    }
+    if (bit == 0u || (s->c1valid_ & bit) == 0u) { /* pi's key and rotation, the jitter's key */
+        c = ss_pad_seed(r == s->pr_ ? s->pseed_ : ss_sampler_pixel_seed(s, s->px_, s->py_, r), d);
+        w[0] = ss__key(c, 0x31u);
+        w[1] = w[0] % spp;
+        w[2] = ss__key(c, 0x32u);
+        s->c1valid_ |= bit;
+    }
+    q.l = spp;
+    q.w = s->pw_;
+    q.p = w[0];
+    q.add = w[1];
+    x = ss__rand(w[2], k);
+    k = ss__permute(&q, k);
+    if (pow2) /* ss__cell_point's bounds at spp = 2^m: k 2^(32 - m) and the next */
+        return m ? (k << (32u - m)) + (x >> m) : x;
+    return ss__cell_point(k, spp, x);
 }
 
 SSDEF int ss_sampler_reseed(ss_sampler *s, uint32_t seed)
@@ -3931,6 +3971,7 @@ SSDEF int ss_sampler_reseed(ss_sampler *s, uint32_t seed)
     s->status_ = SS_OK;
     s->pok_ = 0;
     s->cvalid_ = 0;
+    s->c1valid_ = 0;
     s->puse_ = 0;
     s->ctag_ = 0;
     if (s->cache_) { /* the kept patterns: none (init's state) */

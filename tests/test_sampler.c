@@ -560,15 +560,15 @@ static void test_errors(void)
     uint32_t o[2] = {7, 7};
     unsigned char buf[4096];
     size_t need;
-    /* the manual's sizes: 1280 bytes of constants (PJ 1920), 4 spp bytes of the inline
+    /* the manual's sizes: 1664 bytes of constants and 1D keys (PJ 2304), 4 spp bytes of the inline
        start's table for a sequence at spp = 2^m <= 1024, 64 spp for jittered at 2^m <= 256
        (and 4 bytes of room to align the caller's buffer) */
-    CHECK(ss_sampler_buffer_size(SS_SOBOL, 64, 0, 1) == 1280u + 256u + 4u &&
-              ss_sampler_buffer_size(SS_PJ, 64, 0, 1) == 1920u + 256u + 4u &&
-              ss_sampler_buffer_size(SS_JITTERED, 64, 0, 1) == 1280u + 4096u + 4u &&
-              ss_sampler_buffer_size(SS_HALTON, 100, 0, 1) == 1280u + 4u &&
-              ss_sampler_buffer_size(SS_SOBOL, 2048, 0, 1) == 1280u + 4u &&
-              ss_sampler_buffer_size(SS_JITTERED, 512, 0, 1) == 1280u + 4u,
+    CHECK(ss_sampler_buffer_size(SS_SOBOL, 64, 0, 1) == 1664u + 256u + 4u &&
+              ss_sampler_buffer_size(SS_PJ, 64, 0, 1) == 2304u + 256u + 4u &&
+              ss_sampler_buffer_size(SS_JITTERED, 64, 0, 1) == 1664u + 4096u + 4u &&
+              ss_sampler_buffer_size(SS_HALTON, 100, 0, 1) == 1664u + 4u &&
+              ss_sampler_buffer_size(SS_SOBOL, 2048, 0, 1) == 1664u + 4u &&
+              ss_sampler_buffer_size(SS_JITTERED, 512, 0, 1) == 1664u + 4u,
           "ss_sampler_buffer_size: the manual's sizes (sobol 64: %u, pj 64: %u, jittered 64: %u)",
           (unsigned)ss_sampler_buffer_size(SS_SOBOL, 64, 0, 1), (unsigned)ss_sampler_buffer_size(SS_PJ, 64, 0, 1),
           (unsigned)ss_sampler_buffer_size(SS_JITTERED, 64, 0, 1));

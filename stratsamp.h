@@ -4604,7 +4604,9 @@ SS__STEP void ss__mj_jitter(const ss__fcell *fp, uint32_t key, uint32_t n, void 
 
 /* Chiu, Shirley and Wang's multi-jittered set: the canonical arrangement's sub-rows shuffled
    within each row, the sub-columns within each column, then jittered. The shuffles' draws are
-   made a block at a time in fixed-count loops (the swaps that use them are sequential). */
+   made a block at a time in fixed-count loops (the swaps that use them are sequential). Each
+   word starts as its canonical value, so a swap needs no test of k == j (a branch taken at
+   random, 1 in j + 1: its mispredictions were most of a small set's time). */
 SS__STEP void ss__mj_run(uint32_t seed, uint32_t nx, uint32_t ny, void *xy)
 {
     uint32_t n = nx * ny, kx = ss__key(seed, SS__DIM_MJ + 0u), ky = ss__key(seed, SS__DIM_MJ + 1u);
@@ -4620,9 +4622,13 @@ SS__STEP void ss__mj_run(uint32_t seed, uint32_t nx, uint32_t ny, void *xy)
             ss__draws(kr, p + c0, 1u, d, cnt);
             for (j = 0; j < cnt; ++j) {
                 cx = c0 + j;
+                ss__st(xy, 2u * (size_t)(p + cx) + 1u, p + cx);
+                ss__st(xy, 2u * (size_t)(p + cx), cx * ny + cy);
+            }
+            for (j = 0; j < cnt; ++j) {
+                cx = c0 + j;
                 k = ss__scale(d[j], cx + 1u);
-                if (k != cx)
-                    ss__st(xy, 2u * (size_t)(p + cx) + 1u, ss__ld(xy, 2u * (size_t)(p + k) + 1u));
+                ss__st(xy, 2u * (size_t)(p + cx) + 1u, ss__ld(xy, 2u * (size_t)(p + k) + 1u));
                 ss__st(xy, 2u * (size_t)(p + k) + 1u, p + cx);
             }
         }
@@ -4638,7 +4644,7 @@ SS__STEP void ss__mj_run(uint32_t seed, uint32_t nx, uint32_t ny, void *xy)
                 cy = c0 + j;
                 p = cy * nx + cx;
                 k = ss__scale(d[j], cy + 1u);
-                if (k != cy) ss__st(xy, 2u * (size_t)p, ss__ld(xy, 2u * ((size_t)k * nx + cx)));
+                ss__st(xy, 2u * (size_t)p, ss__ld(xy, 2u * ((size_t)k * nx + cx)));
                 ss__st(xy, 2u * ((size_t)k * nx + cx), base + cy);
             }
         }

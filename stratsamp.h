@@ -591,14 +591,14 @@ SSDEF uint32_t ss_kind_max_n(ss_kind kind);
    while the renderer stays on that pixel (and round): each pattern costs 8 * spp + 8 bytes;
    init takes room for 32 (slots past 32 share them: more time, never more memory) and the
    scratch the kind's patterns are made in, or the caller's buffer of ss_sampler_init_buffer
-   holds them. No get allocates, except Poisson's patterns, whose working memory still comes
-   from STRATSAMP_MALLOC as each is made (SS_ERR_NOMEM then goes to ss_sampler_status, the
-   pattern made of independent random points): how much its subdivision takes depends on the
-   darts, so no size fixed at init bounds it. Bridson's is a function of spp, taken at init;
-   so is dartstrat's, which holds its lattice and three finer ones (the retries of a set that
-   falls short, itself rare) with room for the most areas a set can choose. A dartstrat set
-   still short after them keeps every area it chose (the same points as ss_generate's
-   otherwise). Poisson, Bridson and such a dartstrat set can give fewer than spp points: the
+   holds them. No get allocates: every kind's working memory is a function of spp, taken at
+   init. Poisson's holds its grid, its work block and room for the subdivision levels that
+   outgrow the work block (how much those take depends on the darts: a set that would need
+   more than that room, rare, ends early, keeping every point, each the radius from the
+   others). Bridson's holds its grid and active list; dartstrat's its lattice and three finer
+   ones (the retries of a set that falls short, itself rare) with room for the most areas a
+   set can choose (a set still short after them keeps every area it chose). Every pattern is
+   otherwise ss_generate's points. Poisson, Bridson and such a dartstrat set can give fewer than spp points: the
    missing samples come from further sets of the same kind, each for the count still missing,
    until there are spp.
    1D gets (the guarantee each gives, per pixel and slot, independent of the other slots):
@@ -679,11 +679,11 @@ SSDEF int ss_sampler_init(ss_sampler *s, ss_kind kind, uint32_t spp, uint32_t se
    slots) bytes (any alignment) holds everything; batch-only kinds keep up to `slots` slot
    patterns per pixel there (slots past it share entries, each use regenerating its pattern:
    correct, slower). ss_sampler_buffer_size returns 0 on bad arguments; SS_ERR_ARG from init
-   when the buffer is too small. (Poisson still allocates its own working memory through
-   STRATSAMP_MALLOC while it makes a pattern.) ss_sampler_init takes
+   when the buffer is too small. ss_sampler_init takes
    ss_sampler_buffer_size(kind, spp, flags, 32) less 4 bytes, in one allocation (8 for 32
    where size_t has 16 bits): for a batch kind 32 entries of 8 spp + 8 bytes and its scratch (PMJ: ss_pmj_scratch_size(spp), PMJ02BN:
-   its best-candidate grid, Bridson: its grid, active list and table of offsets, dartstrat: its bit rows
+   its best-candidate grid, Poisson: its grid, work block and 8 g^2 + 4096 bytes for its
+   subdivision (section 10's g), Bridson: its grid, active list and table of offsets, dartstrat: its bit rows
    and lists for the lattice of spp and three finer ones; + 16), nothing for the kinds with random access but what follows.
    What a sampler keeps:
    the slot constants of the first 32 slots of the current pixel with their 1D gets' keys
@@ -8112,28 +8112,33 @@ SS__INLINE void ss__pdisk_prefetch_cell(const ss__pdisk_grid *gr, uint32_t cx, u
    ahead and the grid cells of the next one.
    Memory: the grid (8 bytes a cell) and one work block of 14 bytes a cell, both taken
    before the first dart (so a size beyond the memory fails at once); about 2.9 cells a
-   point at ss_generate's radius, so 63 bytes a point. */
-static int ss__pdisk_darts(uint32_t seed, uint32_t d, uint32_t cap, int truncate, void *xy)
+   point at ss_generate's radius, so 63 bytes a point. A level whose rectangles outgrow the
+   work block takes blocks of its own. With an arena (ar: the renderer sampler's memory from
+   init, ss__poisson_scratch_size) every block comes from it, and a level whose blocks it
+   cannot hold ends the set there: every point kept (each still d from the others), the set
+   no longer maximal. */
+static int ss__pdisk_darts(uint32_t seed, uint32_t d, uint32_t cap, int truncate, void *xy,
+                           ss__arena *ar)
 {
     ss__pdisk_grid gr;
     ss__pdisk_rng rng;
     unsigned char *work = NULL, *part[2], *own = NULL;
     size_t cells, size[2], nr, t, darts;
     uint32_t *fl, *list, nfree, g, j, lev;
-    int res = ss__pdisk_grid_init(&gr, d, cap, xy, NULL), in;
+    int res = ss__pdisk_grid_init(&gr, d, cap, xy, ar), in;
     if (res < 0) return res;
     g = gr.g;
     cells = (size_t)g * g;
     if (cells > ((size_t)-1 - 3u) / (SS__PDISK_WORK_A + SS__PDISK_WORK_B)) {
-        ss__pdisk_grid_free(&gr, NULL);
+        ss__pdisk_grid_free(&gr, ar);
         return SS_ERR_TOO_LARGE;
     }
     /* the second part holds words too: it starts 4-byte aligned (Cortex-M0 faults otherwise) */
     size[0] = (cells * SS__PDISK_WORK_A + 3u) & ~(size_t)3;
     size[1] = cells * SS__PDISK_WORK_B;
-    work = (unsigned char *)ss__alloc(size[0] + size[1]);
+    work = (unsigned char *)ss__aalloc(ar, size[0] + size[1]);
     if (!work) {
-        ss__pdisk_grid_free(&gr, NULL);
+        ss__pdisk_grid_free(&gr, ar);
         return SS_ERR_NOMEM;
     }
     part[0] = work;
@@ -8186,8 +8191,9 @@ static int ss__pdisk_darts(uint32_t seed, uint32_t d, uint32_t cap, int truncate
         size_t nn = 0, k, room;
         uint32_t *kids;
         if (nr > size[to]) { /* the masks themselves do not fit: a block of their own */
-            blk = (unsigned char *)ss__alloc(nr);
+            blk = (unsigned char *)ss__aalloc(ar, nr);
             if (!blk) {
+                if (ar) break; /* the arena's set ends here (see above) */
                 res = SS_ERR_NOMEM;
                 goto done;
             }
@@ -8213,9 +8219,10 @@ static int ss__pdisk_darts(uint32_t seed, uint32_t d, uint32_t cap, int truncate
         }
         /* the children are written from the start of dst; they must end before the masks */
         if (nn * 8u > room) {
-            unsigned char *nb = (unsigned char *)ss__alloc(nn * 8u);
+            unsigned char *nb = (unsigned char *)ss__aalloc(ar, nn * 8u);
             if (!nb) {
-                ss__free(blk);
+                ss__afree(ar, blk);
+                if (ar) break;
                 res = SS_ERR_NOMEM;
                 goto done;
             }
@@ -8238,8 +8245,8 @@ static int ss__pdisk_darts(uint32_t seed, uint32_t d, uint32_t cap, int truncate
                     ++k;
                 }
         }
-        ss__free(blk);
-        ss__free(own); /* the parents' own block, if they had one */
+        ss__afree(ar, blk);
+        ss__afree(ar, own); /* the parents' own block, if they had one */
         own = to < 0 ? dst : NULL;
         list = kids;
         in = to;
@@ -8275,9 +8282,9 @@ static int ss__pdisk_darts(uint32_t seed, uint32_t d, uint32_t cap, int truncate
 full:
     res = truncate ? (int)gr.count : SS_ERR_TOO_LARGE;
 done:
-    ss__free(own);
-    ss__free(work);
-    ss__pdisk_grid_free(&gr, NULL);
+    ss__afree(ar, own);
+    ss__afree(ar, work);
+    ss__pdisk_grid_free(&gr, ar);
     return res;
 }
 
@@ -8460,8 +8467,9 @@ static uint32_t ss__pdisk_target_radius(uint32_t n, uint64_t a, uint64_t b, uint
 /* method 0: dart throwing, 1: Bridson with k = 12. At most n points: tries radii from the
    target upward; if even the largest radius (just below 1/2) gives more than n points (tiny
    n), the first n points of that set are kept. */
-/* (ar: Bridson's working memory from that block, each try from its start; the first try
-   takes the most, as each next one has a larger radius: ss__bridson_scratch_size) */
+/* (ar: the working memory from that block, each try from its start; the first try takes
+   the most, as each next one has a larger radius: ss__bridson_scratch_size,
+   ss__poisson_scratch_size) */
 static int ss__pdisk_gen_target(int method, uint32_t seed, uint32_t n, void *xy, const ss__arena *ar)
 {
     uint32_t d = method ? ss__pdisk_target_radius(n, SS__PDISK_BRI_A, SS__PDISK_BRI_B, SS__PDISK_BRI_S)
@@ -8473,7 +8481,7 @@ static int ss__pdisk_gen_target(int method, uint32_t seed, uint32_t n, void *xy,
         int r;
         if (ar) a = *ar;
         r = method ? ss__pdisk_bridson(seed, d, SS__PDISK_BRI_K, n, last, xy, ar ? &a : NULL)
-                   : ss__pdisk_darts(seed, d, n, last, xy);
+                   : ss__pdisk_darts(seed, d, n, last, xy, ar ? &a : NULL);
         if (r != SS_ERR_TOO_LARGE) return r;
         d = (uint64_t)d + d / 512u + 1u > SS__PDISK_DMAX ? SS__PDISK_DMAX : d + d / 512u + 1u;
     }
@@ -8518,7 +8526,7 @@ SSDEF int ss_poisson_u32(uint32_t seed, double radius, uint32_t capacity, uint32
     r = ss__pdisk_radius_check(radius, &d);
     if (r != SS_OK) return r;
     if (capacity > SS__MAX_N || !ss__fits(capacity, 4)) return SS_ERR_TOO_LARGE;
-    return ss__pdisk_darts(seed, d, capacity, 0, xy);
+    return ss__pdisk_darts(seed, d, capacity, 0, xy, NULL);
 }
 
 SSDEF int ss_bridson_u32(uint32_t seed, double radius, uint32_t k, uint32_t capacity,
@@ -10710,7 +10718,32 @@ static int ss__smp_make_bridson(uint32_t seed, uint32_t n, void *xy, void *scrat
     return ss__pdisk_gen_target(1, seed, n, xy, &a);
 }
 
-SS__SMP_BATCH_OPS(poisson, 0, 0)
+/* Poisson's pattern in the renderer sampler: ss__gen_poisson's points, its memory from the
+   scratch init took; a set whose subdivision would outgrow it ends there (ss__pdisk_darts),
+   short, and the sampler completes it */
+static size_t ss__poisson_scratch_size(uint32_t n)
+{
+    uint32_t d = ss__pdisk_target_radius(n, SS__PDISK_POI_A, SS__PDISK_POI_B, SS__PDISK_POI_S);
+    uint32_t g = d ? ss__pdisk_grid_dim(d) : 0u;
+    uint64_t cells = (uint64_t)g * g, b;
+    if (!g) return 0;
+    /* the grid, the work block, and for the levels that outgrow it 8 bytes a cell and 4096
+       more, with room to spare (a set that needs more ends early) */
+    b = 8u * ((uint64_t)g + 1u) + 8u * (uint64_t)(g + 4u) * (g + 4u) +
+        ((cells * SS__PDISK_WORK_A + 3u) & ~(uint64_t)3) + cells * SS__PDISK_WORK_B +
+        8u * cells + 4096u + 32u * 8u;
+    return (uint64_t)(size_t)b == b ? (size_t)b : 0u;
+}
+
+static int ss__smp_make_poisson(uint32_t seed, uint32_t n, void *xy, void *scratch)
+{
+    ss__arena a;
+    a.at = (unsigned char *)scratch;
+    a.left = ss__poisson_scratch_size(n);
+    return ss__pdisk_gen_target(0, seed, n, xy, &a);
+}
+
+SS__SMP_BATCH_OPS(poisson, ss__smp_make_poisson, ss__poisson_scratch_size)
 SS__SMP_BATCH_OPS(bridson, ss__smp_make_bridson, ss__bridson_scratch_size)
 SS__SMP_BATCH_OPS(dartstrat, ss__smp_make_dartstrat, ss__dartstrat_scratch_size)
 SS__SMP_BATCH_OPS(dartstrat_jittered, 0, 0)

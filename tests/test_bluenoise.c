@@ -266,6 +266,58 @@ static void test_dartstrat_block(uint32_t *a, uint32_t *b)
           badshort, runs);
 }
 
+/* Poisson in the renderer sampler's block (ss__poisson_scratch_size): ss_generate's points,
+   no allocation; a block that holds only the grid and the work block (too little for the
+   subdivision of some sets) ends such a set early: its points are the first of the full set,
+   every two still the radius apart, nothing allocated. */
+static void test_poisson_block(uint32_t *a, uint32_t *b)
+{
+    static const uint32_t ns[] = {1, 2, 3, 7, 10, 16, 64, 100, 256, 1000, 4096};
+    uint32_t t, bad = 0, allocs = 0, shorts = 0, badshort = 0;
+    for (t = 0; t < sizeof ns / sizeof ns[0]; ++t) {
+        uint32_t n = ns[t], s, d = ss__pdisk_target_radius(n, SS__PDISK_POI_A, SS__PDISK_POI_B, SS__PDISK_POI_S);
+        uint32_t g = ss__pdisk_grid_dim(d);
+        size_t bytes = ss__poisson_scratch_size(n), lean = bytes - 8u * (size_t)g * g - 4096u;
+        unsigned char *blk = (unsigned char *)malloc(bytes + 1u);
+        if (!blk) {
+            CHECK(0, "poisson block n=%u: %lu bytes", n, (unsigned long)bytes);
+            continue;
+        }
+        for (s = 0; s < 24u; ++s) {
+            long before;
+            int r1 = ss_generate_u32(SS_POISSON, s, n, a), r2, r3;
+            ss__arena ar;
+            before = t_allocs;
+            r2 = ss__smp_make_poisson(s, n, b, blk + (s & 1u)); /* (any alignment) */
+            allocs += t_allocs != before;
+            bad += r1 != r2 || (r1 > 0 && memcmp(a, b, 8u * (size_t)r1) != 0);
+            ar.at = blk;
+            ar.left = lean;
+            before = t_allocs;
+            r3 = ss__pdisk_gen_target(0, s, n, b, &ar);
+            allocs += t_allocs != before;
+            if (r3 > 0 && r3 < r1) {
+                int i, j;
+                ++shorts;
+                badshort += memcmp(a, b, 8u * (size_t)r3) != 0;
+                for (i = 0; i < r3; ++i)
+                    for (j = 0; j < i; ++j) {
+                        double dx = (double)b[2 * i] - (double)b[2 * j], dy = (double)b[2 * i + 1] - (double)b[2 * j + 1];
+                        badshort += dx * dx + dy * dy < (double)d * (double)d;
+                    }
+            } else {
+                bad += r3 != r1;
+            }
+        }
+        free(blk);
+    }
+    CHECK(bad == 0 && allocs == 0, "poisson in the sampler's block: ss_generate's points (%u differ), no allocation (%u did)",
+          bad, allocs);
+    CHECK(shorts > 0 && badshort == 0,
+          "poisson in a block without room for its subdivision: %u sets end early, their points the full set's first and "
+          "the radius apart (%u wrong)", shorts, badshort);
+}
+
 /* The rest of section 10's scratch lines for the blue-noise kinds, as measured peaks: Bridson
    about 27 n + 110 sqrt(n) + 140, plus 16 KB from n = 2048 (within 5 %); dartstrat 3.5 KB at
    n = 64, 13 KB at 1024, 5.2 n at 10^5 (within 5 %). */
@@ -548,6 +600,7 @@ int main(void)
     test_poisson_memory(b);
     test_scratch_manual(b);
     test_dartstrat_block(a, b);
+    test_poisson_block(a, b);
 
     /* ---- the minimum distance checker against brute force ---- */
     for (s = 0; s < 40; ++s) {

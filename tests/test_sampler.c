@@ -700,8 +700,7 @@ static void test_memory(void)
 {
     /* init takes all the memory a sampler keeps, in one allocation of the documented size
        (ss_sampler_buffer_size of 32 slots less its 4 bytes of alignment room), and no get
-       allocates: every kind but Poisson, whose generator takes working memory of its own as
-       each pattern is made (the manual says so) */
+       allocates, Poisson's too (its patterns' memory is the scratch init took) */
     uint32_t k, a, bad = 0, badsz = 0, n = 0;
     static const uint32_t spps[] = {1, 16, 100};
     ss_sampler s, t;
@@ -709,7 +708,6 @@ static void test_memory(void)
         for (a = 0; a < 3; ++a) {
             unsigned long before = n_allocs;
             uint32_t p, i, d;
-            int own = k == (uint32_t)SS_POISSON;
             if (ss_sampler_init(&s, (ss_kind)k, spps[a], 4, 0) != SS_OK) continue;
             badsz += n_allocs - before != 1u;
             before = n_allocs;
@@ -722,7 +720,7 @@ static void test_memory(void)
                         else ss_get2f(&s, f);
                     }
                 }
-            if (!own) bad += n_allocs != before;
+            bad += n_allocs != before;
             bad += ss_sampler_status(&s) != SS_OK;
             ++n;
             ss_sampler_release(&s);
@@ -771,18 +769,29 @@ static void test_memory(void)
     fail_after = 0;
     CHECK(ss_sampler_init(&s, SS_MULTIJITTERED, 16, 4, 0) == SS_ERR_NOMEM, "a batch kind's init without memory");
     fail_after = -1;
-    /* a Poisson set that cannot be made (its generator's memory refused): random points,
-       status SS_ERR_NOMEM, never outside [0,1) */
+    /* a Poisson pattern made with every allocation refused: the same points, status SS_OK
+       (its memory is init's) */
     if (ss_kind_available(SS_POISSON)) {
-        float f[2];
+        uint32_t u[2], v[2], d;
+        bad = 0;
         ss_sampler_init(&s, SS_POISSON, 64, 4, 0);
-        ss_start_pixel_sample(&s, 3, 3, 0);
+        ss_sampler_init(&t, SS_POISSON, 64, 4, 0);
+        ss_start_pixel_sample(&s, 3, 3, 5);
+        ss_start_pixel_sample(&t, 3, 3, 5);
         fail_after = 0;
-        ss_get2f(&s, f);
+        for (d = 0; d < 6u; ++d) {
+            ss_get2u(&s, u);
+            fail_after = -1;
+            ss_get2u(&t, v);
+            fail_after = 0;
+            bad += u[0] != v[0] || u[1] != v[1];
+        }
         fail_after = -1;
-        CHECK(ss_sampler_status(&s) == SS_ERR_NOMEM && f[0] >= 0.0f && f[0] < 1.0f && f[1] >= 0.0f && f[1] < 1.0f,
-              "a pattern that cannot be made: status SS_ERR_NOMEM, points still in [0,1)");
+        CHECK(bad == 0 && ss_sampler_status(&s) == SS_OK,
+              "Poisson's gets with every allocation refused: the same points (%u differ), status %d", bad,
+              ss_sampler_status(&s));
         ss_sampler_release(&s);
+        ss_sampler_release(&t);
     }
 }
 

@@ -132,7 +132,9 @@ if [ "${CROSS_TESTS:-1}" != 0 ]; then
       if ! $cc -std=c99 -Wall -Wextra -pedantic -Werror -I. -O2 -static -o build-$t/tests/$name "$src" -lm >"$W/$t.$name.build" 2>&1; then
         echo "$t $name: does not cross-build"; sed 's/^/  | /' "$W/$t.$name.build" | head -10; status=1; continue
       fi
-      timeout "${CROSS_TEST_TIMEOUT:-600}" ${RUN[$t]} build-$t/tests/$name >"$W/$t.$name.log" 2>&1; rc=$?
+      # (the limit catches a hang; under qemu on a loaded 2-core machine test_sampler
+      # alone has taken over half of the former limit)
+      timeout "${CROSS_TEST_TIMEOUT:-1500}" ${RUN[$t]} build-$t/tests/$name >"$W/$t.$name.log" 2>&1; rc=$?
       if [ $rc = 0 ]; then
         echo "$t $name: $(grep '^#result' "$W/$t.$name.log" | tail -1)"
       elif [ $t = ppc ] && [ $rc = 132 ]; then

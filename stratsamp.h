@@ -587,8 +587,10 @@ SSDEF uint32_t ss_kind_max_n(ss_kind kind);
    progressive renderer can go on without a fixed count; spp is only the block the padding is
    tuned for. For a set (and for a BATCH sequence, which has no random access) samples
    r * spp .. r * spp + spp - 1 are round r: a new independent pattern of the pixel.
-   Kinds without random access (BATCH) compute a pixel's pattern of a slot once and keep it
-   while the renderer stays on that pixel (and round): each pattern costs 8 * spp + 8 bytes;
+   Kinds without random access (BATCH) compute a pixel's pattern of a slot once, when a 2D get
+   first takes the slot there (a slot only ever taken as 1D, or past where the pixel's paths
+   end, makes none), and keep it while the renderer stays on that pixel (and round): each
+   pattern costs 8 * spp + 8 bytes;
    init takes room for 32 (slots past 32 share them: more time, never more memory) and the
    scratch the kind's patterns are made in, or the caller's buffer of ss_sampler_init_buffer
    holds them. No get allocates: every kind's working memory is a function of spp, taken at
@@ -650,6 +652,9 @@ typedef struct ss_sampler {
     uint32_t puse_;   /* PJ: how often each cached group was taken again on the pixel */
     int status_;
     uint32_t gbase_;  /* first slot of grp_ */
+    uint32_t lazy_;   /* batch kinds: the lanes of grp_ that hold their slot's index, not its
+                         point (its pattern is made when a get takes the lane) */
+    uint32_t gend_;   /* the take calls the fill from lane gend_ on: 8, or a lazy lane */
     uint32_t grp_[16];
     float grpf_[16];  /* the same as floats: x of the 8 slots, then their y */
     uint32_t kc_[32];          /* the kind's constants that depend on spp alone */
@@ -734,11 +739,12 @@ SS__GETDEF void ss_start_pixel_sample(ss_sampler *s, uint32_t px, uint32_t py, u
     ss__sampler_start(s, px, py, index);
 }
 /* The next slot's place k in the group (grp_[2k], grp_[2k + 1]; grpf_[k], grpf_[8 + k]),
-   which the fill makes when the slot is past the group; the slot is consumed. */
+   which the fill makes when the slot is past the group (or is a batch kind's lane whose
+   pattern is not made yet: gend_); the slot is consumed. */
 SS__GETDEF uint32_t ss__sampler_take(ss_sampler *s)
 {
     uint32_t k = s->gk_;
-    if (SS__RARE(k >= 8u)) { /* the group is SS__SMP_G = 8 slots */
+    if (SS__RARE(k >= s->gend_)) { /* past the group of SS__SMP_G = 8 slots, or a lazy lane */
         ss__sampler_fill(s);
         k = s->gk_;
     }
@@ -2971,6 +2977,13 @@ SS__INLINE uint32_t ss__smp_nc(uint32_t kind)
     return ss__smp_ops_of(kind)->rows;
 }
 
+/* The first lazy lane from lane k on (8: none) */
+SS__INLINE uint32_t ss__smp_next_lazy(const ss_sampler *s, uint32_t k)
+{
+    uint32_t z = s->lazy_ & ~(((uint32_t)1 << k) - 1u);
+    return z ? ss__ctz32(z) : SS__SMP_G;
+}
+
 /* The group just made holds slot `slot` and starts at g0: the gets go on from there. */
 SS__INLINE void ss__smp_took(ss_sampler *s, uint32_t slot, uint32_t g0)
 {
@@ -3200,20 +3213,37 @@ SS__INLINE const uint32_t *ss__smp_batch_entry(ss_sampler *s, const uint32_t *c,
     return e + 2;
 }
 
-static void ss__smp_batch_point(ss_sampler *s, const uint32_t *c, uint32_t d, uint32_t out[2])
+/* Lane l of the group (slot g0 + l, lane constants c) from its index j: the point, or with
+   `defer` and no pattern made yet the index itself, the lane left to ss__smp_lane */
+SS__INLINE void ss__smp_batch_lane(ss_sampler *s, const uint32_t *c, uint32_t g0, uint32_t l, uint32_t j,
+                                   int defer)
 {
-    const uint32_t *e;
-    uint32_t j;
+    uint32_t d = g0 + l;
+    const uint32_t *e = s->cache_ + (size_t)(d < s->ncache_ ? d : d % s->ncache_) * ss__smp_entry_words(s->spp_);
+    if (e[0] != s->pseed_ || e[1] != d) {
+        if (defer) {
+            s->grp_[2u * l] = j;
+            s->lazy_ |= (uint32_t)1 << l;
+            return;
+        }
+        e = ss__smp_batch_entry(s, c, d); /* (its points) */
+    } else {
+        e += 2;
+    }
+    s->grp_[2u * l] = e[2u * (size_t)j];
+    s->grp_[2u * l + 1u] = e[2u * (size_t)j + 1u];
+}
+
+static void ss__smp_batch_point(ss_sampler *s, const uint32_t *c, uint32_t g0, uint32_t l, int defer)
+{
+    uint32_t d = g0 + l;
     if (s->ncache_ == 0u) { /* no memory at all: independent random points */
-        out[0] = ss__rand(ss__key(c[0], 0x5eedu), s->pidx_);
-        out[1] = ss__rand(ss__key(c[0], 0x5eeeu), s->pidx_);
+        s->grp_[2u * l] = ss__rand(ss__key(c[0], 0x5eedu), s->pidx_);
+        s->grp_[2u * l + 1u] = ss__rand(ss__key(c[0], 0x5eeeu), s->pidx_);
         s->status_ = SS_ERR_NOMEM;
         return;
     }
-    e = ss__smp_batch_entry(s, c, d);
-    j = ss__smp_pad(s, c[SS__SMP_G], c[2u * SS__SMP_G], d, s->pidx_);
-    out[0] = e[2u * (size_t)j];
-    out[1] = e[2u * (size_t)j + 1u];
+    ss__smp_batch_lane(s, c, g0, l, ss__smp_pad(s, c[SS__SMP_G], c[2u * SS__SMP_G], d, s->pidx_), defer);
 }
 
 /* Random access: the index stage of the group (each slot's padded index, the steps of
@@ -3313,7 +3343,7 @@ SS__AVX2 static int ss__smp_at_group_avx2(const ss_sampler *s, const uint32_t *c
    slots' orders of the index at once (ss__smp_pad: a permutation, or ss__pad_seq's scramble of
    the m bits, which needs no walk there), then each slot's point from its pattern; 0 where the
    portable way is taken */
-SS__AVX2 static int ss__smp_batch_group_avx2(ss_sampler *s, const uint32_t *c, uint32_t g0)
+SS__AVX2 static int ss__smp_batch_group_avx2(ss_sampler *s, const uint32_t *c, uint32_t g0, int defer)
 {
     uint32_t j[SS__SMP_G], l, order = ss__kind_order[s->kind_], m = s->m_;
     __m256i v;
@@ -3329,11 +3359,7 @@ SS__AVX2 static int ss__smp_batch_group_avx2(ss_sampler *s, const uint32_t *c, u
         return 0;
     }
     _mm256_storeu_si256((__m256i *)(void *)j, ss__smp_v_slot0(s, v, g0));
-    for (l = 0; l < SS__SMP_G; ++l) {
-        const uint32_t *e = ss__smp_batch_entry(s, c + l, g0 + l);
-        s->grp_[2u * l] = e[2u * (size_t)j[l]];
-        s->grp_[2u * l + 1u] = e[2u * (size_t)j[l] + 1u];
-    }
+    for (l = 0; l < SS__SMP_G; ++l) ss__smp_batch_lane(s, c + l, g0, l, j[l], defer);
     return 1;
 }
 
@@ -3520,12 +3546,15 @@ SS__INLINE void ss__smp_ready(ss_sampler *s)
     }
 }
 
-/* The group of slot `slot` from its constants at w (have: they are made already). */
-static void ss__smp_fill_from(ss_sampler *s, uint32_t slot, uint32_t *w, int have)
+/* The group of slot `slot` from its constants at w (have: they are made already; kept: w is
+   the sampler's own, so a batch kind's lanes may wait for their patterns until a 2D get reads
+   them, ss__smp_lane). */
+static void ss__smp_fill_from(ss_sampler *s, uint32_t slot, uint32_t *w, int have, int kept)
 {
     uint32_t g0 = slot & ~(SS__SMP_G - 1u), l;
     const uint32_t *cs = w;
     int fl = 0; /* fl: the kernel wrote grpf_ too */
+    s->lazy_ = 0;
     if (!have) {
         if (s->how_ == SS__SMP_BN) ss__smp_bn_consts(s, s->pidx_, g0, w);
 #if SS__X86_AVX2
@@ -3547,11 +3576,11 @@ static void ss__smp_fill_from(ss_sampler *s, uint32_t slot, uint32_t *w, int hav
             ss__smp_bn_group(s, cs, s->grp_);
     } else {
 #if SS__X86_AVX2
-        if (s->simd_ && ss__smp_batch_group_avx2(s, cs, g0)) (void)0;
+        if (s->simd_ && ss__smp_batch_group_avx2(s, cs, g0, kept)) (void)0;
         else
 #endif
             for (l = 0; l < SS__SMP_G; ++l) /* lane l's constants: (cs + l)[k * SS__SMP_G] */
-                ss__smp_batch_point(s, cs + l, g0 + l, s->grp_ + 2u * l);
+                ss__smp_batch_point(s, cs + l, g0, l, kept);
     }
     if (!fl)
         for (l = 0; l < SS__SMP_G; ++l) {
@@ -3559,6 +3588,7 @@ static void ss__smp_fill_from(ss_sampler *s, uint32_t slot, uint32_t *w, int hav
             s->grpf_[SS__SMP_G + l] = ss__to_float(s->grp_[2u * l + 1u]);
         }
     ss__smp_took(s, slot, g0);
+    s->gend_ = ss__smp_next_lazy(s, slot - g0); /* (8 but for a batch kind's lazy lanes) */
 }
 
 /* A slot past the cached groups: its constants made in a frame of its own, so that the
@@ -3567,7 +3597,7 @@ static void ss__smp_fill_from(ss_sampler *s, uint32_t slot, uint32_t *w, int hav
 SS__NOINLINE static void ss__smp_fill_far(ss_sampler *s, uint32_t slot)
 {
     uint32_t cl[SS__SMP_NC * SS__SMP_G];
-    ss__smp_fill_from(s, slot, cl, 0);
+    ss__smp_fill_from(s, slot, cl, 0, 0);
 }
 
 static void ss__smp_fill(ss_sampler *s)
@@ -3579,6 +3609,8 @@ static void ss__smp_fill(ss_sampler *s)
             s->grp_[l] = 0u;
             s->grpf_[l] = 0.0f;
         }
+        s->lazy_ = 0;
+        s->gend_ = SS__SMP_G;
         ss__smp_took(s, slot, g0);
         return;
     }
@@ -3589,7 +3621,7 @@ static void ss__smp_fill(ss_sampler *s)
         void (*revisit)(ss_sampler *, uint32_t *, uint32_t) = ss__smp_ops_of(s->kind_)->revisit;
         s->cvalid_ |= bit;
         if (have && revisit && s->how_ == SS__SMP_AT) revisit(s, cs, g0);
-        ss__smp_fill_from(s, slot, cs, have);
+        ss__smp_fill_from(s, slot, cs, have, 1);
     } else {
         ss__smp_fill_far(s, slot);
     }
@@ -3601,6 +3633,7 @@ static void ss__smp_clear(ss_sampler *s)
     s->ff_ = 0;
     s->how_ = SS__SMP_OFF;
     s->gk_ = SS__SMP_G;
+    s->gend_ = SS__SMP_G;
     s->gbase_ = SS__SMP_EMPTY;
     s->status_ = SS_OK;
 }
@@ -3893,6 +3926,23 @@ typedef char ss__smp_group_is_8[(SS__SMP_G == 8u && sizeof(((ss_sampler *)0)->gr
 
 /* never inlined: a renderer's loop then holds one plain call, on its rare path (a compiler
    that inlined the fill's calls there kept the loop's own values in memory) */
+/* Lane k of a batch kind's group, reached by the take (gend_): its slot's pattern made now,
+   the point at the index the fill left in the lane; the lazy lanes the gets went past (taken
+   as 1D) stay unmade */
+static void ss__smp_lane(ss_sampler *s, uint32_t k)
+{
+    if ((s->lazy_ >> k) & 1u) {
+        uint32_t j = s->grp_[2u * k];
+        const uint32_t *e = ss__smp_batch_entry(s, ss__smp_cgroup(s, s->kind_, s->gbase_) + k, s->gbase_ + k);
+        s->grp_[2u * k] = e[2u * (size_t)j];
+        s->grp_[2u * k + 1u] = e[2u * (size_t)j + 1u];
+        s->grpf_[k] = ss__to_float(s->grp_[2u * k]);
+        s->grpf_[SS__SMP_G + k] = ss__to_float(s->grp_[2u * k + 1u]);
+        s->lazy_ &= ~((uint32_t)1 << k);
+    }
+    s->gend_ = ss__smp_next_lazy(s, k + 1u);
+}
+
 SS__NOINLINE SSDEF void ss__sampler_fill(ss_sampler *s)
 {
 #if SS__X86_AVX2
@@ -3900,8 +3950,10 @@ SS__NOINLINE SSDEF void ss__sampler_fill(ss_sampler *s)
        kept (ss__smp_fill does the same with every check on the way) */
     if (s->ff_ && s->ff_(s)) return;
 #endif
-    ss__smp_fill(s);
+    if (!s->lazy_ || s->gk_ >= SS__SMP_G) ss__smp_fill(s); /* else a lane of this group */
+    if (s->gk_ >= s->gend_ && s->gk_ < SS__SMP_G) ss__smp_lane(s, s->gk_); /* a lazy lane */
 }
+
 
 /* A 1D get: slot d (consumed without its 2D group) as one coordinate. Random (IID) and blue
    noise take the slot's x (independent; a pixel's blue-noise block is a net, so its x is

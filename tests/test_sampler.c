@@ -795,6 +795,57 @@ static void test_memory(void)
     }
 }
 
+/* A batch kind makes a slot's pattern when a 2D get first takes the slot on the pixel: the
+   slots taken only as 1D, and those of the group no get reached, keep no pattern (their cache
+   entries keep init's tags), and the 2D slots' points are the eager ones (the group made
+   whole, as a buffer of one entry does) */
+static void test_lazy_patterns(void)
+{
+    uint32_t k, runs = 0, made = 0, bad = 0;
+    for (k = 0; k < (uint32_t)SS_KIND_COUNT; ++k) {
+        ss_sampler s, t;
+        uint32_t i, d, spp = 16;
+        size_t ew = 2u + 2u * (size_t)spp;
+        if (ss_sampler_init(&s, (ss_kind)k, spp, 9, 0) != SS_OK) continue;
+        if (s.how_ != SS__SMP_BATCH) {
+            ss_sampler_release(&s);
+            continue;
+        }
+        ss_sampler_init(&t, (ss_kind)k, spp, 9, 0);
+        for (i = 0; i < spp; ++i) {
+            uint32_t u[2], v[2], w[2];
+            ss_start_pixel_sample(&s, 2, 5, i);
+            ss_start_pixel_sample(&t, 2, 5, i);
+            /* s: slots 0, 1 2D, 2, 3 1D, 4 2D, then stops; t: every slot 2D */
+            ss_get2u(&s, u);
+            ss_get2u(&t, w);
+            bad += u[0] != w[0] || u[1] != w[1];
+            ss_get2u(&s, u);
+            ss_get2u(&t, w);
+            bad += u[0] != w[0] || u[1] != w[1];
+            (void)ss_get1u(&s);
+            (void)ss_get1u(&s);
+            ss_get2u(&t, w);
+            ss_get2u(&t, w);
+            ss_get2u(&s, v);
+            ss_get2u(&t, w);
+            bad += v[0] != w[0] || v[1] != w[1];
+            for (d = 5; d < 12u; ++d) ss_get2u(&t, w);
+        }
+        for (d = 0; d < 12u; ++d) {
+            const uint32_t *e = s.cache_ + d * ew;
+            int has = e[1] == d;
+            made += has;
+            bad += has != (d < 2u || d == 4u);
+        }
+        ++runs;
+        ss_sampler_release(&s);
+        ss_sampler_release(&t);
+    }
+    CHECK(runs > 0 && made == 3u * runs && bad == 0,
+          "batch kinds make only the patterns of slots a 2D get takes (%u kinds, %u wrong)", runs, bad);
+}
+
 /* Poisson and Bridson give spp samples: the pattern's own points first */
 static void test_short_sets(void)
 {
@@ -1780,6 +1831,7 @@ int main(void)
     test_errors();
     test_memory();
     test_short_sets();
+    test_lazy_patterns();
     test_blue_noise();
     test_warps();
     test_independence();

@@ -211,6 +211,15 @@ static void test_poisson_memory(uint32_t *b)
     }
 }
 
+/* A sampler's block of `bytes` (and one more, to start it at an odd address), or NULL (a
+   failed check) */
+static unsigned char *test_block(const char *what, uint32_t n, size_t bytes)
+{
+    unsigned char *blk = (unsigned char *)malloc(bytes + 1u);
+    CHECK(blk != NULL, "%s block n=%u: %lu bytes", what, n, (unsigned long)bytes);
+    return blk;
+}
+
 /* dartstrat in a block of memory (the renderer sampler's patterns): the same points as with
    STRATSAMP_MALLOC, nothing allocated, within ss__dartstrat_scratch_size; a set kept whole
    when it falls short (a lattice too coarse on purpose): every chosen area, one point each */
@@ -221,11 +230,8 @@ static void test_dartstrat_block(uint32_t *a, uint32_t *b)
     for (t = 0; t < sizeof ns / sizeof ns[0]; ++t) {
         uint32_t n = ns[t], s;
         size_t bytes = ss__dartstrat_scratch_size(n);
-        unsigned char *blk = (unsigned char *)malloc(bytes + 1u);
-        if (!blk) {
-            CHECK(0, "dartstrat block n=%u: %lu bytes", n, (unsigned long)bytes);
-            continue;
-        }
+        unsigned char *blk = test_block("dartstrat", n, bytes);
+        if (!blk) continue;
         for (s = 0; s < 6u; ++s) {
             long before;
             uint32_t L, M = 0, M2 = 0, lat = ss__dart_lattice(n, 4u);
@@ -278,11 +284,8 @@ static void test_poisson_block(uint32_t *a, uint32_t *b)
         uint32_t n = ns[t], s, d = ss__pdisk_target_radius(n, SS__PDISK_POI_A, SS__PDISK_POI_B, SS__PDISK_POI_S);
         uint32_t g = ss__pdisk_grid_dim(d);
         size_t bytes = ss__poisson_scratch_size(n), lean = bytes - 8u * (size_t)g * g - 4096u;
-        unsigned char *blk = (unsigned char *)malloc(bytes + 1u);
-        if (!blk) {
-            CHECK(0, "poisson block n=%u: %lu bytes", n, (unsigned long)bytes);
-            continue;
-        }
+        unsigned char *blk = test_block("poisson", n, bytes);
+        if (!blk) continue;
         for (s = 0; s < 24u; ++s) {
             long before;
             int r1 = ss_generate_u32(SS_POISSON, s, n, a), r2, r3;

@@ -687,7 +687,7 @@ SSDEF int ss_sampler_init(ss_sampler *s, ss_kind kind, uint32_t spp, uint32_t se
    when the buffer is too small. ss_sampler_init takes
    ss_sampler_buffer_size(kind, spp, flags, 32) less 4 bytes, in one allocation (8 for 32
    where size_t has 16 bits): for a batch kind 32 entries of 8 spp + 8 bytes and its scratch (PMJ: ss_pmj_scratch_size(spp), PMJ02BN:
-   its best-candidate grid, Poisson: its grid, work block and 8 g^2 + 4096 bytes for its
+   its best-candidate grid, Poisson: its grid, work block and 8 g^2 + 2048 bytes for its
    subdivision (section 10's g), Bridson: its grid, active list and table of offsets, dartstrat: its bit rows
    and lists for the lattice of spp and three finer ones; + 16), nothing for the kinds with random access but what follows.
    What a sampler keeps:
@@ -10773,17 +10773,19 @@ static int ss__smp_make_bridson(uint32_t seed, uint32_t n, void *xy, void *scrat
 /* Poisson's pattern in the renderer sampler: ss__gen_poisson's points, its memory from the
    scratch init took; a set whose subdivision would outgrow it ends there (ss__pdisk_darts),
    short, and the sampler completes it */
+#define SS__PDISK_ROOM 2048u
 static size_t ss__poisson_scratch_size(uint32_t n)
 {
     uint32_t d = ss__pdisk_target_radius(n, SS__PDISK_POI_A, SS__PDISK_POI_B, SS__PDISK_POI_S);
     uint32_t g = d ? ss__pdisk_grid_dim(d) : 0u;
     uint64_t cells = (uint64_t)g * g, b;
     if (!g) return 0;
-    /* the grid, the work block, and for the levels that outgrow it 8 bytes a cell and 4096
-       more, with room to spare (a set that needs more ends early) */
+    /* the grid, the work block, and for the levels that outgrow it 8 bytes a cell and
+       SS__PDISK_ROOM more (a set that needs more, rare, ends early; an AVR's 8192 bytes hold
+       it at a renderer's spp) */
     b = 8u * ((uint64_t)g + 1u) + 8u * (uint64_t)(g + 4u) * (g + 4u) +
         ((cells * SS__PDISK_WORK_A + 3u) & ~(uint64_t)3) + cells * SS__PDISK_WORK_B +
-        8u * cells + 4096u + 32u * 8u;
+        8u * cells + SS__PDISK_ROOM + 32u * 8u;
     return (uint64_t)(size_t)b == b ? (size_t)b : 0u;
 }
 

@@ -283,7 +283,7 @@ static void test_poisson_block(uint32_t *a, uint32_t *b)
     for (t = 0; t < sizeof ns / sizeof ns[0]; ++t) {
         uint32_t n = ns[t], s, d = ss__pdisk_target_radius(n, SS__PDISK_POI_A, SS__PDISK_POI_B, SS__PDISK_POI_S);
         uint32_t g = ss__pdisk_grid_dim(d);
-        size_t bytes = ss__poisson_scratch_size(n), lean = bytes - 8u * (size_t)g * g - 4096u;
+        size_t bytes = ss__poisson_scratch_size(n), lean = bytes - 8u * (size_t)g * g - SS__PDISK_ROOM;
         unsigned char *blk = test_block("poisson", n, bytes);
         if (!blk) continue;
         for (s = 0; s < 24u; ++s) {

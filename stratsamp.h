@@ -3201,9 +3201,15 @@ static int ss__smp_make(const ss_sampler *s, uint32_t seed, uint32_t *w)
 
 /* The points of slot d's pattern (lane constants c), made into its cache entry when the
    entry holds another slot's (ncache_ > 0) */
+/* Slot d's cache entry (slots past the entries share them) */
+SS__INLINE uint32_t *ss__smp_entry_of(const ss_sampler *s, uint32_t d)
+{
+    return s->cache_ + (size_t)(d < s->ncache_ ? d : d % s->ncache_) * ss__smp_entry_words(s->spp_);
+}
+
 SS__INLINE const uint32_t *ss__smp_batch_entry(ss_sampler *s, const uint32_t *c, uint32_t d)
 {
-    uint32_t *e = s->cache_ + (size_t)(d < s->ncache_ ? d : d % s->ncache_) * ss__smp_entry_words(s->spp_);
+    uint32_t *e = ss__smp_entry_of(s, d);
     if (e[0] != s->pseed_ || e[1] != d) {
         int r = ss__smp_make(s, c[0], e + 2);
         e[0] = s->pseed_;
@@ -3219,7 +3225,7 @@ SS__INLINE void ss__smp_batch_lane(ss_sampler *s, const uint32_t *c, uint32_t g0
                                    int defer)
 {
     uint32_t d = g0 + l;
-    const uint32_t *e = s->cache_ + (size_t)(d < s->ncache_ ? d : d % s->ncache_) * ss__smp_entry_words(s->spp_);
+    const uint32_t *e = ss__smp_entry_of(s, d);
     if (e[0] != s->pseed_ || e[1] != d) {
         if (defer) {
             s->grp_[2u * l] = j;

@@ -324,11 +324,15 @@
          Bridson    the grid 8 (g + 4)^2 + 8 (g + 1), g ~ 1.55 sqrt(n), and 8 n of active list:
                     about 27 n + 110 sqrt(n) + 140, plus 16384 bytes from n = 2048 (a table of
                     the candidates' offsets)
-         dartstrat  L ~ 2.3 sqrt(n) lattice rows: a window of 48 (ceil(L/64) + 2) bytes a row,
-                    128 rows from L = 512, else the least power of two >= 2 max(4, L/8) + 4,
-                    a bit map of L ceil(L/64) 8 bytes, two rows of priorities
-                    8 (64 ceil(L/64) + 2), a histogram of 4 2^ceil(log2 n) bytes (64 to
-                    2^18), 10 L + 12: 3486 bytes at n = 64, 13272 at 1024, 5.2 n at 10^5
+         dartstrat  L ~ 2.3 sqrt(n) lattice rows and a histogram of 4 2^ceil(log2 n) bytes
+                    (64 to 2^18). Up to L = 62 (n up to about 700) one word a row: 88 L + 32
+                    for the masks, states and column tables, two rows of priorities
+                    8 (8 ceil(L/8) + 8), three lists of the most areas a set can choose,
+                    12 bytes for each of ceil(L/2)^2 areas, rounded up to 8 areas: 3928 bytes
+                    at n = 64. From L = 63 a window of 48 (ceil(L/64) + 2) bytes a row, 128
+                    rows from L = 512, else the least power of two >= 2 max(4, L/8) + 4, a bit
+                    map of L ceil(L/64) 8 bytes, two rows of priorities 8 (64 ceil(L/64) + 2),
+                    10 L + 12: 13272 bytes at 1024, 5.2 n at 10^5
       The heap and stack each kind takes at n = 64 and 1024 on Cortex-M0/M4 and AVR, the code
       size per family and the instructions per point are in examples/results/embedded.md
       (make cross-test measures them: tests/embedded.sh).
@@ -9473,12 +9477,17 @@ SS__INLINE uint32_t ss__dartrow_band(uint32_t lat)
    (ss__dartrow_build with ar): its ring, bit map, priority rows, histogram, marks, the list of
    priorities (the most areas a set can choose; the test hook's list too), the ties, the edges
    and the copy of emit, 8 bytes of alignment each. 0 where size_t cannot hold it. */
+/* the most areas a set on lattice lat can choose: every site (no neighbour), a checkerboard
+   (the 4 edge ones) or one in each 2 x 2 block (all 8) */
+SS__INLINE uint64_t ss__dart_most(uint32_t lat, uint32_t e2)
+{
+    uint64_t h = (lat + 1u) / 2u;
+    return e2 <= 1u ? (uint64_t)lat * lat : e2 == 2u ? ((uint64_t)lat * lat + 1u) / 2u : h * h;
+}
+
 SS__INLINE size_t ss__dartrow_bytes(uint32_t n, uint32_t lat, uint32_t e2)
 {
-    /* l2: the most areas a set can choose: every site (no neighbour), a checkerboard (the 4
-       edge ones) or one in each 2 x 2 block (all 8) */
-    uint64_t words = (lat + 63u) / 64u, stride = words + 2u, h = (lat + 1u) / 2u, b;
-    uint64_t l2 = e2 <= 1u ? (uint64_t)lat * lat : e2 == 2u ? ((uint64_t)lat * lat + 1u) / 2u : h * h;
+    uint64_t words = (lat + 63u) / 64u, stride = words + 2u, b, l2 = ss__dart_most(lat, e2);
     uint32_t hb = 4;
     while (hb < 16u && ((uint32_t)1 << hb) < n) ++hb;
     b = 8u * 6u * stride * (uint64_t)ss__dartrow_rows(lat, ss__dartrow_band(lat), 1) + 8u * words * lat +
@@ -9505,7 +9514,7 @@ static int ss__dartrow_build(uint32_t seed, uint32_t n, uint32_t e2, uint32_t ji
     STRATSAMP_MEMSET(&d, 0, sizeof d);
     d.ar = ar ? &a : NULL;
     d.pn = n;
-    d.pmax = e2 <= 1u ? lat * lat : e2 == 2u ? (lat * lat + 1u) / 2u : ((lat + 1u) / 2u) * ((lat + 1u) / 2u);
+    d.pmax = (uint32_t)ss__dart_most(lat, e2);
     d.lat = lat;
     d.words = (lat + 63u) / 64u;
     d.stride = d.words + 2u;
@@ -9576,10 +9585,293 @@ done:
     return res;
 }
 
-static int ss__dartrow_run(uint32_t seed, uint32_t n, uint32_t e2, uint32_t jit, uint32_t lat,
-                       void *xy, uint32_t *chosen)
+/* the bit rows on any lattice (ss__dart_words takes one word a row where it can; the tests
+   compare the two) */
+SS__INLINE int ss__dartrow_run(uint32_t seed, uint32_t n, uint32_t e2, uint32_t jit, uint32_t lat,
+                               void *xy, uint32_t *chosen)
 {
     return ss__dartrow_build(seed, n, e2, jit, lat, xy, chosen, NULL, 0);
+}
+
+/* ---- dartstrat on one word a row (lattices up to SS__DARTW_LMAX a side) --------------------
+   The same process as the bit rows above, for the small lattices of a renderer's pixel (spp
+   up to about 700 with the defaults): lattice row j is one 64-bit word, site i at bit i + 1,
+   so that west and east are shifts within the word and the whole lattice is decided in place,
+   with no window. Each site's eight "earlier" masks (which neighbours come before it in the
+   dart order) are made once, from two rows of priorities; then the rows are swept down and
+   up until every site is decided: each sweep decides at least the earliest undecided site,
+   whose earlier neighbours are all decided. The set and the points are ss__dartrow_build's
+   (the tests compare them with the site-by-site resolution). */
+#define SS__DARTW_LMAX 62u
+
+/* the priority rows' stride: a row's sites at [1 .. lat], drawn in groups of 8 and read up
+   to two past the last group */
+SS__INLINE uint32_t ss__dartw_stride(uint32_t lat)
+{
+    return 8u * ((lat + 7u) / 8u) + 8u;
+}
+
+/* The bytes of a set of n points on lattice lat <= SS__DARTW_LMAX (exclusion e2) in one
+   block: the masks and the two state words of each row, the priority rows, three lists of the
+   chosen areas (at most l2, the most areas a set can choose: their places, their priorities,
+   and the ties; the last two then hold the kept areas' x and y draws), the histogram, the
+   columns' two tables and the block's alignment. */
+SS__INLINE size_t ss__dartw_bytes(uint32_t n, uint32_t lat, uint32_t e2)
+{
+    uint32_t l2 = (uint32_t)ss__dart_most(lat, e2), hb = 4;
+    while (hb < 16u && ((uint32_t)1 << hb) < n) ++hb;
+    return (size_t)8u * (8u * lat + 2u * (lat + 2u)) +
+           (size_t)4u * (2u * ss__dartw_stride(lat) + 3u * (8u * ((l2 + 7u) / 8u)) + 2u * lat) +
+           ((size_t)4u << hb) + 8u;
+}
+
+/* The eight earlier masks of each row j, e[8 j ..]: W, NW, N, NE (the neighbour's priority is
+   at most the site's: a backward neighbour comes first on a tie), then E, SW, S, SE, read off
+   those neighbours' own backward masks. nb: 1 the 4 edge neighbours, 2 all 8. */
+SS__STEP void ss__dartw_masks_run(uint64_t *e, uint32_t *pa, uint32_t *pb, uint32_t lat,
+                                            uint32_t key, uint32_t nb)
+{
+    uint32_t wpad = lat + 2u * SS__DART_PAD, ng = (lat + 7u) / 8u, j, g, k;
+    uint64_t v = (((uint64_t)1 << lat) - 1u) << 1, vw = v & (v << 1), ve = v & (v >> 1);
+    for (j = 0; j < lat; ++j) {
+        uint32_t *p = (j & 1u) ? pb : pa, *q = (j & 1u) ? pa : pb;
+        uint64_t mw = 0, mnw = 0, mn = 0, mne = 0, *m = e + 8u * (size_t)j;
+        ss__draws(key, (j + SS__DART_PAD) * wpad + SS__DART_PAD, 1u, p + 1, lat);
+        for (g = 0; g < ng; ++g) {
+            const uint32_t *x = p + 1u + 8u * g, *y = q + 1u + 8u * g;
+            uint32_t bw = 0, bnw = 0, bn = 0, bne = 0;
+            for (k = 0; k < 8u; ++k) {
+                bw |= (uint32_t)((x - 1)[k] <= x[k]) << k;
+                bnw |= (uint32_t)((y - 1)[k] <= x[k]) << k;
+                bn |= (uint32_t)(y[k] <= x[k]) << k;
+                bne |= (uint32_t)((y + 1)[k] <= x[k]) << k;
+            }
+            mw |= (uint64_t)bw << (1u + 8u * g);
+            mnw |= (uint64_t)bnw << (1u + 8u * g);
+            mn |= (uint64_t)bn << (1u + 8u * g);
+            mne |= (uint64_t)bne << (1u + 8u * g);
+        }
+        m[0] = mw & vw;
+        m[1] = j && nb == 2u ? mnw & vw : 0;
+        m[2] = j ? mn & v : 0;
+        m[3] = j && nb == 2u ? mne & ve : 0;
+    }
+    for (j = 0; j < lat; ++j) {
+        uint64_t *m = e + 8u * (size_t)j;
+        const uint64_t *d = m + 8;
+        m[4] = ((~m[0] & v) >> 1) & v;
+        m[5] = m[6] = m[7] = 0;
+        if (j + 1u == lat) continue;
+        m[6] = ~d[2] & v;
+        if (nb == 2u) {
+            m[5] = ((~d[3] & v) << 1) & v;
+            m[7] = ((~d[1] & v) >> 1) & v;
+        }
+    }
+}
+SS__TWICE(ss__dartw_masks, ss__dartw_masks_run,
+          (uint64_t *e, uint32_t *pa, uint32_t *pb, uint32_t lat, uint32_t key, uint32_t nb),
+          (e, pa, pb, lat, key, nb))
+
+/* Sweeps the rows (c, r: the chosen and rejected words of row j at j + 1, the guard rows 0)
+   down and up, over the rows that still hold an undecided site, until none does. */
+static void ss__dartw_resolve(const uint64_t *e, uint64_t *c, uint64_t *r, uint32_t lat)
+{
+    uint64_t v = (((uint64_t)1 << lat) - 1u) << 1;
+    uint32_t lo = 0, hi = lat, k;
+    int up = 0;
+    while (lo < hi) {
+        uint32_t nlo = hi, nhi = lo, cnt = hi - lo;
+        for (k = 0; k < cnt; ++k) {
+            uint32_t j = up ? hi - 1u - k : lo + k;
+            const uint64_t *m = e + 8u * (size_t)j;
+            uint64_t *cb = c + j + 1u, *rb = r + j + 1u, cw = *cb, rw = *rb, um = v & ~(cw | rw), ob, oh;
+            if (!um) continue;
+            ob = (m[1] & ~(rb[-1] << 1)) | (m[2] & ~rb[-1]) | (m[3] & ~(rb[-1] >> 1)) |
+                 (m[5] & ~(rb[1] << 1)) | (m[6] & ~rb[1]) | (m[7] & ~(rb[1] >> 1));
+            oh = (m[1] & (cb[-1] << 1)) | (m[2] & cb[-1]) | (m[3] & (cb[-1] >> 1)) |
+                 (m[5] & (cb[1] << 1)) | (m[6] & cb[1]) | (m[7] & (cb[1] >> 1));
+            for (;;) { /* west and east lie in the word: repeat until it settles */
+                uint64_t blk = ob | (m[0] & ~(rw << 1)) | (m[4] & ~(rw >> 1));
+                uint64_t hit = oh | (m[0] & (cw << 1)) | (m[4] & (cw >> 1));
+                uint64_t nc = um & ~blk, nr = um & hit;
+                if (!(nc | nr)) break;
+                cw |= nc;
+                rw |= nr;
+                um &= ~(nc | nr);
+                if (!um) break;
+            }
+            *cb = cw;
+            *rb = rw;
+            if (um) {
+                if (j < nlo) nlo = j;
+                if (j + 1u > nhi) nhi = j + 1u;
+            }
+        }
+        lo = nlo;
+        hi = nhi;
+        up ^= 1;
+    }
+}
+
+/* out[k] = draw of the area at sel[k] = row << 8 | column from the stream key (indexed by the
+   site, as in ss__dart_run), for k < m rounded up to 8 */
+SS__STEP void ss__dartw_draws_run(const uint32_t *sel, uint32_t m, uint32_t wpad, uint32_t key, uint32_t *out)
+{
+    uint32_t g, k;
+    for (g = 0; g < m; g += 8u) {
+        const uint32_t *s = sel + g;
+        uint32_t *o = out + g;
+        for (k = 0; k < 8u; ++k)
+            o[k] = ss__rand(key, ((s[k] >> 8) + SS__DART_PAD) * wpad + SS__DART_PAD + (s[k] & 0xffu));
+    }
+}
+SS__TWICE(ss__dartw_draws, ss__dartw_draws_run,
+          (const uint32_t *sel, uint32_t m, uint32_t wpad, uint32_t key, uint32_t *out),
+          (sel, m, wpad, key, out))
+
+/* The contract of ss__dartrow_build for 2 <= lat <= SS__DARTW_LMAX and e2 <= 4; simd: the
+   loops compiled for AVX2 where the machine has it (the same bits either way). */
+static int ss__dartw_build(uint32_t seed, uint32_t n, uint32_t e2, uint32_t jit, uint32_t lat,
+                           void *xy, uint32_t *chosen, const ss__arena *ar, int short_ok, int simd)
+{
+    ss__arena a, *pa = NULL;
+    uint32_t wpad = lat + 2u * SS__DART_PAD, st = ss__dartw_stride(lat), key = ss__key(seed, 0);
+    uint32_t kx = ss__key(seed, 1), ky = ss__key(seed, 2), hb = 4, nacc = 0, j, k, q, b, want, nt;
+    uint32_t thr, eq, neq, seen, *pr, *sel, *pri, *hist, *tie, *off, *span;
+    uint32_t l8 = 8u * (((uint32_t)ss__dart_most(lat, e2) + 7u) / 8u);
+    uint64_t *e, *c, *r, qq, rr, rem, acc, lo;
+    unsigned char *blk;
+    int res;
+    if (ar) {
+        a = *ar;
+        pa = &a;
+    }
+    blk = (unsigned char *)ss__aalloc(pa, ss__dartw_bytes(n, lat, e2) - 8u);
+    if (!blk) return SS_ERR_NOMEM;
+    while (hb < 16u && ((uint32_t)1 << hb) < n) ++hb;
+    e = (uint64_t *)(void *)blk;
+    c = e + 8u * (size_t)lat;
+    r = c + lat + 2u;
+    pr = (uint32_t *)(void *)(r + lat + 2u);
+    sel = pr + 2u * st;
+    pri = sel + l8;
+    tie = pri + l8;
+    hist = tie + l8;
+    off = hist + ((size_t)1 << hb);
+    span = off + lat;
+    STRATSAMP_MEMSET(c, 0, sizeof(uint64_t) * 2u * (lat + 2u));
+    STRATSAMP_MEMSET(pr, 0, sizeof(uint32_t) * 2u * st);
+    STRATSAMP_MEMSET(hist, 0, (size_t)4u << hb);
+    if (e2 <= 1u) { /* no neighbour: every site is chosen */
+        for (j = 0; j < lat; ++j) c[j + 1u] = (((uint64_t)1 << lat) - 1u) << 1;
+    } else {
+        if (simd)
+            ss__dartw_masks(e, pr, pr + st, lat, key, e2 == 2u ? 1u : 2u);
+        else
+            ss__dartw_masks_run(e, pr, pr + st, lat, key, e2 == 2u ? 1u : 2u);
+        ss__dartw_resolve(e, c, r, lat);
+    }
+    /* the chosen areas in raster order (the group of 8 past the last one padded), their
+       priorities and the histogram of those */
+    for (j = 0; j < lat; ++j) {
+        uint64_t m = c[j + 1u];
+        while (m) {
+            if (nacc == l8) { /* cannot happen: no set chooses more */
+                res = SS_ERR_ARG;
+                goto done;
+            }
+            sel[nacc++] = j << 8 | (ss__ctz64(m) - 1u);
+            m &= m - 1u;
+        }
+    }
+    for (k = nacc; k < l8; ++k) sel[k] = 0;
+    if (simd)
+        ss__dartw_draws(sel, nacc, wpad, key, pri);
+    else
+        ss__dartw_draws_run(sel, nacc, wpad, key, pri);
+    for (k = 0; k < nacc; ++k) hist[pri[k] >> (32u - hb)]++;
+    *chosen = nacc;
+    if (nacc < n) {
+        if (!short_ok || !nacc) {
+            res = -100; /* shortfall: the caller retries on a finer lattice */
+            goto done;
+        }
+        n = nacc; /* every area chosen, kept */
+    }
+    /* keep the n darts thrown first: the n smallest priorities, of those equal to the n-th
+       the first eq in raster order */
+    b = ss__dart_bucket(hist, n, &want);
+    for (k = 0, nt = 0; k < nacc; ++k)
+        if ((pri[k] >> (32u - hb)) == b) tie[nt++] = pri[k];
+    thr = ss__dart_threshold(tie, nt, want, &eq, &neq);
+    (void)neq;
+    /* area i spans [lo_i, lo_(i+1)) per axis, lo_i = ceil(i 2^32 / L) (ss__dart_edges, here by
+       steps of 2^32 / L and a carried remainder); its sample lies in the central jit/256:
+       off[i] + (h span[i]) / 2^32 (ss__dart_coord; both fit 32 bits from L = 2 on) */
+    qq = ((uint64_t)1 << 32) / lat;
+    rr = ((uint64_t)1 << 32) % lat;
+    rem = lat - 1u;
+    acc = lo = 0;
+    for (j = 0; j < lat; ++j) {
+        uint64_t w, am;
+        rem += rr;
+        acc += qq;
+        if (rem >= lat) {
+            rem -= lat;
+            ++acc;
+        }
+        w = acc - lo;
+        am = (w * (256u - jit)) >> 9;
+        off[j] = (uint32_t)(lo + am);
+        span[j] = (uint32_t)(w - 2u * am);
+        lo = acc;
+    }
+    /* the kept areas, in raster order, to the front of sel (each chosen one is written at q,
+       which moves on only for a kept one), then their x and y draws (over pri and tie, no
+       longer needed) and points */
+    for (k = 0, q = 0, seen = 0; q < n && k < nacc; ++k) {
+        uint32_t pu = pri[k], tied = pu == thr;
+        sel[q] = sel[k];
+        q += (pu < thr) | (tied & (seen < eq));
+        seen += tied;
+    }
+    if (q != n) { /* the counts always meet */
+        res = SS_ERR_ARG;
+        goto done;
+    }
+    for (k = n; k < 8u * ((n + 7u) / 8u); ++k) sel[k] = 0;
+    if (simd) {
+        ss__dartw_draws(sel, n, wpad, kx, pri);
+        ss__dartw_draws(sel, n, wpad, ky, tie);
+    } else {
+        ss__dartw_draws_run(sel, n, wpad, kx, pri);
+        ss__dartw_draws_run(sel, n, wpad, ky, tie);
+    }
+    for (k = 0; k < n; ++k) {
+        uint32_t ci = sel[k] & 0xffu, cj = sel[k] >> 8;
+        ss__st(xy, 2u * (size_t)k, off[ci] + (uint32_t)(((uint64_t)pri[k] * span[ci]) >> 32));
+        ss__st(xy, 2u * (size_t)k + 1u, off[cj] + (uint32_t)(((uint64_t)tie[k] * span[cj]) >> 32));
+    }
+    res = (int)n;
+done:
+    ss__afree(pa, blk);
+    return res;
+}
+
+/* exclusion2 <= 4: one word a row where the lattice allows, else bit rows; the bytes either
+   takes in a block */
+static int ss__dart_words(uint32_t seed, uint32_t n, uint32_t e2, uint32_t jit, uint32_t lat, void *xy,
+                          uint32_t *chosen, const ss__arena *ar, int short_ok)
+{
+    if (lat >= 2u && lat <= SS__DARTW_LMAX)
+        return ss__dartw_build(seed, n, e2, jit, lat, xy, chosen, ar, short_ok, 1);
+    return ss__dartrow_build(seed, n, e2, jit, lat, xy, chosen, ar, short_ok);
+}
+
+SS__INLINE size_t ss__dart_words_bytes(uint32_t n, uint32_t lat, uint32_t e2)
+{
+    return lat >= 2u && lat <= SS__DARTW_LMAX ? ss__dartw_bytes(n, lat, e2) : ss__dartrow_bytes(n, lat, e2);
 }
 
 static int ss__dart_generate(uint32_t seed, uint32_t n, const ss_dartstrat_params *p, void *xy,
@@ -9592,7 +9884,7 @@ static int ss__dart_generate(uint32_t seed, uint32_t n, const ss_dartstrat_param
         int r;
         if (lat > SS__DART_LMAX) return SS_ERR_TOO_LARGE;
         if (p->exclusion2 <= 4u)
-            r = ss__dartrow_run(seed, n, p->exclusion2, p->jitter, lat, xy, &nacc);
+            r = ss__dart_words(seed, n, p->exclusion2, p->jitter, lat, xy, &nacc, NULL, 0);
         else
             r = ss__dart_run(seed, n, p->exclusion2, p->jitter, lat, xy, &nacc);
         if (r > -100) {
@@ -9626,32 +9918,34 @@ static int ss__gen_dartstrat(uint32_t seed, uint32_t n, void *xy)
 }
 
 #ifndef STRATSAMP_NO_SAMPLER
-/* The renderer sampler's dartstrat patterns: ss__gen_dartstrat's points (the defaults' bit
-   rows), their memory from the scratch init took, ss__dartstrat_scratch_size(spp): room for
-   the lattice and three finer ones (the retries of a set that falls short). A set still short
-   on the last of them (three rare events in a row) is kept whole, and ss__smp_make completes
-   it with further sets, as it does Poisson's. */
+/* The renderer sampler's dartstrat patterns: ss__gen_dartstrat's points (the defaults), their
+   memory from the scratch init took, ss__dartstrat_scratch_size(spp): room for the lattice and
+   three finer ones (the retries of a set that falls short), on one word a row or bit rows as
+   ss__dart_generate takes them. A set still short on the last of them (three rare events in a
+   row) is kept whole, and ss__smp_make completes it with further sets, as it does Poisson's. */
 static size_t ss__dartstrat_scratch_size(uint32_t n)
 {
     uint32_t lat, i;
+    size_t most = 0, b;
     if (n == 0 || n > SS__DART_NMAX) return 0;
     lat = ss__dart_lattice(n, 4u);
-    for (i = 0; i < 3u; ++i) lat += 1u + lat / 128u;
-    return ss__dartrow_bytes(n, lat, 4u);
+    for (i = 0; i < 4u; ++i, lat += 1u + lat / 128u) {
+        b = ss__dart_words_bytes(n, lat, 4u);
+        if (!b) return 0;
+        if (b > most) most = b;
+    }
+    return most;
 }
 
 static int ss__smp_make_dartstrat(uint32_t seed, uint32_t n, void *xy, void *scratch)
 {
     ss__arena a;
-    uint32_t lat = ss__dart_lattice(n, 4u), nacc = 0;
+    uint32_t lat = ss__dart_lattice(n, 4u), nacc = 0, i;
     a.at = (unsigned char *)scratch;
     a.left = ss__dartstrat_scratch_size(n);
-    for (;;) {
-        uint32_t next = lat + 1u + lat / 128u;
-        size_t need = ss__dartrow_bytes(n, next, 4u);
-        int r = ss__dartrow_build(seed, n, 4u, 128u, lat, xy, &nacc, &a, !need || need > a.left);
+    for (i = 0;; ++i, lat += 1u + lat / 128u) {
+        int r = ss__dart_words(seed, n, 4u, 128u, lat, xy, &nacc, &a, i == 3u);
         if (r > -100) return r;
-        lat = next;
     }
 }
 #endif

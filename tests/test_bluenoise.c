@@ -253,7 +253,7 @@ static void test_dartstrat_block(uint32_t *a, uint32_t *b)
             L = lat / 2u > 1u ? lat / 2u : 1u;
             ar.at = blk;
             ar.left = bytes;
-            r3 = ss__dartrow_build(s, n, 4u, 128u, L, b, &M2, &ar, 1);
+            r3 = ss__dart_words(s, n, 4u, 128u, L, b, &M2, &ar, 1);
             if (M2 < n) {
                 uint32_t q, dup = 0;
                 ++runs;
@@ -339,7 +339,7 @@ static void test_scratch_manual(uint32_t *b)
     }
     {
         static const uint32_t dn[] = {64, 1024, 100000};
-        static const double dw[] = {3.5 * 1024.0, 13.0 * 1024.0, 5.2 * 100000.0};
+        static const double dw[] = {3928.0, 13272.0, 5.2 * 100000.0};
         for (t = 0; t < 3u; ++t) {
             int r;
             t_peak = t_bytes = 0;
@@ -839,6 +839,52 @@ int main(void)
             CHECK(bad_hook == 0 && runs > 0, "dartstrat: the test hook STRATSAMP_TEST_DARTSTRAT runs once a bit-row run (%u missed)",
                   bad_hook);
         }
+        /* lattices up to SS__DARTW_LMAX a side run on one word a row (ss__dart_generate's path
+           for them): the set of the site-by-site resolution and the bit rows' points in their
+           order, on every such lattice, with either loop (portable, AVX2), also when the set
+           falls short (-100 and the count; with short_ok every chosen area kept, in raster
+           order) */
+        {
+            uint32_t *c = (uint32_t *)malloc(8u * 4000u), bad_set = 0, bad_bits = 0, bad_simd = 0, bad_short = 0;
+            uint32_t runs = 0, shorts = 0, e2, s, M1, M2, M3;
+            for (L = 2; c && L <= SS__DARTW_LMAX; ++L)
+                for (e2 = 1; e2 <= 4; ++e2)
+                    for (s = 1; s <= 3u; ++s) {
+                        /* about the set's size (most: a checkerboard or 2 x 2 blocks), above it
+                           for one seed */
+                        uint32_t most = (uint32_t)ss__dart_most(L, e2), jit = (s * 97u + L) % 256u + 1u, q;
+                        int r1, r2, r3;
+                        n = s == 3u ? most : e2 <= 1u ? most / 2u + 1u : (most * 3u) / 5u + 1u;
+                        if (e2 >= 3u && s == 2u) n = (most * 3u) / 4u + 1u;
+                        r1 = ss__dart_run(s, n, e2, jit, L, a, &M1);
+                        r2 = ss__dartw_build(s, n, e2, jit, L, b, &M2, NULL, 0, 0);
+                        ++runs;
+                        if (r1 != r2 || M1 != M2 || (r1 > 0 && !same_set(a, b, n))) ++bad_set;
+                        r1 = ss__dartrow_run(s, n, e2, jit, L, a, &M1);
+                        r3 = ss__dartw_build(s, n, e2, jit, L, c, &M3, NULL, 0, 1);
+                        if (r1 != r2 || M1 != M2 || (r1 > 0 && memcmp(a, b, 8u * n) != 0)) ++bad_bits;
+                        if (r2 != r3 || M2 != M3 || (r2 > 0 && memcmp(b, c, 8u * n) != 0)) ++bad_simd;
+                        if (r1 != -100) continue;
+                        ++shorts;
+                        r3 = ss__dartw_build(s, n, e2, jit, L, c, &M3, NULL, 1, 1);
+                        if (r3 != (int)M1 || M3 != M1) ++bad_short;
+                        for (q = 1; r3 > 0 && q < (uint32_t)r3; ++q) {
+                            uint32_t c0 = (uint32_t)(((uint64_t)c[2u * q - 2u] * L) >> 32),
+                                     r0 = (uint32_t)(((uint64_t)c[2u * q - 1u] * L) >> 32),
+                                     c1 = (uint32_t)(((uint64_t)c[2u * q] * L) >> 32),
+                                     r1q = (uint32_t)(((uint64_t)c[2u * q + 1u] * L) >> 32);
+                            if (r1q * L + c1 <= r0 * L + c0) ++bad_short;
+                        }
+                    }
+            CHECK(c && bad_set == 0, "dartstrat one word a row == site by site, L = 2..%u, E2 = 1..4 (%u of %u differ)",
+                  (unsigned)SS__DARTW_LMAX, bad_set, runs);
+            CHECK(bad_bits == 0, "dartstrat one word a row: the bit rows' points, in their order (%u differ)", bad_bits);
+            CHECK(bad_simd == 0, "dartstrat one word a row: the same bits portable and AVX2 (%u differ)", bad_simd);
+            CHECK(shorts >= 20u && bad_short == 0,
+                  "dartstrat one word a row, short sets: -100 and the count, kept whole in raster order with short_ok (%u of %u wrong)",
+                  bad_short, shorts);
+            free(c);
+        }
         /* writing the points over the list they are made from, when most early entries are
            dropped (no real set does that: the words set aside are then needed): an 8 x 8
            lattice, every area chosen, the first 31 of the 64 dropped */
@@ -873,10 +919,10 @@ int main(void)
         }
         /* every allocation that can fail, failing in turn: SS_ERR_NOMEM, nothing leaked, and the
            run after it the same bits (bit rows with a growing window and the list moving to
-           scratch, the site-by-site resolution, Poisson, Bridson) */
+           scratch, the site-by-site resolution, Poisson, Bridson, one word a row) */
         {
             uint32_t v, bad_code = 0, bad_leak = 0, bad_bits = 0, fails = 0;
-            for (v = 0; v < 5u; ++v) {
+            for (v = 0; v < 6u; ++v) {
                 long k;
                 int ref = 0, r;
                 uint32_t M = 0, nn = v == 1u ? 5u : 3000u, Lv = ss__dart_lattice(nn, v == 2u ? 9u : 4u);
@@ -889,6 +935,7 @@ int main(void)
                     case 1: r = t_dsb_run(5, nn, 4, 128, Lv, b, &M, 0, 0, 2, 8); break;
                     case 2: r = ss__dart_run(5, nn, 9, 128, Lv, b, &M); break;
                     case 3: r = ss_poisson_u32(5, 0.02, 4000, b); break;
+                    case 5: r = ss__dartw_build(5, 300, 4, 128, ss__dart_lattice(300, 4), b, &M, NULL, 0, 1); break;
                     default: r = ss_bridson_u32(5, 0.02, 12, 4000, b); break;
                     }
                     t_fail_at = 0;

@@ -105,7 +105,7 @@ for root in ('stratsamp.h', 'stratsamp_gl.h', 'examples', 'tests'):
 report(not stats, 'no SS_HAVE_STATS (STRATSAMP_NO_ANALYSIS says it)', stats)
 
 # ---- 3. test knobs ----------------------------------------------------------------------------
-m = re.search(r'static int ss__dartrow_run\(([^)]*)\)', code)
+m = re.search(r'(?:static|SS__INLINE) int ss__dartrow_run\(([^)]*)\)', code)
 m2 = re.search(r'static int ss__dart_run\(([^)]*)\)', code)
 norm = lambda s: re.sub(r'\s+', ' ', s).strip()
 report(m and m2 and norm(m.group(1)) == norm(m2.group(1)),

@@ -9627,15 +9627,47 @@ SS__INLINE size_t ss__dartw_bytes(uint32_t n, uint32_t lat, uint32_t e2)
 
 /* The eight earlier masks of each row j, e[8 j ..]: W, NW, N, NE (the neighbour's priority is
    at most the site's: a backward neighbour comes first on a tie), then E, SW, S, SE, read off
-   those neighbours' own backward masks. nb: 1 the 4 edge neighbours, 2 all 8. */
-SS__STEP void ss__dartw_masks_run(uint64_t *e, uint32_t *pa, uint32_t *pb, uint32_t lat,
-                                            uint32_t key, uint32_t nb)
+   those neighbours' own backward masks. nb: 1 the 4 edge neighbours, 2 all 8. A row's
+   priorities (site i of row j: ss__rand(key, (j + 8) wpad + i + 8)) go to pa and pb in turn;
+   the portable and AVX2 loops (side by side below) give the same bits. */
+
+/* row j's backward masks from its comparisons (bit i + 1 for site i), kept where the
+   neighbour exists */
+SS__STEP void ss__dartw_back(uint64_t *m, uint32_t j, uint32_t lat, uint32_t nb, uint64_t mw, uint64_t mnw,
+                             uint64_t mn, uint64_t mne)
+{
+    uint64_t v = (((uint64_t)1 << lat) - 1u) << 1, vw = v & (v << 1), ve = v & (v >> 1);
+    m[0] = mw & vw;
+    m[1] = j && nb == 2u ? mnw & vw : 0;
+    m[2] = j ? mn & v : 0;
+    m[3] = j && nb == 2u ? mne & ve : 0;
+}
+
+static void ss__dartw_forward(uint64_t *e, uint32_t lat, uint32_t nb)
+{
+    uint64_t v = (((uint64_t)1 << lat) - 1u) << 1;
+    uint32_t j;
+    for (j = 0; j < lat; ++j) {
+        uint64_t *m = e + 8u * (size_t)j;
+        const uint64_t *d = m + 8;
+        m[4] = ((~m[0] & v) >> 1) & v;
+        m[5] = m[6] = m[7] = 0;
+        if (j + 1u == lat) continue;
+        m[6] = ~d[2] & v;
+        if (nb == 2u) {
+            m[5] = ((~d[3] & v) << 1) & v;
+            m[7] = ((~d[1] & v) >> 1) & v;
+        }
+    }
+}
+
+static void ss__dartw_masks__reference(uint64_t *e, uint32_t *pa, uint32_t *pb, uint32_t lat, uint32_t key,
+                                       uint32_t nb)
 {
     uint32_t wpad = lat + 2u * SS__DART_PAD, ng = (lat + 7u) / 8u, j, g, k;
-    uint64_t v = (((uint64_t)1 << lat) - 1u) << 1, vw = v & (v << 1), ve = v & (v >> 1);
     for (j = 0; j < lat; ++j) {
         uint32_t *p = (j & 1u) ? pb : pa, *q = (j & 1u) ? pa : pb;
-        uint64_t mw = 0, mnw = 0, mn = 0, mne = 0, *m = e + 8u * (size_t)j;
+        uint64_t mw = 0, mnw = 0, mn = 0, mne = 0;
         ss__draws(key, (j + SS__DART_PAD) * wpad + SS__DART_PAD, 1u, p + 1, lat);
         for (g = 0; g < ng; ++g) {
             const uint32_t *x = p + 1u + 8u * g, *y = q + 1u + 8u * g;
@@ -9651,30 +9683,58 @@ SS__STEP void ss__dartw_masks_run(uint64_t *e, uint32_t *pa, uint32_t *pb, uint3
             mn |= (uint64_t)bn << (1u + 8u * g);
             mne |= (uint64_t)bne << (1u + 8u * g);
         }
-        m[0] = mw & vw;
-        m[1] = j && nb == 2u ? mnw & vw : 0;
-        m[2] = j ? mn & v : 0;
-        m[3] = j && nb == 2u ? mne & ve : 0;
+        ss__dartw_back(e + 8u * (size_t)j, j, lat, nb, mw, mnw, mn, mne);
     }
-    for (j = 0; j < lat; ++j) {
-        uint64_t *m = e + 8u * (size_t)j;
-        const uint64_t *d = m + 8;
-        m[4] = ((~m[0] & v) >> 1) & v;
-        m[5] = m[6] = m[7] = 0;
-        if (j + 1u == lat) continue;
-        m[6] = ~d[2] & v;
-        if (nb == 2u) {
-            m[5] = ((~d[3] & v) << 1) & v;
-            m[7] = ((~d[1] & v) >> 1) & v;
-        }
-    }
+    ss__dartw_forward(e, lat, nb);
 }
-SS__TWICE(ss__dartw_masks, ss__dartw_masks_run,
-          (uint64_t *e, uint32_t *pa, uint32_t *pb, uint32_t lat, uint32_t key, uint32_t nb),
-          (e, pa, pb, lat, key, nb))
+
+#if SS__X86_AVX2
+static SS__AVX2 void ss__dartw_masks__avx2(uint64_t *e, uint32_t *pa, uint32_t *pb, uint32_t lat, uint32_t key,
+                                          uint32_t nb)
+{
+    const __m256i bias = _mm256_set1_epi32((int)0x80000000u);
+    uint32_t wpad = lat + 2u * SS__DART_PAD, ng = (lat + 7u) / 8u, j, g;
+    for (j = 0; j < lat; ++j) {
+        uint32_t *p = (j & 1u) ? pb : pa, *q = (j & 1u) ? pa : pb;
+        uint64_t mw = 0, mnw = 0, mn = 0, mne = 0;
+        ss__draws(key, (j + SS__DART_PAD) * wpad + SS__DART_PAD, 1u, p + 1, lat);
+        for (g = 0; g < ng; ++g) {
+            const uint32_t *x = p + 1u + 8u * g, *y = q + 1u + 8u * g;
+            __m256i xv = _mm256_xor_si256(_mm256_loadu_si256((const __m256i *)(const void *)x), bias);
+            /* a <= x: not a > x (unsigned, by the biased signed compare) */
+#define SS__DARTW_LE(a) ((uint64_t)(~(uint32_t)_mm256_movemask_ps(_mm256_castsi256_ps(_mm256_cmpgt_epi32(             \
+                             _mm256_xor_si256(_mm256_loadu_si256((const __m256i *)(const void *)(a)), bias), xv))) & 0xffu) \
+                         << (1u + 8u * g))
+            mw |= SS__DARTW_LE(x - 1);
+            mnw |= SS__DARTW_LE(y - 1);
+            mn |= SS__DARTW_LE(y);
+            mne |= SS__DARTW_LE(y + 1);
+#undef SS__DARTW_LE
+        }
+        ss__dartw_back(e + 8u * (size_t)j, j, lat, nb, mw, mnw, mn, mne);
+    }
+    ss__dartw_forward(e, lat, nb);
+}
+#endif
+
+static void ss__dartw_masks(uint64_t *e, uint32_t *pa, uint32_t *pb, uint32_t lat, uint32_t key, uint32_t nb,
+                            int simd)
+{
+#if SS__X86_AVX2
+    if (simd && ss__avx2()) {
+        ss__dartw_masks__avx2(e, pa, pb, lat, key, nb);
+        return;
+    }
+#endif
+    (void)simd;
+    ss__dartw_masks__reference(e, pa, pb, lat, key, nb);
+}
 
 /* Sweeps the rows (c, r: the chosen and rejected words of row j at j + 1, the guard rows 0)
-   down and up, over the rows that still hold an undecided site, until none does. */
+   down and up, over the rows that still hold an undecided site, until none does. A visit
+   applies the rule twice (the second for the west and east links the first decided) and never
+   branches on the data: each sweep still decides the earliest undecided site, whose earlier
+   neighbours are all decided, so the sweeps end. */
 static void ss__dartw_resolve(const uint64_t *e, uint64_t *c, uint64_t *r, uint32_t lat)
 {
     uint64_t v = (((uint64_t)1 << lat) - 1u) << 1;
@@ -9683,30 +9743,26 @@ static void ss__dartw_resolve(const uint64_t *e, uint64_t *c, uint64_t *r, uint3
     while (lo < hi) {
         uint32_t nlo = hi, nhi = lo, cnt = hi - lo;
         for (k = 0; k < cnt; ++k) {
-            uint32_t j = up ? hi - 1u - k : lo + k;
+            uint32_t j = up ? hi - 1u - k : lo + k, it;
             const uint64_t *m = e + 8u * (size_t)j;
             uint64_t *cb = c + j + 1u, *rb = r + j + 1u, cw = *cb, rw = *rb, um = v & ~(cw | rw), ob, oh;
-            if (!um) continue;
             ob = (m[1] & ~(rb[-1] << 1)) | (m[2] & ~rb[-1]) | (m[3] & ~(rb[-1] >> 1)) |
                  (m[5] & ~(rb[1] << 1)) | (m[6] & ~rb[1]) | (m[7] & ~(rb[1] >> 1));
             oh = (m[1] & (cb[-1] << 1)) | (m[2] & cb[-1]) | (m[3] & (cb[-1] >> 1)) |
                  (m[5] & (cb[1] << 1)) | (m[6] & cb[1]) | (m[7] & (cb[1] >> 1));
-            for (;;) { /* west and east lie in the word: repeat until it settles */
+            for (it = 0; it < 2u; ++it) {
+                /* chosen: no earlier neighbour left unrejected; rejected: an earlier one chosen */
                 uint64_t blk = ob | (m[0] & ~(rw << 1)) | (m[4] & ~(rw >> 1));
                 uint64_t hit = oh | (m[0] & (cw << 1)) | (m[4] & (cw >> 1));
                 uint64_t nc = um & ~blk, nr = um & hit;
-                if (!(nc | nr)) break;
                 cw |= nc;
                 rw |= nr;
                 um &= ~(nc | nr);
-                if (!um) break;
             }
             *cb = cw;
             *rb = rw;
-            if (um) {
-                if (j < nlo) nlo = j;
-                if (j + 1u > nhi) nhi = j + 1u;
-            }
+            nlo = um && j < nlo ? j : nlo;
+            nhi = um && j + 1u > nhi ? j + 1u : nhi;
         }
         lo = nlo;
         hi = nhi;
@@ -9718,12 +9774,11 @@ static void ss__dartw_resolve(const uint64_t *e, uint64_t *c, uint64_t *r, uint3
    site, as in ss__dart_run), for k < m rounded up to 8 */
 SS__STEP void ss__dartw_draws_run(const uint32_t *sel, uint32_t m, uint32_t wpad, uint32_t key, uint32_t *out)
 {
-    uint32_t g, k;
-    for (g = 0; g < m; g += 8u) {
-        const uint32_t *s = sel + g;
+    uint32_t g, k, u[8];
+    for (g = 0; g < m; g += 8u) { /* (the sites first: out may be sel, for all the compiler knows) */
         uint32_t *o = out + g;
-        for (k = 0; k < 8u; ++k)
-            o[k] = ss__rand(key, ((s[k] >> 8) + SS__DART_PAD) * wpad + SS__DART_PAD + (s[k] & 0xffu));
+        for (k = 0; k < 8u; ++k) u[k] = ((sel[g + k] >> 8) + SS__DART_PAD) * wpad + SS__DART_PAD + (sel[g + k] & 0xffu);
+        for (k = 0; k < 8u; ++k) o[k] = ss__rand(key, u[k]);
     }
 }
 SS__TWICE(ss__dartw_draws, ss__dartw_draws_run,
@@ -9766,10 +9821,7 @@ static int ss__dartw_build(uint32_t seed, uint32_t n, uint32_t e2, uint32_t jit,
     if (e2 <= 1u) { /* no neighbour: every site is chosen */
         for (j = 0; j < lat; ++j) c[j + 1u] = (((uint64_t)1 << lat) - 1u) << 1;
     } else {
-        if (simd)
-            ss__dartw_masks(e, pr, pr + st, lat, key, e2 == 2u ? 1u : 2u);
-        else
-            ss__dartw_masks_run(e, pr, pr + st, lat, key, e2 == 2u ? 1u : 2u);
+        ss__dartw_masks(e, pr, pr + st, lat, key, e2 == 2u ? 1u : 2u, simd);
         ss__dartw_resolve(e, c, r, lat);
     }
     /* the chosen areas in raster order (the group of 8 past the last one padded), their
@@ -9802,8 +9854,10 @@ static int ss__dartw_build(uint32_t seed, uint32_t n, uint32_t e2, uint32_t jit,
     /* keep the n darts thrown first: the n smallest priorities, of those equal to the n-th
        the first eq in raster order */
     b = ss__dart_bucket(hist, n, &want);
-    for (k = 0, nt = 0; k < nacc; ++k)
-        if ((pri[k] >> (32u - hb)) == b) tie[nt++] = pri[k];
+    for (k = 0, nt = 0; k < nacc; ++k) { /* (written always, kept for the bucket: no branch) */
+        tie[nt] = pri[k];
+        nt += (pri[k] >> (32u - hb)) == b;
+    }
     thr = ss__dart_threshold(tie, nt, want, &eq, &neq);
     (void)neq;
     /* area i spans [lo_i, lo_(i+1)) per axis, lo_i = ceil(i 2^32 / L) (ss__dart_edges, here by

@@ -198,7 +198,10 @@
       north, north-east) only describe exclusions up to E = exclusion2 = 4, the defaults among
       them; the site-by-site resolution serves every E in 1..64 and costs a priority lookup
       and a branch per neighbour, several times the bit rows' time (section 11). So E <= 4
-      runs on bit rows and larger E, which bit rows cannot express, site by site.
+      runs on bit rows and larger E, which bit rows cannot express, site by site. The bit
+      rows have two layouts with the same points (tested): a lattice of up to 62 sites a side
+      (n up to about 700: a renderer's pixel) keeps one word a row and is decided in place;
+      a larger one sweeps a window of rows in bands.
 
    5. RENDERERS: ss_sampler (declarations: "THE RENDERER SAMPLER") gives sample i of pixel
       (x, y) slot by slot; every kind works through it (the batch-only ones keep a pixel's
@@ -7664,8 +7667,9 @@ SSDEF double ss_rho(double min_distance, uint32_t n)
    is resolved locally: a site is chosen when every earlier neighbour is rejected, rejected
    when an earlier neighbour is chosen, which is the same random sequential process in
    expected O(1) work per site. For E <= 4 (the defaults; neighbourhoods of 0, 4 or 8 sites)
-   this runs 64 sites at a time on bit rows swept in bands (AVX2 for the priorities and
-   masks where the processor has it); larger E resolve site by site, following chains of
+   this runs 64 sites at a time on bit rows: one word a row, the whole lattice at once, up to
+   L = 62, else swept in bands (AVX2 for the priorities and masks where the processor has
+   it); larger E resolve site by site, following chains of
    earlier neighbours on a stack. Both give the same set (tested; why both: the manual's
    section 4). Exactly n points for every n in 1..2^26: L is the least lattice whose maximal
    set has on average at least n + 2 sqrt(n) + n/2048 + 2 areas (measured sizes for every E in
@@ -7696,7 +7700,8 @@ SSDEF double ss_rho(double min_distance, uint32_t n)
    less lattice regularity. E = 4, J = 128 meets low <= 0.6 and rho >= 0.4 with margin at the
    least cost among the settings that do (E = 2 is faster but at the limit of the low
    frequencies; beyond E = 4 the resolution is site by site, several times slower).
-   Cost: O(n) expected. E <= 4: a window of 128 or more
+   Cost: O(n) expected. E <= 4 and L <= 62: eight masks and two state words a row, the
+   chosen areas' places and priorities (section 10). Larger L: a window of 128 or more
    lattice rows of six bit rows each (0.75 bytes a site, grown only when
    a chain of decisions spans it; lattices below 512 rows sweep bands of L/8 rows, at least 4,
    in a window of the next power of two above twice that, so the memory of a small set stays
@@ -9619,10 +9624,12 @@ SS__INLINE uint32_t ss__dartw_stride(uint32_t lat)
 SS__INLINE size_t ss__dartw_bytes(uint32_t n, uint32_t lat, uint32_t e2)
 {
     uint32_t l2 = (uint32_t)ss__dart_most(lat, e2), hb = 4;
+    uint64_t b;
     while (hb < 16u && ((uint32_t)1 << hb) < n) ++hb;
-    return (size_t)8u * (8u * lat + 2u * (lat + 2u)) +
-           (size_t)4u * (2u * ss__dartw_stride(lat) + 3u * (8u * ((l2 + 7u) / 8u)) + 2u * lat) +
-           ((size_t)4u << hb) + 8u;
+    b = 8u * (8u * (uint64_t)lat + 2u * (lat + 2u)) +
+        4u * (2u * (uint64_t)ss__dartw_stride(lat) + 3u * (8u * ((l2 + 7u) / 8u)) + 2u * lat) +
+        ((uint64_t)4u << hb) + 8u;
+    return (uint64_t)(size_t)b == b ? (size_t)b : 0u; /* 0: more than size_t holds */
 }
 
 /* The eight earlier masks of each row j, e[8 j ..]: W, NW, N, NE (the neighbour's priority is
@@ -9731,19 +9738,19 @@ static void ss__dartw_masks(uint64_t *e, uint32_t *pa, uint32_t *pb, uint32_t la
 }
 
 /* Sweeps the rows (c, r: the chosen and rejected words of row j at j + 1, the guard rows 0)
-   down and up, over the rows that still hold an undecided site, until none does. A visit
-   applies the rule twice (the second for the west and east links the first decided) and never
-   branches on the data: each sweep still decides the earliest undecided site, whose earlier
-   neighbours are all decided, so the sweeps end. */
+   that still hold an undecided site until none does, each sweep the rows of one parity and
+   then the others (so that the rows of a half sweep do not wait for each other's results). A
+   visit applies the rule twice (the second for the west and east links the first decided)
+   and never branches on the data: each sweep still decides the earliest undecided site, whose
+   earlier neighbours are all decided, so the sweeps end. */
 static void ss__dartw_resolve(const uint64_t *e, uint64_t *c, uint64_t *r, uint32_t lat)
 {
     uint64_t v = (((uint64_t)1 << lat) - 1u) << 1;
     uint32_t lo = 0, hi = lat, k;
-    int up = 0;
     while (lo < hi) {
-        uint32_t nlo = hi, nhi = lo, cnt = hi - lo;
+        uint32_t nlo = hi, nhi = lo, cnt = hi - lo, half = (cnt + 1u) / 2u;
         for (k = 0; k < cnt; ++k) {
-            uint32_t j = up ? hi - 1u - k : lo + k, it;
+            uint32_t j = k < half ? lo + 2u * k : lo + 1u + 2u * (k - half), it;
             const uint64_t *m = e + 8u * (size_t)j;
             uint64_t *cb = c + j + 1u, *rb = r + j + 1u, cw = *cb, rw = *rb, um = v & ~(cw | rw), ob, oh;
             ob = (m[1] & ~(rb[-1] << 1)) | (m[2] & ~rb[-1]) | (m[3] & ~(rb[-1] >> 1)) |
@@ -9766,7 +9773,6 @@ static void ss__dartw_resolve(const uint64_t *e, uint64_t *c, uint64_t *r, uint3
         }
         lo = nlo;
         hi = nhi;
-        up ^= 1;
     }
 }
 
@@ -9802,7 +9808,7 @@ static int ss__dartw_build(uint32_t seed, uint32_t n, uint32_t e2, uint32_t jit,
         a = *ar;
         pa = &a;
     }
-    blk = (unsigned char *)ss__aalloc(pa, ss__dartw_bytes(n, lat, e2) - 8u);
+    blk = ss__dartw_bytes(n, lat, e2) ? (unsigned char *)ss__aalloc(pa, ss__dartw_bytes(n, lat, e2) - 8u) : NULL;
     if (!blk) return SS_ERR_NOMEM;
     while (hb < 16u && ((uint32_t)1 << hb) < n) ++hb;
     e = (uint64_t *)(void *)blk;

@@ -328,11 +328,11 @@
                     about 27 n + 110 sqrt(n) + 140, plus 16384 bytes from n = 2048 (a table of
                     the candidates' offsets)
          dartstrat  L ~ 2.3 sqrt(n) lattice rows and a histogram of 4 2^ceil(log2 n) bytes
-                    (64 to 2^18). Up to L = 62 (n up to about 700) one word a row: 88 L + 32
-                    for the masks, states and column tables, two rows of priorities
-                    8 (8 ceil(L/8) + 8), three lists of the most areas a set can choose,
-                    12 bytes for each of ceil(L/2)^2 areas, rounded up to 8 areas: 3928 bytes
-                    at n = 64. From L = 63 a window of 48 (ceil(L/64) + 2) bytes a row, 128
+                    (64 to 2^18). Up to L = 62 (n up to about 700) one word a row: the masks
+                    and states 160 (ceil(L/2) + 5) (rows kept by parity), column tables 8 L,
+                    two rows of priorities 8 (8 ceil(L/8) + 8), three lists of the most areas
+                    a set can choose, 12 bytes for each of ceil(L/2)^2 areas, rounded up to 8
+                    areas: 4776 bytes at n = 64. From L = 63 a window of 48 (ceil(L/64) + 2) bytes a row, 128
                     rows from L = 512, else the least power of two >= 2 max(4, L/8) + 4, a bit
                     map of L ceil(L/64) 8 bytes, two rows of priorities 8 (64 ceil(L/64) + 2),
                     10 L + 12: 13272 bytes at 1024, 5.2 n at 10^5
@@ -7700,7 +7700,8 @@ SSDEF double ss_rho(double min_distance, uint32_t n)
    less lattice regularity. E = 4, J = 128 meets low <= 0.6 and rho >= 0.4 with margin at the
    least cost among the settings that do (E = 2 is faster but at the limit of the low
    frequencies; beyond E = 4 the resolution is site by site, several times slower).
-   Cost: O(n) expected. E <= 4 and L <= 62: eight masks and two state words a row, the
+   Cost: O(n) expected. E <= 4 and L <= 62: eight masks and two state words a row (kept
+   by parity: the rows a half sweep decides are independent, four at a time with AVX2), the
    chosen areas' places and priorities (section 10). Larger L: a window of 128 or more
    lattice rows of six bit rows each (0.75 bytes a site, grown only when
    a chain of decisions spans it; lattices below 512 rows sweep bands of L/8 rows, at least 4,
@@ -9616,17 +9617,28 @@ SS__INLINE uint32_t ss__dartw_stride(uint32_t lat)
     return 8u * ((lat + 7u) / 8u) + 8u;
 }
 
+/* Rows are kept by parity: row j at index 1 + j/2 of its parity's run of rs = ceil(L/2) + 5
+   words (a guard before, and after the last row a guard and room for a 4-row vector), so that
+   the rows a half sweep updates, and their neighbours, lie next to each other. Mask d
+   (0 .. 7: W, NW, N, NE, E, SW, S, SE) of row j is word SS__DARTW_AT(rs, 2 d + j % 2, j). */
+#define SS__DARTW_AT(rs, run, j) ((size_t)(run) * (rs) + 1u + ((j) >> 1))
+
+SS__INLINE uint32_t ss__dartw_run_len(uint32_t lat)
+{
+    return (lat + 1u) / 2u + 5u;
+}
+
 /* The bytes of a set of n points on lattice lat <= SS__DARTW_LMAX (exclusion e2) in one
-   block: the masks and the two state words of each row, the priority rows, three lists of the
-   chosen areas (at most l2, the most areas a set can choose: their places, their priorities,
-   and the ties; the last two then hold the kept areas' x and y draws), the histogram, the
-   columns' two tables and the block's alignment. */
+   block: the masks and the two state words of each row (ss__dartw_run_len words a parity
+   each), the priority rows, three lists of the chosen areas (at most l2, the most areas a set
+   can choose: their places, their priorities, and the ties; the last two then hold the kept
+   areas' x and y draws), the histogram, the columns' two tables and the block's alignment. */
 SS__INLINE size_t ss__dartw_bytes(uint32_t n, uint32_t lat, uint32_t e2)
 {
     uint32_t l2 = (uint32_t)ss__dart_most(lat, e2), hb = 4;
     uint64_t b;
     while (hb < 16u && ((uint32_t)1 << hb) < n) ++hb;
-    b = 8u * (8u * (uint64_t)lat + 2u * (lat + 2u)) +
+    b = 8u * 20u * (uint64_t)ss__dartw_run_len(lat) +
         4u * (2u * (uint64_t)ss__dartw_stride(lat) + 3u * (8u * ((l2 + 7u) / 8u)) + 2u * lat) +
         ((uint64_t)4u << hb) + 8u;
     return (uint64_t)(size_t)b == b ? (size_t)b : 0u; /* 0: more than size_t holds */
@@ -9640,31 +9652,35 @@ SS__INLINE size_t ss__dartw_bytes(uint32_t n, uint32_t lat, uint32_t e2)
 
 /* row j's backward masks from its comparisons (bit i + 1 for site i), kept where the
    neighbour exists */
-SS__STEP void ss__dartw_back(uint64_t *m, uint32_t j, uint32_t lat, uint32_t nb, uint64_t mw, uint64_t mnw,
+SS__STEP void ss__dartw_back(uint64_t *e, uint32_t j, uint32_t lat, uint32_t nb, uint64_t mw, uint64_t mnw,
                              uint64_t mn, uint64_t mne)
 {
     uint64_t v = (((uint64_t)1 << lat) - 1u) << 1, vw = v & (v << 1), ve = v & (v >> 1);
-    m[0] = mw & vw;
-    m[1] = j && nb == 2u ? mnw & vw : 0;
-    m[2] = j ? mn & v : 0;
-    m[3] = j && nb == 2u ? mne & ve : 0;
+    uint32_t rs = ss__dartw_run_len(lat), p = j & 1u;
+    e[SS__DARTW_AT(rs, p, j)] = mw & vw;
+    e[SS__DARTW_AT(rs, 2u + p, j)] = j && nb == 2u ? mnw & vw : 0;
+    e[SS__DARTW_AT(rs, 4u + p, j)] = j ? mn & v : 0;
+    e[SS__DARTW_AT(rs, 6u + p, j)] = j && nb == 2u ? mne & ve : 0;
 }
 
 static void ss__dartw_forward(uint64_t *e, uint32_t lat, uint32_t nb)
 {
     uint64_t v = (((uint64_t)1 << lat) - 1u) << 1;
-    uint32_t j;
+    uint32_t j, rs = ss__dartw_run_len(lat);
     for (j = 0; j < lat; ++j) {
-        uint64_t *m = e + 8u * (size_t)j;
-        const uint64_t *d = m + 8;
-        m[4] = ((~m[0] & v) >> 1) & v;
-        m[5] = m[6] = m[7] = 0;
-        if (j + 1u == lat) continue;
-        m[6] = ~d[2] & v;
-        if (nb == 2u) {
-            m[5] = ((~d[3] & v) << 1) & v;
-            m[7] = ((~d[1] & v) >> 1) & v;
+        uint32_t p = j & 1u, q = p ^ 1u;
+        uint64_t sw = 0, s = 0, se = 0;
+        if (j + 1u < lat) {
+            s = ~e[SS__DARTW_AT(rs, 4u + q, j + 1u)] & v;
+            if (nb == 2u) {
+                sw = ((~e[SS__DARTW_AT(rs, 6u + q, j + 1u)] & v) << 1) & v;
+                se = ((~e[SS__DARTW_AT(rs, 2u + q, j + 1u)] & v) >> 1) & v;
+            }
         }
+        e[SS__DARTW_AT(rs, 8u + p, j)] = ((~e[SS__DARTW_AT(rs, p, j)] & v) >> 1) & v;
+        e[SS__DARTW_AT(rs, 10u + p, j)] = sw;
+        e[SS__DARTW_AT(rs, 12u + p, j)] = s;
+        e[SS__DARTW_AT(rs, 14u + p, j)] = se;
     }
 }
 
@@ -9690,7 +9706,7 @@ static void ss__dartw_masks__reference(uint64_t *e, uint32_t *pa, uint32_t *pb, 
             mn |= (uint64_t)bn << (1u + 8u * g);
             mne |= (uint64_t)bne << (1u + 8u * g);
         }
-        ss__dartw_back(e + 8u * (size_t)j, j, lat, nb, mw, mnw, mn, mne);
+        ss__dartw_back(e, j, lat, nb, mw, mnw, mn, mne);
     }
     ss__dartw_forward(e, lat, nb);
 }
@@ -9718,7 +9734,7 @@ static SS__AVX2 void ss__dartw_masks__avx2(uint64_t *e, uint32_t *pa, uint32_t *
             mne |= SS__DARTW_LE(y + 1);
 #undef SS__DARTW_LE
         }
-        ss__dartw_back(e + 8u * (size_t)j, j, lat, nb, mw, mnw, mn, mne);
+        ss__dartw_back(e, j, lat, nb, mw, mnw, mn, mne);
     }
     ss__dartw_forward(e, lat, nb);
 }
@@ -9737,43 +9753,126 @@ static void ss__dartw_masks(uint64_t *e, uint32_t *pa, uint32_t *pb, uint32_t la
     ss__dartw_masks__reference(e, pa, pb, lat, key, nb);
 }
 
-/* Sweeps the rows (c, r: the chosen and rejected words of row j at j + 1, the guard rows 0)
-   that still hold an undecided site until none does, each sweep the rows of one parity and
-   then the others (so that the rows of a half sweep do not wait for each other's results). A
-   visit applies the rule twice (the second for the west and east links the first decided)
-   and never branches on the data: each sweep still decides the earliest undecided site, whose
-   earlier neighbours are all decided, so the sweeps end. */
-static void ss__dartw_resolve(const uint64_t *e, uint64_t *c, uint64_t *r, uint32_t lat)
+/* Sweeps the rows that still hold an undecided site until none does (c, r: the chosen and
+   rejected words; the guards and the room past the last row "rejected", so that they never
+   count as undecided), each sweep the rows of one parity and then the others: a row's
+   neighbours above and below have the other parity, so the rows of a half sweep are
+   independent, and the AVX2 loop takes 4 of them at a time with the same results. A visit
+   applies the rule twice (the second for the west and east links the first decided) and never
+   branches on the data: each sweep still decides the earliest undecided site, whose earlier
+   neighbours are all decided, so the sweeps end. (i0, i1): the rows 2 i + p of a half sweep;
+   the loops return the least and one past the greatest row left undecided. */
+SS__STEP void ss__dartw_visit(const uint64_t *e, uint64_t *c, uint64_t *r, uint32_t rs, uint32_t p, uint32_t i,
+                              uint64_t v, uint32_t *nlo, uint32_t *nhi)
+{
+    size_t o = (size_t)p * rs + 1u + i, a = (size_t)(p ^ 1u) * rs + i + p; /* the row, the one below */
+    uint64_t cw = c[o], rw = r[o], um = v & ~(cw | rw), ob, oh;
+    uint32_t it, j = 2u * i + p;
+    const uint64_t *m = e + o;
+    ob = (m[2u * rs] & ~(r[a] << 1)) | (m[4u * rs] & ~r[a]) | (m[6u * rs] & ~(r[a] >> 1)) |
+         (m[10u * rs] & ~(r[a + 1u] << 1)) | (m[12u * rs] & ~r[a + 1u]) | (m[14u * rs] & ~(r[a + 1u] >> 1));
+    oh = (m[2u * rs] & (c[a] << 1)) | (m[4u * rs] & c[a]) | (m[6u * rs] & (c[a] >> 1)) |
+         (m[10u * rs] & (c[a + 1u] << 1)) | (m[12u * rs] & c[a + 1u]) | (m[14u * rs] & (c[a + 1u] >> 1));
+    for (it = 0; it < 2u; ++it) {
+        /* chosen: no earlier neighbour left unrejected; rejected: an earlier one chosen */
+        uint64_t blk = ob | (m[0] & ~(rw << 1)) | (m[8u * rs] & ~(rw >> 1));
+        uint64_t hit = oh | (m[0] & (cw << 1)) | (m[8u * rs] & (cw >> 1));
+        uint64_t nc = um & ~blk, nr = um & hit;
+        cw |= nc;
+        rw |= nr;
+        um &= ~(nc | nr);
+    }
+    c[o] = cw;
+    r[o] = rw;
+    *nlo = um && j < *nlo ? j : *nlo;
+    *nhi = um && j + 1u > *nhi ? j + 1u : *nhi;
+}
+
+static void ss__dartw_half__reference(const uint64_t *e, uint64_t *c, uint64_t *r, uint32_t rs, uint32_t p,
+                                      uint32_t i0, uint32_t i1, uint64_t v, uint32_t *nlo, uint32_t *nhi)
+{
+    uint32_t i;
+    for (i = i0; i < i1; ++i) ss__dartw_visit(e, c, r, rs, p, i, v, nlo, nhi);
+}
+
+#if SS__X86_AVX2
+static SS__AVX2 void ss__dartw_half__avx2(const uint64_t *e, uint64_t *c, uint64_t *r, uint32_t rs, uint32_t p,
+                                         uint32_t i0, uint32_t i1, uint64_t v, uint32_t *nlo, uint32_t *nhi)
+{
+    const __m256i vv = _mm256_set1_epi64x((long long)v), zero = _mm256_setzero_si256();
+    uint32_t i;
+#define SS__DARTW_LD(a) _mm256_loadu_si256((const __m256i *)(const void *)(a))
+#define SS__DARTW_AN(a, b) _mm256_andnot_si256((b), (a)) /* a & ~b */
+    for (i = i0; i < i1; i += 4u) {
+        size_t o = (size_t)p * rs + 1u + i, a = (size_t)(p ^ 1u) * rs + i + p;
+        const uint64_t *m = e + o;
+        __m256i cw = SS__DARTW_LD(c + o), rw = SS__DARTW_LD(r + o);
+        __m256i ca = SS__DARTW_LD(c + a), ra = SS__DARTW_LD(r + a), cb = SS__DARTW_LD(c + a + 1u),
+                rb = SS__DARTW_LD(r + a + 1u);
+        __m256i m0 = SS__DARTW_LD(m), m1 = SS__DARTW_LD(m + 2u * rs), m2 = SS__DARTW_LD(m + 4u * rs),
+                m3 = SS__DARTW_LD(m + 6u * rs), m4 = SS__DARTW_LD(m + 8u * rs), m5 = SS__DARTW_LD(m + 10u * rs),
+                m6 = SS__DARTW_LD(m + 12u * rs), m7 = SS__DARTW_LD(m + 14u * rs);
+        __m256i um = SS__DARTW_AN(vv, _mm256_or_si256(cw, rw)), ob, oh;
+        uint32_t it, und;
+        ob = _mm256_or_si256(_mm256_or_si256(SS__DARTW_AN(m1, _mm256_slli_epi64(ra, 1)), SS__DARTW_AN(m2, ra)),
+                             _mm256_or_si256(SS__DARTW_AN(m3, _mm256_srli_epi64(ra, 1)),
+                                             SS__DARTW_AN(m5, _mm256_slli_epi64(rb, 1))));
+        ob = _mm256_or_si256(ob, _mm256_or_si256(SS__DARTW_AN(m6, rb), SS__DARTW_AN(m7, _mm256_srli_epi64(rb, 1))));
+        oh = _mm256_or_si256(_mm256_or_si256(_mm256_and_si256(m1, _mm256_slli_epi64(ca, 1)), _mm256_and_si256(m2, ca)),
+                             _mm256_or_si256(_mm256_and_si256(m3, _mm256_srli_epi64(ca, 1)),
+                                             _mm256_and_si256(m5, _mm256_slli_epi64(cb, 1))));
+        oh = _mm256_or_si256(oh, _mm256_or_si256(_mm256_and_si256(m6, cb), _mm256_and_si256(m7, _mm256_srli_epi64(cb, 1))));
+        for (it = 0; it < 2u; ++it) {
+            __m256i blk = _mm256_or_si256(ob, _mm256_or_si256(SS__DARTW_AN(m0, _mm256_slli_epi64(rw, 1)),
+                                                              SS__DARTW_AN(m4, _mm256_srli_epi64(rw, 1))));
+            __m256i hit = _mm256_or_si256(oh, _mm256_or_si256(_mm256_and_si256(m0, _mm256_slli_epi64(cw, 1)),
+                                                              _mm256_and_si256(m4, _mm256_srli_epi64(cw, 1))));
+            __m256i nc = SS__DARTW_AN(um, blk), nr = _mm256_and_si256(um, hit);
+            cw = _mm256_or_si256(cw, nc);
+            rw = _mm256_or_si256(rw, nr);
+            um = SS__DARTW_AN(um, _mm256_or_si256(nc, nr));
+        }
+        _mm256_storeu_si256((__m256i *)(void *)(c + o), cw);
+        _mm256_storeu_si256((__m256i *)(void *)(r + o), rw);
+        /* lanes left undecided (the room past the last row never is) */
+        und = ~(uint32_t)_mm256_movemask_pd(_mm256_castsi256_pd(_mm256_cmpeq_epi64(um, zero))) & 15u;
+        if (und) {
+            uint32_t jl = 2u * (i + ss__ctz64(und)) + p, jh = 2u * (i + ss__top64(und)) + p + 1u;
+            if (jl < *nlo) *nlo = jl;
+            if (jh > *nhi) *nhi = jh;
+        }
+    }
+#undef SS__DARTW_LD
+#undef SS__DARTW_AN
+}
+#endif
+
+static int ss__dartw_resolve(const uint64_t *e, uint64_t *c, uint64_t *r, uint32_t lat, int simd)
 {
     uint64_t v = (((uint64_t)1 << lat) - 1u) << 1;
-    uint32_t lo = 0, hi = lat, k;
+    uint32_t lo = 0, hi = lat, rs = ss__dartw_run_len(lat), p, sweeps = 0;
+#if SS__X86_AVX2
+    simd = simd && ss__avx2();
+#endif
     while (lo < hi) {
-        uint32_t nlo = hi, nhi = lo, cnt = hi - lo, half = (cnt + 1u) / 2u;
-        for (k = 0; k < cnt; ++k) {
-            uint32_t j = k < half ? lo + 2u * k : lo + 1u + 2u * (k - half), it;
-            const uint64_t *m = e + 8u * (size_t)j;
-            uint64_t *cb = c + j + 1u, *rb = r + j + 1u, cw = *cb, rw = *rb, um = v & ~(cw | rw), ob, oh;
-            ob = (m[1] & ~(rb[-1] << 1)) | (m[2] & ~rb[-1]) | (m[3] & ~(rb[-1] >> 1)) |
-                 (m[5] & ~(rb[1] << 1)) | (m[6] & ~rb[1]) | (m[7] & ~(rb[1] >> 1));
-            oh = (m[1] & (cb[-1] << 1)) | (m[2] & cb[-1]) | (m[3] & (cb[-1] >> 1)) |
-                 (m[5] & (cb[1] << 1)) | (m[6] & cb[1]) | (m[7] & (cb[1] >> 1));
-            for (it = 0; it < 2u; ++it) {
-                /* chosen: no earlier neighbour left unrejected; rejected: an earlier one chosen */
-                uint64_t blk = ob | (m[0] & ~(rw << 1)) | (m[4] & ~(rw >> 1));
-                uint64_t hit = oh | (m[0] & (cw << 1)) | (m[4] & (cw >> 1));
-                uint64_t nc = um & ~blk, nr = um & hit;
-                cw |= nc;
-                rw |= nr;
-                um &= ~(nc | nr);
+        if (sweeps++ == lat * lat) return SS_ERR_ARG; /* cannot happen: a sweep decides a site */
+        uint32_t nlo = hi, nhi = lo;
+        for (p = 0; p < 2u; ++p) {
+            uint32_t i0 = (lo + 1u - p) / 2u, i1 = (hi + 1u - p) / 2u; /* 2 i + p in [lo, hi) */
+            if (i0 >= i1) continue;
+#if SS__X86_AVX2
+            if (simd) {
+                ss__dartw_half__avx2(e, c, r, rs, p, i0, i1, v, &nlo, &nhi);
+                continue;
             }
-            *cb = cw;
-            *rb = rw;
-            nlo = um && j < nlo ? j : nlo;
-            nhi = um && j + 1u > nhi ? j + 1u : nhi;
+#endif
+            ss__dartw_half__reference(e, c, r, rs, p, i0, i1, v, &nlo, &nhi);
         }
+        (void)simd;
         lo = nlo;
         hi = nhi;
     }
+    return SS_OK;
 }
 
 /* out[k] = draw of the area at sel[k] = row << 8 | column from the stream key (indexed by the
@@ -9798,6 +9897,7 @@ static int ss__dartw_build(uint32_t seed, uint32_t n, uint32_t e2, uint32_t jit,
 {
     ss__arena a, *pa = NULL;
     uint32_t wpad = lat + 2u * SS__DART_PAD, st = ss__dartw_stride(lat), key = ss__key(seed, 0);
+    uint32_t rs = ss__dartw_run_len(lat);
     uint32_t kx = ss__key(seed, 1), ky = ss__key(seed, 2), hb = 4, nacc = 0, j, k, q, b, want, nt;
     uint32_t thr, eq, neq, seen, *pr, *sel, *pri, *hist, *tie, *off, *span;
     uint32_t l8 = 8u * (((uint32_t)ss__dart_most(lat, e2) + 7u) / 8u);
@@ -9812,28 +9912,31 @@ static int ss__dartw_build(uint32_t seed, uint32_t n, uint32_t e2, uint32_t jit,
     if (!blk) return SS_ERR_NOMEM;
     while (hb < 16u && ((uint32_t)1 << hb) < n) ++hb;
     e = (uint64_t *)(void *)blk;
-    c = e + 8u * (size_t)lat;
-    r = c + lat + 2u;
-    pr = (uint32_t *)(void *)(r + lat + 2u);
+    c = e + 16u * (size_t)rs;
+    r = c + 2u * (size_t)rs;
+    pr = (uint32_t *)(void *)(r + 2u * (size_t)rs);
     sel = pr + 2u * st;
     pri = sel + l8;
     tie = pri + l8;
     hist = tie + l8;
     off = hist + ((size_t)1 << hb);
     span = off + lat;
-    STRATSAMP_MEMSET(c, 0, sizeof(uint64_t) * 2u * (lat + 2u));
+    STRATSAMP_MEMSET(e, 0, sizeof(uint64_t) * 18u * (size_t)rs); /* the masks and c */
+    STRATSAMP_MEMSET(r, 0xff, sizeof(uint64_t) * 2u * (size_t)rs);
+    for (j = 0; j < lat; ++j) r[SS__DARTW_AT(rs, j & 1u, j)] = 0;
     STRATSAMP_MEMSET(pr, 0, sizeof(uint32_t) * 2u * st);
     STRATSAMP_MEMSET(hist, 0, (size_t)4u << hb);
     if (e2 <= 1u) { /* no neighbour: every site is chosen */
-        for (j = 0; j < lat; ++j) c[j + 1u] = (((uint64_t)1 << lat) - 1u) << 1;
+        for (j = 0; j < lat; ++j) c[SS__DARTW_AT(rs, j & 1u, j)] = (((uint64_t)1 << lat) - 1u) << 1;
     } else {
         ss__dartw_masks(e, pr, pr + st, lat, key, e2 == 2u ? 1u : 2u, simd);
-        ss__dartw_resolve(e, c, r, lat);
+        res = ss__dartw_resolve(e, c, r, lat, simd);
+        if (res != SS_OK) goto done;
     }
     /* the chosen areas in raster order (the group of 8 past the last one padded), their
        priorities and the histogram of those */
     for (j = 0; j < lat; ++j) {
-        uint64_t m = c[j + 1u];
+        uint64_t m = c[SS__DARTW_AT(rs, j & 1u, j)];
         while (m) {
             if (nacc == l8) { /* cannot happen: no set chooses more */
                 res = SS_ERR_ARG;

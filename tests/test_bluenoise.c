@@ -339,7 +339,7 @@ static void test_scratch_manual(uint32_t *b)
     }
     {
         static const uint32_t dn[] = {64, 1024, 100000};
-        static const double dw[] = {3928.0, 13272.0, 5.2 * 100000.0};
+        static const double dw[] = {4776.0, 13272.0, 5.2 * 100000.0};
         for (t = 0; t < 3u; ++t) {
             int r;
             t_peak = t_bytes = 0;

@@ -9799,7 +9799,7 @@ static void ss__dartw_half__reference(const uint64_t *e, uint64_t *c, uint64_t *
 static SS__AVX2 void ss__dartw_half__avx2(const uint64_t *e, uint64_t *c, uint64_t *r, uint32_t rs, uint32_t p,
                                          uint32_t i0, uint32_t i1, uint64_t v, uint32_t *nlo, uint32_t *nhi)
 {
-    const __m256i vv = _mm256_set1_epi64x((long long)v), zero = _mm256_setzero_si256();
+    const __m256i vv = _mm256_set1_epi64x((int64_t)v), zero = _mm256_setzero_si256();
     uint32_t i;
 #define SS__DARTW_LD(a) _mm256_loadu_si256((const __m256i *)(const void *)(a))
 #define SS__DARTW_AN(a, b) _mm256_andnot_si256((b), (a)) /* a & ~b */

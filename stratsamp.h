@@ -11028,7 +11028,7 @@ static void ss__dartjit_row(ss__dartjit *d, uint32_t y, unsigned phase, uint32_t
         return;
     }
 #if SS__X86_AVX2
-    if (simd && y >= 1u && y + 1u < d->ny && d->nx > 33u) {
+    if (simd && y >= 1u && y + 1u < d->ny && d->nx > 4u) { /* (from 5 columns: one short block pays) */
         if (x == 0) { /* the first column: a border cell */
             uint32_t lox = (uint32_t)(st.lq << st.lk);
             ss__dartjit_place(d, x, y, phase, lox, st.hq - (uint64_t)lox, loy, wy);
@@ -11110,8 +11110,9 @@ static int ss__dartjit_run(uint32_t seed, uint32_t nx, uint32_t ny, void *xy, in
     if (nx <= 33u) STRATSAMP_MEMSET(&pool, 0, sizeof pool); /* (the lanes left below) */
     for (k = 0; k < SS__DARTJIT_K * SS__DARTJIT_L; ++k) {
         uint32_t p = ss__dartjit_slot(d.lay, k % SS__DARTJIT_L), l = k % SS__DARTJIT_L;
-        /* up to 33 columns no vector block runs, and cell x reads lane ((x - 1) >> 1) mod 32
-           alone: the lanes no cell reads are left (a small pattern's pool costs its columns) */
+        /* up to 33 columns cell x reads lane ((x - 1) >> 1) mod 32 alone (a vector block's
+           lanes past its cells score the zeroed rest, and their results are dropped): the lanes
+           no cell reads are left (a small pattern's pool costs its columns) */
         if (nx <= 33u && nx >= 2u && l != 31u && l > (nx - 2u) >> 1) continue;
         pool.hx[k / SS__DARTJIT_L][p] = (uint8_t)(ss__rand(d.kx, n + k) >> 24);
         pool.hy[k / SS__DARTJIT_L][p] = (uint8_t)(ss__rand(d.ky, n + k) >> 24);

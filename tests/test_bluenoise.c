@@ -394,7 +394,11 @@ static void test_dartstrat_jittered(void)
                                         /* the vector loops' blocks of 16 and 32 cells, whole and
                                            cut short at the row's end */
                                         {34, 5},  {65, 9},  {66, 9},   {96, 7},  {127, 13},
-                                        {130, 40}, {333, 21}, {640, 6}};
+                                        {130, 40}, {333, 21}, {640, 6},
+                                        /* rows of 5 to 33 cells: one block, short of its lanes
+                                           (a renderer pixel's 8 x 8) */
+                                        {5, 5},   {6, 4},   {7, 7},    {8, 8},   {9, 3},
+                                        {12, 12}, {16, 16}, {23, 5},   {31, 31}, {32, 8}};
     static const uint32_t ns[] = {997, 1000, 4096, 10007, 65536, 65537};
     const uint32_t big = 1u << 20;
     uint32_t *a = (uint32_t *)malloc(8u * big), *b = (uint32_t *)malloc(8u * big);

@@ -11028,7 +11028,7 @@ static void ss__dartjit_row(ss__dartjit *d, uint32_t y, unsigned phase, uint32_t
         return;
     }
 #if SS__X86_AVX2
-    if (simd && y >= 1u && y + 1u < d->ny && d->nx > 4u) { /* (from 5 columns: one short block pays) */
+    if (simd && y >= 1u && y + 1u < d->ny && d->nx > 6u) { /* (below 7 columns a short block costs more) */
         if (x == 0) { /* the first column: a border cell */
             uint32_t lox = (uint32_t)(st.lq << st.lk);
             ss__dartjit_place(d, x, y, phase, lox, st.hq - (uint64_t)lox, loy, wy);

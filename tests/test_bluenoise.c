@@ -395,8 +395,8 @@ static void test_dartstrat_jittered(void)
                                            cut short at the row's end */
                                         {34, 5},  {65, 9},  {66, 9},   {96, 7},  {127, 13},
                                         {130, 40}, {333, 21}, {640, 6},
-                                        /* rows of 5 to 33 cells: one block, short of its lanes
-                                           (a renderer pixel's 8 x 8) */
+                                        /* rows of 5 to 33 cells: from 7 one block, short of its
+                                           lanes (a renderer pixel's 8 x 8) */
                                         {5, 5},   {6, 4},   {7, 7},    {8, 8},   {9, 3},
                                         {12, 12}, {16, 16}, {23, 5},   {31, 31}, {32, 8}};
     static const uint32_t ns[] = {997, 1000, 4096, 10007, 65536, 65537};

@@ -9684,60 +9684,71 @@ static void ss__dartw_forward(uint64_t *e, uint32_t lat, uint32_t nb)
     }
 }
 
-static void ss__dartw_masks__reference(uint64_t *e, uint32_t *pa, uint32_t *pb, uint32_t lat, uint32_t key,
-                                       uint32_t nb)
+/* row j's priorities into *p (pa and pb in turn), the row before's in *q */
+SS__STEP void ss__dartw_prios(uint32_t *pa, uint32_t *pb, uint32_t j, uint32_t lat, uint32_t key, uint32_t **p,
+                              const uint32_t **q)
 {
-    uint32_t wpad = lat + 2u * SS__DART_PAD, ng = (lat + 7u) / 8u, j, g, k;
-    for (j = 0; j < lat; ++j) {
-        uint32_t *p = (j & 1u) ? pb : pa, *q = (j & 1u) ? pa : pb;
-        uint64_t mw = 0, mnw = 0, mn = 0, mne = 0;
-        ss__draws(key, (j + SS__DART_PAD) * wpad + SS__DART_PAD, 1u, p + 1, lat);
-        for (g = 0; g < ng; ++g) {
-            const uint32_t *x = p + 1u + 8u * g, *y = q + 1u + 8u * g;
-            uint32_t bw = 0, bnw = 0, bn = 0, bne = 0;
-            for (k = 0; k < 8u; ++k) {
-                bw |= (uint32_t)((x - 1)[k] <= x[k]) << k;
-                bnw |= (uint32_t)((y - 1)[k] <= x[k]) << k;
-                bn |= (uint32_t)(y[k] <= x[k]) << k;
-                bne |= (uint32_t)((y + 1)[k] <= x[k]) << k;
-            }
-            mw |= (uint64_t)bw << (1u + 8u * g);
-            mnw |= (uint64_t)bnw << (1u + 8u * g);
-            mn |= (uint64_t)bn << (1u + 8u * g);
-            mne |= (uint64_t)bne << (1u + 8u * g);
-        }
-        ss__dartw_back(e, j, lat, nb, mw, mnw, mn, mne);
-    }
-    ss__dartw_forward(e, lat, nb);
+    *p = (j & 1u) ? pb : pa;
+    *q = (j & 1u) ? pa : pb;
+    ss__draws(key, (j + SS__DART_PAD) * (lat + 2u * SS__DART_PAD) + SS__DART_PAD, 1u, *p + 1, lat);
 }
 
-#if SS__X86_AVX2
-static SS__AVX2 void ss__dartw_masks__avx2(uint64_t *e, uint32_t *pa, uint32_t *pb, uint32_t lat, uint32_t key,
-                                          uint32_t nb)
-{
-    const __m256i bias = _mm256_set1_epi32((int)0x80000000u);
-    uint32_t wpad = lat + 2u * SS__DART_PAD, ng = (lat + 7u) / 8u, j, g;
-    for (j = 0; j < lat; ++j) {
-        uint32_t *p = (j & 1u) ? pb : pa, *q = (j & 1u) ? pa : pb;
-        uint64_t mw = 0, mnw = 0, mn = 0, mne = 0;
-        ss__draws(key, (j + SS__DART_PAD) * wpad + SS__DART_PAD, 1u, p + 1, lat);
-        for (g = 0; g < ng; ++g) {
-            const uint32_t *x = p + 1u + 8u * g, *y = q + 1u + 8u * g;
-            __m256i xv = _mm256_xor_si256(_mm256_loadu_si256((const __m256i *)(const void *)x), bias);
-            /* a <= x: not a > x (unsigned, by the biased signed compare) */
-#define SS__DARTW_LE(a) ((uint64_t)(~(uint32_t)_mm256_movemask_ps(_mm256_castsi256_ps(_mm256_cmpgt_epi32(             \
-                             _mm256_xor_si256(_mm256_loadu_si256((const __m256i *)(const void *)(a)), bias), xv))) & 0xffu) \
-                         << (1u + 8u * g))
-            mw |= SS__DARTW_LE(x - 1);
-            mnw |= SS__DARTW_LE(y - 1);
-            mn |= SS__DARTW_LE(y);
-            mne |= SS__DARTW_LE(y + 1);
-#undef SS__DARTW_LE
-        }
-        ss__dartw_back(e, j, lat, nb, mw, mnw, mn, mne);
+/* The masks' loop, one body for the reference and AVX2 variants: group_(x, y, sh, w, nw, n,
+   ne) ors the comparisons of the 8 sites at x (this row) against y (the row before) into the
+   four masks w .. ne at bits sh .. sh + 7. */
+#define SS__DARTW_MASKS(name_, attr_, group_)                                                     \
+    attr_ void name_(uint64_t *e, uint32_t *pa, uint32_t *pb, uint32_t lat, uint32_t key, uint32_t nb)        \
+    {                                                                                              \
+        uint32_t ng = (lat + 7u) / 8u, j, g;                                                       \
+        for (j = 0; j < lat; ++j) {                                                                \
+            uint32_t *p;                                                                           \
+            const uint32_t *q;                                                                     \
+            uint64_t mw = 0, mnw = 0, mn = 0, mne = 0;                                             \
+            ss__dartw_prios(pa, pb, j, lat, key, &p, &q);                                          \
+            for (g = 0; g < ng; ++g)                                                               \
+                group_(p + 1u + 8u * g, q + 1u + 8u * g, 1u + 8u * g, mw, mnw, mn, mne);           \
+            ss__dartw_back(e, j, lat, nb, mw, mnw, mn, mne);                                       \
+        }                                                                                          \
+        ss__dartw_forward(e, lat, nb);                                                             \
     }
-    ss__dartw_forward(e, lat, nb);
-}
+
+/* the reference: 8 comparisons a direction in a fixed-count loop (compilers vectorise it) */
+#define SS__DARTW_GROUP_REF(x_, y_, sh_, w_, nw_, n_, ne_)                                        \
+    do {                                                                                           \
+        const uint32_t *ss__x = (x_), *ss__y = (y_);                                               \
+        uint32_t ss__k, ss__bw = 0, ss__bnw = 0, ss__bn = 0, ss__bne = 0;                          \
+        for (ss__k = 0; ss__k < 8u; ++ss__k) {                                                     \
+            ss__bw |= (uint32_t)((ss__x - 1)[ss__k] <= ss__x[ss__k]) << ss__k;                     \
+            ss__bnw |= (uint32_t)((ss__y - 1)[ss__k] <= ss__x[ss__k]) << ss__k;                    \
+            ss__bn |= (uint32_t)(ss__y[ss__k] <= ss__x[ss__k]) << ss__k;                           \
+            ss__bne |= (uint32_t)((ss__y + 1)[ss__k] <= ss__x[ss__k]) << ss__k;                    \
+        }                                                                                          \
+        (w_) |= (uint64_t)ss__bw << (sh_);                                                         \
+        (nw_) |= (uint64_t)ss__bnw << (sh_);                                                       \
+        (n_) |= (uint64_t)ss__bn << (sh_);                                                         \
+        (ne_) |= (uint64_t)ss__bne << (sh_);                                                       \
+    } while (0)
+SS__DARTW_MASKS(ss__dartw_masks__reference, static, SS__DARTW_GROUP_REF)
+
+#if SS__X86_AVX2
+/* AVX2: a <= x as not a > x (unsigned, by the biased signed compare), 8 bits by movemask */
+#define SS__DARTW_LE(a_, xv_)                                                                     \
+    ((uint64_t)(~(uint32_t)_mm256_movemask_ps(_mm256_castsi256_ps(_mm256_cmpgt_epi32(             \
+                    _mm256_xor_si256(_mm256_loadu_si256((const __m256i *)(const void *)(a_)),      \
+                                     _mm256_set1_epi32((int)0x80000000u)),                         \
+                    (xv_)))) &                                                                     \
+                0xffu))
+#define SS__DARTW_GROUP_AVX2(x_, y_, sh_, w_, nw_, n_, ne_)                                       \
+    do {                                                                                           \
+        const uint32_t *ss__x = (x_), *ss__y = (y_);                                               \
+        __m256i ss__xv = _mm256_xor_si256(_mm256_loadu_si256((const __m256i *)(const void *)ss__x), \
+                                          _mm256_set1_epi32((int)0x80000000u));                    \
+        (w_) |= SS__DARTW_LE(ss__x - 1, ss__xv) << (sh_);                                          \
+        (nw_) |= SS__DARTW_LE(ss__y - 1, ss__xv) << (sh_);                                         \
+        (n_) |= SS__DARTW_LE(ss__y, ss__xv) << (sh_);                                              \
+        (ne_) |= SS__DARTW_LE(ss__y + 1, ss__xv) << (sh_);                                         \
+    } while (0)
+SS__DARTW_MASKS(ss__dartw_masks__avx2, static SS__AVX2, SS__DARTW_GROUP_AVX2)
 #endif
 
 static void ss__dartw_masks(uint64_t *e, uint32_t *pa, uint32_t *pb, uint32_t lat, uint32_t key, uint32_t nb,

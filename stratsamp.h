@@ -9604,10 +9604,11 @@ SS__INLINE int ss__dartrow_run(uint32_t seed, uint32_t n, uint32_t e2, uint32_t 
    up to about 700 with the defaults): lattice row j is one 64-bit word, site i at bit i + 1,
    so that west and east are shifts within the word and the whole lattice is decided in place,
    with no window. Each site's eight "earlier" masks (which neighbours come before it in the
-   dart order) are made once, from two rows of priorities; then the rows are swept down and
-   up until every site is decided: each sweep decides at least the earliest undecided site,
-   whose earlier neighbours are all decided. The set and the points are ss__dartrow_build's
-   (the tests compare them with the site-by-site resolution). */
+   dart order) are made once, from two rows of priorities; then the rows are swept, one parity
+   and then the other, until every site is decided: each sweep decides at least the earliest
+   undecided site, whose earlier neighbours are all decided. The set and the points are
+   ss__dartrow_build's (the tests compare them, and the set with the site-by-site
+   resolution's). */
 #define SS__DARTW_LMAX 62u
 
 /* the priority rows' stride: a row's sites at [1 .. lat], drawn in groups of 8 and read up
@@ -9644,9 +9645,9 @@ SS__INLINE size_t ss__dartw_bytes(uint32_t n, uint32_t lat, uint32_t e2)
     return (uint64_t)(size_t)b == b ? (size_t)b : 0u; /* 0: more than size_t holds */
 }
 
-/* The eight earlier masks of each row j, e[8 j ..]: W, NW, N, NE (the neighbour's priority is
-   at most the site's: a backward neighbour comes first on a tie), then E, SW, S, SE, read off
-   those neighbours' own backward masks. nb: 1 the 4 edge neighbours, 2 all 8. A row's
+/* The eight earlier masks of each row j (mask d at SS__DARTW_AT(rs, 2 d + j % 2, j)): W, NW,
+   N, NE (the neighbour's priority is at most the site's: a backward neighbour comes first on
+   a tie), then E, SW, S, SE, read off those neighbours' own backward masks. nb: 1 the 4 edge neighbours, 2 all 8. A row's
    priorities (site i of row j: ss__rand(key, (j + 8) wpad + i + 8)) go to pa and pb in turn;
    the portable and AVX2 loops (side by side below) give the same bits. */
 

@@ -8756,10 +8756,48 @@ static uint32_t ss__dart_threshold(uint32_t *tie, uint32_t nt, uint32_t want, ui
 }
 
 /* lo[i] = ceil(i 2^32 / L), i = 0..L: area i spans [lo[i], lo[i + 1]) per axis */
+/* The edges lo_i = ceil(i 2^32 / L) in order, by steps of 2^32 / L with a carried remainder
+   (one division for them all): lo_0 = 0, then each ss__dart_edge_next gives the next. */
+typedef struct ss__dart_edge {
+    uint64_t q, r, rem, at;
+    uint32_t lat;
+} ss__dart_edge;
+
+SS__INLINE void ss__dart_edge_init(ss__dart_edge *s, uint32_t lat)
+{
+    s->q = ((uint64_t)1 << 32) / lat;
+    s->r = ((uint64_t)1 << 32) % lat;
+    s->rem = lat - 1u; /* (i 2^32 + L - 1) mod L at i = 0 */
+    s->at = 0;
+    s->lat = lat;
+}
+
+SS__INLINE uint64_t ss__dart_edge_next(ss__dart_edge *s)
+{
+    s->rem += s->r;
+    s->at += s->q;
+    if (s->rem >= s->lat) {
+        s->rem -= s->lat;
+        ++s->at;
+    }
+    return s->at;
+}
+
+/* the histogram's 2^hb buckets for a set of n: n or more, 16 to 2^16 */
+SS__INLINE uint32_t ss__dart_hist_bits(uint32_t n)
+{
+    uint32_t hb = 4;
+    while (hb < 16u && ((uint32_t)1 << hb) < n) ++hb;
+    return hb;
+}
+
 static void ss__dart_edges(uint64_t *lo, uint32_t lat)
 {
+    ss__dart_edge s;
     uint32_t i;
-    for (i = 0; i <= lat; ++i) lo[i] = (((uint64_t)i << 32) + lat - 1u) / lat;
+    ss__dart_edge_init(&s, lat);
+    lo[0] = 0;
+    for (i = 1; i <= lat; ++i) lo[i] = ss__dart_edge_next(&s);
 }
 
 /* one coordinate of the sample of area c: uniform (draw h) in its central jit/256 */
@@ -8917,7 +8955,7 @@ static int ss__dart_run(uint32_t seed, uint32_t n, uint32_t e2, uint32_t jit, ui
     size_t pbuf, pmask, pend_fill;
     uint64_t *lo = NULL;
     ptrdiff_t *off = (ptrdiff_t *)ss__alloc(sizeof(ptrdiff_t) * 224u); /* |di|, |dj| <= 7 */
-    uint32_t noff = 0, nfut, i, j, nacc = 0, scap = 64, prio_key = ss__key(seed, 0), hb = 4;
+    uint32_t noff = 0, nfut, i, j, nacc = 0, scap = 64, prio_key = ss__key(seed, 0), hb;
     uint32_t *acc_list = NULL, acap;
     uint32_t kx = ss__key(seed, 1), ky = ss__key(seed, 2), thr, need, b, nt, k, eq, neq;
     size_t nsite = (size_t)wpad * wpad, out;
@@ -8956,7 +8994,7 @@ static int ss__dart_run(uint32_t seed, uint32_t n, uint32_t e2, uint32_t jit, ui
     pmask = pbuf - 1u;
     pend_fill = (size_t)(SS__DART_PAD - 1u) * wpad;
     pr = (uint32_t *)ss__alloc(sizeof(uint32_t) * (uint64_t)pbuf);
-    while (hb < 16u && ((uint32_t)1 << hb) < n) ++hb; /* 2^hb histogram buckets: n or more */
+    hb = ss__dart_hist_bits(n);
     hist = (uint32_t *)ss__alloc((uint64_t)sizeof(uint32_t) << hb);
     stack = (uint32_t *)ss__alloc(sizeof(uint32_t) * (uint64_t)scap);
     lo = (uint64_t *)ss__alloc(sizeof(uint64_t) * ((uint64_t)lat + 1u));
@@ -9494,8 +9532,8 @@ SS__INLINE uint64_t ss__dart_most(uint32_t lat, uint32_t e2)
 SS__INLINE size_t ss__dartrow_bytes(uint32_t n, uint32_t lat, uint32_t e2)
 {
     uint64_t words = (lat + 63u) / 64u, stride = words + 2u, b, l2 = ss__dart_most(lat, e2);
-    uint32_t hb = 4;
-    while (hb < 16u && ((uint32_t)1 << hb) < n) ++hb;
+    uint32_t hb;
+    hb = ss__dart_hist_bits(n);
     b = 8u * 6u * stride * (uint64_t)ss__dartrow_rows(lat, ss__dartrow_band(lat), 1) + 8u * words * lat +
         2u * 4u * (64u * words + 2u) + ((uint64_t)4u << hb) + 2u * ((uint64_t)lat + 2u) +
         4u * (l2 + n + 64u) + 4u * ((uint64_t)n + n / 8u + 64u) + 4u * l2 + 8u * ((uint64_t)lat + 1u) +
@@ -9510,7 +9548,7 @@ static int ss__dartrow_build(uint32_t seed, uint32_t n, uint32_t e2, uint32_t ji
 {
     ss__dartrow d;
     ss__arena a;
-    uint32_t hb = 4, k, b, want, nt, thr, eq, neq, *tie = NULL;
+    uint32_t hb, k, b, want, nt, thr, eq, neq, *tie = NULL;
     uint32_t band = ss__dartrow_band(lat);
     size_t rows;
     int res, avx2 = 1, scratch = 0;
@@ -9527,7 +9565,7 @@ static int ss__dartrow_build(uint32_t seed, uint32_t n, uint32_t e2, uint32_t ji
     d.wpad = lat + 2u * SS__DART_PAD;
     d.prio_key = ss__key(seed, 0);
     d.nbhood = e2 <= 1u ? 0u : e2 == 2u ? 1u : 2u;
-    while (hb < 16u && ((uint32_t)1 << hb) < n) ++hb;
+    hb = ss__dart_hist_bits(n);
     d.hist_shift = 32u - hb;
     d.rmask = rows - 1u;
     d.avx2 = avx2 && ss__avx2();
@@ -9636,9 +9674,9 @@ SS__INLINE uint32_t ss__dartw_run_len(uint32_t lat)
    areas' x and y draws), the histogram, the columns' two tables and the block's alignment. */
 SS__INLINE size_t ss__dartw_bytes(uint32_t n, uint32_t lat, uint32_t e2)
 {
-    uint32_t l2 = (uint32_t)ss__dart_most(lat, e2), hb = 4;
+    uint32_t l2 = (uint32_t)ss__dart_most(lat, e2), hb;
     uint64_t b;
-    while (hb < 16u && ((uint32_t)1 << hb) < n) ++hb;
+    hb = ss__dart_hist_bits(n);
     b = 8u * 20u * (uint64_t)ss__dartw_run_len(lat) +
         4u * (2u * (uint64_t)ss__dartw_stride(lat) + 3u * (8u * ((l2 + 7u) / 8u)) + 2u * lat) +
         ((uint64_t)4u << hb) + 8u;
@@ -9910,10 +9948,11 @@ static int ss__dartw_build(uint32_t seed, uint32_t n, uint32_t e2, uint32_t jit,
     ss__arena a, *pa = NULL;
     uint32_t wpad = lat + 2u * SS__DART_PAD, st = ss__dartw_stride(lat), key = ss__key(seed, 0);
     uint32_t rs = ss__dartw_run_len(lat);
-    uint32_t kx = ss__key(seed, 1), ky = ss__key(seed, 2), hb = 4, nacc = 0, j, k, q, b, want, nt;
+    uint32_t kx = ss__key(seed, 1), ky = ss__key(seed, 2), hb, nacc = 0, j, k, q, b, want, nt;
     uint32_t thr, eq, neq, seen, *pr, *sel, *pri, *hist, *tie, *off, *span;
     uint32_t l8 = 8u * (((uint32_t)ss__dart_most(lat, e2) + 7u) / 8u);
-    uint64_t *e, *c, *r, qq, rr, rem, acc, lo;
+    uint64_t *e, *c, *r, lo;
+    ss__dart_edge eg;
     unsigned char *blk;
     int res;
     if (ar) {
@@ -9922,7 +9961,7 @@ static int ss__dartw_build(uint32_t seed, uint32_t n, uint32_t e2, uint32_t jit,
     }
     blk = ss__dartw_bytes(n, lat, e2) ? (unsigned char *)ss__aalloc(pa, ss__dartw_bytes(n, lat, e2) - 8u) : NULL;
     if (!blk) return SS_ERR_NOMEM;
-    while (hb < 16u && ((uint32_t)1 << hb) < n) ++hb;
+    hb = ss__dart_hist_bits(n);
     e = (uint64_t *)(void *)blk;
     c = e + 16u * (size_t)rs;
     r = c + 2u * (size_t)rs;
@@ -9981,21 +10020,13 @@ static int ss__dartw_build(uint32_t seed, uint32_t n, uint32_t e2, uint32_t jit,
     }
     thr = ss__dart_threshold(tie, nt, want, &eq, &neq);
     (void)neq;
-    /* area i spans [lo_i, lo_(i+1)) per axis, lo_i = ceil(i 2^32 / L) (ss__dart_edges, here by
-       steps of 2^32 / L and a carried remainder); its sample lies in the central jit/256:
-       off[i] + (h span[i]) / 2^32 (ss__dart_coord; both fit 32 bits from L = 2 on) */
-    qq = ((uint64_t)1 << 32) / lat;
-    rr = ((uint64_t)1 << 32) % lat;
-    rem = lat - 1u;
-    acc = lo = 0;
+    /* area i spans [lo_i, lo_(i+1)) per axis (ss__dart_edges' steps); its sample lies in the
+       central jit/256: off[i] + (h span[i]) / 2^32 (ss__dart_coord's terms; both fit 32 bits
+       from L = 2 on) */
+    ss__dart_edge_init(&eg, lat);
+    lo = 0;
     for (j = 0; j < lat; ++j) {
-        uint64_t w, am;
-        rem += rr;
-        acc += qq;
-        if (rem >= lat) {
-            rem -= lat;
-            ++acc;
-        }
+        uint64_t acc = ss__dart_edge_next(&eg), w, am;
         w = acc - lo;
         am = (w * (256u - jit)) >> 9;
         off[j] = (uint32_t)(lo + am);

@@ -1653,18 +1653,16 @@ SS__INLINE uint32_t ss__cell_of(uint32_t u, uint32_t m)
 }
 
 /* floor(sqrt(v)), digit by digit: exact on every platform, for the 32-bit counts and the
-   64-bit squared distances alike. */
+   64-bit squared distances alike. Each digit is taken by a mask, not a branch on v (a
+   renderer's sampler computes a lattice a pattern; its digits would defeat a predictor). */
 SS__INLINE uint64_t ss__isqrt(uint64_t v)
 {
     uint64_t r = 0, b = (uint64_t)1 << 62;
     while (b > v) b >>= 2;
     while (b) {
-        if (v >= r + b) {
-            v -= r + b;
-            r = (r >> 1) + b;
-        } else {
-            r >>= 1;
-        }
+        uint64_t t = r + b, ge = (uint64_t)0 - (uint64_t)(v >= t);
+        v -= t & ge;
+        r = (r >> 1) + (b & ge);
         b >>= 2;
     }
     return r;
@@ -10129,12 +10127,11 @@ static int ss__gen_dartstrat(uint32_t seed, uint32_t n, void *xy)
    three finer ones (the retries of a set that falls short), on one word a row or bit rows as
    ss__dart_generate takes them. A set still short on the last of them (three rare events in a
    row) is kept whole, and ss__smp_make completes it with further sets, as it does Poisson's. */
-static size_t ss__dartstrat_scratch_size(uint32_t n)
+/* (for a set of n on lattice lat = ss__dart_lattice(n, 4), which the pattern computes once) */
+static size_t ss__dartstrat_scratch_lat(uint32_t n, uint32_t lat)
 {
-    uint32_t lat, i;
+    uint32_t i;
     size_t most = 0, b;
-    if (n == 0 || n > SS__DART_NMAX) return 0;
-    lat = ss__dart_lattice(n, 4u);
     for (i = 0; i < 4u; ++i, lat += 1u + lat / 128u) {
         b = ss__dart_words_bytes(n, lat, 4u);
         if (!b) return 0;
@@ -10143,12 +10140,18 @@ static size_t ss__dartstrat_scratch_size(uint32_t n)
     return most;
 }
 
+static size_t ss__dartstrat_scratch_size(uint32_t n)
+{
+    if (n == 0 || n > SS__DART_NMAX) return 0;
+    return ss__dartstrat_scratch_lat(n, ss__dart_lattice(n, 4u));
+}
+
 static int ss__smp_make_dartstrat(uint32_t seed, uint32_t n, void *xy, void *scratch)
 {
     ss__arena a;
     uint32_t lat = ss__dart_lattice(n, 4u), nacc = 0, i;
     a.at = (unsigned char *)scratch;
-    a.left = ss__dartstrat_scratch_size(n);
+    a.left = ss__dartstrat_scratch_lat(n, lat);
     for (i = 0;; ++i, lat += 1u + lat / 128u) {
         int r = ss__dart_words(seed, n, 4u, 128u, lat, xy, &nacc, &a, i == 3u);
         if (r > -100) return r;

@@ -7283,22 +7283,22 @@ SS__SMP_OPS(pmj02, SS__SMP_NC_LESS, 0, ss__smp_consts_owen2, ss__smp_lanes_pmj02
 #define SS__BESTCAND_K 16u
 #define SS__BESTCAND_DIM 0x20u
 
+/* the 8 neighbouring cells' steps (any order: only the least distance is kept) */
+static const uint32_t ss__bestcand_dx[8] = {0xffffffffu, 0u, 1u, 0xffffffffu, 1u, 0xffffffffu, 0u, 1u};
+static const uint32_t ss__bestcand_dy[8] = {0xffffffffu, 0xffffffffu, 0xffffffffu, 0u, 0u, 1u, 1u, 1u};
+
 static size_t ss__bestcand_scratch_size(uint32_t n)
 {
     uint32_t r;
+    uint64_t b;
     if (n == 0 || n > SS__MAX_N) return 0;
     if (n == 1) return 1; /* nothing is needed; 1 so that a size is never 0 */
     r = ss__log2_floor(n - 1u) + 1u; /* the last level fills the cells of the 2^r-point net */
-    return 4u * ((size_t)1 << r) + 3u;
+    /* its grid of 2^ceil(r/2) x 2^floor(r/2) cells with a border of empty ones */
+    b = 4u * ((((uint64_t)1 << ((r + 1u) / 2u)) + 2u) * (((uint64_t)1 << (r / 2u)) + 2u)) + 3u;
+    return (uint64_t)(size_t)b == b ? (size_t)b : 0u;
 }
 
-/* The cell of (x, y) in the grid of ax x ay bits: an elementary interval of the 2^(ax+ay)-point
-   net, which holds exactly one of its points. */
-SS__INLINE uint32_t ss__bestcand_cell(uint32_t x, uint32_t y, uint32_t ax, uint32_t ay)
-{
-    uint32_t cx = ax ? x >> (32u - ax) : 0u, cy = ay ? y >> (32u - ay) : 0u;
-    return (cy << ax) | cx;
-}
 
 /* Level k places points 2^k .. 2^(k+1) - 1 as PMJ02 does (top k + 1 bits of each coordinate
    from the parents), choosing the free bits below by best candidate. The neighbours of a new
@@ -7306,6 +7306,15 @@ SS__INLINE uint32_t ss__bestcand_cell(uint32_t x, uint32_t y, uint32_t ax, uint3
    whose cells hold one point each at most. Distances are measured in units of 2^s
    (3 cells of height 2^(32 - ay) fit 16 bits) relative to the corner of the 3 x 3 block: a
    score, not a bound, so any rounding is fine as long as it is the same everywhere. */
+/* The place in ss__bestcand_run's bordered grid of the cell of (x, y) in the grid of ax x ay
+   bits: an elementary interval of the 2^(ax+ay)-point net, which holds exactly one of its
+   points. */
+SS__INLINE size_t ss__bestcand_at(uint32_t x, uint32_t y, uint32_t ax, uint32_t ay, uint32_t pitch)
+{
+    uint32_t cx = ax ? x >> (32u - ax) : 0u, cy = ay ? y >> (32u - ay) : 0u;
+    return (size_t)(cy + 1u) * pitch + cx + 1u;
+}
+
 #if SS__X86_AVX2
 /* The same pick as the portable loops of ss__bestcand_run, the 16 candidates in the lanes of one
    register: their draws (written to r), their positions rbx + (h >> hs) per axis, the least
@@ -7355,6 +7364,7 @@ static void ss__bestcand_run(uint32_t seed, uint32_t n, void *xy, void *scratch,
     uint32_t kc[SS__BESTCAND_K], kfx = ss__key(seed, SS__BESTCAND_DIM + SS__BESTCAND_K);
     uint32_t kfy = ss__key(seed, SS__BESTCAND_DIM + SS__BESTCAND_K + 1u), k, j;
     uint32_t *grid;
+    size_t nb[8];
     unsigned char *base = (unsigned char *)scratch;
     base += (4u - (unsigned)((uintptr_t)base & 3u)) & 3u;
     grid = (uint32_t *)(void *)base;
@@ -7365,19 +7375,20 @@ static void ss__bestcand_run(uint32_t seed, uint32_t n, void *xy, void *scratch,
     for (k = 0; k < 31u && ((uint32_t)1 << k) < n; ++k) {
         uint32_t half = (uint32_t)1 << k, sh = 31u - k, bit = (uint32_t)1 << sh, top = ~(uint32_t)0 << sh;
         uint32_t tx = ss__pmj02_xor[0][k], ty = ss__pmj02_xor[1][k], i, p;
-        uint32_t ax = (k + 2u) / 2u, ay = (k + 1u) / 2u, gx = (uint32_t)1 << ax, gy = (uint32_t)1 << ay;
+        uint32_t ax = (k + 2u) / 2u, ay = (k + 1u) / 2u, gy = (uint32_t)1 << ay, pitch = ((uint32_t)1 << ax) + 2u;
         uint32_t s = 18u - ay, end = (n - half < half) ? n - half : half;
         uint64_t wx = (uint64_t)1 << (32u - ax), wy = (uint64_t)1 << (32u - ay);
-        /* the grid of the 2^(k+1)-point net, with the points placed so far */
-        STRATSAMP_MEMSET(grid, 0, 4u * ((size_t)gx * gy));
+        /* the grid of the 2^(k+1)-point net, with the points placed so far: cell (cx, cy) at
+           (cy + 1) pitch + cx + 1, inside a border of empty cells (no bounds to test) */
+        STRATSAMP_MEMSET(grid, 0, 4u * ((size_t)pitch * (gy + 2u)));
+        for (j = 0; j < 8u; ++j) nb[j] = (size_t)((ss__bestcand_dy[j] + 1u) * pitch + ss__bestcand_dx[j] + 1u);
         for (p = 0; p < half; ++p)
-            grid[ss__bestcand_cell(ss__ld(xy, 2u * (size_t)p), ss__ld(xy, 2u * (size_t)p + 1u), ax, ay)] = p + 1u;
+            grid[ss__bestcand_at(ss__ld(xy, 2u * (size_t)p), ss__ld(xy, 2u * (size_t)p + 1u), ax, ay, pitch)] = p + 1u;
         for (i = 0; i < end; ++i) {
             uint32_t q = half + i, bx, by, cx, cy, nx_[8], ny_[8], nn = 0, best = 0, c, r[SS__BESTCAND_K];
             uint32_t fx, fy;
             uint16_t sc[SS__BESTCAND_K], vcx[SS__BESTCAND_K], vcy[SS__BESTCAND_K];
             uint64_t ox, oy;
-            int dx, dy;
             bx = (ss__ld(xy, 2u * (size_t)(i ^ tx)) ^ bit) & top;
             by = (ss__ld(xy, 2u * (size_t)(i ^ ty) + 1u) ^ bit) & top;
             cx = ax ? bx >> (32u - ax) : 0u;
@@ -7385,16 +7396,18 @@ static void ss__bestcand_run(uint32_t seed, uint32_t n, void *xy, void *scratch,
             /* the origin of the 3 x 3 block: one cell before the new point's (exact in 64 bits) */
             ox = (uint64_t)cx * wx;
             oy = (uint64_t)cy * wy;
-            for (dy = -1; dy <= 1; ++dy)
-                for (dx = -1; dx <= 1; ++dx) {
-                    uint32_t ux = cx + (uint32_t)dx, uy = cy + (uint32_t)dy, e;
-                    if ((dx == 0 && dy == 0) || ux >= gx || uy >= gy) continue;
-                    e = grid[(uy << ax) | ux];
+            {
+                /* the 8 cells around (cx, cy): corner (cx - 1, cy - 1) at cy pitch + cx */
+                const uint32_t *g = grid + (size_t)cy * pitch + cx;
+                uint64_t sx = wx - ox, sy = wy - oy; /* (mod 2^64: a neighbour's x + sx is exact) */
+                for (j = 0; j < 8u; ++j) {
+                    uint32_t e = g[nb[j]];
                     if (!e) continue;
-                    nx_[nn] = (uint32_t)(((uint64_t)ss__ld(xy, 2u * (size_t)(e - 1u)) + wx - ox) >> s);
-                    ny_[nn] = (uint32_t)(((uint64_t)ss__ld(xy, 2u * (size_t)(e - 1u) + 1u) + wy - oy) >> s);
+                    nx_[nn] = (uint32_t)((ss__ld(xy, 2u * (size_t)(e - 1u)) + sx) >> s);
+                    ny_[nn] = (uint32_t)((ss__ld(xy, 2u * (size_t)(e - 1u) + 1u) + sy) >> s);
                     ++nn;
                 }
+            }
 #if SS__X86_AVX2
             if (simd) {
                 best = ss__bestcand_pick_avx2(kc, q, (uint32_t)(((uint64_t)bx + wx - ox) >> s),
@@ -7444,7 +7457,7 @@ static void ss__bestcand_run(uint32_t seed, uint32_t n, void *xy, void *scratch,
             }
             ss__st(xy, 2u * (size_t)q, bx);
             ss__st(xy, 2u * (size_t)q + 1u, by);
-            grid[ss__bestcand_cell(bx, by, ax, ay)] = q + 1u;
+            grid[ss__bestcand_at(bx, by, ax, ay, pitch)] = q + 1u;
         }
     }
 }

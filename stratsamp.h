@@ -11139,7 +11139,7 @@ static int ss__dartjit_run(uint32_t seed, uint32_t nx, uint32_t ny, void *xy, in
 {
     ss__dartjit d;
     ss__dartjit_pool pool;
-    uint32_t j, k, n = nx * ny;
+    uint32_t j, k, l, lmax, n = nx * ny;
     uint64_t wh;
     d.nx = nx;
     d.ny = ny;
@@ -11167,14 +11167,17 @@ static int ss__dartjit_run(uint32_t seed, uint32_t nx, uint32_t ny, void *xy, in
     d.pool = &pool;
     d.lay = simd == 2;
     if (nx <= 33u) STRATSAMP_MEMSET(&pool, 0, sizeof pool); /* (the lanes left below) */
-    for (k = 0; k < SS__DARTJIT_K * SS__DARTJIT_L; ++k) {
-        uint32_t p = ss__dartjit_slot(d.lay, k % SS__DARTJIT_L), l = k % SS__DARTJIT_L;
-        /* up to 33 columns cell x reads lane ((x - 1) >> 1) mod 32 alone (a vector block's
-           lanes past its cells score the zeroed rest, and their results are dropped): the lanes
-           no cell reads are left (a small pattern's pool costs its columns) */
-        if (nx <= 33u && nx >= 2u && l != 31u && l > (nx - 2u) >> 1) continue;
-        pool.hx[k / SS__DARTJIT_L][p] = (uint8_t)(ss__rand(d.kx, n + k) >> 24);
-        pool.hy[k / SS__DARTJIT_L][p] = (uint8_t)(ss__rand(d.ky, n + k) >> 24);
+    /* up to 33 columns cell x reads lane ((x - 1) >> 1) mod 32 alone (a vector block's lanes
+       past its cells score the zeroed rest, and their results are dropped): the lanes no cell
+       reads, past lmax but for the last, are left (a small pattern's pool costs its columns) */
+    lmax = nx <= 33u && nx >= 2u ? (nx - 2u) >> 1 : SS__DARTJIT_L - 1u;
+    for (l = 0; l < SS__DARTJIT_L; l = l == lmax ? SS__DARTJIT_L - 1u : l + 1u) {
+        uint32_t p = ss__dartjit_slot(d.lay, l);
+        for (k = 0; k < SS__DARTJIT_K; ++k) {
+            pool.hx[k][p] = (uint8_t)(ss__rand(d.kx, n + k * SS__DARTJIT_L + l) >> 24);
+            pool.hy[k][p] = (uint8_t)(ss__rand(d.ky, n + k * SS__DARTJIT_L + l) >> 24);
+        }
+        if (l == SS__DARTJIT_L - 1u) break;
     }
     /* the wavefront: step j places phase 0 of row 2j, 1 of row 2j - 1, 2 of row 2j - 2 and 3 of
        row 2j - 3, so that every cell's earlier-phase neighbours are placed before it and its

@@ -10294,9 +10294,15 @@ SS__STEP uint32_t ss__dartjit_pick(const ss__dartjit *d, uint32_t p, uint32_t wu
             sc[k] = sc[k] < v ? sc[k] : v;
         }
     }
-    for (k = 1; k < SS__DARTJIT_K; ++k)
-        if (sc[k] > sc[bk]) bk = k;
-    *best = sc[bk];
+    { /* the first largest, by selects (the scores' order is random: a branch would miss) */
+        uint32_t sb = sc[0];
+        for (k = 1; k < SS__DARTJIT_K; ++k) {
+            uint32_t gt = sc[k] > sb;
+            bk = gt ? k : bk;
+            sb = gt ? sc[k] : sb;
+        }
+        *best = sb;
+    }
     return bk;
 }
 
@@ -10322,6 +10328,11 @@ SS__PDISK_HOT void ss__dartjit_nbr(const ss__dartjit *d, size_t q, int sx, int s
    phase 2 (odd x, even y) the 4 edge ones, phase 3 (even x, odd y) all 8. */
 static const signed char ss__dartjit_nb[8][2] = {{-1, -1}, {1, -1}, {-1, 1}, {1, 1},
                                             {-1, 0},  {1, 0},  {0, -1}, {0, 1}};
+/* the bits of ss__dartjit_nb's entries with dx < 0, dy < 0, dx > 0, dy > 0 */
+#define SS__DARTJIT_WEST 0x15u
+#define SS__DARTJIT_SOUTH 0x43u
+#define SS__DARTJIT_EAST 0x2au
+#define SS__DARTJIT_NORTH 0x8cu
 
 #if SS__X86_AVX2
 /* The lanes (bit j: lane j) of a movemask of 16 words in AVX2's slot order. */
@@ -10366,14 +10377,18 @@ SS__STEP void ss__dartjit_place(ss__dartjit *d, uint32_t x, uint32_t y, unsigned
 {
     uint32_t nn = 0, j, bk, score, c = y * d->nx + x, p = ss__dartjit_slot(d->lay, ((x - 1u) >> 1) & 31u), rx, ry;
     uint32_t basex = d->bx - (lox >> d->s), basey = d->by - (loy >> d->s);
-    uint32_t j0 = phase == 2u ? 4u : 0u, j1 = phase == 1u ? 4u : 8u;
+    /* the phase's neighbours (bit j: ss__dartjit_nb[j]) less those past the grid's edges */
+    uint32_t has = phase == 2u ? 0xf0u : phase == 1u ? 0x0fu : 0xffu;
     ss__dartjit_pool *pl = d->pool;
     uint16_t t[32];
-    for (j = j0; j < j1; ++j) {
-        int dx = ss__dartjit_nb[j][0], dy = ss__dartjit_nb[j][1];
-        if ((dx < 0 && x == 0) || (dy < 0 && y == 0) || (dx > 0 && x + 1u >= d->nx) ||
-            (dy > 0 && y + 1u >= d->ny))
-            continue;
+    has &= (x == 0 ? ~SS__DARTJIT_WEST : ~0u) & (y == 0 ? ~SS__DARTJIT_SOUTH : ~0u) &
+           (x + 1u >= d->nx ? ~SS__DARTJIT_EAST : ~0u) & (y + 1u >= d->ny ? ~SS__DARTJIT_NORTH : ~0u);
+    while (has) {
+        int dx, dy;
+        j = ss__ctz32(has);
+        has &= has - 1u;
+        dx = ss__dartjit_nb[j][0];
+        dy = ss__dartjit_nb[j][1];
         ss__dartjit_nbr(d, (size_t)(y + (uint32_t)dy) * d->nx + (x + (uint32_t)dx), dx, dy, basex, basey,
                    t + 4u * nn);
         ++nn;

@@ -7363,7 +7363,7 @@ static void ss__bestcand_run(uint32_t seed, uint32_t n, void *xy, void *scratch,
 {
     uint32_t kc[SS__BESTCAND_K], kfx = ss__key(seed, SS__BESTCAND_DIM + SS__BESTCAND_K);
     uint32_t kfy = ss__key(seed, SS__BESTCAND_DIM + SS__BESTCAND_K + 1u), k, j;
-    uint32_t *grid;
+    uint32_t *grid, lx[8], ly[8];
     size_t nb[8];
     unsigned char *base = (unsigned char *)scratch;
     base += (4u - (unsigned)((uintptr_t)base & 3u)) & 3u;
@@ -7389,6 +7389,10 @@ static void ss__bestcand_run(uint32_t seed, uint32_t n, void *xy, void *scratch,
             uint32_t fx, fy;
             uint16_t sc[SS__BESTCAND_K], vcx[SS__BESTCAND_K], vcy[SS__BESTCAND_K];
             uint64_t ox, oy;
+            if (k < 15u && (i & 7u) == 0) { /* the free bits below the 16 of 8 points at once */
+                ss__draws(kfx, q, 1u, lx, 8u);
+                ss__draws(kfy, q, 1u, ly, 8u);
+            }
             bx = (ss__ld(xy, 2u * (size_t)(i ^ tx)) ^ bit) & top;
             by = (ss__ld(xy, 2u * (size_t)(i ^ ty) + 1u) ^ bit) & top;
             cx = ax ? bx >> (32u - ax) : 0u;
@@ -7449,8 +7453,8 @@ static void ss__bestcand_run(uint32_t seed, uint32_t n, void *xy, void *scratch,
             fx = r[best] >> 16;
             fy = r[best] & 0xffffu;
             if (k < 15u) {
-                bx |= (fx << (15u - k)) | (ss__rand(kfx, q) >> (k + 17u));
-                by |= (fy << (15u - k)) | (ss__rand(kfy, q) >> (k + 17u));
+                bx |= (fx << (15u - k)) | (lx[i & 7u] >> (k + 17u));
+                by |= (fy << (15u - k)) | (ly[i & 7u] >> (k + 17u));
             } else {
                 bx |= fx >> (k - 15u);
                 by |= fy >> (k - 15u);
@@ -10047,7 +10051,7 @@ static int ss__dartw_build(uint32_t seed, uint32_t n, uint32_t e2, uint32_t jit,
     /* the kept areas, in raster order, to the front of sel (each chosen one is written at q,
        which moves on only for a kept one), then their x and y draws (over pri and tie, no
        longer needed) and points */
-    for (k = 0, q = 0, seen = 0; q < n && k < nacc; ++k) {
+    for (k = 0, q = 0, seen = 0; k < nacc; ++k) { /* (past the n-th kept none is: no early exit) */
         uint32_t pu = pri[k], tied = pu == thr;
         sel[q] = sel[k];
         q += (pu < thr) | (tied & (seen < eq));

@@ -5208,8 +5208,12 @@ SS__SMP_OPS(cmj, SS__SMP_NC_LESS, ss__smp_setup_cmj, ss__smp_consts_cmj, ss__smp
 #define SS__POW3_8 6561u      /* 3^8 */
 #define SS__POW3_15 14348907u /* 3^15 */
 
-/* The 6 permutations of {0,1,2}, three entries each. */
-static const SS__ROM unsigned char ss__perm3[18] = {0, 1, 2, 0, 2, 1, 1, 0, 2, 1, 2, 0, 2, 0, 1, 2, 1, 0};
+/* The 6 permutations of {0,1,2} in lexicographic order, three entries each; the AVX2 kernel
+   takes them packed 2 bits an entry (SS__PERM3_PACKED, from the same list). */
+#define SS__PERM3_LIST(X) X(0, 1, 2) X(0, 2, 1) X(1, 0, 2) X(1, 2, 0) X(2, 0, 1) X(2, 1, 0)
+#define SS__PERM3_BYTES(a, b, c) a, b, c,
+#define SS__PERM3_PACKED(a, b, c) (int)((a) | (b) << 2 | (c) << 4),
+static const SS__ROM unsigned char ss__perm3[18] = {SS__PERM3_LIST(SS__PERM3_BYTES)};
 
 /* Permutation choice of the node (digit k < 7, prefix p = i mod 3^k). */
 SS__INLINE uint32_t ss__halton_node(uint32_t key, uint32_t k, uint32_t p)
@@ -5849,17 +5853,14 @@ SS__SMP_BODY SS__AVX2 int ss__smp_kernel_halton_avx2(const ss_sampler *s, const 
 {
     __m256i j, t, p, dc, sels, perms, kn = ss__v_ld(c + 3u * SS__SMP_G), hx = ss__v_ld(c + 5u * SS__SMP_G);
     __m256i third = ss__v_u(0xaaaaaaabu), six = ss__v_u(6u), three = ss__v_u(3u);
-    uint32_t k, w = 1, pk[8] = {0}, narrow;
+    uint32_t k, w = 1, narrow;
     if (!ss__smp_v_seq(s, c, &j)) {
         ss__smp_at_group_plain(s, c, g0, o);
         return 0;
     }
     j = ss__smp_v_slot0(s, j, g0);
     narrow = ss__smp_v_levels(s) <= 16u;
-    for (k = 0; k < 6u; ++k)
-        pk[k] = (uint32_t)ss__perm3[3u * k] | ((uint32_t)ss__perm3[3u * k + 1u] << 2) |
-                ((uint32_t)ss__perm3[3u * k + 2u] << 4);
-    perms = ss__v_ld(pk);
+    perms = _mm256_setr_epi32(SS__PERM3_LIST(SS__PERM3_PACKED) 0, 0);
     t = j;
     p = dc = sels = _mm256_setzero_si256();
     for (k = 0; k < 15u; ++k) {

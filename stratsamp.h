@@ -7285,8 +7285,8 @@ SS__SMP_OPS(pmj02, SS__SMP_NC_LESS, 0, ss__smp_consts_owen2, ss__smp_lanes_pmj02
 #define SS__BESTCAND_DIM 0x20u
 
 /* the 8 neighbouring cells' steps (any order: only the least distance is kept) */
-static const uint32_t ss__bestcand_dx[8] = {0xffffffffu, 0u, 1u, 0xffffffffu, 1u, 0xffffffffu, 0u, 1u};
-static const uint32_t ss__bestcand_dy[8] = {0xffffffffu, 0xffffffffu, 0xffffffffu, 0u, 0u, 1u, 1u, 1u};
+static const SS__ROM uint32_t ss__bestcand_dx[8] = {0xffffffffu, 0u, 1u, 0xffffffffu, 1u, 0xffffffffu, 0u, 1u};
+static const SS__ROM uint32_t ss__bestcand_dy[8] = {0xffffffffu, 0xffffffffu, 0xffffffffu, 0u, 0u, 1u, 1u, 1u};
 
 static size_t ss__bestcand_scratch_size(uint32_t n)
 {
@@ -7300,13 +7300,6 @@ static size_t ss__bestcand_scratch_size(uint32_t n)
     return (uint64_t)(size_t)b == b ? (size_t)b : 0u;
 }
 
-
-/* Level k places points 2^k .. 2^(k+1) - 1 as PMJ02 does (top k + 1 bits of each coordinate
-   from the parents), choosing the free bits below by best candidate. The neighbours of a new
-   point are the points in the 8 cells around its cell of the ax x ay grid (ax + ay = k + 1),
-   whose cells hold one point each at most. Distances are measured in units of 2^s
-   (3 cells of height 2^(32 - ay) fit 16 bits) relative to the corner of the 3 x 3 block: a
-   score, not a bound, so any rounding is fine as long as it is the same everywhere. */
 /* The place in ss__bestcand_run's bordered grid of the cell of (x, y) in the grid of ax x ay
    bits: an elementary interval of the 2^(ax+ay)-point net, which holds exactly one of its
    points. */
@@ -7316,6 +7309,12 @@ SS__INLINE size_t ss__bestcand_at(uint32_t x, uint32_t y, uint32_t ax, uint32_t 
     return (size_t)(cy + 1u) * pitch + cx + 1u;
 }
 
+/* Level k places points 2^k .. 2^(k+1) - 1 as PMJ02 does (top k + 1 bits of each coordinate
+   from the parents), choosing the free bits below by best candidate. The neighbours of a new
+   point are the points in the 8 cells around its cell of the ax x ay grid (ax + ay = k + 1),
+   whose cells hold one point each at most. Distances are measured in units of 2^s
+   (3 cells of height 2^(32 - ay) fit 16 bits) relative to the corner of the 3 x 3 block: a
+   score, not a bound, so any rounding is fine as long as it is the same everywhere. */
 #if SS__X86_AVX2
 /* The same pick as the portable loops of ss__bestcand_run, the 16 candidates in the lanes of one
    register: their draws (written to r), their positions rbx + (h >> hs) per axis, the least

@@ -1652,6 +1652,50 @@ static uint32_t trace(ss_sampler *s, uint32_t spp)
     return h;
 }
 
+/* Bits pinned: every kind's gets (trace: 2D and 1D, three pixels, indices past spp) at 16, 48
+   and 64 spp, plain and with the blue-noise flag, folded into one word each, the same on every
+   platform, compiler and -O level. A kind added to SS_KIND_LIST has no pins yet (0), so its
+   check fails until they are written here; 0 also marks a flag the kind refuses. */
+static void test_pinned_bits(void)
+{
+    static const uint32_t spps[3] = {16, 48, 64};
+    static const uint32_t pin[SS_KIND_COUNT][6] = {
+        {0xbad6cee8u, 0x00000000u, 0xc2762bd5u, 0x00000000u, 0x489f288eu, 0x00000000u}, /* random */
+        {0xc1295bc0u, 0x00000000u, 0x7d2387a3u, 0x00000000u, 0x985b69e8u, 0x00000000u}, /* jittered */
+        {0x8b6ab8fdu, 0x00000000u, 0x026df060u, 0x00000000u, 0xd623a550u, 0x00000000u}, /* nrooks */
+        {0x3b44f3f2u, 0x00000000u, 0x85a351bfu, 0x00000000u, 0x9f689b7cu, 0x00000000u}, /* mj */
+        {0x8f88f8f8u, 0x00000000u, 0x4a66e970u, 0x00000000u, 0x3400bc66u, 0x00000000u}, /* cmj */
+        {0xe4ba0757u, 0x00000000u, 0x66ace2d6u, 0x00000000u, 0x4169e0c2u, 0x00000000u}, /* halton */
+        {0x3c615b62u, 0x00000000u, 0x38b9838bu, 0x00000000u, 0xf12650d0u, 0x00000000u}, /* hammersley */
+        {0x4f699953u, 0x45d00e41u, 0x4f27fa92u, 0xce0837f1u, 0x7bbabf06u, 0xad5ada4cu}, /* sobol */
+        {0x7a8505c7u, 0x00000000u, 0x2e26ba22u, 0x00000000u, 0x84c0255fu, 0x00000000u}, /* pj */
+        {0xfaf01a9au, 0x00000000u, 0x6bdc2880u, 0x00000000u, 0x18af8441u, 0x00000000u}, /* pmj */
+        {0x6bd9aa8fu, 0x07dbb1c3u, 0xe5694b04u, 0x54770b7au, 0x03436414u, 0x06250ebcu}, /* pmj02 */
+        {0x3d5a712au, 0x00000000u, 0x9880d1b4u, 0x00000000u, 0x30e99782u, 0x00000000u}, /* poisson */
+        {0xe8b6659cu, 0x00000000u, 0x86d9f989u, 0x00000000u, 0x910e9c0bu, 0x00000000u}, /* bridson */
+        {0x270a385au, 0x00000000u, 0xec1bc3d6u, 0x00000000u, 0xaac26154u, 0x00000000u}, /* dartstrat */
+        {0x09963098u, 0x00000000u, 0x3802c638u, 0x00000000u, 0x0eed330fu, 0x00000000u}, /* dartstrat-jittered */
+        {0xeb07bdd0u, 0x00000000u, 0x81bb02f1u, 0x00000000u, 0xc577eb0au, 0x00000000u}, /* pmj02bn */
+    };
+    uint32_t k, t, fl, bad = 0;
+    for (k = 0; k < (uint32_t)SS_KIND_COUNT; ++k)
+        for (t = 0; t < 3u; ++t)
+            for (fl = 0; fl < 2u; ++fl) {
+                ss_sampler s;
+                uint32_t h = 0;
+                if (ss_sampler_init(&s, (ss_kind)k, spps[t], 2027u, fl ? SS_SAMPLER_BLUE_NOISE : 0) == SS_OK) {
+                    h = trace(&s, spps[t]);
+                    ss_sampler_release(&s);
+                }
+                if (h != pin[k][2u * t + fl]) {
+                    printf("  %s spp %u%s: trace 0x%08xu, pinned 0x%08xu\n", ss_kind_name((ss_kind)k), spps[t],
+                           fl ? " blue noise" : "", h, pin[k][2u * t + fl]);
+                    ++bad;
+                }
+            }
+    CHECK(bad == 0, "every kind's gets pinned at 16, 48 and 64 spp, plain and blue noise (%u differ)", bad);
+}
+
 /* ss_sampler_reseed: the samples of a fresh init of that seed, for every kind and both flags,
    after a sampler has been used; no allocation; its errors */
 static void test_reseed(void)
@@ -1842,5 +1886,6 @@ int main(void)
     test_parse();
     test_blue_noise_any_spp();
     test_warps_double();
+    test_pinned_bits();
     return check_done("sampler");
 }

@@ -5210,7 +5210,7 @@ SS__SMP_OPS(cmj, SS__SMP_NC_LESS, ss__smp_setup_cmj, ss__smp_consts_cmj, ss__smp
 
 /* The 6 permutations of {0,1,2} in lexicographic order, three entries each; the AVX2 kernel
    takes them packed 2 bits an entry (SS__PERM3_PACKED, from the same list). */
-#define SS__PERM3_LIST(X) X(0, 1, 2) X(0, 2, 1) X(1, 0, 2) X(1, 2, 0) X(2, 0, 1) X(2, 1, 0)
+#define SS__PERM3_LIST(x_) x_(0, 1, 2) x_(0, 2, 1) x_(1, 0, 2) x_(1, 2, 0) x_(2, 0, 1) x_(2, 1, 0)
 #define SS__PERM3_BYTES(a, b, c) a, b, c,
 #define SS__PERM3_PACKED(a, b, c) (int)((a) | (b) << 2 | (c) << 4),
 static const SS__ROM unsigned char ss__perm3[18] = {SS__PERM3_LIST(SS__PERM3_BYTES)};
@@ -10385,8 +10385,8 @@ SS__STEP void ss__dartjit_place(ss__dartjit *d, uint32_t x, uint32_t y, unsigned
     uint32_t has = phase == 2u ? 0xf0u : phase == 1u ? 0x0fu : 0xffu;
     ss__dartjit_pool *pl = d->pool;
     uint16_t t[32];
-    has &= (x == 0 ? ~SS__DARTJIT_WEST : ~0u) & (y == 0 ? ~SS__DARTJIT_SOUTH : ~0u) &
-           (x + 1u >= d->nx ? ~SS__DARTJIT_EAST : ~0u) & (y + 1u >= d->ny ? ~SS__DARTJIT_NORTH : ~0u);
+    has &= (x == 0 ? 0xffu ^ SS__DARTJIT_WEST : 0xffu) & (y == 0 ? 0xffu ^ SS__DARTJIT_SOUTH : 0xffu) &
+           (x + 1u >= d->nx ? 0xffu ^ SS__DARTJIT_EAST : 0xffu) & (y + 1u >= d->ny ? 0xffu ^ SS__DARTJIT_NORTH : 0xffu);
     while (has) {
         int dx, dy;
         j = ss__ctz32(has);

@@ -10051,7 +10051,7 @@ static int ss__dartw_build(uint32_t seed, uint32_t n, uint32_t e2, uint32_t jit,
     /* the kept areas, in raster order, to the front of sel (each chosen one is written at q,
        which moves on only for a kept one), then their x and y draws (over pri and tie, no
        longer needed) and points */
-    for (k = 0, q = 0, seen = 0; k < nacc; ++k) { /* (past the n-th kept none is: no early exit) */
+    for (k = 0, q = 0, seen = 0; k < nacc; ++k) { /* (no exit at the n-th kept: none after it is kept) */
         uint32_t pu = pri[k], tied = pu == thr;
         sel[q] = sel[k];
         q += (pu < thr) | (tied & (seen < eq));

@@ -181,6 +181,15 @@ typedef enum ssgl_result {
     SSGL_ERR_NO_RESULT = -110    /* ssgl_read / ssgl_take with no ssgl_run result to give */
 } ssgl_result;
 
+/* ssgl_sampler_budget's flags beside the sampler's (SS_SAMPLER_BLUE_NOISE): how the shader
+   calls the gets. */
+enum {
+    SSGL_SPP_CONSTANT = 0x100, /* spp is a compile-time constant there (a literal, a const) */
+    SSGL_KIND_FIXED = 0x200    /* the kind is fixed (ss_sample2u_<fn>, or the SS_<KIND> constant) */
+};
+/* ssgl_sampler_budget: the gets take no loop iteration; only the caller's own loops count */
+#define SSGL_NO_LIMIT 0xffffffffu
+
 /* ssgl_context.platform: the headless context the struct made and owns. */
 enum { SSGL_OSMESA = 1, SSGL_EGL = 2 };
 
@@ -429,16 +438,24 @@ SSGLDEF int ssgl_init_headless(ssgl_context *ctx);
    depends on the data, the cycle walks of the slots' index orders and of the permutations
    (N-rooks, CMJ, the 1D strata) and jittered's grid search (the largest divisor of spp not
    above sqrt(spp)), is one loop a get (ss_sample2u or ss_sample1u call): once when every
-   walk ends at its first step (at spp = 2^m, and CMJ's at 4^k), else up to 2^m - spp + 1
-   times and more (m = ceil(log2 spp); e.g. 65536 at spp = 65537), as on the CPU. Random
-   with the kind fixed (ss_sample2u_random ...) has no loop at all. Mesa's llvmpipe (22.x)
-   ends the loops of a shader invocation after 65535 iterations in all, yours included, and
-   counts a loop its code passes even where no lane takes it: there an invocation that takes
-   more than ssgl_sampler_budget(kind, spp, flags) gets (counting each iteration of your own
-   loops as one) may get other bits, with no error: at spp = 2^m about 65000, e.g. 1600
-   samples of 16 slots, each slot a 2D and a 1D get, in a loop of two iterations a sample;
-   at spp = 257, 255 gets. Split such a frame over several invocations or dispatches there.
-   GPUs have no such limit.
+   walk ends at its first step (at spp = 2^m; CMJ's 2D gets at 4^k, 2 and 8), else up to
+   2^m - spp + 1 times and more (m = ceil(log2 spp); e.g. 65536 at spp = 65537), as on the
+   CPU. Random with the kind fixed (ss_sample2u_random ...) has no loop at all. Mesa's
+   llvmpipe (22.x) ends the loops of a shader invocation after 65535 iterations in all, yours
+   included, and counts a loop its code passes even where no lane takes it: there an
+   invocation that takes more than ssgl_sampler_budget(kind, spp, flags) gets (counting each
+   iteration of your own loops as one) may get other bits, with no error: at spp = 2^m about
+   65000, e.g. 1600 samples of 16 slots, each slot a 2D and a 1D get, in a loop of two
+   iterations a sample; at spp = 257, 255 gets. GPUs have no such limit.
+
+   A whole frame in one invocation: make spp a compile-time constant (const uint SPP = 4096u;
+   ss_sample2f_pmj02(SPP, ...)). Where every walk then ends at its first step the compiler
+   drops the loop, and the gets count no iteration at all: with the kind fixed at spp = 2^m
+   (CMJ's 2D gets at 4^k, 2 and 8), with the kind in a uniform at spp = 4^k, 2 and 8 (its
+   code keeps CMJ's). So 4096 samples x 16 slots of every kind, 2D and 1D gets, in one
+   invocation give the CPU's bits on llvmpipe (tests/test_gl.c checks every kind both
+   ways). ssgl_sampler_budget with SSGL_SPP_CONSTANT (and SSGL_KIND_FIXED) says which
+   (SSGL_NO_LIMIT). Elsewhere split such a frame over several invocations or dispatches.
 
    Cost per 2D sample: what the CPU sampler does per slot without its caches: the pixel seed
    and the slot's keys (about 10 hashes), the slot's index order, then the kind: random,
@@ -459,7 +476,12 @@ SSGLDEF int ssgl_init_headless(ssgl_context *ctx);
      most iterations a get's loop may take for (kind, spp, flags) (the walks' longest chain:
      2^m - spp + 1, for CMJ plus its columns' and bands', for jittered at least the grid
      search's steps; 64 left to the compiler), so 65471 at spp = 2^m, for random and for blue
-     noise; 0 where ssgl_sampler_supported refuses. Needs no context.
+     noise; 0 where ssgl_sampler_supported refuses. flags may add how the shader calls them:
+     SSGL_KIND_FIXED (an entry point of the kind, or its constant; without it the figure holds
+     for the kind in a uniform too), SSGL_SPP_CONSTANT (spp a compile-time constant). It is
+     SSGL_NO_LIMIT where the gets then have no loop: random fixed; with SSGL_SPP_CONSTANT
+     spp = 2^m fixed (CMJ: 4^k, 2, 8) and spp = 4^k, 2, 8 in a uniform; the caller's own
+     loops still count, 65471 of them. Needs no context.
    ssgl_sampler_program: compiles and links a compute shader made of the context's version
      line (#version 430 core, or 310 es on GLES), your #extension lines (hoisted: GLSL wants
      them before any code, and the sampler is code), the sampler, a "#line 1" and your source
@@ -2554,9 +2576,11 @@ static const char ssgl__sampler_src[] =
        or ss_get1u's permutation of the strata; beside it stage 1, N-rooks' two permutations
        (cx, cy), CMJ's first (t), jittered's grid search (ss__grid: ny from floor(sqrt n)
        down to a divisor of n); then stage 2, CMJ's other two, from t (their first step in
-       the iteration t ends). At spp = 2^m every walk ends at its first step (and CMJ's at
-       4^k): the loop runs once. A kind known at compile time without any walk (random) has
-       no loop; ssgl_sampler_budget bounds the iterations. */
+       the iteration t ends). At spp = 2^m every walk ends at its first step (CMJ's at 4^k,
+       2 and 8; jittered's grid is then 2^ceil(m / 2) x 2^floor(m / 2), no search): the loop
+       runs once, and where spp is a constant the compiler drops it (once). A kind known at
+       compile time without any walk (random) has no loop; ssgl_sampler_budget bounds the
+       iterations. */
     "uvec2 ssi_sample(uint kind, uint spp, uint seed, uint flags, uvec2 pixel, uint index,\n"
     "                 uint slot, bool one)\n"
     "{\n"
@@ -2564,8 +2588,15 @@ static const char ssgl__sampler_src[] =
     "    uint m = spp > 1u ? uint(findMSB(spp - 1u)) + 1u : 0u;\n"
     "    if (flags != 0u) return ssi_blue_noise(kind, m, hs, pixel, index, slot);\n"
     "    bool iid = ((SSI_IID >> kind) & 1u) != 0u, seq = ((SSI_SEQUENCES >> kind) & 1u) != 0u;\n"
+        /* every walk below ends at its first step where its length is a power of two: at
+           spp = 2^m, for CMJ's 2D gets with m even or m <= 3 (then its mm and n2 are powers of
+           two too). once depends on spp, the kind and the form alone: with spp a constant (a
+           literal, a const) the compiler folds it, for any kind at spp = 4^k, and keeps no
+           loop */
+    "    bool p2 = (spp & (spp - 1u)) == 0u;\n"
+    "    bool once = p2 && (one || kind != SS_CMJ || (m & 1u) == 0u || m <= 3u);\n"
     "    one = one && !iid;\n"
-    "    bool prog = seq && (spp & (spp - 1u)) == 0u;\n"
+    "    bool prog = seq && p2;\n"
         /* the sets take round r = index / spp: another pixel seed (ss_get1u: all but the
            sequences at spp = 2^m) */
     "    uint r = (one ? prog : seq) ? 0u : index / spp, i = index - r * spp;\n"
@@ -2600,6 +2631,9 @@ static const char ssgl__sampler_src[] =
     "    if (!one && (kind == SS_JITTERED || cmj)) {\n"
     "        ny = mm = ssi_isqrt(spp);\n"
     "        n2 = (spp + mm - 1u) / mm;\n"
+        /* at spp = 2^m the grid search ends at 2^floor(m / 2), the largest power of two not
+           above sqrt(spp) */
+    "        if (p2) ny = 1u << (m >> 1);\n"
     "        dg = kind != SS_JITTERED || spp % ny == 0u;\n"
     "    }\n"
     "    uint wc = ssi_perm_mask(mm), wd = ssi_perm_mask(n2);\n"
@@ -2635,7 +2669,7 @@ static const char ssgl__sampler_src[] =
     "                xd = ssi_perm_round(xd, wd, pd);\n"
     "                dd = xd < n2;\n"
     "            }\n"
-    "        } while (!d0 || !da || !db || !dg || !dc || !dd);\n"
+    "        } while (!once && (!d0 || !da || !db || !dg || !dc || !dd));\n"
     "    }\n"
     "    uint j = perm0 ? ssi_perm_end(x0, spp, p0) : x0;\n"
     "    if (one) return uvec2(ssi_cell_point(j, spp, ssi_rand(ssi_key(c, 0x32u), i)), 0u);\n"
@@ -2800,8 +2834,17 @@ SSGLDEF uint32_t ssgl_sampler_budget(ss_kind kind, uint32_t spp, unsigned flags)
     /* ssi_sample's loop: once a get (its first step of every walk), then one iteration a
        step of the longest chain: stage 0 or stage 1 (N-rooks, CMJ's t, jittered's grid
        search), CMJ's stage 2 after its t */
-    uint32_t cost = 1, w, g;
+    uint32_t cost = 1, w, g, lg = 0;
+    unsigned how = flags & (SSGL_SPP_CONSTANT | SSGL_KIND_FIXED);
+    flags ^= how;
     if (ssgl_sampler_supported(kind, spp, flags) != SS_OK) return 0;
+    while (lg < 32u && ((uint32_t)1 << lg) < spp) ++lg; /* ceil(log2 spp), ssi_sample's m */
+    if ((how & SSGL_KIND_FIXED) && kind == SS_RANDOM) return SSGL_NO_LIMIT; /* no loop */
+    /* spp constant: ssi_sample's once folds to true, for CMJ's 2D gets and for the kind in
+       a uniform (CMJ's code kept) only at m even or m <= 3 */
+    if ((how & SSGL_SPP_CONSTANT) && (spp & (spp - 1u)) == 0 &&
+        (((how & SSGL_KIND_FIXED) && kind != SS_CMJ) || (lg & 1u) == 0 || lg <= 3u))
+        return SSGL_NO_LIMIT;
     if (flags || kind == SS_RANDOM) return 65535u - SSGL__LOOP_MARGIN;
     w = ssgl__walk_extra(spp);
     cost += w;

@@ -711,55 +711,76 @@ static const char *const kind_fn[] = {SS_KIND_LIST(KIND_FN)};
 
 /* A pixel's frame in one invocation, the usual way: a loop over the samples (two iterations a
    sample, 8 slots written out in each), every slot's ss_sample2u and ss_sample1u folded into
-   one hash a pixel, LOOP_PIXELS pixels; with the kind a uniform (fn NULL) or fixed (fn). */
+   one hash a pixel, LOOP_PIXELS pixels; with the kind a uniform (fn NULL) or fixed (fn). With
+   cspp != 0, spp is that constant in the shader (const uint SPP), the work group
+   LOOP_PIXELS_CONST pixels, and the loop takes one iteration a sample, its `slots` slots
+   written out, their 2D gets only when one == 0: the same hash. */
 #define LOOP_PIXELS 64u
 #define LOOP_GETS 40u /* the gets a sample, counting each iteration of the loop as one: 2 x 16 + 8 */
-static unsigned int loop_program(ssgl_context *gl, const char *fn)
+#define LOOP_GETS_CONST 33u /* the same with spp a constant: 2 x 16 + 1 */
+#define LOOP_PIXELS_CONST 8u /* and a work group of 8 pixels (llvmpipe's lanes) */
+static unsigned int loop_program(ssgl_context *gl, const char *fn, uint32_t cspp,
+                                 uint32_t slots, int one)
 {
-    static char src[4096];
+    static char src[8192];
     char p2[96], p1[96];
+    const char *spp = cspp ? "SPP" : "u_spp", *d = cspp ? "" : "d + ";
     unsigned int prog = 0;
     size_t o = 0;
     uint32_t k;
     int r;
     if (fn) {
-        snprintf(p2, sizeof p2, "ss_sample2u_%s(u_spp, u_seed, u_flags, pix, i, ", fn);
-        snprintf(p1, sizeof p1, "ss_sample1u_%s(u_spp, u_seed, u_flags, pix, i, ", fn);
+        snprintf(p2, sizeof p2, "ss_sample2u_%s(%s, u_seed, u_flags, pix, i, ", fn, spp);
+        snprintf(p1, sizeof p1, "ss_sample1u_%s(%s, u_seed, u_flags, pix, i, ", fn, spp);
     } else {
-        snprintf(p2, sizeof p2, "ss_sample2u(u_kind, u_spp, u_seed, u_flags, pix, i, ");
-        snprintf(p1, sizeof p1, "ss_sample1u(u_kind, u_spp, u_seed, u_flags, pix, i, ");
+        snprintf(p2, sizeof p2, "ss_sample2u(u_kind, %s, u_seed, u_flags, pix, i, ", spp);
+        snprintf(p1, sizeof p1, "ss_sample1u(u_kind, %s, u_seed, u_flags, pix, i, ", spp);
     }
     o += (size_t)snprintf(src + o, sizeof src - o,
-                          "layout(local_size_x = 64) in;\n"
+                          "layout(local_size_x = %u) in;\n"
                           "layout(std430, binding = 1) writeonly buffer o_ { uint o[]; };\n"
                           "uniform uint u_kind;\n"
                           "uniform uint u_spp;\n"
                           "uniform uint u_seed;\n"
                           "uniform uint u_flags;\n"
                           "uniform uint u_samples;\n"
+                          "const uint SPP = %uu;\n"
                           "void main()\n"
                           "{\n"
                           "    uint g = gl_GlobalInvocationID.x, h = 2166136261u;\n"
-                          "    uvec2 pix = uvec2(g %% 8u + 3u, g / 8u + 5u), u;\n"
-                          "    for (uint t = 0u; t < 2u * u_samples; ++t) {\n"
-                          "        uint i = t >> 1, d = (t & 1u) * 8u;\n");
-    for (k = 0; k < 8u; ++k)
+                          "    uvec2 pix = uvec2(g %% 8u + 3u, g / 8u + 5u), u;\n",
+                          cspp ? LOOP_PIXELS_CONST : LOOP_PIXELS, (unsigned)cspp);
+    if (cspp)
         o += (size_t)snprintf(src + o, sizeof src - o,
-                              "        u = %sd + %uu);\n"
-                              "        h = (((h ^ u.x) * 16777619u) ^ u.y) * 16777619u;\n"
-                              "        h = (h ^ %sd + %uu)) * 16777619u;\n",
-                              p2, k, p1, k);
+                              "    for (uint i = 0u; i < u_samples; ++i) {\n");
+    else
+        o += (size_t)snprintf(src + o, sizeof src - o,
+                              "    for (uint t = 0u; t < 2u * u_samples; ++t) {\n"
+                              "        uint i = t >> 1, d = (t & 1u) * 8u;\n");
+    for (k = 0; k < (cspp ? slots : 8u); ++k) {
+        o += (size_t)snprintf(src + o, sizeof src - o,
+                              "        u = %s%s%uu);\n"
+                              "        h = (((h ^ u.x) * 16777619u) ^ u.y) * 16777619u;\n",
+                              p2, d, k);
+        if (one)
+            o += (size_t)snprintf(src + o, sizeof src - o,
+                                  "        h = (h ^ %s%s%uu)) * 16777619u;\n", p1, d, k);
+    }
     snprintf(src + o, sizeof src - o, "    }\n    o[g] = h;\n}\n");
     r = ssgl_sampler_program(gl, src, &prog);
-    CHECK(r == SS_OK, "%s: the frame program (%s): %d %s", smp_cur, fn ? fn : "kind uniform", r,
-          ssgl_info_log(gl));
+    CHECK(r == SS_OK, "%s: the frame program (%s, spp %s): %d %s", smp_cur,
+          fn ? fn : "kind uniform", cspp ? "constant" : "uniform", r, ssgl_info_log(gl));
     return r == SS_OK ? prog : 0u;
 }
 
 /* The number of pixels whose frame of `samples` samples differs from the CPU sampler's (all
-   of them when the dispatch fails): the CPU's hashes into ref, or taken from it (have_ref). */
+   of them when the dispatch fails), `slots` slots a sample (their 1D gets too when one): the
+   CPU's hashes into ref, or
+   taken from it (have_ref); one work group of npix pixels (loop_program's: LOOP_PIXELS, or
+   LOOP_PIXELS_CONST). */
 static uint32_t loop_frame(ssgl_context *gl, unsigned int prog, ss_kind kind, uint32_t spp,
-                           unsigned flags, uint32_t samples, uint32_t *ref, int have_ref)
+                           unsigned flags, uint32_t samples, uint32_t slots, int one,
+                           uint32_t *ref, int have_ref, uint32_t npix)
 {
     ss_sampler s2, s1;
     uint32_t g, i, d, v[16][2], w[16], bad = 0, *out = gpu_buf;
@@ -767,38 +788,38 @@ static uint32_t loop_frame(ssgl_context *gl, unsigned int prog, ss_kind kind, ui
     void *p;
     gl->gl.GenBuffers(1, &b);
     gl->gl.BindBuffer(0x90D2u, b);
-    gl->gl.BufferData(0x90D2u, (ptrdiff_t)(4u * LOOP_PIXELS), NULL, 0x88EAu);
-    gl->gl.BindBufferRange(0x90D2u, 1, b, 0, (ptrdiff_t)(4u * LOOP_PIXELS));
+    gl->gl.BufferData(0x90D2u, (ptrdiff_t)(4u * npix), NULL, 0x88EAu);
+    gl->gl.BindBufferRange(0x90D2u, 1, b, 0, (ptrdiff_t)(4u * npix));
     gl->gl.UseProgram(prog);
     gl->gl.Uniform1ui(gl->gl.GetUniformLocation(prog, "u_kind"), (unsigned int)kind);
     gl->gl.Uniform1ui(gl->gl.GetUniformLocation(prog, "u_spp"), spp);
     gl->gl.Uniform1ui(gl->gl.GetUniformLocation(prog, "u_seed"), 7u);
     gl->gl.Uniform1ui(gl->gl.GetUniformLocation(prog, "u_flags"), flags);
     gl->gl.Uniform1ui(gl->gl.GetUniformLocation(prog, "u_samples"), samples);
-    gl->gl.DispatchCompute(LOOP_PIXELS / 64u, 1, 1);
+    gl->gl.DispatchCompute(1, 1, 1);
     gl->gl.MemoryBarrier(0x200u);
-    p = gl->gl.MapBufferRange(0x90D2u, 0, (ptrdiff_t)(4u * LOOP_PIXELS), 1u);
-    if (p) memcpy(out, p, 4u * LOOP_PIXELS);
+    p = gl->gl.MapBufferRange(0x90D2u, 0, (ptrdiff_t)(4u * npix), 1u);
+    if (p) memcpy(out, p, 4u * npix);
     gl->gl.UnmapBuffer(0x90D2u);
     gl->gl.UseProgram(0);
     gl->gl.BindBuffer(0x90D2u, 0);
     gl->gl.DeleteBuffers(1, &b);
-    if (!p || gl->gl.GetError() != 0) return LOOP_PIXELS;
+    if (!p || gl->gl.GetError() != 0) return npix;
     if (have_ref) {
-        for (g = 0; g < LOOP_PIXELS; ++g) bad += ref[g] != out[g];
+        for (g = 0; g < npix; ++g) bad += ref[g] != out[g];
         return bad;
     }
     ss_sampler_init(&s2, kind, spp, 7u, flags);
     ss_sampler_init(&s1, kind, spp, 7u, flags);
-    for (g = 0; g < LOOP_PIXELS; ++g) {
+    for (g = 0; g < npix; ++g) {
         uint32_t h = 2166136261u;
         for (i = 0; i < samples; ++i) {
             ss_start_pixel_sample(&s2, g % 8u + 3u, g / 8u + 5u, i);
             ss_start_pixel_sample(&s1, g % 8u + 3u, g / 8u + 5u, i);
-            for (d = 0; d < 16u; ++d) ss_get2u(&s2, v[d]), w[d] = ss_get1u(&s1);
-            for (d = 0; d < 16u; ++d) {
+            for (d = 0; d < slots; ++d) ss_get2u(&s2, v[d]), w[d] = ss_get1u(&s1);
+            for (d = 0; d < slots; ++d) {
                 h = (((h ^ v[d][0]) * 16777619u) ^ v[d][1]) * 16777619u;
-                h = (h ^ w[d]) * 16777619u;
+                if (one) h = (h ^ w[d]) * 16777619u;
             }
         }
         ref[g] = h;
@@ -822,7 +843,7 @@ static void smp_loops(ssgl_context *gl)
     uint32_t nk = smp_kinds(kinds), nall = nk, k, a, form, bad, ref[4][LOOP_PIXELS];
     const char *renderer = (const char *)gl->gl.GetString(0x1F01);
     int llvmpipe = renderer && strstr(renderer, "llvmpipe") != NULL;
-    unsigned int uni = loop_program(gl, NULL);
+    unsigned int uni = loop_program(gl, NULL, 0, 16, 1);
     for (k = 0; k < nk; ++k)
         if (smp_bn(kinds[k], 64u)) kinds[nall++] = kinds[k];
     CHECK(ssgl_sampler_budget(SS_SOBOL, 256, 0) == 65471u &&
@@ -839,7 +860,7 @@ static void smp_loops(ssgl_context *gl)
         ss_kind kind = kinds[k];
         unsigned flags = k < nk ? 0u : SS_SAMPLER_BLUE_NOISE;
         for (form = 0; form < 2u; ++form) {
-            unsigned int prog = form ? loop_program(gl, kind_fn[kind]) : uni;
+            unsigned int prog = form ? loop_program(gl, kind_fn[kind], 0, 16, 1) : uni;
             const char *how = form ? "fixed" : "a uniform";
             if (!prog) continue;
             for (a = 0; a < sizeof spps / sizeof spps[0]; ++a) {
@@ -847,8 +868,8 @@ static void smp_loops(ssgl_context *gl)
                 uint32_t samples = budget / LOOP_GETS;
                 CHECK(samples > 0u, "%s: budget of %s spp %u: %u", smp_cur, ss_kind_name(kind),
                       spps[a], budget);
-                bad = loop_frame(gl, prog, kind, spps[a], flags, samples, ref[a],
-                                 form != 0 && uni != 0);
+                bad = loop_frame(gl, prog, kind, spps[a], flags, samples, 16, 1, ref[a],
+                                 form != 0 && uni != 0, LOOP_PIXELS);
                 CHECK(bad == 0,
                       "%s: %s%s (kind %s) spp %u: a frame of %u samples (the budget, %u gets): "
                       "%u of %u pixels differ",
@@ -859,7 +880,7 @@ static void smp_loops(ssgl_context *gl)
                 uint32_t past = 2u * (ssgl_sampler_budget(kind, 256, flags) / LOOP_GETS);
                 int none = form && kind == SS_RANDOM;
                 if (none) past = 4096u;
-                bad = loop_frame(gl, prog, kind, 256, flags, past, ref[3], 0);
+                bad = loop_frame(gl, prog, kind, 256, flags, past, 16, 1, ref[3], 0, LOOP_PIXELS);
                 CHECK(none ? bad == 0 : bad == LOOP_PIXELS,
                       "%s: %s%s (kind %s) spp 256: a frame of %u samples: %u of %u pixels "
                       "differ (llvmpipe: %s)",
@@ -869,6 +890,88 @@ static void smp_loops(ssgl_context *gl)
             if (form) gl->gl.DeleteProgram(prog);
         }
     }
+    if (uni) gl->gl.DeleteProgram(uni);
+}
+
+/* spp a compile-time constant: where ssgl_sampler_budget says SSGL_NO_LIMIT the gets have no
+   loop, so a frame of more gets than llvmpipe's 65535 iterations gives the CPU's bits: 4096
+   samples x 16 slots (2D gets) of every kind, fixed and in a uniform, at spp 4096 (4^6);
+   8192 samples (indices past spp) x 4 slots, a 2D and a 1D get each, of every kind fixed at
+   spp 2048 (2^11); both flags. CMJ's 2D gets at 2048 keep their walks: a frame at its budget
+   gives the CPU's bits, the whole frame on llvmpipe does not. */
+static int const_done; /* smp_loops_const ran */
+static void smp_loops_const(ssgl_context *gl)
+{
+    static const uint32_t spps[] = {4096, 2048}, slots[] = {16, 4}, samples[] = {4096, 8192};
+    static const int ones[] = {0, 1};
+    ss_kind kinds[SS_KIND_COUNT];
+    uint32_t nk = smp_kinds(kinds), k, a, form, f, bad, ref[2][LOOP_PIXELS_CONST];
+    const char *renderer = (const char *)gl->gl.GetString(0x1F01);
+    int llvmpipe = renderer && strstr(renderer, "llvmpipe") != NULL;
+    const unsigned both = SSGL_SPP_CONSTANT | SSGL_KIND_FIXED;
+    unsigned int uni = loop_program(gl, NULL, spps[0], slots[0], ones[0]);
+    CHECK(ssgl_sampler_budget(SS_SOBOL, 4096, SSGL_SPP_CONSTANT) == SSGL_NO_LIMIT &&
+              ssgl_sampler_budget(SS_CMJ, 8, SSGL_SPP_CONSTANT) == SSGL_NO_LIMIT &&
+              ssgl_sampler_budget(SS_CMJ, 1, SSGL_SPP_CONSTANT) == SSGL_NO_LIMIT &&
+              ssgl_sampler_budget(SS_SOBOL, 2048, SSGL_SPP_CONSTANT) == 65471u &&
+              ssgl_sampler_budget(SS_SOBOL, 2048, both) == SSGL_NO_LIMIT &&
+              ssgl_sampler_budget(SS_JITTERED, 32, both) == SSGL_NO_LIMIT &&
+              ssgl_sampler_budget(SS_CMJ, 2048, both) == 65471u / (1u + 19u) &&
+              ssgl_sampler_budget(SS_CMJ, 32, both) == 65471u / (1u + 3u) &&
+              ssgl_sampler_budget(SS_SOBOL, 257, both) == 65471u / 256u &&
+              ssgl_sampler_budget(SS_PMJ02, 4096, both | SS_SAMPLER_BLUE_NOISE) == SSGL_NO_LIMIT &&
+              ssgl_sampler_budget(SS_PMJ02, 12, both | SS_SAMPLER_BLUE_NOISE) == 65471u &&
+              ssgl_sampler_budget(SS_RANDOM, 257, SSGL_KIND_FIXED) == SSGL_NO_LIMIT &&
+              ssgl_sampler_budget(SS_RANDOM, 257, SSGL_SPP_CONSTANT) == 65471u &&
+              ssgl_sampler_budget(SS_HALTON, 4096, both | SS_SAMPLER_BLUE_NOISE) == 0 &&
+              ssgl_sampler_budget(SS_PMJ, 4096, both) == 0 &&
+              ssgl_sampler_budget(SS_SOBOL, 4096, 0x400u) == 0,
+          "ssgl_sampler_budget's values with spp a constant: %u %u %u",
+          ssgl_sampler_budget(SS_SOBOL, 2048, SSGL_SPP_CONSTANT),
+          ssgl_sampler_budget(SS_CMJ, 2048, both), ssgl_sampler_budget(SS_CMJ, 32, both));
+    for (a = 0; a < sizeof spps / sizeof spps[0]; ++a)
+        for (k = 0; k < nk; ++k) {
+            ss_kind kind = kinds[k];
+            for (form = a == 0 ? 0u : 1u; form < 2u; ++form) {
+                unsigned int prog =
+                    form ? loop_program(gl, kind_fn[kind], spps[a], slots[a], ones[a]) : uni;
+                const char *how = form ? "fixed" : "a uniform";
+                if (!prog) continue;
+                for (f = 0; f < (smp_bn(kind, spps[a]) ? 2u : 1u); ++f) {
+                    unsigned flags = f ? SS_SAMPLER_BLUE_NOISE : 0u;
+                    uint32_t budget = ssgl_sampler_budget(
+                        kind, spps[a], flags | SSGL_SPP_CONSTANT | (form ? SSGL_KIND_FIXED : 0u));
+                    uint32_t most = budget / ((ones[a] ? 2u : 1u) * slots[a] + 1u); /* samples */
+                    int free_ = budget == SSGL_NO_LIMIT;
+                    CHECK(free_ || (kind == SS_CMJ && a == 1),
+                          "%s: %s%s (kind %s) spp %u a constant: budget %u", smp_cur,
+                          ss_kind_name(kind), f ? "+bn" : "", how, spps[a], budget);
+                    if (!free_) {
+                        bad = loop_frame(gl, prog, kind, spps[a], flags, most, slots[a], ones[a],
+                                         ref[f], 0, LOOP_PIXELS_CONST);
+                        CHECK(bad == 0,
+                              "%s: %s (kind %s) spp %u a constant: a frame of %u samples (the "
+                              "budget): %u of %u pixels differ",
+                              smp_cur, ss_kind_name(kind), how, spps[a], most, bad,
+                              LOOP_PIXELS_CONST);
+                    }
+                    if (free_ || llvmpipe) {
+                        /* the uniform's frame (form 0) is the CPU's for the fixed one too */
+                        bad = loop_frame(gl, prog, kind, spps[a], flags, samples[a], slots[a],
+                                         ones[a], ref[f], a == 0 && form == 1 && uni != 0,
+                                         LOOP_PIXELS_CONST);
+                        CHECK(free_ ? bad == 0 : bad == LOOP_PIXELS_CONST,
+                              "%s: %s%s (kind %s) spp %u a constant: a frame of %u samples x %u "
+                              "slots (%s): %u of %u pixels differ (%s)",
+                              smp_cur, ss_kind_name(kind), f ? "+bn" : "", how, spps[a],
+                              samples[a], slots[a], ones[a] ? "2D and 1D" : "2D", bad,
+                              LOOP_PIXELS_CONST,
+                              free_ ? "none: no loop" : "llvmpipe: all, past the budget");
+                    }
+                }
+                if (form) gl->gl.DeleteProgram(prog);
+            }
+        }
     if (uni) gl->gl.DeleteProgram(uni);
 }
 
@@ -1202,6 +1305,8 @@ static void test_sampler_glsl(ssgl_context *gl, const char *name, int es, int bi
         if (big) smp_big(gl);
         smp_floats(gl);
         smp_loops(gl);
+        /* the compiler's folding: once, on the first context (llvmpipe's for both platforms) */
+        if (!const_done) smp_loops_const(gl), const_done = 1;
         smp_entries(gl);
         smp_warps(gl);
         smp_source_lines(gl);

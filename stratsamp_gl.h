@@ -452,10 +452,11 @@ SSGLDEF int ssgl_init_headless(ssgl_context *ctx);
    ss_sample2f_pmj02(SPP, ...)). Where every walk then ends at its first step the compiler
    drops the loop, and the gets count no iteration at all: with the kind fixed at spp = 2^m
    (CMJ's 2D gets at 4^k, 2 and 8), with the kind in a uniform at spp = 4^k, 2 and 8 (its
-   code keeps CMJ's). So 4096 samples x 16 slots of every kind, 2D and 1D gets, in one
-   invocation give the CPU's bits on llvmpipe (tests/test_gl.c checks every kind both
-   ways). ssgl_sampler_budget with SSGL_SPP_CONSTANT (and SSGL_KIND_FIXED) says which
-   (SSGL_NO_LIMIT). Elsewhere split such a frame over several invocations or dispatches.
+   code keeps CMJ's). So 4096 samples x 16 slots of every kind in one invocation give the
+   CPU's bits on llvmpipe (tests/test_gl.c checks every kind, fixed and in a uniform, at
+   spp 4096, and 2D and 1D gets of every kind fixed at 2048). ssgl_sampler_budget with
+   SSGL_SPP_CONSTANT (and SSGL_KIND_FIXED) says which (SSGL_NO_LIMIT). Elsewhere split such
+   a frame over several invocations or dispatches.
 
    Cost per 2D sample: what the CPU sampler does per slot without its caches: the pixel seed
    and the slot's keys (about 10 hashes), the slot's index order, then the kind: random,

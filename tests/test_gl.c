@@ -540,7 +540,9 @@ static int smp_bn(ss_kind kind, uint32_t spp)
     if (r >= 0) ss_sampler_release(&s);
     return r >= 0;
 }
-static const uint32_t smp_spps[] = {1, 3, 16, 64, 100, 256};
+/* 32 and 2048: 2^m with m odd (jittered's grid 2^ceil(m / 2) x 2^floor(m / 2) with no search,
+   CMJ's mm and n2 not powers of two) */
+static const uint32_t smp_spps[] = {1, 3, 16, 32, 64, 100, 256};
 
 /* floatBitsToUint of ss_sample2f and ss_sample1f for the queries, through a program of the
    caller's kind (the host checks are bypassed: arguments the CPU refuses too) */
@@ -1244,7 +1246,7 @@ static void smp_source_lines(ssgl_context *gl)
 
 static void test_sampler_glsl(ssgl_context *gl, const char *name, int es, int big)
 {
-    static const uint32_t large[] = {97u, 1000u, 65536u, 100000u, 1000003u, 0x1000000u,
+    static const uint32_t large[] = {97u, 1000u, 2048u, 65536u, 100000u, 1000003u, 0x1000000u,
                                      16777213u};
     static const uint32_t seeds[] = {1u, 0xdeadbeefu};
     uint32_t k, a, d, bad, nk;

@@ -36,8 +36,11 @@
          slot 1 + 3b      2D  the light point at vertex b (b = 0 .. 3)
          slot 2 + 3b      2D  the direction of the bounce from vertex b (b < 3)
          slot 3 + 3b      1D  Russian roulette after vertex b (b = 1, 2)
-      through ss_sample2f_<fn> and ss_sample1f_<fn> (fn: SS_KIND_LIST's, the kind fixed at
-      compile time: one program per kind, the shader text made with snprintf). The baseline
+      through ss_sample2f_<fn> and ss_sample1f_<fn> (fn: SS_KIND_LIST's), the kind and spp
+      fixed at compile time (one program per kind and spp, the shader text made with
+      snprintf, spp a const uint): the compiler keeps only that kind's code, and at spp a
+      power of two (of four for CMJ) it drops the sampler's walks, loop and all (the manual
+      of stratsamp_gl.h, "A whole frame in one invocation"). The baseline
       draws the same numbers, in the same order, from a PCG generator (the RXS-M-XS output of
       a 32-bit LCG: Jarzynski and Olano, "Hash Functions for GPU Rendering", JCGT 2020) seeded
       per sample by hashing (seed, pixel, sample index), the usual stochastic GPU renderer.
@@ -117,16 +120,17 @@ static const char *const kind_fn[] = {SS_KIND_LIST(GP_KIND_FN)};
 #undef GP_KIND_FN
 
 /* The random numbers of the sampler kinds: the slot's point of the kind, fixed at compile time
-   (%s: the fn name, four times). */
+   (%u: spp; %s: the fn name, twice). */
 static const char prelude_sampler[] =
     "void rnd_start(uvec2 pix, uint i) {}\n"
+    "const uint SPP = %uu; /* the frame's spp, a constant */\n"
     "vec2 rnd2(uvec2 pix, uint i, uint slot)\n"
     "{\n"
-    "    return ss_sample2f_%s(u_spp, u_seed, 0u, pix, i, slot);\n"
+    "    return ss_sample2f_%s(SPP, u_seed, 0u, pix, i, slot);\n"
     "}\n"
     "float rnd1(uvec2 pix, uint i, uint slot)\n"
     "{\n"
-    "    return ss_sample1f_%s(u_spp, u_seed, 0u, pix, i, slot);\n"
+    "    return ss_sample1f_%s(SPP, u_seed, 0u, pix, i, slot);\n"
     "}\n";
 
 /* The baseline's: a PCG generator per sample, seeded by hashing (seed, pixel, index); the
@@ -286,13 +290,14 @@ static const char body_path[] =
     "    image[at] = vec4(sum, 0.0);\n"
     "}\n";
 
-/* One shader: the kind's prelude (NULL fn: PCG's) between the uniforms and the scene. */
-static int build_program(ssgl_context *gl, const char *fn, unsigned int *prog)
+/* One shader: the kind's prelude at spp (NULL fn: PCG's, any spp) between the uniforms and the
+   scene. */
+static int build_program(ssgl_context *gl, const char *fn, uint32_t spp, unsigned int *prog)
 {
     static char pre[2048];
     static char src[sizeof head + sizeof pre + sizeof body_scene + sizeof body_path];
     if (fn)
-        snprintf(pre, sizeof pre, prelude_sampler, fn, fn);
+        snprintf(pre, sizeof pre, prelude_sampler, (unsigned)spp, fn, fn);
     else
         snprintf(pre, sizeof pre, "%s", prelude_pcg);
     snprintf(src, sizeof src, "%s%s%s%s", head, pre, body_scene, body_path);
@@ -437,12 +442,13 @@ static int make_dir(const char *dir)
     return stat(dir, &st) == 0 && S_ISDIR(st.st_mode);
 }
 
-/* A variant: a kind of the GLSL sampler, or PCG (pcg = 1). */
+/* A variant: a kind of the GLSL sampler, a program per spp, or PCG (pcg = 1), one program
+   (prog[0], for every spp). */
 typedef struct variant {
     const char *name;
     ss_kind kind;
     int pcg;
-    unsigned int prog;
+    unsigned int prog[GP_MAX_SPP];
 } variant;
 
 /* Results: per variant and spp. */
@@ -579,7 +585,9 @@ int main(int argc, char **argv)
     if (platform == 0) r = ssgl_init_headless(&gl);
     if (r == SS_OK && !gl.has_compute) r = SSGL_ERR_VERSION;
     for (v = 0; r == SS_OK && v < nvar; ++v)
-        r = build_program(&gl, vars[v].pcg ? NULL : kind_fn[vars[v].kind], &vars[v].prog);
+        for (s = 0; r == SS_OK && s < (vars[v].pcg ? 1u : nspp); ++s)
+            r = build_program(&gl, vars[v].pcg ? NULL : kind_fn[vars[v].kind], spp[s],
+                              &vars[v].prog[s]);
     if (r == SS_OK) r = image_buffer(&gl, w, &buf);
     if (r < 0) {
         fail_gl("cannot make the GL context and programs", r);
@@ -594,7 +602,7 @@ int main(int argc, char **argv)
     fflush(stdout);
 
     /* the reference */
-    if (render(&gl, vars[0].prog, ref_spp, seed ^ GP_REF_SEED, w, (w + 7u) / 8u) < 0.0 ||
+    if (render(&gl, vars[0].prog[0], ref_spp, seed ^ GP_REF_SEED, w, (w + 7u) / 8u) < 0.0 ||
         read_image(&gl, w, ref_spp, ref) != SS_OK) {
         fail_gl("the reference", SSGL_ERR_GL);
         status = 1;
@@ -607,16 +615,17 @@ int main(int argc, char **argv)
 
     /* every variant at every spp: a warm-up workgroup, then the timed frames */
     for (v = 0; v < nvar; ++v) {
-        if (render(&gl, vars[v].prog, 1, seed, w, 1) < 0.0) {
-            fail_gl(vars[v].name, SSGL_ERR_GL);
-            status = 1;
-            goto done;
-        }
         for (s = 0; s < nspp; ++s) {
+            unsigned int prog = vars[v].prog[vars[v].pcg ? 0u : s];
             double best = 1e30;
             size_t k;
+            if (render(&gl, prog, 1, seed, w, 1) < 0.0) {
+                fail_gl(vars[v].name, SSGL_ERR_GL);
+                status = 1;
+                goto done;
+            }
             for (rep = 0; rep < repeat; ++rep) {
-                double t = render(&gl, vars[v].prog, spp[s], seed, w, (w + 7u) / 8u);
+                double t = render(&gl, prog, spp[s], seed, w, (w + 7u) / 8u);
                 if (t < 0.0) {
                     fail_gl(vars[v].name, SSGL_ERR_GL);
                     status = 1;
@@ -679,7 +688,8 @@ int main(int argc, char **argv)
 
 done:
     for (v = 0; v < nvar; ++v)
-        if (vars[v].prog) gl.gl.DeleteProgram(vars[v].prog);
+        for (s = 0; s < GP_MAX_SPP; ++s)
+            if (vars[v].prog[s]) gl.gl.DeleteProgram(vars[v].prog[s]);
     if (buf) {
         gl.gl.BindBuffer(GP_SSBO, 0);
         gl.gl.DeleteBuffers(1, &buf);

@@ -421,10 +421,11 @@ SSGLDEF int ssgl_init_headless(ssgl_context *ctx);
 
        // host: if (ssgl_sampler_supported(SS_PMJ02, spp, flags) != SS_OK) use the CPU sampler
        // shader, after the sampler source (ssgl_sampler_program puts it there for you):
-       for (uint i = 0u; i < u_spp; ++i) {
-           vec2 film = ss_sample2f_pmj02(u_spp, u_seed, u_flags, pix, i, 0u);
-           vec3 dir = ss_hemisphere_cosine(ss_sample2f_pmj02(u_spp, u_seed, u_flags, pix, i, 1u));
-           float pick = ss_sample1f_pmj02(u_spp, u_seed, u_flags, pix, i, 2u);
+       const uint SPP = 64u; // a constant (or a uniform u_spp): no loop in the gets (Loops)
+       for (uint i = 0u; i < SPP; ++i) {
+           vec2 film = ss_sample2f_pmj02(SPP, u_seed, u_flags, pix, i, 0u);
+           vec3 dir = ss_hemisphere_cosine(ss_sample2f_pmj02(SPP, u_seed, u_flags, pix, i, 1u));
+           float pick = ss_sample1f_pmj02(SPP, u_seed, u_flags, pix, i, 2u);
            ...
        }
 
@@ -456,7 +457,9 @@ SSGLDEF int ssgl_init_headless(ssgl_context *ctx);
    CPU's bits on llvmpipe (tests/test_gl.c checks every kind, fixed and in a uniform, at
    spp 4096, and 2D and 1D gets of every kind fixed at 2048). ssgl_sampler_budget with
    SSGL_SPP_CONSTANT (and SSGL_KIND_FIXED) says which (SSGL_NO_LIMIT). Elsewhere split such
-   a frame over several invocations or dispatches.
+   a frame over several invocations or dispatches. A constant spp is faster too, the walks
+   and the divisions by spp folded (examples/gpu_pathtrace.c compiles a program per spp;
+   make bench's GPU table passes spp as a literal).
 
    Cost per 2D sample: what the CPU sampler does per slot without its caches: the pixel seed
    and the slot's keys (about 10 hashes), the slot's index order, then the kind: random,

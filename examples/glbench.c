@@ -194,7 +194,8 @@ static int sampler_table(ssgl_context *gl, int quick)
     gl->gl.BindBufferRange(0x90D2u, 0, buf, 0, (ptrdiff_t)bytes);
     gl->gl.UseProgram(prog);
     printf("\nGLSL sampler on %s (GL %d.%d%s%s): 2^22 (pixel, index, slot) tuples a dispatch (64 "
-           "x 64 pixels x 64 spp x 16 slots), one invocation each; CPU: ss_get2u, one thread, "
+           "x 64 pixels x 64 spp x 16 slots, spp a literal), one invocation each; CPU: "
+           "ss_get2u, one thread, "
            "same tuples; M 2D samples/s, best of %d\n",
            (const char *)gl->gl.GetString(0x1F01 /* GL_RENDERER */), gl->major, gl->minor,
            gl->es ? " ES" : "",

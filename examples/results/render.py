@@ -545,8 +545,11 @@ if os.path.exists(glt):
           "tuple is a (pixel, index, slot) of every kind with random access, spp 1 to 2^24, "
           "indices past spp and near 2^32, slots 0..40 and far ones, both flags, bit for bit "
           "the CPU sampler's. Mesa's llvmpipe ends a shader invocation's loops after 65535 "
-          "iterations in all, silently: `ssgl_sampler_budget` says how many gets one invocation "
-          "may take, and the tests check frames at the budget (the CPU's bits) and past it.")
+          "iterations in all, silently: with spp a compile-time constant the gets keep no loop "
+          "where every walk ends at its first step (the tests take 4096 samples x 16 slots of "
+          "every kind in one invocation at spp 4096), elsewhere `ssgl_sampler_budget` says how "
+          "many gets one invocation may take, and the tests check frames at the budget (the "
+          "CPU's bits) and past it.")
         w("")
 if tabs:
     for title, hdr, body in tabs:
@@ -604,7 +607,8 @@ if gpt:
       "one compute shader (a diffuse room with three spheres and a disk light, next-event "
       "estimation, 4 path vertices, {} x {} pixels) on {}. Its random numbers come from the "
       "GLSL sampler's per-kind entry points (`ss_sample2f_<name>`, `ss_sample1f_<name>`: a "
-      "fixed slot per decision and vertex, the kind fixed at compile time) or, for the "
+      "fixed slot per decision and vertex, the kind and spp fixed at compile time: a "
+      "program per kind and spp) or, for the "
       "baseline, from a PCG generator in the same shader, drawn in the same order. PSNR "
       "(tone-mapped, as in the renders above) against a {}-spp PCG reference rendered on the "
       "GPU; frame time: the best of 3, over PCG's at the same spp in the same run.".format(

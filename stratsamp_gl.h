@@ -421,7 +421,7 @@ SSGLDEF int ssgl_init_headless(ssgl_context *ctx);
 
        // host: if (ssgl_sampler_supported(SS_PMJ02, spp, flags) != SS_OK) use the CPU sampler
        // shader, after the sampler source (ssgl_sampler_program puts it there for you):
-       const uint SPP = 64u; // a constant (or a uniform u_spp): no loop in the gets (Loops)
+       const uint SPP = 64u; // a constant: the gets keep no loop (Loops); a uniform works too
        for (uint i = 0u; i < SPP; ++i) {
            vec2 film = ss_sample2f_pmj02(SPP, u_seed, u_flags, pix, i, 0u);
            vec3 dir = ss_hemisphere_cosine(ss_sample2f_pmj02(SPP, u_seed, u_flags, pix, i, 1u));

@@ -395,8 +395,10 @@ SSGLDEF int ssgl_init_headless(ssgl_context *ctx);
        uint  ss_sample1u(... the same ...);  // the slot as one coordinate, as ss_get1u
        float ss_sample1f(... the same ...);  // its float, as ss_get1f
        ss_sample2u_<fn>(spp, seed, flags, pixel, index, slot), and _2f, _1u, _1f: the same
-                                             // with the kind fixed (fn: SS_KIND_LIST's, e.g.
-                                             // ss_sample2f_sobol): the fast way (below)
+                                             // with the kind fixed (fn: SS_KIND_LIST's, the
+                                             // kind's name for these: random, jittered,
+                                             // nrooks, cmj, halton, hammersley, sobol, pj,
+                                             // pmj02; ss_sample2f_sobol): the fast way (below)
        vec2 ss_disk_concentric(vec2 u); vec3 ss_hemisphere_cosine(vec2 u);
        vec3 ss_hemisphere_uniform(vec2 u); vec3 ss_sphere_uniform(vec2 u);
        vec2 ss_triangle_uniform(vec2 u);     // the warps, as stratsamp.h's float ones (within
@@ -444,10 +446,13 @@ SSGLDEF int ssgl_init_headless(ssgl_context *ctx);
    CPU. Random with the kind fixed (ss_sample2u_random ...) has no loop at all. Mesa's
    llvmpipe (22.x) ends the loops of a shader invocation after 65535 iterations in all, yours
    included, and counts a loop its code passes even where no lane takes it: there an
-   invocation that takes more than ssgl_sampler_budget(kind, spp, flags) gets (counting each
-   iteration of your own loops as one) may get other bits, with no error: at spp = 2^m about
-   65000, e.g. 1600 samples of 16 slots, each slot a 2D and a 1D get, in a loop of two
-   iterations a sample; at spp = 257, 255 gets. GPUs have no such limit.
+   invocation whose gets plus its own loops' iterations exceed ssgl_sampler_budget(kind, spp,
+   flags) may get other bits, with no error: at spp = 2^m about 65000, e.g. 1600 samples of
+   16 slots, each slot a 2D and a 1D get, in a loop of two iterations a sample; at spp = 257,
+   255 gets (CMJ's 241). The budget bounds the longest walk each get may take; most frames
+   take fewer iterations, but no smaller figure is safe for every seed. llvmpipe runs 8
+   invocations as one: their loops count as the one that iterates most. GPUs have no such
+   limit.
 
    A whole frame in one invocation: make spp a compile-time constant (const uint SPP = 4096u;
    ss_sample2f_pmj02(SPP, ...)). Where every walk then ends at its first step the compiler
@@ -490,7 +495,8 @@ SSGLDEF int ssgl_init_headless(ssgl_context *ctx);
      line (#version 430 core, or 310 es on GLES), your #extension lines (hoisted: GLSL wants
      them before any code, and the sampler is code), the sampler, a "#line 1" and your source
      (without a #version line; each hoisted #extension line left blank there, so the driver's
-     messages give your own line numbers). At most 16 #extension lines (SS_ERR_ARG past). SS_OK and *program (yours: glDeleteProgram it), or SSGL_ERR_VERSION
+     messages give your own line numbers). Your source declares the rest: its local_size,
+     its buffers and bindings, its uniforms, main. At most 16 #extension lines (SS_ERR_ARG past). SS_OK and *program (yours: glDeleteProgram it), or SSGL_ERR_VERSION
      without compute shaders, SSGL_ERR_COMPILE / SSGL_ERR_LINK with the driver's log in
      ssgl_info_log(ctx), SSGL_ERR_NO_CONTEXT before ssgl_init, SS_ERR_NULL.
    ssgl_sampler_eval: out[2j], out[2j + 1] = ss_sample2u(kind, spp, seed, flags, (query[4j],

@@ -450,9 +450,9 @@ SSGLDEF int ssgl_init_headless(ssgl_context *ctx);
    flags) may get other bits, with no error: at spp = 2^m about 65000, e.g. 1600 samples of
    16 slots, each slot a 2D and a 1D get, in a loop of two iterations a sample; at spp = 257,
    255 gets (CMJ's 241). The budget bounds the longest walk each get may take; most frames
-   take fewer iterations, but no smaller figure is safe for every seed. llvmpipe runs 8
-   invocations as one: their loops count as the one that iterates most. GPUs have no such
-   limit.
+   take fewer iterations, but no smaller figure is safe for every seed. llvmpipe runs a few
+   invocations as one (8 with 256-bit vectors): their loops count as the one that iterates
+   most. GPUs have no such limit.
 
    A whole frame in one invocation: make spp a compile-time constant (const uint SPP = 4096u;
    ss_sample2f_pmj02(SPP, ...)). Where every walk then ends at its first step the compiler

@@ -719,8 +719,7 @@ static const char *const kind_fn[] = {SS_KIND_LIST(KIND_FN)};
    written out, their 2D gets only when one == 0: the same hash. */
 #define LOOP_PIXELS 64u
 #define LOOP_GETS 40u /* the gets a sample, counting each iteration of the loop as one: 2 x 16 + 8 */
-#define LOOP_GETS_CONST 33u /* the same with spp a constant: 2 x 16 + 1 */
-#define LOOP_PIXELS_CONST 8u /* and a work group of 8 pixels (llvmpipe's lanes) */
+#define LOOP_PIXELS_CONST 8u /* with spp a constant: a work group of 8 pixels (llvmpipe's lanes) */
 static unsigned int loop_program(ssgl_context *gl, const char *fn, uint32_t cspp,
                                  uint32_t slots, int one)
 {

@@ -900,7 +900,7 @@ static void smp_loops(ssgl_context *gl)
    8192 samples (indices past spp) x 4 slots, a 2D and a 1D get each, of every kind fixed at
    spp 2048 (2^11); both flags. CMJ's 2D gets at 2048 keep their walks: a frame at its budget
    gives the CPU's bits, the whole frame on llvmpipe does not. */
-static int const_done; /* smp_loops_const ran */
+static int loops_done; /* smp_loops and smp_loops_const ran */
 static void smp_loops_const(ssgl_context *gl)
 {
     static const uint32_t spps[] = {4096, 2048}, slots[] = {16, 4}, samples[] = {4096, 8192};
@@ -1305,9 +1305,13 @@ static void test_sampler_glsl(ssgl_context *gl, const char *name, int es, int bi
         /* more than 32768 work groups of 64: a 2D dispatch (random: against the definition) */
         if (big) smp_big(gl);
         smp_floats(gl);
-        smp_loops(gl);
-        /* the compiler's folding: once, on the first context (llvmpipe's for both platforms) */
-        if (!const_done) smp_loops_const(gl), const_done = 1;
+        /* the loop limits are the compiler's and the driver's, not the platform's: once, on
+           the first context (llvmpipe's for both platforms here) */
+        if (!loops_done) {
+            smp_loops(gl);
+            smp_loops_const(gl);
+            loops_done = 1;
+        }
         smp_entries(gl);
         smp_warps(gl);
         smp_source_lines(gl);

@@ -613,13 +613,14 @@ int main(int argc, char **argv)
             (unsigned char)(tonemap(ref[npx]) * 255.0 + 0.5);
     npx = (size_t)w * w;
 
-    /* every variant at every spp: a warm-up workgroup, then the timed frames */
+    /* every variant at every spp: a warm-up workgroup of each program, then the timed frames */
     for (v = 0; v < nvar; ++v) {
         for (s = 0; s < nspp; ++s) {
             unsigned int prog = vars[v].prog[vars[v].pcg ? 0u : s];
             double best = 1e30;
             size_t k;
-            if (render(&gl, prog, 1, seed, w, 1) < 0.0) {
+            /* a new program's warm-up (PCG's one program: once) */
+            if ((s == 0 || !vars[v].pcg) && render(&gl, prog, 1, seed, w, 1) < 0.0) {
                 fail_gl(vars[v].name, SSGL_ERR_GL);
                 status = 1;
                 goto done;

@@ -140,7 +140,11 @@ endif
 $(BUILD)/tests/ssgen_egl_only$(EXE): $(SSGEN_SRCS) $(HDR) $(GLHDR) | $(BUILD)/tests
 	$(CC) $(STD) $(WARN) $(CPPFLAGS_ALL) $(GL_DEFS) '-DSTRATSAMP_GL_OSMESA_LIBS="libOSMesa-not-installed.so.0"' $(CFLAGS) -O0 -o $@ examples/ssgen.c $(LDFLAGS) $(GL_LIBS) $(LDLIBS)
 
-test: all
+# the build first, one job per CPU unless make was given -j itself, then tests/run.sh (which
+# runs the tests one per CPU as well)
+NPROC = $(shell nproc 2>/dev/null || echo 1)
+test:
+	@$(MAKE) --no-print-directory $(if $(filter -j% --jobserver%,$(MAKEFLAGS)),,-j$(NPROC)) all
 	@BUILD=$(BUILD) bash tests/run.sh $(BUILD)
 
 # then the Python module against scipy.stats.qmc (examples/bench_python.py: build/bench/python.csv)

@@ -176,6 +176,12 @@
       The sequences (order SEQ or IID in SS_KIND_LIST; ss_kind_progressive at run time) are
       prefix-consistent: the first n points of a longer run are the same points. Each
       family's section below states its exact guarantees, cost, random streams and paper.
+      Every kind outside the bluenoise family makes each point uniform over the seeds, so an
+      estimate from its n points is unbiased (pmj02bn's tree, chosen from the points, to
+      within what tests/test_core.c checks). The dart-thrown sets are not uniform: Poisson's
+      and Bridson's are denser along the square's edges, dartstrat's follow its lattice and
+      dartstrat-jittered's border cells lean outwards, so a small set's estimate carries a
+      bias (tests/test_core.c prints it against the set's error).
 
       Adding a sampler touches five places, no more:
         1. its SS_KIND_LIST entry (enum name and value, ssgen name, family, generator,

@@ -248,6 +248,60 @@ static void test_owen_levels(void)
     free(pts);
 }
 
+/* Unbiased estimates. Every kind whose points are uniform over the seeds (all but the
+   blue-noise family, which promises no uniform point) estimates a smooth integral without
+   bias: over 1024 seeds, at n = 4, 16 and 64 (a sequence's: the prefixes of one 64-point
+   set), the mean error of two integrands of mean 1, 144 (x - 1/2)^2 (y - 1/2)^2 (weighted to
+   the corners) and 3 (x^2 + y^2) / 2, is at most 0.15 of their root mean square error (the
+   noise of that mean is about 1/32 of it). A
+   construction that chooses points, as pmj02bn's tree does, keeps to it only if it favours
+   no place: one that pushes its first points to the square's edges for larger plain
+   distances misses at every n. The blue-noise family's figures are printed, not checked. */
+static void test_unbiased(void)
+{
+    static const uint32_t ns[3] = {4, 16, 64};
+    uint32_t *pts = (uint32_t *)malloc(8u * 64u), k, s, a, i, f;
+    for (k = 0; pts && k < (uint32_t)SS_KIND_COUNT; ++k) {
+        int seq = ss_kind_progressive((ss_kind)k), bn = strcmp(kind_family[k], "BLUENOISE") == 0, bad = 0;
+        double sum[3][2] = {{0, 0}, {0, 0}, {0, 0}}, sq[3][2] = {{0, 0}, {0, 0}, {0, 0}}, worst = 0;
+        if (!ss_kind_available((ss_kind)k)) continue;
+        for (s = 0; s < 1024u; ++s) {
+            double e[2] = {0, 0};
+            int m = 0;
+            for (a = 0, i = 0; a < 3u; ++a) {
+                if (!seq || a == 0u) {
+                    m = ss_generate_u32((ss_kind)k, 0x5eed0000u + s, seq ? 64u : ns[a], pts);
+                    if (m <= 0) { ++bad; break; }
+                    if (!seq) {
+                        e[0] = e[1] = 0;
+                        i = 0;
+                    }
+                }
+                for (; i < (uint32_t)m && i < ns[a]; ++i) {
+                    double x = ss_to_double(pts[2u * i]), y = ss_to_double(pts[2u * i + 1u]);
+                    e[0] += 144.0 * (x - 0.5) * (x - 0.5) * (y - 0.5) * (y - 0.5);
+                    e[1] += 1.5 * (x * x + y * y);
+                }
+                for (f = 0; f < 2u; ++f) {
+                    double v = e[f] / (double)i - 1.0; /* i: the points summed (a set may hold fewer than asked) */
+                    sum[a][f] += v;
+                    sq[a][f] += v * v;
+                }
+            }
+        }
+        for (a = 0; a < 3u; ++a)
+            for (f = 0; f < 2u; ++f) {
+                double r = fabs(sum[a][f]) / sqrt(1024.0 * sq[a][f]);
+                if (r > worst) worst = r;
+            }
+        if (bn) printf("info %s: mean error over RMS error of the smooth integrands, n = 4 .. 64: up to %.3f (the blue-noise family: not uniform, not checked)\n",
+                       ss_kind_name((ss_kind)k), worst);
+        else CHECK(bad == 0 && worst <= 0.15, "%s: unbiased, mean error at most %.3f of the RMS error at n = 4, 16, 64 (1024 seeds; limit 0.15)",
+                   ss_kind_name((ss_kind)k), worst);
+    }
+    free(pts);
+}
+
 int main(void)
 {
     uint32_t i, n;
@@ -563,5 +617,6 @@ int main(void)
     }
     test_buffer_rule();
     test_owen_levels();
+    test_unbiased();
     return check_done("core");
 }

@@ -253,10 +253,10 @@ static void test_owen_levels(void)
    bias: over 1024 seeds, at n = 4, 16 and 64 (a sequence's: the prefixes of one 64-point
    set), the mean error of two integrands of mean 1, 144 (x - 1/2)^2 (y - 1/2)^2 (weighted to
    the corners) and 3 (x^2 + y^2) / 2, is at most 0.15 of their root mean square error (the
-   noise of that mean is about 1/32 of it). A
-   construction that chooses points, as pmj02bn's tree does, keeps to it only if it favours
-   no place: one that pushes its first points to the square's edges for larger plain
-   distances misses at every n. The blue-noise family's figures are printed, not checked. */
+   noise of that mean is about 1/32 of it). A construction that chooses points, as pmj02bn's
+   tree does, keeps to it only if it favours no place: one that pushes its first points to
+   the square's edges for larger plain distances misses at every n. The blue-noise family's
+   figures are printed, not checked. */
 static void test_unbiased(void)
 {
     static const uint32_t ns[3] = {4, 16, 64};
@@ -299,6 +299,7 @@ static void test_unbiased(void)
         else CHECK(bad == 0 && worst <= 0.15, "%s: unbiased, mean error at most %.3f of the RMS error at n = 4, 16, 64 (1024 seeds; limit 0.15)",
                    ss_kind_name((ss_kind)k), worst);
     }
+    CHECK(pts != NULL, "test_unbiased: its buffer");
     free(pts);
 }
 

@@ -181,7 +181,7 @@
       within what tests/test_core.c checks). The dart-thrown sets are not uniform: Poisson's
       and Bridson's are denser along the square's edges, dartstrat's follow its lattice and
       dartstrat-jittered's border cells lean outwards, so a small set's estimate carries a
-      bias (tests/test_core.c prints it against the set's error).
+      bias (make bench measures it for every kind: examples/results).
 
       Adding a sampler touches five places, no more:
         1. its SS_KIND_LIST entry (enum name and value, ssgen name, family, generator,

@@ -21,7 +21,8 @@
      Bridson, dartstrat and dartstrat-jittered, and their mean low-frequency power at n = 1024
      over jittered's; the largest radial mean over 1.5 .. 4 sqrt(n) (a lattice spike); pmj02bn
      against pmj02: the least relative radius of the power-of-4 prefixes up to 4096 and the
-     low-frequency power (DIR/bluenoise.csv); with --npm, Bridson at the radius of 2^20 points
+     low-frequency power (DIR/bluenoise.csv); the bias of small sets, n = 4, 16, 64, for every
+     sampler (DIR/bias.csv); with --npm, Bridson at the radius of 2^20 points
      side by side with the npm package fast-2d-poisson-disk-sampling under node
      (DIR/peer_npm.csv);
    - every target of the samplers, each as measured in the run, met or missed (DIR/targets.csv);
@@ -29,7 +30,7 @@
      radial mean and anisotropy: Lagae and Dutre 2008) at n = 1024, with the effective
      Nyquist frequency and oscillation of Heck et al. 2013.
    Writes DIR/results.csv (sampler,n,integrand,rmse,ns_per_sample,points,seeds),
-   DIR/slopes.csv, DIR/speed.csv, DIR/bluenoise.csv, DIR/targets.csv, DIR/error_vs_n.png,
+   DIR/slopes.csv, DIR/speed.csv, DIR/bluenoise.csv, DIR/bias.csv, DIR/targets.csv, DIR/error_vs_n.png,
    DIR/error_vs_time.png, DIR/spectrum_<sampler>.png.
    Progress goes to stderr. */
 #if !defined(__unix__) && !defined(__unix) && !(defined(__APPLE__) && defined(__MACH__))
@@ -1391,6 +1392,68 @@ static double best_of_3(ss_kind kind, uint32_t n, const ss_dartstrat_params *dp,
     return best;
 }
 
+/* Bias of small sets: for every sampler, over 1024 seeds at n = 4, 16 and 64 (a sequence's:
+   the prefixes of one 64-point set), the mean error of the estimates of two integrands of
+   mean 1, 144 (x - 1/2)^2 (y - 1/2)^2 (weighted to the corners) and 3 (x^2 + y^2) / 2, over
+   their RMS error; a set uniform over the seeds gives noise of about 1/32 (tests/test_core.c
+   holds every kind outside the blue-noise family to 0.15). DIR/bias.csv. */
+static void bias_small(const char *dir, uint32_t *ubuf)
+{
+    static const uint32_t ns[3] = {4, 16, 64};
+    char path[1024];
+    FILE *csv;
+    int k;
+    snprintf(path, sizeof path, "%s/bias.csv", dir);
+    csv = fopen(path, "w");
+    if (csv) fprintf(csv, "sampler,n,integrand,bias_over_rms\n");
+    printf("\nbias of small sets: mean error over RMS error of the estimates over 1024 seeds (noise about 0.03)\n"
+           "%-19s %-24s %s\n", "sampler", "corners, n = 4, 16, 64", "x^2 + y^2, n = 4, 16, 64");
+    for (k = 0; k < (int)SS_KIND_COUNT; ++k) {
+        double sum[3][2] = {{0, 0}, {0, 0}, {0, 0}}, sq[3][2] = {{0, 0}, {0, 0}, {0, 0}};
+        int seq = ss_kind_progressive((ss_kind)k), ok = 1, m = 0, f;
+        uint32_t s, a, i;
+        if (!ss_kind_available((ss_kind)k)) continue;
+        progress("bias %s", ss_kind_name((ss_kind)k), 0);
+        for (s = 0; s < 1024u && ok; ++s) {
+            double e[2] = {0, 0};
+            for (a = 0, i = 0; a < 3u && ok; ++a) {
+                if (!seq || a == 0u) {
+                    m = ss_generate_u32((ss_kind)k, 0x5eed0000u + s, seq ? 64u : ns[a], ubuf);
+                    ok = m > 0;
+                    e[0] = e[1] = 0;
+                    i = 0;
+                }
+                for (; ok && i < (uint32_t)m && i < ns[a]; ++i) {
+                    double x = ss_to_double(ubuf[2u * i]) - 0.5, y = ss_to_double(ubuf[2u * i + 1u]);
+                    e[0] += 144.0 * x * x * (y - 0.5) * (y - 0.5);
+                    e[1] += 1.5 * ((x + 0.5) * (x + 0.5) + y * y);
+                }
+                for (f = 0; ok && f < 2; ++f) {
+                    double v = e[f] / (double)i - 1.0; /* i: the points summed (a set may hold fewer) */
+                    sum[a][f] += v;
+                    sq[a][f] += v * v;
+                }
+            }
+        }
+        if (!ok) {
+            printf("%-19s failed (%d)\n", ss_kind_name((ss_kind)k), m);
+            continue;
+        }
+        printf("%-19s", ss_kind_name((ss_kind)k));
+        for (f = 0; f < 2; ++f) {
+            for (a = 0; a < 3u; ++a) {
+                double r = sum[a][f] / sqrt(1024.0 * sq[a][f]);
+                printf(" %+7.3f", r);
+                if (csv) fprintf(csv, "%s,%u,%s,%.4f\n", ss_kind_name((ss_kind)k), ns[a], f ? "quadratic" : "corners", r);
+            }
+            printf(" ");
+        }
+        printf("\n");
+    }
+    if (csv) fclose(csv);
+    fflush(stdout);
+}
+
 static void bluenoise_costs(const char *dir, int quick, uint32_t *ubuf)
 {
     static const uint32_t ks[6] = {1, 2, 4, 12, 30, 100};
@@ -1801,6 +1864,7 @@ int main(int argc, char **argv)
     /* ---- blue noise ---- */
     bluenoise_quality(dir, quick, ubuf, dbl);
     bluenoise_costs(dir, quick, ubuf);
+    bias_small(dir, ubuf);
     if (npm_dir) npm_peer(npm_dir, dir, ubuf);
 
     /* ---- spectra ---- */

@@ -397,6 +397,27 @@ if blue:
                                         g(lowp[k]) if k in lowp else "–"))
         w("")
 
+bias = rows("bias.csv")
+if bias:
+    bv = {}
+    for r in bias:
+        bv[(r["sampler"], int(r["n"]), r["integrand"])] = float(r["bias_over_rms"])
+    bn_ns = sorted({n for _, n, _ in bv})
+    w("Bias of small sets (`build/bench/bias.csv`): the mean error of the estimates over 1024 seeds over "
+      "their RMS error, for 144 (x - 1/2)^2 (y - 1/2)^2 (weighted to the corners) and 3 (x^2 + y^2) / 2, "
+      "both of mean 1. A set uniform over the seeds shows noise of about 0.03; `make test` holds every kind "
+      "outside the blue-noise family to 0.15. The dart-thrown sets are denser along the square's edges "
+      "(Poisson, Bridson), follow their lattice (dartstrat) or push their border cells outwards "
+      "(dartstrat-jittered).")
+    w("")
+    w("| sampler | " + " | ".join("corners, n = {}".format(n) for n in bn_ns) + " | " +
+      " | ".join("x^2 + y^2, n = {}".format(n) for n in bn_ns) + " |")
+    w("|---|" + "---:|" * (2 * len(bn_ns)))
+    for k in order({k for k, _, _ in bv}):
+        w("| {} | {} |".format(k, " | ".join("{:+.3f}".format(bv[(k, n, f)]) if (k, n, f) in bv else "–"
+                                          for f in ("corners", "quadratic") for n in bn_ns)))
+    w("")
+
 costs = rows("bluenoise_costs.csv")
 if costs:
     cv = {(r["measure"], int(r["n"])): float(r["value"]) for r in costs}

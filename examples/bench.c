@@ -1424,9 +1424,9 @@ static void bias_small(const char *dir, uint32_t *ubuf)
                     i = 0;
                 }
                 for (; ok && i < (uint32_t)m && i < ns[a]; ++i) {
-                    double x = ss_to_double(ubuf[2u * i]) - 0.5, y = ss_to_double(ubuf[2u * i + 1u]);
-                    e[0] += 144.0 * x * x * (y - 0.5) * (y - 0.5);
-                    e[1] += 1.5 * ((x + 0.5) * (x + 0.5) + y * y);
+                    double x = ss_to_double(ubuf[2u * i]), y = ss_to_double(ubuf[2u * i + 1u]);
+                    e[0] += 144.0 * (x - 0.5) * (x - 0.5) * (y - 0.5) * (y - 0.5);
+                    e[1] += 1.5 * (x * x + y * y);
                 }
                 for (f = 0; ok && f < 2; ++f) {
                     double v = e[f] / (double)i - 1.0; /* i: the points summed (a set may hold fewer) */

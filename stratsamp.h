@@ -106,6 +106,9 @@
                                 locals: avx2 = 0 the portable loops, scratch = 1 the priority
                                 list in scratch memory instead of the output buffer, band and
                                 rows (a power of two) the window; none of them changes a bit
+      STRATSAMP_TEST_BRIDSON_EXACT()
+                                for tests only: a statement run each time Bridson's AVX2
+                                prefilter leaves a candidate to the exact test
       Independent random sampling and the core (hash, conversions, ss_generate, padding)
       always stay. A removed kind makes ss_generate return SS_ERR_DISABLED. What each family
       adds to the code: section 11 (FIGURES).
@@ -331,8 +334,8 @@
                     d = r 2^32 for r = ss_poisson_radius(n): about 2.9 cells a point, so 63 n
                     (75 n at n = 64, 64 n at 1024)
          Bridson    the grid 8 (g + 4)^2 + 8 (g + 1), g ~ 1.55 sqrt(n), and 8 n of active list:
-                    about 27 n + 110 sqrt(n) + 140, plus 16384 bytes from n = 2048 (a table of
-                    the candidates' offsets)
+                    about 27 n + 110 sqrt(n) + 140, plus 17408 bytes from n = 2048 (tables of
+                    the candidates' offsets and of the AVX2 path's packing)
          dartstrat  L ~ 2.3 sqrt(n) lattice rows and a histogram of 4 2^ceil(log2 n) bytes
                     (64 to 2^18). Up to L = 62 (n up to about 700) one word a row: the masks
                     and states 160 (ceil(L/2) + 5) (rows kept by parity), column tables 8 L,
@@ -7664,7 +7667,11 @@ SSDEF double ss_rho(double min_distance, uint32_t n)
    14. Cost: exactly k candidate tests per point; 8 bytes per grid cell (about 2.4 cells per
    point) and 8 per point, and from an active list of 2048 points on a table of the offsets
    at all 1024 angles (16384 bytes; below it each candidate computes its own, the same
-   integers).
+   integers) and a 1024-byte table for the AVX2 path. From 64 grid cells a side the
+   neighbours that can stop an active point's candidates are gathered once from its 7 x 7
+   cells and each candidate is tested against that short list, with AVX2 against 8 of them
+   at once in 16 bits, exact where the 16 bits cannot decide: the same set as testing each
+   candidate on the grid (tested).
 
    TARGET COUNT (ss_generate, at most n points). A maximal set of radius d has on average
    a/d^2 + b/d points in [0,1)^2 and a spread of about S sqrt(count), the constants fitted by
@@ -8432,22 +8439,203 @@ SS__INLINE int64_t ss__pdisk_polar(uint32_t a, uint32_t rr)
 #define SS__PDISK_EPS_SHIFT 10u /* candidates at distance d (1 + 2^-10) + 1 */
 #define SS__PDISK_OFS_MIN 2048u /* the least active-list capacity that tabulates the offsets */
 
+/* ---- one active point's candidates against its gathered neighbours ----
+   Only a point closer than d + rr to the active point P can stop one of its candidates (each
+   lies rr from P). Where the grid has at least 64 cells a side, a cell is wider than
+   0.69 d, so all such points lie in the 7 x 7 cells around P's: they are gathered once, and
+   the candidates are tested against them and against P's children added so vfar (at most 6:
+   they are rr from P and d apart), instead of walking the grid for every candidate. The
+   decisions are the exact tests of the grid walk, so the set is the same. */
+typedef struct ss__bri {
+    ss__pdisk_grid *gr;
+    const int64_t *ofs;     /* the candidates' offsets at all 1024 angles */
+    uint32_t *act, nact;    /* the active list */
+    uint32_t kc, sq, sr;    /* candidates per point; the angle step floor(1024 / k), its rest */
+    uint32_t s, tn, tf, tr; /* the AVX2 prefilter's unit 2^s and thresholds */
+    const uint32_t *lut;    /* its packing table: for each 8-bit mask the set lanes, then the count */
+} ss__bri;
+
+/* Adds the candidate (cx, cy) = P + (ox, oy): to the set, to the active list. 1 when full. */
+SS__INLINE int ss__bri_take(ss__bri *b, int64_t cx, int64_t cy)
+{
+    if (ss__pdisk_add(b->gr, (uint32_t)cx, (uint32_t)cy)) return 1;
+    b->act[2u * (size_t)b->nact] = (uint32_t)cx; /* nact < count <= amax */
+    b->act[2u * (size_t)b->nact + 1u] = (uint32_t)cy;
+    b->nact++;
+    return 0;
+}
+
+/* The candidate at step t (its angle a0 + floor(t 1024 / k)), stepped by the caller:
+   ss__bri_next moves st and srem on. */
+SS__INLINE void ss__bri_next(const ss__bri *b, uint32_t *st, uint32_t *srem)
+{
+    *st += b->sq;
+    *srem += b->sr;
+    if (*srem >= b->kc) {
+        *srem -= b->kc;
+        ++*st;
+    }
+}
+
+/* The portable form: the neighbours' offsets from P in 32-bit integers (|offset| < 4 cells
+   < 2^31), every test exact in 64 bits, the one that stopped the last candidate first.
+   Returns 1 when the buffer is full. */
+static int ss__bri_expand(ss__bri *b, uint32_t px, uint32_t py, uint32_t a0)
+{
+    ss__pdisk_grid *gr = b->gr;
+    int32_t nbx[56], nby[56]; /* 49 cells and 6 children at the most */
+    uint32_t nn = 0, hi = 0, t, st = 0, srem = 0, g = gr->g;
+    int32_t i0 = (int32_t)ss__pdisk_cell_of(px, g) - 3, j0 = (int32_t)ss__pdisk_cell_of(py, g) - 3;
+    int32_t i1 = i0 + 6, j1 = j0 + 6, i, j;
+    uint64_t d2 = gr->d2;
+    if (i0 < -2) i0 = -2; /* the grid's border: 2 empty cells */
+    if (j0 < -2) j0 = -2;
+    if (i1 > (int32_t)g + 1) i1 = (int32_t)g + 1;
+    if (j1 > (int32_t)g + 1) j1 = (int32_t)g + 1;
+    for (j = j0; j <= j1; ++j) {
+        const uint32_t *row = SS__PDISK_CELL(gr, 0u, (uint32_t)j);
+        for (i = i0; i <= i1; ++i) {
+            uint32_t qx = row[2 * i], qy = row[2 * i + 1];
+            nbx[nn] = (int32_t)(qx - px); /* kept only when the cell holds a point */
+            nby[nn] = (int32_t)(qy - py);
+            nn += qx != SS__PDISK_EMPTY((uint32_t)i);
+        }
+    }
+    for (t = 0; t < b->kc; ++t, ss__bri_next(b, &st, &srem)) {
+        uint32_t a = (a0 + st) & 1023u, m;
+        int64_t ox = b->ofs[2u * a], oy = b->ofs[2u * a + 1u], cx = (int64_t)px + ox, cy = (int64_t)py + oy;
+        int stop = 0;
+        if (cx < 0 || cy < 0 || cx > (int64_t)0xffffffffu || cy > (int64_t)0xffffffffu) continue;
+        for (m = 0; m < nn && !stop; ++m) {
+            uint32_t k = m + hi < nn ? m + hi : m + hi - nn;
+            int64_t ex = nbx[k] - ox, ey = nby[k] - oy;
+            if ((uint64_t)(ex * ex + ey * ey) < d2) {
+                stop = 1;
+                hi = k;
+            }
+        }
+        if (stop) continue;
+        if (ss__bri_take(b, cx, cy)) return 1;
+        nbx[nn] = (int32_t)ox; /* a child is a neighbour of the candidates after it */
+        nby[nn] = (int32_t)oy;
+        hi = nn++;
+    }
+    return 0;
+}
+
+#if SS__X86_AVX2
+/* The test-only hook of the prefilter below: by default nothing happens. */
+#ifndef STRATSAMP_TEST_BRIDSON_EXACT
+#define STRATSAMP_TEST_BRIDSON_EXACT() ((void)0)
+#endif
+
+/* The AVX2 form: a prefilter in 16 bits, 8 neighbours a step. Offsets from P floored to
+   units of 2^s, with D = d / 2^s in [2^11, 2^12), packed as 16-bit pairs (|q| below 2^15: the
+   cells read lie within 6 cells of P's), so that _mm256_madd_epi16 gives 8 squared distances
+   E of a candidate. Each axis's flooring moves it by less than one unit, so the true distance
+   lies within sqrt(2) units of sqrt(E): E < tn = (floor(D) - 2)^2 is surely closer than d,
+   E >= tf = (ceil(D) + 2)^2 surely not, and a candidate with some E between them (rare)
+   gets the grid walk's exact test. The neighbours kept are those within
+   sqrt(tr) of P (d + rr, widened the same way), packed by the table; children are tested
+   exactly. Returns 1 when the buffer is full. */
+SS__AVX2 static int ss__bri_expand_avx2(ss__bri *b, uint32_t px, uint32_t py, uint32_t a0)
+{
+    ss__pdisk_grid *gr = b->gr;
+    uint32_t nb[64], g = gr->g, k = 0, t, st = 0, srem = 0, nk = 0, hx, hy, j, nv;
+    int64_t kx[7], ky[7];
+    int32_t c0 = (int32_t)ss__pdisk_cell_of(px, g) - 3, r0 = (int32_t)ss__pdisk_cell_of(py, g) - 3;
+    uint64_t d2 = gr->d2;
+    const __m128i sh = _mm_cvtsi32_si128((int)b->s);
+    const __m256i vfar = _mm256_set1_epi32(0x5000), zero = _mm256_setzero_si256();
+    const __m256i trv = _mm256_set1_epi32((int)b->tr), tnv = _mm256_set1_epi32((int)b->tn);
+    const __m256i tfv = _mm256_set1_epi32((int)b->tf), seven = _mm256_set1_epi32(7);
+    const __m256i sft = _mm256_setr_epi32(0, 3, 6, 9, 12, 15, 18, 21);
+    const __m256i pv = _mm256_setr_epi32((int)px, (int)py, (int)px, (int)py, (int)px, (int)py, (int)px, (int)py);
+    __m256i eva, evb;
+    /* 7 rows of 8 cells around P's, inside the bordered grid */
+    if (c0 < -2) c0 = -2;
+    if (c0 > (int32_t)g - 6) c0 = (int32_t)g - 6;
+    if (r0 < -2) r0 = -2;
+    if (r0 > (int32_t)g - 5) r0 = (int32_t)g - 5;
+    /* the x an empty cell holds: 2^32 - 1 in column 0, else 0 */
+    eva = _mm256_cmpeq_epi32(_mm256_add_epi32(_mm256_set1_epi32(c0), _mm256_setr_epi32(0, 0, 1, 1, 2, 2, 3, 3)), zero);
+    evb = _mm256_cmpeq_epi32(_mm256_add_epi32(_mm256_set1_epi32(c0), _mm256_setr_epi32(4, 4, 5, 5, 6, 6, 7, 7)), zero);
+    for (j = 0; j < 7u; ++j) {
+        const uint32_t *row = SS__PDISK_CELL(gr, (uint32_t)c0, (uint32_t)(r0 + (int32_t)j));
+        __m256i va = _mm256_loadu_si256((const __m256i *)(const void *)row);
+        __m256i vb = _mm256_loadu_si256((const __m256i *)(const void *)(row + 8));
+        __m256i ema = _mm256_shuffle_epi32(_mm256_cmpeq_epi32(va, eva), 0xA0); /* x's answer on x and y */
+        __m256i emb = _mm256_shuffle_epi32(_mm256_cmpeq_epi32(vb, evb), 0xA0);
+        __m256i q, e, keep, idx;
+        uint32_t m, lm;
+        va = _mm256_blendv_epi8(_mm256_sra_epi32(_mm256_sub_epi32(va, pv), sh), vfar, ema);
+        vb = _mm256_blendv_epi8(_mm256_sra_epi32(_mm256_sub_epi32(vb, pv), sh), vfar, emb);
+        q = _mm256_packs_epi32(va, vb); /* (qx, qy) 16-bit pairs of 8 cells */
+        e = _mm256_madd_epi16(q, q);
+        keep = _mm256_and_si256(_mm256_cmpgt_epi32(trv, e), _mm256_cmpgt_epi32(e, zero)); /* not P itself */
+        m = (uint32_t)_mm256_movemask_ps(_mm256_castsi256_ps(keep));
+        lm = b->lut[m];
+        idx = _mm256_and_si256(_mm256_srlv_epi32(_mm256_set1_epi32((int)lm), sft), seven);
+        _mm256_storeu_si256((__m256i *)(void *)(nb + k), _mm256_permutevar8x32_epi32(q, idx));
+        k += lm >> 24;
+    }
+    _mm256_storeu_si256((__m256i *)(void *)(nb + k), _mm256_packs_epi32(vfar, vfar)); /* the last step's rest */
+    nv = (k + 7u) >> 3;
+    for (t = 0; t < b->kc; ++t, ss__bri_next(b, &st, &srem)) {
+        uint32_t a = (a0 + st) & 1023u, v, i, qx, qy;
+        int64_t ox = b->ofs[2u * a], oy = b->ofs[2u * a + 1u], cx = (int64_t)px + ox, cy = (int64_t)py + oy;
+        __m256i cv, nr = zero, am = zero;
+        int stop = 0;
+        if (cx < 0 || cy < 0 || cx > (int64_t)0xffffffffu || cy > (int64_t)0xffffffffu) continue;
+        /* floor(o / 2^s) with no shift of a negative number (|o| < 2^30) */
+        qx = ((uint32_t)(ox + 0x40000000) >> b->s) - (0x40000000u >> b->s);
+        qy = ((uint32_t)(oy + 0x40000000) >> b->s) - (0x40000000u >> b->s);
+        cv = _mm256_set1_epi32((int)((qx & 0xffffu) | (qy << 16)));
+        for (v = 0; v < nv; ++v) {
+            __m256i df = _mm256_sub_epi16(_mm256_loadu_si256((const __m256i *)(const void *)(nb + 8u * v)), cv);
+            __m256i e = _mm256_madd_epi16(df, df);
+            nr = _mm256_or_si256(nr, _mm256_cmpgt_epi32(tnv, e));
+            am = _mm256_or_si256(am, _mm256_cmpgt_epi32(tfv, e));
+        }
+        if (!_mm256_testz_si256(nr, nr)) continue;
+        for (i = 0; i < nk; ++i) {
+            int64_t ex = kx[i] - ox, ey = ky[i] - oy;
+            stop |= (uint64_t)(ex * ex + ey * ey) < d2;
+        }
+        if (stop) continue;
+        if (!_mm256_testz_si256(am, am)) {
+            STRATSAMP_TEST_BRIDSON_EXACT();
+            if (ss__pdisk_hit(gr, (uint32_t)cx, (uint32_t)cy, &hx, &hy)) continue;
+        }
+        if (ss__bri_take(b, cx, cy)) return 1;
+        kx[nk] = ox;
+        ky[nk] = oy;
+        nk += nk < 6u; /* at most 6 children: a seventh cannot be added */
+    }
+    return 0;
+}
+#endif
+
 /* Bridson's method with Roberts' candidates: an active point chosen uniformly at random from
    the active list is processed once: its k candidates lie on the circle of radius
    d (1 + 2^-10) + 1 around it, at the k equally spaced angles floor(j 1024 / k) / 1024 turns
    from a random start (1/1024 turn steps), tried in order; every candidate no point is
    closer than d to is added (and becomes active); then the point leaves the list.
    Random stream: dim 1 of the seed, read in order (first point x, y; then for every active
-   point: the list choice, the start angle). */
-static int ss__pdisk_bridson(uint32_t seed, uint32_t d, uint32_t kc, uint32_t cap, int truncate,
-                          void *xy, ss__arena *ar)
+   point: the list choice, the start angle).
+   level: 0 tests every candidate by a grid walk; 1 gathers each active point's neighbours
+   where the grid allows (ss__bri_expand); 2 does so with the AVX2 prefilter where the CPU has
+   it. All give the same set (tested). */
+static int ss__pdisk_bridson_at(uint32_t seed, uint32_t d, uint32_t kc, uint32_t cap, int truncate,
+                                void *xy, ss__arena *ar, int level)
 {
     ss__pdisk_grid gr;
     ss__pdisk_rng rng;
+    ss__bri bb;
     uint32_t *act = NULL, nact = 0, x, y, amax, hx, hy, rr, t, sq = 1024u / kc, sr = 1024u % kc;
     int64_t *ofs = NULL; /* 1024 (dx, dy): the offsets at every angle, made once */
     uint64_t d2;
-    int res = ss__pdisk_grid_init(&gr, d, cap, xy, ar);
+    int res = ss__pdisk_grid_init(&gr, d, cap, xy, ar), fast = 0;
     if (res < 0) return res;
     d2 = gr.d2;
     rr = d + (d >> SS__PDISK_EPS_SHIFT) + 1u; /* < 2^32: d < 2^31 */
@@ -8458,11 +8646,12 @@ static int ss__pdisk_bridson(uint32_t seed, uint32_t d, uint32_t kc, uint32_t ca
         res = SS_ERR_NOMEM;
         goto done;
     }
-    /* the offsets of all 1024 angles in a table (16384 bytes) once the set is large enough for the
-       table to be small beside the rest; below that each candidate computes its own (the
-       same integers) */
+    /* the offsets of all 1024 angles in a table (16384 bytes, and the AVX2 path's 1024-byte
+       packing table) once the set is large enough for them to be small beside the rest; below
+       that each candidate computes its own (the same integers) */
     if (amax >= SS__PDISK_OFS_MIN) {
-        ofs = (int64_t *)ss__aalloc(ar, 2048u * sizeof(int64_t));
+        uint32_t *lut, m, sb = 0, dl, dh, rh;
+        ofs = (int64_t *)ss__aalloc(ar, 2048u * sizeof(int64_t) + 256u * sizeof(uint32_t));
         if (!ofs) {
             res = SS_ERR_NOMEM;
             goto done;
@@ -8471,6 +8660,34 @@ static int ss__pdisk_bridson(uint32_t seed, uint32_t d, uint32_t kc, uint32_t ca
             ofs[2u * t] = ss__pdisk_polar(t + 256u, rr);
             ofs[2u * t + 1u] = ss__pdisk_polar(t, rr);
         }
+        lut = (uint32_t *)(void *)(ofs + 2048);
+        for (m = 0; m < 256u; ++m) { /* the set lanes of m, 3 bits each, and their count */
+            uint32_t lm = 0, c = 0, i;
+            for (i = 0; i < 8u; ++i)
+                if ((m >> i) & 1u) lm |= i << (3u * c++);
+            lut[m] = lm | (c << 24);
+        }
+        fast = level > 0 && gr.g >= 64u; /* a cell wider than 0.69 d (see ss__bri) */
+        while ((d >> sb) >= 4096u) ++sb; /* d < 2^27 there: sb in 7 .. 15 */
+        dl = d >> sb;
+        dh = (uint32_t)(((uint64_t)d + ((uint64_t)1 << sb) - 1u) >> sb);
+        rh = (uint32_t)(((uint64_t)d + rr + ((uint64_t)1 << sb) - 1u) >> sb);
+        bb.gr = &gr;
+        bb.ofs = ofs;
+        bb.act = act;
+        bb.kc = kc;
+        bb.sq = sq;
+        bb.sr = sr;
+        bb.s = sb;
+        bb.tn = (dl - 2u) * (dl - 2u);
+        bb.tf = (dh + 2u) * (dh + 2u);
+        bb.tr = (rh + 2u) * (rh + 2u);
+        bb.lut = lut;
+#if SS__X86_AVX2
+        if (level == 2 && !ss__avx2()) level = 1;
+#else
+        if (level == 2) level = 1;
+#endif
     }
     ss__pdisk_rng_init(&rng, seed, 1);
     x = ss__pdisk_next(&rng);
@@ -8489,6 +8706,18 @@ static int ss__pdisk_bridson(uint32_t seed, uint32_t d, uint32_t kc, uint32_t ca
         act[2u * (size_t)ja] = act[2u * (size_t)nact];
         act[2u * (size_t)ja + 1u] = act[2u * (size_t)nact + 1u];
         ss__pdisk_prefetch_block(&gr, px, py);
+        if (fast) {
+            int f;
+            bb.nact = nact;
+#if SS__X86_AVX2
+            if (level == 2) f = ss__bri_expand_avx2(&bb, px, py, a0);
+            else
+#endif
+                f = ss__bri_expand(&bb, px, py, a0);
+            nact = bb.nact;
+            if (f) goto full;
+            continue;
+        }
         for (t = 0; t < kc; ++t) {
             uint32_t a = (a0 + st) & 1023u;
             int64_t cx = (int64_t)px + (ofs ? ofs[2u * a] : ss__pdisk_polar(a + 256u, rr));
@@ -8521,6 +8750,12 @@ done:
     ss__afree(ar, ofs);
     ss__pdisk_grid_free(&gr, ar);
     return res;
+}
+
+static int ss__pdisk_bridson(uint32_t seed, uint32_t d, uint32_t kc, uint32_t cap, int truncate,
+                             void *xy, ss__arena *ar)
+{
+    return ss__pdisk_bridson_at(seed, d, kc, cap, truncate, xy, ar, 2);
 }
 
 /* ---- the radius from a target count --------------------------------------------------------- */
@@ -11307,7 +11542,7 @@ static size_t ss__bridson_scratch_size(uint32_t n)
     if (!g) return 0;
     if (amax > (uint64_t)g * g) amax = (uint64_t)g * g;
     b = 8u * ((uint64_t)g + 1u) + 8u * (uint64_t)(g + 4u) * (g + 4u) + 8u * amax +
-        (amax >= SS__PDISK_OFS_MIN ? 2048u * 8u : 0u) + 4u * 8u;
+        (amax >= SS__PDISK_OFS_MIN ? 2048u * 8u + 256u * 4u : 0u) + 4u * 8u;
     return (uint64_t)(size_t)b == b ? (size_t)b : 0u;
 }
 

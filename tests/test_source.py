@@ -9,8 +9,8 @@
 #      SS_HAVE_STATS (it said the same as !STRATSAMP_NO_ANALYSIS) in the header, examples or
 #      tests;
 #   3. no test knobs in production signatures: ss__dartrow_run takes only what ss__dart_run takes,
-#      and the test-only macro that replaces them (STRATSAMP_TEST_DARTSTRAT) is documented in
-#      the manual's options;
+#      and each test-only macro (STRATSAMP_TEST_DARTSTRAT, which replaces them, and the
+#      others) is documented in the manual's options and has a default;
 #   4. names: the dartstrat state's fields say what they hold; no function-like macro that
 #      reads a name its caller must have in scope (a macro that defines a function has names of
 #      its own): every lower-case
@@ -112,8 +112,11 @@ report(m and m2 and norm(m.group(1)) == norm(m2.group(1)),
        'ss__dartrow_run takes the arguments of ss__dart_run, no test knobs',
        [norm(m.group(1)) if m else 'ss__dartrow_run not found'])
 opts = src[src.find('1. OPTIONS'):src.find('2. THE ONE IDEA')]
-report('STRATSAMP_TEST_DARTSTRAT' in opts and re.search(r'#\s*ifndef\s+STRATSAMP_TEST_DARTSTRAT', code),
-       'the test-only macro STRATSAMP_TEST_DARTSTRAT is documented in OPTIONS and has a default')
+hooks = sorted(set(re.findall(r'\bSTRATSAMP_TEST_\w+', code)))
+report('STRATSAMP_TEST_DARTSTRAT' in hooks and
+       all(h in opts and re.search(r'#\s*ifndef\s+' + h + r'\b', code) for h in hooks),
+       'each test-only macro (%s) is documented in OPTIONS and has a default' % ', '.join(hooks),
+       [h for h in hooks if h not in opts or not re.search(r'#\s*ifndef\s+' + h + r'\b', code)])
 
 # ---- 4. macros that read their caller's locals ------------------------------------------------
 keywords = set('''if else for while do return sizeof int unsigned signed char short long void

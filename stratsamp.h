@@ -334,8 +334,8 @@
                     d = r 2^32 for r = ss_poisson_radius(n): about 2.9 cells a point, so 63 n
                     (75 n at n = 64, 64 n at 1024)
          Bridson    the grid 8 (g + 4)^2 + 8 (g + 1), g ~ 1.55 sqrt(n), and 8 n of active list:
-                    about 27 n + 110 sqrt(n) + 140, plus 17408 bytes from n = 2048 (tables of
-                    the candidates' offsets and of the AVX2 path's packing)
+                    about 27 n + 110 sqrt(n) + 140, plus 16384 bytes from n = 2048 (a table of
+                    the candidates' offsets)
          dartstrat  L ~ 2.3 sqrt(n) lattice rows and a histogram of 4 2^ceil(log2 n) bytes
                     (64 to 2^18). Up to L = 62 (n up to about 700) one word a row: the masks
                     and states 160 (ceil(L/2) + 5) (rows kept by parity), column tables 8 L,
@@ -7667,11 +7667,12 @@ SSDEF double ss_rho(double min_distance, uint32_t n)
    14. Cost: exactly k candidate tests per point; 8 bytes per grid cell (about 2.4 cells per
    point) and 8 per point, and from an active list of 2048 points on a table of the offsets
    at all 1024 angles (16384 bytes; below it each candidate computes its own, the same
-   integers) and a 1024-byte table for the AVX2 path. From 64 grid cells a side the
-   neighbours that can stop an active point's candidates are gathered once from its 7 x 7
-   cells and each candidate is tested against that short list, with AVX2 against 8 of them
-   at once in 16 bits, exact where the 16 bits cannot decide: the same set as testing each
-   candidate on the grid (tested).
+   integers). From 20 grid cells a side the neighbours that can stop an active point's
+   candidates are gathered once from its 7 x 7 cells and each candidate is tested against
+   that short list, with AVX2 against 8 of them at once in 16 bits, exact where the 16 bits
+   cannot decide; up to 18 cells a side (radius at least 1/16) the AVX2 path tests each
+   candidate against the whole set that way. The same set as testing each candidate on the
+   grid (tested).
 
    TARGET COUNT (ss_generate, at most n points). A maximal set of radius d has on average
    a/d^2 + b/d points in [0,1)^2 and a spread of about S sqrt(count), the constants fitted by
@@ -8439,23 +8440,32 @@ SS__INLINE int64_t ss__pdisk_polar(uint32_t a, uint32_t rr)
 #define SS__PDISK_EPS_SHIFT 10u /* candidates at distance d (1 + 2^-10) + 1 */
 #define SS__PDISK_OFS_MIN 2048u /* the least active-list capacity that tabulates the offsets */
 
-/* ---- one active point's candidates against its gathered neighbours ----
+/* ---- one active point's candidates: the grid walk, the gathered neighbours ------------------
    Only a point closer than d + rr to the active point P can stop one of its candidates (each
-   lies rr from P). Where the grid has at least 64 cells a side, a cell is wider than
-   0.69 d, so all such points lie in the 7 x 7 cells around P's: they are gathered once, and
-   the candidates are tested against them and against P's children added so vfar (at most 6:
+   lies rr from P). Where the grid has at least 20 cells a side, a cell is wider than
+   0.67 d, so all such points lie in the 7 x 7 cells around P's: they are gathered once, and
+   the candidates are tested against them and against P's children added so far (at most 6:
    they are rr from P and d apart), instead of walking the grid for every candidate. The
    decisions are the exact tests of the grid walk, so the set is the same. */
 typedef struct ss__bri {
     ss__pdisk_grid *gr;
-    const int64_t *ofs;     /* the candidates' offsets at all 1024 angles */
+    const int64_t *ofs;     /* the candidates' offsets at all 1024 angles, or NULL */
     uint32_t *act, nact;    /* the active list */
     uint32_t kc, sq, sr;    /* candidates per point; the angle step floor(1024 / k), its rest */
+    uint32_t rr, hx, hy;    /* the candidates' distance; the point that stopped the last one */
     uint32_t s, tn, tf, tr; /* the AVX2 prefilter's unit 2^s and thresholds */
-    const uint32_t *lut;    /* its packing table: for each 8-bit mask the set lanes, then the count */
+    uint32_t tail[16], tn8; /* the small sets' AVX2 path: the points past the last 8 in the output
+                               (tn8 of them), the rest of the 8 the first point again */
 } ss__bri;
 
-/* Adds the candidate (cx, cy) = P + (ox, oy): to the set, to the active list. 1 when full. */
+/* The offset of the candidate at angle a: from the table, or computed (the same integers). */
+SS__INLINE void ss__bri_offset(const ss__bri *b, uint32_t a, int64_t *ox, int64_t *oy)
+{
+    *ox = b->ofs ? b->ofs[2u * a] : ss__pdisk_polar(a + 256u, b->rr);
+    *oy = b->ofs ? b->ofs[2u * a + 1u] : ss__pdisk_polar(a, b->rr);
+}
+
+/* Adds the candidate (cx, cy): to the set, to the active list. 1 when the buffer is full. */
 SS__INLINE int ss__bri_take(ss__bri *b, int64_t cx, int64_t cy)
 {
     if (ss__pdisk_add(b->gr, (uint32_t)cx, (uint32_t)cy)) return 1;
@@ -8465,8 +8475,7 @@ SS__INLINE int ss__bri_take(ss__bri *b, int64_t cx, int64_t cy)
     return 0;
 }
 
-/* The candidate at step t (its angle a0 + floor(t 1024 / k)), stepped by the caller:
-   ss__bri_next moves st and srem on. */
+/* The next candidate's step floor(t 1024 / k) from the last one's (st, and its rest srem). */
 SS__INLINE void ss__bri_next(const ss__bri *b, uint32_t *st, uint32_t *srem)
 {
     *st += b->sq;
@@ -8477,8 +8486,35 @@ SS__INLINE void ss__bri_next(const ss__bri *b, uint32_t *st, uint32_t *srem)
     }
 }
 
-/* The portable form: the neighbours' offsets from P in 32-bit integers (|offset| < 4 cells
-   < 2^31), every test exact in 64 bits, the one that stopped the last candidate first.
+/* 1 when (cx, cy) lies outside [0, 2^32)^2 */
+SS__INLINE int ss__bri_out(int64_t cx, int64_t cy)
+{
+    return cx < 0 || cy < 0 || cx > (int64_t)0xffffffffu || cy > (int64_t)0xffffffffu;
+}
+
+/* The grid walk: each candidate tested on the grid (ss__pdisk_hit), the point that stopped
+   the last candidate first. Returns 1 when the buffer is full. */
+static int ss__bri_walk(ss__bri *b, uint32_t px, uint32_t py, uint32_t a0)
+{
+    uint32_t t, st = 0, srem = 0;
+    for (t = 0; t < b->kc; ++t, ss__bri_next(b, &st, &srem)) {
+        int64_t ox, oy, cx, cy;
+        ss__bri_offset(b, (a0 + st) & 1023u, &ox, &oy);
+        cx = (int64_t)px + ox;
+        cy = (int64_t)py + oy;
+        if (ss__bri_out(cx, cy)) continue;
+        if (ss__pdisk_near(ss__pdisk_absdiff((uint32_t)cx, b->hx), ss__pdisk_absdiff((uint32_t)cy, b->hy), b->gr->d2))
+            continue;
+        if (ss__pdisk_hit(b->gr, (uint32_t)cx, (uint32_t)cy, &b->hx, &b->hy)) continue;
+        if (ss__bri_take(b, cx, cy)) return 1;
+        b->hx = (uint32_t)cx; /* the next candidate's nearest rival */
+        b->hy = (uint32_t)cy;
+    }
+    return 0;
+}
+
+/* The gathered neighbours, portable: their offsets from P in 32-bit integers (|offset| < 4
+   cells < 2^31), every test exact in 64 bits, the one that stopped the last candidate first.
    Returns 1 when the buffer is full. */
 static int ss__bri_expand(ss__bri *b, uint32_t px, uint32_t py, uint32_t a0)
 {
@@ -8502,10 +8538,11 @@ static int ss__bri_expand(ss__bri *b, uint32_t px, uint32_t py, uint32_t a0)
         }
     }
     for (t = 0; t < b->kc; ++t, ss__bri_next(b, &st, &srem)) {
-        uint32_t a = (a0 + st) & 1023u, m;
-        int64_t ox = b->ofs[2u * a], oy = b->ofs[2u * a + 1u], cx = (int64_t)px + ox, cy = (int64_t)py + oy;
+        uint32_t m;
+        int64_t ox, oy;
         int stop = 0;
-        if (cx < 0 || cy < 0 || cx > (int64_t)0xffffffffu || cy > (int64_t)0xffffffffu) continue;
+        ss__bri_offset(b, (a0 + st) & 1023u, &ox, &oy);
+        if (ss__bri_out((int64_t)px + ox, (int64_t)py + oy)) continue;
         for (m = 0; m < nn && !stop; ++m) {
             uint32_t k = m + hi < nn ? m + hi : m + hi - nn;
             int64_t ex = nbx[k] - ox, ey = nby[k] - oy;
@@ -8515,7 +8552,7 @@ static int ss__bri_expand(ss__bri *b, uint32_t px, uint32_t py, uint32_t a0)
             }
         }
         if (stop) continue;
-        if (ss__bri_take(b, cx, cy)) return 1;
+        if (ss__bri_take(b, (int64_t)px + ox, (int64_t)py + oy)) return 1;
         nbx[nn] = (int32_t)ox; /* a child is a neighbour of the candidates after it */
         nby[nn] = (int32_t)oy;
         hi = nn++;
@@ -8524,20 +8561,55 @@ static int ss__bri_expand(ss__bri *b, uint32_t px, uint32_t py, uint32_t a0)
 }
 
 #if SS__X86_AVX2
-/* The test-only hook of the prefilter below: by default nothing happens. */
+/* The test-only hook of the AVX2 prefilters below: by default nothing happens. */
 #ifndef STRATSAMP_TEST_BRIDSON_EXACT
 #define STRATSAMP_TEST_BRIDSON_EXACT() ((void)0)
 #endif
 
-/* The AVX2 form: a prefilter in 16 bits, 8 neighbours a step. Offsets from P floored to
-   units of 2^s, with D = d / 2^s in [2^11, 2^12), packed as 16-bit pairs (|q| below 2^15: the
-   cells read lie within 6 cells of P's), so that _mm256_madd_epi16 gives 8 squared distances
-   E of a candidate. Each axis's flooring moves it by less than one unit, so the true distance
-   lies within sqrt(2) units of sqrt(E): E < tn = (floor(D) - 2)^2 is surely closer than d,
-   E >= tf = (ceil(D) + 2)^2 surely not, and a candidate with some E between them (rare)
-   gets the grid walk's exact test. The neighbours kept are those within
-   sqrt(tr) of P (d + rr, widened the same way), packed by the table; children are tested
-   exactly. Returns 1 when the buffer is full. */
+/* For each 8-bit mask: its set lanes in order, 3 bits each, and from bit 24 their count. */
+static const uint32_t ss__bri_pack[256] = {
+    0x0000000u, 0x1000000u, 0x1000001u, 0x2000008u, 0x1000002u, 0x2000010u, 0x2000011u, 0x3000088u,
+    0x1000003u, 0x2000018u, 0x2000019u, 0x30000c8u, 0x200001au, 0x30000d0u, 0x30000d1u, 0x4000688u,
+    0x1000004u, 0x2000020u, 0x2000021u, 0x3000108u, 0x2000022u, 0x3000110u, 0x3000111u, 0x4000888u,
+    0x2000023u, 0x3000118u, 0x3000119u, 0x40008c8u, 0x300011au, 0x40008d0u, 0x40008d1u, 0x5004688u,
+    0x1000005u, 0x2000028u, 0x2000029u, 0x3000148u, 0x200002au, 0x3000150u, 0x3000151u, 0x4000a88u,
+    0x200002bu, 0x3000158u, 0x3000159u, 0x4000ac8u, 0x300015au, 0x4000ad0u, 0x4000ad1u, 0x5005688u,
+    0x200002cu, 0x3000160u, 0x3000161u, 0x4000b08u, 0x3000162u, 0x4000b10u, 0x4000b11u, 0x5005888u,
+    0x3000163u, 0x4000b18u, 0x4000b19u, 0x50058c8u, 0x4000b1au, 0x50058d0u, 0x50058d1u, 0x602c688u,
+    0x1000006u, 0x2000030u, 0x2000031u, 0x3000188u, 0x2000032u, 0x3000190u, 0x3000191u, 0x4000c88u,
+    0x2000033u, 0x3000198u, 0x3000199u, 0x4000cc8u, 0x300019au, 0x4000cd0u, 0x4000cd1u, 0x5006688u,
+    0x2000034u, 0x30001a0u, 0x30001a1u, 0x4000d08u, 0x30001a2u, 0x4000d10u, 0x4000d11u, 0x5006888u,
+    0x30001a3u, 0x4000d18u, 0x4000d19u, 0x50068c8u, 0x4000d1au, 0x50068d0u, 0x50068d1u, 0x6034688u,
+    0x2000035u, 0x30001a8u, 0x30001a9u, 0x4000d48u, 0x30001aau, 0x4000d50u, 0x4000d51u, 0x5006a88u,
+    0x30001abu, 0x4000d58u, 0x4000d59u, 0x5006ac8u, 0x4000d5au, 0x5006ad0u, 0x5006ad1u, 0x6035688u,
+    0x30001acu, 0x4000d60u, 0x4000d61u, 0x5006b08u, 0x4000d62u, 0x5006b10u, 0x5006b11u, 0x6035888u,
+    0x4000d63u, 0x5006b18u, 0x5006b19u, 0x60358c8u, 0x5006b1au, 0x60358d0u, 0x60358d1u, 0x71ac688u,
+    0x1000007u, 0x2000038u, 0x2000039u, 0x30001c8u, 0x200003au, 0x30001d0u, 0x30001d1u, 0x4000e88u,
+    0x200003bu, 0x30001d8u, 0x30001d9u, 0x4000ec8u, 0x30001dau, 0x4000ed0u, 0x4000ed1u, 0x5007688u,
+    0x200003cu, 0x30001e0u, 0x30001e1u, 0x4000f08u, 0x30001e2u, 0x4000f10u, 0x4000f11u, 0x5007888u,
+    0x30001e3u, 0x4000f18u, 0x4000f19u, 0x50078c8u, 0x4000f1au, 0x50078d0u, 0x50078d1u, 0x603c688u,
+    0x200003du, 0x30001e8u, 0x30001e9u, 0x4000f48u, 0x30001eau, 0x4000f50u, 0x4000f51u, 0x5007a88u,
+    0x30001ebu, 0x4000f58u, 0x4000f59u, 0x5007ac8u, 0x4000f5au, 0x5007ad0u, 0x5007ad1u, 0x603d688u,
+    0x30001ecu, 0x4000f60u, 0x4000f61u, 0x5007b08u, 0x4000f62u, 0x5007b10u, 0x5007b11u, 0x603d888u,
+    0x4000f63u, 0x5007b18u, 0x5007b19u, 0x603d8c8u, 0x5007b1au, 0x603d8d0u, 0x603d8d1u, 0x71ec688u,
+    0x200003eu, 0x30001f0u, 0x30001f1u, 0x4000f88u, 0x30001f2u, 0x4000f90u, 0x4000f91u, 0x5007c88u,
+    0x30001f3u, 0x4000f98u, 0x4000f99u, 0x5007cc8u, 0x4000f9au, 0x5007cd0u, 0x5007cd1u, 0x603e688u,
+    0x30001f4u, 0x4000fa0u, 0x4000fa1u, 0x5007d08u, 0x4000fa2u, 0x5007d10u, 0x5007d11u, 0x603e888u,
+    0x4000fa3u, 0x5007d18u, 0x5007d19u, 0x603e8c8u, 0x5007d1au, 0x603e8d0u, 0x603e8d1u, 0x71f4688u,
+    0x30001f5u, 0x4000fa8u, 0x4000fa9u, 0x5007d48u, 0x4000faau, 0x5007d50u, 0x5007d51u, 0x603ea88u,
+    0x4000fabu, 0x5007d58u, 0x5007d59u, 0x603eac8u, 0x5007d5au, 0x603ead0u, 0x603ead1u, 0x71f5688u,
+    0x4000facu, 0x5007d60u, 0x5007d61u, 0x603eb08u, 0x5007d62u, 0x603eb10u, 0x603eb11u, 0x71f5888u,
+    0x5007d63u, 0x603eb18u, 0x603eb19u, 0x71f58c8u, 0x603eb1au, 0x71f58d0u, 0x71f58d1u, 0x8fac688u};
+
+/* The gathered neighbours with an AVX2 prefilter in 16 bits, 8 neighbours a step. Offsets
+   from P floored to units of 2^s, with D = d / 2^s in [2^11, 2^12), packed as 16-bit pairs
+   (|q| below 2^15: the cells read lie within 6 cells of P's), so that _mm256_madd_epi16
+   gives 8 squared distances E of a candidate. Each axis's flooring moves it by less than one
+   unit, so the true distance lies within sqrt(2) units of sqrt(E): E < tn = (floor(D) - 2)^2
+   is surely closer than d, E >= tf = (ceil(D) + 2)^2 surely not, and a candidate with some
+   E between them (rare) gets the grid walk's exact test. The neighbours kept are those
+   within sqrt(tr) of P (d + rr, widened the same way), packed by ss__bri_pack; children are
+   tested exactly. Returns 1 when the buffer is full. */
 SS__AVX2 static int ss__bri_expand_avx2(ss__bri *b, uint32_t px, uint32_t py, uint32_t a0)
 {
     ss__pdisk_grid *gr = b->gr;
@@ -8574,7 +8646,7 @@ SS__AVX2 static int ss__bri_expand_avx2(ss__bri *b, uint32_t px, uint32_t py, ui
         e = _mm256_madd_epi16(q, q);
         keep = _mm256_and_si256(_mm256_cmpgt_epi32(trv, e), _mm256_cmpgt_epi32(e, zero)); /* not P itself */
         m = (uint32_t)_mm256_movemask_ps(_mm256_castsi256_ps(keep));
-        lm = b->lut[m];
+        lm = ss__bri_pack[m];
         idx = _mm256_and_si256(_mm256_srlv_epi32(_mm256_set1_epi32((int)lm), sft), seven);
         _mm256_storeu_si256((__m256i *)(void *)(nb + k), _mm256_permutevar8x32_epi32(q, idx));
         k += lm >> 24;
@@ -8582,11 +8654,14 @@ SS__AVX2 static int ss__bri_expand_avx2(ss__bri *b, uint32_t px, uint32_t py, ui
     _mm256_storeu_si256((__m256i *)(void *)(nb + k), _mm256_packs_epi32(vfar, vfar)); /* the last step's rest */
     nv = (k + 7u) >> 3;
     for (t = 0; t < b->kc; ++t, ss__bri_next(b, &st, &srem)) {
-        uint32_t a = (a0 + st) & 1023u, v, i, qx, qy;
-        int64_t ox = b->ofs[2u * a], oy = b->ofs[2u * a + 1u], cx = (int64_t)px + ox, cy = (int64_t)py + oy;
+        uint32_t v, i, qx, qy;
+        int64_t ox, oy, cx, cy;
         __m256i cv, nr = zero, am = zero;
         int stop = 0;
-        if (cx < 0 || cy < 0 || cx > (int64_t)0xffffffffu || cy > (int64_t)0xffffffffu) continue;
+        ss__bri_offset(b, (a0 + st) & 1023u, &ox, &oy);
+        cx = (int64_t)px + ox;
+        cy = (int64_t)py + oy;
+        if (ss__bri_out(cx, cy)) continue;
         /* floor(o / 2^s) with no shift of a negative number (|o| < 2^30) */
         qx = ((uint32_t)(ox + 0x40000000) >> b->s) - (0x40000000u >> b->s);
         qy = ((uint32_t)(oy + 0x40000000) >> b->s) - (0x40000000u >> b->s);
@@ -8614,6 +8689,77 @@ SS__AVX2 static int ss__bri_expand_avx2(ss__bri *b, uint32_t px, uint32_t py, ui
     }
     return 0;
 }
+
+/* The small sets' tail: no point past the last full 8, every lane the first point */
+static void ss__bri_tail_reset(ss__bri *b)
+{
+    uint32_t v;
+    for (v = 0; v < 16u; ++v) b->tail[v] = ss__ld(b->gr->xy, v & 1u);
+    b->tn8 = 0;
+}
+
+/* The small sets' AVX2 path (d >= 2^28 and at most 18 cells a side: at most 324 points):
+   every candidate against every point of the set, 8 at a time, with the same 16-bit
+   prefilter on the points' own coordinates floored to units of 2^s (s >= 17: below 2^15),
+   read from the output in groups of 8 and from b->tail for the rest. The points it cannot
+   decide (among them the children at 60 degrees, rr (1 + 2^-10) apart) get the exact test
+   one by one; P itself (the only point with P's 16-bit pair) is skipped, being rr away.
+   Returns 1 when the buffer is full. */
+SS__AVX2 static int ss__bri_small_avx2(ss__bri *b, uint32_t px, uint32_t py, uint32_t a0)
+{
+    static const unsigned char lane_pt[8] = {0, 1, 4, 5, 2, 3, 6, 7}; /* _mm256_packs_epi32's order */
+    ss__pdisk_grid *gr = b->gr;
+    uint32_t t, st = 0, srem = 0;
+    unsigned char amb[41]; /* per group of 8: the lanes to test exactly */
+    const __m128i sh = _mm_cvtsi32_si128((int)b->s);
+    const __m256i tnv = _mm256_set1_epi32((int)b->tn), tfv = _mm256_set1_epi32((int)b->tf);
+    const __m256i pq = _mm256_set1_epi32((int)((px >> b->s) | ((py >> b->s) << 16)));
+    for (t = 0; t < b->kc; ++t, ss__bri_next(b, &st, &srem)) {
+        uint32_t v, nf = gr->count >> 3, any = 0;
+        int64_t ox, oy, cx, cy;
+        const unsigned char *w = (const unsigned char *)gr->xy;
+        __m256i cv, nr = _mm256_setzero_si256();
+        int stop = 0;
+        ss__bri_offset(b, (a0 + st) & 1023u, &ox, &oy);
+        cx = (int64_t)px + ox;
+        cy = (int64_t)py + oy;
+        if (ss__bri_out(cx, cy)) continue;
+        cv = _mm256_set1_epi32((int)(((uint32_t)cx >> b->s) | (((uint32_t)cy >> b->s) << 16)));
+        for (v = 0; v <= nf; ++v, w += 64) { /* group nf: the tail */
+            const unsigned char *src = v < nf ? w : (const unsigned char *)b->tail;
+            __m256i q = _mm256_packs_epi32(_mm256_srl_epi32(_mm256_loadu_si256((const __m256i *)(const void *)src), sh),
+                                           _mm256_srl_epi32(_mm256_loadu_si256((const __m256i *)(const void *)(src + 32)), sh));
+            __m256i df = _mm256_sub_epi16(q, cv), e = _mm256_madd_epi16(df, df);
+            nr = _mm256_or_si256(nr, _mm256_cmpgt_epi32(tnv, e));
+            amb[v] = (unsigned char)_mm256_movemask_ps(
+                _mm256_castsi256_ps(_mm256_andnot_si256(_mm256_cmpeq_epi32(q, pq), _mm256_cmpgt_epi32(tfv, e))));
+            any |= amb[v];
+        }
+        if (!_mm256_testz_si256(nr, nr)) continue;
+        for (v = 0; any && v <= nf && !stop; ++v) {
+            uint32_t m = amb[v];
+            while (m && !stop) {
+                uint32_t i = lane_pt[ss__ctz32(m)], qx, qy;
+                m &= m - 1u;
+                if (v < nf) {
+                    qx = ss__ld(gr->xy, 16u * (size_t)v + 2u * i);
+                    qy = ss__ld(gr->xy, 16u * (size_t)v + 2u * i + 1u);
+                } else {
+                    qx = b->tail[2u * i];
+                    qy = b->tail[2u * i + 1u];
+                }
+                STRATSAMP_TEST_BRIDSON_EXACT();
+                stop = ss__pdisk_near(ss__pdisk_absdiff((uint32_t)cx, qx), ss__pdisk_absdiff((uint32_t)cy, qy), gr->d2);
+            }
+        }
+        if (stop) continue;
+        if (ss__bri_take(b, cx, cy)) return 1;
+        b->tail[2u * b->tn8] = (uint32_t)cx;
+        b->tail[2u * b->tn8 + 1u] = (uint32_t)cy;
+        if (++b->tn8 == 8u) ss__bri_tail_reset(b); /* a full group of the output */
+    }
+    return 0;
+}
 #endif
 
 /* Bridson's method with Roberts' candidates: an active point chosen uniformly at random from
@@ -8623,22 +8769,19 @@ SS__AVX2 static int ss__bri_expand_avx2(ss__bri *b, uint32_t px, uint32_t py, ui
    closer than d to is added (and becomes active); then the point leaves the list.
    Random stream: dim 1 of the seed, read in order (first point x, y; then for every active
    point: the list choice, the start angle).
-   level: 0 tests every candidate by a grid walk; 1 gathers each active point's neighbours
+   level: 0 tests every candidate by the grid walk; 1 gathers each active point's neighbours
    where the grid allows (ss__bri_expand); 2 does so with the AVX2 prefilter where the CPU has
-   it. All give the same set (tested). */
+   it, and takes the small sets' AVX2 path. All give the same set (tested). */
 static int ss__pdisk_bridson_at(uint32_t seed, uint32_t d, uint32_t kc, uint32_t cap, int truncate,
                                 void *xy, ss__arena *ar, int level)
 {
     ss__pdisk_grid gr;
     ss__pdisk_rng rng;
     ss__bri bb;
-    uint32_t *act = NULL, nact = 0, x, y, amax, hx, hy, rr, t, sq = 1024u / kc, sr = 1024u % kc;
+    uint32_t *act = NULL, amax, x, y, t, sb = 0, dl, dh, rh;
     int64_t *ofs = NULL; /* 1024 (dx, dy): the offsets at every angle, made once */
-    uint64_t d2;
-    int res = ss__pdisk_grid_init(&gr, d, cap, xy, ar), fast = 0;
+    int res = ss__pdisk_grid_init(&gr, d, cap, xy, ar), mode;
     if (res < 0) return res;
-    d2 = gr.d2;
-    rr = d + (d >> SS__PDISK_EPS_SHIFT) + 1u; /* < 2^32: d < 2^31 */
     amax = cap;
     if ((uint64_t)amax > (uint64_t)gr.g * gr.g) amax = gr.g * gr.g;
     act = (uint32_t *)ss__aalloc(ar, 2u * sizeof(uint32_t) * (uint64_t)amax); /* x, y pairs */
@@ -8646,100 +8789,78 @@ static int ss__pdisk_bridson_at(uint32_t seed, uint32_t d, uint32_t kc, uint32_t
         res = SS_ERR_NOMEM;
         goto done;
     }
-    /* the offsets of all 1024 angles in a table (16384 bytes, and the AVX2 path's 1024-byte
-       packing table) once the set is large enough for them to be small beside the rest; below
-       that each candidate computes its own (the same integers) */
+    bb.gr = &gr;
+    bb.act = act;
+    bb.nact = 0;
+    bb.kc = kc;
+    bb.sq = 1024u / kc;
+    bb.sr = 1024u % kc;
+    bb.rr = d + (d >> SS__PDISK_EPS_SHIFT) + 1u; /* < 2^32: d < 2^31 */
+    /* the AVX2 prefilter's unit 2^sb (d / 2^sb in [2^11, 2^12)) and thresholds */
+    while ((d >> sb) >= 4096u) ++sb;
+    dl = d >> sb;
+    dh = (uint32_t)(((uint64_t)d + ((uint64_t)1 << sb) - 1u) >> sb);
+    rh = (uint32_t)(((uint64_t)d + bb.rr + ((uint64_t)1 << sb) - 1u) >> sb);
+    bb.s = sb;
+    bb.tn = (dl - 2u) * (dl - 2u);
+    bb.tf = (dh + 2u) * (dh + 2u);
+    bb.tr = (rh + 2u) * (rh + 2u);
+    /* the offsets of all 1024 angles in a table (16384 bytes) once the set is large enough for
+       the table to be small beside the rest; below that each candidate computes its own (the
+       same integers) */
     if (amax >= SS__PDISK_OFS_MIN) {
-        uint32_t *lut, m, sb = 0, dl, dh, rh;
-        ofs = (int64_t *)ss__aalloc(ar, 2048u * sizeof(int64_t) + 256u * sizeof(uint32_t));
+        ofs = (int64_t *)ss__aalloc(ar, 2048u * sizeof(int64_t));
         if (!ofs) {
             res = SS_ERR_NOMEM;
             goto done;
         }
         for (t = 0; t < 1024u; ++t) {
-            ofs[2u * t] = ss__pdisk_polar(t + 256u, rr);
-            ofs[2u * t + 1u] = ss__pdisk_polar(t, rr);
+            ofs[2u * t] = ss__pdisk_polar(t + 256u, bb.rr);
+            ofs[2u * t + 1u] = ss__pdisk_polar(t, bb.rr);
         }
-        lut = (uint32_t *)(void *)(ofs + 2048);
-        for (m = 0; m < 256u; ++m) { /* the set lanes of m, 3 bits each, and their count */
-            uint32_t lm = 0, c = 0, i;
-            for (i = 0; i < 8u; ++i)
-                if ((m >> i) & 1u) lm |= i << (3u * c++);
-            lut[m] = lm | (c << 24);
-        }
-        fast = level > 0 && gr.g >= 64u; /* a cell wider than 0.69 d (see ss__bri) */
-        while ((d >> sb) >= 4096u) ++sb; /* d < 2^27 there: sb in 7 .. 15 */
-        dl = d >> sb;
-        dh = (uint32_t)(((uint64_t)d + ((uint64_t)1 << sb) - 1u) >> sb);
-        rh = (uint32_t)(((uint64_t)d + rr + ((uint64_t)1 << sb) - 1u) >> sb);
-        bb.gr = &gr;
-        bb.ofs = ofs;
-        bb.act = act;
-        bb.kc = kc;
-        bb.sq = sq;
-        bb.sr = sr;
-        bb.s = sb;
-        bb.tn = (dl - 2u) * (dl - 2u);
-        bb.tf = (dh + 2u) * (dh + 2u);
-        bb.tr = (rh + 2u) * (rh + 2u);
-        bb.lut = lut;
-#if SS__X86_AVX2
-        if (level == 2 && !ss__avx2()) level = 1;
-#else
-        if (level == 2) level = 1;
-#endif
     }
+    bb.ofs = ofs;
+#if SS__X86_AVX2
+    if (level == 2 && !ss__avx2()) level = 1;
+#else
+    if (level == 2) level = 1;
+#endif
+    /* 0 the grid walk, 1 the gathered neighbours (a cell wider than 0.67 d: see above),
+       2 with AVX2, 3 the small sets' AVX2 path: every coordinate over 2^s below 2^15, and
+       up to 18 cells a side (about 130 points), past which the other paths cost less */
+    mode = level == 0 || gr.g < 20u ? 0 : level;
+    if (level == 2 && sb >= 17u && gr.g <= 18u) mode = 3;
     ss__pdisk_rng_init(&rng, seed, 1);
     x = ss__pdisk_next(&rng);
     y = ss__pdisk_next(&rng);
-    hx = x;
-    hy = y;
+    bb.hx = x;
+    bb.hy = y;
     if (ss__pdisk_add(&gr, x, y)) goto full;
     act[0] = x;
     act[1] = y;
-    nact = 1;
-    while (nact) {
-        uint32_t ja = ss__scale(ss__pdisk_next(&rng), nact), a0 = ss__pdisk_next(&rng) >> 22;
-        uint32_t px = act[2u * (size_t)ja], py = act[2u * (size_t)ja + 1u];
-        uint32_t st = 0, srem = 0; /* the angle step floor(t 1024 / k), stepped */
-        --nact;
-        act[2u * (size_t)ja] = act[2u * (size_t)nact];
-        act[2u * (size_t)ja + 1u] = act[2u * (size_t)nact + 1u];
-        ss__pdisk_prefetch_block(&gr, px, py);
-        if (fast) {
-            int f;
-            bb.nact = nact;
+    bb.nact = 1;
 #if SS__X86_AVX2
-            if (level == 2) f = ss__bri_expand_avx2(&bb, px, py, a0);
-            else
+    if (mode == 3) {
+        ss__bri_tail_reset(&bb);
+        bb.tn8 = 1; /* the first point, in lane 0 */
+    }
 #endif
-                f = ss__bri_expand(&bb, px, py, a0);
-            nact = bb.nact;
-            if (f) goto full;
-            continue;
-        }
-        for (t = 0; t < kc; ++t) {
-            uint32_t a = (a0 + st) & 1023u;
-            int64_t cx = (int64_t)px + (ofs ? ofs[2u * a] : ss__pdisk_polar(a + 256u, rr));
-            int64_t cy = (int64_t)py + (ofs ? ofs[2u * a + 1u] : ss__pdisk_polar(a, rr));
-            st += sq;
-            srem += sr;
-            if (srem >= kc) {
-                srem -= kc;
-                ++st;
-            }
-            if (cx < 0 || cy < 0 || cx > (int64_t)0xffffffffu || cy > (int64_t)0xffffffffu) continue;
-            /* the point that stopped the last candidate often stops this one too */
-            if (ss__pdisk_near(ss__pdisk_absdiff((uint32_t)cx, hx), ss__pdisk_absdiff((uint32_t)cy, hy), d2))
-                continue;
-            if (ss__pdisk_hit(&gr, (uint32_t)cx, (uint32_t)cy, &hx, &hy)) continue;
-            if (ss__pdisk_add(&gr, (uint32_t)cx, (uint32_t)cy)) goto full;
-            act[2u * (size_t)nact] = (uint32_t)cx; /* nact < count <= amax */
-            act[2u * (size_t)nact + 1u] = (uint32_t)cy;
-            ++nact;
-            hx = (uint32_t)cx; /* the next candidate's nearest rival */
-            hy = (uint32_t)cy;
-        }
+    while (bb.nact) {
+        uint32_t ja = ss__scale(ss__pdisk_next(&rng), bb.nact), a0 = ss__pdisk_next(&rng) >> 22;
+        uint32_t px = act[2u * (size_t)ja], py = act[2u * (size_t)ja + 1u];
+        int f;
+        --bb.nact;
+        act[2u * (size_t)ja] = act[2u * (size_t)bb.nact];
+        act[2u * (size_t)ja + 1u] = act[2u * (size_t)bb.nact + 1u];
+        ss__pdisk_prefetch_block(&gr, px, py);
+#if SS__X86_AVX2
+        if (mode == 3) f = ss__bri_small_avx2(&bb, px, py, a0);
+        else if (mode == 2) f = ss__bri_expand_avx2(&bb, px, py, a0);
+        else
+#endif
+        if (mode == 1) f = ss__bri_expand(&bb, px, py, a0);
+        else f = ss__bri_walk(&bb, px, py, a0);
+        if (f) goto full;
     }
     res = (int)gr.count;
     goto done;
@@ -11542,7 +11663,7 @@ static size_t ss__bridson_scratch_size(uint32_t n)
     if (!g) return 0;
     if (amax > (uint64_t)g * g) amax = (uint64_t)g * g;
     b = 8u * ((uint64_t)g + 1u) + 8u * (uint64_t)(g + 4u) * (g + 4u) + 8u * amax +
-        (amax >= SS__PDISK_OFS_MIN ? 2048u * 8u + 256u * 4u : 0u) + 4u * 8u;
+        (amax >= SS__PDISK_OFS_MIN ? 2048u * 8u : 0u) + 4u * 8u;
     return (uint64_t)(size_t)b == b ? (size_t)b : 0u;
 }
 

@@ -325,40 +325,54 @@ static void test_poisson_block(uint32_t *a, uint32_t *b)
           "the radius apart (%u wrong)", shorts, badshort);
 }
 
-/* Bridson's three forms give the same set (ss__pdisk_bridson_at's level: 0 the grid walk for
-   every candidate, 1 the gathered neighbours, 2 the AVX2 prefilter): at radii on both sides of
-   64 grid cells a side, where gathering starts, up to about 10^5 points, for k = 1 .. 1024, and
-   with a buffer that fills; and the prefilter leaves some candidates to the exact test. */
+/* The largest d whose grid has at least g cells a side, by bisection (the cells per axis fall
+   as d grows). */
+static uint32_t bri_d_of_cells(uint32_t g)
+{
+    uint32_t lo = SS__PDISK_DMIN, hi = SS__PDISK_DMAX;
+    while (lo + 1u < hi) {
+        uint32_t mid = lo + (hi - lo) / 2u;
+        if (ss__pdisk_grid_dim(mid) >= g) lo = mid;
+        else hi = mid;
+    }
+    return lo;
+}
+
+/* Bridson's forms give the same set (ss__pdisk_bridson_at's level: 0 the grid walk for every
+   candidate, 1 the gathered neighbours, 2 their AVX2 prefilter and the small sets' AVX2 path):
+   at radii on both sides of 20 cells a side (where gathering starts) and of 18 (the small
+   sets' path), small sets up to radius 0.3, up to about 10^5 points, for k = 1 .. 1024, and
+   with a buffer that fills; and the prefilters leave some candidates to the exact test. */
 static void test_bridson_forms(uint32_t *a, uint32_t *b)
 {
     static const uint32_t ks[] = {12, 30, 1, 5, 7, 1024};
-    uint32_t d[6], lo = SS__PDISK_DMIN, hi = SS__PDISK_DMAX, t, i, seed, bad = 0, runs = 0, g64 = 0;
-    long fast = 0;
-    /* the largest d with 64 cells a side, by bisection (the cells per axis fall as d grows) */
-    while (lo + 1u < hi) {
-        uint32_t mid = lo + (hi - lo) / 2u;
-        if (ss__pdisk_grid_dim(mid) >= 64u) lo = mid;
-        else hi = mid;
-    }
-    d[0] = lo;
-    d[1] = lo + 1u; /* 63 cells: the grid walk */
-    d[2] = lo - lo / 50u;
-    d[3] = ss__pdisk_radius_fixed(0.01);
-    d[4] = ss__pdisk_radius_fixed(0.003);
-    d[5] = ss__pdisk_target_radius(20000, SS__PDISK_BRI_A, SS__PDISK_BRI_B, SS__PDISK_BRI_S);
-    g64 = ss__pdisk_grid_dim(d[0]) == 64u && ss__pdisk_grid_dim(d[1]) == 63u;
-    CHECK(g64, "bridson forms: the radius with 64 cells a side found (%u, %u)", ss__pdisk_grid_dim(d[0]),
-          ss__pdisk_grid_dim(d[1]));
+    uint32_t d[11], t, i, seed, bad = 0, runs = 0, nd = 11;
+    long gathered = 0, small = 0;
+    d[0] = bri_d_of_cells(20);
+    d[1] = d[0] + 1u; /* 19 cells: the grid walk */
+    d[2] = bri_d_of_cells(18);
+    d[3] = d[2] + 1u;
+    d[4] = ss__pdisk_radius_fixed(0.3);
+    d[5] = ss__pdisk_radius_fixed(0.1);
+    d[6] = ss__pdisk_radius_fixed(0.0625);
+    d[7] = bri_d_of_cells(64);
+    d[8] = ss__pdisk_radius_fixed(0.01);
+    d[9] = ss__pdisk_radius_fixed(0.003);
+    d[10] = ss__pdisk_target_radius(20000, SS__PDISK_BRI_A, SS__PDISK_BRI_B, SS__PDISK_BRI_S);
+    CHECK(ss__pdisk_grid_dim(d[0]) == 20u && ss__pdisk_grid_dim(d[1]) == 19u && ss__pdisk_grid_dim(d[2]) == 18u &&
+              ss__pdisk_grid_dim(d[3]) == 17u,
+          "bridson forms: the radii of 20 and 18 cells a side found (%u %u %u %u)", ss__pdisk_grid_dim(d[0]),
+          ss__pdisk_grid_dim(d[1]), ss__pdisk_grid_dim(d[2]), ss__pdisk_grid_dim(d[3]));
     t_bri_exact = 0;
-    for (t = 0; t < 6u; ++t)
+    for (t = 0; t < nd; ++t)
         for (i = 0; i < sizeof ks / sizeof ks[0]; ++i)
-            for (seed = 1; seed <= (t < 3u ? 4u : 1u); ++seed) {
-                uint32_t cap = 1u << 19, lev;
+            for (seed = 1; seed <= (t < 8u ? 24u : 2u); ++seed) {
+                uint32_t cap = 1u << 19, lev, g = ss__pdisk_grid_dim(d[t]);
                 int r0, trunc = 0;
-                if (ks[i] == 1024u && t == 4u) continue; /* the slowest, and k = 1024 runs at the others */
-                if (seed == 4u) { /* a buffer that fills: an error, or the first points kept */
-                    cap = 300u;
-                    trunc = (int)(t & 1u);
+                if (ks[i] == 1024u && t == 9u) continue; /* the slowest, and k = 1024 runs at the others */
+                if (seed == 2u) { /* a buffer that fills: an error, or the first points kept */
+                    cap = t < 7u ? 20u : 300u;
+                    trunc = (int)(i & 1u);
                 }
                 r0 = ss__pdisk_bridson_at(seed, d[t], ks[i], cap, trunc, a, NULL, 0);
                 for (lev = 1; lev <= 2u; ++lev) {
@@ -370,17 +384,18 @@ static void test_bridson_forms(uint32_t *a, uint32_t *b)
                                    d[t], ks[i], seed, r, r0);
                     }
                 }
-                if (ss__pdisk_grid_dim(d[t]) >= 64u && r0 > 0) fast += r0;
+                if (r0 > 0 && g >= 20u) gathered += r0;
+                if (r0 > 0 && g <= 18u && d[t] >= (1u << 28)) small += r0;
             }
-    CHECK(bad == 0 && runs > 100u && fast > 500000,
-          "bridson: its three forms give the same set (%u runs, %ld points where the neighbours are gathered, %u differ)",
-          runs, fast, bad);
+    CHECK(bad == 0 && runs > 500u && gathered > 500000 && small > 10000,
+          "bridson: its forms give the same set (%u runs; %ld points gathered, %ld in small sets; %u differ)", runs,
+          gathered, small, bad);
     if (ss__avx2())
-        CHECK(t_bri_exact > 0, "bridson AVX2: the prefilter left %ld candidates to the exact test", t_bri_exact);
+        CHECK(t_bri_exact > 100, "bridson AVX2: the prefilters left %ld candidates to the exact test", t_bri_exact);
 }
 
 /* The rest of section 10's scratch lines for the blue-noise kinds, as measured peaks: Bridson
-   about 27 n + 110 sqrt(n) + 140, plus 17408 bytes from n = 2048 (within 5 %); dartstrat 3.5 KB at
+   about 27 n + 110 sqrt(n) + 140, plus 16 KB from n = 2048 (within 5 %); dartstrat 3.5 KB at
    n = 64, 13 KB at 1024, 5.2 n at 10^5 (within 5 %). */
 static void test_scratch_manual(uint32_t *b)
 {
@@ -388,7 +403,7 @@ static void test_scratch_manual(uint32_t *b)
     uint32_t t;
     for (t = 0; t < sizeof bn / sizeof bn[0]; ++t) {
         uint32_t n = bn[t];
-        double want = 27.0 * n + 110.0 * sqrt((double)n) + 140.0 + (n >= 2048u ? 17408.0 : 0.0);
+        double want = 27.0 * n + 110.0 * sqrt((double)n) + 140.0 + (n >= 2048u ? 16384.0 : 0.0);
         int r;
         t_peak = t_bytes = 0;
         r = ss_generate_u32(SS_BRIDSON, 5, n, b);

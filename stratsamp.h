@@ -107,8 +107,8 @@
                                 list in scratch memory instead of the output buffer, band and
                                 rows (a power of two) the window; none of them changes a bit
       STRATSAMP_TEST_BRIDSON_EXACT()
-                                for tests only: a statement run each time Bridson's AVX2
-                                prefilter leaves a candidate to the exact test
+                                for tests only: a statement run each time one of Bridson's
+                                AVX2 prefilters leaves a test to exact arithmetic
       Independent random sampling and the core (hash, conversions, ss_generate, padding)
       always stay. A removed kind makes ss_generate return SS_ERR_DISABLED. What each family
       adds to the code: section 11 (FIGURES).
@@ -7670,8 +7670,8 @@ SSDEF double ss_rho(double min_distance, uint32_t n)
    integers). From 20 grid cells a side the neighbours that can stop an active point's
    candidates are gathered once from its 7 x 7 cells and each candidate is tested against
    that short list, with AVX2 against 8 of them at once in 16 bits, exact where the 16 bits
-   cannot decide; up to 18 cells a side (radius at least 1/16) the AVX2 path tests each
-   candidate against the whole set that way. The same set as testing each candidate on the
+   cannot decide; up to 18 cells a side (sets of up to about 130 points) the AVX2 path tests
+   each candidate against the whole set that way. The same set as testing each candidate on the
    grid (tested).
 
    TARGET COUNT (ss_generate, at most n points). A maximal set of radius d has on average

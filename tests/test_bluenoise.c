@@ -25,8 +25,8 @@ static long t_dsb_seen;
             (rows) = t_dsb_rows;                                                                 \
         }                                                                                        \
     } while (0)
-/* The test-only hook of Bridson's AVX2 prefilter: counts the candidates it leaves to the exact
-   test. */
+/* The test-only hook of Bridson's AVX2 prefilters: counts the tests they leave to exact
+   arithmetic. */
 static long t_bri_exact;
 #define STRATSAMP_TEST_BRIDSON_EXACT() (++t_bri_exact)
 #define STRATSAMP_IMPLEMENTATION

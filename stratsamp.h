@@ -2028,6 +2028,13 @@ SS__INLINE uint32_t ss__fcell_point(const ss__fcell *f, uint32_t c, uint32_t rnd
    and for AVX2), the 8-lane helpers the kernels share
    ------------------------------------------------------------------------------------------- */
 
+/* 1 on 64-bit targets: large stacks, and 64-bit products in one instruction */
+#if (defined(SIZE_MAX) && SIZE_MAX > 0xffffffffu) || defined(__LP64__) || defined(_WIN64)
+#define SS__WIDE 1
+#else
+#define SS__WIDE 0
+#endif
+
 /* Points per block of the batch loops that run over local arrays (stratified, progressive,
    QMC): STRATSAMP_BLOCK if the user sets it (a power of two, 8 to 1024), else the family's own
    size on 64-bit targets, whose stacks are large and whose vector units the long fixed-count
@@ -2038,7 +2045,7 @@ SS__INLINE uint32_t ss__fcell_point(const ss__fcell *f, uint32_t c, uint32_t rnd
 #error "stratsamp.h: STRATSAMP_BLOCK must be a power of two from 8 to 1024"
 #endif
 #define SS__BLOCK(big) ((uint32_t)(STRATSAMP_BLOCK))
-#elif (defined(SIZE_MAX) && SIZE_MAX > 0xffffffffu) || defined(__LP64__) || defined(_WIN64)
+#elif SS__WIDE
 #define SS__BLOCK(big) (big)
 #else
 #define SS__BLOCK(big) 16u
@@ -7667,10 +7674,10 @@ SSDEF double ss_rho(double min_distance, uint32_t n)
    14. Cost: exactly k candidate tests per point; 8 bytes per grid cell (about 2.4 cells per
    point) and 8 per point, and from an active list of 2048 points on a table of the offsets
    at all 1024 angles (16384 bytes; below it each candidate computes its own, the same
-   integers). From 20 grid cells a side the neighbours that can stop an active point's
-   candidates are gathered once from its 7 x 7 cells and each candidate is tested against
-   that short list, with AVX2 against 8 of them at once in 16 bits, exact where the 16 bits
-   cannot decide; up to 18 cells a side (sets of up to about 130 points) the AVX2 path tests
+   integers). From 20 grid cells a side, on 64-bit targets or with AVX2, the neighbours that
+   can stop an active point's candidates are gathered once from its 7 x 7 cells and each
+   candidate is tested against that short list, with AVX2 against 8 of them at once in 16
+   bits, exact where the 16 bits cannot decide; up to 18 cells a side (sets of up to about 130 points) the AVX2 path tests
    each candidate against the whole set that way. The same set as testing each candidate on the
    grid (tested).
 
@@ -8513,9 +8520,11 @@ static int ss__bri_walk(ss__bri *b, uint32_t px, uint32_t py, uint32_t a0)
     return 0;
 }
 
+#if SS__WIDE
 /* The gathered neighbours, portable: their offsets from P in 32-bit integers (|offset| < 4
    cells < 2^31), every test exact in 64 bits, the one that stopped the last candidate first.
-   Returns 1 when the buffer is full. */
+   Only on 64-bit targets: with 32-bit registers its 64-bit products cost more than the grid
+   walk saves. Returns 1 when the buffer is full. */
 static int ss__bri_expand(ss__bri *b, uint32_t px, uint32_t py, uint32_t a0)
 {
     ss__pdisk_grid *gr = b->gr;
@@ -8559,6 +8568,7 @@ static int ss__bri_expand(ss__bri *b, uint32_t px, uint32_t py, uint32_t a0)
     }
     return 0;
 }
+#endif
 
 #if SS__X86_AVX2
 /* The test-only hook of the AVX2 prefilters below: by default nothing happens. */
@@ -8770,7 +8780,7 @@ SS__AVX2 static int ss__bri_small_avx2(ss__bri *b, uint32_t px, uint32_t py, uin
    Random stream: dim 1 of the seed, read in order (first point x, y; then for every active
    point: the list choice, the start angle).
    level: 0 tests every candidate by the grid walk; 1 gathers each active point's neighbours
-   where the grid allows (ss__bri_expand); 2 does so with the AVX2 prefilter where the CPU has
+   where the grid allows on 64-bit targets (ss__bri_expand); 2 does so with the AVX2 prefilter where the CPU has
    it, and takes the small sets' AVX2 path. All give the same set (tested). */
 static int ss__pdisk_bridson_at(uint32_t seed, uint32_t d, uint32_t kc, uint32_t cap, int truncate,
                                 void *xy, ss__arena *ar, int level)
@@ -8828,8 +8838,9 @@ static int ss__pdisk_bridson_at(uint32_t seed, uint32_t d, uint32_t kc, uint32_t
     /* 0 the grid walk, 1 the gathered neighbours (a cell wider than 0.67 d: see above),
        2 with AVX2, 3 the small sets' AVX2 path: every coordinate over 2^s below 2^15, and
        up to 18 cells a side (about 130 points), past which the other paths cost less */
-    mode = level == 0 || gr.g < 20u ? 0 : level;
+    mode = level == 0 || gr.g < 20u || (level == 1 && !SS__WIDE) ? 0 : level;
     if (level == 2 && sb >= 17u && gr.g <= 18u) mode = 3;
+    (void)mode; /* (read only where a path besides the grid walk exists) */
     ss__pdisk_rng_init(&rng, seed, 1);
     x = ss__pdisk_next(&rng);
     y = ss__pdisk_next(&rng);
@@ -8858,8 +8869,11 @@ static int ss__pdisk_bridson_at(uint32_t seed, uint32_t d, uint32_t kc, uint32_t
         else if (mode == 2) f = ss__bri_expand_avx2(&bb, px, py, a0);
         else
 #endif
+#if SS__WIDE
         if (mode == 1) f = ss__bri_expand(&bb, px, py, a0);
-        else f = ss__bri_walk(&bb, px, py, a0);
+        else
+#endif
+            f = ss__bri_walk(&bb, px, py, a0);
         if (f) goto full;
     }
     res = (int)gr.count;

@@ -8503,21 +8503,24 @@ SS__INLINE int ss__bri_out(int64_t cx, int64_t cy)
    the last candidate first. Returns 1 when the buffer is full. */
 static int ss__bri_walk(ss__bri *b, uint32_t px, uint32_t py, uint32_t a0)
 {
-    uint32_t t, st = 0, srem = 0;
-    for (t = 0; t < b->kc; ++t, ss__bri_next(b, &st, &srem)) {
+    uint32_t t, st = 0, srem = 0, hx = b->hx, hy = b->hy; /* in registers, not through b */
+    uint64_t d2 = b->gr->d2;
+    int full = 0;
+    for (t = 0; t < b->kc && !full; ++t, ss__bri_next(b, &st, &srem)) {
         int64_t ox, oy, cx, cy;
         ss__bri_offset(b, (a0 + st) & 1023u, &ox, &oy);
         cx = (int64_t)px + ox;
         cy = (int64_t)py + oy;
         if (ss__bri_out(cx, cy)) continue;
-        if (ss__pdisk_near(ss__pdisk_absdiff((uint32_t)cx, b->hx), ss__pdisk_absdiff((uint32_t)cy, b->hy), b->gr->d2))
-            continue;
-        if (ss__pdisk_hit(b->gr, (uint32_t)cx, (uint32_t)cy, &b->hx, &b->hy)) continue;
-        if (ss__bri_take(b, cx, cy)) return 1;
-        b->hx = (uint32_t)cx; /* the next candidate's nearest rival */
-        b->hy = (uint32_t)cy;
+        if (ss__pdisk_near(ss__pdisk_absdiff((uint32_t)cx, hx), ss__pdisk_absdiff((uint32_t)cy, hy), d2)) continue;
+        if (ss__pdisk_hit(b->gr, (uint32_t)cx, (uint32_t)cy, &hx, &hy)) continue;
+        full = ss__bri_take(b, cx, cy);
+        hx = (uint32_t)cx; /* the next candidate's nearest rival */
+        hy = (uint32_t)cy;
     }
-    return 0;
+    b->hx = hx;
+    b->hy = hy;
+    return full;
 }
 
 #if SS__WIDE

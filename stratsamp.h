@@ -7677,9 +7677,9 @@ SSDEF double ss_rho(double min_distance, uint32_t n)
    integers). From 20 grid cells a side, on 64-bit targets or with AVX2, the neighbours that
    can stop an active point's candidates are gathered once from its 7 x 7 cells and each
    candidate is tested against that short list, with AVX2 against 8 of them at once in 16
-   bits, exact where the 16 bits cannot decide; up to 18 cells a side (sets of up to about 130 points) the AVX2 path tests
-   each candidate against the whole set that way. The same set as testing each candidate on the
-   grid (tested).
+   bits, exact where the 16 bits cannot decide; up to 18 cells a side (sets of up to about
+   130 points) the AVX2 path tests each candidate against the whole set that way. The same
+   set as testing each candidate on the grid (tested).
 
    TARGET COUNT (ss_generate, at most n points). A maximal set of radius d has on average
    a/d^2 + b/d points in [0,1)^2 and a spread of about S sqrt(count), the constants fitted by

@@ -7796,8 +7796,11 @@ SSDEF double ss_rho(double min_distance, uint32_t n)
    COST: expected O(n), exactly: one pass, 4 neighbours and 8 candidates per cell on average,
    512 bytes of pools on the stack and no memory beyond the output. The vector loops place the
    16 or 32 cells of a block in the lanes of 16-bit words (the neighbours unpacked from the
-   rows by vector loads, the draws 8 or 16 at a time), AVX-512 (F, BW) before AVX2 before the
-   portable loops, all with the same bits (make bench times the one the machine picks).
+   rows by vector loads, the draws 8 or 16 at a time); the cells outside the blocks (the
+   borders, narrow rows) score their 8 candidates in the lanes of one register. AVX-512 (F,
+   BW) takes rows of more than 33 columns, AVX2 the rest (and all where AVX-512 is missing),
+   else the portable loops, all with the same bits (make bench times the one the machine
+   picks).
    Streams: dims 0x60 (x) and 0x61 (y) of the seed, indexed by cell: phase 0's jitter and
    each placed cell's draw (draw n + 32 k + j: slot k of pool j's first fill); 0x62, 0x63:
    the inner-box fallback.
@@ -10754,42 +10757,47 @@ static void ss__dartjit_fallbacks(ss__dartjit *d, uint32_t y, uint32_t x0, uint3
 }
 #endif
 
-/* Places the point of cell (x, y) of phase 1..3, bounds lo + [0, w) per axis. */
-SS__STEP void ss__dartjit_place(ss__dartjit *d, uint32_t x, uint32_t y, unsigned phase, uint32_t lox,
-                         uint64_t wx, uint32_t loy, uint64_t wy)
-{
-    uint32_t nn = 0, j, bk, score, c = y * d->nx + x, p = ss__dartjit_slot(d->lay, ((x - 1u) >> 1) & 31u), rx, ry;
-    uint32_t basex = d->bx - (lox >> d->s), basey = d->by - (loy >> d->s);
-    /* the phase's neighbours (bit j: ss__dartjit_nb[j]) less those past the grid's edges */
-    uint32_t has = phase == 2u ? 0xf0u : phase == 1u ? 0x0fu : 0xffu;
-    ss__dartjit_pool *pl = d->pool;
-    uint16_t t[32];
-    has &= (x == 0 ? 0xffu ^ SS__DARTJIT_WEST : 0xffu) & (y == 0 ? 0xffu ^ SS__DARTJIT_SOUTH : 0xffu) &
-           (x + 1u >= d->nx ? 0xffu ^ SS__DARTJIT_EAST : 0xffu) & (y + 1u >= d->ny ? 0xffu ^ SS__DARTJIT_NORTH : 0xffu);
-    while (has) {
-        int dx, dy;
-        j = ss__ctz32(has);
-        has &= has - 1u;
-        dx = ss__dartjit_nb[j][0];
-        dy = ss__dartjit_nb[j][1];
-        ss__dartjit_nbr(d, (size_t)(y + (uint32_t)dy) * d->nx + (x + (uint32_t)dx), dx, dy, basex, basey,
-                   t + 4u * nn);
-        ++nn;
+/* Places the point of cell (x, y) of phase 1..3, bounds lo + [0, w) per axis: one body, with
+   the portable pick (ss__dartjit_place) or AVX2's (ss__dartjit_place_avx2), the same point. */
+#define SS__DARTJIT_PLACE(name_, attr_, pick_)                                                     \
+    attr_ void name_(ss__dartjit *d, uint32_t x, uint32_t y, unsigned phase, uint32_t lox, uint64_t wx, \
+                     uint32_t loy, uint64_t wy)                                                    \
+    {                                                                                              \
+        uint32_t nn = 0, j, bk, score, c = y * d->nx + x, rx, ry;                                  \
+        uint32_t p = ss__dartjit_slot(d->lay, ((x - 1u) >> 1) & 31u);                              \
+        uint32_t basex = d->bx - (lox >> d->s), basey = d->by - (loy >> d->s);                     \
+        /* the phase's neighbours (bit j: ss__dartjit_nb[j]) less those past the grid's edges */   \
+        uint32_t has = phase == 2u ? 0xf0u : phase == 1u ? 0x0fu : 0xffu;                          \
+        ss__dartjit_pool *pl = d->pool;                                                            \
+        uint16_t t[32];                                                                            \
+        has &= (x == 0 ? 0xffu ^ SS__DARTJIT_WEST : 0xffu) & (y == 0 ? 0xffu ^ SS__DARTJIT_SOUTH : 0xffu); \
+        has &= (x + 1u >= d->nx ? 0xffu ^ SS__DARTJIT_EAST : 0xffu) &                              \
+               (y + 1u >= d->ny ? 0xffu ^ SS__DARTJIT_NORTH : 0xffu);                              \
+        while (has) {                                                                              \
+            int dx, dy;                                                                            \
+            j = ss__ctz32(has);                                                                    \
+            has &= has - 1u;                                                                       \
+            dx = ss__dartjit_nb[j][0];                                                             \
+            dy = ss__dartjit_nb[j][1];                                                             \
+            ss__dartjit_nbr(d, (size_t)(y + (uint32_t)dy) * d->nx + (x + (uint32_t)dx), dx, dy, basex, basey, \
+                       t + 4u * nn);                                                               \
+            ++nn;                                                                                  \
+        }                                                                                          \
+        bk = pick_(d, p, (uint32_t)(wx >> d->s), (uint32_t)(wy >> d->s), t, nn, &score);           \
+        if (score < d->floor_q) {                                                                  \
+            ss__dartjit_fallback(d, c, lox, wx, loy, wy);                                          \
+            return;                                                                                \
+        }                                                                                          \
+        rx = ss__rand(d->kx, c);                                                                   \
+        ry = ss__rand(d->ky, c);                                                                   \
+        ss__st(d->xy, 2u * (size_t)c,                                                              \
+               lox + (uint32_t)(((uint64_t)(((uint32_t)pl->hx[bk][p] << 24) | (rx & 0xffffffu)) * wx) >> 32)); \
+        ss__st(d->xy, 2u * (size_t)c + 1u,                                                         \
+               loy + (uint32_t)(((uint64_t)(((uint32_t)pl->hy[bk][p] << 24) | (ry & 0xffffffu)) * wy) >> 32)); \
+        pl->hx[bk][p] = (uint8_t)(rx >> 24);                                                       \
+        pl->hy[bk][p] = (uint8_t)(ry >> 24);                                                       \
     }
-    bk = ss__dartjit_pick(d, p, (uint32_t)(wx >> d->s), (uint32_t)(wy >> d->s), t, nn, &score);
-    if (score < d->floor_q) {
-        ss__dartjit_fallback(d, c, lox, wx, loy, wy);
-        return;
-    }
-    rx = ss__rand(d->kx, c);
-    ry = ss__rand(d->ky, c);
-    ss__st(d->xy, 2u * (size_t)c,
-           lox + (uint32_t)(((uint64_t)(((uint32_t)pl->hx[bk][p] << 24) | (rx & 0xffffffu)) * wx) >> 32));
-    ss__st(d->xy, 2u * (size_t)c + 1u,
-           loy + (uint32_t)(((uint64_t)(((uint32_t)pl->hy[bk][p] << 24) | (ry & 0xffffffu)) * wy) >> 32));
-    pl->hx[bk][p] = (uint8_t)(rx >> 24);
-    pl->hy[bk][p] = (uint8_t)(ry >> 24);
-}
+SS__DARTJIT_PLACE(ss__dartjit_place, SS__STEP, ss__dartjit_pick)
 
 #if SS__X86_AVX2
 #if (defined(__GNUC__) || defined(__clang__))
@@ -10797,6 +10805,39 @@ SS__STEP void ss__dartjit_place(ss__dartjit *d, uint32_t x, uint32_t y, unsigned
 #else
 #define SS__DARTJIT_AVX2_HOT static inline
 #endif
+
+/* ss__dartjit_pick with the 8 candidates in the 16-bit lanes of one register: the same scores
+   (the sum's saturation is the portable test), the first largest by the minimum position of
+   their complements */
+typedef char ss__dartjit_k_is_8[SS__DARTJIT_K == 8u ? 1 : -1];
+SS__DARTJIT_AVX2_HOT uint32_t ss__dartjit_pick_avx2(const ss__dartjit *d, uint32_t p, uint32_t wux,
+                                                    uint32_t wuy, const uint16_t *t, uint32_t nn,
+                                                    uint32_t *best)
+{
+    const ss__dartjit_pool *pl = d->pool;
+    const __m128i ones = _mm_set1_epi16(-1), mid = _mm_set1_epi16(0x80);
+    __m128i hx = _mm_setr_epi16(pl->hx[0][p], pl->hx[1][p], pl->hx[2][p], pl->hx[3][p], pl->hx[4][p],
+                                pl->hx[5][p], pl->hx[6][p], pl->hx[7][p]);
+    __m128i hy = _mm_setr_epi16(pl->hy[0][p], pl->hy[1][p], pl->hy[2][p], pl->hy[3][p], pl->hy[4][p],
+                                pl->hy[5][p], pl->hy[6][p], pl->hy[7][p]);
+    __m128i cx = _mm_add_epi16(_mm_set1_epi16((short)(uint16_t)d->bx),
+                               _mm_mulhi_epu16(_mm_or_si128(_mm_slli_epi16(hx, 8), mid), _mm_set1_epi16((short)(uint16_t)wux)));
+    __m128i cy = _mm_add_epi16(_mm_set1_epi16((short)(uint16_t)d->by),
+                               _mm_mulhi_epu16(_mm_or_si128(_mm_slli_epi16(hy, 8), mid), _mm_set1_epi16((short)(uint16_t)wuy)));
+    __m128i sc = ones, m;
+    uint32_t j, r;
+    for (j = 0; j < nn; ++j) {
+        const uint16_t *q = t + 4u * j;
+        __m128i ax = _mm_or_si128(_mm_subs_epu16(cx, _mm_set1_epi16((short)q[0])), _mm_subs_epu16(_mm_set1_epi16((short)q[1]), cx));
+        __m128i ay = _mm_or_si128(_mm_subs_epu16(cy, _mm_set1_epi16((short)q[2])), _mm_subs_epu16(_mm_set1_epi16((short)q[3]), cy));
+        sc = _mm_min_epu16(sc, _mm_adds_epu16(_mm_mulhi_epu16(ax, ax), _mm_mulhi_epu16(ay, ay)));
+    }
+    m = _mm_minpos_epu16(_mm_xor_si128(sc, ones));
+    r = (uint32_t)_mm_cvtsi128_si32(m);
+    *best = 0xffffu - (r & 0xffffu);
+    return (r >> 16) & 7u;
+}
+SS__DARTJIT_PLACE(ss__dartjit_place_avx2, SS__DARTJIT_AVX2_HOT, ss__dartjit_pick_avx2)
 
 /* The candidates' scores of a block (ss__dartjit_block_avx2 and _avx512: one body, its lanes'
    ops in each width): for each of the SS__DARTJIT_K candidates of each lane, its position
@@ -11445,20 +11486,34 @@ SS__DARTJIT_PHASES(avx512, __attribute__((target("avx512f,avx512bw"))))
 #endif
 #endif
 
-/* The cells x, x + 2, ... of row y by ss__dartjit_place, one body compiled portable and for
-   AVX2 (the candidates' 16-bit loops: SSE2 has no unsigned 16-bit minimum) */
-SS__STEP void ss__dartjit_places_run(ss__dartjit *d, uint32_t x, uint32_t y, unsigned phase, ss__dartjit_step *st,
-                                     uint32_t loy, uint64_t wy)
-{
-    for (; x < d->nx; x += 2u, ss__dartjit_step_next(st)) {
-        uint32_t lox = (uint32_t)(st->lq << st->lk);
-        ss__dartjit_place(d, x, y, phase, lox, st->hq - (uint64_t)lox, loy, wy);
+/* The cells x, x + 2, ... below xend of row y by ss__dartjit_place, or its AVX2 form where
+   simd (the same points) */
+#define SS__DARTJIT_PLACES(name_, attr_, place_)                                                   \
+    attr_ void name_(ss__dartjit *d, uint32_t x, uint32_t xend, uint32_t y, unsigned phase,        \
+                     ss__dartjit_step *st, uint32_t loy, uint64_t wy)                              \
+    {                                                                                              \
+        for (; x < xend; x += 2u, ss__dartjit_step_next(st)) {                                     \
+            uint32_t lox = (uint32_t)(st->lq << st->lk);                                           \
+            place_(d, x, y, phase, lox, st->hq - (uint64_t)lox, loy, wy);                          \
+        }                                                                                          \
     }
-}
+SS__DARTJIT_PLACES(ss__dartjit_places__reference, static, ss__dartjit_place)
+#if SS__X86_AVX2
+SS__DARTJIT_PLACES(ss__dartjit_places__avx2, static SS__AVX2, ss__dartjit_place_avx2)
+#endif
 
-SS__TWICE(ss__dartjit_places, ss__dartjit_places_run,
-          (ss__dartjit *d, uint32_t x, uint32_t y, unsigned phase, ss__dartjit_step *st, uint32_t loy, uint64_t wy),
-          (d, x, y, phase, st, loy, wy))
+static void ss__dartjit_places(ss__dartjit *d, uint32_t x, uint32_t xend, uint32_t y, unsigned phase,
+                               ss__dartjit_step *st, uint32_t loy, uint64_t wy, int simd)
+{
+#if SS__X86_AVX2
+    if (simd) {
+        ss__dartjit_places__avx2(d, x, xend, y, phase, st, loy, wy);
+        return;
+    }
+#endif
+    (void)simd;
+    ss__dartjit_places__reference(d, x, xend, y, phase, st, loy, wy);
+}
 
 /* One phase of one row: the cells of row y whose column parity is px. */
 static void ss__dartjit_row(ss__dartjit *d, uint32_t y, unsigned phase, uint32_t px, int simd)
@@ -11487,10 +11542,8 @@ static void ss__dartjit_row(ss__dartjit *d, uint32_t y, unsigned phase, uint32_t
 #if SS__X86_AVX2
     if (simd && y >= 1u && y + 1u < d->ny && d->nx > 6u) { /* (below 7 columns a short block costs more) */
         if (x == 0) { /* the first column: a border cell */
-            uint32_t lox = (uint32_t)(st.lq << st.lk);
-            ss__dartjit_place(d, x, y, phase, lox, st.hq - (uint64_t)lox, loy, wy);
+            ss__dartjit_places(d, 0u, 1u, y, phase, &st, loy, wy, simd);
             x += 2u;
-            ss__dartjit_step_next(&st);
         }
         /* blocks of 16 (AVX2) or 32 (AVX-512) interior cells, lane 0 at x = 1 or 2 mod 32 or
            64, the last one of those left before the row's last column */
@@ -11509,7 +11562,7 @@ static void ss__dartjit_row(ss__dartjit *d, uint32_t y, unsigned phase, uint32_t
 #else
     (void)simd;
 #endif
-    ss__dartjit_places(d, x, y, phase, &st, loy, wy);
+    ss__dartjit_places(d, x, d->nx, y, phase, &st, loy, wy, simd);
 }
 
 /* The widest cell of m (plus the 2^-24 rounding of ss__cell_lo) and the narrowest. */
@@ -11590,11 +11643,19 @@ static int ss__dartjit_run(uint32_t seed, uint32_t nx, uint32_t ny, void *xy, in
     return (int)n;
 }
 
+/* The loops a run takes: AVX-512's 32 lanes where a row's phase has more cells than AVX2's 16
+   (more than 33 columns; on narrower rows the wider blocks cost more than they save), else
+   AVX2's, else the portable ones (the same bits each way) */
+static int ss__dartjit_simd(uint32_t nx)
+{
+    return nx > 33u && ss__avx512() ? 2 : ss__avx2();
+}
+
 static int ss__gen_dartstrat_jittered(uint32_t seed, uint32_t n, void *xy)
 {
     uint32_t nx, ny;
     ss__grid(n, &nx, &ny);
-    return ss__dartjit_run(seed, nx, ny, xy, ss__avx512() ? 2 : ss__avx2());
+    return ss__dartjit_run(seed, nx, ny, xy, ss__dartjit_simd(nx));
 }
 
 SSDEF int ss_dartstrat_jittered_u32(uint32_t seed, uint32_t nx, uint32_t ny, uint32_t *xy)
@@ -11602,7 +11663,7 @@ SSDEF int ss_dartstrat_jittered_u32(uint32_t seed, uint32_t nx, uint32_t ny, uin
     int e;
     if (!xy) return SS_ERR_NULL;
     if ((e = ss__grid_check(nx, ny)) != SS_OK) return e;
-    return ss__dartjit_run(seed, nx, ny, xy, ss__avx512() ? 2 : ss__avx2());
+    return ss__dartjit_run(seed, nx, ny, xy, ss__dartjit_simd(nx));
 }
 
 SSDEF double ss_dartstrat_jittered_bound(uint32_t nx, uint32_t ny)

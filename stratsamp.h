@@ -8496,31 +8496,45 @@ SS__INLINE void ss__bri_next(const ss__bri *b, uint32_t *st, uint32_t *srem)
     }
 }
 
-/* 1 when (cx, cy) lies outside [0, 2^32)^2 */
-SS__INLINE int ss__bri_out(int64_t cx, int64_t cy)
-{
-    return cx < 0 || cy < 0 || cx > (int64_t)0xffffffffu || cy > (int64_t)0xffffffffu;
-}
+/* 1 when (cx, cy) lies outside [0, 2^32)^2 (a macro, so that the walk branches on the plain
+   condition: GCC -Os for Cortex-M made a function's returned value into a longer loop) */
+#define SS__BRI_OUT(cx, cy) ((cx) < 0 || (cy) < 0 || (cx) > (int64_t)0xffffffffu || (cy) > (int64_t)0xffffffffu)
 
 /* The grid walk: each candidate tested on the grid (ss__pdisk_hit), the point that stopped
    the last candidate first. Returns 1 when the buffer is full. */
-static int ss__bri_walk(ss__bri *b, uint32_t px, uint32_t py, uint32_t a0)
+SS__STEP int ss__bri_walk(ss__bri *b, ss__pdisk_grid *gr, uint32_t px, uint32_t py, uint32_t a0)
 {
-    uint32_t t, st = 0, srem = 0, hx = b->hx, hy = b->hy; /* in registers, not through b */
-    uint64_t d2 = b->gr->d2;
+    /* the state in locals (the stores of a new point could alias it, for all the compiler
+       knows), the grid the caller's own */
+    const int64_t *ofs = b->ofs;
+    uint32_t *act = b->act, nact = b->nact, kc = b->kc, sq = b->sq, sr = b->sr, rr = b->rr;
+    uint32_t t, st = 0, srem = 0, hx = b->hx, hy = b->hy;
+    uint64_t d2 = gr->d2;
     int full = 0;
-    for (t = 0; t < b->kc && !full; ++t, ss__bri_next(b, &st, &srem)) {
-        int64_t ox, oy, cx, cy;
-        ss__bri_offset(b, (a0 + st) & 1023u, &ox, &oy);
-        cx = (int64_t)px + ox;
-        cy = (int64_t)py + oy;
-        if (ss__bri_out(cx, cy)) continue;
+    for (t = 0; t < kc; ++t) {
+        uint32_t a = (a0 + st) & 1023u;
+        int64_t cx = (int64_t)px + (ofs ? ofs[2u * a] : ss__pdisk_polar(a + 256u, rr));
+        int64_t cy = (int64_t)py + (ofs ? ofs[2u * a + 1u] : ss__pdisk_polar(a, rr));
+        st += sq; /* the next step floor((t + 1) 1024 / k), as ss__bri_next */
+        srem += sr;
+        if (srem >= kc) {
+            srem -= kc;
+            ++st;
+        }
+        if (SS__BRI_OUT(cx, cy)) continue;
         if (ss__pdisk_near(ss__pdisk_absdiff((uint32_t)cx, hx), ss__pdisk_absdiff((uint32_t)cy, hy), d2)) continue;
-        if (ss__pdisk_hit(b->gr, (uint32_t)cx, (uint32_t)cy, &hx, &hy)) continue;
-        full = ss__bri_take(b, cx, cy);
+        if (ss__pdisk_hit(gr, (uint32_t)cx, (uint32_t)cy, &hx, &hy)) continue;
+        if (ss__pdisk_add(gr, (uint32_t)cx, (uint32_t)cy)) {
+            full = 1;
+            break;
+        }
+        act[2u * (size_t)nact] = (uint32_t)cx; /* nact < count <= amax */
+        act[2u * (size_t)nact + 1u] = (uint32_t)cy;
+        ++nact;
         hx = (uint32_t)cx; /* the next candidate's nearest rival */
         hy = (uint32_t)cy;
     }
+    b->nact = nact;
     b->hx = hx;
     b->hy = hy;
     return full;
@@ -8557,7 +8571,7 @@ static int ss__bri_expand(ss__bri *b, uint32_t px, uint32_t py, uint32_t a0)
         int64_t ox, oy;
         int stop = 0;
         ss__bri_offset(b, (a0 + st) & 1023u, &ox, &oy);
-        if (ss__bri_out((int64_t)px + ox, (int64_t)py + oy)) continue;
+        if (SS__BRI_OUT((int64_t)px + ox, (int64_t)py + oy)) continue;
         for (m = 0; m < nn && !stop; ++m) {
             uint32_t k = m + hi < nn ? m + hi : m + hi - nn;
             int64_t ex = nbx[k] - ox, ey = nby[k] - oy;
@@ -8677,7 +8691,7 @@ SS__AVX2 static int ss__bri_expand_avx2(ss__bri *b, uint32_t px, uint32_t py, ui
         ss__bri_offset(b, (a0 + st) & 1023u, &ox, &oy);
         cx = (int64_t)px + ox;
         cy = (int64_t)py + oy;
-        if (ss__bri_out(cx, cy)) continue;
+        if (SS__BRI_OUT(cx, cy)) continue;
         /* floor(o / 2^s) with no shift of a negative number (|o| < 2^30) */
         qx = ((uint32_t)(ox + 0x40000000) >> b->s) - (0x40000000u >> b->s);
         qy = ((uint32_t)(oy + 0x40000000) >> b->s) - (0x40000000u >> b->s);
@@ -8739,7 +8753,7 @@ SS__AVX2 static int ss__bri_small_avx2(ss__bri *b, uint32_t px, uint32_t py, uin
         ss__bri_offset(b, (a0 + st) & 1023u, &ox, &oy);
         cx = (int64_t)px + ox;
         cy = (int64_t)py + oy;
-        if (ss__bri_out(cx, cy)) continue;
+        if (SS__BRI_OUT(cx, cy)) continue;
         cv = _mm256_set1_epi32((int)(((uint32_t)cx >> b->s) | (((uint32_t)cy >> b->s) << 16)));
         for (v = 0; v <= nf; ++v, w += 64) { /* group nf: the tail */
             const unsigned char *src = v < nf ? w : (const unsigned char *)b->tail;
@@ -8879,7 +8893,7 @@ static int ss__pdisk_bridson_at(uint32_t seed, uint32_t d, uint32_t kc, uint32_t
         if (mode == 1) f = ss__bri_expand(&bb, px, py, a0);
         else
 #endif
-            f = ss__bri_walk(&bb, px, py, a0);
+            f = ss__bri_walk(&bb, &gr, px, py, a0);
         if (f) goto full;
     }
     res = (int)gr.count;
@@ -11486,13 +11500,13 @@ SS__DARTJIT_PHASES(avx512, __attribute__((target("avx512f,avx512bw"))))
 #endif
 #endif
 
-/* The cells x, x + 2, ... below xend of row y by ss__dartjit_place, or its AVX2 form where
-   simd (the same points) */
+/* The cells x, x + 2, ... of row y by ss__dartjit_place, or its AVX2 form where simd (the same
+   points) */
 #define SS__DARTJIT_PLACES(name_, attr_, place_)                                                   \
-    attr_ void name_(ss__dartjit *d, uint32_t x, uint32_t xend, uint32_t y, unsigned phase,        \
-                     ss__dartjit_step *st, uint32_t loy, uint64_t wy)                              \
+    attr_ void name_(ss__dartjit *d, uint32_t x, uint32_t y, unsigned phase, ss__dartjit_step *st, \
+                     uint32_t loy, uint64_t wy)                                                    \
     {                                                                                              \
-        for (; x < xend; x += 2u, ss__dartjit_step_next(st)) {                                     \
+        for (; x < d->nx; x += 2u, ss__dartjit_step_next(st)) {                                    \
             uint32_t lox = (uint32_t)(st->lq << st->lk);                                           \
             place_(d, x, y, phase, lox, st->hq - (uint64_t)lox, loy, wy);                          \
         }                                                                                          \
@@ -11500,19 +11514,28 @@ SS__DARTJIT_PHASES(avx512, __attribute__((target("avx512f,avx512bw"))))
 SS__DARTJIT_PLACES(ss__dartjit_places__reference, static, ss__dartjit_place)
 #if SS__X86_AVX2
 SS__DARTJIT_PLACES(ss__dartjit_places__avx2, static SS__AVX2, ss__dartjit_place_avx2)
+
+/* cell x alone (the first column's, before a row's vector blocks), st stepped past it */
+static SS__AVX2 void ss__dartjit_place1__avx2(ss__dartjit *d, uint32_t x, uint32_t y, unsigned phase,
+                                              ss__dartjit_step *st, uint32_t loy, uint64_t wy)
+{
+    uint32_t lox = (uint32_t)(st->lq << st->lk);
+    ss__dartjit_place_avx2(d, x, y, phase, lox, st->hq - (uint64_t)lox, loy, wy);
+    ss__dartjit_step_next(st);
+}
 #endif
 
-static void ss__dartjit_places(ss__dartjit *d, uint32_t x, uint32_t xend, uint32_t y, unsigned phase,
-                               ss__dartjit_step *st, uint32_t loy, uint64_t wy, int simd)
+static void ss__dartjit_places(ss__dartjit *d, uint32_t x, uint32_t y, unsigned phase, ss__dartjit_step *st,
+                               uint32_t loy, uint64_t wy, int simd)
 {
 #if SS__X86_AVX2
     if (simd) {
-        ss__dartjit_places__avx2(d, x, xend, y, phase, st, loy, wy);
+        ss__dartjit_places__avx2(d, x, y, phase, st, loy, wy);
         return;
     }
 #endif
     (void)simd;
-    ss__dartjit_places__reference(d, x, xend, y, phase, st, loy, wy);
+    ss__dartjit_places__reference(d, x, y, phase, st, loy, wy);
 }
 
 /* One phase of one row: the cells of row y whose column parity is px. */
@@ -11542,7 +11565,7 @@ static void ss__dartjit_row(ss__dartjit *d, uint32_t y, unsigned phase, uint32_t
 #if SS__X86_AVX2
     if (simd && y >= 1u && y + 1u < d->ny && d->nx > 6u) { /* (below 7 columns a short block costs more) */
         if (x == 0) { /* the first column: a border cell */
-            ss__dartjit_places(d, 0u, 1u, y, phase, &st, loy, wy, simd);
+            ss__dartjit_place1__avx2(d, 0u, y, phase, &st, loy, wy);
             x += 2u;
         }
         /* blocks of 16 (AVX2) or 32 (AVX-512) interior cells, lane 0 at x = 1 or 2 mod 32 or
@@ -11562,7 +11585,7 @@ static void ss__dartjit_row(ss__dartjit *d, uint32_t y, unsigned phase, uint32_t
 #else
     (void)simd;
 #endif
-    ss__dartjit_places(d, x, d->nx, y, phase, &st, loy, wy, simd);
+    ss__dartjit_places(d, x, y, phase, &st, loy, wy, simd);
 }
 
 /* The widest cell of m (plus the 2^-24 rounding of ss__cell_lo) and the narrowest. */

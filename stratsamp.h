@@ -9092,9 +9092,10 @@ SSDEF double ss_dartstrat_bound(const ss_dartstrat_params *p, uint32_t lattice)
 static uint32_t ss__dart_lattice(uint32_t n, uint32_t e2)
 {
     uint64_t c2 = ss__dart_c2[e2 - 1u], c1 = ss__dart_c1[e2 - 1u];
-    uint64_t want = (uint64_t)n + 2u * ss__isqrt(n) + n / 2048u + 2u, lat;
-    lat = ss__isqrt((want << 16) / c2);
-    if (lat > 8u) lat -= 8u;
+    uint64_t want = (uint64_t)n + 2u * ss__isqrt(n) + n / 2048u + 2u, lat, b = 256u * c1;
+    /* from the real root of c2 L^2 + 256 c1 L = 2^16 want, rounded down (the floors of the
+       test below can only raise the least L) */
+    lat = (ss__isqrt(b * b + 4u * c2 * (want << 16)) - b) / (2u * c2);
     if (lat < 1u) lat = 1u;
     while (((c2 * lat * lat) >> 16) + ((c1 * lat) >> 8) < want) ++lat;
     return lat > 0xffffffffu ? 0xffffffffu : (uint32_t)lat;

@@ -1443,7 +1443,12 @@ static int cmd_generate(const options *o)
         return 2;
     }
     sampler = o->pos[0];
-    if (!parse_u32(o->pos[1], &n) || n == 0) return fail("bad N '%s' (a positive 32-bit count: decimal, or hexadecimal with 0x)", o->pos[1]);
+    if (!parse_u32(o->pos[1], &n) || n == 0) { /* (past the sampler's limit: the message below) */
+        char buf[160];
+        fprintf(stderr, "ssgen: bad N '%s' (a count, 1 .. %lu: decimal, or hexadecimal with 0x)\n",
+                shown(o->pos[1], buf, sizeof buf), (unsigned long)max_n());
+        return 2;
+    }
     if (ss_kind_from_name(sampler, &kind) != SS_OK) return fail("unknown sampler '%s' (ssgen --list names them)", sampler);
     if (!ss_kind_available(kind)) return fail("sampler '%s' is not compiled into this build", sampler);
 #ifndef SSGEN_WITH_GL

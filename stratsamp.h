@@ -216,10 +216,14 @@
       (x, y) slot by slot; every kind works through it (the batch-only ones keep a pixel's
       patterns while the renderer stays on the pixel: loop over the samples of a pixel inside
       the pixel loop). Each pixel and slot is the kind's spp-point pattern with its own seed,
-      so every stratum, net and prefix property holds per pixel in every slot, and two slots
-      pair as independent dimensions. What each get guarantees, per pixel and slot:
+      so every stratum, net and prefix property holds per pixel in every slot (but PMJ's
+      prefix columns and rows, below), and two slots pair as independent dimensions. What
+      each get guarantees, per pixel and slot:
         2D gets (ss_get2u, ss_get2f, ss_get2d: words, floats, exact doubles): the kind's
-          pattern, with every stratum, net and prefix property of the kind;
+          pattern, with every stratum, net and prefix property of the kind; PMJ's 1/2^j
+          columns and rows of every 2^j prefix hold in slot 0 only (past it the padding's
+          order takes an aligned block, which keeps PJ's grids but not always those: SEQ in
+          SS_KIND_LIST), its whole pattern's in every slot;
         1D gets (ss_get1u, ss_get1f, ss_get1d): one value per 1/spp interval over a pixel's
           spp samples for every kind but random (independent); for a sequence at spp = 2^m
           every power-of-two prefix too, past spp as well;
@@ -429,7 +433,9 @@ extern "C" {
    AT when ss__at_<fn> gives random access to point i (BATCH otherwise), and the order of its
    points, which decides how the padding pairs its dimensions (see PADDING):
      SEQ   a sequence (prefix-consistent, any index) whose every aligned power-of-two block of
-           indices keeps the kind's strata: indices permuted within aligned blocks;
+           indices keeps the kind's strata: indices permuted within aligned blocks (PMJ's
+           blocks keep PJ's grids, but its 1/2^j columns and rows hold for the prefixes
+           only, so a padded PMJ dimension keeps those for its whole pattern alone);
      IID   a sequence of independent points: no permutation needed;
      SET   a point set in an order of its own (raster, rows, index): shuffled fully;
      SHUF  a point set already in a hashed order: no permutation needed.
@@ -537,7 +543,8 @@ SSDEF uint32_t ss_reverse_bits(uint32_t x);
    dim > 0 the order comes from the kind's entry in SS_KIND_LIST:
      SEQ: an Owen scramble of the m = ceil(log2 n) index bits.
        For n = 2^m it maps aligned blocks of 2^k indices onto aligned blocks, so the first 2^k
-       points of every dimension are a block of the sequence and nets stay nets; for other n
+       points of every dimension are a block of the sequence and nets stay nets (PMJ's blocks
+       keep PJ's grids, its 1/2^j columns and rows only the first: SEQ above); for other n
        it is walked to a bijection of [0, n). Indices past n are allowed: n <= i < 2^m stay,
        and from 2^m on every block of 2^m indices is scrambled within itself, so every
        power-of-two prefix of at least 2^m points is exact.
@@ -583,8 +590,8 @@ SSDEF uint32_t ss_kind_max_n(ss_kind kind);
    ss_get2d) the slot's 2D point, a 1D get (ss_get1u, ss_get1f, ss_get1d) the slot as one
    coordinate with 1D strata of its own (below). Pixel seeding is inside: the pattern of pixel (px, py) in slot d is the
    kind's spp-point pattern of its own seed, so every stratum, net and prefix property of the
-   kind holds for each pixel in every slot, and two slots pair as independent ones would (see
-   PADDING). Exactly: for a kind with random access, slot d of sample i is
+   kind holds for each pixel in every slot (PMJ's prefix columns and rows in slot 0 only: the
+   manual's section 5), and two slots pair as independent ones would (see PADDING). Exactly: for a kind with random access, slot d of sample i is
        ss_sample_u32(kind, ss_sampler_pixel_seed(&s, px, py, r), spp, i', d)
    with r = 0, i' = i for the sequences (ss_kind_progressive) and r = i / spp, i' = i % spp for
    the sets; PMJ02 alone takes its digital form instead of ss_pmj02_at's stochastic walk: the
@@ -711,7 +718,7 @@ SSDEF int ss_sampler_init(ss_sampler *s, ss_kind kind, uint32_t spp, uint32_t se
    (1664 bytes, PJ 2304; 8 slots where size_t has 16 bits), and
    where size_t has 32 bits or more, tables that shorten a sample's steps (same bits): 4 spp
    bytes for a sequence at spp = 2^m <= 1024, 64 spp bytes for jittered and Hammersley at
-   spp = 2^m <= 256 (their orders on the pixel, made once a renderer takes a few samples of it
+   spp = 2^m, 2 <= spp <= 256 (their orders on the pixel, made once a renderer takes a few samples of it
    in a row). */
 SSDEF size_t ss_sampler_buffer_size(ss_kind kind, uint32_t spp, unsigned flags, uint32_t slots);
 SSDEF int ss_sampler_init_buffer(ss_sampler *s, ss_kind kind, uint32_t spp, uint32_t seed,
@@ -866,7 +873,8 @@ SSDEF uint32_t ss_sampler_pixel_seed(const ss_sampler *s, uint32_t px, uint32_t 
    the same maps in double (for a renderer that works in double: ss_get2d's samples, results
    to double precision; where double has 32 bits they are the float maps). A NULL pointer
    makes a warp a no-op. No libm: the sines, cosines and square roots are the header's own. */
-/* The unit disk: p inside it, density 1 / pi. */
+/* The unit disk: p inside it (the float form to its rounding: |p| < 1 + 2^-23), density
+   1 / pi. */
 SS__WARPDEF void ss_disk_concentric(const float u[2], float p[2]);
 /* Directions about +z: cosine-weighted (density cos(theta) / pi, through the concentric disk),
    uniform on the hemisphere (1 / (2 pi)) and on the sphere (1 / (4 pi)); unit length. */
@@ -6099,7 +6107,9 @@ SS__SMP_OPS(sobol, SS__SMP_NC_LESS, 0, ss__smp_consts_owen2, ss__smp_lanes_sobol
    and that at the powers of two the same. Each new coordinate is also
    placed in a free 1D stratum: the points 4^k .. 2*4^k - 1 at resolution 2*4^k, the points
    2*4^k .. 4^(k+1) - 1 at resolution 4^(k+1), so every prefix of 2^j points has one point in
-   each 1/2^j column and each 1/2^j row (and PJ's 2D strata). The new point's column of width
+   each 1/2^j column and each 1/2^j row (and PJ's 2D strata). An aligned block of 2^j points
+   past the first keeps PJ's strata but not always the columns and rows (the padding's orders
+   take such blocks: SEQ in SS_KIND_LIST). The new point's column of width
    2^-(k+1) (cell and subquadrant) holds as many free strata as points still to come into it
    in this half level, so the strata are drawn, per column, uniformly among those still free
    (no rejection): a list of the free strata of every column is built once per half level

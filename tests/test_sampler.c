@@ -399,6 +399,34 @@ static void test_strata(void)
         CHECK(bad == 0, "pj spp 16: every 4^k prefix up to 1024 is stratified in every slot (%u not)", bad);
         ss_sampler_release(&s);
     }
+    /* PMJ (the manual's section 5): in every slot every 2^j prefix keeps PJ's grids (the
+       padding's order takes an aligned block, which has them) and the whole pattern its 1/spp
+       columns and rows; slot 0, in the kind's own order, has those of every prefix too */
+    if (ss_kind_available(SS_PMJ)) {
+        static const uint32_t spps[] = {16, 64, 256};
+        size_t u;
+        uint32_t badc = 0;
+        for (bad = 0, u = 0; u < 3; ++u) {
+            uint32_t spp = spps[u];
+            ss_sampler s;
+            ss_sampler_init(&s, SS_PMJ, spp, 5, 0);
+            for (px = 0; px < 6; ++px)
+                for (d = 0; d < 6; ++d) {
+                    uint32_t j, k;
+                    slot_points(&s, px, 1, d, 0, spp, xy);
+                    for (j = 1, k = 0; j <= spp; j *= 2, ++k) {
+                        uint32_t g = 1u << (k / 2);
+                        bad += (k & 1u) ? !one_per_cell(xy, j, 2u * g, g) || !one_per_cell(xy, j, g, 2u * g)
+                                        : !one_per_cell(xy, j, g, g);
+                        if (d == 0 || j == spp) badc += !one_per_cell(xy, j, j, 1) || !one_per_cell(xy, j, 1, j);
+                    }
+                }
+            ss_sampler_release(&s);
+        }
+        CHECK(bad == 0, "pmj spp 16, 64, 256: every 2^j prefix keeps PJ's grids in every slot (%u not)", bad);
+        CHECK(badc == 0, "pmj: slot 0's prefixes and every slot's whole pattern one per 1/2^j column and row (%u not)",
+              badc);
+    }
     /* jittered, multi-jittered, CMJ (m divides n), Hammersley, N-rooks: each round of spp
        samples is the kind's set: strata per pixel per slot, in rounds 0 and 3 */
     {

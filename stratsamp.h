@@ -588,10 +588,12 @@ SSDEF uint32_t ss_kind_max_n(ss_kind kind);
 
    Each get takes the next dimension slot, in call order: a 2D get (ss_get2u, ss_get2f,
    ss_get2d) the slot's 2D point, a 1D get (ss_get1u, ss_get1f, ss_get1d) the slot as one
-   coordinate with 1D strata of its own (below). Pixel seeding is inside: the pattern of pixel (px, py) in slot d is the
-   kind's spp-point pattern of its own seed, so every stratum, net and prefix property of the
-   kind holds for each pixel in every slot (PMJ's prefix columns and rows in slot 0 only: the
-   manual's section 5), and two slots pair as independent ones would (see PADDING). Exactly: for a kind with random access, slot d of sample i is
+   coordinate with 1D strata of its own (below). Pixel seeding is inside: the pattern of
+   pixel (px, py) in slot d is the kind's spp-point pattern of its own seed, so every stratum,
+   net and prefix property of the kind holds for each pixel in every slot (PMJ's prefix
+   columns and rows in slot 0 only: the manual's section 5), and two slots pair as
+   independent ones would (see PADDING). Exactly: for a kind with random access, slot d of
+   sample i is
        ss_sample_u32(kind, ss_sampler_pixel_seed(&s, px, py, r), spp, i', d)
    with r = 0, i' = i for the sequences (ss_kind_progressive) and r = i / spp, i' = i % spp for
    the sets; PMJ02 alone takes its digital form instead of ss_pmj02_at's stochastic walk: the
@@ -718,8 +720,8 @@ SSDEF int ss_sampler_init(ss_sampler *s, ss_kind kind, uint32_t spp, uint32_t se
    (1664 bytes, PJ 2304; 8 slots where size_t has 16 bits), and
    where size_t has 32 bits or more, tables that shorten a sample's steps (same bits): 4 spp
    bytes for a sequence at spp = 2^m <= 1024, 64 spp bytes for jittered and Hammersley at
-   spp = 2^m, 2 <= spp <= 256 (their orders on the pixel, made once a renderer takes a few samples of it
-   in a row). */
+   spp = 2^m, 2 <= spp <= 256 (their orders on the pixel, made once a renderer takes a few
+   samples of it in a row). */
 SSDEF size_t ss_sampler_buffer_size(ss_kind kind, uint32_t spp, unsigned flags, uint32_t slots);
 SSDEF int ss_sampler_init_buffer(ss_sampler *s, ss_kind kind, uint32_t spp, uint32_t seed,
                                  unsigned flags, void *buf, size_t bytes);
@@ -6109,9 +6111,9 @@ SS__SMP_OPS(sobol, SS__SMP_NC_LESS, 0, ss__smp_consts_owen2, ss__smp_lanes_sobol
    2*4^k .. 4^(k+1) - 1 at resolution 4^(k+1), so every prefix of 2^j points has one point in
    each 1/2^j column and each 1/2^j row (and PJ's 2D strata). An aligned block of 2^j points
    past the first keeps PJ's strata but not always the columns and rows (the padding's orders
-   take such blocks: SEQ in SS_KIND_LIST). The new point's column of width
-   2^-(k+1) (cell and subquadrant) holds as many free strata as points still to come into it
-   in this half level, so the strata are drawn, per column, uniformly among those still free
+   take such blocks: SEQ in SS_KIND_LIST). The new point's column of width 2^-(k+1) (cell
+   and subquadrant) holds as many free strata as points still to come into it in this half
+   level, so the strata are drawn, per column, uniformly among those still free
    (no rejection): a list of the free strata of every column is built once per half level
    from an occupancy bitmap, a draw picks an entry and the last entry takes its place. Dims:
    0, 1 = x, y jitter inside the stratum, 2 = the choice bits (draw k for level k), 3, 4 = the

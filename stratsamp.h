@@ -8516,23 +8516,17 @@ SS__INLINE void ss__bri_next(const ss__bri *b, uint32_t *st, uint32_t *srem)
    the last candidate first. Returns 1 when the buffer is full. */
 SS__STEP int ss__bri_walk(ss__bri *b, ss__pdisk_grid *gr, uint32_t px, uint32_t py, uint32_t a0)
 {
-    /* the state in locals (the stores of a new point could alias it, for all the compiler
-       knows), the grid the caller's own */
-    const int64_t *ofs = b->ofs;
-    uint32_t *act = b->act, nact = b->nact, kc = b->kc, sq = b->sq, sr = b->sr, rr = b->rr;
+    /* the list and the last rival in locals (the stores of a new point could alias them, for
+       all the compiler knows), the grid the caller's own */
+    uint32_t *act = b->act, nact = b->nact;
     uint32_t t, st = 0, srem = 0, hx = b->hx, hy = b->hy;
     uint64_t d2 = gr->d2;
     int full = 0;
-    for (t = 0; t < kc; ++t) {
-        uint32_t a = (a0 + st) & 1023u;
-        int64_t cx = (int64_t)px + (ofs ? ofs[2u * a] : ss__pdisk_polar(a + 256u, rr));
-        int64_t cy = (int64_t)py + (ofs ? ofs[2u * a + 1u] : ss__pdisk_polar(a, rr));
-        st += sq; /* the next step floor((t + 1) 1024 / k), as ss__bri_next */
-        srem += sr;
-        if (srem >= kc) {
-            srem -= kc;
-            ++st;
-        }
+    for (t = 0; t < b->kc; ++t, ss__bri_next(b, &st, &srem)) {
+        int64_t ox, oy, cx, cy;
+        ss__bri_offset(b, (a0 + st) & 1023u, &ox, &oy);
+        cx = (int64_t)px + ox;
+        cy = (int64_t)py + oy;
         if (SS__BRI_OUT(cx, cy)) continue;
         if (ss__pdisk_near(ss__pdisk_absdiff((uint32_t)cx, hx), ss__pdisk_absdiff((uint32_t)cy, hy), d2)) continue;
         if (ss__pdisk_hit(gr, (uint32_t)cx, (uint32_t)cy, &hx, &hy)) continue;

@@ -8516,13 +8516,12 @@ SS__INLINE void ss__bri_next(const ss__bri *b, uint32_t *st, uint32_t *srem)
    the last candidate first. Returns 1 when the buffer is full. */
 SS__STEP int ss__bri_walk(ss__bri *b, ss__pdisk_grid *gr, uint32_t px, uint32_t py, uint32_t a0)
 {
-    /* the list and the last rival in locals (the stores of a new point could alias them, for
-       all the compiler knows), the grid the caller's own */
-    uint32_t *act = b->act, nact = b->nact;
+    /* the last rival in locals (the stores of a new point could alias it, for all the compiler
+       knows), the grid the caller's own */
     uint32_t t, st = 0, srem = 0, hx = b->hx, hy = b->hy;
     uint64_t d2 = gr->d2;
     int full = 0;
-    for (t = 0; t < b->kc; ++t, ss__bri_next(b, &st, &srem)) {
+    for (t = 0; t < b->kc && !full; ++t, ss__bri_next(b, &st, &srem)) {
         int64_t ox, oy, cx, cy;
         ss__bri_offset(b, (a0 + st) & 1023u, &ox, &oy);
         cx = (int64_t)px + ox;
@@ -8530,17 +8529,10 @@ SS__STEP int ss__bri_walk(ss__bri *b, ss__pdisk_grid *gr, uint32_t px, uint32_t 
         if (SS__BRI_OUT(cx, cy)) continue;
         if (ss__pdisk_near(ss__pdisk_absdiff((uint32_t)cx, hx), ss__pdisk_absdiff((uint32_t)cy, hy), d2)) continue;
         if (ss__pdisk_hit(gr, (uint32_t)cx, (uint32_t)cy, &hx, &hy)) continue;
-        if (ss__pdisk_add(gr, (uint32_t)cx, (uint32_t)cy)) {
-            full = 1;
-            break;
-        }
-        act[2u * (size_t)nact] = (uint32_t)cx; /* nact < count <= amax */
-        act[2u * (size_t)nact + 1u] = (uint32_t)cy;
-        ++nact;
+        full = ss__bri_take(b, cx, cy);
         hx = (uint32_t)cx; /* the next candidate's nearest rival */
         hy = (uint32_t)cy;
     }
-    b->nact = nact;
     b->hx = hx;
     b->hy = hy;
     return full;

@@ -176,7 +176,7 @@
                                   under an exact exclusion floor (minimum distance at least
                                   ss_dartstrat_jittered_bound, rho >= 0.46 on square grids);
                                   batch; Mitchell 1991, the thesis's chapter 4
-      The sequences (order SEQ or IID in SS_KIND_LIST; ss_kind_progressive at run time) are
+      The sequences (order SEQ, PRE or IID in SS_KIND_LIST; ss_kind_progressive at run time) are
       prefix-consistent: the first n points of a longer run are the same points. Each
       family's section below states its exact guarantees, cost, random streams and paper.
       Every kind outside the bluenoise family makes each point uniform over the seeds, so an
@@ -216,14 +216,12 @@
       (x, y) slot by slot; every kind works through it (the batch-only ones keep a pixel's
       patterns while the renderer stays on the pixel: loop over the samples of a pixel inside
       the pixel loop). Each pixel and slot is the kind's spp-point pattern with its own seed,
-      so every stratum, net and prefix property holds per pixel in every slot (but PMJ's
-      prefix columns and rows, below), and two slots pair as independent dimensions. What
-      each get guarantees, per pixel and slot:
+      so every stratum, net and prefix property holds per pixel in every slot, and two
+      slots pair as independent dimensions. What each get guarantees, per pixel and slot:
         2D gets (ss_get2u, ss_get2f, ss_get2d: words, floats, exact doubles): the kind's
-          pattern, with every stratum, net and prefix property of the kind; PMJ's 1/2^j
-          columns and rows of every 2^j prefix hold in slot 0 only (past it the padding's
-          order takes an aligned block, which keeps PJ's grids but not always those: SEQ in
-          SS_KIND_LIST), its whole pattern's in every slot;
+          pattern, with every stratum, net and prefix property of the kind (PMJ's 1/2^j
+          columns and rows of every 2^j prefix too: its padding order, PRE in SS_KIND_LIST,
+          maps each prefix onto itself);
         1D gets (ss_get1u, ss_get1f, ss_get1d): one value per 1/spp interval over a pixel's
           spp samples for every kind but random (independent); for a sequence at spp = 2^m
           every power-of-two prefix too, past spp as well;
@@ -433,9 +431,10 @@ extern "C" {
    AT when ss__at_<fn> gives random access to point i (BATCH otherwise), and the order of its
    points, which decides how the padding pairs its dimensions (see PADDING):
      SEQ   a sequence (prefix-consistent, any index) whose every aligned power-of-two block of
-           indices keeps the kind's strata: indices permuted within aligned blocks (PMJ's
-           blocks keep PJ's grids, but its 1/2^j columns and rows hold for the prefixes
-           only, so a padded PMJ dimension keeps those for its whole pattern alone);
+           indices keeps the kind's strata: indices permuted within aligned blocks;
+     PRE   a sequence whose strata hold for its power-of-two prefixes, not for every aligned
+           block (PMJ: its blocks keep PJ's grids, its 1/2^j columns and rows only the
+           prefixes): indices permuted within [2^k, 2^(k+1)), so every prefix maps onto itself;
      IID   a sequence of independent points: no permutation needed;
      SET   a point set in an order of its own (raster, rows, index): shuffled fully;
      SHUF  a point set already in a hashed order: no permutation needed.
@@ -457,7 +456,7 @@ extern "C" {
     X(HAMMERSLEY,          6, "hammersley",        QMC,         hammersley,         AT,    SET,  ANY,   SS__MAX_N)   \
     X(SOBOL,               7, "sobol",             QMC,         sobol,              AT,    SEQ,  ANY,   SS__MAX_N)   \
     X(PJ,                  8, "pj",                PROGRESSIVE, pj,                 AT,    SEQ,  FLOAT, SS__MAX_N)   \
-    X(PMJ,                 9, "pmj",               PROGRESSIVE, pmj,                BATCH, SEQ,  WORDS, SS__MAX_N)   \
+    X(PMJ,                 9, "pmj",               PROGRESSIVE, pmj,                BATCH, PRE,  WORDS, SS__MAX_N)   \
     X(PMJ02,              10, "pmj02",             PROGRESSIVE, pmj02,              AT,    SEQ,  WORDS, SS__MAX_N)   \
     X(POISSON,            11, "poisson",           BLUENOISE,   poisson,            BATCH, SET,  WORDS, SS__PDISK_NMAX) \
     X(BRIDSON,            12, "bridson",           BLUENOISE,   bridson,            BATCH, SET,  WORDS, SS__PDISK_NMAX) \
@@ -543,18 +542,20 @@ SSDEF uint32_t ss_reverse_bits(uint32_t x);
    dim > 0 the order comes from the kind's entry in SS_KIND_LIST:
      SEQ: an Owen scramble of the m = ceil(log2 n) index bits.
        For n = 2^m it maps aligned blocks of 2^k indices onto aligned blocks, so the first 2^k
-       points of every dimension are a block of the sequence and nets stay nets (PMJ's blocks
-       keep PJ's grids, its 1/2^j columns and rows only the first: SEQ above); for other n
+       points of every dimension are a block of the sequence and nets stay nets; for other n
        it is walked to a bijection of [0, n). Indices past n are allowed: n <= i < 2^m stay,
        and from 2^m on every block of 2^m indices is scrambled within itself, so every
        power-of-two prefix of at least 2^m points is exact.
+     PRE: the same, with the scramble of the low bits kept below the index's leading one, so
+       each octave [2^k, 2^(k+1)) maps onto itself, and so does every power-of-two prefix
+       (PMJ's columns and rows hold for its prefixes, not for every aligned block).
      SET: a hashed permutation of [0, n) (Kensler 2013), so that the order of these sets
        (rows, raster, index) does not pair the rows of one dimension with the rows of another.
      IID, SHUF: already in a hashed order, kept.
    Every dimension's n points are the whole pattern (every stratum, net and distance property
    holds), and any two dimensions pair as independently drawn ones would (the tests count the
    cells of a grid that the pairs fill). ss_sample_u32 needs random access (SS_ERR_NO_ACCESS
-   otherwise) and i < n, or any i for a sequence (SEQ, IID); ss_pad_u32 writes the whole
+   otherwise) and i < n, or any i for a sequence (SEQ, PRE, IID); ss_pad_u32 writes the whole
    permuted pattern of one dimension for any kind. ss_sampler (below) is the fast way. */
 SSDEF int ss_sample_u32(ss_kind kind, uint32_t seed, uint32_t n, uint32_t i, uint32_t dim,
                         uint32_t out[2]);
@@ -564,7 +565,7 @@ SSDEF uint32_t ss_pad_seed(uint32_t seed, uint32_t dim);
 SSDEF uint32_t ss_pad_index(ss_kind kind, uint32_t seed, uint32_t n, uint32_t i, uint32_t dim);
 /* 1 when kind has random access (ss_sample_u32 works), else 0. */
 SSDEF int ss_kind_random_access(ss_kind kind);
-/* 1 when kind is a sequence (order SEQ or IID in SS_KIND_LIST: the first n points of a
+/* 1 when kind is a sequence (order SEQ, PRE or IID in SS_KIND_LIST: the first n points of a
    longer run are the same points; ss_sample_u32 and ss_sampler take any index), else 0. */
 SSDEF int ss_kind_progressive(ss_kind kind);
 /* The largest n that ss_generate takes for kind (2^31 - 1, less for Poisson, Bridson and
@@ -590,8 +591,7 @@ SSDEF uint32_t ss_kind_max_n(ss_kind kind);
    ss_get2d) the slot's 2D point, a 1D get (ss_get1u, ss_get1f, ss_get1d) the slot as one
    coordinate with 1D strata of its own (below). Pixel seeding is inside: the pattern of
    pixel (px, py) in slot d is the kind's spp-point pattern of its own seed, so every stratum,
-   net and prefix property of the kind holds for each pixel in every slot (PMJ's prefix
-   columns and rows in slot 0 only: the manual's section 5), and two slots pair as
+   net and prefix property of the kind holds for each pixel in every slot, and two slots pair as
    independent ones would (see PADDING). Exactly: for a kind with random access, slot d of
    sample i is
        ss_sample_u32(kind, ss_sampler_pixel_seed(&s, px, py, r), spp, i', d)
@@ -629,7 +629,7 @@ SSDEF uint32_t ss_kind_max_n(ss_kind kind);
    missing samples come from further sets of the same kind, each for the count still missing,
    until there are spp.
    1D gets (the guarantee each gives, per pixel and slot, independent of the other slots):
-   random: the slot's x (independent draws). A sequence (order SEQ) at spp = 2^m: the
+   random: the slot's x (independent draws). A sequence (order SEQ or PRE) at spp = 2^m: the
    Owen-scrambled radical inverse of the sample index, so every aligned block of 2^j samples
    (every power-of-two prefix, and past spp) has one value in each 1/2^j interval. Every
    other kind, and a sequence at another spp: in round r = i / spp, sample k = i % spp takes
@@ -2501,8 +2501,10 @@ SS_KIND_LIST(SS__KIND_PROTO)
 #define SS__OUTX_FLOAT(fn) 0
 #define SS__OUTX_WORDS(fn) 0
 #define SS__OUTX_ANY(fn) (SS__SMALL ? 0 : ss__genx_##fn)
-/* bit 0: a sequence (any index); bit 1: the padding permutes the indices */
+/* bit 0: a sequence (any index); bit 1: the padding permutes the indices; bit 2: within
+   octaves only (PRE) */
 #define SS__ORDER_SEQ 3u
+#define SS__ORDER_PRE 7u
 #define SS__ORDER_IID 1u
 #define SS__ORDER_SET 2u
 #define SS__ORDER_SHUF 0u
@@ -2722,8 +2724,8 @@ SS__INLINE uint32_t ss__owen_low(uint32_t j, uint32_t m, uint32_t h)
     return ss__reverse(ss__owen_rev(ss__reverse(j << (32u - m)), h)) >> (32u - m);
 }
 
-/* The pre-hashed keys of dimension dim's index order (SEQ kinds): the Owen scramble of the
-   low m bits, and that of the bits above them. */
+/* The pre-hashed keys of dimension dim's index order (SEQ and PRE kinds): the Owen scramble
+   of the low m bits, and that of the bits above them. */
 SS__INLINE uint32_t ss__pad_owen_key(uint32_t seed, uint32_t dim)
 {
     return ss__owen_seed(ss__key(ss_pad_seed(seed, dim), 0x7fffffffu));
@@ -2732,6 +2734,31 @@ SS__INLINE uint32_t ss__pad_owen_key(uint32_t seed, uint32_t dim)
 SS__INLINE uint32_t ss__pad_high_key(uint32_t seed, uint32_t dim)
 {
     return ss__owen_seed(ss__key(ss_pad_seed(seed, dim), 0x7ffffffdu));
+}
+
+/* The mask of the bits below the leading one of j (0 for j = 0, 1) */
+SS__INLINE uint32_t ss__below_lead(uint32_t j)
+{
+    j |= j >> 1;
+    j |= j >> 2;
+    j |= j >> 4;
+    j |= j >> 8;
+    j |= j >> 16;
+    return j >> 1;
+}
+
+/* The PRE order's scramble: ss__owen_low's flips kept below j's leading one only. Bit b's
+   flip is still a function of the bits above b (a bijection), j stays in its octave
+   [2^k, 2^(k+1)) (0 and 1 stay), so every prefix [0, 2^k) maps onto itself; the flips
+   depend on the leading one's place, so each octave takes a scramble of its own. */
+SS__INLINE uint32_t ss__owen_pre(uint32_t j, uint32_t m, uint32_t h)
+{
+    return j ^ ((ss__owen_low(j, m, h) ^ j) & ss__below_lead(j));
+}
+
+SS__INLINE uint32_t ss__pad_low(uint32_t j, uint32_t m, uint32_t h, uint32_t pre)
+{
+    return pre ? ss__owen_pre(j, m, h) : ss__owen_low(j, m, h);
 }
 
 /* floor(log2 x) for x >= 1 */
@@ -2766,8 +2793,11 @@ SS__INLINE uint32_t ss__ctz32(uint32_t x)
    scramble and the block number q = i >> m >= 1 to another block of its octave
    [2^k, 2^(k+1)), k = floor(log2 q), by the Owen scramble of its k low bits: every
    power-of-two prefix of at least 2^m indices maps onto itself (the same prefix of the
-   sequence, in another order), while two dimensions visit the blocks in unrelated orders. */
-SS__INLINE uint32_t ss__pad_seq(uint32_t n, uint32_t m, uint32_t h, uint32_t hh, uint32_t i)
+   sequence, in another order), while two dimensions visit the blocks in unrelated orders.
+   PRE order (pre != 0): the same with ss__owen_pre for the low bits, so the power-of-two
+   prefixes below 2^m map onto themselves too (the walk for i < n then stays in i's octave). */
+SS__INLINE uint32_t ss__pad_seq(uint32_t n, uint32_t m, uint32_t h, uint32_t hh, uint32_t i,
+                                uint32_t pre)
 {
     uint32_t mask = m < 32u ? ((uint32_t)1 << m) - 1u : 0xffffffffu, j;
     if (i >= n) {
@@ -2776,20 +2806,20 @@ SS__INLINE uint32_t ss__pad_seq(uint32_t n, uint32_t m, uint32_t h, uint32_t hh,
         q = i >> m;
         k = ss__log2_floor(q);
         if (k) q = ((uint32_t)1 << k) | ss__owen_low(q ^ ((uint32_t)1 << k), k, hh);
-        return m ? (q << m) | ss__owen_low(i & mask, m, h) : q;
+        return m ? (q << m) | ss__pad_low(i & mask, m, h, pre) : q;
     }
     if (m == 0u) return i;
     j = i;
-    do j = ss__owen_low(j, m, h);
+    do j = ss__pad_low(j, m, h, pre);
     while (j >= n);
     return j;
 }
 
 /* The index order of one dimension: SEQ kinds the scramble above, SET kinds a Kensler
    permutation of [0, n) (a hashed bijection: every pairing of two dimensions is as likely),
-   the others (and dimension 0) the identity. */
+   PRE kinds the scramble within octaves, the others (and dimension 0) the identity. */
 typedef struct ss__pad {
-    uint32_t how, n, m, h, hh; /* how: 0 identity, 1 SEQ scramble, 2 SET permutation */
+    uint32_t how, n, m, h, hh; /* how: 0 identity, 1 SEQ scramble, 2 SET permutation, 3 PRE */
     ss__perm q;
 } ss__pad;
 
@@ -2801,8 +2831,8 @@ static void ss__pad_init(ss__pad *p, ss_kind kind, uint32_t seed, uint32_t n, ui
     p->m = p->h = p->hh = 0;
     ss__perm_init(&p->q, 1u, 0u);
     if (dim == 0 || n == 0u) return;
-    if (order == SS__ORDER_SEQ) {
-        p->how = 1;
+    if ((order & SS__ORDER_SEQ) == SS__ORDER_SEQ) {
+        p->how = order == SS__ORDER_PRE ? 3u : 1u;
         p->m = ss__log2_ceil(n);
         p->h = ss__pad_owen_key(seed, dim);
         p->hh = ss__pad_high_key(seed, dim);
@@ -2814,7 +2844,7 @@ static void ss__pad_init(ss__pad *p, ss_kind kind, uint32_t seed, uint32_t n, ui
 
 SS__INLINE uint32_t ss__pad_apply(const ss__pad *p, uint32_t i)
 {
-    if (p->how == 1u) return ss__pad_seq(p->n, p->m, p->h, p->hh, i);
+    if (p->how == 1u || p->how == 3u) return ss__pad_seq(p->n, p->m, p->h, p->hh, i, p->how == 3u);
     if (p->how == 2u && i < p->n) return ss__permute(&p->q, i);
     return i;
 }
@@ -3098,7 +3128,8 @@ SS__INLINE uint32_t ss__smp_pad(const ss_sampler *s, uint32_t h, uint32_t hh, ui
 {
     uint32_t order = ss__kind_order[s->kind_];
     if (d == 0u) return i;
-    if (order == SS__ORDER_SEQ) return ss__pad_seq(s->spp_, s->m_, h, hh, i);
+    if ((order & SS__ORDER_SEQ) == SS__ORDER_SEQ)
+        return ss__pad_seq(s->spp_, s->m_, h, hh, i, order == SS__ORDER_PRE);
     if (order == SS__ORDER_SET && s->spp_ > 1u) {
         ss__perm q;
         q.l = s->spp_;
@@ -3119,7 +3150,7 @@ static void ss__smp_consts(const ss_sampler *s, uint32_t ps, uint32_t g0, uint32
     for (l = 0; l < SS__SMP_G; ++l) {
         uint32_t d = g0 + l, c0 = ss_pad_seed(ps, d), c1 = 0, c2 = 0;
         if (d != 0u) {
-            if (order == SS__ORDER_SEQ) {
+            if ((order & SS__ORDER_SEQ) == SS__ORDER_SEQ) {
                 c1 = ss__pad_owen_key(ps, d);
                 c2 = ss__pad_high_key(ps, d);
             } else if (order == SS__ORDER_SET && s->spp_ > 1u) {
@@ -3376,10 +3407,10 @@ SS__AVX2 static int ss__smp_at_group_avx2(const ss_sampler *s, const uint32_t *c
     return 0;
 }
 
-/* A batch kind's group with a SET order (spp > 1), or a SEQ order at spp = 2^m > 1: the 8
-   slots' orders of the index at once (ss__smp_pad: a permutation, or ss__pad_seq's scramble of
-   the m bits, which needs no walk there), then each slot's point from its pattern; 0 where the
-   portable way is taken */
+/* A batch kind's group with a SET order (spp > 1), or a SEQ or PRE order at spp = 2^m > 1:
+   the 8 slots' orders of the index at once (ss__smp_pad: a permutation, or ss__pad_seq's
+   scramble of the m bits, which needs no walk there), then each slot's point from its
+   pattern; 0 where the portable way is taken */
 SS__AVX2 static int ss__smp_batch_group_avx2(ss_sampler *s, const uint32_t *c, uint32_t g0, int defer)
 {
     uint32_t j[SS__SMP_G], l, order = ss__kind_order[s->kind_], m = s->m_;
@@ -3388,10 +3419,14 @@ SS__AVX2 static int ss__smp_batch_group_avx2(ss_sampler *s, const uint32_t *c, u
     if (order == SS__ORDER_SET) {
         v = ss__v_permute(ss__v_u(s->pidx_), s->pw_, ss__v_ld(c + SS__SMP_G), ss__v_ld(c + 2u * SS__SMP_G),
                           s->spp_);
-    } else if (order == SS__ORDER_SEQ && s->spp_ == (uint32_t)1 << m && s->pidx_ < s->spp_) {
-        __m256i h = ss__v_ld(c + SS__SMP_G);
+    } else if ((order & SS__ORDER_SEQ) == SS__ORDER_SEQ && s->spp_ == (uint32_t)1 << m &&
+               s->pidx_ < s->spp_) {
+        __m256i h = ss__v_ld(c + SS__SMP_G), x = ss__v_u(s->pidx_);
         v = ss__v_owen_rev(ss__v_u(ss__reverse(s->pidx_ << (32u - m))), h, ss__v_owen_mul(h));
         v = ss__v_srl(ss__v_rev(v), 32u - m);
+        if (order == SS__ORDER_PRE) /* ss__owen_pre: the flips below the leading one alone */
+            v = _mm256_xor_si256(x, _mm256_and_si256(_mm256_xor_si256(v, x),
+                                                     ss__v_u(ss__below_lead(s->pidx_))));
     } else {
         return 0;
     }
@@ -3927,7 +3962,8 @@ SSDEF void ss__sampler_start(ss_sampler *s, uint32_t px, uint32_t py, uint32_t i
     s->ixhow_ = 0;
     s->jbits_ = s->m_;
     if (ss__kind_order[s->kind_] == SS__ORDER_SEQ && s->how_ == SS__SMP_AT) {
-        /* the index scramble's reversed inputs, shared by the group's slots */
+        /* the index scramble's reversed inputs, shared by the group's slots (SEQ alone: a PRE
+           kind's order goes through ss__smp_pad) */
         uint32_t m = s->m_, q = m < 32u ? i >> m : 0u, k = q ? ss__log2_floor(q) : 0u;
         uint32_t mask = ((uint32_t)1 << m) - 1u;
         if (q) s->jbits_ = m + k + 1u;
@@ -4013,7 +4049,7 @@ SSDEF uint32_t ss__sampler_get1(ss_sampler *s)
     d = s->gbase_ + s->gk_;
     s->gk_ += 1u;
     full = s->pr_ * spp + s->pidx_; /* the sample index the renderer gave */
-    if (ss__kind_order[s->kind_] == SS__ORDER_SEQ && pow2) {
+    if ((ss__kind_order[s->kind_] & SS__ORDER_SEQ) == SS__ORDER_SEQ && pow2) {
         if (s->pr_ == 0u && d < SS__SMP_C1) { /* the key of round 0's pixel seed: kept */
             w = s->c1_ + 3u * (size_t)d;
             bit = (uint32_t)1 << d;
@@ -6110,11 +6146,11 @@ SS__SMP_OPS(sobol, SS__SMP_NC_LESS, 0, ss__smp_consts_owen2, ss__smp_lanes_sobol
    placed in a free 1D stratum: the points 4^k .. 2*4^k - 1 at resolution 2*4^k, the points
    2*4^k .. 4^(k+1) - 1 at resolution 4^(k+1), so every prefix of 2^j points has one point in
    each 1/2^j column and each 1/2^j row (and PJ's 2D strata). An aligned block of 2^j points
-   past the first keeps PJ's strata but not always the columns and rows (the padding's orders
-   take such blocks: SEQ in SS_KIND_LIST). The new point's column of width 2^-(k+1) (cell
-   and subquadrant) holds as many free strata as points still to come into it in this half
-   level, so the strata are drawn, per column, uniformly among those still free
-   (no rejection): a list of the free strata of every column is built once per half level
+   past the first keeps PJ's strata but not always the columns and rows (so the padding's
+   order for PMJ, PRE in SS_KIND_LIST, maps every prefix onto itself instead). The new
+   point's column of width 2^-(k+1) (cell and subquadrant) holds as many free strata as
+   points still to come into it in this half level, so the strata are drawn, per column,
+   uniformly among those still free (no rejection): a list of the free strata of every column is built once per half level
    from an occupancy bitmap, a draw picks an entry and the last entry takes its place. Dims:
    0, 1 = x, y jitter inside the stratum, 2 = the choice bits (draw k for level k), 3, 4 = the
    choice of the x, y stratum (draw i of point i). The x coordinates of a half level are

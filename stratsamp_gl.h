@@ -2270,16 +2270,20 @@ typedef char ssgl__sampler_kinds_check[SS_KIND_COUNT <= 32 ? 1 : -1]; /* the mas
 #define SSGL__BIT_SEQ_IID(id) " | (1u << " #id "u)"
 #define SSGL__BIT_SEQ_SET(id)
 #define SSGL__BIT_SEQ_SHUF(id)
+/* PRE (PMJ) has no GPU generator, so no GLSL order: ss__owen_pre has no twin */
+#define SSGL__BIT_SEQ_PRE(id)
 #define SSGL__KIND_SEQ(kind, id, name, family, fn, access, order, out, limit) SSGL__BIT_SEQ_##order(id)
 #define SSGL__BIT_SET_SET(id) " | (1u << " #id "u)"
 #define SSGL__BIT_SET_SEQ(id)
 #define SSGL__BIT_SET_IID(id)
 #define SSGL__BIT_SET_SHUF(id)
+#define SSGL__BIT_SET_PRE(id)
 #define SSGL__KIND_SET(kind, id, name, family, fn, access, order, out, limit) SSGL__BIT_SET_##order(id)
 #define SSGL__BIT_IID_IID(id) " | (1u << " #id "u)"
 #define SSGL__BIT_IID_SEQ(id)
 #define SSGL__BIT_IID_SET(id)
 #define SSGL__BIT_IID_SHUF(id)
+#define SSGL__BIT_IID_PRE(id)
 #define SSGL__KIND_IID(kind, id, name, family, fn, access, order, out, limit) SSGL__BIT_IID_##order(id)
 /* the per-kind entry points ss_sample2u_<fn> ... ss_sample1f_<fn> of the kinds with random access */
 #define SSGL__ENTRY(kind, fn, type, form)                                                        \

@@ -151,7 +151,8 @@ static const char *const kind_order[SS_KIND_COUNT] = {SS_KIND_LIST(KIND_ORDER)};
    alone: the batch kernels, AVX2 included, and pmj02bn's tree, 4 ms a call, with its
    Owen-scrambled digits below); ss_sample_u32's point 0
    of 1 and 3 of 16 (sequences) in dims 0, 1 and 9 (4096 seeds, the top 6 levels given the
-   ones above); ss_pad_index of a SEQ kind (its index scramble, 4 bits); and the sampler's
+   ones above); ss_pad_index of a SEQ kind (its index scramble, 4 bits), and of a PRE kind
+   (within the index's octave, all its bits); and the sampler's
    sample 0 at 1 spp over the pixels of a 64 x 64 block, slots 0 .. 2, with and without blue
    noise (PMJ02's digital form among them). (Dart-thrown sets promise no uniform point:
    dartstrat places each in the central half of a lattice area.) */
@@ -221,6 +222,18 @@ static void test_owen_levels(void)
             for (i = 0; i < 16u; i += 5u) {
                 for (s = 0; s < NS; ++s) v[s] = ss_pad_index((ss_kind)k, s, 16, i, 1) << 28;
                 bad += unfair_levels(v, NS, 4, 4);
+                ++runs;
+            }
+        if (strcmp(kind_order[k], "PRE") == 0) /* within i's octave [2^b, 2^(b+1)); 0, 1 stay */
+            for (i = 0; i < 32u; i += 5u) {
+                uint32_t b = 0, off = 0;
+                while (i >> (b + 1u)) ++b;
+                for (s = 0; s < NS; ++s) {
+                    uint32_t j = ss_pad_index((ss_kind)k, s, 32, i, 1);
+                    off += i < 2u ? j != i : (j >> b) != 1u;
+                    v[s] = b ? (j ^ (1u << b)) << (32u - b) : 0u;
+                }
+                bad += off + (b ? unfair_levels(v, NS, b, b) : 0u);
                 ++runs;
             }
 #ifndef STRATSAMP_NO_SAMPLER

@@ -93,7 +93,7 @@ static uint32_t expect_1d(const ss_sampler *s, ss_kind k, uint32_t spp, uint32_t
         expect_at(s, k, spp, px, py, i, d, e);
         return e[0];
     }
-    if (ss__kind_order[k] == SS__ORDER_SEQ && (spp & (spp - 1u)) == 0u) {
+    if ((ss__kind_order[k] & SS__ORDER_SEQ) == SS__ORDER_SEQ && (spp & (spp - 1u)) == 0u) {
         c = ss_pad_seed(ss_sampler_pixel_seed(s, px, py, 0), d);
         return ss_owen(ss_reverse_bits(i), ss_key(c, 0x30u));
     }
@@ -399,14 +399,14 @@ static void test_strata(void)
         CHECK(bad == 0, "pj spp 16: every 4^k prefix up to 1024 is stratified in every slot (%u not)", bad);
         ss_sampler_release(&s);
     }
-    /* PMJ (the manual's section 5): in every slot every 2^j prefix keeps PJ's grids (the
-       padding's order takes an aligned block, which has them) and the whole pattern its 1/spp
-       columns and rows; slot 0, in the kind's own order, has those of every prefix too */
+    /* PMJ (the manual's section 5): in every slot every 2^j prefix keeps PJ's grids and its
+       1/2^j columns and rows (the padding's PRE order maps each prefix onto itself; an aligned
+       block past the first would keep the grids only) */
     if (ss_kind_available(SS_PMJ)) {
-        static const uint32_t spps[] = {16, 64, 256};
+        static const uint32_t spps[] = {16, 48, 64, 256};
         size_t u;
         uint32_t badc = 0;
-        for (bad = 0, u = 0; u < 3; ++u) {
+        for (bad = 0, u = 0; u < 4; ++u) {
             uint32_t spp = spps[u];
             ss_sampler s;
             ss_sampler_init(&s, SS_PMJ, spp, 5, 0);
@@ -418,14 +418,13 @@ static void test_strata(void)
                         uint32_t g = 1u << (k / 2);
                         bad += (k & 1u) ? !one_per_cell(xy, j, 2u * g, g) || !one_per_cell(xy, j, g, 2u * g)
                                         : !one_per_cell(xy, j, g, g);
-                        if (d == 0 || j == spp) badc += !one_per_cell(xy, j, j, 1) || !one_per_cell(xy, j, 1, j);
+                        badc += !one_per_cell(xy, j, j, 1) || !one_per_cell(xy, j, 1, j);
                     }
                 }
             ss_sampler_release(&s);
         }
-        CHECK(bad == 0, "pmj spp 16, 64, 256: every 2^j prefix keeps PJ's grids in every slot (%u not)", bad);
-        CHECK(badc == 0, "pmj: slot 0's prefixes and every slot's whole pattern one per 1/2^j column and row (%u not)",
-              badc);
+        CHECK(bad == 0, "pmj spp 16, 48, 64, 256: every 2^j prefix keeps PJ's grids in every slot (%u not)", bad);
+        CHECK(badc == 0, "pmj: every 2^j prefix one per 1/2^j column and row in every slot (%u not)", badc);
     }
     /* jittered, multi-jittered, CMJ (m divides n), Hammersley, N-rooks: each round of spp
        samples is the kind's set: strata per pixel per slot, in rounds 0 and 3 */
@@ -1697,7 +1696,7 @@ static void test_pinned_bits(void)
         {0x3c615b62u, 0x00000000u, 0x38b9838bu, 0x00000000u, 0xf12650d0u, 0x00000000u}, /* hammersley */
         {0x4f699953u, 0x45d00e41u, 0x4f27fa92u, 0xce0837f1u, 0x7bbabf06u, 0xad5ada4cu}, /* sobol */
         {0x7a8505c7u, 0x00000000u, 0x2e26ba22u, 0x00000000u, 0x84c0255fu, 0x00000000u}, /* pj */
-        {0xfaf01a9au, 0x00000000u, 0x6bdc2880u, 0x00000000u, 0x18af8441u, 0x00000000u}, /* pmj */
+        {0xd5a45b7au, 0x00000000u, 0x91de5c21u, 0x00000000u, 0x8aa3d84du, 0x00000000u}, /* pmj */
         {0x6bd9aa8fu, 0x07dbb1c3u, 0xe5694b04u, 0x54770b7au, 0x03436414u, 0x06250ebcu}, /* pmj02 */
         {0x3d5a712au, 0x00000000u, 0x9880d1b4u, 0x00000000u, 0x30e99782u, 0x00000000u}, /* poisson */
         {0xe8b6659cu, 0x00000000u, 0x86d9f989u, 0x00000000u, 0x910e9c0bu, 0x00000000u}, /* bridson */

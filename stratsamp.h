@@ -431,7 +431,8 @@ extern "C" {
    AT when ss__at_<fn> gives random access to point i (BATCH otherwise), and the order of its
    points, which decides how the padding pairs its dimensions (see PADDING):
      SEQ   a sequence (prefix-consistent, any index) whose every aligned power-of-two block of
-           indices keeps the kind's strata: indices permuted within aligned blocks;
+           indices keeps the kind's strata: indices permuted within aligned blocks (for n a
+           power of two; for other n as PRE);
      PRE   a sequence whose strata hold for its power-of-two prefixes, not for every aligned
            block (PMJ: its blocks keep PJ's grids, its 1/2^j columns and rows only the
            prefixes): indices permuted within [2^k, 2^(k+1)), so every prefix maps onto itself;
@@ -543,12 +544,13 @@ SSDEF uint32_t ss_reverse_bits(uint32_t x);
      SEQ: an Owen scramble of the m = ceil(log2 n) index bits.
        For n = 2^m it maps aligned blocks of 2^k indices onto aligned blocks, so the first 2^k
        points of every dimension are a block of the sequence and nets stay nets; for other n
-       it is walked to a bijection of [0, n). Indices past n are allowed: n <= i < 2^m stay,
-       and from 2^m on every block of 2^m indices is scrambled within itself, so every
-       power-of-two prefix of at least 2^m points is exact.
-     PRE: the same, with the scramble of the low bits kept below the index's leading one, so
-       each octave [2^k, 2^(k+1)) maps onto itself, and so does every power-of-two prefix
-       (PMJ's columns and rows hold for its prefixes, not for every aligned block).
+       it is PRE's scramble, walked to a bijection of [0, n). Indices past n are allowed:
+       n <= i < 2^m stay, and from 2^m on every block of 2^m indices is scrambled within
+       itself, so every power-of-two prefix of at least 2^m points is exact.
+     PRE: the same, with the scramble kept below the index's leading one at every n, so each
+       octave [2^k, 2^(k+1)) maps onto itself, and so does every power-of-two prefix (PMJ's
+       columns and rows hold for its prefixes, not for every aligned block; a walk to n would
+       break up a prefix that an aligned block's scramble sends past n).
      SET: a hashed permutation of [0, n) (Kensler 2013), so that the order of these sets
        (rows, raster, index) does not pair the rows of one dimension with the rows of another.
      IID, SHUF: already in a hashed order, kept.
@@ -2787,19 +2789,21 @@ SS__INLINE uint32_t ss__ctz32(uint32_t x)
 #endif
 }
 
-/* SEQ order, m = ceil(log2 n), h and hh the pre-hashed keys. Index i < n goes to the Owen
-   scramble of its m bits, walked until it lands below n (for n = 2^m no walk: aligned blocks
-   go to aligned blocks); n <= i < 2^m stays. From 2^m on, the low m bits go through the same
-   scramble and the block number q = i >> m >= 1 to another block of its octave
-   [2^k, 2^(k+1)), k = floor(log2 q), by the Owen scramble of its k low bits: every
-   power-of-two prefix of at least 2^m indices maps onto itself (the same prefix of the
-   sequence, in another order), while two dimensions visit the blocks in unrelated orders.
-   PRE order (pre != 0): the same with ss__owen_pre for the low bits, so the power-of-two
-   prefixes below 2^m map onto themselves too (the walk for i < n then stays in i's octave). */
+/* SEQ order, m = ceil(log2 n), h and hh the pre-hashed keys. For n = 2^m index i < n goes
+   to the Owen scramble of its m bits (aligned blocks go to aligned blocks). For other n, and
+   for the PRE order (pre != 0) at any n, it goes to ss__owen_pre of its m bits instead,
+   walked until it lands below n: the walk stays in i's octave, so every power-of-two prefix
+   maps onto itself (the aligned blocks' walk would break up a prefix that the scramble sends
+   past n). n <= i < 2^m stays. From 2^m on, the low m bits go through the same scramble and
+   the block number q = i >> m >= 1 to another block of its octave [2^k, 2^(k+1)),
+   k = floor(log2 q), by the Owen scramble of its k low bits: every power-of-two prefix of at
+   least 2^m indices maps onto itself (the same prefix of the sequence, in another order),
+   while two dimensions visit the blocks in unrelated orders. */
 SS__INLINE uint32_t ss__pad_seq(uint32_t n, uint32_t m, uint32_t h, uint32_t hh, uint32_t i,
                                 uint32_t pre)
 {
     uint32_t mask = m < 32u ? ((uint32_t)1 << m) - 1u : 0xffffffffu, j;
+    pre |= n & (n - 1u);
     if (i >= n) {
         uint32_t q, k;
         if (i <= mask) return i;

@@ -2370,6 +2370,14 @@ static const char ssgl__sampler_src[] =
     "{\n"
     "    return ssi_owen(bitfieldReverse(j << (32u - m)), h) >> (32u - m);\n"
     "}\n"
+    /* ss__pad_low: ss__owen_low, or with pre ss__owen_pre, its flips below j's leading one
+       alone (a sequence's order at spp not a power of two: every power-of-two prefix maps
+       onto itself) */
+    "uint ssi_pad_low(uint j, uint m, uint h, bool pre)\n"
+    "{\n"
+    "    uint below = !pre ? 0xffffffffu : j > 1u ? (1u << uint(findMSB(j))) - 1u : 0u;\n"
+    "    return j ^ ((ssi_owen_low(j, m, h) ^ j) & below);\n"
+    "}\n"
     /* ss__pad_seq past the pattern (i >= n: no cycle walk); the walk for i < n is
        ssi_sample's stage 0 */
     "uint ssi_pad_seq_past(uint n, uint m, uint h, uint hh, uint i)\n"
@@ -2378,7 +2386,7 @@ static const char ssgl__sampler_src[] =
     "    if (i <= mask) return i;\n"
     "    uint q = i >> m, k = uint(findMSB(q));\n"
     "    if (k != 0u) q = (1u << k) | ssi_owen_low(q ^ (1u << k), k, hh);\n"
-    "    return m != 0u ? (q << m) | ssi_owen_low(i & mask, m, h) : q;\n"
+    "    return m != 0u ? (q << m) | ssi_pad_low(i & mask, m, h, (n & (n - 1u)) != 0u) : q;\n"
     "}\n"
     /* ss__perm_round: one round of Kensler's hashed permutation, key p, mask w; ss__permute
        repeats it until the value is below the length l (the cycle walk: ssi_sample's loop),
@@ -2618,7 +2626,7 @@ static const char ssgl__sampler_src[] =
     "    if (r != 0u) ps = ssi_hash(ps + 0x9e3779b9u * r);\n"
     "    uint c = ssi_pad_seed(ps, slot);\n"
     "    if (one && prog) return uvec2(ssi_owen(index, ssi_owen_seed(ssi_key(c, 0x30u))), 0u);\n"
-        /* x0 walks below spp from i (stage 0): by ss__owen_low of m bits, key h0, for a
+        /* x0 walks below spp from i (stage 0): by ss__pad_low of m bits, key h0, for a
            sequence's 2D slots, else by ss__perm_round, key p0 (then j = x0 plus the rotation) */
     "    uint x0 = i, p0 = 0u, h0 = 0u, ws = ssi_perm_mask(spp);\n"
     "    bool owen0 = !one && seq, d0 = true;\n"
@@ -2654,7 +2662,7 @@ static const char ssgl__sampler_src[] =
     "    if (!d0 || !da || !db || !dg || !dc) {\n"
     "        do {\n"
     "            if (!d0) {\n"
-    "                x0 = owen0 ? ssi_owen_low(x0, m, h0) : ssi_perm_round(x0, ws, p0);\n"
+    "                x0 = owen0 ? ssi_pad_low(x0, m, h0, !p2) : ssi_perm_round(x0, ws, p0);\n"
     "                d0 = x0 < spp;\n"
     "            }\n"
     "            if (!da) {\n"

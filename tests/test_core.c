@@ -455,6 +455,34 @@ int main(void)
                 }
             }
             CHECK(bad == 0, "SET pad index is a bijection of [0,n), n=%u (%u bad)", nn, bad);
+            /* every sequence (SEQ, PRE; IID keeps its order): each power-of-two prefix of the
+               indices maps onto itself (PRE at every n, SEQ where n is not a power of two: a
+               walk to n must not break one up), or for SEQ at n = 2^m onto an aligned block */
+            {
+                uint32_t k, sd;
+                for (k = 0, bad = 0; k < (uint32_t)SS_KIND_COUNT; ++k) {
+                    int self = strcmp(kind_order[k], "PRE") == 0 || (nn & (nn - 1u)) != 0u;
+                    if (!ss_kind_progressive((ss_kind)k) || strcmp(kind_order[k], "IID") == 0) continue;
+                    for (d = 1; d < 6; ++d)
+                        for (sd = 0; sd < 4; ++sd) {
+                            uint32_t p = 1, lo = nn, hi = 0;
+                            memset(seen, 0, sizeof seen);
+                            for (i = 0; i < nn; ++i) {
+                                uint32_t j = ss_pad_index((ss_kind)k, sd, nn, i, d);
+                                if (j >= nn || seen[j]) ++bad;
+                                else seen[j] = 1;
+                                lo = j < lo ? j : lo;
+                                hi = j > hi ? j : hi;
+                                if (i + 1u == p) { /* distinct, so [lo, hi] is the prefix's set */
+                                    bad += self ? hi != p - 1u : lo % p != 0u || hi - lo != p - 1u;
+                                    p *= 2u;
+                                }
+                            }
+                        }
+                }
+                CHECK(bad == 0, "sequences: every power-of-two prefix of a pad order maps onto itself (SEQ at 2^m: an aligned block), n=%u (%u bad)",
+                      nn, bad);
+            }
             CHECK(ss_pad_index(SS_SOBOL, 9, nn, 0, 0) == 0 && ss_pad_index(SS_SOBOL, 9, nn, nn - 1, 0) == nn - 1,
                   "dimension 0 is not permuted, n=%u", nn);
         }

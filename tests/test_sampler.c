@@ -363,15 +363,16 @@ static void test_strata(void)
 {
     uint32_t *xy = (uint32_t *)malloc(8u * 4096);
     uint32_t d, px, bad;
-    /* nets per pixel and slot: every power-of-two prefix, also past spp (sequences) */
+    /* nets per pixel and slot: every power-of-two prefix, also past spp (sequences), at spp
+       not a power of two too (48, 100: the padding's walk keeps each prefix) */
     {
         static const ss_kind ks[] = {SS_SOBOL, SS_PMJ02};
         size_t t;
         for (t = 0; t < 2; ++t) {
-            static const uint32_t spps[] = {1, 16, 64};
+            static const uint32_t spps[] = {1, 16, 48, 64, 100};
             size_t u;
             if (!ss_kind_available(ks[t])) continue;
-            for (u = 0; u < 3; ++u) {
+            for (u = 0; u < 5; ++u) {
                 ss_sampler s;
                 ss_sampler_init(&s, ks[t], spps[u], 5, 0);
                 for (bad = 0, px = 0; px < 6; ++px)
@@ -386,18 +387,21 @@ static void test_strata(void)
             }
         }
     }
-    /* PJ: every 4^k prefix one per cell of 2^k x 2^k, past spp too */
+    /* PJ: every 4^k prefix one per cell of 2^k x 2^k, past spp too (spp 16, and 48) */
     if (ss_kind_available(SS_PJ)) {
-        ss_sampler s;
-        ss_sampler_init(&s, SS_PJ, 16, 5, 0);
-        for (bad = 0, px = 0; px < 6; ++px)
-            for (d = 0; d < 6; ++d) {
-                uint32_t k;
-                slot_points(&s, px, 1, d, 0, 1024, xy);
-                for (k = 0; k <= 5; ++k) bad += !one_per_cell(xy, 1u << (2 * k), 1u << k, 1u << k);
-            }
-        CHECK(bad == 0, "pj spp 16: every 4^k prefix up to 1024 is stratified in every slot (%u not)", bad);
-        ss_sampler_release(&s);
+        uint32_t u;
+        for (u = 16; u <= 48; u += 32) {
+            ss_sampler s;
+            ss_sampler_init(&s, SS_PJ, u, 5, 0);
+            for (bad = 0, px = 0; px < 6; ++px)
+                for (d = 0; d < 6; ++d) {
+                    uint32_t k;
+                    slot_points(&s, px, 1, d, 0, 1024, xy);
+                    for (k = 0; k <= 5; ++k) bad += !one_per_cell(xy, 1u << (2 * k), 1u << k, 1u << k);
+                }
+            CHECK(bad == 0, "pj spp %u: every 4^k prefix up to 1024 is stratified in every slot (%u not)", u, bad);
+            ss_sampler_release(&s);
+        }
     }
     /* PMJ (the manual's section 5): in every slot every 2^j prefix keeps PJ's grids and its
        1/2^j columns and rows (the padding's PRE order maps each prefix onto itself; an aligned
@@ -1692,17 +1696,17 @@ static void test_pinned_bits(void)
         {0x8b6ab8fdu, 0x00000000u, 0x026df060u, 0x00000000u, 0xd623a550u, 0x00000000u}, /* nrooks */
         {0x3b44f3f2u, 0x00000000u, 0x85a351bfu, 0x00000000u, 0x9f689b7cu, 0x00000000u}, /* mj */
         {0x8f88f8f8u, 0x00000000u, 0x4a66e970u, 0x00000000u, 0x3400bc66u, 0x00000000u}, /* cmj */
-        {0xe4ba0757u, 0x00000000u, 0x66ace2d6u, 0x00000000u, 0x4169e0c2u, 0x00000000u}, /* halton */
+        {0xe4ba0757u, 0x00000000u, 0xe05d10f0u, 0x00000000u, 0x4169e0c2u, 0x00000000u}, /* halton */
         {0x3c615b62u, 0x00000000u, 0x38b9838bu, 0x00000000u, 0xf12650d0u, 0x00000000u}, /* hammersley */
-        {0x4f699953u, 0x45d00e41u, 0x4f27fa92u, 0xce0837f1u, 0x7bbabf06u, 0xad5ada4cu}, /* sobol */
-        {0x7a8505c7u, 0x00000000u, 0x2e26ba22u, 0x00000000u, 0x84c0255fu, 0x00000000u}, /* pj */
+        {0x4f699953u, 0x45d00e41u, 0x90e0211eu, 0xce0837f1u, 0x7bbabf06u, 0xad5ada4cu}, /* sobol */
+        {0x7a8505c7u, 0x00000000u, 0x85b3410bu, 0x00000000u, 0x84c0255fu, 0x00000000u}, /* pj */
         {0xd5a45b7au, 0x00000000u, 0x91de5c21u, 0x00000000u, 0x8aa3d84du, 0x00000000u}, /* pmj */
-        {0x6bd9aa8fu, 0x07dbb1c3u, 0xe5694b04u, 0x54770b7au, 0x03436414u, 0x06250ebcu}, /* pmj02 */
+        {0x6bd9aa8fu, 0x07dbb1c3u, 0xccd79617u, 0x54770b7au, 0x03436414u, 0x06250ebcu}, /* pmj02 */
         {0x3d5a712au, 0x00000000u, 0x9880d1b4u, 0x00000000u, 0x30e99782u, 0x00000000u}, /* poisson */
         {0xe8b6659cu, 0x00000000u, 0x86d9f989u, 0x00000000u, 0x910e9c0bu, 0x00000000u}, /* bridson */
         {0x270a385au, 0x00000000u, 0xec1bc3d6u, 0x00000000u, 0xaac26154u, 0x00000000u}, /* dartstrat */
         {0x09963098u, 0x00000000u, 0x3802c638u, 0x00000000u, 0x0eed330fu, 0x00000000u}, /* dartstrat-jittered */
-        {0xeb07bdd0u, 0x00000000u, 0x81bb02f1u, 0x00000000u, 0xc577eb0au, 0x00000000u}, /* pmj02bn */
+        {0xeb07bdd0u, 0x00000000u, 0x47bceaccu, 0x00000000u, 0xc577eb0au, 0x00000000u}, /* pmj02bn */
     };
     uint32_t k, t, fl, bad = 0;
     for (k = 0; k < (uint32_t)SS_KIND_COUNT; ++k)

@@ -216,12 +216,13 @@
       (x, y) slot by slot; every kind works through it (the batch-only ones keep a pixel's
       patterns while the renderer stays on the pixel: loop over the samples of a pixel inside
       the pixel loop). Each pixel and slot is the kind's spp-point pattern with its own seed,
-      so every stratum, net and prefix property holds per pixel in every slot, and two
+      so its strata and nets hold per pixel in every slot (its prefixes': below), and two
       slots pair as independent dimensions. What each get guarantees, per pixel and slot:
         2D gets (ss_get2u, ss_get2f, ss_get2d: words, floats, exact doubles): the kind's
-          pattern, with every stratum, net and prefix property of the kind (PMJ's 1/2^j
-          columns and rows of every 2^j prefix too: its padding order, PRE in SS_KIND_LIST,
-          maps each prefix onto itself);
+          pattern, with every stratum and net of the kind and of its power-of-two prefixes,
+          at any spp (the padding's orders map each such prefix onto itself, or for SEQ at
+          spp = 2^m onto an aligned block: PADDING); a sequence's other prefixes (Halton's
+          of 2^a 3^b points, b >= 1) keep their strata in slot 0 only;
         1D gets (ss_get1u, ss_get1f, ss_get1d): one value per 1/spp interval over a pixel's
           spp samples for every kind but random (independent); for a sequence at spp = 2^m
           every power-of-two prefix too, past spp as well;
@@ -592,10 +593,10 @@ SSDEF uint32_t ss_kind_max_n(ss_kind kind);
    Each get takes the next dimension slot, in call order: a 2D get (ss_get2u, ss_get2f,
    ss_get2d) the slot's 2D point, a 1D get (ss_get1u, ss_get1f, ss_get1d) the slot as one
    coordinate with 1D strata of its own (below). Pixel seeding is inside: the pattern of
-   pixel (px, py) in slot d is the kind's spp-point pattern of its own seed, so every stratum,
-   net and prefix property of the kind holds for each pixel in every slot, and two slots pair as
-   independent ones would (see PADDING). Exactly: for a kind with random access, slot d of
-   sample i is
+   pixel (px, py) in slot d is the kind's spp-point pattern of its own seed, so every stratum
+   and net of the kind, and of its power-of-two prefixes, holds for each pixel in every slot
+   (the manual's section 5), and two slots pair as independent ones would (see PADDING).
+   Exactly: for a kind with random access, slot d of sample i is
        ss_sample_u32(kind, ss_sampler_pixel_seed(&s, px, py, r), spp, i', d)
    with r = 0, i' = i for the sequences (ss_kind_progressive) and r = i / spp, i' = i % spp for
    the sets; PMJ02 alone takes its digital form instead of ss_pmj02_at's stochastic walk: the

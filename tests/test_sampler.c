@@ -483,21 +483,24 @@ static void test_strata(void)
             }
         }
     }
-    /* Halton: prefixes of 2^a 3^b of slot 0 stay stratified (its own order) */
+    /* Halton (the manual's section 5): prefixes of 2^a 3^b of slot 0 stay stratified (its own
+       order); in every slot the whole pattern and the power-of-two prefixes (the padding maps
+       those onto themselves) */
     if (ss_kind_available(SS_HALTON)) {
         ss_sampler s;
         ss_sampler_init(&s, SS_HALTON, 72, 9, 0);
         for (bad = 0, px = 0; px < 5; ++px) {
             slot_points(&s, px, 0, 0, 0, 72, xy);
-            bad += !one_per_cell(xy, 72, 8, 9);
-            slot_points(&s, px, 0, 0, 0, 64, xy);
-            bad += !one_per_cell(xy, 64, 64, 1);
-            for (d = 1; d < 5; ++d) { /* other slots: the 72 points are the whole prefix */
+            bad += !one_per_cell(xy, 72, 8, 9) || !one_per_cell(xy, 24, 8, 3) || !one_per_cell(xy, 36, 4, 9);
+            for (d = 0; d < 5; ++d) { /* other slots: the 72 points are the whole pattern */
+                uint32_t j;
                 slot_points(&s, px, 0, d, 0, 72, xy);
                 bad += !one_per_cell(xy, 72, 8, 9);
+                for (j = 1; j <= 64; j *= 2) bad += !one_per_cell(xy, j, j, 1);
             }
         }
-        CHECK(bad == 0, "halton spp 72: the 2^3 x 3^2 strata in every slot (%u not)", bad);
+        CHECK(bad == 0, "halton spp 72: the 2^3 x 3^2 strata and every power-of-two prefix's in every slot, "
+                        "slot 0's 2^a 3^b prefixes (%u not)", bad);
         ss_sampler_release(&s);
     }
     free(xy);

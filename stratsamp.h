@@ -3359,13 +3359,40 @@ SS__NOINLINE static void ss__smp_at_group_plain(const ss_sampler *s, const uint3
 }
 
 #if SS__X86_AVX2
+/* The index stage of a SEQ kind at spp not a power of two, index below spp: ss__pad_seq's
+   walk, every lane's ss__owen_pre of m bits until it lands below spp, the lanes that have
+   landed kept (the walk ends: each lane's scramble is a bijection of its octave) */
+SS__INLINE SS__AVX2 __m256i ss__smp_v_seq_walk(const ss_sampler *s, __m256i h)
+{
+    uint32_t m = s->m_;
+    __m256i mul = ss__v_owen_mul(h), n = ss__v_u(s->spp_), j = ss__v_u(s->pidx_), go = ss__v_u(0xffffffffu);
+    do {
+        __m256i v = ss__v_srl(ss__v_rev(ss__v_owen_rev(ss__v_rev(ss__v_sll(j, 32u - m)), h, mul)), 32u - m);
+        __m256i b = _mm256_or_si256(j, _mm256_srli_epi32(j, 1));
+        b = _mm256_or_si256(b, _mm256_srli_epi32(b, 2));
+        b = _mm256_or_si256(b, _mm256_srli_epi32(b, 4));
+        b = _mm256_or_si256(b, _mm256_srli_epi32(b, 8));
+        b = _mm256_or_si256(b, _mm256_srli_epi32(b, 16)); /* ss__below_lead: b >> 1 */
+        v = _mm256_xor_si256(j, _mm256_and_si256(_mm256_xor_si256(v, j), _mm256_srli_epi32(b, 1)));
+        j = _mm256_blendv_epi8(j, v, go);
+        go = _mm256_cmpeq_epi32(_mm256_max_epu32(j, n), j); /* j >= spp: another step */
+    } while (!_mm256_testz_si256(go, go));
+    return j;
+}
+
 /* The AVX2 side of the spine, for the kinds' AVX2 kernels (ss__smp_ops): the SEQ index stage
-   of spp = 2^m (ixhow_ 1, 2, or 3: the inline start's, from the sampler's table or the index),
-   the `levels` of the index bits it leaves, slot 0's own index, and the fill's short way. */
+   of spp = 2^m (ixhow_ 1, 2, or 3: the inline start's, from the sampler's table or the index)
+   and of other spp below spp (ixhow_ 0: the walk above), the `levels` of the index bits it
+   leaves, slot 0's own index, and the fill's short way. */
 SS__SMP_BODY SS__AVX2 int ss__smp_v_seq(const ss_sampler *s, const uint32_t *c, __m256i *jo)
 {
     uint32_t m = s->m_, ix = s->ixhow_;
     __m256i h, rl, j, zero = _mm256_setzero_si256();
+    if (ix == 0u && ss__kind_order[s->kind_] == SS__ORDER_SEQ && s->how_ == SS__SMP_AT &&
+        (s->spp_ & (s->spp_ - 1u)) != 0u && s->pidx_ < s->spp_) {
+        *jo = ss__smp_v_seq_walk(s, ss__v_ld(c + SS__SMP_G));
+        return 1;
+    }
     if (ix != 1u && ix != 2u && ix != 3u) return 0;
     h = ss__v_ld(c + SS__SMP_G);
     if (ix == 3u && s->qtab_) {

@@ -49,6 +49,9 @@ fi
 if make --no-print-directory -q BUILD=$W/mingw CC=$MINGW ssgen; then say "mingw: a second make ssgen has nothing to do"
 else bad "make CC=$MINGW ssgen relinks every time"; fi
 
+# a new prefix is made before the runs and waited for: made by the first run, its messages
+# ("wine: created the configuration directory ...") can land in a later run's output
+if [ ! -d "$WINEPREFIX" ]; then wineboot -i >/dev/null 2>&1; wineserver -w 2>/dev/null; fi
 wineserver -p 120 2>/dev/null   # one server for all the runs below
 trap 'wineserver -k 2>/dev/null' EXIT
 wine $W/mingw/ssgen.exe random 1 >/dev/null 2>"$W/out/wine.err" ||

@@ -3359,9 +3359,10 @@ SS__NOINLINE static void ss__smp_at_group_plain(const ss_sampler *s, const uint3
 }
 
 #if SS__X86_AVX2
-/* The index stage of a SEQ kind at spp not a power of two, index below spp: ss__pad_seq's
-   walk, every lane's ss__owen_pre of m bits until it lands below spp, the lanes that have
-   landed kept (the walk ends: each lane's scramble is a bijection of its octave) */
+/* The index stage of a PRE kind, or of a SEQ kind at spp not a power of two, index below spp
+   (m >= 1): ss__pad_seq's walk, every lane's ss__owen_pre of m bits until it lands below spp,
+   the lanes that have landed kept (the walk ends: each lane's scramble is a bijection of its
+   octave; at spp = 2^m after one step) */
 SS__INLINE SS__AVX2 __m256i ss__smp_v_seq_walk(const ss_sampler *s, __m256i h)
 {
     uint32_t m = s->m_;
@@ -3439,10 +3440,10 @@ SS__AVX2 static int ss__smp_at_group_avx2(const ss_sampler *s, const uint32_t *c
     return 0;
 }
 
-/* A batch kind's group with a SET order (spp > 1), or a SEQ or PRE order at spp = 2^m > 1:
-   the 8 slots' orders of the index at once (ss__smp_pad: a permutation, or ss__pad_seq's
-   scramble of the m bits, which needs no walk there), then each slot's point from its
-   pattern; 0 where the portable way is taken */
+/* A batch kind's group with a SET order (spp > 1), or a SEQ or PRE order (spp > 1): the 8
+   slots' orders of the index at once (ss__smp_pad: a permutation, ss__pad_seq's scramble of
+   the m bits for SEQ at spp = 2^m, which needs no walk there, or its walk), then each slot's
+   point from its pattern; 0 where the portable way is taken */
 SS__AVX2 static int ss__smp_batch_group_avx2(ss_sampler *s, const uint32_t *c, uint32_t g0, int defer)
 {
     uint32_t j[SS__SMP_G], l, order = ss__kind_order[s->kind_], m = s->m_;
@@ -3451,14 +3452,14 @@ SS__AVX2 static int ss__smp_batch_group_avx2(ss_sampler *s, const uint32_t *c, u
     if (order == SS__ORDER_SET) {
         v = ss__v_permute(ss__v_u(s->pidx_), s->pw_, ss__v_ld(c + SS__SMP_G), ss__v_ld(c + 2u * SS__SMP_G),
                           s->spp_);
-    } else if ((order & SS__ORDER_SEQ) == SS__ORDER_SEQ && s->spp_ == (uint32_t)1 << m &&
-               s->pidx_ < s->spp_) {
-        __m256i h = ss__v_ld(c + SS__SMP_G), x = ss__v_u(s->pidx_);
-        v = ss__v_owen_rev(ss__v_u(ss__reverse(s->pidx_ << (32u - m))), h, ss__v_owen_mul(h));
-        v = ss__v_srl(ss__v_rev(v), 32u - m);
-        if (order == SS__ORDER_PRE) /* ss__owen_pre: the flips below the leading one alone */
-            v = _mm256_xor_si256(x, _mm256_and_si256(_mm256_xor_si256(v, x),
-                                                     ss__v_u(ss__below_lead(s->pidx_))));
+    } else if ((order & SS__ORDER_SEQ) == SS__ORDER_SEQ && s->pidx_ < s->spp_) {
+        __m256i h = ss__v_ld(c + SS__SMP_G);
+        if (order == SS__ORDER_SEQ && s->spp_ == (uint32_t)1 << m) { /* aligned blocks: no walk */
+            v = ss__v_owen_rev(ss__v_u(ss__reverse(s->pidx_ << (32u - m))), h, ss__v_owen_mul(h));
+            v = ss__v_srl(ss__v_rev(v), 32u - m);
+        } else {
+            v = ss__smp_v_seq_walk(s, h);
+        }
     } else {
         return 0;
     }

@@ -6232,10 +6232,12 @@ SS__SMP_OPS(sobol, SS__SMP_NC_LESS, 0, ss__smp_consts_owen2, ss__smp_lanes_sobol
    SS__PMJ02BN_D = 11 digits of each axis start from the seed's draws and are kept or flipped,
    coarse to fine, one sweep, when the flip lowers the energy of the node's points (the
    compact kernel of ss__pmj02bn_e, on the torus, radius sqrt(3) spacings) in the prefixes
-   4^k <= 4096 where it moves them by 1 to 1/32 of their spacing; then every pair of points
-   of a prefix 4^k closer than rho = 0.25 takes the flip, among the nodes of depth k - 2 ..
-   k + 4 on the two points' paths, that most raises the least distance of the points it moves
-   in every prefix. The digits below the tree take ss__owen's scramble. Points within a 2^k x 2^k
+   4^k <= 4096 where it moves them by 1 to 1/32 of their spacing; then, in two sweeps, every
+   pair of points of a prefix 4^k closer than that prefix's radius (rho = 0.5, 0.45, 0.33 for
+   4, 16, 64 points, 0.25 from 256 on: ss__pmj02bn_repair) takes the flip, among the nodes of
+   depth k - 2 .. k + 4 on the two points' paths, that most raises the least distance of the
+   points it moves in every prefix, each prefix's relative to its radius. The digits below
+   the tree take ss__owen's scramble. Points within a 2^k x 2^k
    prefix grid hold one point a cell, so each energy is 8 neighbours (AVX2: one gather).
    The tree needs the first 4096 points whatever n, the price of prefix consistency: a flip of
    an early point's path moves later points too. Its least rho over the prefixes and its
@@ -6741,9 +6743,15 @@ SS__INLINE uint32_t ss__pmj02_digital(uint32_t g, uint32_t a)
 #define SS__PMJ02BN_D 11u     /* depth of the tree: digits 1 .. 11 of each axis */
 #define SS__PMJ02BN_DIM 0x20u
 #define SS__PMJ02BN_CELLS 5460u /* cells of the grids of the prefixes 4^1 .. 4^6 */
-/* the least plain distance the repair wants, as rho^2 n 2 / sqrt(3) in units of 2^-32:
-   rho = 0.25 (309962565 = floor(0.25^2 2 / sqrt(3) 2^32)) */
-#define SS__PMJ02BN_REPAIR 309962565u
+/* The least plain distance the repair wants in the prefix of 4^k points, as rho^2 n 2 / sqrt(3)
+   in units of 2^-32 (floor(rho^2 2 / sqrt(3) 2^32)): rho = 0.5, 0.45, 0.33 for 4, 16, 64
+   points, 0.25 from 256 on. The small prefixes ask for more, where PMJ02's own distances are
+   largest, and the large ones can give it (a flip that helps a small prefix may bring a
+   large one's pair to that one's radius, not below it). 4 points ask for less than their
+   nets allow: a repair that wants much more pushes them to the square's edges, and the
+   points would no longer be uniform over the seeds (test_core's unbiasedness). */
+static const uint32_t ss__pmj02bn_repair[SS__PMJ02BN_K + 1u] = {
+    0u, 1239850262u, 1004278712u, 540078774u, 309962565u, 309962565u, 309962565u};
 
 /* The working memory: per axis u of the first 4096 points (lo), the packed position
    x | y << 16 of each (top 16 bits, pk), the grids of each prefix 4^k (one point a cell: the
@@ -6910,17 +6918,19 @@ static uint64_t ss__pmj02bn_node_e(const ss__pmj02bn *w, uint32_t a, uint32_t d,
     return e;
 }
 
-/* The least relative squared distance (as ss__pmj02bn_near) between node (d, pre)'s points and
-   their neighbours in every prefix that holds them; stops once it is at most floor. */
-static uint64_t ss__pmj02bn_node_near(const ss__pmj02bn *w, uint32_t a, uint32_t d, uint32_t pre,
-                                   uint64_t floor)
+/* The least distance between node (d, pre)'s points and their neighbours in every prefix that
+   holds them, each relative to its prefix's repair radius: ss__pmj02bn_near's figure in prefix
+   4^k times 2^16 over ss__pmj02bn_repair[k] (2^16: at the radius); stops once it is at most
+   floor. */
+static uint64_t ss__pmj02bn_node_score(const ss__pmj02bn *w, uint32_t a, uint32_t d, uint32_t pre,
+                                       uint64_t floor)
 {
     uint32_t t0 = pre << (13u - d), t1 = (pre + 1u) << (13u - d), t, k;
     uint64_t m = ~(uint64_t)0;
     for (t = t0; t < t1; ++t) {
         uint32_t p = w->inv[a][t], v = w->pk[p];
         for (k = ss__pmj02bn_stage(p); k <= SS__PMJ02BN_K; ++k) {
-            uint64_t s = ss__pmj02bn_near(w, v, k, NULL);
+            uint64_t s = (ss__pmj02bn_near(w, v, k, NULL) << 16) / ss__pmj02bn_repair[k];
             if (s < m) m = s;
             if (m <= floor) return m;
         }
@@ -6949,7 +6959,7 @@ static uint32_t ss__pmj02bn_mask(const ss__pmj02bn *w, uint32_t a, uint32_t t)
 static void ss__pmj02bn_run(uint32_t seed, uint32_t n, void *xy, void *scratch, int simd)
 {
     ss__pmj02bn w;
-    uint32_t kf[2], hs[2], a, i, d, k, pre;
+    uint32_t kf[2], hs[2], a, i, d, k, pre, sweep;
     uint16_t *mask;
     unsigned char *base = (unsigned char *)scratch;
     base += (4u - (unsigned)((uintptr_t)base & 3u)) & 3u;
@@ -6998,35 +7008,39 @@ static void ss__pmj02bn_run(uint32_t seed, uint32_t n, void *xy, void *scratch, 
                 e1 = ss__pmj02bn_node_e(&w, a, d, pre, simd);
                 if (e1 >= e0) ss__pmj02bn_flip(&w, a, d, pre);
             }
-    /* repair: a pair closer than rho = 0.25 in some prefix takes the flip, among the nodes of
-       depth k - 2 .. k + 4 on either point's paths, that most raises the least distance of
-       the points it moves (in every prefix), when it raises it */
-    for (k = 1; k <= SS__PMJ02BN_K; ++k) {
-        uint32_t np = (uint32_t)1 << (2u * k), p;
-        for (p = 0; p < np; ++p) {
-            uint32_t q = 0, c, ca, cd, bc = 2u, ba = 0, bd = 0, dlo = k > 2u ? k - 2u : 1u;
-            uint32_t dhi = k + 4u < SS__PMJ02BN_D ? k + 4u : SS__PMJ02BN_D;
-            uint64_t best = ss__pmj02bn_near(&w, w.pk[p], k, &q);
-            if (best >= SS__PMJ02BN_REPAIR) continue;
-            for (c = 0; c < 2u; ++c)
-                for (ca = 0; ca < 2u; ++ca)
-                    for (cd = dlo; cd <= dhi; ++cd) {
-                        uint32_t pt = c ? q : p, pr = cd == 1u ? 0u : w.lo[ca][pt] >> (33u - cd);
-                        uint64_t s;
-                        ss__pmj02bn_flip(&w, ca, cd, pr);
-                        s = ss__pmj02bn_node_near(&w, ca, cd, pr, best);
-                        ss__pmj02bn_flip(&w, ca, cd, pr);
-                        if (s > best) {
-                            best = s;
-                            bc = c;
-                            ba = ca;
-                            bd = cd;
+    /* repair, twice over: a pair closer than its prefix's radius (ss__pmj02bn_repair) takes
+       the flip, among the nodes of depth k - 2 .. k + 4 on either point's paths, that most
+       raises the least distance of the points it moves (in every prefix, each relative to
+       its radius: ss__pmj02bn_node_score), when it raises it (the second sweep mends what
+       the first one's later flips undid) */
+    for (sweep = 0; sweep < 2u; ++sweep)
+        for (k = 1; k <= SS__PMJ02BN_K; ++k) {
+            uint32_t np = (uint32_t)1 << (2u * k), p;
+            for (p = 0; p < np; ++p) {
+                uint32_t q = 0, c, ca, cd, bc = 2u, ba = 0, bd = 0, dlo = k > 2u ? k - 2u : 1u;
+                uint32_t dhi = k + 4u < SS__PMJ02BN_D ? k + 4u : SS__PMJ02BN_D;
+                uint64_t best = ss__pmj02bn_near(&w, w.pk[p], k, &q);
+                if (best >= ss__pmj02bn_repair[k]) continue;
+                best = (best << 16) / ss__pmj02bn_repair[k];
+                for (c = 0; c < 2u; ++c)
+                    for (ca = 0; ca < 2u; ++ca)
+                        for (cd = dlo; cd <= dhi; ++cd) {
+                            uint32_t pt = c ? q : p, pr = cd == 1u ? 0u : w.lo[ca][pt] >> (33u - cd);
+                            uint64_t s;
+                            ss__pmj02bn_flip(&w, ca, cd, pr);
+                            s = ss__pmj02bn_node_score(&w, ca, cd, pr, best);
+                            ss__pmj02bn_flip(&w, ca, cd, pr);
+                            if (s > best) {
+                                best = s;
+                                bc = c;
+                                ba = ca;
+                                bd = cd;
+                            }
                         }
-                    }
-            if (bc < 2u)
-                ss__pmj02bn_flip(&w, ba, bd, bd == 1u ? 0u : w.lo[ba][bc ? q : p] >> (33u - bd));
+                if (bc < 2u)
+                    ss__pmj02bn_flip(&w, ba, bd, bd == 1u ? 0u : w.lo[ba][bc ? q : p] >> (33u - bd));
+            }
         }
-    }
     /* the points: u of point i from the table of the low 12 bits of i (the digital form is
        linear), the tree's masks for the top D digits (in inv, free now) */
     mask = w.inv[0];

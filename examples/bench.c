@@ -949,6 +949,11 @@ static void bluenoise_quality(const char *dir, int quick, uint32_t *ubuf, double
             if (csv) fprintf(csv, "%s,1024,low_power,%.4f,\n", ss_kind_name((ss_kind)pk[i]), lowp[i]);
         }
         add_target("pmj02bn: least rho of the 4^k prefixes <= 4096 over pmj02's", all[1] / all[0], 0, 2.0);
+        for (a = 0; a < 6u; ++a) {
+            char nm[64];
+            snprintf(nm, sizeof nm, "pmj02bn: least rho of the %u-point prefix over pmj02's", 4u << (2u * a));
+            add_target(nm, least[1][a] / least[0][a], 0, 2.0);
+        }
         add_target("pmj02bn: low-frequency power over pmj02's (n = 1024)", lowp[1] / lowp[0], 1, 0.7);
     }
     if (csv) fclose(csv);

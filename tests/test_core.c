@@ -148,8 +148,8 @@ static const char *const kind_order[SS_KIND_COUNT] = {SS_KIND_LIST(KIND_ORDER)};
    index orders for dim > 0 are Owen scrambles too): a point alone is uniform over the seeds,
    which an Owen scramble that never flips a level fails: the 1-point set's point, and a
    sequence's points 0, 1, 2, 3 and 37 of its 64-point batch (256 seeds, the top 24 bits
-   alone: the batch kernels, AVX2 included, and pmj02bn's tree, 4 ms a call, with its
-   Owen-scrambled digits below); ss_sample_u32's point 0
+   alone: the batch kernels, AVX2 included, and pmj02bn's tree, a fixed optimisation a
+   call, with its Owen-scrambled digits below); ss_sample_u32's point 0
    of 1 and 3 of 16 (sequences) in dims 0, 1 and 9 (4096 seeds, the top 6 levels given the
    ones above); ss_pad_index of a SEQ kind (its index scramble, 4 bits), and of a PRE kind
    (within the index's octave, all its bits); and the sampler's

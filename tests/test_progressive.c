@@ -605,27 +605,36 @@ static void test_pmj02bn(void)
         }
         CHECK(bad == 0, "PMJ02BN: every n is the prefix of n = 70000 (%u sizes differ)", bad);
     }
-    /* blue noise: over 8 seeds the least relative radius of every prefix of 4^k <= 4096
-       points is at least 0.2 and twice PMJ02's (the tree's repair asks for 0.25) */
+    /* blue noise: over 8 seeds the least relative radius of each prefix of 4^k <= 4096 points
+       is at least 0.25 (the tree's repair asks for that, and more of the small prefixes) and
+       twice PMJ02's from 16 points on; the 4 points' reach PMJ02's (twice would put them on
+       the square's edges: ss__pmj02bn_repair) */
     {
-        double bn = 9, pm = 9;
-        uint32_t pn;
+        double bn[6], pm[6];
+        uint32_t pn, k, low = 0, ratio = 0;
+        for (k = 0; k < 6u; ++k) bn[k] = pm[k] = 9;
         for (seed = 0; seed < 8u; ++seed) {
             uint64_t d2;
             ss_pmj02bn_u32(101u + seed, 4096, w);
             ss_pmj02_u32(101u + seed, 4096, w2);
-            for (pn = 4; pn <= 4096u; pn *= 4u) {
+            for (pn = 4, k = 0; pn <= 4096u; pn *= 4u, ++k) {
                 double r;
                 ss_min_distance_u32(w, pn, &d2);
                 r = ss_rho(sqrt((double)d2) / 4294967296.0, pn);
-                if (r < bn) bn = r;
+                if (r < bn[k]) bn[k] = r;
                 ss_min_distance_u32(w2, pn, &d2);
                 r = ss_rho(sqrt((double)d2) / 4294967296.0, pn);
-                if (r < pm) pm = r;
+                if (r < pm[k]) pm[k] = r;
             }
         }
-        CHECK(bn >= 0.2 && bn >= 2.0 * pm,
-              "PMJ02BN: least rho of the prefixes 4^k <= 4096 over 8 seeds %.3f (PMJ02 %.3f)", bn, pm);
+        for (k = 0; k < 6u; ++k) {
+            low += bn[k] < 0.25;
+            ratio += bn[k] < (k == 0u ? 1.0 : 2.0) * pm[k];
+        }
+        CHECK(low == 0 && ratio == 0,
+              "PMJ02BN: least rho over 8 seeds of the prefixes 4 .. 4096: %.3f %.3f %.3f %.3f %.3f %.3f "
+              "(PMJ02 %.3f %.3f %.3f %.3f %.3f %.3f)", bn[0], bn[1], bn[2], bn[3], bn[4], bn[5], pm[0],
+              pm[1], pm[2], pm[3], pm[4], pm[5]);
     }
     /* the AVX2 energies give the portable loops' bits */
     if (ss__avx2()) {
@@ -641,7 +650,7 @@ static void test_pmj02bn(void)
     }
     /* pinned bits */
     ss_pmj02bn_u32(1, 4096, w);
-    CHECK(t_fnv(w, 8192) == 0x1cfbc1c8u, "PMJ02BN pinned bits (%08x)", t_fnv(w, 8192));
+    CHECK(t_fnv(w, 8192) == 0x46fbc1c8u, "PMJ02BN pinned bits (%08x)", t_fnv(w, 8192));
     /* the scratch: its size, the caller's buffer at any alignment, too small, no memory */
     need = ss_pmj02bn_scratch_size(5000);
     CHECK(need == SS__PMJ02BN_BYTES + 3u && ss_pmj02bn_scratch_size(1) == need &&

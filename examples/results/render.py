@@ -505,14 +505,19 @@ if ad:
 
 # ------------------------------------------------------------------ which blue noise
 if blue and slopes and speed:
+    # the tree's fixed cost: ss_generate's pmj02bn of the renderer pattern's 64 points
+    tree_ms = ""
+    for r in ren or []:
+        if r["sampler"] == "pmj02bn" and r["flags"] == "0":
+            tree_ms = (" (the tree of `ss_generate`'s pmj02bn costs a fixed {:.1f} ms a pattern: "
+                       "its batch of 64 points above)").format(float(r["batch_ns_per_point"]) * 64 / 1e6)
     w("## Which blue noise")
     w("")
     w("The blue-noise samplers side by side, from the tables above (low: over jittered's; rho: "
       "least over the n measured, for pmj02 and pmj02bn over their prefixes up to 4096; slopes over powers of two; ns/point of `ss_generate` at the n given; PSNR of "
       "`make demo`). Without strata (Poisson, Bridson, dartstrat) the error converges like "
       "random; dartstrat-jittered and pmj02bn keep their strata. pmj02bn's PSNR comes from "
-      "`ss_sampler`, whose pmj02bn patterns are the best-candidate variation (the tree of "
-      "`ss_generate`'s pmj02bn costs a fixed 4 ms a pattern).")
+      "`ss_sampler`, whose pmj02bn patterns are the best-candidate variation" + tree_ms + ".")
     w("")
     w("| sampler | low | least rho | slope disc / Gaussian | ns/point (n) | PSNR dB |")
     w("|---|---:|---:|---|---|---:|")

@@ -6749,9 +6749,12 @@ SS__INLINE uint32_t ss__pmj02_digital(uint32_t g, uint32_t a)
    largest, and the large ones can give it (a flip that helps a small prefix may bring a
    large one's pair to that one's radius, not below it). 4 points ask for less than their
    nets allow: a repair that wants much more pushes them to the square's edges, and the
-   points would no longer be uniform over the seeds (test_core's unbiasedness). */
-static const uint32_t ss__pmj02bn_repair[SS__PMJ02BN_K + 1u] = {
-    0u, 1239850262u, 1004278712u, 540078774u, 309962565u, 309962565u, 309962565u};
+   points would no longer be uniform over the seeds (test_core's unbiasedness). (A function,
+   not a table: an AVR keeps tables in its RAM.) */
+SS__INLINE uint64_t ss__pmj02bn_repair(uint32_t k)
+{
+    return k == 1u ? 1239850262u : k == 2u ? 1004278712u : k == 3u ? 540078774u : 309962565u;
+}
 
 /* The working memory: per axis u of the first 4096 points (lo), the packed position
    x | y << 16 of each (top 16 bits, pk), the grids of each prefix 4^k (one point a cell: the
@@ -6920,7 +6923,7 @@ static uint64_t ss__pmj02bn_node_e(const ss__pmj02bn *w, uint32_t a, uint32_t d,
 
 /* The least distance between node (d, pre)'s points and their neighbours in every prefix that
    holds them, each relative to its prefix's repair radius: ss__pmj02bn_near's figure in prefix
-   4^k times 2^16 over ss__pmj02bn_repair[k] (2^16: at the radius); stops once it is at most
+   4^k times 2^16 over ss__pmj02bn_repair(k) (2^16: at the radius); stops once it is at most
    floor. */
 static uint64_t ss__pmj02bn_node_score(const ss__pmj02bn *w, uint32_t a, uint32_t d, uint32_t pre,
                                        uint64_t floor)
@@ -6930,7 +6933,7 @@ static uint64_t ss__pmj02bn_node_score(const ss__pmj02bn *w, uint32_t a, uint32_
     for (t = t0; t < t1; ++t) {
         uint32_t p = w->inv[a][t], v = w->pk[p];
         for (k = ss__pmj02bn_stage(p); k <= SS__PMJ02BN_K; ++k) {
-            uint64_t s = (ss__pmj02bn_near(w, v, k, NULL) << 16) / ss__pmj02bn_repair[k];
+            uint64_t s = (ss__pmj02bn_near(w, v, k, NULL) << 16) / ss__pmj02bn_repair(k);
             if (s < m) m = s;
             if (m <= floor) return m;
         }
@@ -7020,8 +7023,8 @@ static void ss__pmj02bn_run(uint32_t seed, uint32_t n, void *xy, void *scratch, 
                 uint32_t q = 0, c, ca, cd, bc = 2u, ba = 0, bd = 0, dlo = k > 2u ? k - 2u : 1u;
                 uint32_t dhi = k + 4u < SS__PMJ02BN_D ? k + 4u : SS__PMJ02BN_D;
                 uint64_t best = ss__pmj02bn_near(&w, w.pk[p], k, &q);
-                if (best >= ss__pmj02bn_repair[k]) continue;
-                best = (best << 16) / ss__pmj02bn_repair[k];
+                if (best >= ss__pmj02bn_repair(k)) continue;
+                best = (best << 16) / ss__pmj02bn_repair(k);
                 for (c = 0; c < 2u; ++c)
                     for (ca = 0; ca < 2u; ++ca)
                         for (cd = dlo; cd <= dhi; ++cd) {

@@ -688,7 +688,7 @@ static void renderer_pattern(const char *dir, int quick, float *fbuf)
         printf("%-16s %9.2f %8.2f %11.2f %8.2f %s  %s%s\n", name, ns, rf, bt, rb, sm, tgt,
                tgt[0] ? (met ? ": met" : ": NOT MET") : "");
         if (csv)
-            fprintf(csv, "%s,%s,%.3f,%.3f,%.3f,%.3f,%.3f,%s,%d\n", kn, bn[r] ? "blue_noise" : "0", ns, rf, bt,
+            fprintf(csv, "%s,%s,%.3f,%.3f,%.3f,%.4g,%.3f,%s,%d\n", kn, bn[r] ? "blue_noise" : "0", ns, rf, bt,
                     rb, best_sm[r] < HUGE_VAL ? best_sm[r] * 1e9 / per : -1.0, tgt, tgt[0] ? met : -1);
         ss_sampler_release(&smp[r]);
     }

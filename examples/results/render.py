@@ -395,6 +395,11 @@ if blue:
             d = dict(pre[k])
             w("| {} | {} | {} |".format(k, " | ".join("{:.3f}".format(d[n]) if n in d else "–" for n in ns),
                                         g(lowp[k]) if k in lowp else "–"))
+        if "pmj02" in pre and "pmj02bn" in pre:
+            a, b = dict(pre["pmj02"]), dict(pre["pmj02bn"])
+            w("| pmj02bn / pmj02 (`make bench`'s targets: rho >= 2 at each n, low power <= 0.7) | {} | {} |".format(
+                " | ".join("{:.2f}".format(b[n] / a[n]) if n in a and n in b and a[n] > 0 else "–" for n in ns),
+                "{:.2f}".format(lowp["pmj02bn"] / lowp["pmj02"]) if "pmj02" in lowp and "pmj02bn" in lowp and lowp["pmj02"] > 0 else "–"))
         w("")
 
 bias = rows("bias.csv")

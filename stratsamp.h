@@ -6237,8 +6237,8 @@ SS__SMP_OPS(sobol, SS__SMP_NC_LESS, 0, ss__smp_consts_owen2, ss__smp_lanes_sobol
    4, 16, 64 points, 0.25 from 256 on: ss__pmj02bn_repair) takes the flip, among the nodes of
    depth k - 2 .. k + 4 on the two points' paths, that most raises the least distance of the
    points it moves in every prefix, each prefix's relative to its radius. The digits below
-   the tree take ss__owen's scramble. Points within a 2^k x 2^k
-   prefix grid hold one point a cell, so each energy is 8 neighbours (AVX2: one gather).
+   the tree take ss__owen's scramble. Points within a 2^k x 2^k prefix grid hold one point a
+   cell, so each energy is 8 neighbours (AVX2: one gather).
    The tree needs the first 4096 points whatever n, the price of prefix consistency: a flip of
    an early point's path moves later points too. Its least rho over the prefixes and its
    low-frequency power against PMJ02's are measured by make bench (section 11); convergence

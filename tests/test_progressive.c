@@ -607,8 +607,8 @@ static void test_pmj02bn(void)
     }
     /* blue noise: over 8 seeds the least relative radius of each prefix of 4^k <= 4096 points
        is at least 0.2 (the tree's repair asks for 0.25, and more of the small prefixes, on
-       positions of 16 bits) and twice PMJ02's from 16 points on; the 4 points' reach PMJ02's
-       (twice would put them on the square's edges: ss__pmj02bn_repair) */
+       positions of 16 bits) and twice PMJ02's from 16 points on; the 4-point prefix at least
+       PMJ02's (twice would put its points on the square's edges: ss__pmj02bn_repair) */
     {
         double bn[6], pm[6];
         uint32_t pn, k, low = 0, ratio = 0;

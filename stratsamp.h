@@ -213,11 +213,12 @@
       a larger one sweeps a window of rows in bands.
 
    5. RENDERERS: ss_sampler (declarations: "THE RENDERER SAMPLER") gives sample i of pixel
-      (x, y) slot by slot; every kind works through it (the batch-only ones keep a pixel's
-      patterns while the renderer stays on the pixel: loop over the samples of a pixel inside
-      the pixel loop). Each pixel and slot is the kind's spp-point pattern with its own seed,
-      so its strata and nets hold per pixel in every slot (its prefixes': below), and two
-      slots pair as independent dimensions. What each get guarantees, per pixel and slot:
+      (x, y) slot by slot; every kind works through it (the batch-only ones draw each pixel's
+      slot from a pool of the kind's patterns, made once a frame: any loop order is fast).
+      Each pixel and slot is a whole spp-point pattern of the kind, with its own seed (the
+      random-access kinds) or the pool's (the batch-only kinds), so its strata and nets hold
+      per pixel in every slot (its prefixes': below), and two slots pair as independent
+      dimensions. What each get guarantees, per pixel and slot:
         2D gets (ss_get2u, ss_get2f, ss_get2d: words, floats, exact doubles): the kind's
           pattern, with every stratum and net of the kind and of its power-of-two prefixes,
           at any spp (the padding's orders map each such prefix onto itself, or for SEQ at
@@ -615,11 +616,22 @@ SSDEF uint32_t ss_kind_max_n(ss_kind kind);
    progressive renderer can go on without a fixed count; spp is only the block the padding is
    tuned for. For a set (and for a BATCH sequence, which has no random access) samples
    r * spp .. r * spp + spp - 1 are round r: a new independent pattern of the pixel.
-   Kinds without random access (BATCH) compute a pixel's pattern of a slot once, when a 2D get
-   first takes the slot there (a slot only ever taken as 1D, or past where the pixel's paths
-   end, makes none), and keep it while the renderer stays on that pixel (and round): each
-   pattern costs 8 * spp + 8 bytes;
-   init takes room for 32 (slots past 32 share them: more time, never more memory) and the
+   Kinds without random access (BATCH) take each pixel's slot from a pool: 2^b patterns of
+   the kind per sampler seed and round, b = clamp(16 - ceil(log2 spp), 5, 12) (4096 patterns
+   up to 16 spp, 1024 at 64, 256 at 256, 32 from 2048 on). The slot's pattern seed c (the one
+   a random-access kind takes: ss_pad_seed of the pixel seed) picks the pool's pattern, and
+   the slot keeps its own index order (the padding's, from the pixel seed), so the slot is
+   still a whole pattern of the kind: ss_generate's points (pmj02bn's: above) of the pattern
+   seed that ss_sampler_pattern_seed gives. A pattern is made when a 2D get first takes a slot that
+   draws it (a slot only ever taken as 1D, or past where the pixel's paths end, makes none)
+   and kept until reseed: a frame makes each pool pattern once, not one pattern a pixel and
+   slot, so these kinds cost about what the random-access ones do, in any loop order. The
+   price is a correlation: two pixels that draw the same pattern in a slot share its points
+   (in different orders, but in slot 0), one pair of pixels in 2^b (pbrt-v4's PMJ02BN and
+   Cycles' PMJ tables share a few fixed patterns across the image the same way, with a
+   toroidal shift that would break the strata here). Each pattern costs 8 * spp + 8 bytes;
+   init takes the whole pool (where that allocation is refused, 32 entries, one a slot:
+   the same samples, a slot's pattern made again on each pixel) and the
    scratch the kind's patterns are made in, or the caller's buffer of ss_sampler_init_buffer
    holds them. No get allocates: every kind's working memory is a function of spp, taken at
    init. Poisson's holds its grid, its work block and room for the subdivision levels that
@@ -688,6 +700,7 @@ typedef struct ss_sampler {
     uint32_t kc_[32];          /* the kind's constants that depend on spp alone */
     uint32_t pw_, padd_;       /* SET kinds: the mask and rotation base of the permutation */
     uint32_t ncache_, ccap_;   /* batch kinds: pattern entries, and how many init may take */
+    uint32_t pool_;            /* batch kinds: 1 when the entries hold the whole pool (one an id) */
     void *scr_;                /* batch kinds: the scratch their patterns are made in */
     uint32_t *consts_;         /* slot constants */
     uint32_t *c1_;             /* the 1D gets' keys of the same slots, 3 words a slot */
@@ -709,15 +722,18 @@ typedef struct ss_sampler {
 SSDEF int ss_sampler_init(ss_sampler *s, ss_kind kind, uint32_t spp, uint32_t seed,
                           unsigned flags);
 /* The same in the caller's memory: buf of at least ss_sampler_buffer_size(kind, spp, flags,
-   slots) bytes (any alignment) holds everything; batch-only kinds keep up to `slots` slot
-   patterns per pixel there (slots past it share entries, each use regenerating its pattern:
-   correct, slower). ss_sampler_buffer_size returns 0 on bad arguments; SS_ERR_ARG from init
-   when the buffer is too small. ss_sampler_init takes
-   ss_sampler_buffer_size(kind, spp, flags, 32) less 4 bytes, in one allocation (8 for 32
-   where size_t has 16 bits): for a batch kind 32 entries of 8 spp + 8 bytes and its scratch (PMJ: ss_pmj_scratch_size(spp), PMJ02BN:
-   its best-candidate grid, Poisson: its grid, work block and 8 g^2 + 2048 bytes for its
-   subdivision (section 10's g), Bridson: its grid, active list and table of offsets, dartstrat: its bit rows
-   and lists for the lattice of spp and three finer ones; + 16), nothing for the kinds with random access but what follows.
+   entries) bytes (any alignment) holds everything; a batch-only kind keeps up to `entries`
+   patterns there (the whole pool of 2^b, section above, when entries >= 2^b; fewer: one a
+   slot, slots past them sharing, each use making its pattern again: the same samples,
+   slower). ss_sampler_buffer_size returns 0 on bad arguments; SS_ERR_ARG from init when the
+   buffer is too small. ss_sampler_init takes ss_sampler_buffer_size(kind, spp, flags, 2^b)
+   less 4 bytes in one allocation (if refused, that of 32 entries; 8 entries where size_t has
+   16 bits): for a batch kind 2^b entries of 8 spp + 8 bytes (2^15 (spp + 1) bytes up to
+   spp = 16, under 2^19 + 2^15 from there to 2048, 256 (spp + 1) above) and its scratch (PMJ:
+   ss_pmj_scratch_size(spp), PMJ02BN: its best-candidate grid, Poisson: its grid, work block
+   and 8 g^2 + 2048 bytes for its subdivision (section 10's g), Bridson: its grid, active list
+   and table of offsets, dartstrat: its bit rows and lists for the lattice of spp and three
+   finer ones; + 16), nothing for the kinds with random access but what follows.
    What a sampler keeps:
    the slot constants of the first 32 slots of the current pixel with their 1D gets' keys
    (1664 bytes, PJ 2304; 8 slots where size_t has 16 bits), and
@@ -725,7 +741,7 @@ SSDEF int ss_sampler_init(ss_sampler *s, ss_kind kind, uint32_t spp, uint32_t se
    bytes for a sequence at spp = 2^m <= 1024, 64 spp bytes for jittered and Hammersley at
    spp = 2^m, 2 <= spp <= 256 (their orders on the pixel, made once a renderer takes a few
    samples of it in a row). */
-SSDEF size_t ss_sampler_buffer_size(ss_kind kind, uint32_t spp, unsigned flags, uint32_t slots);
+SSDEF size_t ss_sampler_buffer_size(ss_kind kind, uint32_t spp, unsigned flags, uint32_t entries);
 SSDEF int ss_sampler_init_buffer(ss_sampler *s, ss_kind kind, uint32_t spp, uint32_t seed,
                                  unsigned flags, void *buf, size_t bytes);
 /* The 2D gets: the next slot as fixed point (u / 2^32), as floats in [0,1) (the top 24 bits
@@ -867,6 +883,12 @@ SSDEF int ss_sampler_status(const ss_sampler *s);
 /* The seed of pixel (px, py) in round r (see above); without blue noise. (s NULL: the seed
    that a sampler of hashed seed 0 would give; never a crash.) */
 SSDEF uint32_t ss_sampler_pixel_seed(const ss_sampler *s, uint32_t px, uint32_t py, uint32_t r);
+/* The seed of the pattern that slot d of pixel (px, py) takes in round r: for a batch-only
+   kind the seed of its pool pattern (ss_generate's points of that seed; for pmj02bn its
+   best-candidate variation, above), for every other kind ss_pad_seed(ss_sampler_pixel_seed(s,
+   px, py, r), d); without blue noise. */
+SSDEF uint32_t ss_sampler_pattern_seed(const ss_sampler *s, uint32_t px, uint32_t py, uint32_t r,
+                                       uint32_t d);
 
 #endif /* STRATSAMP_NO_SAMPLER */
 
@@ -3020,7 +3042,7 @@ typedef char ss__kc_fits[sizeof(ss__fcell) <= 10u * sizeof(uint32_t) &&
                     fast)                                                                          \
     SS__SMP_OPS_ALL(fn, rows, setup, consts, lanes, bn, revisit, 0, 0, orders, consts2, group2, bn2, fast)
 #define SS__SMP_BATCH_OPS(fn, make, scratch)                                                       \
-    SS__SMP_OPS_ALL(fn, SS__SMP_NC_LESS, 0, 0, 0, 0, 0, make, scratch, 0, 0, 0, 0, 0)
+    SS__SMP_OPS_ALL(fn, SS__SMP_NC_LESS, 0, ss__smp_consts_pool, 0, 0, 0, make, scratch, 0, 0, 0, 0, 0)
 
 /* every kind's ops, in ss_kind order (a family compiled out leaves 0) */
 #define SS__KIND_SMP_DECL(kind, id, name, family, fn, access, order, out, limit) \
@@ -3233,7 +3255,51 @@ static void ss__smp_bn_group(const ss_sampler *s, const uint32_t *c, uint32_t *o
     for (l = 0; l < 2u * SS__SMP_G; ++l) o[l] = 0u;
 }
 
-/* Batch kinds: the pattern entry of slot d (2 tag words, then 2 spp point words). */
+/* Batch kinds: the pool. A pixel's slot takes one of a pool of 2^b patterns of the kind, b =
+   clamp(16 - ceil(log2 spp), 5, 12) (4096 patterns up to spp = 16, 1024 at 64, 32 from 2048
+   on), per sampler seed and round: its id from its own pattern seed (c0 = ss_pad_seed of the
+   pixel seed), the pattern that of the seed ss__smp_pool_seed(id); its index order stays the
+   pixel's own. Each pattern is the kind's whole set, so every stratum and net holds per pixel
+   and slot as before, and a renderer's frame makes each pattern once, not once a pixel and
+   slot: what makes the batch kinds as fast as the others (pbrt-v4's PMJ02BN and Cycles' PMJ
+   share a few fixed tables the same way). Pixels that draw the same id share a point set
+   (different orders but in slot 0), a correlation of one pair in 2^b. */
+SS__INLINE uint32_t ss__smp_pool_bits(uint32_t spp)
+{
+    uint32_t m = ss__log2_ceil(spp);
+    return m >= 11u ? 5u : m <= 4u ? 12u : 16u - m;
+}
+
+/* The pool id of the slot of pattern seed c0 */
+SS__INLINE uint32_t ss__smp_pool_id(uint32_t spp, uint32_t c0)
+{
+    return ss__hash(c0 ^ 0x7c3a91d5u) >> (32u - ss__smp_pool_bits(spp));
+}
+
+/* The seed of pattern id of round r of the sampler of hashed seed hs */
+SS__INLINE uint32_t ss__smp_pool_seed(uint32_t hs, uint32_t r, uint32_t id)
+{
+    return ss__key(ss__smp_round_seed(ss__hash(hs ^ 0x3c6ef372u), r), id);
+}
+
+/* A batch kind's rows 3, 4 (ss__smp_ops' consts): the slot's pool id and pattern seed */
+SS__INLINE void ss__smp_consts_pool(const ss_sampler *s, uint32_t *c)
+{
+    uint32_t id = ss__smp_pool_id(s->spp_, c[0]);
+    c[3u * SS__SMP_G] = id;
+    c[4u * SS__SMP_G] = ss__smp_pool_seed(s->hseed_, s->pr_, id);
+}
+
+SSDEF uint32_t ss_sampler_pattern_seed(const ss_sampler *s, uint32_t px, uint32_t py, uint32_t r,
+                                       uint32_t d)
+{
+    uint32_t c0 = ss_pad_seed(ss_sampler_pixel_seed(s, px, py, r), d);
+    if (!s || s->how_ != SS__SMP_BATCH) return c0;
+    return ss__smp_pool_seed(s->hseed_, r, ss__smp_pool_id(s->spp_, c0));
+}
+
+/* Batch kinds: the pattern entry of a slot (2 tag words, the pattern's seed and id, then 2 spp
+   point words). */
 SS__INLINE size_t ss__smp_entry_words(uint32_t spp)
 {
     return 2u + 2u * (size_t)spp;
@@ -3266,21 +3332,31 @@ static int ss__smp_make(const ss_sampler *s, uint32_t seed, uint32_t *w)
     return err;
 }
 
-/* The points of slot d's pattern (lane constants c), made into its cache entry when the
-   entry holds another slot's (ncache_ > 0) */
-/* Slot d's cache entry (slots past the entries share them) */
-SS__INLINE uint32_t *ss__smp_entry_of(const ss_sampler *s, uint32_t d)
+/* The cache entry of slot d (lane constants c): the entry of its pool id when the entries
+   hold the whole pool, else the slot's own (slots past the entries share them: a pattern is
+   made again when its entry holds another, more time, never more memory) */
+SS__INLINE uint32_t *ss__smp_entry_of(const ss_sampler *s, const uint32_t *c, uint32_t d)
 {
-    return s->cache_ + (size_t)(d < s->ncache_ ? d : d % s->ncache_) * ss__smp_entry_words(s->spp_);
+    size_t k = s->pool_ ? c[3u * SS__SMP_G] : d < s->ncache_ ? d : d % s->ncache_;
+    return s->cache_ + k * ss__smp_entry_words(s->spp_);
 }
 
+/* 1 when entry e holds the slot's pattern (the seed alone decides the points: a match is
+   never another pattern's) */
+SS__INLINE int ss__smp_entry_has(const uint32_t *e, const uint32_t *c)
+{
+    return e[0] == c[4u * SS__SMP_G] && e[1] == c[3u * SS__SMP_G];
+}
+
+/* The points of slot d's pattern (lane constants c), made into its entry when it holds
+   another (ncache_ > 0) */
 SS__INLINE const uint32_t *ss__smp_batch_entry(ss_sampler *s, const uint32_t *c, uint32_t d)
 {
-    uint32_t *e = ss__smp_entry_of(s, d);
-    if (e[0] != s->pseed_ || e[1] != d) {
-        int r = ss__smp_make(s, c[0], e + 2);
-        e[0] = s->pseed_;
-        e[1] = d;
+    uint32_t *e = ss__smp_entry_of(s, c, d);
+    if (!ss__smp_entry_has(e, c)) {
+        int r = ss__smp_make(s, c[4u * SS__SMP_G], e + 2);
+        e[0] = c[4u * SS__SMP_G];
+        e[1] = c[3u * SS__SMP_G];
         if (r < 0) s->status_ = r;
     }
     return e + 2;
@@ -3292,8 +3368,8 @@ SS__INLINE void ss__smp_batch_lane(ss_sampler *s, const uint32_t *c, uint32_t g0
                                    int defer)
 {
     uint32_t d = g0 + l;
-    const uint32_t *e = ss__smp_entry_of(s, d);
-    if (e[0] != s->pseed_ || e[1] != d) {
+    const uint32_t *e = ss__smp_entry_of(s, c, d);
+    if (!ss__smp_entry_has(e, c)) {
         if (defer) {
             s->grp_[2u * l] = j;
             s->lazy_ |= (uint32_t)1 << l;
@@ -3798,14 +3874,18 @@ static void ss__smp_tables(ss_sampler *s, uint32_t *t)
     if (ss__smp_pwords((ss_kind)s->kind_, s->spp_) && s->simd_) s->ptab_ = t + q;
 }
 
-/* The patterns a batch kind keeps (one a slot; slots past them share entries, each use
-   making its pattern again: more time, never more memory), in ss_sampler_init's memory; 8
-   where size_t has 16 bits (an AVR's little RAM also holds the pattern's own scratch) */
+/* The patterns a batch kind keeps in ss_sampler_init's memory: the whole pool (ss__smp_pool_bits),
+   or 8 where size_t has 16 bits (an AVR's little RAM also holds the pattern's own scratch:
+   one entry a slot then, made again on each pixel) */
+SS__INLINE uint32_t ss__smp_entries(uint32_t spp)
+{
 #if defined(SIZE_MAX) && SIZE_MAX <= 0xffffu
-#define SS__SMP_CACHE 8u
+    (void)spp;
+    return 8u;
 #else
-#define SS__SMP_CACHE 32u
+    return (uint32_t)1 << ss__smp_pool_bits(spp);
 #endif
+}
 
 /* A batch kind's pattern scratch: its make's bytes for spp points, and 16 to align them */
 SS__INLINE size_t ss__smp_scratch(ss_kind kind, uint32_t spp)
@@ -3814,26 +3894,26 @@ SS__INLINE size_t ss__smp_scratch(ss_kind kind, uint32_t spp)
     return sz ? sz(spp) + 16u : 0u;
 }
 
-/* Bytes of the constants, the table, `slots` pattern entries and their scratch (0: too many
+/* Bytes of the constants, the table, `entries` pattern entries and their scratch (0: too many
    for a size_t). */
-static size_t ss__smp_bytes(ss_kind kind, uint32_t spp, uint32_t slots)
+static size_t ss__smp_bytes(ss_kind kind, uint32_t spp, uint32_t entries)
 {
     size_t b = ss__smp_fixed(kind, spp) * sizeof(uint32_t);
     if (!ss__at_table[kind]) {
         size_t ew = ss__smp_entry_words(spp) * sizeof(uint32_t), sc = ss__smp_scratch(kind, spp);
-        if (slots == 0u || (size_t)slots > (((size_t)-1) - b) / ew) return 0;
-        b += (size_t)slots * ew;
+        if (entries == 0u || (size_t)entries > (((size_t)-1) - b) / ew) return 0;
+        b += (size_t)entries * ew;
         if (sc > ((size_t)-1) - b) return 0;
         b += sc;
     }
     return b;
 }
 
-SSDEF size_t ss_sampler_buffer_size(ss_kind kind, uint32_t spp, unsigned flags, uint32_t slots)
+SSDEF size_t ss_sampler_buffer_size(ss_kind kind, uint32_t spp, unsigned flags, uint32_t entries)
 {
     size_t b;
     if (ss__smp_check(kind, spp, flags) != SS_OK) return 0;
-    b = ss__smp_bytes(kind, spp, slots);
+    b = ss__smp_bytes(kind, spp, entries);
     return b ? b + sizeof(uint32_t) : 0; /* room to align */
 }
 
@@ -3883,7 +3963,7 @@ SS__INLINE uint32_t *ss__smp_align(void *buf)
 
 /* The sampler in `bytes` of memory at p (4-byte aligned, at least ss__smp_bytes of one
    pattern entry): the constants, the tables, then for a batch kind as many pattern entries
-   as fit (at most 256, and SS__SMP_CACHE from init) and the scratch they are made in */
+   as fit (at most the pool's, which init takes) and the scratch they are made in */
 static void ss__smp_place(ss_sampler *s, ss_kind kind, uint32_t spp, uint32_t seed, unsigned flags,
                           uint32_t *p, size_t bytes)
 {
@@ -3895,10 +3975,12 @@ static void ss__smp_place(ss_sampler *s, ss_kind kind, uint32_t spp, uint32_t se
     if (s->how_ == SS__SMP_BATCH) {
         size_t ew = ss__smp_entry_words(spp), sc = ss__smp_scratch(kind, spp), n, i;
         unsigned char *q;
+        size_t pool = (size_t)1 << ss__smp_pool_bits(spp);
         n = (bytes - cw * sizeof(uint32_t) - sc) / (ew * sizeof(uint32_t));
-        if (n > 256u) n = 256u;
+        if (n > pool) n = pool;
         s->cache_ = p + cw;
         s->ncache_ = s->ccap_ = (uint32_t)n;
+        s->pool_ = n == pool;
         for (i = 0; i < n; ++i) {
             s->cache_[i * ew] = 0u;
             s->cache_[i * ew + 1u] = 0xffffffffu;
@@ -3917,9 +3999,15 @@ SSDEF int ss_sampler_init(ss_sampler *s, ss_kind kind, uint32_t spp, uint32_t se
     if (!s) return SS_ERR_NULL;
     ss__smp_clear(s);
     if ((e = ss__smp_check(kind, spp, flags)) != SS_OK) return e;
-    /* everything the sampler will need, now: no get allocates */
-    bytes = ss__smp_bytes(kind, spp, SS__SMP_CACHE);
+    /* everything the sampler will need, now: no get allocates. A batch kind's whole pool, or
+       where that is refused (a microcontroller's heap) 32 entries, one a slot: the same
+       samples, each pattern made again on every pixel */
+    bytes = ss__smp_bytes(kind, spp, ss__smp_entries(spp));
     s->mem_ = bytes ? ss__alloc(bytes) : NULL;
+    if (!s->mem_ && !ss__at_table[kind] && ss__smp_entries(spp) > 32u) {
+        bytes = ss__smp_bytes(kind, spp, 32u);
+        s->mem_ = bytes ? ss__alloc(bytes) : NULL;
+    }
     if (!s->mem_) return SS_ERR_NOMEM;
     ss__smp_place(s, kind, spp, seed, flags, (uint32_t *)s->mem_, bytes);
     return SS_OK;

@@ -384,7 +384,9 @@ static const char *who_name(int who)
    sample, summed the same way, in interleaved rounds (best of each). Also each kind's own
    batch cost per point at n = spp (ss_generate, many seeds: what a renderer would otherwise
    make per pixel), and the same pattern with pixels visited sample-major (one sample of every
-   pixel, then the next: a progressive renderer). Writes DIR/renderer.csv. */
+   pixel, then the next: a progressive renderer). Each timed frame starts from a reseed (what a
+   renderer does per frame), so a batch kind's frame pays for making its pool's patterns.
+   Writes DIR/renderer.csv. */
 #define RW 64u
 #define RSPP 64u
 #define RDIM 8u
@@ -408,9 +410,11 @@ static double floor_loop(uint32_t seed)
 /* pixel-major (order 0) or sample-major (order 1) */
 static double sampler_loop(ss_sampler *s, int order)
 {
-    double t0 = now();
+    double t0;
     uint32_t px, py, i, d;
     float acc = 0.0f;
+    ss_sampler_reseed(s, 7u); /* a new frame (the same seed: the same samples as init's) */
+    t0 = now();
     if (order == 0) {
         for (py = 0; py < RW; ++py)
             for (px = 0; px < RW; ++px)
@@ -635,9 +639,9 @@ static void renderer_pattern(const char *dir, int quick, float *fbuf)
             if (rd > 0 && best[r] / per > 200e-9) continue;
             t = sampler_loop(&smp[r], 0);
             if (t < best[r]) best[r] = t;
-            /* sample-major on the kinds with random access only: a batch kind makes its pixel's
-               pattern again for every sample (2M patterns: minutes), which says nothing new */
-            if (rd < 2 && ss_kind_random_access((ss_kind)kind[r])) {
+            /* sample-major: every kind (a batch kind's pixels draw from its pool, which a frame
+               makes once in either order) */
+            if (rd < 2) {
                 t = sampler_loop(&smp[r], 1);
                 if (t < best_sm[r]) best_sm[r] = t;
             }

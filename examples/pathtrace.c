@@ -43,9 +43,9 @@
       A slot is consumed whether or not its values are used, and a path that ends early reads
       no further slots, so which point a decision gets never depends on what the other
       samples of the pixel did: every slot's spp points are one pattern of the kind (its
-      strata and nets), and two slots pair as independent ones would. The sampler keeps the
-      patterns of batch-only kinds (mj, pmj, Poisson, Bridson, dartstrat, dartstrat-jittered,
-      pmj02bn) per pixel while the render stays on it. --blue-noise, or a name with +bn
+      strata and nets), and two slots pair as independent ones would. The batch-only kinds
+      (mj, pmj, Poisson, Bridson, dartstrat, dartstrat-jittered, pmj02bn) draw each pixel's
+      slot from a pool of their patterns that the frame makes once (ss_sampler). --blue-noise, or a name with +bn
       (--sampler sobol+bn), sets SS_SAMPLER_BLUE_NOISE (screen-space blue-noise error, Sobol
       and PMJ02, any spp).
 

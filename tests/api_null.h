@@ -12,7 +12,7 @@ static const char *const api_null_names[] = {
     "ss_generate", "ss_generate_d", "ss_generate_u32", "ss_strerror", "ss_kind_name",
     "ss_kind_from_name", "ss_sample_u32", "ss_pad_u32", "ss_random_at", "ss_random_u32",
     "ss_sampler_init", "ss_sampler_init_buffer", "ss_sampler_release", "ss_sampler_status",
-    "ss_sampler_pixel_seed", "ss_start_pixel_sample", "ss_get2u", "ss_get2f", "ss_get1f",
+    "ss_sampler_pixel_seed", "ss_sampler_pattern_seed", "ss_start_pixel_sample", "ss_get2u", "ss_get2f", "ss_get1f",
     "ss_get2d", "ss_get1d", "ss_get1u", "ss_sampler_reseed", "ss_sampler_parse",
     "ss_disk_concentric", "ss_hemisphere_cosine", "ss_hemisphere_uniform", "ss_sphere_uniform",
     "ss_triangle_uniform", "ss_disk_concentric_d", "ss_hemisphere_cosine_d",
@@ -64,6 +64,9 @@ static const char *const api_null_names[] = {
         NULL_CHECK(ss_sampler_status(NULL) == SS_ERR_NULL, "ss_sampler_status", "s");          \
         NULL_CHECK(ss_sampler_pixel_seed(NULL, 1u, 2u, 0u) == ss_sampler_pixel_seed(NULL, 1u, 2u, 0u), \
                    "ss_sampler_pixel_seed", "s NULL: no crash");                               \
+        NULL_CHECK(ss_sampler_pattern_seed(NULL, 1u, 2u, 0u, 3u) ==                            \
+                       ss_pad_seed(ss_sampler_pixel_seed(NULL, 1u, 2u, 0u), 3u),               \
+                   "ss_sampler_pattern_seed", "s NULL: the padding's seed");                  \
         ss_start_pixel_sample(NULL, 1u, 2u, 3u);                                               \
         NULL_CHECK(1, "ss_start_pixel_sample", "s NULL: a no-op");                             \
         o_[0] = o_[1] = 7u;                                                                    \

@@ -1,9 +1,10 @@
 /* tests/test_sampler.c - the renderer sampler (ss_sampler) and the warps.
    Exact properties: for every kind with random access, every get equals ss_sample_u32 of the
    documented pixel seed, slot and index (and the AVX2 kernels equal the portable ones); the
-   batch-only kinds equal ss_pad_u32 of the same seed; per pixel and slot the kind's strata and
-   nets hold, for power-of-two prefixes past spp too; two slots pair as independent ones; the
-   rounds of the sets; the blue-noise mode's nets and its error spectrum; every error code;
+   batch-only kinds equal their pool pattern (ss_sampler_pattern_seed) in the padding's order,
+   whatever memory holds it; per pixel and slot the kind's strata and nets hold, for
+   power-of-two prefixes past spp too; two slots pair as independent ones; the rounds of the
+   sets; the blue-noise mode's nets and its error spectrum; every error code;
    memory failure; the warps' domains, moments, quadrant counts, continuity, and where each
    stratum goes (one piece of equal area, measured on the output). */
 #include <math.h>
@@ -12,10 +13,11 @@
 /* an allocator that fails on request, for the memory tests */
 static int fail_after = -1;
 static unsigned long n_allocs; /* every allocation, for the tests that none happens */
+static size_t alloc_cap;       /* nonzero: a larger request fails (a small heap) */
 static void *test_malloc(size_t n)
 {
     ++n_allocs;
-    if (fail_after == 0) return NULL;
+    if (fail_after == 0 || (alloc_cap && n > alloc_cap)) return NULL;
     if (fail_after > 0) --fail_after;
     return malloc(n);
 }
@@ -64,24 +66,9 @@ static void expect_at(const ss_sampler *s, ss_kind k, uint32_t spp, uint32_t px,
         e[1] = ss__reverse(ss__owen_rev(ss__pmj02_digital(j, 1u), ss__owen_seed(ss_key(c, 1u))));
         return;
     }
-    if (k == SS_PMJ02BN) { /* its renderer patterns: best candidate (see ss_sampler) */
-        uint32_t ps = ss_sampler_pixel_seed(s, px, py, r), c = ss_pad_seed(ps, d);
-        uint32_t j = ss_pad_index(k, ps, spp, ii, d), *pat = (uint32_t *)malloc(8u * spp);
-        if (!pat || bc_pattern(c, spp, pat) != (int)spp) {
-            e[0] = e[1] = 0;
-        } else {
-            e[0] = pat[2u * j];
-            e[1] = pat[2u * j + 1u];
-        }
-        free(pat);
-        return;
-    }
     ss_sample_u32(k, ss_sampler_pixel_seed(s, px, py, r), spp, ii, d, e);
 }
 
-/* What the sampler's slot d of a batch kind holds for the pixel seed: ss_pad_u32, except for
-   PMJ02BN, whose renderer patterns are its best-candidate ones (see ss_sampler), permuted the
-   same way. */
 /* The 1D get of slot d of sample i of pixel (px, py), from the manual's definition (section 5
    and ss__sampler_get1's comment), written out again here */
 static uint32_t expect_1d(const ss_sampler *s, ss_kind k, uint32_t spp, uint32_t px, uint32_t py,
@@ -104,17 +91,25 @@ static uint32_t expect_1d(const ss_sampler *s, ss_kind k, uint32_t spp, uint32_t
     return ss__cell_point(j, spp, ss_rand(ss_key(c, 0x32u), i - r * spp));
 }
 
-static int pad_pattern(ss_kind k, uint32_t seed, uint32_t spp, uint32_t d, uint32_t *pat)
+/* What slot d of pixel (px, py) holds in round r for a batch kind (pat, spp points): its pool
+   pattern, ss_generate's points of ss_sampler_pattern_seed (pmj02bn's best-candidate ones),
+   point i at the slot's padded index ss_pad_index of the pixel seed (d = 0: in order). Returns
+   the pattern's own count (a short Poisson / Bridson set is completed to spp before the order,
+   so only its slot 0 compares). */
+static int pool_pattern(const ss_sampler *s, ss_kind k, uint32_t px, uint32_t py, uint32_t r,
+                        uint32_t spp, uint32_t d, uint32_t *pat)
 {
-    uint32_t *raw, i;
-    int m;
-    if (k != SS_PMJ02BN) return ss_pad_u32(k, seed, spp, d, pat);
-    raw = (uint32_t *)malloc(8u * spp);
-    m = raw ? bc_pattern(ss_pad_seed(seed, d), spp, raw) : SS_ERR_NOMEM;
+    uint32_t *raw = (uint32_t *)malloc(8u * spp), i, ps = ss_sampler_pixel_seed(s, px, py, r);
+    uint32_t seed = ss_sampler_pattern_seed(s, px, py, r, d);
+    int m = !raw ? SS_ERR_NOMEM : k == SS_PMJ02BN ? bc_pattern(seed, spp, raw) : ss_generate_u32(k, seed, spp, raw);
     for (i = 0; m == (int)spp && i < spp; ++i) {
-        uint32_t j = d ? ss_pad_index(k, seed, spp, i, d) : i;
+        uint32_t j = d ? ss_pad_index(k, ps, spp, i, d) : i;
         pat[2 * i] = raw[2 * j];
         pat[2 * i + 1] = raw[2 * j + 1];
+    }
+    for (i = 0; m > 0 && m < (int)spp && i < (uint32_t)m; ++i) {
+        pat[2 * i] = raw[2 * i];
+        pat[2 * i + 1] = raw[2 * i + 1];
     }
     free(raw);
     return m;
@@ -167,12 +162,12 @@ static void test_equal_padding(void)
                     }
                 }
             if (!ss_kind_random_access((ss_kind)k) && spp <= 100u) {
-                /* batch kinds: sample i of round r is point i of ss_pad_u32 of the round's seed */
+                /* batch kinds: sample i of round r is point i of the round's pool pattern */
                 uint32_t *pat = (uint32_t *)malloc(8u * spp), *got = (uint32_t *)malloc(8u * spp), rr;
                 for (px = 0; px < 2; ++px)
                     for (rr = 0; rr < 3; rr += 2)
                         for (d = 0; d < 12; d += 5) {
-                            int n = pad_pattern((ss_kind)k, ss_sampler_pixel_seed(&s, px, 1, rr), spp, d, pat);
+                            int n = pool_pattern(&s, (ss_kind)k, px, 1, rr, spp, d, pat);
                             slot_points(&s, px, 1, d, rr * spp, spp, got);
                             /* (a short Poisson / Bridson set is completed to spp first, and
                                only then permuted: compared where it was not permuted) */
@@ -667,8 +662,8 @@ static void test_errors(void)
 /* Slots past the sampler's cached groups (32 slots), whose constants are made in a frame of
    their own each time: the same words as ss_sample_u32 / ss_pad_u32 there too, interleaved
    with the cached slots, the samples of a pixel in order (the AVX2 kernels' short way) and out
-   of order; every slot up to 1003 for a few samples, and a batch kind's slots 37, 258 (past
-   the 256 patterns the sampler keeps) and 1001. */
+   of order; every slot up to 1003 for a few samples, and a batch kind's slots 37, 258 and
+   1001 (far slots take the pool too). */
 static void test_far_slots(void)
 {
     static const uint32_t spps[] = {16, 64, 100};
@@ -712,7 +707,7 @@ static void test_far_slots(void)
                 static const uint32_t far[3] = {37u, 258u, 1001u};
                 uint32_t *pat = (uint32_t *)malloc(8u * spp), *got = (uint32_t *)malloc(8u * spp), i, f;
                 for (f = 0; f < 3u; ++f) {
-                    int m = pat ? pad_pattern((ss_kind)k, ss_sampler_pixel_seed(&s, 2, 3, 0), spp, far[f], pat) : 0;
+                    int m = pat ? pool_pattern(&s, (ss_kind)k, 2, 3, 0, spp, far[f], pat) : 0;
                     if (pat && got && m == (int)spp) {
                         slot_points(&s, 2, 3, far[f], 0u, f == 2u ? 2u : spp, got);
                         for (i = 0; i < (f == 2u ? 2u : spp); ++i)
@@ -733,7 +728,7 @@ static void test_far_slots(void)
 static void test_memory(void)
 {
     /* init takes all the memory a sampler keeps, in one allocation of the documented size
-       (ss_sampler_buffer_size of 32 slots less its 4 bytes of alignment room), and no get
+       (ss_sampler_buffer_size of the pool's entries less its 4 bytes of alignment room), and no get
        allocates, Poisson's too (its patterns' memory is the scratch init took) */
     uint32_t k, a, bad = 0, badsz = 0, n = 0;
     static const uint32_t spps[] = {1, 16, 100};
@@ -762,16 +757,29 @@ static void test_memory(void)
     CHECK(n > 0 && badsz == 0, "init: one allocation (%u samplers took more)", badsz);
     CHECK(bad == 0, "no get allocates or fails after init (%u of %u samplers did)", bad, n);
     {
-        /* the size: what init asks for is the buffer size of 32 slots less 4 */
-        size_t want = ss_sampler_buffer_size(SS_PMJ, 64, 0, 32) - 4u, got;
-        unsigned char *mem;
-        fail_after = -1;
-        ss_sampler_init(&s, SS_PMJ, 64, 1, 0);
-        got = (size_t)((unsigned char *)s.scr_ - (unsigned char *)s.mem_) + ss_pmj_scratch_size(64);
-        mem = (unsigned char *)s.mem_;
-        CHECK(got <= want && mem != NULL, "init's memory holds the entries and the scratch (%lu <= %lu)",
-              (unsigned long)got, (unsigned long)want);
-        ss_sampler_release(&s);
+        /* the size: what init asks for is the buffer size of the pool's entries less 4, the
+           pool 2^clamp(16 - ceil(log2 spp), 5, 12) patterns (the manual's formula, written
+           out here), and init keeps the whole pool */
+        static const uint32_t ps[] = {1, 16, 17, 64, 100, 1024, 2048, 5000};
+        uint32_t a2, badp = 0;
+        for (a2 = 0; a2 < sizeof ps / sizeof ps[0]; ++a2) {
+            uint32_t spp = ps[a2], m = 0, b;
+            size_t want, got;
+            unsigned long before = n_allocs;
+            while (((uint32_t)1 << m) < spp) ++m;
+            b = m >= 11u ? 5u : m <= 4u ? 12u : 16u - m;
+            want = ss_sampler_buffer_size(SS_PMJ, spp, 0, (uint32_t)1 << b) - 4u;
+            fail_after = -1;
+            if (ss_sampler_init(&s, SS_PMJ, spp, 1, 0) != SS_OK) {
+                ++badp;
+                continue;
+            }
+            got = (size_t)((unsigned char *)s.scr_ - (unsigned char *)s.mem_) + ss_pmj_scratch_size(spp);
+            badp += got > want || s.ncache_ != (uint32_t)1 << b || !s.pool_ || n_allocs != before + 1u;
+            ss_sampler_release(&s);
+        }
+        CHECK(badp == 0, "init's memory: one allocation of the documented pool's entries and the scratch (%u bad)",
+              badp);
     }
     {
         /* a buffer of few entries: the slots share them, same samples */
@@ -797,6 +805,34 @@ static void test_memory(void)
         ss_sampler_release(&s);
         ss_sampler_release(&t);
         free(buf);
+    }
+    {
+        /* a heap that refuses the pool (64 KB blocks at most): init takes 32 entries, one a
+           slot, in its second allocation, and gives the same samples */
+        uint32_t i, d;
+        unsigned long before = n_allocs;
+        int r;
+        bad = 0;
+        alloc_cap = 65536u;
+        r = ss_sampler_init(&s, SS_MULTIJITTERED, 16, 4, 0);
+        alloc_cap = 0;
+        ss_sampler_init(&t, SS_MULTIJITTERED, 16, 4, 0);
+        for (i = 0; r == SS_OK && i < 40; ++i) {
+            ss_start_pixel_sample(&s, 1 + i % 3, i % 2, i);
+            ss_start_pixel_sample(&t, 1 + i % 3, i % 2, i);
+            for (d = 0; d < 40; ++d) {
+                uint32_t p[2], q[2];
+                ss_get2u(&s, p);
+                ss_get2u(&t, q);
+                bad += p[0] != q[0] || p[1] != q[1];
+            }
+        }
+        CHECK(r == SS_OK && bad == 0 && s.ncache_ == 32u && !s.pool_ && t.pool_ && n_allocs == before + 3u &&
+                  ss_sampler_status(&s) == SS_OK,
+              "a heap that refuses the pool: init takes 32 entries, the same samples (init %d, %u differ, %u entries)",
+              r, bad, s.ncache_);
+        ss_sampler_release(&s);
+        ss_sampler_release(&t);
     }
     fail_after = 0;
     CHECK(ss_sampler_init(&s, SS_SOBOL, 16, 4, 0) == SS_ERR_NOMEM, "init without memory: SS_ERR_NOMEM");
@@ -830,8 +866,8 @@ static void test_memory(void)
 }
 
 /* A batch kind makes a slot's pattern when a 2D get first takes the slot on the pixel: the
-   slots taken only as 1D, and those of the group no get reached, keep no pattern (their cache
-   entries keep init's tags), and the 2D slots' points are the eager ones (the group made
+   slots taken only as 1D, and those of the group no get reached, make no pattern (the pool's
+   entries of their ids keep init's tags), and the 2D slots' points are the eager ones (the group made
    whole, as a buffer of one entry does) */
 static void test_lazy_patterns(void)
 {
@@ -866,17 +902,31 @@ static void test_lazy_patterns(void)
             bad += v[0] != w[0] || v[1] != w[1];
             for (d = 5; d < 12u; ++d) ss_get2u(&t, w);
         }
-        for (d = 0; d < 12u; ++d) {
-            const uint32_t *e = s.cache_ + d * ew;
-            int has = e[1] == d;
-            made += has;
-            bad += has != (d < 2u || d == 4u);
+        /* the entries made are those of the pool ids of slots 0, 1 and 4 (the pool is whole:
+           an id's entry is its own), each with its slot's pattern seed; no other is */
+        {
+            uint32_t j, ids[12], ps = ss_sampler_pixel_seed(&s, 2, 5, 0);
+            static const uint32_t taken[3] = {0, 1, 4};
+            for (d = 0; d < 12u; ++d) ids[d] = ss__smp_pool_id(spp, ss_pad_seed(ps, d));
+            for (j = 0; j < s.ncache_; ++j) {
+                const uint32_t *e = s.cache_ + j * ew;
+                uint32_t q, slot = 99u;
+                for (q = 0; q < 3u; ++q)
+                    if (ids[taken[q]] == j) slot = taken[q];
+                if (e[1] == 0xffffffffu) {
+                    bad += slot != 99u;
+                } else {
+                    ++made;
+                    bad += slot == 99u || e[1] != j || e[0] != ss_sampler_pattern_seed(&s, 2, 5, 0, slot);
+                }
+            }
+            bad += !s.pool_;
         }
         ++runs;
         ss_sampler_release(&s);
         ss_sampler_release(&t);
     }
-    CHECK(runs > 0 && made == 3u * runs && bad == 0,
+    CHECK(runs > 0 && made >= runs && bad == 0,
           "batch kinds make only the patterns of slots a 2D get takes (%u kinds, %u wrong)", runs, bad);
 }
 
@@ -892,7 +942,7 @@ static void test_short_sets(void)
         if (!ss_kind_available(ks[t])) continue;
         ss_sampler_init(&s, ks[t], spp, 2, 0);
         for (px = 0; px < 20; ++px) {
-            int n = ss_generate_u32(ks[t], ss_sampler_pixel_seed(&s, px, 0, 0), spp, pat);
+            int n = ss_generate_u32(ks[t], ss_sampler_pattern_seed(&s, px, 0, 0, 0), spp, pat);
             uint32_t i, j;
             if (n < (int)spp) ++shorts;
             slot_points(&s, px, 0, 0, 0, spp, xy);
@@ -922,7 +972,7 @@ static void test_short_sets(void)
                 continue;
             }
             for (px = 0; px < np; ++px) {
-                int n = ss_generate_u32(SS_BRIDSON, ss_sampler_pixel_seed(&s, px, 1, 0), spp, pat);
+                int n = ss_generate_u32(SS_BRIDSON, ss_sampler_pattern_seed(&s, px, 1, 0, 0), spp, pat);
                 uint32_t i;
                 unsigned long mid = n_allocs;
                 slot_points(&s, px, 1, 0, 0, spp, xy);
@@ -1697,19 +1747,19 @@ static void test_pinned_bits(void)
         {0xbad6cee8u, 0x00000000u, 0xc2762bd5u, 0x00000000u, 0x489f288eu, 0x00000000u}, /* random */
         {0xc1295bc0u, 0x00000000u, 0x7d2387a3u, 0x00000000u, 0x985b69e8u, 0x00000000u}, /* jittered */
         {0x8b6ab8fdu, 0x00000000u, 0x026df060u, 0x00000000u, 0xd623a550u, 0x00000000u}, /* nrooks */
-        {0x3b44f3f2u, 0x00000000u, 0x85a351bfu, 0x00000000u, 0x9f689b7cu, 0x00000000u}, /* mj */
+        {0x989107f8u, 0x00000000u, 0x0b7a9c54u, 0x00000000u, 0xc1803778u, 0x00000000u}, /* mj */
         {0x8f88f8f8u, 0x00000000u, 0x4a66e970u, 0x00000000u, 0x3400bc66u, 0x00000000u}, /* cmj */
         {0xe4ba0757u, 0x00000000u, 0xe05d10f0u, 0x00000000u, 0x4169e0c2u, 0x00000000u}, /* halton */
         {0x3c615b62u, 0x00000000u, 0x38b9838bu, 0x00000000u, 0xf12650d0u, 0x00000000u}, /* hammersley */
         {0x4f699953u, 0x45d00e41u, 0x90e0211eu, 0xce0837f1u, 0x7bbabf06u, 0xad5ada4cu}, /* sobol */
         {0x7a8505c7u, 0x00000000u, 0x85b3410bu, 0x00000000u, 0x84c0255fu, 0x00000000u}, /* pj */
-        {0xd5a45b7au, 0x00000000u, 0x91de5c21u, 0x00000000u, 0x8aa3d84du, 0x00000000u}, /* pmj */
+        {0x615ff61eu, 0x00000000u, 0xf923a9c1u, 0x00000000u, 0x29544f1cu, 0x00000000u}, /* pmj */
         {0x6bd9aa8fu, 0x07dbb1c3u, 0xccd79617u, 0x54770b7au, 0x03436414u, 0x06250ebcu}, /* pmj02 */
-        {0x3d5a712au, 0x00000000u, 0x9880d1b4u, 0x00000000u, 0x30e99782u, 0x00000000u}, /* poisson */
-        {0xe8b6659cu, 0x00000000u, 0x86d9f989u, 0x00000000u, 0x910e9c0bu, 0x00000000u}, /* bridson */
-        {0x270a385au, 0x00000000u, 0xec1bc3d6u, 0x00000000u, 0xaac26154u, 0x00000000u}, /* dartstrat */
-        {0x09963098u, 0x00000000u, 0x3802c638u, 0x00000000u, 0x0eed330fu, 0x00000000u}, /* dartstrat-jittered */
-        {0xeb07bdd0u, 0x00000000u, 0x47bceaccu, 0x00000000u, 0xc577eb0au, 0x00000000u}, /* pmj02bn */
+        {0xe8071590u, 0x00000000u, 0x2fd25a46u, 0x00000000u, 0x80dac8bcu, 0x00000000u}, /* poisson */
+        {0x31fae5b4u, 0x00000000u, 0x75a6b3f2u, 0x00000000u, 0x81798e4cu, 0x00000000u}, /* bridson */
+        {0x6dc1906fu, 0x00000000u, 0x7e320c87u, 0x00000000u, 0xf8f40647u, 0x00000000u}, /* dartstrat */
+        {0x231ab4ccu, 0x00000000u, 0x574267d3u, 0x00000000u, 0xc636c1d7u, 0x00000000u}, /* dartstrat-jittered */
+        {0x03c51a5fu, 0x00000000u, 0xf2f04cddu, 0x00000000u, 0xbe3bce31u, 0x00000000u}, /* pmj02bn */
     };
     uint32_t k, t, fl, bad = 0;
     for (k = 0; k < (uint32_t)SS_KIND_COUNT; ++k)

@@ -198,7 +198,8 @@ w("## The renderer sampler")
 w("")
 if ren:
     w("`make bench`: the renderer pattern (64 x 64 pixels x 64 spp x 8 slots, `ss_start_pixel_sample` "
-      "then `ss_get2f` per slot), ns per 2D sample, against the floor loop (two hashes per 2D "
+      "then `ss_get2f` per slot, each frame from `ss_sampler_reseed`: a batch-only kind's frame "
+      "makes its pool of patterns), ns per 2D sample, against the floor loop (two hashes per 2D "
       "sample, the same pattern) and against the kind's own batch cost per point "
       "(`build/bench/renderer.csv`).")
     w("")

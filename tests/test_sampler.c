@@ -930,6 +930,62 @@ static void test_lazy_patterns(void)
           "batch kinds make only the patterns of slots a 2D get takes (%u kinds, %u wrong)", runs, bad);
 }
 
+static int cmp_u32(const void *a, const void *b)
+{
+    uint32_t x = *(const uint32_t *)a, y = *(const uint32_t *)b;
+    return x < y ? -1 : x > y;
+}
+
+/* The pool as the manual states it: over a 64 x 64 frame at 64 spp (pool of 1024) the
+   pixels of a slot draw its patterns uniformly, a pair of pixels sharing one with chance
+   1 / 1024 (the pairs counted, within 10 % of C(4096, 2) / 1024), nearly every pattern drawn;
+   another slot, another round and another seed draw other patterns (no seed in common). */
+static void test_pool(void)
+{
+    enum { W = 64, NP = W * W };
+    static uint32_t a[NP], b[NP];
+    ss_kind k = ss_kind_available(SS_MULTIJITTERED) ? SS_MULTIJITTERED : SS_PMJ02BN;
+    ss_sampler s;
+    uint32_t i, j, distinct = 0, common = 0, which;
+    double pairs = 0.0, want = (double)NP * (NP - 1) / 2.0 / 1024.0;
+    if (!ss_kind_available(k) || ss_sampler_init(&s, k, 64, 3, 0) != SS_OK) return;
+    for (which = 0; which < 4u; ++which) {
+        for (i = 0; i < NP; ++i) {
+            uint32_t px = i % W, py = i / W;
+            a[i] = ss_sampler_pattern_seed(&s, px, py, 0, 0);
+            b[i] = which == 0u ? ss_sampler_pattern_seed(&s, px, py, 0, 0)
+                   : which == 1u ? ss_sampler_pattern_seed(&s, px, py, 0, 5)
+                   : which == 2u ? ss_sampler_pattern_seed(&s, px, py, 1, 0)
+                                 : 0u;
+        }
+        if (which == 3u) {
+            ss_sampler_reseed(&s, 4);
+            for (i = 0; i < NP; ++i) b[i] = ss_sampler_pattern_seed(&s, i % W, i / W, 0, 0);
+            ss_sampler_reseed(&s, 3);
+        }
+        qsort(a, NP, sizeof a[0], cmp_u32);
+        qsort(b, NP, sizeof b[0], cmp_u32);
+        if (which == 0u) {
+            for (i = 0; i < NP; i = j) {
+                for (j = i; j < NP && a[j] == a[i]; ++j) (void)0;
+                ++distinct;
+                pairs += (double)(j - i) * (j - i - 1) / 2.0;
+            }
+        } else if (which >= 2u) { /* another round or seed: another pool */
+            for (i = 0, j = 0; i < NP && j < NP;) {
+                if (a[i] == b[j]) ++common;
+                if (a[i] < b[j]) ++i;
+                else ++j;
+            }
+        }
+    }
+    CHECK(pairs > 0.9 * want && pairs < 1.1 * want && distinct >= 980u && distinct <= 1024u && common == 0u,
+          "the pool: pixel pairs sharing a pattern %.0f (%.0f expected), %u of 1024 patterns drawn, %u seeds "
+          "shared by rounds or seeds",
+          pairs, want, distinct, common);
+    ss_sampler_release(&s);
+}
+
 /* Poisson and Bridson give spp samples: the pattern's own points first */
 static void test_short_sets(void)
 {
@@ -1960,6 +2016,7 @@ int main(void)
     test_memory();
     test_short_sets();
     test_lazy_patterns();
+    test_pool();
     test_blue_noise();
     test_warps();
     test_independence();

@@ -616,33 +616,32 @@ SSDEF uint32_t ss_kind_max_n(ss_kind kind);
    progressive renderer can go on without a fixed count; spp is only the block the padding is
    tuned for. For a set (and for a BATCH sequence, which has no random access) samples
    r * spp .. r * spp + spp - 1 are round r: a new independent pattern of the pixel.
-   Kinds without random access (BATCH) take each pixel's slot from a pool: 2^b patterns of
-   the kind per sampler seed and round, b = clamp(16 - ceil(log2 spp), 5, 12) (4096 patterns
-   up to 16 spp, 1024 at 64, 256 at 256, 32 from 2048 on). The slot's pattern seed c (the one
-   a random-access kind takes: ss_pad_seed of the pixel seed) picks the pool's pattern, and
-   the slot keeps its own index order (the padding's, from the pixel seed), so the slot is
-   still a whole pattern of the kind: ss_generate's points (pmj02bn's: above) of the pattern
-   seed that ss_sampler_pattern_seed gives. A pattern is made when a 2D get first takes a slot that
-   draws it (a slot only ever taken as 1D, or past where the pixel's paths end, makes none)
-   and kept until reseed: a frame makes each pool pattern once, not one pattern a pixel and
-   slot, so these kinds cost about what the random-access ones do, in any loop order. The
-   price is a correlation: two pixels that draw the same pattern in a slot share its points
-   (in different orders, but in slot 0), one pair of pixels in 2^b (pbrt-v4's PMJ02BN and
-   Cycles' PMJ tables share a few fixed patterns across the image the same way, with a
-   toroidal shift that would break the strata here). Each pattern costs 8 * spp + 8 bytes;
-   init takes the whole pool (where that allocation is refused, 32 entries, one a slot:
-   the same samples, a slot's pattern made again on each pixel) and the
-   scratch the kind's patterns are made in, or the caller's buffer of ss_sampler_init_buffer
-   holds them. No get allocates: every kind's working memory is a function of spp, taken at
-   init. Poisson's holds its grid, its work block and room for the subdivision levels that
-   outgrow the work block (how much those take depends on the darts: a set that would need
-   more than that room, rare, ends early, keeping every point, each the radius from the
-   others). Bridson's holds its grid and active list; dartstrat's its lattice and three finer
-   ones (the retries of a set that falls short, itself rare) with room for the most areas a
-   set can choose (a set still short after them keeps every area it chose). Every pattern is
-   otherwise ss_generate's points. Poisson, Bridson and such a dartstrat set can give fewer than spp points: the
-   missing samples come from further sets of the same kind, each for the count still missing,
-   until there are spp.
+   Kinds without random access (BATCH) take each pixel's slot from a pool: 2^b patterns of the
+   kind per sampler seed and round, b = clamp(16 - ceil(log2 spp), 5, 12) (4096 patterns up to
+   16 spp, 1024 at 64, 256 at 256, 32 from 2048 on). The slot's pattern seed c (the one a
+   random-access kind takes: ss_pad_seed of the pixel seed) picks the pool's pattern, and the
+   slot keeps its own index order (the padding's, from the pixel seed), so the slot is still a
+   whole pattern of the kind: ss_generate's points (pmj02bn's: above) of the pattern seed that
+   ss_sampler_pattern_seed gives. A pattern is made when a 2D get first takes a slot that draws
+   it (a slot only ever taken as 1D, or past where the pixel's paths end, makes none) and kept
+   until reseed: a frame makes each pool pattern once, not one pattern a pixel and slot, so
+   these kinds cost about what the random-access ones do, in any loop order. The price is a
+   correlation: two pixels that draw the same pattern in a slot share its points (in different
+   orders, but in slot 0), one pair of pixels in 2^b (pbrt-v4's PMJ02BN and Cycles' PMJ tables
+   share a few fixed patterns across the image the same way, with a toroidal shift that would
+   break the strata here). Each pattern costs 8 * spp + 8 bytes; init takes the whole pool
+   (where that allocation is refused, 32 entries, one a slot: the same samples, a slot's pattern
+   made again on each pixel) and the scratch the kind's patterns are made in, or the caller's
+   buffer of ss_sampler_init_buffer holds them. No get allocates: every kind's working memory is
+   a function of spp, taken at init. Poisson's holds its grid, its work block and room for the
+   subdivision levels that outgrow the work block (how much those take depends on the darts: a
+   set that would need more than that room, rare, ends early, keeping every point, each the
+   radius from the others). Bridson's holds its grid and active list; dartstrat's its lattice
+   and three finer ones (the retries of a set that falls short, itself rare) with room for the
+   most areas a set can choose (a set still short after them keeps every area it chose). Every
+   pattern is otherwise ss_generate's points. Poisson, Bridson and such a dartstrat set can give
+   fewer than spp points: the missing samples come from further sets of the same kind, each for
+   the count still missing, until there are spp.
    1D gets (the guarantee each gives, per pixel and slot, independent of the other slots):
    random: the slot's x (independent draws). A sequence (order SEQ or PRE) at spp = 2^m: the
    Owen-scrambled radical inverse of the sample index, so every aligned block of 2^j samples
@@ -867,7 +866,8 @@ SS__GETDEF double ss_get1d(ss_sampler *s)
 SSDEF void ss_sampler_release(ss_sampler *s);
 /* The same samples as a fresh ss_sampler_init with the same kind, spp and flags and this
    seed, without allocating (the memory init took is kept): a renderer's new frame. O(1) for
-   the kinds with random access (the batch kinds forget their kept patterns: O(slots)).
+   the kinds with random access (the batch kinds forget their kept patterns: O(entries), the
+   pool's 2^b).
    SS_OK; SS_ERR_NULL; SS_ERR_ARG for a sampler that is not initialised. */
 SSDEF int ss_sampler_reseed(ss_sampler *s, uint32_t seed);
 /* A sampler's name as users write it: a kind's name (ss_kind_name), then "+bn" for
@@ -3255,15 +3255,8 @@ static void ss__smp_bn_group(const ss_sampler *s, const uint32_t *c, uint32_t *o
     for (l = 0; l < 2u * SS__SMP_G; ++l) o[l] = 0u;
 }
 
-/* Batch kinds: the pool. A pixel's slot takes one of a pool of 2^b patterns of the kind, b =
-   clamp(16 - ceil(log2 spp), 5, 12) (4096 patterns up to spp = 16, 1024 at 64, 32 from 2048
-   on), per sampler seed and round: its id from its own pattern seed (c0 = ss_pad_seed of the
-   pixel seed), the pattern that of the seed ss__smp_pool_seed(id); its index order stays the
-   pixel's own. Each pattern is the kind's whole set, so every stratum and net holds per pixel
-   and slot as before, and a renderer's frame makes each pattern once, not once a pixel and
-   slot: what makes the batch kinds as fast as the others (pbrt-v4's PMJ02BN and Cycles' PMJ
-   share a few fixed tables the same way). Pixels that draw the same id share a point set
-   (different orders but in slot 0), a correlation of one pair in 2^b. */
+/* Batch kinds: the pool of 2^b patterns per sampler seed and round (the section's BATCH
+   paragraph). b, from spp: */
 SS__INLINE uint32_t ss__smp_pool_bits(uint32_t spp)
 {
     uint32_t m = ss__log2_ceil(spp);

@@ -147,9 +147,11 @@ test:
 	@$(MAKE) --no-print-directory $(if $(filter -j% --jobserver%,$(MAKEFLAGS)),,-j$(NPROC)) all
 	@BUILD=$(BUILD) bash tests/run.sh $(BUILD)
 
-# then the Python module against scipy.stats.qmc (examples/bench_python.py: build/bench/python.csv)
-bench: $(BUILD)/benchmark$(EXE) $(if $(filter 1,$(HAVE_OSMESA)),$(BUILD)/glbench$(EXE)) $(if $(filter 1,$(SO)),$(BUILD)/libstratsamp.so)
+# then a path-traced frame of each kind over random's (build/bench/frames.csv), and the Python
+# module against scipy.stats.qmc (examples/bench_python.py: build/bench/python.csv)
+bench: $(BUILD)/benchmark$(EXE) $(BUILD)/pathtrace$(EXE) $(if $(filter 1,$(HAVE_OSMESA)),$(BUILD)/glbench$(EXE)) $(if $(filter 1,$(SO)),$(BUILD)/libstratsamp.so)
 	$(BUILD)/benchmark$(EXE) $(if $(QUICK),--quick) --out $(BUILD)/bench $(if $(wildcard $(NPM_DIR)/node_modules/fast-2d-poisson-disk-sampling),--npm $(NPM_DIR))
+	$(BUILD)/pathtrace$(EXE) --frame-times $(BUILD)/bench/frames.csv --size 128 --spp 64
 	@if grep -qw avx2 /proc/cpuinfo 2>/dev/null; then $(MAKE) --no-print-directory $(BUILD)/benchmark-portable-avx2$(EXE) && \
 	  $(BUILD)/benchmark-portable-avx2$(EXE) --renderer $(if $(QUICK),--quick) --out $(BUILD)/bench/portable-avx2; \
 	  else echo "bench: no AVX2 here, so no portable-kernels-for-AVX2 comparison"; fi

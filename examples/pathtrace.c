@@ -3,7 +3,8 @@
 
    usage: pathtrace [--sampler NAME] [--spp N] [--size W] [--out FILE.png] [--seed S] [--dof]
                     [--bounces B] [--compare | --compare-adaptive] [--ref-spp N]
-                    [--blue-noise] [--bn-metric] [--render-dir DIR] [--quiet]
+                    [--blue-noise] [--bn-metric] [--frame-times FILE.csv] [--render-dir DIR]
+                    [--quiet]
 
    Defaults: --sampler random, --spp 16, --size 256, --out pathtrace.png, --seed 1,
    --bounces 8, --ref-spp 1024, --render-dir build/render. A progress bar goes to stderr
@@ -45,9 +46,9 @@
       samples of the pixel did: every slot's spp points are one pattern of the kind (its
       strata and nets), and two slots pair as independent ones would. The batch-only kinds
       (mj, pmj, Poisson, Bridson, dartstrat, dartstrat-jittered, pmj02bn) draw each pixel's
-      slot from a pool of their patterns that the frame makes once (ss_sampler). --blue-noise, or a name with +bn
-      (--sampler sobol+bn), sets SS_SAMPLER_BLUE_NOISE (screen-space blue-noise error, Sobol
-      and PMJ02, any spp).
+      slot from a pool of their patterns that the frame makes once (ss_sampler).
+      --blue-noise, or a name with +bn (--sampler sobol+bn), sets SS_SAMPLER_BLUE_NOISE
+      (screen-space blue-noise error, Sobol and PMJ02, any spp).
 
    --compare
       Renders a converged reference (--ref-spp samples per pixel, default 1024, with sobol
@@ -73,6 +74,14 @@
          bn_metric KIND spp=S bounces=B ratio=R
       and writes RENDER_DIR/bn_errors.png (the first kind's error images at 4 spp and one
       bounce, without and with the flag).
+   --frame-times FILE.csv
+      What each sampler costs a frame: every kind compiled in renders the scene at --spp and
+      --size (the sampler's init included, one thread, CPU time), in 3 interleaved rounds, the
+      best of each; prints
+         frame KIND seconds=T ratio=R
+      with R over random's frame, and writes FILE.csv (sampler,spp,size,seconds,ratio_random,
+      target,met; the target: at most 1.2x random's for every kind but random, Poisson and
+      Bridson, whose figure is reported). make bench runs it at 64 spp, 128 x 128.
    --compare-adaptive
       The same budget (--spp samples per pixel on average) spent uniformly and adaptively with
       a progressive sequence (pmj02, else sobol, else random; or --sampler): a first pass of
@@ -128,7 +137,8 @@
 static const char *usage =
     "usage: pathtrace [--sampler NAME] [--spp N] [--size W] [--out FILE.png] [--seed S] [--dof]\n"
     "                 [--bounces B] [--compare | --compare-adaptive] [--ref-spp N]\n"
-    "                 [--blue-noise] [--bn-metric] [--render-dir DIR] [--quiet]\n";
+    "                 [--blue-noise] [--bn-metric] [--frame-times FILE.csv] [--render-dir DIR]\n"
+    "                 [--quiet]\n";
 
 /* ---------------------------------------------------------------------------------------------
    Vectors and the scene
@@ -457,6 +467,7 @@ typedef struct options {
     uint32_t spp, size, seed, ref_spp, bounces;
     const char *out, *dir;
     int dof, compare, adaptive, quiet, bn_metric;
+    const char *frames; /* --frame-times: the CSV */
     unsigned flags; /* --blue-noise: SS_SAMPLER_BLUE_NOISE */
 } options;
 
@@ -991,6 +1002,45 @@ static int run_compare(const scene *sc, const options *op)
 }
 
 /* ---------------------------------------------------------------------------------------------
+   --frame-times
+   ------------------------------------------------------------------------------------------- */
+
+static int run_frame_times(const scene *sc, const options *op)
+{
+    int w = (int)op->size, k, round, ok = 1;
+    double best[SS_KIND_COUNT];
+    float *img = (float *)malloc(sizeof(float) * 3 * (size_t)w * w);
+    FILE *f;
+    if (!img) die("image", SS_ERR_NOMEM);
+    for (k = 0; k < SS_KIND_COUNT; ++k) best[k] = -1.0;
+    for (round = 0; round < 3; ++round) /* interleaved: a slow stretch of the machine hits all */
+        for (k = 0; k < SS_KIND_COUNT; ++k) {
+            double t;
+            if (!ss_kind_available((ss_kind)k)) continue;
+            t = render(sc, (ss_kind)k, 0, op->seed, op->spp, w, img, ss_kind_name((ss_kind)k), 1);
+            if (best[k] < 0.0 || t < best[k]) best[k] = t;
+        }
+    free(img);
+    f = fopen(op->frames, "w");
+    if (!f) {
+        fprintf(stderr, "pathtrace: cannot write %s\n", op->frames);
+        return 1;
+    }
+    fprintf(f, "sampler,spp,size,seconds,ratio_random,target,met\n");
+    for (k = 0; k < SS_KIND_COUNT; ++k) {
+        ss_kind kind = (ss_kind)k;
+        double r = best[SS_RANDOM] > 0.0 ? best[k] / best[SS_RANDOM] : 0.0;
+        int target = kind != SS_RANDOM && kind != SS_POISSON && kind != SS_BRIDSON;
+        if (best[k] < 0.0) continue;
+        printf("frame %s seconds=%.3f ratio=%.3f\n", ss_kind_name(kind), best[k], r);
+        fprintf(f, "%s,%u,%u,%.4f,%.4f,%s,%d\n", ss_kind_name(kind), (unsigned)op->spp, (unsigned)op->size,
+                best[k], r, target ? "<= 1.2x random" : "", target ? r <= 1.2 : -1);
+    }
+    ok = fclose(f) == 0;
+    return ok ? 0 : 1;
+}
+
+/* ---------------------------------------------------------------------------------------------
    --compare-adaptive
    ------------------------------------------------------------------------------------------- */
 
@@ -1194,6 +1244,7 @@ int main(int argc, char **argv)
     op.out = "pathtrace.png";
     op.dir = "build/render";
     op.dof = op.compare = op.adaptive = op.quiet = op.bn_metric = 0;
+    op.frames = NULL;
     op.flags = 0;
     for (a = 1; a < argc; ++a) {
         const char *f = argv[a];
@@ -1210,7 +1261,7 @@ int main(int argc, char **argv)
         } else if (strcmp(f, "--sampler") == 0 || strcmp(f, "--spp") == 0 ||
                    strcmp(f, "--size") == 0 || strcmp(f, "--out") == 0 ||
                    strcmp(f, "--seed") == 0 || strcmp(f, "--ref-spp") == 0 ||
-                   strcmp(f, "--bounces") == 0 ||
+                   strcmp(f, "--bounces") == 0 || strcmp(f, "--frame-times") == 0 ||
                    strcmp(f, "--render-dir") == 0) {
             if (!v) return bad("%s needs a value", f);
             ++a;
@@ -1240,6 +1291,9 @@ int main(int argc, char **argv)
             } else if (strcmp(f, "--out") == 0) {
                 if (!*v) return bad("%s needs a file name", f);
                 op.out = v;
+            } else if (strcmp(f, "--frame-times") == 0) {
+                if (!*v) return bad("%s needs a file name", f);
+                op.frames = v;
             } else {
                 if (!*v || strlen(v) > 900) return bad("%s needs a directory name", f);
                 op.dir = v;
@@ -1248,8 +1302,10 @@ int main(int argc, char **argv)
             return bad("unknown argument '%s' (see --help)", f);
         }
     }
-    if (op.compare && op.adaptive)
-        return bad("%s", "--compare and --compare-adaptive exclude each other");
+    if (op.compare + op.adaptive + op.bn_metric + (op.frames != NULL) > 1)
+        return bad("%s", "--compare, --compare-adaptive, --bn-metric and --frame-times exclude each other");
+    if (op.frames && (op.kind_set || op.flags))
+        return bad("%s", "--frame-times renders every sampler without flags; drop --sampler and --blue-noise");
     if ((op.compare || op.adaptive) && op.size < 11)
         return bad("%s", "--compare needs --size 11 or more (the SSIM window)");
     if (op.adaptive && op.spp < 4)
@@ -1268,6 +1324,7 @@ int main(int argc, char **argv)
     build_scene(&sc, op.dof, (int)op.bounces);
     if (op.compare) return run_compare(&sc, &op);
     if (op.adaptive) return run_adaptive(&sc, &op);
+    if (op.frames) return run_frame_times(&sc, &op);
     {
         int w = (int)op.size;
         float *img = (float *)malloc(sizeof(float) * 3 * (size_t)w * w);

@@ -45,6 +45,9 @@ bad_args --bounces 0
 bad_args --bounces 9
 bad_args --sampler sobol+xy
 bad_args --sampler jittered+bn
+bad_args --frame-times
+bad_args --frame-times "$dir/f.csv" --sampler sobol
+bad_args --frame-times "$dir/f.csv" --compare
 
 # --- a sampler name with +bn (ss_sampler_parse): blue noise at an spp not a power of two ---
 "$pt" --sampler sobol+bn --size 16 --spp 3 --out "$dir/bn.png" --quiet; rc=$?
@@ -191,6 +194,18 @@ else
   awk -v a="$up" -v b="$ap" 'BEGIN { exit !(b >= a) }'
   check $? "adaptive psnr $ap below uniform's $up"
 fi
+
+# --- --frame-times: one row per sampler of the library, random's ratio 1, every time positive --
+"$pt" --frame-times "$dir/frames.csv" --size 8 --spp 2 >"$dir/ft.out"; rc=$?
+check $rc "--frame-times exit $rc"
+got=$(tail -n +2 "$dir/frames.csv" 2>/dev/null | cut -d, -f1 | tr '\n' ' ' | sed 's/ $//')
+want=$(printf '%s ' $all_kinds | sed 's/ $//')
+[ "$got" = "$want" ]; check $? "--frame-times rows '$got', not the samplers '$want'"
+awk -F, 'NR > 1 { if (!($4 > 0) || !($5 > 0)) bad = 1; if ($1 == "random" && $5 != 1) bad = 1 }
+         END { exit bad }' "$dir/frames.csv"
+check $? "--frame-times: a time or ratio not positive, or random's ratio not 1: $(cat "$dir/frames.csv")"
+[ "$(grep -c '^frame ' "$dir/ft.out")" -eq "$(printf '%s\n' $all_kinds | wc -l)" ]
+check $? "--frame-times prints one line per sampler"
 
 echo "#result $pass $fail"
 [ "$fail" -eq 0 ]

@@ -247,6 +247,22 @@ if ren:
 else:
     w("(renderer.csv missing)")
     w("")
+frames = rows("frames.csv")
+if frames:
+    f0 = frames[0]
+    w("A whole frame: `make bench` runs `build/pathtrace --frame-times` (the Cornell box of `make demo`, "
+      "{} x {} pixels, {} spp, 8 bounces, one thread, CPU time with the sampler's init, 3 interleaved "
+      "rounds, the best of each), each kind's frame over random's (`build/bench/frames.csv`):".format(
+          f0["size"], f0["size"], f0["spp"]))
+    w("")
+    w("| sampler | frame s | / random | target |")
+    w("|---|---:|---:|---|")
+    for r in frames:
+        tg = r.get("target", "")
+        if tg:
+            tg = "{}: {}".format(tg, "met" if r.get("met") == "1" else "**not met**")
+        w("| {} | {} | {} | {} |".format(r["sampler"], g(r["seconds"]), g(r["ratio_random"]), tg or "–"))
+    w("")
 por = rows(os.path.join("portable-avx2", "renderer.csv"))
 if ren and por:
     mine = {(r["sampler"], r["flags"]): float(r["ns_per_2d_sample"]) for r in ren

@@ -620,28 +620,35 @@ SSDEF uint32_t ss_kind_max_n(ss_kind kind);
    kind per sampler seed and round, b = clamp(16 - ceil(log2 spp), 5, 12) (4096 patterns up to
    16 spp, 1024 at 64, 256 at 256, 32 from 2048 on). The slot's pattern seed c (the one a
    random-access kind takes: ss_pad_seed of the pixel seed) picks the pool's pattern, and the
-   slot keeps its own index order (the padding's, from the pixel seed), so the slot is still a
-   whole pattern of the kind: ss_generate's points (pmj02bn's: above) of the pattern seed that
-   ss_sampler_pattern_seed gives. A pattern is made when a 2D get first takes a slot that draws
-   it (a slot only ever taken as 1D, or past where the pixel's paths end, makes none) and kept
-   until reseed: a frame makes each pool pattern once, not one pattern a pixel and slot, so
-   these kinds cost about what the random-access ones do, in any loop order. The price is a
-   correlation: two pixels that draw the same pattern in a slot share its points (in different
-   orders, but in slot 0), one pair of pixels in 2^b (pbrt-v4's PMJ02BN and Cycles' PMJ tables
-   share a few fixed patterns across the image the same way, with a toroidal shift that would
-   break the strata here). Each pattern costs 8 * spp + 8 bytes; init takes the whole pool
-   (where that allocation is refused, 32 entries, one a slot: the same samples, a slot's pattern
-   made again on each pixel) and the scratch the kind's patterns are made in, or the caller's
-   buffer of ss_sampler_init_buffer holds them. No get allocates: every kind's working memory is
-   a function of spp, taken at init. Poisson's holds its grid, its work block and room for the
-   subdivision levels that outgrow the work block (how much those take depends on the darts: a
-   set that would need more than that room, rare, ends early, keeping every point, each the
-   radius from the others). Bridson's holds its grid and active list; dartstrat's its lattice
-   and three finer ones (the retries of a set that falls short, itself rare) with room for the
-   most areas a set can choose (a set still short after them keeps every area it chose). Every
-   pattern is otherwise ss_generate's points. Poisson, Bridson and such a dartstrat set can give
-   fewer than spp points: the missing samples come from further sets of the same kind, each for
-   the count still missing, until there are spp.
+   slot keeps its own index order, so the slot is still a whole pattern of the kind. Exactly: in
+   round r = i / spp, slot d of sample i is point ss_pad_index(kind, ss_sampler_pixel_seed(&s,
+   px, py, r), spp, i % spp, d) of the pattern of seed P = ss_sampler_pattern_seed(&s, px, py,
+   r, d): ss_generate_u32's points of P (pmj02bn's: above), completed to spp points where the
+   set is short (below). A pattern is made when a 2D get first takes a slot that draws it (a
+   slot only ever taken as 1D, or past where the pixel's paths end, makes none) and kept until
+   reseed: each sampler (each thread's) makes each pool pattern at most once a frame, not one
+   pattern a pixel and slot, so in a frame of many more pixel slots per thread than 2^b these
+   kinds cost about what the random-access ones do, in any loop order; a smaller frame pays for
+   up to 2^b patterns per thread (for Poisson, whose patterns are the dearest, that is most of a
+   small frame's time). The price is a correlation: two pixels that draw the same pattern in a
+   slot share its points (in different orders, but in slot 0), one pair of pixels in 2^b
+   (pbrt-v4's PMJ02BN and Cycles' PMJ tables share a few fixed patterns across the image the
+   same way, with a toroidal shift that would break the strata here). Each pattern costs 8 * spp
+   + 8 bytes; init takes the whole pool (where that allocation is refused, 32 entries, one a
+   slot: the same samples, a slot's pattern made again on each pixel) and the scratch the kind's
+   patterns are made in, or the caller's buffer of ss_sampler_init_buffer holds them. No get
+   allocates: every kind's working memory is a function of spp, taken at init. Poisson's holds
+   its grid, its work block and room for the subdivision levels that outgrow the work block (how
+   much those take depends on the darts: a set that would need more than that room, rare, ends
+   early, keeping every point, each the radius from the others). Bridson's holds its grid and
+   active list; dartstrat's its lattice and three finer ones (the retries of a set that falls
+   short, itself rare) with room for the most areas a set can choose (a set still short after
+   them keeps every area it chose). Every pattern is otherwise ss_generate's points. Poisson and
+   Bridson give fewer than spp points for most seeds (a maximal set of their radius holds about
+   spp), and a dartstrat set still short after its retries does too: the missing points come
+   from further sets of the same kind, set q = 1, 2, ... of seed ss_hash(P + 0x632be5ab q) for
+   the count still missing, until there are spp (after 64 such sets, or an error, independent
+   random points), and only then does the index order apply.
    1D gets (the guarantee each gives, per pixel and slot, independent of the other slots):
    random: the slot's x (independent draws). A sequence (order SEQ or PRE) at spp = 2^m: the
    Owen-scrambled radical inverse of the sample index, so every aligned block of 2^j samples
@@ -722,10 +729,11 @@ SSDEF int ss_sampler_init(ss_sampler *s, ss_kind kind, uint32_t spp, uint32_t se
                           unsigned flags);
 /* The same in the caller's memory: buf of at least ss_sampler_buffer_size(kind, spp, flags,
    entries) bytes (any alignment) holds everything; a batch-only kind keeps up to `entries`
-   patterns there (the whole pool of 2^b, section above, when entries >= 2^b; fewer: one a
-   slot, slots past them sharing, each use making its pattern again: the same samples,
-   slower). ss_sampler_buffer_size returns 0 on bad arguments; SS_ERR_ARG from init when the
-   buffer is too small. ss_sampler_init takes ss_sampler_buffer_size(kind, spp, flags, 2^b)
+   patterns there, entries >= 1 (the whole pool of 2^b, section above, when entries >= 2^b;
+   fewer: one a slot, slots past them sharing, each use making its pattern again: the same
+   samples, slower), as many as the buffer holds. ss_sampler_buffer_size returns 0 on bad
+   arguments (a batch kind's entries 0 among them; the other kinds ignore entries); SS_ERR_ARG
+   from init when the buffer is too small (for a batch kind: smaller than one entry). ss_sampler_init takes ss_sampler_buffer_size(kind, spp, flags, 2^b)
    less 4 bytes in one allocation (if refused, that of 32 entries; 8 entries where size_t has
    16 bits): for a batch kind 2^b entries of 8 spp + 8 bytes (2^15 (spp + 1) bytes up to
    spp = 16, under 2^19 + 2^15 from there to 2048, 256 (spp + 1) above) and its scratch (PMJ:

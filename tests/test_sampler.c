@@ -91,28 +91,32 @@ static uint32_t expect_1d(const ss_sampler *s, ss_kind k, uint32_t spp, uint32_t
     return ss__cell_point(j, spp, ss_rand(ss_key(c, 0x32u), i - r * spp));
 }
 
-/* What slot d of pixel (px, py) holds in round r for a batch kind (pat, spp points): its pool
-   pattern, ss_generate's points of ss_sampler_pattern_seed (pmj02bn's best-candidate ones),
-   point i at the slot's padded index ss_pad_index of the pixel seed (d = 0: in order). Returns
-   the pattern's own count (a short Poisson / Bridson set is completed to spp before the order,
-   so only its slot 0 compares). */
+/* What slot d of pixel (px, py) holds in round r for a batch kind (pat, spp points), from the
+   manual's definition: its pool pattern, ss_generate's points of P = ss_sampler_pattern_seed
+   (pmj02bn's best-candidate ones), a short set completed by the sets of seeds ss_hash(P +
+   0x632be5ab q), q = 1, 2, ..., each for the count still missing, then point i at the slot's
+   padded index ss_pad_index of the pixel seed. Returns spp, or what the sets gave when 64 of
+   them fell short (then only those points are written, in their own order). */
 static int pool_pattern(const ss_sampler *s, ss_kind k, uint32_t px, uint32_t py, uint32_t r,
                         uint32_t spp, uint32_t d, uint32_t *pat)
 {
-    uint32_t *raw = (uint32_t *)malloc(8u * spp), i, ps = ss_sampler_pixel_seed(s, px, py, r);
+    uint32_t *raw = (uint32_t *)malloc(8u * spp), i, q, have = 0, ps = ss_sampler_pixel_seed(s, px, py, r);
     uint32_t seed = ss_sampler_pattern_seed(s, px, py, r, d);
-    int m = !raw ? SS_ERR_NOMEM : k == SS_PMJ02BN ? bc_pattern(seed, spp, raw) : ss_generate_u32(k, seed, spp, raw);
-    for (i = 0; m == (int)spp && i < spp; ++i) {
-        uint32_t j = d ? ss_pad_index(k, ps, spp, i, d) : i;
+    if (!raw) return SS_ERR_NOMEM;
+    for (q = 0; have < spp && q <= 64u; ++q) {
+        uint32_t sq = q ? ss_hash(seed + 0x632be5abu * q) : seed;
+        int m = k == SS_PMJ02BN ? bc_pattern(sq, spp - have, raw + 2u * have)
+                                : ss_generate_u32(k, sq, spp - have, raw + 2u * have);
+        if (m <= 0) break;
+        have += (uint32_t)m;
+    }
+    for (i = 0; i < have; ++i) {
+        uint32_t j = have == spp && d ? ss_pad_index(k, ps, spp, i, d) : i;
         pat[2 * i] = raw[2 * j];
         pat[2 * i + 1] = raw[2 * j + 1];
     }
-    for (i = 0; m > 0 && m < (int)spp && i < (uint32_t)m; ++i) {
-        pat[2 * i] = raw[2 * i];
-        pat[2 * i + 1] = raw[2 * i + 1];
-    }
     free(raw);
-    return m;
+    return (int)have;
 }
 
 static void test_equal_padding(void)
@@ -169,11 +173,11 @@ static void test_equal_padding(void)
                         for (d = 0; d < 12; d += 5) {
                             int n = pool_pattern(&s, (ss_kind)k, px, 1, rr, spp, d, pat);
                             slot_points(&s, px, 1, d, rr * spp, spp, got);
-                            /* (a short Poisson / Bridson set is completed to spp first, and
-                               only then permuted: compared where it was not permuted) */
-                            if (n == (int)spp || d == 0)
-                                for (i = 0; i < (uint32_t)n; ++i)
-                                    bad += pat[2 * i] != got[2 * i] || pat[2 * i + 1] != got[2 * i + 1];
+                            /* (a short Poisson / Bridson set is completed first, and only then
+                               ordered: the whole slot compares) */
+                            bad += n != (int)spp;
+                            for (i = 0; n == (int)spp && i < spp; ++i)
+                                bad += pat[2 * i] != got[2 * i] || pat[2 * i + 1] != got[2 * i + 1];
                             runs += spp;
                         }
                 free(pat);
@@ -191,7 +195,7 @@ static void test_equal_padding(void)
                 }
             ss_sampler_release(&s);
         }
-        CHECK(bad == 0, "%s: every get is ss_sample_u32 / ss_pad_u32 of the pixel seed (%u of %u differ)",
+        CHECK(bad == 0, "%s: every get is ss_sample_u32 of the pixel seed, a batch kind's its pool pattern (%u of %u differ)",
               ss_kind_name((ss_kind)k), bad, runs);
         CHECK(badf == 0, "%s: floats are the u32 rounded down, in [0,1) (%u bad)", ss_kind_name((ss_kind)k), badf);
     }

@@ -705,7 +705,7 @@ typedef struct ss_sampler {
     float grpf_[16];  /* the same as floats: x of the 8 slots, then their y */
     uint32_t kc_[32];          /* the kind's constants that depend on spp alone */
     uint32_t pw_, padd_;       /* SET kinds: the mask and rotation base of the permutation */
-    uint32_t ncache_, ccap_;   /* batch kinds: pattern entries, and how many init may take */
+    uint32_t ncache_;          /* batch kinds: pattern entries */
     uint32_t pool_;            /* batch kinds: 1 when the entries hold the whole pool (one an id) */
     void *scr_;                /* batch kinds: the scratch their patterns are made in */
     uint32_t *consts_;         /* slot constants */
@@ -3980,7 +3980,7 @@ static void ss__smp_place(ss_sampler *s, ss_kind kind, uint32_t spp, uint32_t se
         n = (bytes - cw * sizeof(uint32_t) - sc) / (ew * sizeof(uint32_t));
         if (n > pool) n = pool;
         s->cache_ = p + cw;
-        s->ncache_ = s->ccap_ = (uint32_t)n;
+        s->ncache_ = (uint32_t)n;
         s->pool_ = n == pool;
         for (i = 0; i < n; ++i) {
             s->cache_[i * ew] = 0u;

@@ -5973,60 +5973,70 @@ SS__INLINE SS__AVX2 __m256i ss__v_mulhi(__m256i a, __m256i b)
     return _mm256_blend_epi32(ev, od, 0xaa);
 }
 
-/* floor(v / 3^15) and v mod 3^15 of 8 integers v (below 2^48), exactly in 32-bit lanes: the
-   caller passes x and kk whose product's high word is the quotient or one more (dc 2^24 as
-   x = dc 2^8 with kk = ceil(2^48 / 3^15): the excess is below x / 2^32 < 1; a word v as x = v
-   with kk = ceil(2^32 / 3^15)), and v's low word v2. The remainder v2 - q 3^15 then lies in
-   [-3^15, 3^15) mod 2^32, so read as signed it shows which, and one step mends it. */
-SS__SMP_BODY SS__AVX2 __m256i ss__v_divmod_3p15(__m256i x, __m256i v2, uint32_t kk, __m256i *rem)
+/* ss__halton_place of 8 cells in 32-bit lanes (exact), with no 64-bit quotient: a float
+   gives each bound within one, an integer product says which of the three it is. With
+   3^15 < 2^24, L = lo / 256 = ceil(dc 2^24 / 3^15) = dc + ceil(dc c1) for c1 = (2^24 - 3^15)
+   / 3^15, and hi = ceil((dc + 1) 2^32 / 3^15) = 299 (dc + 1) + ceil((dc + 1) c2) for c2 =
+   (2^32 - 299 3^15) / 3^15; dc + 1 <= 3^15 < 2^24 converts exactly, and dc c1, (dc + 1) c2
+   are below 2^23, so the float product (in any rounding mode, c1 and c2 rounded too) is off
+   by less than one, and so is its ceiling. The exact bound B of x / 3^15 (x = dc 2^24, or
+   (dc + 1) 2^32) has e = B 3^15 - x in [0, 3^15); an estimate one above has e in
+   [3^15, 2 3^15), one below in [-3^15, 0). e mod 2^32 is a 32-bit product less x's low word
+   (hi's x has none), so read as signed it shows which, and the compares mend it. (hi is 2^32
+   for the last cell, 0 as a word: hi - lo still comes out right mod 2^32.) */
+SS__INLINE SS__AVX2 __m256i ss__v_halton_bound(__m256i est, __m256i xlo)
 {
-    const __m256i den = ss__v_u(SS__POW3_15), zero = _mm256_setzero_si256();
-    __m256i q = ss__v_mulhi(x, ss__v_u(kk));
-    __m256i r = _mm256_sub_epi32(v2, _mm256_mullo_epi32(q, den)), neg = _mm256_cmpgt_epi32(zero, r);
-    *rem = _mm256_add_epi32(r, _mm256_and_si256(neg, den));
-    return _mm256_add_epi32(q, neg); /* neg: all ones, -1 */
+    const __m256i top = ss__v_u(SS__POW3_15 - 1u);
+    __m256i e = _mm256_sub_epi32(_mm256_mullo_epi32(est, ss__v_u(SS__POW3_15)), xlo);
+    return _mm256_sub_epi32(_mm256_add_epi32(est, _mm256_cmpgt_epi32(e, top)),
+                            _mm256_cmpgt_epi32(_mm256_setzero_si256(), e)); /* masks: -1 */
 }
 
-/* ss__halton_place of 8 cells in 32-bit lanes (exact): with dc 2^24 = 3^15 q0 + r0,
-   lo = q0 + (r0 > 0); (dc + 1) 2^24 = 3^15 q1 + r1, where 3^15 < 2^24 < 2 3^15 gives
-   q1 = q0 + 1 + (a >= 3^15) for a = r0 + 2^24 - 3^15; and hi = ceil(256 (dc + 1) 2^24 / 3^15)
-   = 256 q1 + ceil(256 r1 / 3^15) (both quotients by ss__v_divmod_3p15). */
+SS__INLINE SS__AVX2 __m256i ss__v_ceil_mul(__m256i v, float c)
+{
+    return _mm256_cvttps_epi32(_mm256_ceil_ps(_mm256_mul_ps(_mm256_cvtepi32_ps(v), _mm256_set1_ps(c))));
+}
+
 SS__SMP_BODY SS__AVX2 __m256i ss__v_halton_place(__m256i dc, __m256i r)
 {
-    const __m256i den = ss__v_u(SS__POW3_15), zero = _mm256_setzero_si256(), one = ss__v_u(1u);
-    __m256i r0, r2, q0 = ss__v_divmod_3p15(ss__v_sll(dc, 8u), ss__v_sll(dc, 24u), 19616476u, &r0);
-    __m256i a = _mm256_add_epi32(r0, ss__v_u(16777216u - SS__POW3_15));
-    __m256i ge = _mm256_cmpgt_epi32(a, ss__v_u(SS__POW3_15 - 1u));
-    __m256i q1 = _mm256_sub_epi32(_mm256_add_epi32(q0, one), ge); /* ge: -1 */
-    __m256i r1s = ss__v_sll(_mm256_sub_epi32(a, _mm256_and_si256(ge, den)), 8u);
-    __m256i cq = ss__v_divmod_3p15(r1s, r1s, 300u, &r2);
-    __m256i l = _mm256_sub_epi32(q0, _mm256_cmpgt_epi32(r0, zero));
-    cq = _mm256_sub_epi32(cq, _mm256_cmpgt_epi32(r2, zero));
-    return _mm256_add_epi32(ss__v_sll(l, 8u),
-                            ss__v_mulhi(r, _mm256_add_epi32(ss__v_sll(_mm256_sub_epi32(q1, l), 8u), cq)));
+    __m256i d1 = _mm256_add_epi32(dc, ss__v_u(1u));
+    __m256i l = _mm256_add_epi32(dc, ss__v_ceil_mul(dc, (float)(2428309.0 / 14348907.0)));
+    __m256i h = _mm256_add_epi32(_mm256_mullo_epi32(d1, ss__v_u(299u)),
+                                 ss__v_ceil_mul(d1, (float)(4644103.0 / 14348907.0)));
+    l = ss__v_sll(ss__v_halton_bound(l, ss__v_sll(dc, 24u)), 8u);
+    h = ss__v_halton_bound(h, _mm256_setzero_si256());
+    return _mm256_add_epi32(l, ss__v_mulhi(r, _mm256_sub_epi32(h, l)));
+}
+
+/* minus floor(3 w / 2^32) of 8 words: the masks of w >= ceil(2^32 / 3) and w >= ceil(2^33 / 3)
+   (-1 each), compared signed with the top bits flipped (AVX2 compares only signed words) */
+SS__INLINE SS__AVX2 __m256i ss__v_floor3_neg(__m256i w)
+{
+    w = _mm256_xor_si256(w, ss__v_u(0x80000000u));
+    return _mm256_add_epi32(_mm256_cmpgt_epi32(w, ss__v_u(0x55555555u ^ 0x80000000u)),
+                            _mm256_cmpgt_epi32(w, ss__v_u(0xaaaaaaaau ^ 0x80000000u)));
 }
 
 /* The digits 7 .. 14 of 8 indices whose digits there are all 0 (indices below 3^7, any pixel
-   of up to 2048 spp): perm3's permutation s takes 0 to s >> 1 (the table is in lexicographic
-   order), and floor(floor(6 w / 2^32) / 2) = floor(3 w / 2^32), which is the top bit of w
-   plus the carry of (2 w mod 2^32) + w, so each digit is adds and shifts, no product (the
-   base-6 digits of ss__halton_low_sels: w goes on as 6 w mod 2^32). ss__v_floor3 is that
-   floor(3 w / 2^32) of 8 words (the kernel's digits below 7 that are 0 in every lane too). */
-SS__INLINE SS__AVX2 __m256i ss__v_floor3(__m256i w)
-{
-    __m256i w2 = _mm256_add_epi32(w, w), sum = _mm256_add_epi32(w2, w);
-    __m256i carry = _mm256_or_si256(_mm256_and_si256(w2, w), _mm256_andnot_si256(sum, _mm256_or_si256(w2, w)));
-    return _mm256_add_epi32(ss__v_srl(w, 31u), ss__v_srl(carry, 31u));
-}
-
+   of up to 2048 spp), after dc's 7: perm3's permutation s takes 0 to s >> 1 (the table is in
+   lexicographic order), and floor(floor(6 w / 2^32) / 2) = floor(3 w / 2^32), so digit 7 + b
+   is floor(3 w_b / 2^32) for the base-6 digits' words of ss__halton_low_sels, w_b = 6^b w mod
+   2^32. Each w_b is its own product, so the 8 digits do not wait on one another, and their
+   sum 3^7 f_0 + ... + f_7 is a tree (ss__v_floor3_neg is also the kernel's digits below 7
+   that are 0 in every lane). */
 SS__SMP_BODY SS__AVX2 __m256i ss__v_halton_zero_tail(__m256i dc, __m256i w)
 {
-    uint32_t b;
+    __m256i f[8]; /* minus the digits */
+    uint32_t b, m = 1;
     for (b = 0; b < 8u; ++b) {
-        dc = _mm256_add_epi32(_mm256_add_epi32(dc, _mm256_add_epi32(dc, dc)), ss__v_floor3(w));
-        w = _mm256_add_epi32(ss__v_sll(w, 2u), _mm256_add_epi32(w, w)); /* 6 w */
+        f[b] = ss__v_floor3_neg(b ? _mm256_mullo_epi32(w, ss__v_u(m)) : w);
+        m *= 6u;
     }
-    return dc;
+    for (b = 0; b < 8u; b += 2u) f[b] = _mm256_add_epi32(_mm256_add_epi32(f[b], _mm256_add_epi32(f[b], f[b])), f[b + 1u]);
+    f[0] = _mm256_add_epi32(_mm256_mullo_epi32(f[0], ss__v_u(9u)), f[2]);
+    f[4] = _mm256_add_epi32(_mm256_mullo_epi32(f[4], ss__v_u(9u)), f[6]);
+    f[0] = _mm256_add_epi32(_mm256_mullo_epi32(f[0], ss__v_u(81u)), f[4]);
+    return _mm256_sub_epi32(_mm256_mullo_epi32(dc, ss__v_u(SS__POW3_8)), f[0]);
 }
 
 /* ss__halton_point of the group's 8 indices: the 15 base-3 digits lane by lane (t / 3 as a
@@ -6059,7 +6069,7 @@ SS__SMP_BODY SS__AVX2 int ss__smp_kernel_halton_avx2(const ss_sampler *s, const 
         if (k < 7u) {
             __m256i h = ss__v_rand(kn, _mm256_add_epi32(ss__v_sll(p, 3u), ss__v_u(k)));
             if (zero) { /* digit 0 in every lane: its image s >> 1 (see ss__v_halton_zero_tail) */
-                dc = _mm256_add_epi32(_mm256_add_epi32(dc, _mm256_add_epi32(dc, dc)), ss__v_floor3(h));
+                dc = _mm256_sub_epi32(_mm256_add_epi32(dc, _mm256_add_epi32(dc, dc)), ss__v_floor3_neg(h));
                 w *= 3u;
                 continue;
             }

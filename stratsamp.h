@@ -5992,6 +5992,7 @@ SS__INLINE SS__AVX2 __m256i ss__v_halton_bound(__m256i est, __m256i xlo)
                             _mm256_cmpgt_epi32(_mm256_setzero_si256(), e)); /* masks: -1 */
 }
 
+/* ceil(v c) of 8 integers v below 2^24 (exact as floats), through the float product */
 SS__INLINE SS__AVX2 __m256i ss__v_ceil_mul(__m256i v, float c)
 {
     return _mm256_cvttps_epi32(_mm256_ceil_ps(_mm256_mul_ps(_mm256_cvtepi32_ps(v), _mm256_set1_ps(c))));
@@ -6017,13 +6018,14 @@ SS__INLINE SS__AVX2 __m256i ss__v_floor3_neg(__m256i w)
                             _mm256_cmpgt_epi32(w, ss__v_u(0xaaaaaaaau ^ 0x80000000u)));
 }
 
-/* The digits 7 .. 14 of 8 indices whose digits there are all 0 (indices below 3^7, any pixel
-   of up to 2048 spp), after dc's 7: perm3's permutation s takes 0 to s >> 1 (the table is in
-   lexicographic order), and floor(floor(6 w / 2^32) / 2) = floor(3 w / 2^32), so digit 7 + b
-   is floor(3 w_b / 2^32) for the base-6 digits' words of ss__halton_low_sels, w_b = 6^b w mod
-   2^32. Each w_b is its own product, so the 8 digits do not wait on one another, and their
-   sum 3^7 f_0 + ... + f_7 is a tree (ss__v_floor3_neg is also the kernel's digits below 7
-   that are 0 in every lane). */
+/* dc (the images of digits 0 .. 6) followed by those of digits 7 .. 14 of 8 indices whose
+   digits there are all 0 (indices below 3^7, any pixel of up to 2048 spp): perm3's
+   permutation s takes 0 to s >> 1 (the table is in lexicographic order), and
+   floor(floor(6 w / 2^32) / 2) = floor(3 w / 2^32), so the image of digit 7 + b is
+   f_b = floor(3 w_b / 2^32) for the words of ss__halton_low_sels's base-6 digits, w_b = 6^b w
+   mod 2^32. Each w_b is its own product, so the 8 digits do not wait on one another, and
+   3^7 f_0 + ... + f_7 is summed as a tree (ss__v_floor3_neg also gives the kernel's digits
+   below 7 that are 0 in every lane). */
 SS__SMP_BODY SS__AVX2 __m256i ss__v_halton_zero_tail(__m256i dc, __m256i w)
 {
     __m256i f[8]; /* minus the digits */

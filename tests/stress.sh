@@ -73,7 +73,10 @@ if ! skip asan; then
   # libOSMesa's own leaks (tests/osmesa.lsan names them; stratsamp_gl.h leaks nothing)
   # SS_SANITIZE tells the scripts that limit address space or resident size to leave those
   # limits out (the sanitizers' shadow memory does not fit them)
-  if ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1 \
+  # intercept_tls_get_addr=0: LeakSanitizer's own tracer segfaults at exit on a bogus range it
+  # takes for dynamic TLS, after Mesa's LLVM (loaded at run time) has compiled a shader with an
+  # empty shader cache (google/sanitizers issue 1322); the leak check itself stays on
+  if ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:intercept_tls_get_addr=0 UBSAN_OPTIONS=print_stacktrace=1 \
      LSAN_OPTIONS=suppressions="$PWD/tests/osmesa.lsan":print_suppressions=0 SS_SANITIZE=1 \
      mk BUILD="$B-asan" CFLAGS='-O1 -g -fsanitize=address,undefined -fno-sanitize-recover=all' \
         LDFLAGS='-fsanitize=address,undefined' test >"$L/asan.log" 2>&1; then

@@ -6001,9 +6001,9 @@ SS__INLINE SS__AVX2 __m256i ss__v_ceil_mul(__m256i v, float c)
 SS__SMP_BODY SS__AVX2 __m256i ss__v_halton_place(__m256i dc, __m256i r)
 {
     __m256i d1 = _mm256_add_epi32(dc, ss__v_u(1u));
-    __m256i l = _mm256_add_epi32(dc, ss__v_ceil_mul(dc, (float)(2428309.0 / 14348907.0)));
+    __m256i l = _mm256_add_epi32(dc, ss__v_ceil_mul(dc, (float)((16777216.0 - SS__POW3_15) / SS__POW3_15)));
     __m256i h = _mm256_add_epi32(_mm256_mullo_epi32(d1, ss__v_u(299u)),
-                                 ss__v_ceil_mul(d1, (float)(4644103.0 / 14348907.0)));
+                                 ss__v_ceil_mul(d1, (float)((4294967296.0 - 299.0 * SS__POW3_15) / SS__POW3_15)));
     l = ss__v_sll(ss__v_halton_bound(l, ss__v_sll(dc, 24u)), 8u);
     h = ss__v_halton_bound(h, _mm256_setzero_si256());
     return _mm256_add_epi32(l, ss__v_mulhi(r, _mm256_sub_epi32(h, l)));

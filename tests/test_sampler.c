@@ -204,7 +204,8 @@ static void test_equal_padding(void)
 #if SS__X86_AVX2
 /* Halton's AVX2 placement in its cell of 3^15 (float estimates of the bounds, mended by an
    integer product) against the portable one's exact divisions, for every cell: 8 draws a
-   cell, the extremes among them (r = 0 gives the low bound, r = 2^32 - 1 the high one) */
+   cell, the extremes among them (r = 0 gives the low bound, r = 2^32 - 1 the word below
+   the high one) */
 SS__AVX2 static uint32_t halton_place_bad(void)
 {
     uint32_t dc, l, bad = 0, o[8];
